@@ -10,7 +10,8 @@
 // US4MD81M). Land areas (LNDARE) have no depth: they are dry.
 //
 // Loaded once; queries are bucketed by horizontal strips (only the edges of polygons crossing the
-// strip of the point are tested), ~1 µs a query on the Chesapeake cell (tests/bench).
+// strip of the point are tested): 0.4–0.5 µs a query on the Chesapeake cell, 0.2 s to load
+// (tests/bench/chart_depth_bench.cpp).
 #include <cstdint>
 #include <optional>
 #include <string>

@@ -20,4 +20,8 @@ if(VW_BUILD_BENCHMARKS)
   add_executable(vw_sensors_bench sensors_bench.cpp)
   target_link_libraries(vw_sensors_bench PRIVATE vw::sensors vw::options)
   target_compile_definitions(vw_sensors_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  add_executable(vw_chart_depth_bench chart_depth_bench.cpp)
+  target_link_libraries(vw_chart_depth_bench PRIVATE vw::world vw::options)
+  target_compile_definitions(vw_chart_depth_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
