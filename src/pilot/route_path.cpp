@@ -10,8 +10,9 @@
 namespace vw::pilot {
 
 void RoutePath::append_lane(const std::string& edge_id, int lane_index, double speed_limit_mps,
-                            const std::vector<std::pair<double, double>>& shape_xy_m) {
-  edges_.push_back(RouteEdge{edge_id, lane_index, speed_limit_mps, length_m()});
+                            const std::vector<std::pair<double, double>>& shape_xy_m,
+                            double width_m) {
+  edges_.push_back(RouteEdge{edge_id, lane_index, speed_limit_mps, length_m(), width_m});
   for (const auto& [x, y] : shape_xy_m) {
     if (!x_.empty()) {
       const double d = std::hypot(x - x_.back(), y - y_.back());
@@ -107,5 +108,14 @@ std::size_t RoutePath::edge_index_at(double along_m) const {
 }
 
 const RouteEdge& RoutePath::edge_at(double along_m) const { return edges_[edge_index_at(along_m)]; }
+
+double RoutePath::min_width_m(double from_along_m, double to_along_m) const {
+  double width = 1e300;
+  for (std::size_t i = edge_index_at(from_along_m); i < edges_.size(); ++i) {
+    if (edges_[i].start_m > to_along_m) break;
+    width = std::min(width, edges_[i].width_m);
+  }
+  return width;
+}
 
 }  // namespace vw::pilot

@@ -12,6 +12,7 @@ struct RouteEdge {
   int lane_index = 0;
   double speed_limit_mps = 0.0;
   double start_m = 0.0;  // distance along the path where this edge's lane begins
+  double width_m = 0.0;  // lane width (0: unknown, no room to pass assumed)
 };
 
 struct PathProjection {
@@ -25,7 +26,7 @@ class RoutePath {
   // Appends a lane's shape; the first point of each new lane is joined to the last of the
   // previous one by a straight segment (the junction). Consecutive duplicate points are dropped.
   void append_lane(const std::string& edge_id, int lane_index, double speed_limit_mps,
-                   const std::vector<std::pair<double, double>>& shape_xy_m);
+                   const std::vector<std::pair<double, double>>& shape_xy_m, double width_m = 0.0);
 
   // Appends points that belong to the current edge (a junction lane between two route edges).
   void append_connector(const std::vector<std::pair<double, double>>& shape_xy_m);
@@ -46,6 +47,8 @@ class RoutePath {
   // The route edge at a distance along the path.
   const RouteEdge& edge_at(double along_m) const;
   std::size_t edge_index_at(double along_m) const;
+  // The narrowest lane between two distances along the path (0 if any lane's width is unknown).
+  double min_width_m(double from_along_m, double to_along_m) const;
   const std::vector<RouteEdge>& edges() const { return edges_; }
 
  private:

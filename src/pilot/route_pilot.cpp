@@ -71,7 +71,9 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
       v_ref / std::max(type_->yaw_gain_per_s_by_speed(v_ref) * type_->rudder_max_rad, 1e-6);
   const double bend_radius_m = look_ahead / std::max(std::abs(bend_rad), 1e-6);
   const bool tight_bend = bend_radius_m < 1.5 * rudder_radius_m;
-  const bool far_off = std::abs(p.cross_track_m) > 0.5 * look_ahead;
+  // Guidance follows the offset track; the output's cross-track stays that of the route.
+  const double cross_track_m = p.cross_track_m - track_offset_m_;
+  const bool far_off = std::abs(cross_track_m) > 0.5 * look_ahead;
   const bool sharp_corner = std::abs(bend_rad) > settings_.pursuit_bend_rad;
   double desired = 0.0;
   double rot_needed = 0.0;
@@ -79,11 +81,13 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
     // A bend tighter than the hull can follow, a polyline corner, or far off the track: head
     // for the point ahead (pure pursuit cuts the corner instead of overshooting it).
     const auto [tx, ty] = path.point_at(p.along_m + look_ahead);
-    desired = core::heading_of_rad(tx - state.x_m, ty - state.y_m);
+    const double h = path.heading_at_rad(p.along_m + look_ahead);  // starboard: (cos h, -sin h)
+    desired = core::heading_of_rad(tx + track_offset_m_ * std::cos(h) - state.x_m,
+                                   ty - track_offset_m_ * std::sin(h) - state.y_m);
   } else {
     // Line of sight in its cross-track form: the path's heading at the vessel, turned towards
     // the path by atan(e / Δ); with the curvature feed-forward an arc is followed without offset.
-    desired = path.heading_at_rad(p.along_m) - std::atan(p.cross_track_m / look_ahead);
+    desired = path.heading_at_rad(p.along_m) - std::atan(cross_track_m / look_ahead);
     const double half_m = 0.5 * std::min(look_ahead, 0.5 * type_->length_m + 50.0);
     const double turn_rad = core::wrap_pi(path.heading_at_rad(p.along_m + half_m) -
                                           path.heading_at_rad(p.along_m - half_m));

@@ -1,6 +1,7 @@
 #pragma once
 // The default behaviour description: follow the route with line-of-sight guidance, steer the
 // heading with a PD controller tuned on the type's Nomoto K and T, and keep the speed limit.
+#include <algorithm>
 #include <cstddef>
 
 #include "pilot/route_path.h"
@@ -44,7 +45,11 @@ class RoutePilot {
   void locate(const RoutePath& path, const vessel::VesselState& state);
   PilotOutput steer(const RoutePath& path, const vessel::VesselState& state);
   // An upper speed for the next steer() only (keeping distance to the vessel ahead).
-  void limit_speed(double max_speed_mps) { speed_cap_mps_ = max_speed_mps; }
+  void limit_speed(double max_speed_mps) { speed_cap_mps_ = std::min(speed_cap_mps_, max_speed_mps); }
+  // Sail parallel to the route, this far to starboard of it (negative: to port), until changed:
+  // overtaking, making room for an overtaker, keeping to starboard in a head-on encounter.
+  void set_track_offset_m(double offset_m) { track_offset_m_ = offset_m; }
+  double track_offset_m() const { return track_offset_m_; }
   // Speed the pilot asks for at a place on the path.
   double target_speed_mps(const RoutePath& path, double along_m) const;
   // Rudder order from the heading error and the rate of turn.
@@ -60,6 +65,7 @@ class RoutePilot {
   std::size_t segment_hint_ = 0;
   double along_m_ = 0.0;  // where the vessel was found last
   double speed_cap_mps_ = 1e9;
+  double track_offset_m_ = 0.0;
 };
 
 }  // namespace vw::pilot

@@ -18,4 +18,8 @@ double desired_clearance_m(double own_length_m, double own_speed_mps, const Spac
 double following_speed_mps(double clearance_m, double leader_speed_mps, double own_length_m,
                            double own_speed_mps, const SpacingSettings& s = {});
 
+// Highest speed from which the vessel still stops within `distance_m` at a gentle deceleration
+// (waiting before a closed bridge or lock gate); 0 at or past the stop line.
+double stopping_speed_mps(double distance_m, double deceleration_mps2 = 0.03);
+
 }  // namespace vw::pilot
