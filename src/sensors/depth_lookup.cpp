@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "core/json_object_reader.h"
 
@@ -65,8 +67,23 @@ std::unique_ptr<DepthLookup> read_depth_lookup(const nlohmann::json& j, const st
       y.push_back(pts[i].y_m);
     }
     out = std::make_unique<AxisProfileDepth>(std::move(axis), core::LinearTable(x, y, "depth profile"));
+  } else if (r.optional("chart")) {
+    const std::string given = r.text("chart", "");
+    if (given.empty()) r.fail(r.at("chart"), "must name a world file", "DIR/NAME.world.json written by enc2sumo");
+    namespace fs = std::filesystem;
+    const fs::path base = file.empty() ? fs::current_path() : fs::absolute(file).parent_path();
+    const std::string world = fs::path(given).is_absolute() ? given : (base / given).lexically_normal().string();
+    if (!fs::exists(world)) {
+      r.fail(r.at("chart"), "file not found: " + world, "paths are relative to the scenario file; enc2sumo writes DIR/NAME.world.json");
+    }
+    try {
+      out = std::make_unique<ChartAreaDepth>(world);
+    } catch (const std::runtime_error& e) {
+      r.fail(r.at("chart"), e.what(), "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
+    }
   } else {
-    r.fail(path, "needs \"constant_m\" or \"axis\" + \"profile\"", "e.g. {\"constant_m\": 8.0}");
+    r.fail(path, "needs \"constant_m\", \"axis\" + \"profile\", or \"chart\"",
+           "e.g. {\"constant_m\": 8.0} or {\"chart\": \"../sumo_net/charts/US4MD81M.world.json\"}");
   }
   r.reject_unknown_keys();
   return out;

@@ -1,7 +1,7 @@
 #pragma once
-// Where the depth sounder gets the chart depth. A small interface so the chart world
-// (DIR/NAME.world.json, depth areas) can plug in; the scenario offers a constant depth and a
-// cross-section profile around a waterway axis.
+// Where the depth sounder gets the chart depth. A small interface: the scenario offers a
+// constant depth, a cross-section profile around a waterway axis, and the depth areas of a
+// chart world file (DIR/NAME.world.json of enc2sumo, through world::ChartDepth).
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -10,6 +10,7 @@
 
 #include "core/geodesy.h"
 #include "core/interpolation.h"
+#include "world/chart_depth.h"
 
 namespace vw::sensors {
 
@@ -43,7 +44,20 @@ class AxisProfileDepth final : public DepthLookup {
   core::LinearTable profile_;
 };
 
-// Reads "depth": {"constant_m": 8} or {"axis": [[x, y], ...], "profile": [[d, depth], ...]}.
+// The chart's depth area DRVAL1 (shallowest depth of the area); none on land or off the chart,
+// negative where the area dries (the sounder then has no water below its transducer).
+class ChartAreaDepth final : public DepthLookup {
+ public:
+  explicit ChartAreaDepth(const std::string& world_file) : chart_(world_file) {}
+  std::optional<double> depth_m(core::NetPoint p) const override { return chart_.depth_m(p); }
+  const world::ChartDepth& chart() const { return chart_; }
+
+ private:
+  world::ChartDepth chart_;
+};
+
+// Reads "depth": {"constant_m": 8}, {"axis": [[x, y], ...], "profile": [[d, depth], ...]} or
+// {"chart": "DIR/NAME.world.json"} (relative to the scenario file `file`).
 std::unique_ptr<DepthLookup> read_depth_lookup(const nlohmann::json& j, const std::string& file,
                                                const std::string& path);
 
