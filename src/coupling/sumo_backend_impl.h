@@ -3,6 +3,7 @@
 // (in-process) and libtraci_backend.cpp (TraCI client), which define SUMO_API first. Each
 // includes it in its own translation unit; the class lives in an unnamed namespace there.
 #include <map>
+#include <optional>
 #include <set>
 
 #include "coupling/traffic_backend.h"
@@ -151,6 +152,19 @@ class SumoBackend final : public TrafficBackend {
     }
   }
 
+  double edge_length_m(const std::string& edge_id) override {
+    try {
+      if (!edge_ids_) {
+        edge_ids_.emplace();
+        for (const auto& e : SUMO_API::Edge::getIDList()) edge_ids_->insert(e);
+      }
+      if (!edge_ids_->count(edge_id)) return -1.0;
+      return SUMO_API::Lane::getLength(edge_id + "_0");
+    } catch (const libsumo::TraCIException& e) {
+      throw BackendError("edge " + edge_id + ": cannot read its length: " + e.what());
+    }
+  }
+
   void close() override {
     if (closed_) return;
     closed_ = true;
@@ -189,6 +203,7 @@ class SumoBackend final : public TrafficBackend {
       l.lane_index = std::stoi(lane_id.substr(sep + 1));
       l.speed_limit_mps = SUMO_API::Lane::getMaxSpeed(lane_id);
       l.shape = to_shape(SUMO_API::Lane::getShape(lane_id));
+      l.width_m = SUMO_API::Lane::getWidth(lane_id);
       it = lanes_.emplace(lane_id, std::move(l)).first;
     }
     return it->second;
@@ -201,6 +216,7 @@ class SumoBackend final : public TrafficBackend {
   std::map<std::string, int> lane_counts_;
   std::map<std::string, std::vector<libsumo::TraCIConnection>> links_;
   std::set<std::string> known_types_;
+  std::optional<std::set<std::string>> edge_ids_;
 };
 
 }  // namespace

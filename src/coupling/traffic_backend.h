@@ -1,6 +1,7 @@
 #pragma once
 // What the simulation needs from SUMO, without SUMO's headers: the only implementation that
 // talks to SUMO lives in libsumo_backend.cpp, so tests can drive the runner with a fake.
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,7 @@ struct RouteLane {
   int lane_index = 0;
   double speed_limit_mps = 0.0;
   Shape shape;
+  double width_m = 0.0;  // 0: unknown
 };
 
 struct Placement {
@@ -68,6 +70,12 @@ class TrafficBackend {
                                     const std::string& value) = 0;
   // Makes a vType of this name known to SUMO (for vehicle.add by clients) unless it exists.
   virtual void ensure_vessel_type(const VesselTypeSpec& spec) = 0;
+  // Length of a normal edge (its first lane), negative when the net has no such edge; backends
+  // that cannot tell answer +infinity (waterway structures are then not checked against the net).
+  virtual double edge_length_m(const std::string& edge_id) {
+    (void)edge_id;
+    return std::numeric_limits<double>::infinity();
+  }
   virtual void close() = 0;
 };
 

@@ -7,6 +7,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 add_library(vw_scenario scenario.cpp simulation_run.cpp step_observers.cpp od_demand.cpp traffic_encounters.cpp real_time_pacer.cpp
   sweep_spec.cpp sweep_results.cpp sweep_progress.cpp sweep_local.cpp sweep_slurm.cpp)
 add_library(vw::scenario ALIAS vw_scenario)
+# Traffic behaviours that need the other vessels: overtaking, head-on, locks and bridges.
+target_sources(vw_scenario PRIVATE traffic_behaviours.cpp waterway_structures.cpp)
 target_include_directories(vw_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vw_scenario PUBLIC vw::core vw::world vw::vessel vw::pilot vw::coupling vw::io vw::sensors vw::radar vw::options)

@@ -43,41 +43,72 @@ std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVesse
   return leaders;
 }
 
-void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, double t_s) {
-  // Candidate pairs from a grid of cells as large as the largest vessel plus margin.
-  double cell = 200.0;
-  for (const auto& v : vessels) cell = std::max(cell, 2.0 * v.type->length_m);
+void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
+                          const std::function<void(std::size_t, std::size_t)>& f) {
+  // A grid of cells `range_m` wide: pairs closer than that lie in neighbouring cells.
   std::unordered_map<long long, std::vector<std::size_t>> grid;
+  auto cell_of = [&](double v) { return static_cast<long long>(std::floor(v / range_m)); };
   auto key = [](long long cx, long long cy) { return cx * 73856093LL ^ cy * 19349663LL; };
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    const auto& s = *vessels[i].state;
-    grid[key(static_cast<long long>(std::floor(s.x_m / cell)),
-             static_cast<long long>(std::floor(s.y_m / cell)))].push_back(i);
+    grid[key(cell_of(vessels[i].state->x_m), cell_of(vessels[i].state->y_m))].push_back(i);
   }
-  std::set<std::pair<std::string, std::string>> close_now, touching_now;
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    const auto& a = vessels[i];
-    const long long cx = static_cast<long long>(std::floor(a.state->x_m / cell));
-    const long long cy = static_cast<long long>(std::floor(a.state->y_m / cell));
+    const auto& a = *vessels[i].state;
+    const long long cx = cell_of(a.x_m), cy = cell_of(a.y_m);
     for (long long dx = -1; dx <= 1; ++dx) {
       for (long long dy = -1; dy <= 1; ++dy) {
         const auto it = grid.find(key(cx + dx, cy + dy));
         if (it == grid.end()) continue;
         for (std::size_t j : it->second) {
           if (j <= i) continue;
-          const auto& b = vessels[j];
-          const double reach = 0.5 * (a.type->length_m + b.type->length_m) +
-                               std::max(a.type->beam_m, b.type->beam_m);
-          if (std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m) > reach) continue;
-          const double c = vessel::hull_clearance_m(*a.type, *a.state, *b.type, *b.state);
-          min_clearance_m_ = std::min(min_clearance_m_, c);
-          const auto pair = std::minmax(*a.id, *b.id);
-          if (c < std::max(a.type->beam_m, b.type->beam_m)) close_now.insert(pair);
-          if (c <= 0.0) touching_now.insert(pair);
+          const auto& b = *vessels[j].state;
+          if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) < range_m) f(i, j);
         }
       }
     }
   }
+}
+
+std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVessel& b,
+                                     std::size_t edges_back, std::size_t edges_ahead) {
+  const auto& lane_of_b = (*b.route_edges)[b.edge_index];
+  const std::size_t first = a.edge_index >= edges_back ? a.edge_index - edges_back : 0;
+  for (std::size_t k = first; k < a.route_edges->size() && k <= a.edge_index + edges_ahead; ++k) {
+    if ((*a.route_edges)[k] == lane_of_b) return a.path->edges()[k].start_m + b.along_edge_m - a.along_m;
+  }
+  return std::nullopt;
+}
+
+double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b) {
+  const auto& ra = *a.route_edges;
+  const auto& rb = *b.route_edges;
+  for (std::size_t k = a.edge_index; k < ra.size(); ++k) {
+    if (ra[k] != rb[b.edge_index]) continue;
+    std::size_t m = 0;
+    while (k + m < ra.size() && b.edge_index + m < rb.size() && ra[k + m] == rb[b.edge_index + m]) ++m;
+    const double end_m = k + m < ra.size() ? a.path->edges()[k + m].start_m : a.path->length_m();
+    return std::max(0.0, end_m - a.along_m);
+  }
+  return 0.0;
+}
+
+void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, double t_s) {
+  // Candidate pairs from a grid of cells as large as the largest vessel plus margin.
+  double cell = 200.0;
+  for (const auto& v : vessels) cell = std::max(cell, 2.0 * v.type->length_m);
+  std::set<std::pair<std::string, std::string>> close_now, touching_now;
+  for_each_pair_within(vessels, cell, [&](std::size_t i, std::size_t j) {
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    const double reach = 0.5 * (a.type->length_m + b.type->length_m) +
+                         std::max(a.type->beam_m, b.type->beam_m);
+    if (std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m) > reach) return;
+    const double c = vessel::hull_clearance_m(*a.type, *a.state, *b.type, *b.state);
+    min_clearance_m_ = std::min(min_clearance_m_, c);
+    const auto pair = std::minmax(*a.id, *b.id);
+    if (c < std::max(a.type->beam_m, b.type->beam_m)) close_now.insert(pair);
+    if (c <= 0.0) touching_now.insert(pair);
+  });
   for (const auto& p : close_now) {
     if (close_.count(p)) continue;
     ++near_misses_;

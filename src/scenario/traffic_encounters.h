@@ -3,12 +3,14 @@
 // which pairs come closer than is safe (near misses) or touch (collisions), counted once per
 // encounter.
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "pilot/route_path.h"
 #include "vessel/vessel_state.h"
 #include "vessel/vessel_type.h"
 
@@ -24,7 +26,30 @@ struct EncounterVessel {
   const std::vector<double>* edge_lengths_m = nullptr;
   std::size_t edge_index = 0;
   double along_edge_m = 0.0;
+  // For the behaviours (traffic_behaviours.h): the route, where on it, the pilot's last cross-track.
+  const pilot::RoutePath* path = nullptr;
+  double along_m = 0.0;
+  double cross_track_m = 0.0;  // positive to starboard of the lane's centre line
+  bool external = false;       // an external helm steers it: no orders from the behaviours
 };
+
+// What the behaviours ask of one vessel's pilot for the next step.
+struct TrafficOrder {
+  double speed_cap_mps = 1e9;
+  double track_offset_m = 0.0;  // positive to starboard
+};
+
+// Where b's midships is along a's route, relative to a's midships (positive: ahead), when b is on
+// one of a's route edges from `edges_back` behind to `edges_ahead` ahead of a's edge.
+std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVessel& b,
+                                     std::size_t edges_back = 1, std::size_t edges_ahead = 3);
+
+// How far ahead of a (along a's route) b keeps to the same lanes as a; 0 when b is on none of them.
+double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b);
+
+// Calls f(i, j) once for every pair (i < j) of vessels whose midships are less than `range_m` apart.
+void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
+                          const std::function<void(std::size_t, std::size_t)>& f);
 
 struct Leader {
   std::size_t index = 0;      // into the vessels given

@@ -1,0 +1,165 @@
+#include "scenario/traffic_behaviours.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vw::scenario {
+
+double free_speed_mps(const EncounterVessel& v) {
+  const double limit = v.path->edges()[v.edge_index].speed_limit_mps;
+  return limit > 0.0 ? std::min(v.type->service_speed_mps, limit) : v.type->service_speed_mps;
+}
+
+pilot::SeenHull seen_hull(const EncounterVessel& v) {
+  const auto& s = *v.state;
+  return {s.x_m, s.y_m, s.heading_rad, s.ground_east_mps, s.ground_north_mps, v.type->length_m, v.type->beam_m};
+}
+
+TrafficBehaviours::TrafficBehaviours(std::vector<StructureSpec> structures, BehaviourSettings s)
+    : settings_(s), structures_(std::move(structures)) {}
+
+nlohmann::ordered_json TrafficBehaviours::counters_json() const {
+  nlohmann::ordered_json j;
+  j["overtakings_started"] = counters_.overtakings_started;
+  j["overtakings_completed"] = counters_.overtakings_completed;
+  j["overtakings_aborted"] = counters_.overtakings_aborted;
+  j["head_on_encounters"] = counters_.head_on_encounters;
+  return j;
+}
+
+std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterVessel>& vessels,
+                                                    double t_s, double dt_s) {
+  std::vector<TrafficOrder> orders(vessels.size());
+  std::vector<bool> in_chamber(vessels.size(), false);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < vessels.size(); ++i) index.emplace(*vessels[i].id, i);
+  const auto leaders = find_leaders(vessels);
+  if (!structures_.empty()) structures_.update(vessels, t_s, dt_s, orders, in_chamber);
+  if (settings_.head_on) keep_to_starboard(vessels, index, orders);
+  if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
+  keep_distance(vessels, leaders, in_chamber, orders);
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (vessels[i].external) orders[i] = TrafficOrder{};
+  }
+  return orders;
+}
+
+void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& vessels,
+                                          const std::map<std::string, std::size_t>& index,
+                                          std::vector<TrafficOrder>& orders) {
+  const auto& s = settings_.head_on_settings;
+  // Encounters end once the two have passed each other (or one left the run).
+  for (auto it = head_on_.begin(); it != head_on_.end();) {
+    const auto a = index.find(it->first), b = index.find(it->second);
+    const bool over = a == index.end() || b == index.end() ||
+                      pilot::has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
+    it = over ? head_on_.erase(it) : std::next(it);
+  }
+  for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
+    const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
+    if (head_on_.count(pair)) return;
+    if (!pilot::is_head_on(seen_hull(vessels[i]), seen_hull(vessels[j]), s)) return;
+    head_on_.insert(pair);
+    ++counters_.head_on_encounters;
+  });
+  for (const auto& [a_id, b_id] : head_on_) {
+    const std::size_t a = index.at(a_id), b = index.at(b_id);
+    for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
+      const auto& v = vessels[own];
+      const double offset = pilot::starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
+                                                      v.path->edges()[v.edge_index].width_m, s);
+      orders[own].track_offset_m = std::max(orders[own].track_offset_m, offset);
+    }
+  }
+}
+
+void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
+                                 const std::vector<std::optional<Leader>>& leaders,
+                                 const std::map<std::string, std::size_t>& index, double t_s,
+                                 std::vector<TrafficOrder>& orders) {
+  const auto& s = settings_.overtaking_settings;
+  std::set<std::size_t> busy;  // in a head-on encounter or already in a pass
+  for (const auto& [a, b] : head_on_) {
+    busy.insert(index.at(a));
+    busy.insert(index.at(b));
+  }
+  for (auto it = overtaking_.begin(); it != overtaking_.end();) {
+    const auto o = index.find(it->first), l = index.find(it->second.leader);
+    bool done = false, aborted = o == index.end() || l == index.end();
+    if (!aborted) {
+      const auto& own = vessels[o->second];
+      const auto& leader = vessels[l->second];
+      const auto ahead_m = along_offset_m(own, leader);  // the leader's midships ahead of own
+      const double hulls_m = 0.5 * (own.type->length_m + leader.type->length_m);
+      aborted = !ahead_m || busy.count(o->second) || busy.count(l->second) || own.external ||
+                leader.external || t_s > it->second.until_s ||
+                *ahead_m - hulls_m > 1.5 * s.start_time_gap_s * free_speed_mps(own);
+      done = !aborted && -*ahead_m - hulls_m >= s.gap_ahead_lengths * own.type->length_m;
+      if (!aborted && !done) {
+        orders[o->second].track_offset_m = it->second.offsets.overtaker_m;
+        orders[l->second].track_offset_m = std::max(orders[l->second].track_offset_m,
+                                                     it->second.offsets.overtaken_m);
+        busy.insert(o->second);
+        busy.insert(l->second);
+      }
+    }
+    if (aborted) ++counters_.overtakings_aborted;
+    if (done) ++counters_.overtakings_completed;
+    it = aborted || done ? overtaking_.erase(it) : std::next(it);
+  }
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (!leaders[i]) continue;
+    const std::size_t j = leaders[i]->index;
+    const auto& own = vessels[i];
+    const auto& leader = vessels[j];
+    if (busy.count(i) || busy.count(j) || own.external || leader.external) continue;
+    pilot::OvertakingCase c;
+    c.clearance_m = leaders[i]->clearance_m;
+    c.own_length_m = own.type->length_m;
+    c.own_beam_m = own.type->beam_m;
+    c.own_free_speed_mps = free_speed_mps(own);
+    c.leader_length_m = leader.type->length_m;
+    c.leader_beam_m = leader.type->beam_m;
+    c.leader_speed_mps = leader.state->speed_mps;
+    const auto offsets = pilot::decide_overtaking(c, *own.path, own.along_m, s);
+    if (!offsets) continue;
+    const double distance_m = pilot::overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
+                                                           c.own_free_speed_mps, c.leader_speed_mps, s);
+    // The leader must stay on own lanes for the whole pass, with room ahead of it to come back.
+    if (shared_route_ahead_m(own, leader) < distance_m) continue;
+    if (leaders[j] && leaders[j]->clearance_m < (1.0 + s.gap_ahead_lengths) * c.own_length_m +
+                                                    pilot::desired_clearance_m(c.own_length_m, c.own_free_speed_mps,
+                                                                               settings_.spacing)) {
+      continue;
+    }
+    overtaking_[*own.id] = Overtaking{*leader.id, *offsets, t_s + 3.0 * distance_m / c.own_free_speed_mps};
+    ++counters_.overtakings_started;
+    orders[i].track_offset_m = offsets->overtaker_m;
+    orders[j].track_offset_m = std::max(orders[j].track_offset_m, offsets->overtaken_m);
+    busy.insert(i);
+    busy.insert(j);
+  }
+}
+
+void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessels,
+                                      const std::vector<std::optional<Leader>>& leaders,
+                                      const std::vector<bool>& in_chamber,
+                                      std::vector<TrafficOrder>& orders) const {
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (!leaders[i]) continue;
+    const std::size_t j = leaders[i]->index;
+    const auto& own = vessels[i];
+    const auto& ahead = vessels[j];
+    if (in_chamber[i] && in_chamber[j]) continue;  // the lock places them nose to tail
+    // Abeam with a clear gap (overtaking, being overtaken): nothing to follow.
+    const double lateral_gap_m = std::abs(own.cross_track_m - ahead.cross_track_m) -
+                                 0.5 * (own.type->beam_m + ahead.type->beam_m);
+    if (lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
+    orders[i].speed_cap_mps = std::min(
+        orders[i].speed_cap_mps,
+        pilot::following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
+                                   own.state->speed_mps, settings_.spacing));
+  }
+}
+
+}  // namespace vw::scenario
