@@ -9,6 +9,8 @@ add_library(vw_scenario scenario.cpp simulation_run.cpp step_observers.cpp od_de
 add_library(vw::scenario ALIAS vw_scenario)
 # Traffic behaviours that need the other vessels: overtaking, head-on, locks and bridges.
 target_sources(vw_scenario PRIVATE traffic_behaviours.cpp waterway_structures.cpp)
+# Scheduled events of the scenario format (docs/scenario.md).
+target_sources(vw_scenario PRIVATE scenario_events.cpp scheduled_helm.cpp scheduled_weather.cpp real_time_priority.cpp)
 target_include_directories(vw_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vw_scenario PUBLIC vw::core vw::world vw::vessel vw::pilot vw::coupling vw::io vw::sensors vw::radar vw::options)

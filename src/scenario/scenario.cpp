@@ -156,6 +156,9 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
                                     std::pair{"shore_stations", &s.sections.shore_stations}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
+  if (const nlohmann::json* events = root.optional("events")) {
+    s.events = parse_events(*events, file, base, s.sections.sensors);
+  }
   root.reject_unknown_keys();
   return s;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario_events.h"
 #include "world/environment.h"
 #include "world/flow_spec.h"
 
@@ -53,6 +54,7 @@ struct Scenario {
   double start_utc_s = 1781078400.0;  // 2026-06-10T08:00:00Z
   SubsystemSections sections;
   TraciSettings traci;
+  std::vector<ScenarioEvent> events;  // in time order
 };
 
 // Parses "YYYY-MM-DDThh:mm:ss[.fff]Z"; throws std::invalid_argument otherwise.

@@ -18,7 +18,8 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
   }
   if (!scenario.sections.sensors.is_null()) {
     observers.push_back(sensors::build_navigation_sensors(scenario.sections.sensors, scenario.file, context.seed,
-                                                          context.georeference, context.out_dir));
+                                                          context.georeference, context.out_dir,
+                                                          scheduled_sensor_failures(scenario.events)));
   }
   if (!scenario.sections.radar.is_null()) {
     const sensors::radar::RadarSystemSetup radar{context.out_dir, context.seed, context.georeference,

@@ -42,6 +42,7 @@ class FailureSchedule {
   FailureState at(double t_s) const;
   double offset_of(double t_s, int channel) const;
   double sigma_factor_of(double t_s, int channel) const;
+  void add(const Failure& f) { failures_.push_back(f); }  // scenario events add theirs
   bool empty() const { return failures_.empty(); }
   const std::vector<Failure>& failures() const { return failures_; }
 

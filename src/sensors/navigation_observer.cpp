@@ -9,8 +9,9 @@
 namespace vw::sensors {
 
 NavigationSensors::NavigationSensors(SensorsConfig config, std::uint64_t seed, bool georeferenced,
-                                     const std::string& out_dir)
-    : config_(std::move(config)), seed_(seed), georeferenced_(georeferenced) {
+                                     const std::string& out_dir, ExtraFailures extra_failures)
+    : config_(std::move(config)), extra_failures_(std::move(extra_failures)), seed_(seed),
+      georeferenced_(georeferenced) {
   outputs_ = std::make_unique<NmeaOutputs>(config_.outputs, config_.file, out_dir);
   auto ranges = [](const nlohmann::json& list) {
     for (const auto& e : list) {
@@ -32,6 +33,7 @@ NavigationSensors::NavigationSensors(SensorsConfig config, std::uint64_t seed, b
   }
   for (auto& st : stations_) {
     st.equipment = build(st.config.equipment, st.config.json_path + "/equipment", st.config.id, true);
+    add_failures(st.equipment, extra_failures_.shore_stations, st.config.id);
   }
 }
 
@@ -53,6 +55,17 @@ NavigationSensors::Equipment NavigationSensors::build(const nlohmann::json& list
   return e;
 }
 
+void NavigationSensors::add_failures(Equipment& e, const std::map<std::string, ExtraFailures::BySensor>& by_platform,
+                                     const std::string& platform) {
+  const auto p = by_platform.find(platform);
+  if (p == by_platform.end()) return;
+  for (auto& s : e.sensors) {
+    const auto f = p->second.find(s->common().name);
+    if (f == p->second.end()) continue;
+    for (const auto& failure : f->second) s->add_failure(failure);
+  }
+}
+
 void NavigationSensors::retire(const Equipment& e) {
   for (const auto& s : e.sensors) sentences_by_type_[std::string(s->type())] += s->sentences();
 }
@@ -71,6 +84,8 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
         if (by_type != config_.by_type.end()) spec = &by_type->second;
       }
       it = vessels_.emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{}).first;
+      add_failures(it->second, extra_failures_.vessels, v.id);
+      add_failures(it->second, extra_failures_.vessel_types, v.type.name);
     }
     it->second.seen_step = step_;
     const Platform p{v.id, &v.type, &v.state};
@@ -127,10 +142,12 @@ std::unique_ptr<vessel::StepObserver> build_navigation_sensors(const nlohmann::j
                                                                const std::string& scenario_file,
                                                                std::uint64_t seed,
                                                                const core::NetGeoreference* georeference,
-                                                               const std::string& out_dir) {
+                                                               const std::string& out_dir,
+                                                               ExtraFailures extra_failures) {
   if (section.is_null()) return nullptr;
   SensorsConfig c = read_sensors_section(section, scenario_file, georeference != nullptr);
-  return std::make_unique<NavigationSensors>(std::move(c), seed, georeference != nullptr, out_dir);
+  return std::make_unique<NavigationSensors>(std::move(c), seed, georeference != nullptr, out_dir,
+                                             std::move(extra_failures));
 }
 
 }  // namespace vw::sensors

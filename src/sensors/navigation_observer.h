@@ -19,10 +19,17 @@
 
 namespace vw::sensors {
 
+// Failures scheduled outside the sensors section (the scenario's "events"), by platform id,
+// then sensor id; added to the sensors' own schedules when they are built.
+struct ExtraFailures {
+  using BySensor = std::map<std::string, std::vector<Failure>>;
+  std::map<std::string, BySensor> vessels, vessel_types, shore_stations;
+};
+
 class NavigationSensors final : public vessel::StepObserver {
  public:
   NavigationSensors(SensorsConfig config, std::uint64_t seed, bool georeferenced,
-                    const std::string& out_dir);
+                    const std::string& out_dir, ExtraFailures extra_failures = {});
   void on_step(const vessel::TrafficView& view) override;
   void finish() override;
   std::string name() const override { return "navigation_sensors"; }
@@ -41,8 +48,11 @@ class NavigationSensors final : public vessel::StepObserver {
   };
   Equipment build(const nlohmann::json& list, const std::string& path, const std::string& platform, bool shore);
   void retire(const Equipment& e);
+  static void add_failures(Equipment& e, const std::map<std::string, ExtraFailures::BySensor>& by_platform,
+                           const std::string& platform);
 
   SensorsConfig config_;
+  ExtraFailures extra_failures_;
   std::uint64_t seed_;
   bool georeferenced_;
   std::unique_ptr<NmeaOutputs> outputs_;
@@ -61,6 +71,7 @@ std::unique_ptr<vessel::StepObserver> build_navigation_sensors(const nlohmann::j
                                                                const std::string& scenario_file,
                                                                std::uint64_t seed,
                                                                const core::NetGeoreference* georeference,
-                                                               const std::string& out_dir);
+                                                               const std::string& out_dir,
+                                                               ExtraFailures extra_failures = {});
 
 }  // namespace vw::sensors

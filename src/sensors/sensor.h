@@ -82,6 +82,7 @@ class Sensor {
   virtual std::string_view type() const = 0;
   const SensorCommon& common() const { return common_; }
   void set_source(std::string sfi) { common_.source = std::move(sfi); }
+  void add_failure(const Failure& f) { common_.failures.add(f); }
   const std::vector<std::string>& channels() const { return channels_; }
   std::uint64_t samples() const { return samples_; }
   // The measured channel values of the latest sample (errors and failures applied).

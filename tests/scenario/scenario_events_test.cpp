@@ -1,0 +1,192 @@
+// The scenario's scheduled events: parsing and validation, weather changes as flow fields,
+// scheduled take-overs and hand-backs, and sensor failures reaching the sensors' schedules.
+#include "scenario/scenario_events.h"
+
+#include <gtest/gtest.h>
+
+#include "core/config_error.h"
+#include "scenario/scenario.h"
+#include "scenario/scheduled_helm.h"
+#include "scenario/scheduled_weather.h"
+#include "vessel/vessel_library.h"
+
+using namespace vw;
+
+namespace {
+
+const std::string kBase = std::string(VW_SOURCE_DIR) + "/scenarios";
+
+const char* kSensors = R"("sensors": {"outputs": [],
+   "vessels": {"own": [{"type": "gps"}, {"type": "gyro_compass"},
+                       {"type": "laser_distance", "id": "laser_bow"}]},
+   "vessel_types": {"tug": [{"type": "rate_gyro"}]},
+   "shore_stations": [{"id": "quay", "x_m": 0, "y_m": 0,
+                       "equipment": [{"type": "laser_distance", "id": "quay1"}]}]})";
+
+std::string scenario_with(const std::string& events) {
+  return std::string(R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, )") + kSensors +
+         R"(, "events": )" + events + "}";
+}
+
+scenario::Scenario parse(const std::string& events) {
+  return scenario::parse_scenario(scenario_with(events), "s.json", kBase);
+}
+
+std::string error_for(const std::string& events) {
+  try {
+    parse(events);
+  } catch (const core::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(ScenarioEvents, ReadsEveryKindInTimeOrder) {
+  const auto s = parse(R"([
+    {"t_s": 300, "hand_back": {"vessel": "v1"}},
+    {"t_s": 100, "take_over": {"vessel": "v1", "rudder_deg": 20, "rpm": 150}},
+    {"t_s": 50, "sensor_failure": {"vessel": "own", "sensor": "gps", "mode": "dropout", "duration_s": 60}},
+    {"t_s": 60, "weather": {"wind": {"speed_mps": 15, "towards_deg": 90}, "ramp_s": 30}}])");
+  ASSERT_EQ(s.events.size(), 4u);
+  EXPECT_EQ(s.events[0].json_path, "/events/2");
+  const auto& f = std::get<scenario::SensorFailureEvent>(s.events[0].what);
+  EXPECT_EQ(f.platform_id, "own");
+  EXPECT_EQ(f.failure.mode, sensors::FailureMode::kDropout);
+  EXPECT_DOUBLE_EQ(f.failure.start_s, 50.0);
+  EXPECT_DOUBLE_EQ(f.failure.end_s, 110.0);
+  const auto& w = std::get<scenario::WeatherEvent>(s.events[1].what);
+  ASSERT_TRUE(w.wind.has_value());
+  EXPECT_NEAR(w.wind->east_mps, 15.0, 1e-9);
+  EXPECT_FALSE(w.current.has_value());
+  const auto& take = std::get<scenario::HelmEvent>(s.events[2].what);
+  EXPECT_FALSE(take.hand_back);
+  EXPECT_DOUBLE_EQ(*take.rudder_deg, 20.0);
+  EXPECT_TRUE(std::get<scenario::HelmEvent>(s.events[3].what).hand_back);
+}
+
+TEST(ScenarioEvents, ErrorsNameTheJsonPathAndTheFix) {
+  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gpz", "mode": "dropout"}}])")
+                .find("s.json: /events/0/sensor_failure/sensor: unknown sensor 'gpz' on vessel 'own' "
+                      "(known: gps, gyro_compass, laser_bow)"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"shore_station": "quai", "sensor": "quay1", "mode": "frozen"}}])")
+                .find("/events/0/sensor_failure/shore_station: unknown shore station 'quai'"),
+            std::string::npos);
+  // A vessel without equipment of its own: the sensors of the vessel types.
+  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "x.0", "sensor": "gps", "mode": "dropout"}}])")
+                .find("known: rate_gyro"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gyro_compass",
+                          "mode": "step_offset", "offset": 2, "channel": "heading"}}])")
+                .find("/events/0/sensor_failure/channel: unknown channel 'heading' of sensor 'gyro_compass' "
+                      "(channels of this sensor: heading_deg, rot_deg_per_min)"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gps", "mode": "broken"}}])")
+                .find("/events/0/sensor_failure/mode: unknown failure mode 'broken'"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"wind": {"speed_mps": 3}, "rain": 2}}])")
+                .find("/events/0/weather/rain: unknown field"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a"}, "hand_back": {"vessel": "a"}}])")
+                .find("an event has exactly one kind"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t": 5}])").find("/events/0/t_s: is missing"), std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5}])").find("/events/0: has no kind"), std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "hand_back": {"vessel": "a"}}])")
+                .find("/events/0/hand_back/vessel: vessel 'a' is not taken over"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder_deg": 10, "heading_deg": 90}}])")
+                .find("/events/0/take_over/heading_deg: cannot be given with rudder_deg"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder": 10}}])")
+                .find("/events/0/take_over/rudder: unknown field"),
+            std::string::npos);
+  EXPECT_NE(error_for(R"({"t_s": 5})").find("/events: must be an array"), std::string::npos);
+}
+
+TEST(ScenarioEvents, SensorFailuresGoToTheirPlatforms) {
+  const auto s = parse(R"([
+    {"t_s": 10, "sensor_failure": {"vessel": "own", "sensor": "gyro_compass", "mode": "step_offset",
+                                   "offset": 5, "channel": "heading_deg", "duration_s": 20}},
+    {"t_s": 20, "sensor_failure": {"vessel_type": "tug", "sensor": "rate_gyro", "mode": "degraded", "factor": 3}},
+    {"t_s": 30, "sensor_failure": {"shore_station": "quay", "sensor": "quay1", "mode": "total_failure"}}])");
+  const sensors::ExtraFailures f = scenario::scheduled_sensor_failures(s.events);
+  const auto& gyro = f.vessels.at("own").at("gyro_compass").at(0);
+  EXPECT_EQ(gyro.channel, 0);
+  EXPECT_DOUBLE_EQ(gyro.offset, 5.0);
+  EXPECT_DOUBLE_EQ(gyro.end_s, 30.0);
+  EXPECT_DOUBLE_EQ(f.vessel_types.at("tug").at("rate_gyro").at(0).factor, 3.0);
+  EXPECT_TRUE(std::isinf(f.vessel_types.at("tug").at("rate_gyro").at(0).end_s));
+  EXPECT_EQ(f.shore_stations.at("quay").at("quay1").at(0).mode, sensors::FailureMode::kTotalFailure);
+}
+
+TEST(ScheduledWeather, ChangesAtItsTimeAndRampsLinearly) {
+  const auto s = parse(R"([
+    {"t_s": 100, "weather": {"wind": {"speed_mps": 10, "towards_deg": 90}, "ramp_s": 50}},
+    {"t_s": 200, "weather": {"wind": {"speed_mps": 4, "towards_deg": 0},
+                             "current": {"speed_mps": 1, "towards_deg": 180}}}])");
+  world::Environment initial;
+  initial.wind = std::make_shared<world::UniformFlowField>(world::FlowVector{0.0, 2.0});
+  const world::Environment e = scenario::environment_with_weather(initial, s.events, 1);
+  auto wind = [&](double t) { return e.wind->at(0.0, 0.0, t); };
+  EXPECT_DOUBLE_EQ(wind(99.9).east_mps, 0.0);
+  EXPECT_DOUBLE_EQ(wind(99.9).north_mps, 2.0);
+  EXPECT_NEAR(wind(125.0).east_mps, 5.0, 1e-9);  // half way through the ramp
+  EXPECT_NEAR(wind(125.0).north_mps, 1.0, 1e-9);
+  EXPECT_NEAR(wind(150.0).east_mps, 10.0, 1e-9);
+  EXPECT_NEAR(wind(199.0).east_mps, 10.0, 1e-9);
+  EXPECT_NEAR(wind(200.0).east_mps, 0.0, 1e-9);  // no ramp: at once
+  EXPECT_NEAR(wind(200.0).north_mps, 4.0, 1e-9);
+  EXPECT_NEAR(e.current->at(0.0, 0.0, 199.0).north_mps, 0.0, 1e-12);
+  EXPECT_NEAR(e.current->at(0.0, 0.0, 200.0).north_mps, -1.0, 1e-9);
+}
+
+TEST(ScheduledWeather, NoWeatherEventsLeaveTheFieldsAlone) {
+  world::Environment initial;
+  const world::Environment e = scenario::environment_with_weather(initial, {}, 1);
+  EXPECT_EQ(e.wind.get(), initial.wind.get());
+  EXPECT_EQ(e.current.get(), initial.current.get());
+}
+
+TEST(ScheduledHelm, TakesOverWhenTheVesselIsUnderWayAndHandsBack) {
+  const auto s = parse(R"([
+    {"t_s": 10, "take_over": {"vessel": "v1", "rudder_deg": 20, "rpm": 100}},
+    {"t_s": 15, "take_over": {"vessel": "v1", "rudder_deg": 60}},
+    {"t_s": 30, "hand_back": {"vessel": "v1"}}])");
+  vessel::VesselLibrary library;
+  library.add_directory(vessel::default_vessel_library_directory());
+  const auto type = library.find("inland_motor_cargo");
+  vessel::VesselState state;
+  state.rpm_s = state.rpm_p = 50.0;
+  bool under_way = false;
+  auto find = [&](const std::string& id) {
+    return id == "v1" && under_way ? scenario::ScheduledHelm::VesselAccess{type.get(), &state}
+                                   : scenario::ScheduledHelm::VesselAccess{};
+  };
+  scenario::ScheduledHelm helm(s.events);
+  helm.update(5.0, find);
+  EXPECT_EQ(helm.helm("v1"), nullptr);
+  EXPECT_EQ(helm.not_reached(5.0), 3);
+  helm.update(12.0, find);  // due, but the vessel has not departed: it waits
+  EXPECT_EQ(helm.helm("v1"), nullptr);
+  EXPECT_EQ(helm.waiting(12.0), 1);
+  EXPECT_EQ(helm.never_applied(12.0).size(), 1u);
+  under_way = true;
+  auto r = helm.update(20.0, find);  // both take-overs apply; 60° exceeds the type's rudder limit
+  ASSERT_NE(helm.helm("v1"), nullptr);
+  EXPECT_EQ(helm.applied(), 2);
+  ASSERT_EQ(r.messages.size(), 1u);
+  EXPECT_NE(r.messages[0].find("/events/1"), std::string::npos);
+  const pilot::RoutePilot pilot(*type);
+  const vessel::VesselOrders o = helm.helm("v1")->orders(pilot, state);
+  EXPECT_NEAR(o.rudder_rad, 20.0 * M_PI / 180.0, 1e-9);  // the rejected order left 20° in force
+  EXPECT_DOUBLE_EQ(o.rpm_s, 100.0);
+  EXPECT_DOUBLE_EQ(o.rpm_p, 100.0);
+  r = helm.update(30.0, find);
+  EXPECT_EQ(helm.helm("v1"), nullptr);
+  ASSERT_EQ(r.handed_back.size(), 1u);
+  EXPECT_EQ(helm.applied(), 3);
+  EXPECT_EQ(helm.waiting(30.0), 0);
+}
