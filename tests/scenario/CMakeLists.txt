@@ -1,5 +1,6 @@
 vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp LIBS vw::scenario)
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
+vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
 
 # End to end: vwsim runs the embedded default scenario through real SUMO for the full hour,
 # then an independent checker reads truth.csv and summary.json.
