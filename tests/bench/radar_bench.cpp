@@ -34,6 +34,13 @@ struct Clock {
 };
 double ms_since(double t0) { return Clock::now() - t0; }
 
+// FNV-1a of a video buffer: the same seed must give the same video bit for bit.
+std::uint64_t video_hash(const std::vector<std::uint8_t>& v) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const std::uint8_t b : v) h = (h ^ b) * 1099511628211ull;
+  return h;
+}
+
 // A wiggly coast with islands: 20,000 segments within 10 km of the origin.
 RadarWorld synthetic_coast() {
   RadarWorld w;
@@ -140,6 +147,7 @@ int main(int argc, char** argv) {
     best = std::min(best, ms);
     sum += ms;
   }
+  const std::uint64_t shore_hash = video_hash(video);
   // CAT240 encoding of one revolution.
   namespace cat = vw::protocols::cat240;
   t0 = Clock::now();
@@ -171,8 +179,11 @@ int main(int argc, char** argv) {
     ship_ms += ms_since(t0);
   }
   ship_ms /= revolutions;
+  const std::uint64_t ship_hash = video_hash(video);
 
   const double mean = sum / revolutions;
+  std::printf("video checksums (FNV-1a of the last revolution): shore %016llx, ship %016llx\n",
+              static_cast<unsigned long long>(shore_hash), static_cast<unsigned long long>(ship_hash));
   std::printf("vessels: 300 (update of the dynamic scene %.3f ms)\n", update_ms);
   std::printf("shore site: static cache %.0f ms once; revolution %d x %d cells, all artefacts: "
               "best %.2f ms, mean %.2f ms\n",

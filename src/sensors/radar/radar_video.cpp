@@ -49,6 +49,58 @@ VW_CELL_KERNEL void cells_to_counts(std::uint32_t n, const float* echo, const fl
   }
 }
 
+// Round to nearest (even) bfloat16: the upper half of the float.
+VW_CELL_KERNEL void to_bfloat16(std::size_t n, const float* in, std::uint16_t* out) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(in[k]);
+    out[k] = static_cast<std::uint16_t>((bits + 0x7FFFu + ((bits >> 16) & 1u)) >> 16);
+  }
+}
+
+// Float rows of the static echoes while they are summed. Ray s writes row s and spreads its
+// point echoes over rows s ± reach; a row is rounded into the bfloat16 cache as soon as the
+// last ray that reaches it is done, so only 2·reach + 1 rows are live (in cache) instead of a
+// whole revolution of floats. The first and last `reach` rows also get echoes across north;
+// they are kept apart until the end.
+class StaticRows {
+ public:
+  StaticRows(std::uint32_t azimuths, std::uint32_t cells, std::uint32_t reach)
+      : a_(azimuths), n_(cells), k_(reach), all_wrap_(azimuths <= 4 * reach + 2), offset_(azimuths) {
+    const std::size_t wrap_rows = all_wrap_ ? a_ : 2 * k_;
+    for (std::uint32_t t = 0; t < a_; ++t) {
+      std::size_t slot = 0;
+      if (all_wrap_) slot = t;
+      else if (t < k_) slot = t;
+      else if (t + k_ >= a_) slot = t - (a_ - 2 * k_);
+      else slot = wrap_rows + t % (2 * k_ + 1);  // ring
+      offset_[t] = slot * n_;
+    }
+    cells_.assign((wrap_rows + (all_wrap_ ? 0 : 2 * k_ + 1)) * n_, 0.0f);
+  }
+  float* row(std::uint32_t t) { return cells_.data() + offset_[t]; }
+  // Before ray s: the row it is the first to reach starts empty.
+  void begin_ray(std::uint32_t s) {
+    if (ring(s + k_)) std::fill(row(s + k_), row(s + k_) + n_, 0.0f);
+  }
+  // After ray s: the row it was the last to reach is done.
+  void end_ray(std::uint32_t s, std::uint16_t* cache) {
+    if (s >= k_ && ring(s - k_)) to_bfloat16(n_, row(s - k_), cache + static_cast<std::size_t>(s - k_) * n_);
+  }
+  // After the last ray: the rows across north.
+  void finish(std::uint16_t* cache) {
+    for (std::uint32_t t = 0; t < a_; ++t) {
+      if (!ring(t)) to_bfloat16(n_, row(t), cache + static_cast<std::size_t>(t) * n_);
+    }
+  }
+
+ private:
+  bool ring(std::uint32_t t) const { return !all_wrap_ && t >= k_ && t + k_ < a_; }
+  std::uint32_t a_, n_, k_;
+  bool all_wrap_;
+  std::vector<std::size_t> offset_;  // of each row in cells_
+  std::vector<float> cells_;         // rows across north, then the ring
+};
+
 inline std::uint64_t mix64(std::uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -56,19 +108,25 @@ inline std::uint64_t mix64(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-// Static texture of land (trees, buildings): a fixed factor per 25 m square, log-normal-ish.
-inline double land_texture(double x_m, double y_m) {
-  const auto ix = static_cast<std::int64_t>(std::floor(x_m / 25.0));
-  const auto iy = static_cast<std::int64_t>(std::floor(y_m / 25.0));
-  const std::uint64_t h = mix64(static_cast<std::uint64_t>(ix) * 0x1F123BB5ull ^
-                                static_cast<std::uint64_t>(iy) * 0x5F356495ull);
-  static const auto table = [] {
-    std::array<float, 256> t{};
-    for (int i = 0; i < 256; ++i) t[static_cast<std::size_t>(i)] = static_cast<float>(std::pow(10.0, (i / 255.0 - 0.5) * 1.6));
-    return t;
-  }();
-  return table[h >> 56];  // ±8 dB
-}
+// Static texture of land (trees, buildings): a fixed factor per 25 m square, log-normal-ish
+// (±8 dB). A 32-bit hash of the square: it runs for every land cell of a static cache.
+struct LandTexture {
+  std::array<float, 256> factor{};
+  LandTexture() {
+    for (int i = 0; i < 256; ++i) factor[static_cast<std::size_t>(i)] = static_cast<float>(std::pow(10.0, (i / 255.0 - 0.5) * 1.6));
+  }
+  float operator()(double x_m, double y_m) const {
+    // The offset keeps the truncation a floor anywhere on a chart (|x|, |y| < 25,000 km).
+    const auto ix = static_cast<std::uint32_t>(static_cast<std::int64_t>(x_m * 0.04 + 1e6));
+    const auto iy = static_cast<std::uint32_t>(static_cast<std::int64_t>(y_m * 0.04 + 1e6));
+    std::uint32_t h = ix * 0x9E3779B1u ^ iy * 0x85EBCA77u;
+    h ^= h >> 15;
+    h *= 0x2C1B3C6Du;
+    h ^= h >> 12;
+    h *= 0x297A2D39u;
+    return factor[h >> 24];
+  }
+};
 
 constexpr std::size_t kTableSize = 1 << 16;
 
@@ -85,13 +143,39 @@ struct Mirror {
 };
 struct VesselEcho {
   std::uint32_t spoke;  // index into the traced window
+  std::uint32_t cell;   // leading edge
   float range_m;
   float snr;
+  std::uint32_t reach;  // largest spoke offset at which it still shows
+};
+struct SideEcho {
+  std::int64_t spoke;  // window index of its group's middle spoke (may lie just outside)
+  std::uint32_t cell;
+  float snr;
+  std::uint32_t reach;
 };
 struct Occluder {
   float range_m;
   float max_e;
 };
+
+// An interferer seen from our antenna: its bearing, level, our one-way gain towards it per
+// spoke, and its own one-way pattern tabulated by offset (interpolated): no transcendental
+// functions per spoke.
+struct InterfererView {
+  double to_us_rad = 0;  // bearing from it to us
+  double level = 0;      // its main lobe into our main lobe, power over noise
+  std::vector<float> our_gain;  // per spoke
+  std::vector<float> their_pattern;  // one-way, |offset| from 0 to π
+  double bins_per_rad = 0;
+  double their_gain(double offset_rad) const {
+    const double x = std::fabs(offset_rad) * bins_per_rad;
+    const auto i = std::min(static_cast<std::size_t>(x), their_pattern.size() - 2);
+    const double f = x - static_cast<double>(i);
+    return their_pattern[i] + f * (their_pattern[i + 1] - their_pattern[i]);
+  }
+};
+constexpr std::size_t kInterfererPatternBins = 4096;
 
 }  // namespace
 
@@ -121,6 +205,19 @@ struct RadarVideo::Impl {
   std::vector<float> buf, sea, zeros;
   std::vector<float> ray_dx, ray_dy;
   std::vector<std::vector<RayHit>> ray_hits;
+  std::vector<VesselEcho> echoes;
+  std::vector<SideEcho> strong;
+  std::vector<float> side_a, side_b;
+  std::vector<std::uint32_t> echo_begin;
+  std::vector<double> heading_cos, heading_sin;  // per vessel
+  std::vector<float> pattern_envelope;  // max of the pattern at this spoke offset or beyond
+  std::vector<double> spoke_dx, spoke_dy;  // unit vector of each spoke's centre
+  std::vector<double> ray_dir_x, ray_dir_y;  // of each vessel sub-ray (azimuths × rays_per_azimuth)
+  std::vector<float> wind_factor;          // sea clutter per spoke: ~ +3 dB upwind, −3 dB downwind
+  std::vector<float> land_gain;         // per cell: land clutter over noise per unit texture (C·σ0·A/R⁴)
+  std::vector<float> rain_volume;       // per cell: rain clutter over noise per unit η (C·V/R⁴)
+  std::vector<float> rain_eta, rain_att_db_per_cell;  // per rain cell
+  std::vector<InterfererView> interferer_views;       // per interferer, for the antenna position
 
   float static_max_e(std::uint32_t s, float d) const {
     const Obstacle* b = obstacles.data() + obst_begin[s];
@@ -139,6 +236,8 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
   m.k_main = main_lobe_half_width_spokes(p_);
   m.k_side = effects_.side_lobes ? side_lobe_half_width_spokes(p_) : m.k_main;
   m.pattern = pattern_table(p_, m.k_side);
+  m.pattern_envelope = m.pattern;
+  for (std::size_t k = m.pattern.size() - 1; k-- > 0;) m.pattern_envelope[k] = std::max(m.pattern_envelope[k], m.pattern_envelope[k + 1]);
   const double dphi = 2.0 * kPi / p_.azimuths;
   m.footprint_rad = m.pattern[0] * dphi;
   for (int k = 1; k <= m.k_side; ++k) m.footprint_rad += 2.0 * m.pattern[static_cast<std::size_t>(k)] * dphi;
@@ -171,6 +270,39 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
         m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
       }
     }
+  }
+  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
+  m.spoke_dx.resize(A);
+  m.spoke_dy.resize(A);
+  m.wind_factor.resize(A);
+  m.ray_dir_x.resize(A * n_sub);
+  m.ray_dir_y.resize(A * n_sub);
+  for (std::size_t s = 0; s < A; ++s) {
+    const double az = (static_cast<double>(s) + 0.5) * dphi;
+    m.spoke_dx[s] = std::sin(az);
+    m.spoke_dy[s] = std::cos(az);
+    m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
+    for (std::size_t j = 0; j < n_sub; ++j) {
+      const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
+      m.ray_dir_x[s * n_sub + j] = std::sin(ray_az);
+      m.ray_dir_y[s * n_sub + j] = std::cos(ray_az);
+    }
+  }
+  m.land_gain.resize(n);
+  const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double r = m.range_m[c];
+    m.land_gain[c] = static_cast<float>(m.snr_constant * land_sigma0 * r * m.footprint_rad * cell / (r * r * r * r));
+  }
+  m.rain_volume.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double r = m.range_m[c];
+    m.rain_volume[c] = static_cast<float>(m.snr_constant * m.footprint_rad * p_.vertical_beam_rad() * cell / (r * r));
+  }
+  for (const RainCell& rc : effects_.rain) {
+    m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
+    m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
   }
   // Tables of unit-mean deviates: exponential (Rayleigh amplitude: noise) and a spiky compound
   // (exponential × gamma-like texture: sea clutter).
@@ -230,26 +362,82 @@ void RadarVideo::build_static_cache() {
   const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
   const double max_range = p_.max_range_m;
   const double horizon_all = radar_horizon_m(ha, world.max_height_m, m.earth_m);
-  const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
+  const LandTexture texture;
+  const auto sea_cells = static_cast<std::uint32_t>(
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(m.horizon_m)) - m.range_m.begin());
+  // Land clutter only up to the horizon of the highest land.
+  const auto land_cells = static_cast<std::uint32_t>(
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(horizon_all)) - m.range_m.begin());
   const double wall_gamma = std::pow(10.0, effects_.wall_backscatter_db / 10.0);
   const double lambda = p_.wavelength_m();
   const bool start_on_land = antenna_over_land();
 
-  std::vector<float> dense(static_cast<std::size_t>(A) * N, 0.0f);
+  StaticRows rows(A, N, static_cast<std::uint32_t>(m.k_side));
+  m.static_snr.resize(static_cast<std::size_t>(A) * N);
   m.land_e.resize(N);
   m.sea_e.resize(N);
   for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
   for (std::uint32_t c = 0; c < N; ++c) m.land_e[c] = static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
-  struct PointEcho {
-    std::uint32_t spoke;
-    float range_m, snr;
+  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
+  // A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
+  // length, as far as the pattern keeps it above 2 % of the noise.
+  const auto spread = [&](std::uint32_t spoke, double range_m, float snr) {
+    const auto c0 = static_cast<std::uint32_t>(range_m / cell);
+    if (c0 >= N) return;
+    const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
+    const float need = 0.02f / snr;
+    const auto reach = static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                                             [need](float v) { return v >= need; }) -
+                                        m.pattern_envelope.begin()) - 1;
+    const int k = std::min(reach, snr * side_peak > 0.3f ? m.k_side : m.k_main);
+    for (int o = -k; o <= k; ++o) {
+      const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
+      if (v < 0.02f) continue;
+      float* row = rows.row((spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A);
+      for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
+    }
   };
-  std::vector<PointEcho> points;
+  // Aids to navigation and other small objects: point targets, taken spoke by spoke after
+  // that spoke's ray (they are shadowed by the static world along it).
+  struct Aid {
+    std::uint32_t spoke;
+    std::uint32_t index;
+    double range_m;
+  };
+  std::vector<Aid> aids;
+  for (std::size_t i = 0; i < world.points.size(); ++i) {
+    const PointObject& o = world.points[i];
+    const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
+    if (d < 1.0 || d >= max_range) continue;
+    const double az = core::wrap_two_pi(std::atan2(ex, ey));
+    aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / dphi)), static_cast<std::uint32_t>(i), d});
+  }
+  std::stable_sort(aids.begin(), aids.end(), [](const Aid& a, const Aid& b) { return a.spoke < b.spoke; });
+  auto next_aid = aids.begin();
   m.obst_begin.assign(1, 0);
   m.sea_begin.assign(1, 0);
   m.obstacles.clear();
   m.sea_runs.clear();
   m.mirrors.assign(A, Mirror{});
+  m.interferer_views.clear();
+  for (const Interferer& f : effects_.interferers) {
+    InterfererView v;
+    const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
+    v.to_us_rad = to_them + kPi;
+    v.level = std::pow(10.0, f.level_db / 10.0);
+    v.our_gain.resize(A);
+    for (std::uint32_t s = 0; s < A; ++s) {
+      v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
+                                                                   p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
+    }
+    v.bins_per_rad = static_cast<double>(kInterfererPatternBins) / kPi;
+    v.their_pattern.resize(kInterfererPatternBins + 1);
+    for (std::size_t i = 0; i <= kInterfererPatternBins; ++i) {
+      v.their_pattern[i] = static_cast<float>(std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
+                                                                        core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
+    }
+    m.interferer_views.push_back(std::move(v));
+  }
 
   for (std::uint32_t s = 0; s < A; ++s) {
     // Land/water state along the ray comes from the parity of land edges crossed. A ray through
@@ -270,28 +458,30 @@ void RadarVideo::build_static_cache() {
     float max_e = kNegInf;
     double last_d = 0.0;
     std::uint32_t sea_start = UINT32_MAX;
-    float* row = dense.data() + static_cast<std::size_t>(s) * N;
+    rows.begin_ray(s);
+    float* row = rows.row(s);
     // Land surface or open sea between two hits.
     auto interval = [&](double d0, double d1) {
       const auto c0 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d0 / cell - 0.5)));
       const auto c1 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d1 / cell - 0.5)));
-      for (std::uint32_t c = c0; c < c1; ++c) {
-        const double d = m.range_m[c];
-        if (land) {
+      if (land) {  // land seen above everything nearer: clutter (texture × per-range gain)
+        for (std::uint32_t c = c0; c < std::min(c1, land_cells); ++c) {
           const float e = m.land_e[c];
-          if (e > max_e && d < horizon_all) {
-            const double area = d * m.footprint_rad * cell;
-            const double sigma = land_sigma0 * area * land_texture(x_m_ + d * dx, y_m_ + d * dy);
-            row[c] += static_cast<float>(m.snr_constant * sigma / (d * d * d * d));
+          if (e > max_e) {
+            const double d = m.range_m[c];
+            row[c] += m.land_gain[c] * texture(x_m_ + d * dx, y_m_ + d * dy);
             max_e = e;
           }
-        } else {
-          const bool visible = d < m.horizon_m && m.sea_e[c] > max_e;
-          if (visible && sea_start == UINT32_MAX) sea_start = c;
-          if (!visible && sea_start != UINT32_MAX) {
-            m.sea_runs.push_back({sea_start, c});
-            sea_start = UINT32_MAX;
-          }
+        }
+      }
+      if (!land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
+        const std::uint32_t end = std::min(c1, sea_cells);
+        const float* first = std::partition_point(m.sea_e.data() + std::min(c0, end), m.sea_e.data() + end,
+                                                  [max_e](float v) { return v <= max_e; });
+        const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
+        if (start < end) {
+          if (end < c1) m.sea_runs.push_back({start, end});
+          else sea_start = start;  // open: closed at the next hit
         }
       }
       if (land && sea_start != UINT32_MAX) {
@@ -323,7 +513,7 @@ void RadarVideo::build_static_cache() {
           sigma += 4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
           if (m.mirrors[s].range_m < 0) m.mirrors[s] = {static_cast<float>(d), h.primitive};
         }
-        points.push_back({s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d))});
+        spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
       }
       if (w.occludes && e_t > max_e) {
         max_e = static_cast<float>(e_t);
@@ -336,47 +526,20 @@ void RadarVideo::build_static_cache() {
     if (sea_start != UINT32_MAX) m.sea_runs.push_back({sea_start, N});
     m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
     m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
-  }
-
-  // Aids to navigation and other small objects: point targets, shadowed by the static world.
-  for (const PointObject& o : world.points) {
-    const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
-    if (d < 1.0 || d >= max_range) continue;
-    const double az = core::wrap_two_pi(std::atan2(ex, ey));
-    const auto s = std::min(A - 1, static_cast<std::uint32_t>(az / dphi));
-    const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
-    const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-    const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)),
-                                        d > m.horizon_m ? m.horizon_e : e_b);
-    const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
-    if (frac <= 0.0) continue;
-    points.push_back({s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d))});
-  }
-
-  // Beam pattern in azimuth (main lobe; side lobes of strong echoes), pulse length in range.
-  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
-  for (const PointEcho& e : points) {
-    const auto c0 = static_cast<std::uint32_t>(e.range_m / cell);
-    if (c0 >= N) continue;
-    const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
-    const int k = e.snr * side_peak > 0.3f ? m.k_side : m.k_main;
-    for (int o = -k; o <= k; ++o) {
-      const float v = e.snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
-      if (v < 0.02f) continue;
-      const std::uint32_t t = (e.spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A;
-      float* row = dense.data() + static_cast<std::size_t>(t) * N;
-      for (std::uint32_t c = c0; c < c1; ++c) {
-        row[c] += v;
-      }
+    for (; next_aid != aids.end() && next_aid->spoke == s; ++next_aid) {
+      const PointObject& o = world.points[next_aid->index];
+      const double d = next_aid->range_m;
+      const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
+      const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+      const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)), d > m.horizon_m ? m.horizon_e : e_b);
+      const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+      if (frac > 0.0) spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
     }
+    rows.end_ray(s, m.static_snr.data());
   }
+  rows.finish(m.static_snr.data());
   cache_x_m_ = x_m_;
   cache_y_m_ = y_m_;
-  m.static_snr.resize(dense.size());
-  for (std::size_t k = 0; k < dense.size(); ++k) {  // round to nearest bfloat16
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(dense[k]);
-    m.static_snr[k] = static_cast<std::uint16_t>((bits + 0x7FFFu + ((bits >> 16) & 1u)) >> 16);
-  }
   ++counters_.static_cache_builds;
 }
 
@@ -410,6 +573,8 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   std::vector<std::vector<Occluder>> occluders(static_cast<std::size_t>(window) * n_sub);
   std::vector<RayHit> hits, ghost_hits;
   std::vector<std::uint32_t> seen;
+  std::vector<double>& heading_cos = m.heading_cos;
+  std::vector<double>& heading_sin = m.heading_sin;
   // Spokes a vessel's bounding circle reaches into: only those need vessel rays.
   std::vector<std::uint8_t> vessel_spoke(A, 0);
   for (std::size_t k = 0; k < boxes.size(); ++k) {
@@ -427,6 +592,12 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
     for (std::int64_t t = s0; t <= s1; ++t) vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
   }
+  heading_cos.resize(boxes.size());
+  heading_sin.resize(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    heading_cos[k] = std::cos(boxes[k].heading_rad);
+    heading_sin[k] = std::sin(boxes[k].heading_rad);
+  }
   // All vessel rays of the window in packets of 16, then their hits in spoke order.
   m.ray_dx.clear();
   m.ray_dy.clear();
@@ -434,9 +605,8 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const std::uint32_t s = (window_first + w) % A;
     if (vessel_spoke[s] == 0) continue;
     for (int j = 0; j < n_sub; ++j) {
-      const double az = (s + (j + 0.5) / n_sub) * dphi;
-      m.ray_dx.push_back(static_cast<float>(std::sin(az)));
-      m.ray_dy.push_back(static_cast<float>(std::cos(az)));
+      m.ray_dx.push_back(static_cast<float>(m.ray_dir_x[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dy.push_back(static_cast<float>(m.ray_dir_y[static_cast<std::size_t>(s) * n_sub + j]));
     }
   }
   if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
@@ -450,7 +620,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
     if (!traced && !mirrored) continue;
     for (int j = 0; j < n_sub; ++j) {
-      const double az = (s + (j + 0.5) / n_sub) * dphi, dx = std::sin(az), dy = std::cos(az);
+      const double dx = m.ray_dir_x[static_cast<std::size_t>(s) * n_sub + j], dy = m.ray_dir_y[static_cast<std::size_t>(s) * n_sub + j];
       hits.clear();
       if (traced) hits.swap(m.ray_hits[next_ray++]);
       float vmax = kNegInf;
@@ -474,9 +644,11 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
           occ.push_back({h.range_m, vmax});
         }
         // Aspect: a side seen square-on glints (specular), an end-on hull is weaker.
-        const double heading_side = b.heading_rad + (h.primitive % 2 == 0 ? kPi / 2 : 0.0);
-        const double cos_i = std::fabs(std::cos(az - heading_side));
-        const double aspect = 0.4 + 2.4 * std::pow(cos_i, 8.0);
+        // cos(az − heading) and, for the sides (heading + 90°), sin(az − heading).
+        const double ch = heading_cos[vp / 2], sh = heading_sin[vp / 2];
+        const double cos_i = std::fabs(h.primitive % 2 == 0 ? dx * ch - dy * sh : dy * ch + dx * sh);
+        const double c2 = cos_i * cos_i, c4 = c2 * c2;
+        const double aspect = 0.4 + 2.4 * c4 * c4;
         if (frac > 0.0) raw.push_back({w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
       }
       // Multipath: the ray reflected off a smooth wall finds a vessel: a ghost behind the wall.
@@ -499,53 +671,109 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
       }
     }
   }
-  std::vector<std::vector<VesselEcho>> by_spoke(window);
-  std::vector<VesselEcho> strong;
+  // Echoes per spoke of the window (raw is in window order): one list, offsets per spoke.
   const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
+  std::vector<VesselEcho>& echoes = m.echoes;
+  std::vector<std::uint32_t>& echo_begin = m.echo_begin;
+  echoes.clear();
+  echo_begin.assign(window + 1, 0);
   for (const RawHit& r : raw) {
     const VesselBox& b = boxes[r.vessel_part / 2];
     const double share = 0.5 / std::max<std::uint32_t>(1, part_hits[r.vessel_part]);
     const double d = r.range_m;
     const double snr = m.snr_constant * b.rcs_m2 * band_rcs * share * r.frac * r.aspect * r.reflect / (d * d * d * d);
-    const VesselEcho e{r.w, r.range_m, static_cast<float>(snr)};
-    by_spoke[r.w].push_back(e);
+    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / cell), r.range_m, static_cast<float>(snr), 0});
+    ++echo_begin[r.w + 1];
   }
+  for (std::uint32_t w = 0; w < window; ++w) echo_begin[w + 1] += echo_begin[w];
   // Sub-ray echoes in the same cell of a spoke add up before the beam spreads them.
-  for (auto& bucket : by_spoke) {
-    if (bucket.size() < 2) continue;
-    std::sort(bucket.begin(), bucket.end(), [](const VesselEcho& a, const VesselEcho& b) { return a.range_m < b.range_m; });
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < bucket.size(); ++i) {
-      if (static_cast<int>(bucket[i].range_m / cell) == static_cast<int>(bucket[k].range_m / cell)) bucket[k].snr += bucket[i].snr;
-      else bucket[++k] = bucket[i];
+  {
+    std::size_t out_k = 0;
+    for (std::uint32_t w = 0; w < window; ++w) {
+      VesselEcho* b = echoes.data() + echo_begin[w];
+      VesselEcho* e = echoes.data() + echo_begin[w + 1];
+      echo_begin[w] = static_cast<std::uint32_t>(out_k);
+      std::sort(b, e, [](const VesselEcho& x, const VesselEcho& y) { return x.range_m < y.range_m; });
+      for (VesselEcho* it = b; it != e; ++it) {
+        if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell) echoes[out_k - 1].snr += it->snr;
+        else echoes[out_k++] = *it;
+      }
     }
-    bucket.resize(k + 1);
+    echo_begin[window] = static_cast<std::uint32_t>(out_k);
+    echoes.resize(out_k);
   }
+  // How far in azimuth an echo still shows: the farthest offset where the pattern (its upper
+  // envelope) keeps it above 5 % of the noise power.
+  const auto reach_of = [&](float snr) {
+    const float need = 0.05f / snr;
+    const auto it = std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                         [need](float v) { return v >= need; });
+    return static_cast<std::uint32_t>(it - m.pattern_envelope.begin()) - 1;  // pattern[0] = 1 ≥ need
+  };
+  for (VesselEcho& e : echoes) e.reach = std::min<std::uint32_t>(reach_of(e.snr), static_cast<std::uint32_t>(m.k_main));
   // Side lobes of strong echoes: the echoes of 8 neighbouring spokes (0.7°, less than a lobe)
-  // in one cell are spread together from their middle spoke.
-  constexpr std::uint32_t kGroup = 8;
-  for (const auto& bucket : by_spoke) {
-    for (const VesselEcho& e : bucket) {
-      if (e.snr * side_peak > 0.25f) strong.push_back(e);
-    }
+  // in one cell are spread together from their middle spoke. Groups are aligned to absolute
+  // spoke numbers, so the video does not depend on how the steps cut the revolution.
+  constexpr std::int64_t kGroup = 8;
+  const std::int64_t group_phase = static_cast<std::int64_t>(window_first) % kGroup;
+  const auto group_of = [&](const SideEcho& e) { return (e.spoke + group_phase) / kGroup; };
+  std::vector<SideEcho>& strong = m.strong;
+  strong.clear();
+  for (const VesselEcho& e : echoes) {
+    if (e.snr * side_peak > 0.25f) strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
   }
-  std::sort(strong.begin(), strong.end(), [&](const VesselEcho& a, const VesselEcho& b) {
-    const auto ca = static_cast<int>(a.range_m / cell), cb = static_cast<int>(b.range_m / cell);
-    return a.spoke / kGroup < b.spoke / kGroup || (a.spoke / kGroup == b.spoke / kGroup && (ca < cb || (ca == cb && a.spoke < b.spoke)));
+  std::sort(strong.begin(), strong.end(), [&](const SideEcho& a, const SideEcho& b) {
+    const std::int64_t ga = group_of(a), gb = group_of(b);
+    return ga < gb || (ga == gb && (a.cell < b.cell || (a.cell == b.cell && a.spoke < b.spoke)));
   });
   if (!strong.empty()) {
     std::size_t k = 0;
     for (std::size_t i = 1; i < strong.size(); ++i) {
-      if (strong[i].spoke / kGroup == strong[k].spoke / kGroup &&
-          static_cast<int>(strong[i].range_m / cell) == static_cast<int>(strong[k].range_m / cell)) {
+      if (group_of(strong[i]) == group_of(strong[k]) && strong[i].cell == strong[k].cell) {
         strong[k].snr += strong[i].snr;
       } else {
         strong[++k] = strong[i];
       }
     }
     strong.resize(k + 1);
-    for (auto& e : strong) e.spoke = e.spoke / kGroup * kGroup + kGroup / 2;
+    for (auto& e : strong) {
+      e.spoke = group_of(e) * kGroup + kGroup / 2 - group_phase;
+      e.reach = reach_of(e.snr);
+    }
   }
+  // Side lobes vary slowly with the offset: they are summed at every kSideStep-th spoke
+  // (absolute numbering) and interpolated linearly in between. Within the main lobe the
+  // side-lobe level of the first side lobe is used (far below the main lobe there), so the
+  // interpolation does not dim the first side lobes.
+  constexpr std::int64_t kSideStep = 4;
+  const std::int64_t side_phase = static_cast<std::int64_t>(window_first) % kSideStep;
+  struct SideRow {
+    std::int64_t spoke = std::numeric_limits<std::int64_t>::min();
+    std::uint32_t c0 = 0, c1 = 0;  // cells written
+    std::vector<float>* cells = nullptr;
+  };
+  SideRow side_a{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a}, side_b{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b};
+  m.side_a.assign(N, 0.0f);
+  m.side_b.assign(N, 0.0f);
+  const auto fill_side_row = [&](SideRow& row, std::int64_t g) {
+    float* cells = row.cells->data();
+    if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
+    row.spoke = g;
+    row.c0 = N;
+    row.c1 = 0;
+    const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
+                                     [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
+    for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
+      const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
+      if (ao > it->reach || it->cell >= N) continue;
+      const float v = it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : side_peak);
+      if (v < 0.05f) continue;
+      const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
+      for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
+      row.c0 = std::min(row.c0, it->cell);
+      row.c1 = std::max(row.c1, c1);
+    }
+  };
 
   // 2. Each spoke: echoes, clutter, rain, noise, interference -> log video counts.
   const int max_count = (1 << p_.video_bits) - 1;
@@ -559,7 +787,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::uint32_t s = (first_spoke + i) % A;
     const std::uint32_t w = (s + A - window_first) % A;  // index in the traced window
-    const double az = (s + 0.5) * dphi, dx = std::sin(az), dy = std::cos(az);
+    const double dx = m.spoke_dx[s], dy = m.spoke_dy[s];
     float* buf = m.buf.data();
 
     // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
@@ -586,31 +814,42 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
         for (std::uint32_t c = c0; c < c1; ++c) buf[c] -= srow[c] * share;
       }
     }
-    // Vessel echoes through the beam pattern.
-    auto splat = [&](const VesselEcho& e, int offset) {
-      const float v = e.snr * m.pattern[static_cast<std::size_t>(std::abs(offset))];
-      if (v < 0.05f) return;  // 5 % of the noise power: nothing a display shows
-      const auto c0 = static_cast<std::uint32_t>(e.range_m / cell);
-      const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
-      for (std::uint32_t c = c0; c < c1; ++c) buf[c] += v;
+    // Vessel echoes through the beam pattern, as far as each one reaches.
+    const std::uint32_t pulse = static_cast<std::uint32_t>(m.pulse_cells);
+    auto splat = [&](const VesselEcho& e, std::uint32_t offset) {
+      const float v = e.snr * m.pattern[offset];
+      if (v < 0.05f || e.cell >= N) return;  // 5 % of the noise power: nothing a display shows
+      const std::uint32_t c1 = std::min(N, e.cell + pulse);
+      for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
     };
     for (int o = -m.k_main; o <= m.k_main; ++o) {
       const std::int64_t t = static_cast<std::int64_t>(w) + o;
       if (t < 0 || t >= static_cast<std::int64_t>(window)) continue;
-      for (const VesselEcho& e : by_spoke[static_cast<std::size_t>(t)]) splat(e, o);
-    }
-    {  // side lobes of strong echoes within reach (strong is sorted by spoke)
-      const auto lo = std::lower_bound(strong.begin(), strong.end(), static_cast<std::int64_t>(w) - m.k_side,
-                                       [](const VesselEcho& e, std::int64_t v) { return static_cast<std::int64_t>(e.spoke) < v; });
-      for (auto it = lo; it != strong.end() && static_cast<std::int64_t>(it->spoke) <= static_cast<std::int64_t>(w) + m.k_side; ++it) {
-        const int o = static_cast<int>(w) - static_cast<int>(it->spoke);
-        if (std::abs(o) > m.k_main) splat(*it, o);
+      const auto ao = static_cast<std::uint32_t>(std::abs(o));
+      for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)]; k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
+        if (ao <= echoes[k].reach) splat(echoes[k], ao);
       }
     }
-
-    // Rain cells along the spoke: two-way attenuation and volume clutter.
+    if (!strong.empty()) {  // side lobes: between the two sample spokes around this one
+      const std::int64_t g0 = static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + side_phase) % kSideStep;
+      if (side_a.spoke != g0) {
+        if (side_b.spoke == g0) std::swap(side_a, side_b);
+        else fill_side_row(side_a, g0);
+      }
+      if (side_b.spoke != g0 + kSideStep) fill_side_row(side_b, g0 + kSideStep);
+      const float f = static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
+      const float* ra = side_a.cells->data();
+      const float* rb = side_b.cells->data();
+      const std::uint32_t c0 = std::min(side_a.c0, side_b.c0), c1 = std::max(side_a.c1, side_b.c1);
+      for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - f) * ra[c] + f * rb[c];
+    }
+    // Rain cells along the spoke: two-way attenuation and volume clutter, over the cells
+    // [rain_c0, rain_c1) the rain covers; behind them the attenuation stays what it reached.
     bool rain = false;
-    for (const RainCell& rc : effects_.rain) {
+    std::uint32_t rain_c0 = N, rain_c1 = 0;
+    float rain_behind = 1.0f;
+    for (std::size_t q = 0; q < effects_.rain.size(); ++q) {
+      const RainCell& rc = effects_.rain[q];
       const double cx = rc.x_m - x_m_, cy = rc.y_m - y_m_;
       const double along = cx * dx + cy * dy, across2 = cx * cx + cy * cy - along * along;
       const double r2 = rc.radius_m * rc.radius_m;
@@ -623,18 +862,19 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
         std::fill(rain_clutter.begin(), rain_clutter.end(), 0.0f);
         rain = true;
       }
-      const double att_db_per_cell = 2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0;
-      const double eta = rain_reflectivity_per_m(rc.rate_mm_h, p_);
-      for (auto c = static_cast<std::uint32_t>(t0 / cell); c < std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1); ++c) {
-        const double r = m.range_m[c];
-        rain_att[c] += static_cast<float>(att_db_per_cell);
-        const double volume = r * m.footprint_rad * r * p_.vertical_beam_rad() * cell;
-        rain_clutter[c] += static_cast<float>(m.snr_constant * eta * volume / (r * r * r * r));
+      const auto c0 = static_cast<std::uint32_t>(t0 / cell);
+      const auto c1 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1);
+      rain_c0 = std::min(rain_c0, c0);
+      rain_c1 = std::max(rain_c1, c1);
+      const float att_db = m.rain_att_db_per_cell[q], eta = m.rain_eta[q];
+      for (std::uint32_t c = c0; c < c1; ++c) {
+        rain_att[c] += att_db;
+        rain_clutter[c] += eta * m.rain_volume[c];
       }
     }
     if (rain) {  // cumulative attenuation in dB -> linear factor per cell
       float last_here = -1.0f, half = 1.0f, whole = 1.0f, linear = 1.0f;
-      for (std::uint32_t c = 0; c < N; ++c) {
+      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
         const float here = rain_att[c];
         if (here == 0.0f) {
           rain_att[c] = linear;
@@ -648,6 +888,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
         rain_att[c] = linear * half;
         linear *= whole;
       }
+      rain_behind = linear;
     }
 
     // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
@@ -659,27 +900,29 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     float* sea = m.sea.data();
     std::fill(sea, sea + N, 0.0f);
     if (effects_.sea_clutter) {
-      const float wind = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
+      const float wind = m.wind_factor[s];
       for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
         for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
       }
     }
     if (rain) {  // attenuation of everything behind the rain, the rain's own (spiky) clutter
-      for (std::uint32_t c = 0; c < N; ++c) {
+      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
         buf[c] = (buf[c] + rain_clutter[c] * speckle[N - 1 - c]) * rain_att[c];
         sea[c] *= rain_att[c];
+      }
+      for (std::uint32_t c = rain_c1; c < N; ++c) {
+        buf[c] *= rain_behind;
+        sea[c] *= rain_behind;
       }
     }
     // Interference: another radar's pulses, strong while its beam sweeps over us.
     const double t_spoke = (static_cast<double>(revolution) + (s + 0.5) / A) * p_.rotation_period_s;
     for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
       const Interferer& f = effects_.interferers[q];
-      const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
+      const InterfererView& view = m.interferer_views[q];
       const double their_pointing = 2.0 * kPi * std::fmod(t_spoke / f.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
-      const double to_us = to_them + kPi;
-      const double g_them = std::sqrt(two_way_pattern(core::wrap_pi(their_pointing - to_us), core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db));
-      const double g_us = std::sqrt(two_way_pattern(core::wrap_pi(az - to_them), p_.horizontal_beam_rad(), p_.side_lobe_level_db));
-      const double level = std::pow(10.0, f.level_db / 10.0) * g_them * g_us;
+      const double g_them = view.their_gain(core::wrap_pi(their_pointing - view.to_us_rad));
+      const double level = view.level * g_them * view.our_gain[s];
       if (level < 1.0) continue;
       const double phase = std::fmod(t_spoke * f.prf_hz + 0.5 * static_cast<double>(q), 1.0);
       const double delay_s = (1.0 - phase) / f.prf_hz;
