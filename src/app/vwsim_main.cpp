@@ -1,5 +1,6 @@
 // vwsim: the Virtual Waterway simulator's command line.
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,12 +23,15 @@ namespace {
 const char* kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
     "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N] [--gui]\n"
+    "                 [--threads 1|2]\n"
     "  Runs a scenario (the embedded default when none is given) and writes\n"
     "  DIR/truth.csv and DIR/summary.json (DIR defaults to vw-out/<scenario name>).\n"
     "  --real-time paces the run to the wall clock (FACTOR simulated s per wall s, default 1)\n"
     "  and stamps outputs with the real UTC.\n"
     "  --traci-port serves TraCI on port P to N external clients (default 1) that can take\n"
     "  the helm of any vessel (docs/traci.md); --gui shows the run in sumo-gui.\n"
+    "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
+    "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
     "usage: vwsim sweep SWEEP.json --out DIR [--jobs N] [--backend local|slurm] [--timeout S]\n"
     "                   [--quiet]\n"
     "  Runs every case of a sweep (docs/sweeps.md) as its own vwsim run, N at a time, resuming\n"
@@ -90,6 +94,9 @@ int run_command(const std::vector<std::string>& args) {
       traci_clients = whole_number(a, vw::app::parse_cli_number(a, value()), 0, 64);
     } else if (a == "--gui") {
       gui = true;
+    } else if (a == "--threads") {
+      options.parallel_min_vessels =
+          whole_number(a, vw::app::parse_cli_number(a, value()), 1, 2) == 1 ? SIZE_MAX : 1;
     } else if (a.rfind("--", 0) == 0) {
       throw std::invalid_argument("unknown option " + a);
     } else if (scenario_file.empty()) {

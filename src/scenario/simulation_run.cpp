@@ -1,5 +1,6 @@
 #include "scenario/simulation_run.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -8,6 +9,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
+#include <utility>
 
 #include "core/angles.h"
 #include "core/config_error.h"
@@ -19,6 +22,7 @@
 #include "pilot/route_pilot.h"
 #include "scenario/real_time_pacer.h"
 #include "scenario/step_observers.h"
+#include "scenario/step_worker.h"
 #include "scenario/traffic_encounters.h"
 #include "vessel/nomoto_model.h"
 #include "vessel/vessel_library.h"
@@ -28,6 +32,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -138,7 +143,8 @@ void write_summary(const std::string& path, const RunSummary& s) {
                  {"pilot_and_model_us_per_vessel_step", 1e6 * s.timing.vessels_s / n},
                  {"move_us_per_vessel_step", 1e6 * s.timing.move_s / n},
                  {"output_us_per_vessel_step", 1e6 * s.timing.output_s / n},
-                 {"traci_us_per_vessel_step", 1e6 * s.timing.traci_s / n}};
+                 {"traci_us_per_vessel_step", 1e6 * s.timing.traci_s / n},
+                 {"loop_wall_us_per_vessel_step", 1e6 * s.timing.loop_s / n}};
   j["traci"] = {{"take_overs", s.traci.take_overs},
                 {"hand_backs", s.traci.hand_backs},
                 {"timeouts", s.traci.timeouts},
@@ -318,13 +324,28 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
 
   EncounterCounter encounters;
 
+  // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock.
+  std::optional<RealTimePacer> pacer;
+  if (options.real_time_factor > 0.0) pacer.emplace(options.real_time_factor);
+
+  // The truth of every vessel at the start of a step, copied so that the step's outputs can be
+  // written on the worker while the main thread already hands the next positions to SUMO.
+  struct VesselSnapshot {
+    const Vessel* vessel;  // alive until the worker is waited for (erasing is deferred)
+    vessel::VesselState state;
+    double cross_track_m;
+    std::size_t edge_index;
+  };
+  std::vector<VesselSnapshot> snapshots;
+
   auto log_truth = [&](double t) {
-    for (const auto& [id, v] : vessels) {
-      const auto& s = v->state;
+    for (const auto& snap : snapshots) {
+      const Vessel& v = *snap.vessel;
+      const auto& s = snap.state;
       io::TruthRow row;
       row.t_s = t;
-      row.id = id;
-      row.type = v->type->name;
+      row.id = v.id;
+      row.type = v.type->name;
       row.x_m = s.x_m;
       row.y_m = s.y_m;
       if (geo) {
@@ -339,15 +360,52 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       row.rot_degps = core::rad_to_deg(s.rot_radps);
       row.rudder_deg = core::rad_to_deg(s.rudder_rad);
       row.rpm = 0.5 * (s.rpm_s + s.rpm_p);
-      row.cross_track_m = v->last.cross_track_m;
-      row.edge = v->path.edges().empty() ? "" : v->path.edges()[v->last.edge_index].edge_id;
+      row.cross_track_m = snap.cross_track_m;
+      row.edge = v.path.edges().empty() ? "" : v.path.edges()[snap.edge_index].edge_id;
       truth.write(row);
     }
   };
 
-  // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock.
-  std::optional<RealTimePacer> pacer;
-  if (options.real_time_factor > 0.0) pacer.emplace(options.real_time_factor);
+  // Outputs of the step at t from the snapshots: truth log and observers (sensors, AIS, radar).
+  double output_s = 0.0;  // written by whichever thread runs write_outputs
+  auto write_outputs = [&](double t) {
+    const auto start = Clock::now();
+    if (t + 1e-9 >= next_truth_t) {
+      log_truth(t);
+      while (next_truth_t <= t + 1e-9) next_truth_t += scenario.truth_interval_s;
+    }
+    if (!observers.empty()) {
+      vessel::TrafficView view;
+      view.t_s = t;
+      view.step_s = dt;
+      view.utc_s = (pacer ? pacer->start_utc_s() : scenario.start_utc_s) + t;
+      view.georeference = geo ? &*geo : nullptr;
+      view.environment = &environment;
+      view.vessels.reserve(snapshots.size());
+      for (const auto& snap : snapshots) view.vessels.push_back({snap.vessel->id, *snap.vessel->type, snap.state});
+      for (auto& o : observers) o->on_step(view);
+    }
+    output_s += seconds_since(start);
+  };
+
+  // Pilot and model of one vessel: state at t → state at t + dt. Touches only this vessel, so
+  // it may run on the worker thread. Returns false when the vessel reached its destination.
+  auto step_vessel = [&](Vessel& v, double t, std::vector<std::string>& model_warnings) {
+    v.last = v.pilot.steer(v.path, v.state);
+    if (v.helm.external()) {
+      v.last.orders = v.helm.orders(v.pilot, v.state);
+      v.last.arrived = false;  // an external helm decides where the vessel goes
+    }
+    if (v.last.arrived) return false;
+    if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt;
+    if (!vessel::advance_vessel(*v.type, v.last.orders, environment, t, dt, scenario.model_substep_s,
+                                v.state)) {
+      model_warnings.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
+                               std::to_string(t) + " s; held in its last valid state");
+    }
+    return true;
+  };
+
   auto next_progress = Clock::now() + std::chrono::seconds(2);
   bool progress_shown = false;  // short runs print no progress line at all
   auto report_progress = [&](double t, bool last) {
@@ -359,11 +417,30 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
                  t, duration, wall > 0 ? t / wall : 0.0, vessels.size(), last ? "\n" : "   ");
   };
 
+  StepWorker worker;
+  std::vector<std::string> model_warnings;  // from the worker, reported in vessel order
+  std::vector<Vessel*> order;               // vessels of this step, in id order
+  std::vector<char> under_way;              // per vessel of `order`: false once it arrived
+  std::vector<std::string> finished;        // erased once the worker no longer reads them
+  double vessels_s = 0.0;
+  // Waits for the worker, then settles what it left: warnings, arrived vessels, timings.
+  auto join_worker = [&] {
+    worker.wait();
+    for (const auto& w : model_warnings) warnings.add(w, summary);
+    model_warnings.clear();
+    for (const auto& id : finished) vessels.erase(id);
+    finished.clear();
+    summary.timing.vessels_s += std::exchange(vessels_s, 0.0);
+    summary.timing.output_s += std::exchange(output_s, 0.0);
+  };
+
+  const auto loop_start = Clock::now();
   try {
     while (true) {
       auto t0 = Clock::now();
       const double t = backend.step();
       summary.timing.sumo_step_s += seconds_since(t0);
+      join_worker();
       if (pacer && summary.steps == 0) pacer->start(t);  // SUMO's start-up is no lag
       if (pacer) pacer->wait_for(t);
       ++summary.steps;
@@ -382,27 +459,18 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       }
       summary.max_under_way = std::max<long>(summary.max_under_way, static_cast<long>(vessels.size()));
 
-      t0 = Clock::now();
-      if (t + 1e-9 >= next_truth_t) {
-        log_truth(t);
-        while (next_truth_t <= t + 1e-9) next_truth_t += scenario.truth_interval_s;
+      snapshots.clear();
+      order.clear();
+      for (auto& [id, v] : vessels) {
+        snapshots.push_back({v.get(), v->state, v->last.cross_track_m, v->last.edge_index});
+        order.push_back(v.get());
       }
-      if (!observers.empty()) {
-        vessel::TrafficView view;
-        view.t_s = t;
-        view.step_s = dt;
-        view.utc_s = (pacer ? pacer->start_utc_s() : scenario.start_utc_s) + t;
-        view.georeference = geo ? &*geo : nullptr;
-        view.environment = &environment;
-        view.vessels.reserve(vessels.size());
-        for (const auto& [id, v] : vessels) view.vessels.push_back({id, *v->type, v->state});
-        for (auto& o : observers) o->on_step(view);
-      }
-      summary.timing.output_s += seconds_since(t0);
 
       report_progress(t, false);
-      if (t >= duration - 1e-9) break;
-      if (vessels.empty() && backend.expected_count() == 0) break;
+      if (t >= duration - 1e-9 || (vessels.empty() && backend.expected_count() == 0)) {
+        write_outputs(t);
+        break;
+      }
 
       if (scenario.traci.enabled) {
         t0 = Clock::now();
@@ -416,18 +484,16 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         summary.timing.traci_s += seconds_since(t0);
       }
 
-      // Pilot and model: state at t → state at t + dt.
       t0 = Clock::now();
       {
-        // Keep distance to the vessel ahead; count near misses and collisions.
+        // Keep distance to the vessel ahead; count near misses and collisions. Needs every
+        // vessel's state at t, so it runs before the models move any of them.
         std::vector<EncounterVessel> seen;
-        std::vector<Vessel*> order;
-        seen.reserve(vessels.size());
-        for (auto& [id, v] : vessels) {
+        seen.reserve(order.size());
+        for (Vessel* v : order) {
           const std::size_t e = v->last.edge_index;
           seen.push_back({&v->id, v->type.get(), &v->state, &v->route_edges, &v->edge_lengths_m, e,
                           v->last.along_m - v->path.edges()[e].start_m});
-          order.push_back(v.get());
         }
         encounters.update(seen, t);
         const auto leaders = find_leaders(seen);
@@ -439,57 +505,72 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
               order[i]->state.speed_mps));
         }
       }
-      std::vector<std::string> finished;
-      for (auto& [id, v] : vessels) {
-        v->last = v->pilot.steer(v->path, v->state);
-        if (v->helm.external()) {
-          v->last.orders = v->helm.orders(v->pilot, v->state);
-          v->last.arrived = false;  // an external helm decides where the vessel goes
-        }
-        if (v->last.arrived) {
-          finished.push_back(id);
-          continue;
-        }
-        if (std::hypot(v->state.ground_east_mps, v->state.ground_north_mps) < 0.2) v->waiting_s += dt;
-        if (!vessel::advance_vessel(*v->type, v->last.orders, environment, t, dt,
-                                    scenario.model_substep_s, v->state)) {
-          warnings.add("vessel " + id + ": the model step gave a non-finite state at t=" +
-                           std::to_string(t) + " s; held in its last valid state",
-                       summary);
-        }
-      }
       summary.timing.vessels_s += seconds_since(t0);
-      summary.timing.vessel_steps += static_cast<long>(vessels.size());
+      summary.timing.vessel_steps += static_cast<long>(order.size());
+
+      // Pilots and models on the worker, vessel by vessel in id order; the main thread hands
+      // each vessel's new position to SUMO as soon as it is ready, then steps SUMO while the
+      // worker writes this step's outputs. Small runs stay on one thread (a hand-over costs
+      // more than their work).
+      under_way.assign(order.size(), 1);
+      std::atomic<std::size_t> stepped{0};
+      auto run_models = [&] {
+        const auto start = Clock::now();
+        for (std::size_t i = 0; i < order.size(); ++i) {
+          under_way[i] = step_vessel(*order[i], t, model_warnings);
+          stepped.store(i + 1, std::memory_order_release);
+        }
+        vessels_s += seconds_since(start);
+      };
+      const bool parallel = order.size() >= options.parallel_min_vessels;
+      if (parallel) {
+        worker.start([&, t] {
+          run_models();
+          write_outputs(t);
+        });
+      } else {
+        write_outputs(t);
+        run_models();
+      }
 
       t0 = Clock::now();
-      for (const auto& id : finished) {
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        while (stepped.load(std::memory_order_acquire) <= i) std::this_thread::yield();
+        if (!under_way[i]) continue;
+        Vessel& v = *order[i];
+        const auto& edge = v.path.edges()[v.last.edge_index];
         try {
-          backend.remove(id);
+          const double bow = 0.5 * v.type->length_m;  // SUMO places vessels by the bow
+          backend.move(v.id, edge.edge_id, edge.lane_index,
+                       v.state.x_m + bow * std::sin(v.state.heading_rad),
+                       v.state.y_m + bow * std::cos(v.state.heading_rad),
+                       core::rad_to_deg(v.state.heading_rad));
         } catch (const coupling::BackendError& e) {
           warnings.add(e.what(), summary);
         }
-        const Vessel& v = *vessels.at(id);
-        summary.trips.push_back({id, v.type->name, v.depart_s, t - v.depart_s, v.waiting_s});
-        vessels.erase(id);
+      }
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        if (under_way[i]) continue;
+        const Vessel& v = *order[i];
+        try {
+          backend.remove(v.id);
+        } catch (const coupling::BackendError& e) {
+          warnings.add(e.what(), summary);
+        }
+        summary.trips.push_back({v.id, v.type->name, v.depart_s, t - v.depart_s, v.waiting_s});
+        finished.push_back(v.id);
         ++summary.arrived;
       }
-      for (auto& [id, v] : vessels) {
-        const auto& edge = v->path.edges()[v->last.edge_index];
-        try {
-          const double bow = 0.5 * v->type->length_m;  // SUMO places vessels by the bow
-          backend.move(id, edge.edge_id, edge.lane_index,
-                       v->state.x_m + bow * std::sin(v->state.heading_rad),
-                       v->state.y_m + bow * std::cos(v->state.heading_rad),
-                       core::rad_to_deg(v->state.heading_rad));
-        } catch (const coupling::BackendError& e) {
-          warnings.add(e.what(), summary);
-        }
-      }
       summary.timing.move_s += seconds_since(t0);
+      if (!parallel) join_worker();
     }
+    join_worker();
+    summary.timing.loop_s = seconds_since(loop_start);
   } catch (const coupling::BackendError& e) {
     summary.error = e.what();
+    worker.wait();
   } catch (const core::ConfigError& e) {
+    worker.wait();
     // Found only once SUMO runs (e.g. a vType without a library type): report, then fail.
     summary.error = e.what();
     summary.wall_time_s = seconds_since(wall_start);

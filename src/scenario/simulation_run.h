@@ -1,6 +1,7 @@
 #pragma once
 // One run of a scenario: SUMO steps the traffic, every vessel is moved by its pilot and the
 // Nomoto model, and the truth is logged (DESIGN.md §1).
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,9 @@ struct RunOptions {
   std::int64_t seed = -1;    // < 0: the scenario's
   bool quiet = false;
   double real_time_factor = 0.0;  // > 0: paced to the wall clock (RealTimePacer), real UTC stamps
+  // From this many vessels under way on, pilots, models and outputs run on a second thread
+  // beside SUMO's calls (the outputs are the same either way; tests compare both).
+  std::size_t parallel_min_vessels = 64;
 };
 
 // One vessel that reached the end of its route.
@@ -45,6 +49,8 @@ struct StepTiming {
   double move_s = 0.0;        // handing positions to SUMO (moveToXY calls)
   double output_s = 0.0;      // truth log
   double traci_s = 0.0;       // external control exchange over TraCI
+  double loop_s = 0.0;        // wall time of the step loop: less than the sum of the parts
+                              // above when the worker thread overlaps them with SUMO's calls
   long vessel_steps = 0;
 };
 

@@ -138,8 +138,8 @@ int main(int argc, char** argv) {
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   const fs::path dir = fs::temp_directory_path() / "vw_coupling_bench";
   fs::create_directories(dir);
-  std::printf("%8s %8s %10s | %12s %12s %12s %12s | %12s %8s %10s\n", "vessels", "steps", "wall_s",
-              "sumo_us", "pilot+model", "moveToXY_us", "output_us", "total_us", "ours_%",
+  std::printf("%8s %8s %10s | %12s %12s %12s %12s | %12s %10s %8s %10s\n", "vessels", "steps", "wall_s",
+              "sumo_us", "pilot+model", "moveToXY_us", "output_us", "work_us", "loop_us", "ours_%",
               "x_realtime");
   for (int n : counts) {
     vw::scenario::Scenario s = vw::scenario::default_scenario();
@@ -161,11 +161,14 @@ int main(int argc, char** argv) {
     const double vs = static_cast<double>(std::max(1L, r.timing.vessel_steps));
     const double us = 1e6 / vs;
     const double total = r.timing.sumo_step_s + r.timing.vessels_s + r.timing.move_s + r.timing.output_s;
-    // "ours": pilot + model (what we add on top of SUMO's own step and moveToXY).
-    std::printf("%8ld %8ld %10.2f | %12.2f %12.2f %12.2f %12.2f | %12.2f %8.1f %10.1f\n",
+    // "ours": pilot + model (what we add on top of SUMO's own step and moveToXY), as a share of
+    // all the work of a step. The worker thread runs it beside SUMO's calls, so the step loop's
+    // wall time ("loop_us") is less than the sum; real time is measured on the loop's wall time.
+    std::printf("%8ld %8ld %10.2f | %12.2f %12.2f %12.2f %12.2f | %12.2f %10.2f %8.1f %10.1f\n",
                 r.max_under_way, r.steps, r.wall_time_s, us * r.timing.sumo_step_s,
                 us * r.timing.vessels_s, us * r.timing.move_s, us * r.timing.output_s, us * total,
-                100.0 * r.timing.vessels_s / total, r.sim_time_s / r.wall_time_s);
+                us * r.timing.loop_s, 100.0 * r.timing.vessels_s / total,
+                r.sim_time_s / r.timing.loop_s);
   }
   return 0;
 }

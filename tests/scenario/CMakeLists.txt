@@ -1,4 +1,4 @@
-vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp LIBS vw::scenario)
+vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp LIBS vw::scenario)
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
 
@@ -17,3 +17,15 @@ add_test(NAME vwsim_od_demand_on_chesapeake
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_od_demand.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/od_demand ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_od_demand_on_chesapeake PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
+
+# The worker thread (pilots, models, outputs beside SUMO's calls) changes no output: the default
+# scenario and the AIS scenario (sensor outputs) give the same files with one thread and two.
+add_test(NAME vwsim_threads_identical_default
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_threads_identical.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/threads_default default 1200)
+add_test(NAME vwsim_threads_identical_ais
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_threads_identical.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/threads_ais
+          ${PROJECT_SOURCE_DIR}/scenarios/ais_demo.json 600)
+set_tests_properties(vwsim_threads_identical_default vwsim_threads_identical_ais
+  PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
