@@ -35,10 +35,13 @@ double RoutePilot::rudder_order_rad(double heading_error_rad, double rot_radps,
 }
 
 double RoutePilot::rpm_order(double target_speed_mps, double speed_mps) const {
-  const auto& curve = type_->steady_speed_mps_by_rpm;
-  const double feed_forward = curve.inverse(target_speed_mps);
-  const double gain = settings_.speed_gain * type_->rpm_max / type_->service_speed_mps;
-  return std::clamp(feed_forward + gain * (target_speed_mps - speed_mps), type_->rpm_min,
+  // Revolutions whose steady speed pulls the speed towards the target within the tracking time:
+  // dv/dt = (v_steady − v) / T(v) = (v_target − v) / tracking. The long time constant at low
+  // speed (little resistance) then asks for full astern to stop, not a few revolutions less.
+  const double v = std::max(speed_mps, 0.0);
+  const double t = type_->speed_time_constant_s_by_speed(v);
+  const double wanted_steady_mps = speed_mps + t * (target_speed_mps - speed_mps) / settings_.speed_tracking_s;
+  return std::clamp(type_->steady_speed_mps_by_rpm.inverse(wanted_steady_mps), type_->rpm_min,
                     type_->rpm_max);
 }
 

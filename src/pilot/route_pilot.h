@@ -16,8 +16,7 @@ struct PilotSettings {
   double max_look_ahead_m = 250.0;   // ... and at most this far (long hulls cut bends)
   double heading_bandwidth_lengths_per_s = 1.2;  // closed-loop ω_n = this · U/L
   double heading_damping = 0.9;      // closed-loop ζ
-  double speed_gain = 2.0;           // extra revolutions per m/s of speed error, in units of
-                                     // rpm_max / service speed
+  double speed_tracking_s = 20.0;    // speed errors are worked off over about this time
   double arrival_distance_m = 15.0;  // route end reached when this close (along the path)
   double final_approach_s = 150.0;   // slow down over the last stretch: v ≤ remaining / this
   double min_approach_speed_mps = 0.8;
@@ -56,7 +55,7 @@ class RoutePilot {
   // `rot_feed_forward_radps`: the rate of turn the path asks for (0 on a straight).
   double rudder_order_rad(double heading_error_rad, double rot_radps, double speed_mps,
                           double rot_feed_forward_radps = 0.0) const;
-  // Revolutions for a target speed (inverse of the steady-speed curve plus a P term).
+  // Revolutions for a target speed (inverse of the speed model, docs/traffic-behaviours.md).
   double rpm_order(double target_speed_mps, double speed_mps) const;
 
  private:

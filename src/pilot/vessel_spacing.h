@@ -2,6 +2,8 @@
 // Keeping a safe distance to the vessel ahead on the same lane: the skipper closes up to a gap of
 // `desired_clearance` and then matches the leader's speed.
 
+#include "vessel/vessel_type.h"
+
 namespace vw::pilot {
 
 struct SpacingSettings {
@@ -18,8 +20,13 @@ double desired_clearance_m(double own_length_m, double own_speed_mps, const Spac
 double following_speed_mps(double clearance_m, double leader_speed_mps, double own_length_m,
                            double own_speed_mps, const SpacingSettings& s = {});
 
-// Highest speed from which the vessel still stops within `distance_m` at a gentle deceleration
-// (waiting before a closed bridge or lock gate); 0 at or past the stop line.
-double stopping_speed_mps(double distance_m, double deceleration_mps2 = 0.03);
+// Distance the vessel needs to stop from `speed_mps` at full astern, by the type's own speed
+// model (dv/dt = (v_steady(rpm_min) − v) / T(v)), with the time the engines take to reverse.
+double stopping_distance_m(const vessel::VesselType& type, double speed_mps);
+
+// Highest speed from which the vessel still stops within `distance_m` (with a margin: the
+// stopping distance times `safety`); 0 at or past the stop line. Waiting before a closed bridge
+// or lock door.
+double stopping_speed_mps(const vessel::VesselType& type, double distance_m, double safety = 1.5);
 
 }  // namespace vw::pilot

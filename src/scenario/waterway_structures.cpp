@@ -112,8 +112,8 @@ WaterwayStructures::WaterwayStructures(std::vector<StructureSpec> specs) {
   for (auto& s : specs) structures_.push_back(Runtime{std::move(s)});
 }
 
-void WaterwayStructures::hold(double stop_distance_m, TrafficOrder& order) const {
-  order.speed_cap_mps = std::min(order.speed_cap_mps, pilot::stopping_speed_mps(stop_distance_m));
+void WaterwayStructures::hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const {
+  order.speed_cap_mps = std::min(order.speed_cap_mps, pilot::stopping_speed_mps(type, stop_distance_m));
 }
 
 void WaterwayStructures::update(const std::vector<EncounterVessel>& vessels, double t_s,
@@ -171,7 +171,7 @@ void WaterwayStructures::update_bridge(Runtime& r, const std::vector<EncounterVe
     if (v.type->air_draft_m > 0.0 && v.type->air_draft_m < r.spec.clearance_m) continue;
     Waiting& w = r.waiting[*v.id];
     if (w.admitted) continue;  // cleared to pass while the bridge was open
-    const double speed = std::max(v.state->speed_mps, kStoppedSpeed_mps);
+    const double speed = std::max(v.state->speed_mps, 0.5 * v.type->service_speed_mps);
     const double stop_m = a.bow_to_structure_m - stop_margin_m;
     // Pass when the stern clears the bridge before it closes (or the bow is under it already).
     const double clear_s = (a.bow_to_structure_m + v.type->length_m) / speed;
@@ -179,7 +179,7 @@ void WaterwayStructures::update_bridge(Runtime& r, const std::vector<EncounterVe
       w.admitted = true;
       continue;
     }
-    hold(stop_m, orders[a.vessel]);
+    hold(*v.type, stop_m, orders[a.vessel]);
     if (v.state->speed_mps < kStoppedSpeed_mps) w.wait_s += dt_s_;
   }
 }
@@ -206,7 +206,7 @@ void WaterwayStructures::update_lock(Runtime& r, const std::vector<EncounterVess
       const bool moving_out = r.phase == LockPhase::leaving;
       if (!moving_out) {
         // Stop behind the vessels ahead of it in the chamber.
-        hold(a.bow_to_structure_m - kChamberGap_m - occupied_m, orders[a.vessel]);
+        hold(*v.type, a.bow_to_structure_m - kChamberGap_m - occupied_m, orders[a.vessel]);
         in_chamber[a.vessel] = true;
         if (v.state->speed_mps < kStoppedSpeed_mps) w.wait_s += dt_s_;
       }
@@ -214,7 +214,7 @@ void WaterwayStructures::update_lock(Runtime& r, const std::vector<EncounterVess
       occupied_m += v.type->length_m + kChamberGap_m;
       ++admitted;
     } else {
-      hold(a.bow_to_structure_m - chamber_m - stop_margin_m, orders[a.vessel]);
+      hold(*v.type, a.bow_to_structure_m - chamber_m - stop_margin_m, orders[a.vessel]);
       if (v.state->speed_mps < kStoppedSpeed_mps) w.wait_s += dt_s_;
     }
   }

@@ -80,7 +80,7 @@ class WaterwayStructures {
   void update_lock(Runtime& r, const std::vector<EncounterVessel>& vessels,
                    const std::vector<Approach>& ahead, double t_s, std::vector<TrafficOrder>& orders,
                    std::vector<bool>& in_chamber);
-  void hold(double stop_distance_m, TrafficOrder& order) const;
+  void hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const;
   std::vector<Runtime> structures_;
   double dt_s_ = 1.0;
 };
