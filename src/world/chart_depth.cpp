@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "world/world_file.h"
 
 namespace vw::world {
 namespace {
@@ -46,19 +47,7 @@ int priority(ChartAreaKind k) {
 }  // namespace
 
 ChartDepth::ChartDepth(const std::string& world_file) : world_file_(world_file) {
-  std::ifstream in(world_file);
-  if (!in) throw std::runtime_error(world_file + ": cannot open the world file");
-  json w;
-  try {
-    w = json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(world_file + ": not JSON: " + e.what());
-  }
-  if (!w.is_object() || !w.contains("vw_world") || !w.at("vw_world").is_object() ||
-      w.at("vw_world").value("format", "") != "vw-world-geojson" || !w.contains("features") ||
-      !w.at("features").is_array()) {
-    throw std::runtime_error(world_file + ": not a vw-world-geojson file (written by enc2sumo)");
-  }
+  const json w = read_world_file(world_file);
 
   std::vector<std::pair<Area, std::vector<EdgeXY>>> parsed;
   try {

@@ -2,8 +2,8 @@
 """End to end (issue 6, "done when"): scenarios/ownship_coastal.json on the Chesapeake chart net,
 100 vessels under way with AIS, two AIS shore stations and a fully equipped own ship, streams
 NMEA (own ship's sensors), !AIVDO (own ship's transponder) and !AIVDM (what the shore stations
-and the own ship receive) to ONE UDP port; a real gpsd reads that port and this script reads
-gpsd's JSON (?WATCH) while the run goes at 10x real time.
+and the own ship receive) to ONE UDP port; a real gpsd reads that port and gpspipe -w records
+gpsd's JSON while the run goes at 10x real time.
 
 Checks, independently of our C++ code (truth.csv of the run, the chart's own GeoJSON):
 - gpsd's TPV lat/lon of the own ship equal truth.csv within the DGPS error budget;
@@ -24,7 +24,6 @@ import shutil
 import socket
 import subprocess
 import sys
-import threading
 import time
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
@@ -81,58 +80,38 @@ scenario_file = os.path.join(out_dir, "scenario.json")
 json.dump(scenario, open(scenario_file, "w"), indent=2)
 sounder = next(e for e in scenario["sensors"]["vessels"][OWN] if e["type"] == "depth_sounder")
 
-# --- a real gpsd on our UDP port, its JSON read as it comes -----------------------------------
+# --- a real gpsd on our UDP port; gpspipe -w stamps each JSON object with the wall clock -------
 gpsd = subprocess.Popen(["gpsd", "-N", "-n", "-S", str(gpsd_port), f"udp://127.0.0.1:{udp_port}"],
                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-reports = []  # (wall-clock seconds of receipt, gpsd JSON object)
-stop = threading.Event()
-connected = threading.Event()
-
-
-def read_gpsd():
-    for _ in range(100):
-        try:
-            s = socket.create_connection(("127.0.0.1", gpsd_port), timeout=0.2)
-            break
-        except OSError:
-            time.sleep(0.1)
-    else:
-        return
-    s.sendall(b'?WATCH={"enable":true,"json":true,"scaled":false}\n')
-    connected.set()
-    s.settimeout(0.5)
-    buf = b""
-    while not stop.is_set():
-        try:
-            chunk = s.recv(65536)
-        except socket.timeout:
-            continue
-        if not chunk:
-            break
-        now = time.time()
-        buf += chunk
-        *lines, buf = buf.split(b"\n")
-        for line in lines:
-            try:
-                reports.append((now, json.loads(line)))
-            except ValueError:
-                continue  # gpsd 3.22 writes some ATT objects with a stray comma
-
-
-reader = threading.Thread(target=read_gpsd, daemon=True)
-reader.start()
-connected.wait(timeout=10)
-time.sleep(0.5)
+deadline = time.time() + 10.0
+while time.time() < deadline:  # gpspipe gives up at once when gpsd does not listen yet
+    try:
+        socket.create_connection(("127.0.0.1", gpsd_port), timeout=0.2).close()
+        break
+    except OSError:
+        time.sleep(0.1)
+pipe_file = os.path.join(out_dir, "gpspipe.txt")
+gpspipe = subprocess.Popen(["gpspipe", "-w", "-uu", "-o", pipe_file, f"127.0.0.1:{gpsd_port}"])
+time.sleep(1.0)
 run_dir = os.path.join(out_dir, "run")
 run = subprocess.run([vwsim, "run", scenario_file, "--out", run_dir, "--quiet", "--real-time", str(REAL_TIME_FACTOR)],
                      capture_output=True, text=True)
 time.sleep(1.0)
-stop.set()
-reader.join(timeout=3)
-gpsd.terminate()
+gpsd.terminate()  # gpspipe sees the end of its stream, writes out what it holds and exits
 gpsd.wait(timeout=5)
+try:
+    gpspipe.wait(timeout=5)
+except subprocess.TimeoutExpired:
+    gpspipe.kill()
 if run.returncode != 0:
     sys.exit(f"vwsim failed ({run.returncode}): {run.stderr}")
+reports = []  # (wall-clock seconds of receipt, gpsd JSON object), from "DATE TIME SEC.USEC: {...}"
+for line in open(pipe_file, errors="replace"):
+    stamp, _, text = line.partition(": ")
+    try:
+        reports.append((float(stamp.split()[-1]), json.loads(text)))
+    except (ValueError, IndexError):
+        continue  # gpsd 3.22 writes some ATT objects with a stray comma
 
 summary = json.load(open(os.path.join(run_dir, "summary.json")))
 start_utc = summary["real_time"]["start_utc_s"]

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "world/world_file.h"
+
 namespace vw::sensors::radar {
 
 using nlohmann::json;
@@ -79,17 +81,7 @@ bool point_object_of(const std::string& cls, PointObject& p) {
 }  // namespace
 
 RadarWorld load_radar_world(const std::string& world_file, const WorldOptions& options) {
-  std::ifstream in(world_file);
-  if (!in) throw std::runtime_error(world_file + ": cannot open the world file");
-  json w;
-  try {
-    w = json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(world_file + ": not JSON: " + e.what());
-  }
-  if (!w.contains("vw_world") || w.at("vw_world").value("format", "") != "vw-world-geojson") {
-    throw std::runtime_error(world_file + ": not a vw-world-geojson file (written by enc2sumo)");
-  }
+  const json w = world::read_world_file(world_file);
   RadarWorld world;
   world.land_height_m = options.land_height_m;
   world.max_height_m = options.land_height_m;
