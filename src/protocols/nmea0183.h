@@ -1,6 +1,7 @@
 #pragma once
 // NMEA 0183 (IEC 61162-1) sentence encoders and the IEC 61162-450 UDP datagram wrapper.
-// Pure functions: plain structs in, sentence strings (with "*hh" checksum and CRLF) out.
+// Pure functions: plain structs in, sentence strings (with "*hh" checksum and CRLF) out, either
+// as std::string or written into a reusable SentenceBuffer (no heap; the hot path of sensors).
 //
 // Units are in the field names: _deg (degrees; headings and courses clockwise from north,
 // latitude north positive, longitude east positive), _kn (knots), _m (metres), _s (seconds),
@@ -53,14 +54,17 @@ bool is_reserved_char(char c);
 // Replaces each reserved character of free text by "^hh" (IEC 61162-1 §5.1.3), for text fields.
 std::string escape_text(std::string_view text);
 
-// '$' + talker + formatter + ',' + fields joined by ',' + '*hh' + CRLF. talker: 2 upper-case
-// letters or digits ("P" alone for proprietary); formatter: 3 upper-case letters (or more after
-// "P"). Throws NmeaError on a reserved character in a field (use escape_text first) or when the
-// sentence would exceed kMaxSentenceLength. start is '$' (parametric) or '!' (encapsulation).
-std::string build_sentence(std::string_view talker, std::string_view formatter,
-                           const std::vector<std::string>& fields, char start = '$');
-// The same for an already joined "TTFFF,f1,f2" body (no '$', no '*').
-std::string build_sentence_body(std::string_view body, char start = '$');
+// A finished sentence in fixed storage: encoders write here so a sensor sampling at 10 Hz on
+// 5,000 vessels allocates nothing. Reused for the next sentence; copy what you keep.
+class SentenceBuffer {
+ public:
+  std::string_view view() const { return {data_, size_}; }
+
+ private:
+  friend class SentenceWriter;
+  char data_[kMaxSentenceLength];
+  std::size_t size_ = 0;
+};
 
 // How numbers are written. The defaults suit most receivers; the other values exist to match
 // particular equipment (and to reproduce recorded logs byte for byte).
@@ -74,6 +78,58 @@ struct NmeaFormat {
   int separation_decimals = 1;  // GGA geoid separation
   int depth_decimals = 1;
 };
+
+// Writes one sentence field by field into a SentenceBuffer, the checksum kept as characters go
+// in; numbers by integer arithmetic, not printf (the bytes are those of the string helpers
+// below). Talker and formatter are checked as build_sentence checks them; finish() appends
+// "*hh" CR LF and throws NmeaError beyond kMaxSentenceLength.
+class SentenceWriter {
+ public:
+  SentenceWriter(SentenceBuffer& out, std::string_view talker, std::string_view formatter,
+                 char start = '$');
+  // Free text: a reserved character throws (escape it with escape_text first).
+  SentenceWriter& text(std::string_view field);
+  SentenceWriter& character(char c);             // one-letter field
+  SentenceWriter& status(bool valid) { return character(valid ? 'A' : 'V'); }
+  SentenceWriter& empty(int count = 1);          // null fields
+  SentenceWriter& fixed(double value, int decimals);                    // as format_fixed
+  SentenceWriter& fixed(const std::optional<double>& value, int decimals);  // empty if absent
+  // A value and its unit letter; both fields empty when the value is absent.
+  SentenceWriter& fixed_with_unit(const std::optional<double>& value, int decimals, char unit);
+  // Wrapped to [0, 360); a value that rounds to 360 is written 0. Empty if absent.
+  SentenceWriter& angle(const std::optional<double>& value_deg, int decimals);
+  SentenceWriter& integer(long long value, int min_digits = 1);  // "%0*lld"
+  SentenceWriter& time_hhmmss(double utc_s, int decimals);
+  SentenceWriter& date_ddmmyy(double utc_s);
+  // "ddmm.mmmm,N,dddmm.mmmm,E", or four empty fields when absent.
+  SentenceWriter& position(const std::optional<core::GeoPoint>& p, int minute_decimals);
+  std::string_view finish();
+
+ private:
+  void put(char c) {
+    if (size_ < sizeof out_.data_) out_.data_[size_] = c;
+    ++size_;
+    checksum_ ^= static_cast<std::uint8_t>(c);
+  }
+  void put(const char* s, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) put(s[i]);
+  }
+  void begin_field() { put(','); }
+
+  SentenceBuffer& out_;
+  std::string_view talker_, formatter_;  // for error messages
+  std::size_t size_ = 0;  // characters written so far (may exceed the buffer: then finish throws)
+  std::uint8_t checksum_ = 0;
+};
+
+// '$' + talker + formatter + ',' + fields joined by ',' + '*hh' + CRLF. talker: 2 upper-case
+// letters or digits ("P" alone for proprietary); formatter: 3 upper-case letters (or more after
+// "P"). Throws NmeaError on a reserved character in a field (use escape_text first) or when the
+// sentence would exceed kMaxSentenceLength. start is '$' (parametric) or '!' (encapsulation).
+std::string build_sentence(std::string_view talker, std::string_view formatter,
+                           const std::vector<std::string>& fields, char start = '$');
+// The same for an already joined "TTFFF,f1,f2" body (no '$', no '*').
+std::string build_sentence_body(std::string_view body, char start = '$');
 
 // Field formatting helpers (exposed for tests and for other sentence encoders).
 std::string format_fixed(double value, int decimals);             // "%.*f", "-0.0" -> "0.0"
@@ -120,6 +176,8 @@ struct GgaData {
 };
 std::string encode_gga(const GgaData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
+std::string_view encode_gga(const GgaData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
+                            const NmeaFormat& fmt = {});
 
 // RMC: recommended minimum GNSS data (NMEA 2.3 layout, with mode indicator).
 struct RmcData {
@@ -133,6 +191,8 @@ struct RmcData {
 };
 std::string encode_rmc(const RmcData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
+std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
+                            const NmeaFormat& fmt = {});
 
 // VTG: course and speed over ground. The km/h field is derived from sog_kn unless
 // write_kmh is false (then it is left empty, as some receivers do).
@@ -145,6 +205,8 @@ struct VtgData {
 };
 std::string encode_vtg(const VtgData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
+std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
+                            const NmeaFormat& fmt = {});
 
 // GLL: geographic position. Time is written with fmt.time_decimals.
 struct GllData {
@@ -155,6 +217,8 @@ struct GllData {
 };
 std::string encode_gll(const GllData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
+std::string_view encode_gll(const GllData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
+                            const NmeaFormat& fmt = {});
 
 // ZDA: time and date, with the local zone (local = UTC + zone; hours carry the sign; written
 // "-01", "00"). The zone minutes take the sign of the hours.
@@ -165,6 +229,8 @@ struct ZdaData {
 };
 std::string encode_zda(const ZdaData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
+std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
+                            const NmeaFormat& fmt = {});
 
 // HDT: true heading.
 struct HdtData {
@@ -172,6 +238,8 @@ struct HdtData {
 };
 std::string encode_hdt(const HdtData& d, std::string_view talker = talker::kGyro,
                        const NmeaFormat& fmt = {});
+std::string_view encode_hdt(const HdtData& d, SentenceBuffer& out, std::string_view talker = talker::kGyro,
+                            const NmeaFormat& fmt = {});
 
 // THS: true heading and status (A autonomous, E estimated, M manual, S simulator, V not valid).
 struct ThsData {
@@ -180,6 +248,8 @@ struct ThsData {
 };
 std::string encode_ths(const ThsData& d, std::string_view talker = talker::kGyro,
                        const NmeaFormat& fmt = {});
+std::string_view encode_ths(const ThsData& d, SentenceBuffer& out, std::string_view talker = talker::kGyro,
+                            const NmeaFormat& fmt = {});
 
 // ROT: rate of turn, degrees per minute, negative = bow turns to port.
 struct RotData {
@@ -188,6 +258,8 @@ struct RotData {
 };
 std::string encode_rot(const RotData& d, std::string_view talker = talker::kTurnRate,
                        const NmeaFormat& fmt = {});
+std::string_view encode_rot(const RotData& d, SentenceBuffer& out, std::string_view talker = talker::kTurnRate,
+                            const NmeaFormat& fmt = {});
 
 // RSA: rudder sensor angle, degrees, negative = bow turns to port (rudder to port).
 // The port field is for twin-rudder vessels only.
@@ -197,6 +269,8 @@ struct RsaData {
 };
 std::string encode_rsa(const RsaData& d, std::string_view talker = talker::kAutopilot,
                        const NmeaFormat& fmt = {});
+std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out, std::string_view talker = talker::kAutopilot,
+                            const NmeaFormat& fmt = {});
 
 // VBW: dual ground/water speed. Longitudinal positive ahead, transverse positive to starboard.
 // Stern transverse speeds (NMEA 3.0 fields) are written only if any of them is given.
@@ -214,6 +288,8 @@ struct VbwData {
 };
 std::string encode_vbw(const VbwData& d, std::string_view talker = talker::kSpeedLog,
                        const NmeaFormat& fmt = {});
+std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_view talker = talker::kSpeedLog,
+                            const NmeaFormat& fmt = {});
 
 // VHW: water speed and heading. The km/h field is derived from the knots.
 struct VhwData {
@@ -223,6 +299,8 @@ struct VhwData {
 };
 std::string encode_vhw(const VhwData& d, std::string_view talker = talker::kSpeedLog,
                        const NmeaFormat& fmt = {});
+std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_view talker = talker::kSpeedLog,
+                            const NmeaFormat& fmt = {});
 
 // DBT: depth below transducer, written in feet, metres and fathoms.
 struct DbtData {
@@ -230,6 +308,8 @@ struct DbtData {
 };
 std::string encode_dbt(const DbtData& d, std::string_view talker = talker::kSounder,
                        const NmeaFormat& fmt = {});
+std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out, std::string_view talker = talker::kSounder,
+                            const NmeaFormat& fmt = {});
 
 // DPT: depth below transducer and transducer offset (positive: distance transducer to water
 // line; negative: transducer to keel), optional maximum range scale (NMEA 3.0 field, written
@@ -241,6 +321,8 @@ struct DptData {
 };
 std::string encode_dpt(const DptData& d, std::string_view talker = talker::kSounder,
                        const NmeaFormat& fmt = {});
+std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_view talker = talker::kSounder,
+                            const NmeaFormat& fmt = {});
 
 // IEC 61162-450: a UDP datagram "UdPbC\0" + tag block "\s:SRC,n:NN*hh\" + sentence(s).
 // source: the sender's system function id (SFI), two letters and four digits, e.g. "GP0001";

@@ -22,19 +22,19 @@ void AngularGps::truth_values(const Truth& t, const SensorWorld&, double* v) {
 }
 
 void encode_heading(const std::vector<std::string>& sentences, const std::string& talker,
-                    double heading_deg, bool valid, std::vector<std::string>& out) {
+                    double heading_deg, bool valid, SampleSentences& out) {
   const double h = core::wrap_360(heading_deg);
   for (const auto& f : sentences) {
     if (f == "HDT" && valid) {
-      out.push_back(nmea::encode_hdt({h}, talker));  // HDT has no status: silent when failed
+      out.emit(nmea::encode_hdt({h}, out.buffer, talker));  // HDT has no status: silent when failed
     } else if (f == "THS") {
-      out.push_back(nmea::encode_ths({valid ? std::optional<double>(h) : std::nullopt, valid ? 'A' : 'V'}, talker));
+      out.emit(nmea::encode_ths({valid ? std::optional<double>(h) : std::nullopt, valid ? 'A' : 'V'}, out.buffer, talker));
     }
   }
 }
 
 void AngularGps::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
-                        std::vector<std::string>& out) {
+                        SampleSentences& out) {
   encode_heading(common().sentences, common().talker, m[0], valid, out);
 }
 

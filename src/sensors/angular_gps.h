@@ -28,13 +28,13 @@ class AngularGps final : public Sensor {
  protected:
   void truth_values(const Truth& truth, const SensorWorld& world, double* values) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
-              std::vector<std::string>& sentences) override;
+              SampleSentences& out) override;
 };
 
 std::unique_ptr<Sensor> build_angular_gps(core::ObjectReader& r, const SensorBuild& b);
 
 // HDT/THS for a measured heading, shared by the heading sensors.
 void encode_heading(const std::vector<std::string>& sentences, const std::string& talker,
-                    double heading_deg, bool valid, std::vector<std::string>& out);
+                    double heading_deg, bool valid, SampleSentences& out);
 
 }  // namespace vw::sensors

@@ -28,13 +28,13 @@ void DepthSounder::truth_values(const Truth& t, const SensorWorld& w, double* v)
 }
 
 void DepthSounder::encode(const Truth& t, const SensorWorld&, const double* m, bool valid,
-                          std::vector<std::string>& out) {
+                          SampleSentences& out) {
   std::optional<double> d;
   if (valid && std::isfinite(m[0])) d = std::max(0.0, m[0]);
   const double offset = t.type ? transducer_depth_m(*t.type) - t.type->draft_m : 0.0;
   for (const auto& f : common().sentences) {
-    if (f == "DBT") out.push_back(nmea::encode_dbt({d}, common().talker));
-    else if (f == "DPT") out.push_back(nmea::encode_dpt({d, offset, p_.max_range_m}, common().talker));
+    if (f == "DBT") out.emit(nmea::encode_dbt({d}, out.buffer, common().talker));
+    else if (f == "DPT") out.emit(nmea::encode_dpt({d, offset, p_.max_range_m}, out.buffer, common().talker));
   }
 }
 

@@ -31,13 +31,12 @@ void DistanceMeter::truth_values(const Truth& t, const SensorWorld& w, double* v
 }
 
 void DistanceMeter::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
-                           std::vector<std::string>& out) {
+                           SampleSentences& out) {
   const bool echo = valid && std::isfinite(m[0]);
-  out.push_back(nmea::build_sentence(
-      "P", "VWWDST",
-      {nmea::escape_text(common().name), p_.kind == DistanceKind::kLaser ? "L" : "U",
-       nmea::format_fixed(core::wrap_360(p_.bearing_deg), 1),
-       echo ? nmea::format_fixed(std::max(0.0, m[0]), 2) : "", echo ? "A" : "V"}));
+  nmea::SentenceWriter w(out.buffer, "P", "VWWDST");
+  w.text(name_field_).character(p_.kind == DistanceKind::kLaser ? 'L' : 'U').fixed(core::wrap_360(p_.bearing_deg), 1);
+  if (echo) w.fixed(std::max(0.0, m[0]), 2); else w.empty();
+  out.emit(w.status(echo).finish());
 }
 
 std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b, DistanceKind kind) {

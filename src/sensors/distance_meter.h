@@ -31,7 +31,9 @@ class DistanceMeter final : public Sensor {
  public:
   DistanceMeter(SensorCommon common, std::vector<ChannelErrorConfig> errors, core::RandomStream rng,
                 DistanceParameters p)
-      : Sensor(std::move(common), channel_names(), std::move(errors), rng), p_(p) {}
+      : Sensor(std::move(common), channel_names(), std::move(errors), rng), p_(p) {
+    name_field_ = protocols::nmea::escape_text(this->common().name);  // once, not per sentence
+  }
   std::string_view type() const override {
     return p_.kind == DistanceKind::kLaser ? "laser_distance" : "ultrasonic_distance";
   }
@@ -40,10 +42,11 @@ class DistanceMeter final : public Sensor {
  protected:
   void truth_values(const Truth& truth, const SensorWorld& world, double* values) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
-              std::vector<std::string>& sentences) override;
+              SampleSentences& out) override;
 
  private:
   DistanceParameters p_;
+  std::string name_field_;
 };
 
 std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b, DistanceKind kind);

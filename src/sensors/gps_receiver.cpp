@@ -50,7 +50,7 @@ void GpsReceiver::truth_values(const Truth& t, const SensorWorld&, double* v) {
 }
 
 void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, bool valid,
-                         std::vector<std::string>& out) {
+                         SampleSentences& out) {
   const GpsGradeModel& g = gps_grade(p_.grade);
   const auto mode = valid ? static_cast<nmea::ModeIndicator>(g.mode) : nmea::ModeIndicator::kNotValid;
   std::optional<core::GeoPoint> pos;
@@ -79,16 +79,16 @@ void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, 
       } else {
         d.satellites_used = 0;
       }
-      out.push_back(nmea::encode_gga(d, common().talker));
+      out.emit(nmea::encode_gga(d, out.buffer, common().talker));
     } else if (f == "RMC") {
-      out.push_back(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, std::nullopt, fix ? mode : nmea::ModeIndicator::kNotValid},
-                                     common().talker));
+      out.emit(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, std::nullopt, fix ? mode : nmea::ModeIndicator::kNotValid},
+                                     out.buffer, common().talker));
     } else if (f == "VTG") {
-      out.push_back(nmea::encode_vtg({cog_deg, std::nullopt, sog_kn, true, mode}, common().talker));
+      out.emit(nmea::encode_vtg({cog_deg, std::nullopt, sog_kn, true, mode}, out.buffer, common().talker));
     } else if (f == "GLL") {
-      out.push_back(nmea::encode_gll({t.utc_s, pos, fix, fix ? mode : nmea::ModeIndicator::kNotValid}, common().talker));
+      out.emit(nmea::encode_gll({t.utc_s, pos, fix, fix ? mode : nmea::ModeIndicator::kNotValid}, out.buffer, common().talker));
     } else if (f == "ZDA") {
-      out.push_back(nmea::encode_zda({t.utc_s, 0, 0}, common().talker));
+      out.emit(nmea::encode_zda({t.utc_s, 0, 0}, out.buffer, common().talker));
     }
   }
 }

@@ -56,10 +56,10 @@ void GyroCompass::dynamic_errors(const Truth& t, double dt, double* v) {
 }
 
 void GyroCompass::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
-                         std::vector<std::string>& out) {
+                         SampleSentences& out) {
   encode_heading(common().sentences, common().talker, m[0], valid, out);
   if (wants("ROT")) {
-    out.push_back(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid}, common().talker));
+    out.emit(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid}, out.buffer, common().talker));
   }
 }
 

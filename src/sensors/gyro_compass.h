@@ -38,7 +38,7 @@ class GyroCompass final : public Sensor {
   void dynamic_errors(const Truth& truth, double dt_s, double* values) override;
   double sigma_factor(const Truth& truth, const SensorWorld& world) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
-              std::vector<std::string>& sentences) override;
+              SampleSentences& out) override;
 
  private:
   void update_latitude(const Truth& truth, const SensorWorld& world);

@@ -71,39 +71,43 @@ NmeaOutputs::NmeaOutputs(const std::vector<OutputConfig>& outputs, const std::st
 
 NmeaOutputs::~NmeaOutputs() = default;
 
-void NmeaOutputs::emit(Sentence&& s) {
+void NmeaOutputs::emit(const Sentence& s) {
   ++sentences_;
-  if (!sinks_.empty()) pending_.push_back(std::move(s));
+  if (sinks_.empty()) return;
+  pending_.push_back({s.platform_id, s.source, s.utc_s, pending_text_.size(), s.text.size()});
+  pending_text_ += s.text;
 }
 
 void NmeaOutputs::flush() {
   // A 10 Hz gyro and a 1 Hz GPS emit their samples of a step one sensor after the other: the
   // stream goes out in time order (stable: equal times keep the sensors' order).
   std::stable_sort(pending_.begin(), pending_.end(),
-                   [](const Sentence& a, const Sentence& b) { return a.utc_s < b.utc_s; });
+                   [](const Pending& a, const Pending& b) { return a.utc_s < b.utc_s; });
   for (auto& sink : sinks_) {
     if (sink->tcp) sink->tcp->poll();
     sink->batch.clear();
-    for (const Sentence& s : pending_) {
+    for (const Pending& s : pending_) {
       if (!sink->accepts(s.platform_id)) continue;
+      const std::string_view text(pending_text_.data() + s.offset, s.size);
       ++sink->sentences;
       const auto bytes = [](std::string_view v) {
         return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(v.data()), v.size());
       };
       switch (sink->config.kind) {
-        case OutputConfig::Kind::kUdp: sink->udp->send(bytes(s.text)); break;
+        case OutputConfig::Kind::kUdp: sink->udp->send(bytes(text)); break;
         case OutputConfig::Kind::kIec450: {
           sink->line_count = sink->line_count % 999 + 1;
-          sink->udp->send(bytes(protocols::nmea::iec61162_450_datagram(s.source, sink->line_count, s.text)));
+          sink->udp->send(bytes(protocols::nmea::iec61162_450_datagram(s.source, sink->line_count, text)));
           break;
         }
-        case OutputConfig::Kind::kTcp: sink->batch += s.text; break;
-        case OutputConfig::Kind::kLog: sink->log->write(s.utc_s, s.text); break;
+        case OutputConfig::Kind::kTcp: sink->batch += text; break;
+        case OutputConfig::Kind::kLog: sink->log->write(s.utc_s, text); break;
       }
     }
     if (sink->tcp && !sink->batch.empty()) sink->tcp->broadcast(sink->batch);
   }
   pending_.clear();
+  pending_text_.clear();
 }
 
 void NmeaOutputs::finish() {

@@ -21,7 +21,7 @@ class NmeaOutputs final : public SentenceSink {
               const std::string& out_dir);
   ~NmeaOutputs() override;
 
-  void emit(Sentence&& s) override;
+  void emit(const Sentence& s) override;
   // Hands the step's sentences to the sinks.
   void flush();
   void finish();
@@ -32,8 +32,15 @@ class NmeaOutputs final : public SentenceSink {
 
  private:
   struct Sink;
+  // A step's sentences: texts back to back in one reused string (no allocation per sentence).
+  struct Pending {
+    std::string_view platform_id, source;
+    double utc_s = 0.0;
+    std::size_t offset = 0, size = 0;
+  };
   std::vector<std::unique_ptr<Sink>> sinks_;
-  std::vector<Sentence> pending_;
+  std::vector<Pending> pending_;
+  std::string pending_text_;
   std::uint64_t sentences_ = 0;
 };
 

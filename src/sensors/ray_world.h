@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <unordered_map>  // SegmentGrid
 #include <vector>
 
 #include "core/geodesy.h"
@@ -58,13 +58,25 @@ class RayWorld {
  private:
   struct Hull {
     std::string_view id;
+    core::NetPoint centre;
+    double radius_m = 0.0;  // half diagonal: every side lies within it
     Segment sides[4];
   };
-  std::int64_t key(std::int64_t i, std::int64_t j) const { return (i << 32) ^ (j & 0xffffffff); }
+  // Hulls in a dense grid over this step's fleet, cells as index ranges into one array
+  // (no hashing per cell; rebuilt every step by counting).
+  struct HullGrid {
+    double x0_m = 0.0, y0_m = 0.0, cell_m = 100.0;
+    std::int64_t nx = 0, ny = 0;
+    std::vector<std::uint32_t> start;  // nx·ny + 1 offsets into items
+    std::vector<std::uint32_t> items;
+  };
   const LineWorld* lines_;
   double cell_m_;
   std::vector<Hull> hulls_;
-  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells_;
+  HullGrid grid_;
+  std::vector<std::uint32_t> scratch_fill_;  // update(): next free slot per cell
+  mutable std::vector<std::uint32_t> seen_;  // per hull: the cast that last tested it
+  mutable std::uint32_t cast_count_ = 0;
   mutable std::vector<const Segment*> scratch_;
 };
 

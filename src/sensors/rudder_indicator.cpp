@@ -15,10 +15,10 @@ void RudderIndicator::truth_values(const Truth& t, const SensorWorld&, double* v
 }
 
 void RudderIndicator::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
-                             std::vector<std::string>& out) {
+                             SampleSentences& out) {
   // RSA carries its validity per rudder as A/V in the encoder; an invalid reading is an empty field.
-  out.push_back(protocols::nmea::encode_rsa({valid ? std::optional<double>(m[0]) : std::nullopt, std::nullopt},
-                                            common().talker));
+  out.emit(protocols::nmea::encode_rsa({valid ? std::optional<double>(m[0]) : std::nullopt, std::nullopt},
+                                            out.buffer, common().talker));
 }
 
 std::unique_ptr<Sensor> build_rudder_indicator(core::ObjectReader& r, const SensorBuild& b) {

@@ -18,7 +18,7 @@ class RudderIndicator final : public Sensor {
  protected:
   void truth_values(const Truth& truth, const SensorWorld& world, double* values) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
-              std::vector<std::string>& sentences) override;
+              SampleSentences& out) override;
 };
 
 std::unique_ptr<Sensor> build_rudder_indicator(core::ObjectReader& r, const SensorBuild& b);

@@ -75,12 +75,9 @@ void Sensor::on_step(const Platform& platform, const SensorWorld& world, Sentenc
       last_good_ = measured_;
       have_good_ = true;
     }
-    scratch_.clear();
-    encode(truth, world, measured_.data(), !fs.invalid, scratch_);
-    for (auto& text : scratch_) {
-      ++sentences_;
-      out.emit(Sentence{platform.id, common_.source, view.utc_s - (view.t_s - t_out), std::move(text)});
-    }
+    SampleSentences sentences(out, Sentence{platform.id, common_.source, view.utc_s - (view.t_s - t_out), {}});
+    encode(truth, world, measured_.data(), !fs.invalid, sentences);
+    sentences_ += sentences.count();
   }
 }
 

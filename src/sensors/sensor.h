@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/random_stream.h"
+#include "protocols/nmea0183.h"
 #include "sensors/error_model.h"
 #include "sensors/failure_schedule.h"
 #include "vessel/traffic_view.h"
@@ -42,18 +43,38 @@ struct Truth {
   vessel::VesselState state;  // extrapolated to t_s
 };
 
-// One sentence leaving a sensor.
+// One sentence leaving a sensor. The views are valid during SentenceSink::emit only: a sink
+// copies what it keeps (the text lives in the sensor's reusable buffer).
 struct Sentence {
   std::string_view platform_id;
   std::string_view source;  // IEC 61162-450 system function id, e.g. "GP0001"
   double utc_s = 0.0;       // when it leaves the sensor
-  std::string text;         // with checksum and CR LF
+  std::string_view text;    // with checksum and CR LF
 };
 
 class SentenceSink {
  public:
   virtual ~SentenceSink() = default;
-  virtual void emit(Sentence&& sentence) = 0;
+  virtual void emit(const Sentence& sentence) = 0;
+};
+
+// Where a sensor's encode() writes the sentences of one sample: the encoders fill `buffer`,
+// emit() hands each finished sentence straight to the sink (no copy, no allocation).
+class SampleSentences {
+ public:
+  SampleSentences(SentenceSink& sink, const Sentence& meta) : sink_(sink), meta_(meta) {}
+  protocols::nmea::SentenceBuffer buffer;
+  void emit(std::string_view text) {
+    meta_.text = text;
+    sink_.emit(meta_);
+    ++count_;
+  }
+  std::uint64_t count() const { return count_; }
+
+ private:
+  SentenceSink& sink_;
+  Sentence meta_;
+  std::uint64_t count_ = 0;
 };
 
 // What every sensor entry of the scenario shares.
@@ -98,7 +119,7 @@ class Sensor {
   virtual double sigma_factor(const Truth&, const SensorWorld&) { return 1.0; }
   // Writes the sentences of one sample. valid = false under total failure.
   virtual void encode(const Truth& truth, const SensorWorld& world, const double* measured,
-                      bool valid, std::vector<std::string>& sentences) = 0;
+                      bool valid, SampleSentences& out) = 0;
   bool wants(std::string_view formatter) const;
 
  private:
@@ -107,7 +128,6 @@ class Sensor {
   std::vector<ChannelError> errors_;
   core::RandomStream rng_;
   std::vector<double> truth_, measured_, last_good_;
-  std::vector<std::string> scratch_;
   bool have_good_ = false;
   bool started_ = false;
   std::int64_t next_sample_ = 0;

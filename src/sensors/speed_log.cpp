@@ -33,7 +33,7 @@ void SpeedLog::truth_values(const Truth& t, const SensorWorld& w, double* v) {
 }
 
 void SpeedLog::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
-                      std::vector<std::string>& out) {
+                      SampleSentences& out) {
   const bool ground = kind_ == LogKind::kDoppler && valid;
   auto opt = [&](bool ok, double x) { return ok ? std::optional<double>(x) : std::nullopt; };
   for (const auto& f : common().sentences) {
@@ -45,9 +45,9 @@ void SpeedLog::encode(const Truth&, const SensorWorld&, const double* m, bool va
       d.ground_longitudinal_kn = opt(ground, m[2]);
       d.ground_transverse_kn = opt(ground, m[3]);
       d.ground_valid = ground;
-      out.push_back(nmea::encode_vbw(d, common().talker));
+      out.emit(nmea::encode_vbw(d, out.buffer, common().talker));
     } else if (f == "VHW") {
-      out.push_back(nmea::encode_vhw({std::nullopt, std::nullopt, opt(valid, m[0])}, common().talker));
+      out.emit(nmea::encode_vhw({std::nullopt, std::nullopt, opt(valid, m[0])}, out.buffer, common().talker));
     }
   }
 }

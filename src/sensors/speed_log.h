@@ -27,7 +27,7 @@ class SpeedLog final : public Sensor {
  protected:
   void truth_values(const Truth& truth, const SensorWorld& world, double* values) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
-              std::vector<std::string>& sentences) override;
+              SampleSentences& out) override;
 
  private:
   LogKind kind_;

@@ -56,8 +56,10 @@ Fleet make_fleet(int n) {
 }
 
 double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::core::NetGeoreference& geo,
-           std::uint64_t* sentences) {
-  nlohmann::json section = {{"outputs", nlohmann::json::array()},
+           std::uint64_t* sentences, const std::string& log_file = "") {
+  nlohmann::json outputs = nlohmann::json::array();
+  if (!log_file.empty()) outputs.push_back({{"type", "log"}, {"file", log_file}, {"timestamps", true}});
+  nlohmann::json section = {{"outputs", outputs},
                             {"depth", {{"constant_m", 6.0}}},
                             {"world_segments", {{0.0, 2000.0, 5000.0, 2000.0}, {2500.0, 0.0, 2500.0, 6000.0}}},
                             {"vessel_types", {{"bench_ship", equipment}}}};
@@ -82,6 +84,7 @@ double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::
     // The first step builds every vessel's equipment: not part of the steady cost.
     if (t > 1) busy += cpu_s() - t0;
   }
+  observer->finish();
   *sentences = observer->metrics()["sentences"].get<std::uint64_t>();
   return 100.0 * busy / (seconds - 1);
 }
@@ -105,6 +108,21 @@ int main(int argc, char** argv) {
   };
   nlohmann::json all = nlohmann::json::array();
   for (const auto& [label, e] : sets) all.push_back(e[0]);
+  if (argc > 3) {
+    // Every sentence of the nine sensors to a log (byte-identity checks across encoder changes).
+    // Failures on every sensor exercise the invalid and empty-field paths too.
+    for (auto& e : all) {
+      e["failures"] = {{{"mode", "total_failure"}, {"start_s", 5}, {"end_s", 8}},
+                       {{"mode", "degraded"}, {"start_s", 8}, {"end_s", 11}, {"factor", 3}},
+                       {{"mode", "step_offset"}, {"start_s", 11}, {"end_s", 14}, {"offset", 0.7}},
+                       {{"mode", "frozen"}, {"start_s", 14}, {"end_s", 16}},
+                       {{"mode", "dropout"}, {"start_s", 16}, {"end_s", 17}}};
+    }
+    std::uint64_t n = 0;
+    run(all, vessels, seconds, geo, &n, argv[3]);
+    std::printf("%llu sentences logged to %s\n", static_cast<unsigned long long>(n), argv[3]);
+    return 0;
+  }
   std::printf("navigation sensors + NMEA encoding, %d vessels, %d simulated s (no sink)\n", vessels, seconds - 1);
   std::uint64_t n = 0;
   for (const auto& [label, e] : sets) {

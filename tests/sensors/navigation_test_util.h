@@ -15,9 +15,19 @@
 
 namespace vw::sensors::test {
 
+// A sentence as the sink kept it (Sentence itself only views the sensor's buffer).
+struct CapturedSentence {
+  std::string platform_id;
+  std::string source;
+  double utc_s = 0.0;
+  std::string text;
+};
+
 struct CapturingSink : SentenceSink {
-  std::vector<Sentence> sentences;
-  void emit(Sentence&& s) override { sentences.push_back(std::move(s)); }
+  std::vector<CapturedSentence> sentences;
+  void emit(const Sentence& s) override {
+    sentences.push_back({std::string(s.platform_id), std::string(s.source), s.utc_s, std::string(s.text)});
+  }
   std::vector<std::string> texts(const std::string& formatter) const {
     std::vector<std::string> out;
     for (const auto& s : sentences) {
