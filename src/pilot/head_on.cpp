@@ -16,32 +16,24 @@ std::pair<double, double> ahead_and_starboard_m(const SeenHull& a, const SeenHul
   return {dx * s + dy * c, dx * c - dy * s};
 }
 
-bool within_bow_sector(const SeenHull& a, const SeenHull& b, double sector_rad) {
-  const double bearing = core::heading_of_rad(b.x_m - a.x_m, b.y_m - a.y_m);
-  return std::abs(core::wrap_pi(bearing - a.heading_rad)) <= sector_rad;
-}
-
 }  // namespace
 
-ClosestApproach closest_approach(const SeenHull& a, const SeenHull& b) {
-  const double rx = b.x_m - a.x_m, ry = b.y_m - a.y_m;
-  const double vx = b.east_mps - a.east_mps, vy = b.north_mps - a.north_mps;
-  const double v2 = vx * vx + vy * vy;
-  const double t = v2 > 1e-9 ? -(rx * vx + ry * vy) / v2 : 0.0;
-  return {t, std::hypot(rx + vx * t, ry + vy * t)};
-}
-
-bool is_head_on(const SeenHull& a, const SeenHull& b, const HeadOnSettings& s) {
-  const double course_difference = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad));
-  if (course_difference < M_PI - core::deg_to_rad(s.reciprocal_within_deg)) return false;
+bool is_head_on(const RoutePath& a_path, double a_along_m, const SeenHull& a, const SeenHull& b,
+                const HeadOnSettings& s) {
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return false;
-  const double sector = core::deg_to_rad(s.bow_sector_deg);
-  if (!within_bow_sector(a, b, sector) || !within_bow_sector(b, a, sector)) return false;
-  const ClosestApproach cpa = closest_approach(a, b);
-  if (cpa.time_s <= 0.0 || cpa.time_s > s.warning_time_s) return false;
+  const double course_difference = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad));
+  if (course_difference < M_PI - 2.0 * core::deg_to_rad(s.reciprocal_within_deg)) return false;  // quick
+  const PathProjection p =
+      a_path.project(b.x_m, b.y_m, a_path.segment_index_at(a_along_m), a_along_m, s.range_m);
+  const double ahead_m = p.along_m - a_along_m;
+  if (ahead_m <= 0.0) return false;
+  const double against = std::abs(core::wrap_pi(b.heading_rad - a_path.heading_at_rad(p.along_m) - M_PI));
+  if (against > core::deg_to_rad(s.reciprocal_within_deg)) return false;
   const double centres_m =
       0.5 * (a.beam_m + b.beam_m) + passing_clearance_m(a.beam_m, b.beam_m, s.margins);
-  return cpa.distance_m < centres_m;
+  if (std::abs(p.cross_track_m) >= centres_m) return false;
+  const double closing_mps = std::hypot(a.east_mps, a.north_mps) + std::hypot(b.east_mps, b.north_mps);
+  return ahead_m < s.warning_time_s * closing_mps;
 }
 
 double starboard_offset_m(double own_beam_m, double other_beam_m, double lane_width_m,

@@ -6,9 +6,8 @@
 namespace vw::pilot {
 
 struct HeadOnSettings {
-  double reciprocal_within_deg = 30.0;  // courses differ by at least 180° minus this
-  double bow_sector_deg = 40.0;         // each sees the other within this of its bow
-  double warning_time_s = 360.0;        // act this long before the closest approach
+  double reciprocal_within_deg = 30.0;  // b heads against a's path within this
+  double warning_time_s = 360.0;        // act this long before they meet
   double range_m = 2000.0;              // and never for a vessel farther away than this
   OvertakingSettings margins;           // bank margin and passing clearance
 };
@@ -21,16 +20,12 @@ struct SeenHull {
   double length_m = 0.0, beam_m = 0.0;
 };
 
-// Closest point of approach on straight courses: time from now (negative: past) and distance.
-struct ClosestApproach {
-  double time_s = 0.0;
-  double distance_m = 0.0;
-};
-ClosestApproach closest_approach(const SeenHull& a, const SeenHull& b);
-
-// True when a and b meet on reciprocal courses and would pass with less than the passing
-// clearance between their hulls within the warning time.
-bool is_head_on(const SeenHull& a, const SeenHull& b, const HeadOnSettings& s = {});
+// True when b comes down a's route towards a: b lies ahead on a's path within the range, closer
+// to it than the separation both hulls need abeam, heading against the path's direction, and
+// the two meet within the warning time. Along the path, not on straight courses: in a bend the
+// vessels of a two-lane river would otherwise seem to meet head-on with every passing.
+bool is_head_on(const RoutePath& a_path, double a_along_m, const SeenHull& a, const SeenHull& b,
+                const HeadOnSettings& s = {});
 
 // How far to starboard a vessel keeps in a head-on encounter: as far as its lane allows
 // (bank margin kept) but no farther than the separation both hulls need abeam.

@@ -47,6 +47,8 @@ class RoutePath {
   // The route edge at a distance along the path.
   const RouteEdge& edge_at(double along_m) const;
   std::size_t edge_index_at(double along_m) const;
+  // The segment (index of its first point) at a distance along the path: a hint for project().
+  std::size_t segment_index_at(double along_m) const { return segment_at(along_m); }
   // The narrowest lane between two distances along the path (0 if any lane's width is unknown).
   double min_width_m(double from_along_m, double to_along_m) const;
   const std::vector<RouteEdge>& edges() const { return edges_; }

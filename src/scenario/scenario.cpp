@@ -9,6 +9,7 @@
 #include "core/config_error.h"
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
+#include "scenario/waterway_structures.h"
 
 namespace vw::scenario {
 namespace {
@@ -153,12 +154,14 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   for (const auto& [key, target] : {std::pair{"sensors", &s.sections.sensors},
                                     std::pair{"ais", &s.sections.ais},
                                     std::pair{"radar", &s.sections.radar},
-                                    std::pair{"shore_stations", &s.sections.shore_stations}}) {
+                                    std::pair{"shore_stations", &s.sections.shore_stations},
+                                    std::pair{"structures", &s.sections.structures}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
   if (const nlohmann::json* events = root.optional("events")) {
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }
+  if (!s.sections.structures.is_null()) parse_structures(s.sections.structures, file);  // errors now
   root.reject_unknown_keys();
   return s;
 }

@@ -25,6 +25,7 @@ struct SubsystemSections {
   nlohmann::json ais;
   nlohmann::json radar;
   nlohmann::json shore_stations;
+  nlohmann::json structures;  // locks and bridges (waterway_structures.h)
 };
 
 // External control over TraCI (docs/traci.md): SUMO runs as its own process serving `port`.

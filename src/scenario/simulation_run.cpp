@@ -23,6 +23,7 @@
 #include "scenario/real_time_pacer.h"
 #include "scenario/step_observers.h"
 #include "scenario/step_worker.h"
+#include "scenario/traffic_behaviours.h"
 #include "scenario/traffic_encounters.h"
 #include "vessel/nomoto_model.h"
 #include "vessel/vessel_library.h"
@@ -122,6 +123,8 @@ void write_summary(const std::string& path, const RunSummary& s) {
   j["collisions"] = s.collisions;
   if (s.min_hull_clearance_m < 1e299) j["min_hull_clearance_m"] = s.min_hull_clearance_m;
   j["encounters"] = s.encounters;
+  j["behaviours"] = s.behaviours.is_null() ? nlohmann::json::object() : s.behaviours;
+  j["structures"] = s.structures.is_null() ? nlohmann::json::array() : s.structures;
   j["warnings"] = s.warnings;
   j["warning_messages"] = s.warning_messages;
   j["travel_time_s"] = trip_statistics(s.trips, &Trip::travel_s);
@@ -297,7 +300,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       if (lane.edge_id.empty()) {
         v->path.append_connector(lane.shape);
       } else {
-        v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape);
+        v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape, lane.width_m);
       }
     }
     const coupling::Placement p = backend.placement(id);
@@ -323,6 +326,14 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   };
 
   EncounterCounter encounters;
+  // Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md).
+  TrafficBehaviours behaviours = [&] {
+    if (scenario.sections.structures.is_null()) return TrafficBehaviours();
+    auto structures = parse_structures(scenario.sections.structures, summary.scenario);
+    check_structures_on_net(structures, summary.scenario,
+                            [&](const std::string& edge) { return backend.edge_length_m(edge); });
+    return TrafficBehaviours(std::move(structures));
+  }();
 
   // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock.
   std::optional<RealTimePacer> pacer;
@@ -493,16 +504,14 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         for (Vessel* v : order) {
           const std::size_t e = v->last.edge_index;
           seen.push_back({&v->id, v->type.get(), &v->state, &v->route_edges, &v->edge_lengths_m, e,
-                          v->last.along_m - v->path.edges()[e].start_m});
+                          v->last.along_m - v->path.edges()[e].start_m, &v->path, v->last.along_m,
+                          v->last.cross_track_m, v->helm.external()});
         }
         encounters.update(seen, t);
-        const auto leaders = find_leaders(seen);
+        const auto traffic = behaviours.decide(seen, t, dt);
         for (std::size_t i = 0; i < order.size(); ++i) {
-          if (!leaders[i] || order[i]->helm.external()) continue;
-          const Vessel& ahead = *order[leaders[i]->index];
-          order[i]->pilot.limit_speed(pilot::following_speed_mps(
-              leaders[i]->clearance_m, ahead.state.speed_mps, order[i]->type->length_m,
-              order[i]->state.speed_mps));
+          order[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
+          order[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
         }
       }
       summary.timing.vessels_s += seconds_since(t0);
@@ -586,6 +595,8 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     summary.real_time = {pacer->factor(), pacer->start_utc_s(), pacer->max_lag_s(), pacer->mean_lag_s(),
                          static_cast<long>(pacer->late_steps()), pacer->max_work_s()};
   }
+  summary.behaviours = behaviours.counters_json();
+  summary.structures = behaviours.structures_json();
   summary.near_misses = encounters.near_misses();
   summary.collisions = encounters.collisions();
   summary.min_hull_clearance_m = encounters.min_clearance_m();

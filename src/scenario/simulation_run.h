@@ -78,6 +78,8 @@ struct RunSummary {
   long collisions = 0;   // encounters with hulls touching
   double min_hull_clearance_m = 1e300;
   nlohmann::json encounters = nlohmann::json::array();  // the first near misses and collisions
+  nlohmann::json behaviours;  // overtakings and head-on encounters (traffic_behaviours.h)
+  nlohmann::json structures;  // per lock and bridge: vessels passed, waits
   std::vector<std::string> warning_messages;  // the first ones, for the user
   long truth_rows = 0;
   std::uint64_t seed = 0;

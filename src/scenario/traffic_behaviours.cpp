@@ -58,7 +58,12 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
     if (head_on_.count(pair)) return;
-    if (!pilot::is_head_on(seen_hull(vessels[i]), seen_hull(vessels[j]), s)) return;
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    if (!pilot::is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
+        !pilot::is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
+      return;
+    }
     head_on_.insert(pair);
     ++counters_.head_on_encounters;
   });

@@ -109,7 +109,11 @@ void check_structures_on_net(const std::vector<StructureSpec>& structures, const
 }
 
 WaterwayStructures::WaterwayStructures(std::vector<StructureSpec> specs) {
-  for (auto& s : specs) structures_.push_back(Runtime{std::move(s)});
+  for (auto& s : specs) {
+    Runtime r;
+    r.spec = std::move(s);
+    structures_.push_back(std::move(r));
+  }
 }
 
 void WaterwayStructures::hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const {

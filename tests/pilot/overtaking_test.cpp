@@ -87,20 +87,32 @@ TEST(Overtaking, DecidesOnlyWhenFasterCloseAndWideEnoughAllTheWay) {
   EXPECT_FALSE(pilot::decide_overtaking(c, straight_lane(0.0), 1000.0));
 }
 
-TEST(HeadOn, ReciprocalCoursesOnOneLineAreHeadOnParallelLanesAreNot) {
+TEST(HeadOn, ComingDownTheOwnLaneIsHeadOnTheOtherLaneOfTheRiverIsNot) {
+  pilot::RoutePath a_path;
+  // Straight 1 km, then a bend to starboard of radius 700 m: the other lane 55 m to port.
+  std::vector<std::pair<double, double>> shape{{0, 0}, {0, 1000}};
+  for (int i = 1; i <= 18; ++i) {
+    const double r = core::deg_to_rad(5.0 * i);
+    shape.emplace_back(700.0 - 700.0 * std::cos(r), 1000.0 + 700.0 * std::sin(r));
+  }
+  a_path.append_lane("up", 0, 5.0, shape, 55.0);
   pilot::SeenHull a{0, 0, 0.0, 0, 4.5, 110, 11.4};                   // north
-  pilot::SeenHull b{0, 1500, M_PI, 0, -4.5, 110, 11.4};              // south, dead ahead
-  EXPECT_TRUE(pilot::is_head_on(a, b));
-  EXPECT_TRUE(pilot::is_head_on(b, a));
+  pilot::SeenHull b{0, 900, M_PI, 0, -4.5, 110, 11.4};               // south, dead ahead
+  EXPECT_TRUE(pilot::is_head_on(a_path, 0.0, a, b));
   pilot::SeenHull lane_apart = b;
   lane_apart.x_m = -55.0;  // the other direction's lane of the demo river
-  EXPECT_FALSE(pilot::is_head_on(a, lane_apart));
-  pilot::SeenHull same_way{0, 1500, 0.0, 0, 3.0, 110, 11.4};
-  EXPECT_FALSE(pilot::is_head_on(a, same_way));
-  pilot::SeenHull behind{0, -1500, M_PI, 0, -4.5, 110, 11.4};  // opening, not closing
-  EXPECT_FALSE(pilot::is_head_on(a, behind));
-  pilot::SeenHull far_away{0, 5000, M_PI, 0, -4.5, 110, 11.4};
-  EXPECT_FALSE(pilot::is_head_on(a, far_away));
+  EXPECT_FALSE(pilot::is_head_on(a_path, 0.0, a, lane_apart));
+  // In the bend, on the other lane (to port of the path, 55 m off), heading against it: not
+  // head-on, although on straight courses they would seem to close in on each other.
+  const double r = core::deg_to_rad(30.0);
+  pilot::SeenHull in_bend{700.0 - 755.0 * std::cos(r), 1000.0 + 755.0 * std::sin(r),
+                          core::wrap_two_pi(r + M_PI), -4.5 * std::sin(r), -4.5 * std::cos(r), 110, 11.4};
+  EXPECT_FALSE(pilot::is_head_on(a_path, 0.0, a, in_bend));
+  pilot::SeenHull same_way{0, 900, 0.0, 0, 3.0, 110, 11.4};
+  EXPECT_FALSE(pilot::is_head_on(a_path, 0.0, a, same_way));
+  pilot::SeenHull far_away{0, 1000, M_PI, 0, -0.1, 110, 11.4};  // met only in more than the warning time
+  a.north_mps = 0.1;
+  EXPECT_FALSE(pilot::is_head_on(a_path, 0.0, a, far_away));
 }
 
 TEST(HeadOn, StarboardOffsetWithinTheLaneAndPassedOnceAstern) {
