@@ -21,6 +21,9 @@
 #include "pilot/vessel_spacing.h"
 #include "pilot/route_pilot.h"
 #include "scenario/real_time_pacer.h"
+#include "scenario/real_time_priority.h"
+#include "scenario/scheduled_helm.h"
+#include "scenario/scheduled_weather.h"
 #include "scenario/step_observers.h"
 #include "scenario/step_worker.h"
 #include "scenario/traffic_behaviours.h"
@@ -137,8 +140,11 @@ void write_summary(const std::string& path, const RunSummary& s) {
   if (s.real_time.factor > 0.0) {
     j["real_time"] = {{"factor", s.real_time.factor}, {"start_utc_s", s.real_time.start_utc_s},
                       {"max_lag_s", s.real_time.max_lag_s}, {"mean_lag_s", s.real_time.mean_lag_s},
-                      {"late_steps", s.real_time.late_steps}, {"max_step_work_s", s.real_time.max_step_work_s}};
+                      {"late_steps", s.real_time.late_steps}, {"max_step_work_s", s.real_time.max_step_work_s},
+                      {"host", s.real_time.host}};
   }
+  j["events"] = {{"applied", s.events.applied}, {"waiting", s.events.waiting},
+                 {"not_reached", s.events.not_reached}};
   j["observers"] = s.observer_metrics.is_null() ? nlohmann::json::object() : s.observer_metrics;
   const double n = static_cast<double>(std::max<long>(1, s.timing.vessel_steps));
   j["timing"] = {{"vessel_steps", s.timing.vessel_steps},
@@ -255,8 +261,8 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   }
 
   // Gusts draw from their own stream of the run's seed.
-  world::Environment environment =
-      world::build_environment(scenario.current, scenario.wind, summary.seed);
+  world::Environment environment = environment_with_weather(
+      world::build_environment(scenario.current, scenario.wind, summary.seed), scenario.events, summary.seed);
 
   const auto geo = georeference_of(scenario);
   fs::create_directories(options.out_dir);
@@ -267,6 +273,20 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   auto observers = build_step_observers(scenario, observer_context);
 
   std::map<std::string, std::unique_ptr<Vessel>> vessels;  // ordered: deterministic outputs
+  // The events' take-overs and hand-backs due at t, before the pilots steer (main thread).
+  ScheduledHelm scheduled_helm(scenario.events);
+  auto apply_helm_events = [&](double t) {
+    const auto result = scheduled_helm.update(t, [&](const std::string& id) {
+      const auto it = vessels.find(id);
+      if (it == vessels.end()) return ScheduledHelm::VesselAccess{};
+      return ScheduledHelm::VesselAccess{it->second->type.get(), &it->second->state};
+    });
+    for (const auto& id : result.handed_back) {
+      Vessel& v = *vessels.at(id);
+      v.pilot.locate(v.path, v.state);
+    }
+    for (const auto& m : result.messages) warnings.add(m, summary);
+  };
   std::map<std::string, std::shared_ptr<const vessel::VesselType>> type_of_vtype;
   const double dt = backend.step_length_s();
   double next_truth_t = 0.0;
@@ -338,6 +358,9 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock.
   std::optional<RealTimePacer> pacer;
   if (options.real_time_factor > 0.0) pacer.emplace(options.real_time_factor);
+  // SCHED_FIFO and locked memory for the paced thread (and the threads it starts later).
+  std::optional<RealTimeHost> real_time_host;
+  if (pacer) real_time_host = prepare_real_time_host();
 
   // The truth of every vessel at the start of a step, copied so that the step's outputs can be
   // written on the worker while the main thread already hands the next positions to SUMO.
@@ -406,6 +429,11 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     if (v.helm.external()) {
       v.last.orders = v.helm.orders(v.pilot, v.state);
       v.last.arrived = false;  // an external helm decides where the vessel goes
+    }
+    // A scheduled take-over (read-only here: the helms change only before the step's models).
+    if (const pilot::ExternalHelm* scheduled = scheduled_helm.helm(v.id)) {
+      v.last.orders = scheduled->orders(v.pilot, v.state);  // wins over TraCI orders
+      v.last.arrived = false;
     }
     if (v.last.arrived) return false;
     if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt;
@@ -483,6 +511,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         break;
       }
 
+      if (!scenario.events.empty()) apply_helm_events(t);
       if (scenario.traci.enabled) {
         t0 = Clock::now();
         for (auto& [id, v] : vessels) {
@@ -593,10 +622,20 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   if (summary.steps > 0) report_progress(summary.sim_time_s, true);
   if (pacer) {
     summary.real_time = {pacer->factor(), pacer->start_utc_s(), pacer->max_lag_s(), pacer->mean_lag_s(),
-                         static_cast<long>(pacer->late_steps()), pacer->max_work_s()};
+                         static_cast<long>(pacer->late_steps()), pacer->max_work_s(), real_time_host->note};
+    release_real_time_host(*real_time_host);
   }
   summary.behaviours = behaviours.counters_json();
   summary.structures = behaviours.structures_json();
+  for (const auto& e : scenario.events) {
+    const bool reached = e.t_s <= summary.sim_time_s + 1e-9;
+    if (!reached) ++summary.events.not_reached;
+    // Failures and weather are in force once reached; take-overs count when they applied.
+    if (reached && !std::holds_alternative<HelmEvent>(e.what)) ++summary.events.applied;
+  }
+  summary.events.applied += scheduled_helm.applied();
+  summary.events.waiting = scheduled_helm.waiting(summary.sim_time_s);
+  for (const auto& m : scheduled_helm.never_applied(summary.sim_time_s)) warnings.add(m, summary);
   summary.near_misses = encounters.near_misses();
   summary.collisions = encounters.collisions();
   summary.min_hull_clearance_m = encounters.min_clearance_m();

@@ -41,6 +41,14 @@ struct RealTimeFigures {
   double mean_lag_s = 0.0;
   long late_steps = 0;
   double max_step_work_s = 0.0;  // longest simulation work between two releases
+  std::string host;  // what the host granted: SCHED_FIFO, locked memory (RealTimeHost::note)
+};
+
+// The scenario's scheduled events (docs/scenario.md §"Scheduled events").
+struct EventCounters {
+  long applied = 0;
+  long waiting = 0;      // due take-overs / hand-backs whose vessel was not under way
+  long not_reached = 0;  // t_s after the end of the run
 };
 
 struct StepTiming {
@@ -88,6 +96,7 @@ struct RunSummary {
   nlohmann::json observer_metrics;  // name → counters of each sensor / radar observer
   std::vector<Trip> trips;          // in order of arrival
   RealTimeFigures real_time;
+  EventCounters events;
 };
 
 // Runs with SUMO in-process (libsumo). Writes OUT/truth.csv and OUT/summary.json.
