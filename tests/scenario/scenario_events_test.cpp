@@ -67,43 +67,35 @@ TEST(ScenarioEvents, ReadsEveryKindInTimeOrder) {
 }
 
 TEST(ScenarioEvents, ErrorsNameTheJsonPathAndTheFix) {
-  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gpz", "mode": "dropout"}}])")
-                .find("s.json: /events/0/sensor_failure/sensor: unknown sensor 'gpz' on vessel 'own' "
-                      "(known: gps, gyro_compass, laser_bow)"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"shore_station": "quai", "sensor": "quay1", "mode": "frozen"}}])")
-                .find("/events/0/sensor_failure/shore_station: unknown shore station 'quai'"),
-            std::string::npos);
-  // A vessel without equipment of its own: the sensors of the vessel types.
-  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "x.0", "sensor": "gps", "mode": "dropout"}}])")
-                .find("known: rate_gyro"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gyro_compass",
-                          "mode": "step_offset", "offset": 2, "channel": "heading"}}])")
-                .find("/events/0/sensor_failure/channel: unknown channel 'heading' of sensor 'gyro_compass' "
-                      "(channels of this sensor: heading_deg, rot_deg_per_min)"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gps", "mode": "broken"}}])")
-                .find("/events/0/sensor_failure/mode: unknown failure mode 'broken'"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"wind": {"speed_mps": 3}, "rain": 2}}])")
-                .find("/events/0/weather/rain: unknown field"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a"}, "hand_back": {"vessel": "a"}}])")
-                .find("an event has exactly one kind"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t": 5}])").find("/events/0/t_s: is missing"), std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5}])").find("/events/0: has no kind"), std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "hand_back": {"vessel": "a"}}])")
-                .find("/events/0/hand_back/vessel: vessel 'a' is not taken over"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder_deg": 10, "heading_deg": 90}}])")
-                .find("/events/0/take_over/heading_deg: cannot be given with rudder_deg"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder": 10}}])")
-                .find("/events/0/take_over/rudder: unknown field"),
-            std::string::npos);
-  EXPECT_NE(error_for(R"({"t_s": 5})").find("/events: must be an array"), std::string::npos);
+  const std::pair<const char*, const char*> cases[] = {
+      {R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gpz", "mode": "dropout"}}])",
+       "s.json: /events/0/sensor_failure/sensor: unknown sensor 'gpz' on vessel 'own' "
+       "(known: gps, gyro_compass, laser_bow)"},
+      {R"([{"t_s": 5, "sensor_failure": {"shore_station": "quai", "sensor": "quay1", "mode": "frozen"}}])",
+       "/events/0/sensor_failure/shore_station: unknown shore station 'quai'"},
+      // A vessel without equipment of its own: the sensors of the vessel types.
+      {R"([{"t_s": 5, "sensor_failure": {"vessel": "x.0", "sensor": "gps", "mode": "dropout"}}])",
+       "known: rate_gyro"},
+      {R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gyro_compass",
+           "mode": "step_offset", "offset": 2, "channel": "heading"}}])",
+       "/events/0/sensor_failure/channel: unknown channel 'heading' of sensor 'gyro_compass' "
+       "(channels of this sensor: heading_deg, rot_deg_per_min)"},
+      {R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gps", "mode": "broken"}}])",
+       "/events/0/sensor_failure/mode: unknown failure mode 'broken'"},
+      {R"([{"t_s": 5, "weather": {"wind": {"speed_mps": 3}, "rain": 2}}])", "/events/0/weather/rain: unknown field"},
+      {R"([{"t_s": 5, "take_over": {"vessel": "a"}, "hand_back": {"vessel": "a"}}])", "an event has exactly one kind"},
+      {R"([{"t": 5}])", "/events/0/t_s: is missing"},
+      {R"([{"t_s": 5}])", "/events/0: has no kind"},
+      {R"([{"t_s": 5, "hand_back": {"vessel": "a"}}])", "/events/0/hand_back/vessel: vessel 'a' is not taken over"},
+      {R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder_deg": 10, "heading_deg": 90}}])",
+       "/events/0/take_over/heading_deg: cannot be given with rudder_deg"},
+      {R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder": 10}}])", "/events/0/take_over/rudder: unknown field"},
+      {R"({"t_s": 5})", "/events: must be an array"},
+  };
+  for (const auto& [events, expected] : cases) {
+    const std::string e = error_for(events);
+    EXPECT_NE(e.find(expected), std::string::npos) << "events: " << events << "\nerror: " << e;
+  }
 }
 
 TEST(ScenarioEvents, SensorFailuresGoToTheirPlatforms) {

@@ -3,7 +3,9 @@
 step within 50 ms of the wall clock (the lag summary.json reports), and stamps outputs with the
 UTC of the wall clock (the NMEA log's time stamps and RMC times of the shipped own-ship sensor
 scenario fall within the run's wall-clock interval); --real-time 4 runs 8 simulated seconds in
-2 wall seconds.
+2 wall seconds. While the factor-1 run goes, the kernel's view of the process (/proc: scheduling
+policy of its threads, locked memory) must match what summary.json real_time.host says it got
+(SCHED_FIFO and mlockall as root; a note saying why not otherwise).
 usage: check_real_time.py VWSIM OUT_DIR SOURCE_DIR
 """
 import datetime
@@ -25,13 +27,32 @@ def check(cond, msg):
         failures.append(msg)
 
 
+def kernel_view(pid):
+    """Scheduling policies of the process's threads (1 = SCHED_FIFO) and its locked memory."""
+    policies = set()
+    try:
+        for tid in os.listdir(f"/proc/{pid}/task"):
+            stat = open(f"/proc/{pid}/task/{tid}/stat").read()
+            policies.add(int(stat.rsplit(")", 1)[1].split()[38]))  # field 41: policy
+        for line in open(f"/proc/{pid}/status"):
+            if line.startswith("VmLck:"):
+                return policies, int(line.split()[1])
+    except (FileNotFoundError, ProcessLookupError):
+        pass
+    return policies, -1
+
+
 for factor, duration in (("1", 20), ("4", 8)):
     d = os.path.join(out, "factor_" + factor)
     scenario = [sensors] if factor == "1" and os.path.exists(sensors) else []
     utc_before = time.time()
     t0 = time.monotonic()
-    r = subprocess.run([vwsim, "run", *scenario, "--real-time", factor, "--duration", str(duration), "--out", d,
-                        "--quiet"], capture_output=True, text=True)
+    p = subprocess.Popen([vwsim, "run", *scenario, "--real-time", factor, "--duration", str(duration), "--out", d,
+                          "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(min(duration, 8) / float(factor))  # SUMO has started, the paced loop runs
+    policies, locked_kib = kernel_view(p.pid)
+    stdout, stderr = p.communicate()
+    r = subprocess.CompletedProcess(p.args, p.returncode, stdout, stderr)
     wall = time.monotonic() - t0
     utc_after = time.time()
     if r.returncode != 0:
@@ -50,6 +71,13 @@ for factor, duration in (("1", 20), ("4", 8)):
           f"start UTC {rt.get('start_utc_s')} is not the wall clock ({utc_before})")
     check(s["sim_time_s"] == duration, f"simulated {s['sim_time_s']} s")
     check(0 < rt.get("max_step_work_s", 0) < 1.0 / float(factor), f"step work {rt}")
+    host = rt.get("host", "")
+    if factor == "1":
+        fifo = host.startswith("SCHED_FIFO")
+        check(fifo == (1 in policies), f"host '{host}', but the threads' policies were {policies}")
+        check(("memory locked" in host) == (locked_kib > 0), f"host '{host}', but VmLck was {locked_kib} kB")
+        check(fifo or "refused" in host, f"host note '{host}' says neither")
+        print(f"  host: {host} (kernel: thread policies {sorted(policies)}, {locked_kib} kB locked)")
     log = os.path.join(d, "nmea.log")
     if os.path.exists(log):
         stamps = 0
