@@ -11,7 +11,8 @@ with events, checked from the outputs alone:
     `vwsim maneuver --test turn --rudder-deg 20` gives at the vessel's speed), and the vessel
     turns although its route is straight;
   - the hand-back returns it to its route (cross-track error back below 10 m, edges advance);
-  - a take-over of a vessel that never departs waits: counted in summary.json and warned.
+  - a take-over of a vessel that never departs waits: counted in summary.json and warned;
+  - an unknown sensor in an event stops vwsim with the file and the JSON path.
 usage: check_scheduled_events.py VWSIM OUT_DIR SOURCE_DIR
 """
 import csv
@@ -69,6 +70,15 @@ def run(name, scenario):
     rows = list(csv.DictReader(open(os.path.join(d, "truth.csv"))))
     return d, json.load(open(os.path.join(d, "summary.json"))), rows
 
+
+# Bad input ends vwsim before it runs, naming the file and the JSON path.
+bad = json.loads(json.dumps(base))
+bad["events"] = [{"t_s": 5, "sensor_failure": {"vessel": OWN, "sensor": "gpz", "mode": "dropout"}}]
+bad_path = os.path.join(out, "bad.json")
+json.dump(bad, open(bad_path, "w"))
+r = subprocess.run([vwsim, "run", bad_path, "--out", os.path.join(out, "bad")], capture_output=True, text=True)
+check(r.returncode != 0 and f"bad.json: /events/0/sensor_failure/sensor: unknown sensor 'gpz' on vessel '{OWN}'"
+      in r.stderr, f"bad event: exit {r.returncode}, {r.stderr.strip()}")
 
 base_dir, base_summary, base_rows = run("without_events", base)
 ev_dir, ev_summary, ev_rows = run("with_events", with_events)
