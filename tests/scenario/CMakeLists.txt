@@ -3,7 +3,7 @@ vw_add_test(traffic_behaviours_test SOURCES traffic_behaviours_test.cpp waterway
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
 # End to end: scheduled events (GPS dropout, wind change, take-over with 20 deg rudder, hand-back,
-# a take-over that waits) in two real SUMO runs of the own-ship sensor scenario, ~5 s.
+# a take-over that waits, --threads 2) in real SUMO runs of the own-ship sensor scenario, ~7 s.
 add_test(NAME vwsim_scheduled_events
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scheduled_events.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/scheduled_events ${PROJECT_SOURCE_DIR})

@@ -12,7 +12,8 @@ with events, checked from the outputs alone:
     turns although its route is straight;
   - the hand-back returns it to its route (cross-track error back below 10 m, edges advance);
   - a take-over of a vessel that never departs waits: counted in summary.json and warned;
-  - an unknown sensor in an event stops vwsim with the file and the JSON path.
+  - an unknown sensor in an event stops vwsim with the file and the JSON path;
+  - with pilots and models on the worker thread (--threads 2) the outputs are the same bytes.
 usage: check_scheduled_events.py VWSIM OUT_DIR SOURCE_DIR
 """
 import csv
@@ -60,11 +61,11 @@ with_events["events"] = [
 ]
 
 
-def run(name, scenario):
+def run(name, scenario, *options):
     path = os.path.join(out, name + ".json")
     json.dump(scenario, open(path, "w"), indent=2)
     d = os.path.join(out, name)
-    r = subprocess.run([vwsim, "run", path, "--out", d, "--quiet"], capture_output=True, text=True)
+    r = subprocess.run([vwsim, "run", path, "--out", d, "--quiet", *options], capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"vwsim run {name} failed ({r.returncode}): {r.stderr}")
     rows = list(csv.DictReader(open(os.path.join(d, "truth.csv"))))
@@ -82,6 +83,11 @@ check(r.returncode != 0 and f"bad.json: /events/0/sensor_failure/sensor: unknown
 
 base_dir, base_summary, base_rows = run("without_events", base)
 ev_dir, ev_summary, ev_rows = run("with_events", with_events)
+# Pilots, models and outputs on the worker thread: the same outputs, byte for byte.
+threads_dir, _, _ = run("with_events_threads_2", with_events, "--threads", "2")
+for name in ("truth.csv", "nmea.log"):
+    same = open(os.path.join(ev_dir, name), "rb").read() == open(os.path.join(threads_dir, name), "rb").read()
+    check(same, f"{name} differs between --threads 1 and --threads 2")
 
 # Counters and the warning of the event that waited.
 events = ev_summary.get("events", {})
