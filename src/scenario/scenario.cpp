@@ -54,6 +54,25 @@ world::FlowSpec read_flow(ObjectReader& parent, const std::string& key, const st
   return world::parse_flow_spec(*v, parent.file(), parent.at(key), base, kind);
 }
 
+// "world": a world file, or false for no grounding checks; absent: the net's own world file
+// (enc2sumo writes NAME.world.json beside NAME.net.xml), when it exists.
+std::string world_file_of(ObjectReader& root, const Scenario& s, const std::string& base) {
+  if (const nlohmann::json* world = root.optional("world")) {
+    if (world->is_boolean() && !world->get<bool>()) return "";
+    const std::string p = resolve(base, world->is_string() ? world->get<std::string>() : "");
+    if (!world->is_string() || !fs::is_regular_file(p)) {
+      root.fail("/world", "world file '" + p + "' does not exist",
+                "give enc2sumo's NAME.world.json (relative to the scenario file) or false");
+    }
+    return p;
+  }
+  const std::string net = net_file_of(s);
+  const std::string suffix = ".net.xml";
+  if (net.size() <= suffix.size() || net.compare(net.size() - suffix.size(), suffix.size(), suffix) != 0) return "";
+  const std::string sibling = net.substr(0, net.size() - suffix.size()) + ".world.json";
+  return fs::is_regular_file(sibling) ? sibling : "";
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& json_text, const std::string& file,
@@ -158,12 +177,35 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
                                     std::pair{"structures", &s.sections.structures}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
+  if (const nlohmann::json* mooring = root.optional("mooring")) {
+    ObjectReader m(*mooring, file, "/mooring");
+    s.mooring_dwell_s = m.non_negative("dwell_s", 0.0);
+    m.reject_unknown_keys();
+  }
+  s.world_file = world_file_of(root, s, base);
   if (const nlohmann::json* events = root.optional("events")) {
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }
   if (!s.sections.structures.is_null()) parse_structures(s.sections.structures, file);  // errors now
   root.reject_unknown_keys();
   return s;
+}
+
+std::string net_file_of(const Scenario& s) {
+  if (!s.sumo.net_file.empty()) return s.sumo.net_file;
+  // A .sumocfg names its net: <net-file value="..."/>, relative to the config file.
+  std::ifstream in(s.sumo.config_file);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto k = line.find("<net-file");
+    if (k == std::string::npos) continue;
+    const auto v = line.find("value=\"", k);
+    if (v == std::string::npos) break;
+    const auto e = line.find('"', v + 7);
+    const std::string name = line.substr(v + 7, e - v - 7);
+    return (fs::path(s.sumo.config_file).parent_path() / name).lexically_normal().string();
+  }
+  return "";
 }
 
 double parse_utc_iso8601(const std::string& text) {

@@ -56,7 +56,16 @@ struct Scenario {
   SubsystemSections sections;
   TraciSettings traci;
   std::vector<ScenarioEvent> events;  // in time order
+  // The chart's world geometry (enc2sumo's NAME.world.json) for grounding checks; "" for none.
+  // Default: the world file beside the net (NAME.net.xml → NAME.world.json) when there is one.
+  std::string world_file;
+  // How long a vessel stays moored at the end of its route before it leaves the simulation
+  // (a vType's <param key="vw.dwell_s"> overrides it).
+  double mooring_dwell_s = 0.0;
 };
+
+// The network file of a scenario: its net, or the one its .sumocfg names; "" when unknown.
+std::string net_file_of(const Scenario& scenario);
 
 // Parses "YYYY-MM-DDThh:mm:ss[.fff]Z"; throws std::invalid_argument otherwise.
 double parse_utc_iso8601(const std::string& text);

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +21,7 @@
 #include "pilot/route_path.h"
 #include "pilot/vessel_spacing.h"
 #include "pilot/route_pilot.h"
+#include "scenario/grounding_check.h"
 #include "scenario/real_time_pacer.h"
 #include "scenario/real_time_priority.h"
 #include "scenario/scheduled_helm.h"
@@ -30,6 +32,7 @@
 #include "scenario/traffic_encounters.h"
 #include "vessel/nomoto_model.h"
 #include "vessel/vessel_library.h"
+#include "world/chart_depth.h"
 
 namespace vw::scenario {
 namespace {
@@ -54,7 +57,17 @@ struct Vessel {
   pilot::ExternalHelm helm;  // orders from an external TraCI client, when it took over
   std::vector<std::pair<std::string, int>> route_edges;  // (edge, lane) in route order
   std::vector<double> edge_lengths_m;
+  double dwell_s = 0.0;                 // moored this long at the route's end before leaving
+  std::optional<double> moored_at_s;    // when it made fast at the end of its route
+  std::optional<GroundingAt> aground;   // this step (set by the model's thread)
+  bool was_aground = false;             // last step (main thread): a grounding counts once
 };
+
+// A moored vessel is made fast: it stays where it is, engines stopped, rudder amidships.
+void make_fast(vessel::VesselState& s) {
+  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_s = s.rpm_p = 0.0;
+  s.ground_east_mps = s.ground_north_mps = 0.0;
+}
 
 // Mean and maximum of one per-trip figure, for summary.json.
 nlohmann::ordered_json trip_statistics(const std::vector<Trip>& trips, double Trip::*field) {
@@ -83,23 +96,6 @@ class WarningLog {
   bool quiet_;
 };
 
-std::string net_file_of(const Scenario& s) {
-  if (!s.sumo.net_file.empty()) return s.sumo.net_file;
-  // A .sumocfg names its net: <net-file value="..."/>, relative to the config file.
-  std::ifstream in(s.sumo.config_file);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto k = line.find("<net-file");
-    if (k == std::string::npos) continue;
-    const auto v = line.find("value=\"", k);
-    if (v == std::string::npos) break;
-    const auto e = line.find('"', v + 7);
-    const std::string name = line.substr(v + 7, e - v - 7);
-    return (fs::path(s.sumo.config_file).parent_path() / name).lexically_normal().string();
-  }
-  return "";
-}
-
 std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
   const std::string net = net_file_of(s);
   if (net.empty() || !fs::exists(net)) return std::nullopt;
@@ -122,6 +118,10 @@ void write_summary(const std::string& path, const RunSummary& s) {
   j["vessels_under_way_at_end"] = s.under_way_at_end;
   j["vessels_under_way_max"] = s.max_under_way;
   j["truth_rows"] = s.truth_rows;
+  j["vessels_moored_at_end"] = s.moored_at_end;
+  j["groundings"] = s.groundings;
+  j["grounding_chart"] = s.grounding_chart;
+  j["grounding_events"] = s.grounding_events;
   j["near_misses"] = s.near_misses;
   j["collisions"] = s.collisions;
   if (s.min_hull_clearance_m < 1e299) j["min_hull_clearance_m"] = s.min_hull_clearance_m;
@@ -135,7 +135,7 @@ void write_summary(const std::string& path, const RunSummary& s) {
   j["trips"] = nlohmann::json::array();
   for (const auto& t : s.trips) {
     j["trips"].push_back({{"id", t.id}, {"type", t.type}, {"depart_s", t.depart_s},
-                          {"travel_s", t.travel_s}, {"waiting_s", t.waiting_s}});
+                          {"travel_s", t.travel_s}, {"waiting_s", t.waiting_s}, {"dwell_s", t.dwell_s}});
   }
   if (s.real_time.factor > 0.0) {
     j["real_time"] = {{"factor", s.real_time.factor}, {"start_utc_s", s.real_time.start_utc_s},
@@ -272,6 +272,17 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   ObserverContext observer_context{options.out_dir, summary.seed, geo ? &*geo : nullptr};
   auto observers = build_step_observers(scenario, observer_context);
 
+  std::optional<GroundingCheck> grounding;
+  if (!scenario.world_file.empty()) {
+    try {
+      grounding.emplace(std::make_shared<const world::ChartDepth>(scenario.world_file));
+    } catch (const std::runtime_error& e) {
+      throw core::ConfigError(summary.scenario, "/world", e.what(),
+                              "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
+    }
+    summary.grounding_chart = scenario.world_file;
+  }
+
   std::map<std::string, std::unique_ptr<Vessel>> vessels;  // ordered: deterministic outputs
   // The events' take-overs and hand-backs due at t, before the pilots steer (main thread).
   ScheduledHelm scheduled_helm(scenario.events);
@@ -336,6 +347,19 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       v->route_edges.emplace_back(edges[k].edge_id, edges[k].lane_index);
       const double end = k + 1 < edges.size() ? edges[k + 1].start_m : v->path.length_m();
       v->edge_lengths_m.push_back(end - edges[k].start_m);
+    }
+    v->dwell_s = scenario.mooring_dwell_s;
+    const std::string dwell = backend.type_parameter(backend.type_id(id), "vw.dwell_s");
+    if (!dwell.empty()) {
+      char* end = nullptr;
+      const double d = std::strtod(dwell.c_str(), &end);
+      if (end == dwell.c_str() || *end != '\0' || !(d >= 0.0)) {
+        throw core::ConfigError(summary.scenario, "/sumo",
+                                "vType '" + backend.type_id(id) + "': vw.dwell_s='" + dwell +
+                                    "' is not a duration",
+                                "give the mooring time in seconds, ≥ 0");
+      }
+      v->dwell_s = d;
     }
     const double rpm = v->type->steady_speed_mps_by_rpm.inverse(v->state.speed_mps);
     v->state.rpm_s = v->state.rpm_p = rpm;
@@ -425,6 +449,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   // Pilot and model of one vessel: state at t → state at t + dt. Touches only this vessel, so
   // it may run on the worker thread. Returns false when the vessel reached its destination.
   auto step_vessel = [&](Vessel& v, double t, std::vector<std::string>& model_warnings) {
+    if (v.moored_at_s) return t + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
     v.last = v.pilot.steer(v.path, v.state);
     if (v.helm.external()) {
       v.last.orders = v.helm.orders(v.pilot, v.state);
@@ -435,13 +460,19 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       v.last.orders = scheduled->orders(v.pilot, v.state);  // wins over TraCI orders
       v.last.arrived = false;
     }
-    if (v.last.arrived) return false;
+    if (v.last.arrived) {
+      if (v.dwell_s <= 0.0) return false;
+      v.moored_at_s = t;
+      make_fast(v.state);
+      return true;
+    }
     if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt;
     if (!vessel::advance_vessel(*v.type, v.last.orders, environment, t, dt, scenario.model_substep_s,
                                 v.state)) {
       model_warnings.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
                                std::to_string(t) + " s; held in its last valid state");
     }
+    if (grounding) v.aground = grounding->touches(*v.type, v.state);
     return true;
   };
 
@@ -576,6 +607,16 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         while (stepped.load(std::memory_order_acquire) <= i) std::this_thread::yield();
         if (!under_way[i]) continue;
         Vessel& v = *order[i];
+        if (v.aground && !v.was_aground) {
+          ++summary.groundings;
+          if (summary.grounding_events.size() < 100) {
+            nlohmann::json e{{"t_s", t + dt}, {"id", v.id}, {"x_m", v.aground->where.x_m},
+                                     {"y_m", v.aground->where.y_m}, {"draft_m", v.type->draft_m}};
+            e["depth_m"] = v.aground->depth_m ? nlohmann::json(*v.aground->depth_m) : nlohmann::json("land");
+            summary.grounding_events.push_back(e);
+          }
+        }
+        v.was_aground = v.aground.has_value();
         const auto& edge = v.path.edges()[v.last.edge_index];
         try {
           const double bow = 0.5 * v.type->length_m;  // SUMO places vessels by the bow
@@ -595,7 +636,9 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         } catch (const coupling::BackendError& e) {
           warnings.add(e.what(), summary);
         }
-        summary.trips.push_back({v.id, v.type->name, v.depart_s, t - v.depart_s, v.waiting_s});
+        const double arrived_s = v.moored_at_s.value_or(t);
+        summary.trips.push_back({v.id, v.type->name, v.depart_s, arrived_s - v.depart_s, v.waiting_s,
+                                 t - arrived_s});
         finished.push_back(v.id);
         ++summary.arrived;
       }
@@ -643,7 +686,8 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     summary.encounters.push_back({{"t_s", e.t_s}, {"a", e.a}, {"b", e.b},
                                   {"kind", e.collision ? "collision" : "near_miss"}});
   }
-  summary.under_way_at_end = static_cast<long>(vessels.size());
+  summary.under_way_at_end = 0;
+  for (const auto& [id, v] : vessels) ++(v->moored_at_s ? summary.moored_at_end : summary.under_way_at_end);
   summary.truth_rows = truth.rows();
   summary.wall_time_s = seconds_since(wall_start);
   if (summary.error.empty()) {

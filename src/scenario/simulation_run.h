@@ -31,6 +31,7 @@ struct Trip {
   double depart_s = 0.0;
   double travel_s = 0.0;
   double waiting_s = 0.0;  // time spent nearly stopped (speed over ground < 0.2 m/s)
+  double dwell_s = 0.0;    // moored at the destination before leaving (after travel_s)
 };
 
 // Pacing figures of a real-time run.
@@ -80,6 +81,10 @@ struct RunSummary {
   long departed = 0;
   long arrived = 0;
   long under_way_at_end = 0;
+  long moored_at_end = 0;  // made fast at their destination, dwell not over
+  long groundings = 0;     // a vessel touching bottom or land, counted once per grounding
+  std::string grounding_chart;  // the world file checked; "" when no chart is loaded
+  nlohmann::json grounding_events = nlohmann::json::array();  // the first 100
   long max_under_way = 0;
   long warnings = 0;
   long near_misses = 0;  // encounters with hull clearance below the larger beam
