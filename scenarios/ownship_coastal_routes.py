@@ -2,7 +2,7 @@
 """Demand for scenarios/ownship_coastal.json: vessels under way at t = 0 every 3 km along the
 six origin-destination routes of sumo_net/charts/demand/US4MD81M.rou.xml (the bay both ways,
 Annapolis - Eastern Bay, Choptank - bay south), one vessel per slot of a directed edge, the
-library types in turn; plus the own ship "ownship" (a tug) northbound in the main channel.
+shallow-draft library types in turn; plus the own ship "ownship" (a tug) northbound in the main channel.
 Writes ownship_coastal.rou.xml beside this script. Run with /usr/bin/python3 (sumolib)."""
 import json
 import os
@@ -21,7 +21,9 @@ ROUTES = [
     "e7 -e9 -e5 -e4 -e0",
     "e0 e4 e5 e9 -e7",
 ]
-TYPES = ["coastal_feeder", "tug", "recreational", "ferry", "tanker"]
+# Drafts of at most 3.5 m: the shallowest charted depth (DRVAL1) along these routes is 3.6 m
+# (the net was converted for a 2.5 m draft), so nobody runs aground.
+TYPES = ["inland_motor_cargo", "tug", "recreational", "passenger_rhine", "push_convoy"]
 OWN_SHIP = ("ownship", "tug", "e0", 9000.0)  # id, type, edge of the main channel (9.1/10.9 m areas), position
 
 
