@@ -13,6 +13,7 @@ struct OvertakingSettings {
   double bank_margin_m = 5.0;       // from each hull's outer side to the edge of the lane
   double passing_margin_m = 3.0;    // hull clearance abeam beyond the larger beam
   double min_speed_gain_mps = 0.3;  // a smaller speed advantage is not worth a pass
+  double min_leader_speed_mps = 1.0;  // slower leaders wait in a queue or manoeuvre: follow them
   double gap_ahead_lengths = 1.0;   // back to the track once own stern is this many own lengths
                                     // ahead of the leader's bow
   double start_time_gap_s = 90.0;  // start when the gap (stern to bow) is less than this at own speed

@@ -25,8 +25,9 @@ double following_speed_mps(double clearance_m, double leader_speed_mps, double o
 double stopping_distance_m(const vessel::VesselType& type, double speed_mps);
 
 // Highest speed from which the vessel still stops within `distance_m` (with a margin: the
-// stopping distance times `safety`); 0 at or past the stop line. Waiting before a closed bridge
-// or lock door.
+// stopping distance times `safety`). Past the stop line it is negative: the vessel backs up to
+// the line (a waiting vessel holds its place against wind and current). Waiting before a closed
+// bridge or lock door.
 double stopping_speed_mps(const vessel::VesselType& type, double distance_m, double safety = 1.5);
 
 }  // namespace vw::pilot

@@ -4,6 +4,13 @@
 #include <cmath>
 
 namespace vw::scenario {
+namespace {
+
+// Closer than in the fairway: a twentieth of the own length (less than the lock's 10 m gaps)
+// or five seconds at the own speed.
+const pilot::SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
+
+}  // namespace
 
 double free_speed_mps(const EncounterVessel& v) {
   const double limit = v.path->edges()[v.edge_index].speed_limit_mps;
@@ -83,10 +90,14 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
                                  const std::map<std::string, std::size_t>& index, double t_s,
                                  std::vector<TrafficOrder>& orders) {
   const auto& s = settings_.overtaking_settings;
-  std::set<std::size_t> busy;  // in a head-on encounter or already in a pass
+  std::set<std::size_t> busy;  // in a head-on encounter, held by a structure, or in a pass
   for (const auto& [a, b] : head_on_) {
     busy.insert(index.at(a));
     busy.insert(index.at(b));
+  }
+  // Nobody jumps the queue before a lock or bridge.
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (orders[i].speed_cap_mps < 1e8) busy.insert(i);
   }
   for (auto it = overtaking_.begin(); it != overtaking_.end();) {
     const auto o = index.find(it->first), l = index.find(it->second.leader);
@@ -118,6 +129,7 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     const auto& own = vessels[i];
     const auto& leader = vessels[j];
     if (busy.count(i) || busy.count(j) || own.external || leader.external) continue;
+    if (leader.state->speed_mps < s.min_leader_speed_mps) continue;  // a queue, not a slow vessel
     pilot::OvertakingCase c;
     c.clearance_m = leaders[i]->clearance_m;
     c.own_length_m = own.type->length_m;
@@ -155,15 +167,20 @@ void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessel
     const std::size_t j = leaders[i]->index;
     const auto& own = vessels[i];
     const auto& ahead = vessels[j];
-    if (in_chamber[i] && in_chamber[j]) continue;  // the lock places them nose to tail
-    // Abeam with a clear gap (overtaking, being overtaken): nothing to follow.
+    // In a lock chamber they close up nose to tail (the lock's stop lines space them).
+    const pilot::SpacingSettings& spacing = in_chamber[i] && in_chamber[j] ? kChamberSpacing : settings_.spacing;
+    // Overtaking or being overtaken, abeam with a clear gap: nothing to follow.
+    const auto pass = overtaking_.find(*own.id);
+    const auto passed_by = overtaking_.find(*ahead.id);
+    const bool passing = (pass != overtaking_.end() && pass->second.leader == *ahead.id) ||
+                         (passed_by != overtaking_.end() && passed_by->second.leader == *own.id);
     const double lateral_gap_m = std::abs(own.cross_track_m - ahead.cross_track_m) -
                                  0.5 * (own.type->beam_m + ahead.type->beam_m);
-    if (lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
+    if (passing && lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
     orders[i].speed_cap_mps = std::min(
         orders[i].speed_cap_mps,
         pilot::following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
-                                   own.state->speed_mps, settings_.spacing));
+                                   own.state->speed_mps, spacing));
   }
 }
 

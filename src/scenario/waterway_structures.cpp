@@ -17,6 +17,8 @@ constexpr double kApproachRange_m = 3000.0;  // structures farther ahead are not
 constexpr double kAdmitRange_m = 1000.0;     // a lock waits for vessels this close to its doors
 constexpr double kChamberGap_m = 10.0;       // between vessels and to the doors in a chamber
 constexpr double kStoppedSpeed_mps = 0.5;    // slower than this while held: waiting
+constexpr double kClearingShare = 0.7;       // a bridge clears vessels that pass in this share of
+                                             // the time it stays open (queues start slowly)
 
 const char* kind_name(StructureSpec::Kind k) { return k == StructureSpec::Kind::lock ? "lock" : "bridge"; }
 
@@ -140,7 +142,7 @@ void WaterwayStructures::update(const std::vector<EncounterVessel>& vessels, dou
           const auto it = r.waiting.find(*v.id);
           if (it != r.waiting.end()) {
             r.waits_s.push_back(it->second.wait_s);
-            ++r.passed_this_cycle;
+            if (it->second.admitted && r.phase == LockPhase::leaving) ++r.passed_this_cycle;
             r.waiting.erase(it);
           }
         } else if (bow_to_m < kApproachRange_m) {
@@ -174,12 +176,14 @@ void WaterwayStructures::update_bridge(Runtime& r, const std::vector<EncounterVe
     // An air draught known to be below the closed bridge's clearance: no need to wait.
     if (v.type->air_draft_m > 0.0 && v.type->air_draft_m < r.spec.clearance_m) continue;
     Waiting& w = r.waiting[*v.id];
-    if (w.admitted) continue;  // cleared to pass while the bridge was open
-    const double speed = std::max(v.state->speed_mps, 0.5 * v.type->service_speed_mps);
     const double stop_m = a.bow_to_structure_m - stop_margin_m;
+    // Cleared while open: goes on, unless the bridge closed and it can still stop before it.
+    if (w.admitted && (open || stop_m < pilot::stopping_distance_m(*v.type, v.state->speed_mps))) continue;
+    w.admitted = false;
+    const double speed = std::max(v.state->speed_mps, 0.5 * v.type->service_speed_mps);
     // Pass when the stern clears the bridge before it closes (or the bow is under it already).
     const double clear_s = (a.bow_to_structure_m + v.type->length_m) / speed;
-    if (a.bow_to_structure_m < 0.0 || (open && clear_s <= open_left_s)) {
+    if (a.bow_to_structure_m < 0.0 || (open && clear_s <= kClearingShare * open_left_s)) {
       w.admitted = true;
       continue;
     }
@@ -192,19 +196,34 @@ void WaterwayStructures::update_lock(Runtime& r, const std::vector<EncounterVess
                                      const std::vector<Approach>& ahead, double t_s,
                                      std::vector<TrafficOrder>& orders, std::vector<bool>& in_chamber) {
   const double chamber_m = r.spec.chamber_length_m;
-  // The chamber's occupants, front first, and whether all are in and stopped.
-  double occupied_m = 0.0;
+  // Already admitted vessels take their room first; then the queue goes in, in order, while
+  // there is room (capacity and chamber length), nobody jumping it.
+  int in_count = 0;
+  double in_length_m = 0.0;
+  for (const auto& a : ahead) {
+    const auto it = r.waiting.find(*vessels[a.vessel].id);
+    if (it == r.waiting.end() || !it->second.admitted) continue;
+    ++in_count;
+    in_length_m += vessels[a.vessel].type->length_m + kChamberGap_m;
+  }
+  bool queue_stopped = r.phase != LockPhase::loading;
+  double occupied_m = 0.0;  // admitted hulls ahead of the one looked at, front first
+  bool all_in = true;       // every admitted vessel inside and stopped
   int admitted = 0;
-  bool all_in = true;
   for (const auto& a : ahead) {
     const auto& v = vessels[a.vessel];
     Waiting& w = r.waiting[*v.id];
     const double stern_to_lower_m = a.bow_to_structure_m + v.type->length_m - chamber_m;
-    if (r.phase == LockPhase::loading && !w.admitted) {
-      // Admit in order of arrival while there is room; a vessel inside already always goes in.
-      const bool fits = admitted == 0 || occupied_m + kChamberGap_m + v.type->length_m <= chamber_m - kChamberGap_m;
+    if (!w.admitted && !queue_stopped) {
+      const bool fits = in_count == 0 || in_length_m + v.type->length_m + kChamberGap_m <= chamber_m;
       const bool near = a.bow_to_structure_m - chamber_m < kAdmitRange_m;
-      if ((admitted < r.spec.capacity && fits && near) || stern_to_lower_m < 0.0) w.admitted = true;
+      if (in_count < r.spec.capacity && fits && near) {
+        w.admitted = true;
+        ++in_count;
+        in_length_m += v.type->length_m + kChamberGap_m;
+      } else {
+        queue_stopped = true;
+      }
     }
     if (w.admitted) {
       const bool moving_out = r.phase == LockPhase::leaving;

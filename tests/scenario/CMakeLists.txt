@@ -50,3 +50,9 @@ add_test(NAME vwsim_mooring_and_groundings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mooring_and_groundings.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/mooring_groundings ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_mooring_and_groundings PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
+
+# Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
+add_test(NAME vwsim_structures_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_structures_run.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
