@@ -9,7 +9,7 @@ if(VW_BUILD_BENCHMARKS)
   target_link_libraries(vw_coupling_bench PRIVATE vw::scenario vw::options)
   target_compile_definitions(vw_coupling_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  add_executable(vw_radar_bench radar_bench.cpp)
+  add_executable(vw_radar_bench radar_bench.cpp radar_fleet.cpp)
   target_link_libraries(vw_radar_bench PRIVATE vw::radar vw::protocols vw::options)
   target_compile_definitions(vw_radar_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

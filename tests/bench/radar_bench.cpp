@@ -4,8 +4,15 @@
 // artefact on (noise, sea clutter, side lobes, multipath, a rain cell, an interferer).
 // Figures: static cache build (once per shore site), one revolution of video, CAT240 encoding,
 // a ship radar (static cache rebuilt every revolution), the vessel scene update, and how many
-// radars turning at 2 s per revolution one core keeps up with. Times are thread CPU times.
+// radars turning at 2 s per revolution one core keeps up with, estimated from those. Times are
+// thread CPU times. With --fleet, N shore radars really run in real time on `threads` threads
+// (radar_fleet.h) for `simulated_s` and the largest N that keeps up is searched and printed.
 //   usage: vw_radar_bench [world.json or "" for the default] [revolutions]
+//                         [--fleet [simulated_s (20)] [threads (2)] [step_s (1)] [cpu|wall (cpu)] [N]]
+// The search goes by CPU time (each thread's work per step shorter than the step; the two
+// threads run together) unless "wall" is given: on a shared machine other processes take
+// cores away and the wall clock measures them too. Both verdicts are printed for every trial.
+// With N, only N radars are run (no search).
 #include <ctime>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +22,7 @@
 #include <vector>
 
 #include "core/random_stream.h"
+#include "radar_fleet.h"
 #include "protocols/asterix_cat240.h"
 #include "sensors/radar/radar_physics.h"
 #include "sensors/radar/radar_video.h"
@@ -76,8 +84,14 @@ RadarWorld synthetic_coast() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string world_file = argc > 1 && argv[1][0] != 0 ? argv[1] : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
-  const int revolutions = argc > 2 ? std::stoi(argv[2]) : 5;
+  int positional = argc;  // arguments before --fleet
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--fleet") positional = i;
+  }
+  const bool fleet = positional < argc;
+  auto fleet_arg = [&](int k, double fallback) { return positional + k < argc ? std::stod(argv[positional + k]) : fallback; };
+  std::string world_file = positional > 1 && argv[1][0] != 0 ? argv[1] : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
+  const int revolutions = positional > 2 ? std::stoi(argv[2]) : 5;
   RadarWorld world;
   double x0 = 0, y0 = 0;
   std::string which;
@@ -195,5 +209,44 @@ int main(int argc, char** argv) {
               "(%.2f ms); x2 cores: %.0f / %.0f\n",
               2000.0 / per_rev, per_rev, 2000.0 / per_rev_best, per_rev_best, 4000.0 / per_rev, 4000.0 / per_rev_best);
   std::printf("ship radars at 2 s/rev in real time on one core: %.0f\n", 2000.0 / (ship_ms + encode_ms + update_ms));
+  if (!fleet) return 0;
+
+  vw::bench::FleetSetup setup;
+  setup.world = scene;
+  setup.vessels = boxes;
+  setup.parameters = p;
+  setup.effects = fx;
+  setup.centre_x_m = x0;
+  setup.centre_y_m = y0;
+  setup.simulated_s = fleet_arg(1, 20.0);
+  setup.threads = static_cast<int>(fleet_arg(2, 2.0));
+  setup.step_s = fleet_arg(3, 1.0);
+  const bool by_cpu = !(positional + 4 < argc && std::string(argv[positional + 4]) == "wall");
+  std::printf("fleet: shore radars %.0f m apart spiralling out from the bench site, one static world, one scene of "
+              "%zu vessels sailing at %.0f m/s; render + CAT240 encoding of the spokes due each %.1f s step on %d "
+              "threads, paced by the wall clock for %.0f simulated s (datagrams counted, not sent)\n",
+              setup.site_spacing_m, boxes.size(), setup.vessel_speed_mps, setup.step_s, setup.threads, setup.simulated_s);
+  std::fflush(stdout);
+  vw::bench::RadarFleet radars(setup);
+  std::vector<vw::bench::FleetRun> trials;
+  const int first_guess = static_cast<int>(setup.threads * 2000.0 / per_rev);
+  const int fixed = positional + 5 < argc ? std::stoi(argv[positional + 5]) : 0;
+  const int largest = fixed > 0 ? 0 : radars.largest_real_time(first_guess, by_cpu, trials);
+  if (fixed > 0) trials.push_back(radars.run(fixed));
+  for (const auto& t : trials) {
+    std::printf("  %4d radars: CPU %s (threads %.0f %% busy, worst step %.3f s of %.1f s); wall clock %s (busy %.0f %%, "
+                "worst step done %.3f s after due); %.2f Mdatagrams, %.2f GB\n",
+                t.radars, t.fits_cpu ? "fits" : "too much", 100.0 * t.cpu_fraction, t.max_step_cpu_s, setup.step_s,
+                t.kept_up ? "kept up" : "fell behind", 100.0 * t.busy_fraction, t.max_lag_s,
+                static_cast<double>(t.datagrams) / 1e6, static_cast<double>(t.octets) / 1e9);
+    std::fflush(stdout);
+  }
+  if (fixed > 0) {
+    const auto& t = trials.back();
+    std::printf("CPU per radar and revolution: %.2f ms\n", t.cpu_fraction * setup.threads * p.rotation_period_s * 1e3 / fixed);
+    return 0;
+  }
+  std::printf("largest number of radars at %.1f s/rev in real time on %d threads (by %s): %d\n", p.rotation_period_s,
+              setup.threads, by_cpu ? "CPU time" : "wall clock", largest);
   return 0;
 }

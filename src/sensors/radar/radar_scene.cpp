@@ -53,6 +53,42 @@ void trace(RTCScene scene, double x, double y, double dx, double dy, double max_
   sort_and_dedupe(out);
 }
 
+// n rays from one origin in packets of 16 (neighbouring bearings: coherent), ray k up to
+// max_range_m[k · stride]; out[k] gets the sorted hits of ray k.
+void trace_packets(RTCScene scene, double x_m, double y_m, const float* dx, const float* dy,
+                   const float* max_range_m, std::size_t stride, std::size_t n, int skip,
+                   std::vector<RayHit>* out) {
+  CollectContext c;
+  rtcInitIntersectContext(&c.context);
+  c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  c.context.filter = collect_filter;
+  c.out = out;
+  c.skip_vessel = skip;
+  for (std::size_t first = 0; first < n; first += 16) {
+    alignas(64) RTCRayHit16 rh{};
+    alignas(64) int valid[16];
+    for (unsigned i = 0; i < 16; ++i) {
+      const std::size_t k = first + i;
+      valid[i] = k < n ? -1 : 0;
+      if (k >= n) continue;
+      out[k].clear();
+      rh.ray.org_x[i] = static_cast<float>(x_m);
+      rh.ray.org_y[i] = static_cast<float>(y_m);
+      rh.ray.org_z[i] = 0.37f;  // off the quads' diagonals (which cross z = 0 mid-wall)
+      rh.ray.dir_x[i] = dx[k];
+      rh.ray.dir_y[i] = dy[k];
+      rh.ray.dir_z[i] = 0.0f;
+      rh.ray.tnear[i] = 0.5f;
+      rh.ray.tfar[i] = max_range_m[k * stride];
+      rh.ray.mask[i] = 0xFFFFFFFFu;
+      rh.ray.id[i] = static_cast<unsigned>(k);
+      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene, &c.context, &rh);
+  }
+  for (std::size_t k = 0; k < n; ++k) sort_and_dedupe(out[k]);
+}
+
 void sort_and_dedupe(std::vector<RayHit>& out) {
   std::sort(out.begin(), out.end(), [](const RayHit& a, const RayHit& b) {
     return a.range_m < b.range_m || (a.range_m == b.range_m && a.primitive < b.primitive);
@@ -114,6 +150,80 @@ StaticScene::StaticScene(const RadarWorld& world) : world_(world) {
     rtcReleaseGeometry(g);
   }
   rtcCommitScene(scene_.get());
+  build_surface_raster();
+}
+
+void StaticScene::build_surface_raster() {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Wall& w : world_.walls) {
+    if (w.kind != WallKind::kLand) continue;
+    x0 = std::min({x0, w.x0_m, w.x1_m});
+    y0 = std::min({y0, w.y0_m, w.y1_m});
+    x1 = std::max({x1, w.x0_m, w.x1_m});
+    y1 = std::max({y1, w.y0_m, w.y1_m});
+  }
+  if (x0 > x1) return;  // no land: every point is unknown, rays are traced to the end
+  // 50 m cells, coarser for a very large chart (at most 2^24 cells).
+  raster_cell_m_ = std::max(50.0, std::sqrt((x1 - x0) * (y1 - y0) / 16777216.0));
+  raster_x0_m_ = x0 - raster_cell_m_;
+  raster_y0_m_ = y0 - raster_cell_m_;
+  raster_w_ = static_cast<std::int64_t>((x1 - raster_x0_m_) / raster_cell_m_) + 2;
+  raster_h_ = static_cast<std::int64_t>((y1 - raster_y0_m_) / raster_cell_m_) + 2;
+  raster_.assign(static_cast<std::size_t>(raster_w_ * raster_h_), Surface::kWater);
+  // Even-odd rule along each row of cell centres: the x where land edges cross it (an edge
+  // holds its lower end, not its upper: a vertex on the row counts once).
+  std::vector<std::vector<double>> crossings(static_cast<std::size_t>(raster_h_));
+  for (const Wall& w : world_.walls) {
+    if (w.kind != WallKind::kLand || w.y0_m == w.y1_m) continue;
+    const double lo = std::min(w.y0_m, w.y1_m), hi = std::max(w.y0_m, w.y1_m);
+    const auto r0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((lo - raster_y0_m_) / raster_cell_m_ - 0.5)));
+    for (std::int64_t r = r0; r < raster_h_; ++r) {
+      const double y = raster_y0_m_ + (static_cast<double>(r) + 0.5) * raster_cell_m_;
+      if (y >= hi) break;
+      if (y < lo) continue;
+      crossings[static_cast<std::size_t>(r)].push_back(w.x0_m + (y - w.y0_m) * (w.x1_m - w.x0_m) / (w.y1_m - w.y0_m));
+    }
+  }
+  for (std::int64_t r = 0; r < raster_h_; ++r) {
+    auto& xs = crossings[static_cast<std::size_t>(r)];
+    std::sort(xs.begin(), xs.end());
+    std::size_t k = 0;
+    for (std::int64_t c = 0; c < raster_w_; ++c) {
+      const double x = raster_x0_m_ + (static_cast<double>(c) + 0.5) * raster_cell_m_;
+      while (k < xs.size() && xs[k] < x) ++k;
+      if (k % 2 == 1) raster_[static_cast<std::size_t>(r * raster_w_ + c)] = Surface::kLand;
+    }
+  }
+  // Cells a land edge passes through (and their neighbours, for edges that clip a corner) are
+  // unknown: there the ray has to decide.
+  for (const Wall& w : world_.walls) {
+    if (w.kind != WallKind::kLand) continue;
+    const double len = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
+    const auto samples = static_cast<std::int64_t>(std::ceil(len / (0.5 * raster_cell_m_))) + 1;
+    for (std::int64_t i = 0; i <= samples; ++i) {
+      const double f = static_cast<double>(i) / static_cast<double>(samples);
+      const auto c = static_cast<std::int64_t>((w.x0_m + f * (w.x1_m - w.x0_m) - raster_x0_m_) / raster_cell_m_);
+      const auto r = static_cast<std::int64_t>((w.y0_m + f * (w.y1_m - w.y0_m) - raster_y0_m_) / raster_cell_m_);
+      for (std::int64_t dr = -1; dr <= 1; ++dr) {
+        for (std::int64_t dc = -1; dc <= 1; ++dc) {
+          const std::int64_t rr = r + dr, cc = c + dc;
+          if (rr >= 0 && rr < raster_h_ && cc >= 0 && cc < raster_w_) raster_[static_cast<std::size_t>(rr * raster_w_ + cc)] = Surface::kUnknown;
+        }
+      }
+    }
+  }
+}
+
+Surface StaticScene::surface_at(double x_m, double y_m) const {
+  if (raster_.empty()) return Surface::kUnknown;
+  const double fc = (x_m - raster_x0_m_) / raster_cell_m_, fr = (y_m - raster_y0_m_) / raster_cell_m_;
+  if (fc < 0 || fr < 0 || fc >= static_cast<double>(raster_w_) || fr >= static_cast<double>(raster_h_)) return Surface::kUnknown;
+  return raster_[static_cast<std::size_t>(static_cast<std::int64_t>(fr) * raster_w_ + static_cast<std::int64_t>(fc))];
+}
+
+void StaticScene::hits_from(double x_m, double y_m, const float* dx, const float* dy, const float* max_range_m,
+                            std::size_t n, std::vector<RayHit>* out) const {
+  trace_packets(scene_.get(), x_m, y_m, dx, dy, max_range_m, 1, n, -1, out);
 }
 
 void StaticScene::hits(double x_m, double y_m, double azimuth_rad, double max_range_m,
@@ -198,35 +308,8 @@ void VesselScene::hits_along(double x_m, double y_m, double dx, double dy, doubl
 
 void VesselScene::hits_from(double x_m, double y_m, const float* dx, const float* dy, std::size_t n,
                             double max_range_m, int skip, std::vector<RayHit>* out) const {
-  CollectContext c;
-  rtcInitIntersectContext(&c.context);
-  c.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring bearings
-  c.context.filter = collect_filter;
-  c.out = out;
-  c.skip_vessel = skip;
-  for (std::size_t first = 0; first < n; first += 16) {
-    alignas(64) RTCRayHit16 rh{};
-    alignas(64) int valid[16];
-    for (unsigned i = 0; i < 16; ++i) {
-      const std::size_t k = first + i;
-      valid[i] = k < n ? -1 : 0;
-      if (k >= n) continue;
-      out[k].clear();
-      rh.ray.org_x[i] = static_cast<float>(x_m);
-      rh.ray.org_y[i] = static_cast<float>(y_m);
-      rh.ray.org_z[i] = 0.37f;
-      rh.ray.dir_x[i] = dx[k];
-      rh.ray.dir_y[i] = dy[k];
-      rh.ray.dir_z[i] = 0.0f;
-      rh.ray.tnear[i] = 0.5f;
-      rh.ray.tfar[i] = static_cast<float>(max_range_m);
-      rh.ray.mask[i] = 0xFFFFFFFFu;
-      rh.ray.id[i] = static_cast<unsigned>(k);
-      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, scene_.get(), &c.context, &rh);
-  }
-  for (std::size_t k = 0; k < n; ++k) sort_and_dedupe(out[k]);
+  const auto range = static_cast<float>(max_range_m);
+  trace_packets(scene_.get(), x_m, y_m, dx, dy, &range, 0, n, skip, out);
 }
 
 }  // namespace vw::sensors::radar

@@ -17,6 +17,10 @@ struct RayHit {
   std::uint32_t primitive;  // wall index (static) or quad index (vessels: 8 per vessel)
 };
 
+// Land or water at a point, read from a raster of the land polygons; kUnknown in raster cells
+// a land edge passes through and off the chart.
+enum class Surface : std::uint8_t { kWater, kLand, kUnknown };
+
 // Collects every hit of a ray up to `max_range_m`, sorted by range.
 class StaticScene {
  public:
@@ -24,13 +28,24 @@ class StaticScene {
   const RadarWorld& world() const { return world_; }
   void hits(double x_m, double y_m, double azimuth_rad, double max_range_m,
             std::vector<RayHit>& out) const;
+  // n rays from one origin in packets of 16, ray k up to max_range_m[k]; out[k] gets its sorted hits.
+  void hits_from(double x_m, double y_m, const float* dx, const float* dy, const float* max_range_m,
+                 std::size_t n, std::vector<RayHit>* out) const;
+  // Whether a point is on land, from the even-odd rule over the land edges (as the rays count
+  // them) evaluated once per raster cell: lets a ray that ends in open water or inland check
+  // its land/water parity without being traced across the whole chart.
+  Surface surface_at(double x_m, double y_m) const;
   // Hits along an arbitrary direction from an arbitrary point (multipath).
   void hits_along(double x_m, double y_m, double dx, double dy, double max_range_m,
                   std::vector<RayHit>& out) const;
 
  private:
+  void build_surface_raster();
   RadarWorld world_;
   SceneHandle scene_;
+  double raster_x0_m_ = 0, raster_y0_m_ = 0, raster_cell_m_ = 1;
+  std::int64_t raster_w_ = 0, raster_h_ = 0;
+  std::vector<Surface> raster_;
 };
 
 // A vessel as boxes: the hull (length × beam, up to the freeboard) and the superstructure.

@@ -154,6 +154,10 @@ struct SideEcho {
   float snr;
   std::uint32_t reach;
 };
+struct StaticRun {
+  std::uint32_t c0, c1;    // cells [c0, c1) of the spoke
+  std::uint32_t value0;    // index of cell c0 in the values
+};
 struct Occluder {
   float range_m;
   float max_e;
@@ -190,10 +194,13 @@ struct RadarVideo::Impl {
   double footprint_rad = 0;         // equivalent two-way beam width Σ pattern·Δφ
   double earth_m = 0, horizon_m = 0, horizon_e = 0;
   int over_land = -1;               // −1 unknown
-  // Static cache. Echo power over noise per spoke and cell, beam and pulse applied (azimuths × cells).
-  // Stored as bfloat16 (the upper half of a float: 8 mantissa bits, 0.03 dB): half the memory
-  // to stream per revolution.
-  std::vector<std::uint16_t> static_snr;
+  // Static cache. Echo power over noise per spoke and cell, beam and pulse applied, as bfloat16
+  // (the upper half of a float: 8 mantissa bits, 0.03 dB), and only the runs of cells that
+  // echo: most cells of a revolution are open water (about 80 % on the Chesapeake chart), so a
+  // revolution streams a fifth of the memory.
+  std::vector<StaticRun> static_runs;
+  std::vector<std::uint32_t> static_run_begin;  // per spoke, into static_runs
+  std::vector<std::uint16_t> static_values;
   std::vector<float> land_e;  // elevation of the land top per cell: what a vessel hides behind it
   std::vector<float> sea_e;   // elevation of the sea surface per cell
   std::vector<std::uint32_t> obst_begin, sea_begin;  // CSR per spoke into obstacles, sea_runs
@@ -202,6 +209,7 @@ struct RadarVideo::Impl {
   std::vector<Mirror> mirrors;
   // Scratch.
   std::vector<RayHit> hits;
+  std::vector<std::vector<RayHit>> static_hits;  // per spoke, while the static cache is built
   std::vector<float> buf, sea, zeros;
   std::vector<float> ray_dx, ray_dy;
   std::vector<std::vector<RayHit>> ray_hits;
@@ -328,7 +336,13 @@ void RadarVideo::set_antenna(double x_m, double y_m, int own_vessel) {
 
 bool RadarVideo::antenna_over_land() {
   if (impl_->over_land < 0 || std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.0) {
-    // Parity of land edges to infinity, majority of three rays (one may pass through a vertex).
+    const Surface here = world_->surface_at(x_m_, y_m_);
+    if (here != Surface::kUnknown) {
+      impl_->over_land = here == Surface::kLand ? 1 : 0;
+      return impl_->over_land == 1;
+    }
+    // Near a coast: parity of land edges to infinity, majority of three rays (one may pass
+    // through a vertex).
     std::vector<RayHit> hits;
     int votes = 0;
     for (const double az : {0.0123, 2.1234, 4.2345}) {
@@ -373,7 +387,9 @@ void RadarVideo::build_static_cache() {
   const bool start_on_land = antenna_over_land();
 
   StaticRows rows(A, N, static_cast<std::uint32_t>(m.k_side));
-  m.static_snr.resize(static_cast<std::size_t>(A) * N);
+  // The revolution as bfloat16 while it is built (a scratch per thread), then its runs.
+  thread_local std::vector<std::uint16_t> cache;
+  cache.resize(static_cast<std::size_t>(A) * N);
   m.land_e.resize(N);
   m.sea_e.resize(N);
   for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
@@ -439,18 +455,42 @@ void RadarVideo::build_static_cache() {
     m.interferer_views.push_back(std::move(v));
   }
 
+  // Land/water state along a ray comes from the parity of land edges crossed. A ray through a
+  // vertex can miscount, so the parity is checked: against the land raster where the ray ends
+  // (at max_range) in a cell no coast passes through, else against infinity (open water).
+  // A ray that fails is nudged a little within the spoke.
+  const auto ray_end = [&](double az, float& trace_m) {
+    const Surface end = world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
+    trace_m = end == Surface::kUnknown ? 1e7f : static_cast<float>(max_range);
+    return end;
+  };
+  const auto parity_ok = [&](const std::vector<RayHit>& hits, Surface end) {
+    int crossings = 0;
+    for (const RayHit& h : hits) crossings += world.walls[h.primitive].kind == WallKind::kLand;
+    const bool flips = crossings % 2 == 1;
+    return end == Surface::kUnknown ? flips == start_on_land : (start_on_land != flips) == (end == Surface::kLand);
+  };
+  // First tries of all spokes in packets of 16 rays.
+  std::vector<float> ray_x(A), ray_y(A), ray_m(A);
+  std::vector<Surface> ray_surface(A);
   for (std::uint32_t s = 0; s < A; ++s) {
-    // Land/water state along the ray comes from the parity of land edges crossed. A ray through
-    // a vertex can miscount; the count to infinity must match the antenna's own state, else the
-    // ray is nudged a little within the spoke.
+    ray_x[s] = static_cast<float>(m.spoke_dx[s]);
+    ray_y[s] = static_cast<float>(m.spoke_dy[s]);
+    ray_surface[s] = ray_end((s + 0.5) * dphi, ray_m[s]);
+  }
+  m.static_hits.resize(A);
+  world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), A, m.static_hits.data());
+
+  for (std::uint32_t s = 0; s < A; ++s) {
     double az = (s + 0.5) * dphi;
-    for (int attempt = 0; attempt < 4; ++attempt) {
-      az = (s + 0.5 + 0.11 * attempt) * dphi;
-      world_->hits(x_m_, y_m_, az, 1e7, m.hits);
-      int crossings = 0;
-      for (const RayHit& h : m.hits) crossings += world.walls[h.primitive].kind == WallKind::kLand;
-      if ((crossings % 2 == 1) == start_on_land) break;
+    m.hits.swap(m.static_hits[s]);
+    Surface end = ray_surface[s];
+    for (int attempt = 1; attempt < 4 && !parity_ok(m.hits, end); ++attempt) {
       ++counters_.parity_retries;
+      az = (s + 0.5 + 0.11 * attempt) * dphi;
+      float trace_m = 0;
+      end = ray_end(az, trace_m);
+      world_->hits(x_m_, y_m_, az, trace_m, m.hits);
     }
     while (!m.hits.empty() && m.hits.back().range_m > max_range) m.hits.pop_back();
     const double dx = std::sin(az), dy = std::cos(az);
@@ -475,12 +515,12 @@ void RadarVideo::build_static_cache() {
         }
       }
       if (!land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
-        const std::uint32_t end = std::min(c1, sea_cells);
-        const float* first = std::partition_point(m.sea_e.data() + std::min(c0, end), m.sea_e.data() + end,
+        const std::uint32_t sea_end = std::min(c1, sea_cells);
+        const float* first = std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
                                                   [max_e](float v) { return v <= max_e; });
         const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
-        if (start < end) {
-          if (end < c1) m.sea_runs.push_back({start, end});
+        if (start < sea_end) {
+          if (sea_end < c1) m.sea_runs.push_back({start, sea_end});
           else sea_start = start;  // open: closed at the next hit
         }
       }
@@ -535,9 +575,27 @@ void RadarVideo::build_static_cache() {
       const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
       if (frac > 0.0) spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
     }
-    rows.end_ray(s, m.static_snr.data());
+    rows.end_ray(s, cache.data());
   }
-  rows.finish(m.static_snr.data());
+  rows.finish(cache.data());
+  m.static_runs.clear();
+  m.static_values.clear();
+  m.static_run_begin.assign(1, 0);
+  for (std::uint32_t s = 0; s < A; ++s) {
+    const std::uint16_t* row = cache.data() + static_cast<std::size_t>(s) * N;
+    for (std::uint32_t c = 0; c < N;) {
+      if (row[c] == 0) {
+        ++c;
+        continue;
+      }
+      const std::uint32_t c0 = c;
+      while (c < N && row[c] != 0) ++c;
+      m.static_runs.push_back({c0, c, static_cast<std::uint32_t>(m.static_values.size())});
+      m.static_values.insert(m.static_values.end(), row + c0, row + c);
+    }
+    m.static_run_begin.push_back(static_cast<std::uint32_t>(m.static_runs.size()));
+  }
+  m.static_values.shrink_to_fit();
   cache_x_m_ = x_m_;
   cache_y_m_ = y_m_;
   ++counters_.static_cache_builds;
@@ -549,7 +607,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
   const auto N = static_cast<std::uint32_t>(p_.range_cells);
   count = std::min(count, A);
-  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_snr.empty()) {
+  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_run_begin.empty()) {
     m.over_land = -1;
     build_static_cache();
   }
@@ -792,8 +850,12 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
 
     // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
     // hidden in a sub-ray when a vessel in front rises above the land top there).
-    const std::uint16_t* srow16 = m.static_snr.data() + static_cast<std::size_t>(s) * N;
-    for (std::uint32_t c = 0; c < N; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(srow16[c]) << 16);
+    std::fill(buf, buf + N, 0.0f);
+    for (std::uint32_t k = m.static_run_begin[s]; k < m.static_run_begin[s + 1]; ++k) {
+      const StaticRun& run = m.static_runs[k];
+      const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
+      for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
+    }
     const float* srow = m.sea.data();  // the static row as floats, for the shadow pass
     bool shadowed = false;
     for (int j = 0; j < n_sub; ++j) shadowed |= !occluders[static_cast<std::size_t>(w) * n_sub + j].empty();
