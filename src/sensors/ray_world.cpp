@@ -4,12 +4,6 @@
 #include <cmath>
 
 namespace vw::sensors {
-namespace {
-
-std::int64_t cell_of(double v, double cell) { return static_cast<std::int64_t>(std::floor(v / cell)); }
-
-}  // namespace
-
 std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const Segment& s, double max_t) {
   const double ex = s.b.x_m - s.a.x_m, ey = s.b.y_m - s.a.y_m;
   const double denom = dx * ey - dy * ex;  // cross(d, e)
@@ -22,30 +16,23 @@ std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const 
 }
 
 SegmentGrid::SegmentGrid(std::vector<Segment> segments, double cell_m)
-    : segments_(std::move(segments)), cell_m_(cell_m) {
-  for (std::uint32_t k = 0; k < segments_.size(); ++k) {
-    const Segment& s = segments_[k];
-    const auto i0 = cell_of(std::min(s.a.x_m, s.b.x_m), cell_m_), i1 = cell_of(std::max(s.a.x_m, s.b.x_m), cell_m_);
-    const auto j0 = cell_of(std::min(s.a.y_m, s.b.y_m), cell_m_), j1 = cell_of(std::max(s.a.y_m, s.b.y_m), cell_m_);
-    for (auto i = i0; i <= i1; ++i) {
-      for (auto j = j0; j <= j1; ++j) cells_[key(i, j)].push_back(k);
-    }
+    : segments_(std::move(segments)), grid_(cell_m) {
+  std::vector<Box> boxes;
+  boxes.reserve(segments_.size());
+  for (const Segment& s : segments_) {
+    boxes.push_back({std::min(s.a.x_m, s.b.x_m), std::min(s.a.y_m, s.b.y_m), std::max(s.a.x_m, s.b.x_m),
+                     std::max(s.a.y_m, s.b.y_m)});
   }
+  grid_.build(boxes);
 }
 
 void SegmentGrid::segments_near(double x0, double y0, double x1, double y1, std::vector<const Segment*>& out) const {
-  for (auto i = cell_of(x0, cell_m_); i <= cell_of(x1, cell_m_); ++i) {
-    for (auto j = cell_of(y0, cell_m_); j <= cell_of(y1, cell_m_); ++j) {
-      const auto it = cells_.find(key(i, j));
-      if (it == cells_.end()) continue;
-      for (auto k : it->second) out.push_back(&segments_[k]);
-    }
-  }
+  grid_.for_each_near(x0, y0, x1, y1, [&](std::uint32_t k) { out.push_back(&segments_[k]); });
 }
 
 void RayWorld::update(const vessel::TrafficView& view) {
   hulls_.clear();
-  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  boxes_.clear();
   for (const auto& v : view.vessels) {
     const auto& s = v.state;
     const double hl = 0.5 * v.type.length_m, hb = 0.5 * v.type.beam_m;
@@ -56,36 +43,9 @@ void RayWorld::update(const vessel::TrafficView& view) {
     const core::NetPoint bs = corner(hl, hb), bp = corner(hl, -hb), ss = corner(-hl, hb), sp = corner(-hl, -hb);
     const double r = std::hypot(hl, hb);
     hulls_.push_back(Hull{v.id, {s.x_m, s.y_m}, r, {{bp, bs}, {bs, ss}, {ss, sp}, {sp, bp}}});
-    if (hulls_.size() == 1) {
-      x0 = s.x_m - r, x1 = s.x_m + r, y0 = s.y_m - r, y1 = s.y_m + r;
-    } else {
-      x0 = std::min(x0, s.x_m - r), x1 = std::max(x1, s.x_m + r);
-      y0 = std::min(y0, s.y_m - r), y1 = std::max(y1, s.y_m + r);
-    }
+    boxes_.push_back({s.x_m - r, s.y_m - r, s.x_m + r, s.y_m + r});
   }
-  // A fleet spread over a whole sea gets coarser cells: at most ~4 M cells.
-  HullGrid& g = grid_;
-  g.cell_m = cell_m_;
-  const double area = std::max(1.0, (x1 - x0) * (y1 - y0));
-  if (area / (g.cell_m * g.cell_m) > 4e6) g.cell_m = std::sqrt(area / 4e6);
-  g.x0_m = x0;
-  g.y0_m = y0;
-  g.nx = hulls_.empty() ? 0 : cell_of(x1 - x0, g.cell_m) + 1;
-  g.ny = hulls_.empty() ? 0 : cell_of(y1 - y0, g.cell_m) + 1;
-  g.start.assign(static_cast<std::size_t>(g.nx * g.ny + 1), 0);
-  auto for_cells = [&](const Hull& h, auto&& f) {
-    const auto i0 = cell_of(h.centre.x_m - h.radius_m - g.x0_m, g.cell_m), i1 = cell_of(h.centre.x_m + h.radius_m - g.x0_m, g.cell_m);
-    const auto j0 = cell_of(h.centre.y_m - h.radius_m - g.y0_m, g.cell_m), j1 = cell_of(h.centre.y_m + h.radius_m - g.y0_m, g.cell_m);
-    for (auto j = std::max<std::int64_t>(j0, 0); j <= std::min(j1, g.ny - 1); ++j) {
-      for (auto i = std::max<std::int64_t>(i0, 0); i <= std::min(i1, g.nx - 1); ++i) f(static_cast<std::size_t>(j * g.nx + i));
-    }
-  };
-  for (const Hull& h : hulls_) for_cells(h, [&](std::size_t c) { ++g.start[c + 1]; });
-  for (std::size_t c = 1; c < g.start.size(); ++c) g.start[c] += g.start[c - 1];
-  g.items.resize(g.start.back());
-  std::vector<std::uint32_t>& fill = scratch_fill_;
-  fill.assign(g.start.begin(), g.start.end() - 1);
-  for (std::uint32_t k = 0; k < hulls_.size(); ++k) for_cells(hulls_[k], [&](std::size_t c) { g.items[fill[c]++] = k; });
+  grid_.build(boxes_);
   seen_.assign(hulls_.size(), 0);
   cast_count_ = 0;
 }
@@ -101,32 +61,23 @@ std::optional<double> RayWorld::cast(core::NetPoint o, double bearing_rad, doubl
     if (t) best = t;
   };
   // The nearest hit is the smallest t of all sides hit, whatever the order they are tested in.
-  const HullGrid& g = grid_;
   if (++cast_count_ == 0) {  // wrapped: forget the old marks
     std::fill(seen_.begin(), seen_.end(), 0);
     cast_count_ = 1;
   }
-  const auto i0 = std::max<std::int64_t>(cell_of(x0 - g.x0_m, g.cell_m), 0), i1 = std::min(cell_of(x1 - g.x0_m, g.cell_m), g.nx - 1);
-  const auto j0 = std::max<std::int64_t>(cell_of(y0 - g.y0_m, g.cell_m), 0), j1 = std::min(cell_of(y1 - g.y0_m, g.cell_m), g.ny - 1);
-  for (auto j = j0; j <= j1; ++j) {
-    for (auto i = i0; i <= i1; ++i) {
-      const auto c = static_cast<std::size_t>(j * g.nx + i);
-      for (std::uint32_t n = g.start[c]; n < g.start[c + 1]; ++n) {
-        const std::uint32_t k = g.items[n];
-        if (seen_[k] == cast_count_) continue;  // the same hull in a neighbouring cell
-        seen_[k] = cast_count_;
-        const Hull& h = hulls_[k];
-        // Skip hulls whose circle the ray passes by (with a margin: only sure misses go).
-        const double cx = h.centre.x_m - o.x_m, cy = h.centre.y_m - o.y_m;
-        const double along = std::clamp(cx * dx + cy * dy, 0.0, max_range_m);
-        const double px = cx - along * dx, py = cy - along * dy;
-        const double reach = h.radius_m + 1e-6 * (1.0 + max_range_m);
-        if (px * px + py * py > reach * reach) continue;
-        if (h.id == exclude_id) continue;
-        for (const auto& s : h.sides) consider(s);
-      }
-    }
-  }
+  grid_.for_each_near(x0, y0, x1, y1, [&](std::uint32_t k) {
+    if (seen_[k] == cast_count_) return;  // the same hull in a neighbouring cell
+    seen_[k] = cast_count_;
+    const Hull& h = hulls_[k];
+    // Skip hulls whose circle the ray passes by (with a margin: only sure misses go).
+    const double cx = h.centre.x_m - o.x_m, cy = h.centre.y_m - o.y_m;
+    const double along = std::clamp(cx * dx + cy * dy, 0.0, max_range_m);
+    const double px = cx - along * dx, py = cy - along * dy;
+    const double reach = h.radius_m + 1e-6 * (1.0 + max_range_m);
+    if (px * px + py * py > reach * reach) return;
+    if (h.id == exclude_id) return;
+    for (const auto& s : h.sides) consider(s);
+  });
   if (lines_) {
     scratch_.clear();
     lines_->segments_near(x0, y0, x1, y1, scratch_);

@@ -1,10 +1,10 @@
 // Cost of the navigation sensors and their NMEA encoding for 5,000 vessels at the sensors'
-// default (real) rates, as % of one core: wall time per simulated second × 100. Prints one line
+// default (real) rates, as % of one core: CPU time per simulated second × 100. Prints one line
 // per equipment set; the sentences go to no sink (encoding only). Time is the thread's CPU
-// time, so other load on a shared machine does not inflate the figure.
-//   build-X/bin/vw_sensors_bench [vessels] [simulated seconds]
-#include <time.h>
-
+// time, so other load on a shared machine inflates the figure little. Then the same nine
+// sensors all at 1 Hz, the AIS benchmark's run (vw_ais_bench, 300 s) in this process, and the
+// headline: sensors (all nine, default rates) + NMEA + AIS.
+//   build-X/bin/vw_sensors_bench [vessels] [simulated seconds] [log file: write every sentence]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,16 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "ais_bench_run.h"
 #include "core/geodesy.h"
 #include "sensors/navigation_observer.h"
 
 namespace {
-
-double cpu_s() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 struct Fleet {
   vw::vessel::VesselType type;
@@ -79,10 +74,10 @@ double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::
     view.georeference = &geo;
     view.environment = &env;
     for (int i = 0; i < vessels; ++i) view.vessels.push_back({f.ids[static_cast<std::size_t>(i)], f.type, f.states[static_cast<std::size_t>(i)]});
-    const double t0 = cpu_s();
+    const double t0 = vw::bench::thread_cpu_s();
     observer->on_step(view);
     // The first step builds every vessel's equipment: not part of the steady cost.
-    if (t > 1) busy += cpu_s() - t0;
+    if (t > 1) busy += vw::bench::thread_cpu_s() - t0;
   }
   observer->finish();
   *sentences = observer->metrics()["sentences"].get<std::uint64_t>();
@@ -132,5 +127,21 @@ int main(int argc, char** argv) {
   const double pct = run(all, vessels, seconds, geo, &n);
   std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors per vessel", pct,
               static_cast<double>(n) / seconds);
+  // The same equipment with every sensor at 1 Hz (a lighter, also common set-up).
+  nlohmann::json all_1hz = all;
+  for (auto& e : all_1hz) e["rate_hz"] = 1.0;
+  std::uint64_t n_1hz = 0;
+  const double pct_1hz = run(all_1hz, vessels, seconds, geo, &n_1hz);
+  std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors, each at 1 Hz", pct_1hz,
+              static_cast<double>(n_1hz) / seconds);
+  // AIS: the run of vw_ais_bench (same fleet size, 300 simulated s), measured here.
+  const double ais_s = 300.0;
+  const vw::bench::AisBenchResult ais = vw::bench::run_ais_bench(vessels, ais_s);
+  const double ais_pct = 100.0 * ais.cpu_s / ais_s;
+  std::printf("AIS (vw_ais_bench run in this process: %d vessels, %.0f s, 2 shore stations + own ship): %.2f %% of one core\n",
+              vessels, ais_s, ais_pct);
+  std::printf("sensors + NMEA + AIS, %d vessels: %.2f %% of one core (all nine sensors at default rates %.2f + AIS %.2f)\n",
+              vessels, pct + ais_pct, pct, ais_pct);
+  std::printf("  with every sensor at 1 Hz: %.2f %% of one core (%.2f + AIS %.2f)\n", pct_1hz + ais_pct, pct_1hz, ais_pct);
   return 0;
 }
