@@ -5,13 +5,21 @@
 
 #define SUMO_API libtraci
 #include "coupling/sumo_backend_impl.h"
+#include "coupling/traci_proxy.h"
 
 namespace vw::coupling {
 
 std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string>& sumo_args,
                                                    const TraciServerSettings& settings) {
   if (settings.external_clients < 0) throw BackendError("the number of TraCI clients must be >= 0");
-  return std::make_unique<SumoBackend>([&] {
+  // External clients connect to our port; SUMO serves a free port behind it (traci_proxy.h).
+  std::shared_ptr<TraciProxy> port;
+  int sumo_port = settings.port;
+  if (settings.external_clients > 0) {
+    sumo_port = free_local_port();
+    port = std::make_shared<TraciProxy>(settings.port, sumo_port, settings.check_parameter);
+  }
+  auto backend = std::make_unique<SumoBackend>([&] {
     std::vector<std::string> command{settings.gui ? "sumo-gui" : "sumo"};
     command.insert(command.end(), sumo_args.begin(), sumo_args.end());
     command.push_back("--num-clients");
@@ -21,9 +29,11 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
       // with the run (a window left open would keep the run's process tree alive).
       command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,900"});
     }
-    libtraci::Simulation::start(command, settings.port);
+    libtraci::Simulation::start(command, sumo_port);
     libtraci::Simulation::setOrder(1);  // we step first; external clients follow
   });
+  backend->keep_alive(port);
+  return backend;
 }
 
 }  // namespace vw::coupling

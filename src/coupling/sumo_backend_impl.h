@@ -3,6 +3,7 @@
 // (in-process) and libtraci_backend.cpp (TraCI client), which define SUMO_API first. Each
 // includes it in its own translation unit; the class lives in an unnamed namespace there.
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -37,6 +38,9 @@ class SumoBackend final : public TrafficBackend {
     step_length_s_ = SUMO_API::Simulation::getDeltaT();
   }
   ~SumoBackend() override { close(); }
+  // Something that must live as long as the connection to SUMO (the TraCI port in front of it);
+  // released after SUMO is closed.
+  void keep_alive(std::shared_ptr<void> companion) { companion_ = std::move(companion); }
 
   double step() override {
     try {
@@ -217,6 +221,7 @@ class SumoBackend final : public TrafficBackend {
   std::map<std::string, std::vector<libsumo::TraCIConnection>> links_;
   std::set<std::string> known_types_;
   std::optional<std::set<std::string>> edge_ids_;
+  std::shared_ptr<void> companion_;
 };
 
 }  // namespace

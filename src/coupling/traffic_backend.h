@@ -1,8 +1,10 @@
 #pragma once
 // What the simulation needs from SUMO, without SUMO's headers: the only implementation that
 // talks to SUMO lives in libsumo_backend.cpp, so tests can drive the runner with a fake.
+#include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -87,10 +89,16 @@ std::unique_ptr<TrafficBackend> start_libsumo(const std::vector<std::string>& su
 // `external_clients` clients besides us, and connects to it with libtraci as client number 1.
 // External clients (Python traci, libtraci, ...) connect to the same port; one that closes its
 // connection does not end the run. Throws BackendError.
+// (vehicle id, key, value) of a client's vehicle.setParameter on a "vw." key → the error the
+// client gets as a TraCI error, or nullopt to let it through to SUMO.
+using ParameterCheck =
+    std::function<std::optional<std::string>(const std::string&, const std::string&, const std::string&)>;
+
 struct TraciServerSettings {
   int port = 8813;
   int external_clients = 1;
   bool gui = false;
+  ParameterCheck check_parameter;  // empty: every parameter goes through
 };
 std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string>& sumo_args,
                                                    const TraciServerSettings& settings);

@@ -34,36 +34,68 @@ void ExternalHelm::take_over(const vessel::VesselState& state, double t_s) {
   last_order_t_s_ = t_s;
 }
 
+std::optional<std::string> check_order(const vessel::VesselType& type, const std::string& key,
+                                       const std::string& value) {
+  using namespace helm_keys;
+  const auto v = parse_number(value);
+  const double max_rudder_deg = core::rad_to_deg(type.rudder_max_rad);
+  if (key == kRudderDeg) {
+    if (!v || std::abs(*v) > max_rudder_deg) return range_error(key, value, -max_rudder_deg, max_rudder_deg, "deg");
+  } else if (key == kRpmStarboard || key == kRpmPort) {
+    if (!v || *v < type.rpm_min || *v > type.rpm_max) return range_error(key, value, type.rpm_min, type.rpm_max, "rpm");
+  } else if (key == kHeadingDeg) {
+    if (!v || *v < 0.0 || *v >= 360.0) return range_error(key, value, 0.0, 360.0, "deg (exclusive)");
+  } else if (key == kSpeedMps) {
+    const double low = type.steady_speed_mps_by_rpm(type.rpm_min);
+    const double high = type.steady_speed_mps_by_rpm(type.rpm_max);
+    if (!v || *v < low || *v > high) return range_error(key, value, low, high, "m/s");
+  } else if (key == kTimeoutS) {
+    if (!v || *v < 1.0 || *v > 3600.0) return range_error(key, value, 1.0, 3600.0, "s");
+  } else {
+    return key + " is not an order key";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> check_helm_parameter(const vessel::VesselType* type, const std::string& key,
+                                                const std::string& value) {
+  using namespace helm_keys;
+  if (value.empty()) return std::nullopt;  // clearing a key is always allowed
+  if (key == kControl) {
+    if (value == "external" || value == "pilot") return std::nullopt;
+    return key + "=" + value + " rejected: must be external or pilot";
+  }
+  for (const char* order : kOrderKeys) {
+    if (key != order) continue;
+    if (type) return check_order(*type, key, value);
+    if (!parse_number(value)) return key + "=" + value + " rejected: must be a number";
+    return std::nullopt;
+  }
+  for (const char* published : kPublishedKeys) {
+    if (key == published) return key + " is written by vwsim: read it, do not set it";
+  }
+  std::string known = kControl;
+  for (const char* order : kOrderKeys) known += std::string(", ") + order;
+  return "unknown key " + key + " (vwsim's keys: " + known + "; docs/traci.md)";
+}
+
 std::optional<std::string> ExternalHelm::apply(const std::string& key, const std::string& value,
                                                double t_s) {
   using namespace helm_keys;
-  const auto v = parse_number(value);
-  const double max_rudder_deg = core::rad_to_deg(type_->rudder_max_rad);
+  if (auto error = check_order(*type_, key, value)) return error;
+  const double v = *parse_number(value);
   if (key == kRudderDeg) {
-    if (!v || std::abs(*v) > max_rudder_deg) {
-      return range_error(key, value, -max_rudder_deg, max_rudder_deg, "deg");
-    }
-    direct_.rudder_rad = core::deg_to_rad(*v);
+    direct_.rudder_rad = core::deg_to_rad(v);
     heading_set_point_rad_.reset();  // a rudder order switches the autopilot off
   } else if (key == kRpmStarboard || key == kRpmPort) {
-    if (!v || *v < type_->rpm_min || *v > type_->rpm_max) {
-      return range_error(key, value, type_->rpm_min, type_->rpm_max, "rpm");
-    }
-    (key == kRpmStarboard ? direct_.rpm_s : direct_.rpm_p) = *v;
+    (key == kRpmStarboard ? direct_.rpm_s : direct_.rpm_p) = v;
     speed_set_point_mps_.reset();
   } else if (key == kHeadingDeg) {
-    if (!v || *v < 0.0 || *v >= 360.0) return range_error(key, value, 0.0, 360.0, "deg (exclusive)");
-    heading_set_point_rad_ = core::deg_to_rad(*v);
+    heading_set_point_rad_ = core::deg_to_rad(v);
   } else if (key == kSpeedMps) {
-    const double low = type_->steady_speed_mps_by_rpm(type_->rpm_min);
-    const double high = type_->steady_speed_mps_by_rpm(type_->rpm_max);
-    if (!v || *v < low || *v > high) return range_error(key, value, low, high, "m/s");
-    speed_set_point_mps_ = *v;
+    speed_set_point_mps_ = v;
   } else if (key == kTimeoutS) {
-    if (!v || *v < 1.0 || *v > 3600.0) return range_error(key, value, 1.0, 3600.0, "s");
-    timeout_s_ = *v;
-  } else {
-    return key + " is not an order key";
+    timeout_s_ = v;
   }
   last_order_t_s_ = t_s;
   return std::nullopt;

@@ -240,7 +240,7 @@ std::vector<std::string> sumo_arguments(const Scenario& s, std::uint64_t seed) {
 }
 
 RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
-                          coupling::TrafficBackend& backend) {
+                          coupling::TrafficBackend& backend, pilot::HelmParameterGate* helm_gate) {
   const auto wall_start = Clock::now();
   RunSummary summary;
   summary.scenario = scenario.file.empty() ? "<embedded default>" : scenario.file;
@@ -365,6 +365,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     v->state.rpm_s = v->state.rpm_p = rpm;
     v->state.ground_east_mps = v->state.speed_mps * std::sin(v->state.heading_rad);
     v->state.ground_north_mps = v->state.speed_mps * std::cos(v->state.heading_rad);
+    if (helm_gate) helm_gate->vessel_entered(id, type);
     vessels.emplace(id, std::move(v));
     ++summary.departed;
   };
@@ -498,7 +499,10 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     worker.wait();
     for (const auto& w : model_warnings) warnings.add(w, summary);
     model_warnings.clear();
-    for (const auto& id : finished) vessels.erase(id);
+    for (const auto& id : finished) {
+      if (helm_gate) helm_gate->vessel_left(id);
+      vessels.erase(id);
+    }
     finished.clear();
     summary.timing.vessels_s += std::exchange(vessels_s, 0.0);
     summary.timing.output_s += std::exchange(output_s, 0.0);
@@ -518,6 +522,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
 
       for (const auto& id : backend.arrived_ids()) {
         // SUMO should never end a vessel we move; if it does, we stop tracking it.
+        if (helm_gate) helm_gate->vessel_left(id);
         if (vessels.erase(id)) warnings.add("vessel " + id + " was ended by SUMO, not by its pilot", summary);
       }
       for (const auto& id : backend.departed_ids()) {
@@ -679,6 +684,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   summary.events.applied += scheduled_helm.applied();
   summary.events.waiting = scheduled_helm.waiting(summary.sim_time_s);
   for (const auto& m : scheduled_helm.never_applied(summary.sim_time_s)) warnings.add(m, summary);
+  if (helm_gate) summary.traci.orders_rejected += helm_gate->refused();  // refused at the TraCI port
   summary.near_misses = encounters.near_misses();
   summary.collisions = encounters.collisions();
   summary.min_hull_clearance_m = encounters.min_clearance_m();
@@ -701,12 +707,17 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
   const std::uint64_t seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   const TraciSettings& traci = scenario.traci;
+  // The TraCI port answers a bad vw.* order with a TraCI error, checked against the vessel's type.
+  auto helm_gate = std::make_shared<pilot::HelmParameterGate>();
+  auto check = [helm_gate](const std::string& id, const std::string& key, const std::string& value) {
+    return helm_gate->check(id, key, value);
+  };
   std::unique_ptr<coupling::TrafficBackend> backend =
       traci.enabled || traci.gui
           ? coupling::start_traci_server(sumo_arguments(scenario, seed),
-                                         {traci.port, traci.enabled ? traci.clients : 0, traci.gui})
+                                         {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check})
           : coupling::start_libsumo(sumo_arguments(scenario, seed));
-  RunSummary summary = run_on_backend(scenario, options, *backend);
+  RunSummary summary = run_on_backend(scenario, options, *backend, helm_gate.get());
   backend->close();
   return summary;
 }

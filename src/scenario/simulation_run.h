@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coupling/traffic_backend.h"
+#include "pilot/helm_parameter_gate.h"
 #include "scenario/scenario.h"
 
 namespace vw::scenario {
@@ -112,7 +113,9 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options);
 std::vector<std::string> sumo_arguments(const Scenario& scenario, std::uint64_t seed);
 
 // The run itself on a started backend (tests use a fake).
+// `helm_gate`, when given, learns every vessel's type as it enters (the TraCI port checks
+// orders against it) and forgets it when it leaves.
 RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
-                          coupling::TrafficBackend& backend);
+                          coupling::TrafficBackend& backend, pilot::HelmParameterGate* helm_gate = nullptr);
 
 }  // namespace vw::scenario

@@ -99,19 +99,32 @@ check(abs(rate - expected) < 0.01 * expected, f"turn rate {rate} deg/s, model sa
 check(abs(published - rate) < 0.01 * expected, f"published vw.rot_degps {published} vs measured {rate}")
 check(abs(float(param(vid, "vw.rudder_actual_deg")) - 20.0) < 1e-6, "rudder not at 20 deg")
 
-# 2. Bad orders are rejected with a reason; the last valid order stays in force.
-traci.vehicle.setParameter(vid, "vw.rudder_deg", "500")
+# 2. Bad orders are refused at the TraCI port with a TraCI error naming the key, the value and
+#    the allowed range; the last valid order stays in force and the connection goes on.
+def refusal(key, value):
+    try:
+        traci.vehicle.setParameter(vid, key, value)
+    except traci.TraCIException as e:
+        return str(e)
+    return None
+
+
+error = refusal("vw.rudder_deg", "500")
+check(error and "vw.rudder_deg=500" in error and "-45" in error, f"no clear TraCI error for rudder 500: {error}")
+error = refusal("vw.rpm_s", "banana")
+check(error and "vw.rpm_s=banana" in error, f"no TraCI error for a non-number: {error}")
+error = refusal("vw.control", "autopilot")
+check(error and "vw.control=autopilot" in error, f"no TraCI error for an unknown control mode: {error}")
+error = refusal("vw.ruder_deg", "10")
+check(error and "unknown key vw.ruder_deg" in error and "vw.rudder_deg" in error,
+      f"no TraCI error for a misspelt key: {error}")
+error = refusal("vw.rot_degps", "3")
+check(error and "written by vwsim" in error, f"no TraCI error for setting a published key: {error}")
+check(refusal("my.own_key", "anything") is None, "a key outside vw.* was refused")
 steps(2)
-error = param(vid, "vw.error")
-check("vw.rudder_deg=500" in error and "-45" in error, f"no clear error for rudder 500: '{error}'")
-traci.vehicle.setParameter(vid, "vw.rpm_s", "banana")
-steps(2)
-check("vw.rpm_s=banana" in param(vid, "vw.error"), "no error for a non-number")
-check(abs(float(param(vid, "vw.rudder_actual_deg")) - 20.0) < 1e-6, "rejected order changed the rudder")
-traci.vehicle.setParameter(vid, "vw.control", "autopilot")
-steps(2)
-check("vw.control=autopilot" in param(vid, "vw.error"), "no error for an unknown control mode")
-check(param(vid, "vw.control") == "external", "unknown control mode changed the mode")
+check(abs(float(param(vid, "vw.rudder_actual_deg")) - 20.0) < 1e-6, "refused order changed the rudder")
+check(param(vid, "vw.control") == "external", "refused control mode changed the mode")
+check(param(vid, "vw.ruder_deg") == "", "a refused parameter reached SUMO")
 
 # 3. Heading autopilot: steady on 90 deg.
 traci.vehicle.setParameter(vid, "vw.heading_deg", "90")
@@ -150,7 +163,7 @@ check(summary["complete"] and summary["sim_time_s"] == duration,
       f"run stopped at {summary['sim_time_s']} (client left at {end_of_client})")
 t = summary["traci"]
 check(t["take_overs"] == 2 and t["hand_backs"] == 1 and t["timeouts"] == 1, f"counters {t}")
-check(t["orders_rejected"] == 3, f"rejected {t['orders_rejected']}")
+check(t["orders_rejected"] == 5, f"rejected {t['orders_rejected']}")
 with open(os.path.join(out_dir, "truth.csv")) as f:
     check(any(line.split(",")[1:3] == ["client_mariner", "mariner"] for line in f),
           "the added mariner is not in truth.csv")

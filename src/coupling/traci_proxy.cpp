@@ -1,0 +1,234 @@
+#include "coupling/traci_proxy.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+
+#include "coupling/traffic_backend.h"
+
+namespace vw::coupling {
+namespace {
+
+constexpr int kCmdSetVehicleVariable = 0xc4;
+constexpr int kVarParameter = 0x7e;
+constexpr int kTypeCompound = 0x0f;
+constexpr int kTypeString = 0x0c;
+constexpr int kResultError = 0xff;
+
+// Reads big-endian integers and TraCI strings from a message, failing softly at its end.
+class Reader {
+ public:
+  Reader(const std::string& s, std::size_t at) : s_(s), at_(at) {}
+  std::optional<std::uint32_t> u32() {
+    if (at_ + 4 > s_.size()) return std::nullopt;
+    std::uint32_t v = 0;
+    for (int k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(s_[at_++]);
+    return v;
+  }
+  std::optional<int> u8() {
+    if (at_ >= s_.size()) return std::nullopt;
+    return static_cast<unsigned char>(s_[at_++]);
+  }
+  std::optional<std::string> text() {
+    const auto n = u32();
+    if (!n || at_ + *n > s_.size()) return std::nullopt;
+    std::string v = s_.substr(at_, *n);
+    at_ += *n;
+    return v;
+  }
+  std::size_t at() const { return at_; }
+
+ private:
+  const std::string& s_;
+  std::size_t at_;
+};
+
+void put_u32(std::string& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
+}
+
+bool send_all(int fd, const char* data, std::size_t n) {
+  while (n > 0) {
+    const ssize_t sent = ::send(fd, data, n, MSG_NOSIGNAL);
+    if (sent < 0 && errno == EINTR) continue;
+    if (sent <= 0) return false;
+    data += sent;
+    n -= static_cast<std::size_t>(sent);
+  }
+  return true;
+}
+
+int connect_local(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  const int one = 1;
+  ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  return fd;
+}
+
+}  // namespace
+
+std::optional<SetParameterCommand> parse_vehicle_set_parameter(const std::string& message) {
+  Reader r(message, 0);
+  const auto total = r.u32();
+  if (!total || *total != message.size()) return std::nullopt;
+  auto length = r.u8();
+  if (!length) return std::nullopt;
+  std::size_t command_length = *length;
+  const std::size_t command_start = 4;
+  if (command_length == 0) {
+    const auto extended = r.u32();
+    if (!extended) return std::nullopt;
+    command_length = *extended;
+  }
+  // Exactly one command in the message.
+  if (command_start + command_length != message.size()) return std::nullopt;
+  if (r.u8() != kCmdSetVehicleVariable || r.u8() != kVarParameter) return std::nullopt;
+  SetParameterCommand c;
+  auto id = r.text();
+  if (!id || r.u8() != kTypeCompound || r.u32() != 2u || r.u8() != kTypeString) return std::nullopt;
+  auto key = r.text();
+  if (!key || r.u8() != kTypeString) return std::nullopt;
+  auto value = r.text();
+  if (!value || r.at() != message.size()) return std::nullopt;
+  return SetParameterCommand{*id, *key, *value};
+}
+
+std::string error_status_message(int command_id, const std::string& description) {
+  // Clients read the status length as one byte: keep the whole status under 256 bytes.
+  const std::string text = description.substr(0, 240);
+  std::string status;
+  status.push_back(static_cast<char>(1 + 1 + 1 + 4 + text.size()));
+  status.push_back(static_cast<char>(command_id));
+  status.push_back(static_cast<char>(kResultError));
+  put_u32(status, static_cast<std::uint32_t>(text.size()));
+  status += text;
+  std::string message;
+  put_u32(message, static_cast<std::uint32_t>(4 + status.size()));
+  return message + status;
+}
+
+int free_local_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = 0;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t n = sizeof a;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) {
+    ::close(fd);
+    throw BackendError(std::string("no free local TCP port for SUMO: ") + std::strerror(errno));
+  }
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+TraciProxy::TraciProxy(int listen_port, int sumo_port, ParameterCheck check)
+    : sumo_port_(sumo_port), check_(std::move(check)) {
+  listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int one = 1;
+  ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(listen_port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 16) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::close(listen_fd_);
+    throw BackendError("cannot serve TraCI on 127.0.0.1:" + std::to_string(listen_port) + ": " + reason +
+                       " (another program on that port? choose another with --traci-port)");
+  }
+  acceptor_ = std::thread([this] { accept_clients(); });
+}
+
+TraciProxy::~TraciProxy() {
+  stop_ = true;
+  acceptor_.join();
+  ::close(listen_fd_);
+  std::lock_guard lock(threads_mutex_);
+  for (auto& t : relays_) t.join();
+}
+
+void TraciProxy::accept_clients() {
+  while (!stop_) {
+    pollfd p{listen_fd_, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    const int client = ::accept(listen_fd_, nullptr, nullptr);
+    if (client < 0) continue;
+    const int one = 1;
+    ::setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    std::lock_guard lock(threads_mutex_);
+    relays_.emplace_back([this, client] { relay(client); });
+  }
+}
+
+void TraciProxy::relay(int client_fd) {
+  // SUMO may still be starting when the first client arrives: retry for a while.
+  int sumo_fd = -1;
+  for (int attempt = 0; attempt < 600 && sumo_fd < 0 && !stop_; ++attempt) {
+    sumo_fd = connect_local(sumo_port_);
+    if (sumo_fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (sumo_fd < 0) {
+    ::close(client_fd);
+    return;
+  }
+  std::string pending;  // bytes of the client's message being received
+  char buffer[65536];
+  bool open = true;
+  while (open && !stop_) {
+    pollfd p[2] = {{client_fd, POLLIN, 0}, {sumo_fd, POLLIN, 0}};
+    if (::poll(p, 2, 100) <= 0) continue;
+    if (p[1].revents & (POLLIN | POLLHUP | POLLERR)) {
+      const ssize_t n = ::recv(sumo_fd, buffer, sizeof buffer, 0);
+      open = n > 0 && send_all(client_fd, buffer, static_cast<std::size_t>(n));
+    }
+    if (open && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
+      const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, 0);
+      if (n <= 0) break;
+      pending.append(buffer, static_cast<std::size_t>(n));
+      // Whole messages only: TraCI clients wait for the answer before they send the next one.
+      while (open && pending.size() >= 4) {
+        Reader r(pending, 0);
+        const std::uint32_t length = *r.u32();
+        if (length < 4) {  // not TraCI: pass it through and let SUMO answer
+          open = send_all(sumo_fd, pending.data(), pending.size());
+          pending.clear();
+          break;
+        }
+        if (pending.size() < length) break;
+        const std::string message = pending.substr(0, length);
+        pending.erase(0, length);
+        const auto set = parse_vehicle_set_parameter(message);
+        std::optional<std::string> error;
+        if (set && set->key.rfind("vw.", 0) == 0 && check_) error = check_(set->object_id, set->key, set->value);
+        if (error) {
+          ++rejected_;
+          const std::string reply = error_status_message(kCmdSetVehicleVariable, *error);
+          open = send_all(client_fd, reply.data(), reply.size());
+        } else {
+          open = send_all(sumo_fd, message.data(), message.size());
+        }
+      }
+    }
+  }
+  ::close(client_fd);
+  ::close(sumo_fd);
+}
+
+}  // namespace vw::coupling
