@@ -8,6 +8,7 @@
 #include "scenario/scenario.h"
 #include "scenario/scheduled_helm.h"
 #include "scenario/scheduled_weather.h"
+#include "sensors/navigation_observer.h"
 #include "vessel/vessel_library.h"
 
 using namespace vw;
@@ -181,4 +182,45 @@ TEST(ScheduledHelm, TakesOverWhenTheVesselIsUnderWayAndHandsBack) {
   ASSERT_EQ(r.handed_back.size(), 1u);
   EXPECT_EQ(helm.applied(), 3);
   EXPECT_EQ(helm.waiting(30.0), 0);
+}
+
+// The failures reach the sensors of every vessel of a type and of a shore station: sentence
+// counts of the real navigation sensors over 20 one-second steps, with and without events.
+TEST(ScenarioEvents, FailuresOfVesselTypesAndShoreStationsSilenceTheirSensors) {
+  const nlohmann::json section = nlohmann::json::parse(R"({"outputs": [],
+     "vessel_types": {"tug": [{"type": "rate_gyro"}, {"type": "rudder_indicator"}]},
+     "shore_stations": [{"id": "quay", "x_m": 0, "y_m": 0,
+                         "equipment": [{"type": "laser_distance", "id": "quay1"}]}]})");
+  const std::string text = std::string(R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, "sensors": )") +
+                           section.dump() + R"(, "events": [
+    {"t_s": 5, "sensor_failure": {"vessel_type": "tug", "sensor": "rate_gyro", "mode": "dropout", "duration_s": 10}},
+    {"t_s": 0, "sensor_failure": {"shore_station": "quay", "sensor": "quay1", "mode": "dropout"}}]})";
+  const auto s = scenario::parse_scenario(text, "s.json", kBase);
+  vessel::VesselLibrary library;
+  library.add_directory(vessel::default_vessel_library_directory());
+  const auto tug = library.find("tug");
+  auto sentences = [&](const sensors::ExtraFailures& failures) {
+    auto observer = sensors::build_navigation_sensors(section, "s.json", 1, nullptr, ".", failures);
+    const std::string ids[] = {"tug.0", "tug.1"};
+    vessel::VesselState state;
+    state.x_m = 500.0;
+    world::Environment environment;
+    for (int k = 1; k <= 20; ++k) {
+      vessel::TrafficView view;
+      view.t_s = k;
+      view.environment = &environment;
+      for (const auto& id : ids) view.vessels.push_back({id, *tug, state});
+      observer->on_step(view);
+    }
+    observer->finish();
+    return observer->metrics()["sentences_by_sensor_type"];
+  };
+  const nlohmann::json without = sentences({});
+  const nlohmann::json with = sentences(scenario::scheduled_sensor_failures(s.events));
+  // Rate gyro at 5 Hz on two tugs, silent for 10 s: 100 sentences fewer; the rudder indicator
+  // keeps talking; the quay's laser is silent from the start.
+  EXPECT_EQ(without["rate_gyro"].get<int>() - with["rate_gyro"].get<int>(), 2 * 5 * 10);
+  EXPECT_EQ(without["rudder_indicator"], with["rudder_indicator"]);
+  EXPECT_GT(without["laser_distance"].get<int>(), 0);
+  EXPECT_EQ(with.value("laser_distance", 0), 0);
 }
