@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
+
 namespace vw::scenario {
 namespace {
 
@@ -31,6 +33,7 @@ nlohmann::ordered_json TrafficBehaviours::counters_json() const {
   j["overtakings_completed"] = counters_.overtakings_completed;
   j["overtakings_aborted"] = counters_.overtakings_aborted;
   j["head_on_encounters"] = counters_.head_on_encounters;
+  j["give_way_vessel_steps"] = counters_.give_way_steps;
   return j;
 }
 
@@ -44,6 +47,7 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   if (!structures_.empty()) structures_.update(vessels, t_s, dt_s, orders, in_chamber);
   if (settings_.head_on) keep_to_starboard(vessels, index, orders);
   if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
+  if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
   keep_distance(vessels, leaders, in_chamber, orders);
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     if (vessels[i].external) orders[i] = TrafficOrder{};
@@ -156,6 +160,58 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     busy.insert(i);
     busy.insert(j);
   }
+}
+
+void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
+                                 const std::vector<std::optional<Leader>>& leaders,
+                                 std::vector<TrafficOrder>& orders) {
+  // Crossings and merges (CEVNI 6.16): sail both routes ahead at free speed; where the two
+  // would come within a hull length of each other, the vessel that reaches the conflict by
+  // changing edges (out of a harbour or side arm, across the other lane) gives way to the one
+  // that stays on its edge; both changing: the one farther from it. It slows down so that it
+  // gets there only after the other has cleared it.
+  constexpr double kSample_s = 5.0;
+  const double kMinCrossing_rad = core::deg_to_rad(30.0);
+  const double look_ahead_s = settings_.crossing_look_ahead_s;
+  std::vector<bool> slowed(vessels.size(), false);
+  for_each_pair_within(vessels, 1200.0, [&](std::size_t i, std::size_t j) {
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    if (a.external || b.external) return;
+    if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
+    if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
+    if (head_on_.count(std::minmax(*a.id, *b.id))) return;
+    if (overtaking_.count(*a.id) || overtaking_.count(*b.id)) return;
+    const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
+    const double reach_m = 0.5 * std::max(a.type->length_m, b.type->length_m) +
+                           std::max(a.type->beam_m, b.type->beam_m);
+    for (double t = 0.0; t <= look_ahead_s; t += kSample_s) {
+      const double along_a = a.along_m + va * t, along_b = b.along_m + vb * t;
+      if (along_a > a.path->length_m() || along_b > b.path->length_m()) return;
+      const auto [ax, ay] = a.path->point_at(along_a);
+      const auto [bx, by] = b.path->point_at(along_b);
+      if (std::hypot(ax - bx, ay - by) > reach_m) continue;
+      // Only crossing courses: meeting (reciprocal) is the head-on logic's, the same way
+      // spacing's; lanes of the two directions side by side are no conflict.
+      const double crossing_rad = std::abs(core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
+      if (crossing_rad < kMinCrossing_rad || crossing_rad > M_PI - kMinCrossing_rad) continue;
+      // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
+      const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
+      const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;
+      const bool a_gives_way = a_changes != b_changes ? a_changes : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
+      const std::size_t k = a_gives_way ? i : j;
+      const auto& yielder = vessels[k];
+      const auto& other = a_gives_way ? b : a;
+      const double v_other = a_gives_way ? vb : va;
+      // Reach the conflict only when the other is a hull length (both hulls) past it.
+      const double distance_m = (a_gives_way ? va : vb) * t - yielder.type->length_m;
+      const double other_clear_s = t + (yielder.type->length_m + other.type->length_m) / v_other;
+      orders[k].speed_cap_mps = std::min(orders[k].speed_cap_mps, std::max(0.0, distance_m / other_clear_s));
+      slowed[k] = true;
+      return;
+    }
+  });
+  counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
 }
 
 void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessels,

@@ -22,6 +22,8 @@ namespace vw::scenario {
 struct BehaviourSettings {
   bool overtaking = true;
   bool head_on = true;
+  bool give_way_at_crossings = true;
+  double crossing_look_ahead_s = 120.0;  // predicted conflicts this far ahead are acted on
   pilot::SpacingSettings spacing;
   pilot::OvertakingSettings overtaking_settings;
   pilot::HeadOnSettings head_on_settings;
@@ -32,6 +34,7 @@ struct BehaviourCounters {
   long overtakings_completed = 0;
   long overtakings_aborted = 0;  // the leader turned off, sped up, or an oncoming vessel came
   long head_on_encounters = 0;
+  long give_way_steps = 0;  // vessel-steps slowed down to let a crossing or merging vessel pass
 };
 
 class TrafficBehaviours {
@@ -58,6 +61,8 @@ class TrafficBehaviours {
                          std::vector<TrafficOrder>& orders);
   void overtake(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
                 const std::map<std::string, std::size_t>& index, double t_s,
+                std::vector<TrafficOrder>& orders);
+  void give_way(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
                 std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
                      const std::vector<std::optional<Leader>>& leaders, const std::vector<bool>& in_chamber,

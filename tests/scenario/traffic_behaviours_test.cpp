@@ -118,3 +118,48 @@ TEST(Overtaking, TugFollowsInANarrowCanal) {
   EXPECT_LT(p.overtaker_ahead_at_end_m, -100.0);  // still behind
   EXPECT_GT(p.min_hull_clearance_m, 0.0);         // and kept its distance
 }
+
+namespace {
+
+struct Crossing {
+  double min_hull_clearance_m = 1e9;
+  double main_at_crossing_s = -1.0, arm_at_crossing_s = -1.0;
+  long give_way_steps = 0;
+};
+
+// A ship on the main fairway (northwards through (0, 2000)) and one coming out of a side arm from
+// the west, across it onto an edge eastwards: both would reach the crossing at the same time.
+Crossing cross(bool give_way) {
+  scenario::BehaviourSettings settings;
+  settings.give_way_at_crossings = give_way;
+  scenario::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0), 200.0, 4.5);
+  pilot::RoutePath arm;
+  arm.append_lane("arm", 0, 10.0, {{-2000.0, 2000.0}, {-60.0, 2000.0}}, 40.0);
+  arm.append_lane("east", 0, 10.0, {{60.0, 2000.0}, {3000.0, 2000.0}}, 40.0);
+  fleet.add("arm", "inland_motor_cargo", arm, 200.0, 4.5);
+  Crossing c;
+  for (double t = 0; t < 1200; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    const auto& m = fleet.at(0);
+    const auto& a = fleet.at(1);
+    c.min_hull_clearance_m = std::min(c.min_hull_clearance_m, vessel::hull_clearance_m(*m.type, m.state, *a.type, a.state));
+    if (c.main_at_crossing_s < 0 && m.state.y_m >= 2000.0) c.main_at_crossing_s = t;
+    if (c.arm_at_crossing_s < 0 && a.state.x_m >= 0.0) c.arm_at_crossing_s = t;
+  }
+  c.give_way_steps = behaviours.counters().give_way_steps;
+  return c;
+}
+
+}  // namespace
+
+TEST(GiveWay, VesselOutOfASideArmLetsTheFairwayTrafficPass) {
+  const Crossing without = cross(false);
+  EXPECT_LE(without.min_hull_clearance_m, 0.0);  // they meet at the crossing
+  const Crossing with = cross(true);
+  EXPECT_GT(with.give_way_steps, 0);
+  EXPECT_GT(with.min_hull_clearance_m, 11.4);  // not even a near miss
+  EXPECT_GT(with.arm_at_crossing_s, with.main_at_crossing_s);  // the fairway vessel first
+  EXPECT_GT(with.main_at_crossing_s, 0.0);
+}
