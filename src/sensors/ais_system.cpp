@@ -181,13 +181,22 @@ double AisSystem::station_range_m(const Station& a, const Station& b) const {
   return std::min(config_.vdl.ship_max_range_km * 1000.0, radio_horizon_m(a.antenna_height_m, b.antenna_height_m));
 }
 
+bool AisSystem::within_station_range(const Reach& a, const Reach& b) const {
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double r = std::min(config_.vdl.ship_max_range_km * 1000.0, radio_horizon_from_roots_m(a.height_root, b.height_root));
+  // Squares decide all but a hair's breadth around the range, where hypot decides as it
+  // always did (the same answers, without a hypot per pair).
+  const double d2 = dx * dx + dy * dy, r2 = r * r;
+  if (d2 < r2 * (1.0 - 1e-9)) return true;
+  if (d2 > r2 * (1.0 + 1e-9)) return false;
+  return std::hypot(dx, dy) <= r;
+}
+
 bool AisSystem::perceived_free(std::size_t index, std::int64_t slot, int channel, int length) const {
-  const Station& me = stations_[index];
   for (int l = 0; l < length; ++l) {
     for (int r : reservations_.at(slot + l, channel)) {
       if (static_cast<std::size_t>(r) == index) return false;
-      const Station& o = stations_[static_cast<std::size_t>(r)];
-      if (std::hypot(o.x_m - me.x_m, o.y_m - me.y_m) <= station_range_m(me, o)) return false;
+      if (within_station_range(reach_[index], reach_[static_cast<std::size_t>(r)])) return false;
     }
   }
   return true;
@@ -246,12 +255,10 @@ std::int64_t AisSystem::select_slot(std::size_t index, std::int64_t nominal, std
 }
 
 int AisSystem::received_stations(std::size_t index) const {
-  const Station& me = stations_[index];
+  const Reach& me = reach_[index];
   int n = 0;
-  for (std::size_t j = 0; j < stations_.size(); ++j) {
-    const Station& o = stations_[j];
-    if (j == index || !o.active) continue;
-    if (std::hypot(o.x_m - me.x_m, o.y_m - me.y_m) <= station_range_m(me, o)) ++n;
+  for (std::size_t j = 0; j < reach_.size(); ++j) {
+    if (j != index && reach_[j].active && within_station_range(me, reach_[j])) ++n;
   }
   return n;
 }
@@ -562,6 +569,11 @@ void AisSystem::on_step(const vessel::TrafficView& view) {
   if (own_receiver_ >= 0 && own_station_ != SIZE_MAX && stations_[own_station_].active) {
     receivers_[own_receiver_].site.x_m = stations_[own_station_].x_m;
     receivers_[own_receiver_].site.y_m = stations_[own_station_].y_m;
+  }
+  reach_.resize(stations_.size());
+  for (std::size_t i = 0; i < stations_.size(); ++i) {
+    const Station& s = stations_[i];
+    reach_[i] = {s.x_m, s.y_m, antenna_height_root(s.antenna_height_m), s.active};
   }
   std::vector<AirTransmission> fresh;
   for (std::size_t i = 0; i < stations_.size(); ++i) {

@@ -95,6 +95,15 @@ class AisSystem : public vessel::StepObserver {
   // Reserves a SOTDMA chain: slot, slot + increment, ... on alternating channels for `frames`.
   void reserve_chain(std::size_t index, std::int64_t slot, int channel, std::int64_t increment, int frames);
   double station_range_m(const Station& a, const Station& b) const;
+  // Where each station is during this step's slot selection: compact, so counting the
+  // stations in range of one (SOTDMA "received stations") walks 5,000 of them cache-friendly.
+  struct Reach {
+    double x_m = 0.0, y_m = 0.0;
+    double height_root = 0.0;  // antenna_height_root(antenna_height_m)
+    bool active = false;
+  };
+  bool within_station_range(const Reach& a, const Reach& b) const;
+  std::vector<Reach> reach_;  // by station index, refreshed before generation
   int received_stations(std::size_t index) const;
   AirTransmission burst_of(const Station& s, std::int64_t slot, int channel, std::vector<std::uint8_t> bits, int type) const;
   void deliver(std::int64_t before_slot);

@@ -31,8 +31,11 @@ inline char channel_letter(int channel) { return channel == 0 ? 'A' : 'B'; }
 
 // Radio horizon between two antennas (heights above the water in metres):
 // d ≈ 4.12 (√h1 + √h2) km, the standard-atmosphere (k = 4/3) line of sight.
+inline double antenna_height_root(double h_m) { return std::sqrt(std::max(0.0, h_m)); }
+// The same from antenna_height_root of each height (computed once per station).
+inline double radio_horizon_from_roots_m(double root1, double root2) { return 4120.0 * (root1 + root2); }
 inline double radio_horizon_m(double h1_m, double h2_m) {
-  return 4120.0 * (std::sqrt(std::max(0.0, h1_m)) + std::sqrt(std::max(0.0, h2_m)));
+  return radio_horizon_from_roots_m(antenna_height_root(h1_m), antenna_height_root(h2_m));
 }
 
 // Slots a message occupies: 256 bits per slot, of which 168 carry payload (the rest: ramp,
