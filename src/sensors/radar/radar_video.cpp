@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "core/angles.h"
@@ -35,17 +36,33 @@ inline float fast_log2(float x) {
 
 // One spoke's cells: echo + sea clutter × speckle + noise, STC, log, gain, clamp, counts. Kept
 // free of branches so it vectorises.
+inline std::uint8_t count_of(float p, float gain_db, float cpdb, float top) {
+  const float db_per_log2 = 3.0102999566f;
+  p = p > 1e-6f ? p : 1e-6f;
+  float v = (db_per_log2 * fast_log2(p) + gain_db) * cpdb;
+  v = v > 0.0f ? v : 0.0f;
+  v = v < top ? v : top;
+  return static_cast<std::uint8_t>(static_cast<int>(v));
+}
+
 VW_CELL_KERNEL void cells_to_counts(std::uint32_t n, const float* echo, const float* sea, const float* speckle,
                                     const float* noise, const float* stc, float gain_db, float cpdb, float top,
                                     std::uint8_t* out) {
-  const float db_per_log2 = 3.0102999566f;
+  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + sea[c] * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+}
+
+// The same over a stretch of cells without sea clutter (land, shadow, beyond the horizon)…
+VW_CELL_KERNEL void cells_to_counts_dry(std::uint32_t n, const float* echo, const float* noise, const float* stc,
+                                        float gain_db, float cpdb, float top, std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+}
+
+// … and over a run of visible sea: its mean clutter × the wind factor × speckle.
+VW_CELL_KERNEL void cells_to_counts_sea(std::uint32_t n, const float* echo, const float* sea_mean, float wind,
+                                        const float* speckle, const float* noise, const float* stc, float gain_db,
+                                        float cpdb, float top, std::uint8_t* out) {
   for (std::uint32_t c = 0; c < n; ++c) {
-    float p = (echo[c] + sea[c] * speckle[c] + noise[c]) * stc[c];
-    p = p > 1e-6f ? p : 1e-6f;
-    float v = (db_per_log2 * fast_log2(p) + gain_db) * cpdb;
-    v = v > 0.0f ? v : 0.0f;
-    v = v < top ? v : top;
-    out[c] = static_cast<std::uint8_t>(static_cast<int>(v));
+    out[c] = count_of((echo[c] + sea_mean[c] * wind * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
   }
 }
 
@@ -82,14 +99,16 @@ class StaticRows {
   void begin_ray(std::uint32_t s) {
     if (ring(s + k_)) std::fill(row(s + k_), row(s + k_) + n_, 0.0f);
   }
-  // After ray s: the row it was the last to reach is done.
-  void end_ray(std::uint32_t s, std::uint16_t* cache) {
-    if (s >= k_ && ring(s - k_)) to_bfloat16(n_, row(s - k_), cache + static_cast<std::size_t>(s - k_) * n_);
+  // After ray s: the row it was the last to reach is done: done(t, row).
+  template <class Done>
+  void end_ray(std::uint32_t s, Done&& done) {
+    if (s >= k_ && ring(s - k_)) done(s - k_, row(s - k_));
   }
   // After the last ray: the rows across north.
-  void finish(std::uint16_t* cache) {
+  template <class Done>
+  void finish(Done&& done) {
     for (std::uint32_t t = 0; t < a_; ++t) {
-      if (!ring(t)) to_bfloat16(n_, row(t), cache + static_cast<std::size_t>(t) * n_);
+      if (!ring(t)) done(t, row(t));
     }
   }
 
@@ -100,6 +119,38 @@ class StaticRows {
   std::vector<std::size_t> offset_;  // of each row in cells_
   std::vector<float> cells_;         // rows across north, then the ring
 };
+
+struct StaticRun {
+  std::uint32_t c0, c1;    // cells [c0, c1) of the spoke
+  std::uint32_t value0;    // index of cell c0 in the values
+};
+struct RunSpan {
+  std::uint32_t begin = 0, end = 0;  // a spoke's runs
+};
+
+// Appends the runs of non-zero cells of a row of bfloat16 (skipping zeros four at a time).
+void append_runs(const std::uint16_t* row, std::uint32_t n, std::vector<StaticRun>& runs,
+                 std::vector<std::uint16_t>& values) {
+  const auto word = [row](std::uint32_t c) {
+    std::uint64_t w;
+    std::memcpy(&w, row + c, sizeof w);
+    return w;
+  };
+  const auto has_zero = [](std::uint64_t w) {
+    return ((w - 0x0001000100010001ull) & ~w & 0x8000800080008000ull) != 0;
+  };
+  std::uint32_t c = 0;
+  while (c < n) {
+    while (c + 4 <= n && word(c) == 0) c += 4;
+    while (c < n && row[c] == 0) ++c;
+    if (c >= n) break;
+    const std::uint32_t c0 = c;
+    while (c + 4 <= n && !has_zero(word(c))) c += 4;
+    while (c < n && row[c] != 0) ++c;
+    runs.push_back({c0, c, static_cast<std::uint32_t>(values.size())});
+    values.insert(values.end(), row + c0, row + c);
+  }
+}
 
 inline std::uint64_t mix64(std::uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
@@ -154,10 +205,6 @@ struct SideEcho {
   float snr;
   std::uint32_t reach;
 };
-struct StaticRun {
-  std::uint32_t c0, c1;    // cells [c0, c1) of the spoke
-  std::uint32_t value0;    // index of cell c0 in the values
-};
 struct Occluder {
   float range_m;
   float max_e;
@@ -199,7 +246,7 @@ struct RadarVideo::Impl {
   // echo: most cells of a revolution are open water (about 80 % on the Chesapeake chart), so a
   // revolution streams a fifth of the memory.
   std::vector<StaticRun> static_runs;
-  std::vector<std::uint32_t> static_run_begin;  // per spoke, into static_runs
+  std::vector<RunSpan> static_spans;  // per spoke, into static_runs
   std::vector<std::uint16_t> static_values;
   std::vector<float> land_e;  // elevation of the land top per cell: what a vessel hides behind it
   std::vector<float> sea_e;   // elevation of the sea surface per cell
@@ -387,9 +434,19 @@ void RadarVideo::build_static_cache() {
   const bool start_on_land = antenna_over_land();
 
   StaticRows rows(A, N, static_cast<std::uint32_t>(m.k_side));
-  // The revolution as bfloat16 while it is built (a scratch per thread), then its runs.
-  thread_local std::vector<std::uint16_t> cache;
-  cache.resize(static_cast<std::size_t>(A) * N);
+  // Each finished row, rounded to bfloat16, goes into the cache as its runs.
+  const std::size_t values_before = m.static_values.size();
+  m.static_runs.clear();
+  m.static_values.clear();
+  m.static_values.reserve(std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
+  m.static_spans.assign(A, RunSpan{});
+  std::vector<std::uint16_t> row16(N);
+  const auto row_done = [&](std::uint32_t t, const float* row) {
+    to_bfloat16(N, row, row16.data());
+    m.static_spans[t].begin = static_cast<std::uint32_t>(m.static_runs.size());
+    append_runs(row16.data(), N, m.static_runs, m.static_values);
+    m.static_spans[t].end = static_cast<std::uint32_t>(m.static_runs.size());
+  };
   m.land_e.resize(N);
   m.sea_e.resize(N);
   for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
@@ -575,27 +632,10 @@ void RadarVideo::build_static_cache() {
       const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
       if (frac > 0.0) spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
     }
-    rows.end_ray(s, cache.data());
+    rows.end_ray(s, row_done);
   }
-  rows.finish(cache.data());
-  m.static_runs.clear();
-  m.static_values.clear();
-  m.static_run_begin.assign(1, 0);
-  for (std::uint32_t s = 0; s < A; ++s) {
-    const std::uint16_t* row = cache.data() + static_cast<std::size_t>(s) * N;
-    for (std::uint32_t c = 0; c < N;) {
-      if (row[c] == 0) {
-        ++c;
-        continue;
-      }
-      const std::uint32_t c0 = c;
-      while (c < N && row[c] != 0) ++c;
-      m.static_runs.push_back({c0, c, static_cast<std::uint32_t>(m.static_values.size())});
-      m.static_values.insert(m.static_values.end(), row + c0, row + c);
-    }
-    m.static_run_begin.push_back(static_cast<std::uint32_t>(m.static_runs.size()));
-  }
-  m.static_values.shrink_to_fit();
+  rows.finish(row_done);
+
   cache_x_m_ = x_m_;
   cache_y_m_ = y_m_;
   ++counters_.static_cache_builds;
@@ -607,7 +647,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
   const auto N = static_cast<std::uint32_t>(p_.range_cells);
   count = std::min(count, A);
-  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_run_begin.empty()) {
+  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_spans.empty()) {
     m.over_land = -1;
     build_static_cache();
   }
@@ -851,7 +891,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
     // hidden in a sub-ray when a vessel in front rises above the land top there).
     std::fill(buf, buf + N, 0.0f);
-    for (std::uint32_t k = m.static_run_begin[s]; k < m.static_run_begin[s + 1]; ++k) {
+    for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
       const StaticRun& run = m.static_runs[k];
       const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
       for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
@@ -958,10 +998,12 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const std::size_t span = m.noise_table.size() - N;
     const float* noise = effects_.receiver_noise ? m.noise_table.data() + (h % span) : m.zeros.data();
     const float* speckle = m.speckle_table.data() + ((h >> 20) % span);
-    // Sea clutter where the sea is seen; wind: ~ +3 dB upwind, −3 dB downwind.
+    // Sea clutter where the sea is seen; wind: ~ +3 dB upwind, −3 dB downwind. Spokes without
+    // rain and FTC take it run by run in the receiver below; the others through this array.
     float* sea = m.sea.data();
-    std::fill(sea, sea + N, 0.0f);
-    if (effects_.sea_clutter) {
+    const bool sea_by_runs = !rain && ftc_cells == 0;
+    if (!sea_by_runs) std::fill(sea, sea + N, 0.0f);
+    if (effects_.sea_clutter && !sea_by_runs) {
       const float wind = m.wind_factor[s];
       for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
         for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
@@ -998,8 +1040,21 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     // Receiver: STC, gain, log, (FTC), quantisation.
     std::uint8_t* o = out + static_cast<std::size_t>(i) * N;
     const float top = static_cast<float>(max_count);
-    if (ftc_cells == 0) {
-      cells_to_counts(N, buf, sea, speckle, noise, m.stc_gain.data(), gain_db, cpdb, top, o);
+    const float* stc = m.stc_gain.data();
+    if (sea_by_runs) {
+      std::uint32_t c = 0;
+      if (effects_.sea_clutter) {
+        for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
+          const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
+          cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+          cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s], speckle + c0, noise + c0,
+                              stc + c0, gain_db, cpdb, top, o + c0);
+          c = c1;
+        }
+      }
+      cells_to_counts_dry(N - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+    } else if (ftc_cells == 0) {
+      cells_to_counts(N, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
     } else {  // differentiator: subtract the mean of the preceding cells
       const float db_per_log2 = 3.0102999566f;
       for (std::uint32_t c = 0; c < N; ++c) {
