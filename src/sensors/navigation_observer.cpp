@@ -74,22 +74,29 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
   ++step_;
   if (rays_) rays_->update(view);
   SensorWorld world{&view, config_.depth.get(), rays_.get()};
-  for (const auto& v : view.vessels) {
-    auto it = vessels_.find(v.id);
-    if (it == vessels_.end()) {
-      const auto by_id = config_.by_vessel.find(v.id);
-      const auto* spec = by_id != config_.by_vessel.end() ? &by_id->second : nullptr;
-      if (!spec) {
-        const auto by_type = config_.by_type.find(v.type.name);
-        if (by_type != config_.by_type.end()) spec = &by_type->second;
+  for (std::size_t i = 0; i < view.vessels.size(); ++i) {
+    const auto& v = view.vessels[i];
+    Equipment* e = i < by_view_index_.size() && *by_view_index_[i].first == v.id ? by_view_index_[i].second : nullptr;
+    if (!e) {
+      auto it = vessels_.find(v.id);
+      if (it == vessels_.end()) {
+        const auto by_id = config_.by_vessel.find(v.id);
+        const auto* spec = by_id != config_.by_vessel.end() ? &by_id->second : nullptr;
+        if (!spec) {
+          const auto by_type = config_.by_type.find(v.type.name);
+          if (by_type != config_.by_type.end()) spec = &by_type->second;
+        }
+        it = vessels_.emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{}).first;
+        add_failures(it->second, extra_failures_.vessels, v.id);
+        add_failures(it->second, extra_failures_.vessel_types, v.type.name);
       }
-      it = vessels_.emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{}).first;
-      add_failures(it->second, extra_failures_.vessels, v.id);
-      add_failures(it->second, extra_failures_.vessel_types, v.type.name);
+      e = &it->second;
+      if (i >= by_view_index_.size()) by_view_index_.resize(i + 1);
+      by_view_index_[i] = {&it->first, e};
     }
-    it->second.seen_step = step_;
+    e->seen_step = step_;
     const Platform p{v.id, &v.type, &v.state};
-    for (auto& s : it->second.sensors) s->on_step(p, world, *outputs_);
+    for (auto& s : e->sensors) s->on_step(p, world, *outputs_);
   }
   for (auto& st : stations_) {
     const Platform p{st.config.id, nullptr, &st.state};
@@ -101,6 +108,7 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
       if (it->second.seen_step != step_) {
         retire(it->second);
         it = vessels_.erase(it);
+        by_view_index_.clear();  // may point at it
       } else {
         ++it;
       }
@@ -113,6 +121,7 @@ void NavigationSensors::finish() {
   for (const auto& [id, e] : vessels_) retire(e);
   for (const auto& st : stations_) retire(st.equipment);
   vessels_.clear();
+  by_view_index_.clear();
   for (auto& st : stations_) st.equipment.sensors.clear();
   outputs_->finish();
 }

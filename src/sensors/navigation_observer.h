@@ -59,6 +59,9 @@ class NavigationSensors final : public vessel::StepObserver {
   std::unique_ptr<RayWorld> rays_;  // only when some sensor ranges
   bool need_rays_ = false;
   std::unordered_map<std::string, Equipment> vessels_;
+  // Last step's vessels in view order (id, equipment in vessels_): the view keeps its order
+  // from step to step, so vessel i is found without hashing its id; a miss asks the map.
+  std::vector<std::pair<const std::string*, Equipment*>> by_view_index_;
   std::vector<Station> stations_;
   std::unordered_map<std::string, int> source_counter_;  // per talker: IEC 61162-450 SFI numbers
   std::uint64_t step_ = 0;
