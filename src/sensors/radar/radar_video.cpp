@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <mutex>
 
 #include "core/angles.h"
 #include "core/random_stream.h"
@@ -228,6 +230,27 @@ struct InterfererView {
 };
 constexpr std::size_t kInterfererPatternBins = 4096;
 
+// Tables that depend on a few parameters only are made once and shared by every radar of the
+// process that needs them: many radars taking turns on a core then find them in cache.
+struct DeviateTables {
+  std::vector<float> noise, speckle;
+};
+struct SpokeDirections {
+  std::vector<double> spoke_dx, spoke_dy;  // unit vector of each spoke's centre
+  std::vector<double> ray_dx, ray_dy;      // of each vessel sub-ray (azimuths × rays_per_azimuth)
+};
+template <class Table, class Key, class Make>
+std::shared_ptr<const Table> shared_table(const Key& key, Make&& make) {
+  static std::mutex mutex;
+  static std::map<Key, std::weak_ptr<const Table>> tables;
+  const std::lock_guard lock(mutex);
+  std::weak_ptr<const Table>& slot = tables[key];
+  if (auto table = slot.lock()) return table;
+  auto table = std::make_shared<const Table>(make());
+  slot = table;
+  return table;
+}
+
 }  // namespace
 
 struct RadarVideo::Impl {
@@ -236,7 +259,7 @@ struct RadarVideo::Impl {
   std::vector<float> range_m;       // cell centre
   std::vector<float> stc_gain;      // linear
   std::vector<float> sea_mean;      // sea clutter power over noise per cell, before wind factor
-  std::vector<float> noise_table, speckle_table;
+  std::shared_ptr<const DeviateTables> deviates;
   double snr_constant = 0;          // C/N: snr = snr_constant·σ/R⁴
   double footprint_rad = 0;         // equivalent two-way beam width Σ pattern·Δφ
   double earth_m = 0, horizon_m = 0, horizon_e = 0;
@@ -266,8 +289,7 @@ struct RadarVideo::Impl {
   std::vector<std::uint32_t> echo_begin;
   std::vector<double> heading_cos, heading_sin;  // per vessel
   std::vector<float> pattern_envelope;  // max of the pattern at this spoke offset or beyond
-  std::vector<double> spoke_dx, spoke_dy;  // unit vector of each spoke's centre
-  std::vector<double> ray_dir_x, ray_dir_y;  // of each vessel sub-ray (azimuths × rays_per_azimuth)
+  std::shared_ptr<const SpokeDirections> directions;
   std::vector<float> wind_factor;          // sea clutter per spoke: ~ +3 dB upwind, −3 dB downwind
   std::vector<float> land_gain;         // per cell: land clutter over noise per unit texture (C·σ0·A/R⁴)
   std::vector<float> rain_volume;       // per cell: rain clutter over noise per unit η (C·V/R⁴)
@@ -328,21 +350,28 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
   }
   const auto A = static_cast<std::size_t>(p_.azimuths);
   const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
-  m.spoke_dx.resize(A);
-  m.spoke_dy.resize(A);
+  m.directions = shared_table<SpokeDirections>(std::pair{A, n_sub}, [&] {
+    SpokeDirections d;
+    d.spoke_dx.resize(A);
+    d.spoke_dy.resize(A);
+    d.ray_dx.resize(A * n_sub);
+    d.ray_dy.resize(A * n_sub);
+    for (std::size_t s = 0; s < A; ++s) {
+      const double az = (static_cast<double>(s) + 0.5) * dphi;
+      d.spoke_dx[s] = std::sin(az);
+      d.spoke_dy[s] = std::cos(az);
+      for (std::size_t j = 0; j < n_sub; ++j) {
+        const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
+        d.ray_dx[s * n_sub + j] = std::sin(ray_az);
+        d.ray_dy[s * n_sub + j] = std::cos(ray_az);
+      }
+    }
+    return d;
+  });
   m.wind_factor.resize(A);
-  m.ray_dir_x.resize(A * n_sub);
-  m.ray_dir_y.resize(A * n_sub);
   for (std::size_t s = 0; s < A; ++s) {
     const double az = (static_cast<double>(s) + 0.5) * dphi;
-    m.spoke_dx[s] = std::sin(az);
-    m.spoke_dy[s] = std::cos(az);
     m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
-    for (std::size_t j = 0; j < n_sub; ++j) {
-      const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
-      m.ray_dir_x[s * n_sub + j] = std::sin(ray_az);
-      m.ray_dir_y[s * n_sub + j] = std::cos(ray_az);
-    }
   }
   m.land_gain.resize(n);
   const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
@@ -359,18 +388,34 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
     m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
     m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
   }
-  // Tables of unit-mean deviates: exponential (Rayleigh amplitude: noise) and a spiky compound
-  // (exponential × gamma-like texture: sea clutter).
-  core::RandomStream rs(seed, "radar.tables");
-  const std::size_t table_size = std::max<std::size_t>(kTableSize, 4 * n);  // spokes read slices
-  m.noise_table.resize(table_size);
-  m.speckle_table.resize(table_size);
-  for (std::size_t i = 0; i < table_size; ++i) {
-    const double e1 = -std::log(1.0 - rs.uniform());
-    const double e2 = -std::log(1.0 - rs.uniform());
-    m.noise_table[i] = static_cast<float>(e1);
-    m.speckle_table[i] = static_cast<float>(e1 * std::pow(e2, 1.5) / 1.3293);  // Γ(2.5)
+  for (const Interferer& f : effects_.interferers) {  // their level and pattern; bearings with the cache
+    InterfererView v;
+    v.level = std::pow(10.0, f.level_db / 10.0);
+    v.bins_per_rad = static_cast<double>(kInterfererPatternBins) / kPi;
+    v.their_pattern.resize(kInterfererPatternBins + 1);
+    for (std::size_t i = 0; i <= kInterfererPatternBins; ++i) {
+      v.their_pattern[i] = static_cast<float>(std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
+                                                                        core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
+    }
+    m.interferer_views.push_back(std::move(v));
   }
+  // Tables of unit-mean deviates: exponential (Rayleigh amplitude: noise) and a spiky compound
+  // (exponential × gamma-like texture: sea clutter), drawn once for all radars from a fixed
+  // stream; the seed picks where each spoke reads them.
+  const std::size_t table_size = std::max<std::size_t>(kTableSize, 4 * n);  // spokes read slices
+  m.deviates = shared_table<DeviateTables>(table_size, [&] {
+    core::RandomStream rs(0x52414441ull, "radar.tables");
+    DeviateTables t;
+    t.noise.resize(table_size);
+    t.speckle.resize(table_size);
+    for (std::size_t i = 0; i < table_size; ++i) {
+      const double e1 = -std::log(1.0 - rs.uniform());
+      const double e2 = -std::log(1.0 - rs.uniform());
+      t.noise[i] = static_cast<float>(e1);
+      t.speckle[i] = static_cast<float>(e1 * std::pow(e2, 1.5) / 1.3293);  // Γ(2.5)
+    }
+    return t;
+  });
 }
 
 RadarVideo::~RadarVideo() = default;
@@ -492,24 +537,16 @@ void RadarVideo::build_static_cache() {
   m.obstacles.clear();
   m.sea_runs.clear();
   m.mirrors.assign(A, Mirror{});
-  m.interferer_views.clear();
-  for (const Interferer& f : effects_.interferers) {
-    InterfererView v;
+  for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {  // bearings from here
+    const Interferer& f = effects_.interferers[q];
+    InterfererView& v = m.interferer_views[q];
     const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
     v.to_us_rad = to_them + kPi;
-    v.level = std::pow(10.0, f.level_db / 10.0);
     v.our_gain.resize(A);
     for (std::uint32_t s = 0; s < A; ++s) {
       v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
                                                                    p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
     }
-    v.bins_per_rad = static_cast<double>(kInterfererPatternBins) / kPi;
-    v.their_pattern.resize(kInterfererPatternBins + 1);
-    for (std::size_t i = 0; i <= kInterfererPatternBins; ++i) {
-      v.their_pattern[i] = static_cast<float>(std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
-                                                                        core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
-    }
-    m.interferer_views.push_back(std::move(v));
   }
 
   // Land/water state along a ray comes from the parity of land edges crossed. A ray through a
@@ -531,8 +568,8 @@ void RadarVideo::build_static_cache() {
   std::vector<float> ray_x(A), ray_y(A), ray_m(A);
   std::vector<Surface> ray_surface(A);
   for (std::uint32_t s = 0; s < A; ++s) {
-    ray_x[s] = static_cast<float>(m.spoke_dx[s]);
-    ray_y[s] = static_cast<float>(m.spoke_dy[s]);
+    ray_x[s] = static_cast<float>(m.directions->spoke_dx[s]);
+    ray_y[s] = static_cast<float>(m.directions->spoke_dy[s]);
     ray_surface[s] = ray_end((s + 0.5) * dphi, ray_m[s]);
   }
   m.static_hits.resize(A);
@@ -703,8 +740,8 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const std::uint32_t s = (window_first + w) % A;
     if (vessel_spoke[s] == 0) continue;
     for (int j = 0; j < n_sub; ++j) {
-      m.ray_dx.push_back(static_cast<float>(m.ray_dir_x[static_cast<std::size_t>(s) * n_sub + j]));
-      m.ray_dy.push_back(static_cast<float>(m.ray_dir_y[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dx.push_back(static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dy.push_back(static_cast<float>(m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j]));
     }
   }
   if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
@@ -718,7 +755,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
     if (!traced && !mirrored) continue;
     for (int j = 0; j < n_sub; ++j) {
-      const double dx = m.ray_dir_x[static_cast<std::size_t>(s) * n_sub + j], dy = m.ray_dir_y[static_cast<std::size_t>(s) * n_sub + j];
+      const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j], dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
       hits.clear();
       if (traced) hits.swap(m.ray_hits[next_ray++]);
       float vmax = kNegInf;
@@ -885,7 +922,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::uint32_t s = (first_spoke + i) % A;
     const std::uint32_t w = (s + A - window_first) % A;  // index in the traced window
-    const double dx = m.spoke_dx[s], dy = m.spoke_dy[s];
+    const double dx = m.directions->spoke_dx[s], dy = m.directions->spoke_dy[s];
     float* buf = m.buf.data();
 
     // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
@@ -995,9 +1032,9 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
 
     // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
     const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
-    const std::size_t span = m.noise_table.size() - N;
-    const float* noise = effects_.receiver_noise ? m.noise_table.data() + (h % span) : m.zeros.data();
-    const float* speckle = m.speckle_table.data() + ((h >> 20) % span);
+    const std::size_t span = m.deviates->noise.size() - N;
+    const float* noise = effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
+    const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
     // Sea clutter where the sea is seen; wind: ~ +3 dB upwind, −3 dB downwind. Spokes without
     // rain and FTC take it run by run in the receiver below; the others through this array.
     float* sea = m.sea.data();
