@@ -286,6 +286,10 @@ SentenceWriter& SentenceWriter::angle(const std::optional<double>& a, int decima
   return fixed(w, decimals);
 }
 
+SentenceWriter& SentenceWriter::angle_with_unit(const std::optional<double>& a, int decimals, char unit) {
+  return a ? angle(a, decimals).character(unit) : empty(2);
+}
+
 SentenceWriter& SentenceWriter::integer(long long value, int min_digits) {
   char buf[32];
   const char* end = put_integer(buf, value, min_digits);
@@ -437,12 +441,10 @@ std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_v
 std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
   std::optional<double> kmh;
   if (d.sog_kn && d.write_kmh) kmh = *d.sog_kn * kKmPerNauticalMile;
-  SentenceWriter w(out, talker, "VTG");
-  w.angle(d.cog_true_deg, fmt.angle_decimals);
-  if (d.cog_true_deg) w.character('T'); else w.empty();
-  w.angle(d.cog_magnetic_deg, fmt.angle_decimals);
-  if (d.cog_magnetic_deg) w.character('M'); else w.empty();
-  return w.fixed_with_unit(d.sog_kn, fmt.speed_decimals, 'N')
+  return SentenceWriter(out, talker, "VTG")
+      .angle_with_unit(d.cog_true_deg, fmt.angle_decimals, 'T')
+      .angle_with_unit(d.cog_magnetic_deg, fmt.angle_decimals, 'M')
+      .fixed_with_unit(d.sog_kn, fmt.speed_decimals, 'N')
       .fixed_with_unit(kmh, fmt.speed_decimals, 'K')
       .character(static_cast<char>(d.mode))
       .finish();
@@ -525,12 +527,10 @@ std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_v
 std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
   std::optional<double> kmh;
   if (d.speed_water_kn) kmh = *d.speed_water_kn * kKmPerNauticalMile;
-  SentenceWriter w(out, talker, "VHW");
-  w.angle(d.heading_true_deg, fmt.angle_decimals);
-  if (d.heading_true_deg) w.character('T'); else w.empty();
-  w.angle(d.heading_magnetic_deg, fmt.angle_decimals);
-  if (d.heading_magnetic_deg) w.character('M'); else w.empty();
-  return w.fixed_with_unit(d.speed_water_kn, fmt.speed_decimals, 'N')
+  return SentenceWriter(out, talker, "VHW")
+      .angle_with_unit(d.heading_true_deg, fmt.angle_decimals, 'T')
+      .angle_with_unit(d.heading_magnetic_deg, fmt.angle_decimals, 'M')
+      .fixed_with_unit(d.speed_water_kn, fmt.speed_decimals, 'N')
       .fixed_with_unit(kmh, fmt.speed_decimals, 'K')
       .finish();
 }

@@ -98,6 +98,7 @@ class SentenceWriter {
   SentenceWriter& fixed_with_unit(const std::optional<double>& value, int decimals, char unit);
   // Wrapped to [0, 360); a value that rounds to 360 is written 0. Empty if absent.
   SentenceWriter& angle(const std::optional<double>& value_deg, int decimals);
+  SentenceWriter& angle_with_unit(const std::optional<double>& value_deg, int decimals, char unit);  // "T", "M"
   SentenceWriter& integer(long long value, int min_digits = 1);  // "%0*lld"
   SentenceWriter& time_hhmmss(double utc_s, int decimals);
   SentenceWriter& date_ddmmyy(double utc_s);
