@@ -47,7 +47,7 @@ char* put_fixed(char* p, double value, int decimals) {
   if (!std::isfinite(value)) throw NmeaError("NMEA: value is not finite");
   const double scaled = std::fabs(value) * static_cast<double>(kPow10[decimals]);
   if (scaled < 0x1p52) {
-    const double whole = std::floor(scaled);
+    const double whole = static_cast<double>(static_cast<std::uint64_t>(scaled));  // floor: scaled ≥ 0
     const double frac = scaled - whole;  // exact
     // The product is within half an ulp (≤ scaled·2^-53) of the exact one: outside this
     // guard both round to the same integer.
