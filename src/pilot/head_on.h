@@ -8,7 +8,7 @@ namespace vw::pilot {
 struct HeadOnSettings {
   double reciprocal_within_deg = 30.0;  // b heads against a's path within this
   double warning_time_s = 360.0;        // act this long before they meet
-  double range_m = 2000.0;              // and never for a vessel farther away than this
+  double range_m = 1500.0;              // and never for a vessel farther away than this
   OvertakingSettings margins;           // bank margin and passing clearance
 };
 

@@ -1,6 +1,7 @@
 #include "scenario/traffic_behaviours.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/angles.h"
@@ -11,6 +12,9 @@ namespace {
 // Closer than in the fairway: a twentieth of the own length (less than the lock's 10 m gaps)
 // or five seconds at the own speed.
 const pilot::SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
+constexpr long kHeadOnEvery = 5;
+constexpr long kGiveWayEvery = 5;
+constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
 
 }  // namespace
 
@@ -39,6 +43,7 @@ nlohmann::ordered_json TrafficBehaviours::counters_json() const {
 
 std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterVessel>& vessels,
                                                     double t_s, double dt_s) {
+  ++step_;
   std::vector<TrafficOrder> orders(vessels.size());
   std::vector<bool> in_chamber(vessels.size(), false);
   std::map<std::string, std::size_t> index;
@@ -66,6 +71,9 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
                       pilot::has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
     it = over ? head_on_.erase(it) : std::next(it);
   }
+  // New encounters are looked for every kHeadOnEvery steps: they are seen minutes ahead, and
+  // going through all pairs costs more than the rest of the behaviours in dense traffic.
+  if (step_ % kHeadOnEvery != 0) return apply_starboard_offsets(vessels, index, orders);
   for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
     if (head_on_.count(pair)) return;
@@ -78,6 +86,13 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
     head_on_.insert(pair);
     ++counters_.head_on_encounters;
   });
+  apply_starboard_offsets(vessels, index, orders);
+}
+
+void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
+                                                const std::map<std::string, std::size_t>& index,
+                                                std::vector<TrafficOrder>& orders) const {
+  const auto& s = settings_.head_on_settings;
   for (const auto& [a_id, b_id] : head_on_) {
     const std::size_t a = index.at(a_id), b = index.at(b_id);
     for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
@@ -173,11 +188,39 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   constexpr double kSample_s = 5.0;
   const double kMinCrossing_rad = core::deg_to_rad(30.0);
   const double look_ahead_s = settings_.crossing_look_ahead_s;
+  // The pairs are judged every kGiveWayEvery steps (the cost grows with the square of the
+  // density); the caps found hold in between.
+  if (step_ % kGiveWayEvery != 0) {
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+      const auto it = give_way_caps_.find(*vessels[i].id);
+      if (it == give_way_caps_.end()) continue;
+      orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, it->second);
+      ++counters_.give_way_steps;
+    }
+    return;
+  }
+  give_way_caps_.clear();
+  // Each route's heading now, half-way and at the end of the look-ahead: two vessels whose
+  // headings are all parallel or reciprocal (channels side by side) cannot cross.
+  std::vector<std::array<double, 3>> headings(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const double reach_m = std::max(free_speed_mps(vessels[i]), 0.5) * look_ahead_s;
+    for (int k = 0; k < 3; ++k) headings[i][k] = vessels[i].path->heading_at_rad(vessels[i].along_m + 0.5 * k * reach_m);
+  }
+  auto may_cross = [&](std::size_t i, std::size_t j) {
+    for (double ha : headings[i]) {
+      for (double hb : headings[j]) {
+        const double d = std::abs(core::wrap_pi(ha - hb));
+        if (d >= kMinCrossing_rad && d <= M_PI - kMinCrossing_rad) return true;
+      }
+    }
+    return false;
+  };
   std::vector<bool> slowed(vessels.size(), false);
-  for_each_pair_within(vessels, 1200.0, [&](std::size_t i, std::size_t j) {
+  for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    if (a.external || b.external) return;
+    if (a.external || b.external || !may_cross(i, j)) return;
     if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
     if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
     if (head_on_.count(std::minmax(*a.id, *b.id))) return;
@@ -206,7 +249,10 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       // Reach the conflict only when the other is a hull length (both hulls) past it.
       const double distance_m = (a_gives_way ? va : vb) * t - yielder.type->length_m;
       const double other_clear_s = t + (yielder.type->length_m + other.type->length_m) / v_other;
-      orders[k].speed_cap_mps = std::min(orders[k].speed_cap_mps, std::max(0.0, distance_m / other_clear_s));
+      const double cap_mps = std::max(0.0, distance_m / other_clear_s);
+      orders[k].speed_cap_mps = std::min(orders[k].speed_cap_mps, cap_mps);
+      auto [it, fresh] = give_way_caps_.emplace(*yielder.id, cap_mps);
+      if (!fresh) it->second = std::min(it->second, cap_mps);
       slowed[k] = true;
       return;
     }

@@ -59,6 +59,9 @@ class TrafficBehaviours {
   void keep_to_starboard(const std::vector<EncounterVessel>& vessels,
                          const std::map<std::string, std::size_t>& index,
                          std::vector<TrafficOrder>& orders);
+  void apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
+                               const std::map<std::string, std::size_t>& index,
+                               std::vector<TrafficOrder>& orders) const;
   void overtake(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
                 const std::map<std::string, std::size_t>& index, double t_s,
                 std::vector<TrafficOrder>& orders);
@@ -73,6 +76,8 @@ class TrafficBehaviours {
   std::map<std::string, Overtaking> overtaking_;           // by overtaker
   std::set<std::pair<std::string, std::string>> head_on_;  // pairs keeping to starboard
   BehaviourCounters counters_;
+  std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
+  long step_ = -1;
 };
 
 // The speed a vessel would sail free of others: its service speed within the limit of its lane.
