@@ -1,0 +1,79 @@
+// What the radar caches and shares must not change what it shows: the land raster agrees with
+// the even-odd rule of the land edges, a radar that moved renders what a radar built at its new
+// place renders, and radars sharing the deviate tables still get noise of their own.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "radar_test_util.h"
+#include "sensors/radar/radar_scene.h"
+
+using namespace vw::sensors::radar;
+using namespace vw::sensors::radar::test;
+
+namespace {
+
+// Two square islands, 1 km and 2 km wide, with open water between them.
+RadarWorld two_islands() {
+  RadarWorld w;
+  w.land_height_m = 12;
+  w.add_land_polygon({{-3000, 2000}, {-2000, 2000}, {-2000, 3000}, {-3000, 3000}, {-3000, 2000}});
+  w.add_land_polygon({{1000, -4000}, {3000, -4000}, {3000, -2000}, {1000, -2000}, {1000, -4000}});
+  return w;
+}
+
+}  // namespace
+
+TEST(RadarCaches, LandRasterFollowsTheEvenOddRule) {
+  const StaticScene scene(two_islands());
+  EXPECT_EQ(scene.surface_at(-2500, 2500), Surface::kLand);
+  EXPECT_EQ(scene.surface_at(2000, -3000), Surface::kLand);
+  EXPECT_EQ(scene.surface_at(0, 0), Surface::kWater) << "between the islands";
+  EXPECT_EQ(scene.surface_at(-2500, 1000), Surface::kWater);
+  EXPECT_EQ(scene.surface_at(-2000, 2500), Surface::kUnknown) << "on a coast the ray decides";
+  EXPECT_EQ(scene.surface_at(1e6, 1e6), Surface::kUnknown) << "off the chart";
+  EXPECT_EQ(StaticScene(RadarWorld{}).surface_at(0, 0), Surface::kUnknown) << "no land at all";
+}
+
+TEST(RadarCaches, RadarThatMovedRendersWhatOneBuiltThereRenders) {
+  RadarParameters p = quiet_parameters();
+  p.max_range_m = 6000;
+  p.range_cells = 512;
+  p.antenna_height_m = 20;
+  RadarEffects fx = no_effects();
+  fx.side_lobes = true;  // wide point echoes of the coast walls: rows across north in the ring
+  fx.sea_clutter = true;
+  const auto world = std::make_shared<StaticScene>(two_islands());
+  auto vessels = std::make_shared<VesselScene>();
+  vessels->update({boat(500, 1500, 60, 10, 12, 5000)});
+  RadarVideo moved(p, world, vessels, fx, 3), built(p, world, vessels, fx, 3);
+  moved.set_antenna(-1500, -500);
+  const Picture before = revolution(moved);
+  moved.set_antenna(200, 300);
+  built.set_antenna(200, 300);
+  const Picture a = revolution(moved), b = revolution(built);
+  EXPECT_NE(before.counts, a.counts) << "the move must show";
+  EXPECT_EQ(a.counts, b.counts);
+  EXPECT_EQ(moved.counters().static_cache_builds, 2u);
+  // Both islands are in the picture: land clutter or coast echoes at their bearings.
+  EXPECT_GT(peak(a, spoke_of_bearing(300, p.azimuths), spoke_of_bearing(310, p.azimuths), 150, 511).count, 0);
+  EXPECT_GT(peak(a, spoke_of_bearing(150, p.azimuths), spoke_of_bearing(160, p.azimuths), 150, 511).count, 0);
+}
+
+TEST(RadarCaches, RadarsWithOtherSeedsGetOtherNoise) {
+  const RadarParameters p = quiet_parameters();
+  RadarEffects fx = no_effects();
+  fx.receiver_noise = true;
+  fx.sea_clutter = true;
+  const auto world = std::make_shared<StaticScene>(RadarWorld{});
+  const auto vessels = std::make_shared<VesselScene>();
+  RadarVideo a(p, world, vessels, fx, 11), b(p, world, vessels, fx, 12), a2(p, world, vessels, fx, 11);
+  const Picture pa = revolution(a), pb = revolution(b), pa2 = revolution(a2);
+  EXPECT_EQ(pa.counts, pa2.counts) << "same seed, same video";
+  EXPECT_NE(pa.counts, pb.counts);
+  // The same spoke reads other slices of the shared tables: it differs cell by cell.
+  int differ = 0;
+  for (int c = 0; c < p.range_cells; ++c) differ += pa.at(100, c) != pb.at(100, c);
+  EXPECT_GT(differ, p.range_cells / 4);
+}
