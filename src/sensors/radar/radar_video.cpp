@@ -207,6 +207,11 @@ struct SideEcho {
   float snr;
   std::uint32_t reach;
 };
+struct RawHit {  // a vessel part's visible share on one sub-ray, before the radar equation
+  std::uint32_t w;  // window index
+  std::uint32_t vessel_part;
+  float range_m, frac, aspect, reflect;
+};
 struct Occluder {
   float range_m;
   float max_e;
@@ -283,7 +288,10 @@ struct RadarVideo::Impl {
   std::vector<float> buf, sea, zeros;
   std::vector<float> ray_dx, ray_dy;
   std::vector<std::vector<RayHit>> ray_hits;
+  std::vector<RawHit> raw;
   std::vector<VesselEcho> echoes;
+  std::vector<Occluder> occluders;
+  std::vector<std::uint32_t> occluder_begin;
   std::vector<SideEcho> strong;
   std::vector<float> side_a, side_b;
   std::vector<std::uint32_t> echo_begin;
@@ -699,13 +707,13 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   const std::uint32_t window_first = (first_spoke + A - (window == A ? 0 : margin)) % A;
   const auto& boxes = vessels_->vessels();
   std::vector<std::uint32_t> part_hits(boxes.size() * 2, 0);
-  struct RawHit {
-    std::uint32_t w;  // window index
-    std::uint32_t vessel_part;
-    float range_m, frac, aspect, reflect;
-  };
-  std::vector<RawHit> raw;
-  std::vector<std::vector<Occluder>> occluders(static_cast<std::size_t>(window) * n_sub);
+  std::vector<RawHit>& raw = m.raw;
+  raw.clear();
+  // Hulls rising above everything nearer, per sub-ray of the window: one list, offsets per sub-ray.
+  std::vector<Occluder>& occluders = m.occluders;
+  std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
+  occluders.clear();
+  occ_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
   std::vector<RayHit> hits, ghost_hits;
   std::vector<std::uint32_t> seen;
   std::vector<double>& heading_cos = m.heading_cos;
@@ -760,7 +768,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
       if (traced) hits.swap(m.ray_hits[next_ray++]);
       float vmax = kNegInf;
       seen.clear();
-      auto& occ = occluders[static_cast<std::size_t>(w) * n_sub + static_cast<std::size_t>(j)];
+      const std::size_t sub_ray = static_cast<std::size_t>(w) * n_sub + static_cast<std::size_t>(j);
       for (const RayHit& h : hits) {
         const std::uint32_t vp = h.primitive / 4;  // vessel·2 + part
         if (std::find(seen.begin(), seen.end(), vp) != seen.end()) continue;  // leaving the box
@@ -776,7 +784,8 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
         ++part_hits[vp];
         if (e_t > vmax) {
           vmax = static_cast<float>(e_t);
-          occ.push_back({h.range_m, vmax});
+          occluders.push_back({h.range_m, vmax});
+          ++occ_begin[sub_ray + 1];
         }
         // Aspect: a side seen square-on glints (specular), an end-on hull is weaker.
         // cos(az − heading) and, for the sides (heading + 90°), sin(az − heading).
@@ -806,6 +815,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
       }
     }
   }
+  for (std::size_t k = 1; k < occ_begin.size(); ++k) occ_begin[k] += occ_begin[k - 1];
   // Echoes per spoke of the window (raw is in window order): one list, offsets per spoke.
   const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
   std::vector<VesselEcho>& echoes = m.echoes;
@@ -935,16 +945,18 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
     }
     const float* srow = m.sea.data();  // the static row as floats, for the shadow pass
     bool shadowed = false;
-    for (int j = 0; j < n_sub; ++j) shadowed |= !occluders[static_cast<std::size_t>(w) * n_sub + j].empty();
+    const std::size_t sub0 = static_cast<std::size_t>(w) * n_sub;
+    for (int j = 0; j < n_sub; ++j) shadowed |= occ_begin[sub0 + j + 1] > occ_begin[sub0 + j];
     if (shadowed) std::copy(buf, buf + N, m.sea.data());
     for (int j = 0; j < n_sub; ++j) {
-      const auto& occ = occluders[static_cast<std::size_t>(w) * n_sub + j];
+      const Occluder* occ = occluders.data() + occ_begin[sub0 + j];
+      const std::size_t n_occ = occ_begin[sub0 + j + 1] - occ_begin[sub0 + j];
       const float share = 1.0f / static_cast<float>(n_sub);
       // Behind occluder k (elevation rising with k) until the land top rises above it or the
       // next occluder takes over; land_e rises with range where it matters (antenna above land).
-      for (std::size_t k = 0; k < occ.size(); ++k) {
+      for (std::size_t k = 0; k < n_occ; ++k) {
         const auto c0 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
-        const std::uint32_t stop = k + 1 < occ.size()
+        const std::uint32_t stop = k + 1 < n_occ
                                        ? std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
                                        : N;
         const float e = occ[k].max_e;
