@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
 #include "core/json_object_reader.h"
+#include "sensors/chart_file.h"
 
 namespace vw::sensors {
 namespace {
@@ -68,14 +68,7 @@ std::unique_ptr<DepthLookup> read_depth_lookup(const nlohmann::json& j, const st
     }
     out = std::make_unique<AxisProfileDepth>(std::move(axis), core::LinearTable(x, y, "depth profile"));
   } else if (r.optional("chart")) {
-    const std::string given = r.text("chart", "");
-    if (given.empty()) r.fail(r.at("chart"), "must name a world file", "DIR/NAME.world.json written by enc2sumo");
-    namespace fs = std::filesystem;
-    const fs::path base = file.empty() ? fs::current_path() : fs::absolute(file).parent_path();
-    const std::string world = fs::path(given).is_absolute() ? given : (base / given).lexically_normal().string();
-    if (!fs::exists(world)) {
-      r.fail(r.at("chart"), "file not found: " + world, "paths are relative to the scenario file; enc2sumo writes DIR/NAME.world.json");
-    }
+    const std::string world = chart_file_path(r, file);
     try {
       out = std::make_unique<ChartAreaDepth>(world);
     } catch (const std::runtime_error& e) {

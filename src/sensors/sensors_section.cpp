@@ -3,7 +3,9 @@
 #include <set>
 
 #include "core/json_object_reader.h"
+#include "sensors/chart_file.h"
 #include "sensors/sensor_factory.h"
+#include "world/world_file.h"
 
 namespace vw::sensors {
 namespace {
@@ -94,9 +96,21 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
   }
   if (const auto* d = r.optional("depth")) c.depth = read_depth_lookup(*d, file, r.at("depth"));
   if (const auto* w = r.optional("world_segments")) {
-    if (!w->is_array()) r.fail(r.at("world_segments"), "must be an array of [x1_m, y1_m, x2_m, y2_m]");
     std::vector<Segment> segs;
-    for (std::size_t i = 0; i < w->size(); ++i) {
+    if (w->is_object()) {
+      // {"chart": world file}: the chart's shore lines, quays and land edges (world::shore_segments).
+      core::ObjectReader chart(*w, file, r.at("world_segments"));
+      const std::string world = chart_file_path(chart, file);
+      try {
+        for (const auto& [a, b] : world::shore_segments(world::read_world_file(world))) segs.push_back({a, b});
+      } catch (const std::exception& e) {
+        chart.fail(chart.at("chart"), e.what(), "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
+      }
+      chart.reject_unknown_keys();
+    } else if (!w->is_array()) {
+      r.fail(r.at("world_segments"), "must be an array of [x1_m, y1_m, x2_m, y2_m] or {\"chart\": WORLD_FILE}");
+    }
+    for (std::size_t i = 0; w->is_array() && i < w->size(); ++i) {
       const auto& s = (*w)[i];
       if (!s.is_array() || s.size() != 4 || !s[0].is_number() || !s[1].is_number() || !s[2].is_number() || !s[3].is_number()) {
         r.fail(r.at("world_segments") + "/" + std::to_string(i), "must be [x1_m, y1_m, x2_m, y2_m]");

@@ -68,6 +68,7 @@ scenario["sumo"]["net"] = os.path.normpath(os.path.join(scenario_dir, scenario["
 scenario["sumo"]["routes"] = [os.path.normpath(os.path.join(scenario_dir, r)) for r in scenario["sumo"]["routes"]]
 chart_file = os.path.normpath(os.path.join(scenario_dir, scenario["sensors"]["depth"]["chart"]))
 scenario["sensors"]["depth"]["chart"] = chart_file
+scenario["sensors"]["world_segments"]["chart"] = chart_file
 udp_outputs = [o for o in scenario["sensors"]["outputs"] if o["type"] == "udp"]
 udp_outputs.append(scenario["ais"]["own_ship"]["output"]["udp"])
 udp_outputs += [st["ais"]["output"]["udp"] for st in scenario["shore_stations"].values()]
