@@ -247,6 +247,15 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   summary.seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   const double duration = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
   WarningLog warnings(options.quiet);
+  // Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md); their
+  // structures are checked against the net before anything is written.
+  TrafficBehaviours behaviours = [&] {
+    if (scenario.sections.structures.is_null()) return TrafficBehaviours();
+    auto structures = parse_structures(scenario.sections.structures, summary.scenario);
+    check_structures_on_net(structures, summary.scenario,
+                            [&](const std::string& edge) { return backend.edge_length_m(edge); });
+    return TrafficBehaviours(std::move(structures));
+  }();
 
   vessel::VesselLibrary library;
   library.add_directory(vessel::default_vessel_library_directory());
@@ -371,14 +380,6 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
   };
 
   EncounterCounter encounters;
-  // Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md).
-  TrafficBehaviours behaviours = [&] {
-    if (scenario.sections.structures.is_null()) return TrafficBehaviours();
-    auto structures = parse_structures(scenario.sections.structures, summary.scenario);
-    check_structures_on_net(structures, summary.scenario,
-                            [&](const std::string& edge) { return backend.edge_length_m(edge); });
-    return TrafficBehaviours(std::move(structures));
-  }();
 
   // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock.
   std::optional<RealTimePacer> pacer;

@@ -124,6 +124,17 @@ s_lock = next(s for s in summary["structures"] if s["name"] == lock["name"])
 check(s_lock["lock_cycles"] >= 2, f"lock counter {s_lock}")
 check(1 <= s_lock["max_vessels_per_cycle"] <= lock["capacity"], f"lock counter {s_lock}")
 
+# A structure on an edge the net does not have: an error with its JSON path, nothing written.
+bad = dict(scenario, sumo={"config": os.path.join(source, "sumo_net/demo/demo.sumocfg")})
+bad["structures"] = [dict(bridge, edge="canal_9_in")]
+bad_file = os.path.join(work, "bad_edge.json")
+json.dump(bad, open(bad_file, "w"))
+bad_out = os.path.join(work, "bad_edge_out")
+run = subprocess.run([vwsim, "run", bad_file, "--quiet", "--out", bad_out], capture_output=True, text=True)
+check(run.returncode != 0 and "/structures/0/edge" in run.stderr and "canal_9_in" in run.stderr,
+      f"a structure on a missing edge was not reported with its path: rc {run.returncode}, {run.stderr}")
+check(not os.path.exists(bad_out), "the failed run wrote outputs")
+
 print(f"bridge: {len(held_types)} tall vessels passed at {sorted(t for t, _ in passed.values())}, "
       f"queue {sorted(queue)}; lock: out at {out_of_lock}; summary {summary['structures']}")
 if failures:
