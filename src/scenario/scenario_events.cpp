@@ -173,10 +173,28 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
   if (const nlohmann::json* c = r.optional("current")) {
     e.current = world::parse_flow_spec(*c, file, r.at("current"), base, world::FlowKind::current);
   }
+  if (r.optional("sea_state")) {
+    const double sea_state = r.number("sea_state");
+    if (sea_state < 0.0 || sea_state > 6.0) r.fail(r.at("sea_state"), "must be within 0…6 (Douglas)");
+    e.sea_and_rain.sea_state = sea_state;
+  }
+  if (const nlohmann::json* rain = r.optional("rain_cells")) {
+    if (!rain->is_array()) r.fail(r.at("rain_cells"), "must be an array (empty: the rain stops)");
+    std::vector<world::RainCell> cells;
+    for (std::size_t i = 0; i < rain->size(); ++i) {
+      ObjectReader c((*rain)[i], file, r.at("rain_cells") + "/" + std::to_string(i));
+      world::RainCell cell{c.number("x_m"), c.number("y_m"), c.positive("radius_m"), c.positive("rate_mm_h")};
+      if (cell.rate_mm_h > 300.0) c.fail(c.at("rate_mm_h"), "must be ≤ 300 mm/h");
+      c.reject_unknown_keys();
+      cells.push_back(cell);
+    }
+    e.sea_and_rain.rain_cells = std::move(cells);
+  }
   e.ramp_s = r.non_negative("ramp_s", 0.0);
   r.reject_unknown_keys();
-  if (!e.wind && !e.current) {
-    r.fail(r.at("wind"), "is missing", "a weather event changes \"wind\", \"current\" or both");
+  if (!e.wind && !e.current && !e.sea_and_rain.sea_state && !e.sea_and_rain.rain_cells) {
+    r.fail(r.at("wind"), "is missing",
+           "a weather event changes \"wind\", \"current\", \"sea_state\" or \"rain_cells\"");
   }
   return e;
 }

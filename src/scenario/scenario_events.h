@@ -31,6 +31,7 @@ struct SensorFailureEvent {
 struct WeatherEvent {
   std::optional<world::FlowSpec> wind;
   std::optional<world::FlowSpec> current;
+  world::SeaAndRain sea_and_rain;  // for the radar: sea state, rain cells (at once, no ramp)
   double ramp_s = 0.0;  // linear change from the old to the new flow; 0: at once
 };
 

@@ -28,16 +28,25 @@ world::Environment environment_with_weather(world::Environment initial,
                                             const std::vector<ScenarioEvent>& events,
                                             std::uint64_t seed) {
   std::vector<ScheduledFlowField::Change> wind, current;
+  auto sea_and_rain = std::make_shared<world::SeaAndRainSchedule>();
+  bool sea_or_rain = false;
   for (const auto& [event, weather] : events_of_kind<WeatherEvent>(events)) {
+    world::SeaAndRain for_radar = weather->sea_and_rain;
     if (weather->wind) {
       wind.push_back({event->t_s, weather->ramp_s,
                       world::build_flow_field(*weather->wind, seed, event->json_path + "/wind.gusts")});
+      for_radar.wind = wind.back().field;
+    }
+    if (for_radar.sea_state || for_radar.rain_cells || for_radar.wind) {
+      sea_and_rain->add(event->t_s, std::move(for_radar));
+      sea_or_rain = true;
     }
     if (weather->current) {
       current.push_back({event->t_s, weather->ramp_s,
                          world::build_flow_field(*weather->current, seed, event->json_path + "/current")});
     }
   }
+  if (sea_or_rain) initial.sea_and_rain = std::move(sea_and_rain);
   if (!wind.empty()) initial.wind = std::make_shared<ScheduledFlowField>(initial.wind, std::move(wind));
   if (!current.empty()) {
     initial.current = std::make_shared<ScheduledFlowField>(initial.current, std::move(current));

@@ -155,3 +155,21 @@ TEST(RadarArtefacts, ShipRadarDoesNotSeeItsOwnHull) {
   const int cell = static_cast<int>(1970 / p.cell_size_m());
   EXPECT_GT(peak(pic, -10, 10, cell - 2, cell + 10).count, 0) << "the other vessel, dead ahead";
 }
+
+TEST(RadarWeather, NewRainAndSeaStateChangeTheVideoAndGoingBackRestoresItExactly) {
+  const RadarParameters p = quiet_parameters();
+  RadarEffects fx = no_effects();
+  fx.sea_clutter = true;
+  fx.sea_state = 1;
+  auto video = make(p, fx);
+  const Picture calm = revolution(*video);
+  const int near = static_cast<int>(300 / p.cell_size_m()), inside = static_cast<int>(5000 / p.cell_size_m());
+
+  video->set_weather(5, 0, {{0, 5000, 2000, 30}});
+  const Picture storm = revolution(*video);
+  EXPECT_GT(mean_count(storm, -5, 5, inside, inside + 20), mean_count(calm, -5, 5, inside, inside + 20) + 10);
+  EXPECT_GT(mean_count(storm, 0, 4095, near, near + 10), mean_count(calm, 0, 4095, near, near + 10) + 1);
+
+  video->set_weather(1, 0, {});
+  EXPECT_EQ(revolution(*video).counts, calm.counts);  // the tables are rebuilt, not patched
+}

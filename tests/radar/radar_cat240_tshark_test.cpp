@@ -19,11 +19,14 @@
 #include <vector>
 
 #include "protocols/asterix_cat240.h"
+#include "radar_test_util.h"
 #include "sensors/radar/radar_system.h"
 #include "../protocols/ais_nmea_test_util.h"
 
 using nlohmann::json;
 using namespace vw::sensors::radar;
+using vw::sensors::radar::test::Frame;
+using vw::sensors::radar::test::read_pcap;
 namespace cat = vw::protocols::cat240;
 
 namespace {
@@ -40,25 +43,6 @@ std::vector<json> repetitions(const json& item, const std::string& name) {
   const json& r = item.at(name);
   if (r.is_array()) return {r.begin(), r.end()};
   return {r};
-}
-
-// Payloads and timestamps of a classic pcap with Ethernet + IPv4 (20) + UDP (8) frames.
-struct Frame {
-  double time_s;
-  std::vector<std::uint8_t> payload;
-};
-std::vector<Frame> read_pcap(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), {});
-  auto u32 = [&](std::size_t o) { return b[o] | b[o + 1] << 8 | b[o + 2] << 16 | static_cast<std::uint32_t>(b[o + 3]) << 24; };
-  std::vector<Frame> frames;
-  for (std::size_t o = 24; o + 16 <= b.size();) {
-    const std::uint32_t len = u32(o + 8);
-    const double t = u32(o) + u32(o + 4) * 1e-6;
-    frames.push_back({t, std::vector<std::uint8_t>(b.begin() + static_cast<long>(o + 16 + 42), b.begin() + static_cast<long>(o + 16 + len))});
-    o += 16 + len;
-  }
-  return frames;
 }
 
 }  // namespace

@@ -3,6 +3,9 @@
 // revolution rendered into memory, and where the strongest echo is.
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <memory>
 #include <vector>
 
@@ -73,6 +76,25 @@ inline VesselBox boat(double x, double y, double length, double beam, double hei
   b.superstructure_length_m = length / 2;
   b.rcs_m2 = rcs;
   return b;
+}
+
+// Payloads and timestamps of a classic pcap with Ethernet + IPv4 (20) + UDP (8) frames.
+struct Frame {
+  double time_s;
+  std::vector<std::uint8_t> payload;
+};
+inline std::vector<Frame> read_pcap(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), {});
+  auto u32 = [&](std::size_t o) { return b[o] | b[o + 1] << 8 | b[o + 2] << 16 | static_cast<std::uint32_t>(b[o + 3]) << 24; };
+  std::vector<Frame> frames;
+  for (std::size_t o = 24; o + 16 <= b.size();) {
+    const std::uint32_t len = u32(o + 8);
+    const double t = u32(o) + u32(o + 4) * 1e-6;
+    frames.push_back({t, std::vector<std::uint8_t>(b.begin() + static_cast<long>(o + 16 + 42), b.begin() + static_cast<long>(o + 16 + len))});
+    o += 16 + len;
+  }
+  return frames;
 }
 
 }  // namespace vw::sensors::radar::test

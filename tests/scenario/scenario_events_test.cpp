@@ -136,6 +136,28 @@ TEST(ScheduledWeather, ChangesAtItsTimeAndRampsLinearly) {
   EXPECT_NEAR(e.current->at(0.0, 0.0, 200.0).north_mps, -1.0, 1e-9);
 }
 
+TEST(ScheduledWeather, SeaStateAndRainForTheRadarsInForceFromTheirTime) {
+  const auto s = parse(R"([
+    {"t_s": 100, "weather": {"sea_state": 4, "rain_cells": [{"x_m": 10, "y_m": 20, "radius_m": 500, "rate_mm_h": 8}]}},
+    {"t_s": 200, "weather": {"wind": {"speed_mps": 12, "towards_deg": 90}, "rain_cells": []}}])");
+  const world::Environment e = scenario::environment_with_weather(world::Environment{}, s.events, 1);
+  ASSERT_TRUE(e.sea_and_rain);
+  EXPECT_EQ(e.sea_and_rain->changes_at(99.0), 0u);
+  EXPECT_FALSE(e.sea_and_rain->at(99.0).sea_state);
+  const auto mid = e.sea_and_rain->at(150.0);
+  EXPECT_EQ(*mid.sea_state, 4.0);
+  ASSERT_EQ(mid.rain_cells->size(), 1u);
+  EXPECT_EQ((*mid.rain_cells)[0].rate_mm_h, 8.0);
+  const auto late = e.sea_and_rain->at(250.0);
+  EXPECT_EQ(*late.sea_state, 4.0);  // kept: the second event does not set it
+  EXPECT_TRUE(late.rain_cells->empty());  // the rain stopped
+  ASSERT_TRUE(late.wind);
+  EXPECT_NEAR(late.wind->at(0, 0, 250.0).east_mps, 12.0, 1e-9);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"sea_state": 9}}])").find("/events/0/weather/sea_state"), std::string::npos);
+  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"rain_cells": [{"x_m": 0, "y_m": 0, "radius_m": 0, "rate_mm_h": 3}]}}])")
+                .find("/events/0/weather/rain_cells/0/radius_m"), std::string::npos);
+}
+
 TEST(ScheduledWeather, NoWeatherEventsLeaveTheFieldsAlone) {
   world::Environment initial;
   const world::Environment e = scenario::environment_with_weather(initial, {}, 1);

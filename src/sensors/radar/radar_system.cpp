@@ -117,6 +117,39 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
   units_.push_back(std::move(u));
 }
 
+// Weather events (docs/scenario.md) reach every radar at their time: a new sea state, new rain
+// cells, or — for radars whose sea state follows the wind (no sea_state configured) — a new
+// wind, sampled at the antenna. Radars that appear later start from the same weather.
+void RadarSystem::follow_weather(const vessel::TrafficView& view) {
+  if (!view.environment || !view.environment->sea_and_rain) return;
+  const auto& schedule = *view.environment->sea_and_rain;
+  const std::size_t changes = schedule.changes_at(view.t_s);
+  if (changes == weather_changes_) return;
+  weather_changes_ = changes;
+  const world::SeaAndRain now = schedule.at(view.t_s);
+  if (now.rain_cells) {
+    config_.effects.rain.clear();
+    for (const auto& c : *now.rain_cells) config_.effects.rain.push_back({c.x_m, c.y_m, c.radius_m, c.rate_mm_h});
+  }
+  if (now.sea_state) {
+    config_.effects.sea_state = *now.sea_state;
+    config_.sea_state_given = true;
+  }
+  for (auto& u : units_) {
+    double sea_state = config_.effects.sea_state, upwind_deg = u->video.effects().upwind_deg;
+    if (now.wind) {
+      const world::FlowVector w = now.wind->at(u->video.antenna_x_m(), u->video.antenna_y_m(), view.t_s);
+      if (!config_.sea_state_given) sea_state = sea_state_from_wind(std::hypot(w.east_mps, w.north_mps));
+      if (std::hypot(w.east_mps, w.north_mps) > 0) upwind_deg = core::rad_to_deg(core::heading_of_rad(-w.east_mps, -w.north_mps));
+    }
+    u->video.set_weather(sea_state, upwind_deg, config_.effects.rain);
+  }
+  if (now.wind && !units_.empty()) {
+    config_.effects.sea_state = units_.front()->video.effects().sea_state;
+    config_.effects.upwind_deg = units_.front()->video.effects().upwind_deg;
+  }
+}
+
 void RadarSystem::on_step(const vessel::TrafficView& view) {
   std::vector<VesselBox> boxes;
   boxes.reserve(view.vessels.size());
@@ -134,6 +167,8 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       if (!exists) add_unit(c, true, v.id);
     }
   }
+
+  follow_weather(view);
 
   std::vector<PpiMarker> markers;
   for (const auto& b : boxes) markers.push_back({b.x_m, b.y_m});
@@ -237,7 +272,8 @@ nlohmann::json RadarSystem::metrics() const {
                      {"static_cache_builds", u->video.counters().static_cache_builds},
                      {"ghost_echoes", u->video.counters().ghost_echoes},
                      {"parity_retries", u->video.counters().parity_retries},
-                     {"ppi_pictures", u->pictures}};
+                     {"ppi_pictures", u->pictures},
+                     {"weather_changes", weather_changes_}};
     if (u->udp) {
       const auto c = u->udp->counters();
       m["udp_sent"] = c.sent_datagrams;

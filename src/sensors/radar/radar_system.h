@@ -43,6 +43,8 @@ class RadarSystem final : public vessel::StepObserver {
  private:
   struct Unit;
   void add_unit(const RadarSiteConfig& c, bool on_vessel, const std::string& vessel_id);
+  void follow_weather(const vessel::TrafficView& view);
+  std::size_t weather_changes_ = 0;  // weather events in force so far
   RadarSectionConfig config_;
   RadarSystemSetup setup_;
   std::shared_ptr<const StaticScene> world_;

@@ -347,14 +347,6 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
       stc_db = std::min(p_.stc_depth_db, 40.0 * std::log10(p_.stc_range_m / r));
     }
     m.stc_gain[c] = static_cast<float>(std::pow(10.0, -stc_db / 10.0));
-    if (effects_.sea_clutter && r < m.horizon_m) {
-      // Grazing angle with curvature: ψ ≈ h_a/R − R/(2kR_e); clutter area R·Θ_eff·Δr.
-      const double psi = p_.antenna_height_m / r - r / (2.0 * m.earth_m);
-      if (psi > 0) {
-        const double sigma = sea_clutter_sigma0(effects_.sea_state, psi, p_) * r * m.footprint_rad * cell;
-        m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
-      }
-    }
   }
   const auto A = static_cast<std::size_t>(p_.azimuths);
   const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
@@ -376,11 +368,6 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
     }
     return d;
   });
-  m.wind_factor.resize(A);
-  for (std::size_t s = 0; s < A; ++s) {
-    const double az = (static_cast<double>(s) + 0.5) * dphi;
-    m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
-  }
   m.land_gain.resize(n);
   const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
   for (std::size_t c = 0; c < n; ++c) {
@@ -392,10 +379,7 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
     const double r = m.range_m[c];
     m.rain_volume[c] = static_cast<float>(m.snr_constant * m.footprint_rad * p_.vertical_beam_rad() * cell / (r * r));
   }
-  for (const RainCell& rc : effects_.rain) {
-    m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
-    m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
-  }
+  build_weather_tables();
   for (const Interferer& f : effects_.interferers) {  // their level and pattern; bearings with the cache
     InterfererView v;
     v.level = std::pow(10.0, f.level_db / 10.0);
@@ -427,6 +411,43 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
 }
 
 RadarVideo::~RadarVideo() = default;
+
+void RadarVideo::build_weather_tables() {
+  Impl& m = *impl_;
+  const double cell = p_.cell_size_m();
+  const auto n = static_cast<std::size_t>(p_.range_cells);
+  m.sea_mean.assign(n, 0.0f);
+  for (std::size_t c = 0; c < n && effects_.sea_clutter; ++c) {
+    const double r = (static_cast<double>(c) + 0.5) * cell;
+    if (r >= m.horizon_m) break;
+    // Grazing angle with curvature: ψ ≈ h_a/R − R/(2kR_e); clutter area R·Θ_eff·Δr.
+    const double psi = p_.antenna_height_m / r - r / (2.0 * m.earth_m);
+    if (psi > 0) {
+      const double sigma = sea_clutter_sigma0(effects_.sea_state, psi, p_) * r * m.footprint_rad * cell;
+      m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
+    }
+  }
+  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const double dphi = 2.0 * kPi / p_.azimuths;
+  m.wind_factor.resize(A);
+  for (std::size_t s = 0; s < A; ++s) {
+    const double az = (static_cast<double>(s) + 0.5) * dphi;
+    m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
+  }
+  m.rain_eta.clear();
+  m.rain_att_db_per_cell.clear();
+  for (const RainCell& rc : effects_.rain) {
+    m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
+    m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
+  }
+}
+
+void RadarVideo::set_weather(double sea_state, double upwind_deg, std::vector<RainCell> rain) {
+  effects_.sea_state = sea_state;
+  effects_.upwind_deg = upwind_deg;
+  effects_.rain = std::move(rain);
+  build_weather_tables();
+}
 
 void RadarVideo::set_antenna(double x_m, double y_m, int own_vessel) {
   x_m_ = x_m;

@@ -55,6 +55,10 @@ class RadarVideo {
              std::uint64_t seed);
   ~RadarVideo();
 
+  // New sea state (Douglas), upwind direction and rain cells (weather events): the clutter and
+  // rain tables follow; the static cache does not depend on them.
+  void set_weather(double sea_state, double upwind_deg, std::vector<RainCell> rain);
+  const RadarEffects& effects() const { return effects_; }
   // Moves the antenna (net frame). The static cache is rebuilt when it moved more than half a
   // range cell. `own_vessel` is the index in the vessel scene of the ship carrying it, or −1.
   void set_antenna(double x_m, double y_m, int own_vessel = -1);
@@ -78,6 +82,7 @@ class RadarVideo {
  private:
   struct Impl;
   void build_static_cache();
+  void build_weather_tables();
   RadarParameters p_;
   RadarEffects effects_;
   std::uint64_t seed_;
