@@ -24,13 +24,8 @@ duration = 900
 sim = subprocess.Popen([vwsim, "run", "--traci-port", str(port), "--traci-clients", "1",
                         "--duration", str(duration), "--out", out_dir, "--quiet"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message, flush=True)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 def connect():

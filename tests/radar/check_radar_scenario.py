@@ -20,12 +20,8 @@ import threading
 vwsim, enc2sumo, out_dir, source_dir = sys.argv[1:5]
 shutil.rmtree(out_dir, ignore_errors=True)
 os.makedirs(out_dir)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 world = os.path.join(source_dir, "sumo_net", "charts", "US4MD81M.world.json")

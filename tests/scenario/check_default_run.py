@@ -21,12 +21,8 @@ import sumolib
 vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
 run = subprocess.run([vwsim, "run", "--out", out_dir, "--quiet"], capture_output=True, text=True)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 if run.returncode != 0:

@@ -32,12 +32,8 @@ os.makedirs(out_dir)
 OWN = "ownship"
 DURATION_S = 180
 REAL_TIME_FACTOR = 10.0
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 def unused_port(kind):

@@ -21,13 +21,8 @@ vwsim, work, source = sys.argv[1:4]
 source = os.path.abspath(source)
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 scenario_file = os.path.join(source, "scenarios/structures_demo.json")

@@ -27,12 +27,8 @@ vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
 os.makedirs(out_dir)
 OWN = "start_U_D_inland_motor_cargo.0"
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
 
 
 def free_port(kind):
