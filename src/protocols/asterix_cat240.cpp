@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace vw::protocols::cat240 {
 namespace {
@@ -260,6 +262,12 @@ EncodedVideo encode_video(const Spoke& spoke, std::uint32_t first_sequence_id,
     out.resize(data_start + repetitions * block_octets, 0);
     std::visit(
         [&](const auto& cells) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(cells)>, std::vector<std::uint8_t>>) {
+            if (bits == 8) {  // the radar's usual video: octets as they are, nothing to saturate
+              std::memcpy(out.data() + data_start, cells.data() + first, count);
+              return;
+            }
+          }
           for (std::size_t i = 0; i < count; ++i) {
             std::uint32_t v = cell_at(cells, first + i);
             if (v > max_value) {
