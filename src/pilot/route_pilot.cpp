@@ -96,6 +96,15 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
                                           path.heading_at_rad(p.along_m - half_m));
     rot_needed = std::max(state.speed_mps, 0.0) * turn_rad / (2.0 * half_m);
   }
+  // `desired` is a course over ground: with current and wind the hull crabs, so head into the
+  // drift by the angle between course and heading (a track pilot's drift compensation) instead
+  // of letting the cross-track error build up until the LOS angle balances it.
+  const double sog_mps = std::hypot(state.ground_east_mps, state.ground_north_mps);
+  if (sog_mps > settings_.drift_compensation_min_sog_mps) {
+    const double drift_rad = core::wrap_pi(core::heading_of_rad(state.ground_east_mps, state.ground_north_mps) -
+                                           state.heading_rad);
+    desired -= std::clamp(drift_rad, -settings_.max_drift_compensation_rad, settings_.max_drift_compensation_rad);
+  }
   const double error = core::wrap_pi(desired - state.heading_rad);
   out.orders.rudder_rad = rudder_order_rad(error, state.rot_radps, state.speed_mps, rot_needed);
   double target = std::min(target_speed_mps(path, p.along_m), speed_cap_mps_);

@@ -24,6 +24,8 @@ struct PilotSettings {
                                   // steers for the look-ahead point (corners) instead of the track
   double tight_bend_speed_fraction = 0.5;  // of the service speed, in bends the rudder cannot make
   double differential_rpm_fraction = 0.3;  // of rpm_max, added/subtracted per engine there
+  double drift_compensation_min_sog_mps = 0.5;  // below this the course is too noisy to use
+  double max_drift_compensation_rad = 0.35;      // at most 20° into the drift
 };
 
 struct PilotOutput {
