@@ -40,7 +40,6 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -307,13 +306,18 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     }
     for (const auto& m : result.messages) warnings.add(m, summary);
   };
-  std::map<std::string, std::shared_ptr<const vessel::VesselType>> type_of_vtype;
+  // What a SUMO vType stands for: read from SUMO once per vType (a round trip each over TraCI).
+  struct VTypeInfo {
+    std::shared_ptr<const vessel::VesselType> type;
+    double dwell_s = 0.0;  // mooring at the destination: the vType's vw.dwell_s or the scenario's
+  };
+  std::map<std::string, VTypeInfo> vtypes;
   const double dt = backend.step_length_s();
   double next_truth_t = 0.0;
 
-  auto type_for = [&](const std::string& vtype) {
-    auto it = type_of_vtype.find(vtype);
-    if (it != type_of_vtype.end()) return it->second;
+  auto vtype_info = [&](const std::string& vtype) -> const VTypeInfo& {
+    auto it = vtypes.find(vtype);
+    if (it != vtypes.end()) return it->second;
     std::string name = backend.type_parameter(vtype, "vw.type");
     if (name.empty()) name = vtype;
     if (!library.contains(name)) {
@@ -328,11 +332,24 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
                                     return k;
                                   }());
     }
-    return type_of_vtype.emplace(vtype, library.find(name)).first->second;
+    VTypeInfo info{library.find(name), scenario.mooring_dwell_s};
+    const std::string dwell = backend.type_parameter(vtype, "vw.dwell_s");
+    if (!dwell.empty()) {
+      char* end = nullptr;
+      const double d = std::strtod(dwell.c_str(), &end);
+      if (end == dwell.c_str() || *end != '\0' || !(d >= 0.0)) {
+        throw core::ConfigError(summary.scenario, "/sumo",
+                                "vType '" + vtype + "': vw.dwell_s='" + dwell + "' is not a duration",
+                                "give the mooring time in seconds, ≥ 0");
+      }
+      info.dwell_s = d;
+    }
+    return vtypes.emplace(vtype, std::move(info)).first->second;
   };
 
   auto admit = [&](const std::string& id) {
-    const auto type = type_for(backend.type_id(id));
+    const VTypeInfo& info = vtype_info(backend.type_id(id));
+    const auto type = info.type;
     auto v = std::make_unique<Vessel>(
         Vessel{id, type, {}, pilot::RoutePilot(*type), {}, {}, summary.sim_time_s, 0.0,
                pilot::ExternalHelm(*type)});
@@ -357,19 +374,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       const double end = k + 1 < edges.size() ? edges[k + 1].start_m : v->path.length_m();
       v->edge_lengths_m.push_back(end - edges[k].start_m);
     }
-    v->dwell_s = scenario.mooring_dwell_s;
-    const std::string dwell = backend.type_parameter(backend.type_id(id), "vw.dwell_s");
-    if (!dwell.empty()) {
-      char* end = nullptr;
-      const double d = std::strtod(dwell.c_str(), &end);
-      if (end == dwell.c_str() || *end != '\0' || !(d >= 0.0)) {
-        throw core::ConfigError(summary.scenario, "/sumo",
-                                "vType '" + backend.type_id(id) + "': vw.dwell_s='" + dwell +
-                                    "' is not a duration",
-                                "give the mooring time in seconds, ≥ 0");
-      }
-      v->dwell_s = d;
-    }
+    v->dwell_s = info.dwell_s;
     const double rpm = v->type->steady_speed_mps_by_rpm.inverse(v->state.speed_mps);
     v->state.rpm_s = v->state.rpm_p = rpm;
     v->state.ground_east_mps = v->state.speed_mps * std::sin(v->state.heading_rad);
