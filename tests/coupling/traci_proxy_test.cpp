@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <thread>
 
+#include "../loopback_socket.h"
+
 using namespace vw::coupling;
 
 namespace {
@@ -41,16 +43,9 @@ std::string set_parameter_message(const std::string& id, const std::string& key,
   return message + command;
 }
 
-int listen_local(int& port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
+int listen_local(std::uint16_t& port) {
+  const int fd = vw::test::bound_loopback_socket(SOCK_STREAM, port);
   ::listen(fd, 4);
-  port = ntohs(a.sin_port);
   return fd;
 }
 
@@ -105,7 +100,7 @@ TEST(TraciMessages, ErrorStatusLayout) {
 }
 
 TEST(TraciProxy, PassesCommandsThroughAndRefusesRejectedOnes) {
-  int sumo_port = 0;
+  std::uint16_t sumo_port = 0;
   const int sumo_listen = listen_local(sumo_port);
   const int client_port = free_local_port();
   TraciProxy proxy(client_port, sumo_port, [](const std::string&, const std::string& key, const std::string&) {

@@ -18,6 +18,7 @@
 #include <set>
 #include <thread>
 
+#include "../loopback_socket.h"
 #include "ais_test_util.h"
 #include "sensors/ais_static_data.h"
 
@@ -29,23 +30,10 @@ namespace {
 constexpr double kStartUtc = 1781078400.0;  // the scenario's start_utc default
 constexpr double kPosTol_deg = 0.5 / 600000.0 + 1e-8;
 
-// A socket bound to a free port of 127.0.0.1.
-int bound_loopback_socket(int type, std::uint16_t& port) {
-  const int fd = ::socket(AF_INET, type, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t n = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n);
-  port = ntohs(a.sin_port);
-  return fd;
-}
-
 // A port that was free a moment ago (for a program the test starts).
 std::uint16_t free_port(int type) {
   std::uint16_t port = 0;
-  ::close(bound_loopback_socket(type, port));
+  ::close(vw::test::bound_loopback_socket(type, port));
   return port;
 }
 
@@ -54,7 +42,7 @@ struct UdpListener {
   std::uint16_t port = 0;
   std::string data;
   UdpListener() {
-    fd = bound_loopback_socket(SOCK_DGRAM, port);
+    fd = vw::test::bound_loopback_socket(SOCK_DGRAM, port);
     int size = 8 << 20;
     ::setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &size, sizeof size);
   }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../loopback_socket.h"
 #include "core/config_error.h"
 #include "io/tcp_server.h"
 #include "sensors/nmea_outputs.h"
@@ -18,14 +19,7 @@ using namespace vw::sensors;
 namespace {
 
 int bound_udp(std::uint16_t& port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  port = ntohs(a.sin_port);
+  const int fd = vw::test::bound_loopback_socket(SOCK_DGRAM, port);
   timeval tv{1, 0};
   ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
   return fd;
