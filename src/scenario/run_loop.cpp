@@ -1,0 +1,530 @@
+#include "scenario/run_loop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <utility>
+#include <variant>
+
+#include "core/angles.h"
+#include "core/config_error.h"
+#include "scenario/run_summary_json.h"
+#include "scenario/scheduled_weather.h"
+#include "scenario/step_observers.h"
+#include "scenario/traci_orders.h"
+#include "scenario/waterway_structures.h"
+#include "vessel/hull_reference.h"
+#include "vessel/nomoto_model.h"
+#include "world/chart_depth.h"
+#include "world/flow_spec.h"
+
+namespace vw::scenario {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
+  const std::string net = net_file_of(s);
+  if (net.empty() || !fs::exists(net)) return std::nullopt;
+  const core::NetLocation location = core::read_net_location(net);
+  if (!location.is_georeferenced()) return std::nullopt;
+  return core::NetGeoreference(location);
+}
+
+// Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md); their
+// structures are checked against the net before anything is written.
+TrafficBehaviours traffic_behaviours_of(const Scenario& scenario, const std::string& scenario_name,
+                                        coupling::TrafficBackend& backend) {
+  if (scenario.sections.structures.is_null()) return TrafficBehaviours();
+  auto structures = parse_structures(scenario.sections.structures, scenario_name);
+  check_structures_on_net(structures, scenario_name,
+                          [&](const std::string& edge) { return backend.edge_length_m(edge); });
+  return TrafficBehaviours(std::move(structures));
+}
+
+}  // namespace
+
+// ---- preparation ----------------------------------------------------------------------------
+
+RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options, coupling::TrafficBackend& backend,
+                 pilot::HelmParameterGate* helm_gate)
+    : scenario_(scenario),
+      options_(options),
+      backend_(backend),
+      helm_gate_(helm_gate),
+      wall_start_(Clock::now()),
+      warnings_(options.quiet, summary_),
+      scheduled_helm_(scenario.events) {
+  summary_.scenario = scenario.file.empty() ? "<embedded default>" : scenario.file;
+  summary_.seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
+  duration_s_ = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
+  behaviours_ = traffic_behaviours_of(scenario, summary_.scenario, backend);
+
+  library_.add_directory(vessel::default_vessel_library_directory());
+  for (const auto& d : scenario.vessel_type_directories) library_.add_directory(d);
+  for (const auto& f : scenario.vessel_type_files) library_.add_file(f);
+  // External clients add vessels of library types by name (vehicle.add): SUMO must know them.
+  if (scenario.traci.enabled) {
+    for (const auto& name : library_.names()) {
+      const auto t = library_.find(name);
+      backend.ensure_vessel_type({name, t->length_m, t->beam_m, t->service_speed_mps});
+    }
+  }
+
+  // Gusts draw from their own stream of the run's seed.
+  environment_ = environment_with_weather(world::build_environment(scenario.current, scenario.wind, summary_.seed),
+                                          scenario.events, summary_.seed);
+
+  geo_ = georeference_of(scenario);
+  fs::create_directories(options.out_dir);
+  truth_.emplace((fs::path(options.out_dir) / "truth.csv").string(), geo_.has_value());
+  summary_path_ = (fs::path(options.out_dir) / "summary.json").string();
+
+  const ObserverContext observer_context{options.out_dir, summary_.seed, geo_ ? &*geo_ : nullptr};
+  observers_ = build_step_observers(scenario, observer_context);
+
+  if (!scenario.world_file.empty()) {
+    try {
+      grounding_.emplace(std::make_shared<const world::ChartDepth>(scenario.world_file));
+    } catch (const std::runtime_error& e) {
+      throw core::ConfigError(summary_.scenario, "/world", e.what(),
+                              "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
+    }
+    summary_.grounding_chart = scenario.world_file;
+  }
+
+  vessel_types_.emplace(library_, scenario.mooring_dwell_s, summary_.scenario);
+  dt_s_ = backend.step_length_s();
+
+  // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock;
+  // SCHED_FIFO and locked memory for the paced thread (and the threads it starts later).
+  if (options.real_time_factor > 0.0) {
+    pacer_.emplace(options.real_time_factor);
+    real_time_host_ = prepare_real_time_host();
+  }
+  next_progress_ = Clock::now() + std::chrono::seconds(2);
+}
+
+// ---- the loop -------------------------------------------------------------------------------
+
+RunSummary RunLoop::run() {
+  try {
+    run_steps();
+  } catch (const coupling::BackendError& e) {
+    summary_.error = e.what();
+    worker_.wait();
+  } catch (const core::ConfigError& e) {
+    worker_.wait();
+    // Found only once SUMO runs (e.g. a vType without a library type): report, then fail.
+    summary_.error = e.what();
+    summary_.wall_time_s = seconds_since(wall_start_);
+    write_summary_json(summary_path_, summary_);
+    throw;
+  }
+  finish();
+  return summary_;
+}
+
+void RunLoop::run_steps() {
+  const auto loop_start = Clock::now();
+  while (true) {
+    const double t = step_sumo();
+    admit_departures();
+    take_snapshot();
+    report_progress(t, false);
+    if (run_is_over(t)) {
+      write_outputs(t);
+      break;
+    }
+    decide_serially(t);
+    const bool on_worker = step_vessels(t);
+    hand_over_to_sumo(t);
+    if (!on_worker) settle_step();
+  }
+  settle_step();
+  summary_.timing.loop_s = seconds_since(loop_start);
+}
+
+// 1. SUMO's step (with the moves queued last step); meanwhile the worker wrote last step's
+// outputs. Then the clock of a real-time run.
+double RunLoop::step_sumo() {
+  const auto t0 = Clock::now();
+  const double t = backend_.step();
+  summary_.timing.sumo_step_s += seconds_since(t0);
+  settle_step();
+  if (pacer_ && summary_.steps == 0) pacer_->start(t);  // SUMO's start-up is no lag
+  if (pacer_) pacer_->wait_for(t);
+  ++summary_.steps;
+  summary_.sim_time_s = t;
+  return t;
+}
+
+// 2. Vessels SUMO ended (it should not: we end them) are dropped; departures are admitted.
+void RunLoop::admit_departures() {
+  for (const auto& id : backend_.arrived_ids()) {
+    if (helm_gate_) helm_gate_->vessel_left(id);
+    if (vessels_.erase(id)) warnings_.add("vessel " + id + " was ended by SUMO, not by its pilot");
+  }
+  for (const auto& id : backend_.departed_ids()) {
+    try {
+      admit(id);
+    } catch (const coupling::BackendError& e) {
+      warnings_.add(e.what());
+    }
+  }
+  summary_.max_under_way = std::max<long>(summary_.max_under_way, static_cast<long>(vessels_.size()));
+}
+
+// 3.
+void RunLoop::take_snapshot() {
+  snapshots_.clear();
+  order_.clear();
+  for (auto& [id, v] : vessels_) {
+    snapshots_.push_back({v.get(), v->state, v->last.cross_track_m, v->last.edge_index});
+    order_.push_back(v.get());
+  }
+}
+
+bool RunLoop::run_is_over(double t_s) const {
+  return t_s >= duration_s_ - 1e-9 || (vessels_.empty() && backend_.expected_count() == 0);
+}
+
+// 4. The serial part: everything that changes helms or needs every vessel's state at t runs
+// before the models move any of them.
+void RunLoop::decide_serially(double t_s) {
+  if (!scenario_.events.empty()) apply_scheduled_helm_events(t_s);
+  if (scenario_.traci.enabled) exchange_client_orders(t_s);
+  choose_helms();
+  decide_traffic(t_s);
+}
+
+// The events' take-overs and hand-backs due at t.
+void RunLoop::apply_scheduled_helm_events(double t_s) {
+  const auto result = scheduled_helm_.update(t_s, [&](const std::string& id) {
+    const auto it = vessels_.find(id);
+    if (it == vessels_.end()) return ScheduledHelm::VesselAccess{};
+    return ScheduledHelm::VesselAccess{it->second->type.get(), &it->second->state};
+  });
+  for (const auto& id : result.handed_back) vessels_.at(id)->return_to_pilot();
+  for (const auto& m : result.messages) warnings_.add(m);
+}
+
+void RunLoop::exchange_client_orders(double t_s) {
+  const auto t0 = Clock::now();
+  for (auto& [id, v] : vessels_) {
+    try {
+      exchange_traci_orders(backend_, *v, t_s, summary_.traci);
+    } catch (const coupling::BackendError& e) {
+      warnings_.add(e.what());
+    }
+  }
+  summary_.timing.traci_s += seconds_since(t0);
+}
+
+// One order path: each vessel obeys one helm this step. A scheduled take-over wins over an
+// external client's; without either, its pilot steers (null).
+void RunLoop::choose_helms() {
+  for (Vessel* v : order_) {
+    const pilot::ExternalHelm* scheduled = scheduled_helm_.helm(v->id);
+    v->helm_in_command = scheduled ? scheduled : v->client_helm.external() ? &v->client_helm : nullptr;
+  }
+}
+
+// Keep distance to the vessel ahead, overtake, keep to starboard, wait at locks and bridges;
+// count near misses and collisions.
+void RunLoop::decide_traffic(double t_s) {
+  const auto t0 = Clock::now();
+  std::vector<EncounterVessel> seen;
+  seen.reserve(order_.size());
+  for (Vessel* v : order_) {
+    const std::size_t e = v->last.edge_index;
+    seen.push_back({&v->id, v->type.get(), &v->state, &v->route_edges, &v->edge_lengths_m, e,
+                    v->last.along_m - v->path.edges()[e].start_m, &v->path, v->last.along_m,
+                    v->last.cross_track_m, v->client_helm.external()});
+  }
+  encounters_.update(seen, t_s);
+  const auto traffic = behaviours_.decide(seen, t_s, dt_s_);
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
+    order_[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
+  }
+  summary_.timing.vessels_s += seconds_since(t0);
+  summary_.timing.vessel_steps += static_cast<long>(order_.size());
+}
+
+// 5. Pilots and models vessel by vessel in id order, and the outputs of t. From
+// parallel_min_vessels on they run on the worker, so that the main thread can hand each vessel
+// to SUMO as soon as it is ready and step SUMO while the worker writes the outputs; small runs
+// stay on one thread (a hand-over costs more than their work). Returns whether the worker runs.
+bool RunLoop::step_vessels(double t_s) {
+  under_way_.assign(order_.size(), 1);
+  stepped_.store(0, std::memory_order_relaxed);
+  const bool on_worker = order_.size() >= options_.parallel_min_vessels;
+  if (on_worker) {
+    worker_.start([this, t_s] {
+      run_models(t_s);
+      write_outputs(t_s);
+    });
+  } else {
+    write_outputs(t_s);
+    run_models(t_s);
+  }
+  return on_worker;
+}
+
+void RunLoop::run_models(double t_s) {
+  const auto start = Clock::now();
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    under_way_[i] = step_vessel(*order_[i], t_s);
+    stepped_.store(i + 1, std::memory_order_release);
+  }
+  vessels_s_ += seconds_since(start);
+}
+
+// Helm and model of one vessel: state at t → state at t + dt. Touches only this vessel, so it
+// may run on the worker thread.
+bool RunLoop::step_vessel(Vessel& v, double t_s) {
+  if (v.moored_at_s) return t_s + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
+  v.last = v.pilot.steer(v.path, v.state);  // also where on its route the vessel is
+  if (v.helm_in_command) {
+    v.last.orders = v.helm_in_command->orders(v.pilot, v.state);
+    v.last.arrived = false;  // an external helm decides where the vessel goes
+  }
+  if (v.last.arrived) {
+    if (v.dwell_s <= 0.0) return false;
+    v.moored_at_s = t_s;
+    make_fast(v.state);
+    return true;
+  }
+  if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt_s_;
+  if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, dt_s_, scenario_.model_substep_s,
+                              v.state)) {
+    model_warnings_.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
+                              std::to_string(t_s) + " s; held in its last valid state");
+  }
+  if (grounding_) v.aground = grounding_->touches(*v.type, v.state);
+  return true;
+}
+
+// Outputs of the step at t from the snapshots: truth log and observers (sensors, AIS, radar).
+void RunLoop::write_outputs(double t_s) {
+  const auto start = Clock::now();
+  if (t_s + 1e-9 >= next_truth_t_s_) {
+    log_truth(t_s);
+    while (next_truth_t_s_ <= t_s + 1e-9) next_truth_t_s_ += scenario_.truth_interval_s;
+  }
+  if (!observers_.empty()) {
+    vessel::TrafficView view;
+    view.t_s = t_s;
+    view.step_s = dt_s_;
+    view.utc_s = (pacer_ ? pacer_->start_utc_s() : scenario_.start_utc_s) + t_s;
+    view.georeference = geo_ ? &*geo_ : nullptr;
+    view.environment = &environment_;
+    view.vessels.reserve(snapshots_.size());
+    for (const auto& snap : snapshots_) view.vessels.push_back({snap.vessel->id, *snap.vessel->type, snap.state});
+    for (auto& o : observers_) o->on_step(view);
+  }
+  output_s_ += seconds_since(start);
+}
+
+void RunLoop::log_truth(double t_s) {
+  for (const auto& snap : snapshots_) {
+    const Vessel& v = *snap.vessel;
+    const auto& s = snap.state;
+    io::TruthRow row;
+    row.t_s = t_s;
+    row.id = v.id;
+    row.type = v.type->name;
+    row.x_m = s.x_m;
+    row.y_m = s.y_m;
+    if (geo_) {
+      const core::GeoPoint g = geo_->to_geo({s.x_m, s.y_m});
+      row.lat_deg = g.lat_deg;
+      row.lon_deg = g.lon_deg;
+    }
+    row.heading_deg = core::rad_to_deg(s.heading_rad);
+    row.speed_mps = s.speed_mps;
+    row.sog_mps = std::hypot(s.ground_east_mps, s.ground_north_mps);
+    row.cog_deg = core::rad_to_deg(core::heading_of_rad(s.ground_east_mps, s.ground_north_mps));
+    row.rot_degps = core::rad_to_deg(s.rot_radps);
+    row.rudder_deg = core::rad_to_deg(s.rudder_rad);
+    row.rpm = 0.5 * (s.rpm_s + s.rpm_p);
+    row.cross_track_m = snap.cross_track_m;
+    row.edge = v.path.edges().empty() ? "" : v.path.edges()[snap.edge_index].edge_id;
+    truth_->write(row);
+  }
+}
+
+// 6. Each vessel's new position into SUMO as soon as its model is done; vessels at the end of
+// their trip leave SUMO.
+void RunLoop::hand_over_to_sumo(double t_s) {
+  const auto t0 = Clock::now();
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    while (stepped_.load(std::memory_order_acquire) <= i) std::this_thread::yield();
+    if (!under_way_[i]) continue;
+    Vessel& v = *order_[i];
+    count_grounding(v, t_s);
+    move_in_sumo(v);
+  }
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    if (!under_way_[i]) end_trip(*order_[i], t_s);
+  }
+  summary_.timing.move_s += seconds_since(t0);
+}
+
+// A grounding counts once, when the vessel first touches.
+void RunLoop::count_grounding(const Vessel& v, double t_s) {
+  if (v.aground && !v.was_aground) {
+    ++summary_.groundings;
+    if (summary_.grounding_events.size() < 100) {
+      nlohmann::json e{{"t_s", t_s + dt_s_}, {"id", v.id}, {"x_m", v.aground->where.x_m},
+                       {"y_m", v.aground->where.y_m}, {"draft_m", v.type->draft_m}};
+      e["depth_m"] = v.aground->depth_m ? nlohmann::json(*v.aground->depth_m) : nlohmann::json("land");
+      summary_.grounding_events.push_back(e);
+    }
+  }
+}
+
+void RunLoop::move_in_sumo(const Vessel& v) {
+  const auto& edge = v.path.edges()[v.last.edge_index];
+  try {
+    const core::NetPoint bow = vessel::bow_position(*v.type, v.state);
+    backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m, core::rad_to_deg(v.state.heading_rad));
+  } catch (const coupling::BackendError& e) {
+    warnings_.add(e.what());
+  }
+}
+
+// moveToXY never makes a vessel arrive: we remove it, and erase it once the worker is done.
+void RunLoop::end_trip(const Vessel& v, double t_s) {
+  try {
+    backend_.remove(v.id);
+  } catch (const coupling::BackendError& e) {
+    warnings_.add(e.what());
+  }
+  const double arrived_s = v.moored_at_s.value_or(t_s);
+  summary_.trips.push_back({v.id, v.type->name, v.depart_s, arrived_s - v.depart_s, v.waiting_s, t_s - arrived_s});
+  finished_.push_back(v.id);
+  ++summary_.arrived;
+}
+
+// Waits for the worker, then settles what it left: warnings, arrived vessels, timings.
+void RunLoop::settle_step() {
+  worker_.wait();
+  for (const auto& w : model_warnings_) warnings_.add(w);
+  model_warnings_.clear();
+  for (const auto& id : finished_) {
+    if (helm_gate_) helm_gate_->vessel_left(id);
+    vessels_.erase(id);
+  }
+  finished_.clear();
+  summary_.timing.vessels_s += std::exchange(vessels_s_, 0.0);
+  summary_.timing.output_s += std::exchange(output_s_, 0.0);
+}
+
+// A departed vessel: its route's lanes become its path, its state starts where SUMO put it.
+void RunLoop::admit(const std::string& id) {
+  const SumoVesselType& info = vessel_types_->of(backend_, backend_.type_id(id));
+  const auto type = info.type;
+  auto v = std::make_unique<Vessel>(Vessel{id, type, {}, pilot::RoutePilot(*type), {}, {}, summary_.sim_time_s,
+                                           0.0, pilot::ExternalHelm(*type)});
+  for (const auto& lane : backend_.route_lanes(id)) {
+    if (lane.edge_id.empty()) {
+      v->path.append_connector(lane.shape);
+    } else {
+      v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape, lane.width_m);
+    }
+  }
+  const coupling::Placement p = backend_.placement(id);
+  v->state.heading_rad = core::wrap_two_pi(core::deg_to_rad(p.angle_deg));
+  const core::NetPoint midships = vessel::midships_position(*type, {p.x_m, p.y_m}, v->state.heading_rad);
+  v->state.x_m = midships.x_m;
+  v->state.y_m = midships.y_m;
+  v->state.speed_mps = std::max(0.0, p.speed_mps);
+  v->pilot.locate(v->path, v->state);
+  v->last = v->pilot.steer(v->path, v->state);  // where on the route it starts
+  const auto& edges = v->path.edges();
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    v->route_edges.emplace_back(edges[k].edge_id, edges[k].lane_index);
+    const double end = k + 1 < edges.size() ? edges[k + 1].start_m : v->path.length_m();
+    v->edge_lengths_m.push_back(end - edges[k].start_m);
+  }
+  v->dwell_s = info.dwell_s;
+  const double rpm = v->type->steady_speed_mps_by_rpm.inverse(v->state.speed_mps);
+  v->state.rpm_s = v->state.rpm_p = rpm;
+  v->state.ground_east_mps = v->state.speed_mps * std::sin(v->state.heading_rad);
+  v->state.ground_north_mps = v->state.speed_mps * std::cos(v->state.heading_rad);
+  if (helm_gate_) helm_gate_->vessel_entered(id, type);
+  vessels_.emplace(id, std::move(v));
+  ++summary_.departed;
+}
+
+void RunLoop::report_progress(double t_s, bool last) {
+  if (options_.quiet || (last ? !progress_shown_ : Clock::now() < next_progress_)) return;
+  next_progress_ = Clock::now() + std::chrono::seconds(2);
+  progress_shown_ = true;
+  const double wall = seconds_since(wall_start_);
+  std::fprintf(stderr, "\rvwsim: t = %.0f / %.0f s simulated, %.1fx real time, %zu vessels under way%s", t_s,
+               duration_s_, wall > 0 ? t_s / wall : 0.0, vessels_.size(), last ? "\n" : "   ");
+}
+
+// ---- the end --------------------------------------------------------------------------------
+
+// 7. What the run counted goes into the summary; truth.csv is renamed only when complete.
+void RunLoop::finish() {
+  for (auto& o : observers_) {
+    o->finish();
+    summary_.observer_metrics[o->name()] = o->metrics();
+  }
+  if (summary_.steps > 0) report_progress(summary_.sim_time_s, true);
+  if (pacer_) {
+    summary_.real_time = {pacer_->factor(),      pacer_->start_utc_s(),
+                          pacer_->max_lag_s(),   pacer_->mean_lag_s(),
+                          static_cast<long>(pacer_->late_steps()), pacer_->max_work_s(),
+                          real_time_host_->note};
+    release_real_time_host(*real_time_host_);
+  }
+  summary_.behaviours = behaviours_.counters_json();
+  summary_.structures = behaviours_.structures_json();
+  count_events();
+  if (helm_gate_) summary_.traci.orders_rejected += helm_gate_->refused();  // refused at the TraCI port
+  count_encounters();
+  summary_.under_way_at_end = 0;
+  for (const auto& [id, v] : vessels_) ++(v->moored_at_s ? summary_.moored_at_end : summary_.under_way_at_end);
+  summary_.truth_rows = truth_->rows();
+  summary_.wall_time_s = seconds_since(wall_start_);
+  if (summary_.error.empty()) {
+    truth_->finish();
+    summary_.complete = true;
+  }
+  write_summary_json(summary_path_, summary_);
+}
+
+void RunLoop::count_events() {
+  for (const auto& e : scenario_.events) {
+    const bool reached = e.t_s <= summary_.sim_time_s + 1e-9;
+    if (!reached) ++summary_.events.not_reached;
+    // Failures and weather are in force once reached; take-overs count when they applied.
+    if (reached && !std::holds_alternative<HelmEvent>(e.what)) ++summary_.events.applied;
+  }
+  summary_.events.applied += scheduled_helm_.applied();
+  summary_.events.waiting = scheduled_helm_.waiting(summary_.sim_time_s);
+  for (const auto& m : scheduled_helm_.never_applied(summary_.sim_time_s)) warnings_.add(m);
+}
+
+void RunLoop::count_encounters() {
+  summary_.near_misses = encounters_.near_misses();
+  summary_.collisions = encounters_.collisions();
+  summary_.min_hull_clearance_m = encounters_.min_clearance_m();
+  for (const auto& e : encounters_.events()) {
+    summary_.encounters.push_back(
+        {{"t_s", e.t_s}, {"a", e.a}, {"b", e.b}, {"kind", e.collision ? "collision" : "near_miss"}});
+  }
+}
+
+}  // namespace vw::scenario

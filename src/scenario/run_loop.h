@@ -1,0 +1,135 @@
+#pragma once
+// The run loop as its stages (docs/architecture.md, "One simulation step"). One object per run:
+// the constructor prepares the run (checks, library, environment, outputs), run() steps it to
+// the end and writes summary.json. Each stage is a method, called in step order by
+// run_steps(); they share the run's state through the members below, not through lambdas.
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geodesy.h"
+#include "coupling/traffic_backend.h"
+#include "io/truth_csv_writer.h"
+#include "pilot/helm_parameter_gate.h"
+#include "scenario/grounding_check.h"
+#include "scenario/real_time_pacer.h"
+#include "scenario/real_time_priority.h"
+#include "scenario/run_summary.h"
+#include "scenario/run_warnings.h"
+#include "scenario/scenario.h"
+#include "scenario/scheduled_helm.h"
+#include "scenario/simulation_run.h"
+#include "scenario/step_worker.h"
+#include "scenario/sumo_vessel_types.h"
+#include "scenario/traffic_behaviours.h"
+#include "scenario/traffic_encounters.h"
+#include "scenario/vessel.h"
+#include "vessel/traffic_view.h"
+#include "vessel/vessel_library.h"
+#include "world/environment.h"
+
+namespace vw::scenario {
+
+class RunLoop {
+ public:
+  // Configuration errors (core::ConfigError) are thrown here, before the first step.
+  RunLoop(const Scenario& scenario, const RunOptions& options, coupling::TrafficBackend& backend,
+          pilot::HelmParameterGate* helm_gate);
+  RunLoop(const RunLoop&) = delete;
+  RunLoop& operator=(const RunLoop&) = delete;
+
+  // Steps the run to its end; returns (and writes) its summary.
+  RunSummary run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  // The truth of one vessel at the start of a step, copied so that the step's outputs can be
+  // written on the worker while the main thread already hands the next positions to SUMO.
+  struct VesselSnapshot {
+    const Vessel* vessel;  // alive until the worker is waited for (erasing is deferred)
+    vessel::VesselState state;
+    double cross_track_m;
+    std::size_t edge_index;
+  };
+
+  // The steps, in the order run_steps() calls them.
+  void run_steps();
+  double step_sumo();                      // 1. SUMO steps; the worker's last step is settled
+  void admit_departures();                 // 2. SUMO's departures become vessels
+  void take_snapshot();                    // 3. every vessel's state at t
+  bool run_is_over(double t_s) const;
+  void decide_serially(double t_s);        // 4. events, client orders, helms, behaviours
+  void apply_scheduled_helm_events(double t_s);
+  void exchange_client_orders(double t_s);
+  void choose_helms();
+  void decide_traffic(double t_s);
+  bool step_vessels(double t_s);           // 5. pilots, models and outputs (maybe on the worker)
+  void hand_over_to_sumo(double t_s);      // 6. new positions into SUMO, arrivals out
+  void settle_step();                      //    the worker's results: warnings, arrivals, times
+  void finish();                           // 7. observers, counters, summary.json
+
+  // Pieces of the stages.
+  void admit(const std::string& id);
+  bool step_vessel(Vessel& v, double t_s);  // false: it reached its destination
+  void run_models(double t_s);
+  void write_outputs(double t_s);
+  void log_truth(double t_s);
+  void count_grounding(const Vessel& v, double t_s);
+  void move_in_sumo(const Vessel& v);
+  void end_trip(const Vessel& v, double t_s);
+  void report_progress(double t_s, bool last);
+  void count_events();
+  void count_encounters();
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  coupling::TrafficBackend& backend_;
+  pilot::HelmParameterGate* helm_gate_;  // may be null
+
+  const Clock::time_point wall_start_;
+  RunSummary summary_;
+  RunWarnings warnings_;
+  double duration_s_ = 0.0;
+  double dt_s_ = 0.0;
+  std::string summary_path_;
+
+  // Prepared before the first step.
+  TrafficBehaviours behaviours_;
+  vessel::VesselLibrary library_;
+  world::Environment environment_;
+  std::optional<core::NetGeoreference> geo_;
+  std::optional<io::TruthCsvWriter> truth_;
+  std::vector<std::unique_ptr<vessel::StepObserver>> observers_;
+  std::optional<GroundingCheck> grounding_;
+  ScheduledHelm scheduled_helm_;
+  std::optional<SumoVesselTypes> vessel_types_;
+  EncounterCounter encounters_;
+  std::optional<RealTimePacer> pacer_;
+  std::optional<RealTimeHost> real_time_host_;
+
+  // The vessels under way, ordered by id: deterministic outputs.
+  std::map<std::string, std::unique_ptr<Vessel>> vessels_;
+
+  // Per step.
+  std::vector<VesselSnapshot> snapshots_;
+  std::vector<Vessel*> order_;          // vessels of this step, in id order
+  std::vector<char> under_way_;         // per vessel of order_: false once it arrived
+  std::atomic<std::size_t> stepped_{0};  // vessels of order_ the models are done with
+  std::vector<std::string> finished_;   // erased once the worker no longer reads them
+  std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
+  StepWorker worker_;
+  double next_truth_t_s_ = 0.0;
+  double output_s_ = 0.0;   // written by whichever thread runs write_outputs
+  double vessels_s_ = 0.0;  // written by whichever thread runs the models
+
+  Clock::time_point next_progress_;
+  bool progress_shown_ = false;  // short runs print no progress line at all
+};
+
+}  // namespace vw::scenario

@@ -1,0 +1,91 @@
+#pragma once
+// What a run counted: the figures run_on_backend returns and writes as summary.json
+// (run_summary_json.h writes them; docs/scenario.md lists the keys).
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace vw::scenario {
+
+// One vessel that reached the end of its route.
+struct Trip {
+  std::string id;
+  std::string type;
+  double depart_s = 0.0;
+  double travel_s = 0.0;
+  double waiting_s = 0.0;  // time spent nearly stopped (speed over ground < 0.2 m/s)
+  double dwell_s = 0.0;    // moored at the destination before leaving (after travel_s)
+};
+
+// Pacing figures of a real-time run.
+struct RealTimeFigures {
+  double factor = 0.0;  // 0: not real-time
+  double start_utc_s = 0.0;
+  double max_lag_s = 0.0;
+  double mean_lag_s = 0.0;
+  long late_steps = 0;
+  double max_step_work_s = 0.0;  // longest simulation work between two releases
+  std::string host;  // what the host granted: SCHED_FIFO, locked memory (RealTimeHost::note)
+};
+
+// The scenario's scheduled events (docs/scenario.md §"Scheduled events").
+struct EventCounters {
+  long applied = 0;
+  long waiting = 0;      // due take-overs / hand-backs whose vessel was not under way
+  long not_reached = 0;  // t_s after the end of the run
+};
+
+struct StepTiming {
+  double sumo_step_s = 0.0;   // SUMO's own step (with the queued moves)
+  double vessels_s = 0.0;     // pilot + model
+  double move_s = 0.0;        // handing positions to SUMO (moveToXY calls)
+  double output_s = 0.0;      // truth log
+  double traci_s = 0.0;       // external control exchange over TraCI
+  double loop_s = 0.0;        // wall time of the step loop: less than the sum of the parts
+                              // above when the worker thread overlaps them with SUMO's calls
+  long vessel_steps = 0;
+};
+
+struct TraciCounters {
+  long take_overs = 0;
+  long hand_backs = 0;
+  long timeouts = 0;
+  long orders_applied = 0;
+  long orders_rejected = 0;
+};
+
+struct RunSummary {
+  std::string scenario;
+  bool complete = false;
+  std::string error;
+  long steps = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  long departed = 0;
+  long arrived = 0;
+  long under_way_at_end = 0;
+  long moored_at_end = 0;  // made fast at their destination, dwell not over
+  long groundings = 0;     // a vessel touching bottom or land, counted once per grounding
+  std::string grounding_chart;  // the world file checked; "" when no chart is loaded
+  nlohmann::json grounding_events = nlohmann::json::array();  // the first 100
+  long max_under_way = 0;
+  long warnings = 0;
+  long near_misses = 0;  // encounters with hull clearance below the larger beam
+  long collisions = 0;   // encounters with hulls touching
+  double min_hull_clearance_m = 1e300;
+  nlohmann::json encounters = nlohmann::json::array();  // the first near misses and collisions
+  nlohmann::json behaviours;  // overtakings and head-on encounters (traffic_behaviours.h)
+  nlohmann::json structures;  // per lock and bridge: vessels passed, waits
+  std::vector<std::string> warning_messages;  // the first ones, for the user
+  long truth_rows = 0;
+  std::uint64_t seed = 0;
+  StepTiming timing;
+  TraciCounters traci;
+  nlohmann::json observer_metrics;  // name → counters of each sensor / radar observer
+  std::vector<Trip> trips;          // in order of arrival
+  RealTimeFigures real_time;
+  EventCounters events;
+};
+
+}  // namespace vw::scenario

@@ -1,0 +1,36 @@
+#pragma once
+// What a SUMO vType stands for in a run: the library's vessel type (the vType id or its
+// vw.type parameter) and the mooring dwell at the destination (its vw.dwell_s or the
+// scenario's). Read from SUMO once per vType: each read is a round trip over TraCI.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "coupling/traffic_backend.h"
+#include "vessel/vessel_library.h"
+#include "vessel/vessel_type.h"
+
+namespace vw::scenario {
+
+struct SumoVesselType {
+  std::shared_ptr<const vessel::VesselType> type;
+  double dwell_s = 0.0;
+};
+
+class SumoVesselTypes {
+ public:
+  // `scenario_file` names the scenario in configuration errors.
+  SumoVesselTypes(const vessel::VesselLibrary& library, double default_dwell_s, std::string scenario_file)
+      : library_(&library), default_dwell_s_(default_dwell_s), scenario_file_(std::move(scenario_file)) {}
+
+  // Throws core::ConfigError when the vType names no library type or has a bad vw.dwell_s.
+  const SumoVesselType& of(coupling::TrafficBackend& backend, const std::string& vtype_id);
+
+ private:
+  const vessel::VesselLibrary* library_;
+  double default_dwell_s_;
+  std::string scenario_file_;
+  std::map<std::string, SumoVesselType> known_;
+};
+
+}  // namespace vw::scenario

@@ -1,0 +1,51 @@
+#pragma once
+// One vessel under way in a run: its type, route, pilot, true state and the helms that may take
+// it over. Owned by the run loop (run_loop.h); the worker thread steps it, the main thread
+// hands it to SUMO.
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "pilot/external_helm.h"
+#include "pilot/route_path.h"
+#include "pilot/route_pilot.h"
+#include "scenario/grounding_check.h"
+#include "vessel/vessel_state.h"
+#include "vessel/vessel_type.h"
+
+namespace vw::scenario {
+
+struct Vessel {
+  std::string id;
+  std::shared_ptr<const vessel::VesselType> type;
+  pilot::RoutePath path;
+  pilot::RoutePilot pilot;
+  vessel::VesselState state;
+  pilot::PilotOutput last;
+  double depart_s = 0.0;
+  double waiting_s = 0.0;
+  // Orders of an external client (a TraCI client today), when it took the vessel over.
+  pilot::ExternalHelm client_helm;
+  // The helm the vessel obeys this step, chosen once before the models run (one order path:
+  // a scheduled take-over, else the client's helm, else null for the pilot).
+  const pilot::ExternalHelm* helm_in_command = nullptr;
+  std::vector<std::pair<std::string, int>> route_edges;  // (edge, lane) in route order
+  std::vector<double> edge_lengths_m;
+  double dwell_s = 0.0;                 // moored this long at the route's end before leaving
+  std::optional<double> moored_at_s;    // when it made fast at the end of its route
+  std::optional<GroundingAt> aground;   // this step (set by the model's thread)
+  bool was_aground = false;             // last step (main thread): a grounding counts once
+
+  // The pilot steers again after a hand-back: it finds where on its route the vessel now is.
+  void return_to_pilot() { pilot.locate(path, state); }
+};
+
+// A moored vessel is made fast: it stays where it is, engines stopped, rudder amidships.
+inline void make_fast(vessel::VesselState& s) {
+  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_s = s.rpm_p = 0.0;
+  s.ground_east_mps = s.ground_north_mps = 0.0;
+}
+
+}  // namespace vw::scenario
