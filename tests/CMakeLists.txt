@@ -8,7 +8,7 @@ function(vw_add_test name)
   target_compile_definitions(${name} PRIVATE
     VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VW_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    VW_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    VW_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 endfunction()

@@ -31,7 +31,7 @@ using vw::core::NetPoint;
 
 namespace {
 
-const std::string kCharts = VW_SHARED_DATA_DIR "/charts";
+const std::string kCharts = VW_TEST_DATA_DIR "/charts";
 const std::string kFixture = VW_CONVERTERS_TEST_DIR "/data/inland_fixture";
 const std::string kCoastal = VW_CONVERTERS_TEST_DIR "/data/coastal_fixture";
 

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the NMEA and AIS tests: temp files, running the real decoders, reading the
-// sample logs in VW_SHARED_DATA_DIR.
+// sample logs in VW_TEST_DATA_DIR (tests/data, provenance in tests/data/PROVENANCE.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,7 +13,7 @@
 
 namespace vw::protocols::test {
 
-inline std::string samples_dir() { return std::string(VW_SHARED_DATA_DIR) + "/samples"; }
+inline std::string samples_dir() { return std::string(VW_TEST_DATA_DIR) + "/samples"; }
 
 // Writes `content` to a file in the test temp dir and returns its path. The process id keeps
 // the tests of one executable, which CTest runs as parallel processes, apart.

@@ -25,8 +25,8 @@ from check_list import check, failures  # noqa: E402
 
 
 world = os.path.join(source_dir, "sumo_net", "charts", "US4MD81M.world.json")
-if not os.path.exists(world):  # not committed (8.5 MB): convert the chart here
-    chart = os.path.join(source_dir, "..", "shared", "data", "charts", "US4MD81M.000")
+if not os.path.exists(world):  # the committed world was removed: convert the chart here
+    chart = os.path.join(source_dir, "tests", "data", "charts", "US4MD81M.000")
     subprocess.run([enc2sumo, chart, "--out", os.path.join(out_dir, "chart"), "--name", "US4MD81M",
                     "--draft-m", "2.5"], check=True, capture_output=True)
     world = os.path.join(out_dir, "chart", "US4MD81M.world.json")
