@@ -1,6 +1,6 @@
 #pragma once
 // One run of a scenario: SUMO steps the traffic, every vessel is moved by its pilot and the
-// Nomoto model, and the truth is logged (DESIGN.md §1).
+// Nomoto model, and the truth is logged (docs/architecture.md, "One simulation step").
 #include <cstddef>
 #include <cstdint>
 #include <functional>

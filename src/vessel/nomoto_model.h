@@ -1,5 +1,5 @@
 #pragma once
-// The Nomoto vessel model of the seed paper (DESIGN.md §3), stepped by fixed-step RK4.
+// The Nomoto vessel model of the seed paper (docs/vessel-model.md), stepped by fixed-step RK4.
 #include "vessel/vessel_state.h"
 #include "vessel/vessel_type.h"
 #include "world/environment.h"

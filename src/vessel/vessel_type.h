@@ -1,5 +1,5 @@
 #pragma once
-// Immutable parameters of a vessel type for the Nomoto model (DESIGN.md §3, seed paper eq. 1).
+// Immutable Nomoto-model parameters of a vessel type (seed paper eq. 1; docs/vessel-model.md).
 // Every characteristic curve is a piecewise-linear table; see docs/vessel-model.md for the
 // sources of the library types.
 #include <string>

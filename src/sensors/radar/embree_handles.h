@@ -1,5 +1,5 @@
 #pragma once
-// RAII for Embree's C handles (DESIGN.md §8): a device and scenes released when they go.
+// RAII for Embree's C handles, a device and scenes released when they go (docs/contributing.md).
 #include <embree3/rtcore.h>
 
 #include <memory>
