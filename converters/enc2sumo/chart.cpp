@@ -10,6 +10,8 @@
 #include <limits>
 #include <set>
 
+#include "core/strict_number.h"
+
 namespace vw::converters {
 namespace fs = std::filesystem;
 
@@ -70,15 +72,8 @@ struct RawFeature {
 
 std::optional<double> Feature::number(const std::string& attr) const {
   auto it = attrs.find(attr);
-  if (it == attrs.end() || it->second.empty()) return std::nullopt;
-  try {
-    size_t used = 0;
-    double v = std::stod(it->second, &used);
-    if (used == 0 || !std::isfinite(v)) return std::nullopt;
-    return v;
-  } catch (...) {
-    return std::nullopt;
-  }
+  if (it == attrs.end()) return std::nullopt;
+  return core::parse_strict_number(it->second);
 }
 
 std::string Feature::text(const std::string& attr) const {

@@ -37,7 +37,7 @@ struct Feature {
   GeometryPtr geometry;                      // UTM metres (zone of the chart set)
   std::string source;                        // file the feature came from
 
-  std::optional<double> number(const std::string& attr) const;
+  std::optional<double> number(const std::string& attr) const;  // nullopt unless all a number
   std::string text(const std::string& attr) const;
 };
 

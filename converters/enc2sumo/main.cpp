@@ -5,6 +5,8 @@
 #include <iostream>
 #include <string>
 
+#include "core/strict_number.h"
+
 namespace {
 void usage(std::ostream& out) {
   out << "usage: enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--render PNG]\n"
@@ -27,11 +29,11 @@ int main(int argc, char** argv) {
       };
       if (a == "--out") o.out_dir = value();
       else if (a == "--name") o.name = value();
-      else if (a == "--draft-m") o.network.draft_m = std::stod(value());
+      else if (a == "--draft-m") o.network.draft_m = vw::core::parse_cli_number(a, value());
       else if (a == "--render") o.render_png = value();
-      else if (a == "--grid-m") o.network.grid_spacing_m = std::stod(value());
-      else if (a == "--speed-mps") o.network.speed_mps = std::stod(value());
-      else if (a == "--max-lane-width-m") o.network.max_lane_width_m = std::stod(value());
+      else if (a == "--grid-m") o.network.grid_spacing_m = vw::core::parse_cli_number(a, value());
+      else if (a == "--speed-mps") o.network.speed_mps = vw::core::parse_cli_number(a, value());
+      else if (a == "--max-lane-width-m") o.network.max_lane_width_m = vw::core::parse_cli_number(a, value());
       else if (a == "-h" || a == "--help") { usage(std::cout); return 0; }
       else if (a.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + a);
       else o.charts.push_back(a);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/strict_number.h"
 #include "scenario/od_demand.h"
 
 namespace vw::app {
@@ -19,7 +20,11 @@ int demand_command(const std::vector<std::string>& args) {
     if (a == "--out") {
       out = args[++i];
     } else if (a == "--seed") {
-      seed = static_cast<unsigned>(std::stoul(args[++i]));
+      const double n = core::parse_cli_number(a, args[++i]);
+      if (n < 0 || n > 4294967295.0 || n != static_cast<double>(static_cast<long long>(n))) {
+        throw std::invalid_argument("--seed must be a whole number from 0 to 4294967295");
+      }
+      seed = static_cast<unsigned>(n);
     } else if (a.rfind("--", 0) == 0) {
       throw std::invalid_argument("unknown option " + a);
     } else if (table.empty()) {

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "app/cli_number.h"
 #include "core/angles.h"
+#include "core/strict_number.h"
 #include "vessel/maneuvers.h"
 #include "vessel/vessel_library.h"
 #include "vessel/vessel_type_json.h"
@@ -70,27 +70,27 @@ int maneuver_command(const std::vector<std::string>& args) {
       else if (t == "step") settings.test = vessel::ManeuverTest::step;
       else throw std::invalid_argument("--test must be turn, zigzag or step, got '" + t + "'");
     } else if (a == "--rudder-deg") {
-      settings.rudder_deg = vw::app::parse_cli_number(a, value());
+      settings.rudder_deg = vw::core::parse_cli_number(a, value());
       rudder_given = true;
     } else if (a == "--heading-change-deg") {
-      settings.heading_change_deg = vw::app::parse_cli_number(a, value());
+      settings.heading_change_deg = vw::core::parse_cli_number(a, value());
       if (!(settings.heading_change_deg > 0.0)) throw std::invalid_argument(a + " must be > 0");
       heading_given = true;
     } else if (a == "--speed-mps") {
-      settings.speed_mps = vw::app::parse_cli_number(a, value());
+      settings.speed_mps = vw::core::parse_cli_number(a, value());
       if (!(settings.speed_mps > 0.0)) throw std::invalid_argument(a + " must be > 0");
     } else if (a == "--duration-s") {
-      settings.duration_s = vw::app::parse_cli_number(a, value());
+      settings.duration_s = vw::core::parse_cli_number(a, value());
       if (!(settings.duration_s > settings.order_time_s)) {
         throw std::invalid_argument(a + " must be > 10 (the rudder is ordered at t = 10 s)");
       }
     } else if (a == "--out") {
       out_file = value();
     } else if (a == "--current-mps") {
-      current_mps = vw::app::parse_cli_number(a, value());
+      current_mps = vw::core::parse_cli_number(a, value());
       if (current_mps < 0.0) throw std::invalid_argument(a + " must be >= 0");
     } else if (a == "--current-towards-deg") {
-      current_towards_deg = vw::app::parse_cli_number(a, value());
+      current_towards_deg = vw::core::parse_cli_number(a, value());
     } else {
       throw std::invalid_argument("maneuver: unknown argument '" + a + "'");
     }

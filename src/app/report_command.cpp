@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/strict_number.h"
 #include "io/plot_figure.h"
 
 namespace vw::app {
@@ -69,10 +70,9 @@ Table read_csv(const fs::path& path) {
 }
 
 bool as_number(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return end == s.c_str() + s.size() && std::isfinite(v);
+  const auto number = core::parse_strict_number(s);
+  if (number) v = *number;
+  return number.has_value();
 }
 
 std::string file_name(std::string s) {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "app/cli_number.h"
+#include "core/strict_number.h"
 #include "scenario/sweep_local.h"
 #include "scenario/sweep_results.h"
 #include "scenario/sweep_slurm.h"
@@ -47,14 +47,14 @@ int sweep_command(const std::vector<std::string>& args) {
     if (a == "--out") {
       out_dir = value();
     } else if (a == "--jobs") {
-      const double n = vw::app::parse_cli_number(a, value());
+      const double n = vw::core::parse_cli_number(a, value());
       if (n < 1 || n != static_cast<double>(static_cast<int>(n))) throw std::invalid_argument("--jobs must be a whole number >= 1");
       options.jobs = static_cast<int>(n);
     } else if (a == "--backend") {
       backend = value();
       if (backend != "local" && backend != "slurm") throw std::invalid_argument("--backend must be local or slurm");
     } else if (a == "--timeout") {
-      timeout_s = vw::app::parse_cli_number(a, value());
+      timeout_s = vw::core::parse_cli_number(a, value());
       if (!(timeout_s > 0)) throw std::invalid_argument("--timeout must be > 0");
     } else if (a == "--quiet") {
       options.quiet = true;

@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "app/cli_number.h"
 #include "app/demand_command.h"
 #include "app/maneuver_command.h"
 #include "app/report_command.h"
 #include "app/sweep_command.h"
 #include "core/config_error.h"
+#include "core/strict_number.h"
 #include "coupling/traffic_backend.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation_run.h"
@@ -71,10 +71,10 @@ int run_command(const std::vector<std::string>& args) {
     if (a == "--out") {
       options.out_dir = value();
     } else if (a == "--duration") {
-      options.duration_s = vw::app::parse_cli_number(a, value());
+      options.duration_s = vw::core::parse_cli_number(a, value());
       if (!(options.duration_s > 0)) throw std::invalid_argument("--duration must be > 0");
     } else if (a == "--seed") {
-      const double seed = vw::app::parse_cli_number(a, value());
+      const double seed = vw::core::parse_cli_number(a, value());
       if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed))) {
         throw std::invalid_argument("--seed must be a non-negative whole number");
       }
@@ -85,18 +85,18 @@ int run_command(const std::vector<std::string>& args) {
       options.real_time_factor = 1.0;
       if (i + 1 < args.size() && !args[i + 1].empty() &&
           (std::isdigit(static_cast<unsigned char>(args[i + 1][0])) || args[i + 1][0] == '.')) {
-        options.real_time_factor = vw::app::parse_cli_number(a, args[++i]);
+        options.real_time_factor = vw::core::parse_cli_number(a, args[++i]);
         if (!(options.real_time_factor > 0)) throw std::invalid_argument("--real-time FACTOR must be > 0");
       }
     } else if (a == "--traci-port") {
-      traci_port = whole_number(a, vw::app::parse_cli_number(a, value()), 1, 65535);
+      traci_port = whole_number(a, vw::core::parse_cli_number(a, value()), 1, 65535);
     } else if (a == "--traci-clients") {
-      traci_clients = whole_number(a, vw::app::parse_cli_number(a, value()), 0, 64);
+      traci_clients = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 64);
     } else if (a == "--gui") {
       gui = true;
     } else if (a == "--threads") {
       options.parallel_min_vessels =
-          whole_number(a, vw::app::parse_cli_number(a, value()), 1, 2) == 1 ? SIZE_MAX : 1;
+          whole_number(a, vw::core::parse_cli_number(a, value()), 1, 2) == 1 ? SIZE_MAX : 1;
     } else if (a.rfind("--", 0) == 0) {
       throw std::invalid_argument("unknown option " + a);
     } else if (scenario_file.empty()) {

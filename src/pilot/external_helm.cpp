@@ -2,19 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "core/angles.h"
+#include "core/strict_number.h"
 
 namespace vw::pilot {
 namespace {
-
-std::optional<double> parse_number(const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
 
 std::string range_error(const std::string& key, const std::string& value, double low, double high,
                         const char* unit) {
@@ -37,7 +30,7 @@ void ExternalHelm::take_over(const vessel::VesselState& state, double t_s) {
 std::optional<std::string> check_order(const vessel::VesselType& type, const std::string& key,
                                        const std::string& value) {
   using namespace helm_keys;
-  const auto v = parse_number(value);
+  const auto v = core::parse_strict_number(value);
   const double max_rudder_deg = core::rad_to_deg(type.rudder_max_rad);
   if (key == kRudderDeg) {
     if (!v || std::abs(*v) > max_rudder_deg) return range_error(key, value, -max_rudder_deg, max_rudder_deg, "deg");
@@ -68,7 +61,7 @@ std::optional<std::string> check_helm_parameter(const vessel::VesselType* type, 
   for (const char* order : kOrderKeys) {
     if (key != order) continue;
     if (type) return check_order(*type, key, value);
-    if (!parse_number(value)) return key + "=" + value + " rejected: must be a number";
+    if (!core::parse_strict_number(value)) return key + "=" + value + " rejected: must be a number";
     return std::nullopt;
   }
   for (const char* published : kPublishedKeys) {
@@ -83,7 +76,7 @@ std::optional<std::string> ExternalHelm::apply(const std::string& key, const std
                                                double t_s) {
   using namespace helm_keys;
   if (auto error = check_order(*type_, key, value)) return error;
-  const double v = *parse_number(value);
+  const double v = *core::parse_strict_number(value);
   if (key == kRudderDeg) {
     direct_.rudder_rad = core::deg_to_rad(v);
     heading_set_point_rad_.reset();  // a rudder order switches the autopilot off

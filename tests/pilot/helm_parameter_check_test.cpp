@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "core/angles.h"
 #include "pilot/external_helm.h"
 #include "pilot/helm_parameter_gate.h"
 #include "vessel/vessel_library.h"
@@ -47,4 +48,33 @@ TEST(HelmParameterGate, UsesTheTypeWhileTheVesselIsUnderWayAndCountsRefusals) {
   gate.vessel_left("v1");
   EXPECT_FALSE(gate.check("v1", "vw.rudder_deg", "500"));
   EXPECT_EQ(gate.refused(), 1);
+}
+
+TEST(HelmParameterCheck, AnOrderMustBeTheWholeTextAsADecimalNumber) {
+  const auto type = cargo();
+  for (const char* bad : {"", " 20", "20 ", "0x10", "2.5x", "inf", "nan", "1e999"}) {
+    EXPECT_TRUE(pilot::check_order(*type, "vw.rudder_deg", bad)) << "'" << bad << "'";
+    // Before the vessel is under way only the number is checked: the same texts are refused.
+    if (*bad) EXPECT_TRUE(pilot::check_helm_parameter(nullptr, "vw.rudder_deg", bad)) << "'" << bad << "'";
+  }
+  EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "+4"));
+  EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "-3"));
+  EXPECT_FALSE(pilot::check_order(*type, "vw.timeout_s", "1e1"));
+}
+
+TEST(ExternalHelm, ARefusedOrderLeavesTheLastOneInForce) {
+  const auto type = cargo();
+  vessel::VesselState state;
+  pilot::ExternalHelm helm(*type);
+  helm.take_over(state, 0.0);
+  ASSERT_FALSE(helm.apply("vw.rudder_deg", "10", 1.0));
+  const pilot::RoutePilot route_pilot(*type);
+  const double ordered_rad = helm.orders(route_pilot, state).rudder_rad;
+  EXPECT_DOUBLE_EQ(ordered_rad, core::deg_to_rad(10.0));
+  for (const char* bad : {" 20", "0x10", ""}) {
+    const auto error = helm.apply("vw.rudder_deg", bad, 2.0);
+    ASSERT_TRUE(error) << "'" << bad << "'";
+    EXPECT_NE(error->find(std::string("vw.rudder_deg=") + bad + " rejected"), std::string::npos);
+    EXPECT_EQ(helm.orders(route_pilot, state).rudder_rad, ordered_rad) << "'" << bad << "'";
+  }
 }
