@@ -585,7 +585,11 @@ std::string tag_block(std::string_view source, int line_count) {
   if (line_count < 1 || line_count > 999) {
     throw NmeaError("IEC 61162-450: line count must be 1..999");
   }
-  std::string body = "s:" + std::string(source) + ",n:" + std::to_string(line_count);
+  return tag_block(source, 'n', line_count);
+}
+
+std::string tag_block(std::string_view source, char code, std::int64_t value) {
+  const std::string body = "s:" + std::string(source) + "," + code + ":" + std::to_string(value);
   return "\\" + body + "*" + hex2(checksum(body)) + "\\";
 }
 

@@ -325,10 +325,15 @@ std::string encode_dpt(const DptData& d, std::string_view talker = talker::kSoun
 std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_view talker = talker::kSounder,
                             const NmeaFormat& fmt = {});
 
+// NMEA 4.0 tag block "\s:SOURCE,C:VALUE*hh\" in front of a sentence: the source and one more
+// field, code C (e.g. 'n' line count, 'c' UNIX time of reception). hh is the XOR of the characters
+// between the first '\' and '*'. Unchecked: the caller gives a source without reserved characters.
+std::string tag_block(std::string_view source, char code, std::int64_t value);
+
 // IEC 61162-450: a UDP datagram "UdPbC\0" + tag block "\s:SRC,n:NN*hh\" + sentence(s).
 // source: the sender's system function id (SFI), two letters and four digits, e.g. "GP0001";
-// line_count: the tag block line counter, 1..999 (the sender counts per datagram).
-// The tag block checksum is the XOR of the characters between the first '\' and '*'.
+// line_count: the tag block line counter, 1..999 (the sender counts per datagram). Both are
+// checked (NmeaError).
 std::string tag_block(std::string_view source, int line_count);
 std::string iec61162_450_datagram(std::string_view source, int line_count,
                                   std::string_view sentences);

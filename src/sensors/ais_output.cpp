@@ -4,17 +4,9 @@
 #include <filesystem>
 
 #include "core/config_error.h"
+#include "protocols/nmea0183.h"
 
 namespace vw::sensors::ais {
-
-std::string tag_block(const std::string& source, std::int64_t unix_s) {
-  const std::string body = "s:" + source + ",c:" + std::to_string(unix_s);
-  unsigned sum = 0;
-  for (char c : body) sum ^= static_cast<unsigned char>(c);
-  char hex[4];
-  std::snprintf(hex, sizeof hex, "%02X", sum);
-  return "\\" + body + "*" + hex + "\\";
-}
 
 AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_name,
                      const std::string& out_dir, const std::string& scenario_file,
@@ -48,7 +40,8 @@ void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s
   ++messages_;
   sentences_ += sentences.size();
   const auto second = static_cast<std::int64_t>(std::floor(rx_utc_s));
-  const std::string tag = (log_ || udp_tag_block_) ? tag_block(source_, second) : std::string();
+  const std::string tag =
+      (log_ || udp_tag_block_) ? protocols::nmea::tag_block(source_, 'c', second) : std::string();
   // The encoder ends each sentence with CRLF; the tag block goes in front of the '!'.
   auto bare = [](const std::string& s) {
     std::size_t n = s.size();

@@ -15,9 +15,6 @@
 
 namespace vw::sensors::ais {
 
-// "\s:SOURCE,c:SECONDS*hh\" (hh: XOR of the characters between the backslashes and '*').
-std::string tag_block(const std::string& source, std::int64_t unix_s);
-
 class AisOutput {
  public:
   // Throws core::ConfigError (naming `json_path`) when the UDP destination cannot be set up or

@@ -42,6 +42,18 @@ pa::SotdmaState sotdma_state(int timeout, std::int64_t slot, int received, std::
   return s;
 }
 
+// The fields every position report (types 1-3, 18, 19) carries: identity, motion and position of
+// the station's last fix. Station: AisSystem's station record.
+template <class Report, class Station>
+void fill_position_fields(Report& m, const Station& s, const core::GeoPoint& position) {
+  m.mmsi = s.data.mmsi;
+  m.sog_kn = s.sog_kn;
+  m.position = position;
+  m.cog_deg = s.cog_deg;
+  m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);  // whole degrees, 360 sent as 0
+  m.utc_second = pa::utc_second_of(s.fix_utc_s);
+}
+
 }  // namespace
 
 AisSystem::AisSystem(AisConfig config, const AisSystemSetup& setup)
@@ -341,14 +353,9 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
     if (s.cls == TransponderClass::kA) {
       pa::PositionReportA m;
       m.message_type = itdma ? 3 : 1;
-      m.mmsi = s.data.mmsi;
+      fill_position_fields(m, s, geo);
       m.nav_status = nav;
       m.rot_deg_per_min = s.rot_deg_per_min;
-      m.sog_kn = s.sog_kn;
-      m.position = geo;
-      m.cog_deg = s.cog_deg;
-      m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);
-      m.utc_second = pa::utc_second_of(s.fix_utc_s);
       m.special_manoeuvre = 0;
       m.sotdma = sotdma;
       m.itdma = itdma_state;
@@ -356,12 +363,7 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
       bits = pa::encode_position_report_a(m);
     } else {
       pa::ClassBPositionReport m;
-      m.mmsi = s.data.mmsi;
-      m.sog_kn = s.sog_kn;
-      m.position = geo;
-      m.cog_deg = s.cog_deg;
-      m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);
-      m.utc_second = pa::utc_second_of(s.fix_utc_s);
+      fill_position_fields(m, s, geo);
       m.cs_unit = false;
       m.itdma_selected = itdma;
       m.sotdma = sotdma;
@@ -399,12 +401,7 @@ void AisSystem::generate_class_b_cs(std::size_t index, std::int64_t w0, std::int
     }
     reservations_.reserve(chosen, s.next_channel, static_cast<int>(index));
     pa::ClassBPositionReport m;
-    m.mmsi = s.data.mmsi;
-    m.sog_kn = s.sog_kn;
-    m.position = setup_.georeference->to_geo({s.x_m, s.y_m});
-    m.cog_deg = s.cog_deg;
-    m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);
-    m.utc_second = pa::utc_second_of(s.fix_utc_s);
+    fill_position_fields(m, s, setup_.georeference->to_geo({s.x_m, s.y_m}));
     m.cs_unit = true;
     out.push_back(burst_of(s, chosen, s.next_channel, pa::encode_class_b_position_report(m), 18));
     s.next_slot = chosen + ni;
@@ -450,12 +447,7 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     emit(pa::encode_static_voyage_data(m), 5);
   } else if (d.extended_class_b) {
     pa::ExtendedClassBPositionReport m;
-    m.mmsi = d.mmsi;
-    m.sog_kn = s.sog_kn;
-    m.position = setup_.georeference->to_geo({s.x_m, s.y_m});
-    m.cog_deg = s.cog_deg;
-    m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);
-    m.utc_second = pa::utc_second_of(s.fix_utc_s);
+    fill_position_fields(m, s, setup_.georeference->to_geo({s.x_m, s.y_m}));
     m.name = d.name;
     m.ship_type = d.ship_type;
     m.dimensions = d.dimensions;

@@ -163,6 +163,17 @@ TEST(Iec61162_450, TagBlockAndDatagram) {
   EXPECT_THROW(tag_block("GP,001", 1), NmeaError);
 }
 
+TEST(TagBlock, SourceAndReceptionTimeAsTheAisLogsWriteThem) {
+  const std::string tb = tag_block("calvert_cliffs", 'c', 1700000000);
+  unsigned x = 0;
+  for (char c : std::string("s:calvert_cliffs,c:1700000000")) x ^= static_cast<unsigned char>(c);
+  char hex[3];
+  std::snprintf(hex, sizeof hex, "%02X", x);
+  EXPECT_EQ(tb, std::string("\\s:calvert_cliffs,c:1700000000*") + hex + "\\");
+  // The IEC 61162-450 form is the same writer with the line count.
+  EXPECT_EQ(tag_block("GP0001", 'n', 7), tag_block("GP0001", 7));
+}
+
 // ---- byte-for-byte reproduction of recorded sentences ------------------------------------
 
 namespace {
