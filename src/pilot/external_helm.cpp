@@ -21,7 +21,7 @@ std::string range_error(const std::string& key, const std::string& value, double
 
 void ExternalHelm::take_over(const vessel::VesselState& state, double t_s) {
   external_ = true;
-  direct_ = {state.rudder_rad, state.rpm_s, state.rpm_p};
+  direct_ = {state.rudder_rad, state.rpm_starboard, state.rpm_port};
   heading_set_point_rad_.reset();
   speed_set_point_mps_.reset();
   last_order_t_s_ = t_s;
@@ -81,7 +81,7 @@ std::optional<std::string> ExternalHelm::apply(const std::string& key, const std
     direct_.rudder_rad = core::deg_to_rad(v);
     heading_set_point_rad_.reset();  // a rudder order switches the autopilot off
   } else if (key == kRpmStarboard || key == kRpmPort) {
-    (key == kRpmStarboard ? direct_.rpm_s : direct_.rpm_p) = v;
+    (key == kRpmStarboard ? direct_.rpm_starboard : direct_.rpm_port) = v;
     speed_set_point_mps_.reset();
   } else if (key == kHeadingDeg) {
     heading_set_point_rad_ = core::deg_to_rad(v);
@@ -101,7 +101,9 @@ vessel::VesselOrders ExternalHelm::orders(const RoutePilot& pilot,
     const double error = core::wrap_pi(*heading_set_point_rad_ - state.heading_rad);
     o.rudder_rad = pilot.rudder_order_rad(error, state.rot_radps, state.speed_mps);
   }
-  if (speed_set_point_mps_) o.rpm_s = o.rpm_p = pilot.rpm_order(*speed_set_point_mps_, state.speed_mps);
+  if (speed_set_point_mps_) {
+    o.rpm_starboard = o.rpm_port = pilot.rpm_order(*speed_set_point_mps_, state.speed_mps);
+  }
   return o;
 }
 

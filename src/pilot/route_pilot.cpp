@@ -113,13 +113,13 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
   // help the turn with differential thrust (which keeps turning the hull at low speed).
   if (tight_bend) target = std::min(target, settings_.tight_bend_speed_fraction * v_ref);
   const double rpm = rpm_order(target, state.speed_mps);
-  out.orders.rpm_s = rpm;
-  out.orders.rpm_p = rpm;
+  out.orders.rpm_starboard = rpm;
+  out.orders.rpm_port = rpm;
   if (type_->engine_count == 2 && tight_bend && std::abs(error) > core::deg_to_rad(20.0)) {
     // To starboard (error > 0): the port engine pushes harder.
     const double split = settings_.differential_rpm_fraction * type_->rpm_max * (error > 0 ? -1.0 : 1.0);
-    out.orders.rpm_s = std::clamp(rpm + split, type_->rpm_min, type_->rpm_max);
-    out.orders.rpm_p = std::clamp(rpm - split, type_->rpm_min, type_->rpm_max);
+    out.orders.rpm_starboard = std::clamp(rpm + split, type_->rpm_min, type_->rpm_max);
+    out.orders.rpm_port = std::clamp(rpm - split, type_->rpm_min, type_->rpm_max);
   }
   return out;
 }

@@ -64,7 +64,7 @@ struct Vessel {
 
 // A moored vessel is made fast: it stays where it is, engines stopped, rudder amidships.
 void make_fast(vessel::VesselState& s) {
-  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_s = s.rpm_p = 0.0;
+  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_starboard = s.rpm_port = 0.0;
   s.ground_east_mps = s.ground_north_mps = 0.0;
 }
 
@@ -213,8 +213,8 @@ void exchange_external_orders(coupling::TrafficBackend& backend, const std::stri
   publish(keys::kRotDegps, core::rad_to_deg(v.state.rot_radps));
   publish(keys::kStwMps, v.state.speed_mps);
   publish(keys::kRudderActualDeg, core::rad_to_deg(v.state.rudder_rad));
-  publish(keys::kRpmStarboardActual, v.state.rpm_s);
-  publish(keys::kRpmPortActual, v.state.rpm_p);
+  publish(keys::kRpmStarboardActual, v.state.rpm_starboard);
+  publish(keys::kRpmPortActual, v.state.rpm_port);
 }
 
 }  // namespace
@@ -376,7 +376,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
     }
     v->dwell_s = info.dwell_s;
     const double rpm = v->type->steady_speed_mps_by_rpm.inverse(v->state.speed_mps);
-    v->state.rpm_s = v->state.rpm_p = rpm;
+    v->state.rpm_starboard = v->state.rpm_port = rpm;
     v->state.ground_east_mps = v->state.speed_mps * std::sin(v->state.heading_rad);
     v->state.ground_north_mps = v->state.speed_mps * std::cos(v->state.heading_rad);
     if (helm_gate) helm_gate->vessel_entered(id, type);
@@ -424,7 +424,7 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
       row.cog_deg = core::rad_to_deg(core::heading_of_rad(s.ground_east_mps, s.ground_north_mps));
       row.rot_degps = core::rad_to_deg(s.rot_radps);
       row.rudder_deg = core::rad_to_deg(s.rudder_rad);
-      row.rpm = 0.5 * (s.rpm_s + s.rpm_p);
+      row.rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
       row.cross_track_m = snap.cross_track_m;
       row.edge = v.path.edges().empty() ? "" : v.path.edges()[snap.edge_index].edge_id;
       truth.write(row);

@@ -114,8 +114,8 @@ ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& sett
   // Steady straight approach: speed held by the engines, rudder amidships.
   VesselState s;
   s.speed_mps = u;
-  s.rpm_s = s.rpm_p = type.steady_speed_mps_by_rpm.inverse(u);
-  VesselOrders orders{0.0, s.rpm_s, s.rpm_p};
+  s.rpm_starboard = s.rpm_port = type.steady_speed_mps_by_rpm.inverse(u);
+  VesselOrders orders{0.0, s.rpm_starboard, s.rpm_port};
 
   const bool fixed_duration = settings.duration_s > 0.0;
   const double t_cap = fixed_duration ? settings.duration_s : settings.order_time_s + 7200.0;

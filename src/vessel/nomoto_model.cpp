@@ -30,7 +30,7 @@ StateDerivative nomoto_derivative(const VesselType& type, const VesselState& s,
   StateDerivative d;
   const double v = s.speed_mps;
   if (!type.constant_speed) {
-    const double mean_rpm = 0.5 * (s.rpm_s + s.rpm_p);
+    const double mean_rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
     d.speed_mps2 = (type.steady_speed_mps_by_rpm(mean_rpm) - v) /
                    type.speed_time_constant_s_by_speed(v);
   }
@@ -39,7 +39,7 @@ StateDerivative nomoto_derivative(const VesselType& type, const VesselState& s,
   const double h = w + n3 * w * w * w;
   const double rudder_yaw = type.yaw_gain_per_s_by_speed(v) * s.rudder_rad;
   // The port screw pushing harder turns the hull to starboard.
-  const double thrust_yaw = type.differential_yaw_radps_per_rpm_by_speed(v) * (s.rpm_p - s.rpm_s);
+  const double thrust_yaw = type.differential_yaw_radps_per_rpm_by_speed(v) * (s.rpm_port - s.rpm_starboard);
   d.rot_radps2 = (-h + rudder_yaw + thrust_yaw) / type.yaw_time_constant_s_by_speed(v);
   d.heading_radps = w;
   const double sin_psi = std::sin(s.heading_rad);
@@ -55,10 +55,10 @@ void apply_actuators(const VesselType& type, const VesselOrders& orders, double 
                      VesselState& state) {
   const double rudder_order = std::clamp(orders.rudder_rad, -type.rudder_max_rad, type.rudder_max_rad);
   state.rudder_rad = move_towards(state.rudder_rad, rudder_order, type.rudder_rate_radps * dt_s);
-  const double rpm_s_order = std::clamp(orders.rpm_s, type.rpm_min, type.rpm_max);
-  const double rpm_p_order = std::clamp(orders.rpm_p, type.rpm_min, type.rpm_max);
-  state.rpm_s = move_towards(state.rpm_s, rpm_s_order, type.rpm_rate_per_s * dt_s);
-  state.rpm_p = move_towards(state.rpm_p, rpm_p_order, type.rpm_rate_per_s * dt_s);
+  const double rpm_starboard_order = std::clamp(orders.rpm_starboard, type.rpm_min, type.rpm_max);
+  const double rpm_port_order = std::clamp(orders.rpm_port, type.rpm_min, type.rpm_max);
+  state.rpm_starboard = move_towards(state.rpm_starboard, rpm_starboard_order, type.rpm_rate_per_s * dt_s);
+  state.rpm_port = move_towards(state.rpm_port, rpm_port_order, type.rpm_rate_per_s * dt_s);
 }
 
 void rk4_step(const VesselType& type, const world::FlowVector& drift, double dt_s,

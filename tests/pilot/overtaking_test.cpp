@@ -133,7 +133,7 @@ TEST(RoutePilot, SailsParallelAtTheTrackOffset) {
   pilot::RoutePilot pilot(*type);
   vessel::VesselState s;
   s.speed_mps = 4.0;
-  s.rpm_s = s.rpm_p = type->steady_speed_mps_by_rpm.inverse(4.0);
+  s.rpm_starboard = s.rpm_port = type->steady_speed_mps_by_rpm.inverse(4.0);
   pilot.locate(path, s);
   pilot.set_track_offset_m(-15.0);
   const world::Environment env;

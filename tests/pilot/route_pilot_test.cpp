@@ -74,7 +74,7 @@ TEST(RoutePilot, ConvergesOntoStraightPathFromOffset) {
   vessel::VesselState s;
   s.x_m = 40.0;  // 40 m off the track
   s.speed_mps = 4.5;
-  s.rpm_s = s.rpm_p = 540;
+  s.rpm_starboard = s.rpm_port = 540;
   const Trip trip = sail(type, path, s, 400.0);
   EXPECT_TRUE(trip.arrived);
   EXPECT_LT(trip.max_cross_track_after_settling_m, 2.0);
@@ -93,7 +93,7 @@ TEST(RoutePilot, FollowsABendWithinTheLane) {
   path.append_lane("bend", 0, 10.0, shape);
   vessel::VesselState s;
   s.speed_mps = 4.5;
-  s.rpm_s = s.rpm_p = 540;
+  s.rpm_starboard = s.rpm_port = 540;
   const Trip trip = sail(type, path, s, 0.0);
   EXPECT_TRUE(trip.arrived);
   // A 55 m lane: the ship keeps well inside half of it.
@@ -106,7 +106,7 @@ TEST(RoutePilot, KeepsTheLaneSpeedLimit) {
   path.append_lane("slow", 0, 2.5, {{0, 0}, {0, 6000}});
   vessel::VesselState s;
   s.speed_mps = 4.5;
-  s.rpm_s = s.rpm_p = 540;
+  s.rpm_starboard = s.rpm_port = 540;
   const Trip trip = sail(type, path, s, 0.0);
   EXPECT_NEAR(trip.speed_at_half_mps, 2.5, 0.05);
 }

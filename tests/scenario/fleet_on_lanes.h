@@ -47,7 +47,7 @@ class Fleet {
     v->state.y_m = y;
     v->state.heading_rad = v->path.heading_at_rad(along_m);
     v->state.speed_mps = speed_mps;
-    v->state.rpm_s = v->state.rpm_p = type->steady_speed_mps_by_rpm.inverse(speed_mps);
+    v->state.rpm_starboard = v->state.rpm_port = type->steady_speed_mps_by_rpm.inverse(speed_mps);
     v->state.ground_east_mps = speed_mps * std::sin(v->state.heading_rad);
     v->state.ground_north_mps = speed_mps * std::cos(v->state.heading_rad);
     v->pilot.locate(v->path, v->state);

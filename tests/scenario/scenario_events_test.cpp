@@ -174,7 +174,7 @@ TEST(ScheduledHelm, TakesOverWhenTheVesselIsUnderWayAndHandsBack) {
   library.add_directory(vessel::default_vessel_library_directory());
   const auto type = library.find("inland_motor_cargo");
   vessel::VesselState state;
-  state.rpm_s = state.rpm_p = 50.0;
+  state.rpm_starboard = state.rpm_port = 50.0;
   bool under_way = false;
   auto find = [&](const std::string& id) {
     return id == "v1" && under_way ? scenario::ScheduledHelm::VesselAccess{type.get(), &state}
@@ -197,8 +197,8 @@ TEST(ScheduledHelm, TakesOverWhenTheVesselIsUnderWayAndHandsBack) {
   const pilot::RoutePilot pilot(*type);
   const vessel::VesselOrders o = helm.helm("v1")->orders(pilot, state);
   EXPECT_NEAR(o.rudder_rad, 20.0 * M_PI / 180.0, 1e-9);  // the rejected order left 20° in force
-  EXPECT_DOUBLE_EQ(o.rpm_s, 100.0);
-  EXPECT_DOUBLE_EQ(o.rpm_p, 100.0);
+  EXPECT_DOUBLE_EQ(o.rpm_starboard, 100.0);
+  EXPECT_DOUBLE_EQ(o.rpm_port, 100.0);
   r = helm.update(30.0, find);
   EXPECT_EQ(helm.helm("v1"), nullptr);
   ASSERT_EQ(r.handed_back.size(), 1u);

@@ -104,7 +104,7 @@ TEST(NomotoModel, SpeedApproachesSteadySpeedWithTimeConstant) {
   type.constant_speed = false;
   type.speed_time_constant_s_by_speed = core::LinearTable::constant(50.0);
   auto s = straight_ahead(0.0);
-  s.rpm_s = s.rpm_p = 60.0;  // steady speed 3 m/s
+  s.rpm_starboard = s.rpm_port = 60.0;  // steady speed 3 m/s
   const auto env = calm();
   for (int i = 0; i < 500; ++i) vessel::advance_vessel(type, {0, 60, 60}, env, i * 0.1, 0.1, 0.1, s);
   EXPECT_NEAR(s.speed_mps, 3.0 * (1.0 - std::exp(-50.0 / 50.0)), 1e-7);
@@ -169,8 +169,8 @@ TEST(NomotoModel, DifferentialThrustTurnsAwayFromTheStrongerScrew) {
   type.engine_count = 2;
   type.differential_yaw_radps_per_rpm_by_speed = core::LinearTable::constant(2e-4);
   auto s = straight_ahead(2.0);
-  s.rpm_s = 20.0;
-  s.rpm_p = 80.0;
+  s.rpm_starboard = 20.0;
+  s.rpm_port = 80.0;
   for (int i = 0; i < 4000; ++i) vessel::advance_vessel(type, {0.0, 20.0, 80.0}, calm(), i * 0.1, 0.1, 0.1, s);
   EXPECT_NEAR(s.rot_radps, 2e-4 * (80.0 - 20.0), 1e-9);
 }
