@@ -55,7 +55,9 @@ TEST(HelmParameterCheck, AnOrderMustBeTheWholeTextAsADecimalNumber) {
   for (const char* bad : {"", " 20", "20 ", "0x10", "2.5x", "inf", "nan", "1e999"}) {
     EXPECT_TRUE(pilot::check_order(*type, "vw.rudder_deg", bad)) << "'" << bad << "'";
     // Before the vessel is under way only the number is checked: the same texts are refused.
-    if (*bad) EXPECT_TRUE(pilot::check_helm_parameter(nullptr, "vw.rudder_deg", bad)) << "'" << bad << "'";
+    if (*bad) {
+      EXPECT_TRUE(pilot::check_helm_parameter(nullptr, "vw.rudder_deg", bad)) << "'" << bad << "'";
+    }
   }
   EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "+4"));
   EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "-3"));
