@@ -13,7 +13,6 @@ target_include_directories(vw_converters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vw_converters
   PUBLIC vw::core GDAL::GDAL
   PRIVATE vw::options nlohmann_json::nlohmann_json PNG::PNG)
-target_compile_definitions(vw_converters PRIVATE VW_SUMO_HOME="${VW_SUMO_HOME}")
 
 add_executable(enc2sumo enc2sumo/main.cpp)
 target_link_libraries(enc2sumo PRIVATE vw::converters vw::options)

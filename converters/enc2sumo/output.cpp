@@ -1,6 +1,7 @@
 #include "enc2sumo/output.h"
 
 #include "core/geodesy.h"
+#include "core/sumo_home.h"
 
 #include <nlohmann/json.hpp>
 #include <spawn.h>
@@ -131,19 +132,10 @@ int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd,
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  // The child gets SUMO_HOME so netconvert finds its schemas and type maps.
-  std::vector<std::string> env_store;
-  bool has_home = false;
-  for (char** e = environ; *e; ++e) {
-    env_store.emplace_back(*e);
-    if (std::strncmp(*e, "SUMO_HOME=", 10) == 0) has_home = true;
-  }
-  if (!has_home) env_store.emplace_back(std::string("SUMO_HOME=") + VW_SUMO_HOME);
-  std::vector<char*> envp;
-  for (auto& e : env_store) envp.push_back(e.data());
-  envp.push_back(nullptr);
+  // The child inherits SUMO_HOME so netconvert finds its schemas and type maps.
+  vw::core::ensure_sumo_home();
   pid_t pid = 0;
-  int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error(args[0] + ": cannot start (" + std::strerror(rc) + "); is SUMO installed?");
   int status = 0;

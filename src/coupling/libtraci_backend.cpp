@@ -6,12 +6,14 @@
 #define SUMO_API libtraci
 #include "coupling/sumo_backend_impl.h"
 #include "coupling/traci_proxy.h"
+#include "core/sumo_home.h"
 
 namespace vw::coupling {
 
 std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string>& sumo_args,
                                                    const TraciServerSettings& settings) {
   if (settings.external_clients < 0) throw BackendError("the number of TraCI clients must be >= 0");
+  vw::core::ensure_sumo_home();  // the sumo (or sumo-gui) child inherits it
   // External clients connect to our port; SUMO serves a free port behind it (traci_proxy.h).
   std::shared_ptr<TraciProxy> port;
   int sumo_port = settings.port;

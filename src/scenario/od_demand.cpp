@@ -15,6 +15,7 @@
 #include "core/config_error.h"
 #include "core/geodesy.h"
 #include "core/json_object_reader.h"
+#include "core/sumo_home.h"
 #include "vessel/vessel_library.h"
 
 namespace vw::scenario {
@@ -219,6 +220,7 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
   out.close();
 
   const std::string log = routes_file + ".duarouter.log";
+  vw::core::ensure_sumo_home();  // duarouter reads its schemas from SUMO_HOME
   const std::string command = "duarouter --net-file '" + d.net_file + "' --route-files '" + trips_file +
                               "' --output-file '" + routes_file + "' --seed " + std::to_string(seed) +
                                " --junction-taz --no-step-log --no-warnings --write-license false > '" + log +
