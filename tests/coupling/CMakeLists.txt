@@ -13,8 +13,16 @@ add_test(NAME traci_cpp_client_example
 set_tests_properties(traci_python_client_takes_the_helm traci_cpp_client_example
   PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600)
 
+# A plain shell: no SUMO_HOME in the test's environment (.ci/test exports one), vwsim finds SUMO.
+add_test(NAME vwsim_traci_without_sumo_home
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plain_shell_traci.py
+          $<TARGET_FILE:vwsim> ${PROJECT_SOURCE_DIR}/scenarios/default.json ${CMAKE_CURRENT_BINARY_DIR}/plain_shell)
+set_tests_properties(vwsim_traci_without_sumo_home PROPERTIES ENVIRONMENT_MODIFICATION "SUMO_HOME=unset:"
+  TIMEOUT 300)
+
 # sumo-gui under a virtual X server: vwsim --gui drives it, a client takes a screenshot.
 add_test(NAME vwsim_gui_in_sumo_gui
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/gui_screenshot.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/gui)
-set_tests_properties(vwsim_gui_in_sumo_gui PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+set_tests_properties(vwsim_gui_in_sumo_gui PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300
+  LABELS gui)

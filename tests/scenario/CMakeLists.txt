@@ -44,7 +44,8 @@ set_tests_properties(vwsim_threads_identical_default vwsim_threads_identical_ais
 add_test(NAME ownship_coastal_gpsd_end_to_end
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ownship_coastal_run.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/ownship_coastal_run ${PROJECT_SOURCE_DIR})
-set_tests_properties(ownship_coastal_gpsd_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 120)
+set_tests_properties(ownship_coastal_gpsd_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 120
+  LABELS realtime)
 
 add_test(NAME vwsim_mooring_and_groundings
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mooring_and_groundings.py

@@ -6,4 +6,4 @@ add_test(NAME demo_sumo_run
 set_tests_properties(demo_net_checks demo_sumo_run PROPERTIES
   ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
   TIMEOUT 120
-  LABELS "sumo")
+  LABELS e2e)

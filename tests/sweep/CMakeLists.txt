@@ -14,8 +14,8 @@ add_test(NAME vwsim_real_time
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/real_time ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_real_time PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 # The Slurm test starts daemons; never two of it at once.
-set_tests_properties(vwsim_slurm_sweep PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(vwsim_slurm_sweep PROPERTIES RUN_SERIAL TRUE LABELS slurm)
 # Pacing is checked against the wall clock: run it alone, not beside two other busy tests.
-set_tests_properties(vwsim_real_time PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(vwsim_real_time PROPERTIES RUN_SERIAL TRUE LABELS realtime)
 # These run the example scenarios, whose NMEA TCP server binds a fixed loopback port.
 set_tests_properties(vwsim_reproducible vwsim_local_sweep PROPERTIES RESOURCE_LOCK example_scenario_ports)
