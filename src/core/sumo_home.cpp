@@ -19,7 +19,8 @@ std::string resolve_sumo_home(const char* user_value, const std::string& build_t
         "SUMO_HOME: no SUMO data in '" + home + "' (" +
         (from_user ? std::string("the SUMO_HOME environment variable")
                    : "the build-time SUMO location; SUMO_HOME is not set") +
-        ", expected " + home + "/data/xsd): set SUMO_HOME to the SUMO installation, e.g. /usr/share/sumo");
+        ", expected " + home +
+        "/data/xsd): set SUMO_HOME to the SUMO installation, e.g. /usr/share/sumo");
   }
   return home;
 }

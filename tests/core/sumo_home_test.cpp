@@ -1,14 +1,13 @@
 #include "core/sumo_home.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <unistd.h>
 
 using namespace vw::core;
 namespace fs = std::filesystem;
@@ -37,8 +36,10 @@ class SavedSumoHome {
     if (const char* v = std::getenv("SUMO_HOME")) saved_ = v;
   }
   ~SavedSumoHome() {
-    if (saved_) setenv("SUMO_HOME", saved_->c_str(), 1);
-    else unsetenv("SUMO_HOME");
+    if (saved_)
+      setenv("SUMO_HOME", saved_->c_str(), 1);
+    else
+      unsetenv("SUMO_HOME");
   }
 
  private:
