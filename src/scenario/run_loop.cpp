@@ -353,7 +353,7 @@ void RunLoop::log_truth(double t_s) {
     row.cog_deg = core::rad_to_deg(core::heading_of_rad(s.ground_east_mps, s.ground_north_mps));
     row.rot_degps = core::rad_to_deg(s.rot_radps);
     row.rudder_deg = core::rad_to_deg(s.rudder_rad);
-    row.rpm = 0.5 * (s.rpm_s + s.rpm_p);
+    row.rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
     row.cross_track_m = snap.cross_track_m;
     row.edge = v.path.edges().empty() ? "" : v.path.edges()[snap.edge_index].edge_id;
     truth_->write(row);
@@ -431,8 +431,11 @@ void RunLoop::settle_step() {
 void RunLoop::admit(const std::string& id) {
   const SumoVesselType& info = vessel_types_->of(backend_, backend_.type_id(id));
   const auto type = info.type;
-  auto v = std::make_unique<Vessel>(Vessel{id, type, {}, pilot::RoutePilot(*type), {}, {}, summary_.sim_time_s,
-                                           0.0, pilot::ExternalHelm(*type)});
+  auto v = std::make_unique<Vessel>(Vessel{.id = id,
+                                           .type = type,
+                                           .pilot = pilot::RoutePilot(*type),
+                                           .depart_s = summary_.sim_time_s,
+                                           .client_helm = pilot::ExternalHelm(*type)});
   for (const auto& lane : backend_.route_lanes(id)) {
     if (lane.edge_id.empty()) {
       v->path.append_connector(lane.shape);
@@ -456,7 +459,7 @@ void RunLoop::admit(const std::string& id) {
   }
   v->dwell_s = info.dwell_s;
   const double rpm = v->type->steady_speed_mps_by_rpm.inverse(v->state.speed_mps);
-  v->state.rpm_s = v->state.rpm_p = rpm;
+  v->state.rpm_starboard = v->state.rpm_port = rpm;
   v->state.ground_east_mps = v->state.speed_mps * std::sin(v->state.heading_rad);
   v->state.ground_north_mps = v->state.speed_mps * std::cos(v->state.heading_rad);
   if (helm_gate_) helm_gate_->vessel_entered(id, type);

@@ -1,9 +1,10 @@
 #include "scenario/sumo_vessel_types.h"
 
-#include <cstdlib>
+#include <optional>
 #include <utility>
 
 #include "core/config_error.h"
+#include "core/strict_number.h"
 
 namespace vw::scenario {
 
@@ -24,14 +25,13 @@ const SumoVesselType& SumoVesselTypes::of(coupling::TrafficBackend& backend, con
   SumoVesselType info{library_->find(name), default_dwell_s_};
   const std::string dwell = backend.type_parameter(vtype_id, "vw.dwell_s");
   if (!dwell.empty()) {
-    char* end = nullptr;
-    const double d = std::strtod(dwell.c_str(), &end);
-    if (end == dwell.c_str() || *end != '\0' || !(d >= 0.0)) {
+    const std::optional<double> d = core::parse_strict_number(dwell);
+    if (!d || *d < 0.0) {
       throw core::ConfigError(scenario_file_, "/sumo",
                               "vType '" + vtype_id + "': vw.dwell_s='" + dwell + "' is not a duration",
                               "give the mooring time in seconds, ≥ 0");
     }
-    info.dwell_s = d;
+    info.dwell_s = *d;
   }
   return known_.emplace(vtype_id, std::move(info)).first->second;
 }

@@ -55,8 +55,8 @@ void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v, double 
   publish(keys::kRotDegps, core::rad_to_deg(v.state.rot_radps));
   publish(keys::kStwMps, v.state.speed_mps);
   publish(keys::kRudderActualDeg, core::rad_to_deg(v.state.rudder_rad));
-  publish(keys::kRpmStarboardActual, v.state.rpm_s);
-  publish(keys::kRpmPortActual, v.state.rpm_p);
+  publish(keys::kRpmStarboardActual, v.state.rpm_starboard);
+  publish(keys::kRpmPortActual, v.state.rpm_port);
 }
 
 }  // namespace vw::scenario

@@ -44,7 +44,7 @@ struct Vessel {
 
 // A moored vessel is made fast: it stays where it is, engines stopped, rudder amidships.
 inline void make_fast(vessel::VesselState& s) {
-  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_s = s.rpm_p = 0.0;
+  s.speed_mps = s.rot_radps = s.rudder_rad = s.rpm_starboard = s.rpm_port = 0.0;
   s.ground_east_mps = s.ground_north_mps = 0.0;
 }
 
