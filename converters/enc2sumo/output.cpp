@@ -84,7 +84,10 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
       std::vector<XY> shape = l.shape;
       if (!fwd) std::reverse(shape.begin(), shape.end());
       std::string shape_text;
-      for (const auto& p : shape) shape_text += (shape_text.empty() ? "" : " ") + lonlat(charts, p);
+      for (const auto& p : shape) {
+        if (!shape_text.empty()) shape_text += ' ';
+        shape_text += lonlat(charts, p);
+      }
       edg << "    <edge id=\"" << (fwd ? "" : "-") << l.id << "\" from=\"" << net.nodes[fwd ? l.from : l.to].id
           << "\" to=\"" << net.nodes[fwd ? l.to : l.from].id << "\" priority=\"1\" numLanes=\"1\" speed=\""
           << fixed(options.speed_mps, 2) << "\" allow=\"ship\" width=\"" << fixed(l.lane_width_m, 2)

@@ -431,11 +431,7 @@ void RunLoop::settle_step() {
 void RunLoop::admit(const std::string& id) {
   const SumoVesselType& info = vessel_types_->of(backend_, backend_.type_id(id));
   const auto type = info.type;
-  auto v = std::make_unique<Vessel>(Vessel{.id = id,
-                                           .type = type,
-                                           .pilot = pilot::RoutePilot(*type),
-                                           .depart_s = summary_.sim_time_s,
-                                           .client_helm = pilot::ExternalHelm(*type)});
+  auto v = std::make_unique<Vessel>(id, type, summary_.sim_time_s);
   for (const auto& lane : backend_.route_lanes(id)) {
     if (lane.edge_id.empty()) {
       v->path.append_connector(lane.shape);

@@ -18,6 +18,14 @@
 namespace vw::scenario {
 
 struct Vessel {
+  // A vessel of `type` that departs at `depart_s`: no route yet, its pilot and helm for the type.
+  Vessel(std::string vessel_id, std::shared_ptr<const vessel::VesselType> vessel_type, double depart_time_s)
+      : id(std::move(vessel_id)),
+        type(std::move(vessel_type)),
+        pilot(*type),
+        depart_s(depart_time_s),
+        client_helm(*type) {}
+
   std::string id;
   std::shared_ptr<const vessel::VesselType> type;
   pilot::RoutePath path;
