@@ -92,8 +92,36 @@ const char* maneuver_test_name(ManeuverTest test) {
   return "?";
 }
 
-ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& settings,
-                            const world::Environment& environment) {
+namespace {
+
+// What the stages of a maneuver run share: the inputs, the approach and rudder as resolved, the
+// vessel's state and orders, the zig-zag state and the record.
+struct ManeuverRun {
+  const VesselType& type;
+  const ManeuverSettings& settings;
+  const world::Environment& environment;
+  double u;           // approach speed, m/s
+  double max_deg;     // rudder limit
+  double rudder_deg;  // ordered rudder, within the limit
+  double side;        // the turn's sense: starboard +1
+  double delta;       // |rudder|, rad
+  double t_yaw;
+  bool fixed_duration;
+  double t_cap, dt;
+  VesselState s;
+  VesselOrders orders;
+  std::vector<double> change{};  // heading change since the start, deg, positive in the turn's sense
+  // Zig-zag state: which way the rudder is ordered (in the turn's sense), reversals so far, and
+  // the extreme heading change since the last reversal.
+  double zz_side = 1.0;
+  int reversals = 0;
+  double extreme = 0.0;
+  bool extreme_passed = false;
+  std::optional<double> settled_change{};  // heading change when the transient had died
+  ManeuverResult result{};
+};
+
+void check_settings(const ManeuverSettings& settings) {
   if (!(settings.step_s > 0.0) || !(settings.max_substep_s > 0.0) || settings.order_time_s < 0.0) {
     throw std::invalid_argument("maneuver: step, sub-step must be > 0 and the order time >= 0");
   }
@@ -101,149 +129,190 @@ ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& sett
       (!(settings.heading_change_deg > 0.0) || settings.rudder_deg == 0.0)) {
     throw std::invalid_argument("zig-zag needs a rudder angle != 0 and a heading change > 0");
   }
-  ManeuverResult result;
+}
+
+void record_sample(ManeuverRun& run, double t) {
+  const VesselState& s = run.s;
+  run.result.samples.push_back({std::round(t * 1e6) / 1e6, s.x_m, s.y_m, core::wrap_360(rad_to_deg(s.heading_rad)),
+                                rad_to_deg(s.rot_radps), rad_to_deg(s.rudder_rad), s.speed_mps});
+}
+
+// Steady straight approach: speed held by the engines, rudder amidships.
+ManeuverRun start_approach(const VesselType& type, const ManeuverSettings& settings,
+                           const world::Environment& environment) {
   const double u = settings.speed_mps > 0.0 ? settings.speed_mps : type.service_speed_mps;
-  result.approach_speed_mps = u;
   const double max_deg = rad_to_deg(type.rudder_max_rad);
   const double rudder_deg = std::clamp(settings.rudder_deg, -max_deg, max_deg);
-  result.rudder_deg = rudder_deg;
-  const double side = rudder_deg < 0.0 ? -1.0 : 1.0;  // the turn's sense: starboard +1
+  const double side = rudder_deg < 0.0 ? -1.0 : 1.0;
   const double delta = deg_to_rad(std::abs(rudder_deg));
   const double t_yaw = type.yaw_time_constant_s_by_speed(u);
-
-  // Steady straight approach: speed held by the engines, rudder amidships.
   VesselState s;
   s.speed_mps = u;
   s.rpm_s = s.rpm_p = type.steady_speed_mps_by_rpm.inverse(u);
   VesselOrders orders{0.0, s.rpm_s, s.rpm_p};
-
   const bool fixed_duration = settings.duration_s > 0.0;
   const double t_cap = fixed_duration ? settings.duration_s : settings.order_time_s + 7200.0;
-  const double dt = settings.step_s;
+  ManeuverRun run{type, settings, environment, u, max_deg, rudder_deg, side, delta, t_yaw, fixed_duration,
+                  t_cap, settings.step_s, s, orders};
+  run.result.approach_speed_mps = u;
+  run.result.rudder_deg = rudder_deg;
+  record_sample(run, 0.0);
+  run.change.push_back(0.0);
+  return run;
+}
 
-  std::vector<double> change;  // heading change since the start, deg, positive in the turn's sense
-  auto sample = [&](double t) {
-    result.samples.push_back({std::round(t * 1e6) / 1e6, s.x_m, s.y_m, core::wrap_360(rad_to_deg(s.heading_rad)),
-                              rad_to_deg(s.rot_radps), rad_to_deg(s.rudder_rad), s.speed_mps});
-  };
-  sample(0.0);
-  change.push_back(0.0);
-
-  // Zig-zag state: which way the rudder is ordered (in the turn's sense), reversals so far, and
-  // the extreme heading change since the last reversal.
-  double zz_side = 1.0;
-  int reversals = 0;
-  double extreme = 0.0;
-  bool extreme_passed = false;
-  std::optional<double> settled_change;  // heading change when the transient had died
-
-  const auto n_steps = static_cast<long>(std::ceil(t_cap / dt - 1e-9));
-  for (long k = 0; k < n_steps; ++k) {
-    const double t = static_cast<double>(k) * dt;
-    if (t + 1e-9 >= settings.order_time_s) {
-      orders.rudder_rad = side * (settings.test == ManeuverTest::zigzag ? zz_side : 1.0) * delta;
-    }
-    // Zig-zag: the heading reaches ±h within this step: integrate to that instant, reverse the
-    // rudder there (a discrete check at step ends would execute late by up to one step).
-    double dt_first = dt;
-    if (settings.test == ManeuverTest::zigzag && t + 1e-9 >= settings.order_time_s) {
-      const double e_now = change.back();
-      const double rate = side * rad_to_deg(s.rot_radps);
-      const double target = zz_side * settings.heading_change_deg;
-      if ((zz_side > 0.0 ? e_now < target : e_now > target) && rate * zz_side > 0.0 &&
-          (zz_side > 0.0 ? e_now + rate * dt >= target : e_now + rate * dt <= target)) {
-        dt_first = std::clamp((target - e_now) / rate, 0.0, dt);
-      }
-    }
-    if (!advance_vessel(type, orders, environment, t, dt_first, settings.max_substep_s, s)) {
-      ++result.failed_steps;
-    }
-    if (dt_first < dt) {
-      zz_side = -zz_side;
-      ++reversals;
-      extreme = settings.heading_change_deg;
-      extreme_passed = false;
-      orders.rudder_rad = side * zz_side * delta;
-      if (!advance_vessel(type, orders, environment, t + dt_first, dt - dt_first,
-                          settings.max_substep_s, s)) {
-        ++result.failed_steps;
-      }
-    }
-    const double t_next = static_cast<double>(k + 1) * dt;
-    const double previous_psi = deg_to_rad(result.samples.back().psi_deg);
-    change.push_back(change.back() +
-                     side * rad_to_deg(core::wrap_pi(s.heading_rad - previous_psi)));
-    sample(t_next);
-    const double e = change.back();
-
-    if (settings.test == ManeuverTest::zigzag && t_next > settings.order_time_s) {
-      const double h = settings.heading_change_deg;
-      // The overshoot after a reversal: how far the heading went past ±h before turning back.
-      if (reversals > 0 && !extreme_passed) {
-        const double beyond = zz_side < 0.0 ? e : -e;  // heading still going the old way
-        if (beyond > extreme) {
-          extreme = beyond;
-        } else {
-          extreme_passed = true;
-          if (reversals == 1) result.overshoot1_deg = extreme - h;
-          if (reversals == 2) result.overshoot2_deg = extreme - h;
-        }
-      }
-      // Reached ±h exactly at a step end (the split above handles crossings within a step).
-      if ((zz_side > 0.0 && e >= h) || (zz_side < 0.0 && e <= -h)) {
-        zz_side = -zz_side;
-        ++reversals;
-        extreme = zz_side < 0.0 ? e : -e;
-        extreme_passed = false;
-      }
-      if (!fixed_duration && reversals == 4) break;  // the 5th execute: both overshoots known
-    }
-    // Default end: the yaw transient has died (8 T, e^-8 = 3e-4) and, for the turn, a full
-    // circle was sailed after that, so the fitted steady circle is free of the transient.
-    if (!fixed_duration && settings.test != ManeuverTest::zigzag && t_next > settings.order_time_s) {
-      const bool settled = t_next >= settings.order_time_s + 8.0 * t_yaw;
-      if (settled && !settled_change) settled_change = e;
-      const bool turned = settings.test == ManeuverTest::step ||
-                          (settled_change && e >= 720.0 && e - *settled_change >= 370.0);
-      if (settled && turned) break;
+// Zig-zag: the heading reaches ±h within the step from t: the part of the step up to that
+// instant, where the rudder reverses (a discrete check at step ends would execute late by up to
+// one step). The whole step otherwise.
+double zigzag_first_part(const ManeuverRun& run, double t) {
+  const ManeuverSettings& settings = run.settings;
+  const double dt = run.dt;
+  double dt_first = dt;
+  if (settings.test == ManeuverTest::zigzag && t + 1e-9 >= settings.order_time_s) {
+    const double e_now = run.change.back();
+    const double rate = run.side * rad_to_deg(run.s.rot_radps);
+    const double target = run.zz_side * settings.heading_change_deg;
+    const double zz_side = run.zz_side;
+    if ((zz_side > 0.0 ? e_now < target : e_now > target) && rate * zz_side > 0.0 &&
+        (zz_side > 0.0 ? e_now + rate * dt >= target : e_now + rate * dt <= target)) {
+      dt_first = std::clamp((target - e_now) / rate, 0.0, dt);
     }
   }
+  return dt_first;
+}
 
-  // Figures relative to the position and course at the rudder order.
-  const auto order_index = static_cast<std::size_t>(std::lround(settings.order_time_s / dt));
-  const std::size_t i0 = std::min(order_index, result.samples.size() - 1);
+// The step from t: integrated to t + dt_first, then, after a zig-zag reversal there, the rest.
+void advance_step(ManeuverRun& run, double t, double dt_first) {
+  const ManeuverSettings& settings = run.settings;
+  const double dt = run.dt;
+  if (!advance_vessel(run.type, run.orders, run.environment, t, dt_first, settings.max_substep_s, run.s)) {
+    ++run.result.failed_steps;
+  }
+  if (dt_first < dt) {
+    run.zz_side = -run.zz_side;
+    ++run.reversals;
+    run.extreme = settings.heading_change_deg;
+    run.extreme_passed = false;
+    run.orders.rudder_rad = run.side * run.zz_side * run.delta;
+    if (!advance_vessel(run.type, run.orders, run.environment, t + dt_first, dt - dt_first,
+                        settings.max_substep_s, run.s)) {
+      ++run.result.failed_steps;
+    }
+  }
+}
+
+// Zig-zag book-keeping after a step that ended with heading change e: the overshoots, the
+// reversals at step ends. True once the run is complete.
+bool zigzag_complete(ManeuverRun& run, double e) {
+  const double h = run.settings.heading_change_deg;
+  // The overshoot after a reversal: how far the heading went past ±h before turning back.
+  if (run.reversals > 0 && !run.extreme_passed) {
+    const double beyond = run.zz_side < 0.0 ? e : -e;  // heading still going the old way
+    if (beyond > run.extreme) {
+      run.extreme = beyond;
+    } else {
+      run.extreme_passed = true;
+      if (run.reversals == 1) run.result.overshoot1_deg = run.extreme - h;
+      if (run.reversals == 2) run.result.overshoot2_deg = run.extreme - h;
+    }
+  }
+  // Reached ±h exactly at a step end (advance_step handles crossings within a step).
+  if ((run.zz_side > 0.0 && e >= h) || (run.zz_side < 0.0 && e <= -h)) {
+    run.zz_side = -run.zz_side;
+    ++run.reversals;
+    run.extreme = run.zz_side < 0.0 ? e : -e;
+    run.extreme_passed = false;
+  }
+  return !run.fixed_duration && run.reversals == 4;  // the 5th execute: both overshoots known
+}
+
+// Default end of a turn or step test: the yaw transient has died (8 T, e^-8 = 3e-4) and, for
+// the turn, a full circle was sailed after that, so the fitted steady circle is free of the
+// transient.
+bool turn_complete(ManeuverRun& run, double t_next, double e) {
+  const ManeuverSettings& settings = run.settings;
+  const bool settled = t_next >= settings.order_time_s + 8.0 * run.t_yaw;
+  if (settled && !run.settled_change) run.settled_change = e;
+  const bool turned = settings.test == ManeuverTest::step ||
+                      (run.settled_change && e >= 720.0 && e - *run.settled_change >= 370.0);
+  return settled && turned;
+}
+
+// Step k: the rudder order, the integration, the sample, the end checks. False once the run is
+// over.
+bool maneuver_step(ManeuverRun& run, long k) {
+  const ManeuverSettings& settings = run.settings;
+  const double dt = run.dt;
+  const double t = static_cast<double>(k) * dt;
+  if (t + 1e-9 >= settings.order_time_s) {
+    run.orders.rudder_rad = run.side * (settings.test == ManeuverTest::zigzag ? run.zz_side : 1.0) * run.delta;
+  }
+  advance_step(run, t, zigzag_first_part(run, t));
+  const double t_next = static_cast<double>(k + 1) * dt;
+  const double previous_psi = deg_to_rad(run.result.samples.back().psi_deg);
+  run.change.push_back(run.change.back() +
+                       run.side * rad_to_deg(core::wrap_pi(run.s.heading_rad - previous_psi)));
+  record_sample(run, t_next);
+  const double e = run.change.back();
+
+  if (settings.test == ManeuverTest::zigzag && t_next > settings.order_time_s) {
+    if (zigzag_complete(run, e)) return false;
+  }
+  if (!run.fixed_duration && settings.test != ManeuverTest::zigzag && t_next > settings.order_time_s) {
+    if (turn_complete(run, t_next, e)) return false;
+  }
+  return true;
+}
+
+// The sample of the rudder order: the figures are relative to its position and course.
+std::size_t order_sample(const ManeuverRun& run) {
+  const auto order_index = static_cast<std::size_t>(std::lround(run.settings.order_time_s / run.dt));
+  return std::min(order_index, run.result.samples.size() - 1);
+}
+
+// Track sailed from the order until the heading changed 10 deg.
+void measure_initial_turning(ManeuverRun& run, std::size_t i0) {
+  const std::vector<ManeuverSample>& samples = run.result.samples;
+  if (const auto c10 = first_crossing(run.change, 10.0, i0)) {
+    double track = 0.0;
+    for (std::size_t i = i0 + 1; i < c10->index; ++i) {
+      track += std::hypot(samples[i].x_m - samples[i - 1].x_m, samples[i].y_m - samples[i - 1].y_m);
+    }
+    const auto& a = samples[c10->index - 1];
+    const auto& b = samples[c10->index];
+    track += c10->fraction * std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    run.result.initial_turning_m = track;
+  }
+}
+
+// Turning circle: advance and transfer at 90 deg, tactical diameter at 180 deg, and the steady
+// circle: the last full turn of the run, if it is past the transient.
+void measure_turning_circle(ManeuverRun& run, std::size_t i0) {
+  ManeuverResult& result = run.result;
+  const double side = run.side;
   const double x0 = result.samples[i0].x_m, y0 = result.samples[i0].y_m;
   auto along = [&](std::size_t i) { return result.samples[i].y_m - y0; };
   auto across = [&](std::size_t i) { return side * (result.samples[i].x_m - x0); };
   auto at_crossing = [&](const Crossing& c, auto&& f) { return lerp(f(c.index - 1), f(c.index), c.fraction); };
+  if (const auto c90 = first_crossing(run.change, 90.0, i0)) {
+    result.advance_m = at_crossing(*c90, along);
+    result.transfer_m = at_crossing(*c90, across);
+  }
+  if (const auto c180 = first_crossing(run.change, 180.0, i0)) {
+    result.tactical_diameter_m = at_crossing(*c180, across);
+  }
+  const double end_change = run.change.back();
+  if (end_change >= 540.0) {
+    if (const auto from = first_crossing(run.change, end_change - 360.0, i0)) {
+      result.steady_radius_m = fitted_radius(result.samples, from->index);
+    }
+  }
+}
 
-  if (const auto c10 = first_crossing(change, 10.0, i0)) {
-    double track = 0.0;
-    for (std::size_t i = i0 + 1; i < c10->index; ++i) {
-      track += std::hypot(result.samples[i].x_m - result.samples[i - 1].x_m,
-                          result.samples[i].y_m - result.samples[i - 1].y_m);
-    }
-    const auto& a = result.samples[c10->index - 1];
-    const auto& b = result.samples[c10->index];
-    track += c10->fraction * std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-    result.initial_turning_m = track;
-  }
-  if (settings.test == ManeuverTest::turn) {
-    if (const auto c90 = first_crossing(change, 90.0, i0)) {
-      result.advance_m = at_crossing(*c90, along);
-      result.transfer_m = at_crossing(*c90, across);
-    }
-    if (const auto c180 = first_crossing(change, 180.0, i0)) {
-      result.tactical_diameter_m = at_crossing(*c180, across);
-    }
-    // The steady circle: the last full turn of the run, if it is past the transient.
-    const double end_change = change.back();
-    if (end_change >= 540.0) {
-      if (const auto from = first_crossing(change, end_change - 360.0, i0)) {
-        result.steady_radius_m = fitted_radius(result.samples, from->index);
-      }
-    }
-  }
+// Rate of turn at the end of a turn or step test; for the step, the radius it gives.
+void measure_steady_turn(ManeuverRun& run) {
+  ManeuverResult& result = run.result;
+  const ManeuverSettings& settings = run.settings;
   if (settings.test != ManeuverTest::zigzag && result.samples.back().t_s > settings.order_time_s) {
     result.steady_rot_degps = result.samples.back().r_degps;
     if (settings.test == ManeuverTest::step && std::abs(result.samples.back().r_degps) > 0.0) {
@@ -251,11 +320,16 @@ ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& sett
                                         deg_to_rad(result.samples.back().r_degps));
     }
   }
+}
 
-  // IMO MSC.137(76) §5.3 criteria.
-  const double l = type.length_m;
-  const double abs_rudder = std::abs(rudder_deg);
-  const double l_over_v = l / u;
+// IMO MSC.137(76) §5.3 criteria.
+void add_imo_criteria(ManeuverRun& run) {
+  ManeuverResult& result = run.result;
+  const ManeuverSettings& settings = run.settings;
+  const double max_deg = run.max_deg;
+  const double l = run.type.length_m;
+  const double abs_rudder = std::abs(run.rudder_deg);
+  const double l_over_v = l / run.u;
   if (settings.test == ManeuverTest::turn) {
     const bool standard = near(abs_rudder, std::min(35.0, max_deg));
     result.criteria.push_back(criterion("advance", result.advance_m, 4.5 * l, "m", standard,
@@ -284,7 +358,24 @@ ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& sett
   result.criteria.push_back(criterion("initial_turning", result.initial_turning_m, 2.5 * l, "m",
                                       near(abs_rudder, 10.0),
                                       "track <= 2.5 L until the heading changed 10 deg with 10 deg rudder"));
-  return result;
+}
+
+}  // namespace
+
+ManeuverResult run_maneuver(const VesselType& type, const ManeuverSettings& settings,
+                            const world::Environment& environment) {
+  check_settings(settings);
+  ManeuverRun run = start_approach(type, settings, environment);
+  const auto n_steps = static_cast<long>(std::ceil(run.t_cap / run.dt - 1e-9));
+  for (long k = 0; k < n_steps; ++k) {
+    if (!maneuver_step(run, k)) break;
+  }
+  const std::size_t i0 = order_sample(run);
+  measure_initial_turning(run, i0);
+  if (settings.test == ManeuverTest::turn) measure_turning_circle(run, i0);
+  measure_steady_turn(run);
+  add_imo_criteria(run);
+  return std::move(run.result);
 }
 
 }  // namespace vw::vessel
