@@ -389,36 +389,72 @@ struct Arc {
   double cost;
 };
 
-Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& o) {
+// What the stages of a grid network share: the inputs, the grid and its water, the arcs, the
+// terminals, the tree over them, and the network as it is laid.
+struct GridBuild {
+  GridBuild(const ChartSet& c, const OGRGeometry& w, const NetworkOptions& opt) : charts(c), water(w), o(opt) {}
+  const ChartSet& charts;
+  const OGRGeometry& water;
+  const NetworkOptions& o;
   Network net;
+  OGREnvelope env;
+  Grid g;
+  int n = 0;                             // cells
+  GeometryPtr eroded;                    // water less the safety margin
+  PreparedPtr prepared;                  // of eroded
+  std::vector<std::vector<XY>> tracks;
+  std::vector<char> pref;                // preferred water per cell
+  std::vector<std::vector<Arc>> adj;
+  std::vector<int> comp;                 // connected component per cell
+  int main_comp = -1;
+  std::vector<std::pair<int, std::string>> terminals;
+  std::vector<char> in_tree, attached;   // per cell, per terminal
+  std::set<std::pair<int, int>> tree_arcs;
+  std::map<int, std::vector<int>> tree_adj;
+  std::map<int, std::string> key_kind;   // cells that become nodes
+  std::map<int, size_t> node_of;
+};
+
+// The net's structure, the grid over the water's envelope.
+void lay_grid(GridBuild& b) {
+  const ChartSet& charts = b.charts;
+  const NetworkOptions& o = b.o;
+  Network& net = b.net;
   const bool has_tracks = charts.has_class("RECTRC") || charts.has_class("NAVLNE") || charts.has_class("TSSLPT");
   const bool has_fairways = charts.has_class("FAIRWY") || charts.has_class("DRGARE");
   net.structure = (has_tracks || has_fairways) ? Structure::kTracksAndFairways : Structure::kOpenWater;
 
-  OGREnvelope env;
-  water.getEnvelope(&env);
+  OGREnvelope& env = b.env;
+  b.water.getEnvelope(&env);
   double area = (env.MaxX - env.MinX) * (env.MaxY - env.MinY);
-  Grid g;
+  Grid& g = b.g;
   g.s = o.grid_spacing_m > 0 ? o.grid_spacing_m : std::max(o.min_grid_spacing_m, std::sqrt(area / o.max_grid_nodes));
   g.x0 = env.MinX + 0.5 * g.s;
   g.y0 = env.MinY + 0.5 * g.s;
   g.nx = std::max(1, static_cast<int>((env.MaxX - env.MinX) / g.s));
   g.ny = std::max(1, static_cast<int>((env.MaxY - env.MinY) / g.s));
   net.grid_spacing_m = g.s;
-  const int n = g.nx * g.ny;
+  b.n = g.nx * g.ny;
+}
 
-  // Links keep a safety margin from the edge of navigable water: boundaries that run along a
-  // link would otherwise leave it on the edge of shallower water to rounding.
-  GeometryPtr eroded(water.Buffer(-o.safety_margin_m, 4));
-  if (!eroded || eroded->IsEmpty()) eroded.reset(water.clone());
-  PreparedPtr prepared(prepare(eroded.get()));
+// Links keep a safety margin from the edge of navigable water: boundaries that run along a
+// link would otherwise leave it on the edge of shallower water to rounding.
+void mark_water_cells(GridBuild& b) {
+  Grid& g = b.g;
+  const int n = b.n;
+  b.eroded.reset(b.water.Buffer(-b.o.safety_margin_m, 4));
+  if (!b.eroded || b.eroded->IsEmpty()) b.eroded.reset(b.water.clone());
+  b.prepared.reset(prepare(b.eroded.get()));
   g.water.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     XY p = g.at(k);
     OGRPoint pt(p.x, p.y);
-    g.water[k] = OGRPreparedGeometryContains(prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
+    g.water[k] = OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
   }
-  // Distance transform: breadth-first from land/outside cells.
+}
+
+// Distance transform: breadth-first from land/outside cells.
+void measure_clearance(Grid& g, int n) {
   g.clearance.assign(n, std::numeric_limits<int>::max());
   std::queue<int> q;
   for (int k = 0; k < n; ++k) {
@@ -441,17 +477,21 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
         if (g.clearance[m] > g.clearance[k] + 1) g.clearance[m] = g.clearance[k] + 1, q.push(m);
       }
   }
+}
 
-  // Preferred water: fairways, dredged channels, and a corridor along tracks.
+// Preferred water: fairways, dredged channels, and a corridor along tracks.
+void mark_preferred_water(GridBuild& b) {
+  const ChartSet& charts = b.charts;
+  const Grid& g = b.g;
+  const int n = b.n;
   std::vector<GeometryPtr> preferred_parts;
   for (const char* cls : {"FAIRWY", "DRGARE"})
     for (const Feature* f : charts.of_class(cls))
       if (is_polygonal(f->geometry.get())) preferred_parts.push_back(valid(GeometryPtr(f->geometry->clone())));
-  std::vector<std::vector<XY>> tracks;
   for (const char* cls : {"RECTRC", "NAVLNE", "TSSLPT"}) {
     for (const Feature* f : charts.of_class(cls)) {
       if (is_linear(f->geometry.get())) {
-        for (auto& pts : line_parts(f->geometry.get())) tracks.push_back(pts);
+        for (auto& pts : line_parts(f->geometry.get())) b.tracks.push_back(pts);
         preferred_parts.push_back(GeometryPtr(f->geometry->Buffer(g.s)));
       } else if (is_polygonal(f->geometry.get())) {
         preferred_parts.push_back(valid(GeometryPtr(f->geometry->clone())));
@@ -460,47 +500,58 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
   }
   GeometryPtr preferred = preferred_parts.empty() ? nullptr : union_all(preferred_parts);
   PreparedPtr prepared_pref(preferred ? prepare(preferred.get()) : nullptr);
-  std::vector<char> pref(n, 0);
+  b.pref.assign(n, 0);
   if (prepared_pref) {
     for (int k = 0; k < n; ++k) {
       if (!g.water[k]) continue;
       XY p = g.at(k);
       OGRPoint pt(p.x, p.y);
-      pref[k] = OGRPreparedGeometryIntersects(prepared_pref.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
+      b.pref[k] = OGRPreparedGeometryIntersects(prepared_pref.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
     }
   }
+}
 
-  // 8-connected arcs whose segment stays in water. Cost: length, more near shore, less in
-  // fairways and along tracks.
+// 8-connected arcs whose segment stays in water. Cost: length, more near shore, less in
+// fairways and along tracks.
+void connect_cells(GridBuild& b) {
+  const Grid& g = b.g;
+  const int n = b.n;
   auto factor = [&](int k) {
     double f = 1.0 + 2.0 / std::max(1, g.clearance[k]);
-    return pref[k] ? 0.35 * f : f;
+    return b.pref[k] ? 0.35 * f : f;
   };
-  std::vector<std::vector<Arc>> adj(n);
+  std::vector<std::vector<Arc>>& adj = b.adj;
+  adj.assign(n, {});
   const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}};
   for (int k = 0; k < n; ++k) {
     if (!g.water[k]) continue;
     int i = k % g.nx, j = k / g.nx;
     for (const auto& d : dirs) {
-      int a = i + d[0], b = j + d[1];
-      if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
-      int m = g.idx(a, b);
+      int a = i + d[0], c = j + d[1];
+      if (a < 0 || c < 0 || a >= g.nx || c >= g.ny) continue;
+      int m = g.idx(a, c);
       if (!g.water[m]) continue;
       XY p = g.at(k), r = g.at(m);
       OGRLineString seg;
       seg.addPoint(p.x, p.y);
       seg.addPoint(r.x, r.y);
-      if (!OGRPreparedGeometryContains(prepared.get(), OGRGeometry::ToHandle(&seg))) continue;
-      double c = dist(p, r) * 0.5 * (factor(k) + factor(m));
-      adj[k].push_back({m, c});
-      adj[m].push_back({k, c});
+      if (!OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&seg))) continue;
+      double cost = dist(p, r) * 0.5 * (factor(k) + factor(m));
+      adj[k].push_back({m, cost});
+      adj[m].push_back({k, cost});
     }
   }
-  // Largest connected component.
-  std::vector<int> comp(n, -1);
+}
+
+// Connected components; the largest carries the network.
+void find_main_component(GridBuild& b) {
+  const Grid& g = b.g;
+  const int n = b.n;
+  std::vector<int>& comp = b.comp;
+  comp.assign(n, -1);
   std::vector<int> comp_size;
   for (int k = 0; k < n; ++k) {
-    if (!g.water[k] || comp[k] >= 0 || adj[k].empty()) continue;
+    if (!g.water[k] || comp[k] >= 0 || b.adj[k].empty()) continue;
     int c = static_cast<int>(comp_size.size());
     comp_size.push_back(0);
     std::vector<int> stack{k};
@@ -509,46 +560,51 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
       int u = stack.back();
       stack.pop_back();
       ++comp_size[c];
-      for (const auto& arc : adj[u])
+      for (const auto& arc : b.adj[u])
         if (comp[arc.to] < 0) comp[arc.to] = c, stack.push_back(arc.to);
     }
   }
   if (comp_size.empty()) {
-    throw ChartError(charts.sources_text(), "navigable water at draft " + std::to_string(o.draft_m) +
-                                                " m is narrower than the grid spacing (" +
-                                                std::to_string(g.s) + " m); try --grid-m smaller");
+    throw ChartError(b.charts.sources_text(), "navigable water at draft " + std::to_string(b.o.draft_m) +
+                                                  " m is narrower than the grid spacing (" +
+                                                  std::to_string(g.s) + " m); try --grid-m smaller");
   }
-  const int main_comp = static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
+  b.main_comp = static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
+}
 
-  // Terminals: fairway ends, track ends, harbours, berths, anchorages; then far-apart points.
-  std::vector<std::pair<int, std::string>> terminals;
-  auto snap = [&](XY p) {
-    int c = g.nearest(p);
-    int ci = c >= 0 ? c % g.nx : static_cast<int>(std::clamp((p.x - g.x0) / g.s, 0.0, g.nx - 1.0));
-    int cj = c >= 0 ? c / g.nx : static_cast<int>(std::clamp((p.y - g.y0) / g.s, 0.0, g.ny - 1.0));
-    int best = -1;
-    double best_d = kInf;
-    const int r = std::max(3, static_cast<int>(1500.0 / g.s));
-    for (int j = std::max(0, cj - r); j <= std::min(g.ny - 1, cj + r); ++j)
-      for (int i = std::max(0, ci - r); i <= std::min(g.nx - 1, ci + r); ++i) {
-        int k = g.idx(i, j);
-        if (comp[k] != main_comp) continue;
-        double d = dist(g.at(k), p) * (g.clearance[k] >= 2 ? 1.0 : 1.5);
-        if (d < best_d) best_d = d, best = k;
-      }
-    return best;
-  };
-  auto add_terminal = [&](XY p, const std::string& kind) {
-    int k = snap(p);
-    if (k < 0) return;
-    for (const auto& t : terminals)
-      if (t.first == k) return;
-    terminals.push_back({k, kind});
-  };
-  for (const Feature* f : charts.of_class("FAIRWY")) {
+// The cell of the main component nearest to p (cells next to shore count 1.5 times as far), or -1.
+int snap(const GridBuild& b, XY p) {
+  const Grid& g = b.g;
+  int c = g.nearest(p);
+  int ci = c >= 0 ? c % g.nx : static_cast<int>(std::clamp((p.x - g.x0) / g.s, 0.0, g.nx - 1.0));
+  int cj = c >= 0 ? c / g.nx : static_cast<int>(std::clamp((p.y - g.y0) / g.s, 0.0, g.ny - 1.0));
+  int best = -1;
+  double best_d = kInf;
+  const int r = std::max(3, static_cast<int>(1500.0 / g.s));
+  for (int j = std::max(0, cj - r); j <= std::min(g.ny - 1, cj + r); ++j)
+    for (int i = std::max(0, ci - r); i <= std::min(g.nx - 1, ci + r); ++i) {
+      int k = g.idx(i, j);
+      if (b.comp[k] != b.main_comp) continue;
+      double d = dist(g.at(k), p) * (g.clearance[k] >= 2 ? 1.0 : 1.5);
+      if (d < best_d) best_d = d, best = k;
+    }
+  return best;
+}
+
+void add_terminal(GridBuild& b, XY p, const std::string& kind) {
+  int k = snap(b, p);
+  if (k < 0) return;
+  for (const auto& t : b.terminals)
+    if (t.first == k) return;
+  b.terminals.push_back({k, kind});
+}
+
+// Terminals from the chart: fairway ends, track ends, harbours, berths, anchorages.
+void place_chart_terminals(GridBuild& b) {
+  for (const Feature* f : b.charts.of_class("FAIRWY")) {
     // The two farthest-apart vertices of the fairway: its ends; the path between them through
     // the preferred water is the fairway's centreline.
-    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(&water)) continue;
+    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(&b.water)) continue;
     std::vector<XY> v;
     const OGRPolygon* poly = wkbFlatten(f->geometry->getGeometryType()) == wkbPolygon
                                  ? f->geometry->toPolygon()
@@ -556,19 +612,19 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
     for (const auto& p : *poly->getExteriorRing()) v.push_back({p.getX(), p.getY()});
     size_t step = std::max<size_t>(1, v.size() / 400);
     double best = -1;
-    XY a{}, b{};
+    XY a{}, c{};
     for (size_t i = 0; i < v.size(); i += step)
       for (size_t j = i + 1; j < v.size(); j += step)
-        if (dist(v[i], v[j]) > best) best = dist(v[i], v[j]), a = v[i], b = v[j];
-    add_terminal(a, "terminal:FAIRWY");
-    add_terminal(b, "terminal:FAIRWY");
+        if (dist(v[i], v[j]) > best) best = dist(v[i], v[j]), a = v[i], c = v[j];
+    add_terminal(b, a, "terminal:FAIRWY");
+    add_terminal(b, c, "terminal:FAIRWY");
   }
-  for (const auto& t : tracks) {
-    add_terminal(t.front(), "terminal:track");
-    add_terminal(t.back(), "terminal:track");
+  for (const auto& t : b.tracks) {
+    add_terminal(b, t.front(), "terminal:track");
+    add_terminal(b, t.back(), "terminal:track");
   }
   for (const char* cls : {"HRBFAC", "HRBARE", "HRBBSN", "BERTHS", "ACHARE", "ACHBRT", "SMCFAC"}) {
-    for (const Feature* f : charts.of_class(cls)) {
+    for (const Feature* f : b.charts.of_class(cls)) {
       OGRPoint p;
       if (wkbFlatten(f->geometry->getGeometryType()) == wkbPoint) {
         p = *f->geometry->toPoint();
@@ -577,46 +633,56 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
         if (!s || wkbFlatten(s->getGeometryType()) != wkbPoint) continue;
         p = *s->toPoint();
       }
-      add_terminal({p.getX(), p.getY()}, std::string("terminal:") + cls);
+      add_terminal(b, {p.getX(), p.getY()}, std::string("terminal:") + cls);
     }
   }
-  // Far-apart points of open water (farthest-point sampling), the first from the centre.
-  {
-    std::vector<double> dmin(n, kInf);
-    auto update = [&](int t) {
-      XY pt = g.at(t);
-      for (int k = 0; k < n; ++k)
-        if (comp[k] == main_comp) dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
-    };
-    for (const auto& t : terminals) update(t.first);
-    if (terminals.empty()) {
-      add_terminal({0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, "terminal:open_water");
-      if (!terminals.empty()) update(terminals.back().first);
-    }
-    if (terminals.empty()) {
-      int best = -1;
-      for (int k = 0; k < n; ++k)
-        if (comp[k] == main_comp && (best < 0 || g.clearance[k] > g.clearance[best])) best = k;
-      terminals.push_back({best, "terminal:open_water"});
-      update(best);
-    }
-    for (int c = 0; c < o.coverage_terminals; ++c) {
-      int best = -1;
-      for (int k = 0; k < n; ++k)
-        if (comp[k] == main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best])) best = k;
-      if (best < 0 || dmin[best] < 4 * g.s) break;
-      terminals.push_back({best, "terminal:open_water"});
-      update(best);
-    }
-  }
-  net.terminals = terminals.size();
+}
 
-  // Steiner tree over the terminals (shortest-path heuristic): grow a tree, attach the terminal
-  // nearest to it by its shortest path, repeat.
-  std::vector<char> in_tree(n, 0);
-  std::set<std::pair<int, int>> tree_arcs;
+// Far-apart points of open water (farthest-point sampling), the first from the centre.
+void place_open_water_terminals(GridBuild& b) {
+  const Grid& g = b.g;
+  const int n = b.n;
+  const OGREnvelope& env = b.env;
+  std::vector<std::pair<int, std::string>>& terminals = b.terminals;
+  std::vector<double> dmin(n, kInf);
+  auto update = [&](int t) {
+    XY pt = g.at(t);
+    for (int k = 0; k < n; ++k)
+      if (b.comp[k] == b.main_comp) dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
+  };
+  for (const auto& t : terminals) update(t.first);
+  if (terminals.empty()) {
+    add_terminal(b, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, "terminal:open_water");
+    if (!terminals.empty()) update(terminals.back().first);
+  }
+  if (terminals.empty()) {
+    int best = -1;
+    for (int k = 0; k < n; ++k)
+      if (b.comp[k] == b.main_comp && (best < 0 || g.clearance[k] > g.clearance[best])) best = k;
+    terminals.push_back({best, "terminal:open_water"});
+    update(best);
+  }
+  for (int c = 0; c < b.o.coverage_terminals; ++c) {
+    int best = -1;
+    for (int k = 0; k < n; ++k)
+      if (b.comp[k] == b.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best])) best = k;
+    if (best < 0 || dmin[best] < 4 * g.s) break;
+    terminals.push_back({best, "terminal:open_water"});
+    update(best);
+  }
+  b.net.terminals = terminals.size();
+}
+
+// Steiner tree over the terminals (shortest-path heuristic): grow a tree, attach the terminal
+// nearest to it by its shortest path, repeat.
+void grow_steiner_tree(GridBuild& b) {
+  const int n = b.n;
+  const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
+  std::vector<char>& in_tree = b.in_tree;
+  std::vector<char>& attached = b.attached;
+  in_tree.assign(n, 0);
   in_tree[terminals[0].first] = 1;
-  std::vector<char> attached(terminals.size(), 0);
+  attached.assign(terminals.size(), 0);
   attached[0] = 1;
   std::vector<double> d(n);
   std::vector<int> prev(n);
@@ -640,7 +706,7 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
         found = wanted[u];
         break;
       }
-      for (const auto& arc : adj[u]) {
+      for (const auto& arc : b.adj[u]) {
         if (du + arc.cost < d[arc.to]) d[arc.to] = du + arc.cost, prev[arc.to] = u, pq.push({d[arc.to], arc.to});
       }
     }
@@ -648,129 +714,170 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
     attached[found] = 1;
     for (int k = terminals[found].first; !in_tree[k]; k = prev[k]) {
       in_tree[k] = 1;
-      tree_arcs.insert({std::min(k, prev[k]), std::max(k, prev[k])});
+      b.tree_arcs.insert({std::min(k, prev[k]), std::max(k, prev[k])});
     }
   }
-  // Alternatives: where the way through the tree between two terminals is much longer than the
-  // shortest way over the water, add the shortest way (a greedy spanner with stretch
-  // max_detour), so islands can be passed on either side.
-  if (o.max_detour > 1.0) {
-    using QE = std::pair<double, int>;
-    auto in_net = [&](int a, int b) { return tree_arcs.count({std::min(a, b), std::max(a, b)}) > 0; };
-    auto dijkstra = [&](int src, bool net_only, std::vector<double>& dd, std::vector<int>& pp) {
-      std::fill(dd.begin(), dd.end(), kInf);
-      std::fill(pp.begin(), pp.end(), -1);
-      std::priority_queue<QE, std::vector<QE>, std::greater<>> pq;
-      dd[src] = 0.0;
-      pq.push({0.0, src});
-      while (!pq.empty()) {
-        auto [du, u] = pq.top();
-        pq.pop();
-        if (du > dd[u]) continue;
-        for (const auto& arc : adj[u]) {
-          if (net_only && !in_net(u, arc.to)) continue;
-          if (du + arc.cost < dd[arc.to]) dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
-        }
-      }
-    };
-    std::vector<double> dg(n), dn(n);
-    std::vector<int> pg(n), pn(n);
-    for (size_t i = 0; i < terminals.size(); ++i) {
-      if (!attached[i]) continue;
-      dijkstra(terminals[i].first, false, dg, pg);
-      std::vector<size_t> others;
-      for (size_t j = i + 1; j < terminals.size(); ++j)
-        if (attached[j]) others.push_back(j);
-      std::sort(others.begin(), others.end(),
-                [&](size_t a, size_t b) { return dg[terminals[a].first] < dg[terminals[b].first]; });
-      for (size_t j : others) {
-        dijkstra(terminals[i].first, true, dn, pn);
-        const int tj = terminals[j].first;
-        if (!(dn[tj] > o.max_detour * dg[tj])) continue;
-        for (int k = tj; k != terminals[i].first; k = pg[k]) {
-          in_tree[k] = 1;
-          tree_arcs.insert({std::min(k, pg[k]), std::max(k, pg[k])});
-        }
+}
+
+// Shortest ways from src over all arcs, or (net_only) over the arcs of the tree only.
+void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<double>& dd, std::vector<int>& pp) {
+  using QE = std::pair<double, int>;
+  auto in_net = [&](int x, int y) { return b.tree_arcs.count({std::min(x, y), std::max(x, y)}) > 0; };
+  std::fill(dd.begin(), dd.end(), kInf);
+  std::fill(pp.begin(), pp.end(), -1);
+  std::priority_queue<QE, std::vector<QE>, std::greater<>> pq;
+  dd[src] = 0.0;
+  pq.push({0.0, src});
+  while (!pq.empty()) {
+    auto [du, u] = pq.top();
+    pq.pop();
+    if (du > dd[u]) continue;
+    for (const auto& arc : b.adj[u]) {
+      if (net_only && !in_net(u, arc.to)) continue;
+      if (du + arc.cost < dd[arc.to]) dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
+    }
+  }
+}
+
+// Alternatives: where the way through the tree between two terminals is much longer than the
+// shortest way over the water, add the shortest way (a greedy spanner with stretch
+// max_detour), so islands can be passed on either side.
+void add_alternatives(GridBuild& b) {
+  const int n = b.n;
+  const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
+  std::vector<double> dg(n), dn(n);
+  std::vector<int> pg(n), pn(n);
+  for (size_t i = 0; i < terminals.size(); ++i) {
+    if (!b.attached[i]) continue;
+    shortest_paths(b, terminals[i].first, false, dg, pg);
+    std::vector<size_t> others;
+    for (size_t j = i + 1; j < terminals.size(); ++j)
+      if (b.attached[j]) others.push_back(j);
+    std::sort(others.begin(), others.end(),
+              [&](size_t x, size_t y) { return dg[terminals[x].first] < dg[terminals[y].first]; });
+    for (size_t j : others) {
+      shortest_paths(b, terminals[i].first, true, dn, pn);
+      const int tj = terminals[j].first;
+      if (!(dn[tj] > b.o.max_detour * dg[tj])) continue;
+      for (int k = tj; k != terminals[i].first; k = pg[k]) {
+        b.in_tree[k] = 1;
+        b.tree_arcs.insert({std::min(k, pg[k]), std::max(k, pg[k])});
       }
     }
   }
-  std::map<int, std::vector<int>> tree_adj;
-  for (auto [a, b] : tree_arcs) tree_adj[a].push_back(b), tree_adj[b].push_back(a);
-  std::map<int, std::string> key_kind;
-  for (const auto& [k, kind] : terminals)
-    if (tree_adj.count(k)) key_kind[k] = kind;
-  for (const auto& [k, nb] : tree_adj)
-    if (nb.size() != 2 && !key_kind.count(k)) key_kind[k] = "junction";
+}
 
-  // Segment check for string pulling: in water and never closer to shore than the chain was.
-  auto segment_ok = [&](XY a, XY b, int min_clear) {
-    double len = dist(a, b);
-    int steps = static_cast<int>(std::ceil(len / (0.5 * g.s)));
-    for (int s = 1; s < steps; ++s) {
-      double t = static_cast<double>(s) / steps;
-      int k = g.nearest({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
-      if (k < 0 || !g.water[k] || g.clearance[k] < min_clear) return false;
+// Cells that become nodes: terminals on the tree, and where the tree branches or ends.
+void find_key_cells(GridBuild& b) {
+  for (auto [x, y] : b.tree_arcs) b.tree_adj[x].push_back(y), b.tree_adj[y].push_back(x);
+  for (const auto& [k, kind] : b.terminals)
+    if (b.tree_adj.count(k)) b.key_kind[k] = kind;
+  for (const auto& [k, nb] : b.tree_adj)
+    if (nb.size() != 2 && !b.key_kind.count(k)) b.key_kind[k] = "junction";
+}
+
+// Segment check for string pulling: in water and never closer to shore than the chain was.
+bool segment_ok(const GridBuild& b, XY p, XY q, int min_clear) {
+  const Grid& g = b.g;
+  double len = dist(p, q);
+  int steps = static_cast<int>(std::ceil(len / (0.5 * g.s)));
+  for (int s = 1; s < steps; ++s) {
+    double t = static_cast<double>(s) / steps;
+    int k = g.nearest({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+    if (k < 0 || !g.water[k] || g.clearance[k] < min_clear) return false;
+  }
+  OGRLineString seg;
+  seg.addPoint(p.x, p.y);
+  seg.addPoint(q.x, q.y);
+  return OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
+}
+
+size_t node_for(GridBuild& b, int k) {
+  auto it = b.node_of.find(k);
+  if (it != b.node_of.end()) return it->second;
+  b.net.nodes.push_back({"n" + std::to_string(b.net.nodes.size()), b.g.at(k), b.key_kind[k]});
+  b.node_of[k] = b.net.nodes.size() - 1;
+  return b.net.nodes.size() - 1;
+}
+
+// The tree's cells from key cell `start` over `next` to the next key cell.
+std::vector<int> walk_chain(GridBuild& b, int start, int next) {
+  std::vector<int> chain{start, next};
+  while (!b.key_kind.count(chain.back())) {
+    const auto& nb = b.tree_adj[chain.back()];
+    chain.push_back(nb[0] == chain[chain.size() - 2] ? nb[1] : nb[0]);
+  }
+  return chain;
+}
+
+// A link along a chain, its shape string-pulled: from each kept vertex jump as far along the
+// chain as allowed.
+void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeometry& boundary,
+                    LinkAttributor& attributor) {
+  const Grid& g = b.g;
+  Network& net = b.net;
+  std::vector<XY> shape{g.at(chain[0])};
+  int min_clear = std::numeric_limits<int>::max(), pref_count = 0;
+  for (int k : chain) min_clear = std::min(min_clear, g.clearance[k]), pref_count += b.pref[k];
+  size_t i = 0;
+  while (i + 1 < chain.size()) {
+    size_t j = i + 1;
+    int seg_clear = std::min(g.clearance[chain[i]], g.clearance[chain[j]]);
+    while (j + 1 < chain.size()) {
+      int c = std::min(seg_clear, g.clearance[chain[j + 1]]);
+      if (!segment_ok(b, g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
+      seg_clear = c;
+      ++j;
     }
-    OGRLineString seg;
-    seg.addPoint(a.x, a.y);
-    seg.addPoint(b.x, b.y);
-    return OGRPreparedGeometryContains(prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
-  };
+    shape.push_back(g.at(chain[j]));
+    i = j;
+  }
+  NetLink link;
+  link.id = "e" + std::to_string(net.links.size());
+  link.from = node_for(b, chain.front());
+  link.to = node_for(b, chain.back());
+  link.shape = shape;
+  link.structure = pref_count * 2 >= static_cast<int>(chain.size()) ? (b.tracks.empty() ? "fairway" : "fairway_or_track") : "open_water";
+  set_width(link, boundary, b.o);
+  attributor.apply(link);
+  net.links.push_back(std::move(link));
+}
 
-  std::map<int, size_t> node_of;
-  auto node_for = [&](int k) {
-    auto it = node_of.find(k);
-    if (it != node_of.end()) return it->second;
-    net.nodes.push_back({"n" + std::to_string(net.nodes.size()), g.at(k), key_kind[k]});
-    node_of[k] = net.nodes.size() - 1;
-    return net.nodes.size() - 1;
-  };
-  LinkAttributor attributor(charts);
-  GeometryPtr boundary(water.Boundary());
+// One link per chain of the tree between key cells.
+void lay_links(GridBuild& b) {
+  LinkAttributor attributor(b.charts);
+  GeometryPtr boundary(b.water.Boundary());
   std::set<std::pair<int, int>> walked;
-  for (const auto& [start, kind] : key_kind) {
-    for (int next : tree_adj[start]) {
+  for (const auto& [start, kind] : b.key_kind) {
+    for (int next : b.tree_adj[start]) {
       if (walked.count({start, next})) continue;
-      std::vector<int> chain{start, next};
-      while (!key_kind.count(chain.back())) {
-        const auto& nb = tree_adj[chain.back()];
-        chain.push_back(nb[0] == chain[chain.size() - 2] ? nb[1] : nb[0]);
-      }
+      const std::vector<int> chain = walk_chain(b, start, next);
       walked.insert({chain.back(), chain[chain.size() - 2]});
       walked.insert({start, next});
-      // String pulling: from each kept vertex jump as far along the chain as allowed.
-      std::vector<XY> shape{g.at(chain[0])};
-      int min_clear = std::numeric_limits<int>::max(), pref_count = 0;
-      for (int k : chain) min_clear = std::min(min_clear, g.clearance[k]), pref_count += pref[k];
-      size_t i = 0;
-      while (i + 1 < chain.size()) {
-        size_t j = i + 1;
-        int seg_clear = std::min(g.clearance[chain[i]], g.clearance[chain[j]]);
-        while (j + 1 < chain.size()) {
-          int c = std::min(seg_clear, g.clearance[chain[j + 1]]);
-          if (!segment_ok(g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
-          seg_clear = c;
-          ++j;
-        }
-        shape.push_back(g.at(chain[j]));
-        i = j;
-      }
-      NetLink link;
-      link.id = "e" + std::to_string(net.links.size());
-      link.from = node_for(chain.front());
-      link.to = node_for(chain.back());
-      link.shape = shape;
-      link.structure = pref_count * 2 >= static_cast<int>(chain.size()) ? (tracks.empty() ? "fairway" : "fairway_or_track") : "open_water";
-      set_width(link, *boundary, o);
-      attributor.apply(link);
-      net.links.push_back(std::move(link));
+      add_chain_link(b, chain, *boundary, attributor);
     }
   }
-  if (net.links.empty()) {
-    throw ChartError(charts.sources_text(), "no waterway could be laid over the navigable water at draft " +
-                                                std::to_string(o.draft_m) + " m (too small for the grid)");
+  if (b.net.links.empty()) {
+    throw ChartError(b.charts.sources_text(), "no waterway could be laid over the navigable water at draft " +
+                                                  std::to_string(b.o.draft_m) + " m (too small for the grid)");
   }
-  return net;
+}
+
+Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& o) {
+  GridBuild b(charts, water, o);
+  lay_grid(b);
+  mark_water_cells(b);
+  measure_clearance(b.g, b.n);
+  mark_preferred_water(b);
+  connect_cells(b);
+  find_main_component(b);
+  place_chart_terminals(b);
+  place_open_water_terminals(b);
+  grow_steiner_tree(b);
+  if (o.max_detour > 1.0) add_alternatives(b);
+  find_key_cells(b);
+  lay_links(b);
+  return std::move(b.net);
 }
 
 }  // namespace
