@@ -133,8 +133,9 @@ void check_settings(const ManeuverSettings& settings) {
 
 void record_sample(ManeuverRun& run, double t) {
   const VesselState& s = run.s;
-  run.result.samples.push_back({std::round(t * 1e6) / 1e6, s.x_m, s.y_m, core::wrap_360(rad_to_deg(s.heading_rad)),
-                                rad_to_deg(s.rot_radps), rad_to_deg(s.rudder_rad), s.speed_mps});
+  run.result.samples.push_back({std::round(t * 1e6) / 1e6, s.x_m, s.y_m,
+                                core::wrap_360(rad_to_deg(s.heading_rad)), rad_to_deg(s.rot_radps),
+                                rad_to_deg(s.rudder_rad), s.speed_mps});
 }
 
 // Steady straight approach: speed held by the engines, rudder amidships.
@@ -245,7 +246,8 @@ bool maneuver_step(ManeuverRun& run, long k) {
   const double dt = run.dt;
   const double t = static_cast<double>(k) * dt;
   if (t + 1e-9 >= settings.order_time_s) {
-    run.orders.rudder_rad = run.side * (settings.test == ManeuverTest::zigzag ? run.zz_side : 1.0) * run.delta;
+    const double sense = settings.test == ManeuverTest::zigzag ? run.zz_side : 1.0;
+    run.orders.rudder_rad = run.side * sense * run.delta;
   }
   advance_step(run, t, zigzag_first_part(run, t));
   const double t_next = static_cast<double>(k + 1) * dt;
