@@ -392,7 +392,8 @@ struct Arc {
 // What the stages of a grid network share: the inputs, the grid and its water, the arcs, the
 // terminals, the tree over them, and the network as it is laid.
 struct GridBuild {
-  GridBuild(const ChartSet& c, const OGRGeometry& w, const NetworkOptions& opt) : charts(c), water(w), o(opt) {}
+  GridBuild(const ChartSet& c, const OGRGeometry& w, const NetworkOptions& opt)
+      : charts(c), water(w), o(opt) {}
   const ChartSet& charts;
   const OGRGeometry& water;
   const NetworkOptions& o;
@@ -720,7 +721,8 @@ void grow_steiner_tree(GridBuild& b) {
 }
 
 // Shortest ways from src over all arcs, or (net_only) over the arcs of the tree only.
-void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<double>& dd, std::vector<int>& pp) {
+void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<double>& dd,
+                    std::vector<int>& pp) {
   using QE = std::pair<double, int>;
   auto in_net = [&](int x, int y) { return b.tree_arcs.count({std::min(x, y), std::max(x, y)}) > 0; };
   std::fill(dd.begin(), dd.end(), kInf);
