@@ -489,7 +489,67 @@ int RadarVideo::counts_for(double snr_db_value, double range_m) const {
   return std::clamp(static_cast<int>(db * p_.counts_per_db()), 0, max_count);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The static cache, in stages: the constants and an empty cache, the point targets by spoke,
+// the interferers' bearings, the first tries of all rays, then spoke by spoke its ray (walls,
+// land and sea between them, point targets); each row goes into the cache once no later ray
+// reaches it.
+
+namespace {
+
+// An aid to navigation or other small object: a point target, taken spoke by spoke after that
+// spoke's ray (it is shadowed by the static world along it).
+struct StaticAid {
+  std::uint32_t spoke;
+  std::uint32_t index;
+  double range_m;
+};
+
+}  // namespace
+
+// What the stages of one static cache build share.
+struct RadarVideo::StaticBuild {
+  const RadarWorld& world;
+  std::uint32_t A, N;
+  double dphi, cell, ha, max_range;
+  double horizon_all;  // horizon of the highest land
+  LandTexture texture;
+  std::uint32_t sea_cells;   // cells up to the sea horizon
+  std::uint32_t land_cells;  // land clutter only up to the horizon of the highest land
+  double wall_gamma, lambda;
+  bool start_on_land;
+  StaticRows rows;
+  std::vector<std::uint16_t> row16;
+  float side_peak;
+  std::vector<StaticAid> aids;  // by spoke
+  std::size_t next_aid;
+  std::vector<Surface> ray_surface;  // where each spoke's first ray ends
+};
+
+// One spoke's ray through the static world: where it points and what it has passed so far.
+struct RadarVideo::StaticRay {
+  double dx, dy;
+  bool land;
+  float max_e;             // highest elevation of the occluders passed
+  double last_d;           // range of the last hit
+  std::uint32_t sea_start; // first cell of a run of visible sea still open, or UINT32_MAX
+  float* row;
+};
+
 void RadarVideo::build_static_cache() {
+  StaticBuild b = start_static_build();
+  list_point_targets(b);
+  locate_interferers(b);
+  trace_first_rays(b);
+  for (std::uint32_t s = 0; s < b.A; ++s) trace_static_spoke(b, s);
+  b.rows.finish([&](std::uint32_t t, const float* row) { finish_static_row(b, t, row); });
+
+  cache_x_m_ = x_m_;
+  cache_y_m_ = y_m_;
+  ++counters_.static_cache_builds;
+}
+
+RadarVideo::StaticBuild RadarVideo::start_static_build() {
   Impl& m = *impl_;
   const RadarWorld& world = world_->world();
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
@@ -497,76 +557,56 @@ void RadarVideo::build_static_cache() {
   const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
   const double max_range = p_.max_range_m;
   const double horizon_all = radar_horizon_m(ha, world.max_height_m, m.earth_m);
-  const LandTexture texture;
   const auto sea_cells = static_cast<std::uint32_t>(
       std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(m.horizon_m)) - m.range_m.begin());
-  // Land clutter only up to the horizon of the highest land.
   const auto land_cells = static_cast<std::uint32_t>(
       std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(horizon_all)) - m.range_m.begin());
   const double wall_gamma = std::pow(10.0, effects_.wall_backscatter_db / 10.0);
   const double lambda = p_.wavelength_m();
   const bool start_on_land = antenna_over_land();
-
-  StaticRows rows(A, N, static_cast<std::uint32_t>(m.k_side));
-  // Each finished row, rounded to bfloat16, goes into the cache as its runs.
+  StaticBuild b{world, A, N, dphi, cell, ha, max_range, horizon_all, LandTexture(), sea_cells, land_cells,
+                wall_gamma, lambda, start_on_land, StaticRows(A, N, static_cast<std::uint32_t>(m.k_side)),
+                std::vector<std::uint16_t>(N), 0.0f, {}, 0, {}};
+  // Each finished row, rounded to bfloat16, goes into the cache as its runs (finish_static_row).
   const std::size_t values_before = m.static_values.size();
   m.static_runs.clear();
   m.static_values.clear();
   m.static_values.reserve(std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
   m.static_spans.assign(A, RunSpan{});
-  std::vector<std::uint16_t> row16(N);
-  const auto row_done = [&](std::uint32_t t, const float* row) {
-    to_bfloat16(N, row, row16.data());
-    m.static_spans[t].begin = static_cast<std::uint32_t>(m.static_runs.size());
-    append_runs(row16.data(), N, m.static_runs, m.static_values);
-    m.static_spans[t].end = static_cast<std::uint32_t>(m.static_runs.size());
-  };
   m.land_e.resize(N);
   m.sea_e.resize(N);
   for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
   for (std::uint32_t c = 0; c < N; ++c) m.land_e[c] = static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
-  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
-  // A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
-  // length, as far as the pattern keeps it above 2 % of the noise.
-  const auto spread = [&](std::uint32_t spoke, double range_m, float snr) {
-    const auto c0 = static_cast<std::uint32_t>(range_m / cell);
-    if (c0 >= N) return;
-    const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
-    const float need = 0.02f / snr;
-    const auto reach = static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
-                                                             [need](float v) { return v >= need; }) -
-                                        m.pattern_envelope.begin()) - 1;
-    const int k = std::min(reach, snr * side_peak > 0.3f ? m.k_side : m.k_main);
-    for (int o = -k; o <= k; ++o) {
-      const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
-      if (v < 0.02f) continue;
-      float* row = rows.row((spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A);
-      for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
-    }
-  };
-  // Aids to navigation and other small objects: point targets, taken spoke by spoke after
-  // that spoke's ray (they are shadowed by the static world along it).
-  struct Aid {
-    std::uint32_t spoke;
-    std::uint32_t index;
-    double range_m;
-  };
-  std::vector<Aid> aids;
-  for (std::size_t i = 0; i < world.points.size(); ++i) {
-    const PointObject& o = world.points[i];
-    const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
-    if (d < 1.0 || d >= max_range) continue;
-    const double az = core::wrap_two_pi(std::atan2(ex, ey));
-    aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / dphi)), static_cast<std::uint32_t>(i), d});
-  }
-  std::stable_sort(aids.begin(), aids.end(), [](const Aid& a, const Aid& b) { return a.spoke < b.spoke; });
-  auto next_aid = aids.begin();
+  b.side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
   m.obst_begin.assign(1, 0);
   m.sea_begin.assign(1, 0);
   m.obstacles.clear();
   m.sea_runs.clear();
   m.mirrors.assign(A, Mirror{});
-  for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {  // bearings from here
+  return b;
+}
+
+// Aids to navigation and other small objects in range, by spoke.
+void RadarVideo::list_point_targets(StaticBuild& b) {
+  const std::uint32_t A = b.A;
+  for (std::size_t i = 0; i < b.world.points.size(); ++i) {
+    const PointObject& o = b.world.points[i];
+    const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
+    if (d < 1.0 || d >= b.max_range) continue;
+    const double az = core::wrap_two_pi(std::atan2(ex, ey));
+    b.aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / b.dphi)), static_cast<std::uint32_t>(i), d});
+  }
+  std::stable_sort(b.aids.begin(), b.aids.end(),
+                   [](const StaticAid& x, const StaticAid& y) { return x.spoke < y.spoke; });
+  b.next_aid = 0;
+}
+
+// The interferers' bearings from here and our one-way gain towards them per spoke.
+void RadarVideo::locate_interferers(const StaticBuild& b) {
+  Impl& m = *impl_;
+  const std::uint32_t A = b.A;
+  const double dphi = b.dphi;
+  for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
     const Interferer& f = effects_.interferers[q];
     InterfererView& v = m.interferer_views[q];
     const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
@@ -577,571 +617,836 @@ void RadarVideo::build_static_cache() {
                                                                    p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
     }
   }
+}
 
-  // Land/water state along a ray comes from the parity of land edges crossed. A ray through a
-  // vertex can miscount, so the parity is checked: against the land raster where the ray ends
-  // (at max_range) in a cell no coast passes through, else against infinity (open water).
-  // A ray that fails is nudged a little within the spoke.
-  const auto ray_end = [&](double az, float& trace_m) {
-    const Surface end = world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
-    trace_m = end == Surface::kUnknown ? 1e7f : static_cast<float>(max_range);
-    return end;
-  };
-  const auto parity_ok = [&](const std::vector<RayHit>& hits, Surface end) {
-    int crossings = 0;
-    for (const RayHit& h : hits) crossings += world.walls[h.primitive].kind == WallKind::kLand;
-    const bool flips = crossings % 2 == 1;
-    return end == Surface::kUnknown ? flips == start_on_land : (start_on_land != flips) == (end == Surface::kLand);
-  };
-  // First tries of all spokes in packets of 16 rays.
+// Land/water state along a ray comes from the parity of land edges crossed. A ray through a
+// vertex can miscount, so the parity is checked: against the land raster where the ray ends
+// (at max_range) in a cell no coast passes through, else against infinity (open water).
+// A ray that fails is nudged a little within the spoke (retrace_until_parity_holds).
+inline Surface RadarVideo::static_ray_end(const StaticBuild& b, double az, float& trace_m) const {
+  const double max_range = b.max_range;
+  const Surface end = world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
+  trace_m = end == Surface::kUnknown ? 1e7f : static_cast<float>(max_range);
+  return end;
+}
+
+inline bool RadarVideo::static_parity_ok(const StaticBuild& b, const std::vector<RayHit>& hits,
+                                         Surface end) const {
+  int crossings = 0;
+  for (const RayHit& h : hits) crossings += b.world.walls[h.primitive].kind == WallKind::kLand;
+  const bool flips = crossings % 2 == 1;
+  const bool start_on_land = b.start_on_land;
+  return end == Surface::kUnknown ? flips == start_on_land : (start_on_land != flips) == (end == Surface::kLand);
+}
+
+// First tries of all spokes in packets of 16 rays.
+void RadarVideo::trace_first_rays(StaticBuild& b) {
+  Impl& m = *impl_;
+  const std::uint32_t A = b.A;
   std::vector<float> ray_x(A), ray_y(A), ray_m(A);
-  std::vector<Surface> ray_surface(A);
+  b.ray_surface.resize(A);
   for (std::uint32_t s = 0; s < A; ++s) {
     ray_x[s] = static_cast<float>(m.directions->spoke_dx[s]);
     ray_y[s] = static_cast<float>(m.directions->spoke_dy[s]);
-    ray_surface[s] = ray_end((s + 0.5) * dphi, ray_m[s]);
+    b.ray_surface[s] = static_ray_end(b, (s + 0.5) * b.dphi, ray_m[s]);
   }
   m.static_hits.resize(A);
   world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), A, m.static_hits.data());
-
-  for (std::uint32_t s = 0; s < A; ++s) {
-    double az = (s + 0.5) * dphi;
-    m.hits.swap(m.static_hits[s]);
-    Surface end = ray_surface[s];
-    for (int attempt = 1; attempt < 4 && !parity_ok(m.hits, end); ++attempt) {
-      ++counters_.parity_retries;
-      az = (s + 0.5 + 0.11 * attempt) * dphi;
-      float trace_m = 0;
-      end = ray_end(az, trace_m);
-      world_->hits(x_m_, y_m_, az, trace_m, m.hits);
-    }
-    while (!m.hits.empty() && m.hits.back().range_m > max_range) m.hits.pop_back();
-    const double dx = std::sin(az), dy = std::cos(az);
-    bool land = start_on_land;
-    float max_e = kNegInf;
-    double last_d = 0.0;
-    std::uint32_t sea_start = UINT32_MAX;
-    rows.begin_ray(s);
-    float* row = rows.row(s);
-    // Land surface or open sea between two hits.
-    auto interval = [&](double d0, double d1) {
-      const auto c0 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d0 / cell - 0.5)));
-      const auto c1 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d1 / cell - 0.5)));
-      if (land) {  // land seen above everything nearer: clutter (texture × per-range gain)
-        for (std::uint32_t c = c0; c < std::min(c1, land_cells); ++c) {
-          const float e = m.land_e[c];
-          if (e > max_e) {
-            const double d = m.range_m[c];
-            row[c] += m.land_gain[c] * texture(x_m_ + d * dx, y_m_ + d * dy);
-            max_e = e;
-          }
-        }
-      }
-      if (!land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
-        const std::uint32_t sea_end = std::min(c1, sea_cells);
-        const float* first = std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
-                                                  [max_e](float v) { return v <= max_e; });
-        const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
-        if (start < sea_end) {
-          if (sea_end < c1) m.sea_runs.push_back({start, sea_end});
-          else sea_start = start;  // open: closed at the next hit
-        }
-      }
-      if (land && sea_start != UINT32_MAX) {
-        m.sea_runs.push_back({sea_start, c1});
-        sea_start = UINT32_MAX;
-      }
-    };
-    for (const RayHit& h : m.hits) {
-      const Wall& w = world.walls[h.primitive];
-      const double d = h.range_m;
-      interval(last_d, d);
-      if (sea_start != UINT32_MAX) {
-        m.sea_runs.push_back({sea_start, static_cast<std::uint32_t>(std::min<double>(N, d / cell))});
-        sea_start = UINT32_MAX;
-      }
-      last_d = d;
-      const double e_t = elevation_rad(w.top_m, ha, d, m.earth_m);
-      const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-      const double low = std::max<double>(max_e, d > m.horizon_m ? m.horizon_e : e_b);
-      const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
-      if (w.reflective && frac > 0.0) {
-        const double cos_i = incidence_cos(dx, dy, w.x1_m - w.x0_m, w.y1_m - w.y0_m);
-        const double width = d * dphi, height = w.top_m * frac;
-        double sigma = wall_gamma * width * height * cos_i;
-        if (w.smooth) {
-          // Flat plate 4π·A²/λ², narrowed to the specular direction by the plate's width.
-          const double plate = width * height, lobe = lambda / std::max(width, lambda);
-          const double off = std::acos(std::min(1.0, cos_i));
-          sigma += 4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
-          if (m.mirrors[s].range_m < 0) m.mirrors[s] = {static_cast<float>(d), h.primitive};
-        }
-        spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
-      }
-      if (w.occludes && e_t > max_e) {
-        max_e = static_cast<float>(e_t);
-        m.obstacles.push_back({static_cast<float>(d), max_e});
-      }
-      if (w.kind == WallKind::kLand) land = !land;
-      if (d > horizon_all) break;
-    }
-    if (last_d < max_range) interval(last_d, max_range);
-    if (sea_start != UINT32_MAX) m.sea_runs.push_back({sea_start, N});
-    m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
-    m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
-    for (; next_aid != aids.end() && next_aid->spoke == s; ++next_aid) {
-      const PointObject& o = world.points[next_aid->index];
-      const double d = next_aid->range_m;
-      const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
-      const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-      const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)), d > m.horizon_m ? m.horizon_e : e_b);
-      const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
-      if (frac > 0.0) spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
-    }
-    rows.end_ray(s, row_done);
-  }
-  rows.finish(row_done);
-
-  cache_x_m_ = x_m_;
-  cache_y_m_ = y_m_;
-  ++counters_.static_cache_builds;
 }
+
+// Spoke s: its ray's walls and the land and sea between them, then its point targets.
+void RadarVideo::trace_static_spoke(StaticBuild& b, std::uint32_t s) {
+  Impl& m = *impl_;
+  const double az = retrace_until_parity_holds(b, s);
+  while (!m.hits.empty() && m.hits.back().range_m > b.max_range) m.hits.pop_back();
+  StaticRay ray{std::sin(az), std::cos(az), b.start_on_land, kNegInf, 0.0, UINT32_MAX, nullptr};
+  b.rows.begin_ray(s);
+  ray.row = b.rows.row(s);
+  for (const RayHit& h : m.hits) {
+    if (!static_wall_hit(b, ray, s, h)) break;
+  }
+  if (ray.last_d < b.max_range) static_interval(b, ray, ray.last_d, b.max_range);
+  if (ray.sea_start != UINT32_MAX) m.sea_runs.push_back({ray.sea_start, b.N});
+  m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
+  m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
+  add_point_targets(b, s);
+  b.rows.end_ray(s, [&](std::uint32_t t, const float* row) { finish_static_row(b, t, row); });
+}
+
+// The hits of spoke s's ray into m.hits (the first try, else nudged tries); its azimuth.
+inline double RadarVideo::retrace_until_parity_holds(StaticBuild& b, std::uint32_t s) {
+  Impl& m = *impl_;
+  double az = (s + 0.5) * b.dphi;
+  m.hits.swap(m.static_hits[s]);
+  Surface end = b.ray_surface[s];
+  for (int attempt = 1; attempt < 4 && !static_parity_ok(b, m.hits, end); ++attempt) {
+    ++counters_.parity_retries;
+    az = (s + 0.5 + 0.11 * attempt) * b.dphi;
+    float trace_m = 0;
+    end = static_ray_end(b, az, trace_m);
+    world_->hits(x_m_, y_m_, az, trace_m, m.hits);
+  }
+  return az;
+}
+
+// A wall on the ray: the land or sea before it, its echo (and mirror), its shadow. False once
+// the ray has passed the horizon of the highest land.
+inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uint32_t s, const RayHit& h) {
+  Impl& m = *impl_;
+  const Wall& w = b.world.walls[h.primitive];
+  const double d = h.range_m;
+  const double ha = b.ha;
+  static_interval(b, ray, ray.last_d, d);
+  if (ray.sea_start != UINT32_MAX) {
+    m.sea_runs.push_back({ray.sea_start, static_cast<std::uint32_t>(std::min<double>(b.N, d / b.cell))});
+    ray.sea_start = UINT32_MAX;
+  }
+  ray.last_d = d;
+  const double e_t = elevation_rad(w.top_m, ha, d, m.earth_m);
+  const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+  const double low = std::max<double>(ray.max_e, d > m.horizon_m ? m.horizon_e : e_b);
+  const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+  if (w.reflective && frac > 0.0) {
+    const double cos_i = incidence_cos(ray.dx, ray.dy, w.x1_m - w.x0_m, w.y1_m - w.y0_m);
+    const double width = d * b.dphi, height = w.top_m * frac;
+    double sigma = b.wall_gamma * width * height * cos_i;
+    if (w.smooth) {
+      // Flat plate 4π·A²/λ², narrowed to the specular direction by the plate's width.
+      const double lambda = b.lambda;
+      const double plate = width * height, lobe = lambda / std::max(width, lambda);
+      const double off = std::acos(std::min(1.0, cos_i));
+      sigma += 4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
+      if (m.mirrors[s].range_m < 0) m.mirrors[s] = {static_cast<float>(d), h.primitive};
+    }
+    spread_point_echo(b, s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
+  }
+  if (w.occludes && e_t > ray.max_e) {
+    ray.max_e = static_cast<float>(e_t);
+    m.obstacles.push_back({static_cast<float>(d), ray.max_e});
+  }
+  if (w.kind == WallKind::kLand) ray.land = !ray.land;
+  return !(d > b.horizon_all);
+}
+
+// Land surface or open sea between two hits.
+inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d0, double d1) {
+  Impl& m = *impl_;
+  const std::uint32_t N = b.N;
+  const double cell = b.cell;
+  float* row = ray.row;
+  const auto c0 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d0 / cell - 0.5)));
+  const auto c1 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d1 / cell - 0.5)));
+  if (ray.land) {  // land seen above everything nearer: clutter (texture × per-range gain)
+    float max_e = ray.max_e;
+    for (std::uint32_t c = c0; c < std::min(c1, b.land_cells); ++c) {
+      const float e = m.land_e[c];
+      if (e > max_e) {
+        const double d = m.range_m[c];
+        row[c] += m.land_gain[c] * b.texture(x_m_ + d * ray.dx, y_m_ + d * ray.dy);
+        max_e = e;
+      }
+    }
+    ray.max_e = max_e;
+  }
+  if (!ray.land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
+    const float max_e = ray.max_e;
+    const std::uint32_t sea_end = std::min(c1, b.sea_cells);
+    const float* first = std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
+                                              [max_e](float v) { return v <= max_e; });
+    const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
+    if (start < sea_end) {
+      if (sea_end < c1) m.sea_runs.push_back({start, sea_end});
+      else ray.sea_start = start;  // open: closed at the next hit
+    }
+  }
+  if (ray.land && ray.sea_start != UINT32_MAX) {
+    m.sea_runs.push_back({ray.sea_start, c1});
+    ray.sea_start = UINT32_MAX;
+  }
+}
+
+// A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
+// length, as far as the pattern keeps it above 2 % of the noise.
+inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m, float snr) {
+  Impl& m = *impl_;
+  const std::uint32_t A = b.A, N = b.N;
+  const auto c0 = static_cast<std::uint32_t>(range_m / b.cell);
+  if (c0 >= N) return;
+  const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
+  const float need = 0.02f / snr;
+  const auto reach = static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                                           [need](float v) { return v >= need; }) -
+                                      m.pattern_envelope.begin()) - 1;
+  const int k = std::min(reach, snr * b.side_peak > 0.3f ? m.k_side : m.k_main);
+  for (int o = -k; o <= k; ++o) {
+    const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
+    if (v < 0.02f) continue;
+    float* row = b.rows.row((spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A);
+    for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
+  }
+}
+
+// The point targets of spoke s, as far as the static world along its ray lets them show.
+inline void RadarVideo::add_point_targets(StaticBuild& b, std::uint32_t s) {
+  Impl& m = *impl_;
+  const double ha = b.ha;
+  for (; b.next_aid < b.aids.size() && b.aids[b.next_aid].spoke == s; ++b.next_aid) {
+    const StaticAid& aid = b.aids[b.next_aid];
+    const PointObject& o = b.world.points[aid.index];
+    const double d = aid.range_m;
+    const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
+    const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+    const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)), d > m.horizon_m ? m.horizon_e : e_b);
+    const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+    if (frac > 0.0) spread_point_echo(b, s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
+  }
+}
+
+// A finished row, rounded to bfloat16, into the cache as its runs.
+inline void RadarVideo::finish_static_row(StaticBuild& b, std::uint32_t t, const float* row) {
+  Impl& m = *impl_;
+  const std::uint32_t N = b.N;
+  to_bfloat16(N, row, b.row16.data());
+  m.static_spans[t].begin = static_cast<std::uint32_t>(m.static_runs.size());
+  append_runs(b.row16.data(), N, m.static_runs, m.static_values);
+  m.static_spans[t].end = static_cast<std::uint32_t>(m.static_runs.size());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rendering, in stages. 1. Vessels, over the rendered spokes plus the side-lobe reach either
+// side (the window): which spokes need rays, the rays, the visible vessel parts and ghosts on
+// each, their echoes per spoke, the strong ones grouped for the side lobes. 2. Each spoke:
+// static echoes, vessel shadows and echoes, side lobes, rain, sea clutter, interference, the
+// receiver.
+
+namespace {
+
+// Side lobes of strong echoes: the echoes of 8 neighbouring spokes (0.7°, less than a lobe)
+// in one cell are spread together from their middle spoke. Groups are aligned to absolute
+// spoke numbers, so the video does not depend on how the steps cut the revolution.
+constexpr std::int64_t kGroup = 8;
+// Side lobes vary slowly with the offset: they are summed at every kSideStep-th spoke
+// (absolute numbering) and interpolated linearly in between.
+constexpr std::int64_t kSideStep = 4;
+
+inline std::int64_t group_of(const SideEcho& e, std::int64_t group_phase) {
+  return (e.spoke + group_phase) / kGroup;
+}
+
+// How far in azimuth an echo still shows: the farthest offset where the pattern (its upper
+// envelope) keeps it above 5 % of the noise power.
+inline std::uint32_t reach_of(const std::vector<float>& pattern_envelope, float snr) {
+  const float need = 0.05f / snr;
+  const auto it = std::partition_point(pattern_envelope.begin(), pattern_envelope.end(),
+                                       [need](float v) { return v >= need; });
+  return static_cast<std::uint32_t>(it - pattern_envelope.begin()) - 1;  // pattern[0] = 1 ≥ need
+}
+
+}  // namespace
+
+// A sample row of the side lobes of strong echoes (add_side_lobes interpolates between two).
+struct RadarVideo::SideRow {
+  std::int64_t spoke = std::numeric_limits<std::int64_t>::min();
+  std::uint32_t c0 = 0, c1 = 0;  // cells written
+  std::vector<float>* cells = nullptr;
+};
+
+// What the stages of one render call share.
+struct RadarVideo::RenderFrame {
+  std::uint32_t A, N;
+  double dphi, cell, ha, max_range;
+  int n_sub;
+  double band_rcs;  // vessel RCS is given at X band
+  std::uint32_t window, window_first;  // spokes traced for vessels
+  std::vector<std::uint32_t> part_hits;  // sub-rays that see each vessel part (vessel·2 + part)
+  std::vector<std::uint8_t> vessel_spoke;  // spokes a vessel's bounding circle reaches into
+  std::size_t next_ray;  // next of the traced vessel rays
+  std::vector<RayHit> hits, ghost_hits;
+  std::vector<std::uint32_t> seen;
+  float side_peak;
+  std::int64_t group_phase, side_phase;
+  SideRow side_a, side_b;
+  int max_count, ftc_cells;
+  float cpdb, gain_db;
+  std::vector<float> rain_att, rain_clutter, logv;
+};
+
+// Rain along one spoke: the cells [c0, c1) it covers, the attenuation it reached behind them.
+struct RadarVideo::SpokeRain {
+  bool any = false;
+  std::uint32_t c0, c1;
+  float behind = 1.0f;
+};
 
 void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uint64_t revolution,
                         std::uint8_t* out) {
+  count = std::min(count, static_cast<std::uint32_t>(p_.azimuths));
+  refresh_static_cache();
+  RenderFrame f = open_render_frame(first_spoke, count);
+
+  // 1. Vessels.
+  mark_vessel_spokes(f);
+  trace_vessel_rays(f);
+  for (std::uint32_t w = 0; w < f.window; ++w) collect_vessel_hits(f, w);
+  form_vessel_echoes(f);
+  merge_cell_echoes(f);
+  group_strong_echoes(f);
+
+  // 2. Each spoke: echoes, clutter, rain, noise, interference -> log video counts.
+  for (std::uint32_t i = 0; i < count; ++i) {
+    render_spoke(f, (first_spoke + i) % f.A, revolution, out + static_cast<std::size_t>(i) * f.N);
+  }
+}
+
+// The static cache is rebuilt when the antenna moved more than half a range cell.
+void RadarVideo::refresh_static_cache() {
+  const bool moved = std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m();
+  if (moved || impl_->static_spans.empty()) {
+    impl_->over_land = -1;
+    build_static_cache();
+  }
+}
+
+RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke, std::uint32_t count) {
   Impl& m = *impl_;
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
   const auto N = static_cast<std::uint32_t>(p_.range_cells);
-  count = std::min(count, A);
-  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_spans.empty()) {
-    m.over_land = -1;
-    build_static_cache();
-  }
   const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
-  const double max_range = p_.max_range_m;
   const int n_sub = p_.rays_per_azimuth;
-  const double band_rcs = std::sqrt(p_.frequency_hz() / 9.41e9);  // vessel RCS is given at X band
-
-  // 1. Vessels: rays over the rendered spokes plus the side-lobe reach either side.
   const std::uint32_t margin = static_cast<std::uint32_t>(m.k_side);
   const std::uint32_t window = std::min<std::uint32_t>(A, count + 2 * margin);
   const std::uint32_t window_first = (first_spoke + A - (window == A ? 0 : margin)) % A;
-  const auto& boxes = vessels_->vessels();
-  std::vector<std::uint32_t> part_hits(boxes.size() * 2, 0);
-  std::vector<RawHit>& raw = m.raw;
-  raw.clear();
+  const int ftc_cells = p_.ftc_time_constant_s > 0
+                            ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
+                            : 0;
+  m.raw.clear();
   // Hulls rising above everything nearer, per sub-ray of the window: one list, offsets per sub-ray.
-  std::vector<Occluder>& occluders = m.occluders;
-  std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
-  occluders.clear();
-  occ_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
-  std::vector<RayHit> hits, ghost_hits;
-  std::vector<std::uint32_t> seen;
-  std::vector<double>& heading_cos = m.heading_cos;
-  std::vector<double>& heading_sin = m.heading_sin;
-  // Spokes a vessel's bounding circle reaches into: only those need vessel rays.
-  std::vector<std::uint8_t> vessel_spoke(A, 0);
+  m.occluders.clear();
+  m.occluder_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
+  m.side_a.assign(N, 0.0f);
+  m.side_b.assign(N, 0.0f);
+  // Members in declaration order (RenderFrame).
+  return RenderFrame{A, N, dphi, cell, ha, p_.max_range_m, n_sub, std::sqrt(p_.frequency_hz() / 9.41e9),
+                     window, window_first, std::vector<std::uint32_t>(vessels_->vessels().size() * 2, 0),
+                     std::vector<std::uint8_t>(A, 0), 0, {}, {}, {},
+                     m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))],
+                     static_cast<std::int64_t>(window_first) % kGroup,
+                     static_cast<std::int64_t>(window_first) % kSideStep,
+                     SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a},
+                     SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b},
+                     (1 << p_.video_bits) - 1, ftc_cells, static_cast<float>(p_.counts_per_db()),
+                     static_cast<float>(p_.gain_db), std::vector<float>(N), std::vector<float>(N),
+                     std::vector<float>(N)};
+}
+
+// Spokes a vessel's bounding circle reaches into: only those need vessel rays.
+void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
+  Impl& m = *impl_;
+  const auto& boxes = vessels_->vessels();
+  const std::uint32_t A = f.A;
+  const double dphi = f.dphi;
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     if (static_cast<int>(k) == own_vessel_) continue;
     const VesselBox& b = boxes[k];
     const double ex = b.x_m - x_m_, ey = b.y_m - y_m_, d = std::hypot(ex, ey);
     const double r = 0.5 * std::hypot(b.length_m, b.beam_m) + 1.0;
-    if (d - r > max_range) continue;
+    if (d - r > f.max_range) continue;
     if (d <= r) {
-      std::fill(vessel_spoke.begin(), vessel_spoke.end(), 1);
+      std::fill(f.vessel_spoke.begin(), f.vessel_spoke.end(), 1);
       continue;
     }
     const double az = core::wrap_two_pi(std::atan2(ex, ey)), half = std::asin(r / d);
     const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
-    for (std::int64_t t = s0; t <= s1; ++t) vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
+    for (std::int64_t t = s0; t <= s1; ++t) f.vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
   }
-  heading_cos.resize(boxes.size());
-  heading_sin.resize(boxes.size());
+  m.heading_cos.resize(boxes.size());
+  m.heading_sin.resize(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) {
-    heading_cos[k] = std::cos(boxes[k].heading_rad);
-    heading_sin[k] = std::sin(boxes[k].heading_rad);
+    m.heading_cos[k] = std::cos(boxes[k].heading_rad);
+    m.heading_sin[k] = std::sin(boxes[k].heading_rad);
   }
-  // All vessel rays of the window in packets of 16, then their hits in spoke order.
+}
+
+// All vessel rays of the window in packets of 16; their hits are taken in spoke order.
+void RadarVideo::trace_vessel_rays(RenderFrame& f) {
+  Impl& m = *impl_;
+  const std::uint32_t A = f.A;
+  const int n_sub = f.n_sub;
   m.ray_dx.clear();
   m.ray_dy.clear();
-  for (std::uint32_t w = 0; w < window; ++w) {
-    const std::uint32_t s = (window_first + w) % A;
-    if (vessel_spoke[s] == 0) continue;
+  for (std::uint32_t w = 0; w < f.window; ++w) {
+    const std::uint32_t s = (f.window_first + w) % A;
+    if (f.vessel_spoke[s] == 0) continue;
     for (int j = 0; j < n_sub; ++j) {
       m.ray_dx.push_back(static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
       m.ray_dy.push_back(static_cast<float>(m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j]));
     }
   }
   if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
-  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), max_range, own_vessel_,
+  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), f.max_range, own_vessel_,
                       m.ray_hits.data());
   counters_.vessel_rays += m.ray_dx.size();
-  std::size_t next_ray = 0;
-  for (std::uint32_t w = 0; w < window; ++w) {
-    const std::uint32_t s = (window_first + w) % A;
-    const bool traced = vessel_spoke[s] != 0;
-    const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
-    if (!traced && !mirrored) continue;
-    for (int j = 0; j < n_sub; ++j) {
-      const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j], dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
-      hits.clear();
-      if (traced) hits.swap(m.ray_hits[next_ray++]);
-      float vmax = kNegInf;
-      seen.clear();
-      const std::size_t sub_ray = static_cast<std::size_t>(w) * n_sub + static_cast<std::size_t>(j);
-      for (const RayHit& h : hits) {
-        const std::uint32_t vp = h.primitive / 4;  // vessel·2 + part
-        if (std::find(seen.begin(), seen.end(), vp) != seen.end()) continue;  // leaving the box
-        seen.push_back(vp);
-        const VesselBox& b = boxes[vp / 2];
-        const double d = h.range_m;
-        const double height = vp % 2 == 0 ? b.hull_height_m : b.superstructure_height_m;
-        const double e_t = elevation_rad(height, ha, d, m.earth_m);
-        const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-        const double low = std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
-                                             static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
-        const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
-        ++part_hits[vp];
-        if (e_t > vmax) {
-          vmax = static_cast<float>(e_t);
-          occluders.push_back({h.range_m, vmax});
-          ++occ_begin[sub_ray + 1];
-        }
-        // Aspect: a side seen square-on glints (specular), an end-on hull is weaker.
-        // cos(az − heading) and, for the sides (heading + 90°), sin(az − heading).
-        const double ch = heading_cos[vp / 2], sh = heading_sin[vp / 2];
-        const double cos_i = std::fabs(h.primitive % 2 == 0 ? dx * ch - dy * sh : dy * ch + dx * sh);
-        const double c2 = cos_i * cos_i, c4 = c2 * c2;
-        const double aspect = 0.4 + 2.4 * c4 * c4;
-        if (frac > 0.0) raw.push_back({w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
-      }
-      // Multipath: the ray reflected off a smooth wall finds a vessel: a ghost behind the wall.
-      const Mirror& mirror = m.mirrors[s];
-      if (mirrored) {
-        const Wall& wall = world_->world().walls[mirror.wall];
-        const double wx = wall.x1_m - wall.x0_m, wy = wall.y1_m - wall.y0_m, wl = std::hypot(wx, wy);
-        const double nx = -wy / wl, ny = wx / wl, dot = dx * nx + dy * ny;
-        const double rx = dx - 2 * dot * nx, ry = dy - 2 * dot * ny;
-        const double px = x_m_ + mirror.range_m * dx, py = y_m_ + mirror.range_m * dy;
-        vessels_->hits_along(px, py, rx, ry, max_range - mirror.range_m, own_vessel_, ghost_hits);
-        ++counters_.vessel_rays;
-        if (!ghost_hits.empty()) {
-          const RayHit& g = ghost_hits.front();
-          const double total = mirror.range_m + g.range_m;
-          raw.push_back({w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
-                         static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
-          ++counters_.ghost_echoes;
-        }
-      }
-    }
+}
+
+// Window spoke w: on each sub-ray the vessel parts it sees and, off a smooth wall, a ghost.
+inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
+  Impl& m = *impl_;
+  const std::uint32_t s = (f.window_first + w) % f.A;
+  const bool traced = f.vessel_spoke[s] != 0;
+  const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
+  if (!traced && !mirrored) return;
+  const int n_sub = f.n_sub;
+  for (int j = 0; j < n_sub; ++j) {
+    const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j], dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
+    f.hits.clear();
+    if (traced) f.hits.swap(m.ray_hits[f.next_ray++]);
+    visible_vessel_parts(f, s, w, j, dx, dy);
+    if (mirrored) add_ghost(f, s, w, dx, dy);
   }
+}
+
+// The vessel parts sub-ray j of window spoke w hits: the share of each that shows above the
+// static world and the hulls in front, and its aspect; the hulls as occluders of what is behind.
+inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w, int j, double dx,
+                                             double dy) {
+  Impl& m = *impl_;
+  const auto& boxes = vessels_->vessels();
+  const double ha = f.ha;
+  float vmax = kNegInf;
+  f.seen.clear();
+  const std::size_t sub_ray = static_cast<std::size_t>(w) * f.n_sub + static_cast<std::size_t>(j);
+  for (const RayHit& h : f.hits) {
+    const std::uint32_t vp = h.primitive / 4;  // vessel·2 + part
+    if (std::find(f.seen.begin(), f.seen.end(), vp) != f.seen.end()) continue;  // leaving the box
+    f.seen.push_back(vp);
+    const VesselBox& b = boxes[vp / 2];
+    const double d = h.range_m;
+    const double height = vp % 2 == 0 ? b.hull_height_m : b.superstructure_height_m;
+    const double e_t = elevation_rad(height, ha, d, m.earth_m);
+    const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+    const double low = std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
+                                         static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
+    const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+    ++f.part_hits[vp];
+    if (e_t > vmax) {
+      vmax = static_cast<float>(e_t);
+      m.occluders.push_back({h.range_m, vmax});
+      ++m.occluder_begin[sub_ray + 1];
+    }
+    // Aspect: a side seen square-on glints (specular), an end-on hull is weaker.
+    // cos(az − heading) and, for the sides (heading + 90°), sin(az − heading).
+    const double ch = m.heading_cos[vp / 2], sh = m.heading_sin[vp / 2];
+    const double cos_i = std::fabs(h.primitive % 2 == 0 ? dx * ch - dy * sh : dy * ch + dx * sh);
+    const double c2 = cos_i * cos_i, c4 = c2 * c2;
+    const double aspect = 0.4 + 2.4 * c4 * c4;
+    if (frac > 0.0) m.raw.push_back({w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
+  }
+}
+
+// Multipath: the ray reflected off a smooth wall finds a vessel: a ghost behind the wall.
+inline void RadarVideo::add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t w, double dx, double dy) {
+  Impl& m = *impl_;
+  const Mirror& mirror = m.mirrors[s];
+  const Wall& wall = world_->world().walls[mirror.wall];
+  const double wx = wall.x1_m - wall.x0_m, wy = wall.y1_m - wall.y0_m, wl = std::hypot(wx, wy);
+  const double nx = -wy / wl, ny = wx / wl, dot = dx * nx + dy * ny;
+  const double rx = dx - 2 * dot * nx, ry = dy - 2 * dot * ny;
+  const double px = x_m_ + mirror.range_m * dx, py = y_m_ + mirror.range_m * dy;
+  vessels_->hits_along(px, py, rx, ry, f.max_range - mirror.range_m, own_vessel_, f.ghost_hits);
+  ++counters_.vessel_rays;
+  if (!f.ghost_hits.empty()) {
+    const RayHit& g = f.ghost_hits.front();
+    const double total = mirror.range_m + g.range_m;
+    m.raw.push_back({w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
+                     static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
+    ++counters_.ghost_echoes;
+  }
+}
+
+// Echoes per spoke of the window (raw is in window order): one list, offsets per spoke.
+void RadarVideo::form_vessel_echoes(RenderFrame& f) {
+  Impl& m = *impl_;
+  const auto& boxes = vessels_->vessels();
+  std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
   for (std::size_t k = 1; k < occ_begin.size(); ++k) occ_begin[k] += occ_begin[k - 1];
-  // Echoes per spoke of the window (raw is in window order): one list, offsets per spoke.
-  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
   std::vector<VesselEcho>& echoes = m.echoes;
   std::vector<std::uint32_t>& echo_begin = m.echo_begin;
   echoes.clear();
-  echo_begin.assign(window + 1, 0);
-  for (const RawHit& r : raw) {
+  echo_begin.assign(f.window + 1, 0);
+  for (const RawHit& r : m.raw) {
     const VesselBox& b = boxes[r.vessel_part / 2];
-    const double share = 0.5 / std::max<std::uint32_t>(1, part_hits[r.vessel_part]);
+    const double share = 0.5 / std::max<std::uint32_t>(1, f.part_hits[r.vessel_part]);
     const double d = r.range_m;
-    const double snr = m.snr_constant * b.rcs_m2 * band_rcs * share * r.frac * r.aspect * r.reflect / (d * d * d * d);
-    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / cell), r.range_m, static_cast<float>(snr), 0});
+    const double snr = m.snr_constant * b.rcs_m2 * f.band_rcs * share * r.frac * r.aspect * r.reflect / (d * d * d * d);
+    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / f.cell), r.range_m, static_cast<float>(snr), 0});
     ++echo_begin[r.w + 1];
   }
-  for (std::uint32_t w = 0; w < window; ++w) echo_begin[w + 1] += echo_begin[w];
-  // Sub-ray echoes in the same cell of a spoke add up before the beam spreads them.
-  {
-    std::size_t out_k = 0;
-    for (std::uint32_t w = 0; w < window; ++w) {
-      VesselEcho* b = echoes.data() + echo_begin[w];
-      VesselEcho* e = echoes.data() + echo_begin[w + 1];
-      echo_begin[w] = static_cast<std::uint32_t>(out_k);
-      std::sort(b, e, [](const VesselEcho& x, const VesselEcho& y) { return x.range_m < y.range_m; });
-      for (VesselEcho* it = b; it != e; ++it) {
-        if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell) echoes[out_k - 1].snr += it->snr;
-        else echoes[out_k++] = *it;
-      }
+  for (std::uint32_t w = 0; w < f.window; ++w) echo_begin[w + 1] += echo_begin[w];
+}
+
+// Sub-ray echoes in the same cell of a spoke add up before the beam spreads them; then how
+// far in azimuth each shows.
+void RadarVideo::merge_cell_echoes(RenderFrame& f) {
+  Impl& m = *impl_;
+  std::vector<VesselEcho>& echoes = m.echoes;
+  std::vector<std::uint32_t>& echo_begin = m.echo_begin;
+  std::size_t out_k = 0;
+  for (std::uint32_t w = 0; w < f.window; ++w) {
+    VesselEcho* b = echoes.data() + echo_begin[w];
+    VesselEcho* e = echoes.data() + echo_begin[w + 1];
+    echo_begin[w] = static_cast<std::uint32_t>(out_k);
+    std::sort(b, e, [](const VesselEcho& x, const VesselEcho& y) { return x.range_m < y.range_m; });
+    for (VesselEcho* it = b; it != e; ++it) {
+      if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell) echoes[out_k - 1].snr += it->snr;
+      else echoes[out_k++] = *it;
     }
-    echo_begin[window] = static_cast<std::uint32_t>(out_k);
-    echoes.resize(out_k);
   }
-  // How far in azimuth an echo still shows: the farthest offset where the pattern (its upper
-  // envelope) keeps it above 5 % of the noise power.
-  const auto reach_of = [&](float snr) {
-    const float need = 0.05f / snr;
-    const auto it = std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
-                                         [need](float v) { return v >= need; });
-    return static_cast<std::uint32_t>(it - m.pattern_envelope.begin()) - 1;  // pattern[0] = 1 ≥ need
-  };
-  for (VesselEcho& e : echoes) e.reach = std::min<std::uint32_t>(reach_of(e.snr), static_cast<std::uint32_t>(m.k_main));
-  // Side lobes of strong echoes: the echoes of 8 neighbouring spokes (0.7°, less than a lobe)
-  // in one cell are spread together from their middle spoke. Groups are aligned to absolute
-  // spoke numbers, so the video does not depend on how the steps cut the revolution.
-  constexpr std::int64_t kGroup = 8;
-  const std::int64_t group_phase = static_cast<std::int64_t>(window_first) % kGroup;
-  const auto group_of = [&](const SideEcho& e) { return (e.spoke + group_phase) / kGroup; };
+  echo_begin[f.window] = static_cast<std::uint32_t>(out_k);
+  echoes.resize(out_k);
+  for (VesselEcho& e : echoes) {
+    e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr), static_cast<std::uint32_t>(m.k_main));
+  }
+}
+
+// Echoes strong enough for side lobes, summed per group of spokes and cell (kGroup).
+void RadarVideo::group_strong_echoes(RenderFrame& f) {
+  Impl& m = *impl_;
+  const std::int64_t group_phase = f.group_phase;
   std::vector<SideEcho>& strong = m.strong;
   strong.clear();
-  for (const VesselEcho& e : echoes) {
-    if (e.snr * side_peak > 0.25f) strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
+  for (const VesselEcho& e : m.echoes) {
+    if (e.snr * f.side_peak > 0.25f) strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
   }
   std::sort(strong.begin(), strong.end(), [&](const SideEcho& a, const SideEcho& b) {
-    const std::int64_t ga = group_of(a), gb = group_of(b);
+    const std::int64_t ga = group_of(a, group_phase), gb = group_of(b, group_phase);
     return ga < gb || (ga == gb && (a.cell < b.cell || (a.cell == b.cell && a.spoke < b.spoke)));
   });
-  if (!strong.empty()) {
-    std::size_t k = 0;
-    for (std::size_t i = 1; i < strong.size(); ++i) {
-      if (group_of(strong[i]) == group_of(strong[k]) && strong[i].cell == strong[k].cell) {
-        strong[k].snr += strong[i].snr;
-      } else {
-        strong[++k] = strong[i];
-      }
-    }
-    strong.resize(k + 1);
-    for (auto& e : strong) {
-      e.spoke = group_of(e) * kGroup + kGroup / 2 - group_phase;
-      e.reach = reach_of(e.snr);
+  if (strong.empty()) return;
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < strong.size(); ++i) {
+    const bool same_group = group_of(strong[i], group_phase) == group_of(strong[k], group_phase);
+    if (same_group && strong[i].cell == strong[k].cell) {
+      strong[k].snr += strong[i].snr;
+    } else {
+      strong[++k] = strong[i];
     }
   }
-  // Side lobes vary slowly with the offset: they are summed at every kSideStep-th spoke
-  // (absolute numbering) and interpolated linearly in between. Within the main lobe the
-  // side-lobe level of the first side lobe is used (far below the main lobe there), so the
-  // interpolation does not dim the first side lobes.
-  constexpr std::int64_t kSideStep = 4;
-  const std::int64_t side_phase = static_cast<std::int64_t>(window_first) % kSideStep;
-  struct SideRow {
-    std::int64_t spoke = std::numeric_limits<std::int64_t>::min();
-    std::uint32_t c0 = 0, c1 = 0;  // cells written
-    std::vector<float>* cells = nullptr;
+  strong.resize(k + 1);
+  for (auto& e : strong) {
+    e.spoke = group_of(e, group_phase) * kGroup + kGroup / 2 - group_phase;
+    e.reach = reach_of(m.pattern_envelope, e.snr);
+  }
+}
+
+// Spoke s into `o`: its echo power per cell in m.buf (and sea clutter in m.sea), then the
+// receiver.
+inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint64_t revolution,
+                                     std::uint8_t* o) {
+  Impl& m = *impl_;
+  const std::uint32_t w = (s + f.A - f.window_first) % f.A;  // index in the traced window
+  lay_static_echoes(f, s);
+  subtract_vessel_shadows(f, w);
+  add_vessel_echoes(f, w);
+  if (!m.strong.empty()) add_side_lobes(f, w);
+  SpokeRain rain = rain_along_spoke(f, s);
+  if (rain.any) rain_to_linear(f, rain);
+
+  // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
+  const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
+  const std::size_t span = m.deviates->noise.size() - f.N;
+  const float* noise = effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
+  const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
+  // Spokes without rain and FTC take sea clutter run by run in the receiver; the others
+  // through m.sea.
+  const bool sea_by_runs = !rain.any && f.ftc_cells == 0;
+  if (!sea_by_runs) fill_sea_clutter(f, s);
+  if (rain.any) apply_rain(f, rain, speckle);
+  add_interference(f, s, revolution);
+  receive(f, s, sea_by_runs, noise, speckle, o);
+  ++counters_.spokes;
+}
+
+// The static echoes of spoke s into m.buf, from its runs of bfloat16.
+inline void RadarVideo::lay_static_echoes(const RenderFrame& f, std::uint32_t s) {
+  Impl& m = *impl_;
+  float* buf = m.buf.data();
+  std::fill(buf, buf + f.N, 0.0f);
+  for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
+    const StaticRun& run = m.static_runs[k];
+    const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
+    for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
+  }
+}
+
+// Static echoes minus what vessels in window spoke w hide behind them (a cell counts as hidden
+// in a sub-ray when a vessel in front rises above the land top there).
+inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint32_t w) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  const double cell = f.cell;
+  const int n_sub = f.n_sub;
+  const std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
+  float* buf = m.buf.data();
+  const float* srow = m.sea.data();  // the static row as floats, for the shadow pass
+  bool shadowed = false;
+  const std::size_t sub0 = static_cast<std::size_t>(w) * n_sub;
+  for (int j = 0; j < n_sub; ++j) shadowed |= occ_begin[sub0 + j + 1] > occ_begin[sub0 + j];
+  if (shadowed) std::copy(buf, buf + N, m.sea.data());
+  for (int j = 0; j < n_sub; ++j) {
+    const Occluder* occ = m.occluders.data() + occ_begin[sub0 + j];
+    const std::size_t n_occ = occ_begin[sub0 + j + 1] - occ_begin[sub0 + j];
+    const float share = 1.0f / static_cast<float>(n_sub);
+    // Behind occluder k (elevation rising with k) until the land top rises above it or the
+    // next occluder takes over; land_e rises with range where it matters (antenna above land).
+    for (std::size_t k = 0; k < n_occ; ++k) {
+      const auto c0 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
+      const std::uint32_t stop = k + 1 < n_occ
+                                     ? std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
+                                     : N;
+      const float e = occ[k].max_e;
+      const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop, [e](float v) { return v <= e; });
+      const auto c1 = static_cast<std::uint32_t>(end - m.land_e.data());
+      for (std::uint32_t c = c0; c < c1; ++c) buf[c] -= srow[c] * share;
+    }
+  }
+}
+
+// Vessel echoes of the main-lobe neighbours of window spoke w through the beam pattern, as far
+// as each one reaches.
+inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  float* buf = m.buf.data();
+  const std::vector<VesselEcho>& echoes = m.echoes;
+  const std::vector<std::uint32_t>& echo_begin = m.echo_begin;
+  const std::uint32_t pulse = static_cast<std::uint32_t>(m.pulse_cells);
+  auto splat = [&](const VesselEcho& e, std::uint32_t offset) {
+    const float v = e.snr * m.pattern[offset];
+    if (v < 0.05f || e.cell >= N) return;  // 5 % of the noise power: nothing a display shows
+    const std::uint32_t c1 = std::min(N, e.cell + pulse);
+    for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
   };
-  SideRow side_a{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a}, side_b{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b};
-  m.side_a.assign(N, 0.0f);
-  m.side_b.assign(N, 0.0f);
-  const auto fill_side_row = [&](SideRow& row, std::int64_t g) {
-    float* cells = row.cells->data();
-    if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
-    row.spoke = g;
-    row.c0 = N;
-    row.c1 = 0;
-    const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
-                                     [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
-    for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
-      const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
-      if (ao > it->reach || it->cell >= N) continue;
-      const float v = it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : side_peak);
-      if (v < 0.05f) continue;
-      const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
-      for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
-      row.c0 = std::min(row.c0, it->cell);
-      row.c1 = std::max(row.c1, c1);
+  for (int o = -m.k_main; o <= m.k_main; ++o) {
+    const std::int64_t t = static_cast<std::int64_t>(w) + o;
+    if (t < 0 || t >= static_cast<std::int64_t>(f.window)) continue;
+    const auto ao = static_cast<std::uint32_t>(std::abs(o));
+    for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)]; k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
+      if (ao <= echoes[k].reach) splat(echoes[k], ao);
     }
-  };
+  }
+}
 
-  // 2. Each spoke: echoes, clutter, rain, noise, interference -> log video counts.
-  const int max_count = (1 << p_.video_bits) - 1;
-  const float cpdb = static_cast<float>(p_.counts_per_db());
-  const float gain_db = static_cast<float>(p_.gain_db);
-  const int ftc_cells = p_.ftc_time_constant_s > 0
-                            ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
-                            : 0;
-  std::vector<float> rain_att(N), rain_clutter(N);
-  std::vector<float> logv(N);
-  for (std::uint32_t i = 0; i < count; ++i) {
-    const std::uint32_t s = (first_spoke + i) % A;
-    const std::uint32_t w = (s + A - window_first) % A;  // index in the traced window
-    const double dx = m.directions->spoke_dx[s], dy = m.directions->spoke_dy[s];
-    float* buf = m.buf.data();
+// Side lobes at window spoke w: between the two sample rows around it. Within the main lobe
+// the level of the first side lobe is used (far below the main lobe there), so the
+// interpolation does not dim the first side lobes.
+inline void RadarVideo::add_side_lobes(RenderFrame& f, std::uint32_t w) {
+  Impl& m = *impl_;
+  float* buf = m.buf.data();
+  const std::int64_t g0 = static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + f.side_phase) % kSideStep;
+  if (f.side_a.spoke != g0) {
+    if (f.side_b.spoke == g0) std::swap(f.side_a, f.side_b);
+    else fill_side_row(f, f.side_a, g0);
+  }
+  if (f.side_b.spoke != g0 + kSideStep) fill_side_row(f, f.side_b, g0 + kSideStep);
+  const float fr = static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
+  const float* ra = f.side_a.cells->data();
+  const float* rb = f.side_b.cells->data();
+  const std::uint32_t c0 = std::min(f.side_a.c0, f.side_b.c0), c1 = std::max(f.side_a.c1, f.side_b.c1);
+  for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - fr) * ra[c] + fr * rb[c];
+}
 
-    // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
-    // hidden in a sub-ray when a vessel in front rises above the land top there).
-    std::fill(buf, buf + N, 0.0f);
-    for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
-      const StaticRun& run = m.static_runs[k];
-      const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
-      for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
-    }
-    const float* srow = m.sea.data();  // the static row as floats, for the shadow pass
-    bool shadowed = false;
-    const std::size_t sub0 = static_cast<std::size_t>(w) * n_sub;
-    for (int j = 0; j < n_sub; ++j) shadowed |= occ_begin[sub0 + j + 1] > occ_begin[sub0 + j];
-    if (shadowed) std::copy(buf, buf + N, m.sea.data());
-    for (int j = 0; j < n_sub; ++j) {
-      const Occluder* occ = occluders.data() + occ_begin[sub0 + j];
-      const std::size_t n_occ = occ_begin[sub0 + j + 1] - occ_begin[sub0 + j];
-      const float share = 1.0f / static_cast<float>(n_sub);
-      // Behind occluder k (elevation rising with k) until the land top rises above it or the
-      // next occluder takes over; land_e rises with range where it matters (antenna above land).
-      for (std::size_t k = 0; k < n_occ; ++k) {
-        const auto c0 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
-        const std::uint32_t stop = k + 1 < n_occ
-                                       ? std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
-                                       : N;
-        const float e = occ[k].max_e;
-        const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop, [e](float v) { return v <= e; });
-        const auto c1 = static_cast<std::uint32_t>(end - m.land_e.data());
-        for (std::uint32_t c = c0; c < c1; ++c) buf[c] -= srow[c] * share;
-      }
-    }
-    // Vessel echoes through the beam pattern, as far as each one reaches.
-    const std::uint32_t pulse = static_cast<std::uint32_t>(m.pulse_cells);
-    auto splat = [&](const VesselEcho& e, std::uint32_t offset) {
-      const float v = e.snr * m.pattern[offset];
-      if (v < 0.05f || e.cell >= N) return;  // 5 % of the noise power: nothing a display shows
-      const std::uint32_t c1 = std::min(N, e.cell + pulse);
-      for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
-    };
-    for (int o = -m.k_main; o <= m.k_main; ++o) {
-      const std::int64_t t = static_cast<std::int64_t>(w) + o;
-      if (t < 0 || t >= static_cast<std::int64_t>(window)) continue;
-      const auto ao = static_cast<std::uint32_t>(std::abs(o));
-      for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)]; k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
-        if (ao <= echoes[k].reach) splat(echoes[k], ao);
-      }
-    }
-    if (!strong.empty()) {  // side lobes: between the two sample spokes around this one
-      const std::int64_t g0 = static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + side_phase) % kSideStep;
-      if (side_a.spoke != g0) {
-        if (side_b.spoke == g0) std::swap(side_a, side_b);
-        else fill_side_row(side_a, g0);
-      }
-      if (side_b.spoke != g0 + kSideStep) fill_side_row(side_b, g0 + kSideStep);
-      const float f = static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
-      const float* ra = side_a.cells->data();
-      const float* rb = side_b.cells->data();
-      const std::uint32_t c0 = std::min(side_a.c0, side_b.c0), c1 = std::max(side_a.c1, side_b.c1);
-      for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - f) * ra[c] + f * rb[c];
-    }
-    // Rain cells along the spoke: two-way attenuation and volume clutter, over the cells
-    // [rain_c0, rain_c1) the rain covers; behind them the attenuation stays what it reached.
-    bool rain = false;
-    std::uint32_t rain_c0 = N, rain_c1 = 0;
-    float rain_behind = 1.0f;
-    for (std::size_t q = 0; q < effects_.rain.size(); ++q) {
-      const RainCell& rc = effects_.rain[q];
-      const double cx = rc.x_m - x_m_, cy = rc.y_m - y_m_;
-      const double along = cx * dx + cy * dy, across2 = cx * cx + cy * cy - along * along;
-      const double r2 = rc.radius_m * rc.radius_m;
-      if (across2 >= r2) continue;
-      const double half = std::sqrt(r2 - across2);
-      const double t0 = std::max(0.0, along - half), t1 = std::min(max_range, along + half);
-      if (t1 <= t0) continue;
-      if (!rain) {
-        std::fill(rain_att.begin(), rain_att.end(), 0.0f);
-        std::fill(rain_clutter.begin(), rain_clutter.end(), 0.0f);
-        rain = true;
-      }
-      const auto c0 = static_cast<std::uint32_t>(t0 / cell);
-      const auto c1 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1);
-      rain_c0 = std::min(rain_c0, c0);
-      rain_c1 = std::max(rain_c1, c1);
-      const float att_db = m.rain_att_db_per_cell[q], eta = m.rain_eta[q];
-      for (std::uint32_t c = c0; c < c1; ++c) {
-        rain_att[c] += att_db;
-        rain_clutter[c] += eta * m.rain_volume[c];
-      }
-    }
-    if (rain) {  // cumulative attenuation in dB -> linear factor per cell
-      float last_here = -1.0f, half = 1.0f, whole = 1.0f, linear = 1.0f;
-      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
-        const float here = rain_att[c];
-        if (here == 0.0f) {
-          rain_att[c] = linear;
-          continue;
-        }
-        if (here != last_here) {  // rates are piecewise constant: one pow per rain cell
-          last_here = here;
-          half = std::pow(10.0f, -0.5f * here / 10.0f);
-          whole = half * half;
-        }
-        rain_att[c] = linear * half;
-        linear *= whole;
-      }
-      rain_behind = linear;
-    }
+// The side lobes of the strong echoes at window spoke g into a sample row.
+inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::int64_t g) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  const std::vector<SideEcho>& strong = m.strong;
+  float* cells = row.cells->data();
+  if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
+  row.spoke = g;
+  row.c0 = N;
+  row.c1 = 0;
+  const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
+                                   [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
+  for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
+    const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
+    if (ao > it->reach || it->cell >= N) continue;
+    const float v = it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : f.side_peak);
+    if (v < 0.05f) continue;
+    const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
+    for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
+    row.c0 = std::min(row.c0, it->cell);
+    row.c1 = std::max(row.c1, c1);
+  }
+}
 
-    // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
-    const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
-    const std::size_t span = m.deviates->noise.size() - N;
-    const float* noise = effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
-    const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
-    // Sea clutter where the sea is seen; wind: ~ +3 dB upwind, −3 dB downwind. Spokes without
-    // rain and FTC take it run by run in the receiver below; the others through this array.
-    float* sea = m.sea.data();
-    const bool sea_by_runs = !rain && ftc_cells == 0;
-    if (!sea_by_runs) std::fill(sea, sea + N, 0.0f);
-    if (effects_.sea_clutter && !sea_by_runs) {
-      const float wind = m.wind_factor[s];
+// Rain cells along spoke s: two-way attenuation (dB per cell, summed) and volume clutter, over
+// the cells the rain covers.
+inline RadarVideo::SpokeRain RadarVideo::rain_along_spoke(RenderFrame& f, std::uint32_t s) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  const double cell = f.cell;
+  const double dx = m.directions->spoke_dx[s], dy = m.directions->spoke_dy[s];
+  SpokeRain rain{false, N, 0, 1.0f};
+  for (std::size_t q = 0; q < effects_.rain.size(); ++q) {
+    const RainCell& rc = effects_.rain[q];
+    const double cx = rc.x_m - x_m_, cy = rc.y_m - y_m_;
+    const double along = cx * dx + cy * dy, across2 = cx * cx + cy * cy - along * along;
+    const double r2 = rc.radius_m * rc.radius_m;
+    if (across2 >= r2) continue;
+    const double half = std::sqrt(r2 - across2);
+    const double t0 = std::max(0.0, along - half), t1 = std::min(f.max_range, along + half);
+    if (t1 <= t0) continue;
+    if (!rain.any) {
+      std::fill(f.rain_att.begin(), f.rain_att.end(), 0.0f);
+      std::fill(f.rain_clutter.begin(), f.rain_clutter.end(), 0.0f);
+      rain.any = true;
+    }
+    const auto c0 = static_cast<std::uint32_t>(t0 / cell);
+    const auto c1 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1);
+    rain.c0 = std::min(rain.c0, c0);
+    rain.c1 = std::max(rain.c1, c1);
+    const float att_db = m.rain_att_db_per_cell[q], eta = m.rain_eta[q];
+    for (std::uint32_t c = c0; c < c1; ++c) {
+      f.rain_att[c] += att_db;
+      f.rain_clutter[c] += eta * m.rain_volume[c];
+    }
+  }
+  return rain;
+}
+
+// Cumulative attenuation in dB -> linear factor per cell; behind the rain the attenuation
+// stays what it reached.
+inline void RadarVideo::rain_to_linear(RenderFrame& f, SpokeRain& rain) {
+  float* rain_att = f.rain_att.data();
+  float last_here = -1.0f, half = 1.0f, whole = 1.0f, linear = 1.0f;
+  for (std::uint32_t c = rain.c0; c < rain.c1; ++c) {
+    const float here = rain_att[c];
+    if (here == 0.0f) {
+      rain_att[c] = linear;
+      continue;
+    }
+    if (here != last_here) {  // rates are piecewise constant: one pow per rain cell
+      last_here = here;
+      half = std::pow(10.0f, -0.5f * here / 10.0f);
+      whole = half * half;
+    }
+    rain_att[c] = linear * half;
+    linear *= whole;
+  }
+  rain.behind = linear;
+}
+
+// Sea clutter where the sea is seen into m.sea; wind: ~ +3 dB upwind, −3 dB downwind.
+inline void RadarVideo::fill_sea_clutter(const RenderFrame& f, std::uint32_t s) {
+  Impl& m = *impl_;
+  float* sea = m.sea.data();
+  std::fill(sea, sea + f.N, 0.0f);
+  if (effects_.sea_clutter) {
+    const float wind = m.wind_factor[s];
+    for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
+      for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
+    }
+  }
+}
+
+// Attenuation of everything behind the rain, the rain's own (spiky) clutter.
+inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain, const float* speckle) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  float* buf = m.buf.data();
+  float* sea = m.sea.data();
+  const float* rain_att = f.rain_att.data();
+  const float* rain_clutter = f.rain_clutter.data();
+  for (std::uint32_t c = rain.c0; c < rain.c1; ++c) {
+    buf[c] = (buf[c] + rain_clutter[c] * speckle[N - 1 - c]) * rain_att[c];
+    sea[c] *= rain_att[c];
+  }
+  const float rain_behind = rain.behind;
+  for (std::uint32_t c = rain.c1; c < N; ++c) {
+    buf[c] *= rain_behind;
+    sea[c] *= rain_behind;
+  }
+}
+
+// Interference: another radar's pulses, strong while its beam sweeps over us.
+inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s, std::uint64_t revolution) {
+  Impl& m = *impl_;
+  const std::uint32_t A = f.A, N = f.N;
+  const double cell = f.cell;
+  float* buf = m.buf.data();
+  const double t_spoke = (static_cast<double>(revolution) + (s + 0.5) / A) * p_.rotation_period_s;
+  for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
+    const Interferer& fi = effects_.interferers[q];
+    const InterfererView& view = m.interferer_views[q];
+    const double their_pointing = 2.0 * kPi * std::fmod(t_spoke / fi.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
+    const double g_them = view.their_gain(core::wrap_pi(their_pointing - view.to_us_rad));
+    const double level = view.level * g_them * view.our_gain[s];
+    if (level < 1.0) continue;
+    const double phase = std::fmod(t_spoke * fi.prf_hz + 0.5 * static_cast<double>(q), 1.0);
+    const double delay_s = (1.0 - phase) / fi.prf_hz;
+    const double r = delay_s * kSpeedOfLightMps / 2.0;
+    if (r >= f.max_range) continue;
+    const auto c0 = static_cast<std::uint32_t>(r / cell);
+    for (std::uint32_t c = c0; c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(fi.pulse_cells)); ++c) {
+      buf[c] += static_cast<float>(level);
+    }
+  }
+}
+
+// Receiver: STC, gain, log, (FTC), quantisation, into `o`.
+inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs, const float* noise,
+                                const float* speckle, std::uint8_t* o) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  const float cpdb = f.cpdb, gain_db = f.gain_db;
+  const float* buf = m.buf.data();
+  const float* sea = m.sea.data();
+  const float top = static_cast<float>(f.max_count);
+  const float* stc = m.stc_gain.data();
+  if (sea_by_runs) {
+    std::uint32_t c = 0;
+    if (effects_.sea_clutter) {
       for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
-        for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
+        const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
+        cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+        cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s], speckle + c0, noise + c0,
+                            stc + c0, gain_db, cpdb, top, o + c0);
+        c = c1;
       }
     }
-    if (rain) {  // attenuation of everything behind the rain, the rain's own (spiky) clutter
-      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
-        buf[c] = (buf[c] + rain_clutter[c] * speckle[N - 1 - c]) * rain_att[c];
-        sea[c] *= rain_att[c];
-      }
-      for (std::uint32_t c = rain_c1; c < N; ++c) {
-        buf[c] *= rain_behind;
-        sea[c] *= rain_behind;
-      }
-    }
-    // Interference: another radar's pulses, strong while its beam sweeps over us.
-    const double t_spoke = (static_cast<double>(revolution) + (s + 0.5) / A) * p_.rotation_period_s;
-    for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
-      const Interferer& f = effects_.interferers[q];
-      const InterfererView& view = m.interferer_views[q];
-      const double their_pointing = 2.0 * kPi * std::fmod(t_spoke / f.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
-      const double g_them = view.their_gain(core::wrap_pi(their_pointing - view.to_us_rad));
-      const double level = view.level * g_them * view.our_gain[s];
-      if (level < 1.0) continue;
-      const double phase = std::fmod(t_spoke * f.prf_hz + 0.5 * static_cast<double>(q), 1.0);
-      const double delay_s = (1.0 - phase) / f.prf_hz;
-      const double r = delay_s * kSpeedOfLightMps / 2.0;
-      if (r >= max_range) continue;
-      const auto c0 = static_cast<std::uint32_t>(r / cell);
-      for (std::uint32_t c = c0; c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(f.pulse_cells)); ++c) {
-        buf[c] += static_cast<float>(level);
-      }
-    }
-    // Receiver: STC, gain, log, (FTC), quantisation.
-    std::uint8_t* o = out + static_cast<std::size_t>(i) * N;
-    const float top = static_cast<float>(max_count);
-    const float* stc = m.stc_gain.data();
-    if (sea_by_runs) {
-      std::uint32_t c = 0;
-      if (effects_.sea_clutter) {
-        for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
-          const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
-          cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
-          cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s], speckle + c0, noise + c0,
-                              stc + c0, gain_db, cpdb, top, o + c0);
-          c = c1;
-        }
-      }
-      cells_to_counts_dry(N - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
-    } else if (ftc_cells == 0) {
-      cells_to_counts(N, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
-    } else {  // differentiator: subtract the mean of the preceding cells
-      const float db_per_log2 = 3.0102999566f;
-      for (std::uint32_t c = 0; c < N; ++c) {
-        const float p = (buf[c] + sea[c] * speckle[c] + noise[c]) * m.stc_gain[c];
-        logv[c] = (db_per_log2 * fast_log2(std::max(p, 1e-6f)) + gain_db) * cpdb;
-      }
-      float sum = 0.0f;
-      for (std::uint32_t c = 0; c < N; ++c) {
-        const auto n = std::min<std::uint32_t>(c, static_cast<std::uint32_t>(ftc_cells));
-        const float mean = n > 0 ? sum / static_cast<float>(n) : 0.0f;
-        const float v = logv[c] - std::max(0.0f, mean);
-        sum += logv[c];
-        if (c >= static_cast<std::uint32_t>(ftc_cells)) sum -= logv[c - static_cast<std::uint32_t>(ftc_cells)];
-        o[c] = static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), top));
-      }
-    }
-    ++counters_.spokes;
+    cells_to_counts_dry(N - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+  } else if (f.ftc_cells == 0) {
+    cells_to_counts(N, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
+  } else {
+    receive_with_ftc(f, noise, speckle, o);
+  }
+}
+
+// The receiver with the differentiator (FTC): subtract the mean of the preceding cells.
+inline void RadarVideo::receive_with_ftc(RenderFrame& f, const float* noise, const float* speckle,
+                                         std::uint8_t* o) {
+  Impl& m = *impl_;
+  const std::uint32_t N = f.N;
+  const int ftc_cells = f.ftc_cells;
+  const float cpdb = f.cpdb, gain_db = f.gain_db;
+  const float top = static_cast<float>(f.max_count);
+  const float* buf = m.buf.data();
+  const float* sea = m.sea.data();
+  float* logv = f.logv.data();
+  const float db_per_log2 = 3.0102999566f;
+  for (std::uint32_t c = 0; c < N; ++c) {
+    const float p = (buf[c] + sea[c] * speckle[c] + noise[c]) * m.stc_gain[c];
+    logv[c] = (db_per_log2 * fast_log2(std::max(p, 1e-6f)) + gain_db) * cpdb;
+  }
+  float sum = 0.0f;
+  for (std::uint32_t c = 0; c < N; ++c) {
+    const auto n = std::min<std::uint32_t>(c, static_cast<std::uint32_t>(ftc_cells));
+    const float mean = n > 0 ? sum / static_cast<float>(n) : 0.0f;
+    const float v = logv[c] - std::max(0.0f, mean);
+    sum += logv[c];
+    if (c >= static_cast<std::uint32_t>(ftc_cells)) sum -= logv[c - static_cast<std::uint32_t>(ftc_cells)];
+    o[c] = static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), top));
   }
 }
 

@@ -81,8 +81,51 @@ class RadarVideo {
 
  private:
   struct Impl;
-  void build_static_cache();
   void build_weather_tables();
+  // The stages of build_static_cache and of render (radar_video.cpp) and the state they share.
+  struct StaticBuild;
+  struct StaticRay;
+  struct RenderFrame;
+  struct SideRow;
+  struct SpokeRain;
+  void build_static_cache();
+  StaticBuild start_static_build();
+  void list_point_targets(StaticBuild& b);
+  void locate_interferers(const StaticBuild& b);
+  void trace_first_rays(StaticBuild& b);
+  void trace_static_spoke(StaticBuild& b, std::uint32_t s);
+  double retrace_until_parity_holds(StaticBuild& b, std::uint32_t s);
+  Surface static_ray_end(const StaticBuild& b, double az, float& trace_m) const;
+  bool static_parity_ok(const StaticBuild& b, const std::vector<RayHit>& hits, Surface end) const;
+  bool static_wall_hit(StaticBuild& b, StaticRay& ray, std::uint32_t s, const RayHit& h);
+  void static_interval(StaticBuild& b, StaticRay& ray, double d0, double d1);
+  void spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m, float snr);
+  void add_point_targets(StaticBuild& b, std::uint32_t s);
+  void finish_static_row(StaticBuild& b, std::uint32_t t, const float* row);
+  void refresh_static_cache();
+  RenderFrame open_render_frame(std::uint32_t first_spoke, std::uint32_t count);
+  void mark_vessel_spokes(RenderFrame& f);
+  void trace_vessel_rays(RenderFrame& f);
+  void collect_vessel_hits(RenderFrame& f, std::uint32_t w);
+  void visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w, int j, double dx, double dy);
+  void add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t w, double dx, double dy);
+  void form_vessel_echoes(RenderFrame& f);
+  void merge_cell_echoes(RenderFrame& f);
+  void group_strong_echoes(RenderFrame& f);
+  void render_spoke(RenderFrame& f, std::uint32_t s, std::uint64_t revolution, std::uint8_t* o);
+  void lay_static_echoes(const RenderFrame& f, std::uint32_t s);
+  void subtract_vessel_shadows(const RenderFrame& f, std::uint32_t w);
+  void add_vessel_echoes(const RenderFrame& f, std::uint32_t w);
+  void add_side_lobes(RenderFrame& f, std::uint32_t w);
+  void fill_side_row(const RenderFrame& f, SideRow& row, std::int64_t g);
+  SpokeRain rain_along_spoke(RenderFrame& f, std::uint32_t s);
+  void rain_to_linear(RenderFrame& f, SpokeRain& rain);
+  void fill_sea_clutter(const RenderFrame& f, std::uint32_t s);
+  void apply_rain(const RenderFrame& f, const SpokeRain& rain, const float* speckle);
+  void add_interference(const RenderFrame& f, std::uint32_t s, std::uint64_t revolution);
+  void receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs, const float* noise, const float* speckle,
+               std::uint8_t* o);
+  void receive_with_ftc(RenderFrame& f, const float* noise, const float* speckle, std::uint8_t* o);
   RadarParameters p_;
   RadarEffects effects_;
   std::uint64_t seed_;
