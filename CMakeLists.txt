@@ -35,8 +35,9 @@ find_package(Threads REQUIRED)
 # Where the SUMO installation lives, passed to code that starts SUMO.
 set(VW_SUMO_HOME /usr/share/sumo CACHE PATH "SUMO_HOME for libsumo")
 
-# One library target per src/ folder; folders that do not exist yet are skipped.
-foreach(module core world vessel pilot coupling sensors protocols io scenario app)
+# One library target per src/ folder (vw::<folder>, tested in tests/<folder>), listed so that each
+# comes after the targets it links; folders that do not exist yet are skipped.
+foreach(module core world vessel pilot traffic coupling protocols io sensors ais radar scenario sweep app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

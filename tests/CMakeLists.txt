@@ -13,7 +13,8 @@ function(vw_add_test name)
     PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 endfunction()
 
-# Every tests/<folder> with a CMakeLists.txt mirrors a src/ folder (or converters/).
+# Every tests/<folder> with a CMakeLists.txt mirrors a src/ folder (or converters/, sumo_net/);
+# tests/bench holds the benchmarks.
 file(GLOB test_folders LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(folder ${test_folders})
   get_filename_component(folder_name ${folder} NAME)

@@ -7,16 +7,16 @@
 #include <stdexcept>
 
 #include "app/cli_number.h"
-#include "scenario/sweep_local.h"
-#include "scenario/sweep_results.h"
-#include "scenario/sweep_slurm.h"
-#include "scenario/sweep_spec.h"
+#include "sweep/sweep_local.h"
+#include "sweep/sweep_results.h"
+#include "sweep/sweep_slurm.h"
+#include "sweep/sweep_spec.h"
 
 namespace vw::app {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace vw::scenario;
+using namespace vw::sweep;
 
 
 // What `vwsim report` needs to know about the sweep: which columns are parameters.

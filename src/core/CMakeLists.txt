@@ -1,3 +1,5 @@
+# Shared basics: angles, geodesy, interpolation, seeded random streams, config errors, JSON reading.
+# Public interface: every header.
 add_library(vw_core
   random_stream.cpp
   geodesy.cpp

@@ -1,4 +1,5 @@
 # Pure encoders (NMEA 0183, AIS, ASTERIX CAT240): no I/O, no simulation state.
+# Public interface: every header.
 file(GLOB protocol_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(protocol_sources)  # the folder may still be empty
   add_library(vw_protocols ${protocol_sources})

@@ -9,7 +9,7 @@
 #include "core/config_error.h"
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
-#include "scenario/waterway_structures.h"
+#include "traffic/waterway_structures.h"
 
 namespace vw::scenario {
 namespace {

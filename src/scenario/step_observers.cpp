@@ -1,8 +1,8 @@
 #include "scenario/step_observers.h"
 
-#include "sensors/ais_system.h"
+#include "ais/ais_system.h"
+#include "radar/radar_system.h"
 #include "sensors/navigation_observer.h"
-#include "sensors/radar/radar_system.h"
 
 namespace vw::scenario {
 
@@ -11,9 +11,9 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
   std::vector<std::unique_ptr<vessel::StepObserver>> observers;
   // Each subsystem parses and validates its own section.
   if (!scenario.sections.ais.is_null() || !scenario.sections.shore_stations.is_null()) {
-    sensors::ais::AisSystemSetup ais{scenario.file, context.out_dir, context.seed, context.georeference};
-    auto system = sensors::ais::build_ais_system(scenario.sections.ais, scenario.sections.shore_stations,
-                                                 scenario.file, scenario.base_directory, ais);
+    vw::ais::AisSystemSetup ais{scenario.file, context.out_dir, context.seed, context.georeference};
+    auto system = vw::ais::build_ais_system(scenario.sections.ais, scenario.sections.shore_stations,
+                                            scenario.file, scenario.base_directory, ais);
     if (system) observers.push_back(std::move(system));
   }
   if (!scenario.sections.sensors.is_null()) {
@@ -22,10 +22,10 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
                                                           scheduled_sensor_failures(scenario.events)));
   }
   if (!scenario.sections.radar.is_null()) {
-    const sensors::radar::RadarSystemSetup radar{context.out_dir, context.seed, context.georeference,
-                                                 {scenario.wind.east_mps, scenario.wind.north_mps}};
-    observers.push_back(sensors::radar::build_radar_system(scenario.sections.radar, scenario.file,
-                                                           scenario.base_directory, radar));
+    const vw::radar::RadarSystemSetup radar{context.out_dir, context.seed, context.georeference,
+                                            {scenario.wind.east_mps, scenario.wind.north_mps}};
+    observers.push_back(vw::radar::build_radar_system(scenario.sections.radar, scenario.file,
+                                                      scenario.base_directory, radar));
   }
   return observers;
 }

@@ -2,7 +2,8 @@
 if(VW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(vw_model_bench model_bench.cpp)
-  target_link_libraries(vw_model_bench PRIVATE vw::vessel vw::pilot benchmark::benchmark vw::options)
+  target_link_libraries(vw_model_bench PRIVATE vw::vessel vw::pilot vw::world vw::options
+    benchmark::benchmark)
   target_compile_definitions(vw_model_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_coupling_bench coupling_bench.cpp)
@@ -10,18 +11,18 @@ if(VW_BUILD_BENCHMARKS)
   target_compile_definitions(vw_coupling_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_radar_bench radar_bench.cpp radar_fleet.cpp)
-  target_link_libraries(vw_radar_bench PRIVATE vw::radar vw::protocols vw::options)
+  target_link_libraries(vw_radar_bench PRIVATE vw::radar vw::protocols vw::core vw::options)
   target_compile_definitions(vw_radar_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_ais_bench ais_bench.cpp)
-  target_link_libraries(vw_ais_bench PRIVATE vw::sensors vw::options)
+  target_link_libraries(vw_ais_bench PRIVATE vw::ais vw::core vw::options)
   target_compile_definitions(vw_ais_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_sensors_bench sensors_bench.cpp)
-  target_link_libraries(vw_sensors_bench PRIVATE vw::sensors vw::options)
+  target_link_libraries(vw_sensors_bench PRIVATE vw::sensors vw::core vw::options)
   target_compile_definitions(vw_sensors_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_chart_depth_bench chart_depth_bench.cpp)
-  target_link_libraries(vw_chart_depth_bench PRIVATE vw::world vw::options)
+  target_link_libraries(vw_chart_depth_bench PRIVATE vw::world vw::core vw::options)
   target_compile_definitions(vw_chart_depth_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "ais/ais_system.h"
 #include "core/angles.h"
 #include "core/geodesy.h"
 #include "core/random_stream.h"
-#include "sensors/ais_system.h"
 
 namespace vw::bench {
 
@@ -34,9 +34,9 @@ inline AisBenchResult run_ais_bench(int n, double duration_s) {
   std::filesystem::create_directories(out);
 
   // A busy coastal area, 60 km × 60 km: two VTS masts, an own ship; a fifth of the fleet class B.
-  sensors::ais::AisConfig config;
+  ais::AisConfig config;
   for (int k = 0; k < 2; ++k) {
-    sensors::ais::ShoreStationConfig st;
+    ais::ShoreStationConfig st;
     st.name = k == 0 ? "west" : "east";
     st.has_ais = true;
     st.antenna_height_m = 50.0;
@@ -46,7 +46,7 @@ inline AisBenchResult run_ais_bench(int n, double duration_s) {
     st.output.log_file = st.name + ".log";
     config.stations.push_back(st);
   }
-  config.own_ship = sensors::ais::OwnShipConfig{"v0", {}};
+  config.own_ship = ais::OwnShipConfig{"v0", {}};
   config.own_ship->output.port = 10112;
   config.own_ship->output.log_file = "own.log";
 
@@ -74,7 +74,7 @@ inline AisBenchResult run_ais_bench(int n, double duration_s) {
     ids.push_back("v" + std::to_string(i));
     states.push_back(s);
   }
-  sensors::ais::AisSystem system(config, {"bench", out, 1, &geo});
+  ais::AisSystem system(config, {"bench", out, 1, &geo});
 
   double cpu_s = 0.0;
   for (double t = 0; t < duration_s; t += 1.0) {

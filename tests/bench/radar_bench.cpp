@@ -22,13 +22,13 @@
 #include <vector>
 
 #include "core/random_stream.h"
-#include "radar_fleet.h"
 #include "protocols/asterix_cat240.h"
-#include "sensors/radar/radar_physics.h"
-#include "sensors/radar/radar_video.h"
-#include "sensors/radar/radar_world.h"
+#include "radar/radar_physics.h"
+#include "radar/radar_video.h"
+#include "radar/radar_world.h"
+#include "radar_fleet.h"
 
-using namespace vw::sensors::radar;
+using namespace vw::radar;
 namespace {
 
 // CPU time of this thread: other processes on the shared machine do not count.

@@ -14,9 +14,9 @@
 
 namespace vw::bench {
 
-using sensors::radar::RadarParameters;
-using sensors::radar::RadarVideo;
-using sensors::radar::VesselBox;
+using radar::RadarParameters;
+using radar::RadarVideo;
+using radar::VesselBox;
 namespace cat = protocols::cat240;
 using WallClock = std::chrono::steady_clock;
 
@@ -100,7 +100,7 @@ double thread_cpu_s() {
 }  // namespace
 
 RadarFleet::RadarFleet(FleetSetup setup)
-    : setup_(std::move(setup)), vessel_scene_(std::make_shared<sensors::radar::VesselScene>()) {
+    : setup_(std::move(setup)), vessel_scene_(std::make_shared<radar::VesselScene>()) {
   vessel_scene_->update(setup_.vessels);
 }
 

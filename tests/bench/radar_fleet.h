@@ -7,16 +7,16 @@
 #include <memory>
 #include <vector>
 
-#include "sensors/radar/radar_video.h"
+#include "radar/radar_video.h"
 
 namespace vw::bench {
 
 struct FleetSetup {
-  std::shared_ptr<const sensors::radar::StaticScene> world;
-  std::vector<sensors::radar::VesselBox> vessels;  // at t = 0; they sail straight on
+  std::shared_ptr<const radar::StaticScene> world;
+  std::vector<radar::VesselBox> vessels;  // at t = 0; they sail straight on
   double vessel_speed_mps = 5;
-  sensors::radar::RadarParameters parameters;
-  sensors::radar::RadarEffects effects;
+  radar::RadarParameters parameters;
+  radar::RadarEffects effects;
   double centre_x_m = 0, centre_y_m = 0;  // sites on a square grid spiralling out from here
   double site_spacing_m = 250;
   double step_s = 1.0;                    // the scenarios' step_length_s
@@ -54,7 +54,7 @@ class RadarFleet {
  private:
   void grow(int radars);
   FleetSetup setup_;
-  std::shared_ptr<sensors::radar::VesselScene> vessel_scene_;
+  std::shared_ptr<radar::VesselScene> vessel_scene_;
   std::vector<std::unique_ptr<Radar>> radars_;
 };
 

@@ -1,5 +1,5 @@
 file(GLOB radar_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-vw_add_test(radar_test SOURCES ${radar_tests} LIBS vw::radar vw::protocols vw::io)
+vw_add_test(radar_test SOURCES ${radar_tests} LIBS vw::radar vw::protocols vw::world vw::core)
 
 # End to end: the Chesapeake radar scenario through vwsim, real SUMO, UDP and tshark.
 if(TARGET enc2sumo)

@@ -6,11 +6,11 @@
 #include <memory>
 #include <vector>
 
+#include "radar/radar_scene.h"
 #include "radar_test_util.h"
-#include "sensors/radar/radar_scene.h"
 
-using namespace vw::sensors::radar;
-using namespace vw::sensors::radar::test;
+using namespace vw::radar;
+using namespace vw::radar::test;
 
 namespace {
 

@@ -18,15 +18,15 @@
 #include <string>
 #include <vector>
 
-#include "protocols/asterix_cat240.h"
-#include "radar_test_util.h"
-#include "sensors/radar/radar_system.h"
 #include "../protocols/ais_nmea_test_util.h"
+#include "protocols/asterix_cat240.h"
+#include "radar/radar_system.h"
+#include "radar_test_util.h"
 
 using nlohmann::json;
-using namespace vw::sensors::radar;
-using vw::sensors::radar::test::Frame;
-using vw::sensors::radar::test::read_pcap;
+using namespace vw::radar;
+using vw::radar::test::Frame;
+using vw::radar::test::read_pcap;
 namespace cat = vw::protocols::cat240;
 
 namespace {

@@ -8,12 +8,12 @@
 #include <string>
 
 #include "core/config_error.h"
-#include "sensors/radar/radar_parameters.h"
-#include "sensors/radar/radar_section.h"
-#include "sensors/radar/radar_system.h"
+#include "radar/radar_parameters.h"
+#include "radar/radar_section.h"
+#include "radar/radar_system.h"
 
 using nlohmann::json;
-using namespace vw::sensors::radar;
+using namespace vw::radar;
 using vw::core::ConfigError;
 
 namespace {

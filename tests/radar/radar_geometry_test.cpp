@@ -7,11 +7,11 @@
 #include <memory>
 
 #include "core/angles.h"
+#include "radar/radar_physics.h"
 #include "radar_test_util.h"
-#include "sensors/radar/radar_physics.h"
 
-using namespace vw::sensors::radar;
-using namespace vw::sensors::radar::test;
+using namespace vw::radar;
+using namespace vw::radar::test;
 using vw::core::deg_to_rad;
 
 namespace {

@@ -9,9 +9,9 @@
 #include <memory>
 #include <vector>
 
-#include "sensors/radar/radar_video.h"
+#include "radar/radar_video.h"
 
-namespace vw::sensors::radar::test {
+namespace vw::radar::test {
 
 inline RadarParameters quiet_parameters() {
   RadarParameters p;
@@ -97,4 +97,4 @@ inline std::vector<Frame> read_pcap(const std::string& path) {
   return frames;
 }
 
-}  // namespace vw::sensors::radar::test
+}  // namespace vw::radar::test

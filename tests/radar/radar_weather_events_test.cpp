@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "radar/radar_section.h"
+#include "radar/radar_system.h"
 #include "radar_test_util.h"
-#include "sensors/radar/radar_section.h"
-#include "sensors/radar/radar_system.h"
 #include "world/environment.h"
 
-using namespace vw::sensors::radar;
+using namespace vw::radar;
 
 namespace {
 

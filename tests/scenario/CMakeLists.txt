@@ -1,5 +1,6 @@
-vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp LIBS vw::scenario)
-vw_add_test(traffic_behaviours_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp LIBS vw::scenario)
+vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp
+  real_time_pacer_test.cpp scenario_environment_test.cpp
+  LIBS vw::scenario vw::sensors vw::vessel vw::world vw::core)
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
 # End to end: scheduled events (GPS dropout, wind change, take-over with 20 deg rudder, hand-back,
@@ -51,8 +52,10 @@ add_test(NAME vwsim_mooring_and_groundings
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/mooring_groundings ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_mooring_and_groundings PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 
-# Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
-add_test(NAME vwsim_structures_end_to_end
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_structures_run.py
-          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
-set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
+# Real-time mode: pacing against the wall clock, stamps, scheduling policy (check_real_time.py).
+add_test(NAME vwsim_real_time
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_real_time.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/real_time ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_real_time PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
+# Pacing is checked against the wall clock: run it alone, not beside two other busy tests.
+set_tests_properties(vwsim_real_time PROPERTIES RUN_SERIAL TRUE)

@@ -1,7 +1,7 @@
-# Sensor and AIS tests: every *_test.cpp of this folder in one executable.
+# Navigation sensor tests: every *_test.cpp of this folder in one executable.
 file(GLOB sensor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 if(sensor_tests)  # the folder may still be empty
-  vw_add_test(sensors_test SOURCES ${sensor_tests} LIBS vw::sensors vw::io)
+  vw_add_test(sensors_test SOURCES ${sensor_tests} LIBS vw::sensors vw::io vw::vessel vw::world vw::core)
 endif()
 
 # End to end (navigation sensors): the own ship of scenarios/sensors_own_ship.json streams NMEA

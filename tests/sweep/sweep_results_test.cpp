@@ -1,6 +1,6 @@
 // A run's status from its folder (exit_status, summary.json, stderr.txt) and the summary.csv
 // rows: failed and timed-out runs keep their error, commas in errors are quoted.
-#include "scenario/sweep_results.h"
+#include "sweep/sweep_results.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace vw::scenario {
+namespace vw::sweep {
 namespace {
 
 namespace fs = std::filesystem;
@@ -87,4 +87,4 @@ TEST(SweepResults, SummaryCsvHasOneRowPerCaseWithValuesStatusAndMetrics) {
 }
 
 }  // namespace
-}  // namespace vw::scenario
+}  // namespace vw::sweep

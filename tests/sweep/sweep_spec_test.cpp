@@ -1,6 +1,6 @@
 // Sweep files: expansion of lists, grids and seeded random samples into cases, and the errors
 // for bad input (each names the sweep file and the JSON path).
-#include "scenario/sweep_spec.h"
+#include "sweep/sweep_spec.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "core/config_error.h"
 
-namespace vw::scenario {
+namespace vw::sweep {
 namespace {
 
 namespace fs = std::filesystem;
@@ -124,4 +124,4 @@ TEST_F(SweepSpecTest, BadInputNamesTheSweepFileAndTheJsonPath) {
 }
 
 }  // namespace
-}  // namespace vw::scenario
+}  // namespace vw::sweep

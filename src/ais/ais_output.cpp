@@ -1,0 +1,85 @@
+#include "ais/ais_output.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/config_error.h"
+
+namespace vw::ais {
+
+std::string tag_block(const std::string& source, std::int64_t unix_s) {
+  const std::string body = "s:" + source + ",c:" + std::to_string(unix_s);
+  unsigned sum = 0;
+  for (char c : body) sum ^= static_cast<unsigned char>(c);
+  char hex[4];
+  std::snprintf(hex, sizeof hex, "%02X", sum);
+  return "\\" + body + "*" + hex + "\\";
+}
+
+AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_name,
+                     const std::string& out_dir, const std::string& scenario_file,
+                     const std::string& json_path)
+    : source_(source_name), udp_tag_block_(config.udp_tag_block) {
+  if (config.udp) {
+    io::UdpSenderOptions o;
+    o.host = config.host;
+    o.port = config.port;
+    o.bind_address = config.bind_address;
+    try {
+      udp_ = std::make_unique<io::UdpSender>(o);
+    } catch (const io::UdpSenderError& e) {
+      throw core::ConfigError(scenario_file, json_path + "/udp", e.what(),
+                              "give a reachable host and port; bind_address must be an address of this host");
+    }
+  }
+  if (!config.log_file.empty()) {
+    const std::filesystem::path p(config.log_file);
+    log_path_ = p.is_absolute() ? p.string() : (std::filesystem::path(out_dir) / p).string();
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(log_path_).parent_path(), ec);
+    log_ = std::fopen(log_path_.c_str(), "wb");
+    if (!log_) throw core::ConfigError(scenario_file, json_path + "/log_file", "cannot create " + log_path_);
+  }
+}
+
+AisOutput::~AisOutput() { finish(); }
+
+void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s) {
+  ++messages_;
+  sentences_ += sentences.size();
+  const auto second = static_cast<std::int64_t>(std::floor(rx_utc_s));
+  const std::string tag = (log_ || udp_tag_block_) ? tag_block(source_, second) : std::string();
+  // The encoder ends each sentence with CRLF; the tag block goes in front of the '!'.
+  auto bare = [](const std::string& s) {
+    std::size_t n = s.size();
+    while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r')) --n;
+    return s.substr(0, n);
+  };
+  if (udp_) {
+    std::string datagram;
+    for (const auto& s : sentences) datagram += (udp_tag_block_ ? tag : std::string()) + bare(s) + "\r\n";
+    udp_->send({reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()});
+  }
+  if (log_) {
+    for (const auto& s : sentences) std::fprintf(log_, "%s%s\r\n", tag.c_str(), bare(s).c_str());
+  }
+}
+
+void AisOutput::finish() {
+  if (log_) {
+    std::fclose(log_);
+    log_ = nullptr;
+  }
+}
+
+nlohmann::json AisOutput::metrics() const {
+  nlohmann::json j{{"messages", messages_}, {"sentences", sentences_}};
+  if (udp_) {
+    const auto c = udp_->counters();
+    j["udp"] = {{"destination", udp_->destination_name()}, {"sent_datagrams", c.sent_datagrams}, {"dropped", c.dropped()}};
+  }
+  if (!log_path_.empty()) j["log_file"] = log_path_;
+  return j;
+}
+
+}  // namespace vw::ais

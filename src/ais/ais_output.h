@@ -1,0 +1,45 @@
+#pragma once
+// Where one AIS receiver's sentences go: UDP datagrams (one per message, all its fragments,
+// CRLF-terminated) and a log file with an NMEA 4.0 tag block on every line:
+//   \s:<station>,c:<unix seconds>*hh\!AIVDM,...
+// c: is the UTC second of reception (the slot time). Never blocks; UDP drops are counted.
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "ais/ais_config.h"
+#include "io/udp_sender.h"
+
+namespace vw::ais {
+
+// "\s:SOURCE,c:SECONDS*hh\" (hh: XOR of the characters between the backslashes and '*').
+std::string tag_block(const std::string& source, std::int64_t unix_s);
+
+class AisOutput {
+ public:
+  // Throws core::ConfigError (naming `json_path`) when the UDP destination cannot be set up or
+  // the log cannot be created. Relative log paths are under out_dir.
+  AisOutput(const AisOutputConfig& config, const std::string& source_name, const std::string& out_dir,
+            const std::string& scenario_file, const std::string& json_path);
+  ~AisOutput();
+  AisOutput(const AisOutput&) = delete;
+  AisOutput& operator=(const AisOutput&) = delete;
+
+  void write(const std::vector<std::string>& sentences, double rx_utc_s);
+  void finish();
+  nlohmann::json metrics() const;
+  const std::string& log_path() const { return log_path_; }
+
+ private:
+  std::string source_;
+  bool udp_tag_block_ = false;
+  std::unique_ptr<io::UdpSender> udp_;
+  std::FILE* log_ = nullptr;
+  std::string log_path_;
+  std::uint64_t messages_ = 0, sentences_ = 0;
+};
+
+}  // namespace vw::ais

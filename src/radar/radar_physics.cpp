@@ -1,0 +1,125 @@
+#include "radar/radar_physics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.h"
+
+namespace vw::radar {
+
+using core::kPi;
+
+double radar_equation_constant(const RadarParameters& p) {
+  const double g = p.antenna_gain(), lambda = p.wavelength_m();
+  return p.peak_power_w * g * g * lambda * lambda /
+         (std::pow(4.0 * kPi, 3) * std::pow(10.0, p.system_losses_db / 10.0));
+}
+
+double elevation_rad(double height_m, double antenna_height_m, double range_m, double earth_radius_m) {
+  const double d = std::max(range_m, 1.0);
+  return (height_m - antenna_height_m - d * d / (2.0 * earth_radius_m)) / d;
+}
+
+double horizon_distance_m(double antenna_height_m, double earth_radius_m) {
+  return std::sqrt(2.0 * earth_radius_m * antenna_height_m);
+}
+
+double horizon_elevation_rad(double antenna_height_m, double earth_radius_m) {
+  return -std::sqrt(2.0 * antenna_height_m / earth_radius_m);
+}
+
+double radar_horizon_m(double antenna_height_m, double target_height_m, double earth_radius_m) {
+  return std::sqrt(2.0 * earth_radius_m * antenna_height_m) +
+         std::sqrt(2.0 * earth_radius_m * std::max(0.0, target_height_m));
+}
+
+double two_way_pattern(double offset_rad, double beam_rad, double side_lobe_level_db) {
+  const double x = offset_rad / beam_rad;
+  const double main = std::exp(-4.0 * std::log(2.0) * x * x);  // one-way, −3 dB at x = ±½
+  double side = 0.0;
+  const double ax = std::fabs(x);
+  if (ax > 0.8) {
+    // Lobes one beam width apart under a 1/θ envelope starting at the side-lobe level.
+    const double level = std::pow(10.0, side_lobe_level_db / 10.0);
+    // Far out the lobes stop falling: a floor 10 dB under the first side lobe (back lobes,
+    // mast and radome scatter).
+    side = level * std::max(0.1, std::min(1.0, 1.2 / ax) * (0.55 + 0.45 * std::cos(2.0 * kPi * (ax - 1.2))));
+  }
+  const double one_way = std::max(main, side);
+  return one_way * one_way;
+}
+
+int main_lobe_half_width_spokes(const RadarParameters& p) {
+  // Two-way Gaussian falls to −40 dB at |x| = √(40/(20·log10(e)·4·ln2))… ≈ 1.26 Θ.
+  const double spoke_rad = 2.0 * kPi / p.azimuths;
+  return static_cast<int>(std::ceil(1.3 * p.horizontal_beam_rad() / spoke_rad));
+}
+
+int side_lobe_half_width_spokes(const RadarParameters& p) {
+  const double spoke_rad = 2.0 * kPi / p.azimuths;
+  const double span = std::min(core::deg_to_rad(30.0), 15.0 * p.horizontal_beam_rad());
+  return std::max(main_lobe_half_width_spokes(p), static_cast<int>(std::ceil(span / spoke_rad)));
+}
+
+std::vector<float> pattern_table(const RadarParameters& p, int half_width_spokes) {
+  std::vector<float> t(static_cast<std::size_t>(half_width_spokes) + 1);
+  const double spoke_rad = 2.0 * kPi / p.azimuths;
+  for (int k = 0; k <= half_width_spokes; ++k) {
+    t[static_cast<std::size_t>(k)] = static_cast<float>(
+        two_way_pattern(k * spoke_rad, p.horizontal_beam_rad(), p.side_lobe_level_db));
+  }
+  return t;
+}
+
+double ship_rcs_m2(double length_m, double beam_m, double draft_m, double frequency_hz) {
+  const double displacement_kt = length_m * beam_m * std::max(draft_m, 0.3) * 0.7 * 1.025 / 1000.0;
+  return std::max(1.0, 52.0 * std::sqrt(frequency_hz / 1e6) * std::pow(displacement_kt, 1.5));
+}
+
+double sea_clutter_sigma0(double sea_state, double grazing_rad, const RadarParameters& p) {
+  // σ0 at 1° grazing, HH (after Nathanson's tables, rounded), per sea state 0…6; S band ≈ 5 dB less.
+  static const double x_band_db[7] = {-65.0, -53.0, -47.0, -42.0, -39.0, -37.0, -35.0};
+  // RMS wave height per sea state (m), for the critical grazing angle ψc = λ/(4π·h_rms).
+  static const double h_rms_m[7] = {0.01, 0.05, 0.15, 0.35, 0.65, 1.0, 1.5};
+  const double ss = std::clamp(sea_state, 0.0, 6.0);
+  const int i = std::min(5, static_cast<int>(ss));
+  const double f = ss - i;
+  const double s1_db = x_band_db[i] + f * (x_band_db[i + 1] - x_band_db[i]) - (p.band == Band::kS ? 5.0 : 0.0);
+  const double h = h_rms_m[i] + f * (h_rms_m[i + 1] - h_rms_m[i]);
+  const double psi = std::max(grazing_rad, 1e-5);
+  const double psi_ref = core::deg_to_rad(1.0);
+  const double psi_c = p.wavelength_m() / (4.0 * kPi * h);
+  // ∝ ψ above ψc (plateau region), ∝ ψ⁴ below (interference region).
+  double g = psi / psi_ref;
+  if (psi < psi_c) g *= std::pow(psi / psi_c, 3.0);
+  if (psi_ref < psi_c) g /= std::pow(psi_ref / psi_c, 3.0);
+  return std::pow(10.0, s1_db / 10.0) * g;
+}
+
+double sea_state_from_wind(double wind_speed_mps) {
+  // Douglas sea state vs wind (fully developed): 0 calm < 1 m/s, 1 < 3.4, 2 < 5.5, 3 < 8, 4 < 10.8,
+  // 5 < 13.9, 6 beyond.
+  static const double limits[6] = {1.0, 3.4, 5.5, 8.0, 10.8, 13.9};
+  double prev = 0.0;
+  for (int i = 0; i < 6; ++i) {
+    if (wind_speed_mps < limits[i]) return i + (wind_speed_mps - prev) / (limits[i] - prev);
+    prev = limits[i];
+  }
+  return 6.0;
+}
+
+double rain_reflectivity_per_m(double rain_rate_mm_h, const RadarParameters& p) {
+  const double z_mm6_m3 = 200.0 * std::pow(rain_rate_mm_h, 1.6);  // Marshall–Palmer
+  const double k2 = 0.93;                                          // |K|² of water
+  const double lambda = p.wavelength_m();
+  return std::pow(kPi, 5) * k2 * z_mm6_m3 * 1e-18 / std::pow(lambda, 4);
+}
+
+double rain_attenuation_db_per_km(double rain_rate_mm_h, const RadarParameters& p) {
+  // ITU-R P.838-3 coefficients (horizontal polarisation) near 9.4 GHz and 3 GHz, rounded.
+  const double a = p.band == Band::kX ? 0.0101 : 0.00046;
+  const double b = p.band == Band::kX ? 1.276 : 1.05;
+  return a * std::pow(rain_rate_mm_h, b);
+}
+
+}  // namespace vw::radar

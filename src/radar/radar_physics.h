@@ -1,0 +1,47 @@
+#pragma once
+// Pure physics of the radar picture: radar equation, earth curvature and horizon, antenna
+// pattern, ship radar cross-section, sea clutter, rain. Formulas and sources: docs/radar.md §3.
+#include <vector>
+
+#include "radar/radar_parameters.h"
+
+namespace vw::radar {
+
+// P_r = P_t·G²·λ²·σ / ((4π)³·R⁴·L): the factor P_t·G²·λ²/((4π)³·L), watts·m²... per m².
+double radar_equation_constant(const RadarParameters& p);
+
+// Elevation angle (rad, small-angle) from an antenna at `antenna_height_m` to a point at height
+// `height_m` and ground distance `range_m`, over an earth of effective radius `earth_radius_m`
+// (the k-factor bends rays: the earth drops d²/(2·k·R_e) below the tangent plane).
+double elevation_rad(double height_m, double antenna_height_m, double range_m, double earth_radius_m);
+// Distance to the tangent point of the sea surface and the angle of that tangent.
+double horizon_distance_m(double antenna_height_m, double earth_radius_m);
+double horizon_elevation_rad(double antenna_height_m, double earth_radius_m);
+// Radar horizon of a target of height h_t: √(2·kR_e·h_a) + √(2·kR_e·h_t).
+double radar_horizon_m(double antenna_height_m, double target_height_m, double earth_radius_m);
+
+// Two-way azimuth power pattern at `offset_rad` from boresight, 1 at 0: one-way Gaussian main
+// lobe with −3 dB at ±Θ/2, side lobes at `side_lobe_level_db` (one-way) falling as 1/θ to a
+// floor 10 dB lower.
+double two_way_pattern(double offset_rad, double beam_rad, double side_lobe_level_db);
+// The pattern sampled per spoke offset 0..half_width (symmetric).
+std::vector<float> pattern_table(const RadarParameters& p, int half_width_spokes);
+// Spokes either side of boresight where the main lobe matters (two-way −40 dB) and where side
+// lobes are drawn.
+int main_lobe_half_width_spokes(const RadarParameters& p);
+int side_lobe_half_width_spokes(const RadarParameters& p);
+
+// Ship RCS, Skolnik's empirical σ = 52·f_MHz^½·D_kt^{3/2} m² (D from L·B·T·0.7·1.025 t), ≥ 1 m².
+double ship_rcs_m2(double length_m, double beam_m, double draft_m, double frequency_hz);
+
+// Mean sea clutter σ0 (m²/m²) for a sea state 0–6 at grazing angle ψ, X or S band, HH.
+double sea_clutter_sigma0(double sea_state, double grazing_rad, const RadarParameters& p);
+// Douglas sea state from the wind speed (fully developed sea).
+double sea_state_from_wind(double wind_speed_mps);
+
+// Rain: volume reflectivity η (m²/m³) from Z = 200·R^1.6 and the one-way specific attenuation
+// (dB/km) k = a·R^b for the band.
+double rain_reflectivity_per_m(double rain_rate_mm_h, const RadarParameters& p);
+double rain_attenuation_db_per_km(double rain_rate_mm_h, const RadarParameters& p);
+
+}  // namespace vw::radar

@@ -1,0 +1,1148 @@
+#include "radar/radar_video.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "core/angles.h"
+#include "core/random_stream.h"
+#include "radar/radar_physics.h"
+
+namespace vw::radar {
+
+using core::kPi;
+
+namespace {
+
+constexpr float kNegInf = -std::numeric_limits<float>::infinity();
+
+// log2 to ~0.005 (0.015 dB): exponent bits plus a quadratic on the mantissa. Deterministic.
+inline float fast_log2(float x) {
+  const auto bits = std::bit_cast<std::uint32_t>(x);
+  const float e = static_cast<float>(static_cast<int>((bits >> 23) & 255) - 128);  // poly gives 1 + log2(m)
+  const float m = std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u);
+  return e + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;
+}
+
+// Where the compiler supports it, an AVX2 clone of the per-cell kernel is picked at load time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define VW_CELL_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define VW_CELL_KERNEL
+#endif
+
+// One spoke's cells: echo + sea clutter × speckle + noise, STC, log, gain, clamp, counts. Kept
+// free of branches so it vectorises.
+inline std::uint8_t count_of(float p, float gain_db, float cpdb, float top) {
+  const float db_per_log2 = 3.0102999566f;
+  p = p > 1e-6f ? p : 1e-6f;
+  float v = (db_per_log2 * fast_log2(p) + gain_db) * cpdb;
+  v = v > 0.0f ? v : 0.0f;
+  v = v < top ? v : top;
+  return static_cast<std::uint8_t>(static_cast<int>(v));
+}
+
+VW_CELL_KERNEL void cells_to_counts(std::uint32_t n, const float* echo, const float* sea, const float* speckle,
+                                    const float* noise, const float* stc, float gain_db, float cpdb, float top,
+                                    std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + sea[c] * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+}
+
+// The same over a stretch of cells without sea clutter (land, shadow, beyond the horizon)…
+VW_CELL_KERNEL void cells_to_counts_dry(std::uint32_t n, const float* echo, const float* noise, const float* stc,
+                                        float gain_db, float cpdb, float top, std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+}
+
+// … and over a run of visible sea: its mean clutter × the wind factor × speckle.
+VW_CELL_KERNEL void cells_to_counts_sea(std::uint32_t n, const float* echo, const float* sea_mean, float wind,
+                                        const float* speckle, const float* noise, const float* stc, float gain_db,
+                                        float cpdb, float top, std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c) {
+    out[c] = count_of((echo[c] + sea_mean[c] * wind * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+  }
+}
+
+// Round to nearest (even) bfloat16: the upper half of the float.
+VW_CELL_KERNEL void to_bfloat16(std::size_t n, const float* in, std::uint16_t* out) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(in[k]);
+    out[k] = static_cast<std::uint16_t>((bits + 0x7FFFu + ((bits >> 16) & 1u)) >> 16);
+  }
+}
+
+// Float rows of the static echoes while they are summed. Ray s writes row s and spreads its
+// point echoes over rows s ± reach; a row is rounded into the bfloat16 cache as soon as the
+// last ray that reaches it is done, so only 2·reach + 1 rows are live (in cache) instead of a
+// whole revolution of floats. The first and last `reach` rows also get echoes across north;
+// they are kept apart until the end.
+class StaticRows {
+ public:
+  StaticRows(std::uint32_t azimuths, std::uint32_t cells, std::uint32_t reach)
+      : a_(azimuths), n_(cells), k_(reach), all_wrap_(azimuths <= 4 * reach + 2), offset_(azimuths) {
+    const std::size_t wrap_rows = all_wrap_ ? a_ : 2 * k_;
+    for (std::uint32_t t = 0; t < a_; ++t) {
+      std::size_t slot = 0;
+      if (all_wrap_) slot = t;
+      else if (t < k_) slot = t;
+      else if (t + k_ >= a_) slot = t - (a_ - 2 * k_);
+      else slot = wrap_rows + t % (2 * k_ + 1);  // ring
+      offset_[t] = slot * n_;
+    }
+    cells_.assign((wrap_rows + (all_wrap_ ? 0 : 2 * k_ + 1)) * n_, 0.0f);
+  }
+  float* row(std::uint32_t t) { return cells_.data() + offset_[t]; }
+  // Before ray s: the row it is the first to reach starts empty.
+  void begin_ray(std::uint32_t s) {
+    if (ring(s + k_)) std::fill(row(s + k_), row(s + k_) + n_, 0.0f);
+  }
+  // After ray s: the row it was the last to reach is done: done(t, row).
+  template <class Done>
+  void end_ray(std::uint32_t s, Done&& done) {
+    if (s >= k_ && ring(s - k_)) done(s - k_, row(s - k_));
+  }
+  // After the last ray: the rows across north.
+  template <class Done>
+  void finish(Done&& done) {
+    for (std::uint32_t t = 0; t < a_; ++t) {
+      if (!ring(t)) done(t, row(t));
+    }
+  }
+
+ private:
+  bool ring(std::uint32_t t) const { return !all_wrap_ && t >= k_ && t + k_ < a_; }
+  std::uint32_t a_, n_, k_;
+  bool all_wrap_;
+  std::vector<std::size_t> offset_;  // of each row in cells_
+  std::vector<float> cells_;         // rows across north, then the ring
+};
+
+struct StaticRun {
+  std::uint32_t c0, c1;    // cells [c0, c1) of the spoke
+  std::uint32_t value0;    // index of cell c0 in the values
+};
+struct RunSpan {
+  std::uint32_t begin = 0, end = 0;  // a spoke's runs
+};
+
+// Appends the runs of non-zero cells of a row of bfloat16 (skipping zeros four at a time).
+void append_runs(const std::uint16_t* row, std::uint32_t n, std::vector<StaticRun>& runs,
+                 std::vector<std::uint16_t>& values) {
+  const auto word = [row](std::uint32_t c) {
+    std::uint64_t w;
+    std::memcpy(&w, row + c, sizeof w);
+    return w;
+  };
+  const auto has_zero = [](std::uint64_t w) {
+    return ((w - 0x0001000100010001ull) & ~w & 0x8000800080008000ull) != 0;
+  };
+  std::uint32_t c = 0;
+  while (c < n) {
+    while (c + 4 <= n && word(c) == 0) c += 4;
+    while (c < n && row[c] == 0) ++c;
+    if (c >= n) break;
+    const std::uint32_t c0 = c;
+    while (c + 4 <= n && !has_zero(word(c))) c += 4;
+    while (c < n && row[c] != 0) ++c;
+    runs.push_back({c0, c, static_cast<std::uint32_t>(values.size())});
+    values.insert(values.end(), row + c0, row + c);
+  }
+}
+
+inline std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// Static texture of land (trees, buildings): a fixed factor per 25 m square, log-normal-ish
+// (±8 dB). A 32-bit hash of the square: it runs for every land cell of a static cache.
+struct LandTexture {
+  std::array<float, 256> factor{};
+  LandTexture() {
+    for (int i = 0; i < 256; ++i) factor[static_cast<std::size_t>(i)] = static_cast<float>(std::pow(10.0, (i / 255.0 - 0.5) * 1.6));
+  }
+  float operator()(double x_m, double y_m) const {
+    // The offset keeps the truncation a floor anywhere on a chart (|x|, |y| < 25,000 km).
+    const auto ix = static_cast<std::uint32_t>(static_cast<std::int64_t>(x_m * 0.04 + 1e6));
+    const auto iy = static_cast<std::uint32_t>(static_cast<std::int64_t>(y_m * 0.04 + 1e6));
+    std::uint32_t h = ix * 0x9E3779B1u ^ iy * 0x85EBCA77u;
+    h ^= h >> 15;
+    h *= 0x2C1B3C6Du;
+    h ^= h >> 12;
+    h *= 0x297A2D39u;
+    return factor[h >> 24];
+  }
+};
+
+constexpr std::size_t kTableSize = 1 << 16;
+
+struct Obstacle {
+  float range_m;
+  float max_e;  // highest elevation angle of static occluders up to here
+};
+struct Run {
+  std::uint32_t c0, c1;
+};
+struct Mirror {
+  float range_m = -1.0f;
+  std::uint32_t wall = 0;
+};
+struct VesselEcho {
+  std::uint32_t spoke;  // index into the traced window
+  std::uint32_t cell;   // leading edge
+  float range_m;
+  float snr;
+  std::uint32_t reach;  // largest spoke offset at which it still shows
+};
+struct SideEcho {
+  std::int64_t spoke;  // window index of its group's middle spoke (may lie just outside)
+  std::uint32_t cell;
+  float snr;
+  std::uint32_t reach;
+};
+struct RawHit {  // a vessel part's visible share on one sub-ray, before the radar equation
+  std::uint32_t w;  // window index
+  std::uint32_t vessel_part;
+  float range_m, frac, aspect, reflect;
+};
+struct Occluder {
+  float range_m;
+  float max_e;
+};
+
+// An interferer seen from our antenna: its bearing, level, our one-way gain towards it per
+// spoke, and its own one-way pattern tabulated by offset (interpolated): no transcendental
+// functions per spoke.
+struct InterfererView {
+  double to_us_rad = 0;  // bearing from it to us
+  double level = 0;      // its main lobe into our main lobe, power over noise
+  std::vector<float> our_gain;  // per spoke
+  std::vector<float> their_pattern;  // one-way, |offset| from 0 to π
+  double bins_per_rad = 0;
+  double their_gain(double offset_rad) const {
+    const double x = std::fabs(offset_rad) * bins_per_rad;
+    const auto i = std::min(static_cast<std::size_t>(x), their_pattern.size() - 2);
+    const double f = x - static_cast<double>(i);
+    return their_pattern[i] + f * (their_pattern[i + 1] - their_pattern[i]);
+  }
+};
+constexpr std::size_t kInterfererPatternBins = 4096;
+
+// Tables that depend on a few parameters only are made once and shared by every radar of the
+// process that needs them: many radars taking turns on a core then find them in cache.
+struct DeviateTables {
+  std::vector<float> noise, speckle;
+};
+struct SpokeDirections {
+  std::vector<double> spoke_dx, spoke_dy;  // unit vector of each spoke's centre
+  std::vector<double> ray_dx, ray_dy;      // of each vessel sub-ray (azimuths × rays_per_azimuth)
+};
+template <class Table, class Key, class Make>
+std::shared_ptr<const Table> shared_table(const Key& key, Make&& make) {
+  static std::mutex mutex;
+  static std::map<Key, std::weak_ptr<const Table>> tables;
+  const std::lock_guard lock(mutex);
+  std::weak_ptr<const Table>& slot = tables[key];
+  if (auto table = slot.lock()) return table;
+  auto table = std::make_shared<const Table>(make());
+  slot = table;
+  return table;
+}
+
+}  // namespace
+
+struct RadarVideo::Impl {
+  int k_main = 0, k_side = 0, pulse_cells = 1;
+  std::vector<float> pattern;       // two-way, per spoke offset
+  std::vector<float> range_m;       // cell centre
+  std::vector<float> stc_gain;      // linear
+  std::vector<float> sea_mean;      // sea clutter power over noise per cell, before wind factor
+  std::shared_ptr<const DeviateTables> deviates;
+  double snr_constant = 0;          // C/N: snr = snr_constant·σ/R⁴
+  double footprint_rad = 0;         // equivalent two-way beam width Σ pattern·Δφ
+  double earth_m = 0, horizon_m = 0, horizon_e = 0;
+  int over_land = -1;               // −1 unknown
+  // Static cache. Echo power over noise per spoke and cell, beam and pulse applied, as bfloat16
+  // (the upper half of a float: 8 mantissa bits, 0.03 dB), and only the runs of cells that
+  // echo: most cells of a revolution are open water (about 80 % on the Chesapeake chart), so a
+  // revolution streams a fifth of the memory.
+  std::vector<StaticRun> static_runs;
+  std::vector<RunSpan> static_spans;  // per spoke, into static_runs
+  std::vector<std::uint16_t> static_values;
+  std::vector<float> land_e;  // elevation of the land top per cell: what a vessel hides behind it
+  std::vector<float> sea_e;   // elevation of the sea surface per cell
+  std::vector<std::uint32_t> obst_begin, sea_begin;  // CSR per spoke into obstacles, sea_runs
+  std::vector<Obstacle> obstacles;
+  std::vector<Run> sea_runs;
+  std::vector<Mirror> mirrors;
+  // Scratch.
+  std::vector<RayHit> hits;
+  std::vector<std::vector<RayHit>> static_hits;  // per spoke, while the static cache is built
+  std::vector<float> buf, sea, zeros;
+  std::vector<float> ray_dx, ray_dy;
+  std::vector<std::vector<RayHit>> ray_hits;
+  std::vector<RawHit> raw;
+  std::vector<VesselEcho> echoes;
+  std::vector<Occluder> occluders;
+  std::vector<std::uint32_t> occluder_begin;
+  std::vector<SideEcho> strong;
+  std::vector<float> side_a, side_b;
+  std::vector<std::uint32_t> echo_begin;
+  std::vector<double> heading_cos, heading_sin;  // per vessel
+  std::vector<float> pattern_envelope;  // max of the pattern at this spoke offset or beyond
+  std::shared_ptr<const SpokeDirections> directions;
+  std::vector<float> wind_factor;          // sea clutter per spoke: ~ +3 dB upwind, −3 dB downwind
+  std::vector<float> land_gain;         // per cell: land clutter over noise per unit texture (C·σ0·A/R⁴)
+  std::vector<float> rain_volume;       // per cell: rain clutter over noise per unit η (C·V/R⁴)
+  std::vector<float> rain_eta, rain_att_db_per_cell;  // per rain cell
+  std::vector<InterfererView> interferer_views;       // per interferer, for the antenna position
+
+  float static_max_e(std::uint32_t s, float d) const {
+    const Obstacle* b = obstacles.data() + obst_begin[s];
+    const Obstacle* e = obstacles.data() + obst_begin[s + 1];
+    const Obstacle* it = std::lower_bound(b, e, d, [](const Obstacle& o, float v) { return o.range_m < v; });
+    return it == b ? kNegInf : (it - 1)->max_e;
+  }
+};
+
+RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticScene> world,
+                       std::shared_ptr<const VesselScene> vessels, const RadarEffects& effects,
+                       std::uint64_t seed)
+    : p_(p), effects_(effects), seed_(seed), world_(std::move(world)), vessels_(std::move(vessels)),
+      impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.k_main = main_lobe_half_width_spokes(p_);
+  m.k_side = effects_.side_lobes ? side_lobe_half_width_spokes(p_) : m.k_main;
+  m.pattern = pattern_table(p_, m.k_side);
+  m.pattern_envelope = m.pattern;
+  for (std::size_t k = m.pattern.size() - 1; k-- > 0;) m.pattern_envelope[k] = std::max(m.pattern_envelope[k], m.pattern_envelope[k + 1]);
+  const double dphi = 2.0 * kPi / p_.azimuths;
+  m.footprint_rad = m.pattern[0] * dphi;
+  for (int k = 1; k <= m.k_side; ++k) m.footprint_rad += 2.0 * m.pattern[static_cast<std::size_t>(k)] * dphi;
+  const double cell = p_.cell_size_m();
+  m.pulse_cells = std::max(1, static_cast<int>(std::lround(p_.range_resolution_m() / cell)));
+  m.snr_constant = radar_equation_constant(p_) / p_.noise_power_w();
+  m.earth_m = p_.effective_earth_radius_m();
+  m.horizon_m = horizon_distance_m(p_.antenna_height_m, m.earth_m);
+  m.horizon_e = horizon_elevation_rad(p_.antenna_height_m, m.earth_m);
+  const auto n = static_cast<std::size_t>(p_.range_cells);
+  m.range_m.resize(n);
+  m.stc_gain.resize(n);
+  m.sea_mean.assign(n, 0.0f);
+  m.buf.resize(n);
+  m.sea.resize(n);
+  m.zeros.assign(n, 0.0f);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double r = (static_cast<double>(c) + 0.5) * cell;
+    m.range_m[c] = static_cast<float>(r);
+    double stc_db = 0.0;
+    if (p_.stc_depth_db > 0 && r < p_.stc_range_m) {
+      stc_db = std::min(p_.stc_depth_db, 40.0 * std::log10(p_.stc_range_m / r));
+    }
+    m.stc_gain[c] = static_cast<float>(std::pow(10.0, -stc_db / 10.0));
+  }
+  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
+  m.directions = shared_table<SpokeDirections>(std::pair{A, n_sub}, [&] {
+    SpokeDirections d;
+    d.spoke_dx.resize(A);
+    d.spoke_dy.resize(A);
+    d.ray_dx.resize(A * n_sub);
+    d.ray_dy.resize(A * n_sub);
+    for (std::size_t s = 0; s < A; ++s) {
+      const double az = (static_cast<double>(s) + 0.5) * dphi;
+      d.spoke_dx[s] = std::sin(az);
+      d.spoke_dy[s] = std::cos(az);
+      for (std::size_t j = 0; j < n_sub; ++j) {
+        const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
+        d.ray_dx[s * n_sub + j] = std::sin(ray_az);
+        d.ray_dy[s * n_sub + j] = std::cos(ray_az);
+      }
+    }
+    return d;
+  });
+  m.land_gain.resize(n);
+  const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double r = m.range_m[c];
+    m.land_gain[c] = static_cast<float>(m.snr_constant * land_sigma0 * r * m.footprint_rad * cell / (r * r * r * r));
+  }
+  m.rain_volume.resize(n);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double r = m.range_m[c];
+    m.rain_volume[c] = static_cast<float>(m.snr_constant * m.footprint_rad * p_.vertical_beam_rad() * cell / (r * r));
+  }
+  build_weather_tables();
+  for (const Interferer& f : effects_.interferers) {  // their level and pattern; bearings with the cache
+    InterfererView v;
+    v.level = std::pow(10.0, f.level_db / 10.0);
+    v.bins_per_rad = static_cast<double>(kInterfererPatternBins) / kPi;
+    v.their_pattern.resize(kInterfererPatternBins + 1);
+    for (std::size_t i = 0; i <= kInterfererPatternBins; ++i) {
+      v.their_pattern[i] = static_cast<float>(std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
+                                                                        core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
+    }
+    m.interferer_views.push_back(std::move(v));
+  }
+  // Tables of unit-mean deviates: exponential (Rayleigh amplitude: noise) and a spiky compound
+  // (exponential × gamma-like texture: sea clutter), drawn once for all radars from a fixed
+  // stream; the seed picks where each spoke reads them.
+  const std::size_t table_size = std::max<std::size_t>(kTableSize, 4 * n);  // spokes read slices
+  m.deviates = shared_table<DeviateTables>(table_size, [&] {
+    core::RandomStream rs(0x52414441ull, "radar.tables");
+    DeviateTables t;
+    t.noise.resize(table_size);
+    t.speckle.resize(table_size);
+    for (std::size_t i = 0; i < table_size; ++i) {
+      const double e1 = -std::log(1.0 - rs.uniform());
+      const double e2 = -std::log(1.0 - rs.uniform());
+      t.noise[i] = static_cast<float>(e1);
+      t.speckle[i] = static_cast<float>(e1 * std::pow(e2, 1.5) / 1.3293);  // Γ(2.5)
+    }
+    return t;
+  });
+}
+
+RadarVideo::~RadarVideo() = default;
+
+void RadarVideo::build_weather_tables() {
+  Impl& m = *impl_;
+  const double cell = p_.cell_size_m();
+  const auto n = static_cast<std::size_t>(p_.range_cells);
+  m.sea_mean.assign(n, 0.0f);
+  for (std::size_t c = 0; c < n && effects_.sea_clutter; ++c) {
+    const double r = (static_cast<double>(c) + 0.5) * cell;
+    if (r >= m.horizon_m) break;
+    // Grazing angle with curvature: ψ ≈ h_a/R − R/(2kR_e); clutter area R·Θ_eff·Δr.
+    const double psi = p_.antenna_height_m / r - r / (2.0 * m.earth_m);
+    if (psi > 0) {
+      const double sigma = sea_clutter_sigma0(effects_.sea_state, psi, p_) * r * m.footprint_rad * cell;
+      m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
+    }
+  }
+  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const double dphi = 2.0 * kPi / p_.azimuths;
+  m.wind_factor.resize(A);
+  for (std::size_t s = 0; s < A; ++s) {
+    const double az = (static_cast<double>(s) + 0.5) * dphi;
+    m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
+  }
+  m.rain_eta.clear();
+  m.rain_att_db_per_cell.clear();
+  for (const RainCell& rc : effects_.rain) {
+    m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
+    m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
+  }
+}
+
+void RadarVideo::set_weather(double sea_state, double upwind_deg, std::vector<RainCell> rain) {
+  effects_.sea_state = sea_state;
+  effects_.upwind_deg = upwind_deg;
+  effects_.rain = std::move(rain);
+  build_weather_tables();
+}
+
+void RadarVideo::set_antenna(double x_m, double y_m, int own_vessel) {
+  x_m_ = x_m;
+  y_m_ = y_m;
+  own_vessel_ = own_vessel;
+}
+
+bool RadarVideo::antenna_over_land() {
+  if (impl_->over_land < 0 || std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.0) {
+    const Surface here = world_->surface_at(x_m_, y_m_);
+    if (here != Surface::kUnknown) {
+      impl_->over_land = here == Surface::kLand ? 1 : 0;
+      return impl_->over_land == 1;
+    }
+    // Near a coast: parity of land edges to infinity, majority of three rays (one may pass
+    // through a vertex).
+    std::vector<RayHit> hits;
+    int votes = 0;
+    for (const double az : {0.0123, 2.1234, 4.2345}) {
+      world_->hits(x_m_, y_m_, az, 1e7, hits);
+      int land = 0;
+      for (const auto& h : hits) land += world_->world().walls[h.primitive].kind == WallKind::kLand;
+      votes += land % 2;
+    }
+    impl_->over_land = votes >= 2 ? 1 : 0;
+  }
+  return impl_->over_land == 1;
+}
+
+double RadarVideo::snr_db(double rcs_m2, double range_m) const {
+  return 10.0 * std::log10(impl_->snr_constant * rcs_m2 / std::pow(range_m, 4));
+}
+
+int RadarVideo::counts_for(double snr_db_value, double range_m) const {
+  const double cell = p_.cell_size_m();
+  const auto c = std::min<std::size_t>(static_cast<std::size_t>(range_m / cell), impl_->stc_gain.size() - 1);
+  const double db = snr_db_value + 10.0 * std::log10(impl_->stc_gain[c]) + p_.gain_db;
+  const int max_count = (1 << p_.video_bits) - 1;
+  return std::clamp(static_cast<int>(db * p_.counts_per_db()), 0, max_count);
+}
+
+void RadarVideo::build_static_cache() {
+  Impl& m = *impl_;
+  const RadarWorld& world = world_->world();
+  const auto A = static_cast<std::uint32_t>(p_.azimuths);
+  const auto N = static_cast<std::uint32_t>(p_.range_cells);
+  const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
+  const double max_range = p_.max_range_m;
+  const double horizon_all = radar_horizon_m(ha, world.max_height_m, m.earth_m);
+  const LandTexture texture;
+  const auto sea_cells = static_cast<std::uint32_t>(
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(m.horizon_m)) - m.range_m.begin());
+  // Land clutter only up to the horizon of the highest land.
+  const auto land_cells = static_cast<std::uint32_t>(
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(horizon_all)) - m.range_m.begin());
+  const double wall_gamma = std::pow(10.0, effects_.wall_backscatter_db / 10.0);
+  const double lambda = p_.wavelength_m();
+  const bool start_on_land = antenna_over_land();
+
+  StaticRows rows(A, N, static_cast<std::uint32_t>(m.k_side));
+  // Each finished row, rounded to bfloat16, goes into the cache as its runs.
+  const std::size_t values_before = m.static_values.size();
+  m.static_runs.clear();
+  m.static_values.clear();
+  m.static_values.reserve(std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
+  m.static_spans.assign(A, RunSpan{});
+  std::vector<std::uint16_t> row16(N);
+  const auto row_done = [&](std::uint32_t t, const float* row) {
+    to_bfloat16(N, row, row16.data());
+    m.static_spans[t].begin = static_cast<std::uint32_t>(m.static_runs.size());
+    append_runs(row16.data(), N, m.static_runs, m.static_values);
+    m.static_spans[t].end = static_cast<std::uint32_t>(m.static_runs.size());
+  };
+  m.land_e.resize(N);
+  m.sea_e.resize(N);
+  for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
+  for (std::uint32_t c = 0; c < N; ++c) m.land_e[c] = static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
+  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
+  // A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
+  // length, as far as the pattern keeps it above 2 % of the noise.
+  const auto spread = [&](std::uint32_t spoke, double range_m, float snr) {
+    const auto c0 = static_cast<std::uint32_t>(range_m / cell);
+    if (c0 >= N) return;
+    const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
+    const float need = 0.02f / snr;
+    const auto reach = static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                                             [need](float v) { return v >= need; }) -
+                                        m.pattern_envelope.begin()) - 1;
+    const int k = std::min(reach, snr * side_peak > 0.3f ? m.k_side : m.k_main);
+    for (int o = -k; o <= k; ++o) {
+      const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
+      if (v < 0.02f) continue;
+      float* row = rows.row((spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A);
+      for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
+    }
+  };
+  // Aids to navigation and other small objects: point targets, taken spoke by spoke after
+  // that spoke's ray (they are shadowed by the static world along it).
+  struct Aid {
+    std::uint32_t spoke;
+    std::uint32_t index;
+    double range_m;
+  };
+  std::vector<Aid> aids;
+  for (std::size_t i = 0; i < world.points.size(); ++i) {
+    const PointObject& o = world.points[i];
+    const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
+    if (d < 1.0 || d >= max_range) continue;
+    const double az = core::wrap_two_pi(std::atan2(ex, ey));
+    aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / dphi)), static_cast<std::uint32_t>(i), d});
+  }
+  std::stable_sort(aids.begin(), aids.end(), [](const Aid& a, const Aid& b) { return a.spoke < b.spoke; });
+  auto next_aid = aids.begin();
+  m.obst_begin.assign(1, 0);
+  m.sea_begin.assign(1, 0);
+  m.obstacles.clear();
+  m.sea_runs.clear();
+  m.mirrors.assign(A, Mirror{});
+  for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {  // bearings from here
+    const Interferer& f = effects_.interferers[q];
+    InterfererView& v = m.interferer_views[q];
+    const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
+    v.to_us_rad = to_them + kPi;
+    v.our_gain.resize(A);
+    for (std::uint32_t s = 0; s < A; ++s) {
+      v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
+                                                                   p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
+    }
+  }
+
+  // Land/water state along a ray comes from the parity of land edges crossed. A ray through a
+  // vertex can miscount, so the parity is checked: against the land raster where the ray ends
+  // (at max_range) in a cell no coast passes through, else against infinity (open water).
+  // A ray that fails is nudged a little within the spoke.
+  const auto ray_end = [&](double az, float& trace_m) {
+    const Surface end = world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
+    trace_m = end == Surface::kUnknown ? 1e7f : static_cast<float>(max_range);
+    return end;
+  };
+  const auto parity_ok = [&](const std::vector<RayHit>& hits, Surface end) {
+    int crossings = 0;
+    for (const RayHit& h : hits) crossings += world.walls[h.primitive].kind == WallKind::kLand;
+    const bool flips = crossings % 2 == 1;
+    return end == Surface::kUnknown ? flips == start_on_land : (start_on_land != flips) == (end == Surface::kLand);
+  };
+  // First tries of all spokes in packets of 16 rays.
+  std::vector<float> ray_x(A), ray_y(A), ray_m(A);
+  std::vector<Surface> ray_surface(A);
+  for (std::uint32_t s = 0; s < A; ++s) {
+    ray_x[s] = static_cast<float>(m.directions->spoke_dx[s]);
+    ray_y[s] = static_cast<float>(m.directions->spoke_dy[s]);
+    ray_surface[s] = ray_end((s + 0.5) * dphi, ray_m[s]);
+  }
+  m.static_hits.resize(A);
+  world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), A, m.static_hits.data());
+
+  for (std::uint32_t s = 0; s < A; ++s) {
+    double az = (s + 0.5) * dphi;
+    m.hits.swap(m.static_hits[s]);
+    Surface end = ray_surface[s];
+    for (int attempt = 1; attempt < 4 && !parity_ok(m.hits, end); ++attempt) {
+      ++counters_.parity_retries;
+      az = (s + 0.5 + 0.11 * attempt) * dphi;
+      float trace_m = 0;
+      end = ray_end(az, trace_m);
+      world_->hits(x_m_, y_m_, az, trace_m, m.hits);
+    }
+    while (!m.hits.empty() && m.hits.back().range_m > max_range) m.hits.pop_back();
+    const double dx = std::sin(az), dy = std::cos(az);
+    bool land = start_on_land;
+    float max_e = kNegInf;
+    double last_d = 0.0;
+    std::uint32_t sea_start = UINT32_MAX;
+    rows.begin_ray(s);
+    float* row = rows.row(s);
+    // Land surface or open sea between two hits.
+    auto interval = [&](double d0, double d1) {
+      const auto c0 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d0 / cell - 0.5)));
+      const auto c1 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d1 / cell - 0.5)));
+      if (land) {  // land seen above everything nearer: clutter (texture × per-range gain)
+        for (std::uint32_t c = c0; c < std::min(c1, land_cells); ++c) {
+          const float e = m.land_e[c];
+          if (e > max_e) {
+            const double d = m.range_m[c];
+            row[c] += m.land_gain[c] * texture(x_m_ + d * dx, y_m_ + d * dy);
+            max_e = e;
+          }
+        }
+      }
+      if (!land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
+        const std::uint32_t sea_end = std::min(c1, sea_cells);
+        const float* first = std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
+                                                  [max_e](float v) { return v <= max_e; });
+        const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
+        if (start < sea_end) {
+          if (sea_end < c1) m.sea_runs.push_back({start, sea_end});
+          else sea_start = start;  // open: closed at the next hit
+        }
+      }
+      if (land && sea_start != UINT32_MAX) {
+        m.sea_runs.push_back({sea_start, c1});
+        sea_start = UINT32_MAX;
+      }
+    };
+    for (const RayHit& h : m.hits) {
+      const Wall& w = world.walls[h.primitive];
+      const double d = h.range_m;
+      interval(last_d, d);
+      if (sea_start != UINT32_MAX) {
+        m.sea_runs.push_back({sea_start, static_cast<std::uint32_t>(std::min<double>(N, d / cell))});
+        sea_start = UINT32_MAX;
+      }
+      last_d = d;
+      const double e_t = elevation_rad(w.top_m, ha, d, m.earth_m);
+      const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+      const double low = std::max<double>(max_e, d > m.horizon_m ? m.horizon_e : e_b);
+      const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+      if (w.reflective && frac > 0.0) {
+        const double cos_i = incidence_cos(dx, dy, w.x1_m - w.x0_m, w.y1_m - w.y0_m);
+        const double width = d * dphi, height = w.top_m * frac;
+        double sigma = wall_gamma * width * height * cos_i;
+        if (w.smooth) {
+          // Flat plate 4π·A²/λ², narrowed to the specular direction by the plate's width.
+          const double plate = width * height, lobe = lambda / std::max(width, lambda);
+          const double off = std::acos(std::min(1.0, cos_i));
+          sigma += 4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
+          if (m.mirrors[s].range_m < 0) m.mirrors[s] = {static_cast<float>(d), h.primitive};
+        }
+        spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
+      }
+      if (w.occludes && e_t > max_e) {
+        max_e = static_cast<float>(e_t);
+        m.obstacles.push_back({static_cast<float>(d), max_e});
+      }
+      if (w.kind == WallKind::kLand) land = !land;
+      if (d > horizon_all) break;
+    }
+    if (last_d < max_range) interval(last_d, max_range);
+    if (sea_start != UINT32_MAX) m.sea_runs.push_back({sea_start, N});
+    m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
+    m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
+    for (; next_aid != aids.end() && next_aid->spoke == s; ++next_aid) {
+      const PointObject& o = world.points[next_aid->index];
+      const double d = next_aid->range_m;
+      const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
+      const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+      const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)), d > m.horizon_m ? m.horizon_e : e_b);
+      const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+      if (frac > 0.0) spread(s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
+    }
+    rows.end_ray(s, row_done);
+  }
+  rows.finish(row_done);
+
+  cache_x_m_ = x_m_;
+  cache_y_m_ = y_m_;
+  ++counters_.static_cache_builds;
+}
+
+void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uint64_t revolution,
+                        std::uint8_t* out) {
+  Impl& m = *impl_;
+  const auto A = static_cast<std::uint32_t>(p_.azimuths);
+  const auto N = static_cast<std::uint32_t>(p_.range_cells);
+  count = std::min(count, A);
+  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_spans.empty()) {
+    m.over_land = -1;
+    build_static_cache();
+  }
+  const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
+  const double max_range = p_.max_range_m;
+  const int n_sub = p_.rays_per_azimuth;
+  const double band_rcs = std::sqrt(p_.frequency_hz() / 9.41e9);  // vessel RCS is given at X band
+
+  // 1. Vessels: rays over the rendered spokes plus the side-lobe reach either side.
+  const std::uint32_t margin = static_cast<std::uint32_t>(m.k_side);
+  const std::uint32_t window = std::min<std::uint32_t>(A, count + 2 * margin);
+  const std::uint32_t window_first = (first_spoke + A - (window == A ? 0 : margin)) % A;
+  const auto& boxes = vessels_->vessels();
+  std::vector<std::uint32_t> part_hits(boxes.size() * 2, 0);
+  std::vector<RawHit>& raw = m.raw;
+  raw.clear();
+  // Hulls rising above everything nearer, per sub-ray of the window: one list, offsets per sub-ray.
+  std::vector<Occluder>& occluders = m.occluders;
+  std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
+  occluders.clear();
+  occ_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
+  std::vector<RayHit> hits, ghost_hits;
+  std::vector<std::uint32_t> seen;
+  std::vector<double>& heading_cos = m.heading_cos;
+  std::vector<double>& heading_sin = m.heading_sin;
+  // Spokes a vessel's bounding circle reaches into: only those need vessel rays.
+  std::vector<std::uint8_t> vessel_spoke(A, 0);
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    if (static_cast<int>(k) == own_vessel_) continue;
+    const VesselBox& b = boxes[k];
+    const double ex = b.x_m - x_m_, ey = b.y_m - y_m_, d = std::hypot(ex, ey);
+    const double r = 0.5 * std::hypot(b.length_m, b.beam_m) + 1.0;
+    if (d - r > max_range) continue;
+    if (d <= r) {
+      std::fill(vessel_spoke.begin(), vessel_spoke.end(), 1);
+      continue;
+    }
+    const double az = core::wrap_two_pi(std::atan2(ex, ey)), half = std::asin(r / d);
+    const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
+    const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
+    for (std::int64_t t = s0; t <= s1; ++t) vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
+  }
+  heading_cos.resize(boxes.size());
+  heading_sin.resize(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) {
+    heading_cos[k] = std::cos(boxes[k].heading_rad);
+    heading_sin[k] = std::sin(boxes[k].heading_rad);
+  }
+  // All vessel rays of the window in packets of 16, then their hits in spoke order.
+  m.ray_dx.clear();
+  m.ray_dy.clear();
+  for (std::uint32_t w = 0; w < window; ++w) {
+    const std::uint32_t s = (window_first + w) % A;
+    if (vessel_spoke[s] == 0) continue;
+    for (int j = 0; j < n_sub; ++j) {
+      m.ray_dx.push_back(static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dy.push_back(static_cast<float>(m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j]));
+    }
+  }
+  if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
+  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), max_range, own_vessel_,
+                      m.ray_hits.data());
+  counters_.vessel_rays += m.ray_dx.size();
+  std::size_t next_ray = 0;
+  for (std::uint32_t w = 0; w < window; ++w) {
+    const std::uint32_t s = (window_first + w) % A;
+    const bool traced = vessel_spoke[s] != 0;
+    const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
+    if (!traced && !mirrored) continue;
+    for (int j = 0; j < n_sub; ++j) {
+      const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j], dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
+      hits.clear();
+      if (traced) hits.swap(m.ray_hits[next_ray++]);
+      float vmax = kNegInf;
+      seen.clear();
+      const std::size_t sub_ray = static_cast<std::size_t>(w) * n_sub + static_cast<std::size_t>(j);
+      for (const RayHit& h : hits) {
+        const std::uint32_t vp = h.primitive / 4;  // vessel·2 + part
+        if (std::find(seen.begin(), seen.end(), vp) != seen.end()) continue;  // leaving the box
+        seen.push_back(vp);
+        const VesselBox& b = boxes[vp / 2];
+        const double d = h.range_m;
+        const double height = vp % 2 == 0 ? b.hull_height_m : b.superstructure_height_m;
+        const double e_t = elevation_rad(height, ha, d, m.earth_m);
+        const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
+        const double low = std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
+                                             static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
+        const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
+        ++part_hits[vp];
+        if (e_t > vmax) {
+          vmax = static_cast<float>(e_t);
+          occluders.push_back({h.range_m, vmax});
+          ++occ_begin[sub_ray + 1];
+        }
+        // Aspect: a side seen square-on glints (specular), an end-on hull is weaker.
+        // cos(az − heading) and, for the sides (heading + 90°), sin(az − heading).
+        const double ch = heading_cos[vp / 2], sh = heading_sin[vp / 2];
+        const double cos_i = std::fabs(h.primitive % 2 == 0 ? dx * ch - dy * sh : dy * ch + dx * sh);
+        const double c2 = cos_i * cos_i, c4 = c2 * c2;
+        const double aspect = 0.4 + 2.4 * c4 * c4;
+        if (frac > 0.0) raw.push_back({w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
+      }
+      // Multipath: the ray reflected off a smooth wall finds a vessel: a ghost behind the wall.
+      const Mirror& mirror = m.mirrors[s];
+      if (mirrored) {
+        const Wall& wall = world_->world().walls[mirror.wall];
+        const double wx = wall.x1_m - wall.x0_m, wy = wall.y1_m - wall.y0_m, wl = std::hypot(wx, wy);
+        const double nx = -wy / wl, ny = wx / wl, dot = dx * nx + dy * ny;
+        const double rx = dx - 2 * dot * nx, ry = dy - 2 * dot * ny;
+        const double px = x_m_ + mirror.range_m * dx, py = y_m_ + mirror.range_m * dy;
+        vessels_->hits_along(px, py, rx, ry, max_range - mirror.range_m, own_vessel_, ghost_hits);
+        ++counters_.vessel_rays;
+        if (!ghost_hits.empty()) {
+          const RayHit& g = ghost_hits.front();
+          const double total = mirror.range_m + g.range_m;
+          raw.push_back({w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
+                         static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
+          ++counters_.ghost_echoes;
+        }
+      }
+    }
+  }
+  for (std::size_t k = 1; k < occ_begin.size(); ++k) occ_begin[k] += occ_begin[k - 1];
+  // Echoes per spoke of the window (raw is in window order): one list, offsets per spoke.
+  const float side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
+  std::vector<VesselEcho>& echoes = m.echoes;
+  std::vector<std::uint32_t>& echo_begin = m.echo_begin;
+  echoes.clear();
+  echo_begin.assign(window + 1, 0);
+  for (const RawHit& r : raw) {
+    const VesselBox& b = boxes[r.vessel_part / 2];
+    const double share = 0.5 / std::max<std::uint32_t>(1, part_hits[r.vessel_part]);
+    const double d = r.range_m;
+    const double snr = m.snr_constant * b.rcs_m2 * band_rcs * share * r.frac * r.aspect * r.reflect / (d * d * d * d);
+    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / cell), r.range_m, static_cast<float>(snr), 0});
+    ++echo_begin[r.w + 1];
+  }
+  for (std::uint32_t w = 0; w < window; ++w) echo_begin[w + 1] += echo_begin[w];
+  // Sub-ray echoes in the same cell of a spoke add up before the beam spreads them.
+  {
+    std::size_t out_k = 0;
+    for (std::uint32_t w = 0; w < window; ++w) {
+      VesselEcho* b = echoes.data() + echo_begin[w];
+      VesselEcho* e = echoes.data() + echo_begin[w + 1];
+      echo_begin[w] = static_cast<std::uint32_t>(out_k);
+      std::sort(b, e, [](const VesselEcho& x, const VesselEcho& y) { return x.range_m < y.range_m; });
+      for (VesselEcho* it = b; it != e; ++it) {
+        if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell) echoes[out_k - 1].snr += it->snr;
+        else echoes[out_k++] = *it;
+      }
+    }
+    echo_begin[window] = static_cast<std::uint32_t>(out_k);
+    echoes.resize(out_k);
+  }
+  // How far in azimuth an echo still shows: the farthest offset where the pattern (its upper
+  // envelope) keeps it above 5 % of the noise power.
+  const auto reach_of = [&](float snr) {
+    const float need = 0.05f / snr;
+    const auto it = std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                         [need](float v) { return v >= need; });
+    return static_cast<std::uint32_t>(it - m.pattern_envelope.begin()) - 1;  // pattern[0] = 1 ≥ need
+  };
+  for (VesselEcho& e : echoes) e.reach = std::min<std::uint32_t>(reach_of(e.snr), static_cast<std::uint32_t>(m.k_main));
+  // Side lobes of strong echoes: the echoes of 8 neighbouring spokes (0.7°, less than a lobe)
+  // in one cell are spread together from their middle spoke. Groups are aligned to absolute
+  // spoke numbers, so the video does not depend on how the steps cut the revolution.
+  constexpr std::int64_t kGroup = 8;
+  const std::int64_t group_phase = static_cast<std::int64_t>(window_first) % kGroup;
+  const auto group_of = [&](const SideEcho& e) { return (e.spoke + group_phase) / kGroup; };
+  std::vector<SideEcho>& strong = m.strong;
+  strong.clear();
+  for (const VesselEcho& e : echoes) {
+    if (e.snr * side_peak > 0.25f) strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
+  }
+  std::sort(strong.begin(), strong.end(), [&](const SideEcho& a, const SideEcho& b) {
+    const std::int64_t ga = group_of(a), gb = group_of(b);
+    return ga < gb || (ga == gb && (a.cell < b.cell || (a.cell == b.cell && a.spoke < b.spoke)));
+  });
+  if (!strong.empty()) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < strong.size(); ++i) {
+      if (group_of(strong[i]) == group_of(strong[k]) && strong[i].cell == strong[k].cell) {
+        strong[k].snr += strong[i].snr;
+      } else {
+        strong[++k] = strong[i];
+      }
+    }
+    strong.resize(k + 1);
+    for (auto& e : strong) {
+      e.spoke = group_of(e) * kGroup + kGroup / 2 - group_phase;
+      e.reach = reach_of(e.snr);
+    }
+  }
+  // Side lobes vary slowly with the offset: they are summed at every kSideStep-th spoke
+  // (absolute numbering) and interpolated linearly in between. Within the main lobe the
+  // side-lobe level of the first side lobe is used (far below the main lobe there), so the
+  // interpolation does not dim the first side lobes.
+  constexpr std::int64_t kSideStep = 4;
+  const std::int64_t side_phase = static_cast<std::int64_t>(window_first) % kSideStep;
+  struct SideRow {
+    std::int64_t spoke = std::numeric_limits<std::int64_t>::min();
+    std::uint32_t c0 = 0, c1 = 0;  // cells written
+    std::vector<float>* cells = nullptr;
+  };
+  SideRow side_a{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a}, side_b{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b};
+  m.side_a.assign(N, 0.0f);
+  m.side_b.assign(N, 0.0f);
+  const auto fill_side_row = [&](SideRow& row, std::int64_t g) {
+    float* cells = row.cells->data();
+    if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
+    row.spoke = g;
+    row.c0 = N;
+    row.c1 = 0;
+    const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
+                                     [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
+    for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
+      const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
+      if (ao > it->reach || it->cell >= N) continue;
+      const float v = it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : side_peak);
+      if (v < 0.05f) continue;
+      const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
+      for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
+      row.c0 = std::min(row.c0, it->cell);
+      row.c1 = std::max(row.c1, c1);
+    }
+  };
+
+  // 2. Each spoke: echoes, clutter, rain, noise, interference -> log video counts.
+  const int max_count = (1 << p_.video_bits) - 1;
+  const float cpdb = static_cast<float>(p_.counts_per_db());
+  const float gain_db = static_cast<float>(p_.gain_db);
+  const int ftc_cells = p_.ftc_time_constant_s > 0
+                            ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
+                            : 0;
+  std::vector<float> rain_att(N), rain_clutter(N);
+  std::vector<float> logv(N);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::uint32_t s = (first_spoke + i) % A;
+    const std::uint32_t w = (s + A - window_first) % A;  // index in the traced window
+    const double dx = m.directions->spoke_dx[s], dy = m.directions->spoke_dy[s];
+    float* buf = m.buf.data();
+
+    // Static echoes, minus what vessels in this spoke hide behind them (a cell counts as
+    // hidden in a sub-ray when a vessel in front rises above the land top there).
+    std::fill(buf, buf + N, 0.0f);
+    for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
+      const StaticRun& run = m.static_runs[k];
+      const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
+      for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
+    }
+    const float* srow = m.sea.data();  // the static row as floats, for the shadow pass
+    bool shadowed = false;
+    const std::size_t sub0 = static_cast<std::size_t>(w) * n_sub;
+    for (int j = 0; j < n_sub; ++j) shadowed |= occ_begin[sub0 + j + 1] > occ_begin[sub0 + j];
+    if (shadowed) std::copy(buf, buf + N, m.sea.data());
+    for (int j = 0; j < n_sub; ++j) {
+      const Occluder* occ = occluders.data() + occ_begin[sub0 + j];
+      const std::size_t n_occ = occ_begin[sub0 + j + 1] - occ_begin[sub0 + j];
+      const float share = 1.0f / static_cast<float>(n_sub);
+      // Behind occluder k (elevation rising with k) until the land top rises above it or the
+      // next occluder takes over; land_e rises with range where it matters (antenna above land).
+      for (std::size_t k = 0; k < n_occ; ++k) {
+        const auto c0 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
+        const std::uint32_t stop = k + 1 < n_occ
+                                       ? std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
+                                       : N;
+        const float e = occ[k].max_e;
+        const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop, [e](float v) { return v <= e; });
+        const auto c1 = static_cast<std::uint32_t>(end - m.land_e.data());
+        for (std::uint32_t c = c0; c < c1; ++c) buf[c] -= srow[c] * share;
+      }
+    }
+    // Vessel echoes through the beam pattern, as far as each one reaches.
+    const std::uint32_t pulse = static_cast<std::uint32_t>(m.pulse_cells);
+    auto splat = [&](const VesselEcho& e, std::uint32_t offset) {
+      const float v = e.snr * m.pattern[offset];
+      if (v < 0.05f || e.cell >= N) return;  // 5 % of the noise power: nothing a display shows
+      const std::uint32_t c1 = std::min(N, e.cell + pulse);
+      for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
+    };
+    for (int o = -m.k_main; o <= m.k_main; ++o) {
+      const std::int64_t t = static_cast<std::int64_t>(w) + o;
+      if (t < 0 || t >= static_cast<std::int64_t>(window)) continue;
+      const auto ao = static_cast<std::uint32_t>(std::abs(o));
+      for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)]; k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
+        if (ao <= echoes[k].reach) splat(echoes[k], ao);
+      }
+    }
+    if (!strong.empty()) {  // side lobes: between the two sample spokes around this one
+      const std::int64_t g0 = static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + side_phase) % kSideStep;
+      if (side_a.spoke != g0) {
+        if (side_b.spoke == g0) std::swap(side_a, side_b);
+        else fill_side_row(side_a, g0);
+      }
+      if (side_b.spoke != g0 + kSideStep) fill_side_row(side_b, g0 + kSideStep);
+      const float f = static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
+      const float* ra = side_a.cells->data();
+      const float* rb = side_b.cells->data();
+      const std::uint32_t c0 = std::min(side_a.c0, side_b.c0), c1 = std::max(side_a.c1, side_b.c1);
+      for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - f) * ra[c] + f * rb[c];
+    }
+    // Rain cells along the spoke: two-way attenuation and volume clutter, over the cells
+    // [rain_c0, rain_c1) the rain covers; behind them the attenuation stays what it reached.
+    bool rain = false;
+    std::uint32_t rain_c0 = N, rain_c1 = 0;
+    float rain_behind = 1.0f;
+    for (std::size_t q = 0; q < effects_.rain.size(); ++q) {
+      const RainCell& rc = effects_.rain[q];
+      const double cx = rc.x_m - x_m_, cy = rc.y_m - y_m_;
+      const double along = cx * dx + cy * dy, across2 = cx * cx + cy * cy - along * along;
+      const double r2 = rc.radius_m * rc.radius_m;
+      if (across2 >= r2) continue;
+      const double half = std::sqrt(r2 - across2);
+      const double t0 = std::max(0.0, along - half), t1 = std::min(max_range, along + half);
+      if (t1 <= t0) continue;
+      if (!rain) {
+        std::fill(rain_att.begin(), rain_att.end(), 0.0f);
+        std::fill(rain_clutter.begin(), rain_clutter.end(), 0.0f);
+        rain = true;
+      }
+      const auto c0 = static_cast<std::uint32_t>(t0 / cell);
+      const auto c1 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1);
+      rain_c0 = std::min(rain_c0, c0);
+      rain_c1 = std::max(rain_c1, c1);
+      const float att_db = m.rain_att_db_per_cell[q], eta = m.rain_eta[q];
+      for (std::uint32_t c = c0; c < c1; ++c) {
+        rain_att[c] += att_db;
+        rain_clutter[c] += eta * m.rain_volume[c];
+      }
+    }
+    if (rain) {  // cumulative attenuation in dB -> linear factor per cell
+      float last_here = -1.0f, half = 1.0f, whole = 1.0f, linear = 1.0f;
+      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
+        const float here = rain_att[c];
+        if (here == 0.0f) {
+          rain_att[c] = linear;
+          continue;
+        }
+        if (here != last_here) {  // rates are piecewise constant: one pow per rain cell
+          last_here = here;
+          half = std::pow(10.0f, -0.5f * here / 10.0f);
+          whole = half * half;
+        }
+        rain_att[c] = linear * half;
+        linear *= whole;
+      }
+      rain_behind = linear;
+    }
+
+    // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
+    const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
+    const std::size_t span = m.deviates->noise.size() - N;
+    const float* noise = effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
+    const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
+    // Sea clutter where the sea is seen; wind: ~ +3 dB upwind, −3 dB downwind. Spokes without
+    // rain and FTC take it run by run in the receiver below; the others through this array.
+    float* sea = m.sea.data();
+    const bool sea_by_runs = !rain && ftc_cells == 0;
+    if (!sea_by_runs) std::fill(sea, sea + N, 0.0f);
+    if (effects_.sea_clutter && !sea_by_runs) {
+      const float wind = m.wind_factor[s];
+      for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
+        for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
+      }
+    }
+    if (rain) {  // attenuation of everything behind the rain, the rain's own (spiky) clutter
+      for (std::uint32_t c = rain_c0; c < rain_c1; ++c) {
+        buf[c] = (buf[c] + rain_clutter[c] * speckle[N - 1 - c]) * rain_att[c];
+        sea[c] *= rain_att[c];
+      }
+      for (std::uint32_t c = rain_c1; c < N; ++c) {
+        buf[c] *= rain_behind;
+        sea[c] *= rain_behind;
+      }
+    }
+    // Interference: another radar's pulses, strong while its beam sweeps over us.
+    const double t_spoke = (static_cast<double>(revolution) + (s + 0.5) / A) * p_.rotation_period_s;
+    for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
+      const Interferer& f = effects_.interferers[q];
+      const InterfererView& view = m.interferer_views[q];
+      const double their_pointing = 2.0 * kPi * std::fmod(t_spoke / f.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
+      const double g_them = view.their_gain(core::wrap_pi(their_pointing - view.to_us_rad));
+      const double level = view.level * g_them * view.our_gain[s];
+      if (level < 1.0) continue;
+      const double phase = std::fmod(t_spoke * f.prf_hz + 0.5 * static_cast<double>(q), 1.0);
+      const double delay_s = (1.0 - phase) / f.prf_hz;
+      const double r = delay_s * kSpeedOfLightMps / 2.0;
+      if (r >= max_range) continue;
+      const auto c0 = static_cast<std::uint32_t>(r / cell);
+      for (std::uint32_t c = c0; c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(f.pulse_cells)); ++c) {
+        buf[c] += static_cast<float>(level);
+      }
+    }
+    // Receiver: STC, gain, log, (FTC), quantisation.
+    std::uint8_t* o = out + static_cast<std::size_t>(i) * N;
+    const float top = static_cast<float>(max_count);
+    const float* stc = m.stc_gain.data();
+    if (sea_by_runs) {
+      std::uint32_t c = 0;
+      if (effects_.sea_clutter) {
+        for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
+          const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
+          cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+          cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s], speckle + c0, noise + c0,
+                              stc + c0, gain_db, cpdb, top, o + c0);
+          c = c1;
+        }
+      }
+      cells_to_counts_dry(N - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+    } else if (ftc_cells == 0) {
+      cells_to_counts(N, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
+    } else {  // differentiator: subtract the mean of the preceding cells
+      const float db_per_log2 = 3.0102999566f;
+      for (std::uint32_t c = 0; c < N; ++c) {
+        const float p = (buf[c] + sea[c] * speckle[c] + noise[c]) * m.stc_gain[c];
+        logv[c] = (db_per_log2 * fast_log2(std::max(p, 1e-6f)) + gain_db) * cpdb;
+      }
+      float sum = 0.0f;
+      for (std::uint32_t c = 0; c < N; ++c) {
+        const auto n = std::min<std::uint32_t>(c, static_cast<std::uint32_t>(ftc_cells));
+        const float mean = n > 0 ? sum / static_cast<float>(n) : 0.0f;
+        const float v = logv[c] - std::max(0.0f, mean);
+        sum += logv[c];
+        if (c >= static_cast<std::uint32_t>(ftc_cells)) sum -= logv[c - static_cast<std::uint32_t>(ftc_cells)];
+        o[c] = static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), top));
+      }
+    }
+    ++counters_.spokes;
+  }
+}
+
+}  // namespace vw::radar

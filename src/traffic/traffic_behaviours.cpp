@@ -1,0 +1,291 @@
+#include "traffic/traffic_behaviours.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "core/angles.h"
+
+namespace vw::scenario {
+namespace {
+
+// Closer than in the fairway: a twentieth of the own length (less than the lock's 10 m gaps)
+// or five seconds at the own speed.
+const traffic::SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
+constexpr long kHeadOnEvery = 5;
+constexpr long kGiveWayEvery = 5;
+constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
+
+}  // namespace
+
+double free_speed_mps(const EncounterVessel& v) {
+  const double limit = v.path->edges()[v.edge_index].speed_limit_mps;
+  return limit > 0.0 ? std::min(v.type->service_speed_mps, limit) : v.type->service_speed_mps;
+}
+
+traffic::SeenHull seen_hull(const EncounterVessel& v) {
+  const auto& s = *v.state;
+  return {s.x_m, s.y_m, s.heading_rad, s.ground_east_mps, s.ground_north_mps, v.type->length_m, v.type->beam_m};
+}
+
+TrafficBehaviours::TrafficBehaviours(std::vector<StructureSpec> structures, BehaviourSettings s)
+    : settings_(s), structures_(std::move(structures)) {}
+
+nlohmann::ordered_json TrafficBehaviours::counters_json() const {
+  nlohmann::ordered_json j;
+  j["overtakings_started"] = counters_.overtakings_started;
+  j["overtakings_completed"] = counters_.overtakings_completed;
+  j["overtakings_aborted"] = counters_.overtakings_aborted;
+  j["head_on_encounters"] = counters_.head_on_encounters;
+  j["give_way_vessel_steps"] = counters_.give_way_steps;
+  return j;
+}
+
+std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterVessel>& vessels,
+                                                    double t_s, double dt_s) {
+  ++step_;
+  std::vector<TrafficOrder> orders(vessels.size());
+  std::vector<bool> in_chamber(vessels.size(), false);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < vessels.size(); ++i) index.emplace(*vessels[i].id, i);
+  const auto leaders = find_leaders(vessels);
+  if (!structures_.empty()) structures_.update(vessels, t_s, dt_s, orders, in_chamber);
+  if (settings_.head_on) keep_to_starboard(vessels, index, orders);
+  if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
+  if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
+  keep_distance(vessels, leaders, in_chamber, orders);
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (vessels[i].external) orders[i] = TrafficOrder{};
+  }
+  return orders;
+}
+
+void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& vessels,
+                                          const std::map<std::string, std::size_t>& index,
+                                          std::vector<TrafficOrder>& orders) {
+  const auto& s = settings_.head_on_settings;
+  // Encounters end once the two have passed each other (or one left the run).
+  for (auto it = head_on_.begin(); it != head_on_.end();) {
+    const auto a = index.find(it->first), b = index.find(it->second);
+    const bool over = a == index.end() || b == index.end() ||
+                      traffic::has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
+    it = over ? head_on_.erase(it) : std::next(it);
+  }
+  // New encounters are looked for every kHeadOnEvery steps: they are seen minutes ahead, and
+  // going through all pairs costs more than the rest of the behaviours in dense traffic.
+  if (step_ % kHeadOnEvery != 0) return apply_starboard_offsets(vessels, index, orders);
+  for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
+    const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
+    if (head_on_.count(pair)) return;
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    if (!traffic::is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
+        !traffic::is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
+      return;
+    }
+    head_on_.insert(pair);
+    ++counters_.head_on_encounters;
+  });
+  apply_starboard_offsets(vessels, index, orders);
+}
+
+void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
+                                                const std::map<std::string, std::size_t>& index,
+                                                std::vector<TrafficOrder>& orders) const {
+  const auto& s = settings_.head_on_settings;
+  for (const auto& [a_id, b_id] : head_on_) {
+    const std::size_t a = index.at(a_id), b = index.at(b_id);
+    for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
+      const auto& v = vessels[own];
+      const double offset = traffic::starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
+                                                        v.path->edges()[v.edge_index].width_m, s);
+      orders[own].track_offset_m = std::max(orders[own].track_offset_m, offset);
+    }
+  }
+}
+
+void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
+                                 const std::vector<std::optional<Leader>>& leaders,
+                                 const std::map<std::string, std::size_t>& index, double t_s,
+                                 std::vector<TrafficOrder>& orders) {
+  const auto& s = settings_.overtaking_settings;
+  std::set<std::size_t> busy;  // in a head-on encounter, held by a structure, or in a pass
+  for (const auto& [a, b] : head_on_) {
+    busy.insert(index.at(a));
+    busy.insert(index.at(b));
+  }
+  // Nobody jumps the queue before a lock or bridge.
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (orders[i].speed_cap_mps < 1e8) busy.insert(i);
+  }
+  for (auto it = overtaking_.begin(); it != overtaking_.end();) {
+    const auto o = index.find(it->first), l = index.find(it->second.leader);
+    bool done = false, aborted = o == index.end() || l == index.end();
+    if (!aborted) {
+      const auto& own = vessels[o->second];
+      const auto& leader = vessels[l->second];
+      const auto ahead_m = along_offset_m(own, leader);  // the leader's midships ahead of own
+      const double hulls_m = 0.5 * (own.type->length_m + leader.type->length_m);
+      aborted = !ahead_m || busy.count(o->second) || busy.count(l->second) || own.external ||
+                leader.external || t_s > it->second.until_s ||
+                *ahead_m - hulls_m > 1.5 * s.start_time_gap_s * free_speed_mps(own);
+      done = !aborted && -*ahead_m - hulls_m >= s.gap_ahead_lengths * own.type->length_m;
+      if (!aborted && !done) {
+        orders[o->second].track_offset_m = it->second.offsets.overtaker_m;
+        orders[l->second].track_offset_m = std::max(orders[l->second].track_offset_m,
+                                                     it->second.offsets.overtaken_m);
+        busy.insert(o->second);
+        busy.insert(l->second);
+      }
+    }
+    if (aborted) ++counters_.overtakings_aborted;
+    if (done) ++counters_.overtakings_completed;
+    it = aborted || done ? overtaking_.erase(it) : std::next(it);
+  }
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (!leaders[i]) continue;
+    const std::size_t j = leaders[i]->index;
+    const auto& own = vessels[i];
+    const auto& leader = vessels[j];
+    if (busy.count(i) || busy.count(j) || own.external || leader.external) continue;
+    if (leader.state->speed_mps < s.min_leader_speed_mps) continue;  // a queue, not a slow vessel
+    traffic::OvertakingCase c;
+    c.clearance_m = leaders[i]->clearance_m;
+    c.own_length_m = own.type->length_m;
+    c.own_beam_m = own.type->beam_m;
+    c.own_free_speed_mps = free_speed_mps(own);
+    c.leader_length_m = leader.type->length_m;
+    c.leader_beam_m = leader.type->beam_m;
+    c.leader_speed_mps = leader.state->speed_mps;
+    const auto offsets = traffic::decide_overtaking(c, *own.path, own.along_m, s);
+    if (!offsets) continue;
+    const double distance_m = traffic::overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
+                                                             c.own_free_speed_mps, c.leader_speed_mps, s);
+    // The leader must stay on own lanes for the whole pass, with room ahead of it to come back.
+    if (shared_route_ahead_m(own, leader) < distance_m) continue;
+    if (leaders[j] && leaders[j]->clearance_m < (1.0 + s.gap_ahead_lengths) * c.own_length_m +
+                                                    traffic::desired_clearance_m(c.own_length_m,
+                                                                                 c.own_free_speed_mps,
+                                                                                 settings_.spacing)) {
+      continue;
+    }
+    overtaking_[*own.id] = Overtaking{*leader.id, *offsets, t_s + 3.0 * distance_m / c.own_free_speed_mps};
+    ++counters_.overtakings_started;
+    orders[i].track_offset_m = offsets->overtaker_m;
+    orders[j].track_offset_m = std::max(orders[j].track_offset_m, offsets->overtaken_m);
+    busy.insert(i);
+    busy.insert(j);
+  }
+}
+
+void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
+                                 const std::vector<std::optional<Leader>>& leaders,
+                                 std::vector<TrafficOrder>& orders) {
+  // Crossings and merges (CEVNI 6.16): sail both routes ahead at free speed; where the two
+  // would come within a hull length of each other, the vessel that reaches the conflict by
+  // changing edges (out of a harbour or side arm, across the other lane) gives way to the one
+  // that stays on its edge; both changing: the one farther from it. It slows down so that it
+  // gets there only after the other has cleared it.
+  constexpr double kSample_s = 5.0;
+  const double kMinCrossing_rad = core::deg_to_rad(30.0);
+  const double look_ahead_s = settings_.crossing_look_ahead_s;
+  // The pairs are judged every kGiveWayEvery steps (the cost grows with the square of the
+  // density); the caps found hold in between.
+  if (step_ % kGiveWayEvery != 0) {
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+      const auto it = give_way_caps_.find(*vessels[i].id);
+      if (it == give_way_caps_.end()) continue;
+      orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, it->second);
+      ++counters_.give_way_steps;
+    }
+    return;
+  }
+  give_way_caps_.clear();
+  // Each route's heading now, half-way and at the end of the look-ahead: two vessels whose
+  // headings are all parallel or reciprocal (channels side by side) cannot cross.
+  std::vector<std::array<double, 3>> headings(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const double reach_m = std::max(free_speed_mps(vessels[i]), 0.5) * look_ahead_s;
+    for (int k = 0; k < 3; ++k) headings[i][k] = vessels[i].path->heading_at_rad(vessels[i].along_m + 0.5 * k * reach_m);
+  }
+  auto may_cross = [&](std::size_t i, std::size_t j) {
+    for (double ha : headings[i]) {
+      for (double hb : headings[j]) {
+        const double d = std::abs(core::wrap_pi(ha - hb));
+        if (d >= kMinCrossing_rad && d <= M_PI - kMinCrossing_rad) return true;
+      }
+    }
+    return false;
+  };
+  std::vector<bool> slowed(vessels.size(), false);
+  for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    if (a.external || b.external || !may_cross(i, j)) return;
+    if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
+    if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
+    if (head_on_.count(std::minmax(*a.id, *b.id))) return;
+    if (overtaking_.count(*a.id) || overtaking_.count(*b.id)) return;
+    const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
+    const double reach_m = 0.5 * std::max(a.type->length_m, b.type->length_m) +
+                           std::max(a.type->beam_m, b.type->beam_m);
+    for (double t = 0.0; t <= look_ahead_s; t += kSample_s) {
+      const double along_a = a.along_m + va * t, along_b = b.along_m + vb * t;
+      if (along_a > a.path->length_m() || along_b > b.path->length_m()) return;
+      const auto [ax, ay] = a.path->point_at(along_a);
+      const auto [bx, by] = b.path->point_at(along_b);
+      if (std::hypot(ax - bx, ay - by) > reach_m) continue;
+      // Only crossing courses: meeting (reciprocal) is the head-on logic's, the same way
+      // spacing's; lanes of the two directions side by side are no conflict.
+      const double crossing_rad = std::abs(core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
+      if (crossing_rad < kMinCrossing_rad || crossing_rad > M_PI - kMinCrossing_rad) continue;
+      // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
+      const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
+      const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;
+      const bool a_gives_way = a_changes != b_changes ? a_changes : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
+      const std::size_t k = a_gives_way ? i : j;
+      const auto& yielder = vessels[k];
+      const auto& other = a_gives_way ? b : a;
+      const double v_other = a_gives_way ? vb : va;
+      // Reach the conflict only when the other is a hull length (both hulls) past it.
+      const double distance_m = (a_gives_way ? va : vb) * t - yielder.type->length_m;
+      const double other_clear_s = t + (yielder.type->length_m + other.type->length_m) / v_other;
+      const double cap_mps = std::max(0.0, distance_m / other_clear_s);
+      orders[k].speed_cap_mps = std::min(orders[k].speed_cap_mps, cap_mps);
+      auto [it, fresh] = give_way_caps_.emplace(*yielder.id, cap_mps);
+      if (!fresh) it->second = std::min(it->second, cap_mps);
+      slowed[k] = true;
+      return;
+    }
+  });
+  counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
+}
+
+void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessels,
+                                      const std::vector<std::optional<Leader>>& leaders,
+                                      const std::vector<bool>& in_chamber,
+                                      std::vector<TrafficOrder>& orders) const {
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (!leaders[i]) continue;
+    const std::size_t j = leaders[i]->index;
+    const auto& own = vessels[i];
+    const auto& ahead = vessels[j];
+    // In a lock chamber they close up nose to tail (the lock's stop lines space them).
+    const traffic::SpacingSettings& spacing =
+        in_chamber[i] && in_chamber[j] ? kChamberSpacing : settings_.spacing;
+    // Overtaking or being overtaken, abeam with a clear gap: nothing to follow.
+    const auto pass = overtaking_.find(*own.id);
+    const auto passed_by = overtaking_.find(*ahead.id);
+    const bool passing = (pass != overtaking_.end() && pass->second.leader == *ahead.id) ||
+                         (passed_by != overtaking_.end() && passed_by->second.leader == *own.id);
+    const double lateral_gap_m = std::abs(own.cross_track_m - ahead.cross_track_m) -
+                                 0.5 * (own.type->beam_m + ahead.type->beam_m);
+    if (passing && lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
+    orders[i].speed_cap_mps = std::min(
+        orders[i].speed_cap_mps,
+        traffic::following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
+                                     own.state->speed_mps, spacing));
+  }
+}
+
+}  // namespace vw::scenario

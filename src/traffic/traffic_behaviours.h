@@ -1,0 +1,89 @@
+#pragma once
+// The behaviours that need the other vessels, decided once per step in the serial part of the
+// run loop (docs/traffic-behaviours.md): keep distance to the vessel ahead, overtake where the
+// fairway is wide enough, keep to starboard in head-on encounters, wait at locks and bridges.
+// The result is one TrafficOrder per vessel (a speed cap and a lateral track offset) that the
+// per-vessel pilots apply, wherever they run.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "traffic/head_on.h"
+#include "traffic/overtaking.h"
+#include "traffic/traffic_encounters.h"
+#include "traffic/vessel_spacing.h"
+#include "traffic/waterway_structures.h"
+
+namespace vw::scenario {
+
+struct BehaviourSettings {
+  bool overtaking = true;
+  bool head_on = true;
+  bool give_way_at_crossings = true;
+  double crossing_look_ahead_s = 120.0;  // predicted conflicts this far ahead are acted on
+  traffic::SpacingSettings spacing;
+  traffic::OvertakingSettings overtaking_settings;
+  traffic::HeadOnSettings head_on_settings;
+};
+
+struct BehaviourCounters {
+  long overtakings_started = 0;
+  long overtakings_completed = 0;
+  long overtakings_aborted = 0;  // the leader turned off, sped up, or an oncoming vessel came
+  long head_on_encounters = 0;
+  long give_way_steps = 0;  // vessel-steps slowed down to let a crossing or merging vessel pass
+};
+
+class TrafficBehaviours {
+ public:
+  explicit TrafficBehaviours(std::vector<StructureSpec> structures = {}, BehaviourSettings s = {});
+
+  // One order per vessel (same order as `vessels`); external vessels get none (defaults).
+  std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s, double dt_s);
+
+  const BehaviourCounters& counters() const { return counters_; }
+  // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
+  nlohmann::ordered_json counters_json() const;
+  // Per structure (summary.json "structures").
+  nlohmann::ordered_json structures_json() const { return structures_.summary(); }
+
+ private:
+  struct Overtaking {
+    std::string leader;
+    traffic::PassingOffsets offsets;
+    double until_s = 0.0;  // given up if not done by then
+  };
+  void keep_to_starboard(const std::vector<EncounterVessel>& vessels,
+                         const std::map<std::string, std::size_t>& index,
+                         std::vector<TrafficOrder>& orders);
+  void apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
+                               const std::map<std::string, std::size_t>& index,
+                               std::vector<TrafficOrder>& orders) const;
+  void overtake(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+                const std::map<std::string, std::size_t>& index, double t_s,
+                std::vector<TrafficOrder>& orders);
+  void give_way(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+                std::vector<TrafficOrder>& orders);
+  void keep_distance(const std::vector<EncounterVessel>& vessels,
+                     const std::vector<std::optional<Leader>>& leaders, const std::vector<bool>& in_chamber,
+                     std::vector<TrafficOrder>& orders) const;
+
+  BehaviourSettings settings_;
+  WaterwayStructures structures_;
+  std::map<std::string, Overtaking> overtaking_;           // by overtaker
+  std::set<std::pair<std::string, std::string>> head_on_;  // pairs keeping to starboard
+  BehaviourCounters counters_;
+  std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
+  long step_ = -1;
+};
+
+// The speed a vessel would sail free of others: its service speed within the limit of its lane.
+double free_speed_mps(const EncounterVessel& v);
+
+// What the head-on logic sees of a vessel.
+traffic::SeenHull seen_hull(const EncounterVessel& v);
+
+}  // namespace vw::scenario

@@ -1,0 +1,126 @@
+#include "traffic/traffic_encounters.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "vessel/hull_clearance.h"
+
+namespace vw::scenario {
+
+std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVessel>& vessels,
+                                                std::size_t edges_ahead) {
+  // Vessels on each (edge, lane), by distance along the edge.
+  std::map<std::pair<std::string, int>, std::vector<std::pair<double, std::size_t>>> on_lane;
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto& v = vessels[i];
+    on_lane[(*v.route_edges)[v.edge_index]].emplace_back(v.along_edge_m, i);
+  }
+  for (auto& [lane, list] : on_lane) std::sort(list.begin(), list.end());
+
+  std::vector<std::optional<Leader>> leaders(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto& v = vessels[i];
+    double offset = -v.along_edge_m;  // distance from own position to the start of the edge
+    for (std::size_t k = v.edge_index; k < v.route_edges->size() && k <= v.edge_index + edges_ahead; ++k) {
+      const auto it = on_lane.find((*v.route_edges)[k]);
+      if (it != on_lane.end()) {
+        const double own = k == v.edge_index ? v.along_edge_m : -1.0;
+        for (const auto& [along, j] : it->second) {
+          if (j == i || along <= own) continue;
+          const double centre_gap = offset + along;
+          const double half_lengths = 0.5 * (v.type->length_m + vessels[j].type->length_m);
+          leaders[i] = Leader{j, centre_gap - half_lengths};
+          break;
+        }
+      }
+      if (leaders[i]) break;
+      offset += (*v.edge_lengths_m)[k];
+    }
+  }
+  return leaders;
+}
+
+void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
+                          const std::function<void(std::size_t, std::size_t)>& f) {
+  // A grid of cells `range_m` wide: pairs closer than that lie in neighbouring cells.
+  std::unordered_map<long long, std::vector<std::size_t>> grid;
+  auto cell_of = [&](double v) { return static_cast<long long>(std::floor(v / range_m)); };
+  auto key = [](long long cx, long long cy) { return cx * 73856093LL ^ cy * 19349663LL; };
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    grid[key(cell_of(vessels[i].state->x_m), cell_of(vessels[i].state->y_m))].push_back(i);
+  }
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto& a = *vessels[i].state;
+    const long long cx = cell_of(a.x_m), cy = cell_of(a.y_m);
+    for (long long dx = -1; dx <= 1; ++dx) {
+      for (long long dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find(key(cx + dx, cy + dy));
+        if (it == grid.end()) continue;
+        for (std::size_t j : it->second) {
+          if (j <= i) continue;
+          const auto& b = *vessels[j].state;
+          if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) < range_m) f(i, j);
+        }
+      }
+    }
+  }
+}
+
+std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVessel& b,
+                                     std::size_t edges_back, std::size_t edges_ahead) {
+  const auto& lane_of_b = (*b.route_edges)[b.edge_index];
+  const std::size_t first = a.edge_index >= edges_back ? a.edge_index - edges_back : 0;
+  for (std::size_t k = first; k < a.route_edges->size() && k <= a.edge_index + edges_ahead; ++k) {
+    if ((*a.route_edges)[k] == lane_of_b) return a.path->edges()[k].start_m + b.along_edge_m - a.along_m;
+  }
+  return std::nullopt;
+}
+
+double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b) {
+  const auto& ra = *a.route_edges;
+  const auto& rb = *b.route_edges;
+  for (std::size_t k = a.edge_index; k < ra.size(); ++k) {
+    if (ra[k] != rb[b.edge_index]) continue;
+    std::size_t m = 0;
+    while (k + m < ra.size() && b.edge_index + m < rb.size() && ra[k + m] == rb[b.edge_index + m]) ++m;
+    const double end_m = k + m < ra.size() ? a.path->edges()[k + m].start_m : a.path->length_m();
+    return std::max(0.0, end_m - a.along_m);
+  }
+  return 0.0;
+}
+
+void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, double t_s) {
+  // Candidate pairs from a grid of cells as large as the largest vessel plus margin.
+  double cell = 200.0;
+  for (const auto& v : vessels) cell = std::max(cell, 2.0 * v.type->length_m);
+  std::set<std::pair<std::string, std::string>> close_now, touching_now;
+  for_each_pair_within(vessels, cell, [&](std::size_t i, std::size_t j) {
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    const double reach = 0.5 * (a.type->length_m + b.type->length_m) +
+                         std::max(a.type->beam_m, b.type->beam_m);
+    if (std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m) > reach) return;
+    const double c = vessel::hull_clearance_m(*a.type, *a.state, *b.type, *b.state);
+    min_clearance_m_ = std::min(min_clearance_m_, c);
+    const auto pair = std::minmax(*a.id, *b.id);
+    if (c < std::max(a.type->beam_m, b.type->beam_m)) close_now.insert(pair);
+    if (c <= 0.0) touching_now.insert(pair);
+  });
+  for (const auto& p : close_now) {
+    if (close_.count(p)) continue;
+    ++near_misses_;
+    if (events_.size() < 100) events_.push_back({t_s, p.first, p.second, false});
+  }
+  for (const auto& p : touching_now) {
+    if (touching_.count(p)) continue;
+    ++collisions_;
+    if (events_.size() < 100) events_.push_back({t_s, p.first, p.second, true});
+  }
+  close_ = std::move(close_now);
+  touching_ = std::move(touching_now);
+}
+
+}  // namespace vw::scenario

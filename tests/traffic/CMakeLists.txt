@@ -1,0 +1,8 @@
+vw_add_test(traffic_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp overtaking_test.cpp
+  LIBS vw::traffic vw::pilot vw::vessel vw::core)
+
+# Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
+add_test(NAME vwsim_structures_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_structures_run.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")

@@ -1,0 +1,165 @@
+// Overtaking and head-on encounters with real pilots and the Nomoto model on hand-made lanes.
+#include "traffic/traffic_behaviours.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fleet_on_lanes.h"
+#include "vessel/hull_clearance.h"
+
+using namespace vw;
+
+namespace {
+
+pilot::RoutePath straight_south(const std::string& edge, double x_m, double length_m, double width_m) {
+  pilot::RoutePath p;
+  p.append_lane(edge, 0, 10.0, {{x_m, length_m}, {x_m, 0.0}}, width_m);
+  return p;
+}
+
+struct Meeting {
+  double passing_distance_m = 1e9;  // centre to centre when abeam
+  double b_east_of_a_m = 0.0;       // when abeam (a heads north: negative is a's port side)
+  double min_hull_clearance_m = 1e9;
+  long head_on_encounters = 0;
+};
+
+// Two inland motor cargo ships on the same 100 m wide fairway, one northbound, one southbound.
+Meeting meet(bool keep_to_starboard) {
+  scenario::BehaviourSettings settings;
+  settings.head_on = keep_to_starboard;
+  scenario::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  fleet.add("a", "inland_motor_cargo", fleet_test::straight_north("fairway_north", 0.0, 8000.0, 100.0), 500.0, 4.0);
+  fleet.add("b", "inland_motor_cargo", straight_south("fairway_south", 0.0, 8000.0, 100.0), 500.0, 4.0);
+  Meeting m;
+  double best_dy = 1e9;
+  for (double t = 0; t < 1500; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    const auto& a = fleet.at(0);
+    const auto& b = fleet.at(1);
+    m.min_hull_clearance_m =
+        std::min(m.min_hull_clearance_m, vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
+    const double dy = std::abs(a.state.y_m - b.state.y_m);
+    if (dy < best_dy) {
+      best_dy = dy;
+      m.passing_distance_m = std::abs(b.state.x_m - a.state.x_m);
+      m.b_east_of_a_m = b.state.x_m - a.state.x_m;
+    }
+  }
+  m.head_on_encounters = behaviours.counters().head_on_encounters;
+  return m;
+}
+
+struct Pass {
+  long started = 0, completed = 0;
+  double min_hull_clearance_m = 1e9;
+  double overtaker_cross_minus_leader_when_abeam_m = 0.0;
+  double overtaker_ahead_at_end_m = 0.0;
+};
+
+// A tug (5.5 m/s) comes up behind an inland motor cargo ship (4.5 m/s) on a straight lane.
+Pass tug_behind_cargo(double lane_width_m) {
+  scenario::TrafficBehaviours behaviours;
+  fleet_test::Fleet fleet;
+  fleet.add("cargo", "inland_motor_cargo", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1500.0, 4.5);
+  fleet.add("tug", "tug", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1000.0, 5.5);
+  Pass p;
+  double best_abeam = 1e9;
+  for (double t = 0; t < 1500; t += 1.0) {  // both still under way at the end
+    fleet.step(behaviours, t, 1.0);
+    const auto& cargo = fleet.at(0);
+    const auto& tug = fleet.at(1);
+    p.min_hull_clearance_m = std::min(p.min_hull_clearance_m,
+                                      vessel::hull_clearance_m(*cargo.type, cargo.state, *tug.type, tug.state));
+    const double abeam = std::abs(tug.last.along_m - cargo.last.along_m);
+    if (abeam < best_abeam) {
+      best_abeam = abeam;
+      p.overtaker_cross_minus_leader_when_abeam_m = tug.last.cross_track_m - cargo.last.cross_track_m;
+    }
+    p.overtaker_ahead_at_end_m = tug.last.along_m - cargo.last.along_m;
+  }
+  p.started = behaviours.counters().overtakings_started;
+  p.completed = behaviours.counters().overtakings_completed;
+  return p;
+}
+
+}  // namespace
+
+TEST(HeadOnEncounter, BothKeepToStarboardAndPassPortToPort) {
+  const Meeting without = meet(false);
+  const Meeting with = meet(true);
+  // Without the behaviour both sail down the centre line into each other.
+  EXPECT_LT(without.passing_distance_m, 5.0);
+  EXPECT_LE(without.min_hull_clearance_m, 0.0);
+  EXPECT_EQ(without.head_on_encounters, 0);
+  // With it the passing distance grows beyond both beams plus the passing clearance ...
+  EXPECT_EQ(with.head_on_encounters, 1);
+  EXPECT_GT(with.passing_distance_m, without.passing_distance_m + 40.0);
+  EXPECT_GT(with.min_hull_clearance_m, 11.4);  // no near miss
+  // ... and the southbound ship is on the northbound ship's port (west) side: port to port.
+  EXPECT_LT(with.b_east_of_a_m, -40.0);
+}
+
+TEST(Overtaking, TugPassesCargoShipToPortWhereTheLaneIsWide) {
+  const Pass p = tug_behind_cargo(55.0);
+  EXPECT_EQ(p.started, 1);
+  EXPECT_EQ(p.completed, 1);
+  EXPECT_LT(p.overtaker_cross_minus_leader_when_abeam_m, -20.0);  // on the cargo ship's port side
+  EXPECT_GT(p.min_hull_clearance_m, 11.4);                        // no near miss
+  EXPECT_GT(p.overtaker_ahead_at_end_m, 100.0);                   // it got past
+}
+
+TEST(Overtaking, TugFollowsInANarrowCanal) {
+  const Pass p = tug_behind_cargo(40.0);
+  EXPECT_EQ(p.started, 0);
+  EXPECT_LT(p.overtaker_ahead_at_end_m, -100.0);  // still behind
+  EXPECT_GT(p.min_hull_clearance_m, 0.0);         // and kept its distance
+}
+
+namespace {
+
+struct Crossing {
+  double min_hull_clearance_m = 1e9;
+  double main_at_crossing_s = -1.0, arm_at_crossing_s = -1.0;
+  long give_way_steps = 0;
+};
+
+// A ship on the main fairway (northwards through (0, 2000)) and one coming out of a side arm from
+// the west, across it onto an edge eastwards: both would reach the crossing at the same time.
+Crossing cross(bool give_way) {
+  scenario::BehaviourSettings settings;
+  settings.give_way_at_crossings = give_way;
+  scenario::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0), 200.0, 4.5);
+  pilot::RoutePath arm;
+  arm.append_lane("arm", 0, 10.0, {{-2000.0, 2000.0}, {-60.0, 2000.0}}, 40.0);
+  arm.append_lane("east", 0, 10.0, {{60.0, 2000.0}, {3000.0, 2000.0}}, 40.0);
+  fleet.add("arm", "inland_motor_cargo", arm, 200.0, 4.5);
+  Crossing c;
+  for (double t = 0; t < 1200; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    const auto& m = fleet.at(0);
+    const auto& a = fleet.at(1);
+    c.min_hull_clearance_m = std::min(c.min_hull_clearance_m, vessel::hull_clearance_m(*m.type, m.state, *a.type, a.state));
+    if (c.main_at_crossing_s < 0 && m.state.y_m >= 2000.0) c.main_at_crossing_s = t;
+    if (c.arm_at_crossing_s < 0 && a.state.x_m >= 0.0) c.arm_at_crossing_s = t;
+  }
+  c.give_way_steps = behaviours.counters().give_way_steps;
+  return c;
+}
+
+}  // namespace
+
+TEST(GiveWay, VesselOutOfASideArmLetsTheFairwayTrafficPass) {
+  const Crossing without = cross(false);
+  EXPECT_LE(without.min_hull_clearance_m, 0.0);  // they meet at the crossing
+  const Crossing with = cross(true);
+  EXPECT_GT(with.give_way_steps, 0);
+  EXPECT_GT(with.min_hull_clearance_m, 11.4);  // not even a near miss
+  EXPECT_GT(with.arm_at_crossing_s, with.main_at_crossing_s);  // the fairway vessel first
+  EXPECT_GT(with.main_at_crossing_s, 0.0);
+}
