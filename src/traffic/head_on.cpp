@@ -23,7 +23,7 @@ bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return false;
   const double course_difference = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad));
   if (course_difference < M_PI - 2.0 * core::deg_to_rad(s.reciprocal_within_deg)) return false;  // quick
-  const PathProjection p =
+  const pilot::PathProjection p =
       a_path.project(b.x_m, b.y_m, a_path.segment_index_at(a_along_m), a_along_m, s.range_m);
   const double ahead_m = p.along_m - a_along_m;
   if (ahead_m <= 0.0) return false;

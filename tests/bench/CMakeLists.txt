@@ -19,7 +19,7 @@ if(VW_BUILD_BENCHMARKS)
   target_compile_definitions(vw_ais_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_sensors_bench sensors_bench.cpp)
-  target_link_libraries(vw_sensors_bench PRIVATE vw::sensors vw::core vw::options)
+  target_link_libraries(vw_sensors_bench PRIVATE vw::sensors vw::ais vw::core vw::options)
   target_compile_definitions(vw_sensors_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   add_executable(vw_chart_depth_bench chart_depth_bench.cpp)

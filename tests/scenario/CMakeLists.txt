@@ -1,7 +1,8 @@
 vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp
   real_time_pacer_test.cpp scenario_environment_test.cpp
   LIBS vw::scenario vw::sensors vw::vessel vw::world vw::core)
-vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
+vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp
+  LIBS vw::scenario vw::sensors vw::vessel vw::core)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
 # End to end: scheduled events (GPS dropout, wind change, take-over with 20 deg rudder, hand-back,
 # a take-over that waits, --threads 2) in real SUMO runs of the own-ship sensor scenario, ~7 s.
