@@ -21,7 +21,9 @@ add_library(vw_options INTERFACE)
 add_library(vw::options ALIAS vw_options)
 target_compile_options(vw_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(VW_WARNINGS_AS_ERRORS)
-  target_compile_options(vw_options INTERFACE -Werror)
+  # GCC 12 warns -Wrestrict inside libstdc++ for `"text" + std::string` (GCC bug 105329, a
+  # false positive): it stays a warning, every other warning fails the build.
+  target_compile_options(vw_options INTERFACE -Werror -Wno-error=restrict)
 endif()
 if(VW_SANITIZE)
   target_compile_options(vw_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
