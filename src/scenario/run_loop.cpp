@@ -14,7 +14,7 @@
 #include "scenario/scheduled_weather.h"
 #include "scenario/step_observers.h"
 #include "scenario/traci_orders.h"
-#include "scenario/waterway_structures.h"
+#include "traffic/waterway_structures.h"
 #include "vessel/hull_reference.h"
 #include "vessel/nomoto_model.h"
 #include "world/chart_depth.h"
