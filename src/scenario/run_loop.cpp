@@ -378,8 +378,10 @@ void RunLoop::hand_over_to_sumo(double t_s) {
 }
 
 // A grounding counts once, when the vessel first touches.
-void RunLoop::count_grounding(const Vessel& v, double t_s) {
-  if (v.aground && !v.was_aground) {
+void RunLoop::count_grounding(Vessel& v, double t_s) {
+  const bool first_touch = v.aground && !v.was_aground;
+  v.was_aground = v.aground.has_value();
+  if (first_touch) {
     ++summary_.groundings;
     if (summary_.grounding_events.size() < 100) {
       nlohmann::json e{{"t_s", t_s + dt_s_}, {"id", v.id}, {"x_m", v.aground->where.x_m},

@@ -80,7 +80,7 @@ class RunLoop {
   void run_models(double t_s);
   void write_outputs(double t_s);
   void log_truth(double t_s);
-  void count_grounding(const Vessel& v, double t_s);
+  void count_grounding(Vessel& v, double t_s);
   void move_in_sumo(const Vessel& v);
   void end_trip(const Vessel& v, double t_s);
   void report_progress(double t_s, bool last);
