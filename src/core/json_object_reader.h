@@ -2,6 +2,8 @@
 // Strict reading of one JSON object of a configuration file: every error names the file and the
 // JSON path, and keys nobody asked for are reported (a typo must not pass silently).
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -50,6 +52,30 @@ class ObjectReader {
     if (d < 0.0) fail(at(key), "must be ≥ 0, got " + std::to_string(d));
     return d;
   }
+  // A value with its physical range [min, max]; `why` says where the bounds come from, so the error
+  // tells the user what a sensible value is.
+  double in_range(const std::string& key, double fallback, double min, double max, const std::string& why) {
+    const double d = number(key, fallback);
+    check_range(at(key), d, min, max, why);
+    return d;
+  }
+  double in_range(const std::string& key, double min, double max, const std::string& why) {
+    const double d = number(key);
+    check_range(at(key), d, min, max, why);
+    return d;
+  }
+  void check_range(const std::string& path, double value, double min, double max, const std::string& why) const {
+    if (!(value >= min && value <= max)) {
+      fail(path, "must be within " + format_number(min) + "…" + format_number(max) + ", got " + format_number(value),
+           why);
+    }
+  }
+  static std::string format_number(double d) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", d);
+    return buf;
+  }
+
   std::string text(const std::string& key, const std::string& fallback) {
     const nlohmann::json* v = optional(key);
     if (!v) return fallback;
@@ -62,6 +88,36 @@ class ObjectReader {
     if (!v->is_boolean()) fail(at(key), "must be true or false");
     return v->get<bool>();
   }
+  // A name (an id, a scenario name): non-empty when given, at most kMaxNameLength characters.
+  std::string name(const std::string& key, const std::string& fallback) {
+    const std::string n = text(key, fallback);
+    if (optional(key) && n.empty()) fail(at(key), "is empty", "give a name, or leave the key out");
+    if (n.size() > kMaxNameLength) {
+      fail(at(key), "is " + std::to_string(n.size()) + " characters long",
+           "at most " + std::to_string(kMaxNameLength) + ": names become parts of file names and messages");
+    }
+    return n;
+  }
+  static constexpr std::size_t kMaxNameLength = 100;
+
+  // A file the run writes, relative to the run's output folder: never empty, never absolute, never
+  // climbing out with "..", so a scenario cannot write outside the output folder.
+  std::string output_file(const std::string& key, const std::string& fallback) {
+    const std::string f = text(key, fallback);
+    check_output_file(at(key), f);
+    return f;
+  }
+  void check_output_file(const std::string& path, const std::string& f) const {
+    const std::string hint = "a file name relative to the run's output folder (--out), e.g. \"ais.log\"";
+    if (f.empty()) fail(path, "is an empty file name: the output would be silently skipped", hint);
+    const std::filesystem::path p(f);
+    if (p.is_absolute()) fail(path, "'" + f + "' is absolute: outputs stay inside the output folder", hint);
+    for (const auto& part : p) {
+      if (part == "..") fail(path, "'" + f + "' climbs out of the output folder with '..'", hint);
+      if (part.string().size() > 255) fail(path, "has a path component longer than 255 bytes", hint);
+    }
+  }
+
   std::vector<double> numbers(const std::string& key) {
     const nlohmann::json& v = required(key);
     if (!v.is_array() || v.empty()) fail(at(key), "must be a non-empty array of numbers");

@@ -4,7 +4,7 @@ set(VW_DEFAULT_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 configure_file(default_scenario_text.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scenario/default_scenario_text.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.json)
 
-add_library(vw_scenario scenario.cpp simulation_run.cpp step_observers.cpp od_demand.cpp traffic_encounters.cpp real_time_pacer.cpp step_worker.cpp grounding_check.cpp
+add_library(vw_scenario scenario.cpp demand_vessel_ids.cpp simulation_run.cpp step_observers.cpp od_demand.cpp traffic_encounters.cpp real_time_pacer.cpp step_worker.cpp grounding_check.cpp
   sweep_spec.cpp sweep_results.cpp sweep_progress.cpp sweep_local.cpp sweep_slurm.cpp)
 add_library(vw::scenario ALIAS vw_scenario)
 # Traffic behaviours that need the other vessels: overtaking, head-on, locks and bridges.

@@ -1,5 +1,7 @@
 #include "scenario/scenario.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,8 +9,10 @@
 #include <sstream>
 
 #include "core/config_error.h"
+#include "core/config_json.h"
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
+#include "scenario/demand_vessel_ids.h"
 #include "scenario/waterway_structures.h"
 
 namespace vw::scenario {
@@ -17,6 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using core::ConfigError;
 using core::ObjectReader;
+
+// Bounds the work of one step: step_length_s / model_substep_s RK4 sub-steps per vessel.
+constexpr int kMaxSubstepsPerStep = 10000;
 
 std::string resolve(const std::string& base, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -73,23 +80,67 @@ std::string world_file_of(ObjectReader& root, const Scenario& s, const std::stri
   return fs::is_regular_file(sibling) ? sibling : "";
 }
 
+// Sections that name a vessel (the AIS own ship, vessel radars) are checked against the demand of
+// the route files when that demand is all SUMO gets; TraCI clients or SUMO options may add vessels,
+// and then the id cannot be known before the run.
+void check_named_vessels(const Scenario& s, const ObjectReader& root) {
+  std::vector<std::pair<std::string, std::string>> named;  // JSON path, vessel id
+  const nlohmann::json& ais = s.sections.ais;
+  if (ais.is_object() && ais.contains("own_ship") && ais["own_ship"].is_object() &&
+      ais["own_ship"].contains("vessel") && ais["own_ship"]["vessel"].is_string()) {
+    named.emplace_back("/ais/own_ship/vessel", ais["own_ship"]["vessel"].get<std::string>());
+  }
+  const nlohmann::json& radar = s.sections.radar;
+  if (radar.is_object() && radar.contains("vessels") && radar["vessels"].is_array()) {
+    for (std::size_t i = 0; i < radar["vessels"].size(); ++i) {
+      const nlohmann::json& r = radar["vessels"][i];
+      if (r.is_object() && r.contains("vessel_id") && r["vessel_id"].is_string()) {
+        named.emplace_back("/radar/vessels/" + std::to_string(i) + "/vessel_id", r["vessel_id"].get<std::string>());
+      }
+    }
+  }
+  if (named.empty() || s.traci.enabled) return;
+  for (const auto& a : s.sumo.extra_args) {
+    if (a == "-r" || a == "--route-files" || a == "-a" || a == "--additional-files" || a == "-c") return;
+  }
+  const std::vector<std::string> files =
+      s.sumo.config_file.empty() ? s.sumo.route_files : route_files_of_config(s.sumo.config_file);
+  const DemandVesselIds ids = read_demand_vessel_ids(files);
+  if (files.empty() || !ids.unread_files.empty()) return;
+  for (const auto& [path, id] : named) {
+    if (ids.could_produce(id)) continue;
+    std::string known;
+    for (std::size_t i = 0; i < ids.vehicles.size() && i < 8; ++i) known += (known.empty() ? "" : ", ") + ids.vehicles[i];
+    for (std::size_t i = 0; i < ids.flows.size() && i < 8; ++i) known += (known.empty() ? "" : ", ") + ids.flows[i] + ".<n>";
+    std::string list;
+    for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;
+    root.fail(path, "names vessel '" + id + "', which the demand never produces (route files: " + list + ")",
+              "give a vehicle id or <flow id>.<n> of the route files" + (known.empty() ? "" : "; e.g. " + known));
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& json_text, const std::string& file,
                         const std::string& base) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(file, "", std::string("is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = core::parse_config_json(json_text, file);
   ObjectReader root(j, file, "");
   Scenario s;
   s.file = file;
   s.base_directory = base;
-  s.name = root.text("name", "scenario");
+  // The name becomes the output folder vw-out/<name>: one plain folder name.
+  s.name = root.name("name", "scenario");
+  root.check_output_file("/name", s.name);
+  if (s.name.find('/') != std::string::npos || s.name == ".") {
+    root.fail("/name", "'" + s.name + "' is not a plain name", "the output folder is vw-out/<name>: no '/'");
+  }
 
   ObjectReader sumo = root.child("sumo");
+  if (sumo.value().contains("config") && (sumo.value().contains("net") || sumo.value().contains("routes"))) {
+    sumo.fail(sumo.value().contains("net") ? "/sumo/net" : "/sumo/routes",
+              "is given together with /sumo/config, which names its own net and routes",
+              "give either \"config\" or \"net\" and \"routes\", not both");
+  }
   if (sumo.value().contains("config")) {
     s.sumo.config_file = existing_file(sumo, "config", base);
   } else if (sumo.value().contains("net")) {
@@ -115,14 +166,26 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
 
   if (const nlohmann::json* time = root.optional("time")) {
     ObjectReader t(*time, file, "/time");
-    s.step_length_s = t.number("step_length_s", 1.0);
-    s.duration_s = t.number("duration_s", 3600.0);
-    s.model_substep_s = t.number("model_substep_s", 0.1);
+    // SUMO counts time in milliseconds; beyond a minute ships jump hundreds of metres between the
+    // steps that pilots, sensors and outputs see.
+    s.step_length_s = t.in_range("step_length_s", 1.0, 0.001, 60.0, "SUMO's step: 1 ms (its resolution) to 60 s");
+    // A year of simulated time is far beyond any study; it also bounds the step count.
+    s.duration_s = t.in_range("duration_s", 3600.0, 0.001, 366.0 * 86400.0, "seconds of simulated time, up to a year");
+    // The Nomoto model's time constants are seconds: 1 ms resolves them many times over.
+    s.model_substep_s = t.in_range("model_substep_s", 0.1, 0.001, 60.0, "RK4 sub-step of the vessel model");
     t.reject_unknown_keys();
-    if (!(s.step_length_s > 0.0)) t.fail("/time/step_length_s", "must be > 0");
-    if (!(s.duration_s > 0.0)) t.fail("/time/duration_s", "must be > 0");
-    if (!(s.model_substep_s > 0.0) || s.model_substep_s > s.step_length_s) {
+    if (s.duration_s < s.step_length_s) {
+      t.fail("/time/duration_s", "is shorter than one step (step_length_s " + ObjectReader::format_number(s.step_length_s) + " s)",
+             "make duration_s at least step_length_s");
+    }
+    if (s.model_substep_s > s.step_length_s) {
       t.fail("/time/model_substep_s", "must be > 0 and at most step_length_s");
+    }
+    if (s.step_length_s / s.model_substep_s > kMaxSubstepsPerStep) {
+      t.fail("/time/model_substep_s",
+             "gives " + ObjectReader::format_number(s.step_length_s / s.model_substep_s) + " model sub-steps per step",
+             "at most " + std::to_string(kMaxSubstepsPerStep) + ": make model_substep_s at least step_length_s / " +
+                 std::to_string(kMaxSubstepsPerStep));
     }
   }
   const double seed = root.number("seed", 1.0);
@@ -145,15 +208,15 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   }
   if (const nlohmann::json* out = root.optional("outputs")) {
     ObjectReader o(*out, file, "/outputs");
-    s.truth_interval_s = o.number("truth_interval_s", 1.0);
-    if (!(s.truth_interval_s > 0.0)) o.fail("/outputs/truth_interval_s", "must be > 0");
+    // At most 100 rows per vessel and simulated second; at least one row a day.
+    s.truth_interval_s = o.in_range("truth_interval_s", 1.0, 0.01, 86400.0, "seconds between truth.csv rows");
     o.reject_unknown_keys();
   }
   if (const nlohmann::json* start = root.optional("start_utc")) {
     try {
       s.start_utc_s = parse_utc_iso8601(start->is_string() ? start->get<std::string>() : "");
-    } catch (const std::invalid_argument&) {
-      root.fail("/start_utc", "must be a UTC time like \"2026-06-10T08:00:00Z\"");
+    } catch (const std::invalid_argument& e) {
+      root.fail("/start_utc", e.what(), "a UTC time like \"2026-06-10T08:00:00Z\", years 1980…2105");
     }
   }
   if (const nlohmann::json* traci = root.optional("traci")) {
@@ -187,6 +250,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }
   if (!s.sections.structures.is_null()) parse_structures(s.sections.structures, file);  // errors now
+  check_named_vessels(s, root);
   root.reject_unknown_keys();
   return s;
 }
@@ -209,15 +273,32 @@ std::string net_file_of(const Scenario& s) {
 }
 
 double parse_utc_iso8601(const std::string& text) {
-  int year = 0, month = 0, day = 0, hour = 0, minute = 0;
-  double second = 0.0;
-  char zulu = 0;
-  if (std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%lf%c", &year, &month, &day, &hour, &minute,
-                  &second, &zulu) != 7 ||
-      zulu != 'Z' || month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 ||
-      second < 0.0 || second >= 61.0) {
-    throw std::invalid_argument("not an ISO 8601 UTC time: " + text);
+  // The exact shape: YYYY-MM-DDThh:mm:ss, an optional fraction, Z; nothing before or after.
+  const std::string shape = "dddd-dd-ddTdd:dd:dd";
+  bool shape_ok = text.size() >= shape.size() + 1 && text.back() == 'Z';
+  for (std::size_t i = 0; shape_ok && i < shape.size(); ++i) {
+    shape_ok = shape[i] == 'd' ? std::isdigit(static_cast<unsigned char>(text[i])) != 0 : text[i] == shape[i];
   }
+  const std::string fraction = shape_ok ? text.substr(shape.size(), text.size() - shape.size() - 1) : "";
+  if (shape_ok && !fraction.empty()) {
+    shape_ok = fraction.size() >= 2 && fraction[0] == '.' &&
+               std::all_of(fraction.begin() + 1, fraction.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  }
+  if (!shape_ok) throw std::invalid_argument("'" + text + "' is not of the form YYYY-MM-DDThh:mm:ss[.fff]Z");
+  const int year = std::stoi(text.substr(0, 4)), month = std::stoi(text.substr(5, 2));
+  const int day = std::stoi(text.substr(8, 2)), hour = std::stoi(text.substr(11, 2));
+  const int minute = std::stoi(text.substr(14, 2));
+  const double second = std::stod(text.substr(17, 2) + (fraction.empty() ? "" : fraction));
+  // GPS time begins in 1980; pcap time stamps are unsigned 32-bit seconds, which end in 2106.
+  if (year < 1980 || year > 2105) throw std::invalid_argument("year " + std::to_string(year) + " is outside 1980…2105");
+  if (month < 1 || month > 12) throw std::invalid_argument("month " + std::to_string(month) + " does not exist");
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  const int days_in_month[] = {31, leap ? 29 : 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  if (day < 1 || day > days_in_month[month - 1]) {
+    throw std::invalid_argument("day " + std::to_string(day) + " does not exist in " + text.substr(0, 7) + " (" +
+                                std::to_string(days_in_month[month - 1]) + " days)");
+  }
+  if (hour > 23 || minute > 59 || second >= 61.0) throw std::invalid_argument("'" + text + "' has no such time of day");
   // Days from the civil date (proleptic Gregorian), independent of the time zone of the host.
   const int y = year - (month <= 2 ? 1 : 0);
   const int era = (y >= 0 ? y : y - 399) / 400;
@@ -229,12 +310,10 @@ double parse_utc_iso8601(const std::string& text) {
 }
 
 Scenario read_scenario_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, "", "cannot open the scenario file", "check the path");
-  std::stringstream text;
-  text << in.rdbuf();
+  if (!std::ifstream(file)) throw ConfigError(file, "", "cannot open the scenario file", "check the path");
+  const std::string text = core::read_config_file(file);
   const std::string base = fs::absolute(file).parent_path().string();
-  return parse_scenario(text.str(), file, base);
+  return parse_scenario(text, file, base);
 }
 
 Scenario default_scenario() {

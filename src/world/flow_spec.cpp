@@ -12,6 +12,15 @@ namespace {
 
 using core::ObjectReader;
 
+// Physical ranges (docs/scenario.md §environment). The fastest tidal races run about 8 m/s; the
+// strongest gust ever measured was 113 m/s. A direction beyond one turn is a typo, not a bearing.
+constexpr double kMaxCurrent_mps = 15.0;
+constexpr double kMaxWind_mps = 120.0;
+constexpr double kMaxDirection_deg = 360.0;
+const char* const kCurrentWhy = "m/s of water current: the fastest tidal races run about 8 m/s";
+const char* const kWindWhy = "m/s of wind: the strongest gust ever measured was 113 m/s";
+const char* const kDirectionWhy = "degrees clockwise from north, −360…360";
+
 std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
   ObjectReader r = parent.child("river");
   RiverCurrentSettings s;
@@ -65,7 +74,7 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
     if (i > 0 && !(km[i] > km[i - 1])) {
       m.fail(m.at("km") + "/" + std::to_string(i), "must increase strictly");
     }
-    if (speed[i] < 0.0) m.fail(m.at("speed_mps") + "/" + std::to_string(i), "must be ≥ 0");
+    m.check_range(m.at("speed_mps") + "/" + std::to_string(i), speed[i], 0.0, kMaxCurrent_mps, kCurrentWhy);
   }
   s.speed_mps_by_km = core::LinearTable(km, speed);
   s.fairway_half_width_m = r.non_negative("fairway_half_width_m", 0.0);
@@ -82,11 +91,12 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
 GustSettings read_gusts(ObjectReader& parent) {
   ObjectReader g = parent.child("gusts");
   GustSettings s;
-  s.speed_sigma_mps = g.non_negative("speed_sigma_mps", 0.0);
+  s.speed_sigma_mps = g.in_range("speed_sigma_mps", 0.0, 0.0, 50.0, "m/s standard deviation of the gust speed");
   s.speed_time_constant_s = g.number("speed_time_constant_s", s.speed_time_constant_s);
-  s.direction_sigma_deg = g.non_negative("direction_sigma_deg", 0.0);
+  s.direction_sigma_deg = g.in_range("direction_sigma_deg", 0.0, 0.0, 180.0, "degrees standard deviation of the gust direction");
   s.direction_time_constant_s = g.number("direction_time_constant_s", s.direction_time_constant_s);
-  s.step_s = g.number("step_s", s.step_s);
+  // The gust process advances in steps of step_s: at least 10 ms so a run's step count stays bounded.
+  s.step_s = g.in_range("step_s", s.step_s, 0.01, 3600.0, "seconds between gust updates");
   g.reject_unknown_keys();
   for (const char* key : {"speed_time_constant_s", "direction_time_constant_s", "step_s"}) {
     const double v = std::string(key) == "step_s"                  ? s.step_s
@@ -127,8 +137,10 @@ FlowSpec parse_flow_spec(const nlohmann::json& j, const std::string& file,
     }
     spec.field = std::make_shared<GridFlowField>(read_flow_grid_file(path));
   } else {
-    const double speed = r.non_negative("speed_mps", 0.0);
-    const double towards = r.number("towards_deg", 0.0);
+    const double speed = kind == FlowKind::current
+                             ? r.in_range("speed_mps", 0.0, 0.0, kMaxCurrent_mps, kCurrentWhy)
+                             : r.in_range("speed_mps", 0.0, 0.0, kMaxWind_mps, kWindWhy);
+    const double towards = r.in_range("towards_deg", 0.0, -kMaxDirection_deg, kMaxDirection_deg, kDirectionWhy);
     const FlowVector v = flow_towards(speed, towards);
     spec.east_mps = v.east_mps;
     spec.north_mps = v.north_mps;

@@ -1,4 +1,4 @@
-vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp LIBS vw::scenario)
+vw_add_test(scenario_test SOURCES scenario_test.cpp scenario_values_test.cpp simulation_run_test.cpp step_worker_test.cpp LIBS vw::scenario)
 vw_add_test(traffic_behaviours_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp LIBS vw::scenario)
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp LIBS vw::scenario)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
