@@ -84,8 +84,10 @@ StaticDataOverride parse_override(ObjectReader r) {
   }
   if (r.optional("dimensions")) {
     ObjectReader d = r.child("dimensions");
-    protocols::ais::ShipDimensions dim{d.non_negative("to_bow_m", 0), d.non_negative("to_stern_m", 0),
-                                       d.non_negative("to_port_m", 0), d.non_negative("to_starboard_m", 0)};
+    // M.1371 Table 50: bow and stern fields carry up to 511 m, port and starboard up to 63 m.
+    const char* why = "metres from the AIS reference point, as message 5 and 24 can carry them";
+    protocols::ais::ShipDimensions dim{d.in_range("to_bow_m", 0, 0, 511, why), d.in_range("to_stern_m", 0, 0, 511, why),
+                                       d.in_range("to_port_m", 0, 0, 63, why), d.in_range("to_starboard_m", 0, 0, 63, why)};
     d.reject_unknown_keys();
     o.dimensions = dim;
   }
@@ -121,7 +123,7 @@ AisOutputConfig parse_output(ObjectReader& parent, const std::string& key, const
   }
   if (const Json* l = r.optional("log_file")) {
     if (l->is_boolean() && !l->get<bool>()) out.log_file.clear();
-    else out.log_file = r.text("log_file", default_log);
+    else out.log_file = r.output_file("log_file", default_log);  // "" would skip the log silently
   }
   r.reject_unknown_keys();
   return out;
@@ -190,7 +192,7 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
     if (r.optional("own_ship")) {
       ObjectReader o = r.child("own_ship");
       OwnShipConfig own;
-      own.vessel_id = o.text("vessel", "");
+      own.vessel_id = o.name("vessel", "");
       if (own.vessel_id.empty()) o.fail(o.at("vessel"), "is missing", "name the SUMO id of the own ship");
       own.output = parse_output(o, "output", "ais_own_ship.log");
       o.reject_unknown_keys();
@@ -241,8 +243,9 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
           config.vdl.capture_ratio_db = db;
         }
       }
-      config.vdl.ship_max_range_km = v.number("ship_max_range_km", config.vdl.ship_max_range_km);
-      if (!(config.vdl.ship_max_range_km > 0.0)) v.fail(v.at("ship_max_range_km"), "must be > 0");
+      // VHF reaches past the horizon by tens of kilometres, not thousands.
+      config.vdl.ship_max_range_km = v.in_range("ship_max_range_km", config.vdl.ship_max_range_km, 0.01, 1000.0,
+                                                "kilometres of VHF range between ships");
       v.reject_unknown_keys();
     }
     r.reject_unknown_keys();
@@ -257,6 +260,10 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
       ObjectReader s = stations.child(name);
       ShoreStationConfig st;
       st.name = name;
+      if (name.empty() || name.size() > ObjectReader::kMaxNameLength || name.find('/') != std::string::npos) {
+        s.fail(stations.at(name), "a station name must be 1 to " + std::to_string(ObjectReader::kMaxNameLength) +
+                                      " characters without '/'", "it names the station's log file ais_<name>.log");
+      }
       st.position = position_at(s, "position");
       st.antenna_height_m = height_at(s, "antenna_height_m", 30.0);
       for (const auto& k : other_equipment_keys()) s.optional(k);
@@ -268,8 +275,7 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
           st.base_station_mmsi = mmsi_at(a, "base_station_mmsi", is_base_station_mmsi, "base station");
           unique(a, "base_station_mmsi", *st.base_station_mmsi);
         }
-        st.max_range_km = a.number("max_range_km", st.max_range_km);
-        if (!(st.max_range_km > 0.0)) a.fail(a.at("max_range_km"), "must be > 0");
+        st.max_range_km = a.in_range("max_range_km", st.max_range_km, 0.01, 1000.0, "kilometres of VHF range of the station");
         st.output = parse_output(a, "output", "ais_" + name + ".log");
         a.reject_unknown_keys();
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 
 #include "core/angles.h"
 #include "core/config_error.h"
@@ -638,6 +639,15 @@ void AisSystem::finish() {
   deliver(INT64_MAX);
   for (auto& r : receivers_) r.output->finish();
   finished_ = true;
+  // Checked at load time when the demand is known (scenario.cpp); with TraCI clients or extra
+  // SUMO demand it is only known now. An own ship that never came wrote no own-ship output.
+  if (config_.own_ship && own_station_ == SIZE_MAX) {
+    std::fprintf(stderr,
+                 "vwsim: warning: %s: /ais/own_ship/vessel: vessel '%s' never appeared in the run, so no own-ship "
+                 "AIS output was written (name a vessel id SUMO creates)\n",
+                 setup_.scenario_file.empty() ? "<embedded>" : setup_.scenario_file.c_str(),
+                 config_.own_ship->vessel_id.c_str());
+  }
 }
 
 nlohmann::json AisSystem::metrics() const {

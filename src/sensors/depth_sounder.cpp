@@ -41,7 +41,7 @@ void DepthSounder::encode(const Truth& t, const SensorWorld&, const double* m, b
 std::unique_ptr<Sensor> build_depth_sounder(core::ObjectReader& r, const SensorBuild& b) {
   if (b.shore) r.fail(r.at("type"), "a depth sounder belongs on a vessel");
   DepthSounderParameters p;
-  p.transducer_forward_m = r.number("transducer_forward_m", 0.0);
+  p.transducer_forward_m = mount_offset_m(r, "transducer_forward_m");
   if (r.optional("transducer_depth_m")) p.transducer_depth_m = r.non_negative("transducer_depth_m", 0.0);
   p.max_range_m = r.number("max_range_m", p.max_range_m);
   if (!(p.max_range_m > 0.0)) r.fail(r.at("max_range_m"), "must be > 0 m");

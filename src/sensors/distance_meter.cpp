@@ -47,9 +47,9 @@ std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const Sensor
     p.min_range_m = 0.5;
     p.beam_width_deg = 0.0;
   }
-  p.forward_m = r.number("forward_m", 0.0);
-  p.starboard_m = r.number("starboard_m", 0.0);
-  p.bearing_deg = r.number("bearing_deg", p.bearing_deg);
+  p.forward_m = mount_offset_m(r, "forward_m");
+  p.starboard_m = mount_offset_m(r, "starboard_m");
+  p.bearing_deg = r.in_range("bearing_deg", p.bearing_deg, -360.0, 360.0, "degrees from the bow, clockwise");
   p.max_range_m = r.number("max_range_m", p.max_range_m);
   if (!(p.max_range_m > 0.0 && p.max_range_m <= 5000.0)) r.fail(r.at("max_range_m"), "must be > 0 and ≤ 5000 m");
   p.min_range_m = r.non_negative("min_range_m", p.min_range_m);

@@ -104,9 +104,9 @@ std::unique_ptr<Sensor> build_gps(core::ObjectReader& r, const SensorBuild& b) {
     r.fail(r.at("type"), "a GPS receiver needs a geo-referenced SUMO network",
            "use a net with a <location projParameter=...> (the demo waterway has one)");
   }
-  p.antenna_forward_m = r.number("antenna_forward_m", 0.0);
-  p.antenna_starboard_m = r.number("antenna_starboard_m", 0.0);
-  p.antenna_height_m = r.number("antenna_height_m", p.antenna_height_m);
+  p.antenna_forward_m = mount_offset_m(r, "antenna_forward_m");
+  p.antenna_starboard_m = mount_offset_m(r, "antenna_starboard_m");
+  p.antenna_height_m = r.in_range("antenna_height_m", p.antenna_height_m, 0.0, 200.0, "metres above the waterline; masts are under 100 m");
   const double sats = r.number("satellites", p.satellites);
   if (sats < 4 || sats > 99 || sats != std::floor(sats)) r.fail(r.at("satellites"), "must be a whole number 4..99");
   p.satellites = static_cast<int>(sats);

@@ -17,12 +17,9 @@ std::string joined(const std::vector<std::string>& v) {
 SensorCommon SensorBuild::read_common(core::ObjectReader& r, const SensorDefaults& d,
                                       const std::vector<std::string>& channels) const {
   SensorCommon c;
-  c.name = r.text("id", r.value().value("type", std::string()));
-  c.rate_hz = r.number("rate_hz", d.rate_hz);
-  if (!(c.rate_hz > 0.0) || c.rate_hz > 100.0) {
-    r.fail(r.at("rate_hz"), "must be > 0 and ≤ 100 Hz, got " + std::to_string(c.rate_hz),
-           "samples per second, e.g. 1 for a GPS, 10 for a gyro");
-  }
+  c.name = r.name("id", r.value().value("type", std::string()));
+  // A sensor slower than one sample in 1000 s gives nothing in a run; NMEA 0183 devices stay ≤ 100 Hz.
+  c.rate_hz = r.in_range("rate_hz", d.rate_hz, 0.001, 100.0, "samples per second, e.g. 1 for a GPS, 10 for a gyro");
   c.latency_s = r.non_negative("latency_s", 0.0);
   if (c.latency_s > 60.0) r.fail(r.at("latency_s"), "must be ≤ 60 s");
   c.talker = d.talker == "P" ? d.talker : r.text("talker", d.talker);  // proprietary: fixed

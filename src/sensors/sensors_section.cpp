@@ -47,8 +47,8 @@ OutputConfig read_output(const nlohmann::json& j, const std::string& file, const
     o.bind_address = r.text("bind_address", o.bind_address);
   } else if (type == "log") {
     o.kind = OutputConfig::Kind::kLog;
-    o.file = r.text("file", "");
-    if (o.file.empty()) r.fail(r.at("file"), "is missing", "a file name, relative to the run's output directory");
+    if (!r.optional("file")) r.fail(r.at("file"), "is missing", "a file name, relative to the run's output directory");
+    o.file = r.output_file("file", "");
     o.timestamps = r.boolean("timestamps", true);
   } else {
     r.fail(r.at("type"), "unknown output type '" + type + "'", "one of udp, tcp, iec61162_450, log");
@@ -139,12 +139,12 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
       core::ObjectReader sr((*st)[i], file, p);
       ShoreStationConfig s;
       s.json_path = p;
-      s.id = sr.text("id", "");
+      s.id = sr.name("id", "");
       if (s.id.empty()) sr.fail(sr.at("id"), "is missing");
       if (!ids.insert(s.id).second) sr.fail(sr.at("id"), "'" + s.id + "' is used twice");
       s.x_m = sr.number("x_m");
       s.y_m = sr.number("y_m");
-      s.heading_deg = sr.number("heading_deg", 0.0);
+      s.heading_deg = sr.in_range("heading_deg", 0.0, -360.0, 360.0, "degrees clockwise from north");
       s.equipment = sr.required("equipment");
       validate_equipment(s.equipment, file, sr.at("equipment"), georeferenced, true);
       sr.reject_unknown_keys();

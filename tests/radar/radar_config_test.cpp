@@ -125,3 +125,27 @@ TEST(RadarConfig, NobodyListeningNeverStallsAndDropsAreCounted) {
   EXPECT_GT(m.at("udp_dropped").get<int>(), 0);
   EXPECT_EQ(m.at("udp_sent").get<int>() + m.at("udp_dropped").get<int>(), m.at("datagrams").get<int>());
 }
+
+TEST(RadarConfig, IdsAndPcapFilesAreUniqueAndStayInsideTheOutputFolder) {
+  const auto section = [](const json& sites) { return json{{"sites", sites}}; };
+  const json a = {{"id", "a"}, {"x_m", 0}, {"y_m", 0}, {"udp", false}};
+  const json b = {{"id", "b"}, {"x_m", 100}, {"y_m", 0}, {"udp", false}};
+  std::string message;
+  EXPECT_EQ(error_path([&] { read_radar_section(section(json::array({a, a})), "s.json", ".", nullptr); }, &message),
+            "/radar/sites/1/id");
+  EXPECT_NE(message.find("/radar/sites/0"), std::string::npos) << message;  // names the other one
+  json a_pcap = a, b_pcap = b;
+  a_pcap["pcap"] = "radar.pcap";
+  b_pcap["pcap"] = "radar.pcap";
+  EXPECT_EQ(error_path([&] { read_radar_section(section(json::array({a_pcap, b_pcap})), "s.json", ".", nullptr); }),
+            "/radar/sites/1/pcap");
+  for (const std::string bad : {"", "/tmp/radar.pcap", "../radar.pcap"}) {
+    json c = a;
+    c["pcap"] = bad;
+    EXPECT_EQ(error_path([&] { read_radar_section(section(json::array({c})), "s.json", ".", nullptr); }, &message),
+              "/radar/sites/0/pcap")
+        << bad;
+    EXPECT_NE(message.find("s.json"), std::string::npos);
+  }
+  EXPECT_EQ(error_path([&] { read_radar_section(section(json::array({a_pcap, b})), "s.json", ".", nullptr); }), "");
+}

@@ -131,3 +131,17 @@ TEST(AisConfig, UnbindableDestinationIsAConfigError) {
     EXPECT_EQ(e.json_path(), "/ais");
   }
 }
+
+TEST(AisConfig, OutputFilesAndOwnShipNamesAreChecked) {
+  // An empty log file name would skip the log silently; absolute names and ".." leave the output folder.
+  for (const std::string bad : {"", "/tmp/ais.log", "../ais.log"}) {
+    const Json ais = {{"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", bad}}}}}};
+    EXPECT_EQ(error_path(ais), "/ais/own_ship/output/log_file") << bad;
+  }
+  const Json shore = Json::parse(R"({"s1": {"position": {"lat_deg": 51.2, "lon_deg": 6.7},
+    "ais": {"base_station_mmsi": 2110001, "output": {"udp": false, "log_file": ""}}}})");
+  EXPECT_EQ(error_path(Json::object(), shore), "/shore_stations/s1/ais/output/log_file");
+  EXPECT_EQ(error_path(Json{{"own_ship", {{"vessel", ""}}}}), "/ais/own_ship/vessel");
+  const Json ok = {{"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", "ais/own.log"}}}}}};
+  EXPECT_EQ(error_path(ok), "(accepted)");
+}

@@ -395,3 +395,31 @@ TEST(LocalGeoFrame, AgreesWithProjWithinTwoMillimetres) {
   EXPECT_LT(worst_m, 0.002);
   EXPECT_GT(worst_m, 0.0);  // it is an approximation, not PROJ itself
 }
+
+TEST(SensorConfig, ValuesOutsideTheirPhysicalRangeNameTheirJsonPath) {
+  const std::string at = "/sensors/vessels/own/0";
+  const std::string offset = config_error(R"({"type": "depth_sounder", "transducer_forward_m": -1e300})");
+  EXPECT_NE(offset.find(at + "/transducer_forward_m: must be within -500…500"), std::string::npos) << offset;
+  const std::string slow = config_error(R"({"type": "gps", "rate_hz": 1e-12})");
+  EXPECT_NE(slow.find(at + "/rate_hz: must be within 0.001…100"), std::string::npos) << slow;
+  EXPECT_NE(config_error(R"({"type": "gps", "antenna_forward_m": 1e9})").find(at + "/antenna_forward_m"), std::string::npos);
+  const std::string id = config_error(R"({"type": "gps", "id": ")" + std::string(500, 'g') + "\"}");
+  EXPECT_NE(id.find(at + "/id: is 500 characters long"), std::string::npos) << id;
+  EXPECT_EQ(config_error(R"({"type": "depth_sounder", "transducer_forward_m": 40, "rate_hz": 0.01})"), "no error");
+}
+
+TEST(SensorsSection, LogOutputsStayInsideTheOutputFolder) {
+  auto message = [](const std::string& file) {
+    try {
+      read_sensors_section(nlohmann::json::parse(R"({"outputs": [{"type": "log", "file": ")" + file + "\"}]}"),
+                           "scn.json", true);
+    } catch (const vw::core::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  for (const std::string bad : {"", "/tmp/nmea.log", "../nmea.log", "logs/../../nmea.log"}) {
+    EXPECT_NE(message(bad).find("scn.json: /sensors/outputs/0/file:"), std::string::npos) << bad << ": " << message(bad);
+  }
+  EXPECT_EQ(message("logs/nmea.log"), "no error");
+}

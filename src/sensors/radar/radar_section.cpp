@@ -1,6 +1,7 @@
 #include "sensors/radar/radar_section.h"
 
 #include <filesystem>
+#include <map>
 
 #include "core/config_error.h"
 #include "core/json_object_reader.h"
@@ -53,7 +54,7 @@ RadarOutputConfig read_output(ObjectReader& r, int index) {
       ur.reject_unknown_keys();
     }
   }
-  o.pcap_file = r.text("pcap", "");
+  if (r.optional("pcap")) o.pcap_file = r.output_file("pcap", "");
   if (const auto* pr = r.optional("ppi_revolutions")) {
     if (!pr->is_array()) r.fail(r.at("ppi_revolutions"), "must be an array of revolution numbers (0 = first)");
     for (std::size_t i = 0; i < pr->size(); ++i) {
@@ -139,13 +140,13 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
     ObjectReader rr(j, file, path);
     RadarSiteConfig c;
     c.json_path = path;
-    c.id = rr.text("id", "");
+    c.id = rr.name("id", "");
     if (site) {
       if (c.id.empty()) rr.fail(rr.at("id"), "is missing", "every radar site needs an id");
       read_position(rr, georeference, c.x_m, c.y_m);
     } else {
-      c.vessel_id = rr.text("vessel_id", "");
-      c.vessel_type = rr.text("vessel_type", "");
+      c.vessel_id = rr.name("vessel_id", "");
+      c.vessel_type = rr.name("vessel_type", "");
       if (c.vessel_id.empty() == c.vessel_type.empty()) {
         rr.fail(rr.at("vessel_id"), "give either vessel_id or vessel_type");
       }
@@ -168,6 +169,22 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
     if (!v->is_array()) r.fail(r.at("vessels"), "must be an array of vessel radars");
     for (std::size_t i = 0; i < v->size(); ++i) {
       cfg.vessel_radars.push_back(read_radar((*v)[i], r.at("vessels") + "/" + std::to_string(i), index++, false));
+    }
+  }
+  // Ids name the radar's pictures, metrics and per-vessel pcaps: two radars with one id would
+  // overwrite each other's outputs; the same holds for two radars writing one pcap file.
+  std::map<std::string, std::string> id_paths, pcap_paths;
+  for (const auto* list : {&cfg.sites, &cfg.vessel_radars}) {
+    for (const auto& c : *list) {
+      if (const auto [it, fresh] = id_paths.emplace(c.id, c.json_path); !fresh) {
+        r.fail(c.json_path + "/id", "radar id '" + c.id + "' is used by " + it->second + " too",
+               "give each radar its own \"id\": outputs are named after it");
+      }
+      if (c.output.pcap_file.empty()) continue;
+      if (const auto [it, fresh] = pcap_paths.emplace(c.output.pcap_file, c.json_path); !fresh) {
+        r.fail(c.json_path + "/pcap", "pcap file '" + c.output.pcap_file + "' is written by " + it->second + " too",
+               "give each radar its own pcap file");
+      }
     }
   }
   if (cfg.sites.empty() && cfg.vessel_radars.empty()) {
