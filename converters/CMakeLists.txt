@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 
 add_library(vw_converters
   enc2sumo/chart.cpp
+  enc2sumo/s57_cell_files.cpp
   enc2sumo/network.cpp
   enc2sumo/output.cpp
   enc2sumo/render.cpp

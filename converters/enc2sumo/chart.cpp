@@ -8,7 +8,10 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
+
+#include "enc2sumo/s57_cell_files.h"
 
 namespace vw::converters {
 namespace fs = std::filesystem;
@@ -50,6 +53,17 @@ struct ErrorCollector {
   }
 };
 
+// Collects every GDAL/GEOS message (warnings too) of one call, e.g. the reason IsValid() gives.
+struct MessageCollector {
+  std::string text;
+  static void CPL_STDCALL handler(CPLErr, CPLErrorNum, const char* msg) {
+    auto* self = static_cast<MessageCollector*>(CPLGetErrorHandlerUserData());
+    self->text += (self->text.empty() ? "" : "; ") + std::string(msg);
+  }
+  MessageCollector() { CPLPushErrorHandlerEx(&MessageCollector::handler, this); }
+  ~MessageCollector() { CPLPopErrorHandler(); }
+};
+
 struct DatasetCloser {
   void operator()(GDALDataset* d) const { GDALClose(d); }
 };
@@ -65,6 +79,52 @@ struct RawFeature {
   Feature feature;
   std::shared_ptr<OGRCoordinateTransformation> to_wgs84;  // null: already lon/lat
 };
+
+// The edition and update number an S-57 file (base cell or update) says it is (DSID_EDTN, DSID_UPDN).
+std::pair<std::string, std::string> dsid_of(const std::string& file) {
+  ErrorCollector errors;
+  const char* s57_only[] = {"S57", nullptr};
+  const char* open_options[] = {"UPDATES=IGNORE", nullptr};
+  std::unique_ptr<GDALDataset, DatasetCloser> ds(
+      GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, s57_only, open_options));
+  OGRLayer* layer = ds ? ds->GetLayerByName("DSID") : nullptr;
+  if (!layer) throw ChartError(file, "GDAL cannot read its data set identification (DSID): the file is corrupt");
+  layer->ResetReading();
+  std::unique_ptr<OGRFeature> dsid(layer->GetNextFeature());
+  if (!dsid) throw ChartError(file, "has no data set identification (DSID) record: the file is corrupt");
+  return {dsid->GetFieldAsString("DSID_EDTN"), dsid->GetFieldAsString("DSID_UPDN")};
+}
+
+// Checks an S-57 cell's files before GDAL applies them: record structure, the update sequence,
+// and that each update file holds the update its name says (swapped or misnamed updates).
+void check_cell(const std::string& cell, bool apply_updates) {
+  check_iso8211_records(cell);
+  if (!apply_updates) return;
+  const std::string edition = dsid_of(cell).first;
+  int number = 0;
+  for (const auto& update : cell_update_files(cell)) {
+    ++number;
+    check_iso8211_records(update);
+    const auto [update_edition, update_number] = dsid_of(update);
+    if (update_number != std::to_string(number)) {
+      throw ChartError(update, "holds update " + update_number + " (DSID_UPDN), not update " + std::to_string(number) +
+                                   " as its name says: the update files are misnamed or swapped (fix: rename "
+                                   "them after the update number each holds, or fetch them again)");
+    }
+    if (update_edition != edition) {
+      throw ChartError(update, "is an update to edition " + update_edition + " of the cell, but " +
+                                   fs::path(cell).filename().string() + " is edition " + edition +
+                                   " (fix: use the updates issued for this edition)");
+    }
+  }
+}
+
+std::string feature_name(const std::string& layer, const OGRFeature& f) {
+  std::string s = "layer " + layer;
+  const int rcid = f.GetFieldIndex("RCID");
+  if (rcid >= 0 && f.IsFieldSetAndNotNull(rcid)) s += ", RCID " + std::string(f.GetFieldAsString(rcid));
+  return s + ", FID " + std::to_string(f.GetFID());
+}
 
 }  // namespace
 
@@ -142,6 +202,20 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
     }
   }
 
+  // A cell or file given twice would double every feature (two copies of each depth area).
+  std::map<std::string, std::string> seen;  // canonical path, or cell name, -> as given
+  for (const auto& f : files) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(f, ec);
+    const std::string key = is_s57_cell(f) ? upper(fs::path(f).filename().string()) : (ec ? f : canonical.string());
+    if (const auto [it, fresh] = seen.emplace(key, f); !fresh) {
+      throw ChartError(f, (it->second == f ? std::string("is given twice")
+                                           : "is the same " + std::string(is_s57_cell(f) ? "cell" : "file") + " as " +
+                                                 it->second) +
+                              " (fix: give each chart once; a folder includes every chart in it)");
+    }
+  }
+
   OGRSpatialReference wgs84;
   wgs84.SetWellKnownGeogCS("WGS84");
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
@@ -151,8 +225,9 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
   double min_lat = min_lon, max_lat = -min_lon;
   ChartSet set;
   for (const auto& file : files) {
-    ErrorCollector errors;
     const bool cell = is_s57_cell(file);
+    if (cell) check_cell(file, options.apply_updates);
+    ErrorCollector errors;
     std::vector<const char*> open_options;
     if (cell) {
       open_options = {options.apply_updates ? "UPDATES=APPLY" : "UPDATES=IGNORE",
@@ -200,6 +275,30 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
         rf.feature.object_class = cls;
         rf.feature.source = file;
         rf.feature.geometry.reset(g->clone());
+        // A damaged coordinate makes a ring cross itself; later unions would fail with a GEOS
+        // message and a different network. Repair it here and say so, naming the feature.
+        std::string reason;
+        const bool valid = [&] {
+          MessageCollector messages;  // GEOS says why, e.g. "Self-intersection at or near point …"
+          const bool ok = rf.feature.geometry->IsValid();
+          reason = messages.text;
+          return ok;
+        }();
+        if (!valid) {
+          const std::string what = fs::path(file).filename().string() + ": " + feature_name(cls, *f) +
+                                   ": invalid geometry (" + (reason.empty() ? "GEOS gives no reason" : reason) + ")";
+          MessageCollector messages;
+          rf.feature.geometry->closeRings();  // a damaged end point leaves a ring open
+          GeometryPtr repaired(rf.feature.geometry->IsValid() ? rf.feature.geometry->clone()
+                                                              : rf.feature.geometry->MakeValid());
+          if (repaired && !repaired->IsEmpty() && repaired->IsValid()) {
+            rf.feature.geometry = std::move(repaired);
+            set.warnings_.push_back(what + "; repaired (rings closed, OGR MakeValid): check the chart there");
+          } else {
+            set.warnings_.push_back(what + "; left out: it cannot be repaired");
+            continue;
+          }
+        }
         if (ct) rf.feature.geometry->transform(ct.get());
         for (int i = 0; i < defn->GetFieldCount(); ++i) {
           if (!f->IsFieldSetAndNotNull(i)) continue;
@@ -217,6 +316,14 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
     }
     if (!errors.failures.empty()) {
       throw ChartError(file, "reading failed (" + errors.text() + "); the file is truncated or corrupt");
+    }
+    if (cell && options.apply_updates) {
+      const std::size_t updates = cell_update_files(file).size();
+      if (info.update != std::to_string(updates)) {
+        throw ChartError(file, "GDAL applied updates up to " + info.update + " of the " + std::to_string(updates) +
+                                   " beside it: update " + std::to_string(std::stoi("0" + info.update) + 1) +
+                                   " could not be applied (fix: fetch the updates again)");
+      }
     }
     if (count == 0) throw ChartError(file, "holds no feature with a geometry");
     set.sources_.push_back(file);

@@ -74,6 +74,8 @@ class ChartSet {
   const UtmZone& zone() const { return zone_; }
   const std::vector<std::string>& sources() const { return sources_; }
   const std::vector<SourceInfo>& source_info() const { return source_info_; }
+  // What was repaired or left out while reading (invalid geometries), naming file and feature.
+  const std::vector<std::string>& warnings() const { return warnings_; }
   std::string sources_text() const;  // "a.000, b.geojson" for messages
   // Projection between WGS 84 lon/lat and the chart set's UTM frame.
   void to_utm(double& lon_x, double& lat_y) const;
@@ -86,6 +88,7 @@ class ChartSet {
   UtmZone zone_;
   std::vector<std::string> sources_;
   std::vector<SourceInfo> source_info_;
+  std::vector<std::string> warnings_;
   std::shared_ptr<OGRSpatialReference> utm_;
   std::shared_ptr<OGRCoordinateTransformation> to_utm_, to_geo_;
 };

@@ -62,7 +62,8 @@ ConvertResult convert(const ConvertOptions& options) {
   r.terminals = net.terminals;
   r.grid_spacing_m = net.grid_spacing_m;
   for (const auto& l : net.links) r.total_length_m += l.length_m();
-  r.warnings = net.warnings;
+  r.warnings = charts.warnings();
+  r.warnings.insert(r.warnings.end(), net.warnings.begin(), net.warnings.end());
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -1,6 +1,6 @@
 # enc2sumo tests: conversions of the real NOAA cells and the Inland ENC fixture, checked against
 # the source charts (read here independently with GDAL), SUMO, and duarouter.
-vw_add_test(converters_test SOURCES enc2sumo_test.cpp chart_test.cpp LIBS vw::converters vw::core GDAL::GDAL)
+vw_add_test(converters_test SOURCES enc2sumo_test.cpp chart_test.cpp chart_damage_test.cpp LIBS vw::converters vw::core GDAL::GDAL)
 add_dependencies(converters_test enc2sumo)
 target_compile_definitions(converters_test PRIVATE
   VW_ENC2SUMO="$<TARGET_FILE:enc2sumo>"
