@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 
+#include "core/strict_number.h"
 #include "enc2sumo/s57_cell_files.h"
 
 namespace vw::converters {
@@ -130,15 +131,8 @@ std::string feature_name(const std::string& layer, const OGRFeature& f) {
 
 std::optional<double> Feature::number(const std::string& attr) const {
   auto it = attrs.find(attr);
-  if (it == attrs.end() || it->second.empty()) return std::nullopt;
-  try {
-    size_t used = 0;
-    double v = std::stod(it->second, &used);
-    if (used == 0 || !std::isfinite(v)) return std::nullopt;
-    return v;
-  } catch (...) {
-    return std::nullopt;
-  }
+  if (it == attrs.end()) return std::nullopt;
+  return core::parse_strict_number(it->second);
 }
 
 std::string Feature::text(const std::string& attr) const {

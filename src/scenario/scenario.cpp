@@ -13,7 +13,7 @@
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
 #include "scenario/demand_vessel_ids.h"
-#include "scenario/waterway_structures.h"
+#include "traffic/waterway_structures.h"
 
 namespace vw::scenario {
 namespace {
