@@ -416,21 +416,23 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
   if (slot_start_utc_s(w1) <= s.next_static_utc_s) return;
   const std::int64_t due = std::max(w0, first_slot_from(s.next_static_utc_s));
   s.next_static_utc_s += kStaticDataInterval_s;
-  // Random access (RATDMA): a slot perceived free within the next 4 s.
-  auto random_slot = [&](int length) {
-    std::int64_t c = due;
+  // Random access (RATDMA): a slot perceived free within 4 s from `earliest`.
+  auto random_slot = [&](std::int64_t earliest, int length) {
+    std::int64_t c = earliest;
     for (int k = 0; k < 20; ++k) {
-      c = due + static_cast<std::int64_t>(s.rng.uniform() * kRandomAccessWindow);
+      c = earliest + static_cast<std::int64_t>(s.rng.uniform() * kRandomAccessWindow);
       if (perceived_free(index, c, s.static_channel, length)) break;
       if (k == 19) ++slot_reuse_;
     }
     for (int l = 0; l < length; ++l) reservations_.reserve(c + l, s.static_channel, static_cast<int>(index));
     return c;
   };
-  auto emit = [&](std::vector<std::uint8_t> bits, int type) {
-    const std::int64_t slot = random_slot(slots_for_payload_bits(bits.size()));
+  // Sends on this cycle's channel; returns the first slot after the burst.
+  auto emit = [&](std::int64_t earliest, std::vector<std::uint8_t> bits, int type) {
+    const int length = slots_for_payload_bits(bits.size());
+    const std::int64_t slot = random_slot(earliest, length);
     out.push_back(burst_of(s, slot, s.static_channel, std::move(bits), type));
-    s.static_channel = 1 - s.static_channel;
+    return slot + length;
   };
   const AisStaticData& d = s.data;
   if (s.cls == TransponderClass::kA) {
@@ -445,7 +447,7 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     m.epfd = pa::Epfd::kGps;
     m.draught_m = d.draught_m;
     m.destination = d.destination;
-    emit(pa::encode_static_voyage_data(m), 5);
+    emit(due, pa::encode_static_voyage_data(m), 5);
   } else if (d.extended_class_b) {
     pa::ExtendedClassBPositionReport m;
     fill_position_fields(m, s, setup_.georeference->to_geo({s.x_m, s.y_m}));
@@ -453,12 +455,14 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     m.ship_type = d.ship_type;
     m.dimensions = d.dimensions;
     m.epfd = pa::Epfd::kGps;
-    emit(pa::encode_extended_class_b_position_report(m), 19);
+    emit(due, pa::encode_extended_class_b_position_report(m), 19);
   } else {
     pa::StaticDataReportA a;
     a.mmsi = d.mmsi;
     a.name = d.name;
-    emit(pa::encode_static_data_report_a(a), 24);
+    // Part B follows part A on A's channel, well within the minute ITU-R M.1371-5 (message 24)
+    // allows: receivers (gpsd among them) pair a part B with the part A before it.
+    const std::int64_t after_part_a = emit(due, pa::encode_static_data_report_a(a), 24);
     pa::StaticDataReportB b;
     b.mmsi = d.mmsi;
     b.ship_type = d.ship_type;
@@ -466,8 +470,9 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     b.callsign = d.callsign;
     b.dimensions = d.dimensions;
     b.epfd = pa::Epfd::kGps;
-    emit(pa::encode_static_data_report_b(b), 24);
+    emit(after_part_a, pa::encode_static_data_report_b(b), 24);
   }
+  s.static_channel = 1 - s.static_channel;  // one cycle on one channel, the next on the other
 }
 
 void AisSystem::generate_fixed(std::size_t index, std::int64_t w0, std::int64_t w1,
