@@ -38,13 +38,13 @@ std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
 
 // Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md); their
 // structures are checked against the net before anything is written.
-TrafficBehaviours traffic_behaviours_of(const Scenario& scenario, const std::string& scenario_name,
+traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario, const std::string& scenario_name,
                                         coupling::TrafficBackend& backend) {
-  if (scenario.sections.structures.is_null()) return TrafficBehaviours();
-  auto structures = parse_structures(scenario.sections.structures, scenario_name);
-  check_structures_on_net(structures, scenario_name,
+  if (scenario.sections.structures.is_null()) return traffic::TrafficBehaviours();
+  auto structures = traffic::parse_structures(scenario.sections.structures, scenario_name);
+  traffic::check_structures_on_net(structures, scenario_name,
                           [&](const std::string& edge) { return backend.edge_length_m(edge); });
-  return TrafficBehaviours(std::move(structures));
+  return traffic::TrafficBehaviours(std::move(structures));
 }
 
 }  // namespace
@@ -239,7 +239,7 @@ void RunLoop::choose_helms() {
 // count near misses and collisions.
 void RunLoop::decide_traffic(double t_s) {
   const auto t0 = Clock::now();
-  std::vector<EncounterVessel> seen;
+  std::vector<traffic::EncounterVessel> seen;
   seen.reserve(order_.size());
   for (Vessel* v : order_) {
     const std::size_t e = v->last.edge_index;

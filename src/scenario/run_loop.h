@@ -100,7 +100,7 @@ class RunLoop {
   std::string summary_path_;
 
   // Prepared before the first step.
-  TrafficBehaviours behaviours_;
+  traffic::TrafficBehaviours behaviours_;
   vessel::VesselLibrary library_;
   world::Environment environment_;
   std::optional<core::NetGeoreference> geo_;
@@ -109,7 +109,7 @@ class RunLoop {
   std::optional<GroundingCheck> grounding_;
   ScheduledHelm scheduled_helm_;
   std::optional<SumoVesselTypes> vessel_types_;
-  EncounterCounter encounters_;
+  traffic::EncounterCounter encounters_;
   std::optional<RealTimePacer> pacer_;
   std::optional<RealTimeHost> real_time_host_;
 

@@ -249,7 +249,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   if (const nlohmann::json* events = root.optional("events")) {
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }
-  if (!s.sections.structures.is_null()) parse_structures(s.sections.structures, file);  // errors now
+  if (!s.sections.structures.is_null()) traffic::parse_structures(s.sections.structures, file);  // errors now
   check_named_vessels(s, root);
   root.reject_unknown_keys();
   return s;

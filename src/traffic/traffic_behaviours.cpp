@@ -6,12 +6,12 @@
 
 #include "core/angles.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 namespace {
 
 // Closer than in the fairway: a twentieth of the own length (less than the lock's 10 m gaps)
 // or five seconds at the own speed.
-const traffic::SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
+const SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
 constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
 constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
@@ -23,7 +23,7 @@ double free_speed_mps(const EncounterVessel& v) {
   return limit > 0.0 ? std::min(v.type->service_speed_mps, limit) : v.type->service_speed_mps;
 }
 
-traffic::SeenHull seen_hull(const EncounterVessel& v) {
+SeenHull seen_hull(const EncounterVessel& v) {
   const auto& s = *v.state;
   return {s.x_m, s.y_m, s.heading_rad, s.ground_east_mps, s.ground_north_mps, v.type->length_m, v.type->beam_m};
 }
@@ -68,7 +68,7 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   for (auto it = head_on_.begin(); it != head_on_.end();) {
     const auto a = index.find(it->first), b = index.find(it->second);
     const bool over = a == index.end() || b == index.end() ||
-                      traffic::has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
+                      has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
     it = over ? head_on_.erase(it) : std::next(it);
   }
   // New encounters are looked for every kHeadOnEvery steps: they are seen minutes ahead, and
@@ -79,8 +79,8 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
     if (head_on_.count(pair)) return;
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    if (!traffic::is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
-        !traffic::is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
+    if (!is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
+        !is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
       return;
     }
     head_on_.insert(pair);
@@ -97,7 +97,7 @@ void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVesse
     const std::size_t a = index.at(a_id), b = index.at(b_id);
     for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
       const auto& v = vessels[own];
-      const double offset = traffic::starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
+      const double offset = starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
                                                         v.path->edges()[v.edge_index].width_m, s);
       orders[own].track_offset_m = std::max(orders[own].track_offset_m, offset);
     }
@@ -149,7 +149,7 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     const auto& leader = vessels[j];
     if (busy.count(i) || busy.count(j) || own.external || leader.external) continue;
     if (leader.state->speed_mps < s.min_leader_speed_mps) continue;  // a queue, not a slow vessel
-    traffic::OvertakingCase c;
+    OvertakingCase c;
     c.clearance_m = leaders[i]->clearance_m;
     c.own_length_m = own.type->length_m;
     c.own_beam_m = own.type->beam_m;
@@ -157,14 +157,14 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     c.leader_length_m = leader.type->length_m;
     c.leader_beam_m = leader.type->beam_m;
     c.leader_speed_mps = leader.state->speed_mps;
-    const auto offsets = traffic::decide_overtaking(c, *own.path, own.along_m, s);
+    const auto offsets = decide_overtaking(c, *own.path, own.along_m, s);
     if (!offsets) continue;
-    const double distance_m = traffic::overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
+    const double distance_m = overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
                                                              c.own_free_speed_mps, c.leader_speed_mps, s);
     // The leader must stay on own lanes for the whole pass, with room ahead of it to come back.
     if (shared_route_ahead_m(own, leader) < distance_m) continue;
     if (leaders[j] && leaders[j]->clearance_m < (1.0 + s.gap_ahead_lengths) * c.own_length_m +
-                                                    traffic::desired_clearance_m(c.own_length_m,
+                                                    desired_clearance_m(c.own_length_m,
                                                                                  c.own_free_speed_mps,
                                                                                  settings_.spacing)) {
       continue;
@@ -271,7 +271,7 @@ void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessel
     const auto& own = vessels[i];
     const auto& ahead = vessels[j];
     // In a lock chamber they close up nose to tail (the lock's stop lines space them).
-    const traffic::SpacingSettings& spacing =
+    const SpacingSettings& spacing =
         in_chamber[i] && in_chamber[j] ? kChamberSpacing : settings_.spacing;
     // Overtaking or being overtaken, abeam with a clear gap: nothing to follow.
     const auto pass = overtaking_.find(*own.id);
@@ -283,9 +283,9 @@ void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessel
     if (passing && lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
     orders[i].speed_cap_mps = std::min(
         orders[i].speed_cap_mps,
-        traffic::following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
+        following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
                                      own.state->speed_mps, spacing));
   }
 }
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

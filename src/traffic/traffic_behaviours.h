@@ -17,16 +17,16 @@
 #include "traffic/vessel_spacing.h"
 #include "traffic/waterway_structures.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 
 struct BehaviourSettings {
   bool overtaking = true;
   bool head_on = true;
   bool give_way_at_crossings = true;
   double crossing_look_ahead_s = 120.0;  // predicted conflicts this far ahead are acted on
-  traffic::SpacingSettings spacing;
-  traffic::OvertakingSettings overtaking_settings;
-  traffic::HeadOnSettings head_on_settings;
+  SpacingSettings spacing;
+  OvertakingSettings overtaking_settings;
+  HeadOnSettings head_on_settings;
 };
 
 struct BehaviourCounters {
@@ -53,7 +53,7 @@ class TrafficBehaviours {
  private:
   struct Overtaking {
     std::string leader;
-    traffic::PassingOffsets offsets;
+    PassingOffsets offsets;
     double until_s = 0.0;  // given up if not done by then
   };
   void keep_to_starboard(const std::vector<EncounterVessel>& vessels,
@@ -84,6 +84,6 @@ class TrafficBehaviours {
 double free_speed_mps(const EncounterVessel& v);
 
 // What the head-on logic sees of a vessel.
-traffic::SeenHull seen_hull(const EncounterVessel& v);
+SeenHull seen_hull(const EncounterVessel& v);
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

@@ -8,7 +8,7 @@
 
 #include "vessel/hull_clearance.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 
 std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVessel>& vessels,
                                                 std::size_t edges_ahead) {
@@ -123,4 +123,4 @@ void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, doubl
   touching_ = std::move(touching_now);
 }
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

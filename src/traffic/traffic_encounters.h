@@ -14,7 +14,7 @@
 #include "vessel/vessel_state.h"
 #include "vessel/vessel_type.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 
 // One vessel as the encounter logic sees it.
 struct EncounterVessel {
@@ -86,4 +86,4 @@ class EncounterCounter {
   double min_clearance_m_ = 1e300;
 };
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

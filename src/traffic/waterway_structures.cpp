@@ -8,7 +8,7 @@
 #include "core/json_object_reader.h"
 #include "traffic/vessel_spacing.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 namespace {
 
 using core::ObjectReader;
@@ -119,7 +119,7 @@ WaterwayStructures::WaterwayStructures(std::vector<StructureSpec> specs) {
 }
 
 void WaterwayStructures::hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const {
-  order.speed_cap_mps = std::min(order.speed_cap_mps, traffic::stopping_speed_mps(type, stop_distance_m));
+  order.speed_cap_mps = std::min(order.speed_cap_mps, stopping_speed_mps(type, stop_distance_m));
 }
 
 void WaterwayStructures::update(const std::vector<EncounterVessel>& vessels, double t_s,
@@ -178,7 +178,7 @@ void WaterwayStructures::update_bridge(Runtime& r, const std::vector<EncounterVe
     Waiting& w = r.waiting[*v.id];
     const double stop_m = a.bow_to_structure_m - stop_margin_m;
     // Cleared while open: goes on, unless the bridge closed and it can still stop before it.
-    if (w.admitted && (open || stop_m < traffic::stopping_distance_m(*v.type, v.state->speed_mps))) continue;
+    if (w.admitted && (open || stop_m < stopping_distance_m(*v.type, v.state->speed_mps))) continue;
     w.admitted = false;
     const double speed = std::max(v.state->speed_mps, 0.5 * v.type->service_speed_mps);
     // Pass when the stern clears the bridge before it closes (or the bow is under it already).
@@ -306,4 +306,4 @@ nlohmann::ordered_json WaterwayStructures::summary() const {
   return out;
 }
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

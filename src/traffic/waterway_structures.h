@@ -12,7 +12,7 @@
 
 #include "traffic/traffic_encounters.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 
 struct StructureSpec {
   enum class Kind { lock, bridge };
@@ -85,4 +85,4 @@ class WaterwayStructures {
   double dt_s_ = 1.0;
 };
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

@@ -62,8 +62,8 @@ class Fleet {
     return *vessels_.back();
   }
 
-  std::vector<scenario::EncounterVessel> seen() const {
-    std::vector<scenario::EncounterVessel> out;
+  std::vector<traffic::EncounterVessel> seen() const {
+    std::vector<traffic::EncounterVessel> out;
     for (const auto& v : vessels_) {
       if (v->arrived) continue;
       const std::size_t e = v->last.edge_index;
@@ -75,7 +75,7 @@ class Fleet {
   }
 
   // One step of dt: behaviours (serial), then pilot and model for every vessel.
-  void step(scenario::TrafficBehaviours& behaviours, double t_s, double dt_s) {
+  void step(traffic::TrafficBehaviours& behaviours, double t_s, double dt_s) {
     const auto orders = behaviours.decide(seen(), t_s, dt_s);
     std::size_t i = 0;
     for (auto& v : vessels_) {

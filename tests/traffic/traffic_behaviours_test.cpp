@@ -28,9 +28,9 @@ struct Meeting {
 
 // Two inland motor cargo ships on the same 100 m wide fairway, one northbound, one southbound.
 Meeting meet(bool keep_to_starboard) {
-  scenario::BehaviourSettings settings;
+  traffic::BehaviourSettings settings;
   settings.head_on = keep_to_starboard;
-  scenario::TrafficBehaviours behaviours({}, settings);
+  traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
   fleet.add("a", "inland_motor_cargo", fleet_test::straight_north("fairway_north", 0.0, 8000.0, 100.0), 500.0, 4.0);
   fleet.add("b", "inland_motor_cargo", straight_south("fairway_south", 0.0, 8000.0, 100.0), 500.0, 4.0);
@@ -62,7 +62,7 @@ struct Pass {
 
 // A tug (5.5 m/s) comes up behind an inland motor cargo ship (4.5 m/s) on a straight lane.
 Pass tug_behind_cargo(double lane_width_m) {
-  scenario::TrafficBehaviours behaviours;
+  traffic::TrafficBehaviours behaviours;
   fleet_test::Fleet fleet;
   fleet.add("cargo", "inland_motor_cargo", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1500.0, 4.5);
   fleet.add("tug", "tug", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1000.0, 5.5);
@@ -130,9 +130,9 @@ struct Crossing {
 // A ship on the main fairway (northwards through (0, 2000)) and one coming out of a side arm from
 // the west, across it onto an edge eastwards: both would reach the crossing at the same time.
 Crossing cross(bool give_way) {
-  scenario::BehaviourSettings settings;
+  traffic::BehaviourSettings settings;
   settings.give_way_at_crossings = give_way;
-  scenario::TrafficBehaviours behaviours({}, settings);
+  traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
   fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0), 200.0, 4.5);
   pilot::RoutePath arm;

@@ -15,7 +15,7 @@ namespace {
 
 std::string error_path(const std::string& json) {
   try {
-    scenario::parse_structures(nlohmann::json::parse(json), "s.json");
+    traffic::parse_structures(nlohmann::json::parse(json), "s.json");
   } catch (const core::ConfigError& e) {
     return e.json_path();
   }
@@ -23,7 +23,7 @@ std::string error_path(const std::string& json) {
 }
 
 // Times at which each vessel's bow first passes `along_m`, over `duration_s` of simulation.
-std::vector<double> bow_crossings(fleet_test::Fleet& fleet, scenario::TrafficBehaviours& behaviours,
+std::vector<double> bow_crossings(fleet_test::Fleet& fleet, traffic::TrafficBehaviours& behaviours,
                                   double along_m, double duration_s) {
   std::vector<double> when(fleet.size(), -1.0);
   for (double t = 0; t < duration_s; t += 1.0) {
@@ -39,13 +39,13 @@ std::vector<double> bow_crossings(fleet_test::Fleet& fleet, scenario::TrafficBeh
 }  // namespace
 
 TEST(WaterwayStructures, ParsesLocksAndBridges) {
-  const auto s = scenario::parse_structures(nlohmann::json::parse(R"([
+  const auto s = traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "lock", "name": "L", "edge": "canal", "position_m": 900, "capacity": 2, "cycle_s": 600,
      "doors_s": 90, "chamber_length_m": 190},
     {"kind": "bridge", "edge": "canal", "position_m": 200, "clearance_m": 5.5,
      "schedule": {"period_s": 1800, "open_s": 300, "offset_s": 60}}])"), "s.json");
   ASSERT_EQ(s.size(), 2u);
-  EXPECT_EQ(s[0].kind, scenario::StructureSpec::Kind::lock);
+  EXPECT_EQ(s[0].kind, traffic::StructureSpec::Kind::lock);
   EXPECT_EQ(s[0].capacity, 2);
   EXPECT_EQ(s[0].doors_s, 90.0);
   EXPECT_EQ(s[1].name, "bridge_1");
@@ -80,21 +80,21 @@ TEST(WaterwayStructures, BadInputNamesTheJsonPath) {
 }
 
 TEST(WaterwayStructures, NetCheckNamesUnknownEdgesAndPositionsBeyondTheEdge) {
-  const auto s = scenario::parse_structures(nlohmann::json::parse(R"([
+  const auto s = traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "bridge", "edge": "canal", "position_m": 200, "schedule": {"period_s": 1800, "open_s": 300}},
     {"kind": "lock", "edge": "canal", "position_m": 900, "cycle_s": 600}])"), "s.json");
   auto length = [](double canal_m) {
     return [canal_m](const std::string& e) { return e == "canal" ? canal_m : -1.0; };
   };
-  EXPECT_NO_THROW(scenario::check_structures_on_net(s, "s.json", length(1000.0)));
+  EXPECT_NO_THROW(traffic::check_structures_on_net(s, "s.json", length(1000.0)));
   try {
-    scenario::check_structures_on_net(s, "s.json", length(500.0));
+    traffic::check_structures_on_net(s, "s.json", length(500.0));
     FAIL();
   } catch (const core::ConfigError& e) {
     EXPECT_EQ(e.json_path(), "/structures/1/position_m");
   }
   try {
-    scenario::check_structures_on_net(s, "s.json", [](const std::string&) { return -1.0; });
+    traffic::check_structures_on_net(s, "s.json", [](const std::string&) { return -1.0; });
     FAIL();
   } catch (const core::ConfigError& e) {
     EXPECT_EQ(e.json_path(), "/structures/0/edge");
@@ -104,7 +104,7 @@ TEST(WaterwayStructures, NetCheckNamesUnknownEdgesAndPositionsBeyondTheEdge) {
 
 TEST(WaterwayStructures, ClosedBridgeHoldsTallVesselsUntilItOpens) {
   // Closed from t = 0 to 900 s, then open for 300 s of every 1200 s. Clearance 5 m when closed.
-  scenario::TrafficBehaviours behaviours(scenario::parse_structures(nlohmann::json::parse(R"([
+  traffic::TrafficBehaviours behaviours(traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "bridge", "name": "B", "edge": "canal", "position_m": 3000, "clearance_m": 5.0,
      "schedule": {"period_s": 1200, "open_s": 300, "offset_s": 900}}])"), "s.json"));
   fleet_test::Fleet fleet;
@@ -127,7 +127,7 @@ TEST(WaterwayStructures, ClosedBridgeHoldsTallVesselsUntilItOpens) {
 }
 
 TEST(WaterwayStructures, LockPassesAtMostItsCapacityPerCycle) {
-  scenario::TrafficBehaviours behaviours(scenario::parse_structures(nlohmann::json::parse(R"([
+  traffic::TrafficBehaviours behaviours(traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "lock", "name": "L", "edge": "canal", "position_m": 3000, "capacity": 2,
      "cycle_s": 300, "doors_s": 60, "chamber_length_m": 200}])"), "s.json"));
   fleet_test::Fleet fleet;
