@@ -81,7 +81,8 @@ struct RawFeature {
   std::shared_ptr<OGRCoordinateTransformation> to_wgs84;  // null: already lon/lat
 };
 
-// The edition and update number an S-57 file (base cell or update) says it is (DSID_EDTN, DSID_UPDN).
+// The edition and update number an S-57 file (base cell or update) says it is (DSID_EDTN,
+// DSID_UPDN).
 std::pair<std::string, std::string> dsid_of(const std::string& file) {
   ErrorCollector errors;
   const char* s57_only[] = {"S57", nullptr};
@@ -89,10 +90,13 @@ std::pair<std::string, std::string> dsid_of(const std::string& file) {
   std::unique_ptr<GDALDataset, DatasetCloser> ds(
       GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, s57_only, open_options));
   OGRLayer* layer = ds ? ds->GetLayerByName("DSID") : nullptr;
-  if (!layer) throw ChartError(file, "GDAL cannot read its data set identification (DSID): the file is corrupt");
+  if (!layer)
+    throw ChartError(file,
+                     "GDAL cannot read its data set identification (DSID): the file is corrupt");
   layer->ResetReading();
   std::unique_ptr<OGRFeature> dsid(layer->GetNextFeature());
-  if (!dsid) throw ChartError(file, "has no data set identification (DSID) record: the file is corrupt");
+  if (!dsid)
+    throw ChartError(file, "has no data set identification (DSID) record: the file is corrupt");
   return {dsid->GetFieldAsString("DSID_EDTN"), dsid->GetFieldAsString("DSID_UPDN")};
 }
 
@@ -108,9 +112,11 @@ void check_cell(const std::string& cell, bool apply_updates) {
     check_iso8211_records(update);
     const auto [update_edition, update_number] = dsid_of(update);
     if (update_number != std::to_string(number)) {
-      throw ChartError(update, "holds update " + update_number + " (DSID_UPDN), not update " + std::to_string(number) +
-                                   " as its name says: the update files are misnamed or swapped (fix: rename "
-                                   "them after the update number each holds, or fetch them again)");
+      throw ChartError(
+          update, "holds update " + update_number + " (DSID_UPDN), not update " +
+                      std::to_string(number) +
+                      " as its name says: the update files are misnamed or swapped (fix: rename "
+                      "them after the update number each holds, or fetch them again)");
     }
     if (update_edition != edition) {
       throw ChartError(update, "is an update to edition " + update_edition + " of the cell, but " +
@@ -123,7 +129,8 @@ void check_cell(const std::string& cell, bool apply_updates) {
 std::string feature_name(const std::string& layer, const OGRFeature& f) {
   std::string s = "layer " + layer;
   const int rcid = f.GetFieldIndex("RCID");
-  if (rcid >= 0 && f.IsFieldSetAndNotNull(rcid)) s += ", RCID " + std::string(f.GetFieldAsString(rcid));
+  if (rcid >= 0 && f.IsFieldSetAndNotNull(rcid))
+    s += ", RCID " + std::string(f.GetFieldAsString(rcid));
   return s + ", FID " + std::to_string(f.GetFID());
 }
 
@@ -184,10 +191,12 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
     if (fs::is_directory(p, ec)) {
       std::vector<std::string> in_dir;
       for (const auto& entry : fs::directory_iterator(p)) {
-        if (entry.is_regular_file() && is_chart_file(entry.path())) in_dir.push_back(entry.path().string());
+        if (entry.is_regular_file() && is_chart_file(entry.path()))
+          in_dir.push_back(entry.path().string());
       }
       std::sort(in_dir.begin(), in_dir.end());
-      if (in_dir.empty()) throw ChartError(p, "directory holds no chart file (.000, .geojson, .gpkg, .shp)");
+      if (in_dir.empty())
+        throw ChartError(p, "directory holds no chart file (.000, .geojson, .gpkg, .shp)");
       files.insert(files.end(), in_dir.begin(), in_dir.end());
     } else if (!fs::exists(p, ec)) {
       throw ChartError(p, "no such file");
@@ -201,12 +210,14 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
   for (const auto& f : files) {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(f, ec);
-    const std::string key = is_s57_cell(f) ? upper(fs::path(f).filename().string()) : (ec ? f : canonical.string());
+    const std::string key =
+        is_s57_cell(f) ? upper(fs::path(f).filename().string()) : (ec ? f : canonical.string());
     if (const auto [it, fresh] = seen.emplace(key, f); !fresh) {
-      throw ChartError(f, (it->second == f ? std::string("is given twice")
-                                           : "is the same " + std::string(is_s57_cell(f) ? "cell" : "file") + " as " +
-                                                 it->second) +
-                              " (fix: give each chart once; a folder includes every chart in it)");
+      throw ChartError(
+          f, (it->second == f ? std::string("is given twice")
+                              : "is the same " + std::string(is_s57_cell(f) ? "cell" : "file") +
+                                    " as " + it->second) +
+                 " (fix: give each chart once; a folder includes every chart in it)");
     }
   }
 
@@ -230,12 +241,15 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
     }
     open_options.push_back(nullptr);
     const char* s57_only[] = {"S57", nullptr};
-    std::unique_ptr<GDALDataset, DatasetCloser> ds(GDALDataset::Open(
-        file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY, cell ? s57_only : nullptr, open_options.data()));
+    std::unique_ptr<GDALDataset, DatasetCloser> ds(
+        GDALDataset::Open(file.c_str(), GDAL_OF_VECTOR | GDAL_OF_READONLY,
+                          cell ? s57_only : nullptr, open_options.data()));
     if (!ds) {
-      throw ChartError(file, "GDAL cannot read it as a chart" +
-                                 (errors.failures.empty() ? std::string(" (not an S-57 cell or OGR vector source)")
-                                                          : " (" + errors.text() + "); the file is truncated or corrupt"));
+      throw ChartError(file,
+                       "GDAL cannot read it as a chart" +
+                           (errors.failures.empty()
+                                ? std::string(" (not an S-57 cell or OGR vector source)")
+                                : " (" + errors.text() + "); the file is truncated or corrupt"));
     }
     size_t count = 0;
     SourceInfo info{file, {}, {}, 0};
@@ -249,8 +263,8 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
         }
       }
       // GeoJSON files named like "fixture_DEPARE.geojson": the class is the last token.
-      if (auto pos = cls.find_last_of("_-."); !cell && pos != std::string::npos && pos + 1 < cls.size() &&
-                                              cls.rfind("M_", 0) != 0) {
+      if (auto pos = cls.find_last_of("_-.");
+          !cell && pos != std::string::npos && pos + 1 < cls.size() && cls.rfind("M_", 0) != 0) {
         cls = cls.substr(pos + 1);
       }
       if (skipped_class(cls)) continue;
@@ -258,7 +272,8 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
       if (const OGRSpatialReference* srs = layer->GetSpatialRef(); srs && !srs->IsGeographic()) {
         OGRSpatialReference src(*srs);
         src.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-        ct.reset(OGRCreateCoordinateTransformation(&src, &wgs84), OGRCoordinateTransformation::DestroyCT);
+        ct.reset(OGRCreateCoordinateTransformation(&src, &wgs84),
+                 OGRCoordinateTransformation::DestroyCT);
       }
       OGRFeatureDefn* defn = layer->GetLayerDefn();
       layer->ResetReading();
@@ -279,15 +294,17 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
           return ok;
         }();
         if (!valid) {
-          const std::string what = fs::path(file).filename().string() + ": " + feature_name(cls, *f) +
-                                   ": invalid geometry (" + (reason.empty() ? "GEOS gives no reason" : reason) + ")";
+          const std::string what = fs::path(file).filename().string() + ": " +
+                                   feature_name(cls, *f) + ": invalid geometry (" +
+                                   (reason.empty() ? "GEOS gives no reason" : reason) + ")";
           MessageCollector messages;
           rf.feature.geometry->closeRings();  // a damaged end point leaves a ring open
           GeometryPtr repaired(rf.feature.geometry->IsValid() ? rf.feature.geometry->clone()
                                                               : rf.feature.geometry->MakeValid());
           if (repaired && !repaired->IsEmpty() && repaired->IsValid()) {
             rf.feature.geometry = std::move(repaired);
-            set.warnings_.push_back(what + "; repaired (rings closed, OGR MakeValid): check the chart there");
+            set.warnings_.push_back(
+                what + "; repaired (rings closed, OGR MakeValid): check the chart there");
           } else {
             set.warnings_.push_back(what + "; left out: it cannot be repaired");
             continue;
@@ -309,13 +326,15 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
       }
     }
     if (!errors.failures.empty()) {
-      throw ChartError(file, "reading failed (" + errors.text() + "); the file is truncated or corrupt");
+      throw ChartError(file,
+                       "reading failed (" + errors.text() + "); the file is truncated or corrupt");
     }
     if (cell && options.apply_updates) {
       const std::size_t updates = cell_update_files(file).size();
       if (info.update != std::to_string(updates)) {
-        throw ChartError(file, "GDAL applied updates up to " + info.update + " of the " + std::to_string(updates) +
-                                   " beside it: update " + std::to_string(std::stoi("0" + info.update) + 1) +
+        throw ChartError(file, "GDAL applied updates up to " + info.update + " of the " +
+                                   std::to_string(updates) + " beside it: update " +
+                                   std::to_string(std::stoi("0" + info.update) + 1) +
                                    " could not be applied (fix: fetch the updates again)");
       }
     }
@@ -325,7 +344,8 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
     set.source_info_.push_back(info);
   }
   if (min_lon < -180.5 || max_lon > 180.5 || min_lat < -90.5 || max_lat > 90.5) {
-    throw ChartError(set.sources_text(), "coordinates are not longitude/latitude and no CRS is declared");
+    throw ChartError(set.sources_text(),
+                     "coordinates are not longitude/latitude and no CRS is declared");
   }
 
   // One UTM zone for the whole set, chosen as netconvert --proj.utm does (first node's zone is
@@ -334,8 +354,10 @@ ChartSet ChartSet::read(const std::vector<std::string>& paths, const ReadOptions
   set.utm_ = std::make_shared<OGRSpatialReference>();
   set.utm_->importFromProj4(set.zone_.proj_string().c_str());
   set.utm_->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-  set.to_utm_.reset(OGRCreateCoordinateTransformation(&wgs84, set.utm_.get()), OGRCoordinateTransformation::DestroyCT);
-  set.to_geo_.reset(OGRCreateCoordinateTransformation(set.utm_.get(), &wgs84), OGRCoordinateTransformation::DestroyCT);
+  set.to_utm_.reset(OGRCreateCoordinateTransformation(&wgs84, set.utm_.get()),
+                    OGRCoordinateTransformation::DestroyCT);
+  set.to_geo_.reset(OGRCreateCoordinateTransformation(set.utm_.get(), &wgs84),
+                    OGRCoordinateTransformation::DestroyCT);
   for (auto& rf : raw) {
     rf.feature.geometry->transform(set.to_utm_.get());
     set.by_class_[rf.feature.object_class].push_back(set.features_.size());

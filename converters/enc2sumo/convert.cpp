@@ -1,10 +1,10 @@
 #include "enc2sumo/convert.h"
 
-#include "enc2sumo/output.h"
-
 #include <chrono>
 #include <filesystem>
 #include <random>
+
+#include "enc2sumo/output.h"
 
 namespace vw::converters {
 namespace fs = std::filesystem;
@@ -24,7 +24,8 @@ ConvertResult convert(const ConvertOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
   if (options.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
   if (options.charts.empty()) throw std::invalid_argument("no CHART given");
-  const std::string name = options.name.empty() ? fs::path(options.charts.front()).stem().string() : options.name;
+  const std::string name =
+      options.name.empty() ? fs::path(options.charts.front()).stem().string() : options.name;
 
   ChartSet charts = ChartSet::read(options.charts);
   GeometryPtr water = navigable_water(charts, options.network);
@@ -36,9 +37,11 @@ ConvertResult convert(const ConvertOptions& options) {
   fs::create_directories(tmp.path);
   auto in_tmp = [&](const std::string& ext) { return (tmp.path / (name + ext)).string(); };
   write_plain_xml(charts, net, options.network, in_tmp(".nod.xml"), in_tmp(".edg.xml"));
-  run_netconvert(charts, in_tmp(".nod.xml"), in_tmp(".edg.xml"), in_tmp(".net.xml"), in_tmp(".netconvert.log"));
+  run_netconvert(charts, in_tmp(".nod.xml"), in_tmp(".edg.xml"), in_tmp(".net.xml"),
+                 in_tmp(".netconvert.log"));
   FrameOffset offset = net_offset_of(charts, in_tmp(".net.xml"));
-  write_world(charts, *water, net, options.network, offset, name + ".net.xml", in_tmp(".world.json"));
+  write_world(charts, *water, net, options.network, offset, name + ".net.xml",
+              in_tmp(".world.json"));
   if (!options.render_png.empty()) render_png(charts, *water, net, options.render_png + ".tmp");
 
   ConvertResult r;

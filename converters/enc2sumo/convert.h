@@ -2,10 +2,10 @@
 // The whole conversion: charts -> network -> plain XML -> netconvert -> .net.xml + world + PNG.
 // Everything is written to a temporary folder inside the output folder and moved into place at
 // the end, the .net.xml last, so a failed run never leaves a net that looks complete.
-#include "enc2sumo/network.h"
-
 #include <string>
 #include <vector>
+
+#include "enc2sumo/network.h"
 
 namespace vw::converters {
 

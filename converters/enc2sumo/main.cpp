@@ -1,11 +1,10 @@
 // enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--render PNG]
-#include "enc2sumo/convert.h"
-
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "core/strict_number.h"
+#include "enc2sumo/convert.h"
 
 namespace {
 void usage(std::ostream& out) {
@@ -27,16 +26,27 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
         return argv[++i];
       };
-      if (a == "--out") o.out_dir = value();
-      else if (a == "--name") o.name = value();
-      else if (a == "--draft-m") o.network.draft_m = vw::core::parse_cli_number(a, value());
-      else if (a == "--render") o.render_png = value();
-      else if (a == "--grid-m") o.network.grid_spacing_m = vw::core::parse_cli_number(a, value());
-      else if (a == "--speed-mps") o.network.speed_mps = vw::core::parse_cli_number(a, value());
-      else if (a == "--max-lane-width-m") o.network.max_lane_width_m = vw::core::parse_cli_number(a, value());
-      else if (a == "-h" || a == "--help") { usage(std::cout); return 0; }
-      else if (a.rfind("--", 0) == 0) throw std::invalid_argument("unknown option " + a);
-      else o.charts.push_back(a);
+      if (a == "--out")
+        o.out_dir = value();
+      else if (a == "--name")
+        o.name = value();
+      else if (a == "--draft-m")
+        o.network.draft_m = vw::core::parse_cli_number(a, value());
+      else if (a == "--render")
+        o.render_png = value();
+      else if (a == "--grid-m")
+        o.network.grid_spacing_m = vw::core::parse_cli_number(a, value());
+      else if (a == "--speed-mps")
+        o.network.speed_mps = vw::core::parse_cli_number(a, value());
+      else if (a == "--max-lane-width-m")
+        o.network.max_lane_width_m = vw::core::parse_cli_number(a, value());
+      else if (a == "-h" || a == "--help") {
+        usage(std::cout);
+        return 0;
+      } else if (a.rfind("--", 0) == 0)
+        throw std::invalid_argument("unknown option " + a);
+      else
+        o.charts.push_back(a);
     }
     if (o.out_dir.empty() || o.charts.empty()) {
       usage(std::cerr);
@@ -44,12 +54,16 @@ int main(int argc, char** argv) {
     }
     auto r = vw::converters::convert(o);
     for (const auto& w : r.warnings) std::cerr << "enc2sumo: warning: " << w << "\n";
-    std::printf("enc2sumo: %s: structure %s, %zu nodes, %zu two-way links (%zu edges), %.1f km of waterway, "
-                "%zu terminals%s, %.2f s\n",
-                r.net_file.c_str(), vw::converters::to_string(r.structure), r.nodes, r.links, 2 * r.links,
-                r.total_length_m / 1000.0, r.terminals,
-                r.grid_spacing_m > 0 ? (", grid " + std::to_string(static_cast<int>(r.grid_spacing_m)) + " m").c_str() : "",
-                r.seconds);
+    std::printf(
+        "enc2sumo: %s: structure %s, %zu nodes, %zu two-way links (%zu edges), %.1f km of "
+        "waterway, "
+        "%zu terminals%s, %.2f s\n",
+        r.net_file.c_str(), vw::converters::to_string(r.structure), r.nodes, r.links, 2 * r.links,
+        r.total_length_m / 1000.0, r.terminals,
+        r.grid_spacing_m > 0
+            ? (", grid " + std::to_string(static_cast<int>(r.grid_spacing_m)) + " m").c_str()
+            : "",
+        r.seconds);
     return 0;
   } catch (const std::invalid_argument& e) {
     std::cerr << "enc2sumo: " << e.what() << "\n";

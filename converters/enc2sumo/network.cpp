@@ -88,7 +88,8 @@ std::vector<std::vector<XY>> line_parts(const OGRGeometry* g) {
   };
   auto t = wkbFlatten(g->getGeometryType());
   if (t == wkbLineString) add(g->toLineString());
-  if (t == wkbMultiLineString) for (const auto* l : *g->toMultiLineString()) add(l);
+  if (t == wkbMultiLineString)
+    for (const auto* l : *g->toMultiLineString()) add(l);
   return out;
 }
 
@@ -137,14 +138,18 @@ class LinkAttributor {
     }
     for (const Feature* b : bridges_) {
       if (!b->geometry->Intersects(&line)) continue;
-      if (auto v = b->number("VERCLR")) link.bridge_verclr_m = std::min(link.bridge_verclr_m.value_or(kInf), *v);
-      if (auto h = b->number("HORCLR")) link.bridge_horclr_m = std::min(link.bridge_horclr_m.value_or(kInf), *h);
+      if (auto v = b->number("VERCLR"))
+        link.bridge_verclr_m = std::min(link.bridge_verclr_m.value_or(kInf), *v);
+      if (auto h = b->number("HORCLR"))
+        link.bridge_horclr_m = std::min(link.bridge_horclr_m.value_or(kInf), *h);
       std::string name = b->text("OBJNAM").empty() ? "BRIDGE" : b->text("OBJNAM");
-      if (link.bridge.find(name) == std::string::npos) link.bridge += (link.bridge.empty() ? "" : ";") + name;
+      if (link.bridge.find(name) == std::string::npos)
+        link.bridge += (link.bridge.empty() ? "" : ";") + name;
     }
     for (const Feature* o : overhead_) {
       if (!o->geometry->Intersects(&line)) continue;
-      if (auto v = o->number("VERCLR")) link.overhead_verclr_m = std::min(link.overhead_verclr_m.value_or(kInf), *v);
+      if (auto v = o->number("VERCLR"))
+        link.overhead_verclr_m = std::min(link.overhead_verclr_m.value_or(kInf), *v);
     }
     for (const Feature* t : tss_) {
       // Traffic separation lane: its direction of traffic, for the writer to mark each way.
@@ -159,8 +164,10 @@ class LinkAttributor {
         if (!is_polygonal(l->geometry.get()) || !l->geometry->Intersects(&line)) continue;
         GeometryPtr part(l->geometry->Intersection(&line));
         double len = 0.0;
-        if (part) for (const auto& pts : line_parts(part.get())) len += make_line(pts).get_Length();
-        if (len > 0.5 * line.get_Length()) link.lock = l->text("OBJNAM").empty() ? "LOKBSN" : l->text("OBJNAM");
+        if (part)
+          for (const auto& pts : line_parts(part.get())) len += make_line(pts).get_Length();
+        if (len > 0.5 * line.get_Length())
+          link.lock = l->text("OBJNAM").empty() ? "LOKBSN" : l->text("OBJNAM");
       }
     }
   }
@@ -225,7 +232,8 @@ std::vector<std::vector<XY>> cut(const std::vector<XY>& pts, std::vector<double>
         }
       } else if (at[k] > s[i - 1] + 1.0) {
         double t = (at[k] - s[i - 1]) / (s[i] - s[i - 1]);
-        XY c{pts[i - 1].x + t * (pts[i].x - pts[i - 1].x), pts[i - 1].y + t * (pts[i].y - pts[i - 1].y)};
+        XY c{pts[i - 1].x + t * (pts[i].x - pts[i - 1].x),
+             pts[i - 1].y + t * (pts[i].y - pts[i - 1].y)};
         out.back().push_back(c);
         out.emplace_back();
         out.back().push_back(c);
@@ -238,12 +246,14 @@ std::vector<std::vector<XY>> cut(const std::vector<XY>& pts, std::vector<double>
   return out;
 }
 
-Network build_axis_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& o) {
+Network build_axis_network(const ChartSet& charts, const OGRGeometry& water,
+                           const NetworkOptions& o) {
   Network net;
   net.structure = Structure::kWaterwayAxis;
   std::vector<AxisLine> lines;
   for (const Feature* f : charts.of_class("WTWAXS")) {
-    for (auto& pts : line_parts(f->geometry.get())) lines.push_back({std::move(pts), f->text("OBJNAM")});
+    for (auto& pts : line_parts(f->geometry.get()))
+      lines.push_back({std::move(pts), f->text("OBJNAM")});
   }
   // Distance marks: river km from WTWDIS (Inland ENC), else from a number in OBJNAM.
   std::vector<std::pair<XY, double>> marks;
@@ -322,7 +332,9 @@ Network build_axis_network(const ChartSet& charts, const OGRGeometry& water, con
       GeometryPtr lock_boundary(l->geometry->Boundary());
       GeometryPtr cross(lock_boundary ? lock_boundary->Intersection(&line) : nullptr);
       if (!cross) continue;
-      auto add_point = [&](const OGRPoint* p) { at.push_back(project(lines[i].pts, {p->getX(), p->getY()}).first); };
+      auto add_point = [&](const OGRPoint* p) {
+        at.push_back(project(lines[i].pts, {p->getX(), p->getY()}).first);
+      };
       if (wkbFlatten(cross->getGeometryType()) == wkbPoint) add_point(cross->toPoint());
       if (wkbFlatten(cross->getGeometryType()) == wkbMultiPoint)
         for (const auto* p : *cross->toMultiPoint()) add_point(p);
@@ -378,7 +390,8 @@ struct Grid {
   int idx(int i, int j) const { return j * nx + i; }
   XY at(int k) const { return {x0 + (k % nx) * s, y0 + (k / nx) * s}; }
   int nearest(XY p) const {
-    int i = static_cast<int>(std::lround((p.x - x0) / s)), j = static_cast<int>(std::lround((p.y - y0) / s));
+    int i = static_cast<int>(std::lround((p.x - x0) / s)),
+        j = static_cast<int>(std::lround((p.y - y0) / s));
     if (i < 0 || j < 0 || i >= nx || j >= ny) return -1;
     return idx(i, j);
   }
@@ -400,19 +413,19 @@ struct GridBuild {
   Network net;
   OGREnvelope env;
   Grid g;
-  int n = 0;                             // cells
-  GeometryPtr eroded;                    // water less the safety margin
-  PreparedPtr prepared;                  // of eroded
+  int n = 0;             // cells
+  GeometryPtr eroded;    // water less the safety margin
+  PreparedPtr prepared;  // of eroded
   std::vector<std::vector<XY>> tracks;
-  std::vector<char> pref;                // preferred water per cell
+  std::vector<char> pref;  // preferred water per cell
   std::vector<std::vector<Arc>> adj;
-  std::vector<int> comp;                 // connected component per cell
+  std::vector<int> comp;  // connected component per cell
   int main_comp = -1;
   std::vector<std::pair<int, std::string>> terminals;
-  std::vector<char> in_tree, attached;   // per cell, per terminal
+  std::vector<char> in_tree, attached;  // per cell, per terminal
   std::set<std::pair<int, int>> tree_arcs;
   std::map<int, std::vector<int>> tree_adj;
-  std::map<int, std::string> key_kind;   // cells that become nodes
+  std::map<int, std::string> key_kind;  // cells that become nodes
   std::map<int, size_t> node_of;
 };
 
@@ -421,15 +434,18 @@ void lay_grid(GridBuild& b) {
   const ChartSet& charts = b.charts;
   const NetworkOptions& o = b.o;
   Network& net = b.net;
-  const bool has_tracks = charts.has_class("RECTRC") || charts.has_class("NAVLNE") || charts.has_class("TSSLPT");
+  const bool has_tracks =
+      charts.has_class("RECTRC") || charts.has_class("NAVLNE") || charts.has_class("TSSLPT");
   const bool has_fairways = charts.has_class("FAIRWY") || charts.has_class("DRGARE");
-  net.structure = (has_tracks || has_fairways) ? Structure::kTracksAndFairways : Structure::kOpenWater;
+  net.structure =
+      (has_tracks || has_fairways) ? Structure::kTracksAndFairways : Structure::kOpenWater;
 
   OGREnvelope& env = b.env;
   b.water.getEnvelope(&env);
   double area = (env.MaxX - env.MinX) * (env.MaxY - env.MinY);
   Grid& g = b.g;
-  g.s = o.grid_spacing_m > 0 ? o.grid_spacing_m : std::max(o.min_grid_spacing_m, std::sqrt(area / o.max_grid_nodes));
+  g.s = o.grid_spacing_m > 0 ? o.grid_spacing_m
+                             : std::max(o.min_grid_spacing_m, std::sqrt(area / o.max_grid_nodes));
   g.x0 = env.MinX + 0.5 * g.s;
   g.y0 = env.MinY + 0.5 * g.s;
   g.nx = std::max(1, static_cast<int>((env.MaxX - env.MinX) / g.s));
@@ -488,7 +504,8 @@ void mark_preferred_water(GridBuild& b) {
   std::vector<GeometryPtr> preferred_parts;
   for (const char* cls : {"FAIRWY", "DRGARE"})
     for (const Feature* f : charts.of_class(cls))
-      if (is_polygonal(f->geometry.get())) preferred_parts.push_back(valid(GeometryPtr(f->geometry->clone())));
+      if (is_polygonal(f->geometry.get()))
+        preferred_parts.push_back(valid(GeometryPtr(f->geometry->clone())));
   for (const char* cls : {"RECTRC", "NAVLNE", "TSSLPT"}) {
     for (const Feature* f : charts.of_class(cls)) {
       if (is_linear(f->geometry.get())) {
@@ -507,7 +524,8 @@ void mark_preferred_water(GridBuild& b) {
       if (!g.water[k]) continue;
       XY p = g.at(k);
       OGRPoint pt(p.x, p.y);
-      b.pref[k] = OGRPreparedGeometryIntersects(prepared_pref.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
+      b.pref[k] =
+          OGRPreparedGeometryIntersects(prepared_pref.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
     }
   }
 }
@@ -566,11 +584,13 @@ void find_main_component(GridBuild& b) {
     }
   }
   if (comp_size.empty()) {
-    throw ChartError(b.charts.sources_text(), "navigable water at draft " + std::to_string(b.o.draft_m) +
-                                                  " m is narrower than the grid spacing (" +
-                                                  std::to_string(g.s) + " m); try --grid-m smaller");
+    throw ChartError(b.charts.sources_text(),
+                     "navigable water at draft " + std::to_string(b.o.draft_m) +
+                         " m is narrower than the grid spacing (" + std::to_string(g.s) +
+                         " m); try --grid-m smaller");
   }
-  b.main_comp = static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
+  b.main_comp =
+      static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
 }
 
 // The cell of the main component nearest to p (cells next to shore count 1.5 times as far), or -1.
@@ -630,7 +650,8 @@ void place_chart_terminals(GridBuild& b) {
       if (wkbFlatten(f->geometry->getGeometryType()) == wkbPoint) {
         p = *f->geometry->toPoint();
       } else {
-        GeometryPtr s(OGRGeometry::FromHandle(OGR_G_PointOnSurface(OGRGeometry::ToHandle(f->geometry.get()))));
+        GeometryPtr s(OGRGeometry::FromHandle(
+            OGR_G_PointOnSurface(OGRGeometry::ToHandle(f->geometry.get()))));
         if (!s || wkbFlatten(s->getGeometryType()) != wkbPoint) continue;
         p = *s->toPoint();
       }
@@ -653,7 +674,8 @@ void place_open_water_terminals(GridBuild& b) {
   };
   for (const auto& t : terminals) update(t.first);
   if (terminals.empty()) {
-    add_terminal(b, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, "terminal:open_water");
+    add_terminal(b, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)},
+                 "terminal:open_water");
     if (!terminals.empty()) update(terminals.back().first);
   }
   if (terminals.empty()) {
@@ -666,7 +688,8 @@ void place_open_water_terminals(GridBuild& b) {
   for (int c = 0; c < b.o.coverage_terminals; ++c) {
     int best = -1;
     for (int k = 0; k < n; ++k)
-      if (b.comp[k] == b.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best])) best = k;
+      if (b.comp[k] == b.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best]))
+        best = k;
     if (best < 0 || dmin[best] < 4 * g.s) break;
     terminals.push_back({best, "terminal:open_water"});
     update(best);
@@ -708,7 +731,8 @@ void grow_steiner_tree(GridBuild& b) {
         break;
       }
       for (const auto& arc : b.adj[u]) {
-        if (du + arc.cost < d[arc.to]) d[arc.to] = du + arc.cost, prev[arc.to] = u, pq.push({d[arc.to], arc.to});
+        if (du + arc.cost < d[arc.to])
+          d[arc.to] = du + arc.cost, prev[arc.to] = u, pq.push({d[arc.to], arc.to});
       }
     }
     if (found < 0) break;
@@ -724,7 +748,9 @@ void grow_steiner_tree(GridBuild& b) {
 void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<double>& dd,
                     std::vector<int>& pp) {
   using QE = std::pair<double, int>;
-  auto in_net = [&](int x, int y) { return b.tree_arcs.count({std::min(x, y), std::max(x, y)}) > 0; };
+  auto in_net = [&](int x, int y) {
+    return b.tree_arcs.count({std::min(x, y), std::max(x, y)}) > 0;
+  };
   std::fill(dd.begin(), dd.end(), kInf);
   std::fill(pp.begin(), pp.end(), -1);
   std::priority_queue<QE, std::vector<QE>, std::greater<>> pq;
@@ -736,7 +762,8 @@ void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<doub
     if (du > dd[u]) continue;
     for (const auto& arc : b.adj[u]) {
       if (net_only && !in_net(u, arc.to)) continue;
-      if (du + arc.cost < dd[arc.to]) dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
+      if (du + arc.cost < dd[arc.to])
+        dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
     }
   }
 }
@@ -839,7 +866,9 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeomet
   link.from = node_for(b, chain.front());
   link.to = node_for(b, chain.back());
   link.shape = shape;
-  link.structure = pref_count * 2 >= static_cast<int>(chain.size()) ? (b.tracks.empty() ? "fairway" : "fairway_or_track") : "open_water";
+  link.structure = pref_count * 2 >= static_cast<int>(chain.size())
+                       ? (b.tracks.empty() ? "fairway" : "fairway_or_track")
+                       : "open_water";
   set_width(link, boundary, b.o);
   attributor.apply(link);
   net.links.push_back(std::move(link));
@@ -860,12 +889,14 @@ void lay_links(GridBuild& b) {
     }
   }
   if (b.net.links.empty()) {
-    throw ChartError(b.charts.sources_text(), "no waterway could be laid over the navigable water at draft " +
-                                                  std::to_string(b.o.draft_m) + " m (too small for the grid)");
+    throw ChartError(b.charts.sources_text(),
+                     "no waterway could be laid over the navigable water at draft " +
+                         std::to_string(b.o.draft_m) + " m (too small for the grid)");
   }
 }
 
-Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& o) {
+Network build_grid_network(const ChartSet& charts, const OGRGeometry& water,
+                           const NetworkOptions& o) {
   GridBuild b(charts, water, o);
   lay_grid(b);
   mark_water_cells(b);
@@ -886,9 +917,12 @@ Network build_grid_network(const ChartSet& charts, const OGRGeometry& water, con
 
 const char* to_string(Structure s) {
   switch (s) {
-    case Structure::kWaterwayAxis: return "waterway_axis";
-    case Structure::kTracksAndFairways: return "tracks_and_fairways";
-    case Structure::kOpenWater: return "open_water";
+    case Structure::kWaterwayAxis:
+      return "waterway_axis";
+    case Structure::kTracksAndFairways:
+      return "tracks_and_fairways";
+    case Structure::kOpenWater:
+      return "open_water";
   }
   return "?";
 }
@@ -909,10 +943,12 @@ GeometryPtr navigable_water(const ChartSet& charts, const NetworkOptions& o) {
   }
   if (deep.empty()) {
     std::ostringstream m;
-    m << "no navigable water at draft " << o.draft_m << " m: no depth area (DEPARE/DRGARE) has DRVAL1 >= "
-      << o.draft_m << " m";
-    if (deepest > -kInf) m << " (the deepest reaches " << deepest << " m)";
-    else m << " (the chart has no depth areas with DRVAL1)";
+    m << "no navigable water at draft " << o.draft_m
+      << " m: no depth area (DEPARE/DRGARE) has DRVAL1 >= " << o.draft_m << " m";
+    if (deepest > -kInf)
+      m << " (the deepest reaches " << deepest << " m)";
+    else
+      m << " (the chart has no depth areas with DRVAL1)";
     throw ChartError(charts.sources_text(), m.str());
   }
   GeometryPtr water = union_all(deep);
@@ -921,11 +957,15 @@ GeometryPtr navigable_water(const ChartSet& charts, const NetworkOptions& o) {
   // rocks that are not known to be deeper than the draft.
   std::vector<GeometryPtr> hazards;
   auto add_hazard = [&](const OGRGeometry* g, double radius) {
-    if (is_polygonal(g)) hazards.push_back(valid(GeometryPtr(g->clone())));
-    else hazards.push_back(GeometryPtr(g->Buffer(radius, 8)));
+    if (is_polygonal(g))
+      hazards.push_back(valid(GeometryPtr(g->clone())));
+    else
+      hazards.push_back(GeometryPtr(g->Buffer(radius, 8)));
   };
-  for (const char* cls : {"LNDARE", "SLCONS", "PONTON", "HULKES", "DAMCON", "GATCON", "OFSPLF", "PILPNT", "PYLONS", "TSSEPZ"}) {
-    for (const Feature* f : charts.of_class(cls)) add_hazard(f->geometry.get(), cls[0] == 'L' ? 10.0 : 0.5 * o.hazard_radius_m);
+  for (const char* cls : {"LNDARE", "SLCONS", "PONTON", "HULKES", "DAMCON", "GATCON", "OFSPLF",
+                          "PILPNT", "PYLONS", "TSSEPZ"}) {
+    for (const Feature* f : charts.of_class(cls))
+      add_hazard(f->geometry.get(), cls[0] == 'L' ? 10.0 : 0.5 * o.hazard_radius_m);
   }
   for (const char* cls : {"OBSTRN", "WRECKS", "UWTROC"}) {
     for (const Feature* f : charts.of_class(cls)) {
@@ -939,19 +979,22 @@ GeometryPtr navigable_water(const ChartSet& charts, const NetworkOptions& o) {
     if (GeometryPtr diff{water->Difference(h.get())}) water = std::move(diff);
   }
   if (water->IsEmpty()) {
-    throw ChartError(charts.sources_text(), "no navigable water at draft " + std::to_string(o.draft_m) +
+    throw ChartError(charts.sources_text(), "no navigable water at draft " +
+                                                std::to_string(o.draft_m) +
                                                 " m once land and obstructions are removed");
   }
   return water;
 }
 
-Network build_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& options) {
+Network build_network(const ChartSet& charts, const OGRGeometry& water,
+                      const NetworkOptions& options) {
   if (charts.has_class("WTWAXS")) {
     Network net = build_axis_network(charts, water, options);
     if (!net.links.empty()) return net;
     Network grid = build_grid_network(charts, water, options);
     grid.warnings.insert(grid.warnings.begin(), net.warnings.begin(), net.warnings.end());
-    grid.warnings.push_back("no waterway axis part lies in navigable water: fell back to a grid network");
+    grid.warnings.push_back(
+        "no waterway axis part lies in navigable water: fell back to a grid network");
     return grid;
   }
   return build_grid_network(charts, water, options);

@@ -1,11 +1,11 @@
 #pragma once
 // The waterway network built from a chart set: nodes and two-way links in the chart set's UTM
 // frame. Which structure is used depends on what the chart has (see Structure).
-#include "enc2sumo/chart.h"
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "enc2sumo/chart.h"
 
 namespace vw::converters {
 
@@ -24,7 +24,8 @@ struct NetworkOptions {
   double hazard_radius_m = 30.0;     // point obstructions/wrecks/rocks are avoided by this much
   double safety_margin_m = 10.0;     // links stay this far inside navigable water
   int coverage_terminals = 8;
-  double max_detour = 1.5;           // add a second way where the network's is this much longer        // extra far-apart terminals to cover open water
+  double max_detour = 1.5;  // add a second way where the network's is this much longer        //
+                            // extra far-apart terminals to cover open water
 };
 
 enum class Structure { kWaterwayAxis, kTracksAndFairways, kOpenWater };
@@ -42,15 +43,15 @@ struct NetLink {
   size_t from = 0, to = 0;
   std::vector<XY> shape;  // from node ... to node
   std::string name;
-  std::string structure;       // "wtwaxs", "fairway", "track", "open_water"
-  double water_width_m = 0.0;  // width of navigable water around the link (2 x clearance)
-  double lane_width_m = 0.0;   // SUMO lane width
+  std::string structure;              // "wtwaxs", "fairway", "track", "open_water"
+  double water_width_m = 0.0;         // width of navigable water around the link (2 x clearance)
+  double lane_width_m = 0.0;          // SUMO lane width
   std::optional<double> min_depth_m;  // least DRVAL1 of the depth areas the link crosses
   std::optional<double> bridge_verclr_m, bridge_horclr_m, overhead_verclr_m;
-  std::string bridge;                     // bridge names, ";"-separated
-  std::optional<double> km_from, km_to;   // river km at the from/to end (waterway axis)
-  std::string lock;                       // lock basin name when the link runs through one
-  std::optional<double> tss_orient_deg;   // ORIENT of the TSS lane part (TSSLPT) it runs through
+  std::string bridge;                    // bridge names, ";"-separated
+  std::optional<double> km_from, km_to;  // river km at the from/to end (waterway axis)
+  std::string lock;                      // lock basin name when the link runs through one
+  std::optional<double> tss_orient_deg;  // ORIENT of the TSS lane part (TSSLPT) it runs through
   double length_m() const;
 };
 
@@ -68,6 +69,7 @@ struct Network {
 // there is none.
 GeometryPtr navigable_water(const ChartSet& charts, const NetworkOptions& options);
 
-Network build_network(const ChartSet& charts, const OGRGeometry& water, const NetworkOptions& options);
+Network build_network(const ChartSet& charts, const OGRGeometry& water,
+                      const NetworkOptions& options);
 
 }  // namespace vw::converters

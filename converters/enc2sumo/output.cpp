@@ -1,21 +1,21 @@
 #include "enc2sumo/output.h"
 
-#include "core/geodesy.h"
-#include "core/sumo_home.h"
-
-#include <nlohmann/json.hpp>
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+
+#include "core/geodesy.h"
+#include "core/sumo_home.h"
 
 extern char** environ;
 
@@ -27,11 +27,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -64,19 +73,22 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
   std::ofstream nod(nod_file);
   if (!nod) throw std::runtime_error(nod_file + ": cannot write");
   nod << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<!-- enc2sumo from " << xml_escape(charts.sources_text()) << ": x = longitude, y = latitude (WGS 84);"
+      << "<!-- enc2sumo from " << xml_escape(charts.sources_text())
+      << ": x = longitude, y = latitude (WGS 84);"
       << " netconvert (option proj.utm) projects them -->\n<nodes>\n";
   for (const auto& n : net.nodes) {
     double x = n.p.x, y = n.p.y;
     charts.to_geo(x, y);
     nod << "    <node id=\"" << n.id << "\" x=\"" << fixed(x, 9) << "\" y=\"" << fixed(y, 9)
-        << "\" type=\"unregulated\">\n        <param key=\"kind\" value=\"" << xml_escape(n.kind) << "\"/>\n    </node>\n";
+        << "\" type=\"unregulated\">\n        <param key=\"kind\" value=\"" << xml_escape(n.kind)
+        << "\"/>\n    </node>\n";
   }
   nod << "</nodes>\n";
 
   std::ofstream edg(edg_file);
   if (!edg) throw std::runtime_error(edg_file + ": cannot write");
-  edg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- enc2sumo: every waterway link as a pair of "
+  edg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- enc2sumo: every waterway link as a pair "
+         "of "
          "opposite edges; shapes in longitude,latitude -->\n<edges>\n";
   for (const auto& l : net.links) {
     for (int dir = 0; dir < 2; ++dir) {
@@ -88,10 +100,10 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
         if (!shape_text.empty()) shape_text += ' ';
         shape_text += lonlat(charts, p);
       }
-      edg << "    <edge id=\"" << (fwd ? "" : "-") << l.id << "\" from=\"" << net.nodes[fwd ? l.from : l.to].id
-          << "\" to=\"" << net.nodes[fwd ? l.to : l.from].id << "\" priority=\"1\" numLanes=\"1\" speed=\""
-          << fixed(options.speed_mps, 2) << "\" allow=\"ship\" width=\"" << fixed(l.lane_width_m, 2)
-          << "\" spreadType=\"center\"";
+      edg << "    <edge id=\"" << (fwd ? "" : "-") << l.id << "\" from=\""
+          << net.nodes[fwd ? l.from : l.to].id << "\" to=\"" << net.nodes[fwd ? l.to : l.from].id
+          << "\" priority=\"1\" numLanes=\"1\" speed=\"" << fixed(options.speed_mps, 2)
+          << "\" allow=\"ship\" width=\"" << fixed(l.lane_width_m, 2) << "\" spreadType=\"center\"";
       if (!l.name.empty()) edg << " name=\"" << xml_escape(l.name) << "\"";
       edg << " shape=\"" << shape_text << "\">\n";
       auto param = [&](const std::string& k, const std::string& v) {
@@ -110,7 +122,8 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
       if (!l.lock.empty()) param("lock", l.lock);
       if (l.tss_orient_deg) {
         // Bearing of this direction (first to last point) against the lane's ORIENT.
-        double b = std::atan2(shape.back().x - shape.front().x, shape.back().y - shape.front().y) * 180.0 / M_PI;
+        double b = std::atan2(shape.back().x - shape.front().x, shape.back().y - shape.front().y) *
+                   180.0 / M_PI;
         double diff = std::fmod(std::abs(b - *l.tss_orient_deg) + 360.0, 360.0);
         diff = std::min(diff, 360.0 - diff);
         param("tss_orient_deg", fixed(*l.tss_orient_deg, 1));
@@ -126,11 +139,13 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
 namespace {
 
 // Runs a program in the folder `cwd`, its output to log_file (a path relative to cwd).
-int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd, const std::string& log_file) {
+int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd,
+                   const std::string& log_file) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_file.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
@@ -140,7 +155,9 @@ int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd,
   pid_t pid = 0;
   int rc = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error(args[0] + ": cannot start (" + std::strerror(rc) + "); is SUMO installed?");
+  if (rc != 0)
+    throw std::runtime_error(args[0] + ": cannot start (" + std::strerror(rc) +
+                             "); is SUMO installed?");
   int status = 0;
   if (waitpid(pid, &status, 0) < 0) throw std::runtime_error(args[0] + ": waitpid failed");
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -148,15 +165,26 @@ int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd,
 
 }  // namespace
 
-void run_netconvert(const ChartSet& charts, const std::string& nod_file, const std::string& edg_file,
-                    const std::string& net_file, const std::string& log_file) {
+void run_netconvert(const ChartSet& charts, const std::string& nod_file,
+                    const std::string& edg_file, const std::string& net_file,
+                    const std::string& log_file) {
   // Run in the output folder with plain file names, so the net's header names no temporary paths.
   const std::string dir = std::filesystem::path(net_file).parent_path().string();
   auto base = [](const std::string& f) { return std::filesystem::path(f).filename().string(); };
-  std::vector<std::string> args{"netconvert", "--node-files", base(nod_file), "--edge-files", base(edg_file),
-                                "--proj.utm", "--output-file", base(net_file), "--junctions.corner-detail", "3"};
+  std::vector<std::string> args{"netconvert",
+                                "--node-files",
+                                base(nod_file),
+                                "--edge-files",
+                                base(edg_file),
+                                "--proj.utm",
+                                "--output-file",
+                                base(net_file),
+                                "--junctions.corner-detail",
+                                "3"};
   int rc = spawn_and_wait(args, dir.empty() ? "." : dir, base(log_file));
-  if (rc != 0) throw std::runtime_error("netconvert failed (exit " + std::to_string(rc) + "):\n" + read_tail(log_file, 2000));
+  if (rc != 0)
+    throw std::runtime_error("netconvert failed (exit " + std::to_string(rc) + "):\n" +
+                             read_tail(log_file, 2000));
   // netconvert picks the zone of the first node; when that differs from the chart set's zone,
   // convert again with the chart set's projection.
   auto loc = core::read_net_location(net_file);
@@ -164,15 +192,17 @@ void run_netconvert(const ChartSet& charts, const std::string& nod_file, const s
     args[5] = "--proj";
     args.insert(args.begin() + 6, charts.zone().proj_string());
     rc = spawn_and_wait(args, dir.empty() ? "." : dir, base(log_file));
-    if (rc != 0) throw std::runtime_error("netconvert failed (exit " + std::to_string(rc) + "):\n" + read_tail(log_file, 2000));
+    if (rc != 0)
+      throw std::runtime_error("netconvert failed (exit " + std::to_string(rc) + "):\n" +
+                               read_tail(log_file, 2000));
   }
 }
 
 FrameOffset net_offset_of(const ChartSet& charts, const std::string& net_file) {
   auto loc = core::read_net_location(net_file);
   if (loc.proj_parameter != charts.zone().proj_string()) {
-    throw std::runtime_error(net_file + ": projection '" + loc.proj_parameter + "' is not the chart set's '" +
-                             charts.zone().proj_string() + "'");
+    throw std::runtime_error(net_file + ": projection '" + loc.proj_parameter +
+                             "' is not the chart set's '" + charts.zone().proj_string() + "'");
   }
   return {loc.offset_x_m, loc.offset_y_m};
 }
@@ -184,9 +214,9 @@ namespace {
 
 using nlohmann::json;
 
-
 json point_coords(double x, double y, FrameOffset o) {
-  return json::array({std::round((x + o.dx_m) * 100.0) / 100.0, std::round((y + o.dy_m) * 100.0) / 100.0});
+  return json::array(
+      {std::round((x + o.dx_m) * 100.0) / 100.0, std::round((y + o.dy_m) * 100.0) / 100.0});
 }
 json line_coords(const OGRSimpleCurve* l, FrameOffset o) {
   json a = json::array();
@@ -207,8 +237,10 @@ json geometry_json(const OGRGeometry* g, FrameOffset o) {
       if (p->Is3D()) c.push_back(p->getZ());
       return {{"type", "Point"}, {"coordinates", c}};
     }
-    case wkbLineString: return {{"type", "LineString"}, {"coordinates", line_coords(g->toLineString(), o)}};
-    case wkbPolygon: return {{"type", "Polygon"}, {"coordinates", polygon_coords(g->toPolygon(), o)}};
+    case wkbLineString:
+      return {{"type", "LineString"}, {"coordinates", line_coords(g->toLineString(), o)}};
+    case wkbPolygon:
+      return {{"type", "Polygon"}, {"coordinates", polygon_coords(g->toPolygon(), o)}};
     case wkbMultiPoint: {
       json a = json::array();
       for (const auto* p : *g->toMultiPoint()) {
@@ -236,7 +268,8 @@ json geometry_json(const OGRGeometry* g, FrameOffset o) {
       }
       return {{"type", "GeometryCollection"}, {"geometries", a}};
     }
-    default: return nullptr;
+    default:
+      return nullptr;
   }
 }
 
@@ -248,8 +281,10 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& world_layer
       {"shoreline_construction", {"SLCONS", "PONTON", "HULKES", "DAMCON", "GATCON", "DYKCON"}},
       {"bridge", {"BRIDGE"}},
       {"overhead", {"CBLOHD", "PIPOHD", "CONVYR"}},
-      {"aid", {"BOYLAT", "BOYCAR", "BOYSAW", "BOYSPP", "BOYISD", "BOYSAF", "BCNLAT", "BCNCAR", "BCNSPP",
-               "BCNISD", "BCNSAW", "LIGHTS", "DAYMAR", "TOPMAR", "RTPBCN", "FOGSIG", "RDOSTA", "LITFLT", "LITVES"}},
+      {"aid",
+       {"BOYLAT", "BOYCAR", "BOYSAW", "BOYSPP", "BOYISD", "BOYSAF", "BCNLAT", "BCNCAR", "BCNSPP",
+        "BCNISD", "BCNSAW", "LIGHTS", "DAYMAR", "TOPMAR", "RTPBCN", "FOGSIG", "RDOSTA", "LITFLT",
+        "LITVES"}},
       {"depth_area", {"DEPARE", "DRGARE"}},
       {"depth_contour", {"DEPCNT"}},
       {"sounding", {"SOUNDG"}},
@@ -264,23 +299,25 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& world_layer
 }
 
 bool numeric_attr(const std::string& a) {
-  static const std::set<std::string> n{"DRVAL1", "DRVAL2", "VERCLR", "HORCLR", "VERCCL", "VERCOP", "VALSOU", "VALDCO",
-                                        "WTWDIS", "DEPTH", "HEIGHT", "ORIENT", "SIGPER", "VALNMR", "HORLEN", "HORWID",
-                                        "CATLAM", "CATCAM", "BOYSHP", "BCNSHP", "WATLEV", "CATOBS", "CATWRK", "CATBRG"};
+  static const std::set<std::string> n{"DRVAL1", "DRVAL2", "VERCLR", "HORCLR", "VERCCL", "VERCOP",
+                                       "VALSOU", "VALDCO", "WTWDIS", "DEPTH",  "HEIGHT", "ORIENT",
+                                       "SIGPER", "VALNMR", "HORLEN", "HORWID", "CATLAM", "CATCAM",
+                                       "BOYSHP", "BCNSHP", "WATLEV", "CATOBS", "CATWRK", "CATBRG"};
   return n.count(a) > 0;
 }
 bool skipped_attr(const std::string& a) {
-  static const std::set<std::string> s{"RCID", "PRIM", "GRUP", "OBJL", "RVER", "AGEN", "FIDN", "FIDS", "LNAM",
-                                        "LNAM_REFS", "FFPT_RIND", "SORDAT", "SORIND", "SCAMIN", "SCAMAX",
-                                        "RECDAT", "RECIND", "NAME_RCNM", "NAME_RCID", "ORNT", "USAG", "MASK", "FID"};
+  static const std::set<std::string> s{
+      "RCID",   "PRIM",      "GRUP",      "OBJL",   "RVER",   "AGEN",   "FIDN",   "FIDS",
+      "LNAM",   "LNAM_REFS", "FFPT_RIND", "SORDAT", "SORIND", "SCAMIN", "SCAMAX", "RECDAT",
+      "RECIND", "NAME_RCNM", "NAME_RCID", "ORNT",   "USAG",   "MASK",   "FID"};
   return s.count(a) > 0;
 }
 
 }  // namespace
 
 void write_world(const ChartSet& charts, const OGRGeometry& water, const Network& net,
-                 const NetworkOptions& options, FrameOffset offset, const std::string& net_file_name,
-                 const std::string& world_file) {
+                 const NetworkOptions& options, FrameOffset offset,
+                 const std::string& net_file_name, const std::string& world_file) {
   json features = json::array();
   for (const auto& [layer, classes] : world_layers()) {
     for (const auto& cls : classes) {
@@ -289,8 +326,10 @@ void write_world(const ChartSet& charts, const OGRGeometry& water, const Network
         for (const auto& [k, v] : f->attrs) {
           if (skipped_attr(k) || v.empty()) continue;
           auto num = numeric_attr(k) ? f->number(k) : std::nullopt;
-          if (num) props[k] = *num;
-          else props[k] = v;
+          if (num)
+            props[k] = *num;
+          else
+            props[k] = v;
         }
         json g = geometry_json(f->geometry.get(), offset);
         if (g.is_null()) continue;
@@ -298,9 +337,11 @@ void write_world(const ChartSet& charts, const OGRGeometry& water, const Network
       }
     }
   }
-  features.push_back({{"type", "Feature"},
-                      {"properties", {{"layer", "navigable_water"}, {"class", "enc2sumo"}, {"draft_m", options.draft_m}}},
-                      {"geometry", geometry_json(&water, offset)}});
+  features.push_back(
+      {{"type", "Feature"},
+       {"properties",
+        {{"layer", "navigable_water"}, {"class", "enc2sumo"}, {"draft_m", options.draft_m}}},
+       {"geometry", geometry_json(&water, offset)}});
   json sources = json::array();
   for (const auto& si : charts.source_info()) {
     json j{{"file", si.file}, {"features", si.features}};

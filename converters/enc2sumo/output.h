@@ -1,10 +1,10 @@
 #pragma once
 // Writers: SUMO plain XML (nodes, edges in lon/lat), netconvert as a child process, the world
 // geometry (GeoJSON in the network frame) and the PNG picture.
+#include <string>
+
 #include "enc2sumo/chart.h"
 #include "enc2sumo/network.h"
-
-#include <string>
 
 namespace vw::converters {
 
@@ -13,8 +13,9 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
 
 // Runs netconvert on the plain XML; throws std::runtime_error with the tail of its log on failure.
 // The net's projection is checked against the chart set's UTM zone.
-void run_netconvert(const ChartSet& charts, const std::string& nod_file, const std::string& edg_file,
-                    const std::string& net_file, const std::string& log_file);
+void run_netconvert(const ChartSet& charts, const std::string& nod_file,
+                    const std::string& edg_file, const std::string& net_file,
+                    const std::string& log_file);
 
 // Offset from the chart set's UTM frame to the network frame (net = utm + offset).
 struct FrameOffset {
@@ -23,8 +24,8 @@ struct FrameOffset {
 FrameOffset net_offset_of(const ChartSet& charts, const std::string& net_file);
 
 void write_world(const ChartSet& charts, const OGRGeometry& water, const Network& net,
-                 const NetworkOptions& options, FrameOffset offset, const std::string& net_file_name,
-                 const std::string& world_file);
+                 const NetworkOptions& options, FrameOffset offset,
+                 const std::string& net_file_name, const std::string& world_file);
 
 void render_png(const ChartSet& charts, const OGRGeometry& water, const Network& net,
                 const std::string& png_file, int max_px = 1600);

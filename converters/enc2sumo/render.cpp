@@ -1,6 +1,4 @@
 // PNG picture of a conversion: depth shades, land, shore, locks, bridges, network, aids.
-#include "enc2sumo/output.h"
-
 #include <gdal_alg.h>
 #include <gdal_priv.h>
 #include <png.h>
@@ -11,6 +9,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "enc2sumo/output.h"
+
 namespace vw::converters {
 
 namespace {
@@ -20,7 +20,8 @@ using RGB = std::array<unsigned char, 3>;
 struct Canvas {
   int w = 0, h = 0;
   double x0 = 0, y1 = 0, res = 1;
-  std::unique_ptr<GDALDataset, void (*)(GDALDataset*)> ds{nullptr, [](GDALDataset* d) { GDALClose(d); }};
+  std::unique_ptr<GDALDataset, void (*)(GDALDataset*)> ds{nullptr,
+                                                          [](GDALDataset* d) { GDALClose(d); }};
 
   void burn(const std::vector<const OGRGeometry*>& geoms, RGB c, bool all_touched = false) {
     if (geoms.empty()) return;
@@ -31,15 +32,17 @@ struct Canvas {
       values.insert(values.end(), {double(c[0]), double(c[1]), double(c[2])});
     }
     int bands[3] = {1, 2, 3};
-    char* opts[] = {const_cast<char*>(all_touched ? "ALL_TOUCHED=TRUE" : "ALL_TOUCHED=FALSE"), nullptr};
-    GDALRasterizeGeometries(GDALDataset::ToHandle(ds.get()), 3, bands, static_cast<int>(hs.size()), hs.data(),
-                            nullptr, nullptr, values.data(), opts, nullptr, nullptr);
+    char* opts[] = {const_cast<char*>(all_touched ? "ALL_TOUCHED=TRUE" : "ALL_TOUCHED=FALSE"),
+                    nullptr};
+    GDALRasterizeGeometries(GDALDataset::ToHandle(ds.get()), 3, bands, static_cast<int>(hs.size()),
+                            hs.data(), nullptr, nullptr, values.data(), opts, nullptr, nullptr);
   }
   void burn_lines(const std::vector<const OGRGeometry*>& geoms, RGB c, double width_px) {
     std::vector<std::unique_ptr<OGRGeometry, void (*)(OGRGeometry*)>> owned;
     std::vector<const OGRGeometry*> buffered;
     for (const auto* g : geoms) {
-      owned.emplace_back(g->Buffer(0.5 * width_px * res, 2), [](OGRGeometry* x) { OGRGeometryFactory::destroyGeometry(x); });
+      owned.emplace_back(g->Buffer(0.5 * width_px * res, 2),
+                         [](OGRGeometry* x) { OGRGeometryFactory::destroyGeometry(x); });
       if (owned.back()) buffered.push_back(owned.back().get());
     }
     burn(buffered, c, true);
@@ -62,18 +65,23 @@ RGB aid_colour(const Feature& f) {
   if (cat && *cat == 2) return {0, 150, 0};
   std::string colour = f.text("COLOUR");
   switch (colour.empty() ? '0' : colour[0]) {
-    case '3': return {220, 0, 0};
-    case '4': return {0, 150, 0};
-    case '6': return {230, 200, 0};
-    case '2': return {0, 0, 0};
-    default: return {90, 90, 90};
+    case '3':
+      return {220, 0, 0};
+    case '4':
+      return {0, 150, 0};
+    case '6':
+      return {230, 200, 0};
+    case '2':
+      return {0, 0, 0};
+    default:
+      return {90, 90, 90};
   }
 }
 
 }  // namespace
 
-void render_png(const ChartSet& charts, const OGRGeometry& water, const Network& net, const std::string& png_file,
-                int max_px) {
+void render_png(const ChartSet& charts, const OGRGeometry& water, const Network& net,
+                const std::string& png_file, int max_px) {
   OGREnvelope env;
   for (const char* cls : {"DEPARE", "LNDARE", "DRGARE"})
     for (const Feature* f : charts.of_class(cls)) {
@@ -105,7 +113,8 @@ void render_png(const ChartSet& charts, const OGRGeometry& water, const Network&
   });
   for (const Feature* f : depth) {
     auto t = wkbFlatten(f->geometry->getGeometryType());
-    if (t == wkbPolygon || t == wkbMultiPolygon) cv.burn({f->geometry.get()}, depth_colour(f->number("DRVAL1").value_or(0)));
+    if (t == wkbPolygon || t == wkbMultiPolygon)
+      cv.burn({f->geometry.get()}, depth_colour(f->number("DRVAL1").value_or(0)));
   }
   std::vector<const OGRGeometry*> land, shore, locks, bridges, links, coast;
   for (const Feature* f : charts.of_class("LNDARE")) land.push_back(f->geometry.get());
@@ -135,7 +144,8 @@ void render_png(const ChartSet& charts, const OGRGeometry& water, const Network&
   std::vector<unsigned char> rgb(static_cast<size_t>(cv.w) * cv.h * 3);
   for (int b = 0; b < 3; ++b) {
     std::vector<unsigned char> band(static_cast<size_t>(cv.w) * cv.h);
-    if (cv.ds->GetRasterBand(b + 1)->RasterIO(GF_Read, 0, 0, cv.w, cv.h, band.data(), cv.w, cv.h, GDT_Byte, 0, 0) != CE_None)
+    if (cv.ds->GetRasterBand(b + 1)->RasterIO(GF_Read, 0, 0, cv.w, cv.h, band.data(), cv.w, cv.h,
+                                              GDT_Byte, 0, 0) != CE_None)
       throw std::runtime_error(png_file + ": rasterising failed");
     for (size_t i = 0; i < band.size(); ++i) rgb[i * 3 + b] = band[i];
   }
@@ -149,12 +159,13 @@ void render_png(const ChartSet& charts, const OGRGeometry& water, const Network&
         std::copy(c.begin(), c.end(), rgb.begin() + (static_cast<size_t>(py) * cv.w + px) * 3);
       }
   };
-  for (const char* cls : {"BOYLAT", "BOYCAR", "BOYSAW", "BOYSPP", "BOYISD", "BOYSAF", "BCNLAT", "BCNCAR", "BCNSPP",
-                          "BCNISD", "BCNSAW", "LIGHTS", "DISMAR"}) {
+  for (const char* cls : {"BOYLAT", "BOYCAR", "BOYSAW", "BOYSPP", "BOYISD", "BOYSAF", "BCNLAT",
+                          "BCNCAR", "BCNSPP", "BCNISD", "BCNSAW", "LIGHTS", "DISMAR"}) {
     for (const Feature* f : charts.of_class(cls)) {
       if (wkbFlatten(f->geometry->getGeometryType()) != wkbPoint) continue;
       const auto* p = f->geometry->toPoint();
-      dot(p->getX(), p->getY(), cls[0] == 'L' ? 2 : 3, std::string(cls) == "DISMAR" ? RGB{60, 60, 60} : aid_colour(*f));
+      dot(p->getX(), p->getY(), cls[0] == 'L' ? 2 : 3,
+          std::string(cls) == "DISMAR" ? RGB{60, 60, 60} : aid_colour(*f));
     }
   }
   for (const auto& n : net.nodes) dot(n.p.x, n.p.y, 3, {120, 0, 0});
@@ -169,8 +180,8 @@ void render_png(const ChartSet& charts, const OGRGeometry& water, const Network&
     throw std::runtime_error(png_file + ": libpng failed");
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, cv.w, cv.h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, cv.w, cv.h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < cv.h; ++y) png_write_row(png, rgb.data() + static_cast<size_t>(y) * cv.w * 3);
   png_write_end(png, nullptr);

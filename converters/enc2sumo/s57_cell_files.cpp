@@ -17,7 +17,8 @@ std::vector<std::string> cell_update_files(const std::string& cell) {
   const std::string stem = base.stem().string();
   std::map<int, std::string> updates;  // update number -> file
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(base.parent_path().empty() ? fs::path(".") : base.parent_path(), ec)) {
+  for (const auto& entry : fs::directory_iterator(
+           base.parent_path().empty() ? fs::path(".") : base.parent_path(), ec)) {
     const fs::path p = entry.path();
     const std::string ext = p.extension().string();
     if (p.stem().string() != stem || ext.size() != 4 ||
@@ -33,10 +34,14 @@ std::vector<std::string> cell_update_files(const std::string& cell) {
     if (n != expected) {
       char missing[8];
       std::snprintf(missing, sizeof missing, ".%03d", expected);
-      throw ChartError(cell, "update " + stem + missing + " is missing but " + fs::path(file).filename().string() +
-                                 " is there: updates apply in sequence, so none after the gap could be applied "
-                                 "(fix: put " + stem + missing + " beside the cell, or remove the updates after it "
-                                 "to use the cell at an earlier update)");
+      throw ChartError(
+          cell, "update " + stem + missing + " is missing but " +
+                    fs::path(file).filename().string() +
+                    " is there: updates apply in sequence, so none after the gap could be applied "
+                    "(fix: put " +
+                    stem + missing +
+                    " beside the cell, or remove the updates after it "
+                    "to use the cell at an earlier update)");
     }
     files.push_back(file);
     ++expected;
@@ -58,15 +63,19 @@ void check_iso8211_records(const std::string& file) {
     };
     if (bytes.size() - offset < kLeader) damaged("the file ends inside a record leader");
     const std::string length_text = bytes.substr(offset, 5);
-    if (!std::all_of(length_text.begin(), length_text.end(), [](unsigned char c) { return std::isdigit(c); })) {
+    if (!std::all_of(length_text.begin(), length_text.end(),
+                     [](unsigned char c) { return std::isdigit(c); })) {
       const bool zeros = std::all_of(bytes.begin() + static_cast<std::ptrdiff_t>(offset),
                                      bytes.begin() + static_cast<std::ptrdiff_t>(offset + kLeader),
                                      [](char c) { return c == 0; });
-      damaged(zeros ? "zero bytes where a record should begin" : "no record length where a record should begin");
+      damaged(zeros ? "zero bytes where a record should begin"
+                    : "no record length where a record should begin");
     }
     const std::size_t length = std::stoul(length_text);
-    if (length < kLeader || offset + length > bytes.size()) damaged("record length " + length_text + " runs past the end");
-    if (bytes[offset + length - 1] != kFieldTerminator) damaged("the record does not end with a field terminator");
+    if (length < kLeader || offset + length > bytes.size())
+      damaged("record length " + length_text + " runs past the end");
+    if (bytes[offset + length - 1] != kFieldTerminator)
+      damaged("the record does not end with a field terminator");
     offset += length;
   }
   if (bytes.empty()) throw ChartError(file, "is empty");

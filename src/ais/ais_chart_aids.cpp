@@ -39,19 +39,23 @@ std::vector<AidToNavigationConfig> read_chart_aids(const ChartAidsConfig& config
     const std::string cls = p.value("class", "");
     if (p.value("layer", "") != "aid" || cls.rfind("BOY", 0) != 0) continue;
     const auto& g = f.value("geometry", nlohmann::json::object());
-    if (g.value("type", "") != "Point" || !g["coordinates"].is_array() || g["coordinates"].size() < 2) continue;
+    if (g.value("type", "") != "Point" || !g["coordinates"].is_array() ||
+        g["coordinates"].size() < 2)
+      continue;
     AidToNavigationConfig aid;
     aid.mmsi = config.first_mmsi + static_cast<std::uint32_t>(aids.size());
     const int category = static_cast<int>(p.value(cls == "BOYCAR" ? "CATCAM" : "CATLAM", 0.0));
     aid.aid_type = aid_type_of_buoy(cls, category);
-    std::string name = p.contains("OBJNAM") && p["OBJNAM"].is_string() ? p["OBJNAM"].get<std::string>()
-                                                                         : cls + " " + std::to_string(aids.size() + 1);
+    std::string name = p.contains("OBJNAM") && p["OBJNAM"].is_string()
+                           ? p["OBJNAM"].get<std::string>()
+                           : cls + " " + std::to_string(aids.size() + 1);
     for (char& c : name) {
       if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 32);
       if (!protocols::ais::sixbit_text_code(c)) c = ' ';
     }
     aid.name = name.substr(0, 34);
-    aid.position = georeference.to_geo({g["coordinates"][0].get<double>(), g["coordinates"][1].get<double>()});
+    aid.position =
+        georeference.to_geo({g["coordinates"][0].get<double>(), g["coordinates"][1].get<double>()});
     aid.antenna_height_m = config.antenna_height_m;
     aids.push_back(aid);
   }

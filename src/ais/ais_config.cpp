@@ -23,7 +23,8 @@ std::uint32_t mmsi_at(ObjectReader& r, const std::string& key, bool (*valid)(std
     r.fail(r.at(key), "must be a whole number of up to 9 digits");
   }
   const auto mmsi = static_cast<std::uint32_t>(v.get<long long>());
-  if (!valid(mmsi)) r.fail(r.at(key), "is not a valid " + std::string(what) + " MMSI", hint_of(what));
+  if (!valid(mmsi))
+    r.fail(r.at(key), "is not a valid " + std::string(what) + " MMSI", hint_of(what));
   return mmsi;
 }
 
@@ -62,7 +63,8 @@ StaticDataOverride parse_override(ObjectReader r) {
   if (r.optional("class")) {
     const std::string c = r.text("class", "");
     if (c != "A" && c != "B-CS" && c != "B-SO" && c != "none") {
-      r.fail(r.at("class"), "unknown transponder class '" + c + "'", "use \"A\", \"B-CS\", \"B-SO\" or \"none\"");
+      r.fail(r.at("class"), "unknown transponder class '" + c + "'",
+             "use \"A\", \"B-CS\", \"B-SO\" or \"none\"");
     }
     o.transponder_class = transponder_class_from(c);
   }
@@ -86,8 +88,9 @@ StaticDataOverride parse_override(ObjectReader r) {
     ObjectReader d = r.child("dimensions");
     // M.1371 Table 50: bow and stern fields carry up to 511 m, port and starboard up to 63 m.
     const char* why = "metres from the AIS reference point, as message 5 and 24 can carry them";
-    protocols::ais::ShipDimensions dim{d.in_range("to_bow_m", 0, 0, 511, why), d.in_range("to_stern_m", 0, 0, 511, why),
-                                       d.in_range("to_port_m", 0, 0, 63, why), d.in_range("to_starboard_m", 0, 0, 63, why)};
+    protocols::ais::ShipDimensions dim{
+        d.in_range("to_bow_m", 0, 0, 511, why), d.in_range("to_stern_m", 0, 0, 511, why),
+        d.in_range("to_port_m", 0, 0, 63, why), d.in_range("to_starboard_m", 0, 0, 63, why)};
     d.reject_unknown_keys();
     o.dimensions = dim;
   }
@@ -102,7 +105,8 @@ StaticDataOverride parse_override(ObjectReader r) {
   return o;
 }
 
-AisOutputConfig parse_output(ObjectReader& parent, const std::string& key, const std::string& default_log) {
+AisOutputConfig parse_output(ObjectReader& parent, const std::string& key,
+                             const std::string& default_log) {
   AisOutputConfig out;
   out.log_file = default_log;
   if (!parent.optional(key)) return out;
@@ -114,7 +118,8 @@ AisOutputConfig parse_output(ObjectReader& parent, const std::string& key, const
       ObjectReader ur = r.child("udp");
       out.host = ur.text("host", out.host);
       const double port = ur.number("port", out.port);
-      if (port < 1 || port > 65535 || port != std::floor(port)) ur.fail(ur.at("port"), "must be a port 1..65535");
+      if (port < 1 || port > 65535 || port != std::floor(port))
+        ur.fail(ur.at("port"), "must be a port 1..65535");
       out.port = static_cast<std::uint16_t>(port);
       out.bind_address = ur.text("bind_address", out.bind_address);
       out.udp_tag_block = ur.boolean("tag_block", false);
@@ -122,8 +127,10 @@ AisOutputConfig parse_output(ObjectReader& parent, const std::string& key, const
     }
   }
   if (const Json* l = r.optional("log_file")) {
-    if (l->is_boolean() && !l->get<bool>()) out.log_file.clear();
-    else out.log_file = r.output_file("log_file", default_log);  // "" would skip the log silently
+    if (l->is_boolean() && !l->get<bool>())
+      out.log_file.clear();
+    else
+      out.log_file = r.output_file("log_file", default_log);  // "" would skip the log silently
   }
   r.reject_unknown_keys();
   return out;
@@ -146,10 +153,14 @@ TransponderClass transponder_class_from(const std::string& text) {
 
 const char* to_string(TransponderClass c) {
   switch (c) {
-    case TransponderClass::kA: return "A";
-    case TransponderClass::kBCs: return "B-CS";
-    case TransponderClass::kBSo: return "B-SO";
-    case TransponderClass::kNone: return "none";
+    case TransponderClass::kA:
+      return "A";
+    case TransponderClass::kBCs:
+      return "B-CS";
+    case TransponderClass::kBSo:
+      return "B-SO";
+    case TransponderClass::kNone:
+      return "none";
   }
   return "none";
 }
@@ -170,7 +181,9 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
   AisConfig config;
   std::set<std::uint32_t> mmsis;
   auto unique = [&](ObjectReader& r, const std::string& key, std::uint32_t mmsi) {
-    if (!mmsis.insert(mmsi).second) r.fail(r.at(key), "MMSI " + std::to_string(mmsi) + " is used twice", "every station needs its own MMSI");
+    if (!mmsis.insert(mmsi).second)
+      r.fail(r.at(key), "MMSI " + std::to_string(mmsi) + " is used twice",
+             "every station needs its own MMSI");
   };
   if (!ais.is_null()) {
     ObjectReader r(ais, file, "/ais");
@@ -178,7 +191,9 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
       ObjectReader types = r.child("vessel_types");
       for (const auto& [name, value] : types.value().items()) {
         config.by_type[name] = parse_override(types.child(name));
-        if (config.by_type[name].mmsi) types.fail(types.at(name) + "/mmsi", "a vessel type cannot have one MMSI", "give MMSIs per vessel under /ais/vessels");
+        if (config.by_type[name].mmsi)
+          types.fail(types.at(name) + "/mmsi", "a vessel type cannot have one MMSI",
+                     "give MMSIs per vessel under /ais/vessels");
       }
     }
     if (r.optional("vessels")) {
@@ -193,7 +208,8 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
       ObjectReader o = r.child("own_ship");
       OwnShipConfig own;
       own.vessel_id = o.name("vessel", "");
-      if (own.vessel_id.empty()) o.fail(o.at("vessel"), "is missing", "name the SUMO id of the own ship");
+      if (own.vessel_id.empty())
+        o.fail(o.at("vessel"), "is missing", "name the SUMO id of the own ship");
       own.output = parse_output(o, "output", "ais_own_ship.log");
       o.reject_unknown_keys();
       config.own_ship = own;
@@ -208,7 +224,8 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
         aid.name = ais_text(a, "name", 34);
         aid.position = position_at(a, "position");
         const double type = a.number("aid_type", 0);
-        if (type < 0 || type > 31 || type != std::floor(type)) a.fail(a.at("aid_type"), "must be 0..31 (M.1371 Table 74)");
+        if (type < 0 || type > 31 || type != std::floor(type))
+          a.fail(a.at("aid_type"), "must be 0..31 (M.1371 Table 74)");
         aid.aid_type = static_cast<int>(type);
         aid.virtual_aid = a.boolean("virtual", false);
         aid.antenna_height_m = height_at(a, "antenna_height_m", 3.0);
@@ -219,14 +236,19 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
     if (r.optional("chart_aids")) {
       ObjectReader c = r.child("chart_aids");
       std::string world = c.text("world_file", "");
-      if (world.empty()) c.fail(c.at("world_file"), "is missing", "give DIR/NAME.world.json written by enc2sumo");
+      if (world.empty())
+        c.fail(c.at("world_file"), "is missing", "give DIR/NAME.world.json written by enc2sumo");
       const std::filesystem::path p(world);
-      config.chart_aids.world_file = p.is_absolute() ? world : (std::filesystem::path(base_directory) / p).lexically_normal().string();
+      config.chart_aids.world_file =
+          p.is_absolute() ? world
+                          : (std::filesystem::path(base_directory) / p).lexically_normal().string();
       if (!std::filesystem::exists(config.chart_aids.world_file)) {
-        c.fail(c.at("world_file"), "file not found: " + config.chart_aids.world_file, "paths are relative to the scenario file");
+        c.fail(c.at("world_file"), "file not found: " + config.chart_aids.world_file,
+               "paths are relative to the scenario file");
       }
       config.chart_aids.antenna_height_m = height_at(c, "antenna_height_m", 3.0);
-      if (c.optional("first_mmsi")) config.chart_aids.first_mmsi = mmsi_at(c, "first_mmsi", is_aid_mmsi, "aid to navigation");
+      if (c.optional("first_mmsi"))
+        config.chart_aids.first_mmsi = mmsi_at(c, "first_mmsi", is_aid_mmsi, "aid to navigation");
       const double n = c.number("max_count", 500);
       if (n < 0 || n != std::floor(n)) c.fail(c.at("max_count"), "must be a whole number ≥ 0");
       config.chart_aids.max_count = static_cast<int>(n);
@@ -239,20 +261,23 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
           config.vdl.capture_ratio_db.reset();
         } else {
           const double db = v.number("capture_ratio_db");
-          if (db < 0.0 || db > 60.0) v.fail(v.at("capture_ratio_db"), "must be 0..60 dB, or null for no capture");
+          if (db < 0.0 || db > 60.0)
+            v.fail(v.at("capture_ratio_db"), "must be 0..60 dB, or null for no capture");
           config.vdl.capture_ratio_db = db;
         }
       }
       // VHF reaches past the horizon by tens of kilometres, not thousands.
-      config.vdl.ship_max_range_km = v.in_range("ship_max_range_km", config.vdl.ship_max_range_km, 0.01, 1000.0,
-                                                "kilometres of VHF range between ships");
+      config.vdl.ship_max_range_km =
+          v.in_range("ship_max_range_km", config.vdl.ship_max_range_km, 0.01, 1000.0,
+                     "kilometres of VHF range between ships");
       v.reject_unknown_keys();
     }
     r.reject_unknown_keys();
   }
   if (shore_stations.is_array() && !shore_stations.empty()) {
-    throw core::ConfigError(file, "/shore_stations", "must be an object of stations keyed by name",
-                            "e.g. \"shore_stations\": {\"vts_north\": {\"position\": {...}, \"ais\": {...}}}");
+    throw core::ConfigError(
+        file, "/shore_stations", "must be an object of stations keyed by name",
+        "e.g. \"shore_stations\": {\"vts_north\": {\"position\": {...}, \"ais\": {...}}}");
   }
   if (shore_stations.is_object()) {
     ObjectReader stations(shore_stations, file, "/shore_stations");
@@ -260,9 +285,12 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
       ObjectReader s = stations.child(name);
       ShoreStationConfig st;
       st.name = name;
-      if (name.empty() || name.size() > ObjectReader::kMaxNameLength || name.find('/') != std::string::npos) {
-        s.fail(stations.at(name), "a station name must be 1 to " + std::to_string(ObjectReader::kMaxNameLength) +
-                                      " characters without '/'", "it names the station's log file ais_<name>.log");
+      if (name.empty() || name.size() > ObjectReader::kMaxNameLength ||
+          name.find('/') != std::string::npos) {
+        s.fail(stations.at(name),
+               "a station name must be 1 to " + std::to_string(ObjectReader::kMaxNameLength) +
+                   " characters without '/'",
+               "it names the station's log file ais_<name>.log");
       }
       st.position = position_at(s, "position");
       st.antenna_height_m = height_at(s, "antenna_height_m", 30.0);
@@ -272,10 +300,12 @@ AisConfig parse_ais_config(const Json& ais, const Json& shore_stations, const st
         st.has_ais = true;
         st.receiver = a.boolean("receiver", true);
         if (a.optional("base_station_mmsi")) {
-          st.base_station_mmsi = mmsi_at(a, "base_station_mmsi", is_base_station_mmsi, "base station");
+          st.base_station_mmsi =
+              mmsi_at(a, "base_station_mmsi", is_base_station_mmsi, "base station");
           unique(a, "base_station_mmsi", *st.base_station_mmsi);
         }
-        st.max_range_km = a.in_range("max_range_km", st.max_range_km, 0.01, 1000.0, "kilometres of VHF range of the station");
+        st.max_range_km = a.in_range("max_range_km", st.max_range_km, 0.01, 1000.0,
+                                     "kilometres of VHF range of the station");
         st.output = parse_output(a, "output", "ais_" + name + ".log");
         a.reject_unknown_keys();
       }

@@ -20,8 +20,9 @@ AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_na
     try {
       udp_ = std::make_unique<io::UdpSender>(o);
     } catch (const io::UdpSenderError& e) {
-      throw core::ConfigError(scenario_file, json_path + "/udp", e.what(),
-                              "give a reachable host and port; bind_address must be an address of this host");
+      throw core::ConfigError(
+          scenario_file, json_path + "/udp", e.what(),
+          "give a reachable host and port; bind_address must be an address of this host");
     }
   }
   if (!config.log_file.empty()) {
@@ -30,7 +31,8 @@ AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_na
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(log_path_).parent_path(), ec);
     log_ = std::fopen(log_path_.c_str(), "wb");
-    if (!log_) throw core::ConfigError(scenario_file, json_path + "/log_file", "cannot create " + log_path_);
+    if (!log_)
+      throw core::ConfigError(scenario_file, json_path + "/log_file", "cannot create " + log_path_);
   }
 }
 
@@ -50,7 +52,8 @@ void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s
   };
   if (udp_) {
     std::string datagram;
-    for (const auto& s : sentences) datagram += (udp_tag_block_ ? tag : std::string()) + bare(s) + "\r\n";
+    for (const auto& s : sentences)
+      datagram += (udp_tag_block_ ? tag : std::string()) + bare(s) + "\r\n";
     udp_->send({reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()});
   }
   if (log_) {
@@ -69,7 +72,9 @@ nlohmann::json AisOutput::metrics() const {
   nlohmann::json j{{"messages", messages_}, {"sentences", sentences_}};
   if (udp_) {
     const auto c = udp_->counters();
-    j["udp"] = {{"destination", udp_->destination_name()}, {"sent_datagrams", c.sent_datagrams}, {"dropped", c.dropped()}};
+    j["udp"] = {{"destination", udp_->destination_name()},
+                {"sent_datagrams", c.sent_datagrams},
+                {"dropped", c.dropped()}};
   }
   if (!log_path_.empty()) j["log_file"] = log_path_;
   return j;

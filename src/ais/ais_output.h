@@ -19,8 +19,9 @@ class AisOutput {
  public:
   // Throws core::ConfigError (naming `json_path`) when the UDP destination cannot be set up or
   // the log cannot be created. Relative log paths are under out_dir.
-  AisOutput(const AisOutputConfig& config, const std::string& source_name, const std::string& out_dir,
-            const std::string& scenario_file, const std::string& json_path);
+  AisOutput(const AisOutputConfig& config, const std::string& source_name,
+            const std::string& out_dir, const std::string& scenario_file,
+            const std::string& json_path);
   ~AisOutput();
   AisOutput(const AisOutput&) = delete;
   AisOutput& operator=(const AisOutput&) = delete;

@@ -41,7 +41,7 @@ class ReportingRateGovernor {
   double current_s() const { return current_s_; }
 
  private:
-  double current_s_ = 0.0;   // 0: no report yet
+  double current_s_ = 0.0;  // 0: no report yet
   double longer_since_s_ = 0.0;
   double candidate_s_ = 0.0;  // the shortest interval wanted since longer_since_s_
   bool waiting_ = false;

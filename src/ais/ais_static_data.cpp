@@ -77,7 +77,8 @@ AisStaticData static_data_for(const std::string& vessel_id, const vessel::Vessel
                               const AisConfig& config) {
   AisStaticData d = default_static_data(vessel_id, type);
   if (auto it = config.by_type.find(type.name); it != config.by_type.end()) apply(it->second, d);
-  if (auto it = config.by_vessel.find(vessel_id); it != config.by_vessel.end()) apply(it->second, d);
+  if (auto it = config.by_vessel.find(vessel_id); it != config.by_vessel.end())
+    apply(it->second, d);
   return d;
 }
 

@@ -26,9 +26,9 @@ struct AisStaticData {
 
 // Defaults: MMSI 211xxxxxx (MID 211, Germany — the demo waterway) from a hash of the id; name:
 // the id upper-cased, '_' as '-', characters outside the AIS alphabet as spaces, at most 20;
-// call sign "D" + 5 characters of the hash; dimensions with the GNSS antenna at 80 % of the length from
-// the bow on the centre line; ship type by type name (cargo 79, tanker 89, passenger 69, tug 52,
-// push/tow 31, recreational/pleasure 37, else 90); draught = the type's draft; antenna height =
+// call sign "D" + 5 characters of the hash; dimensions with the GNSS antenna at 80 % of the length
+// from the bow on the centre line; ship type by type name (cargo 79, tanker 89, passenger 69, tug
+// 52, push/tow 31, recreational/pleasure 37, else 90); draught = the type's draft; antenna height =
 // the type's air draft (at least 2 m); class B-CS for recreational/pleasure types, else A.
 AisStaticData default_static_data(const std::string& vessel_id, const vessel::VesselType& type);
 

@@ -16,9 +16,9 @@ namespace {
 
 namespace pa = protocols::ais;
 
-constexpr double kClassAPower_dbm = 41.0;   // 12.5 W
-constexpr double kClassBCsPower_dbm = 33.0; // 2 W
-constexpr double kClassBSoPower_dbm = 37.0; // 5 W
+constexpr double kClassAPower_dbm = 41.0;          // 12.5 W
+constexpr double kClassBCsPower_dbm = 33.0;        // 2 W
+constexpr double kClassBSoPower_dbm = 37.0;        // 5 W
 constexpr std::int64_t kRandomAccessWindow = 150;  // RATDMA: a free slot within the next 4 s
 constexpr std::int64_t kCarrierSenseWindow = 37;   // class B CS: a free slot within ~1 s
 constexpr int kFixedChainFrames = 8;               // FATDMA reservations are kept this far ahead
@@ -35,10 +35,23 @@ pa::SotdmaState sotdma_state(int timeout, std::int64_t slot, int received, std::
   const double utc = slot_start_utc_s(slot);
   const auto day_s = static_cast<std::int64_t>(std::floor(utc)) % 86400;
   switch (timeout) {
-    case 3: case 5: case 7: s.received_stations = std::min(received, 16383); break;
-    case 2: case 4: case 6: s.slot_number = slot_number(slot); break;
-    case 1: s.utc_hour = static_cast<int>(day_s / 3600); s.utc_minute = static_cast<int>(day_s / 60 % 60); break;
-    default: s.slot_offset = static_cast<int>(std::clamp<std::int64_t>(offset, 0, 16383)); break;
+    case 3:
+    case 5:
+    case 7:
+      s.received_stations = std::min(received, 16383);
+      break;
+    case 2:
+    case 4:
+    case 6:
+      s.slot_number = slot_number(slot);
+      break;
+    case 1:
+      s.utc_hour = static_cast<int>(day_s / 3600);
+      s.utc_minute = static_cast<int>(day_s / 60 % 60);
+      break;
+    default:
+      s.slot_offset = static_cast<int>(std::clamp<std::int64_t>(offset, 0, 16383));
+      break;
   }
   return s;
 }
@@ -60,14 +73,17 @@ void fill_position_fields(Report& m, const Station& s, const core::GeoPoint& pos
 AisSystem::AisSystem(AisConfig config, const AisSystemSetup& setup)
     : config_(std::move(config)), setup_(setup) {
   if (!setup_.georeference) {
-    throw core::ConfigError(setup_.scenario_file, "/ais",
-                            "AIS needs latitude and longitude, but the SUMO network has no geo-reference",
-                            "use a net with a <location projParameter=...> (e.g. the demo waterway or an enc2sumo net)");
+    throw core::ConfigError(
+        setup_.scenario_file, "/ais",
+        "AIS needs latitude and longitude, but the SUMO network has no geo-reference",
+        "use a net with a <location projParameter=...> (e.g. the demo waterway or an enc2sumo "
+        "net)");
   }
   for (const auto& [id, o] : config_.by_vessel) {
     if (o.mmsi) station_of_mmsi_[*o.mmsi] = SIZE_MAX;  // reserved for that vessel
   }
-  auto add_fixed = [&](Kind kind, std::uint32_t mmsi, core::GeoPoint position, double height, const std::string& stream) {
+  auto add_fixed = [&](Kind kind, std::uint32_t mmsi, core::GeoPoint position, double height,
+                       const std::string& stream) {
     Station s;
     s.kind = kind;
     s.data.mmsi = mmsi;
@@ -86,21 +102,25 @@ AisSystem::AisSystem(AisConfig config, const AisSystemSetup& setup)
     const ShoreStationConfig& st = config_.stations[k];
     const std::string path = "/shore_stations/" + st.name + "/ais/output";
     if (st.base_station_mmsi) {
-      add_fixed(Kind::kBase, *st.base_station_mmsi, st.position, st.antenna_height_m, "ais.base." + st.name);
+      add_fixed(Kind::kBase, *st.base_station_mmsi, st.position, st.antenna_height_m,
+                "ais.base." + st.name);
     }
     if (st.receiver) {
       Receiver r;
       r.name = st.name;
       const core::NetPoint p = setup_.georeference->to_net(st.position);
       r.site = {p.x_m, p.y_m, st.antenna_height_m, st.max_range_km * 1000.0, -1};
-      if (st.base_station_mmsi) r.site.own_station = static_cast<int>(station_of_mmsi_[*st.base_station_mmsi]);
-      r.output = std::make_unique<AisOutput>(st.output, st.name, setup_.out_dir, setup_.scenario_file, path);
+      if (st.base_station_mmsi)
+        r.site.own_station = static_cast<int>(station_of_mmsi_[*st.base_station_mmsi]);
+      r.output = std::make_unique<AisOutput>(st.output, st.name, setup_.out_dir,
+                                             setup_.scenario_file, path);
       receivers_.push_back(std::move(r));
     }
   }
   std::vector<AidToNavigationConfig> aids = config_.aids;
   if (!config_.chart_aids.world_file.empty()) {
-    for (auto& a : read_chart_aids(config_.chart_aids, *setup_.georeference, setup_.scenario_file)) {
+    for (auto& a :
+         read_chart_aids(config_.chart_aids, *setup_.georeference, setup_.scenario_file)) {
       if (station_of_mmsi_.count(a.mmsi)) {
         throw core::ConfigError(setup_.scenario_file, "/ais/chart_aids/first_mmsi",
                                 "chart aid MMSI " + std::to_string(a.mmsi) + " is already used",
@@ -110,7 +130,8 @@ AisSystem::AisSystem(AisConfig config, const AisSystemSetup& setup)
     }
   }
   for (const auto& a : aids) {
-    const std::size_t i = add_fixed(Kind::kAid, a.mmsi, a.position, a.antenna_height_m, "ais.aid." + std::to_string(a.mmsi));
+    const std::size_t i = add_fixed(Kind::kAid, a.mmsi, a.position, a.antenna_height_m,
+                                    "ais.aid." + std::to_string(a.mmsi));
     stations_[i].aid = a;
   }
   if (config_.own_ship) {
@@ -129,12 +150,16 @@ AisSystem::~AisSystem() = default;
 
 std::uint32_t AisSystem::mmsi_of(const std::string& vessel_id) const {
   auto it = station_of_vessel_.find(vessel_id);
-  return (it == station_of_vessel_.end() || it->second == SIZE_MAX) ? 0 : stations_[it->second].data.mmsi;
+  return (it == station_of_vessel_.end() || it->second == SIZE_MAX)
+             ? 0
+             : stations_[it->second].data.mmsi;
 }
 
 double AisSystem::interval_of(const std::string& vessel_id) const {
   auto it = station_of_vessel_.find(vessel_id);
-  return (it == station_of_vessel_.end() || it->second == SIZE_MAX) ? 0.0 : stations_[it->second].governor.current_s();
+  return (it == station_of_vessel_.end() || it->second == SIZE_MAX)
+             ? 0.0
+             : stations_[it->second].governor.current_s();
 }
 
 void AisSystem::admit_vessel(const vessel::VesselView& v, double utc_s) {
@@ -157,8 +182,9 @@ void AisSystem::admit_vessel(const vessel::VesselView& v, double utc_s) {
   s.data = data;
   s.vessel_id = v.id;
   s.antenna_height_m = data.antenna_height_m;
-  s.power_dbm = s.cls == TransponderClass::kA ? kClassAPower_dbm
-                : s.cls == TransponderClass::kBCs ? kClassBCsPower_dbm : kClassBSoPower_dbm;
+  s.power_dbm = s.cls == TransponderClass::kA     ? kClassAPower_dbm
+                : s.cls == TransponderClass::kBCs ? kClassBCsPower_dbm
+                                                  : kClassBSoPower_dbm;
   s.rng = core::RandomStream(setup_.seed, "ais." + v.id);
   // Static data first within a minute of switching on, then every 6 minutes.
   s.next_static_utc_s = utc_s + 60.0 * s.rng.uniform();
@@ -179,24 +205,27 @@ void AisSystem::update_vessel(Station& s, const vessel::VesselView& v, double t_
   s.x_m = st.x_m;
   s.y_m = st.y_m;
   s.sog_kn = core::mps_to_kn(std::hypot(st.ground_east_mps, st.ground_north_mps));
-  s.cog_deg = core::wrap_360(core::rad_to_deg(core::heading_of_rad(st.ground_east_mps, st.ground_north_mps)));
+  s.cog_deg = core::wrap_360(
+      core::rad_to_deg(core::heading_of_rad(st.ground_east_mps, st.ground_north_mps)));
   s.heading_deg = core::wrap_360(core::rad_to_deg(st.heading_rad));
   s.rot_deg_per_min = core::rad_to_deg(st.rot_radps) * 60.0;
   s.fix_utc_s = utc_s;
-  const double wanted =
-      s.cls == TransponderClass::kA
-          ? class_a_interval_s(s.sog_kn, is_changing_course(s.rot_deg_per_min), nav_status_from_motion(s.sog_kn))
-          : class_b_interval_s(s.sog_kn, s.cls == TransponderClass::kBCs);
+  const double wanted = s.cls == TransponderClass::kA
+                            ? class_a_interval_s(s.sog_kn, is_changing_course(s.rot_deg_per_min),
+                                                 nav_status_from_motion(s.sog_kn))
+                            : class_b_interval_s(s.sog_kn, s.cls == TransponderClass::kBCs);
   s.governor.update(utc_s, wanted);
 }
 
 double AisSystem::station_range_m(const Station& a, const Station& b) const {
-  return std::min(config_.vdl.ship_max_range_km * 1000.0, radio_horizon_m(a.antenna_height_m, b.antenna_height_m));
+  return std::min(config_.vdl.ship_max_range_km * 1000.0,
+                  radio_horizon_m(a.antenna_height_m, b.antenna_height_m));
 }
 
 bool AisSystem::within_station_range(const Reach& a, const Reach& b) const {
   const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
-  const double r = std::min(config_.vdl.ship_max_range_km * 1000.0, radio_horizon_from_roots_m(a.height_root, b.height_root));
+  const double r = std::min(config_.vdl.ship_max_range_km * 1000.0,
+                            radio_horizon_from_roots_m(a.height_root, b.height_root));
   // Squares decide all but a hair's breadth around the range, where hypot decides as it
   // always did (the same answers, without a hypot per pair).
   const double d2 = dx * dx + dy * dy, r2 = r * r;
@@ -205,7 +234,8 @@ bool AisSystem::within_station_range(const Reach& a, const Reach& b) const {
   return std::hypot(dx, dy) <= r;
 }
 
-bool AisSystem::perceived_free(std::size_t index, std::int64_t slot, int channel, int length) const {
+bool AisSystem::perceived_free(std::size_t index, std::int64_t slot, int channel,
+                               int length) const {
   for (int l = 0; l < length; ++l) {
     for (int r : reservations_.at(slot + l, channel)) {
       if (static_cast<std::size_t>(r) == index) return false;
@@ -215,17 +245,20 @@ bool AisSystem::perceived_free(std::size_t index, std::int64_t slot, int channel
   return true;
 }
 
-bool AisSystem::chain_free(std::size_t index, std::int64_t slot, int channel, std::int64_t increment) const {
+bool AisSystem::chain_free(std::size_t index, std::int64_t slot, int channel,
+                           std::int64_t increment) const {
   if (increment <= 0) return perceived_free(index, slot, channel, 1);
   // The whole span a chain may be kept (slot time-out up to 7 frames).
   const std::int64_t reports = std::max<std::int64_t>(1, 7 * kSlotsPerFrame / increment);
   for (std::int64_t k = 0; k < reports; ++k) {
-    if (!perceived_free(index, slot + k * increment, (k % 2 == 0) ? channel : 1 - channel, 1)) return false;
+    if (!perceived_free(index, slot + k * increment, (k % 2 == 0) ? channel : 1 - channel, 1))
+      return false;
   }
   return true;
 }
 
-void AisSystem::reserve_chain(std::size_t index, std::int64_t slot, int channel, std::int64_t increment, int frames) {
+void AisSystem::reserve_chain(std::size_t index, std::int64_t slot, int channel,
+                              std::int64_t increment, int frames) {
   const std::int64_t end = std::min(slot + static_cast<std::int64_t>(frames + 1) * kSlotsPerFrame,
                                     window_end_ + ReservationTable::kHorizonSlots - kSlotsPerFrame);
   int ch = channel;
@@ -234,11 +267,14 @@ void AisSystem::reserve_chain(std::size_t index, std::int64_t slot, int channel,
   }
 }
 
-std::int64_t AisSystem::select_slot(std::size_t index, std::int64_t nominal, std::int64_t half_window,
-                                    std::int64_t earliest, int channel, int length, std::int64_t chain_increment) {
+std::int64_t AisSystem::select_slot(std::size_t index, std::int64_t nominal,
+                                    std::int64_t half_window, std::int64_t earliest, int channel,
+                                    int length, std::int64_t chain_increment) {
   Station& me = stations_[index];
   const std::int64_t lo = std::max(earliest, nominal - half_window);
-  const std::int64_t hi = std::max(lo, std::min(nominal + half_window, window_end_ + ReservationTable::kHorizonSlots - kSlotsPerFrame));
+  const std::int64_t hi =
+      std::max(lo, std::min(nominal + half_window,
+                            window_end_ + ReservationTable::kHorizonSlots - kSlotsPerFrame));
   std::vector<std::int64_t> free;
   for (std::int64_t c = lo; c <= hi; ++c) {
     const bool ok = chain_increment > 0 ? chain_free(index, c, channel, chain_increment)
@@ -247,7 +283,9 @@ std::int64_t AisSystem::select_slot(std::size_t index, std::int64_t nominal, std
   }
   std::int64_t chosen = lo;
   if (!free.empty()) {
-    chosen = free[std::min(free.size() - 1, static_cast<std::size_t>(me.rng.uniform() * static_cast<double>(free.size())))];
+    chosen =
+        free[std::min(free.size() - 1, static_cast<std::size_t>(me.rng.uniform() *
+                                                                static_cast<double>(free.size())))];
   } else {
     // No free slot: take the one whose nearest user is farthest away (M.1371 Annex 2 §3.3.1.2).
     ++slot_reuse_;
@@ -257,13 +295,16 @@ std::int64_t AisSystem::select_slot(std::size_t index, std::int64_t nominal, std
       for (int l = 0; l < length; ++l) {
         for (int r : reservations_.at(c + l, channel)) {
           const Station& o = stations_[static_cast<std::size_t>(r)];
-          nearest = std::min(nearest, static_cast<std::size_t>(r) == index ? 0.0 : std::hypot(o.x_m - me.x_m, o.y_m - me.y_m));
+          nearest = std::min(nearest, static_cast<std::size_t>(r) == index
+                                          ? 0.0
+                                          : std::hypot(o.x_m - me.x_m, o.y_m - me.y_m));
         }
       }
       if (nearest > best) best = nearest, chosen = c;
     }
   }
-  for (int l = 0; l < length; ++l) reservations_.reserve(chosen + l, channel, static_cast<int>(index));
+  for (int l = 0; l < length; ++l)
+    reservations_.reserve(chosen + l, channel, static_cast<int>(index));
   return chosen;
 }
 
@@ -306,7 +347,9 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
   };
   if (s.next_slot < 0) {
     // Network entry: the first report in a random free slot of the first interval (RATDMA).
-    const auto first = w0 + static_cast<std::int64_t>(s.rng.uniform() * static_cast<double>(std::min<std::int64_t>(ni, kSlotsPerFrame)));
+    const auto first =
+        w0 + static_cast<std::int64_t>(
+                 s.rng.uniform() * static_cast<double>(std::min<std::int64_t>(ni, kSlotsPerFrame)));
     s.next_slot = select_slot(index, first, half_si, w0, 0, 1, ni);
     s.next_channel = 0;
     s.chain_interval_s = interval;
@@ -319,7 +362,8 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
     s.chain_interval_s = interval;
     if (faster && s.next_slot > w0 + ni) {
       // Reporting faster now: do not wait for the old reservation, take a free slot soon.
-      s.next_slot = select_slot(index, w0 + kRandomAccessWindow / 2, kRandomAccessWindow / 2, w0, s.next_channel, 1, ni);
+      s.next_slot = select_slot(index, w0 + kRandomAccessWindow / 2, kRandomAccessWindow / 2, w0,
+                                s.next_channel, 1, ni);
     }
   }
   s.next_slot = std::max(s.next_slot, w0);
@@ -329,7 +373,8 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
     const std::int64_t slot = s.next_slot;
     const int channel = s.next_channel;
     const bool itdma = s.itdma_pending;
-    const int timeout = static_cast<int>(std::max<std::int64_t>(0, s.timeout_initial - (slot / kSlotsPerFrame - s.timeout_origin_frame)));
+    const int timeout = static_cast<int>(std::max<std::int64_t>(
+        0, s.timeout_initial - (slot / kSlotsPerFrame - s.timeout_origin_frame)));
     std::int64_t next = 0;
     pa::SotdmaState sotdma;
     pa::ItdmaState itdma_state;
@@ -347,7 +392,8 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
       reserve_chain(index, next, 1 - channel, ni, s.timeout_initial);
     } else {
       next = slot + ni;  // reserved with the chain
-      sotdma = sotdma_state(timeout, slot, (timeout % 2 == 1 && timeout >= 3) ? received_stations(index) : 0, 0);
+      sotdma = sotdma_state(timeout, slot,
+                            (timeout % 2 == 1 && timeout >= 3) ? received_stations(index) : 0, 0);
     }
     int type = 0;
     std::vector<std::uint8_t> bits;
@@ -385,14 +431,17 @@ void AisSystem::generate_class_b_cs(std::size_t index, std::int64_t w0, std::int
   Station& s = stations_[index];
   const std::int64_t ni = nominal_increment(s.governor.current_s());
   if (s.next_slot < 0) {
-    s.next_slot = w0 + static_cast<std::int64_t>(s.rng.uniform() * static_cast<double>(std::min<std::int64_t>(ni, kSlotsPerFrame)));
+    s.next_slot =
+        w0 + static_cast<std::int64_t>(
+                 s.rng.uniform() * static_cast<double>(std::min<std::int64_t>(ni, kSlotsPerFrame)));
   }
   s.next_slot = std::max(s.next_slot, w0);
   while (s.next_slot < w1) {
     // Carrier sense: a few random slots of the next second; busy everywhere → try later.
     std::int64_t chosen = -1;
     for (int k = 0; k < 10 && chosen < 0; ++k) {
-      const std::int64_t c = s.next_slot + static_cast<std::int64_t>(s.rng.uniform() * kCarrierSenseWindow);
+      const std::int64_t c =
+          s.next_slot + static_cast<std::int64_t>(s.rng.uniform() * kCarrierSenseWindow);
       if (perceived_free(index, c, s.next_channel, 1)) chosen = c;
     }
     if (chosen < 0) {
@@ -424,7 +473,8 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
       if (perceived_free(index, c, s.static_channel, length)) break;
       if (k == 19) ++slot_reuse_;
     }
-    for (int l = 0; l < length; ++l) reservations_.reserve(c + l, s.static_channel, static_cast<int>(index));
+    for (int l = 0; l < length; ++l)
+      reservations_.reserve(c + l, s.static_channel, static_cast<int>(index));
     return c;
   };
   // Sends on this cycle's channel; returns the first slot after the burst.
@@ -479,10 +529,12 @@ void AisSystem::generate_fixed(std::size_t index, std::int64_t w0, std::int64_t 
                                std::vector<AirTransmission>& out) {
   Station& s = stations_[index];
   const bool base = s.kind == Kind::kBase;
-  const std::int64_t ni = nominal_increment(base ? kBaseStationInterval_s : kAidToNavigationInterval_s);
+  const std::int64_t ni =
+      nominal_increment(base ? kBaseStationInterval_s : kAidToNavigationInterval_s);
   if (s.next_slot < 0) {
     // Fixed access (FATDMA): the slots an authority would assign, here spread by MMSI.
-    const auto offset = static_cast<std::int64_t>(core::hash_name(std::to_string(s.data.mmsi)) % static_cast<std::uint64_t>(ni));
+    const auto offset = static_cast<std::int64_t>(core::hash_name(std::to_string(s.data.mmsi)) %
+                                                  static_cast<std::uint64_t>(ni));
     s.next_slot = w0 + ((offset - w0 % ni) % ni + ni) % ni;
     reserve_chain(index, s.next_slot, 0, ni, kFixedChainFrames);
   }
@@ -522,11 +574,13 @@ void AisSystem::generate_fixed(std::size_t index, std::int64_t w0, std::int64_t 
     // Keep the fixed reservations kFixedChainFrames ahead.
     const std::int64_t ahead = (kFixedChainFrames * kSlotsPerFrame / ni + 1) * ni;
     const int ahead_channel = ((ahead / ni) % 2 == 0) ? channel : 1 - channel;
-    for (int l = 0; l < length; ++l) reservations_.reserve(slot + ahead + l, ahead_channel, static_cast<int>(index));
+    for (int l = 0; l < length; ++l)
+      reservations_.reserve(slot + ahead + l, ahead_channel, static_cast<int>(index));
   }
 }
 
-void AisSystem::generate(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out) {
+void AisSystem::generate(std::size_t index, std::int64_t w0, std::int64_t w1,
+                         std::vector<AirTransmission>& out) {
   Station& s = stations_[index];
   if (s.kind != Kind::kShip) {
     generate_fixed(index, w0, w1, out);
@@ -587,9 +641,11 @@ void AisSystem::on_step(const vessel::TrafficView& view) {
     if (t.message_type < 28) ++sent_by_type_[t.message_type];
   }
   // fresh starts at w0 or later; everything pending is earlier, so the order holds.
-  pending_.insert(pending_.end(), std::make_move_iterator(fresh.begin()), std::make_move_iterator(fresh.end()));
-  std::stable_sort(pending_.begin() + static_cast<std::ptrdiff_t>(judged_), pending_.end(),
-                   [](const AirTransmission& a, const AirTransmission& b) { return a.slot < b.slot; });
+  pending_.insert(pending_.end(), std::make_move_iterator(fresh.begin()),
+                  std::make_move_iterator(fresh.end()));
+  std::stable_sort(
+      pending_.begin() + static_cast<std::ptrdiff_t>(judged_), pending_.end(),
+      [](const AirTransmission& a, const AirTransmission& b) { return a.slot < b.slot; });
   // Judge the previous window now that everything overlapping it is known (1 step latency).
   deliver(w0);
   reservations_.advance_to(w0);
@@ -609,9 +665,11 @@ void AisSystem::deliver(std::int64_t before_slot) {
   while (end < pending_.size() && pending_[end].slot < before_slot) ++end;
   if (end > judged_) {
     for (auto& r : receivers_) {
-      const bool own_active = r.own_ship && own_station_ != SIZE_MAX && stations_[own_station_].active;
+      const bool own_active =
+          r.own_ship && own_station_ != SIZE_MAX && stations_[own_station_].active;
       if (r.own_ship && !own_active) continue;
-      const auto got = receive(pending_, judged_, end, r.site, config_.vdl.capture_ratio_db, r.counters);
+      const auto got =
+          receive(pending_, judged_, end, r.site, config_.vdl.capture_ratio_db, r.counters);
       std::size_t g = 0;
       for (std::size_t k = judged_; k < end; ++k) {
         const AirTransmission& t = pending_[k];
@@ -640,7 +698,8 @@ void AisSystem::finish() {
   // SUMO demand it is only known now. An own ship that never came wrote no own-ship output.
   if (config_.own_ship && own_station_ == SIZE_MAX) {
     std::fprintf(stderr,
-                 "vwsim: warning: %s: /ais/own_ship/vessel: vessel '%s' never appeared in the run, so no own-ship "
+                 "vwsim: warning: %s: /ais/own_ship/vessel: vessel '%s' never appeared in the run, "
+                 "so no own-ship "
                  "AIS output was written (name a vessel id SUMO creates)\n",
                  setup_.scenario_file.empty() ? "<embedded>" : setup_.scenario_file.c_str(),
                  config_.own_ship->vessel_id.c_str());
@@ -655,10 +714,14 @@ nlohmann::json AisSystem::metrics() const {
   }
   std::uint64_t a = 0, b = 0, base = 0, aid = 0;
   for (const auto& s : stations_) {
-    if (s.kind == Kind::kBase) ++base;
-    else if (s.kind == Kind::kAid) ++aid;
-    else if (s.cls == TransponderClass::kA) ++a;
-    else ++b;
+    if (s.kind == Kind::kBase)
+      ++base;
+    else if (s.kind == Kind::kAid)
+      ++aid;
+    else if (s.cls == TransponderClass::kA)
+      ++a;
+    else
+      ++b;
   }
   nlohmann::json receivers = nlohmann::json::object();
   for (const auto& r : receivers_) {
@@ -671,7 +734,8 @@ nlohmann::json AisSystem::metrics() const {
   }
   return {{"transmitted", total},
           {"transmitted_by_type", sent},
-          {"transponders", {{"class_a", a}, {"class_b", b}, {"base_stations", base}, {"aids_to_navigation", aid}}},
+          {"transponders",
+           {{"class_a", a}, {"class_b", b}, {"base_stations", base}, {"aids_to_navigation", aid}}},
           {"vessels_without_ais", without_ais_},
           {"mmsi_clashes_resolved", mmsi_clashes_},
           {"slot_reuse", slot_reuse_},
@@ -684,8 +748,10 @@ std::unique_ptr<vessel::StepObserver> build_ais_system(const nlohmann::json& ais
                                                        const std::string& scenario_file,
                                                        const std::string& base_directory,
                                                        const AisSystemSetup& setup) {
-  AisConfig config = parse_ais_config(ais_section, shore_stations_section, scenario_file, base_directory);
-  if (ais_section.is_null() && config.stations.empty()) return nullptr;  // shore stations without AIS
+  AisConfig config =
+      parse_ais_config(ais_section, shore_stations_section, scenario_file, base_directory);
+  if (ais_section.is_null() && config.stations.empty())
+    return nullptr;  // shore stations without AIS
   return std::make_unique<AisSystem>(std::move(config), setup);
 }
 

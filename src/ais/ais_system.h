@@ -22,8 +22,8 @@
 namespace vw::ais {
 
 struct AisSystemSetup {
-  std::string scenario_file;   // for error messages
-  std::string out_dir;         // relative log files go here
+  std::string scenario_file;  // for error messages
+  std::string out_dir;        // relative log files go here
   std::uint64_t seed = 1;
   const core::NetGeoreference* georeference = nullptr;  // required
 };
@@ -49,7 +49,7 @@ class AisSystem : public vessel::StepObserver {
   struct Station {
     Kind kind = Kind::kShip;
     TransponderClass cls = TransponderClass::kA;
-    AisStaticData data;      // ships
+    AisStaticData data;         // ships
     AidToNavigationConfig aid;  // aids
     std::string vessel_id;
     bool active = true;
@@ -81,19 +81,26 @@ class AisSystem : public vessel::StepObserver {
 
   void admit_vessel(const vessel::VesselView& v, double utc_s);
   void update_vessel(Station& s, const vessel::VesselView& v, double t_s, double utc_s);
-  void generate(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out);
-  void generate_ship_sotdma(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out);
-  void generate_class_b_cs(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out);
-  void generate_static(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out);
-  void generate_fixed(std::size_t index, std::int64_t w0, std::int64_t w1, std::vector<AirTransmission>& out);
+  void generate(std::size_t index, std::int64_t w0, std::int64_t w1,
+                std::vector<AirTransmission>& out);
+  void generate_ship_sotdma(std::size_t index, std::int64_t w0, std::int64_t w1,
+                            std::vector<AirTransmission>& out);
+  void generate_class_b_cs(std::size_t index, std::int64_t w0, std::int64_t w1,
+                           std::vector<AirTransmission>& out);
+  void generate_static(std::size_t index, std::int64_t w0, std::int64_t w1,
+                       std::vector<AirTransmission>& out);
+  void generate_fixed(std::size_t index, std::int64_t w0, std::int64_t w1,
+                      std::vector<AirTransmission>& out);
   // A slot near `nominal` that the station perceives free (for a chain: also the following
   // reports of the next frame, every `chain_increment` slots on alternating channels), reserved.
   std::int64_t select_slot(std::size_t index, std::int64_t nominal, std::int64_t half_window,
-                           std::int64_t earliest, int channel, int length, std::int64_t chain_increment = 0);
+                           std::int64_t earliest, int channel, int length,
+                           std::int64_t chain_increment = 0);
   bool perceived_free(std::size_t index, std::int64_t slot, int channel, int length) const;
   bool chain_free(std::size_t index, std::int64_t slot, int channel, std::int64_t increment) const;
   // Reserves a SOTDMA chain: slot, slot + increment, ... on alternating channels for `frames`.
-  void reserve_chain(std::size_t index, std::int64_t slot, int channel, std::int64_t increment, int frames);
+  void reserve_chain(std::size_t index, std::int64_t slot, int channel, std::int64_t increment,
+                     int frames);
   double station_range_m(const Station& a, const Station& b) const;
   // Where each station is during this step's slot selection: compact, so counting the
   // stations in range of one (SOTDMA "received stations") walks 5,000 of them cache-friendly.
@@ -105,7 +112,8 @@ class AisSystem : public vessel::StepObserver {
   bool within_station_range(const Reach& a, const Reach& b) const;
   std::vector<Reach> reach_;  // by station index, refreshed before generation
   int received_stations(std::size_t index) const;
-  AirTransmission burst_of(const Station& s, std::int64_t slot, int channel, std::vector<std::uint8_t> bits, int type) const;
+  AirTransmission burst_of(const Station& s, std::int64_t slot, int channel,
+                           std::vector<std::uint8_t> bits, int type) const;
   void deliver(std::int64_t before_slot);
   void write_to(Receiver& r, const AirTransmission& t, bool own);
 

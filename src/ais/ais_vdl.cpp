@@ -5,7 +5,10 @@
 namespace vw::ais {
 
 ReservationTable::ReservationTable()
-    : a_(kHorizonSlots), b_(kHorizonSlots), owner_slot_a_(kHorizonSlots, -1), owner_slot_b_(kHorizonSlots, -1) {}
+    : a_(kHorizonSlots),
+      b_(kHorizonSlots),
+      owner_slot_a_(kHorizonSlots, -1),
+      owner_slot_b_(kHorizonSlots, -1) {}
 
 void ReservationTable::reserve(std::int64_t slot, int channel, int station) {
   const auto k = static_cast<std::size_t>(slot % kHorizonSlots);
@@ -44,7 +47,8 @@ double reception_range_m(double tx_height_m, const ReceiverSite& rx) {
 
 std::vector<std::size_t> receive(const std::vector<AirTransmission>& burst, std::size_t first,
                                  std::size_t last, const ReceiverSite& rx,
-                                 std::optional<double> capture_ratio_db, ReceptionCounters& counters) {
+                                 std::optional<double> capture_ratio_db,
+                                 ReceptionCounters& counters) {
   std::vector<std::size_t> out;
   auto level_dbm = [&](const AirTransmission& t, bool& audible) {
     const double d = std::hypot(t.x_m - rx.x_m, t.y_m - rx.y_m);

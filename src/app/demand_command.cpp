@@ -33,7 +33,8 @@ int demand_command(const std::vector<std::string>& args) {
       throw std::invalid_argument("more than one demand table given");
     }
   }
-  if (table.empty() || out.empty()) throw std::invalid_argument("demand needs OD.json and --out FILE.rou.xml");
+  if (table.empty() || out.empty())
+    throw std::invalid_argument("demand needs OD.json and --out FILE.rou.xml");
   const scenario::OdDemand demand = scenario::read_od_demand(table);
   const std::string trips = out + ".flows.xml";
   scenario::write_routes(demand, trips, out, seed);

@@ -28,7 +28,6 @@ const char* const kManeuverUsage =
 
 namespace {
 
-
 void write_csv(const std::string& path, const std::vector<vessel::ManeuverSample>& samples) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
@@ -65,10 +64,14 @@ int maneuver_command(const std::vector<std::string>& args) {
       vessel_file = value();
     } else if (a == "--test") {
       const std::string t = value();
-      if (t == "turn") settings.test = vessel::ManeuverTest::turn;
-      else if (t == "zigzag") settings.test = vessel::ManeuverTest::zigzag;
-      else if (t == "step") settings.test = vessel::ManeuverTest::step;
-      else throw std::invalid_argument("--test must be turn, zigzag or step, got '" + t + "'");
+      if (t == "turn")
+        settings.test = vessel::ManeuverTest::turn;
+      else if (t == "zigzag")
+        settings.test = vessel::ManeuverTest::zigzag;
+      else if (t == "step")
+        settings.test = vessel::ManeuverTest::step;
+      else
+        throw std::invalid_argument("--test must be turn, zigzag or step, got '" + t + "'");
     } else if (a == "--rudder-deg") {
       settings.rudder_deg = vw::core::parse_cli_number(a, value());
       rudder_given = true;
@@ -98,7 +101,8 @@ int maneuver_command(const std::vector<std::string>& args) {
   if (vessel_name.empty() == vessel_file.empty()) {
     throw std::invalid_argument("maneuver needs exactly one of --vessel NAME, --vessel-file FILE");
   }
-  if (!rudder_given) settings.rudder_deg = settings.test == vessel::ManeuverTest::zigzag ? 10.0 : 35.0;
+  if (!rudder_given)
+    settings.rudder_deg = settings.test == vessel::ManeuverTest::zigzag ? 10.0 : 35.0;
   if (!heading_given) settings.heading_change_deg = std::abs(settings.rudder_deg);
   if (settings.test == vessel::ManeuverTest::zigzag && settings.rudder_deg == 0.0) {
     throw std::invalid_argument("--test zigzag needs --rudder-deg != 0");
@@ -123,7 +127,8 @@ int maneuver_command(const std::vector<std::string>& args) {
   j["vessel"] = type->name;
   j["test"] = vessel::maneuver_test_name(settings.test);
   j["rudder_deg"] = r.rudder_deg;
-  if (settings.test == vessel::ManeuverTest::zigzag) j["heading_change_deg"] = settings.heading_change_deg;
+  if (settings.test == vessel::ManeuverTest::zigzag)
+    j["heading_change_deg"] = settings.heading_change_deg;
   j["speed_mps"] = r.approach_speed_mps;
   j["length_m"] = type->length_m;
   j["duration_s"] = r.samples.back().t_s;
@@ -153,7 +158,8 @@ int maneuver_command(const std::vector<std::string>& args) {
   }
   j["imo_msc137"] = criteria;
   // Over the criteria run under their standard conditions; null when there were none.
-  j["imo_msc137_met"] = any_standard ? nlohmann::ordered_json(all_met) : nlohmann::ordered_json(nullptr);
+  j["imo_msc137_met"] =
+      any_standard ? nlohmann::ordered_json(all_met) : nlohmann::ordered_json(nullptr);
   j["model_step_failures"] = r.failed_steps;
   if (!out_file.empty()) j["csv"] = out_file;
   std::printf("%s\n", j.dump(2).c_str());

@@ -93,12 +93,15 @@ PlotSeries histogram(const std::vector<double>& values, const std::string& title
   }
   const double lo = *std::min_element(values.begin(), values.end());
   const double hi = *std::max_element(values.begin(), values.end());
-  const int bins = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(values.size()))) + 1, 5, 40);
+  const int bins =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(values.size()))) + 1, 5, 40);
   const double width = hi > lo ? (hi - lo) / bins : 1.0;
   std::vector<int> count(static_cast<std::size_t>(bins), 0);
-  for (double v : values) ++count[static_cast<std::size_t>(std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1))];
+  for (double v : values)
+    ++count[static_cast<std::size_t>(std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1))];
   for (int b = 0; b < bins; ++b) {
-    s.rows.push_back({lo + (b + 0.5) * width, static_cast<double>(count[static_cast<std::size_t>(b)]), width});
+    s.rows.push_back(
+        {lo + (b + 0.5) * width, static_cast<double>(count[static_cast<std::size_t>(b)]), width});
   }
   return s;
 }
@@ -116,14 +119,16 @@ std::vector<std::string> report_run(const fs::path& dir, const fs::path& out) {
   for (const auto& r : truth.rows) {
     double t = 0, x = 0, y = 0;
     if (r.size() < truth.header.size() || !as_number(r[static_cast<std::size_t>(t_col)], t) ||
-        !as_number(r[static_cast<std::size_t>(x_col)], x) || !as_number(r[static_cast<std::size_t>(y_col)], y)) {
+        !as_number(r[static_cast<std::size_t>(x_col)], x) ||
+        !as_number(r[static_cast<std::size_t>(y_col)], y)) {
       continue;
     }
     tracks[r[static_cast<std::size_t>(id_col)]].push_back({x, y});
     ++under_way[t];
     x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
   }
-  if (tracks.empty()) throw std::runtime_error((dir / "truth.csv").string() + " holds no vessel positions");
+  if (tracks.empty())
+    throw std::runtime_error((dir / "truth.csv").string() + " holds no vessel positions");
   std::vector<std::string> written;
   // Maps keep one metre one metre both ways: the picture takes the network's aspect ratio.
   const double aspect = std::clamp((x1 - x0) / std::max(1.0, y1 - y0), 0.3, 3.0);
@@ -138,8 +143,12 @@ std::vector<std::string> report_run(const fs::path& dir, const fs::path& out) {
     written.push_back(path);
   };
 
-  PlotFigure tracks_plot{"Vessel tracks (" + std::to_string(tracks.size()) + " vessels)", "x (m, east)",
-                         "y (m, north)", true, {"set key off", "set palette rgbformulae 33,13,10", "unset colorbox"}, {}};
+  PlotFigure tracks_plot{"Vessel tracks (" + std::to_string(tracks.size()) + " vessels)",
+                         "x (m, east)",
+                         "y (m, north)",
+                         true,
+                         {"set key off", "set palette rgbformulae 33,13,10", "unset colorbox"},
+                         {}};
   PlotSeries lines{"", "using 1:2:3 with lines lw 1.5 lc palette", {}};
   int k = 0;
   for (const auto& [id, points] : tracks) {
@@ -152,19 +161,26 @@ std::vector<std::string> report_run(const fs::path& dir, const fs::path& out) {
 
   // Traffic density: vessel-seconds spent in each cell (about 80 cells across the network).
   const double cell_m = std::max(10.0, std::ceil(std::max(x1 - x0, y1 - y0) / 80.0 / 10.0) * 10.0);
-  const int nx = static_cast<int>((x1 - x0) / cell_m) + 1, ny = static_cast<int>((y1 - y0) / cell_m) + 1;
+  const int nx = static_cast<int>((x1 - x0) / cell_m) + 1,
+            ny = static_cast<int>((y1 - y0) / cell_m) + 1;
   std::vector<double> cells(static_cast<std::size_t>(nx * ny), 0.0);
-  const double interval_s = under_way.size() > 1 ? std::next(under_way.begin())->first - under_way.begin()->first : 1.0;
+  const double interval_s =
+      under_way.size() > 1 ? std::next(under_way.begin())->first - under_way.begin()->first : 1.0;
   for (const auto& [id, points] : tracks) {
     for (const auto& p : points) {
-      const int i = static_cast<int>((p[0] - x0) / cell_m), j = static_cast<int>((p[1] - y0) / cell_m);
+      const int i = static_cast<int>((p[0] - x0) / cell_m),
+                j = static_cast<int>((p[1] - y0) / cell_m);
       cells[static_cast<std::size_t>(j * nx + i)] += interval_s;
     }
   }
-  PlotFigure density{"Traffic density (vessel-seconds per " + std::to_string(static_cast<int>(cell_m)) + " m cell)",
-                     "x (m, east)", "y (m, north)", true,
-                     {"set logscale cb", "set cblabel \"vessel-seconds\"", "set palette rgbformulae 22,13,-31",
-                      "set key off", "set grid front"}, {}};
+  PlotFigure density{"Traffic density (vessel-seconds per " +
+                         std::to_string(static_cast<int>(cell_m)) + " m cell)",
+                     "x (m, east)",
+                     "y (m, north)",
+                     true,
+                     {"set logscale cb", "set cblabel \"vessel-seconds\"",
+                      "set palette rgbformulae 22,13,-31", "set key off", "set grid front"},
+                     {}};
   PlotSeries image{"", "using 1:2:3 with image", {}};
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
@@ -192,11 +208,19 @@ std::vector<std::string> report_run(const fs::path& dir, const fs::path& out) {
       waiting_min.push_back(trip.value("waiting_s", 0.0) / 60.0);
     }
     const std::string n = " (" + std::to_string(travel_min.size()) + " arrived vessels)";
-    draw(PlotFigure{"Travel time distribution" + n, "travel time (min)", "vessels", false,
-                    {"set key off", "set yrange [0:*]"}, {histogram(travel_min, "")}},
+    draw(PlotFigure{"Travel time distribution" + n,
+                    "travel time (min)",
+                    "vessels",
+                    false,
+                    {"set key off", "set yrange [0:*]"},
+                    {histogram(travel_min, "")}},
          "travel_time.png");
-    draw(PlotFigure{"Waiting time distribution" + n, "time nearly stopped (min)", "vessels", false,
-                    {"set key off", "set yrange [0:*]"}, {histogram(waiting_min, "")}},
+    draw(PlotFigure{"Waiting time distribution" + n,
+                    "time nearly stopped (min)",
+                    "vessels",
+                    false,
+                    {"set key off", "set yrange [0:*]"},
+                    {histogram(waiting_min, "")}},
          "waiting_time.png");
   }
   return written;
@@ -214,8 +238,9 @@ std::vector<std::string> report_sweep(const fs::path& dir, const fs::path& out) 
   const int status_col = t.column("status");
   std::vector<std::string> metrics;
   for (const auto& h : t.header) {
-    const bool fixed = h == "vessels_departed" || h == "vessels_arrived" || h == "vessels_under_way_max" ||
-                       h == "travel_time_mean_s" || h == "waiting_time_mean_s";
+    const bool fixed = h == "vessels_departed" || h == "vessels_arrived" ||
+                       h == "vessels_under_way_max" || h == "travel_time_mean_s" ||
+                       h == "waiting_time_mean_s";
     if (fixed || h.rfind("observers.", 0) == 0) metrics.push_back(h);
   }
   std::vector<std::string> written;
@@ -229,7 +254,8 @@ std::vector<std::string> report_sweep(const fs::path& dir, const fs::path& out) 
       for (const auto& r : t.rows) {
         double x = 0, y = 0;
         if (r.size() != t.header.size() || r[static_cast<std::size_t>(status_col)] != "ok" ||
-            !as_number(r[static_cast<std::size_t>(pc)], x) || !as_number(r[static_cast<std::size_t>(mc)], y)) {
+            !as_number(r[static_cast<std::size_t>(pc)], x) ||
+            !as_number(r[static_cast<std::size_t>(mc)], y)) {
           continue;
         }
         runs.rows.push_back({x, y});
@@ -239,15 +265,21 @@ std::vector<std::string> report_sweep(const fs::path& dir, const fs::path& out) 
       if (runs.rows.empty()) continue;  // a non-numeric parameter or metric
       PlotSeries mean{"mean over the other parameters", "using 1:2 with linespoints lw 2 pt 5", {}};
       for (const auto& [x, sum] : by_value) mean.rows.push_back({x, sum.first / sum.second});
-      PlotFigure f{m + " against " + p + " (" + std::to_string(runs.rows.size()) + " ok runs)", p, m, false,
-                   {"set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05", "set key inside top left box opaque"},
+      PlotFigure f{m + " against " + p + " (" + std::to_string(runs.rows.size()) + " ok runs)",
+                   p,
+                   m,
+                   false,
+                   {"set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05",
+                    "set key inside top left box opaque"},
                    {runs, mean}};
       const std::string path = (out / (file_name(m) + "_vs_" + file_name(p) + ".png")).string();
       io::write_plot_png(f, path);
       written.push_back(path);
     }
   }
-  if (written.empty()) throw std::runtime_error((dir / "summary.csv").string() + " has no ok run with numeric values to plot");
+  if (written.empty())
+    throw std::runtime_error((dir / "summary.csv").string() +
+                             " has no ok run with numeric values to plot");
   return written;
 }
 
@@ -266,7 +298,8 @@ int report_command(const std::vector<std::string>& args) {
       fs::create_directories(out);
       written = report_run(dir, out);
     } else {
-      std::fprintf(stderr, "vwsim: %s is neither a run (truth.csv) nor a sweep (summary.csv) directory\n",
+      std::fprintf(stderr,
+                   "vwsim: %s is neither a run (truth.csv) nor a sweep (summary.csv) directory\n",
                    dir.string().c_str());
       return 1;
     }

@@ -18,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using namespace vw::sweep;
 
-
 // What `vwsim report` needs to know about the sweep: which columns are parameters.
 void write_sweep_description(const fs::path& path, const SweepSpec& spec, std::size_t runs) {
   nlohmann::ordered_json j;
@@ -48,11 +47,13 @@ int sweep_command(const std::vector<std::string>& args) {
       out_dir = value();
     } else if (a == "--jobs") {
       const double n = vw::core::parse_cli_number(a, value());
-      if (n < 1 || n != static_cast<double>(static_cast<int>(n))) throw std::invalid_argument("--jobs must be a whole number >= 1");
+      if (n < 1 || n != static_cast<double>(static_cast<int>(n)))
+        throw std::invalid_argument("--jobs must be a whole number >= 1");
       options.jobs = static_cast<int>(n);
     } else if (a == "--backend") {
       backend = value();
-      if (backend != "local" && backend != "slurm") throw std::invalid_argument("--backend must be local or slurm");
+      if (backend != "local" && backend != "slurm")
+        throw std::invalid_argument("--backend must be local or slurm");
     } else if (a == "--timeout") {
       timeout_s = vw::core::parse_cli_number(a, value());
       if (!(timeout_s > 0)) throw std::invalid_argument("--timeout must be > 0");
@@ -81,7 +82,8 @@ int sweep_command(const std::vector<std::string>& args) {
   if (backend == "slurm") {
     // A job of an interrupted earlier call is collected rather than submitted twice.
     if (const std::string job = active_slurm_job(out_dir); !job.empty()) {
-      if (!options.quiet) std::fprintf(stderr, "vwsim: waiting for the earlier Slurm job %s\n", job.c_str());
+      if (!options.quiet)
+        std::fprintf(stderr, "vwsim: waiting for the earlier Slurm job %s\n", job.c_str());
       SweepProgress earlier(cases.size(), 0, options.quiet);
       completed = wait_for_slurm_job(job, out_dir, spec.slurm, earlier);
     }
@@ -100,22 +102,26 @@ int sweep_command(const std::vector<std::string>& args) {
     fs::remove(dir / "summary.json");
     fs::remove(dir / "exit_status");
     std::ofstream(dir / "scenario.json") << text;
-    pending.push_back({c.id, fs::absolute(dir).string(), fs::absolute(dir / "scenario.json").string()});
+    pending.push_back(
+        {c.id, fs::absolute(dir).string(), fs::absolute(dir / "scenario.json").string()});
   }
   if (!options.quiet) {
-    std::fprintf(stderr, "vwsim: sweep %s: %zu runs, %zu kept from before, %zu to run (%s, %d at a time)\n",
-                 sweep_file.c_str(), cases.size(), kept, pending.size(), backend.c_str(), options.jobs);
+    std::fprintf(
+        stderr, "vwsim: sweep %s: %zu runs, %zu kept from before, %zu to run (%s, %d at a time)\n",
+        sweep_file.c_str(), cases.size(), kept, pending.size(), backend.c_str(), options.jobs);
   }
   if (completed) {
     SweepProgress progress(cases.size(), kept, options.quiet);
-    completed = backend == "slurm" ? run_sweep_on_slurm(pending, out_dir, options, spec.slurm, progress)
-                                   : run_sweep_locally(pending, options, progress);
+    completed = backend == "slurm"
+                    ? run_sweep_on_slurm(pending, out_dir, options, spec.slurm, progress)
+                    : run_sweep_locally(pending, options, progress);
   }
 
   std::vector<RunOutcome> outcomes;
   std::size_t ok = 0, failed = 0, timed_out = 0;
   for (const auto& c : cases) {
-    outcomes.push_back(read_run_outcome((fs::path(out_dir) / "runs" / c.id).string(), options.timeout_s));
+    outcomes.push_back(
+        read_run_outcome((fs::path(out_dir) / "runs" / c.id).string(), options.timeout_s));
     const RunStatus s = outcomes.back().status;
     (s == RunStatus::ok ? ok : s == RunStatus::timeout ? timed_out : failed) += 1;
   }

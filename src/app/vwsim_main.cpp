@@ -48,7 +48,6 @@ int usage_error(const std::string& message) {
   return 2;
 }
 
-
 int run_command(const std::vector<std::string>& args) {
   std::string scenario_file;
   vw::scenario::RunOptions options;
@@ -57,8 +56,9 @@ int run_command(const std::vector<std::string>& args) {
   bool gui = false;
   auto whole_number = [](const std::string& flag, double v, double low, double high) {
     if (v < low || v > high || v != static_cast<double>(static_cast<long long>(v))) {
-      throw std::invalid_argument(flag + " must be a whole number from " + std::to_string(static_cast<long long>(low)) +
-                                  " to " + std::to_string(static_cast<long long>(high)));
+      throw std::invalid_argument(flag + " must be a whole number from " +
+                                  std::to_string(static_cast<long long>(low)) + " to " +
+                                  std::to_string(static_cast<long long>(high)));
     }
     return static_cast<int>(v);
   };
@@ -86,7 +86,8 @@ int run_command(const std::vector<std::string>& args) {
       if (i + 1 < args.size() && !args[i + 1].empty() &&
           (std::isdigit(static_cast<unsigned char>(args[i + 1][0])) || args[i + 1][0] == '.')) {
         options.real_time_factor = vw::core::parse_cli_number(a, args[++i]);
-        if (!(options.real_time_factor > 0)) throw std::invalid_argument("--real-time FACTOR must be > 0");
+        if (!(options.real_time_factor > 0))
+          throw std::invalid_argument("--real-time FACTOR must be > 0");
       }
     } else if (a == "--traci-port") {
       traci_port = whole_number(a, vw::core::parse_cli_number(a, value()), 1, 65535);

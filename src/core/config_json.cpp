@@ -51,8 +51,12 @@ nlohmann::json parse_config_json(const std::string& text, const std::string& fil
   };
   const auto callback = [&](int, Event event, nlohmann::json& parsed) {
     switch (event) {
-      case Event::object_start: frames.push_back(Frame{}); break;
-      case Event::array_start: frames.push_back(Frame{true}); break;
+      case Event::object_start:
+        frames.push_back(Frame{});
+        break;
+      case Event::array_start:
+        frames.push_back(Frame{true});
+        break;
       case Event::key: {
         Frame& f = frames.back();
         f.key = parsed.get<std::string>();
@@ -64,7 +68,9 @@ nlohmann::json parse_config_json(const std::string& text, const std::string& fil
         frames.pop_back();
         element_done();
         break;
-      case Event::value: element_done(); break;
+      case Event::value:
+        element_done();
+        break;
     }
     return true;
   };
@@ -74,8 +80,9 @@ nlohmann::json parse_config_json(const std::string& text, const std::string& fil
   } catch (const nlohmann::json::exception& e) {
     // e.g. a syntax error, or out_of_range for a number like 1e999.
     const bool overflow = e.id == 406;  // out_of_range.406: a number beyond a double
-    throw ConfigError(file, path_of(frames), std::string("is not valid JSON: ") + e.what(),
-                      overflow ? "a number must fit a double (|x| < 1.8e308)" : "check the text near that place");
+    throw ConfigError(
+        file, path_of(frames), std::string("is not valid JSON: ") + e.what(),
+        overflow ? "a number must fit a double (|x| < 1.8e308)" : "check the text near that place");
   }
   if (!repeated.empty()) {
     throw ConfigError(file, repeated, "is given twice in the same object",

@@ -27,8 +27,9 @@ NetLocation read_net_location(const std::string& net_file) {
     }
     return location;
   }
-  throw std::runtime_error(net_file + ": no <location> element in the first 200 lines; is this a "
-                                      "SUMO .net.xml written by netconvert?");
+  throw std::runtime_error(net_file +
+                           ": no <location> element in the first 200 lines; is this a "
+                           "SUMO .net.xml written by netconvert?");
 }
 
 void NetGeoreference::TransformDeleter::operator()(OGRCoordinateTransformation* t) const {

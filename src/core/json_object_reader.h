@@ -54,7 +54,8 @@ class ObjectReader {
   }
   // A value with its physical range [min, max]; `why` says where the bounds come from, so the error
   // tells the user what a sensible value is.
-  double in_range(const std::string& key, double fallback, double min, double max, const std::string& why) {
+  double in_range(const std::string& key, double fallback, double min, double max,
+                  const std::string& why) {
     const double d = number(key, fallback);
     check_range(at(key), d, min, max, why);
     return d;
@@ -64,9 +65,12 @@ class ObjectReader {
     check_range(at(key), d, min, max, why);
     return d;
   }
-  void check_range(const std::string& path, double value, double min, double max, const std::string& why) const {
+  void check_range(const std::string& path, double value, double min, double max,
+                   const std::string& why) const {
     if (!(value >= min && value <= max)) {
-      fail(path, "must be within " + format_number(min) + "…" + format_number(max) + ", got " + format_number(value),
+      fail(path,
+           "must be within " + format_number(min) + "…" + format_number(max) + ", got " +
+               format_number(value),
            why);
     }
   }
@@ -94,7 +98,8 @@ class ObjectReader {
     if (optional(key) && n.empty()) fail(at(key), "is empty", "give a name, or leave the key out");
     if (n.size() > kMaxNameLength) {
       fail(at(key), "is " + std::to_string(n.size()) + " characters long",
-           "at most " + std::to_string(kMaxNameLength) + ": names become parts of file names and messages");
+           "at most " + std::to_string(kMaxNameLength) +
+               ": names become parts of file names and messages");
     }
     return n;
   }
@@ -108,13 +113,16 @@ class ObjectReader {
     return f;
   }
   void check_output_file(const std::string& path, const std::string& f) const {
-    const std::string hint = "a file name relative to the run's output folder (--out), e.g. \"ais.log\"";
+    const std::string hint =
+        "a file name relative to the run's output folder (--out), e.g. \"ais.log\"";
     if (f.empty()) fail(path, "is an empty file name: the output would be silently skipped", hint);
     const std::filesystem::path p(f);
-    if (p.is_absolute()) fail(path, "'" + f + "' is absolute: outputs stay inside the output folder", hint);
+    if (p.is_absolute())
+      fail(path, "'" + f + "' is absolute: outputs stay inside the output folder", hint);
     for (const auto& part : p) {
       if (part == "..") fail(path, "'" + f + "' climbs out of the output folder with '..'", hint);
-      if (part.string().size() > 255) fail(path, "has a path component longer than 255 bytes", hint);
+      if (part.string().size() > 255)
+        fail(path, "has a path component longer than 255 bytes", hint);
     }
   }
 

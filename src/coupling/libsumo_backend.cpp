@@ -2,8 +2,8 @@
 #include <libsumo/libsumo.h>
 
 #define SUMO_API libsumo
-#include "coupling/sumo_backend_impl.h"
 #include "core/sumo_home.h"
+#include "coupling/sumo_backend_impl.h"
 
 namespace vw::coupling {
 

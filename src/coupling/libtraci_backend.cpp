@@ -4,9 +4,9 @@
 #include <libsumo/libtraci.h>
 
 #define SUMO_API libtraci
+#include "core/sumo_home.h"
 #include "coupling/sumo_backend_impl.h"
 #include "coupling/traci_proxy.h"
-#include "core/sumo_home.h"
 
 namespace vw::coupling {
 
@@ -29,7 +29,8 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
     if (settings.gui) {
       // Start the GUI running, not paused, so the user sees the traffic move at once; close it
       // with the run (a window left open would keep the run's process tree alive).
-      command.insert(command.end(), {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,900"});
+      command.insert(command.end(),
+                     {"--start", "true", "--quit-on-end", "true", "--window-size", "1200,900"});
     }
     libtraci::Simulation::start(command, sumo_port);
     libtraci::Simulation::setOrder(1);  // we step first; external clients follow

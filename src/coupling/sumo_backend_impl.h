@@ -52,8 +52,12 @@ class SumoBackend final : public TrafficBackend {
   }
   double time_s() const override { return SUMO_API::Simulation::getTime(); }
   double step_length_s() const override { return step_length_s_; }
-  std::vector<std::string> departed_ids() override { return SUMO_API::Simulation::getDepartedIDList(); }
-  std::vector<std::string> arrived_ids() override { return SUMO_API::Simulation::getArrivedIDList(); }
+  std::vector<std::string> departed_ids() override {
+    return SUMO_API::Simulation::getDepartedIDList();
+  }
+  std::vector<std::string> arrived_ids() override {
+    return SUMO_API::Simulation::getArrivedIDList();
+  }
   int expected_count() override { return SUMO_API::Simulation::getMinExpectedNumber(); }
 
   std::vector<RouteLane> route_lanes(const std::string& id) override {
@@ -67,7 +71,8 @@ class SumoBackend final : public TrafficBackend {
         if (i + 1 == edges.size()) break;
         // The junction lane that joins this lane to the next route edge, when SUMO has one.
         for (const auto& link : links(lane_id)) {
-          if (link.approachedLane.rfind(edges[i + 1] + "_", 0) == 0 && !link.approachedInternal.empty()) {
+          if (link.approachedLane.rfind(edges[i + 1] + "_", 0) == 0 &&
+              !link.approachedInternal.empty()) {
             lanes.push_back(lane("", link.approachedInternal));
             break;
           }

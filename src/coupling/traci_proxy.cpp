@@ -51,7 +51,8 @@ class Reader {
 };
 
 void put_u32(std::string& out, std::uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
+  for (int shift = 24; shift >= 0; shift -= 8)
+    out.push_back(static_cast<char>((v >> shift) & 0xff));
 }
 
 bool send_all(int fd, const char* data, std::size_t n) {
@@ -147,10 +148,12 @@ TraciProxy::TraciProxy(int listen_port, int sumo_port, ParameterCheck check)
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<std::uint16_t>(listen_port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 16) != 0) {
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      ::listen(listen_fd_, 16) != 0) {
     const std::string reason = std::strerror(errno);
     ::close(listen_fd_);
-    throw BackendError("cannot serve TraCI on 127.0.0.1:" + std::to_string(listen_port) + ": " + reason +
+    throw BackendError("cannot serve TraCI on 127.0.0.1:" + std::to_string(listen_port) + ": " +
+                       reason +
                        " (another program on that port? choose another with --traci-port)");
   }
   acceptor_ = std::thread([this] { accept_clients(); });
@@ -216,7 +219,8 @@ void TraciProxy::relay(int client_fd) {
         pending.erase(0, length);
         const auto set = parse_vehicle_set_parameter(message);
         std::optional<std::string> error;
-        if (set && set->key.rfind("vw.", 0) == 0 && check_) error = check_(set->object_id, set->key, set->value);
+        if (set && set->key.rfind("vw.", 0) == 0 && check_)
+          error = check_(set->object_id, set->key, set->value);
         if (error) {
           ++rejected_;
           const std::string reply = error_status_message(kCmdSetVehicleVariable, *error);

@@ -91,8 +91,8 @@ std::unique_ptr<TrafficBackend> start_libsumo(const std::vector<std::string>& su
 // connection does not end the run. Throws BackendError.
 // (vehicle id, key, value) of a client's vehicle.setParameter on a "vw." key → the error the
 // client gets as a TraCI error, or nullopt to let it through to SUMO.
-using ParameterCheck =
-    std::function<std::optional<std::string>(const std::string&, const std::string&, const std::string&)>;
+using ParameterCheck = std::function<std::optional<std::string>(
+    const std::string&, const std::string&, const std::string&)>;
 
 struct TraciServerSettings {
   int port = 8813;

@@ -29,9 +29,11 @@ std::string iso8601_utc_ms(double utc_s) {
   return out;
 }
 
-NmeaLogWriter::NmeaLogWriter(std::string path, bool timestamps) : path_(std::move(path)), timestamps_(timestamps) {
+NmeaLogWriter::NmeaLogWriter(std::string path, bool timestamps)
+    : path_(std::move(path)), timestamps_(timestamps) {
   file_ = std::fopen((path_ + ".partial").c_str(), "wb");
-  if (!file_) throw std::runtime_error(path_ + ": cannot create the NMEA log: " + std::strerror(errno));
+  if (!file_)
+    throw std::runtime_error(path_ + ": cannot create the NMEA log: " + std::strerror(errno));
 }
 
 NmeaLogWriter::~NmeaLogWriter() {

@@ -32,11 +32,16 @@ bool is_multicast(std::uint32_t address) { return (address >> 28) == 0xE; }
 // to 01:00:5e + the low 23 bits (RFC 1112).
 std::array<std::uint8_t, 6> mac_of(std::uint32_t address) {
   if (is_multicast(address)) {
-    return {0x01, 0x00, 0x5E, static_cast<std::uint8_t>((address >> 16) & 0x7Fu),
+    return {0x01,
+            0x00,
+            0x5E,
+            static_cast<std::uint8_t>((address >> 16) & 0x7Fu),
             static_cast<std::uint8_t>((address >> 8) & 0xFFu),
             static_cast<std::uint8_t>(address & 0xFFu)};
   }
-  return {0x02, 0x00, static_cast<std::uint8_t>(address >> 24),
+  return {0x02,
+          0x00,
+          static_cast<std::uint8_t>(address >> 24),
           static_cast<std::uint8_t>((address >> 16) & 0xFFu),
           static_cast<std::uint8_t>((address >> 8) & 0xFFu),
           static_cast<std::uint8_t>(address & 0xFFu)};
@@ -126,8 +131,8 @@ PcapWriter::PcapWriter(const std::string& path, PcapWriterOptions options)
     : path_(path), options_(options) {
   file_.reset(std::fopen(path.c_str(), "wb"));
   if (!file_) {
-    throw std::runtime_error("cannot open pcap file '" + path + "' for writing: " +
-                             std::strerror(errno));
+    throw std::runtime_error("cannot open pcap file '" + path +
+                             "' for writing: " + std::strerror(errno));
   }
   std::vector<std::uint8_t> header;
   header.reserve(kPcapGlobalHeaderSize);

@@ -29,7 +29,8 @@ std::string gnuplot_text(const std::string& text) {
   for (char c : text) {
     if (c == '"' || c == '\\') out += '\\';
     // '_' and '^' are sub/superscript markers in enhanced text mode.
-    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}') out += "\\\\";
+    if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}')
+      out += "\\\\";
     out += c;
   }
   return out;
@@ -66,13 +67,14 @@ void write_plot_png(const PlotFigure& figure, const std::string& png_path) {
       std::fputc('\n', f);
     }
     std::fclose(f);
-    plot += (plot.empty() ? "plot " : ", \\\n     ") + std::string("\"") + data_path + "\" " + s.spec +
-            (s.title.empty() ? " notitle" : " title \"" + gnuplot_text(s.title) + "\"");
+    plot += (plot.empty() ? "plot " : ", \\\n     ") + std::string("\"") + data_path + "\" " +
+            s.spec + (s.title.empty() ? " notitle" : " title \"" + gnuplot_text(s.title) + "\"");
   }
   if (plot.empty()) throw std::runtime_error(png_path + ": a figure needs at least one series");
   gp << plot << "\n";
   gp.close();
-  const std::string command = "gnuplot " + shell_quote(script_path) + " 2>" + shell_quote(stem + ".log");
+  const std::string command =
+      "gnuplot " + shell_quote(script_path) + " 2>" + shell_quote(stem + ".log");
   const int status = std::system(command.c_str());
   if (status != 0) {
     throw std::runtime_error("gnuplot failed on " + script_path + " (see " + stem +

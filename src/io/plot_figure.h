@@ -7,16 +7,16 @@
 namespace vw::io {
 
 struct PlotSeries {
-  std::string title;                     // legend entry ("" for none)
+  std::string title;                          // legend entry ("" for none)
   std::string spec = "using 1:2 with lines";  // gnuplot's using/with clause for this data
-  std::vector<std::vector<double>> rows;  // an empty row ends a line segment (a blank line)
+  std::vector<std::vector<double>> rows;      // an empty row ends a line segment (a blank line)
 };
 
 struct PlotFigure {
   std::string title;
   std::string x_label;
   std::string y_label;
-  bool equal_axes = false;           // maps and tracks: one metre is one metre both ways
+  bool equal_axes = false;            // maps and tracks: one metre is one metre both ways
   std::vector<std::string> settings;  // further gnuplot "set ..." lines
   std::vector<PlotSeries> series;
   int width_px = 1000;

@@ -31,7 +31,8 @@ TcpServer::TcpServer(const TcpServerOptions& o) : options_(o) {
   sa.sin_family = AF_INET;
   sa.sin_addr = addr;
   sa.sin_port = htons(o.port);
-  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0 || ::listen(listen_fd_, 16) != 0) {
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0 ||
+      ::listen(listen_fd_, 16) != 0) {
     const int err = errno;
     ::close(listen_fd_);
     listen_fd_ = -1;

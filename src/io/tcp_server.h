@@ -19,9 +19,9 @@ class TcpServerError : public std::runtime_error {
 
 struct TcpServerOptions {
   std::string bind_address = "127.0.0.1";
-  std::uint16_t port = 10110;               // 0: any free port (see local_port())
-  int max_clients = 16;                     // more are accepted and closed at once (counted)
-  std::size_t client_buffer_bytes = 262144; // queued bytes beyond which a client is dropped
+  std::uint16_t port = 10110;                // 0: any free port (see local_port())
+  int max_clients = 16;                      // more are accepted and closed at once (counted)
+  std::size_t client_buffer_bytes = 262144;  // queued bytes beyond which a client is dropped
 };
 
 struct TcpServerCounters {
@@ -30,7 +30,7 @@ struct TcpServerCounters {
   std::uint64_t clients_dropped_slow = 0;  // queue over client_buffer_bytes
   std::uint64_t clients_closed = 0;        // the consumer went away (EOF, reset, EPIPE)
   std::uint64_t bytes_sent = 0;
-  std::uint64_t bytes_dropped = 0;         // queued for clients that were dropped
+  std::uint64_t bytes_dropped = 0;  // queued for clients that were dropped
   std::size_t clients_now = 0;
 };
 

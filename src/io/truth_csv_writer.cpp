@@ -11,7 +11,8 @@ TruthCsvWriter::TruthCsvWriter(std::string path, bool georeferenced)
     : path_(std::move(path)), partial_path_(path_ + ".partial"), georeferenced_(georeferenced) {
   file_ = std::fopen(partial_path_.c_str(), "w");
   if (!file_) {
-    throw std::runtime_error(partial_path_ + ": cannot create the truth log: " + std::strerror(errno));
+    throw std::runtime_error(partial_path_ +
+                             ": cannot create the truth log: " + std::strerror(errno));
   }
   std::fputs("t_s,id,type,x_m,y_m,", file_);
   if (georeferenced_) std::fputs("lat_deg,lon_deg,", file_);
@@ -26,7 +27,8 @@ TruthCsvWriter::~TruthCsvWriter() {
 void TruthCsvWriter::write(const TruthRow& r) {
   // Fixed formats keep the file identical between runs of the same scenario and seed.
   std::fprintf(file_, "%.3f,%s,%s,%.3f,%.3f,", r.t_s, r.id.c_str(), r.type.c_str(), r.x_m, r.y_m);
-  if (georeferenced_) std::fprintf(file_, "%.8f,%.8f,", r.lat_deg.value_or(0.0), r.lon_deg.value_or(0.0));
+  if (georeferenced_)
+    std::fprintf(file_, "%.8f,%.8f,", r.lat_deg.value_or(0.0), r.lon_deg.value_or(0.0));
   std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.5f,%.3f,%.2f,%.3f,%s\n", r.heading_deg, r.speed_mps,
                r.sog_mps, r.cog_deg, r.rot_degps, r.rudder_deg, r.rpm, r.cross_track_m,
                r.edge.c_str());

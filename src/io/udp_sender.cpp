@@ -40,7 +40,8 @@ UdpSender::UdpSender(const UdpSenderOptions& options)
   const std::string what = "destination " + destination_name_;
   const in_addr destination = resolve_ipv4(options.host, what);
   const std::string bind_name = options.bind_address + ":" + std::to_string(options.bind_port);
-  const in_addr local = resolve_ipv4(options.bind_address, what + " (bind address " + bind_name + ")");
+  const in_addr local =
+      resolve_ipv4(options.bind_address, what + " (bind address " + bind_name + ")");
   destination_address_ = ntohl(destination.s_addr);
   destination_port_ = options.port;
   multicast_ = IN_MULTICAST(destination_address_);
@@ -67,9 +68,10 @@ UdpSender::UdpSender(const UdpSenderOptions& options)
     fail("cannot bind " + bind_name);
   }
   if (multicast_) {
-    const auto ttl = static_cast<unsigned char>(options.multicast_ttl < 0     ? 0
-                                                : options.multicast_ttl > 255 ? 255
-                                                                              : options.multicast_ttl);
+    const auto ttl =
+        static_cast<unsigned char>(options.multicast_ttl < 0     ? 0
+                                   : options.multicast_ttl > 255 ? 255
+                                                                 : options.multicast_ttl);
     const unsigned char loop = options.multicast_loopback ? 1 : 0;
     if (::setsockopt(fd_, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl)) != 0) {
       fail("setsockopt(IP_MULTICAST_TTL)");

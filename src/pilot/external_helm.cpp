@@ -33,11 +33,14 @@ std::optional<std::string> check_order(const vessel::VesselType& type, const std
   const auto v = core::parse_strict_number(value);
   const double max_rudder_deg = core::rad_to_deg(type.rudder_max_rad);
   if (key == kRudderDeg) {
-    if (!v || std::abs(*v) > max_rudder_deg) return range_error(key, value, -max_rudder_deg, max_rudder_deg, "deg");
+    if (!v || std::abs(*v) > max_rudder_deg)
+      return range_error(key, value, -max_rudder_deg, max_rudder_deg, "deg");
   } else if (key == kRpmStarboard || key == kRpmPort) {
-    if (!v || *v < type.rpm_min || *v > type.rpm_max) return range_error(key, value, type.rpm_min, type.rpm_max, "rpm");
+    if (!v || *v < type.rpm_min || *v > type.rpm_max)
+      return range_error(key, value, type.rpm_min, type.rpm_max, "rpm");
   } else if (key == kHeadingDeg) {
-    if (!v || *v < 0.0 || *v >= 360.0) return range_error(key, value, 0.0, 360.0, "deg (exclusive)");
+    if (!v || *v < 0.0 || *v >= 360.0)
+      return range_error(key, value, 0.0, 360.0, "deg (exclusive)");
   } else if (key == kSpeedMps) {
     const double low = type.steady_speed_mps_by_rpm(type.rpm_min);
     const double high = type.steady_speed_mps_by_rpm(type.rpm_max);
@@ -50,8 +53,8 @@ std::optional<std::string> check_order(const vessel::VesselType& type, const std
   return std::nullopt;
 }
 
-std::optional<std::string> check_helm_parameter(const vessel::VesselType* type, const std::string& key,
-                                                const std::string& value) {
+std::optional<std::string> check_helm_parameter(const vessel::VesselType* type,
+                                                const std::string& key, const std::string& value) {
   using namespace helm_keys;
   if (value.empty()) return std::nullopt;  // clearing a key is always allowed
   if (key == kControl) {

@@ -26,10 +26,10 @@ inline constexpr const char* kStwMps = "vw.stw_mps";
 inline constexpr const char* kRudderActualDeg = "vw.rudder_actual_deg";
 inline constexpr const char* kRpmStarboardActual = "vw.rpm_s_actual";
 inline constexpr const char* kRpmPortActual = "vw.rpm_p_actual";
-inline constexpr const char* kOrderKeys[] = {kRudderDeg, kRpmStarboard, kRpmPort,
-                                             kHeadingDeg, kSpeedMps, kTimeoutS};
-inline constexpr const char* kPublishedKeys[] = {kError, kRotDegps, kStwMps, kRudderActualDeg,
-                                                 kRpmStarboardActual, kRpmPortActual};
+inline constexpr const char* kOrderKeys[] = {kRudderDeg,  kRpmStarboard, kRpmPort,
+                                             kHeadingDeg, kSpeedMps,     kTimeoutS};
+inline constexpr const char* kPublishedKeys[] = {
+    kError, kRotDegps, kStwMps, kRudderActualDeg, kRpmStarboardActual, kRpmPortActual};
 }  // namespace helm_keys
 
 // One order (an order key of helm_keys) against the type's limits: the error naming the key, the
@@ -41,8 +41,8 @@ std::optional<std::string> check_order(const vessel::VesselType& type, const std
 // values, orders against the type (null: the vessel is not under way yet, so only that the value
 // is a number), keys vwsim writes are read-only, any other vw.* key is unknown (a misspelling).
 // An empty value (clearing the key) always passes.
-std::optional<std::string> check_helm_parameter(const vessel::VesselType* type, const std::string& key,
-                                                const std::string& value);
+std::optional<std::string> check_helm_parameter(const vessel::VesselType* type,
+                                                const std::string& key, const std::string& value);
 
 class ExternalHelm {
  public:

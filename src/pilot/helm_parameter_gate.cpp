@@ -4,7 +4,8 @@
 
 namespace vw::pilot {
 
-void HelmParameterGate::vessel_entered(const std::string& id, std::shared_ptr<const vessel::VesselType> type) {
+void HelmParameterGate::vessel_entered(const std::string& id,
+                                       std::shared_ptr<const vessel::VesselType> type) {
   std::lock_guard lock(mutex_);
   types_[id] = std::move(type);
 }

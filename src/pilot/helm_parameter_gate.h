@@ -17,7 +17,8 @@ class HelmParameterGate {
   void vessel_left(const std::string& id);
   // check_helm_parameter() with the vessel's type when it is under way.
   // Counts the refusals.
-  std::optional<std::string> check(const std::string& id, const std::string& key, const std::string& value);
+  std::optional<std::string> check(const std::string& id, const std::string& key,
+                                   const std::string& value);
   long refused() const;
 
  private:

@@ -16,8 +16,8 @@ struct RouteEdge {
 };
 
 struct PathProjection {
-  std::size_t segment = 0;   // index of the segment's first point
-  double along_m = 0.0;      // distance along the path of the foot point
+  std::size_t segment = 0;     // index of the segment's first point
+  double along_m = 0.0;        // distance along the path of the foot point
   double cross_track_m = 0.0;  // signed, positive when the point lies to starboard of the path
 };
 

@@ -12,12 +12,13 @@ double RoutePilot::target_speed_mps(const RoutePath& path, double along_m) const
   double v = type_->service_speed_mps;
   if (edge.speed_limit_mps > 0.0) v = std::min(v, edge.speed_limit_mps);
   const double remaining = path.length_m() - along_m;
-  v = std::min(v, std::max(settings_.min_approach_speed_mps, remaining / settings_.final_approach_s));
+  v = std::min(v,
+               std::max(settings_.min_approach_speed_mps, remaining / settings_.final_approach_s));
   return v;
 }
 
-double RoutePilot::rudder_order_rad(double heading_error_rad, double rot_radps,
-                                    double speed_mps, double rot_feed_forward_radps) const {
+double RoutePilot::rudder_order_rad(double heading_error_rad, double rot_radps, double speed_mps,
+                                    double rot_feed_forward_radps) const {
   const double v = std::max(speed_mps, 0.3);
   const double k = std::max(type_->yaw_gain_per_s_by_speed(v), 1e-4);
   const double t = type_->yaw_time_constant_s_by_speed(v);
@@ -29,8 +30,7 @@ double RoutePilot::rudder_order_rad(double heading_error_rad, double rot_radps,
   // the heading loop only corrects errors instead of lagging behind every bend.
   const double w = rot_feed_forward_radps;
   const double n3 = type_->norrbin_n3_s2_by_speed(v);
-  const double order =
-      kp * heading_error_rad - kd * (rot_radps - w) + (w + n3 * w * w * w) / k;
+  const double order = kp * heading_error_rad - kd * (rot_radps - w) + (w + n3 * w * w * w) / k;
   return std::clamp(order, -type_->rudder_max_rad, type_->rudder_max_rad);
 }
 
@@ -40,7 +40,8 @@ double RoutePilot::rpm_order(double target_speed_mps, double speed_mps) const {
   // speed (little resistance) then asks for full astern to stop, not a few revolutions less.
   const double v = std::max(speed_mps, 0.0);
   const double t = type_->speed_time_constant_s_by_speed(v);
-  const double wanted_steady_mps = speed_mps + t * (target_speed_mps - speed_mps) / settings_.speed_tracking_s;
+  const double wanted_steady_mps =
+      speed_mps + t * (target_speed_mps - speed_mps) / settings_.speed_tracking_s;
   return std::clamp(type_->steady_speed_mps_by_rpm.inverse(wanted_steady_mps), type_->rpm_min,
                     type_->rpm_max);
 }
@@ -64,9 +65,8 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
     out.arrived = true;
     return out;
   }
-  const double look_ahead =
-      std::clamp(settings_.look_ahead_lengths * type_->length_m, settings_.min_look_ahead_m,
-                 settings_.max_look_ahead_m);
+  const double look_ahead = std::clamp(settings_.look_ahead_lengths * type_->length_m,
+                                       settings_.min_look_ahead_m, settings_.max_look_ahead_m);
   const double bend_rad =
       core::wrap_pi(path.heading_at_rad(p.along_m + look_ahead) - path.heading_at_rad(p.along_m));
   const double v_ref = std::max(type_->service_speed_mps, 0.5);
@@ -101,9 +101,10 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
   // of letting the cross-track error build up until the LOS angle balances it.
   const double sog_mps = std::hypot(state.ground_east_mps, state.ground_north_mps);
   if (sog_mps > settings_.drift_compensation_min_sog_mps) {
-    const double drift_rad = core::wrap_pi(core::heading_of_rad(state.ground_east_mps, state.ground_north_mps) -
-                                           state.heading_rad);
-    desired -= std::clamp(drift_rad, -settings_.max_drift_compensation_rad, settings_.max_drift_compensation_rad);
+    const double drift_rad = core::wrap_pi(
+        core::heading_of_rad(state.ground_east_mps, state.ground_north_mps) - state.heading_rad);
+    desired -= std::clamp(drift_rad, -settings_.max_drift_compensation_rad,
+                          settings_.max_drift_compensation_rad);
   }
   const double error = core::wrap_pi(desired - state.heading_rad);
   out.orders.rudder_rad = rudder_order_rad(error, state.rot_radps, state.speed_mps, rot_needed);
@@ -117,7 +118,8 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
   out.orders.rpm_port = rpm;
   if (type_->engine_count == 2 && tight_bend && std::abs(error) > core::deg_to_rad(20.0)) {
     // To starboard (error > 0): the port engine pushes harder.
-    const double split = settings_.differential_rpm_fraction * type_->rpm_max * (error > 0 ? -1.0 : 1.0);
+    const double split =
+        settings_.differential_rpm_fraction * type_->rpm_max * (error > 0 ? -1.0 : 1.0);
     out.orders.rpm_starboard = std::clamp(rpm + split, type_->rpm_min, type_->rpm_max);
     out.orders.rpm_port = std::clamp(rpm - split, type_->rpm_min, type_->rpm_max);
   }

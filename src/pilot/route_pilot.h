@@ -11,12 +11,12 @@
 namespace vw::pilot {
 
 struct PilotSettings {
-  double look_ahead_lengths = 2.5;   // LOS look-ahead in ship lengths ...
-  double min_look_ahead_m = 100.0;   // ... but at least this far
-  double max_look_ahead_m = 250.0;   // ... and at most this far (long hulls cut bends)
+  double look_ahead_lengths = 2.5;               // LOS look-ahead in ship lengths ...
+  double min_look_ahead_m = 100.0;               // ... but at least this far
+  double max_look_ahead_m = 250.0;               // ... and at most this far (long hulls cut bends)
   double heading_bandwidth_lengths_per_s = 1.2;  // closed-loop ω_n = this · U/L
-  double heading_damping = 0.9;      // closed-loop ζ
-  double speed_tracking_s = 20.0;    // speed errors are worked off over about this time
+  double heading_damping = 0.9;                  // closed-loop ζ
+  double speed_tracking_s = 20.0;                // speed errors are worked off over about this time
   double arrival_distance_m = 15.0;  // route end reached when this close (along the path)
   double final_approach_s = 150.0;   // slow down over the last stretch: v ≤ remaining / this
   double min_approach_speed_mps = 0.8;
@@ -25,7 +25,7 @@ struct PilotSettings {
   double tight_bend_speed_fraction = 0.5;  // of the service speed, in bends the rudder cannot make
   double differential_rpm_fraction = 0.3;  // of rpm_max, added/subtracted per engine there
   double drift_compensation_min_sog_mps = 0.5;  // below this the course is too noisy to use
-  double max_drift_compensation_rad = 0.35;      // at most 20° into the drift
+  double max_drift_compensation_rad = 0.35;     // at most 20° into the drift
 };
 
 struct PilotOutput {
@@ -46,7 +46,9 @@ class RoutePilot {
   void locate(const RoutePath& path, const vessel::VesselState& state);
   PilotOutput steer(const RoutePath& path, const vessel::VesselState& state);
   // An upper speed for the next steer() only (keeping distance to the vessel ahead).
-  void limit_speed(double max_speed_mps) { speed_cap_mps_ = std::min(speed_cap_mps_, max_speed_mps); }
+  void limit_speed(double max_speed_mps) {
+    speed_cap_mps_ = std::min(speed_cap_mps_, max_speed_mps);
+  }
   // Sail parallel to the route, this far to starboard of it (negative: to port), until changed:
   // overtaking, making room for an overtaker, keeping to starboard in a head-on encounter.
   void set_track_offset_m(double offset_m) { track_offset_m_ = offset_m; }

@@ -10,7 +10,8 @@ void BitWriter::put_unsigned(std::uint64_t value, int width) {
     throw AisError("AIS: value " + std::to_string(value) + " does not fit " +
                    std::to_string(width) + " bits");
   }
-  for (int i = width - 1; i >= 0; --i) bits_.push_back(static_cast<std::uint8_t>((value >> i) & 1U));
+  for (int i = width - 1; i >= 0; --i)
+    bits_.push_back(static_cast<std::uint8_t>((value >> i) & 1U));
 }
 
 void BitWriter::put_signed(std::int64_t value, int width) {
@@ -42,12 +43,13 @@ std::optional<unsigned> sixbit_text_code(char c) {
 
 void BitWriter::put_text(std::string_view text, int chars) {
   if (chars < 0 || text.size() > static_cast<std::size_t>(chars)) {
-    throw AisError("AIS: text \"" + std::string(text) + "\" longer than " +
-                   std::to_string(chars) + " characters");
+    throw AisError("AIS: text \"" + std::string(text) + "\" longer than " + std::to_string(chars) +
+                   " characters");
   }
   for (char c : text) {
     const auto code = sixbit_text_code(c);
-    if (!code) throw AisError("AIS: character outside the 6-bit alphabet in \"" + std::string(text) + "\"");
+    if (!code)
+      throw AisError("AIS: character outside the 6-bit alphabet in \"" + std::string(text) + "\"");
     put_unsigned(*code, 6);
   }
   put_zeros(6 * (chars - static_cast<int>(text.size())));
@@ -72,8 +74,7 @@ Armoured armour(const std::vector<std::uint8_t>& bits) {
 }
 
 std::vector<std::string> vdm_sentences(const std::vector<std::uint8_t>& bits,
-                                       const VdmOptions& options,
-                                       std::optional<int> sequential_id,
+                                       const VdmOptions& options, std::optional<int> sequential_id,
                                        std::optional<int> sequential_id_single) {
   if (options.max_payload_chars < 1) throw AisError("AIS: max_payload_chars must be positive");
   const std::string_view channels = "AB12";
@@ -91,10 +92,12 @@ std::vector<std::string> vdm_sentences(const std::vector<std::uint8_t>& bits,
   std::vector<std::string> out;
   for (std::size_t i = 0; i < count; ++i) {
     const bool last = i + 1 == count;
-    std::vector<std::string> f = {
-        std::to_string(count), std::to_string(i + 1), seq ? std::to_string(*seq) : std::string(),
-        options.channel ? std::string(1, options.channel) : std::string(),
-        a.payload.substr(i * per, per), std::to_string(last ? a.fill_bits : 0)};
+    std::vector<std::string> f = {std::to_string(count),
+                                  std::to_string(i + 1),
+                                  seq ? std::to_string(*seq) : std::string(),
+                                  options.channel ? std::string(1, options.channel) : std::string(),
+                                  a.payload.substr(i * per, per),
+                                  std::to_string(last ? a.fill_bits : 0)};
     try {
       out.push_back(nmea::build_sentence(options.talker, formatter, f, '!'));
     } catch (const nmea::NmeaError& e) {

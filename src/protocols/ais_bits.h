@@ -56,8 +56,8 @@ Armoured armour(const std::vector<std::uint8_t>& bits);
 
 // Fragmentation into VDM (other ships, "!AIVDM") or VDO (own ship, "!AIVDO") sentences.
 struct VdmOptions {
-  bool own_ship = false;   // VDO instead of VDM
-  char channel = 'A';      // 'A', 'B' (also '1', '2'), or '\0' for an empty field
+  bool own_ship = false;  // VDO instead of VDM
+  char channel = 'A';     // 'A', 'B' (also '1', '2'), or '\0' for an empty field
   std::string talker = "AI";
   // Payload characters per fragment. 60 keeps every fragment within 82 characters; real
   // transponders use the same split (gpsd's sample: 60 + 11 characters for a type 5).
@@ -67,8 +67,7 @@ struct VdmOptions {
 // Produces the sentences of one message. Multi-fragment messages carry sequential_id (0..9);
 // single-fragment messages leave the field empty unless sequential_id_single is given.
 std::vector<std::string> vdm_sentences(const std::vector<std::uint8_t>& bits,
-                                       const VdmOptions& options,
-                                       std::optional<int> sequential_id,
+                                       const VdmOptions& options, std::optional<int> sequential_id,
                                        std::optional<int> sequential_id_single = std::nullopt);
 
 // Hands out sequential message ids 0..9 for multi-fragment messages, one sender at a time.

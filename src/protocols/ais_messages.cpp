@@ -121,18 +121,23 @@ std::uint32_t sotdma_bits(const SotdmaState& s) {
   check_range(s.slot_timeout, 0, 7, "SOTDMA slot time-out");
   std::uint32_t sub = 0;
   switch (s.slot_timeout) {
-    case 3: case 5: case 7:
+    case 3:
+    case 5:
+    case 7:
       check_range(s.received_stations, 0, 16383, "received stations");
       sub = static_cast<std::uint32_t>(s.received_stations);
       break;
-    case 2: case 4: case 6:
+    case 2:
+    case 4:
+    case 6:
       check_range(s.slot_number, 0, 2249, "slot number");
       sub = static_cast<std::uint32_t>(s.slot_number);
       break;
     case 1:
       check_range(s.utc_hour, 0, 24, "UTC hour");
       check_range(s.utc_minute, 0, 60, "UTC minute");
-      sub = static_cast<std::uint32_t>(s.utc_hour) << 9 | static_cast<std::uint32_t>(s.utc_minute) << 2;
+      sub = static_cast<std::uint32_t>(s.utc_hour) << 9 | static_cast<std::uint32_t>(s.utc_minute)
+                                                              << 2;
       break;
     default:
       check_range(s.slot_offset, 0, 16383, "slot offset");

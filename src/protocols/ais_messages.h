@@ -56,12 +56,12 @@ enum class SyncState : std::uint8_t {
 //   1: UTC hour (5 bits) and minute (7 bits), 2 bits unused;   0: slot offset.
 struct SotdmaState {
   SyncState sync_state = SyncState::kUtcDirect;
-  int slot_timeout = 0;          // frames left until a new slot is chosen, 0..7
-  int received_stations = 0;     // 0..16383
-  int slot_number = 0;           // 0..2249
-  int utc_hour = 0;              // 0..23 (24 = not available)
-  int utc_minute = 0;            // 0..59 (60 = not available)
-  int slot_offset = 0;           // 0..16383
+  int slot_timeout = 0;       // frames left until a new slot is chosen, 0..7
+  int received_stations = 0;  // 0..16383
+  int slot_number = 0;        // 0..2249
+  int utc_hour = 0;           // 0..23 (24 = not available)
+  int utc_minute = 0;         // 0..59 (60 = not available)
+  int slot_offset = 0;        // 0..16383
 };
 std::uint32_t sotdma_bits(const SotdmaState& s);
 
@@ -69,8 +69,8 @@ std::uint32_t sotdma_bits(const SotdmaState& s);
 // keep flag 1.
 struct ItdmaState {
   SyncState sync_state = SyncState::kUtcDirect;
-  int slot_increment = 0;  // 0..8191 (0: no more transmissions)
-  int number_of_slots = 0; // 0..7 (1..5 slots, or 6/7 for 1/2 slots with offset)
+  int slot_increment = 0;   // 0..8191 (0: no more transmissions)
+  int number_of_slots = 0;  // 0..7 (1..5 slots, or 6/7 for 1/2 slots with offset)
   bool keep_flag = false;
 };
 std::uint32_t itdma_bits(const ItdmaState& s);
@@ -94,15 +94,31 @@ struct ShipDimensions {
 // 4 Loran-C, 5 Chayka, 6 integrated navigation system, 7 surveyed, 8 Galileo,
 // 15 internal GNSS.
 enum class Epfd : std::uint8_t {
-  kUndefined = 0, kGps = 1, kGlonass = 2, kGpsGlonass = 3, kLoranC = 4, kChayka = 5,
-  kIntegrated = 6, kSurveyed = 7, kGalileo = 8, kInternalGnss = 15,
+  kUndefined = 0,
+  kGps = 1,
+  kGlonass = 2,
+  kGpsGlonass = 3,
+  kLoranC = 4,
+  kChayka = 5,
+  kIntegrated = 6,
+  kSurveyed = 7,
+  kGalileo = 8,
+  kInternalGnss = 15,
 };
 
 // Navigational status (types 1-3).
 enum class NavStatus : std::uint8_t {
-  kUnderWayUsingEngine = 0, kAtAnchor = 1, kNotUnderCommand = 2,
-  kRestrictedManoeuvrability = 3, kConstrainedByDraught = 4, kMoored = 5, kAground = 6,
-  kEngagedInFishing = 7, kUnderWaySailing = 8, kAisSartActive = 14, kNotDefined = 15,
+  kUnderWayUsingEngine = 0,
+  kAtAnchor = 1,
+  kNotUnderCommand = 2,
+  kRestrictedManoeuvrability = 3,
+  kConstrainedByDraught = 4,
+  kMoored = 5,
+  kAground = 6,
+  kEngagedInFishing = 7,
+  kUnderWaySailing = 8,
+  kAisSartActive = 14,
+  kNotDefined = 15,
 };
 
 // The second of the UTC minute of the report, or 60 (not available), 61 (manual input),
@@ -134,12 +150,12 @@ Bits encode_position_report_a(const PositionReportA& m);
 
 // UTC date and time fields of types 4 and 11; the defaults are "not available".
 struct AisUtc {
-  int year = 0;    // 1..9999, 0 n/a
-  int month = 0;   // 1..12, 0 n/a
-  int day = 0;     // 1..31, 0 n/a
-  int hour = 24;   // 0..23, 24 n/a
-  int minute = 60; // 0..59, 60 n/a
-  int second = 60; // 0..59, 60 n/a
+  int year = 0;     // 1..9999, 0 n/a
+  int month = 0;    // 1..12, 0 n/a
+  int day = 0;      // 1..31, 0 n/a
+  int hour = 24;    // 0..23, 24 n/a
+  int minute = 60;  // 0..59, 60 n/a
+  int second = 60;  // 0..59, 60 n/a
 };
 // The AisUtc of a Unix time (seconds truncated).
 AisUtc ais_utc_from_unix(double utc_s);
@@ -170,11 +186,11 @@ AisEta ais_eta_from_unix(double utc_s);
 struct StaticVoyageData {
   int repeat = 0;
   std::uint32_t mmsi = 0;
-  int ais_version = 0;     // 0: M.1371-1, 1: -3, 2: -5
-  std::uint32_t imo = 0;   // 0 = not available
-  std::string callsign;    // up to 7 characters
-  std::string name;        // up to 20 characters
-  int ship_type = 0;       // 0..255 (0 = not available)
+  int ais_version = 0;    // 0: M.1371-1, 1: -3, 2: -5
+  std::uint32_t imo = 0;  // 0 = not available
+  std::string callsign;   // up to 7 characters
+  std::string name;       // up to 20 characters
+  int ship_type = 0;      // 0..255 (0 = not available)
   ShipDimensions dimensions;
   Epfd epfd = Epfd::kUndefined;
   AisEta eta;
@@ -199,11 +215,11 @@ struct ClassBPositionReport {
   bool cs_unit = true;          // class B "CS" (carrier sense) unit, else "SO" (SOTDMA)
   bool has_display = false;
   bool has_dsc = false;
-  bool whole_band = true;       // can use the whole marine band
+  bool whole_band = true;  // can use the whole marine band
   bool accepts_message_22 = false;
   bool assigned_mode = false;
   bool raim = false;
-  bool itdma_selected = true;   // communication state selector: ITDMA (1) or SOTDMA (0)
+  bool itdma_selected = true;  // communication state selector: ITDMA (1) or SOTDMA (0)
   SotdmaState sotdma;
   ItdmaState itdma = kClassBCsCommState;
 };
@@ -213,7 +229,7 @@ Bits encode_class_b_position_report(const ClassBPositionReport& m);
 struct ExtendedClassBPositionReport {
   int repeat = 0;
   std::uint32_t mmsi = 0;
-  int regional_reserved = 0;    // 8 bits
+  int regional_reserved = 0;  // 8 bits
   std::optional<double> sog_kn;
   bool position_accuracy_high = false;
   std::optional<core::GeoPoint> position;
@@ -246,10 +262,10 @@ struct StaticDataReportB {
   int repeat = 0;
   std::uint32_t mmsi = 0;
   int ship_type = 0;
-  std::string vendor_id;     // manufacturer mnemonic, up to 3 characters
-  int unit_model = 0;        // 0..15
+  std::string vendor_id;            // manufacturer mnemonic, up to 3 characters
+  int unit_model = 0;               // 0..15
   std::uint32_t serial_number = 0;  // 0..1048575
-  std::string callsign;      // up to 7 characters
+  std::string callsign;             // up to 7 characters
   ShipDimensions dimensions;
   std::optional<std::uint32_t> mothership_mmsi;
   Epfd epfd = Epfd::kUndefined;  // M.1371-5; older units send 0 (spare)

@@ -205,14 +205,14 @@ EncodedVideo encode_video(const Spoke& spoke, std::uint32_t first_sequence_id,
   // Octets of cell data per datagram: the best block size's capacity, or the forced one's.
   std::size_t chunk_capacity = 0;
   if (options.block_size == BlockSize::kAuto) {
-    for (BlockSize b : kBlockSizes) chunk_capacity = std::max(chunk_capacity, block_capacity(b, room));
+    for (BlockSize b : kBlockSizes)
+      chunk_capacity = std::max(chunk_capacity, block_capacity(b, room));
   } else {
     chunk_capacity = block_capacity(options.block_size, room);
     if (chunk_capacity == 0) {
-      throw std::invalid_argument("CAT240: block size " +
-                                  std::to_string(static_cast<int>(options.block_size)) +
-                                  " does not fit max_datagram_bytes " +
-                                  std::to_string(options.max_datagram_bytes));
+      throw std::invalid_argument(
+          "CAT240: block size " + std::to_string(static_cast<int>(options.block_size)) +
+          " does not fit max_datagram_bytes " + std::to_string(options.max_datagram_bytes));
     }
   }
   const std::size_t cells_per_datagram = chunk_capacity * 8 / bits;
@@ -246,8 +246,8 @@ EncodedVideo encode_video(const Spoke& spoke, std::uint32_t first_sequence_id,
     put_u8(out, spoke.source.sac);  // I240/010
     put_u8(out, spoke.source.sic);
     put_u8(out, static_cast<std::uint8_t>(MessageType::kVideoMessage));  // I240/000
-    put_u32(out, sequence_id);                                          // I240/020
-    put_u16(out, spoke.start_azimuth);                                  // I240/040 or /041
+    put_u32(out, sequence_id);                                           // I240/020
+    put_u16(out, spoke.start_azimuth);                                   // I240/040 or /041
     put_u16(out, spoke.end_azimuth);
     put_u32(out, spoke.start_range_cell + static_cast<std::uint32_t>(first));
     put_u32(out, spoke.cell_duration);

@@ -1,11 +1,13 @@
 #pragma once
 // ASTERIX CAT240 v1.3 (EUROCONTROL, 2015-05-13) radar video encoder. Pure: bytes in, bytes out,
-// no I/O and no simulation state. Layout, units and the block-size choice: docs/protocols-asterix.md.
+// no I/O and no simulation state. Layout, units and the block-size choice:
+// docs/protocols-asterix.md.
 //
 // One data block per datagram, one record per data block:
 //   CAT (240) | LEN (2 octets, whole block) | FSPEC | items in UAP order.
 // UAP (FRN: item): 1 I240/010, 2 I240/000, 3 I240/020, 4 I240/030, 5 I240/040, 6 I240/041,
-//   7 I240/048, FX, 8 I240/049, 9 I240/050, 10 I240/051, 11 I240/052, 12 I240/140, 13 RE, 14 SP, FX.
+//   7 I240/048, FX, 8 I240/049, 9 I240/050, 10 I240/051, 11 I240/052, 12 I240/140, 13 RE, 14 SP,
+//   FX.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -54,20 +56,20 @@ std::uint32_t cell_duration_from_s(double cell_duration_s, CellDurationUnit unit
 // Message type 001: stream metadata (free ASCII text).
 struct VideoSummary {
   DataSource source;
-  std::string text;                      // I240/030, at most 255 characters
-  std::optional<double> time_of_day_s;   // I240/140, seconds since UTC midnight
+  std::string text;                     // I240/030, at most 255 characters
+  std::optional<double> time_of_day_s;  // I240/140, seconds since UTC midnight
 };
 
 // One radar spoke (video radial): cells consecutive in range, all of the same size.
 struct Spoke {
   DataSource source;
-  std::uint16_t start_azimuth = 0;  // 360°/2^16 units (azimuth_from_deg / azimuth_from_acp)
-  std::uint16_t end_azimuth = 0;    // 360°/2^16 units
+  std::uint16_t start_azimuth = 0;     // 360°/2^16 units (azimuth_from_deg / azimuth_from_acp)
+  std::uint16_t end_azimuth = 0;       // 360°/2^16 units
   std::uint32_t start_range_cell = 0;  // STARTRG: range of cell n (1-based) is
                                        // cell_duration · (STARTRG + n − 1) · c / 2
   std::uint32_t cell_duration = 0;     // in `cell_duration_unit`
   CellDurationUnit cell_duration_unit = CellDurationUnit::kNanoseconds;
-  int bits_per_cell = 8;               // 1, 2, 4, 8, 16 or 32
+  int bits_per_cell = 8;  // 1, 2, 4, 8, 16 or 32
   // Amplitudes, nearest cell first. Values above 2^bits − 1 are saturated (and counted).
   std::variant<std::vector<std::uint8_t>, std::vector<std::uint16_t>, std::vector<std::uint32_t>>
       cells;

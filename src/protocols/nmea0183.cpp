@@ -11,7 +11,8 @@ namespace {
 constexpr double kKmPerNauticalMile = 1.852;
 constexpr double kFeetPerMetre = 1.0 / 0.3048;
 constexpr double kFathomsPerMetre = 1.0 / 1.8288;
-constexpr std::int64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+constexpr std::int64_t kPow10[] = {1,      10,      100,      1000,      10000,
+                                   100000, 1000000, 10000000, 100000000, 1000000000};
 
 void check_decimals(int decimals) {
   if (decimals < 0 || decimals > 9) throw NmeaError("NMEA: decimals must be in 0..9");
@@ -47,8 +48,9 @@ char* put_fixed(char* p, double value, int decimals) {
   if (!std::isfinite(value)) throw NmeaError("NMEA: value is not finite");
   const double scaled = std::fabs(value) * static_cast<double>(kPow10[decimals]);
   if (scaled < 0x1p52) {
-    const double whole = static_cast<double>(static_cast<std::uint64_t>(scaled));  // floor: scaled ≥ 0
-    const double frac = scaled - whole;  // exact
+    const double whole =
+        static_cast<double>(static_cast<std::uint64_t>(scaled));  // floor: scaled ≥ 0
+    const double frac = scaled - whole;                           // exact
     // The product is within half an ulp (≤ scaled·2^-53) of the exact one: outside this
     // guard both round to the same integer.
     if (std::fabs(frac - 0.5) > scaled * 0x1p-51 + 0x1p-60) {
@@ -85,10 +87,10 @@ char* put_integer(char* p, long long v, int min_digits) {
 void civil_from_days(std::int64_t z, int& y, int& m, int& d) {
   z += 719468;  // shift the epoch to 0000-03-01
   const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const std::int64_t doe = z - era * 146097;                                  // [0, 146096]
+  const std::int64_t doe = z - era * 146097;                                       // [0, 146096]
   const std::int64_t yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;  // [0, 399]
-  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);          // [0, 365]
-  const std::int64_t mp = (5 * doy + 2) / 153;                                // [0, 11]
+  const std::int64_t doy = doe - (365 * yoe + yoe / 4 - yoe / 100);                // [0, 365]
+  const std::int64_t mp = (5 * doy + 2) / 153;                                     // [0, 11]
   d = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
   m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
   y = static_cast<int>(yoe + era * 400 + (m <= 2 ? 1 : 0));
@@ -140,7 +142,8 @@ char* put_date(char* p, double utc_s) {
 }
 
 // "dddmm.mmmm" at p; returns the end and sets `negative` (the hemisphere letter's choice).
-char* put_angle_minutes(char* p, double value_deg, int minute_decimals, int degree_digits, bool& negative) {
+char* put_angle_minutes(char* p, double value_deg, int minute_decimals, int degree_digits,
+                        bool& negative) {
   check_decimals(minute_decimals);
   if (!std::isfinite(value_deg)) throw NmeaError("NMEA: position is not finite");
   const std::int64_t scale = kPow10[minute_decimals];
@@ -164,7 +167,8 @@ std::pair<std::string, std::string> format_angle_minutes(double value_deg, int m
   char buf[48];
   bool neg = false;
   const char* end = put_angle_minutes(buf, value_deg, minute_decimals, degree_digits, neg);
-  return {std::string(buf, static_cast<std::size_t>(end - buf)), std::string(1, neg ? negative : positive)};
+  return {std::string(buf, static_cast<std::size_t>(end - buf)),
+          std::string(1, neg ? negative : positive)};
 }
 
 double wrap_360(double a) {
@@ -192,7 +196,13 @@ bool is_reserved_char(char c) {
   const auto u = static_cast<unsigned char>(c);
   if (u < 0x20 || u > 0x7E) return true;
   switch (c) {
-    case '$': case '*': case ',': case '!': case '\\': case '^': case '~':
+    case '$':
+    case '*':
+    case ',':
+    case '!':
+    case '\\':
+    case '^':
+    case '~':
       return true;
     default:
       return false;
@@ -213,8 +223,8 @@ std::string escape_text(std::string_view text) {
   return out;
 }
 
-SentenceWriter::SentenceWriter(SentenceBuffer& out, std::string_view talker, std::string_view formatter,
-                               char start)
+SentenceWriter::SentenceWriter(SentenceBuffer& out, std::string_view talker,
+                               std::string_view formatter, char start)
     : out_(out), talker_(talker), formatter_(formatter) {
   if (start != '$' && start != '!') throw NmeaError("NMEA: sentence must start with '$' or '!'");
   const bool proprietary = talker == "P";
@@ -241,8 +251,8 @@ SentenceWriter& SentenceWriter::text(std::string_view f) {
       continue;
     }
     if (is_reserved_char(f[i])) {
-      throw NmeaError("NMEA: reserved character in a field of " + std::string(talker_) + std::string(formatter_) +
-                      " (escape free text with escape_text)");
+      throw NmeaError("NMEA: reserved character in a field of " + std::string(talker_) +
+                      std::string(formatter_) + " (escape free text with escape_text)");
     }
   }
   begin_field();
@@ -273,7 +283,8 @@ SentenceWriter& SentenceWriter::fixed(const std::optional<double>& value, int de
   return value ? fixed(*value, decimals) : empty();
 }
 
-SentenceWriter& SentenceWriter::fixed_with_unit(const std::optional<double>& value, int decimals, char unit) {
+SentenceWriter& SentenceWriter::fixed_with_unit(const std::optional<double>& value, int decimals,
+                                                char unit) {
   return value ? fixed(*value, decimals).character(unit) : empty(2);
 }
 
@@ -286,7 +297,8 @@ SentenceWriter& SentenceWriter::angle(const std::optional<double>& a, int decima
   return fixed(w, decimals);
 }
 
-SentenceWriter& SentenceWriter::angle_with_unit(const std::optional<double>& a, int decimals, char unit) {
+SentenceWriter& SentenceWriter::angle_with_unit(const std::optional<double>& a, int decimals,
+                                                char unit) {
   return a ? angle(a, decimals).character(unit) : empty(2);
 }
 
@@ -314,7 +326,8 @@ SentenceWriter& SentenceWriter::date_ddmmyy(double utc_s) {
   return *this;
 }
 
-SentenceWriter& SentenceWriter::position(const std::optional<core::GeoPoint>& p, int minute_decimals) {
+SentenceWriter& SentenceWriter::position(const std::optional<core::GeoPoint>& p,
+                                         int minute_decimals) {
   if (!p) return empty(4);
   if (std::fabs(p->lat_deg) > 90.0) throw NmeaError("NMEA: latitude outside [-90, 90]");
   if (std::fabs(p->lon_deg) > 180.0) throw NmeaError("NMEA: longitude outside [-180, 180]");
@@ -409,20 +422,30 @@ std::pair<std::string, std::string> format_longitude(double lon_deg, int minute_
   return format_angle_minutes(lon_deg, minute_decimals, 3, 'E', 'W');
 }
 
-std::string_view encode_gga(const GgaData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_gga(const GgaData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   if (d.quality < 0 || d.quality > 9) throw NmeaError("GGA: quality must be 0..9");
   SentenceWriter w(out, talker, "GGA");
-  w.time_hhmmss(d.utc_s, fmt.time_decimals).position(d.position, fmt.minute_decimals).integer(d.quality);
-  if (d.satellites_used) w.integer(*d.satellites_used, 2); else w.empty();
+  w.time_hhmmss(d.utc_s, fmt.time_decimals)
+      .position(d.position, fmt.minute_decimals)
+      .integer(d.quality);
+  if (d.satellites_used)
+    w.integer(*d.satellites_used, 2);
+  else
+    w.empty();
   w.fixed(d.hdop, fmt.hdop_decimals)
       .fixed_with_unit(d.altitude_msl_m, fmt.altitude_decimals, 'M')
       .fixed_with_unit(d.geoid_separation_m, fmt.separation_decimals, 'M')
       .fixed(d.dgps_age_s, 1);
-  if (d.dgps_station_id) w.integer(*d.dgps_station_id, 4); else w.empty();
+  if (d.dgps_station_id)
+    w.integer(*d.dgps_station_id, 4);
+  else
+    w.empty();
   return w.finish();
 }
 
-std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   SentenceWriter w(out, talker, "RMC");
   w.time_hhmmss(d.utc_s, fmt.time_decimals)
       .status(d.valid)
@@ -431,14 +454,16 @@ std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_v
       .angle(d.cog_true_deg, fmt.angle_decimals)
       .date_ddmmyy(d.utc_s);
   if (d.magnetic_variation_deg) {
-    w.fixed(std::fabs(*d.magnetic_variation_deg), fmt.angle_decimals).character(*d.magnetic_variation_deg < 0 ? 'W' : 'E');
+    w.fixed(std::fabs(*d.magnetic_variation_deg), fmt.angle_decimals)
+        .character(*d.magnetic_variation_deg < 0 ? 'W' : 'E');
   } else {
     w.empty(2);
   }
   return w.character(static_cast<char>(d.mode)).finish();
 }
 
-std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   std::optional<double> kmh;
   if (d.sog_kn && d.write_kmh) kmh = *d.sog_kn * kKmPerNauticalMile;
   return SentenceWriter(out, talker, "VTG")
@@ -450,7 +475,8 @@ std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_v
       .finish();
 }
 
-std::string_view encode_gll(const GllData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_gll(const GllData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   return SentenceWriter(out, talker, "GLL")
       .position(d.position, fmt.minute_decimals)
       .time_hhmmss(d.utc_s, fmt.time_decimals)
@@ -459,14 +485,18 @@ std::string_view encode_gll(const GllData& d, SentenceBuffer& out, std::string_v
       .finish();
 }
 
-std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   if (d.local_zone_hours < -13 || d.local_zone_hours > 13 || d.local_zone_minutes < -59 ||
       d.local_zone_minutes > 59) {
     throw NmeaError("ZDA: local zone must be within ±13 h 59 min");
   }
   const UtcFields u = utc_fields(d.utc_s, 0);
   SentenceWriter w(out, talker, "ZDA");
-  w.time_hhmmss(d.utc_s, fmt.time_decimals).integer(u.day, 2).integer(u.month, 2).integer(u.year, 4);
+  w.time_hhmmss(d.utc_s, fmt.time_decimals)
+      .integer(u.day, 2)
+      .integer(u.month, 2)
+      .integer(u.year, 4);
   const bool neg = d.local_zone_hours < 0 || (d.local_zone_hours == 0 && d.local_zone_minutes < 0);
   const int hours = std::abs(d.local_zone_hours);
   // "-00" for a zone of minus minutes only: the sign goes on the hours.
@@ -479,25 +509,35 @@ std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out, std::string_v
   return w.integer(std::abs(d.local_zone_minutes), 2).finish();
 }
 
-std::string_view encode_hdt(const HdtData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
-  return SentenceWriter(out, talker, "HDT").angle(d.heading_true_deg, fmt.angle_decimals).character('T').finish();
+std::string_view encode_hdt(const HdtData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
+  return SentenceWriter(out, talker, "HDT")
+      .angle(d.heading_true_deg, fmt.angle_decimals)
+      .character('T')
+      .finish();
 }
 
-std::string_view encode_ths(const ThsData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_ths(const ThsData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   if (std::string_view("AEMSV").find(d.status) == std::string_view::npos) {
     throw NmeaError("THS: status must be one of A, E, M, S, V");
   }
-  return SentenceWriter(out, talker, "THS").angle(d.heading_true_deg, fmt.angle_decimals).character(d.status).finish();
+  return SentenceWriter(out, talker, "THS")
+      .angle(d.heading_true_deg, fmt.angle_decimals)
+      .character(d.status)
+      .finish();
 }
 
-std::string_view encode_rot(const RotData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_rot(const RotData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   return SentenceWriter(out, talker, "ROT")
       .fixed(d.rate_of_turn_deg_per_min, fmt.angle_decimals)
       .status(d.valid && d.rate_of_turn_deg_per_min.has_value())
       .finish();
 }
 
-std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   return SentenceWriter(out, talker, "RSA")
       .fixed(d.starboard_or_single_rudder_deg, fmt.angle_decimals)
       .status(d.starboard_or_single_rudder_deg.has_value())
@@ -506,7 +546,8 @@ std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out, std::string_v
       .finish();
 }
 
-std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   const int n = fmt.speed_decimals;
   SentenceWriter w(out, talker, "VBW");
   w.fixed(d.water_longitudinal_kn, n)
@@ -524,7 +565,8 @@ std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_v
   return w.finish();
 }
 
-std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   std::optional<double> kmh;
   if (d.speed_water_kn) kmh = *d.speed_water_kn * kKmPerNauticalMile;
   return SentenceWriter(out, talker, "VHW")
@@ -535,7 +577,8 @@ std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_v
       .finish();
 }
 
-std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   std::optional<double> ft, fa;
   if (d.depth_below_transducer_m) {
     ft = *d.depth_below_transducer_m * kFeetPerMetre;
@@ -548,7 +591,8 @@ std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out, std::string_v
       .finish();
 }
 
-std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_view talker, const NmeaFormat& fmt) {
+std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_view talker,
+                            const NmeaFormat& fmt) {
   return SentenceWriter(out, talker, "DPT")
       .fixed(d.depth_below_transducer_m, fmt.depth_decimals)
       .fixed(d.offset_m, fmt.depth_decimals)
@@ -557,10 +601,10 @@ std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_v
 }
 
 // The std::string forms: the same bytes, copied out of a buffer.
-#define VW_NMEA_STRING_ENCODER(name, Data)                                              \
-  std::string name(const Data& d, std::string_view talker, const NmeaFormat& fmt) {     \
-    SentenceBuffer buf;                                                                 \
-    return std::string(name(d, buf, talker, fmt));                                      \
+#define VW_NMEA_STRING_ENCODER(name, Data)                                          \
+  std::string name(const Data& d, std::string_view talker, const NmeaFormat& fmt) { \
+    SentenceBuffer buf;                                                             \
+    return std::string(name(d, buf, talker, fmt));                                  \
   }
 VW_NMEA_STRING_ENCODER(encode_gga, GgaData)
 VW_NMEA_STRING_ENCODER(encode_rmc, RmcData)

@@ -33,15 +33,15 @@ class NmeaError : public std::runtime_error {
 // Talker identifiers (IEC 61162-1 Table 7). Every encoder takes the talker as a parameter; these
 // are the defaults.
 namespace talker {
-inline constexpr std::string_view kGps = "GP";          // GPS receiver
-inline constexpr std::string_view kGnss = "GN";         // multi-constellation GNSS receiver
-inline constexpr std::string_view kGyro = "HE";         // heading, north-seeking gyro
-inline constexpr std::string_view kTurnRate = "TI";     // turn rate indicator
-inline constexpr std::string_view kAutopilot = "AG";    // autopilot, general (rudder feedback)
-inline constexpr std::string_view kIntegrated = "II";   // integrated instrumentation
-inline constexpr std::string_view kSounder = "SD";      // depth sounder
-inline constexpr std::string_view kSpeedLog = "VW";     // speed log, water, mechanical
-inline constexpr std::string_view kDopplerLog = "VD";   // velocity sensor, Doppler
+inline constexpr std::string_view kGps = "GP";         // GPS receiver
+inline constexpr std::string_view kGnss = "GN";        // multi-constellation GNSS receiver
+inline constexpr std::string_view kGyro = "HE";        // heading, north-seeking gyro
+inline constexpr std::string_view kTurnRate = "TI";    // turn rate indicator
+inline constexpr std::string_view kAutopilot = "AG";   // autopilot, general (rudder feedback)
+inline constexpr std::string_view kIntegrated = "II";  // integrated instrumentation
+inline constexpr std::string_view kSounder = "SD";     // depth sounder
+inline constexpr std::string_view kSpeedLog = "VW";    // speed log, water, mechanical
+inline constexpr std::string_view kDopplerLog = "VD";  // velocity sensor, Doppler
 }  // namespace talker
 
 // XOR of every character of `body` (the text between '$'/'!' and '*').
@@ -69,10 +69,10 @@ class SentenceBuffer {
 // How numbers are written. The defaults suit most receivers; the other values exist to match
 // particular equipment (and to reproduce recorded logs byte for byte).
 struct NmeaFormat {
-  int time_decimals = 2;     // hhmmss.ss
-  int minute_decimals = 4;   // ddmm.mmmm / dddmm.mmmm
-  int speed_decimals = 1;    // knots, km/h
-  int angle_decimals = 1;    // courses, headings, variation
+  int time_decimals = 2;    // hhmmss.ss
+  int minute_decimals = 4;  // ddmm.mmmm / dddmm.mmmm
+  int speed_decimals = 1;   // knots, km/h
+  int angle_decimals = 1;   // courses, headings, variation
   int hdop_decimals = 1;
   int altitude_decimals = 1;
   int separation_decimals = 1;  // GGA geoid separation
@@ -89,16 +89,17 @@ class SentenceWriter {
                  char start = '$');
   // Free text: a reserved character throws (escape it with escape_text first).
   SentenceWriter& text(std::string_view field);
-  SentenceWriter& character(char c);             // one-letter field
+  SentenceWriter& character(char c);  // one-letter field
   SentenceWriter& status(bool valid) { return character(valid ? 'A' : 'V'); }
-  SentenceWriter& empty(int count = 1);          // null fields
-  SentenceWriter& fixed(double value, int decimals);                    // as format_fixed
+  SentenceWriter& empty(int count = 1);                                     // null fields
+  SentenceWriter& fixed(double value, int decimals);                        // as format_fixed
   SentenceWriter& fixed(const std::optional<double>& value, int decimals);  // empty if absent
   // A value and its unit letter; both fields empty when the value is absent.
   SentenceWriter& fixed_with_unit(const std::optional<double>& value, int decimals, char unit);
   // Wrapped to [0, 360); a value that rounds to 360 is written 0. Empty if absent.
   SentenceWriter& angle(const std::optional<double>& value_deg, int decimals);
-  SentenceWriter& angle_with_unit(const std::optional<double>& value_deg, int decimals, char unit);  // "T", "M"
+  SentenceWriter& angle_with_unit(const std::optional<double>& value_deg, int decimals,
+                                  char unit);                    // "T", "M"
   SentenceWriter& integer(long long value, int min_digits = 1);  // "%0*lld"
   SentenceWriter& time_hhmmss(double utc_s, int decimals);
   SentenceWriter& date_ddmmyy(double utc_s);
@@ -133,10 +134,10 @@ std::string build_sentence(std::string_view talker, std::string_view formatter,
 std::string build_sentence_body(std::string_view body, char start = '$');
 
 // Field formatting helpers (exposed for tests and for other sentence encoders).
-std::string format_fixed(double value, int decimals);             // "%.*f", "-0.0" -> "0.0"
+std::string format_fixed(double value, int decimals);  // "%.*f", "-0.0" -> "0.0"
 std::string format_optional(const std::optional<double>& value, int decimals);  // "" if absent
-std::string format_time_hhmmss(double utc_s, int decimals);       // "hhmmss[.s…]"
-std::string format_date_ddmmyy(double utc_s);                      // "ddmmyy"
+std::string format_time_hhmmss(double utc_s, int decimals);                     // "hhmmss[.s…]"
+std::string format_date_ddmmyy(double utc_s);                                   // "ddmmyy"
 // Latitude as {"ddmm.mmmm", "N"|"S"}, longitude as {"dddmm.mmmm", "E"|"W"}.
 std::pair<std::string, std::string> format_latitude(double lat_deg, int minute_decimals);
 std::pair<std::string, std::string> format_longitude(double lon_deg, int minute_decimals);
@@ -170,15 +171,15 @@ struct GgaData {
   int quality = 1;
   std::optional<int> satellites_used;  // written with 2 digits ("08")
   std::optional<double> hdop;
-  std::optional<double> altitude_msl_m;       // antenna altitude above mean sea level (geoid)
-  std::optional<double> geoid_separation_m;   // geoid above WGS-84 ellipsoid
+  std::optional<double> altitude_msl_m;      // antenna altitude above mean sea level (geoid)
+  std::optional<double> geoid_separation_m;  // geoid above WGS-84 ellipsoid
   std::optional<double> dgps_age_s;
   std::optional<int> dgps_station_id;  // 0000-1023, written with 4 digits
 };
 std::string encode_gga(const GgaData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
-std::string_view encode_gga(const GgaData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_gga(const GgaData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGps, const NmeaFormat& fmt = {});
 
 // RMC: recommended minimum GNSS data (NMEA 2.3 layout, with mode indicator).
 struct RmcData {
@@ -192,8 +193,8 @@ struct RmcData {
 };
 std::string encode_rmc(const RmcData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
-std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_rmc(const RmcData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGps, const NmeaFormat& fmt = {});
 
 // VTG: course and speed over ground. The km/h field is derived from sog_kn unless
 // write_kmh is false (then it is left empty, as some receivers do).
@@ -206,8 +207,8 @@ struct VtgData {
 };
 std::string encode_vtg(const VtgData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
-std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_vtg(const VtgData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGps, const NmeaFormat& fmt = {});
 
 // GLL: geographic position. Time is written with fmt.time_decimals.
 struct GllData {
@@ -218,8 +219,8 @@ struct GllData {
 };
 std::string encode_gll(const GllData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
-std::string_view encode_gll(const GllData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_gll(const GllData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGps, const NmeaFormat& fmt = {});
 
 // ZDA: time and date, with the local zone (local = UTC + zone; hours carry the sign; written
 // "-01", "00"). The zone minutes take the sign of the hours.
@@ -230,8 +231,8 @@ struct ZdaData {
 };
 std::string encode_zda(const ZdaData& d, std::string_view talker = talker::kGps,
                        const NmeaFormat& fmt = {});
-std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out, std::string_view talker = talker::kGps,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_zda(const ZdaData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGps, const NmeaFormat& fmt = {});
 
 // HDT: true heading.
 struct HdtData {
@@ -239,8 +240,8 @@ struct HdtData {
 };
 std::string encode_hdt(const HdtData& d, std::string_view talker = talker::kGyro,
                        const NmeaFormat& fmt = {});
-std::string_view encode_hdt(const HdtData& d, SentenceBuffer& out, std::string_view talker = talker::kGyro,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_hdt(const HdtData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGyro, const NmeaFormat& fmt = {});
 
 // THS: true heading and status (A autonomous, E estimated, M manual, S simulator, V not valid).
 struct ThsData {
@@ -249,8 +250,8 @@ struct ThsData {
 };
 std::string encode_ths(const ThsData& d, std::string_view talker = talker::kGyro,
                        const NmeaFormat& fmt = {});
-std::string_view encode_ths(const ThsData& d, SentenceBuffer& out, std::string_view talker = talker::kGyro,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_ths(const ThsData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kGyro, const NmeaFormat& fmt = {});
 
 // ROT: rate of turn, degrees per minute, negative = bow turns to port.
 struct RotData {
@@ -259,7 +260,8 @@ struct RotData {
 };
 std::string encode_rot(const RotData& d, std::string_view talker = talker::kTurnRate,
                        const NmeaFormat& fmt = {});
-std::string_view encode_rot(const RotData& d, SentenceBuffer& out, std::string_view talker = talker::kTurnRate,
+std::string_view encode_rot(const RotData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kTurnRate,
                             const NmeaFormat& fmt = {});
 
 // RSA: rudder sensor angle, degrees, negative = bow turns to port (rudder to port).
@@ -270,7 +272,8 @@ struct RsaData {
 };
 std::string encode_rsa(const RsaData& d, std::string_view talker = talker::kAutopilot,
                        const NmeaFormat& fmt = {});
-std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out, std::string_view talker = talker::kAutopilot,
+std::string_view encode_rsa(const RsaData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kAutopilot,
                             const NmeaFormat& fmt = {});
 
 // VBW: dual ground/water speed. Longitudinal positive ahead, transverse positive to starboard.
@@ -289,7 +292,8 @@ struct VbwData {
 };
 std::string encode_vbw(const VbwData& d, std::string_view talker = talker::kSpeedLog,
                        const NmeaFormat& fmt = {});
-std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out, std::string_view talker = talker::kSpeedLog,
+std::string_view encode_vbw(const VbwData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kSpeedLog,
                             const NmeaFormat& fmt = {});
 
 // VHW: water speed and heading. The km/h field is derived from the knots.
@@ -300,7 +304,8 @@ struct VhwData {
 };
 std::string encode_vhw(const VhwData& d, std::string_view talker = talker::kSpeedLog,
                        const NmeaFormat& fmt = {});
-std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out, std::string_view talker = talker::kSpeedLog,
+std::string_view encode_vhw(const VhwData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kSpeedLog,
                             const NmeaFormat& fmt = {});
 
 // DBT: depth below transducer, written in feet, metres and fathoms.
@@ -309,8 +314,8 @@ struct DbtData {
 };
 std::string encode_dbt(const DbtData& d, std::string_view talker = talker::kSounder,
                        const NmeaFormat& fmt = {});
-std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out, std::string_view talker = talker::kSounder,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_dbt(const DbtData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kSounder, const NmeaFormat& fmt = {});
 
 // DPT: depth below transducer and transducer offset (positive: distance transducer to water
 // line; negative: transducer to keel), optional maximum range scale (NMEA 3.0 field, written
@@ -322,8 +327,8 @@ struct DptData {
 };
 std::string encode_dpt(const DptData& d, std::string_view talker = talker::kSounder,
                        const NmeaFormat& fmt = {});
-std::string_view encode_dpt(const DptData& d, SentenceBuffer& out, std::string_view talker = talker::kSounder,
-                            const NmeaFormat& fmt = {});
+std::string_view encode_dpt(const DptData& d, SentenceBuffer& out,
+                            std::string_view talker = talker::kSounder, const NmeaFormat& fmt = {});
 
 // NMEA 4.0 tag block "\s:SOURCE,C:VALUE*hh\" in front of a sentence: the source and one more
 // field, code C (e.g. 'n' line count, 'c' UNIX time of reception). hh is the XOR of the characters

@@ -43,8 +43,15 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
       std::uint8_t* px = &rgb[(static_cast<std::size_t>(r) * w + c) * 3];
       const double xc = c + 0.5;
       const auto inside = std::upper_bound(xs.begin(), xs.end(), xc) - xs.begin();
-      if (inside % 2 == 1) { px[0] = 70; px[1] = 62; px[2] = 40; }
-      else { px[0] = 8; px[1] = 20; px[2] = 45; }
+      if (inside % 2 == 1) {
+        px[0] = 70;
+        px[1] = 62;
+        px[2] = 40;
+      } else {
+        px[0] = 8;
+        px[1] = 20;
+        px[2] = 45;
+      }
     }
   }
   // Video: amber, brightness by count.
@@ -58,7 +65,8 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
       const double az = core::wrap_two_pi(std::atan2(ex, ny));
       const auto s = std::min(p.azimuths - 1, static_cast<int>(az / (2 * core::kPi) * p.azimuths));
       const auto k = std::min(p.range_cells - 1, static_cast<int>(range / cell));
-      const double a = video[static_cast<std::size_t>(s) * p.range_cells + k] / static_cast<double>(max_count);
+      const double a =
+          video[static_cast<std::size_t>(s) * p.range_cells + k] / static_cast<double>(max_count);
       std::uint8_t* px = &rgb[(static_cast<std::size_t>(r) * w + c) * 3];
       const double v = std::min(1.0, a * 1.6);
       px[0] = static_cast<std::uint8_t>(px[0] * (1 - v) + 255 * v);
@@ -71,7 +79,9 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
     const int x = static_cast<int>(fx), y = static_cast<int>(fy);
     if (x < 0 || y < 0 || x >= w || y >= h) return;
     std::uint8_t* px = &rgb[(static_cast<std::size_t>(y) * w + x) * 3];
-    px[0] = rr; px[1] = gg; px[2] = bb;
+    px[0] = rr;
+    px[1] = gg;
+    px[2] = bb;
   };
   for (int q = 1; q <= 4; ++q) {
     const double rad = half * q / 4.0;
@@ -98,8 +108,9 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
     throw std::runtime_error(path + ": libpng failed");
   }
   png_init_io(png, fp);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < h; ++y) png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * w * 3);
   png_write_end(png, nullptr);

@@ -37,8 +37,8 @@ void check_range(const std::string& file, const std::string& at, double v, doubl
                  const std::string& unit, const std::string& hint) {
   if (!(v >= lo && v <= hi)) {
     throw core::ConfigError(file, at,
-                            "must be within " + std::to_string(lo) + "…" + std::to_string(hi) + " " +
-                                unit + ", got " + std::to_string(v),
+                            "must be within " + std::to_string(lo) + "…" + std::to_string(hi) +
+                                " " + unit + ", got " + std::to_string(v),
                             hint);
   }
 }
@@ -62,7 +62,8 @@ void validate(const RadarParameters& p, const std::string& file, const std::stri
   if (p.range_cells < 16 || p.range_cells > 65536) {
     throw core::ConfigError(file, at("range_cells"),
                             "must be within 16…65536, got " + std::to_string(p.range_cells),
-                            "marine radars have 512…8192 cells a spoke; beyond 65536 the spoke outgrows a revolution buffer");
+                            "marine radars have 512…8192 cells a spoke; beyond 65536 the spoke "
+                            "outgrows a revolution buffer");
   }
   const double cell_s = 2.0 * p.max_range_m / p.range_cells / kSpeedOfLightMps;
   if (cell_s * 1e15 > 4294967295.0) {
@@ -78,10 +79,11 @@ void validate(const RadarParameters& p, const std::string& file, const std::stri
                             "ACP counts per revolution; 4096 is the usual");
   }
   if (static_cast<double>(p.azimuths) * p.range_cells > 67108864.0) {
-    throw core::ConfigError(file, at("range_cells"),
-                            std::to_string(p.azimuths) + " azimuths × " + std::to_string(p.range_cells) +
-                                " cells exceed 2^26 cells a revolution",
-                            "the static echo cache holds one revolution; use fewer cells or azimuths");
+    throw core::ConfigError(
+        file, at("range_cells"),
+        std::to_string(p.azimuths) + " azimuths × " + std::to_string(p.range_cells) +
+            " cells exceed 2^26 cells a revolution",
+        "the static echo cache holds one revolution; use fewer cells or azimuths");
   }
   if (p.rays_per_azimuth < 1 || p.rays_per_azimuth > 16) {
     throw core::ConfigError(file, at("rays_per_azimuth"), "must be within 1…16");
@@ -109,9 +111,12 @@ RadarParameters read_radar_parameters(const nlohmann::json& j, const std::string
   RadarParameters p = base;
   core::ObjectReader r(j, file, path);
   const std::string band = r.text("band", p.band == Band::kX ? "X" : "S");
-  if (band == "X") p.band = Band::kX;
-  else if (band == "S") p.band = Band::kS;
-  else r.fail(r.at("band"), "must be \"X\" or \"S\", got \"" + band + "\"");
+  if (band == "X")
+    p.band = Band::kX;
+  else if (band == "S")
+    p.band = Band::kS;
+  else
+    r.fail(r.at("band"), "must be \"X\" or \"S\", got \"" + band + "\"");
   p.antenna_height_m = r.number("antenna_height_m", p.antenna_height_m);
   p.rotation_period_s = r.number("rotation_period_s", p.rotation_period_s);
   p.prf_hz = r.number("prf_hz", p.prf_hz);

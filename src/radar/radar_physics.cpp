@@ -15,7 +15,8 @@ double radar_equation_constant(const RadarParameters& p) {
          (std::pow(4.0 * kPi, 3) * std::pow(10.0, p.system_losses_db / 10.0));
 }
 
-double elevation_rad(double height_m, double antenna_height_m, double range_m, double earth_radius_m) {
+double elevation_rad(double height_m, double antenna_height_m, double range_m,
+                     double earth_radius_m) {
   const double d = std::max(range_m, 1.0);
   return (height_m - antenna_height_m - d * d / (2.0 * earth_radius_m)) / d;
 }
@@ -43,7 +44,8 @@ double two_way_pattern(double offset_rad, double beam_rad, double side_lobe_leve
     const double level = std::pow(10.0, side_lobe_level_db / 10.0);
     // Far out the lobes stop falling: a floor 10 dB under the first side lobe (back lobes,
     // mast and radome scatter).
-    side = level * std::max(0.1, std::min(1.0, 1.2 / ax) * (0.55 + 0.45 * std::cos(2.0 * kPi * (ax - 1.2))));
+    side = level * std::max(0.1, std::min(1.0, 1.2 / ax) *
+                                     (0.55 + 0.45 * std::cos(2.0 * kPi * (ax - 1.2))));
   }
   const double one_way = std::max(main, side);
   return one_way * one_way;
@@ -77,14 +79,16 @@ double ship_rcs_m2(double length_m, double beam_m, double draft_m, double freque
 }
 
 double sea_clutter_sigma0(double sea_state, double grazing_rad, const RadarParameters& p) {
-  // σ0 at 1° grazing, HH (after Nathanson's tables, rounded), per sea state 0…6; S band ≈ 5 dB less.
+  // σ0 at 1° grazing, HH (after Nathanson's tables, rounded), per sea state 0…6; S band ≈ 5 dB
+  // less.
   static const double x_band_db[7] = {-65.0, -53.0, -47.0, -42.0, -39.0, -37.0, -35.0};
   // RMS wave height per sea state (m), for the critical grazing angle ψc = λ/(4π·h_rms).
   static const double h_rms_m[7] = {0.01, 0.05, 0.15, 0.35, 0.65, 1.0, 1.5};
   const double ss = std::clamp(sea_state, 0.0, 6.0);
   const int i = std::min(5, static_cast<int>(ss));
   const double f = ss - i;
-  const double s1_db = x_band_db[i] + f * (x_band_db[i + 1] - x_band_db[i]) - (p.band == Band::kS ? 5.0 : 0.0);
+  const double s1_db =
+      x_band_db[i] + f * (x_band_db[i + 1] - x_band_db[i]) - (p.band == Band::kS ? 5.0 : 0.0);
   const double h = h_rms_m[i] + f * (h_rms_m[i + 1] - h_rms_m[i]);
   const double psi = std::max(grazing_rad, 1e-5);
   const double psi_ref = core::deg_to_rad(1.0);
@@ -110,7 +114,7 @@ double sea_state_from_wind(double wind_speed_mps) {
 
 double rain_reflectivity_per_m(double rain_rate_mm_h, const RadarParameters& p) {
   const double z_mm6_m3 = 200.0 * std::pow(rain_rate_mm_h, 1.6);  // Marshall–Palmer
-  const double k2 = 0.93;                                          // |K|² of water
+  const double k2 = 0.93;                                         // |K|² of water
   const double lambda = p.wavelength_m();
   return std::pow(kPi, 5) * k2 * z_mm6_m3 * 1e-18 / std::pow(lambda, 4);
 }

@@ -13,7 +13,8 @@ double radar_equation_constant(const RadarParameters& p);
 // Elevation angle (rad, small-angle) from an antenna at `antenna_height_m` to a point at height
 // `height_m` and ground distance `range_m`, over an earth of effective radius `earth_radius_m`
 // (the k-factor bends rays: the earth drops d²/(2·k·R_e) below the tangent plane).
-double elevation_rad(double height_m, double antenna_height_m, double range_m, double earth_radius_m);
+double elevation_rad(double height_m, double antenna_height_m, double range_m,
+                     double earth_radius_m);
 // Distance to the tangent point of the sea surface and the angle of that tangent.
 double horizon_distance_m(double antenna_height_m, double earth_radius_m);
 double horizon_elevation_rad(double antenna_height_m, double earth_radius_m);

@@ -99,7 +99,10 @@ void sort_and_dedupe(std::vector<RayHit>& out) {
   for (std::size_t i = 0; i < out.size(); ++i) {
     bool dup = false;
     for (std::size_t j = k; j-- > 0 && out[i].range_m - out[j].range_m < 0.5f;) {
-      if (out[j].primitive == out[i].primitive) { dup = true; break; }
+      if (out[j].primitive == out[i].primitive) {
+        dup = true;
+        break;
+      }
     }
     if (!dup) out[k++] = out[i];
   }
@@ -130,8 +133,8 @@ StaticScene::StaticScene(const RadarWorld& world) : world_(world) {
   if (!world_.walls.empty()) {
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_QUAD);
     const std::size_t n = world_.walls.size();
-    auto* v = static_cast<Vertex*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                           RTC_FORMAT_FLOAT3, sizeof(Vertex), 4 * n));
+    auto* v = static_cast<Vertex*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Vertex), 4 * n));
     auto* q = static_cast<Quad*>(
         rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, sizeof(Quad), n));
     for (std::size_t i = 0; i < n; ++i) {
@@ -176,12 +179,14 @@ void StaticScene::build_surface_raster() {
   for (const Wall& w : world_.walls) {
     if (w.kind != WallKind::kLand || w.y0_m == w.y1_m) continue;
     const double lo = std::min(w.y0_m, w.y1_m), hi = std::max(w.y0_m, w.y1_m);
-    const auto r0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((lo - raster_y0_m_) / raster_cell_m_ - 0.5)));
+    const auto r0 = std::max<std::int64_t>(
+        0, static_cast<std::int64_t>(std::ceil((lo - raster_y0_m_) / raster_cell_m_ - 0.5)));
     for (std::int64_t r = r0; r < raster_h_; ++r) {
       const double y = raster_y0_m_ + (static_cast<double>(r) + 0.5) * raster_cell_m_;
       if (y >= hi) break;
       if (y < lo) continue;
-      crossings[static_cast<std::size_t>(r)].push_back(w.x0_m + (y - w.y0_m) * (w.x1_m - w.x0_m) / (w.y1_m - w.y0_m));
+      crossings[static_cast<std::size_t>(r)].push_back(w.x0_m + (y - w.y0_m) * (w.x1_m - w.x0_m) /
+                                                                    (w.y1_m - w.y0_m));
     }
   }
   for (std::int64_t r = 0; r < raster_h_; ++r) {
@@ -202,12 +207,15 @@ void StaticScene::build_surface_raster() {
     const auto samples = static_cast<std::int64_t>(std::ceil(len / (0.5 * raster_cell_m_))) + 1;
     for (std::int64_t i = 0; i <= samples; ++i) {
       const double f = static_cast<double>(i) / static_cast<double>(samples);
-      const auto c = static_cast<std::int64_t>((w.x0_m + f * (w.x1_m - w.x0_m) - raster_x0_m_) / raster_cell_m_);
-      const auto r = static_cast<std::int64_t>((w.y0_m + f * (w.y1_m - w.y0_m) - raster_y0_m_) / raster_cell_m_);
+      const auto c = static_cast<std::int64_t>((w.x0_m + f * (w.x1_m - w.x0_m) - raster_x0_m_) /
+                                               raster_cell_m_);
+      const auto r = static_cast<std::int64_t>((w.y0_m + f * (w.y1_m - w.y0_m) - raster_y0_m_) /
+                                               raster_cell_m_);
       for (std::int64_t dr = -1; dr <= 1; ++dr) {
         for (std::int64_t dc = -1; dc <= 1; ++dc) {
           const std::int64_t rr = r + dr, cc = c + dc;
-          if (rr >= 0 && rr < raster_h_ && cc >= 0 && cc < raster_w_) raster_[static_cast<std::size_t>(rr * raster_w_ + cc)] = Surface::kUnknown;
+          if (rr >= 0 && rr < raster_h_ && cc >= 0 && cc < raster_w_)
+            raster_[static_cast<std::size_t>(rr * raster_w_ + cc)] = Surface::kUnknown;
         }
       }
     }
@@ -216,13 +224,18 @@ void StaticScene::build_surface_raster() {
 
 Surface StaticScene::surface_at(double x_m, double y_m) const {
   if (raster_.empty()) return Surface::kUnknown;
-  const double fc = (x_m - raster_x0_m_) / raster_cell_m_, fr = (y_m - raster_y0_m_) / raster_cell_m_;
-  if (fc < 0 || fr < 0 || fc >= static_cast<double>(raster_w_) || fr >= static_cast<double>(raster_h_)) return Surface::kUnknown;
-  return raster_[static_cast<std::size_t>(static_cast<std::int64_t>(fr) * raster_w_ + static_cast<std::int64_t>(fc))];
+  const double fc = (x_m - raster_x0_m_) / raster_cell_m_,
+               fr = (y_m - raster_y0_m_) / raster_cell_m_;
+  if (fc < 0 || fr < 0 || fc >= static_cast<double>(raster_w_) ||
+      fr >= static_cast<double>(raster_h_))
+    return Surface::kUnknown;
+  return raster_[static_cast<std::size_t>(static_cast<std::int64_t>(fr) * raster_w_ +
+                                          static_cast<std::int64_t>(fc))];
 }
 
-void StaticScene::hits_from(double x_m, double y_m, const float* dx, const float* dy, const float* max_range_m,
-                            std::size_t n, std::vector<RayHit>* out) const {
+void StaticScene::hits_from(double x_m, double y_m, const float* dx, const float* dy,
+                            const float* max_range_m, std::size_t n,
+                            std::vector<RayHit>* out) const {
   trace_packets(scene_.get(), x_m, y_m, dx, dy, max_range_m, 1, n, -1, out);
 }
 
@@ -238,8 +251,9 @@ void StaticScene::hits_along(double x_m, double y_m, double dx, double dy, doubl
 
 VesselScene::VesselScene() {
   scene_.reset(rtcNewScene(shared_device()));
-  rtcSetSceneFlags(scene_.get(), static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_DYNAMIC |
-                                                            RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
+  rtcSetSceneFlags(
+      scene_.get(),
+      static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
   rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_LOW);
   allocate(64);
 }
@@ -251,9 +265,10 @@ void VesselScene::allocate(std::size_t capacity) {
   rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_REFIT);
   rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, sizeof(Vertex),
                           capacity * 16);
-  auto* q = static_cast<Quad*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
-                                                       sizeof(Quad), capacity * 8));
-  // Vessel k, part p (0 hull, 1 superstructure), side s: quad 8k + 4p + s; 16 vertices per vessel, 8 per part.
+  auto* q = static_cast<Quad*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, sizeof(Quad), capacity * 8));
+  // Vessel k, part p (0 hull, 1 superstructure), side s: quad 8k + 4p + s; 16 vertices per vessel,
+  // 8 per part.
   for (std::size_t k = 0; k < capacity; ++k) {
     for (std::uint32_t p = 0; p < 2; ++p) {
       const auto base = static_cast<std::uint32_t>(16 * k + 8 * p);  // 4 low, 4 high

@@ -28,7 +28,8 @@ class StaticScene {
   const RadarWorld& world() const { return world_; }
   void hits(double x_m, double y_m, double azimuth_rad, double max_range_m,
             std::vector<RayHit>& out) const;
-  // n rays from one origin in packets of 16, ray k up to max_range_m[k]; out[k] gets its sorted hits.
+  // n rays from one origin in packets of 16, ray k up to max_range_m[k]; out[k] gets its sorted
+  // hits.
   void hits_from(double x_m, double y_m, const float* dx, const float* dy, const float* max_range_m,
                  std::size_t n, std::vector<RayHit>* out) const;
   // Whether a point is on land, from the even-odd rule over the land edges (as the rays count

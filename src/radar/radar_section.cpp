@@ -56,9 +56,11 @@ RadarOutputConfig read_output(ObjectReader& r, int index) {
   }
   if (r.optional("pcap")) o.pcap_file = r.output_file("pcap", "");
   if (const auto* pr = r.optional("ppi_revolutions")) {
-    if (!pr->is_array()) r.fail(r.at("ppi_revolutions"), "must be an array of revolution numbers (0 = first)");
+    if (!pr->is_array())
+      r.fail(r.at("ppi_revolutions"), "must be an array of revolution numbers (0 = first)");
     for (std::size_t i = 0; i < pr->size(); ++i) {
-      if (!(*pr)[i].is_number_unsigned()) r.fail(r.at("ppi_revolutions") + "/" + std::to_string(i), "must be an integer ≥ 0");
+      if (!(*pr)[i].is_number_unsigned())
+        r.fail(r.at("ppi_revolutions") + "/" + std::to_string(i), "must be an integer ≥ 0");
       o.ppi_revolutions.push_back((*pr)[i].get<std::uint64_t>());
     }
   }
@@ -79,13 +81,16 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
     const std::filesystem::path p(world);
     cfg.world_file = p.is_absolute() ? world : (std::filesystem::path(base_directory) / p).string();
     if (!std::filesystem::exists(cfg.world_file)) {
-      r.fail(r.at("world"), "file not found: " + cfg.world_file, "a NAME.world.json written by enc2sumo");
+      r.fail(r.at("world"), "file not found: " + cfg.world_file,
+             "a NAME.world.json written by enc2sumo");
     }
   }
   cfg.world.land_height_m = r.number("land_height_m", cfg.world.land_height_m);
-  if (cfg.world.land_height_m < 0 || cfg.world.land_height_m > 500) r.fail(r.at("land_height_m"), "must be within 0…500 m");
+  if (cfg.world.land_height_m < 0 || cfg.world.land_height_m > 500)
+    r.fail(r.at("land_height_m"), "must be within 0…500 m");
   RadarParameters defaults;
-  if (const auto* d = r.optional("defaults")) defaults = read_radar_parameters(*d, file, r.at("defaults"));
+  if (const auto* d = r.optional("defaults"))
+    defaults = read_radar_parameters(*d, file, r.at("defaults"));
 
   if (const auto* e = r.optional("effects")) {
     ObjectReader er(*e, file, r.at("effects"));
@@ -94,13 +99,15 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
     fx.sea_clutter = er.boolean("sea_clutter", fx.sea_clutter);
     if (er.value().contains("sea_state")) {
       fx.sea_state = er.number("sea_state");
-      if (fx.sea_state < 0 || fx.sea_state > 6) er.fail(er.at("sea_state"), "must be within 0…6 (Douglas)");
+      if (fx.sea_state < 0 || fx.sea_state > 6)
+        er.fail(er.at("sea_state"), "must be within 0…6 (Douglas)");
       cfg.sea_state_given = true;
     }
     fx.side_lobes = er.boolean("side_lobes", fx.side_lobes);
     fx.multipath = er.boolean("multipath", fx.multipath);
     fx.mirror_reflectivity = er.number("mirror_reflectivity", fx.mirror_reflectivity);
-    if (fx.mirror_reflectivity < 0 || fx.mirror_reflectivity > 1) er.fail(er.at("mirror_reflectivity"), "must be within 0…1");
+    if (fx.mirror_reflectivity < 0 || fx.mirror_reflectivity > 1)
+      er.fail(er.at("mirror_reflectivity"), "must be within 0…1");
     fx.land_backscatter_db = er.number("land_backscatter_db", fx.land_backscatter_db);
     fx.wall_backscatter_db = er.number("wall_backscatter_db", fx.wall_backscatter_db);
     if (const auto* rain = er.optional("rain_cells")) {
@@ -124,7 +131,8 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
         read_position(ir, georeference, f.x_m, f.y_m);
         f.prf_hz = ir.positive("prf_hz");
         f.rotation_period_s = ir.number("rotation_period_s", f.rotation_period_s);
-        if (f.rotation_period_s < 1 || f.rotation_period_s > 6) ir.fail(ir.at("rotation_period_s"), "must be within 1…6 s");
+        if (f.rotation_period_s < 1 || f.rotation_period_s > 6)
+          ir.fail(ir.at("rotation_period_s"), "must be within 1…6 s");
         f.level_db = ir.number("level_db", f.level_db);
         f.beam_deg = ir.number("beam_deg", f.beam_deg);
         if (f.beam_deg <= 0 || f.beam_deg > 10) ir.fail(ir.at("beam_deg"), "must be within 0…10°");
@@ -153,7 +161,8 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
       if (c.id.empty()) c.id = c.vessel_id.empty() ? c.vessel_type : c.vessel_id;
     }
     c.parameters = defaults;
-    if (const auto* pj = rr.optional("parameters")) c.parameters = read_radar_parameters(*pj, file, rr.at("parameters"), defaults);
+    if (const auto* pj = rr.optional("parameters"))
+      c.parameters = read_radar_parameters(*pj, file, rr.at("parameters"), defaults);
     c.output = read_output(rr, index);
     rr.reject_unknown_keys();
     return c;
@@ -162,13 +171,15 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
   if (const auto* s = r.optional("sites")) {
     if (!s->is_array()) r.fail(r.at("sites"), "must be an array of radar sites");
     for (std::size_t i = 0; i < s->size(); ++i) {
-      cfg.sites.push_back(read_radar((*s)[i], r.at("sites") + "/" + std::to_string(i), index++, true));
+      cfg.sites.push_back(
+          read_radar((*s)[i], r.at("sites") + "/" + std::to_string(i), index++, true));
     }
   }
   if (const auto* v = r.optional("vessels")) {
     if (!v->is_array()) r.fail(r.at("vessels"), "must be an array of vessel radars");
     for (std::size_t i = 0; i < v->size(); ++i) {
-      cfg.vessel_radars.push_back(read_radar((*v)[i], r.at("vessels") + "/" + std::to_string(i), index++, false));
+      cfg.vessel_radars.push_back(
+          read_radar((*v)[i], r.at("vessels") + "/" + std::to_string(i), index++, false));
     }
   }
   // Ids name the radar's pictures, metrics and per-vessel pcaps: two radars with one id would
@@ -182,7 +193,8 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
       }
       if (c.output.pcap_file.empty()) continue;
       if (const auto [it, fresh] = pcap_paths.emplace(c.output.pcap_file, c.json_path); !fresh) {
-        r.fail(c.json_path + "/pcap", "pcap file '" + c.output.pcap_file + "' is written by " + it->second + " too",
+        r.fail(c.json_path + "/pcap",
+               "pcap file '" + c.output.pcap_file + "' is written by " + it->second + " too",
                "give each radar its own pcap file");
       }
     }

@@ -18,8 +18,8 @@ struct RadarOutputConfig {
   bool udp = true;
   std::string udp_host = "127.0.0.1";
   std::uint16_t udp_port = 8600;
-  std::uint16_t source_port = 0;     // 0: 40000 + radar index (also the port written to the pcap)
-  std::string pcap_file;             // "" = none; relative to the output directory
+  std::uint16_t source_port = 0;  // 0: 40000 + radar index (also the port written to the pcap)
+  std::string pcap_file;          // "" = none; relative to the output directory
   std::vector<std::uint64_t> ppi_revolutions;  // revolutions pictured as PNG (0 = the first)
   int ppi_size_px = 1024;
   std::uint8_t sac = 0, sic = 1;
@@ -27,16 +27,16 @@ struct RadarOutputConfig {
 
 struct RadarSiteConfig {
   std::string id;
-  std::string json_path;             // for error messages
-  double x_m = 0, y_m = 0;           // sites: net frame
+  std::string json_path;               // for error messages
+  double x_m = 0, y_m = 0;             // sites: net frame
   std::string vessel_id, vessel_type;  // vessel radars: one of them
   RadarParameters parameters;
   RadarOutputConfig output;
 };
 
 struct RadarSectionConfig {
-  std::string file;                  // scenario file (error messages)
-  std::string world_file;            // "" = open water only
+  std::string file;        // scenario file (error messages)
+  std::string world_file;  // "" = open water only
   WorldOptions world;
   RadarEffects effects;
   bool sea_state_given = false;

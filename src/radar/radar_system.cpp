@@ -50,25 +50,31 @@ struct RadarSystem::Unit {
 
   Unit(const RadarSiteConfig& c, std::shared_ptr<const StaticScene> world,
        std::shared_ptr<const VesselScene> vessels, const RadarEffects& fx, std::uint64_t seed)
-      : config(c), video(c.parameters, std::move(world), std::move(vessels), fx,
-                         seed ^ core::hash_name("radar." + c.id)) {}
+      : config(c),
+        video(c.parameters, std::move(world), std::move(vessels), fx,
+              seed ^ core::hash_name("radar." + c.id)) {}
 };
 
 RadarSystem::RadarSystem(RadarSectionConfig config, const RadarSystemSetup& setup)
-    : RadarSystem(config, setup,
-                  std::make_shared<const StaticScene>(
-                      config.world_file.empty() ? RadarWorld{}
-                                                : load_radar_world(config.world_file, config.world))) {}
+    : RadarSystem(
+          config, setup,
+          std::make_shared<const StaticScene>(
+              config.world_file.empty() ? RadarWorld{}
+                                        : load_radar_world(config.world_file, config.world))) {}
 
 RadarSystem::RadarSystem(RadarSectionConfig config, const RadarSystemSetup& setup,
                          std::shared_ptr<const StaticScene> world)
-    : config_(std::move(config)), setup_(setup), world_(std::move(world)),
+    : config_(std::move(config)),
+      setup_(setup),
+      world_(std::move(world)),
       vessels_(std::make_shared<VesselScene>()) {
   if (!config_.sea_state_given) {
-    config_.effects.sea_state = sea_state_from_wind(std::hypot(setup_.wind.east_mps, setup_.wind.north_mps));
+    config_.effects.sea_state =
+        sea_state_from_wind(std::hypot(setup_.wind.east_mps, setup_.wind.north_mps));
   }
   if (std::hypot(setup_.wind.east_mps, setup_.wind.north_mps) > 0) {
-    config_.effects.upwind_deg = core::rad_to_deg(core::heading_of_rad(-setup_.wind.east_mps, -setup_.wind.north_mps));
+    config_.effects.upwind_deg =
+        core::rad_to_deg(core::heading_of_rad(-setup_.wind.east_mps, -setup_.wind.north_mps));
   }
   for (const auto& s : config_.sites) add_unit(s, false, "");
 }
@@ -82,15 +88,19 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
   if (on_vessel) u->config.id = c.id + "." + vessel_id;
   if (!on_vessel) {
     u->video.set_antenna(c.x_m, c.y_m);
-    if (u->video.antenna_over_land() && c.parameters.antenna_height_m <= world_->world().land_height_m) {
+    if (u->video.antenna_over_land() &&
+        c.parameters.antenna_height_m <= world_->world().land_height_m) {
       throw core::ConfigError(config_.file, c.json_path + "/parameters/antenna_height_m",
-                              "the site is on land and its antenna (" + std::to_string(c.parameters.antenna_height_m) +
-                                  " m) is not above the terrain (" + std::to_string(world_->world().land_height_m) + " m)",
+                              "the site is on land and its antenna (" +
+                                  std::to_string(c.parameters.antenna_height_m) +
+                                  " m) is not above the terrain (" +
+                                  std::to_string(world_->world().land_height_m) + " m)",
                               "raise the antenna above land_height_m or move the site");
     }
   }
   const auto index = static_cast<std::uint16_t>(units_.size());
-  u->source = {0x7F000001, c.output.source_port != 0 ? c.output.source_port : static_cast<std::uint16_t>(40000 + index)};
+  u->source = {0x7F000001, c.output.source_port != 0 ? c.output.source_port
+                                                     : static_cast<std::uint16_t>(40000 + index)};
   if (c.output.udp) {
     io::UdpSenderOptions o;
     o.host = c.output.udp_host;
@@ -98,7 +108,8 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
     try {
       u->udp.emplace(o);
     } catch (const io::UdpSenderError& e) {
-      throw core::ConfigError(config_.file, c.json_path + "/udp", e.what(), "a reachable host and port");
+      throw core::ConfigError(config_.file, c.json_path + "/udp", e.what(),
+                              "a reachable host and port");
     }
     u->destination = {u->udp->destination_address(), c.output.udp_port};
   } else {
@@ -129,7 +140,8 @@ void RadarSystem::follow_weather(const vessel::TrafficView& view) {
   const world::SeaAndRain now = schedule.at(view.t_s);
   if (now.rain_cells) {
     config_.effects.rain.clear();
-    for (const auto& c : *now.rain_cells) config_.effects.rain.push_back({c.x_m, c.y_m, c.radius_m, c.rate_mm_h});
+    for (const auto& c : *now.rain_cells)
+      config_.effects.rain.push_back({c.x_m, c.y_m, c.radius_m, c.rate_mm_h});
   }
   if (now.sea_state) {
     config_.effects.sea_state = *now.sea_state;
@@ -138,9 +150,12 @@ void RadarSystem::follow_weather(const vessel::TrafficView& view) {
   for (auto& u : units_) {
     double sea_state = config_.effects.sea_state, upwind_deg = u->video.effects().upwind_deg;
     if (now.wind) {
-      const world::FlowVector w = now.wind->at(u->video.antenna_x_m(), u->video.antenna_y_m(), view.t_s);
-      if (!config_.sea_state_given) sea_state = sea_state_from_wind(std::hypot(w.east_mps, w.north_mps));
-      if (std::hypot(w.east_mps, w.north_mps) > 0) upwind_deg = core::rad_to_deg(core::heading_of_rad(-w.east_mps, -w.north_mps));
+      const world::FlowVector w =
+          now.wind->at(u->video.antenna_x_m(), u->video.antenna_y_m(), view.t_s);
+      if (!config_.sea_state_given)
+        sea_state = sea_state_from_wind(std::hypot(w.east_mps, w.north_mps));
+      if (std::hypot(w.east_mps, w.north_mps) > 0)
+        upwind_deg = core::rad_to_deg(core::heading_of_rad(-w.east_mps, -w.north_mps));
     }
     u->video.set_weather(sea_state, upwind_deg, config_.effects.rain);
   }
@@ -181,7 +196,8 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         u->active = false;
         continue;
       }
-      u->video.set_antenna(it->state.x_m, it->state.y_m, static_cast<int>(it - view.vessels.begin()));
+      u->video.set_antenna(it->state.x_m, it->state.y_m,
+                           static_cast<int>(it - view.vessels.begin()));
     }
     const RadarParameters& p = u->video.parameters();
     const auto A = static_cast<std::uint64_t>(p.azimuths);
@@ -190,29 +206,35 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       u->started = true;
       u->start_t_s = view.t_s;
     }
-    const auto due = static_cast<std::uint64_t>(std::floor((view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(A)));
+    const auto due = static_cast<std::uint64_t>(
+        std::floor((view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(A)));
     while (u->emitted < due) {
       const std::uint64_t rev = u->emitted / A;
       const auto s0 = static_cast<std::uint32_t>(u->emitted % A);
       const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(due - u->emitted, A - s0));
       u->spokes.resize(static_cast<std::size_t>(n) * N);
       u->video.render(s0, n, rev, u->spokes.data());
-      const bool picture = std::find(u->config.output.ppi_revolutions.begin(), u->config.output.ppi_revolutions.end(), rev) !=
-                           u->config.output.ppi_revolutions.end();
+      const bool picture = std::find(u->config.output.ppi_revolutions.begin(),
+                                     u->config.output.ppi_revolutions.end(),
+                                     rev) != u->config.output.ppi_revolutions.end();
       if (picture) {
         u->revolution_video.resize(static_cast<std::size_t>(A) * N);
-        std::copy(u->spokes.begin(), u->spokes.end(), u->revolution_video.begin() + static_cast<std::ptrdiff_t>(s0 * N));
+        std::copy(u->spokes.begin(), u->spokes.end(),
+                  u->revolution_video.begin() + static_cast<std::ptrdiff_t>(s0 * N));
       }
       for (std::uint32_t i = 0; i < n; ++i) {
         const std::uint32_t s = s0 + i;
-        const double t = u->start_t_s + (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) * p.rotation_period_s;
+        const double t =
+            u->start_t_s +
+            (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) * p.rotation_period_s;
         const double utc = view.utc_s + (t - view.t_s);
         const double tod = std::fmod(utc, 86400.0);
         auto send = [&](const std::vector<std::uint8_t>& d) {
           if (u->udp) u->udp->send(d);
           if (u->pcap) {
             const double whole = std::floor(utc);
-            u->pcap->write_udp({static_cast<std::uint32_t>(whole), static_cast<std::uint32_t>(std::lround((utc - whole) * 1e6))},
+            u->pcap->write_udp({static_cast<std::uint32_t>(whole),
+                                static_cast<std::uint32_t>(std::lround((utc - whole) * 1e6))},
                                u->source, u->destination, d);
           }
           ++u->datagrams;
@@ -220,9 +242,10 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         };
         if (s == 0) {
           cat::VideoSummary summary{{u->config.output.sac, u->config.output.sic},
-                                    "Virtual Waterway radar " + u->config.id + "; " + (p.band == Band::kX ? "X" : "S") +
-                                        " band; " + std::to_string(p.azimuths) + " ACP; " + std::to_string(p.range_cells) +
-                                        " cells",
+                                    "Virtual Waterway radar " + u->config.id + "; " +
+                                        (p.band == Band::kX ? "X" : "S") + " band; " +
+                                        std::to_string(p.azimuths) + " ACP; " +
+                                        std::to_string(p.range_cells) + " cells",
                                     tod};
           if (summary.text.size() > 255) summary.text.resize(255);
           send(cat::encode_video_summary(summary));
@@ -235,8 +258,9 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         spoke.cell_duration = p.cell_duration_fs();
         spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
         spoke.bits_per_cell = p.video_bits;
-        spoke.cells = std::vector<std::uint8_t>(u->spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
-                                                u->spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+        spoke.cells =
+            std::vector<std::uint8_t>(u->spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
+                                      u->spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
         spoke.time_of_day_s = tod;
         const auto enc = cat::encode_video(spoke, u->sequence);
         u->sequence = enc.next_sequence_id;
@@ -246,9 +270,10 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       u->emitted += n;
       if (picture && u->emitted % A == 0) {
         const std::string png = (std::filesystem::path(setup_.out_dir) /
-                                 ("radar_" + u->config.id + "_rev" + std::to_string(rev) + ".png")).string();
-        write_ppi_png(png, p, u->video.antenna_x_m(), u->video.antenna_y_m(), u->revolution_video, world_->world(),
-                      markers, u->config.output.ppi_size_px);
+                                 ("radar_" + u->config.id + "_rev" + std::to_string(rev) + ".png"))
+                                    .string();
+        write_ppi_png(png, p, u->video.antenna_x_m(), u->video.antenna_y_m(), u->revolution_video,
+                      world_->world(), markers, u->config.output.ppi_size_px);
         ++u->pictures;
       }
     }
@@ -264,16 +289,17 @@ void RadarSystem::finish() {
 nlohmann::json RadarSystem::metrics() const {
   nlohmann::json radars = nlohmann::json::object();
   for (const auto& u : units_) {
-    nlohmann::json m{{"spokes", u->emitted},
-                     {"revolutions", u->emitted / static_cast<std::uint64_t>(u->video.parameters().azimuths)},
-                     {"datagrams", u->datagrams},
-                     {"bytes", u->bytes},
-                     {"saturated_cells", u->saturated},
-                     {"static_cache_builds", u->video.counters().static_cache_builds},
-                     {"ghost_echoes", u->video.counters().ghost_echoes},
-                     {"parity_retries", u->video.counters().parity_retries},
-                     {"ppi_pictures", u->pictures},
-                     {"weather_changes", weather_changes_}};
+    nlohmann::json m{
+        {"spokes", u->emitted},
+        {"revolutions", u->emitted / static_cast<std::uint64_t>(u->video.parameters().azimuths)},
+        {"datagrams", u->datagrams},
+        {"bytes", u->bytes},
+        {"saturated_cells", u->saturated},
+        {"static_cache_builds", u->video.counters().static_cache_builds},
+        {"ghost_echoes", u->video.counters().ghost_echoes},
+        {"parity_retries", u->video.counters().parity_retries},
+        {"ppi_pictures", u->pictures},
+        {"weather_changes", weather_changes_}};
     if (u->udp) {
       const auto c = u->udp->counters();
       m["udp_sent"] = c.sent_datagrams;

@@ -24,7 +24,8 @@ constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 // log2 to ~0.005 (0.015 dB): exponent bits plus a quadratic on the mantissa. Deterministic.
 inline float fast_log2(float x) {
   const auto bits = std::bit_cast<std::uint32_t>(x);
-  const float e = static_cast<float>(static_cast<int>((bits >> 23) & 255) - 128);  // poly gives 1 + log2(m)
+  const float e =
+      static_cast<float>(static_cast<int>((bits >> 23) & 255) - 128);  // poly gives 1 + log2(m)
   const float m = std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u);
   return e + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;
 }
@@ -47,24 +48,29 @@ inline std::uint8_t count_of(float p, float gain_db, float cpdb, float top) {
   return static_cast<std::uint8_t>(static_cast<int>(v));
 }
 
-VW_CELL_KERNEL void cells_to_counts(std::uint32_t n, const float* echo, const float* sea, const float* speckle,
-                                    const float* noise, const float* stc, float gain_db, float cpdb, float top,
-                                    std::uint8_t* out) {
-  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + sea[c] * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+VW_CELL_KERNEL void cells_to_counts(std::uint32_t n, const float* echo, const float* sea,
+                                    const float* speckle, const float* noise, const float* stc,
+                                    float gain_db, float cpdb, float top, std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c)
+    out[c] = count_of((echo[c] + sea[c] * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
 }
 
 // The same over a stretch of cells without sea clutter (land, shadow, beyond the horizon)…
-VW_CELL_KERNEL void cells_to_counts_dry(std::uint32_t n, const float* echo, const float* noise, const float* stc,
-                                        float gain_db, float cpdb, float top, std::uint8_t* out) {
-  for (std::uint32_t c = 0; c < n; ++c) out[c] = count_of((echo[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+VW_CELL_KERNEL void cells_to_counts_dry(std::uint32_t n, const float* echo, const float* noise,
+                                        const float* stc, float gain_db, float cpdb, float top,
+                                        std::uint8_t* out) {
+  for (std::uint32_t c = 0; c < n; ++c)
+    out[c] = count_of((echo[c] + noise[c]) * stc[c], gain_db, cpdb, top);
 }
 
 // … and over a run of visible sea: its mean clutter × the wind factor × speckle.
-VW_CELL_KERNEL void cells_to_counts_sea(std::uint32_t n, const float* echo, const float* sea_mean, float wind,
-                                        const float* speckle, const float* noise, const float* stc, float gain_db,
-                                        float cpdb, float top, std::uint8_t* out) {
+VW_CELL_KERNEL void cells_to_counts_sea(std::uint32_t n, const float* echo, const float* sea_mean,
+                                        float wind, const float* speckle, const float* noise,
+                                        const float* stc, float gain_db, float cpdb, float top,
+                                        std::uint8_t* out) {
   for (std::uint32_t c = 0; c < n; ++c) {
-    out[c] = count_of((echo[c] + sea_mean[c] * wind * speckle[c] + noise[c]) * stc[c], gain_db, cpdb, top);
+    out[c] = count_of((echo[c] + sea_mean[c] * wind * speckle[c] + noise[c]) * stc[c], gain_db,
+                      cpdb, top);
   }
 }
 
@@ -84,14 +90,22 @@ VW_CELL_KERNEL void to_bfloat16(std::size_t n, const float* in, std::uint16_t* o
 class StaticRows {
  public:
   StaticRows(std::uint32_t azimuths, std::uint32_t cells, std::uint32_t reach)
-      : a_(azimuths), n_(cells), k_(reach), all_wrap_(azimuths <= 4 * reach + 2), offset_(azimuths) {
+      : a_(azimuths),
+        n_(cells),
+        k_(reach),
+        all_wrap_(azimuths <= 4 * reach + 2),
+        offset_(azimuths) {
     const std::size_t wrap_rows = all_wrap_ ? a_ : 2 * k_;
     for (std::uint32_t t = 0; t < a_; ++t) {
       std::size_t slot = 0;
-      if (all_wrap_) slot = t;
-      else if (t < k_) slot = t;
-      else if (t + k_ >= a_) slot = t - (a_ - 2 * k_);
-      else slot = wrap_rows + t % (2 * k_ + 1);  // ring
+      if (all_wrap_)
+        slot = t;
+      else if (t < k_)
+        slot = t;
+      else if (t + k_ >= a_)
+        slot = t - (a_ - 2 * k_);
+      else
+        slot = wrap_rows + t % (2 * k_ + 1);  // ring
       offset_[t] = slot * n_;
     }
     cells_.assign((wrap_rows + (all_wrap_ ? 0 : 2 * k_ + 1)) * n_, 0.0f);
@@ -123,8 +137,8 @@ class StaticRows {
 };
 
 struct StaticRun {
-  std::uint32_t c0, c1;    // cells [c0, c1) of the spoke
-  std::uint32_t value0;    // index of cell c0 in the values
+  std::uint32_t c0, c1;  // cells [c0, c1) of the spoke
+  std::uint32_t value0;  // index of cell c0 in the values
 };
 struct RunSpan {
   std::uint32_t begin = 0, end = 0;  // a spoke's runs
@@ -166,7 +180,9 @@ inline std::uint64_t mix64(std::uint64_t z) {
 struct LandTexture {
   std::array<float, 256> factor{};
   LandTexture() {
-    for (int i = 0; i < 256; ++i) factor[static_cast<std::size_t>(i)] = static_cast<float>(std::pow(10.0, (i / 255.0 - 0.5) * 1.6));
+    for (int i = 0; i < 256; ++i)
+      factor[static_cast<std::size_t>(i)] =
+          static_cast<float>(std::pow(10.0, (i / 255.0 - 0.5) * 1.6));
   }
   float operator()(double x_m, double y_m) const {
     // The offset keeps the truncation a floor anywhere on a chart (|x|, |y| < 25,000 km).
@@ -207,7 +223,7 @@ struct SideEcho {
   float snr;
   std::uint32_t reach;
 };
-struct RawHit {  // a vessel part's visible share on one sub-ray, before the radar equation
+struct RawHit {     // a vessel part's visible share on one sub-ray, before the radar equation
   std::uint32_t w;  // window index
   std::uint32_t vessel_part;
   float range_m, frac, aspect, reflect;
@@ -221,9 +237,9 @@ struct Occluder {
 // spoke, and its own one-way pattern tabulated by offset (interpolated): no transcendental
 // functions per spoke.
 struct InterfererView {
-  double to_us_rad = 0;  // bearing from it to us
-  double level = 0;      // its main lobe into our main lobe, power over noise
-  std::vector<float> our_gain;  // per spoke
+  double to_us_rad = 0;              // bearing from it to us
+  double level = 0;                  // its main lobe into our main lobe, power over noise
+  std::vector<float> our_gain;       // per spoke
   std::vector<float> their_pattern;  // one-way, |offset| from 0 to π
   double bins_per_rad = 0;
   double their_gain(double offset_rad) const {
@@ -260,15 +276,15 @@ std::shared_ptr<const Table> shared_table(const Key& key, Make&& make) {
 
 struct RadarVideo::Impl {
   int k_main = 0, k_side = 0, pulse_cells = 1;
-  std::vector<float> pattern;       // two-way, per spoke offset
-  std::vector<float> range_m;       // cell centre
-  std::vector<float> stc_gain;      // linear
-  std::vector<float> sea_mean;      // sea clutter power over noise per cell, before wind factor
+  std::vector<float> pattern;   // two-way, per spoke offset
+  std::vector<float> range_m;   // cell centre
+  std::vector<float> stc_gain;  // linear
+  std::vector<float> sea_mean;  // sea clutter power over noise per cell, before wind factor
   std::shared_ptr<const DeviateTables> deviates;
-  double snr_constant = 0;          // C/N: snr = snr_constant·σ/R⁴
-  double footprint_rad = 0;         // equivalent two-way beam width Σ pattern·Δφ
+  double snr_constant = 0;   // C/N: snr = snr_constant·σ/R⁴
+  double footprint_rad = 0;  // equivalent two-way beam width Σ pattern·Δφ
   double earth_m = 0, horizon_m = 0, horizon_e = 0;
-  int over_land = -1;               // −1 unknown
+  int over_land = -1;  // −1 unknown
   // Static cache. Echo power over noise per spoke and cell, beam and pulse applied, as bfloat16
   // (the upper half of a float: 8 mantissa bits, 0.03 dB), and only the runs of cells that
   // echo: most cells of a revolution are open water (about 80 % on the Chesapeake chart), so a
@@ -298,16 +314,17 @@ struct RadarVideo::Impl {
   std::vector<double> heading_cos, heading_sin;  // per vessel
   std::vector<float> pattern_envelope;  // max of the pattern at this spoke offset or beyond
   std::shared_ptr<const SpokeDirections> directions;
-  std::vector<float> wind_factor;          // sea clutter per spoke: ~ +3 dB upwind, −3 dB downwind
-  std::vector<float> land_gain;         // per cell: land clutter over noise per unit texture (C·σ0·A/R⁴)
-  std::vector<float> rain_volume;       // per cell: rain clutter over noise per unit η (C·V/R⁴)
+  std::vector<float> wind_factor;  // sea clutter per spoke: ~ +3 dB upwind, −3 dB downwind
+  std::vector<float> land_gain;  // per cell: land clutter over noise per unit texture (C·σ0·A/R⁴)
+  std::vector<float> rain_volume;  // per cell: rain clutter over noise per unit η (C·V/R⁴)
   std::vector<float> rain_eta, rain_att_db_per_cell;  // per rain cell
   std::vector<InterfererView> interferer_views;       // per interferer, for the antenna position
 
   float static_max_e(std::uint32_t s, float d) const {
     const Obstacle* b = obstacles.data() + obst_begin[s];
     const Obstacle* e = obstacles.data() + obst_begin[s + 1];
-    const Obstacle* it = std::lower_bound(b, e, d, [](const Obstacle& o, float v) { return o.range_m < v; });
+    const Obstacle* it =
+        std::lower_bound(b, e, d, [](const Obstacle& o, float v) { return o.range_m < v; });
     return it == b ? kNegInf : (it - 1)->max_e;
   }
 };
@@ -315,17 +332,23 @@ struct RadarVideo::Impl {
 RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticScene> world,
                        std::shared_ptr<const VesselScene> vessels, const RadarEffects& effects,
                        std::uint64_t seed)
-    : p_(p), effects_(effects), seed_(seed), world_(std::move(world)), vessels_(std::move(vessels)),
+    : p_(p),
+      effects_(effects),
+      seed_(seed),
+      world_(std::move(world)),
+      vessels_(std::move(vessels)),
       impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.k_main = main_lobe_half_width_spokes(p_);
   m.k_side = effects_.side_lobes ? side_lobe_half_width_spokes(p_) : m.k_main;
   m.pattern = pattern_table(p_, m.k_side);
   m.pattern_envelope = m.pattern;
-  for (std::size_t k = m.pattern.size() - 1; k-- > 0;) m.pattern_envelope[k] = std::max(m.pattern_envelope[k], m.pattern_envelope[k + 1]);
+  for (std::size_t k = m.pattern.size() - 1; k-- > 0;)
+    m.pattern_envelope[k] = std::max(m.pattern_envelope[k], m.pattern_envelope[k + 1]);
   const double dphi = 2.0 * kPi / p_.azimuths;
   m.footprint_rad = m.pattern[0] * dphi;
-  for (int k = 1; k <= m.k_side; ++k) m.footprint_rad += 2.0 * m.pattern[static_cast<std::size_t>(k)] * dphi;
+  for (int k = 1; k <= m.k_side; ++k)
+    m.footprint_rad += 2.0 * m.pattern[static_cast<std::size_t>(k)] * dphi;
   const double cell = p_.cell_size_m();
   m.pulse_cells = std::max(1, static_cast<int>(std::lround(p_.range_resolution_m() / cell)));
   m.snr_constant = radar_equation_constant(p_) / p_.noise_power_w();
@@ -361,7 +384,9 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
       d.spoke_dx[s] = std::sin(az);
       d.spoke_dy[s] = std::cos(az);
       for (std::size_t j = 0; j < n_sub; ++j) {
-        const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
+        const double ray_az =
+            (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) *
+            dphi;
         d.ray_dx[s * n_sub + j] = std::sin(ray_az);
         d.ray_dy[s * n_sub + j] = std::cos(ray_az);
       }
@@ -372,22 +397,26 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
   const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
   for (std::size_t c = 0; c < n; ++c) {
     const double r = m.range_m[c];
-    m.land_gain[c] = static_cast<float>(m.snr_constant * land_sigma0 * r * m.footprint_rad * cell / (r * r * r * r));
+    m.land_gain[c] = static_cast<float>(m.snr_constant * land_sigma0 * r * m.footprint_rad * cell /
+                                        (r * r * r * r));
   }
   m.rain_volume.resize(n);
   for (std::size_t c = 0; c < n; ++c) {
     const double r = m.range_m[c];
-    m.rain_volume[c] = static_cast<float>(m.snr_constant * m.footprint_rad * p_.vertical_beam_rad() * cell / (r * r));
+    m.rain_volume[c] = static_cast<float>(m.snr_constant * m.footprint_rad *
+                                          p_.vertical_beam_rad() * cell / (r * r));
   }
   build_weather_tables();
-  for (const Interferer& f : effects_.interferers) {  // their level and pattern; bearings with the cache
+  for (const Interferer& f :
+       effects_.interferers) {  // their level and pattern; bearings with the cache
     InterfererView v;
     v.level = std::pow(10.0, f.level_db / 10.0);
     v.bins_per_rad = static_cast<double>(kInterfererPatternBins) / kPi;
     v.their_pattern.resize(kInterfererPatternBins + 1);
     for (std::size_t i = 0; i <= kInterfererPatternBins; ++i) {
-      v.their_pattern[i] = static_cast<float>(std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
-                                                                        core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
+      v.their_pattern[i] = static_cast<float>(
+          std::sqrt(two_way_pattern(static_cast<double>(i) / v.bins_per_rad,
+                                    core::deg_to_rad(f.beam_deg), p_.side_lobe_level_db)));
     }
     m.interferer_views.push_back(std::move(v));
   }
@@ -423,7 +452,8 @@ void RadarVideo::build_weather_tables() {
     // Grazing angle with curvature: ψ ≈ h_a/R − R/(2kR_e); clutter area R·Θ_eff·Δr.
     const double psi = p_.antenna_height_m / r - r / (2.0 * m.earth_m);
     if (psi > 0) {
-      const double sigma = sea_clutter_sigma0(effects_.sea_state, psi, p_) * r * m.footprint_rad * cell;
+      const double sigma =
+          sea_clutter_sigma0(effects_.sea_state, psi, p_) * r * m.footprint_rad * cell;
       m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
     }
   }
@@ -432,13 +462,15 @@ void RadarVideo::build_weather_tables() {
   m.wind_factor.resize(A);
   for (std::size_t s = 0; s < A; ++s) {
     const double az = (static_cast<double>(s) + 0.5) * dphi;
-    m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
+    m.wind_factor[s] = static_cast<float>(
+        std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
   }
   m.rain_eta.clear();
   m.rain_att_db_per_cell.clear();
   for (const RainCell& rc : effects_.rain) {
     m.rain_eta.push_back(static_cast<float>(rain_reflectivity_per_m(rc.rate_mm_h, p_)));
-    m.rain_att_db_per_cell.push_back(static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
+    m.rain_att_db_per_cell.push_back(
+        static_cast<float>(2.0 * rain_attenuation_db_per_km(rc.rate_mm_h, p_) * cell / 1000.0));
   }
 }
 
@@ -483,7 +515,8 @@ double RadarVideo::snr_db(double rcs_m2, double range_m) const {
 
 int RadarVideo::counts_for(double snr_db_value, double range_m) const {
   const double cell = p_.cell_size_m();
-  const auto c = std::min<std::size_t>(static_cast<std::size_t>(range_m / cell), impl_->stc_gain.size() - 1);
+  const auto c =
+      std::min<std::size_t>(static_cast<std::size_t>(range_m / cell), impl_->stc_gain.size() - 1);
   const double db = snr_db_value + 10.0 * std::log10(impl_->stc_gain[c]) + p_.gain_db;
   const int max_count = (1 << p_.video_bits) - 1;
   return std::clamp(static_cast<int>(db * p_.counts_per_db()), 0, max_count);
@@ -530,9 +563,9 @@ struct RadarVideo::StaticBuild {
 struct RadarVideo::StaticRay {
   double dx, dy;
   bool land;
-  float max_e;             // highest elevation of the occluders passed
-  double last_d;           // range of the last hit
-  std::uint32_t sea_start; // first cell of a run of visible sea still open, or UINT32_MAX
+  float max_e;              // highest elevation of the occluders passed
+  double last_d;            // range of the last hit
+  std::uint32_t sea_start;  // first cell of a run of visible sea still open, or UINT32_MAX
   float* row;
 };
 
@@ -558,25 +591,48 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
   const double max_range = p_.max_range_m;
   const double horizon_all = radar_horizon_m(ha, world.max_height_m, m.earth_m);
   const auto sea_cells = static_cast<std::uint32_t>(
-      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(m.horizon_m)) - m.range_m.begin());
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(m.horizon_m)) -
+      m.range_m.begin());
   const auto land_cells = static_cast<std::uint32_t>(
-      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(horizon_all)) - m.range_m.begin());
+      std::lower_bound(m.range_m.begin(), m.range_m.end(), static_cast<float>(horizon_all)) -
+      m.range_m.begin());
   const double wall_gamma = std::pow(10.0, effects_.wall_backscatter_db / 10.0);
   const double lambda = p_.wavelength_m();
   const bool start_on_land = antenna_over_land();
-  StaticBuild b{world, A, N, dphi, cell, ha, max_range, horizon_all, LandTexture(), sea_cells, land_cells,
-                wall_gamma, lambda, start_on_land, StaticRows(A, N, static_cast<std::uint32_t>(m.k_side)),
-                std::vector<std::uint16_t>(N), 0.0f, {}, 0, {}};
+  StaticBuild b{world,
+                A,
+                N,
+                dphi,
+                cell,
+                ha,
+                max_range,
+                horizon_all,
+                LandTexture(),
+                sea_cells,
+                land_cells,
+                wall_gamma,
+                lambda,
+                start_on_land,
+                StaticRows(A, N, static_cast<std::uint32_t>(m.k_side)),
+                std::vector<std::uint16_t>(N),
+                0.0f,
+                {},
+                0,
+                {}};
   // Each finished row, rounded to bfloat16, goes into the cache as its runs (finish_static_row).
   const std::size_t values_before = m.static_values.size();
   m.static_runs.clear();
   m.static_values.clear();
-  m.static_values.reserve(std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
+  m.static_values.reserve(
+      std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
   m.static_spans.assign(A, RunSpan{});
   m.land_e.resize(N);
   m.sea_e.resize(N);
-  for (std::uint32_t c = 0; c < N; ++c) m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
-  for (std::uint32_t c = 0; c < N; ++c) m.land_e[c] = static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
+  for (std::uint32_t c = 0; c < N; ++c)
+    m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
+  for (std::uint32_t c = 0; c < N; ++c)
+    m.land_e[c] =
+        static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
   b.side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
   m.obst_begin.assign(1, 0);
   m.sea_begin.assign(1, 0);
@@ -594,7 +650,8 @@ void RadarVideo::list_point_targets(StaticBuild& b) {
     const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
     if (d < 1.0 || d >= b.max_range) continue;
     const double az = core::wrap_two_pi(std::atan2(ex, ey));
-    b.aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / b.dphi)), static_cast<std::uint32_t>(i), d});
+    b.aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / b.dphi)),
+                      static_cast<std::uint32_t>(i), d});
   }
   std::stable_sort(b.aids.begin(), b.aids.end(),
                    [](const StaticAid& x, const StaticAid& y) { return x.spoke < y.spoke; });
@@ -613,8 +670,9 @@ void RadarVideo::locate_interferers(const StaticBuild& b) {
     v.to_us_rad = to_them + kPi;
     v.our_gain.resize(A);
     for (std::uint32_t s = 0; s < A; ++s) {
-      v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
-                                                                   p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
+      v.our_gain[s] = static_cast<float>(
+          std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
+                                    p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
     }
   }
 }
@@ -625,7 +683,8 @@ void RadarVideo::locate_interferers(const StaticBuild& b) {
 // A ray that fails is nudged a little within the spoke (retrace_until_parity_holds).
 inline Surface RadarVideo::static_ray_end(const StaticBuild& b, double az, float& trace_m) const {
   const double max_range = b.max_range;
-  const Surface end = world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
+  const Surface end =
+      world_->surface_at(x_m_ + max_range * std::sin(az), y_m_ + max_range * std::cos(az));
   trace_m = end == Surface::kUnknown ? 1e7f : static_cast<float>(max_range);
   return end;
 }
@@ -636,7 +695,8 @@ inline bool RadarVideo::static_parity_ok(const StaticBuild& b, const std::vector
   for (const RayHit& h : hits) crossings += b.world.walls[h.primitive].kind == WallKind::kLand;
   const bool flips = crossings % 2 == 1;
   const bool start_on_land = b.start_on_land;
-  return end == Surface::kUnknown ? flips == start_on_land : (start_on_land != flips) == (end == Surface::kLand);
+  return end == Surface::kUnknown ? flips == start_on_land
+                                  : (start_on_land != flips) == (end == Surface::kLand);
 }
 
 // First tries of all spokes in packets of 16 rays.
@@ -691,14 +751,16 @@ inline double RadarVideo::retrace_until_parity_holds(StaticBuild& b, std::uint32
 
 // A wall on the ray: the land or sea before it, its echo (and mirror), its shadow. False once
 // the ray has passed the horizon of the highest land.
-inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uint32_t s, const RayHit& h) {
+inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uint32_t s,
+                                        const RayHit& h) {
   Impl& m = *impl_;
   const Wall& w = b.world.walls[h.primitive];
   const double d = h.range_m;
   const double ha = b.ha;
   static_interval(b, ray, ray.last_d, d);
   if (ray.sea_start != UINT32_MAX) {
-    m.sea_runs.push_back({ray.sea_start, static_cast<std::uint32_t>(std::min<double>(b.N, d / b.cell))});
+    m.sea_runs.push_back(
+        {ray.sea_start, static_cast<std::uint32_t>(std::min<double>(b.N, d / b.cell))});
     ray.sea_start = UINT32_MAX;
   }
   ray.last_d = d;
@@ -715,10 +777,12 @@ inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uin
       const double lambda = b.lambda;
       const double plate = width * height, lobe = lambda / std::max(width, lambda);
       const double off = std::acos(std::min(1.0, cos_i));
-      sigma += 4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
+      sigma +=
+          4.0 * kPi * plate * plate / (lambda * lambda) * std::exp(-(off * off) / (lobe * lobe));
       if (m.mirrors[s].range_m < 0) m.mirrors[s] = {static_cast<float>(d), h.primitive};
     }
-    spread_point_echo(b, s, static_cast<float>(d), static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
+    spread_point_echo(b, s, static_cast<float>(d),
+                      static_cast<float>(m.snr_constant * sigma / (d * d * d * d)));
   }
   if (w.occludes && e_t > ray.max_e) {
     ray.max_e = static_cast<float>(e_t);
@@ -751,12 +815,15 @@ inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d
   if (!ray.land) {  // the sea the antenna sees: sea_e rises up to the horizon, so a suffix
     const float max_e = ray.max_e;
     const std::uint32_t sea_end = std::min(c1, b.sea_cells);
-    const float* first = std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
-                                              [max_e](float v) { return v <= max_e; });
+    const float* first =
+        std::partition_point(m.sea_e.data() + std::min(c0, sea_end), m.sea_e.data() + sea_end,
+                             [max_e](float v) { return v <= max_e; });
     const auto start = static_cast<std::uint32_t>(first - m.sea_e.data());
     if (start < sea_end) {
-      if (sea_end < c1) m.sea_runs.push_back({start, sea_end});
-      else ray.sea_start = start;  // open: closed at the next hit
+      if (sea_end < c1)
+        m.sea_runs.push_back({start, sea_end});
+      else
+        ray.sea_start = start;  // open: closed at the next hit
     }
   }
   if (ray.land && ray.sea_start != UINT32_MAX) {
@@ -767,16 +834,19 @@ inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d
 
 // A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
 // length, as far as the pattern keeps it above 2 % of the noise.
-inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m, float snr) {
+inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m,
+                                          float snr) {
   Impl& m = *impl_;
   const std::uint32_t A = b.A, N = b.N;
   const auto c0 = static_cast<std::uint32_t>(range_m / b.cell);
   if (c0 >= N) return;
   const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
   const float need = 0.02f / snr;
-  const auto reach = static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
-                                                           [need](float v) { return v >= need; }) -
-                                      m.pattern_envelope.begin()) - 1;
+  const auto reach =
+      static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
+                                            [need](float v) { return v >= need; }) -
+                       m.pattern_envelope.begin()) -
+      1;
   const int k = std::min(reach, snr * b.side_peak > 0.3f ? m.k_side : m.k_main);
   for (int o = -k; o <= k; ++o) {
     const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
@@ -796,9 +866,12 @@ inline void RadarVideo::add_point_targets(StaticBuild& b, std::uint32_t s) {
     const double d = aid.range_m;
     const double e_t = elevation_rad(o.height_m, ha, d, m.earth_m);
     const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-    const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)), d > m.horizon_m ? m.horizon_e : e_b);
+    const double low = std::max<double>(m.static_max_e(s, static_cast<float>(d)),
+                                        d > m.horizon_m ? m.horizon_e : e_b);
     const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
-    if (frac > 0.0) spread_point_echo(b, s, static_cast<float>(d), static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
+    if (frac > 0.0)
+      spread_point_echo(b, s, static_cast<float>(d),
+                        static_cast<float>(m.snr_constant * o.rcs_m2 * frac / (d * d * d * d)));
   }
 }
 
@@ -856,11 +929,11 @@ struct RadarVideo::RenderFrame {
   std::uint32_t A, N;
   double dphi, cell, ha, max_range;
   int n_sub;
-  double band_rcs;  // vessel RCS is given at X band
-  std::uint32_t window, window_first;  // spokes traced for vessels
-  std::vector<std::uint32_t> part_hits;  // sub-rays that see each vessel part (vessel·2 + part)
+  double band_rcs;                         // vessel RCS is given at X band
+  std::uint32_t window, window_first;      // spokes traced for vessels
+  std::vector<std::uint32_t> part_hits;    // sub-rays that see each vessel part (vessel·2 + part)
   std::vector<std::uint8_t> vessel_spoke;  // spokes a vessel's bounding circle reaches into
-  std::size_t next_ray;  // next of the traced vessel rays
+  std::size_t next_ray;                    // next of the traced vessel rays
   std::vector<RayHit> hits, ghost_hits;
   std::vector<std::uint32_t> seen;
   float side_peak;
@@ -907,7 +980,8 @@ void RadarVideo::refresh_static_cache() {
   }
 }
 
-RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke, std::uint32_t count) {
+RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
+                                                      std::uint32_t count) {
   Impl& m = *impl_;
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
   const auto N = static_cast<std::uint32_t>(p_.range_cells);
@@ -916,9 +990,10 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
   const std::uint32_t margin = static_cast<std::uint32_t>(m.k_side);
   const std::uint32_t window = std::min<std::uint32_t>(A, count + 2 * margin);
   const std::uint32_t window_first = (first_spoke + A - (window == A ? 0 : margin)) % A;
-  const int ftc_cells = p_.ftc_time_constant_s > 0
-                            ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
-                            : 0;
+  const int ftc_cells =
+      p_.ftc_time_constant_s > 0
+          ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
+          : 0;
   m.raw.clear();
   // Hulls rising above everything nearer, per sub-ray of the window: one list, offsets per sub-ray.
   m.occluders.clear();
@@ -926,16 +1001,33 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
   m.side_a.assign(N, 0.0f);
   m.side_b.assign(N, 0.0f);
   // Members in declaration order (RenderFrame).
-  return RenderFrame{A, N, dphi, cell, ha, p_.max_range_m, n_sub, std::sqrt(p_.frequency_hz() / 9.41e9),
-                     window, window_first, std::vector<std::uint32_t>(vessels_->vessels().size() * 2, 0),
-                     std::vector<std::uint8_t>(A, 0), 0, {}, {}, {},
+  return RenderFrame{A,
+                     N,
+                     dphi,
+                     cell,
+                     ha,
+                     p_.max_range_m,
+                     n_sub,
+                     std::sqrt(p_.frequency_hz() / 9.41e9),
+                     window,
+                     window_first,
+                     std::vector<std::uint32_t>(vessels_->vessels().size() * 2, 0),
+                     std::vector<std::uint8_t>(A, 0),
+                     0,
+                     {},
+                     {},
+                     {},
                      m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))],
                      static_cast<std::int64_t>(window_first) % kGroup,
                      static_cast<std::int64_t>(window_first) % kSideStep,
                      SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a},
                      SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b},
-                     (1 << p_.video_bits) - 1, ftc_cells, static_cast<float>(p_.counts_per_db()),
-                     static_cast<float>(p_.gain_db), std::vector<float>(N), std::vector<float>(N),
+                     (1 << p_.video_bits) - 1,
+                     ftc_cells,
+                     static_cast<float>(p_.counts_per_db()),
+                     static_cast<float>(p_.gain_db),
+                     std::vector<float>(N),
+                     std::vector<float>(N),
                      std::vector<float>(N)};
 }
 
@@ -958,7 +1050,8 @@ void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
     const double az = core::wrap_two_pi(std::atan2(ex, ey)), half = std::asin(r / d);
     const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
-    for (std::int64_t t = s0; t <= s1; ++t) f.vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
+    for (std::int64_t t = s0; t <= s1; ++t)
+      f.vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
   }
   m.heading_cos.resize(boxes.size());
   m.heading_sin.resize(boxes.size());
@@ -979,13 +1072,15 @@ void RadarVideo::trace_vessel_rays(RenderFrame& f) {
     const std::uint32_t s = (f.window_first + w) % A;
     if (f.vessel_spoke[s] == 0) continue;
     for (int j = 0; j < n_sub; ++j) {
-      m.ray_dx.push_back(static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
-      m.ray_dy.push_back(static_cast<float>(m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dx.push_back(
+          static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
+      m.ray_dy.push_back(
+          static_cast<float>(m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j]));
     }
   }
   if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
-  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), f.max_range, own_vessel_,
-                      m.ray_hits.data());
+  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), f.max_range,
+                      own_vessel_, m.ray_hits.data());
   counters_.vessel_rays += m.ray_dx.size();
 }
 
@@ -998,7 +1093,8 @@ inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
   if (!traced && !mirrored) return;
   const int n_sub = f.n_sub;
   for (int j = 0; j < n_sub; ++j) {
-    const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j], dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
+    const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j],
+                 dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
     f.hits.clear();
     if (traced) f.hits.swap(m.ray_hits[f.next_ray++]);
     visible_vessel_parts(f, s, w, j, dx, dy);
@@ -1008,8 +1104,8 @@ inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
 
 // The vessel parts sub-ray j of window spoke w hits: the share of each that shows above the
 // static world and the hulls in front, and its aspect; the hulls as occluders of what is behind.
-inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w, int j, double dx,
-                                             double dy) {
+inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w,
+                                             int j, double dx, double dy) {
   Impl& m = *impl_;
   const auto& boxes = vessels_->vessels();
   const double ha = f.ha;
@@ -1017,7 +1113,7 @@ inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, st
   f.seen.clear();
   const std::size_t sub_ray = static_cast<std::size_t>(w) * f.n_sub + static_cast<std::size_t>(j);
   for (const RayHit& h : f.hits) {
-    const std::uint32_t vp = h.primitive / 4;  // vessel·2 + part
+    const std::uint32_t vp = h.primitive / 4;                                   // vessel·2 + part
     if (std::find(f.seen.begin(), f.seen.end(), vp) != f.seen.end()) continue;  // leaving the box
     f.seen.push_back(vp);
     const VesselBox& b = boxes[vp / 2];
@@ -1025,8 +1121,9 @@ inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, st
     const double height = vp % 2 == 0 ? b.hull_height_m : b.superstructure_height_m;
     const double e_t = elevation_rad(height, ha, d, m.earth_m);
     const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
-    const double low = std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
-                                         static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
+    const double low =
+        std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
+                          static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
     const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
     ++f.part_hits[vp];
     if (e_t > vmax) {
@@ -1040,12 +1137,15 @@ inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, st
     const double cos_i = std::fabs(h.primitive % 2 == 0 ? dx * ch - dy * sh : dy * ch + dx * sh);
     const double c2 = cos_i * cos_i, c4 = c2 * c2;
     const double aspect = 0.4 + 2.4 * c4 * c4;
-    if (frac > 0.0) m.raw.push_back({w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
+    if (frac > 0.0)
+      m.raw.push_back(
+          {w, vp, h.range_m, static_cast<float>(frac), static_cast<float>(aspect), 1.0f});
   }
 }
 
 // Multipath: the ray reflected off a smooth wall finds a vessel: a ghost behind the wall.
-inline void RadarVideo::add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t w, double dx, double dy) {
+inline void RadarVideo::add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t w, double dx,
+                                  double dy) {
   Impl& m = *impl_;
   const Mirror& mirror = m.mirrors[s];
   const Wall& wall = world_->world().walls[mirror.wall];
@@ -1058,8 +1158,9 @@ inline void RadarVideo::add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t
   if (!f.ghost_hits.empty()) {
     const RayHit& g = f.ghost_hits.front();
     const double total = mirror.range_m + g.range_m;
-    m.raw.push_back({w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
-                     static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
+    m.raw.push_back(
+        {w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
+         static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
     ++counters_.ghost_echoes;
   }
 }
@@ -1078,8 +1179,10 @@ void RadarVideo::form_vessel_echoes(RenderFrame& f) {
     const VesselBox& b = boxes[r.vessel_part / 2];
     const double share = 0.5 / std::max<std::uint32_t>(1, f.part_hits[r.vessel_part]);
     const double d = r.range_m;
-    const double snr = m.snr_constant * b.rcs_m2 * f.band_rcs * share * r.frac * r.aspect * r.reflect / (d * d * d * d);
-    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / f.cell), r.range_m, static_cast<float>(snr), 0});
+    const double snr = m.snr_constant * b.rcs_m2 * f.band_rcs * share * r.frac * r.aspect *
+                       r.reflect / (d * d * d * d);
+    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / f.cell), r.range_m,
+                      static_cast<float>(snr), 0});
     ++echo_begin[r.w + 1];
   }
   for (std::uint32_t w = 0; w < f.window; ++w) echo_begin[w + 1] += echo_begin[w];
@@ -1098,14 +1201,17 @@ void RadarVideo::merge_cell_echoes(RenderFrame& f) {
     echo_begin[w] = static_cast<std::uint32_t>(out_k);
     std::sort(b, e, [](const VesselEcho& x, const VesselEcho& y) { return x.range_m < y.range_m; });
     for (VesselEcho* it = b; it != e; ++it) {
-      if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell) echoes[out_k - 1].snr += it->snr;
-      else echoes[out_k++] = *it;
+      if (out_k > echo_begin[w] && echoes[out_k - 1].cell == it->cell)
+        echoes[out_k - 1].snr += it->snr;
+      else
+        echoes[out_k++] = *it;
     }
   }
   echo_begin[f.window] = static_cast<std::uint32_t>(out_k);
   echoes.resize(out_k);
   for (VesselEcho& e : echoes) {
-    e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr), static_cast<std::uint32_t>(m.k_main));
+    e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr),
+                                      static_cast<std::uint32_t>(m.k_main));
   }
 }
 
@@ -1116,7 +1222,8 @@ void RadarVideo::group_strong_echoes(RenderFrame& f) {
   std::vector<SideEcho>& strong = m.strong;
   strong.clear();
   for (const VesselEcho& e : m.echoes) {
-    if (e.snr * f.side_peak > 0.25f) strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
+    if (e.snr * f.side_peak > 0.25f)
+      strong.push_back({static_cast<std::int64_t>(e.spoke), e.cell, e.snr, 0});
   }
   std::sort(strong.begin(), strong.end(), [&](const SideEcho& a, const SideEcho& b) {
     const std::int64_t ga = group_of(a, group_phase), gb = group_of(b, group_phase);
@@ -1155,7 +1262,8 @@ inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint6
   // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
   const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
   const std::size_t span = m.deviates->noise.size() - f.N;
-  const float* noise = effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
+  const float* noise =
+      effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
   const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
   // Spokes without rain and FTC take sea clutter run by run in the receiver; the others
   // through m.sea.
@@ -1175,7 +1283,8 @@ inline void RadarVideo::lay_static_echoes(const RenderFrame& f, std::uint32_t s)
   for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
     const StaticRun& run = m.static_runs[k];
     const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
-    for (std::uint32_t c = run.c0; c < run.c1; ++c) buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
+    for (std::uint32_t c = run.c0; c < run.c1; ++c)
+      buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
   }
 }
 
@@ -1200,12 +1309,15 @@ inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint3
     // Behind occluder k (elevation rising with k) until the land top rises above it or the
     // next occluder takes over; land_e rises with range where it matters (antenna above land).
     for (std::size_t k = 0; k < n_occ; ++k) {
-      const auto c0 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
-      const std::uint32_t stop = k + 1 < n_occ
-                                     ? std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
-                                     : N;
+      const auto c0 =
+          std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
+      const std::uint32_t stop =
+          k + 1 < n_occ ? std::min<std::uint32_t>(
+                              N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
+                        : N;
       const float e = occ[k].max_e;
-      const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop, [e](float v) { return v <= e; });
+      const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop,
+                                              [e](float v) { return v <= e; });
       const auto c1 = static_cast<std::uint32_t>(end - m.land_e.data());
       for (std::uint32_t c = c0; c < c1; ++c) buf[c] -= srow[c] * share;
     }
@@ -1231,7 +1343,8 @@ inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w)
     const std::int64_t t = static_cast<std::int64_t>(w) + o;
     if (t < 0 || t >= static_cast<std::int64_t>(f.window)) continue;
     const auto ao = static_cast<std::uint32_t>(std::abs(o));
-    for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)]; k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
+    for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)];
+         k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
       if (ao <= echoes[k].reach) splat(echoes[k], ao);
     }
   }
@@ -1243,16 +1356,21 @@ inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w)
 inline void RadarVideo::add_side_lobes(RenderFrame& f, std::uint32_t w) {
   Impl& m = *impl_;
   float* buf = m.buf.data();
-  const std::int64_t g0 = static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + f.side_phase) % kSideStep;
+  const std::int64_t g0 =
+      static_cast<std::int64_t>(w) - (static_cast<std::int64_t>(w) + f.side_phase) % kSideStep;
   if (f.side_a.spoke != g0) {
-    if (f.side_b.spoke == g0) std::swap(f.side_a, f.side_b);
-    else fill_side_row(f, f.side_a, g0);
+    if (f.side_b.spoke == g0)
+      std::swap(f.side_a, f.side_b);
+    else
+      fill_side_row(f, f.side_a, g0);
   }
   if (f.side_b.spoke != g0 + kSideStep) fill_side_row(f, f.side_b, g0 + kSideStep);
-  const float fr = static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
+  const float fr =
+      static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
   const float* ra = f.side_a.cells->data();
   const float* rb = f.side_b.cells->data();
-  const std::uint32_t c0 = std::min(f.side_a.c0, f.side_b.c0), c1 = std::max(f.side_a.c1, f.side_b.c1);
+  const std::uint32_t c0 = std::min(f.side_a.c0, f.side_b.c0),
+                      c1 = std::max(f.side_a.c1, f.side_b.c1);
   for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - fr) * ra[c] + fr * rb[c];
 }
 
@@ -1271,7 +1389,8 @@ inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::i
   for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
     const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
     if (ao > it->reach || it->cell >= N) continue;
-    const float v = it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : f.side_peak);
+    const float v =
+        it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : f.side_peak);
     if (v < 0.05f) continue;
     const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
     for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
@@ -1345,13 +1464,15 @@ inline void RadarVideo::fill_sea_clutter(const RenderFrame& f, std::uint32_t s) 
   if (effects_.sea_clutter) {
     const float wind = m.wind_factor[s];
     for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
-      for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c) sea[c] = m.sea_mean[c] * wind;
+      for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c)
+        sea[c] = m.sea_mean[c] * wind;
     }
   }
 }
 
 // Attenuation of everything behind the rain, the rain's own (spiky) clutter.
-inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain, const float* speckle) {
+inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain,
+                                   const float* speckle) {
   Impl& m = *impl_;
   const std::uint32_t N = f.N;
   float* buf = m.buf.data();
@@ -1370,7 +1491,8 @@ inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain, 
 }
 
 // Interference: another radar's pulses, strong while its beam sweeps over us.
-inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s, std::uint64_t revolution) {
+inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s,
+                                         std::uint64_t revolution) {
   Impl& m = *impl_;
   const std::uint32_t A = f.A, N = f.N;
   const double cell = f.cell;
@@ -1379,7 +1501,8 @@ inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s, 
   for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
     const Interferer& fi = effects_.interferers[q];
     const InterfererView& view = m.interferer_views[q];
-    const double their_pointing = 2.0 * kPi * std::fmod(t_spoke / fi.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
+    const double their_pointing =
+        2.0 * kPi * std::fmod(t_spoke / fi.rotation_period_s + 0.37 * static_cast<double>(q), 1.0);
     const double g_them = view.their_gain(core::wrap_pi(their_pointing - view.to_us_rad));
     const double level = view.level * g_them * view.our_gain[s];
     if (level < 1.0) continue;
@@ -1388,15 +1511,16 @@ inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s, 
     const double r = delay_s * kSpeedOfLightMps / 2.0;
     if (r >= f.max_range) continue;
     const auto c0 = static_cast<std::uint32_t>(r / cell);
-    for (std::uint32_t c = c0; c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(fi.pulse_cells)); ++c) {
+    for (std::uint32_t c = c0;
+         c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(fi.pulse_cells)); ++c) {
       buf[c] += static_cast<float>(level);
     }
   }
 }
 
 // Receiver: STC, gain, log, (FTC), quantisation, into `o`.
-inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs, const float* noise,
-                                const float* speckle, std::uint8_t* o) {
+inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs,
+                                const float* noise, const float* speckle, std::uint8_t* o) {
   Impl& m = *impl_;
   const std::uint32_t N = f.N;
   const float cpdb = f.cpdb, gain_db = f.gain_db;
@@ -1410,8 +1534,8 @@ inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_run
       for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
         const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
         cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
-        cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s], speckle + c0, noise + c0,
-                            stc + c0, gain_db, cpdb, top, o + c0);
+        cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s],
+                            speckle + c0, noise + c0, stc + c0, gain_db, cpdb, top, o + c0);
         c = c1;
       }
     }
@@ -1445,7 +1569,8 @@ inline void RadarVideo::receive_with_ftc(RenderFrame& f, const float* noise, con
     const float mean = n > 0 ? sum / static_cast<float>(n) : 0.0f;
     const float v = logv[c] - std::max(0.0f, mean);
     sum += logv[c];
-    if (c >= static_cast<std::uint32_t>(ftc_cells)) sum -= logv[c - static_cast<std::uint32_t>(ftc_cells)];
+    if (c >= static_cast<std::uint32_t>(ftc_cells))
+      sum -= logv[c - static_cast<std::uint32_t>(ftc_cells)];
     o[c] = static_cast<std::uint8_t>(std::min(std::max(v, 0.0f), top));
   }
 }

@@ -21,21 +21,21 @@ struct Interferer {
   double x_m = 0, y_m = 0;
   double prf_hz = 1200;
   double rotation_period_s = 2.4;
-  double level_db = 110;    // its main lobe into our main lobe, dB above our noise (a few km)
-  double beam_deg = 1.5;    // its horizontal beam: how long it points at us
-  double pulse_cells = 3;   // length of its pulse in our range cells
+  double level_db = 110;   // its main lobe into our main lobe, dB above our noise (a few km)
+  double beam_deg = 1.5;   // its horizontal beam: how long it points at us
+  double pulse_cells = 3;  // length of its pulse in our range cells
 };
 
 struct RadarEffects {
   bool receiver_noise = true;
   bool sea_clutter = true;
-  double sea_state = 2;               // Douglas 0–6
-  double upwind_deg = 0;              // direction the wind comes from: clutter is stronger upwind
+  double sea_state = 2;   // Douglas 0–6
+  double upwind_deg = 0;  // direction the wind comes from: clutter is stronger upwind
   bool side_lobes = true;
   bool multipath = true;
-  double mirror_reflectivity = 0.6;   // amplitude… power reflection coefficient of smooth walls
-  double land_backscatter_db = -18;   // σ0 of land and its cover at low grazing
-  double wall_backscatter_db = -8;    // γ of coast walls
+  double mirror_reflectivity = 0.6;  // amplitude… power reflection coefficient of smooth walls
+  double land_backscatter_db = -18;  // σ0 of land and its cover at low grazing
+  double wall_backscatter_db = -8;   // γ of coast walls
   std::vector<RainCell> rain;
   std::vector<Interferer> interferers;
 };
@@ -107,7 +107,8 @@ class RadarVideo {
   void mark_vessel_spokes(RenderFrame& f);
   void trace_vessel_rays(RenderFrame& f);
   void collect_vessel_hits(RenderFrame& f, std::uint32_t w);
-  void visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w, int j, double dx, double dy);
+  void visible_vessel_parts(RenderFrame& f, std::uint32_t s, std::uint32_t w, int j, double dx,
+                            double dy);
   void add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t w, double dx, double dy);
   void form_vessel_echoes(RenderFrame& f);
   void merge_cell_echoes(RenderFrame& f);
@@ -123,8 +124,8 @@ class RadarVideo {
   void fill_sea_clutter(const RenderFrame& f, std::uint32_t s);
   void apply_rain(const RenderFrame& f, const SpokeRain& rain, const float* speckle);
   void add_interference(const RenderFrame& f, std::uint32_t s, std::uint64_t revolution);
-  void receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs, const float* noise, const float* speckle,
-               std::uint8_t* o);
+  void receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs, const float* noise,
+               const float* speckle, std::uint8_t* o);
   void receive_with_ftc(RenderFrame& f, const float* noise, const float* speckle, std::uint8_t* o);
   RadarParameters p_;
   RadarEffects effects_;

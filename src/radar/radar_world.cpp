@@ -69,12 +69,36 @@ double number_or(const json& props, const char* key, double fallback) {
 // Radar cross-sections and heights of aids to navigation without charted values: buoys carry
 // passive reflectors (IALA: ~10 m² at X band), beacons are larger structures.
 bool point_object_of(const std::string& cls, PointObject& p) {
-  if (cls.rfind("BOY", 0) == 0) { p.height_m = 3.0; p.rcs_m2 = 10.0; return true; }
-  if (cls.rfind("BCN", 0) == 0) { p.height_m = 6.0; p.rcs_m2 = 20.0; return true; }
-  if (cls == "LITFLT" || cls == "LITVES") { p.height_m = 12.0; p.rcs_m2 = 1000.0; return true; }
-  if (cls == "LIGHTS") { p.height_m = 8.0; p.rcs_m2 = 10.0; return true; }
-  if (cls == "PILPNT") { p.height_m = 3.0; p.rcs_m2 = 2.0; return true; }
-  if (cls == "PYLONS" || cls == "OFSPLF") { p.height_m = 15.0; p.rcs_m2 = 500.0; return true; }
+  if (cls.rfind("BOY", 0) == 0) {
+    p.height_m = 3.0;
+    p.rcs_m2 = 10.0;
+    return true;
+  }
+  if (cls.rfind("BCN", 0) == 0) {
+    p.height_m = 6.0;
+    p.rcs_m2 = 20.0;
+    return true;
+  }
+  if (cls == "LITFLT" || cls == "LITVES") {
+    p.height_m = 12.0;
+    p.rcs_m2 = 1000.0;
+    return true;
+  }
+  if (cls == "LIGHTS") {
+    p.height_m = 8.0;
+    p.rcs_m2 = 10.0;
+    return true;
+  }
+  if (cls == "PILPNT") {
+    p.height_m = 3.0;
+    p.rcs_m2 = 2.0;
+    return true;
+  }
+  if (cls == "PYLONS" || cls == "OFSPLF") {
+    p.height_m = 15.0;
+    p.rcs_m2 = 500.0;
+    return true;
+  }
   return false;  // topmarks, day marks, fog signals sit on another object; racons answer, not echo
 }
 
@@ -100,8 +124,10 @@ RadarWorld load_radar_world(const std::string& world_file, const WorldOptions& o
         collect(g, rings, lines);
         for (auto& r : rings) {
           for (const auto& p : r) {
-            min_x = std::min(min_x, p[0]); max_x = std::max(max_x, p[0]);
-            min_y = std::min(min_y, p[1]); max_y = std::max(max_y, p[1]);
+            min_x = std::min(min_x, p[0]);
+            max_x = std::max(max_x, p[0]);
+            min_y = std::min(min_y, p[1]);
+            max_y = std::max(max_y, p[1]);
           }
           land.push_back(std::move(r));
         }

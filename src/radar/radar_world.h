@@ -13,11 +13,11 @@ enum class WallKind : std::uint8_t { kLand, kShoreConstruction, kBridge };
 
 struct Wall {
   double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;
-  double top_m = 0;             // height of the top above the water
+  double top_m = 0;  // height of the top above the water
   WallKind kind = WallKind::kLand;
-  bool reflective = true;       // false: a chart-limit edge of a land polygon (no echo, toggles land)
-  bool smooth = false;          // mirror-like (sea walls, quays): specular echo and multipath
-  bool occludes = true;         // bridges have water under the deck: no shadow
+  bool reflective = true;  // false: a chart-limit edge of a land polygon (no echo, toggles land)
+  bool smooth = false;     // mirror-like (sea walls, quays): specular echo and multipath
+  bool occludes = true;    // bridges have water under the deck: no shadow
 };
 
 struct PointObject {
@@ -28,7 +28,7 @@ struct PointObject {
 };
 
 struct WorldOptions {
-  double land_height_m = 10.0;          // trees and buildings on land without heights in the chart
+  double land_height_m = 10.0;  // trees and buildings on land without heights in the chart
   double shore_construction_height_m = 3.0;
   double bridge_deck_thickness_m = 4.0;
   double default_bridge_clearance_m = 20.0;
@@ -37,7 +37,8 @@ struct WorldOptions {
 struct RadarWorld {
   std::vector<Wall> walls;
   std::vector<PointObject> points;
-  std::vector<std::vector<std::vector<double>>> land_rings;  // [ring][vertex] = {x, y}, for pictures
+  std::vector<std::vector<std::vector<double>>>
+      land_rings;  // [ring][vertex] = {x, y}, for pictures
   double land_height_m = 10.0;
   double max_height_m = 10.0;  // tallest wall or object: rays stop once nothing can be seen behind
 

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 // The value of attribute `name` in the element text `element` ("" when absent).
 std::string attribute(const std::string& element, const std::string& name) {
-  for (std::size_t at = element.find(name + "="); at != std::string::npos; at = element.find(name + "=", at + 1)) {
+  for (std::size_t at = element.find(name + "="); at != std::string::npos;
+       at = element.find(name + "=", at + 1)) {
     const char before = at == 0 ? ' ' : element[at - 1];
     if (!std::isspace(static_cast<unsigned char>(before))) continue;
     const std::size_t open = at + name.size() + 1;
@@ -81,7 +82,8 @@ std::vector<std::string> route_files_of_config(const std::string& sumocfg) {
     }
   };
   for (const auto& e : elements(text.str(), "route-files")) files_in(e);
-  for (const auto& e : elements(text.str(), "additional-files")) files_in(e);  // may hold vehicles too
+  for (const auto& e : elements(text.str(), "additional-files"))
+    files_in(e);  // may hold vehicles too
   return files;
 }
 

@@ -7,9 +7,9 @@
 namespace vw::scenario {
 
 struct DemandVesselIds {
-  std::vector<std::string> vehicles;       // <vehicle id=…>, <trip id=…>
-  std::vector<std::string> flows;          // <flow id=…>: SUMO names its vehicles "<id>.<n>"
-  std::vector<std::string> unread_files;   // route files that could not be read
+  std::vector<std::string> vehicles;      // <vehicle id=…>, <trip id=…>
+  std::vector<std::string> flows;         // <flow id=…>: SUMO names its vehicles "<id>.<n>"
+  std::vector<std::string> unread_files;  // route files that could not be read
   bool could_produce(const std::string& vessel_id) const;
 };
 

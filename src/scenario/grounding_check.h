@@ -6,9 +6,9 @@
 #include <memory>
 #include <optional>
 
-#include "world/chart_depth.h"
 #include "vessel/vessel_state.h"
 #include "vessel/vessel_type.h"
+#include "world/chart_depth.h"
 
 namespace vw::scenario {
 
@@ -19,9 +19,11 @@ struct GroundingAt {
 
 class GroundingCheck {
  public:
-  explicit GroundingCheck(std::shared_ptr<const world::ChartDepth> chart) : chart_(std::move(chart)) {}
+  explicit GroundingCheck(std::shared_ptr<const world::ChartDepth> chart)
+      : chart_(std::move(chart)) {}
   // Where the vessel touches bottom or land, if it does (the bow is tested first).
-  std::optional<GroundingAt> touches(const vessel::VesselType& type, const vessel::VesselState& state) const;
+  std::optional<GroundingAt> touches(const vessel::VesselType& type,
+                                     const vessel::VesselState& state) const;
 
  private:
   std::shared_ptr<const world::ChartDepth> chart_;

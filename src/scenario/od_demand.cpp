@@ -1,14 +1,14 @@
 #include "scenario/od_demand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <limits>
 #include <optional>
-#include <set>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -26,9 +26,9 @@ using core::ConfigError;
 using core::ObjectReader;
 
 struct NetGraph {
-  std::map<std::string, std::pair<double, double>> node_xy;       // junction → (x, y)
-  std::map<std::string, std::vector<std::string>> outgoing;       // node → edges leaving
-  std::map<std::string, std::vector<std::string>> incoming;       // node → edges arriving
+  std::map<std::string, std::pair<double, double>> node_xy;  // junction → (x, y)
+  std::map<std::string, std::vector<std::string>> outgoing;  // node → edges leaving
+  std::map<std::string, std::vector<std::string>> incoming;  // node → edges arriving
 };
 
 // The plain edges and junctions of a .net.xml (internal edges and junctions skipped).
@@ -37,7 +37,8 @@ NetGraph read_graph(const std::string& net_file) {
   if (!in) throw std::runtime_error(net_file + ": cannot open the network");
   NetGraph g;
   const std::regex edge(R"re(<edge id="([^"]+)" from="([^"]+)" to="([^"]+)")re");
-  const std::regex junction(R"re(<junction id="([^":][^"]*)" type="([^"]+)" x="([-0-9.eE+]+)" y="([-0-9.eE+]+)")re");
+  const std::regex junction(
+      R"re(<junction id="([^":][^"]*)" type="([^"]+)" x="([-0-9.eE+]+)" y="([-0-9.eE+]+)")re");
   std::string line;
   std::smatch m;
   while (std::getline(in, line)) {
@@ -82,8 +83,10 @@ OdDemand read_od_demand(const std::string& file) {
   const std::string base = fs::absolute(file).parent_path().string();
   const std::string net = root.text("net", "");
   if (net.empty()) root.fail("/net", "is missing", "the .net.xml the places are in");
-  d.net_file = fs::path(net).is_absolute() ? net : (fs::path(base) / net).lexically_normal().string();
-  if (!fs::is_regular_file(d.net_file)) root.fail("/net", "file '" + d.net_file + "' does not exist");
+  d.net_file =
+      fs::path(net).is_absolute() ? net : (fs::path(base) / net).lexically_normal().string();
+  if (!fs::is_regular_file(d.net_file))
+    root.fail("/net", "file '" + d.net_file + "' does not exist");
   const NetGraph graph = read_graph(d.net_file);
 
   // Places: a node id, or a position snapped to the nearest node.
@@ -117,15 +120,18 @@ OdDemand read_od_demand(const std::string& file) {
     std::map<std::string, double> shares;
     for (const auto& [type, share] : mix.items()) {
       if (!library.contains(type)) at.fail(path + "/" + type, "is not a library vessel type");
-      if (!share.is_number() || share.get<double>() <= 0.0) at.fail(path + "/" + type, "share must be > 0");
+      if (!share.is_number() || share.get<double>() <= 0.0)
+        at.fail(path + "/" + type, "share must be > 0");
       shares[type] = share.get<double>();
     }
     return shares;
   };
   std::map<std::string, double> default_mix;
-  if (const nlohmann::json* mix = root.optional("type_mix")) default_mix = read_mix(*mix, "/type_mix", root);
+  if (const nlohmann::json* mix = root.optional("type_mix"))
+    default_mix = read_mix(*mix, "/type_mix", root);
   const nlohmann::json& rows = root.required("rows");
-  if (!rows.is_array() || rows.empty()) root.fail("/rows", "must be a non-empty array of demand rows");
+  if (!rows.is_array() || rows.empty())
+    root.fail("/rows", "must be a non-empty array of demand rows");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string path = "/rows/" + std::to_string(i);
     ObjectReader r(rows[i], file, path);
@@ -142,7 +148,8 @@ OdDemand read_od_demand(const std::string& file) {
     if (row.from == row.to) r.fail(path + "/to", "origin and destination are the same place");
     row.begin_s = r.number("begin_s", 0.0);
     row.end_s = r.number("end_s", 3600.0);
-    if (!(row.end_s > row.begin_s) || row.begin_s < 0.0) r.fail(path + "/end_s", "must be after begin_s (≥ 0)");
+    if (!(row.end_s > row.begin_s) || row.begin_s < 0.0)
+      r.fail(path + "/end_s", "must be after begin_s (≥ 0)");
     row.vessels_per_hour = r.positive("vessels_per_hour");
     const nlohmann::json* mix = r.optional("type_mix");
     row.type_mix = mix ? read_mix(*mix, path + "/type_mix", r) : default_mix;
@@ -150,7 +157,8 @@ OdDemand read_od_demand(const std::string& file) {
     r.reject_unknown_keys();
     const std::string& from_node = d.place_nodes[row.from];
     const std::string& to_node = d.place_nodes[row.to];
-    if (graph.outgoing.count(from_node) == 0) r.fail(path + "/from", "no waterway leaves " + row.from);
+    if (graph.outgoing.count(from_node) == 0)
+      r.fail(path + "/from", "no waterway leaves " + row.from);
     if (graph.incoming.count(to_node) == 0) r.fail(path + "/to", "no waterway reaches " + row.to);
     d.rows.push_back(row);
   }
@@ -166,11 +174,12 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- generated by vwsim demand from "
       << fs::path(d.file).filename().string() << " -->\n<routes>\n";
   std::set<std::string> types;
-  for (const auto& row : d.rows) for (const auto& [t, s] : row.type_mix) types.insert(t);
+  for (const auto& row : d.rows)
+    for (const auto& [t, s] : row.type_mix) types.insert(t);
   for (const auto& name : types) {
     const auto t = library.find(name);
-    out << "    <vType id=\"" << name << "\" vClass=\"ship\" length=\"" << t->length_m << "\" width=\""
-        << t->beam_m << "\" maxSpeed=\"" << t->service_speed_mps << "\" minGap=\""
+    out << "    <vType id=\"" << name << "\" vClass=\"ship\" length=\"" << t->length_m
+        << "\" width=\"" << t->beam_m << "\" maxSpeed=\"" << t->service_speed_mps << "\" minGap=\""
         << 0.5 * t->length_m << "\" sigma=\"0\">\n        <param key=\"vw.type\" value=\"" << name
         << "\"/>\n    </vType>\n";
   }
@@ -201,13 +210,15 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
     for (std::size_t k = 0; k < counts.size(); ++k) {
       const auto& [type, n] = counts[k];
       if (n == 0) continue;
-      const double begin = row.begin_s + headway_s * static_cast<double>(k) / static_cast<double>(counts.size());
+      const double begin =
+          row.begin_s + headway_s * static_cast<double>(k) / static_cast<double>(counts.size());
       std::ostringstream f;
       f.precision(10);
-      f << "    <flow id=\"od" << i << "_" << row.from << "_" << row.to << "_" << type << "\" type=\""
-        << type << "\" fromJunction=\"" << d.place_nodes.at(row.from) << "\" toJunction=\""
-        << d.place_nodes.at(row.to) << "\" begin=\"" << begin << "\" end=\"" << row.end_s
-        << "\" number=\"" << n << "\" departLane=\"best\" departSpeed=\"2\" departPos=\"base\">\n"
+      f << "    <flow id=\"od" << i << "_" << row.from << "_" << row.to << "_" << type
+        << "\" type=\"" << type << "\" fromJunction=\"" << d.place_nodes.at(row.from)
+        << "\" toJunction=\"" << d.place_nodes.at(row.to) << "\" begin=\"" << begin << "\" end=\""
+        << row.end_s << "\" number=\"" << n
+        << "\" departLane=\"best\" departSpeed=\"2\" departPos=\"base\">\n"
         << "        <param key=\"vw.od_row\" value=\"" << i << "\"/>\n    </flow>\n";
       flows.emplace_back(begin, f.str());
     }
@@ -221,10 +232,10 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
 
   const std::string log = routes_file + ".duarouter.log";
   vw::core::ensure_sumo_home();  // duarouter reads its schemas from SUMO_HOME
-  const std::string command = "duarouter --net-file '" + d.net_file + "' --route-files '" + trips_file +
-                              "' --output-file '" + routes_file + "' --seed " + std::to_string(seed) +
-                               " --junction-taz --no-step-log --no-warnings --write-license false > '" + log +
-                              "' 2>&1";
+  const std::string command =
+      "duarouter --net-file '" + d.net_file + "' --route-files '" + trips_file +
+      "' --output-file '" + routes_file + "' --seed " + std::to_string(seed) +
+      " --junction-taz --no-step-log --no-warnings --write-license false > '" + log + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::ifstream l(log);
     std::stringstream text;

@@ -8,7 +8,8 @@ namespace vw::scenario {
 namespace {
 
 RealTimePacer::Clock::duration seconds(double s) {
-  return std::chrono::duration_cast<RealTimePacer::Clock::duration>(std::chrono::duration<double>(s));
+  return std::chrono::duration_cast<RealTimePacer::Clock::duration>(
+      std::chrono::duration<double>(s));
 }
 
 }  // namespace
@@ -31,7 +32,8 @@ void RealTimePacer::start(double sim_time_s) {
 }
 
 double RealTimePacer::wait_for(double sim_time_s) {
-  max_work_s_ = std::max(max_work_s_, std::chrono::duration<double>(Clock::now() - last_release_).count());
+  max_work_s_ =
+      std::max(max_work_s_, std::chrono::duration<double>(Clock::now() - last_release_).count());
   const Clock::time_point ideal = start_ + seconds(sim_time_s / factor_);
   // While late, consecutive releases keep at least 1/catch_up_ratio of their nominal spacing.
   const double nominal_gap_s = std::max(0.0, sim_time_s - last_sim_time_s_) / factor_;

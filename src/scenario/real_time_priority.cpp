@@ -33,7 +33,8 @@ RealTimeHost prepare_real_time_host(int fifo_priority) {
     host.fifo_priority = param.sched_priority;
     host.note = "SCHED_FIFO priority " + std::to_string(param.sched_priority);
   } else {
-    host.note = std::string("normal scheduling (SCHED_FIFO refused: ") + std::strerror(fifo_error) + ")";
+    host.note =
+        std::string("normal scheduling (SCHED_FIFO refused: ") + std::strerror(fifo_error) + ")";
   }
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
     host.memory_locked = true;

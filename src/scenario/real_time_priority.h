@@ -15,7 +15,7 @@
 namespace vw::scenario {
 
 struct RealTimeHost {
-  bool fifo = false;          // SCHED_FIFO granted
+  bool fifo = false;  // SCHED_FIFO granted
   int fifo_priority = 0;
   bool memory_locked = false;  // mlockall succeeded
   std::string note;            // what was granted and what was refused, and why

@@ -26,7 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
   const std::string net = net_file_of(s);
@@ -38,12 +40,14 @@ std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
 
 // Overtaking, head-on encounters, locks and bridges (docs/traffic-behaviours.md); their
 // structures are checked against the net before anything is written.
-traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario, const std::string& scenario_name,
-                                        coupling::TrafficBackend& backend) {
+traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario,
+                                                 const std::string& scenario_name,
+                                                 coupling::TrafficBackend& backend) {
   if (scenario.sections.structures.is_null()) return traffic::TrafficBehaviours();
   auto structures = traffic::parse_structures(scenario.sections.structures, scenario_name);
-  traffic::check_structures_on_net(structures, scenario_name,
-                          [&](const std::string& edge) { return backend.edge_length_m(edge); });
+  traffic::check_structures_on_net(structures, scenario_name, [&](const std::string& edge) {
+    return backend.edge_length_m(edge);
+  });
   return traffic::TrafficBehaviours(std::move(structures));
 }
 
@@ -51,8 +55,8 @@ traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario, const
 
 // ---- preparation ----------------------------------------------------------------------------
 
-RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options, coupling::TrafficBackend& backend,
-                 pilot::HelmParameterGate* helm_gate)
+RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
+                 coupling::TrafficBackend& backend, pilot::HelmParameterGate* helm_gate)
     : scenario_(scenario),
       options_(options),
       backend_(backend),
@@ -77,8 +81,9 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options, coupling::
   }
 
   // Gusts draw from their own stream of the run's seed.
-  environment_ = environment_with_weather(world::build_environment(scenario.current, scenario.wind, summary_.seed),
-                                          scenario.events, summary_.seed);
+  environment_ = environment_with_weather(
+      world::build_environment(scenario.current, scenario.wind, summary_.seed), scenario.events,
+      summary_.seed);
 
   geo_ = georeference_of(scenario);
   fs::create_directories(options.out_dir);
@@ -92,8 +97,9 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options, coupling::
     try {
       grounding_.emplace(std::make_shared<const world::ChartDepth>(scenario.world_file));
     } catch (const std::runtime_error& e) {
-      throw core::ConfigError(summary_.scenario, "/world", e.what(),
-                              "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
+      throw core::ConfigError(
+          summary_.scenario, "/world", e.what(),
+          "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
     }
     summary_.grounding_chart = scenario.world_file;
   }
@@ -177,7 +183,8 @@ void RunLoop::admit_departures() {
       warnings_.add(e.what());
     }
   }
-  summary_.max_under_way = std::max<long>(summary_.max_under_way, static_cast<long>(vessels_.size()));
+  summary_.max_under_way =
+      std::max<long>(summary_.max_under_way, static_cast<long>(vessels_.size()));
 }
 
 // 3.
@@ -231,7 +238,9 @@ void RunLoop::exchange_client_orders(double t_s) {
 void RunLoop::choose_helms() {
   for (Vessel* v : order_) {
     const pilot::ExternalHelm* scheduled = scheduled_helm_.helm(v->id);
-    v->helm_in_command = scheduled ? scheduled : v->client_helm.external() ? &v->client_helm : nullptr;
+    v->helm_in_command = scheduled                   ? scheduled
+                         : v->client_helm.external() ? &v->client_helm
+                                                     : nullptr;
   }
 }
 
@@ -289,8 +298,9 @@ void RunLoop::run_models(double t_s) {
 // Helm and model of one vessel: state at t → state at t + dt. Touches only this vessel, so it
 // may run on the worker thread.
 bool RunLoop::step_vessel(Vessel& v, double t_s) {
-  if (v.moored_at_s) return t_s + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
-  v.last = v.pilot.steer(v.path, v.state);  // also where on its route the vessel is
+  if (v.moored_at_s)
+    return t_s + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
+  v.last = v.pilot.steer(v.path, v.state);           // also where on its route the vessel is
   if (v.helm_in_command) {
     v.last.orders = v.helm_in_command->orders(v.pilot, v.state);
     v.last.arrived = false;  // an external helm decides where the vessel goes
@@ -302,8 +312,8 @@ bool RunLoop::step_vessel(Vessel& v, double t_s) {
     return true;
   }
   if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt_s_;
-  if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, dt_s_, scenario_.model_substep_s,
-                              v.state)) {
+  if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, dt_s_,
+                              scenario_.model_substep_s, v.state)) {
     model_warnings_.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
                               std::to_string(t_s) + " s; held in its last valid state");
   }
@@ -326,7 +336,8 @@ void RunLoop::write_outputs(double t_s) {
     view.georeference = geo_ ? &*geo_ : nullptr;
     view.environment = &environment_;
     view.vessels.reserve(snapshots_.size());
-    for (const auto& snap : snapshots_) view.vessels.push_back({snap.vessel->id, *snap.vessel->type, snap.state});
+    for (const auto& snap : snapshots_)
+      view.vessels.push_back({snap.vessel->id, *snap.vessel->type, snap.state});
     for (auto& o : observers_) o->on_step(view);
   }
   output_s_ += seconds_since(start);
@@ -384,9 +395,13 @@ void RunLoop::count_grounding(Vessel& v, double t_s) {
   if (first_touch) {
     ++summary_.groundings;
     if (summary_.grounding_events.size() < 100) {
-      nlohmann::json e{{"t_s", t_s + dt_s_}, {"id", v.id}, {"x_m", v.aground->where.x_m},
-                       {"y_m", v.aground->where.y_m}, {"draft_m", v.type->draft_m}};
-      e["depth_m"] = v.aground->depth_m ? nlohmann::json(*v.aground->depth_m) : nlohmann::json("land");
+      nlohmann::json e{{"t_s", t_s + dt_s_},
+                       {"id", v.id},
+                       {"x_m", v.aground->where.x_m},
+                       {"y_m", v.aground->where.y_m},
+                       {"draft_m", v.type->draft_m}};
+      e["depth_m"] =
+          v.aground->depth_m ? nlohmann::json(*v.aground->depth_m) : nlohmann::json("land");
       summary_.grounding_events.push_back(e);
     }
   }
@@ -396,7 +411,8 @@ void RunLoop::move_in_sumo(const Vessel& v) {
   const auto& edge = v.path.edges()[v.last.edge_index];
   try {
     const core::NetPoint bow = vessel::bow_position(*v.type, v.state);
-    backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m, core::rad_to_deg(v.state.heading_rad));
+    backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
+                  core::rad_to_deg(v.state.heading_rad));
   } catch (const coupling::BackendError& e) {
     warnings_.add(e.what());
   }
@@ -410,7 +426,8 @@ void RunLoop::end_trip(const Vessel& v, double t_s) {
     warnings_.add(e.what());
   }
   const double arrived_s = v.moored_at_s.value_or(t_s);
-  summary_.trips.push_back({v.id, v.type->name, v.depart_s, arrived_s - v.depart_s, v.waiting_s, t_s - arrived_s});
+  summary_.trips.push_back(
+      {v.id, v.type->name, v.depart_s, arrived_s - v.depart_s, v.waiting_s, t_s - arrived_s});
   finished_.push_back(v.id);
   ++summary_.arrived;
 }
@@ -438,12 +455,14 @@ void RunLoop::admit(const std::string& id) {
     if (lane.edge_id.empty()) {
       v->path.append_connector(lane.shape);
     } else {
-      v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape, lane.width_m);
+      v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape,
+                          lane.width_m);
     }
   }
   const coupling::Placement p = backend_.placement(id);
   v->state.heading_rad = core::wrap_two_pi(core::deg_to_rad(p.angle_deg));
-  const core::NetPoint midships = vessel::midships_position(*type, {p.x_m, p.y_m}, v->state.heading_rad);
+  const core::NetPoint midships =
+      vessel::midships_position(*type, {p.x_m, p.y_m}, v->state.heading_rad);
   v->state.x_m = midships.x_m;
   v->state.y_m = midships.y_m;
   v->state.speed_mps = std::max(0.0, p.speed_mps);
@@ -470,8 +489,9 @@ void RunLoop::report_progress(double t_s, bool last) {
   next_progress_ = Clock::now() + std::chrono::seconds(2);
   progress_shown_ = true;
   const double wall = seconds_since(wall_start_);
-  std::fprintf(stderr, "\rvwsim: t = %.0f / %.0f s simulated, %.1fx real time, %zu vessels under way%s", t_s,
-               duration_s_, wall > 0 ? t_s / wall : 0.0, vessels_.size(), last ? "\n" : "   ");
+  std::fprintf(stderr,
+               "\rvwsim: t = %.0f / %.0f s simulated, %.1fx real time, %zu vessels under way%s",
+               t_s, duration_s_, wall > 0 ? t_s / wall : 0.0, vessels_.size(), last ? "\n" : "   ");
 }
 
 // ---- the end --------------------------------------------------------------------------------
@@ -484,19 +504,24 @@ void RunLoop::finish() {
   }
   if (summary_.steps > 0) report_progress(summary_.sim_time_s, true);
   if (pacer_) {
-    summary_.real_time = {pacer_->factor(),      pacer_->start_utc_s(),
-                          pacer_->max_lag_s(),   pacer_->mean_lag_s(),
-                          static_cast<long>(pacer_->late_steps()), pacer_->max_work_s(),
+    summary_.real_time = {pacer_->factor(),
+                          pacer_->start_utc_s(),
+                          pacer_->max_lag_s(),
+                          pacer_->mean_lag_s(),
+                          static_cast<long>(pacer_->late_steps()),
+                          pacer_->max_work_s(),
                           real_time_host_->note};
     release_real_time_host(*real_time_host_);
   }
   summary_.behaviours = behaviours_.counters_json();
   summary_.structures = behaviours_.structures_json();
   count_events();
-  if (helm_gate_) summary_.traci.orders_rejected += helm_gate_->refused();  // refused at the TraCI port
+  if (helm_gate_)
+    summary_.traci.orders_rejected += helm_gate_->refused();  // refused at the TraCI port
   count_encounters();
   summary_.under_way_at_end = 0;
-  for (const auto& [id, v] : vessels_) ++(v->moored_at_s ? summary_.moored_at_end : summary_.under_way_at_end);
+  for (const auto& [id, v] : vessels_)
+    ++(v->moored_at_s ? summary_.moored_at_end : summary_.under_way_at_end);
   summary_.truth_rows = truth_->rows();
   summary_.wall_time_s = seconds_since(wall_start_);
   if (summary_.error.empty()) {
@@ -523,8 +548,10 @@ void RunLoop::count_encounters() {
   summary_.collisions = encounters_.collisions();
   summary_.min_hull_clearance_m = encounters_.min_clearance_m();
   for (const auto& e : encounters_.events()) {
-    summary_.encounters.push_back(
-        {{"t_s", e.t_s}, {"a", e.a}, {"b", e.b}, {"kind", e.collision ? "collision" : "near_miss"}});
+    summary_.encounters.push_back({{"t_s", e.t_s},
+                                   {"a", e.a},
+                                   {"b", e.b},
+                                   {"kind", e.collision ? "collision" : "near_miss"}});
   }
 }
 

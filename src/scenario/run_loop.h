@@ -60,19 +60,19 @@ class RunLoop {
 
   // The steps, in the order run_steps() calls them.
   void run_steps();
-  double step_sumo();                      // 1. SUMO steps; the worker's last step is settled
-  void admit_departures();                 // 2. SUMO's departures become vessels
-  void take_snapshot();                    // 3. every vessel's state at t
+  double step_sumo();       // 1. SUMO steps; the worker's last step is settled
+  void admit_departures();  // 2. SUMO's departures become vessels
+  void take_snapshot();     // 3. every vessel's state at t
   bool run_is_over(double t_s) const;
-  void decide_serially(double t_s);        // 4. events, client orders, helms, behaviours
+  void decide_serially(double t_s);  // 4. events, client orders, helms, behaviours
   void apply_scheduled_helm_events(double t_s);
   void exchange_client_orders(double t_s);
   void choose_helms();
   void decide_traffic(double t_s);
-  bool step_vessels(double t_s);           // 5. pilots, models and outputs (maybe on the worker)
-  void hand_over_to_sumo(double t_s);      // 6. new positions into SUMO, arrivals out
-  void settle_step();                      //    the worker's results: warnings, arrivals, times
-  void finish();                           // 7. observers, counters, summary.json
+  bool step_vessels(double t_s);       // 5. pilots, models and outputs (maybe on the worker)
+  void hand_over_to_sumo(double t_s);  // 6. new positions into SUMO, arrivals out
+  void settle_step();                  //    the worker's results: warnings, arrivals, times
+  void finish();                       // 7. observers, counters, summary.json
 
   // Pieces of the stages.
   void admit(const std::string& id);
@@ -118,10 +118,10 @@ class RunLoop {
 
   // Per step.
   std::vector<VesselSnapshot> snapshots_;
-  std::vector<Vessel*> order_;          // vessels of this step, in id order
-  std::vector<char> under_way_;         // per vessel of order_: false once it arrived
-  std::atomic<std::size_t> stepped_{0};  // vessels of order_ the models are done with
-  std::vector<std::string> finished_;   // erased once the worker no longer reads them
+  std::vector<Vessel*> order_;               // vessels of this step, in id order
+  std::vector<char> under_way_;              // per vessel of order_: false once it arrived
+  std::atomic<std::size_t> stepped_{0};      // vessels of order_ the models are done with
+  std::vector<std::string> finished_;        // erased once the worker no longer reads them
   std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
   StepWorker worker_;
   double next_truth_t_s_ = 0.0;

@@ -37,13 +37,13 @@ struct EventCounters {
 };
 
 struct StepTiming {
-  double sumo_step_s = 0.0;   // SUMO's own step (with the queued moves)
-  double vessels_s = 0.0;     // pilot + model
-  double move_s = 0.0;        // handing positions to SUMO (moveToXY calls)
-  double output_s = 0.0;      // truth log
-  double traci_s = 0.0;       // external control exchange over TraCI
-  double loop_s = 0.0;        // wall time of the step loop: less than the sum of the parts
-                              // above when the worker thread overlaps them with SUMO's calls
+  double sumo_step_s = 0.0;  // SUMO's own step (with the queued moves)
+  double vessels_s = 0.0;    // pilot + model
+  double move_s = 0.0;       // handing positions to SUMO (moveToXY calls)
+  double output_s = 0.0;     // truth log
+  double traci_s = 0.0;      // external control exchange over TraCI
+  double loop_s = 0.0;       // wall time of the step loop: less than the sum of the parts
+                             // above when the worker thread overlaps them with SUMO's calls
   long vessel_steps = 0;
 };
 
@@ -65,8 +65,8 @@ struct RunSummary {
   long departed = 0;
   long arrived = 0;
   long under_way_at_end = 0;
-  long moored_at_end = 0;  // made fast at their destination, dwell not over
-  long groundings = 0;     // a vessel touching bottom or land, counted once per grounding
+  long moored_at_end = 0;       // made fast at their destination, dwell not over
+  long groundings = 0;          // a vessel touching bottom or land, counted once per grounding
   std::string grounding_chart;  // the world file checked; "" when no chart is loaded
   nlohmann::json grounding_events = nlohmann::json::array();  // the first 100
   long max_under_way = 0;

@@ -53,16 +53,24 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
   j["waiting_time_s"] = trip_statistics(s.trips, &Trip::waiting_s);
   j["trips"] = nlohmann::json::array();
   for (const auto& t : s.trips) {
-    j["trips"].push_back({{"id", t.id}, {"type", t.type}, {"depart_s", t.depart_s},
-                          {"travel_s", t.travel_s}, {"waiting_s", t.waiting_s}, {"dwell_s", t.dwell_s}});
+    j["trips"].push_back({{"id", t.id},
+                          {"type", t.type},
+                          {"depart_s", t.depart_s},
+                          {"travel_s", t.travel_s},
+                          {"waiting_s", t.waiting_s},
+                          {"dwell_s", t.dwell_s}});
   }
   if (s.real_time.factor > 0.0) {
-    j["real_time"] = {{"factor", s.real_time.factor}, {"start_utc_s", s.real_time.start_utc_s},
-                      {"max_lag_s", s.real_time.max_lag_s}, {"mean_lag_s", s.real_time.mean_lag_s},
-                      {"late_steps", s.real_time.late_steps}, {"max_step_work_s", s.real_time.max_step_work_s},
+    j["real_time"] = {{"factor", s.real_time.factor},
+                      {"start_utc_s", s.real_time.start_utc_s},
+                      {"max_lag_s", s.real_time.max_lag_s},
+                      {"mean_lag_s", s.real_time.mean_lag_s},
+                      {"late_steps", s.real_time.late_steps},
+                      {"max_step_work_s", s.real_time.max_step_work_s},
                       {"host", s.real_time.host}};
   }
-  j["events"] = {{"applied", s.events.applied}, {"waiting", s.events.waiting},
+  j["events"] = {{"applied", s.events.applied},
+                 {"waiting", s.events.waiting},
                  {"not_reached", s.events.not_reached}};
   j["observers"] = s.observer_metrics.is_null() ? nlohmann::json::object() : s.observer_metrics;
   const double n = static_cast<double>(std::max<long>(1, s.timing.vessel_steps));

@@ -14,7 +14,8 @@ class RunWarnings {
   void add(const std::string& message) {
     ++summary_->warnings;
     if (summary_->warning_messages.size() < 50) summary_->warning_messages.push_back(message);
-    if (!quiet_ && summary_->warnings <= 20) std::fprintf(stderr, "vwsim: warning: %s\n", message.c_str());
+    if (!quiet_ && summary_->warnings <= 20)
+      std::fprintf(stderr, "vwsim: warning: %s\n", message.c_str());
   }
 
  private:

@@ -75,7 +75,9 @@ std::string world_file_of(ObjectReader& root, const Scenario& s, const std::stri
   }
   const std::string net = net_file_of(s);
   const std::string suffix = ".net.xml";
-  if (net.size() <= suffix.size() || net.compare(net.size() - suffix.size(), suffix.size(), suffix) != 0) return "";
+  if (net.size() <= suffix.size() ||
+      net.compare(net.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return "";
   const std::string sibling = net.substr(0, net.size() - suffix.size()) + ".world.json";
   return fs::is_regular_file(sibling) ? sibling : "";
 }
@@ -95,13 +97,15 @@ void check_named_vessels(const Scenario& s, const ObjectReader& root) {
     for (std::size_t i = 0; i < radar["vessels"].size(); ++i) {
       const nlohmann::json& r = radar["vessels"][i];
       if (r.is_object() && r.contains("vessel_id") && r["vessel_id"].is_string()) {
-        named.emplace_back("/radar/vessels/" + std::to_string(i) + "/vessel_id", r["vessel_id"].get<std::string>());
+        named.emplace_back("/radar/vessels/" + std::to_string(i) + "/vessel_id",
+                           r["vessel_id"].get<std::string>());
       }
     }
   }
   if (named.empty() || s.traci.enabled) return;
   for (const auto& a : s.sumo.extra_args) {
-    if (a == "-r" || a == "--route-files" || a == "-a" || a == "--additional-files" || a == "-c") return;
+    if (a == "-r" || a == "--route-files" || a == "-a" || a == "--additional-files" || a == "-c")
+      return;
   }
   const std::vector<std::string> files =
       s.sumo.config_file.empty() ? s.sumo.route_files : route_files_of_config(s.sumo.config_file);
@@ -110,12 +114,17 @@ void check_named_vessels(const Scenario& s, const ObjectReader& root) {
   for (const auto& [path, id] : named) {
     if (ids.could_produce(id)) continue;
     std::string known;
-    for (std::size_t i = 0; i < ids.vehicles.size() && i < 8; ++i) known += (known.empty() ? "" : ", ") + ids.vehicles[i];
-    for (std::size_t i = 0; i < ids.flows.size() && i < 8; ++i) known += (known.empty() ? "" : ", ") + ids.flows[i] + ".<n>";
+    for (std::size_t i = 0; i < ids.vehicles.size() && i < 8; ++i)
+      known += (known.empty() ? "" : ", ") + ids.vehicles[i];
+    for (std::size_t i = 0; i < ids.flows.size() && i < 8; ++i)
+      known += (known.empty() ? "" : ", ") + ids.flows[i] + ".<n>";
     std::string list;
     for (const auto& f : files) list += (list.empty() ? "" : ", ") + f;
-    root.fail(path, "names vessel '" + id + "', which the demand never produces (route files: " + list + ")",
-              "give a vehicle id or <flow id>.<n> of the route files" + (known.empty() ? "" : "; e.g. " + known));
+    root.fail(
+        path,
+        "names vessel '" + id + "', which the demand never produces (route files: " + list + ")",
+        "give a vehicle id or <flow id>.<n> of the route files" +
+            (known.empty() ? "" : "; e.g. " + known));
   }
 }
 
@@ -132,11 +141,13 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   s.name = root.name("name", "scenario");
   root.check_output_file("/name", s.name);
   if (s.name.find('/') != std::string::npos || s.name == ".") {
-    root.fail("/name", "'" + s.name + "' is not a plain name", "the output folder is vw-out/<name>: no '/'");
+    root.fail("/name", "'" + s.name + "' is not a plain name",
+              "the output folder is vw-out/<name>: no '/'");
   }
 
   ObjectReader sumo = root.child("sumo");
-  if (sumo.value().contains("config") && (sumo.value().contains("net") || sumo.value().contains("routes"))) {
+  if (sumo.value().contains("config") &&
+      (sumo.value().contains("net") || sumo.value().contains("routes"))) {
     sumo.fail(sumo.value().contains("net") ? "/sumo/net" : "/sumo/routes",
               "is given together with /sumo/config, which names its own net and routes",
               "give either \"config\" or \"net\" and \"routes\", not both");
@@ -146,9 +157,11 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   } else if (sumo.value().contains("net")) {
     s.sumo.net_file = existing_file(sumo, "net", base);
     const nlohmann::json& routes = sumo.required("routes");
-    if (!routes.is_array() || routes.empty()) sumo.fail("/sumo/routes", "must be a non-empty array of route files");
+    if (!routes.is_array() || routes.empty())
+      sumo.fail("/sumo/routes", "must be a non-empty array of route files");
     for (std::size_t i = 0; i < routes.size(); ++i) {
-      const std::string p = resolve(base, routes[i].is_string() ? routes[i].get<std::string>() : "");
+      const std::string p =
+          resolve(base, routes[i].is_string() ? routes[i].get<std::string>() : "");
       if (!fs::is_regular_file(p)) {
         sumo.fail("/sumo/routes/" + std::to_string(i), "route file '" + p + "' does not exist",
                   "paths are relative to the scenario file");
@@ -168,14 +181,19 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     ObjectReader t(*time, file, "/time");
     // SUMO counts time in milliseconds; beyond a minute ships jump hundreds of metres between the
     // steps that pilots, sensors and outputs see.
-    s.step_length_s = t.in_range("step_length_s", 1.0, 0.001, 60.0, "SUMO's step: 1 ms (its resolution) to 60 s");
+    s.step_length_s =
+        t.in_range("step_length_s", 1.0, 0.001, 60.0, "SUMO's step: 1 ms (its resolution) to 60 s");
     // A year of simulated time is far beyond any study; it also bounds the step count.
-    s.duration_s = t.in_range("duration_s", 3600.0, 0.001, 366.0 * 86400.0, "seconds of simulated time, up to a year");
+    s.duration_s = t.in_range("duration_s", 3600.0, 0.001, 366.0 * 86400.0,
+                              "seconds of simulated time, up to a year");
     // The Nomoto model's time constants are seconds: 1 ms resolves them many times over.
-    s.model_substep_s = t.in_range("model_substep_s", 0.1, 0.001, 60.0, "RK4 sub-step of the vessel model");
+    s.model_substep_s =
+        t.in_range("model_substep_s", 0.1, 0.001, 60.0, "RK4 sub-step of the vessel model");
     t.reject_unknown_keys();
     if (s.duration_s < s.step_length_s) {
-      t.fail("/time/duration_s", "is shorter than one step (step_length_s " + ObjectReader::format_number(s.step_length_s) + " s)",
+      t.fail("/time/duration_s",
+             "is shorter than one step (step_length_s " +
+                 ObjectReader::format_number(s.step_length_s) + " s)",
              "make duration_s at least step_length_s");
     }
     if (s.model_substep_s > s.step_length_s) {
@@ -183,8 +201,10 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     }
     if (s.step_length_s / s.model_substep_s > kMaxSubstepsPerStep) {
       t.fail("/time/model_substep_s",
-             "gives " + ObjectReader::format_number(s.step_length_s / s.model_substep_s) + " model sub-steps per step",
-             "at most " + std::to_string(kMaxSubstepsPerStep) + ": make model_substep_s at least step_length_s / " +
+             "gives " + ObjectReader::format_number(s.step_length_s / s.model_substep_s) +
+                 " model sub-steps per step",
+             "at most " + std::to_string(kMaxSubstepsPerStep) +
+                 ": make model_substep_s at least step_length_s / " +
                  std::to_string(kMaxSubstepsPerStep));
     }
   }
@@ -196,7 +216,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
 
   if (const nlohmann::json* types = root.optional("vessel_types")) {
     ObjectReader t(*types, file, "/vessel_types");
-    for (const auto& d : strings(t, "directories")) s.vessel_type_directories.push_back(resolve(base, d));
+    for (const auto& d : strings(t, "directories"))
+      s.vessel_type_directories.push_back(resolve(base, d));
     for (const auto& f : strings(t, "files")) s.vessel_type_files.push_back(resolve(base, f));
     t.reject_unknown_keys();
   }
@@ -209,14 +230,16 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   if (const nlohmann::json* out = root.optional("outputs")) {
     ObjectReader o(*out, file, "/outputs");
     // At most 100 rows per vessel and simulated second; at least one row a day.
-    s.truth_interval_s = o.in_range("truth_interval_s", 1.0, 0.01, 86400.0, "seconds between truth.csv rows");
+    s.truth_interval_s =
+        o.in_range("truth_interval_s", 1.0, 0.01, 86400.0, "seconds between truth.csv rows");
     o.reject_unknown_keys();
   }
   if (const nlohmann::json* start = root.optional("start_utc")) {
     try {
       s.start_utc_s = parse_utc_iso8601(start->is_string() ? start->get<std::string>() : "");
     } catch (const std::invalid_argument& e) {
-      root.fail("/start_utc", e.what(), "a UTC time like \"2026-06-10T08:00:00Z\", years 1980…2105");
+      root.fail("/start_utc", e.what(),
+                "a UTC time like \"2026-06-10T08:00:00Z\", years 1980…2105");
     }
   }
   if (const nlohmann::json* traci = root.optional("traci")) {
@@ -226,18 +249,19 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     const double clients = t.number("clients", 1.0);
     s.traci.gui = t.boolean("gui", false);
     t.reject_unknown_keys();
-    if (port < 1.0 || port > 65535.0 || port != std::floor(port)) t.fail("/traci/port", "must be a TCP port 1..65535");
+    if (port < 1.0 || port > 65535.0 || port != std::floor(port))
+      t.fail("/traci/port", "must be a TCP port 1..65535");
     if (clients < 0.0 || clients > 64.0 || clients != std::floor(clients)) {
       t.fail("/traci/clients", "must be a whole number of clients from 0 to 64");
     }
     s.traci.port = static_cast<int>(port);
     s.traci.clients = static_cast<int>(clients);
   }
-  for (const auto& [key, target] : {std::pair{"sensors", &s.sections.sensors},
-                                    std::pair{"ais", &s.sections.ais},
-                                    std::pair{"radar", &s.sections.radar},
-                                    std::pair{"shore_stations", &s.sections.shore_stations},
-                                    std::pair{"structures", &s.sections.structures}}) {
+  for (const auto& [key, target] :
+       {std::pair{"sensors", &s.sections.sensors}, std::pair{"ais", &s.sections.ais},
+        std::pair{"radar", &s.sections.radar},
+        std::pair{"shore_stations", &s.sections.shore_stations},
+        std::pair{"structures", &s.sections.structures}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
   if (const nlohmann::json* mooring = root.optional("mooring")) {
@@ -249,7 +273,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   if (const nlohmann::json* events = root.optional("events")) {
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }
-  if (!s.sections.structures.is_null()) traffic::parse_structures(s.sections.structures, file);  // errors now
+  if (!s.sections.structures.is_null())
+    traffic::parse_structures(s.sections.structures, file);  // errors now
   check_named_vessels(s, root);
   root.reject_unknown_keys();
   return s;
@@ -277,28 +302,36 @@ double parse_utc_iso8601(const std::string& text) {
   const std::string shape = "dddd-dd-ddTdd:dd:dd";
   bool shape_ok = text.size() >= shape.size() + 1 && text.back() == 'Z';
   for (std::size_t i = 0; shape_ok && i < shape.size(); ++i) {
-    shape_ok = shape[i] == 'd' ? std::isdigit(static_cast<unsigned char>(text[i])) != 0 : text[i] == shape[i];
+    shape_ok = shape[i] == 'd' ? std::isdigit(static_cast<unsigned char>(text[i])) != 0
+                               : text[i] == shape[i];
   }
-  const std::string fraction = shape_ok ? text.substr(shape.size(), text.size() - shape.size() - 1) : "";
+  const std::string fraction =
+      shape_ok ? text.substr(shape.size(), text.size() - shape.size() - 1) : "";
   if (shape_ok && !fraction.empty()) {
     shape_ok = fraction.size() >= 2 && fraction[0] == '.' &&
-               std::all_of(fraction.begin() + 1, fraction.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+               std::all_of(fraction.begin() + 1, fraction.end(),
+                           [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
   }
-  if (!shape_ok) throw std::invalid_argument("'" + text + "' is not of the form YYYY-MM-DDThh:mm:ss[.fff]Z");
+  if (!shape_ok)
+    throw std::invalid_argument("'" + text + "' is not of the form YYYY-MM-DDThh:mm:ss[.fff]Z");
   const int year = std::stoi(text.substr(0, 4)), month = std::stoi(text.substr(5, 2));
   const int day = std::stoi(text.substr(8, 2)), hour = std::stoi(text.substr(11, 2));
   const int minute = std::stoi(text.substr(14, 2));
   const double second = std::stod(text.substr(17, 2) + (fraction.empty() ? "" : fraction));
   // GPS time begins in 1980; pcap time stamps are unsigned 32-bit seconds, which end in 2106.
-  if (year < 1980 || year > 2105) throw std::invalid_argument("year " + std::to_string(year) + " is outside 1980…2105");
-  if (month < 1 || month > 12) throw std::invalid_argument("month " + std::to_string(month) + " does not exist");
+  if (year < 1980 || year > 2105)
+    throw std::invalid_argument("year " + std::to_string(year) + " is outside 1980…2105");
+  if (month < 1 || month > 12)
+    throw std::invalid_argument("month " + std::to_string(month) + " does not exist");
   const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
   const int days_in_month[] = {31, leap ? 29 : 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
   if (day < 1 || day > days_in_month[month - 1]) {
-    throw std::invalid_argument("day " + std::to_string(day) + " does not exist in " + text.substr(0, 7) + " (" +
+    throw std::invalid_argument("day " + std::to_string(day) + " does not exist in " +
+                                text.substr(0, 7) + " (" +
                                 std::to_string(days_in_month[month - 1]) + " days)");
   }
-  if (hour > 23 || minute > 59 || second >= 61.0) throw std::invalid_argument("'" + text + "' has no such time of day");
+  if (hour > 23 || minute > 59 || second >= 61.0)
+    throw std::invalid_argument("'" + text + "' has no such time of day");
   // Days from the civil date (proleptic Gregorian), independent of the time zone of the host.
   const int y = year - (month <= 2 ? 1 : 0);
   const int era = (y >= 0 ? y : y - 399) / 400;
@@ -310,7 +343,8 @@ double parse_utc_iso8601(const std::string& text) {
 }
 
 Scenario read_scenario_file(const std::string& file) {
-  if (!std::ifstream(file)) throw ConfigError(file, "", "cannot open the scenario file", "check the path");
+  if (!std::ifstream(file))
+    throw ConfigError(file, "", "cannot open the scenario file", "check the path");
   const std::string text = core::read_config_file(file);
   const std::string base = fs::absolute(file).parent_path().string();
   return parse_scenario(text, file, base);

@@ -13,8 +13,8 @@
 namespace vw::scenario {
 
 struct SumoSettings {
-  std::string config_file;             // .sumocfg, or ...
-  std::string net_file;                // ... net + routes
+  std::string config_file;  // .sumocfg, or ...
+  std::string net_file;     // ... net + routes
   std::vector<std::string> route_files;
   std::vector<std::string> extra_args;  // passed to SUMO as they are
 };
@@ -37,7 +37,7 @@ struct TraciSettings {
 };
 
 struct Scenario {
-  std::string file;  // where it was read from ("" for the embedded default)
+  std::string file;            // where it was read from ("" for the embedded default)
   std::string base_directory;  // relative paths in the file resolve against this
   std::string name;
   SumoSettings sumo;

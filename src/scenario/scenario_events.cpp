@@ -37,8 +37,8 @@ struct Candidates {
   bool shore = false;
 };
 
-Candidates candidates_for(const SensorFailureEvent& e, const nlohmann::json& sensors, ObjectReader& r,
-                          const std::string& key) {
+Candidates candidates_for(const SensorFailureEvent& e, const nlohmann::json& sensors,
+                          ObjectReader& r, const std::string& key) {
   using P = SensorFailureEvent::Platform;
   Candidates c;
   auto known_keys = [](const nlohmann::json* object) {
@@ -49,18 +49,21 @@ Candidates candidates_for(const SensorFailureEvent& e, const nlohmann::json& sen
     return out;
   };
   const nlohmann::json* vessels = sensors.contains("vessels") ? &sensors["vessels"] : nullptr;
-  const nlohmann::json* types = sensors.contains("vessel_types") ? &sensors["vessel_types"] : nullptr;
+  const nlohmann::json* types =
+      sensors.contains("vessel_types") ? &sensors["vessel_types"] : nullptr;
   if (e.platform == P::kShoreStation) {
     c.platform_name = "shore station '" + e.platform_id + "'";
     c.shore = true;
     std::vector<std::string> ids;
-    const nlohmann::json* stations = sensors.contains("shore_stations") ? &sensors["shore_stations"] : nullptr;
+    const nlohmann::json* stations =
+        sensors.contains("shore_stations") ? &sensors["shore_stations"] : nullptr;
     for (std::size_t i = 0; stations && stations->is_array() && i < stations->size(); ++i) {
       const auto& st = (*stations)[i];
       if (!st.is_object()) continue;
       ids.push_back(st.value("id", std::string()));
       if (ids.back() == e.platform_id && st.contains("equipment")) {
-        c.lists.emplace_back(&st["equipment"], "/sensors/shore_stations/" + std::to_string(i) + "/equipment");
+        c.lists.emplace_back(&st["equipment"],
+                             "/sensors/shore_stations/" + std::to_string(i) + "/equipment");
       }
     }
     if (c.lists.empty()) {
@@ -70,7 +73,8 @@ Candidates candidates_for(const SensorFailureEvent& e, const nlohmann::json& sen
   } else if (e.platform == P::kVesselType) {
     c.platform_name = "vessel type '" + e.platform_id + "'";
     if (!types || !types->contains(e.platform_id)) {
-      r.fail(r.at(key), "vessel type '" + e.platform_id + "' carries no sensors in /sensors/vessel_types",
+      r.fail(r.at(key),
+             "vessel type '" + e.platform_id + "' carries no sensors in /sensors/vessel_types",
              "known: " + joined(known_keys(types)));
     }
     c.lists.emplace_back(&(*types)[e.platform_id], "/sensors/vessel_types/" + e.platform_id);
@@ -79,9 +83,11 @@ Candidates candidates_for(const SensorFailureEvent& e, const nlohmann::json& sen
     c.lists.emplace_back(&(*vessels)[e.platform_id], "/sensors/vessels/" + e.platform_id);
   } else {
     // Equipped by its type, which SUMO only tells when it departs: any type's sensor may do.
-    c.platform_name = "vessel '" + e.platform_id + "' (not in /sensors/vessels: the sensors of its type)";
+    c.platform_name =
+        "vessel '" + e.platform_id + "' (not in /sensors/vessels: the sensors of its type)";
     if (types && types->is_object()) {
-      for (const auto& [name, list] : types->items()) c.lists.emplace_back(&list, "/sensors/vessel_types/" + name);
+      for (const auto& [name, list] : types->items())
+        c.lists.emplace_back(&list, "/sensors/vessel_types/" + name);
     }
   }
   return c;
@@ -108,21 +114,26 @@ SensorFailureEvent read_sensor_failure(ObjectReader& r, double t_s, const std::s
   using P = SensorFailureEvent::Platform;
   SensorFailureEvent e;
   std::string platform_key;
-  for (const auto& [key, platform] : {std::pair{"vessel", P::kVessel}, std::pair{"vessel_type", P::kVesselType},
-                                      std::pair{"shore_station", P::kShoreStation}}) {
+  for (const auto& [key, platform] :
+       {std::pair{"vessel", P::kVessel}, std::pair{"vessel_type", P::kVesselType},
+        std::pair{"shore_station", P::kShoreStation}}) {
     const nlohmann::json* v = r.optional(key);
     if (!v) continue;
-    if (!platform_key.empty()) r.fail(r.at(key), "give only one of vessel, vessel_type, shore_station");
-    if (!v->is_string() || v->get<std::string>().empty()) r.fail(r.at(key), "must be a non-empty id (string)");
+    if (!platform_key.empty())
+      r.fail(r.at(key), "give only one of vessel, vessel_type, shore_station");
+    if (!v->is_string() || v->get<std::string>().empty())
+      r.fail(r.at(key), "must be a non-empty id (string)");
     platform_key = key;
     e.platform = platform;
     e.platform_id = v->get<std::string>();
   }
   if (platform_key.empty()) {
-    r.fail(r.at("vessel"), "is missing", "name the platform: \"vessel\" (SUMO id), \"vessel_type\" or \"shore_station\"");
+    r.fail(r.at("vessel"), "is missing",
+           "name the platform: \"vessel\" (SUMO id), \"vessel_type\" or \"shore_station\"");
   }
   e.sensor = r.text("sensor", "");
-  if (e.sensor.empty()) r.fail(r.at("sensor"), "is missing", "the sensor's id on its platform, e.g. \"gps\"");
+  if (e.sensor.empty())
+    r.fail(r.at("sensor"), "is missing", "the sensor's id on its platform, e.g. \"gps\"");
   e.failure.mode = failure_mode(r);
   e.failure.start_s = t_s;
   if (r.optional("duration_s")) e.failure.end_s = t_s + r.positive("duration_s");
@@ -130,14 +141,16 @@ SensorFailureEvent read_sensor_failure(ObjectReader& r, double t_s, const std::s
   if (e.failure.mode == M::kStepOffset) e.failure.offset = r.number("offset");
   if (e.failure.mode == M::kDegraded) {
     e.failure.factor = r.number("factor");
-    if (!(e.failure.factor >= 1.0)) r.fail(r.at("factor"), "must be ≥ 1", "σ of noise and drift is multiplied by it");
+    if (!(e.failure.factor >= 1.0))
+      r.fail(r.at("factor"), "must be ≥ 1", "σ of noise and drift is multiplied by it");
   }
   const bool per_channel = e.failure.mode == M::kStepOffset || e.failure.mode == M::kDegraded;
   const std::string channel = per_channel ? r.text("channel", "") : "";
   r.reject_unknown_keys();
 
   if (sensors.is_null()) {
-    r.fail(r.at("sensor"), "the scenario has no \"sensors\" section", "equip the platform in /sensors first");
+    r.fail(r.at("sensor"), "the scenario has no \"sensors\" section",
+           "equip the platform in /sensors first");
   }
   const Candidates c = candidates_for(e, sensors, r, platform_key);
   std::vector<std::string> known;
@@ -162,7 +175,8 @@ SensorFailureEvent read_sensor_failure(ObjectReader& r, double t_s, const std::s
   }
   std::sort(known.begin(), known.end());
   known.erase(std::unique(known.begin(), known.end()), known.end());
-  r.fail(r.at("sensor"), "unknown sensor '" + e.sensor + "' on " + c.platform_name, "known: " + joined(known));
+  r.fail(r.at("sensor"), "unknown sensor '" + e.sensor + "' on " + c.platform_name,
+         "known: " + joined(known));
 }
 
 WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::string& base) {
@@ -175,7 +189,8 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
   }
   if (r.optional("sea_state")) {
     const double sea_state = r.number("sea_state");
-    if (sea_state < 0.0 || sea_state > 6.0) r.fail(r.at("sea_state"), "must be within 0…6 (Douglas)");
+    if (sea_state < 0.0 || sea_state > 6.0)
+      r.fail(r.at("sea_state"), "must be within 0…6 (Douglas)");
     e.sea_and_rain.sea_state = sea_state;
   }
   if (const nlohmann::json* rain = r.optional("rain_cells")) {
@@ -183,7 +198,8 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
     std::vector<world::RainCell> cells;
     for (std::size_t i = 0; i < rain->size(); ++i) {
       ObjectReader c((*rain)[i], file, r.at("rain_cells") + "/" + std::to_string(i));
-      world::RainCell cell{c.number("x_m"), c.number("y_m"), c.positive("radius_m"), c.positive("rate_mm_h")};
+      world::RainCell cell{c.number("x_m"), c.number("y_m"), c.positive("radius_m"),
+                           c.positive("rate_mm_h")};
       if (cell.rate_mm_h > 300.0) c.fail(c.at("rate_mm_h"), "must be ≤ 300 mm/h");
       c.reject_unknown_keys();
       cells.push_back(cell);
@@ -203,14 +219,14 @@ HelmEvent read_take_over(ObjectReader& r) {
   HelmEvent e;
   e.vessel = r.text("vessel", "");
   if (e.vessel.empty()) r.fail(r.at("vessel"), "is missing", "the SUMO id of the vessel");
-  auto order = [&](const char* key, double low, double high, const char* unit) -> std::optional<double> {
+  auto order = [&](const char* key, double low, double high,
+                   const char* unit) -> std::optional<double> {
     if (!r.optional(key)) return std::nullopt;
     const double v = r.number(key);
     if (v < low || v > high) {
       char range[96];
       std::snprintf(range, sizeof range, "must be from %g to %g %s", low, high, unit);
-      r.fail(r.at(key), range,
-             "the vessel type's own limits are checked when the order is given");
+      r.fail(r.at(key), range, "the vessel type's own limits are checked when the order is given");
     }
     return v;
   };
@@ -220,9 +236,11 @@ HelmEvent read_take_over(ObjectReader& r) {
   e.speed_mps = order("speed_mps", 0.0, 50.0, "m/s");
   if (e.heading_deg && *e.heading_deg >= 360.0) r.fail(r.at("heading_deg"), "must be below 360");
   if (e.rudder_deg && e.heading_deg) {
-    r.fail(r.at("heading_deg"), "cannot be given with rudder_deg", "the autopilot's heading steers the rudder");
+    r.fail(r.at("heading_deg"), "cannot be given with rudder_deg",
+           "the autopilot's heading steers the rudder");
   }
-  if (e.rpm && e.speed_mps) r.fail(r.at("speed_mps"), "cannot be given with rpm", "the autopilot's speed sets the rpm");
+  if (e.rpm && e.speed_mps)
+    r.fail(r.at("speed_mps"), "cannot be given with rpm", "the autopilot's speed sets the rpm");
   r.reject_unknown_keys();
   return e;
 }
@@ -231,7 +249,8 @@ HelmEvent read_hand_back(ObjectReader& r) {
   HelmEvent e;
   e.hand_back = true;
   e.vessel = r.text("vessel", "");
-  if (e.vessel.empty()) r.fail(r.at("vessel"), "is missing", "the SUMO id of the vessel taken over");
+  if (e.vessel.empty())
+    r.fail(r.at("vessel"), "is missing", "the SUMO id of the vessel taken over");
   r.reject_unknown_keys();
   return e;
 }
@@ -241,34 +260,44 @@ HelmEvent read_hand_back(ObjectReader& r) {
 std::vector<ScenarioEvent> parse_events(const nlohmann::json& events, const std::string& file,
                                         const std::string& base, const nlohmann::json& sensors) {
   if (!events.is_array()) {
-    throw core::ConfigError(file, "/events", "must be an array of events",
-                            "each {\"t_s\": ..., plus one of sensor_failure, weather, take_over, hand_back}");
+    throw core::ConfigError(
+        file, "/events", "must be an array of events",
+        "each {\"t_s\": ..., plus one of sensor_failure, weather, take_over, hand_back}");
   }
   std::vector<ScenarioEvent> out;
   for (std::size_t i = 0; i < events.size(); ++i) {
     ScenarioEvent e;
     e.json_path = "/events/" + std::to_string(i);
     ObjectReader r(events[i], file, e.json_path);
-    if (!r.optional("t_s")) r.fail(r.at("t_s"), "is missing", "the simulation time of the event, in seconds");
+    if (!r.optional("t_s"))
+      r.fail(r.at("t_s"), "is missing", "the simulation time of the event, in seconds");
     e.t_s = r.non_negative("t_s", 0.0);
     std::string kind;
     for (const char* k : kKinds) {
       if (!r.optional(k)) continue;
-      if (!kind.empty()) r.fail(r.at(k), "an event has exactly one kind, this one also has " + kind, "split it into two events");
+      if (!kind.empty())
+        r.fail(r.at(k), "an event has exactly one kind, this one also has " + kind,
+               "split it into two events");
       kind = k;
     }
     r.reject_unknown_keys();
     if (kind.empty()) {
-      r.fail(e.json_path, "has no kind", "give one of sensor_failure, weather, take_over, hand_back");
+      r.fail(e.json_path, "has no kind",
+             "give one of sensor_failure, weather, take_over, hand_back");
     }
     ObjectReader k(r.required(kind), file, r.at(kind));
-    if (kind == "sensor_failure") e.what = read_sensor_failure(k, e.t_s, file, sensors);
-    else if (kind == "weather") e.what = read_weather(k, file, base);
-    else if (kind == "take_over") e.what = read_take_over(k);
-    else e.what = read_hand_back(k);
+    if (kind == "sensor_failure")
+      e.what = read_sensor_failure(k, e.t_s, file, sensors);
+    else if (kind == "weather")
+      e.what = read_weather(k, file, base);
+    else if (kind == "take_over")
+      e.what = read_take_over(k);
+    else
+      e.what = read_hand_back(k);
     out.push_back(std::move(e));
   }
-  std::stable_sort(out.begin(), out.end(), [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t_s < b.t_s; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t_s < b.t_s; });
   // A hand-back needs an earlier take-over of the same vessel.
   std::set<std::string> taken_over;
   for (const auto& [event, helm] : events_of_kind<HelmEvent>(out)) {

@@ -8,12 +8,11 @@
 // All events are known before the run: sensor failures become the sensors' FailureSchedules,
 // weather changes become time-dependent flow fields, and only take-overs and hand-backs act
 // in the step loop (ScheduledHelm).
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sensors/failure_schedule.h"
 #include "sensors/navigation_observer.h"
@@ -23,8 +22,8 @@ namespace vw::scenario {
 
 struct SensorFailureEvent {
   enum class Platform { kVessel, kVesselType, kShoreStation } platform = Platform::kVessel;
-  std::string platform_id;  // SUMO vehicle id, vessel type name or shore station id
-  std::string sensor;       // the sensor's id on that platform ("gps", "laser_bow")
+  std::string platform_id;   // SUMO vehicle id, vessel type name or shore station id
+  std::string sensor;        // the sensor's id on that platform ("gps", "laser_bow")
   sensors::Failure failure;  // start_s = the event's t_s
 };
 
@@ -32,7 +31,7 @@ struct WeatherEvent {
   std::optional<world::FlowSpec> wind;
   std::optional<world::FlowSpec> current;
   world::SeaAndRain sea_and_rain;  // for the radar: sea state, rain cells (at once, no ramp)
-  double ramp_s = 0.0;  // linear change from the old to the new flow; 0: at once
+  double ramp_s = 0.0;             // linear change from the old to the new flow; 0: at once
 };
 
 // A take-over (orders, none of them required) or a hand-back.
@@ -40,7 +39,7 @@ struct HelmEvent {
   std::string vessel;
   bool hand_back = false;
   std::optional<double> rudder_deg;
-  std::optional<double> rpm;  // both screws
+  std::optional<double> rpm;          // both screws
   std::optional<double> heading_deg;  // autopilot set points
   std::optional<double> speed_mps;
 };

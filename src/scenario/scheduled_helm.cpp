@@ -15,11 +15,12 @@ std::string number_text(double v) {
 }  // namespace
 
 ScheduledHelm::ScheduledHelm(const std::vector<ScenarioEvent>& events) {
-  for (const auto& [event, helm] : events_of_kind<HelmEvent>(events)) pending_.push_back({event, helm});
+  for (const auto& [event, helm] : events_of_kind<HelmEvent>(events))
+    pending_.push_back({event, helm});
 }
 
-ScheduledHelm::StepResult ScheduledHelm::update(double t_s,
-                                                const std::function<VesselAccess(const std::string&)>& find) {
+ScheduledHelm::StepResult ScheduledHelm::update(
+    double t_s, const std::function<VesselAccess(const std::string&)>& find) {
   StepResult result;
   std::set<std::string> blocked;  // a vessel's later events wait behind its waiting one
   for (auto& p : pending_) {
@@ -44,13 +45,16 @@ ScheduledHelm::StepResult ScheduledHelm::update(double t_s,
     }
     namespace keys = pilot::helm_keys;
     const std::pair<const char*, const std::optional<double>*> orders[] = {
-        {keys::kRudderDeg, &p.helm->rudder_deg}, {keys::kRpmStarboard, &p.helm->rpm},
-        {keys::kRpmPort, &p.helm->rpm},          {keys::kHeadingDeg, &p.helm->heading_deg},
+        {keys::kRudderDeg, &p.helm->rudder_deg},
+        {keys::kRpmStarboard, &p.helm->rpm},
+        {keys::kRpmPort, &p.helm->rpm},
+        {keys::kHeadingDeg, &p.helm->heading_deg},
         {keys::kSpeedMps, &p.helm->speed_mps}};
     for (const auto& [key, value] : orders) {
       if (!*value) continue;
       if (const auto error = it->second.apply(key, number_text(**value), t_s)) {
-        result.messages.push_back(p.event->json_path + " (take_over of " + p.helm->vessel + "): " + *error);
+        result.messages.push_back(p.event->json_path + " (take_over of " + p.helm->vessel +
+                                  "): " + *error);
       }
     }
   }
@@ -78,8 +82,9 @@ std::vector<std::string> ScheduledHelm::never_applied(double t_s) const {
   std::vector<std::string> out;
   for (const auto& p : pending_) {
     if (p.done || p.event->t_s > t_s + 1e-9) continue;
-    out.push_back("event " + p.event->json_path + " (" + (p.helm->hand_back ? "hand_back" : "take_over") +
-                  " of " + p.helm->vessel + " at t_s = " + number_text(p.event->t_s) +
+    out.push_back("event " + p.event->json_path + " (" +
+                  (p.helm->hand_back ? "hand_back" : "take_over") + " of " + p.helm->vessel +
+                  " at t_s = " + number_text(p.event->t_s) +
                   ") never applied: the vessel was not under way after that time");
   }
   return out;

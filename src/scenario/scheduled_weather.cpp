@@ -13,7 +13,8 @@ world::FlowVector ScheduledFlowField::at(double x_m, double y_m, double t_s) con
   // shows through any more; ramps that still run blend in on top, in order.
   std::size_t first = changes_.size();
   while (first > 0 && !(t_s >= changes_[first - 1].t_s + changes_[first - 1].ramp_s)) --first;
-  world::FlowVector v = first == 0 ? initial_->at(x_m, y_m, t_s) : changes_[first - 1].field->at(x_m, y_m, t_s);
+  world::FlowVector v =
+      first == 0 ? initial_->at(x_m, y_m, t_s) : changes_[first - 1].field->at(x_m, y_m, t_s);
   for (std::size_t k = first; k < changes_.size() && t_s >= changes_[k].t_s; ++k) {
     const Change& c = changes_[k];
     const double a = c.ramp_s > 0.0 ? std::clamp((t_s - c.t_s) / c.ramp_s, 0.0, 1.0) : 1.0;
@@ -33,8 +34,9 @@ world::Environment environment_with_weather(world::Environment initial,
   for (const auto& [event, weather] : events_of_kind<WeatherEvent>(events)) {
     world::SeaAndRain for_radar = weather->sea_and_rain;
     if (weather->wind) {
-      wind.push_back({event->t_s, weather->ramp_s,
-                      world::build_flow_field(*weather->wind, seed, event->json_path + "/wind.gusts")});
+      wind.push_back(
+          {event->t_s, weather->ramp_s,
+           world::build_flow_field(*weather->wind, seed, event->json_path + "/wind.gusts")});
       for_radar.wind = wind.back().field;
     }
     if (for_radar.sea_state || for_radar.rain_cells || for_radar.wind) {
@@ -42,12 +44,14 @@ world::Environment environment_with_weather(world::Environment initial,
       sea_or_rain = true;
     }
     if (weather->current) {
-      current.push_back({event->t_s, weather->ramp_s,
-                         world::build_flow_field(*weather->current, seed, event->json_path + "/current")});
+      current.push_back(
+          {event->t_s, weather->ramp_s,
+           world::build_flow_field(*weather->current, seed, event->json_path + "/current")});
     }
   }
   if (sea_or_rain) initial.sea_and_rain = std::move(sea_and_rain);
-  if (!wind.empty()) initial.wind = std::make_shared<ScheduledFlowField>(initial.wind, std::move(wind));
+  if (!wind.empty())
+    initial.wind = std::make_shared<ScheduledFlowField>(initial.wind, std::move(wind));
   if (!current.empty()) {
     initial.current = std::make_shared<ScheduledFlowField>(initial.current, std::move(current));
   }

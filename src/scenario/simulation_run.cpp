@@ -33,17 +33,18 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
 }
 
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
-  const std::uint64_t seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
+  const std::uint64_t seed =
+      options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   const TraciSettings& traci = scenario.traci;
   // The TraCI port answers a bad vw.* order with a TraCI error, checked against the vessel's type.
   auto helm_gate = std::make_shared<pilot::HelmParameterGate>();
-  auto check = [helm_gate](const std::string& id, const std::string& key, const std::string& value) {
-    return helm_gate->check(id, key, value);
-  };
+  auto check = [helm_gate](const std::string& id, const std::string& key,
+                           const std::string& value) { return helm_gate->check(id, key, value); };
   std::unique_ptr<coupling::TrafficBackend> backend =
       traci.enabled || traci.gui
-          ? coupling::start_traci_server(sumo_arguments(scenario, seed),
-                                         {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check})
+          ? coupling::start_traci_server(
+                sumo_arguments(scenario, seed),
+                {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check})
           : coupling::start_libsumo(sumo_arguments(scenario, seed));
   RunSummary summary = run_on_backend(scenario, options, *backend, helm_gate.get());
   backend->close();

@@ -37,6 +37,7 @@ std::vector<std::string> sumo_arguments(const Scenario& scenario, std::uint64_t 
 // `helm_gate`, when given, learns every vessel's type as it enters (the TraCI port checks
 // orders against it) and forgets it when it leaves.
 RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
-                          coupling::TrafficBackend& backend, pilot::HelmParameterGate* helm_gate = nullptr);
+                          coupling::TrafficBackend& backend,
+                          pilot::HelmParameterGate* helm_gate = nullptr);
 
 }  // namespace vw::scenario

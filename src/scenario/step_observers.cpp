@@ -17,12 +17,14 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
     if (system) observers.push_back(std::move(system));
   }
   if (!scenario.sections.sensors.is_null()) {
-    observers.push_back(sensors::build_navigation_sensors(scenario.sections.sensors, scenario.file, context.seed,
-                                                          context.georeference, context.out_dir,
-                                                          scheduled_sensor_failures(scenario.events)));
+    observers.push_back(sensors::build_navigation_sensors(
+        scenario.sections.sensors, scenario.file, context.seed, context.georeference,
+        context.out_dir, scheduled_sensor_failures(scenario.events)));
   }
   if (!scenario.sections.radar.is_null()) {
-    const vw::radar::RadarSystemSetup radar{context.out_dir, context.seed, context.georeference,
+    const vw::radar::RadarSystemSetup radar{context.out_dir,
+                                            context.seed,
+                                            context.georeference,
                                             {scenario.wind.east_mps, scenario.wind.north_mps}};
     observers.push_back(vw::radar::build_radar_system(scenario.sections.radar, scenario.file,
                                                       scenario.base_directory, radar));

@@ -16,7 +16,7 @@ struct ObserverContext {
 };
 
 // Throws core::ConfigError naming the scenario file and the JSON path of a bad entry.
-std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(const Scenario& scenario,
-                                                                        const ObserverContext& context);
+std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
+    const Scenario& scenario, const ObserverContext& context);
 
 }  // namespace vw::scenario

@@ -20,8 +20,11 @@ struct SumoVesselType {
 class SumoVesselTypes {
  public:
   // `scenario_file` names the scenario in configuration errors.
-  SumoVesselTypes(const vessel::VesselLibrary& library, double default_dwell_s, std::string scenario_file)
-      : library_(&library), default_dwell_s_(default_dwell_s), scenario_file_(std::move(scenario_file)) {}
+  SumoVesselTypes(const vessel::VesselLibrary& library, double default_dwell_s,
+                  std::string scenario_file)
+      : library_(&library),
+        default_dwell_s_(default_dwell_s),
+        scenario_file_(std::move(scenario_file)) {}
 
   // Throws core::ConfigError when the vType names no library type or has a bad vw.dwell_s.
   const SumoVesselType& of(coupling::TrafficBackend& backend, const std::string& vtype_id);

@@ -21,9 +21,10 @@ void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v, double 
     v.return_to_pilot();
     ++counters.hand_backs;
   } else if (!control.empty() && control != "external" && control != "pilot") {
-    backend.set_vessel_parameter(id, keys::kError, "vw.control=" + control +
-                                                       " rejected: must be external or pilot");
-    backend.set_vessel_parameter(id, keys::kControl, v.client_helm.external() ? "external" : "pilot");
+    backend.set_vessel_parameter(id, keys::kError,
+                                 "vw.control=" + control + " rejected: must be external or pilot");
+    backend.set_vessel_parameter(id, keys::kControl,
+                                 v.client_helm.external() ? "external" : "pilot");
     ++counters.orders_rejected;
   }
   if (!v.client_helm.external()) return;
@@ -42,8 +43,9 @@ void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v, double 
     v.client_helm.hand_back();
     v.return_to_pilot();
     backend.set_vessel_parameter(id, keys::kControl, "pilot");
-    backend.set_vessel_parameter(id, keys::kError, "control returned to the pilot: no order for " +
-                                                       std::to_string(v.client_helm.timeout_s()) + " s");
+    backend.set_vessel_parameter(id, keys::kError,
+                                 "control returned to the pilot: no order for " +
+                                     std::to_string(v.client_helm.timeout_s()) + " s");
     ++counters.timeouts;
     return;
   }

@@ -19,7 +19,8 @@ namespace vw::scenario {
 
 struct Vessel {
   // A vessel of `type` that departs at `depart_s`: no route yet, its pilot and helm for the type.
-  Vessel(std::string vessel_id, std::shared_ptr<const vessel::VesselType> vessel_type, double depart_time_s)
+  Vessel(std::string vessel_id, std::shared_ptr<const vessel::VesselType> vessel_type,
+         double depart_time_s)
       : id(std::move(vessel_id)),
         type(std::move(vessel_type)),
         pilot(*type),
@@ -41,10 +42,10 @@ struct Vessel {
   const pilot::ExternalHelm* helm_in_command = nullptr;
   std::vector<std::pair<std::string, int>> route_edges;  // (edge, lane) in route order
   std::vector<double> edge_lengths_m;
-  double dwell_s = 0.0;                 // moored this long at the route's end before leaving
-  std::optional<double> moored_at_s;    // when it made fast at the end of its route
-  std::optional<GroundingAt> aground;   // this step (set by the model's thread)
-  bool was_aground = false;             // last step (main thread): a grounding counts once
+  double dwell_s = 0.0;                // moored this long at the route's end before leaving
+  std::optional<double> moored_at_s;   // when it made fast at the end of its route
+  std::optional<GroundingAt> aground;  // this step (set by the model's thread)
+  bool was_aground = false;            // last step (main thread): a grounding counts once
 
   // The pilot steers again after a hand-back: it finds where on its route the vessel now is.
   void return_to_pilot() { pilot.locate(path, state); }

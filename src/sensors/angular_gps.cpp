@@ -28,7 +28,9 @@ void encode_heading(const std::vector<std::string>& sentences, const std::string
     if (f == "HDT" && valid) {
       out.emit(nmea::encode_hdt({h}, out.buffer, talker));  // HDT has no status: silent when failed
     } else if (f == "THS") {
-      out.emit(nmea::encode_ths({valid ? std::optional<double>(h) : std::nullopt, valid ? 'A' : 'V'}, out.buffer, talker));
+      out.emit(
+          nmea::encode_ths({valid ? std::optional<double>(h) : std::nullopt, valid ? 'A' : 'V'},
+                           out.buffer, talker));
     }
   }
 }
@@ -42,7 +44,8 @@ std::unique_ptr<Sensor> build_angular_gps(core::ObjectReader& r, const SensorBui
   if (b.shore) r.fail(r.at("type"), "an angular GPS belongs on a vessel");
   AngularGpsParameters p;
   p.baseline_m = r.number("baseline_m", p.baseline_m);
-  if (!(p.baseline_m >= 0.1 && p.baseline_m <= 100.0)) r.fail(r.at("baseline_m"), "must be 0.1..100 m");
+  if (!(p.baseline_m >= 0.1 && p.baseline_m <= 100.0))
+    r.fail(r.at("baseline_m"), "must be 0.1..100 m");
   p.baseline_sigma_m = r.non_negative("baseline_sigma_m", p.baseline_sigma_m);
   p.gm_tau_s = r.number("heading_tau_s", p.gm_tau_s);
   if (!(p.gm_tau_s > 0.0)) r.fail(r.at("heading_tau_s"), "must be > 0 s");

@@ -11,9 +11,9 @@
 namespace vw::sensors {
 
 struct AngularGpsParameters {
-  double baseline_m = 1.0;            // antenna separation
-  double baseline_sigma_m = 0.005;    // σ of the relative antenna position across the baseline
-  double gm_tau_s = 60.0;             // correlation time of the heading error (multipath)
+  double baseline_m = 1.0;          // antenna separation
+  double baseline_sigma_m = 0.005;  // σ of the relative antenna position across the baseline
+  double gm_tau_s = 60.0;           // correlation time of the heading error (multipath)
 };
 
 class AngularGps final : public Sensor {

@@ -31,7 +31,8 @@ void BoxGrid::build(const std::vector<Box>& boxes) {
   for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   items_.resize(start_.back());
   fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::uint32_t k = 0; k < boxes.size(); ++k) for_cells(boxes[k], [&](std::size_t c) { items_[fill_[c]++] = k; });
+  for (std::uint32_t k = 0; k < boxes.size(); ++k)
+    for_cells(boxes[k], [&](std::size_t c) { items_[fill_[c]++] = k; });
 }
 
 }  // namespace vw::sensors

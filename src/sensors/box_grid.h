@@ -23,8 +23,10 @@ class BoxGrid {
   template <class F>
   void for_each_near(double x0, double y0, double x1, double y1, F&& f) const {
     if (nx_ == 0) return;
-    const auto i0 = std::max<std::int64_t>(cell(x0 - x0_m_), 0), i1 = std::min(cell(x1 - x0_m_), nx_ - 1);
-    const auto j0 = std::max<std::int64_t>(cell(y0 - y0_m_), 0), j1 = std::min(cell(y1 - y0_m_), ny_ - 1);
+    const auto i0 = std::max<std::int64_t>(cell(x0 - x0_m_), 0),
+               i1 = std::min(cell(x1 - x0_m_), nx_ - 1);
+    const auto j0 = std::max<std::int64_t>(cell(y0 - y0_m_), 0),
+               j1 = std::min(cell(y1 - y0_m_), ny_ - 1);
     for (auto j = j0; j <= j1; ++j) {
       for (auto i = i0; i <= i1; ++i) {
         const auto c = static_cast<std::size_t>(j * nx_ + i);
@@ -34,14 +36,16 @@ class BoxGrid {
   }
 
  private:
-  std::int64_t cell(double offset_m) const { return static_cast<std::int64_t>(std::floor(offset_m / cell_m_)); }
+  std::int64_t cell(double offset_m) const {
+    return static_cast<std::int64_t>(std::floor(offset_m / cell_m_));
+  }
   double wanted_cell_m_;
   double cell_m_ = 100.0;
   double x0_m_ = 0.0, y0_m_ = 0.0;
   std::int64_t nx_ = 0, ny_ = 0;
   std::vector<std::uint32_t> start_;  // nx·ny + 1 offsets into items_
   std::vector<std::uint32_t> items_;
-  std::vector<std::uint32_t> fill_;   // build(): next free slot per cell
+  std::vector<std::uint32_t> fill_;  // build(): next free slot per cell
 };
 
 }  // namespace vw::sensors

@@ -42,11 +42,14 @@ AxisProfileDepth::AxisProfileDepth(std::vector<core::NetPoint> axis, core::Linea
 
 double AxisProfileDepth::distance_to_axis_m(core::NetPoint p) const {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i + 1 < axis_.size(); ++i) best = std::min(best, segment_distance(p, axis_[i], axis_[i + 1]));
+  for (std::size_t i = 0; i + 1 < axis_.size(); ++i)
+    best = std::min(best, segment_distance(p, axis_[i], axis_[i + 1]));
   return best;
 }
 
-std::optional<double> AxisProfileDepth::depth_m(core::NetPoint p) const { return profile_(distance_to_axis_m(p)); }
+std::optional<double> AxisProfileDepth::depth_m(core::NetPoint p) const {
+  return profile_(distance_to_axis_m(p));
+}
 
 std::unique_ptr<DepthLookup> read_depth_lookup(const nlohmann::json& j, const std::string& file,
                                                const std::string& path) {
@@ -61,18 +64,22 @@ std::unique_ptr<DepthLookup> read_depth_lookup(const nlohmann::json& j, const st
     const auto pts = read_points(prof, r, r.at("profile"), 1);
     std::vector<double> x, y;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-      if (pts[i].y_m <= 0.0) r.fail(r.at("profile") + "/" + std::to_string(i), "depth must be > 0 m");
-      if (!x.empty() && pts[i].x_m <= x.back()) r.fail(r.at("profile") + "/" + std::to_string(i), "distances must increase");
+      if (pts[i].y_m <= 0.0)
+        r.fail(r.at("profile") + "/" + std::to_string(i), "depth must be > 0 m");
+      if (!x.empty() && pts[i].x_m <= x.back())
+        r.fail(r.at("profile") + "/" + std::to_string(i), "distances must increase");
       x.push_back(pts[i].x_m);
       y.push_back(pts[i].y_m);
     }
-    out = std::make_unique<AxisProfileDepth>(std::move(axis), core::LinearTable(x, y, "depth profile"));
+    out = std::make_unique<AxisProfileDepth>(std::move(axis),
+                                             core::LinearTable(x, y, "depth profile"));
   } else if (r.optional("chart")) {
     const std::string world = chart_file_path(r, file);
     try {
       out = std::make_unique<ChartAreaDepth>(world);
     } catch (const std::runtime_error& e) {
-      r.fail(r.at("chart"), e.what(), "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
+      r.fail(r.at("chart"), e.what(),
+             "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
     }
   } else {
     r.fail(path, "needs \"constant_m\", \"axis\" + \"profile\", or \"chart\"",

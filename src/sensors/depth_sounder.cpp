@@ -33,8 +33,10 @@ void DepthSounder::encode(const Truth& t, const SensorWorld&, const double* m, b
   if (valid && std::isfinite(m[0])) d = std::max(0.0, m[0]);
   const double offset = t.type ? transducer_depth_m(*t.type) - t.type->draft_m : 0.0;
   for (const auto& f : common().sentences) {
-    if (f == "DBT") out.emit(nmea::encode_dbt({d}, out.buffer, common().talker));
-    else if (f == "DPT") out.emit(nmea::encode_dpt({d, offset, p_.max_range_m}, out.buffer, common().talker));
+    if (f == "DBT")
+      out.emit(nmea::encode_dbt({d}, out.buffer, common().talker));
+    else if (f == "DPT")
+      out.emit(nmea::encode_dpt({d, offset, p_.max_range_m}, out.buffer, common().talker));
   }
 }
 
@@ -42,7 +44,8 @@ std::unique_ptr<Sensor> build_depth_sounder(core::ObjectReader& r, const SensorB
   if (b.shore) r.fail(r.at("type"), "a depth sounder belongs on a vessel");
   DepthSounderParameters p;
   p.transducer_forward_m = mount_offset_m(r, "transducer_forward_m");
-  if (r.optional("transducer_depth_m")) p.transducer_depth_m = r.non_negative("transducer_depth_m", 0.0);
+  if (r.optional("transducer_depth_m"))
+    p.transducer_depth_m = r.non_negative("transducer_depth_m", 0.0);
   p.max_range_m = r.number("max_range_m", p.max_range_m);
   if (!(p.max_range_m > 0.0)) r.fail(r.at("max_range_m"), "must be > 0 m");
   const auto& ch = DepthSounder::channel_names();

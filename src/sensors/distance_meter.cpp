@@ -34,12 +34,18 @@ void DistanceMeter::encode(const Truth&, const SensorWorld&, const double* m, bo
                            SampleSentences& out) {
   const bool echo = valid && std::isfinite(m[0]);
   nmea::SentenceWriter w(out.buffer, "P", "VWWDST");
-  w.text(name_field_).character(p_.kind == DistanceKind::kLaser ? 'L' : 'U').fixed(core::wrap_360(p_.bearing_deg), 1);
-  if (echo) w.fixed(std::max(0.0, m[0]), 2); else w.empty();
+  w.text(name_field_)
+      .character(p_.kind == DistanceKind::kLaser ? 'L' : 'U')
+      .fixed(core::wrap_360(p_.bearing_deg), 1);
+  if (echo)
+    w.fixed(std::max(0.0, m[0]), 2);
+  else
+    w.empty();
   out.emit(w.status(echo).finish());
 }
 
-std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b, DistanceKind kind) {
+std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b,
+                                             DistanceKind kind) {
   DistanceParameters p;
   p.kind = kind;
   if (kind == DistanceKind::kLaser) {
@@ -49,9 +55,11 @@ std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const Sensor
   }
   p.forward_m = mount_offset_m(r, "forward_m");
   p.starboard_m = mount_offset_m(r, "starboard_m");
-  p.bearing_deg = r.in_range("bearing_deg", p.bearing_deg, -360.0, 360.0, "degrees from the bow, clockwise");
+  p.bearing_deg =
+      r.in_range("bearing_deg", p.bearing_deg, -360.0, 360.0, "degrees from the bow, clockwise");
   p.max_range_m = r.number("max_range_m", p.max_range_m);
-  if (!(p.max_range_m > 0.0 && p.max_range_m <= 5000.0)) r.fail(r.at("max_range_m"), "must be > 0 and ≤ 5000 m");
+  if (!(p.max_range_m > 0.0 && p.max_range_m <= 5000.0))
+    r.fail(r.at("max_range_m"), "must be > 0 and ≤ 5000 m");
   p.min_range_m = r.non_negative("min_range_m", p.min_range_m);
   if (p.min_range_m >= p.max_range_m) r.fail(r.at("min_range_m"), "must be below max_range_m");
   if (kind == DistanceKind::kUltrasonic) {
@@ -59,8 +67,11 @@ std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const Sensor
     if (p.beam_width_deg > 120.0) r.fail(r.at("beam_width_deg"), "must be ≤ 120°");
   }
   const auto& ch = DistanceMeter::channel_names();
-  SensorCommon c = b.read_common(r, {kind == DistanceKind::kLaser ? 10.0 : 5.0, "P", {"DST"}, {"DST"}}, ch);
-  if (!r.value().contains("id")) r.fail(r.at("id"), "is missing", "distance meters need an \"id\" (it is written in every sentence)");
+  SensorCommon c =
+      b.read_common(r, {kind == DistanceKind::kLaser ? 10.0 : 5.0, "P", {"DST"}, {"DST"}}, ch);
+  if (!r.value().contains("id"))
+    r.fail(r.at("id"), "is missing",
+           "distance meters need an \"id\" (it is written in every sentence)");
   if (c.name.size() > 16) r.fail(r.at("id"), "must be at most 16 characters (the sentence has 82)");
   ChannelErrorConfig e;
   e.noise_sigma = kind == DistanceKind::kLaser ? 0.02 : 0.05;

@@ -23,7 +23,7 @@ struct DistanceParameters {
   double starboard_m = 0.0;   // mount to starboard of it
   double bearing_deg = 90.0;  // direction relative to the bow, clockwise
   double max_range_m = 15.0;
-  double min_range_m = 0.3;   // closer echoes are lost in the ring-down
+  double min_range_m = 0.3;  // closer echoes are lost in the ring-down
   double beam_width_deg = 20.0;
 };
 
@@ -49,6 +49,7 @@ class DistanceMeter final : public Sensor {
   std::string name_field_;
 };
 
-std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b, DistanceKind kind);
+std::unique_ptr<Sensor> build_distance_meter(core::ObjectReader& r, const SensorBuild& b,
+                                             DistanceKind kind);
 
 }  // namespace vw::sensors

@@ -10,9 +10,11 @@ ChannelErrorConfig read_channel_error(core::ObjectReader& r, ChannelErrorConfig 
   c.noise_sigma = r.non_negative("noise_sigma", c.noise_sigma);
   c.gm_sigma = r.non_negative("gm_sigma", c.gm_sigma);
   c.gm_tau_s = r.number("gm_tau_s", c.gm_tau_s);
-  if (!(c.gm_tau_s > 0.0)) r.fail(r.at("gm_tau_s"), "must be > 0 s", "a correlation time in seconds");
+  if (!(c.gm_tau_s > 0.0))
+    r.fail(r.at("gm_tau_s"), "must be > 0 s", "a correlation time in seconds");
   c.scale = r.number("scale", c.scale);
-  if (c.scale <= -1.0) r.fail(r.at("scale"), "must be > -1", "a relative scale error, e.g. 0.01 for +1 %");
+  if (c.scale <= -1.0)
+    r.fail(r.at("scale"), "must be > -1", "a relative scale error, e.g. 0.01 for +1 %");
   r.reject_unknown_keys();
   return c;
 }
@@ -32,7 +34,8 @@ double ChannelError::apply(double truth, double t_s, double dt_s, double sigma_f
   // Draw both deviates every sample, so a degraded interval does not shift the stream.
   gm_.set_sigma(config_.gm_sigma * sigma_factor);
   const double gm = config_.gm_sigma > 0.0 ? gm_.step(dt_s, rng) : 0.0;
-  const double white = config_.noise_sigma > 0.0 ? config_.noise_sigma * sigma_factor * rng.normal() : 0.0;
+  const double white =
+      config_.noise_sigma > 0.0 ? config_.noise_sigma * sigma_factor * rng.normal() : 0.0;
   return truth * (1.0 + config_.scale) + config_.bias + config_.drift_per_s * t_s + gm + white;
 }
 

@@ -15,12 +15,12 @@ namespace vw::sensors {
 
 // Units: those of the channel (e.g. m for "x_m", deg for "heading_deg").
 struct ChannelErrorConfig {
-  double bias = 0.0;           // constant offset
-  double drift_per_s = 0.0;    // linear growth of the offset, per second of simulation time
-  double noise_sigma = 0.0;    // white noise σ, per sample
-  double gm_sigma = 0.0;       // Gauss–Markov σ (stationary)
-  double gm_tau_s = 1.0;       // Gauss–Markov correlation time
-  double scale = 0.0;          // relative scale error (0.01 = reads 1 % high)
+  double bias = 0.0;         // constant offset
+  double drift_per_s = 0.0;  // linear growth of the offset, per second of simulation time
+  double noise_sigma = 0.0;  // white noise σ, per sample
+  double gm_sigma = 0.0;     // Gauss–Markov σ (stationary)
+  double gm_tau_s = 1.0;     // Gauss–Markov correlation time
+  double scale = 0.0;        // relative scale error (0.01 = reads 1 % high)
 };
 
 // Reads the overrides of `base` from an object {"bias", "drift_per_s", "noise_sigma",

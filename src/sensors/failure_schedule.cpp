@@ -14,13 +14,20 @@ FailureState FailureSchedule::at(double t) const {
   for (const auto& f : failures_) {
     if (!active(f, t)) continue;
     switch (f.mode) {
-      case FailureMode::kDropout: s.dropout = true; break;
-      case FailureMode::kFrozen: s.frozen = true; break;
-      case FailureMode::kTotalFailure: s.invalid = true; break;
+      case FailureMode::kDropout:
+        s.dropout = true;
+        break;
+      case FailureMode::kFrozen:
+        s.frozen = true;
+        break;
+      case FailureMode::kTotalFailure:
+        s.invalid = true;
+        break;
       case FailureMode::kDegraded:
         if (f.channel < 0) s.sigma_factor *= f.factor;
         break;
-      case FailureMode::kStepOffset: break;
+      case FailureMode::kStepOffset:
+        break;
     }
   }
   return s;
@@ -29,7 +36,9 @@ FailureState FailureSchedule::at(double t) const {
 double FailureSchedule::offset_of(double t, int channel) const {
   double o = 0.0;
   for (const auto& f : failures_) {
-    if (f.mode == FailureMode::kStepOffset && active(f, t) && (f.channel < 0 || f.channel == channel)) o += f.offset;
+    if (f.mode == FailureMode::kStepOffset && active(f, t) &&
+        (f.channel < 0 || f.channel == channel))
+      o += f.offset;
   }
   return o;
 }
@@ -37,7 +46,8 @@ double FailureSchedule::offset_of(double t, int channel) const {
 double FailureSchedule::sigma_factor_of(double t, int channel) const {
   double k = 1.0;
   for (const auto& f : failures_) {
-    if (f.mode == FailureMode::kDegraded && active(f, t) && (f.channel < 0 || f.channel == channel)) k *= f.factor;
+    if (f.mode == FailureMode::kDegraded && active(f, t) && (f.channel < 0 || f.channel == channel))
+      k *= f.factor;
   }
   return k;
 }
@@ -50,13 +60,19 @@ FailureSchedule read_failures(const nlohmann::json& j, const std::string& file,
     core::ObjectReader r(j[i], file, path + "/" + std::to_string(i));
     Failure f;
     const std::string mode = r.text("mode", "");
-    if (mode == "dropout") f.mode = FailureMode::kDropout;
-    else if (mode == "frozen") f.mode = FailureMode::kFrozen;
-    else if (mode == "step_offset") f.mode = FailureMode::kStepOffset;
-    else if (mode == "total_failure") f.mode = FailureMode::kTotalFailure;
-    else if (mode == "degraded") f.mode = FailureMode::kDegraded;
-    else r.fail(r.at("mode"), "unknown failure mode '" + mode + "'",
-                "one of dropout, frozen, step_offset, total_failure, degraded");
+    if (mode == "dropout")
+      f.mode = FailureMode::kDropout;
+    else if (mode == "frozen")
+      f.mode = FailureMode::kFrozen;
+    else if (mode == "step_offset")
+      f.mode = FailureMode::kStepOffset;
+    else if (mode == "total_failure")
+      f.mode = FailureMode::kTotalFailure;
+    else if (mode == "degraded")
+      f.mode = FailureMode::kDegraded;
+    else
+      r.fail(r.at("mode"), "unknown failure mode '" + mode + "'",
+             "one of dropout, frozen, step_offset, total_failure, degraded");
     f.start_s = r.non_negative("start_s", 0.0);
     if (r.optional("end_s")) {
       f.end_s = r.number("end_s");
@@ -75,7 +91,9 @@ FailureSchedule read_failures(const nlohmann::json& j, const std::string& file,
           if (channels[c] == ch) f.channel = static_cast<int>(c);
           known += (known.empty() ? "" : ", ") + channels[c];
         }
-        if (f.channel < 0) r.fail(r.at("channel"), "unknown channel '" + ch + "'", "channels of this sensor: " + known);
+        if (f.channel < 0)
+          r.fail(r.at("channel"), "unknown channel '" + ch + "'",
+                 "channels of this sensor: " + known);
       }
     }
     r.reject_unknown_keys();

@@ -21,9 +21,9 @@ struct Failure {
   FailureMode mode = FailureMode::kDropout;
   double start_s = 0.0;
   double end_s = std::numeric_limits<double>::infinity();
-  double offset = 0.0;   // step_offset
-  double factor = 1.0;   // degraded
-  int channel = -1;      // step_offset / degraded: one channel, or -1 for all
+  double offset = 0.0;  // step_offset
+  double factor = 1.0;  // degraded
+  int channel = -1;     // step_offset / degraded: one channel, or -1 for all
 };
 
 // What is in force at one instant.

@@ -52,7 +52,8 @@ void GpsReceiver::truth_values(const Truth& t, const SensorWorld&, double* v) {
 void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, bool valid,
                          SampleSentences& out) {
   const GpsGradeModel& g = gps_grade(p_.grade);
-  const auto mode = valid ? static_cast<nmea::ModeIndicator>(g.mode) : nmea::ModeIndicator::kNotValid;
+  const auto mode =
+      valid ? static_cast<nmea::ModeIndicator>(g.mode) : nmea::ModeIndicator::kNotValid;
   std::optional<core::GeoPoint> pos;
   std::optional<double> sog_kn, cog_deg;
   if (valid && w.view->georeference) pos = frame_.to_geo(*w.view->georeference, {m[0], m[1]});
@@ -81,12 +82,15 @@ void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, 
       }
       out.emit(nmea::encode_gga(d, out.buffer, common().talker));
     } else if (f == "RMC") {
-      out.emit(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, std::nullopt, fix ? mode : nmea::ModeIndicator::kNotValid},
-                                     out.buffer, common().talker));
+      out.emit(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, std::nullopt,
+                                 fix ? mode : nmea::ModeIndicator::kNotValid},
+                                out.buffer, common().talker));
     } else if (f == "VTG") {
-      out.emit(nmea::encode_vtg({cog_deg, std::nullopt, sog_kn, true, mode}, out.buffer, common().talker));
+      out.emit(nmea::encode_vtg({cog_deg, std::nullopt, sog_kn, true, mode}, out.buffer,
+                                common().talker));
     } else if (f == "GLL") {
-      out.emit(nmea::encode_gll({t.utc_s, pos, fix, fix ? mode : nmea::ModeIndicator::kNotValid}, out.buffer, common().talker));
+      out.emit(nmea::encode_gll({t.utc_s, pos, fix, fix ? mode : nmea::ModeIndicator::kNotValid},
+                                out.buffer, common().talker));
     } else if (f == "ZDA") {
       out.emit(nmea::encode_zda({t.utc_s, 0, 0}, out.buffer, common().talker));
     }
@@ -97,24 +101,31 @@ std::unique_ptr<Sensor> build_gps(core::ObjectReader& r, const SensorBuild& b) {
   GpsParameters p;
   const std::string grade = r.text("grade", "standard");
   if (!parse_gps_grade(grade, p.grade)) {
-    r.fail(r.at("grade"), "unknown GPS grade '" + grade + "'", "one of standard, dgps, pdgps, cpdgps");
+    r.fail(r.at("grade"), "unknown GPS grade '" + grade + "'",
+           "one of standard, dgps, pdgps, cpdgps");
   }
-  if (b.shore) r.fail(r.at("type"), "a GPS receiver belongs on a vessel", "shore stations carry distance meters");
+  if (b.shore)
+    r.fail(r.at("type"), "a GPS receiver belongs on a vessel",
+           "shore stations carry distance meters");
   if (!b.georeferenced) {
     r.fail(r.at("type"), "a GPS receiver needs a geo-referenced SUMO network",
            "use a net with a <location projParameter=...> (the demo waterway has one)");
   }
   p.antenna_forward_m = mount_offset_m(r, "antenna_forward_m");
   p.antenna_starboard_m = mount_offset_m(r, "antenna_starboard_m");
-  p.antenna_height_m = r.in_range("antenna_height_m", p.antenna_height_m, 0.0, 200.0, "metres above the waterline; masts are under 100 m");
+  p.antenna_height_m = r.in_range("antenna_height_m", p.antenna_height_m, 0.0, 200.0,
+                                  "metres above the waterline; masts are under 100 m");
   const double sats = r.number("satellites", p.satellites);
-  if (sats < 4 || sats > 99 || sats != std::floor(sats)) r.fail(r.at("satellites"), "must be a whole number 4..99");
+  if (sats < 4 || sats > 99 || sats != std::floor(sats))
+    r.fail(r.at("satellites"), "must be a whole number 4..99");
   p.satellites = static_cast<int>(sats);
   const double station = r.number("dgps_station_id", 0);
-  if (station < 0 || station > 1023 || station != std::floor(station)) r.fail(r.at("dgps_station_id"), "must be a whole number 0..1023");
+  if (station < 0 || station > 1023 || station != std::floor(station))
+    r.fail(r.at("dgps_station_id"), "must be a whole number 0..1023");
   p.dgps_station_id = static_cast<int>(station);
   const auto& channels = GpsReceiver::channel_names();
-  SensorCommon c = b.read_common(r, {1.0, "GP", {"GGA", "RMC", "VTG", "ZDA"}, {"GGA", "RMC", "VTG", "GLL", "ZDA"}}, channels);
+  SensorCommon c = b.read_common(
+      r, {1.0, "GP", {"GGA", "RMC", "VTG", "ZDA"}, {"GGA", "RMC", "VTG", "GLL", "ZDA"}}, channels);
   const GpsGradeModel& g = gps_grade(p.grade);
   ChannelErrorConfig pos;
   pos.gm_sigma = g.gm_sigma_m;

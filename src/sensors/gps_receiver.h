@@ -18,12 +18,12 @@ enum class GpsGrade { kStandard, kDgps, kPdgps, kCpdgps };
 
 struct GpsGradeModel {
   const char* name;
-  double gm_sigma_m;      // Gauss–Markov σ per horizontal axis
-  double gm_tau_s;        // its correlation time
-  double noise_sigma_m;   // white position noise per axis
+  double gm_sigma_m;          // Gauss–Markov σ per horizontal axis
+  double gm_tau_s;            // its correlation time
+  double noise_sigma_m;       // white position noise per axis
   double velocity_sigma_mps;  // white velocity noise per axis
-  int gga_quality;        // 1 SPS, 2 DGPS, 5 float RTK, 4 fixed RTK
-  char mode;              // FAA mode indicator for RMC/VTG/GLL
+  int gga_quality;            // 1 SPS, 2 DGPS, 5 float RTK, 4 fixed RTK
+  char mode;                  // FAA mode indicator for RMC/VTG/GLL
   double hdop;
 };
 
@@ -37,7 +37,7 @@ struct GpsParameters {
   double antenna_starboard_m = 0.0;  // antenna to starboard of the reference point
   double antenna_height_m = 10.0;    // above the waterline: GGA altitude
   int satellites = 9;
-  int dgps_station_id = 0;           // GGA field for the differential grades
+  int dgps_station_id = 0;  // GGA field for the differential grades
 };
 
 class GpsReceiver final : public Sensor {

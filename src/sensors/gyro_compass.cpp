@@ -15,7 +15,8 @@ constexpr double kEarthRadiusM = 6378137.0;       // R, WGS-84 equatorial
 }  // namespace
 
 double gyro_steaming_error_deg(double ve, double vn, double lat_deg) {
-  const double eastward = kEarthRateRadps * kEarthRadiusM * std::cos(core::deg_to_rad(lat_deg)) + ve;
+  const double eastward =
+      kEarthRateRadps * kEarthRadiusM * std::cos(core::deg_to_rad(lat_deg)) + ve;
   return core::rad_to_deg(std::atan2(vn, eastward));
 }
 
@@ -45,7 +46,8 @@ double GyroCompass::sigma_factor(const Truth& t, const SensorWorld& w) {
 }
 
 void GyroCompass::dynamic_errors(const Truth& t, double dt, double* v) {
-  const double target = gyro_steaming_error_deg(t.state.ground_east_mps, t.state.ground_north_mps, latitude_deg_);
+  const double target =
+      gyro_steaming_error_deg(t.state.ground_east_mps, t.state.ground_north_mps, latitude_deg_);
   if (!deflection_started_) {
     deflection_deg_ = target;  // the compass was settled when the run began
     deflection_started_ = true;
@@ -59,7 +61,8 @@ void GyroCompass::encode(const Truth&, const SensorWorld&, const double* m, bool
                          SampleSentences& out) {
   encode_heading(common().sentences, common().talker, m[0], valid, out);
   if (wants("ROT")) {
-    out.emit(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid}, out.buffer, common().talker));
+    out.emit(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid},
+                              out.buffer, common().talker));
   }
 }
 
@@ -70,7 +73,8 @@ std::unique_ptr<Sensor> build_gyro_compass(core::ObjectReader& r, const SensorBu
   p.settling_tau_s = r.number("settling_tau_s", p.settling_tau_s);
   if (!(p.settling_tau_s > 0.0)) r.fail(r.at("settling_tau_s"), "must be > 0 s");
   p.latitude_deg = r.number("latitude_deg", p.latitude_deg);
-  if (std::abs(p.latitude_deg) > 80.0) r.fail(r.at("latitude_deg"), "must be within ±80° (gyros fail near the poles)");
+  if (std::abs(p.latitude_deg) > 80.0)
+    r.fail(r.at("latitude_deg"), "must be within ±80° (gyros fail near the poles)");
   const auto& ch = GyroCompass::channel_names();
   SensorCommon c = b.read_common(r, {10.0, "HE", {"HDT"}, {"HDT", "THS", "ROT"}}, ch);
   ChannelErrorConfig h;  // settle-point wander 0.1° (×sec φ), white 0.05°

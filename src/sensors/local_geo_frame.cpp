@@ -21,7 +21,8 @@ core::GeoPoint LocalGeoFrame::to_geo(const core::NetGeoreference& geo, core::Net
     anchored_to_ = &geo;
     return anchor_geo_;
   }
-  return {anchor_geo_.lat_deg + dlat_dx_ * dx + dlat_dy_ * dy, anchor_geo_.lon_deg + dlon_dx_ * dx + dlon_dy_ * dy};
+  return {anchor_geo_.lat_deg + dlat_dx_ * dx + dlat_dy_ * dy,
+          anchor_geo_.lon_deg + dlon_dx_ * dx + dlon_dy_ * dy};
 }
 
 }  // namespace vw::sensors

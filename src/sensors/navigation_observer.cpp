@@ -10,7 +10,9 @@ namespace vw::sensors {
 
 NavigationSensors::NavigationSensors(SensorsConfig config, std::uint64_t seed, bool georeferenced,
                                      const std::string& out_dir, ExtraFailures extra_failures)
-    : config_(std::move(config)), extra_failures_(std::move(extra_failures)), seed_(seed),
+    : config_(std::move(config)),
+      extra_failures_(std::move(extra_failures)),
+      seed_(seed),
       georeferenced_(georeferenced) {
   outputs_ = std::make_unique<NmeaOutputs>(config_.outputs, config_.file, out_dir);
   auto ranges = [](const nlohmann::json& list) {
@@ -32,16 +34,19 @@ NavigationSensors::NavigationSensors(SensorsConfig config, std::uint64_t seed, b
     stations_.push_back(std::move(st));
   }
   for (auto& st : stations_) {
-    st.equipment = build(st.config.equipment, st.config.json_path + "/equipment", st.config.id, true);
+    st.equipment =
+        build(st.config.equipment, st.config.json_path + "/equipment", st.config.id, true);
     add_failures(st.equipment, extra_failures_.shore_stations, st.config.id);
   }
 }
 
-NavigationSensors::Equipment NavigationSensors::build(const nlohmann::json& list, const std::string& path,
+NavigationSensors::Equipment NavigationSensors::build(const nlohmann::json& list,
+                                                      const std::string& path,
                                                       const std::string& platform, bool shore) {
   Equipment e;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    SensorBuild b{seed_, platform + "/" + list[i].value("id", list[i].value("type", std::string())), georeferenced_, shore};
+    SensorBuild b{seed_, platform + "/" + list[i].value("id", list[i].value("type", std::string())),
+                  georeferenced_, shore};
     auto s = make_sensor(list[i], config_.file, path + "/" + std::to_string(i), b);
     // IEC 61162-450 system function id: talker + a 4-digit instance number per talker.
     const std::string talker = s->common().talker == "P" ? "VW" : s->common().talker;
@@ -55,8 +60,9 @@ NavigationSensors::Equipment NavigationSensors::build(const nlohmann::json& list
   return e;
 }
 
-void NavigationSensors::add_failures(Equipment& e, const std::map<std::string, ExtraFailures::BySensor>& by_platform,
-                                     const std::string& platform) {
+void NavigationSensors::add_failures(
+    Equipment& e, const std::map<std::string, ExtraFailures::BySensor>& by_platform,
+    const std::string& platform) {
   const auto p = by_platform.find(platform);
   if (p == by_platform.end()) return;
   for (auto& s : e.sensors) {
@@ -76,7 +82,9 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
   SensorWorld world{&view, config_.depth.get(), rays_.get()};
   for (std::size_t i = 0; i < view.vessels.size(); ++i) {
     const auto& v = view.vessels[i];
-    Equipment* e = i < by_view_index_.size() && *by_view_index_[i].first == v.id ? by_view_index_[i].second : nullptr;
+    Equipment* e = i < by_view_index_.size() && *by_view_index_[i].first == v.id
+                       ? by_view_index_[i].second
+                       : nullptr;
     if (!e) {
       auto it = vessels_.find(v.id);
       if (it == vessels_.end()) {
@@ -86,7 +94,9 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
           const auto by_type = config_.by_type.find(v.type.name);
           if (by_type != config_.by_type.end()) spec = &by_type->second;
         }
-        it = vessels_.emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{}).first;
+        it = vessels_
+                 .emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{})
+                 .first;
         add_failures(it->second, extra_failures_.vessels, v.id);
         add_failures(it->second, extra_failures_.vessel_types, v.type.name);
       }
@@ -147,12 +157,10 @@ nlohmann::json NavigationSensors::metrics() const {
   return m;
 }
 
-std::unique_ptr<vessel::StepObserver> build_navigation_sensors(const nlohmann::json& section,
-                                                               const std::string& scenario_file,
-                                                               std::uint64_t seed,
-                                                               const core::NetGeoreference* georeference,
-                                                               const std::string& out_dir,
-                                                               ExtraFailures extra_failures) {
+std::unique_ptr<vessel::StepObserver> build_navigation_sensors(
+    const nlohmann::json& section, const std::string& scenario_file, std::uint64_t seed,
+    const core::NetGeoreference* georeference, const std::string& out_dir,
+    ExtraFailures extra_failures) {
   if (section.is_null()) return nullptr;
   SensorsConfig c = read_sensors_section(section, scenario_file, georeference != nullptr);
   return std::make_unique<NavigationSensors>(std::move(c), seed, georeference != nullptr, out_dir,

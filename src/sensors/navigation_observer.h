@@ -46,9 +46,11 @@ class NavigationSensors final : public vessel::StepObserver {
     vessel::VesselState state;
     Equipment equipment;
   };
-  Equipment build(const nlohmann::json& list, const std::string& path, const std::string& platform, bool shore);
+  Equipment build(const nlohmann::json& list, const std::string& path, const std::string& platform,
+                  bool shore);
   void retire(const Equipment& e);
-  static void add_failures(Equipment& e, const std::map<std::string, ExtraFailures::BySensor>& by_platform,
+  static void add_failures(Equipment& e,
+                           const std::map<std::string, ExtraFailures::BySensor>& by_platform,
                            const std::string& platform);
 
   SensorsConfig config_;
@@ -70,11 +72,9 @@ class NavigationSensors final : public vessel::StepObserver {
 };
 
 // The one call step_observers.cpp makes: null section → no observer.
-std::unique_ptr<vessel::StepObserver> build_navigation_sensors(const nlohmann::json& section,
-                                                               const std::string& scenario_file,
-                                                               std::uint64_t seed,
-                                                               const core::NetGeoreference* georeference,
-                                                               const std::string& out_dir,
-                                                               ExtraFailures extra_failures = {});
+std::unique_ptr<vessel::StepObserver> build_navigation_sensors(
+    const nlohmann::json& section, const std::string& scenario_file, std::uint64_t seed,
+    const core::NetGeoreference* georeference, const std::string& out_dir,
+    ExtraFailures extra_failures = {});
 
 }  // namespace vw::sensors

@@ -22,8 +22,8 @@ struct NmeaOutputs::Sink {
   std::string batch;
 
   bool accepts(std::string_view platform) const {
-    return config.sources.empty() ||
-           std::find(config.sources.begin(), config.sources.end(), platform) != config.sources.end();
+    return config.sources.empty() || std::find(config.sources.begin(), config.sources.end(),
+                                               platform) != config.sources.end();
   }
 };
 
@@ -43,12 +43,14 @@ NmeaOutputs::NmeaOutputs(const std::vector<OutputConfig>& outputs, const std::st
           s->udp.emplace(u);
           if (o.kind == OutputConfig::Kind::kIec450 && !s->udp->is_multicast()) {
             throw core::ConfigError(scenario_file, o.json_path + "/group",
-                                    "'" + o.host + "' is not a multicast group", "IEC 61162-450 uses 239.192.0.x");
+                                    "'" + o.host + "' is not a multicast group",
+                                    "IEC 61162-450 uses 239.192.0.x");
           }
           break;
         }
         case OutputConfig::Kind::kTcp:
-          s->tcp = std::make_unique<io::TcpServer>(io::TcpServerOptions{o.bind_address, o.port, o.max_clients, o.client_buffer_bytes});
+          s->tcp = std::make_unique<io::TcpServer>(
+              io::TcpServerOptions{o.bind_address, o.port, o.max_clients, o.client_buffer_bytes});
           break;
         case OutputConfig::Kind::kLog: {
           std::filesystem::path p(o.file);
@@ -58,12 +60,15 @@ NmeaOutputs::NmeaOutputs(const std::vector<OutputConfig>& outputs, const std::st
         }
       }
     } catch (const io::UdpSenderError& e) {
-      throw core::ConfigError(scenario_file, o.json_path, e.what(), "check host, port and bind_address");
+      throw core::ConfigError(scenario_file, o.json_path, e.what(),
+                              "check host, port and bind_address");
     } catch (const io::TcpServerError& e) {
-      throw core::ConfigError(scenario_file, o.json_path, e.what(), "choose a free port or another bind_address");
+      throw core::ConfigError(scenario_file, o.json_path, e.what(),
+                              "choose a free port or another bind_address");
     } catch (const std::runtime_error& e) {
       if (dynamic_cast<const core::ConfigError*>(&e)) throw;
-      throw core::ConfigError(scenario_file, o.json_path, e.what(), "check the log file's directory");
+      throw core::ConfigError(scenario_file, o.json_path, e.what(),
+                              "check the log file's directory");
     }
     sinks_.push_back(std::move(s));
   }
@@ -91,17 +96,25 @@ void NmeaOutputs::flush() {
       const std::string_view text(pending_text_.data() + s.offset, s.size);
       ++sink->sentences;
       const auto bytes = [](std::string_view v) {
-        return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(v.data()), v.size());
+        return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(v.data()),
+                                             v.size());
       };
       switch (sink->config.kind) {
-        case OutputConfig::Kind::kUdp: sink->udp->send(bytes(text)); break;
+        case OutputConfig::Kind::kUdp:
+          sink->udp->send(bytes(text));
+          break;
         case OutputConfig::Kind::kIec450: {
           sink->line_count = sink->line_count % 999 + 1;
-          sink->udp->send(bytes(protocols::nmea::iec61162_450_datagram(s.source, sink->line_count, text)));
+          sink->udp->send(
+              bytes(protocols::nmea::iec61162_450_datagram(s.source, sink->line_count, text)));
           break;
         }
-        case OutputConfig::Kind::kTcp: sink->batch += text; break;
-        case OutputConfig::Kind::kLog: sink->log->write(s.utc_s, text); break;
+        case OutputConfig::Kind::kTcp:
+          sink->batch += text;
+          break;
+        case OutputConfig::Kind::kLog:
+          sink->log->write(s.utc_s, text);
+          break;
       }
     }
     if (sink->tcp && !sink->batch.empty()) sink->tcp->broadcast(sink->batch);

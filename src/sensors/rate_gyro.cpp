@@ -16,7 +16,8 @@ void RateGyro::truth_values(const Truth& t, const SensorWorld&, double* v) {
 
 void RateGyro::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
                       SampleSentences& out) {
-  out.emit(protocols::nmea::encode_rot({valid ? std::optional<double>(m[0]) : std::nullopt, valid}, out.buffer, common().talker));
+  out.emit(protocols::nmea::encode_rot({valid ? std::optional<double>(m[0]) : std::nullopt, valid},
+                                       out.buffer, common().talker));
 }
 
 std::unique_ptr<Sensor> build_rate_gyro(core::ObjectReader& r, const SensorBuild& b) {

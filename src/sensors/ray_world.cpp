@@ -4,9 +4,10 @@
 #include <cmath>
 
 namespace vw::sensors {
-std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const Segment& s, double max_t) {
+std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const Segment& s,
+                                  double max_t) {
   const double ex = s.b.x_m - s.a.x_m, ey = s.b.y_m - s.a.y_m;
-  const double denom = dx * ey - dy * ex;  // cross(d, e)
+  const double denom = dx * ey - dy * ex;            // cross(d, e)
   if (std::abs(denom) < 1e-12) return std::nullopt;  // parallel: a grazing ray sees nothing
   const double wx = s.a.x_m - o.x_m, wy = s.a.y_m - o.y_m;
   const double t = (wx * ey - wy * ex) / denom;
@@ -20,13 +21,14 @@ SegmentGrid::SegmentGrid(std::vector<Segment> segments, double cell_m)
   std::vector<Box> boxes;
   boxes.reserve(segments_.size());
   for (const Segment& s : segments_) {
-    boxes.push_back({std::min(s.a.x_m, s.b.x_m), std::min(s.a.y_m, s.b.y_m), std::max(s.a.x_m, s.b.x_m),
-                     std::max(s.a.y_m, s.b.y_m)});
+    boxes.push_back({std::min(s.a.x_m, s.b.x_m), std::min(s.a.y_m, s.b.y_m),
+                     std::max(s.a.x_m, s.b.x_m), std::max(s.a.y_m, s.b.y_m)});
   }
   grid_.build(boxes);
 }
 
-void SegmentGrid::segments_near(double x0, double y0, double x1, double y1, std::vector<const Segment*>& out) const {
+void SegmentGrid::segments_near(double x0, double y0, double x1, double y1,
+                                std::vector<const Segment*>& out) const {
   grid_.for_each_near(x0, y0, x1, y1, [&](std::uint32_t k) { out.push_back(&segments_[k]); });
 }
 
@@ -40,7 +42,8 @@ void RayWorld::update(const vessel::TrafficView& view) {
     auto corner = [&](double f, double st) {
       return core::NetPoint{s.x_m + f * sn + st * cs, s.y_m + f * cs - st * sn};
     };
-    const core::NetPoint bs = corner(hl, hb), bp = corner(hl, -hb), ss = corner(-hl, hb), sp = corner(-hl, -hb);
+    const core::NetPoint bs = corner(hl, hb), bp = corner(hl, -hb), ss = corner(-hl, hb),
+                         sp = corner(-hl, -hb);
     const double r = std::hypot(hl, hb);
     hulls_.push_back(Hull{v.id, {s.x_m, s.y_m}, r, {{bp, bs}, {bs, ss}, {ss, sp}, {sp, bp}}});
     boxes_.push_back({s.x_m - r, s.y_m - r, s.x_m + r, s.y_m + r});
@@ -54,7 +57,8 @@ std::optional<double> RayWorld::cast(core::NetPoint o, double bearing_rad, doubl
                                      std::string_view exclude_id) const {
   const double dx = std::sin(bearing_rad), dy = std::cos(bearing_rad);
   const double ex = o.x_m + dx * max_range_m, ey = o.y_m + dy * max_range_m;
-  const double x0 = std::min(o.x_m, ex), x1 = std::max(o.x_m, ex), y0 = std::min(o.y_m, ey), y1 = std::max(o.y_m, ey);
+  const double x0 = std::min(o.x_m, ex), x1 = std::max(o.x_m, ex), y0 = std::min(o.y_m, ey),
+               y1 = std::max(o.y_m, ey);
   std::optional<double> best;
   auto consider = [&](const Segment& s) {
     const auto t = ray_segment(o, dx, dy, s, best ? *best : max_range_m);

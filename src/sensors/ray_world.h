@@ -25,17 +25,20 @@ class LineWorld {
  public:
   virtual ~LineWorld() = default;
   // Appends every segment that may cross the box [x0, x1] × [y0, y1] (more is allowed).
-  virtual void segments_near(double x0, double y0, double x1, double y1, std::vector<const Segment*>& out) const = 0;
+  virtual void segments_near(double x0, double y0, double x1, double y1,
+                             std::vector<const Segment*>& out) const = 0;
 };
 
 // Distance along the ray o + t·d (d a unit vector) to the segment, if it crosses within [0, max].
-std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const Segment& s, double max_t);
+std::optional<double> ray_segment(core::NetPoint o, double dx, double dy, const Segment& s,
+                                  double max_t);
 
 // Segments in a uniform grid (BoxGrid).
 class SegmentGrid final : public LineWorld {
  public:
   explicit SegmentGrid(std::vector<Segment> segments, double cell_m = 50.0);
-  void segments_near(double x0, double y0, double x1, double y1, std::vector<const Segment*>& out) const override;
+  void segments_near(double x0, double y0, double x1, double y1,
+                     std::vector<const Segment*>& out) const override;
   std::size_t size() const { return segments_.size(); }
 
  private:
@@ -63,8 +66,8 @@ class RayWorld {
   };
   const LineWorld* lines_;
   std::vector<Hull> hulls_;
-  std::vector<Box> boxes_;  // update(): the hulls' bounding boxes
-  BoxGrid grid_;            // rebuilt every step
+  std::vector<Box> boxes_;                   // update(): the hulls' bounding boxes
+  BoxGrid grid_;                             // rebuilt every step
   mutable std::vector<std::uint32_t> seen_;  // per hull: the cast that last tested it
   mutable std::uint32_t cast_count_ = 0;
   mutable std::vector<const Segment*> scratch_;

@@ -16,9 +16,11 @@ void RudderIndicator::truth_values(const Truth& t, const SensorWorld&, double* v
 
 void RudderIndicator::encode(const Truth&, const SensorWorld&, const double* m, bool valid,
                              SampleSentences& out) {
-  // RSA carries its validity per rudder as A/V in the encoder; an invalid reading is an empty field.
-  out.emit(protocols::nmea::encode_rsa({valid ? std::optional<double>(m[0]) : std::nullopt, std::nullopt},
-                                            out.buffer, common().talker));
+  // RSA carries its validity per rudder as A/V in the encoder; an invalid reading is an empty
+  // field.
+  out.emit(protocols::nmea::encode_rsa(
+      {valid ? std::optional<double>(m[0]) : std::nullopt, std::nullopt}, out.buffer,
+      common().talker));
 }
 
 std::unique_ptr<Sensor> build_rudder_indicator(core::ObjectReader& r, const SensorBuild& b) {

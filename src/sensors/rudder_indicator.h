@@ -10,7 +10,8 @@ namespace vw::sensors {
 
 class RudderIndicator final : public Sensor {
  public:
-  RudderIndicator(SensorCommon common, std::vector<ChannelErrorConfig> errors, core::RandomStream rng)
+  RudderIndicator(SensorCommon common, std::vector<ChannelErrorConfig> errors,
+                  core::RandomStream rng)
       : Sensor(std::move(common), channel_names(), std::move(errors), rng) {}
   std::string_view type() const override { return "rudder_indicator"; }
   static const std::vector<std::string>& channel_names();

@@ -17,7 +17,8 @@ Sensor::Sensor(SensorCommon common, std::vector<std::string> channels,
 }
 
 bool Sensor::wants(std::string_view formatter) const {
-  return std::find(common_.sentences.begin(), common_.sentences.end(), formatter) != common_.sentences.end();
+  return std::find(common_.sentences.begin(), common_.sentences.end(), formatter) !=
+         common_.sentences.end();
 }
 
 vessel::VesselState extrapolate_back(const vessel::VesselState& s, double dt) {
@@ -75,7 +76,8 @@ void Sensor::on_step(const Platform& platform, const SensorWorld& world, Sentenc
       last_good_ = measured_;
       have_good_ = true;
     }
-    SampleSentences sentences(out, Sentence{platform.id, common_.source, view.utc_s - (view.t_s - t_out), {}});
+    SampleSentences sentences(
+        out, Sentence{platform.id, common_.source, view.utc_s - (view.t_s - t_out), {}});
     encode(truth, world, measured_.data(), !fs.invalid, sentences);
     sentences_ += sentences.count();
   }

@@ -79,13 +79,13 @@ class SampleSentences {
 
 // What every sensor entry of the scenario shares.
 struct SensorCommon {
-  std::string name;          // id within its platform ("gps1"); unique per platform
-  double rate_hz = 1.0;      // samples per second
-  double latency_s = 0.0;    // age of the truth a sample reports
-  std::string talker;        // NMEA talker id
+  std::string name;                    // id within its platform ("gps1"); unique per platform
+  double rate_hz = 1.0;                // samples per second
+  double latency_s = 0.0;              // age of the truth a sample reports
+  std::string talker;                  // NMEA talker id
   std::vector<std::string> sentences;  // formatters to write per sample
   FailureSchedule failures;
-  std::string source;        // IEC 61162-450 SFI, set by the observer
+  std::string source;  // IEC 61162-450 SFI, set by the observer
 };
 
 class Sensor {

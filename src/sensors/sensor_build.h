@@ -22,7 +22,8 @@ struct SensorDefaults {
 // A mount point on the hull, metres from the reference point: the longest ships are under 460 m, so
 // an offset beyond 500 m is a typo (docs/sensors.md).
 inline double mount_offset_m(core::ObjectReader& r, const std::string& key, double fallback = 0.0) {
-  return r.in_range(key, fallback, -500.0, 500.0, "metres from the vessel's reference point; ships are under 460 m");
+  return r.in_range(key, fallback, -500.0, 500.0,
+                    "metres from the vessel's reference point; ships are under 460 m");
 }
 
 struct SensorBuild {

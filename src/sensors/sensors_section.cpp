@@ -18,7 +18,8 @@ std::uint16_t read_port(core::ObjectReader& r, const std::string& key, double fa
   return static_cast<std::uint16_t>(p);
 }
 
-OutputConfig read_output(const nlohmann::json& j, const std::string& file, const std::string& path) {
+OutputConfig read_output(const nlohmann::json& j, const std::string& file,
+                         const std::string& path) {
   core::ObjectReader r(j, file, path);
   OutputConfig o;
   o.json_path = path;
@@ -47,16 +48,19 @@ OutputConfig read_output(const nlohmann::json& j, const std::string& file, const
     o.bind_address = r.text("bind_address", o.bind_address);
   } else if (type == "log") {
     o.kind = OutputConfig::Kind::kLog;
-    if (!r.optional("file")) r.fail(r.at("file"), "is missing", "a file name, relative to the run's output directory");
+    if (!r.optional("file"))
+      r.fail(r.at("file"), "is missing", "a file name, relative to the run's output directory");
     o.file = r.output_file("file", "");
     o.timestamps = r.boolean("timestamps", true);
   } else {
-    r.fail(r.at("type"), "unknown output type '" + type + "'", "one of udp, tcp, iec61162_450, log");
+    r.fail(r.at("type"), "unknown output type '" + type + "'",
+           "one of udp, tcp, iec61162_450, log");
   }
   if (const auto* s = r.optional("sources")) {
     if (!s->is_array()) r.fail(r.at("sources"), "must be an array of vessel or shore station ids");
     for (std::size_t i = 0; i < s->size(); ++i) {
-      if (!(*s)[i].is_string()) r.fail(r.at("sources") + "/" + std::to_string(i), "must be a string");
+      if (!(*s)[i].is_string())
+        r.fail(r.at("sources") + "/" + std::to_string(i), "must be a string");
       o.sources.push_back((*s)[i].get<std::string>());
     }
   }
@@ -65,8 +69,8 @@ OutputConfig read_output(const nlohmann::json& j, const std::string& file, const
 }
 
 // Builds each entry once (with a throw-away stream) so every error shows at load time.
-void validate_equipment(const nlohmann::json& list, const std::string& file, const std::string& path,
-                        bool georeferenced, bool shore) {
+void validate_equipment(const nlohmann::json& list, const std::string& file,
+                        const std::string& path, bool georeferenced, bool shore) {
   if (!list.is_array()) throw core::ConfigError(file, path, "must be an array of sensor entries");
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -74,7 +78,8 @@ void validate_equipment(const nlohmann::json& list, const std::string& file, con
     SensorBuild b{0, "validate", georeferenced, shore};
     const auto s = make_sensor(list[i], file, p, b);
     if (!names.insert(s->common().name).second) {
-      throw core::ConfigError(file, p + "/id", "two sensors of this platform are called '" + s->common().name + "'",
+      throw core::ConfigError(file, p + "/id",
+                              "two sensors of this platform are called '" + s->common().name + "'",
                               "give each an \"id\"");
     }
   }
@@ -82,14 +87,16 @@ void validate_equipment(const nlohmann::json& list, const std::string& file, con
 
 }  // namespace
 
-SensorsConfig read_sensors_section(const nlohmann::json& section, const std::string& file, bool georeferenced) {
+SensorsConfig read_sensors_section(const nlohmann::json& section, const std::string& file,
+                                   bool georeferenced) {
   const std::string root = "/sensors";
   core::ObjectReader r(section, file, root);
   SensorsConfig c;
   c.file = file;
   if (const auto* outs = r.optional("outputs")) {
     if (!outs->is_array()) r.fail(r.at("outputs"), "must be an array of outputs");
-    for (std::size_t i = 0; i < outs->size(); ++i) c.outputs.push_back(read_output((*outs)[i], file, r.at("outputs") + "/" + std::to_string(i)));
+    for (std::size_t i = 0; i < outs->size(); ++i)
+      c.outputs.push_back(read_output((*outs)[i], file, r.at("outputs") + "/" + std::to_string(i)));
   } else {
     c.outputs.push_back(OutputConfig{});  // UDP 127.0.0.1:10110, the NMEA-over-UDP convention
     c.outputs.back().json_path = r.at("outputs");
@@ -98,28 +105,36 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
   if (const auto* w = r.optional("world_segments")) {
     std::vector<Segment> segs;
     if (w->is_object()) {
-      // {"chart": world file}: the chart's shore lines, quays and land edges (world::shore_segments).
+      // {"chart": world file}: the chart's shore lines, quays and land edges
+      // (world::shore_segments).
       core::ObjectReader chart(*w, file, r.at("world_segments"));
       const std::string world = chart_file_path(chart, file);
       try {
-        for (const auto& [a, b] : world::shore_segments(world::read_world_file(world))) segs.push_back({a, b});
+        for (const auto& [a, b] : world::shore_segments(world::read_world_file(world)))
+          segs.push_back({a, b});
       } catch (const std::exception& e) {
-        chart.fail(chart.at("chart"), e.what(), "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
+        chart.fail(chart.at("chart"), e.what(),
+                   "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
       }
       chart.reject_unknown_keys();
     } else if (!w->is_array()) {
-      r.fail(r.at("world_segments"), "must be an array of [x1_m, y1_m, x2_m, y2_m] or {\"chart\": WORLD_FILE}");
+      r.fail(r.at("world_segments"),
+             "must be an array of [x1_m, y1_m, x2_m, y2_m] or {\"chart\": WORLD_FILE}");
     }
     for (std::size_t i = 0; w->is_array() && i < w->size(); ++i) {
       const auto& s = (*w)[i];
-      if (!s.is_array() || s.size() != 4 || !s[0].is_number() || !s[1].is_number() || !s[2].is_number() || !s[3].is_number()) {
-        r.fail(r.at("world_segments") + "/" + std::to_string(i), "must be [x1_m, y1_m, x2_m, y2_m]");
+      if (!s.is_array() || s.size() != 4 || !s[0].is_number() || !s[1].is_number() ||
+          !s[2].is_number() || !s[3].is_number()) {
+        r.fail(r.at("world_segments") + "/" + std::to_string(i),
+               "must be [x1_m, y1_m, x2_m, y2_m]");
       }
-      segs.push_back({{s[0].get<double>(), s[1].get<double>()}, {s[2].get<double>(), s[3].get<double>()}});
+      segs.push_back(
+          {{s[0].get<double>(), s[1].get<double>()}, {s[2].get<double>(), s[3].get<double>()}});
     }
     c.segments = std::make_shared<SegmentGrid>(std::move(segs));
   }
-  auto read_map = [&](const char* key, std::map<std::string, std::pair<nlohmann::json, std::string>>& out) {
+  auto read_map = [&](const char* key,
+                      std::map<std::string, std::pair<nlohmann::json, std::string>>& out) {
     const auto* m = r.optional(key);
     if (!m) return;
     if (!m->is_object()) r.fail(r.at(key), "must be an object: id → array of sensor entries");
@@ -144,7 +159,8 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
       if (!ids.insert(s.id).second) sr.fail(sr.at("id"), "'" + s.id + "' is used twice");
       s.x_m = sr.number("x_m");
       s.y_m = sr.number("y_m");
-      s.heading_deg = sr.in_range("heading_deg", 0.0, -360.0, 360.0, "degrees clockwise from north");
+      s.heading_deg =
+          sr.in_range("heading_deg", 0.0, -360.0, 360.0, "degrees clockwise from north");
       s.equipment = sr.required("equipment");
       validate_equipment(s.equipment, file, sr.at("equipment"), georeferenced, true);
       sr.reject_unknown_keys();

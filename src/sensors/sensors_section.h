@@ -17,15 +17,15 @@ namespace vw::sensors {
 // One sink of the NMEA stream.
 struct OutputConfig {
   enum class Kind { kUdp, kTcp, kIec450, kLog } kind = Kind::kUdp;
-  std::string json_path;  // for error messages when the sink cannot be opened
-  std::string host = "127.0.0.1";          // udp: destination; iec61162_450: multicast group
+  std::string json_path;           // for error messages when the sink cannot be opened
+  std::string host = "127.0.0.1";  // udp: destination; iec61162_450: multicast group
   std::uint16_t port = 10110;
-  std::string bind_address = "127.0.0.1";  // loopback unless the scenario says otherwise
-  std::string file;                        // log: path (relative paths: the run's out dir)
-  bool timestamps = true;                  // log: "ISO-UTC sentence" lines, else raw NMEA
-  int max_clients = 16;                    // tcp
+  std::string bind_address = "127.0.0.1";    // loopback unless the scenario says otherwise
+  std::string file;                          // log: path (relative paths: the run's out dir)
+  bool timestamps = true;                    // log: "ISO-UTC sentence" lines, else raw NMEA
+  int max_clients = 16;                      // tcp
   std::size_t client_buffer_bytes = 262144;  // tcp: queued bytes before a slow client is dropped
-  std::vector<std::string> sources;        // platform ids whose sentences go here; empty: all
+  std::vector<std::string> sources;          // platform ids whose sentences go here; empty: all
 };
 
 struct ShoreStationConfig {

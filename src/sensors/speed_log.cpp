@@ -47,7 +47,8 @@ void SpeedLog::encode(const Truth&, const SensorWorld&, const double* m, bool va
       d.ground_valid = ground;
       out.emit(nmea::encode_vbw(d, out.buffer, common().talker));
     } else if (f == "VHW") {
-      out.emit(nmea::encode_vhw({std::nullopt, std::nullopt, opt(valid, m[0])}, out.buffer, common().talker));
+      out.emit(nmea::encode_vhw({std::nullopt, std::nullopt, opt(valid, m[0])}, out.buffer,
+                                common().talker));
     }
   }
 }
@@ -56,11 +57,15 @@ std::unique_ptr<Sensor> build_speed_log(core::ObjectReader& r, const SensorBuild
   if (b.shore) r.fail(r.at("type"), "a speed log belongs on a vessel");
   const std::string kind = r.text("kind", "doppler");
   LogKind k;
-  if (kind == "doppler") k = LogKind::kDoppler;
-  else if (kind == "electromagnetic") k = LogKind::kElectromagnetic;
-  else r.fail(r.at("kind"), "unknown log kind '" + kind + "'", "doppler or electromagnetic");
+  if (kind == "doppler")
+    k = LogKind::kDoppler;
+  else if (kind == "electromagnetic")
+    k = LogKind::kElectromagnetic;
+  else
+    r.fail(r.at("kind"), "unknown log kind '" + kind + "'", "doppler or electromagnetic");
   const auto& ch = SpeedLog::channel_names();
-  SensorCommon c = b.read_common(r, {1.0, k == LogKind::kDoppler ? "VD" : "VW", {"VBW", "VHW"}, {"VBW", "VHW"}}, ch);
+  SensorCommon c = b.read_common(
+      r, {1.0, k == LogKind::kDoppler ? "VD" : "VW", {"VBW", "VHW"}, {"VBW", "VHW"}}, ch);
   ChannelErrorConfig e;  // white 0.05 kn + slow 0.05 kn wander over 120 s
   e.noise_sigma = 0.05;
   e.gm_sigma = 0.05;

@@ -19,7 +19,8 @@ void log_components_kn(const vessel::VesselState& s, double current_east_mps,
 
 class SpeedLog final : public Sensor {
  public:
-  SpeedLog(SensorCommon common, std::vector<ChannelErrorConfig> errors, core::RandomStream rng, LogKind kind)
+  SpeedLog(SensorCommon common, std::vector<ChannelErrorConfig> errors, core::RandomStream rng,
+           LogKind kind)
       : Sensor(std::move(common), channel_names(), std::move(errors), rng), kind_(kind) {}
   std::string_view type() const override { return "speed_log"; }
   static const std::vector<std::string>& channel_names();

@@ -14,8 +14,8 @@ struct PendingRun {
 };
 
 struct BackendOptions {
-  std::string vwsim;       // absolute path of the vwsim program each run calls
-  int jobs = 1;            // runs in parallel (Slurm: the array's throttle)
+  std::string vwsim;  // absolute path of the vwsim program each run calls
+  int jobs = 1;       // runs in parallel (Slurm: the array's throttle)
   double timeout_s = 3600.0;
   bool quiet = false;
 };

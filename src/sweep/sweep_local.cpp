@@ -34,7 +34,8 @@ pid_t start_run(const PendingRun& run, const std::string& vwsim) {
   const std::string err = run.dir + "/stderr.txt";
   std::filesystem::remove(run.dir + "/exit_status");
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start a run: fork: ") + std::strerror(errno));
+  if (pid < 0)
+    throw std::runtime_error(std::string("cannot start a run: fork: ") + std::strerror(errno));
   if (pid == 0) {
     // The child: outputs into its folder, then exec; nothing here may throw.
     const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -43,7 +44,8 @@ pid_t start_run(const PendingRun& run, const std::string& vwsim) {
     if (e >= 0) dup2(e, STDERR_FILENO);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    const char* argv[] = {vwsim.c_str(), "run", run.scenario_file.c_str(), "--out", run.dir.c_str(), "--quiet",
+    const char* argv[] = {vwsim.c_str(), "run",           run.scenario_file.c_str(),
+                          "--out",       run.dir.c_str(), "--quiet",
                           nullptr};
     execv(vwsim.c_str(), const_cast<char* const*>(argv));
     std::fprintf(stderr, "cannot execute %s: %s\n", vwsim.c_str(), std::strerror(errno));
@@ -75,7 +77,8 @@ bool run_sweep_locally(const std::vector<PendingRun>& runs, const BackendOptions
                        SweepProgress& progress) {
   std::map<pid_t, Child> running;
   std::size_t next = 0, ok = 0, failed = 0;
-  const auto timeout = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
+  const auto timeout =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options.timeout_s));
   while (next < runs.size() || !running.empty()) {
     if (sweep_interrupted()) {
       for (auto& [pid, child] : running) kill(pid, SIGTERM);
@@ -83,7 +86,8 @@ bool run_sweep_locally(const std::vector<PendingRun>& runs, const BackendOptions
       progress.finish();
       return false;
     }
-    while (next < runs.size() && running.size() < static_cast<std::size_t>(std::max(1, options.jobs))) {
+    while (next < runs.size() &&
+           running.size() < static_cast<std::size_t>(std::max(1, options.jobs))) {
       const pid_t pid = start_run(runs[next], options.vwsim);
       running.emplace(pid, Child{&runs[next], Clock::now(), false, {}});
       ++next;

@@ -1,13 +1,17 @@
 #include "sweep/sweep_progress.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace vw::sweep {
 
 SweepProgress::SweepProgress(std::size_t total, std::size_t kept, bool quiet)
-    : total_(total), kept_(kept), quiet_(quiet), tty_(isatty(STDERR_FILENO) == 1),
+    : total_(total),
+      kept_(kept),
+      quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()) {}
 
 void SweepProgress::update(std::size_t done_ok, std::size_t failed, std::size_t running) {

@@ -138,7 +138,8 @@ RunOutcome read_run_outcome(const std::string& run_dir, double timeout_s) {
   return o;
 }
 
-void write_summary_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepCase>& cases,
+void write_summary_csv(const std::string& path, const SweepSpec& spec,
+                       const std::vector<SweepCase>& cases,
                        const std::vector<RunOutcome>& outcomes) {
   std::vector<std::map<std::string, std::string>> observer_cells(outcomes.size());
   std::set<std::string> observer_columns;

@@ -15,7 +15,7 @@ const char* to_string(RunStatus status);
 
 struct RunOutcome {
   RunStatus status = RunStatus::failed;
-  std::string error;     // empty when ok
+  std::string error;       // empty when ok
   nlohmann::json summary;  // the run's summary.json, null when there is none
 };
 
@@ -31,7 +31,8 @@ RunOutcome read_run_outcome(const std::string& run_dir, double timeout_s);
 
 // One row per case: run, the swept values, status, error, metrics. Only deterministic figures
 // (no wall times), so equal runs give byte-identical summaries whatever ran them.
-void write_summary_csv(const std::string& path, const SweepSpec& spec, const std::vector<SweepCase>& cases,
+void write_summary_csv(const std::string& path, const SweepSpec& spec,
+                       const std::vector<SweepCase>& cases,
                        const std::vector<RunOutcome>& outcomes);
 
 }  // namespace vw::sweep

@@ -17,12 +17,13 @@ namespace vw::sweep {
 // fails (message includes sbatch's own). Returns false when interrupted (the job keeps running;
 // the same command collects it later).
 bool run_sweep_on_slurm(const std::vector<PendingRun>& runs, const std::string& out_dir,
-                        const BackendOptions& options, const SlurmSettings& slurm, SweepProgress& progress);
+                        const BackendOptions& options, const SlurmSettings& slurm,
+                        SweepProgress& progress);
 
 // An earlier job of this sweep that is still queued or running (its id), or "".
 std::string active_slurm_job(const std::string& out_dir);
 // Tracks that earlier job until it left the queue (false when interrupted).
-bool wait_for_slurm_job(const std::string& job_id, const std::string& out_dir, const SlurmSettings& slurm,
-                        SweepProgress& progress);
+bool wait_for_slurm_job(const std::string& job_id, const std::string& out_dir,
+                        const SlurmSettings& slurm, SweepProgress& progress);
 
 }  // namespace vw::sweep

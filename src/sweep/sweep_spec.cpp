@@ -45,9 +45,9 @@ std::string read_text(const std::string& file, const std::string& what) {
 void make_paths_absolute(json& j, const fs::path& base_dir, bool known_path) {
   if (j.is_object() || j.is_array()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
-      const bool path_key = j.is_object() && (it.key() == "config" || it.key() == "net" || it.key() == "routes" ||
-                                              it.key() == "directories" || it.key() == "files" ||
-                                              it.key() == "grid_file");
+      const bool path_key = j.is_object() && (it.key() == "config" || it.key() == "net" ||
+                                              it.key() == "routes" || it.key() == "directories" ||
+                                              it.key() == "files" || it.key() == "grid_file");
       make_paths_absolute(*it, base_dir, known_path || path_key);
     }
     return;
@@ -56,11 +56,13 @@ void make_paths_absolute(json& j, const fs::path& base_dir, bool known_path) {
   const std::string text = j.get<std::string>();
   if (text.empty() || text.find('\n') != std::string::npos || !fs::path(text).is_relative()) return;
   std::error_code ec;
-  const bool looks_like_path = text.find_first_of("/.") != std::string::npos && fs::exists(base_dir / text, ec);
+  const bool looks_like_path =
+      text.find_first_of("/.") != std::string::npos && fs::exists(base_dir / text, ec);
   if (known_path || looks_like_path) j = (base_dir / text).lexically_normal().string();
 }
 
-json::json_pointer pointer_of(const ObjectReader& r, const std::string& path, const std::string& text) {
+json::json_pointer pointer_of(const ObjectReader& r, const std::string& path,
+                              const std::string& text) {
   try {
     return json::json_pointer(text);
   } catch (const json::exception& e) {
@@ -101,7 +103,8 @@ std::vector<json> read_values(ObjectReader& r) {
     if (to < from) g.fail(g.at("to"), "is below \"from\": the grid is empty", "use from <= to");
     const auto n = static_cast<std::int64_t>(std::floor((to - from) / step + 1e-9)) + 1;
     if (n > 100000) g.fail(g.at("step"), "gives more than 100000 values", "use a larger step");
-    for (std::int64_t i = 0; i < n; ++i) out.push_back(number_value(tidy(from + static_cast<double>(i) * step)));
+    for (std::int64_t i = 0; i < n; ++i)
+      out.push_back(number_value(tidy(from + static_cast<double>(i) * step)));
   }
   if (const json* random = r.optional("random")) {
     ObjectReader g(*random, r.file(), r.at("random"));
@@ -113,9 +116,11 @@ std::vector<json> read_values(ObjectReader& r) {
     g.reject_unknown_keys();
     if (high < low) g.fail(g.at("max"), "is below \"min\"");
     if (count < 1 || count != std::floor(count) || count > 100000) {
-      g.fail(g.at("count"), "must be a whole number from 1 to 100000", "zero samples would give no runs");
+      g.fail(g.at("count"), "must be a whole number from 1 to 100000",
+             "zero samples would give no runs");
     }
-    if (seed < 0 || seed != std::floor(seed)) g.fail(g.at("seed"), "must be a non-negative whole number");
+    if (seed < 0 || seed != std::floor(seed))
+      g.fail(g.at("seed"), "must be a non-negative whole number");
     core::RandomStream stream(static_cast<std::uint64_t>(seed), "sweep.random");
     for (int i = 0; i < static_cast<int>(count); ++i) {
       if (integer) {
@@ -153,7 +158,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
   spec.base_scenario = (sweep_dir / base.get<std::string>()).lexically_normal().string();
   if (fs::path(base.get<std::string>()).is_absolute()) spec.base_scenario = base.get<std::string>();
   if (!fs::is_regular_file(spec.base_scenario)) {
-    root.fail("/base", "file '" + spec.base_scenario + "' does not exist", "paths are relative to the sweep file");
+    root.fail("/base", "file '" + spec.base_scenario + "' does not exist",
+              "paths are relative to the sweep file");
   }
   try {
     spec.base = json::parse(read_text(spec.base_scenario, "base scenario"));
@@ -190,7 +196,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
     p.pointer = pointer.get<std::string>();
     const auto ptr = pointer_of(r, r.at("pointer"), p.pointer);
     if (p.pointer.empty() || !spec.base.contains(ptr)) {
-      r.fail(r.at("pointer"), "'" + p.pointer + "' points nowhere in the base scenario " + spec.base_scenario,
+      r.fail(r.at("pointer"),
+             "'" + p.pointer + "' points nowhere in the base scenario " + spec.base_scenario,
              "every pointer must name a value that the base scenario has; add it there");
     }
     p.name = r.text("name", p.pointer);
@@ -226,7 +233,9 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
   return spec;
 }
 
-SweepSpec read_sweep_file(const std::string& file) { return parse_sweep(read_text(file, "sweep file"), file); }
+SweepSpec read_sweep_file(const std::string& file) {
+  return parse_sweep(read_text(file, "sweep file"), file);
+}
 
 std::vector<SweepCase> expand_sweep(const SweepSpec& spec) {
   std::size_t total = 1;
@@ -239,7 +248,11 @@ std::vector<SweepCase> expand_sweep(const SweepSpec& spec) {
     SweepCase c;
     c.index = index;
     std::string digits = std::to_string(index);
-    c.id = "run_" + std::string(static_cast<std::size_t>(std::max<int>(0, width - static_cast<int>(digits.size()))), '0') + digits;
+    c.id = "run_" +
+           std::string(
+               static_cast<std::size_t>(std::max<int>(0, width - static_cast<int>(digits.size()))),
+               '0') +
+           digits;
     c.scenario = spec.base;
     // Mixed radix, the last parameter varying fastest.
     std::size_t rest = index;

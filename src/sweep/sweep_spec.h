@@ -16,7 +16,7 @@ struct SweepParameter {
 };
 
 struct SlurmSettings {
-  std::string partition;                // empty: the cluster's default
+  std::string partition;                 // empty: the cluster's default
   std::vector<std::string> sbatch_args;  // passed to sbatch as they are
   double poll_interval_s = 1.0;
 };

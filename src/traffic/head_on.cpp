@@ -18,21 +18,24 @@ std::pair<double, double> ahead_and_starboard_m(const SeenHull& a, const SeenHul
 
 }  // namespace
 
-bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a, const SeenHull& b,
-                const HeadOnSettings& s) {
+bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a,
+                const SeenHull& b, const HeadOnSettings& s) {
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return false;
   const double course_difference = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad));
-  if (course_difference < M_PI - 2.0 * core::deg_to_rad(s.reciprocal_within_deg)) return false;  // quick
+  if (course_difference < M_PI - 2.0 * core::deg_to_rad(s.reciprocal_within_deg))
+    return false;  // quick
   const pilot::PathProjection p =
       a_path.project(b.x_m, b.y_m, a_path.segment_index_at(a_along_m), a_along_m, s.range_m);
   const double ahead_m = p.along_m - a_along_m;
   if (ahead_m <= 0.0) return false;
-  const double against = std::abs(core::wrap_pi(b.heading_rad - a_path.heading_at_rad(p.along_m) - M_PI));
+  const double against =
+      std::abs(core::wrap_pi(b.heading_rad - a_path.heading_at_rad(p.along_m) - M_PI));
   if (against > core::deg_to_rad(s.reciprocal_within_deg)) return false;
   const double centres_m =
       0.5 * (a.beam_m + b.beam_m) + passing_clearance_m(a.beam_m, b.beam_m, s.margins);
   if (std::abs(p.cross_track_m) >= centres_m) return false;
-  const double closing_mps = std::hypot(a.east_mps, a.north_mps) + std::hypot(b.east_mps, b.north_mps);
+  const double closing_mps =
+      std::hypot(a.east_mps, a.north_mps) + std::hypot(b.east_mps, b.north_mps);
   return ahead_m < s.warning_time_s * closing_mps;
 }
 
@@ -48,6 +51,8 @@ bool has_passed(const SeenHull& a, const SeenHull& b) {
   return ahead_and_starboard_m(a, b).first < -0.5 * (a.length_m + b.length_m);
 }
 
-double lateral_offset_m(const SeenHull& a, const SeenHull& b) { return ahead_and_starboard_m(a, b).second; }
+double lateral_offset_m(const SeenHull& a, const SeenHull& b) {
+  return ahead_and_starboard_m(a, b).second;
+}
 
 }  // namespace vw::traffic

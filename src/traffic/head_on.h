@@ -24,8 +24,8 @@ struct SeenHull {
 // to it than the separation both hulls need abeam, heading against the path's direction, and
 // the two meet within the warning time. Along the path, not on straight courses: in a bend the
 // vessels of a two-lane river would otherwise seem to meet head-on with every passing.
-bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a, const SeenHull& b,
-                const HeadOnSettings& s = {});
+bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a,
+                const SeenHull& b, const HeadOnSettings& s = {});
 
 // How far to starboard a vessel keeps in a head-on encounter: as far as its lane allows
 // (bank margin kept) but no farther than the separation both hulls need abeam.

@@ -10,18 +10,20 @@
 namespace vw::traffic {
 
 struct OvertakingSettings {
-  double bank_margin_m = 5.0;       // from each hull's outer side to the edge of the lane
-  double passing_margin_m = 3.0;    // hull clearance abeam beyond the larger beam
-  double min_speed_gain_mps = 0.3;  // a smaller speed advantage is not worth a pass
+  double bank_margin_m = 5.0;         // from each hull's outer side to the edge of the lane
+  double passing_margin_m = 3.0;      // hull clearance abeam beyond the larger beam
+  double min_speed_gain_mps = 0.3;    // a smaller speed advantage is not worth a pass
   double min_leader_speed_mps = 1.0;  // slower leaders wait in a queue or manoeuvre: follow them
-  double gap_ahead_lengths = 1.0;   // back to the track once own stern is this many own lengths
-                                    // ahead of the leader's bow
-  double start_time_gap_s = 90.0;  // start when the gap (stern to bow) is less than this at own speed
+  double gap_ahead_lengths = 1.0;     // back to the track once own stern is this many own lengths
+                                      // ahead of the leader's bow
+  double start_time_gap_s =
+      90.0;  // start when the gap (stern to bow) is less than this at own speed
   double max_overtaking_distance_m = 8000.0;  // a longer pass is not begun
 };
 
 // Hull clearance the two keep abeam: more than the larger beam, the near-miss limit.
-double passing_clearance_m(double own_beam_m, double other_beam_m, const OvertakingSettings& s = {});
+double passing_clearance_m(double own_beam_m, double other_beam_m,
+                           const OvertakingSettings& s = {});
 
 // Lane width both hulls need abeam: both beams, the passing clearance and a bank margin each side.
 double required_passing_width_m(double own_beam_m, double other_beam_m,
@@ -40,7 +42,8 @@ struct PassingOffsets {
 
 // Offsets that give the passing clearance in a lane of this width, or none when it is too narrow.
 std::optional<PassingOffsets> passing_offsets(double own_beam_m, double leader_beam_m,
-                                              double lane_width_m, const OvertakingSettings& s = {});
+                                              double lane_width_m,
+                                              const OvertakingSettings& s = {});
 
 struct OvertakingCase {
   double clearance_m = 0.0;  // leader's stern to own bow, along the lane
@@ -52,7 +55,9 @@ struct OvertakingCase {
 
 // The decision: overtake (with the offsets) when the overtaker is close behind, clearly faster
 // and the lanes ahead leave room for both over the whole overtaking distance; else follow.
-std::optional<PassingOffsets> decide_overtaking(const OvertakingCase& c, const pilot::RoutePath& own_path,
-                                                double own_along_m, const OvertakingSettings& s = {});
+std::optional<PassingOffsets> decide_overtaking(const OvertakingCase& c,
+                                                const pilot::RoutePath& own_path,
+                                                double own_along_m,
+                                                const OvertakingSettings& s = {});
 
 }  // namespace vw::traffic

@@ -25,7 +25,9 @@ double free_speed_mps(const EncounterVessel& v) {
 
 SeenHull seen_hull(const EncounterVessel& v) {
   const auto& s = *v.state;
-  return {s.x_m, s.y_m, s.heading_rad, s.ground_east_mps, s.ground_north_mps, v.type->length_m, v.type->beam_m};
+  return {
+      s.x_m,         s.y_m, s.heading_rad, s.ground_east_mps, s.ground_north_mps, v.type->length_m,
+      v.type->beam_m};
 }
 
 TrafficBehaviours::TrafficBehaviours(std::vector<StructureSpec> structures, BehaviourSettings s)
@@ -98,7 +100,7 @@ void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVesse
     for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
       const auto& v = vessels[own];
       const double offset = starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
-                                                        v.path->edges()[v.edge_index].width_m, s);
+                                               v.path->edges()[v.edge_index].width_m, s);
       orders[own].track_offset_m = std::max(orders[own].track_offset_m, offset);
     }
   }
@@ -132,8 +134,8 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
       done = !aborted && -*ahead_m - hulls_m >= s.gap_ahead_lengths * own.type->length_m;
       if (!aborted && !done) {
         orders[o->second].track_offset_m = it->second.offsets.overtaker_m;
-        orders[l->second].track_offset_m = std::max(orders[l->second].track_offset_m,
-                                                     it->second.offsets.overtaken_m);
+        orders[l->second].track_offset_m =
+            std::max(orders[l->second].track_offset_m, it->second.offsets.overtaken_m);
         busy.insert(o->second);
         busy.insert(l->second);
       }
@@ -159,17 +161,19 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     c.leader_speed_mps = leader.state->speed_mps;
     const auto offsets = decide_overtaking(c, *own.path, own.along_m, s);
     if (!offsets) continue;
-    const double distance_m = overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
-                                                             c.own_free_speed_mps, c.leader_speed_mps, s);
+    const double distance_m =
+        overtaking_distance_m(c.clearance_m, c.own_length_m, c.leader_length_m,
+                              c.own_free_speed_mps, c.leader_speed_mps, s);
     // The leader must stay on own lanes for the whole pass, with room ahead of it to come back.
     if (shared_route_ahead_m(own, leader) < distance_m) continue;
-    if (leaders[j] && leaders[j]->clearance_m < (1.0 + s.gap_ahead_lengths) * c.own_length_m +
-                                                    desired_clearance_m(c.own_length_m,
-                                                                                 c.own_free_speed_mps,
-                                                                                 settings_.spacing)) {
+    if (leaders[j] &&
+        leaders[j]->clearance_m <
+            (1.0 + s.gap_ahead_lengths) * c.own_length_m +
+                desired_clearance_m(c.own_length_m, c.own_free_speed_mps, settings_.spacing)) {
       continue;
     }
-    overtaking_[*own.id] = Overtaking{*leader.id, *offsets, t_s + 3.0 * distance_m / c.own_free_speed_mps};
+    overtaking_[*own.id] =
+        Overtaking{*leader.id, *offsets, t_s + 3.0 * distance_m / c.own_free_speed_mps};
     ++counters_.overtakings_started;
     orders[i].track_offset_m = offsets->overtaker_m;
     orders[j].track_offset_m = std::max(orders[j].track_offset_m, offsets->overtaken_m);
@@ -206,7 +210,8 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   std::vector<std::array<double, 3>> headings(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     const double reach_m = std::max(free_speed_mps(vessels[i]), 0.5) * look_ahead_s;
-    for (int k = 0; k < 3; ++k) headings[i][k] = vessels[i].path->heading_at_rad(vessels[i].along_m + 0.5 * k * reach_m);
+    for (int k = 0; k < 3; ++k)
+      headings[i][k] = vessels[i].path->heading_at_rad(vessels[i].along_m + 0.5 * k * reach_m);
   }
   auto may_cross = [&](std::size_t i, std::size_t j) {
     for (double ha : headings[i]) {
@@ -237,12 +242,15 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       if (std::hypot(ax - bx, ay - by) > reach_m) continue;
       // Only crossing courses: meeting (reciprocal) is the head-on logic's, the same way
       // spacing's; lanes of the two directions side by side are no conflict.
-      const double crossing_rad = std::abs(core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
+      const double crossing_rad = std::abs(
+          core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
       if (crossing_rad < kMinCrossing_rad || crossing_rad > M_PI - kMinCrossing_rad) continue;
       // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
       const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
       const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;
-      const bool a_gives_way = a_changes != b_changes ? a_changes : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
+      const bool a_gives_way = a_changes != b_changes
+                                   ? a_changes
+                                   : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
       const std::size_t k = a_gives_way ? i : j;
       const auto& yielder = vessels[k];
       const auto& other = a_gives_way ? b : a;
@@ -281,10 +289,10 @@ void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessel
     const double lateral_gap_m = std::abs(own.cross_track_m - ahead.cross_track_m) -
                                  0.5 * (own.type->beam_m + ahead.type->beam_m);
     if (passing && lateral_gap_m >= std::max(own.type->beam_m, ahead.type->beam_m)) continue;
-    orders[i].speed_cap_mps = std::min(
-        orders[i].speed_cap_mps,
-        following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps, own.type->length_m,
-                                     own.state->speed_mps, spacing));
+    orders[i].speed_cap_mps =
+        std::min(orders[i].speed_cap_mps,
+                 following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps,
+                                     own.type->length_m, own.state->speed_mps, spacing));
   }
 }
 

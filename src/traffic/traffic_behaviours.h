@@ -42,7 +42,8 @@ class TrafficBehaviours {
   explicit TrafficBehaviours(std::vector<StructureSpec> structures = {}, BehaviourSettings s = {});
 
   // One order per vessel (same order as `vessels`); external vessels get none (defaults).
-  std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s, double dt_s);
+  std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s,
+                                   double dt_s);
 
   const BehaviourCounters& counters() const { return counters_; }
   // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
@@ -62,14 +63,16 @@ class TrafficBehaviours {
   void apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
                                const std::map<std::string, std::size_t>& index,
                                std::vector<TrafficOrder>& orders) const;
-  void overtake(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+  void overtake(const std::vector<EncounterVessel>& vessels,
+                const std::vector<std::optional<Leader>>& leaders,
                 const std::map<std::string, std::size_t>& index, double t_s,
                 std::vector<TrafficOrder>& orders);
-  void give_way(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+  void give_way(const std::vector<EncounterVessel>& vessels,
+                const std::vector<std::optional<Leader>>& leaders,
                 std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
-                     const std::vector<std::optional<Leader>>& leaders, const std::vector<bool>& in_chamber,
-                     std::vector<TrafficOrder>& orders) const;
+                     const std::vector<std::optional<Leader>>& leaders,
+                     const std::vector<bool>& in_chamber, std::vector<TrafficOrder>& orders) const;
 
   BehaviourSettings settings_;
   WaterwayStructures structures_;

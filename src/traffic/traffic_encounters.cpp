@@ -24,7 +24,8 @@ std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVesse
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     const auto& v = vessels[i];
     double offset = -v.along_edge_m;  // distance from own position to the start of the edge
-    for (std::size_t k = v.edge_index; k < v.route_edges->size() && k <= v.edge_index + edges_ahead; ++k) {
+    for (std::size_t k = v.edge_index; k < v.route_edges->size() && k <= v.edge_index + edges_ahead;
+         ++k) {
       const auto it = on_lane.find((*v.route_edges)[k]);
       if (it != on_lane.end()) {
         const double own = k == v.edge_index ? v.along_edge_m : -1.0;
@@ -74,7 +75,8 @@ std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVe
   const auto& lane_of_b = (*b.route_edges)[b.edge_index];
   const std::size_t first = a.edge_index >= edges_back ? a.edge_index - edges_back : 0;
   for (std::size_t k = first; k < a.route_edges->size() && k <= a.edge_index + edges_ahead; ++k) {
-    if ((*a.route_edges)[k] == lane_of_b) return a.path->edges()[k].start_m + b.along_edge_m - a.along_m;
+    if ((*a.route_edges)[k] == lane_of_b)
+      return a.path->edges()[k].start_m + b.along_edge_m - a.along_m;
   }
   return std::nullopt;
 }
@@ -85,7 +87,8 @@ double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b) 
   for (std::size_t k = a.edge_index; k < ra.size(); ++k) {
     if (ra[k] != rb[b.edge_index]) continue;
     std::size_t m = 0;
-    while (k + m < ra.size() && b.edge_index + m < rb.size() && ra[k + m] == rb[b.edge_index + m]) ++m;
+    while (k + m < ra.size() && b.edge_index + m < rb.size() && ra[k + m] == rb[b.edge_index + m])
+      ++m;
     const double end_m = k + m < ra.size() ? a.path->edges()[k + m].start_m : a.path->length_m();
     return std::max(0.0, end_m - a.along_m);
   }
@@ -100,8 +103,8 @@ void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, doubl
   for_each_pair_within(vessels, cell, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    const double reach = 0.5 * (a.type->length_m + b.type->length_m) +
-                         std::max(a.type->beam_m, b.type->beam_m);
+    const double reach =
+        0.5 * (a.type->length_m + b.type->length_m) + std::max(a.type->beam_m, b.type->beam_m);
     if (std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m) > reach) return;
     const double c = vessel::hull_clearance_m(*a.type, *a.state, *b.type, *b.state);
     min_clearance_m_ = std::min(min_clearance_m_, c);

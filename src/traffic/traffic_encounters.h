@@ -26,7 +26,8 @@ struct EncounterVessel {
   const std::vector<double>* edge_lengths_m = nullptr;
   std::size_t edge_index = 0;
   double along_edge_m = 0.0;
-  // For the behaviours (traffic_behaviours.h): the route, where on it, the pilot's last cross-track.
+  // For the behaviours (traffic_behaviours.h): the route, where on it, the pilot's last
+  // cross-track.
   const pilot::RoutePath* path = nullptr;
   double along_m = 0.0;
   double cross_track_m = 0.0;  // positive to starboard of the lane's centre line
@@ -47,13 +48,14 @@ std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVe
 // How far ahead of a (along a's route) b keeps to the same lanes as a; 0 when b is on none of them.
 double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b);
 
-// Calls f(i, j) once for every pair (i < j) of vessels whose midships are less than `range_m` apart.
+// Calls f(i, j) once for every pair (i < j) of vessels whose midships are less than `range_m`
+// apart.
 void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
                           const std::function<void(std::size_t, std::size_t)>& f);
 
 struct Leader {
-  std::size_t index = 0;      // into the vessels given
-  double clearance_m = 0.0;   // stern of the leader to own bow, along the lanes
+  std::size_t index = 0;     // into the vessels given
+  double clearance_m = 0.0;  // stern of the leader to own bow, along the lanes
 };
 
 // For every vessel, the nearest vessel ahead on its lane within its next `edges_ahead` route

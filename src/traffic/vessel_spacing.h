@@ -13,7 +13,8 @@ struct SpacingSettings {
 };
 
 // Clearance (stern of the leader to bow of the follower) the follower wants at its speed.
-double desired_clearance_m(double own_length_m, double own_speed_mps, const SpacingSettings& s = {});
+double desired_clearance_m(double own_length_m, double own_speed_mps,
+                           const SpacingSettings& s = {});
 
 // Highest speed that keeps the desired clearance: the leader's speed plus the gap error over the
 // closing time, never negative.

@@ -20,7 +20,9 @@ constexpr double kStoppedSpeed_mps = 0.5;    // slower than this while held: wai
 constexpr double kClearingShare = 0.7;       // a bridge clears vessels that pass in this share of
                                              // the time it stays open (queues start slowly)
 
-const char* kind_name(StructureSpec::Kind k) { return k == StructureSpec::Kind::lock ? "lock" : "bridge"; }
+const char* kind_name(StructureSpec::Kind k) {
+  return k == StructureSpec::Kind::lock ? "lock" : "bridge";
+}
 
 StructureSpec parse_one(const nlohmann::json& j, const std::string& file, std::size_t index) {
   const std::string path = "/structures/" + std::to_string(index);
@@ -40,7 +42,8 @@ StructureSpec parse_one(const nlohmann::json& j, const std::string& file, std::s
   s.edge = r.text("edge", "");
   if (s.edge.empty()) r.fail(r.at("edge"), "must name a SUMO edge of the net (a non-empty string)");
   s.position_m = r.non_negative("position_m", -1.0);
-  if (!r.value().contains("position_m")) r.fail(r.at("position_m"), "is missing", "metres along the edge");
+  if (!r.value().contains("position_m"))
+    r.fail(r.at("position_m"), "is missing", "metres along the edge");
   if (s.kind == StructureSpec::Kind::lock) {
     const double capacity = r.number("capacity", 1.0);
     if (capacity < 1.0 || capacity > 100.0 || capacity != std::floor(capacity)) {
@@ -72,7 +75,8 @@ bool StructureSpec::is_open_at(double t_s) const {
   return phase < open_s;
 }
 
-std::vector<StructureSpec> parse_structures(const nlohmann::json& section, const std::string& file) {
+std::vector<StructureSpec> parse_structures(const nlohmann::json& section,
+                                            const std::string& file) {
   if (!section.is_array()) {
     throw core::ConfigError(file, "/structures", "must be an array of locks and bridges",
                             "see docs/traffic-behaviours.md");
@@ -83,7 +87,8 @@ std::vector<StructureSpec> parse_structures(const nlohmann::json& section, const
     out.push_back(parse_one(section[i], file, i));
     if (!names.insert(out.back().name).second) {
       throw core::ConfigError(file, out.back().json_path + "/name",
-                              "name '" + out.back().name + "' is used twice", "give each structure its own name");
+                              "name '" + out.back().name + "' is used twice",
+                              "give each structure its own name");
     }
   }
   return out;
@@ -94,18 +99,20 @@ void check_structures_on_net(const std::vector<StructureSpec>& structures, const
   for (const auto& s : structures) {
     const double length = edge_length_m(s.edge);
     if (length < 0.0) {
-      throw core::ConfigError(file, s.json_path + "/edge", "edge '" + s.edge + "' is not in the net",
+      throw core::ConfigError(file, s.json_path + "/edge",
+                              "edge '" + s.edge + "' is not in the net",
                               "use the id of a normal edge of the SUMO net");
     }
     if (s.position_m > length) {
-      throw core::ConfigError(file, s.json_path + "/position_m",
-                              "lies beyond the end of edge '" + s.edge + "' (" +
-                                  std::to_string(length) + " m long)");
+      throw core::ConfigError(
+          file, s.json_path + "/position_m",
+          "lies beyond the end of edge '" + s.edge + "' (" + std::to_string(length) + " m long)");
     }
     if (s.kind == StructureSpec::Kind::lock && s.position_m < s.chamber_length_m) {
-      throw core::ConfigError(file, s.json_path + "/position_m",
-                              "the chamber (chamber_length_m before position_m) must lie on the edge",
-                              "position_m at least chamber_length_m");
+      throw core::ConfigError(
+          file, s.json_path + "/position_m",
+          "the chamber (chamber_length_m before position_m) must lie on the edge",
+          "position_m at least chamber_length_m");
     }
   }
 }
@@ -118,7 +125,8 @@ WaterwayStructures::WaterwayStructures(std::vector<StructureSpec> specs) {
   }
 }
 
-void WaterwayStructures::hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const {
+void WaterwayStructures::hold(const vessel::VesselType& type, double stop_distance_m,
+                              TrafficOrder& order) const {
   order.speed_cap_mps = std::min(order.speed_cap_mps, stopping_speed_mps(type, stop_distance_m));
 }
 
@@ -151,8 +159,9 @@ void WaterwayStructures::update(const std::vector<EncounterVessel>& vessels, dou
         break;
       }
     }
-    std::sort(ahead.begin(), ahead.end(),
-              [](const Approach& a, const Approach& b) { return a.bow_to_structure_m < b.bow_to_structure_m; });
+    std::sort(ahead.begin(), ahead.end(), [](const Approach& a, const Approach& b) {
+      return a.bow_to_structure_m < b.bow_to_structure_m;
+    });
     if (r.spec.kind == StructureSpec::Kind::bridge) {
       update_bridge(r, vessels, ahead, t_s, orders);
     } else {
@@ -194,7 +203,8 @@ void WaterwayStructures::update_bridge(Runtime& r, const std::vector<EncounterVe
 
 void WaterwayStructures::update_lock(Runtime& r, const std::vector<EncounterVessel>& vessels,
                                      const std::vector<Approach>& ahead, double t_s,
-                                     std::vector<TrafficOrder>& orders, std::vector<bool>& in_chamber) {
+                                     std::vector<TrafficOrder>& orders,
+                                     std::vector<bool>& in_chamber) {
   const double chamber_m = r.spec.chamber_length_m;
   // Already admitted vessels take their room first; then the queue goes in, in order, while
   // there is room (capacity and chamber length), nobody jumping it.
@@ -215,7 +225,8 @@ void WaterwayStructures::update_lock(Runtime& r, const std::vector<EncounterVess
     Waiting& w = r.waiting[*v.id];
     const double stern_to_lower_m = a.bow_to_structure_m + v.type->length_m - chamber_m;
     if (!w.admitted && !queue_stopped) {
-      const bool fits = in_count == 0 || in_length_m + v.type->length_m + kChamberGap_m <= chamber_m;
+      const bool fits =
+          in_count == 0 || in_length_m + v.type->length_m + kChamberGap_m <= chamber_m;
       const bool near = a.bow_to_structure_m - chamber_m < kAdmitRange_m;
       if (in_count < r.spec.capacity && fits && near) {
         w.admitted = true;

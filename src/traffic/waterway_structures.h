@@ -23,8 +23,8 @@ struct StructureSpec {
   std::string json_path;    // where in the scenario it was given, for later errors
   // Lock.
   int capacity = 1;
-  double cycle_s = 600.0;         // filling or emptying the chamber
-  double doors_s = 60.0;          // closing or opening one pair of doors
+  double cycle_s = 600.0;           // filling or emptying the chamber
+  double doors_s = 60.0;            // closing or opening one pair of doors
   double chamber_length_m = 270.0;  // the chamber lies before position_m
   // Bridge: open for open_s at the start of every period (shifted by offset_s).
   double period_s = 1800.0;
@@ -76,10 +76,11 @@ class WaterwayStructures {
     int passed_this_cycle = 0;
   };
   void update_bridge(Runtime& r, const std::vector<EncounterVessel>& vessels,
-                     const std::vector<Approach>& ahead, double t_s, std::vector<TrafficOrder>& orders);
+                     const std::vector<Approach>& ahead, double t_s,
+                     std::vector<TrafficOrder>& orders);
   void update_lock(Runtime& r, const std::vector<EncounterVessel>& vessels,
-                   const std::vector<Approach>& ahead, double t_s, std::vector<TrafficOrder>& orders,
-                   std::vector<bool>& in_chamber);
+                   const std::vector<Approach>& ahead, double t_s,
+                   std::vector<TrafficOrder>& orders, std::vector<bool>& in_chamber);
   void hold(const vessel::VesselType& type, double stop_distance_m, TrafficOrder& order) const;
   std::vector<Runtime> structures_;
   double dt_s_ = 1.0;

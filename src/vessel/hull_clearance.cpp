@@ -13,7 +13,7 @@ using Hull = std::array<Point, 4>;
 
 Hull hull_of(const VesselType& t, const VesselState& s) {
   const double fx = std::sin(s.heading_rad), fy = std::cos(s.heading_rad);  // forward
-  const double sx = fy, sy = -fx;                                            // starboard
+  const double sx = fy, sy = -fx;                                           // starboard
   const double h = 0.5 * t.length_m, w = 0.5 * t.beam_m;
   return {Point{s.x_m + h * fx + w * sx, s.y_m + h * fy + w * sy},
           Point{s.x_m + h * fx - w * sx, s.y_m + h * fy - w * sy},
@@ -23,7 +23,8 @@ Hull hull_of(const VesselType& t, const VesselState& s) {
 
 double point_segment_distance(const Point& p, const Point& a, const Point& b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1];
-  const double f = std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const double f =
+      std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
   return std::hypot(p[0] - a[0] - f * dx, p[1] - a[1] - f * dy);
 }
 

@@ -12,11 +12,13 @@ namespace vw::vessel {
 // The bow of a vessel whose midships is at the state's position.
 inline core::NetPoint bow_position(const VesselType& type, const VesselState& state) {
   const double half_m = 0.5 * type.length_m;
-  return {state.x_m + half_m * std::sin(state.heading_rad), state.y_m + half_m * std::cos(state.heading_rad)};
+  return {state.x_m + half_m * std::sin(state.heading_rad),
+          state.y_m + half_m * std::cos(state.heading_rad)};
 }
 
 // Midships of a vessel whose bow is at `bow`, heading `heading_rad`.
-inline core::NetPoint midships_position(const VesselType& type, core::NetPoint bow, double heading_rad) {
+inline core::NetPoint midships_position(const VesselType& type, core::NetPoint bow,
+                                        double heading_rad) {
   const double half_m = 0.5 * type.length_m;
   return {bow.x_m - half_m * std::sin(heading_rad), bow.y_m - half_m * std::cos(heading_rad)};
 }

@@ -85,9 +85,12 @@ double imo_second_overshoot_limit_deg(double l_over_v_s) {
 
 const char* maneuver_test_name(ManeuverTest test) {
   switch (test) {
-    case ManeuverTest::turn: return "turn";
-    case ManeuverTest::zigzag: return "zigzag";
-    case ManeuverTest::step: return "step";
+    case ManeuverTest::turn:
+      return "turn";
+    case ManeuverTest::zigzag:
+      return "zigzag";
+    case ManeuverTest::step:
+      return "step";
   }
   return "?";
 }
@@ -110,7 +113,8 @@ struct ManeuverRun {
   double t_cap, dt;
   VesselState s;
   VesselOrders orders;
-  std::vector<double> change{};  // heading change since the start, deg, positive in the turn's sense
+  std::vector<double>
+      change{};  // heading change since the start, deg, positive in the turn's sense
   // Zig-zag state: which way the rudder is ordered (in the turn's sense), reversals so far, and
   // the extreme heading change since the last reversal.
   double zz_side = 1.0;
@@ -153,8 +157,8 @@ ManeuverRun start_approach(const VesselType& type, const ManeuverSettings& setti
   VesselOrders orders{0.0, s.rpm_starboard, s.rpm_port};
   const bool fixed_duration = settings.duration_s > 0.0;
   const double t_cap = fixed_duration ? settings.duration_s : settings.order_time_s + 7200.0;
-  ManeuverRun run{type, settings, environment, u, max_deg, rudder_deg, side, delta, t_yaw, fixed_duration,
-                  t_cap, settings.step_s, s, orders};
+  ManeuverRun run{type,  settings, environment,    u,     max_deg,         rudder_deg, side,
+                  delta, t_yaw,    fixed_duration, t_cap, settings.step_s, s,          orders};
   run.result.approach_speed_mps = u;
   run.result.rudder_deg = rudder_deg;
   record_sample(run, 0.0);
@@ -186,7 +190,8 @@ double zigzag_first_part(const ManeuverRun& run, double t) {
 void advance_step(ManeuverRun& run, double t, double dt_first) {
   const ManeuverSettings& settings = run.settings;
   const double dt = run.dt;
-  if (!advance_vessel(run.type, run.orders, run.environment, t, dt_first, settings.max_substep_s, run.s)) {
+  if (!advance_vessel(run.type, run.orders, run.environment, t, dt_first, settings.max_substep_s,
+                      run.s)) {
     ++run.result.failed_steps;
   }
   if (dt_first < dt) {
@@ -260,7 +265,8 @@ bool maneuver_step(ManeuverRun& run, long k) {
   if (settings.test == ManeuverTest::zigzag && t_next > settings.order_time_s) {
     if (zigzag_complete(run, e)) return false;
   }
-  if (!run.fixed_duration && settings.test != ManeuverTest::zigzag && t_next > settings.order_time_s) {
+  if (!run.fixed_duration && settings.test != ManeuverTest::zigzag &&
+      t_next > settings.order_time_s) {
     if (turn_complete(run, t_next, e)) return false;
   }
   return true;
@@ -268,7 +274,8 @@ bool maneuver_step(ManeuverRun& run, long k) {
 
 // The sample of the rudder order: the figures are relative to its position and course.
 std::size_t order_sample(const ManeuverRun& run) {
-  const auto order_index = static_cast<std::size_t>(std::lround(run.settings.order_time_s / run.dt));
+  const auto order_index =
+      static_cast<std::size_t>(std::lround(run.settings.order_time_s / run.dt));
   return std::min(order_index, run.result.samples.size() - 1);
 }
 
@@ -295,7 +302,9 @@ void measure_turning_circle(ManeuverRun& run, std::size_t i0) {
   const double x0 = result.samples[i0].x_m, y0 = result.samples[i0].y_m;
   auto along = [&](std::size_t i) { return result.samples[i].y_m - y0; };
   auto across = [&](std::size_t i) { return side * (result.samples[i].x_m - x0); };
-  auto at_crossing = [&](const Crossing& c, auto&& f) { return lerp(f(c.index - 1), f(c.index), c.fraction); };
+  auto at_crossing = [&](const Crossing& c, auto&& f) {
+    return lerp(f(c.index - 1), f(c.index), c.fraction);
+  };
   if (const auto c90 = first_crossing(run.change, 90.0, i0)) {
     result.advance_m = at_crossing(*c90, along);
     result.transfer_m = at_crossing(*c90, across);
@@ -318,8 +327,8 @@ void measure_steady_turn(ManeuverRun& run) {
   if (settings.test != ManeuverTest::zigzag && result.samples.back().t_s > settings.order_time_s) {
     result.steady_rot_degps = result.samples.back().r_degps;
     if (settings.test == ManeuverTest::step && std::abs(result.samples.back().r_degps) > 0.0) {
-      result.steady_radius_m = std::abs(result.samples.back().v_mps /
-                                        deg_to_rad(result.samples.back().r_degps));
+      result.steady_radius_m =
+          std::abs(result.samples.back().v_mps / deg_to_rad(result.samples.back().r_degps));
     }
   }
 }
@@ -336,30 +345,33 @@ void add_imo_criteria(ManeuverRun& run) {
     const bool standard = near(abs_rudder, std::min(35.0, max_deg));
     result.criteria.push_back(criterion("advance", result.advance_m, 4.5 * l, "m", standard,
                                         "advance <= 4.5 L in the 35 deg (or maximum) rudder turn"));
-    result.criteria.push_back(criterion("tactical_diameter", result.tactical_diameter_m, 5.0 * l,
-                                        "m", standard,
-                                        "tactical diameter <= 5 L in the 35 deg (or maximum) rudder turn"));
+    result.criteria.push_back(
+        criterion("tactical_diameter", result.tactical_diameter_m, 5.0 * l, "m", standard,
+                  "tactical diameter <= 5 L in the 35 deg (or maximum) rudder turn"));
   }
   if (settings.test == ManeuverTest::zigzag) {
     const double h = settings.heading_change_deg;
     if (near(abs_rudder, 20.0) && near(h, 20.0)) {
       result.criteria.push_back(criterion("first_overshoot_20_20", result.overshoot1_deg, 25.0,
-                                          "deg", true, "first overshoot <= 25 deg in the 20/20 zig-zag"));
+                                          "deg", true,
+                                          "first overshoot <= 25 deg in the 20/20 zig-zag"));
     } else {
       const bool standard = near(abs_rudder, 10.0) && near(h, 10.0);
-      result.criteria.push_back(criterion(
-          "first_overshoot_10_10", result.overshoot1_deg, imo_first_overshoot_limit_deg(l_over_v),
-          "deg", standard, "first overshoot in the 10/10 zig-zag <= 10 deg (L/V < 10 s), "
-                           "5 + L/(2V) deg (10-30 s), 20 deg (L/V >= 30 s)"));
-      result.criteria.push_back(criterion(
-          "second_overshoot_10_10", result.overshoot2_deg, imo_second_overshoot_limit_deg(l_over_v),
-          "deg", standard, "second overshoot in the 10/10 zig-zag <= 25 deg (L/V < 10 s), "
-                           "17.5 + 0.75 L/V deg (10-30 s), 40 deg (L/V >= 30 s)"));
+      result.criteria.push_back(
+          criterion("first_overshoot_10_10", result.overshoot1_deg,
+                    imo_first_overshoot_limit_deg(l_over_v), "deg", standard,
+                    "first overshoot in the 10/10 zig-zag <= 10 deg (L/V < 10 s), "
+                    "5 + L/(2V) deg (10-30 s), 20 deg (L/V >= 30 s)"));
+      result.criteria.push_back(
+          criterion("second_overshoot_10_10", result.overshoot2_deg,
+                    imo_second_overshoot_limit_deg(l_over_v), "deg", standard,
+                    "second overshoot in the 10/10 zig-zag <= 25 deg (L/V < 10 s), "
+                    "17.5 + 0.75 L/V deg (10-30 s), 40 deg (L/V >= 30 s)"));
     }
   }
-  result.criteria.push_back(criterion("initial_turning", result.initial_turning_m, 2.5 * l, "m",
-                                      near(abs_rudder, 10.0),
-                                      "track <= 2.5 L until the heading changed 10 deg with 10 deg rudder"));
+  result.criteria.push_back(
+      criterion("initial_turning", result.initial_turning_m, 2.5 * l, "m", near(abs_rudder, 10.0),
+                "track <= 2.5 L until the heading changed 10 deg with 10 deg rudder"));
 }
 
 }  // namespace

@@ -31,23 +31,23 @@ struct ManeuverSample {
   double t_s = 0.0;
   double x_m = 0.0;
   double y_m = 0.0;
-  double psi_deg = 0.0;     // heading, [0, 360)
-  double r_degps = 0.0;     // rate of turn
-  double delta_deg = 0.0;   // actual rudder
-  double v_mps = 0.0;       // speed through water
+  double psi_deg = 0.0;    // heading, [0, 360)
+  double r_degps = 0.0;    // rate of turn
+  double delta_deg = 0.0;  // actual rudder
+  double v_mps = 0.0;      // speed through water
 };
 
 // One IMO MSC.137(76) criterion judged on the run.
 struct ImoCriterion {
-  std::string name;               // e.g. "tactical_diameter"
-  std::optional<double> value;    // empty when the run did not reach the event
+  std::string name;             // e.g. "tactical_diameter"
+  std::optional<double> value;  // empty when the run did not reach the event
   double limit = 0.0;
-  std::string unit;               // "m" or "deg"
+  std::string unit;  // "m" or "deg"
   bool met = false;
   // The run had the conditions of the standard (35° rudder or the maximum, 10°/10°, 20°/20°,
   // 10° for the initial turning); otherwise the figure is for information.
   bool standard_conditions = false;
-  std::string rule;               // the criterion in words
+  std::string rule;  // the criterion in words
 };
 
 struct ManeuverResult {

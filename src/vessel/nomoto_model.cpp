@@ -31,15 +31,16 @@ StateDerivative nomoto_derivative(const VesselType& type, const VesselState& s,
   const double v = s.speed_mps;
   if (!type.constant_speed) {
     const double mean_rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
-    d.speed_mps2 = (type.steady_speed_mps_by_rpm(mean_rpm) - v) /
-                   type.speed_time_constant_s_by_speed(v);
+    d.speed_mps2 =
+        (type.steady_speed_mps_by_rpm(mean_rpm) - v) / type.speed_time_constant_s_by_speed(v);
   }
   const double w = s.rot_radps;
   const double n3 = type.norrbin_n3_s2_by_speed(v);
   const double h = w + n3 * w * w * w;
   const double rudder_yaw = type.yaw_gain_per_s_by_speed(v) * s.rudder_rad;
   // The port screw pushing harder turns the hull to starboard.
-  const double thrust_yaw = type.differential_yaw_radps_per_rpm_by_speed(v) * (s.rpm_port - s.rpm_starboard);
+  const double thrust_yaw =
+      type.differential_yaw_radps_per_rpm_by_speed(v) * (s.rpm_port - s.rpm_starboard);
   d.rot_radps2 = (-h + rudder_yaw + thrust_yaw) / type.yaw_time_constant_s_by_speed(v);
   d.heading_radps = w;
   const double sin_psi = std::sin(s.heading_rad);
@@ -53,11 +54,13 @@ StateDerivative nomoto_derivative(const VesselType& type, const VesselState& s,
 
 void apply_actuators(const VesselType& type, const VesselOrders& orders, double dt_s,
                      VesselState& state) {
-  const double rudder_order = std::clamp(orders.rudder_rad, -type.rudder_max_rad, type.rudder_max_rad);
+  const double rudder_order =
+      std::clamp(orders.rudder_rad, -type.rudder_max_rad, type.rudder_max_rad);
   state.rudder_rad = move_towards(state.rudder_rad, rudder_order, type.rudder_rate_radps * dt_s);
   const double rpm_starboard_order = std::clamp(orders.rpm_starboard, type.rpm_min, type.rpm_max);
   const double rpm_port_order = std::clamp(orders.rpm_port, type.rpm_min, type.rpm_max);
-  state.rpm_starboard = move_towards(state.rpm_starboard, rpm_starboard_order, type.rpm_rate_per_s * dt_s);
+  state.rpm_starboard =
+      move_towards(state.rpm_starboard, rpm_starboard_order, type.rpm_rate_per_s * dt_s);
   state.rpm_port = move_towards(state.rpm_port, rpm_port_order, type.rpm_rate_per_s * dt_s);
 }
 
@@ -76,7 +79,9 @@ void rk4_step(const VesselType& type, const world::FlowVector& drift, double dt_
   const StateDerivative k2 = nomoto_derivative(type, advanced(k1, 0.5 * dt_s), drift);
   const StateDerivative k3 = nomoto_derivative(type, advanced(k2, 0.5 * dt_s), drift);
   const StateDerivative k4 = nomoto_derivative(type, advanced(k3, dt_s), drift);
-  auto combine = [&](double a, double b, double c, double e) { return (a + 2.0 * b + 2.0 * c + e) / 6.0; };
+  auto combine = [&](double a, double b, double c, double e) {
+    return (a + 2.0 * b + 2.0 * c + e) / 6.0;
+  };
   state.speed_mps += dt_s * combine(k1.speed_mps2, k2.speed_mps2, k3.speed_mps2, k4.speed_mps2);
   state.rot_radps += dt_s * combine(k1.rot_radps2, k2.rot_radps2, k3.rot_radps2, k4.rot_radps2);
   state.heading_rad +=

@@ -19,9 +19,9 @@ struct VesselView {
 };
 
 struct TrafficView {
-  double t_s = 0.0;          // simulation time
-  double step_s = 1.0;       // simulation step length
-  double utc_s = 0.0;        // UTC of t_s, seconds since the Unix epoch (what outputs stamp)
+  double t_s = 0.0;     // simulation time
+  double step_s = 1.0;  // simulation step length
+  double utc_s = 0.0;   // UTC of t_s, seconds since the Unix epoch (what outputs stamp)
   const core::NetGeoreference* georeference = nullptr;  // null when the net has no projection
   const world::Environment* environment = nullptr;
   std::vector<VesselView> vessels;  // ordered by id: observers see a deterministic order

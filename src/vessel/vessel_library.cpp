@@ -33,9 +33,9 @@ std::shared_ptr<const VesselType> VesselLibrary::find(const std::string& name) c
   if (it != types_.end()) return it->second;
   std::string known;
   for (const auto& [n, t] : types_) known += (known.empty() ? "" : ", ") + n;
-  throw core::ConfigError("", "", "unknown vessel type '" + name + "'",
-                          "known types: " + known +
-                              "; add a type file or set the vType parameter vw.type");
+  throw core::ConfigError(
+      "", "", "unknown vessel type '" + name + "'",
+      "known types: " + known + "; add a type file or set the vType parameter vw.type");
 }
 
 std::vector<std::string> VesselLibrary::names() const {

@@ -17,7 +17,7 @@ struct VesselType {
   double length_m = 0.0;  // length over all
   double beam_m = 0.0;
   double draft_m = 0.0;
-  double air_draft_m = 0.0;       // height above the waterline (radar, bridges)
+  double air_draft_m = 0.0;        // height above the waterline (radar, bridges)
   double service_speed_mps = 0.0;  // what the pilot asks for in open water
 
   // Rudder: limit and slew rate of the steering gear.
@@ -31,15 +31,16 @@ struct VesselType {
   double rpm_rate_per_s = 0.0;  // how fast the engine follows the order
 
   // Longitudinal dynamics: dv/dt = (K_l(n) − v) / T_l(v).
-  bool constant_speed = false;      // dv/dt = 0 simplification
-  core::LinearTable steady_speed_mps_by_rpm;  // K_l over the mean revolutions (n_s + n_p)/2
+  bool constant_speed = false;                       // dv/dt = 0 simplification
+  core::LinearTable steady_speed_mps_by_rpm;         // K_l over the mean revolutions (n_s + n_p)/2
   core::LinearTable speed_time_constant_s_by_speed;  // T_l(v), v in m/s
 
   // Yaw dynamics: dω/dt = (−H(ω) + K_q(v)·δ + K_d(v)·(n_p − n_s)) / T_q(v), H(ω) = ω + n3·ω³.
-  core::LinearTable yaw_gain_per_s_by_speed;          // K_q(v), rad/s of ω per rad of δ
-  core::LinearTable yaw_time_constant_s_by_speed;     // T_q(v)
-  core::LinearTable norrbin_n3_s2_by_speed;           // n3(v) in s²/rad²; 0 for the linear model
-  core::LinearTable differential_yaw_radps_per_rpm_by_speed;  // K_d per rpm of n_p − n_s (more port thrust turns to starboard)
+  core::LinearTable yaw_gain_per_s_by_speed;       // K_q(v), rad/s of ω per rad of δ
+  core::LinearTable yaw_time_constant_s_by_speed;  // T_q(v)
+  core::LinearTable norrbin_n3_s2_by_speed;        // n3(v) in s²/rad²; 0 for the linear model
+  core::LinearTable differential_yaw_radps_per_rpm_by_speed;  // K_d per rpm of n_p − n_s (more port
+                                                              // thrust turns to starboard)
 
   // Reference-point offsets of eq. 1: L_l·ω is a lateral (starboard) velocity, L_q·ω a
   // longitudinal one.

@@ -24,8 +24,9 @@ core::LinearTable read_table(ObjectReader& parent, const std::string& key, const
   const auto y = r.numbers(y_key);
   r.reject_unknown_keys();
   if (x.size() != y.size()) {
-    r.fail(parent.at(key), std::to_string(x.size()) + " " + x_key + " values but " +
-                               std::to_string(y.size()) + " " + y_key + " values",
+    r.fail(parent.at(key),
+           std::to_string(x.size()) + " " + x_key + " values but " + std::to_string(y.size()) +
+               " " + y_key + " values",
            "give one value of each per table row");
   }
   for (std::size_t i = 1; i < x.size(); ++i) {
@@ -85,15 +86,18 @@ VesselType vessel_type_from_json(const json& j, const std::string& file) {
   speed.reject_unknown_keys();
 
   ObjectReader yaw = root.child("yaw");
-  t.yaw_gain_per_s_by_speed = read_table(yaw, "gain_by_speed", "speed_mps", "gain_per_s", false, false);
+  t.yaw_gain_per_s_by_speed =
+      read_table(yaw, "gain_by_speed", "speed_mps", "gain_per_s", false, false);
   t.yaw_time_constant_s_by_speed =
       read_table(yaw, "time_constant_by_speed", "speed_mps", "time_constant_s", true, false);
-  t.norrbin_n3_s2_by_speed = yaw.optional("norrbin_n3_by_speed")
-                                 ? read_table(yaw, "norrbin_n3_by_speed", "speed_mps", "n3_s2", false, false)
-                                 : core::LinearTable::constant(0.0);
+  t.norrbin_n3_s2_by_speed =
+      yaw.optional("norrbin_n3_by_speed")
+          ? read_table(yaw, "norrbin_n3_by_speed", "speed_mps", "n3_s2", false, false)
+          : core::LinearTable::constant(0.0);
   t.differential_yaw_radps_per_rpm_by_speed =
       yaw.optional("differential_thrust_by_speed")
-          ? read_table(yaw, "differential_thrust_by_speed", "speed_mps", "radps_per_rpm", false, false)
+          ? read_table(yaw, "differential_thrust_by_speed", "speed_mps", "radps_per_rpm", false,
+                       false)
           : core::LinearTable::constant(0.0);
   t.lateral_arm_m = yaw.number("lateral_arm_m", 0.0);
   t.longitudinal_arm_m = yaw.number("longitudinal_arm_m", 0.0);

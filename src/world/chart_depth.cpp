@@ -30,17 +30,23 @@ void append_edges(const json& rings, std::vector<EdgeXY>& out) {
     if (ring.size() >= 3 && ring.front() != ring.back()) {
       const auto& a = ring.back();
       const auto& b = ring.front();
-      if (a.at(1) != b.at(1)) out.push_back({a.at(0).get<double>(), a.at(1).get<double>(), b.at(0).get<double>(), b.at(1).get<double>()});
+      if (a.at(1) != b.at(1))
+        out.push_back({a.at(0).get<double>(), a.at(1).get<double>(), b.at(0).get<double>(),
+                       b.at(1).get<double>()});
     }
   }
 }
 
 int priority(ChartAreaKind k) {
   switch (k) {
-    case ChartAreaKind::kLand: return 3;
-    case ChartAreaKind::kDredgedArea: return 2;
-    case ChartAreaKind::kDepthArea: return 1;
-    default: return 0;
+    case ChartAreaKind::kLand:
+      return 3;
+    case ChartAreaKind::kDredgedArea:
+      return 2;
+    case ChartAreaKind::kDepthArea:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -55,10 +61,14 @@ ChartDepth::ChartDepth(const std::string& world_file) : world_file_(world_file) 
       const json& props = f.at("properties");
       const std::string cls = props.value("class", "");
       Area a{ChartAreaKind::kUncharted, 0.0, 0.0};
-      if (cls == "DEPARE") a.kind = ChartAreaKind::kDepthArea;
-      else if (cls == "DRGARE") a.kind = ChartAreaKind::kDredgedArea;
-      else if (cls == "LNDARE") a.kind = ChartAreaKind::kLand;
-      else continue;
+      if (cls == "DEPARE")
+        a.kind = ChartAreaKind::kDepthArea;
+      else if (cls == "DRGARE")
+        a.kind = ChartAreaKind::kDredgedArea;
+      else if (cls == "LNDARE")
+        a.kind = ChartAreaKind::kLand;
+      else
+        continue;
       const json& g = f.at("geometry");
       const std::string type = g.value("type", "");
       if (type != "Polygon" && type != "MultiPolygon") continue;  // land points, land lines
@@ -66,12 +76,15 @@ ChartDepth::ChartDepth(const std::string& world_file) : world_file_(world_file) 
         // DRVAL1 is mandatory in S-57 for depth areas; a dredged area may lack it (depth unknown).
         if (!props.contains("DRVAL1") || !props.at("DRVAL1").is_number()) continue;
         a.drval1_m = props.at("DRVAL1").get<double>();
-        a.drval2_m = props.contains("DRVAL2") && props.at("DRVAL2").is_number() ? props.at("DRVAL2").get<double>()
-                                                                                : a.drval1_m;
+        a.drval2_m = props.contains("DRVAL2") && props.at("DRVAL2").is_number()
+                         ? props.at("DRVAL2").get<double>()
+                         : a.drval1_m;
       }
       std::vector<EdgeXY> edges;
-      if (type == "Polygon") append_edges(g.at("coordinates"), edges);
-      else for (const auto& part : g.at("coordinates")) append_edges(part, edges);
+      if (type == "Polygon")
+        append_edges(g.at("coordinates"), edges);
+      else
+        for (const auto& part : g.at("coordinates")) append_edges(part, edges);
       if (edges.empty()) continue;
       (a.kind == ChartAreaKind::kLand ? land_area_count_ : depth_area_count_) += 1;
       parsed.emplace_back(a, std::move(edges));
@@ -101,17 +114,22 @@ ChartDepth::ChartDepth(const std::string& world_file) : world_file_(world_file) 
     std::vector<std::vector<Edge>> per_strip(strips_.size());
     std::size_t first = strips_.size(), last = 0;
     for (const auto& e : edges) {
-      const auto s0 = static_cast<std::size_t>((std::min(e.y0_m, e.y1_m) - min_y_m_) / strip_height_m_);
-      const auto s1 = std::min(strips_.size() - 1,
-                               static_cast<std::size_t>((std::max(e.y0_m, e.y1_m) - min_y_m_) / strip_height_m_));
-      for (std::size_t s = s0; s <= s1; ++s) per_strip[s].push_back({e.x0_m, e.y0_m, e.x1_m, e.y1_m});
+      const auto s0 =
+          static_cast<std::size_t>((std::min(e.y0_m, e.y1_m) - min_y_m_) / strip_height_m_);
+      const auto s1 = std::min(
+          strips_.size() - 1,
+          static_cast<std::size_t>((std::max(e.y0_m, e.y1_m) - min_y_m_) / strip_height_m_));
+      for (std::size_t s = s0; s <= s1; ++s)
+        per_strip[s].push_back({e.x0_m, e.y0_m, e.x1_m, e.y1_m});
       first = std::min(first, s0);
       last = std::max(last, s1);
     }
     for (std::size_t s = first; s <= last; ++s) {
       if (per_strip[s].empty()) continue;
-      StripPolygon sp{area_index, std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-                      static_cast<std::uint32_t>(edges_.size()), static_cast<std::uint32_t>(per_strip[s].size())};
+      StripPolygon sp{area_index, std::numeric_limits<double>::max(),
+                      -std::numeric_limits<double>::max(),
+                      static_cast<std::uint32_t>(edges_.size()),
+                      static_cast<std::uint32_t>(per_strip[s].size())};
       for (const auto& e : per_strip[s]) {
         sp.min_x_m = std::min({sp.min_x_m, e.x0_m, e.x1_m});
         sp.max_x_m = std::max({sp.max_x_m, e.x0_m, e.x1_m});
@@ -152,7 +170,8 @@ ChartAreaAt ChartDepth::area_at(core::NetPoint p) const {
 
 std::optional<double> ChartDepth::depth_m(core::NetPoint p) const {
   const ChartAreaAt a = area_at(p);
-  if (a.kind == ChartAreaKind::kDepthArea || a.kind == ChartAreaKind::kDredgedArea) return a.drval1_m;
+  if (a.kind == ChartAreaKind::kDepthArea || a.kind == ChartAreaKind::kDredgedArea)
+    return a.drval1_m;
   return std::nullopt;
 }
 

@@ -22,10 +22,10 @@
 namespace vw::world {
 
 enum class ChartAreaKind : std::uint8_t {
-  kUncharted,   // outside every depth and land area (off the chart, or a gap in the data)
-  kDepthArea,   // DEPARE
-  kDredgedArea, // DRGARE (maintained channel)
-  kLand,        // LNDARE
+  kUncharted,    // outside every depth and land area (off the chart, or a gap in the data)
+  kDepthArea,    // DEPARE
+  kDredgedArea,  // DRGARE (maintained channel)
+  kLand,         // LNDARE
 };
 
 // What the chart says at a point.

@@ -39,7 +39,7 @@ struct RainCell {
 // Sea state and rain set by weather events (docs/scenario.md): what is in force at time t. A
 // kind no event has set yet is absent: the radar keeps its own configuration then.
 struct SeaAndRain {
-  std::optional<double> sea_state;                   // Douglas 0–6
+  std::optional<double> sea_state;  // Douglas 0–6
   std::optional<std::vector<RainCell>> rain_cells;
   // A new wind (radars whose sea state follows the wind take it from this one, at the event's
   // time; the ramp is the vessels' matter).

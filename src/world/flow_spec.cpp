@@ -42,8 +42,8 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
   if (r.optional("km")) {
     s.axis_km = r.numbers("km");
     if (s.axis_km.size() != s.axis_m.size()) {
-      r.fail(r.at("km"), "needs one river kilometre per axis point (" +
-                             std::to_string(s.axis_m.size()) + ")");
+      r.fail(r.at("km"),
+             "needs one river kilometre per axis point (" + std::to_string(s.axis_m.size()) + ")");
     }
     const bool up = s.axis_km[1] > s.axis_km[0];
     for (std::size_t i = 1; i < s.axis_km.size(); ++i) {
@@ -74,7 +74,8 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
     if (i > 0 && !(km[i] > km[i - 1])) {
       m.fail(m.at("km") + "/" + std::to_string(i), "must increase strictly");
     }
-    m.check_range(m.at("speed_mps") + "/" + std::to_string(i), speed[i], 0.0, kMaxCurrent_mps, kCurrentWhy);
+    m.check_range(m.at("speed_mps") + "/" + std::to_string(i), speed[i], 0.0, kMaxCurrent_mps,
+                  kCurrentWhy);
   }
   s.speed_mps_by_km = core::LinearTable(km, speed);
   s.fairway_half_width_m = r.non_negative("fairway_half_width_m", 0.0);
@@ -91,11 +92,14 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
 GustSettings read_gusts(ObjectReader& parent) {
   ObjectReader g = parent.child("gusts");
   GustSettings s;
-  s.speed_sigma_mps = g.in_range("speed_sigma_mps", 0.0, 0.0, 50.0, "m/s standard deviation of the gust speed");
+  s.speed_sigma_mps =
+      g.in_range("speed_sigma_mps", 0.0, 0.0, 50.0, "m/s standard deviation of the gust speed");
   s.speed_time_constant_s = g.number("speed_time_constant_s", s.speed_time_constant_s);
-  s.direction_sigma_deg = g.in_range("direction_sigma_deg", 0.0, 0.0, 180.0, "degrees standard deviation of the gust direction");
+  s.direction_sigma_deg = g.in_range("direction_sigma_deg", 0.0, 0.0, 180.0,
+                                     "degrees standard deviation of the gust direction");
   s.direction_time_constant_s = g.number("direction_time_constant_s", s.direction_time_constant_s);
-  // The gust process advances in steps of step_s: at least 10 ms so a run's step count stays bounded.
+  // The gust process advances in steps of step_s: at least 10 ms so a run's step count stays
+  // bounded.
   s.step_s = g.in_range("step_s", s.step_s, 0.01, 3600.0, "seconds between gust updates");
   g.reject_unknown_keys();
   for (const char* key : {"speed_time_constant_s", "direction_time_constant_s", "step_s"}) {
@@ -140,7 +144,8 @@ FlowSpec parse_flow_spec(const nlohmann::json& j, const std::string& file,
     const double speed = kind == FlowKind::current
                              ? r.in_range("speed_mps", 0.0, 0.0, kMaxCurrent_mps, kCurrentWhy)
                              : r.in_range("speed_mps", 0.0, 0.0, kMaxWind_mps, kWindWhy);
-    const double towards = r.in_range("towards_deg", 0.0, -kMaxDirection_deg, kMaxDirection_deg, kDirectionWhy);
+    const double towards =
+        r.in_range("towards_deg", 0.0, -kMaxDirection_deg, kMaxDirection_deg, kDirectionWhy);
     const FlowVector v = flow_towards(speed, towards);
     spec.east_mps = v.east_mps;
     spec.north_mps = v.north_mps;

@@ -75,9 +75,10 @@ FlowGrid read_flow_grid_file(const std::string& file) {
   for (const char* key : {"east_mps", "north_mps"}) {
     const auto& values = std::string(key) == "east_mps" ? g.east_mps : g.north_mps;
     if (values.size() != n) {
-      r.fail(r.at(key), "has " + std::to_string(values.size()) + " values, columns x rows = " +
-                            std::to_string(n),
-             "give one value per grid node, row by row from the south");
+      r.fail(
+          r.at(key),
+          "has " + std::to_string(values.size()) + " values, columns x rows = " + std::to_string(n),
+          "give one value per grid node, row by row from the south");
     }
     for (std::size_t i = 0; i < values.size(); ++i) {
       if (!std::isfinite(values[i])) r.fail(r.at(key) + "/" + std::to_string(i), "must be finite");

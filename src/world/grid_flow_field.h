@@ -22,7 +22,7 @@ struct FlowGrid {
   double spacing_y_m = 1.0;
   int columns = 0;
   int rows = 0;
-  std::vector<double> east_mps;   // index row * columns + column
+  std::vector<double> east_mps;  // index row * columns + column
   std::vector<double> north_mps;
   bool zero_outside = false;
 };

@@ -14,16 +14,17 @@
 namespace vw::world {
 
 struct GustSettings {
-  double speed_sigma_mps = 0.0;         // σ_s of the speed fluctuation
-  double speed_time_constant_s = 10.0;  // τ_s, correlation time of the speed
-  double direction_sigma_deg = 0.0;     // σ_θ of the direction fluctuation
+  double speed_sigma_mps = 0.0;             // σ_s of the speed fluctuation
+  double speed_time_constant_s = 10.0;      // τ_s, correlation time of the speed
+  double direction_sigma_deg = 0.0;         // σ_θ of the direction fluctuation
   double direction_time_constant_s = 30.0;  // τ_θ
-  double step_s = 0.5;                  // time grid of the process
+  double step_s = 0.5;                      // time grid of the process
 };
 
 class GustWindField final : public FlowField {
  public:
-  GustWindField(std::shared_ptr<const FlowField> base, GustSettings settings, core::RandomStream rng);
+  GustWindField(std::shared_ptr<const FlowField> base, GustSettings settings,
+                core::RandomStream rng);
   // Base wind with its speed increased by s(t) (never below 0) and turned by θ(t) clockwise.
   FlowVector at(double x_m, double y_m, double t_s) const override;
 
@@ -37,7 +38,7 @@ class GustWindField final : public FlowField {
 
   std::shared_ptr<const FlowField> base_;
   GustSettings s_;
-  double a_speed_ = 0.0, b_speed_ = 0.0;          // x_{k+1} = a·x_k + b·n_k
+  double a_speed_ = 0.0, b_speed_ = 0.0;  // x_{k+1} = a·x_k + b·n_k
   double a_direction_ = 0.0, b_direction_ = 0.0;
   // Lazily grown sample sequences: the run is single-threaded, at() is logically const.
   mutable core::RandomStream rng_;

@@ -32,9 +32,9 @@ struct RiverCurrentSettings {
 
 // Where a point lies relative to the axis: the basis of the river field, tested on its own.
 struct AxisLocation {
-  double km = 0.0;           // river kilometre of the closest axis point
-  double offset_m = 0.0;     // distance from the axis (perpendicular to the axis line past its ends)
-  double east_unit = 0.0;    // downstream direction of the axis there
+  double km = 0.0;         // river kilometre of the closest axis point
+  double offset_m = 0.0;   // distance from the axis (perpendicular to the axis line past its ends)
+  double east_unit = 0.0;  // downstream direction of the axis there
   double north_unit = 1.0;
 };
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
-#include <string_view>
 #include <stdexcept>
+#include <string_view>
 
 namespace vw::world {
 
@@ -18,9 +18,10 @@ nlohmann::json read_world_file(const std::string& world_file) {
     throw std::runtime_error(world_file + ": not JSON: " + e.what());
   }
   const bool ok = w.is_object() && w.contains("vw_world") && w.at("vw_world").is_object() &&
-                  w.at("vw_world").value("format", "") == "vw-world-geojson" && w.contains("features") &&
-                  w.at("features").is_array();
-  if (!ok) throw std::runtime_error(world_file + ": not a vw-world-geojson file (written by enc2sumo)");
+                  w.at("vw_world").value("format", "") == "vw-world-geojson" &&
+                  w.contains("features") && w.at("features").is_array();
+  if (!ok)
+    throw std::runtime_error(world_file + ": not a vw-world-geojson file (written by enc2sumo)");
   return w;
 }
 
@@ -50,7 +51,8 @@ std::vector<std::vector<core::NetPoint>> polylines_of(const nlohmann::json& geom
 
 std::vector<ShoreSegment> shore_segments(const nlohmann::json& world) {
   static constexpr std::array<std::string_view, 10> kShoreClasses = {
-      "LNDARE", "COALNE", "SLCONS", "DYKCON", "DAMCON", "GATCON", "PONTON", "FLODOC", "HULKES", "CAUSWY"};
+      "LNDARE", "COALNE", "SLCONS", "DYKCON", "DAMCON",
+      "GATCON", "PONTON", "FLODOC", "HULKES", "CAUSWY"};
   std::vector<ShoreSegment> out;
   for (const auto& f : world.at("features")) {
     if (!f.contains("geometry") || f.at("geometry").is_null()) continue;
@@ -58,7 +60,8 @@ std::vector<ShoreSegment> shore_segments(const nlohmann::json& world) {
     if (std::find(kShoreClasses.begin(), kShoreClasses.end(), cls) == kShoreClasses.end()) continue;
     for (const auto& line : polylines_of(f.at("geometry"))) {
       for (std::size_t k = 0; k + 1 < line.size(); ++k) {
-        if (line[k].x_m != line[k + 1].x_m || line[k].y_m != line[k + 1].y_m) out.emplace_back(line[k], line[k + 1]);
+        if (line[k].x_m != line[k + 1].x_m || line[k].y_m != line[k + 1].y_m)
+          out.emplace_back(line[k], line[k + 1]);
       }
     }
   }

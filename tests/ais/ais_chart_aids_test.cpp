@@ -1,11 +1,12 @@
 // Aids to navigation from a real chart: the buoys of the Chesapeake Bay ENC (US4MD81M, converted
 // by enc2sumo into sumo_net/charts) go on the air as type 21 and libais decodes each one at its
 // chart position, with the aid type of its S-57 class and category and its chart name.
+#include "ais/ais_chart_aids.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 
-#include "ais/ais_chart_aids.h"
 #include "ais/ais_system.h"
 #include "ais_test_util.h"
 
@@ -33,7 +34,8 @@ TEST(AisChartAids, ChesapeakeBuoysDecodeAtTheirChartPositions) {
   std::size_t buoy_count = 0;
   for (const auto& f : world["features"]) {
     const std::string cls = f["properties"].value("class", "");
-    if (f["properties"].value("layer", "") == "aid" && cls.rfind("BOY", 0) == 0 && f["geometry"]["type"] == "Point") {
+    if (f["properties"].value("layer", "") == "aid" && cls.rfind("BOY", 0) == 0 &&
+        f["geometry"]["type"] == "Point") {
       std::string name = f["properties"].value("OBJNAM", "");
       for (char& c : name) c = static_cast<char>(std::toupper(c));
       buoys[name.substr(0, 34)] = f;
@@ -78,7 +80,9 @@ TEST(AisChartAids, ChesapeakeBuoysDecodeAtTheirChartPositions) {
     EXPECT_NEAR(m["x"].get<double>(), g.lon_deg, 0.5 / 600000.0 + 1e-9) << name;
     const auto& p = it->second["properties"];
     const std::string cls = p["class"].get<std::string>();
-    EXPECT_EQ(m["aton_type"].get<int>(), aid_type_of_buoy(cls, static_cast<int>(p.value("CATLAM", 0.0)))) << name;
+    EXPECT_EQ(m["aton_type"].get<int>(),
+              aid_type_of_buoy(cls, static_cast<int>(p.value("CATLAM", 0.0))))
+        << name;
     ++matched;
   }
   EXPECT_GT(matched, 50);

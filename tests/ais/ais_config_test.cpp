@@ -1,8 +1,9 @@
 // The "ais" and "shore_stations" sections: what they set, and bad input rejected with the JSON
 // path of the culprit.
+#include "ais/ais_config.h"
+
 #include <gtest/gtest.h>
 
-#include "ais/ais_config.h"
 #include "ais/ais_static_data.h"
 #include "ais/ais_system.h"
 #include "ais_test_util.h"
@@ -80,34 +81,68 @@ TEST(AisConfig, DefaultsAreDeterministicAndValid) {
 
 TEST(AisConfig, BadInputNamesThePath) {
   EXPECT_EQ(error_path(Json::parse(R"({"vesels": {}})")), "/ais/vesels");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"mmsi": 12345}}})")), "/ais/vessels/v/mmsi");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"mmsi": 1211000001}}})")), "/ais/vessels/v/mmsi");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"name": "NAME WITH ~ TILDE"}}})")), "/ais/vessels/v/name");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"name": "A NAME LONGER THAN TWENTY"}}})")), "/ais/vessels/v/name");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"class": "C"}}})")), "/ais/vessels/v/class");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"draught_m": 30}}})")), "/ais/vessels/v/draught_m");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"a": {"mmsi": 211000001}, "b": {"mmsi": 211000001}}})")), "/ais/vessels/b/mmsi");
-  EXPECT_EQ(error_path(Json::parse(R"({"vessel_types": {"tug": {"mmsi": 211000001}}})")), "/ais/vessel_types/tug/mmsi");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"mmsi": 12345}}})")),
+            "/ais/vessels/v/mmsi");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"mmsi": 1211000001}}})")),
+            "/ais/vessels/v/mmsi");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"name": "NAME WITH ~ TILDE"}}})")),
+            "/ais/vessels/v/name");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"name": "A NAME LONGER THAN TWENTY"}}})")),
+            "/ais/vessels/v/name");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"class": "C"}}})")),
+            "/ais/vessels/v/class");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessels": {"v": {"draught_m": 30}}})")),
+            "/ais/vessels/v/draught_m");
+  EXPECT_EQ(error_path(Json::parse(
+                R"({"vessels": {"a": {"mmsi": 211000001}, "b": {"mmsi": 211000001}}})")),
+            "/ais/vessels/b/mmsi");
+  EXPECT_EQ(error_path(Json::parse(R"({"vessel_types": {"tug": {"mmsi": 211000001}}})")),
+            "/ais/vessel_types/tug/mmsi");
   EXPECT_EQ(error_path(Json::parse(R"({"own_ship": {}})")), "/ais/own_ship/vessel");
-  EXPECT_EQ(error_path(Json::parse(R"({"aids_to_navigation": [{"mmsi": 211000001, "position": {"lat_deg": 0, "lon_deg": 0}}]})")),
-            "/ais/aids_to_navigation/0/mmsi");
-  EXPECT_EQ(error_path(Json::parse(R"({"aids_to_navigation": [{"mmsi": 992110001, "aid_type": 40, "position": {"lat_deg": 0, "lon_deg": 0}}]})")),
-            "/ais/aids_to_navigation/0/aid_type");
-  EXPECT_EQ(error_path(Json::parse(R"({"vdl": {"capture_ratio_db": -3}})")), "/ais/vdl/capture_ratio_db");
-  EXPECT_EQ(error_path(Json::parse(R"({"chart_aids": {"world_file": "no/such.world.json"}})")), "/ais/chart_aids/world_file");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 95, "lon_deg": 0}}})")),
-            "/shore_stations/s/position/lat_deg");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "antenna_height_m": -1}})")),
-            "/shore_stations/s/antenna_height_m");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"base_station_mmsi": 211000001}}})")),
-            "/shore_stations/s/ais/base_station_mmsi");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"output": {"udp": {"port": 70000}}}}})")),
-            "/shore_stations/s/ais/output/udp/port");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"postion": {}}})")), "/shore_stations/s/position");
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"([{"position": {"lat_deg": 51, "lon_deg": 6}}])")), "/shore_stations");
+  EXPECT_EQ(
+      error_path(Json::parse(
+          R"({"aids_to_navigation": [{"mmsi": 211000001, "position": {"lat_deg": 0, "lon_deg": 0}}]})")),
+      "/ais/aids_to_navigation/0/mmsi");
+  EXPECT_EQ(
+      error_path(Json::parse(
+          R"({"aids_to_navigation": [{"mmsi": 992110001, "aid_type": 40, "position": {"lat_deg": 0, "lon_deg": 0}}]})")),
+      "/ais/aids_to_navigation/0/aid_type");
+  EXPECT_EQ(error_path(Json::parse(R"({"vdl": {"capture_ratio_db": -3}})")),
+            "/ais/vdl/capture_ratio_db");
+  EXPECT_EQ(error_path(Json::parse(R"({"chart_aids": {"world_file": "no/such.world.json"}})")),
+            "/ais/chart_aids/world_file");
+  EXPECT_EQ(
+      error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 95, "lon_deg": 0}}})")),
+      "/shore_stations/s/position/lat_deg");
+  EXPECT_EQ(
+      error_path(
+          nullptr,
+          Json::parse(
+              R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "antenna_height_m": -1}})")),
+      "/shore_stations/s/antenna_height_m");
+  EXPECT_EQ(
+      error_path(
+          nullptr,
+          Json::parse(
+              R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"base_station_mmsi": 211000001}}})")),
+      "/shore_stations/s/ais/base_station_mmsi");
+  EXPECT_EQ(
+      error_path(
+          nullptr,
+          Json::parse(
+              R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"output": {"udp": {"port": 70000}}}}})")),
+      "/shore_stations/s/ais/output/udp/port");
+  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"postion": {}}})")),
+            "/shore_stations/s/position");
+  EXPECT_EQ(error_path(nullptr, Json::parse(R"([{"position": {"lat_deg": 51, "lon_deg": 6}}])")),
+            "/shore_stations");
   EXPECT_EQ(error_path(nullptr, Json::array()), "(accepted)");  // an empty list: no stations
-  EXPECT_EQ(error_path(nullptr, Json::parse(R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"reciever": true}}})")),
-            "/shore_stations/s/ais/reciever");
+  EXPECT_EQ(
+      error_path(
+          nullptr,
+          Json::parse(
+              R"({"s": {"position": {"lat_deg": 51, "lon_deg": 6}, "ais": {"reciever": true}}})")),
+      "/shore_stations/s/ais/reciever");
 }
 
 TEST(AisConfig, UnbindableDestinationIsAConfigError) {
@@ -133,15 +168,18 @@ TEST(AisConfig, UnbindableDestinationIsAConfigError) {
 }
 
 TEST(AisConfig, OutputFilesAndOwnShipNamesAreChecked) {
-  // An empty log file name would skip the log silently; absolute names and ".." leave the output folder.
+  // An empty log file name would skip the log silently; absolute names and ".." leave the output
+  // folder.
   for (const std::string bad : {"", "/tmp/ais.log", "../ais.log"}) {
-    const Json ais = {{"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", bad}}}}}};
+    const Json ais = {
+        {"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", bad}}}}}};
     EXPECT_EQ(error_path(ais), "/ais/own_ship/output/log_file") << bad;
   }
   const Json shore = Json::parse(R"({"s1": {"position": {"lat_deg": 51.2, "lon_deg": 6.7},
     "ais": {"base_station_mmsi": 2110001, "output": {"udp": false, "log_file": ""}}}})");
   EXPECT_EQ(error_path(Json::object(), shore), "/shore_stations/s1/ais/output/log_file");
   EXPECT_EQ(error_path(Json{{"own_ship", {{"vessel", ""}}}}), "/ais/own_ship/vessel");
-  const Json ok = {{"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", "ais/own.log"}}}}}};
+  const Json ok = {
+      {"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", "ais/own.log"}}}}}};
   EXPECT_EQ(error_path(ok), "(accepted)");
 }

@@ -77,8 +77,10 @@ const DecodeRun& run_once() {
         Truth tr;
         tr.lat = g.lat_deg;
         tr.lon = g.lon_deg;
-        tr.sog_kn = vw::core::mps_to_kn(std::hypot(v.state.ground_east_mps, v.state.ground_north_mps));
-        tr.cog_deg = vw::core::wrap_360(vw::core::rad_to_deg(std::atan2(v.state.ground_east_mps, v.state.ground_north_mps)));
+        tr.sog_kn =
+            vw::core::mps_to_kn(std::hypot(v.state.ground_east_mps, v.state.ground_north_mps));
+        tr.cog_deg = vw::core::wrap_360(
+            vw::core::rad_to_deg(std::atan2(v.state.ground_east_mps, v.state.ground_north_mps)));
         tr.heading_deg = vw::core::wrap_360(vw::core::rad_to_deg(v.state.heading_rad));
         r.truth[{system.mmsi_of(v.id), static_cast<long>(kStart + t)}] = tr;
         r.name_of[system.mmsi_of(v.id)] = v.id;
@@ -185,13 +187,16 @@ TEST(AisDecode, GpsdecodeGivesTheTrueValues) {
     ASSERT_EQ(g["type"].get<int>(), l["id"].get<int>());
     ASSERT_EQ(g["mmsi"].get<std::uint32_t>(), l["mmsi"].get<std::uint32_t>());
     if (!is_position_report(g["type"].get<int>())) {
-      if (g["type"].get<int>() == 5) EXPECT_EQ(test::trim_ais_text(g["shipname"].get<std::string>()), test::trim_ais_text(l["name"].get<std::string>()));
+      if (g["type"].get<int>() == 5)
+        EXPECT_EQ(test::trim_ais_text(g["shipname"].get<std::string>()),
+                  test::trim_ais_text(l["name"].get<std::string>()));
       continue;
     }
     EXPECT_EQ(g["second"].get<int>(), l["timestamp"].get<int>());
     const auto it = r.truth.find({g["mmsi"].get<std::uint32_t>(), fix_second(l)});
     ASSERT_NE(it, r.truth.end());
-    EXPECT_NEAR(g["lat"].get<double>(), it->second.lat, kPosTol_deg + 1e-6);  // printed with 6 decimals
+    EXPECT_NEAR(g["lat"].get<double>(), it->second.lat,
+                kPosTol_deg + 1e-6);  // printed with 6 decimals
     EXPECT_NEAR(g["lon"].get<double>(), it->second.lon, kPosTol_deg + 1e-6);
     EXPECT_NEAR(g["speed"].get<double>(), it->second.sog_kn, 0.05 + 1e-6);
     EXPECT_LE(angle_diff(g["course"].get<double>(), it->second.cog_deg), 0.05 + 1e-4);
@@ -212,7 +217,9 @@ TEST(AisDecode, OwnShipGetsVdoForItselfAndVdmForOthers) {
   EXPECT_GT(vdm, 200);  // the others, the base station, the aid
   // And the shore station heard the own ship as any other.
   const auto at_vts = test::libais_decode(r.dir + "/vts.log");
-  EXPECT_TRUE(std::any_of(at_vts.begin(), at_vts.end(), [&](const Json& m) { return m["mmsi"].get<std::uint32_t>() == r.own_mmsi; }));
+  EXPECT_TRUE(std::any_of(at_vts.begin(), at_vts.end(), [&](const Json& m) {
+    return m["mmsi"].get<std::uint32_t>() == r.own_mmsi;
+  }));
 }
 
 TEST(AisDecode, SotdmaAndItdmaStatesAreConsistent) {
@@ -237,7 +244,8 @@ TEST(AisDecode, SotdmaAndItdmaStatesAreConsistent) {
       }
       if (timeout == 2 || timeout == 4 || timeout == 6) {
         const long c = m["c"].get<long>();
-        EXPECT_EQ(m["slot_number"].get<int>() / 375 * 10, c % 60 / 10 * 10);  // slot in this second's range
+        EXPECT_EQ(m["slot_number"].get<int>() / 375 * 10,
+                  c % 60 / 10 * 10);  // slot in this second's range
       }
       ++checked;
     }

@@ -50,7 +50,8 @@ struct UdpListener {
 };
 
 // Reads both sockets until `stop` and nothing more arrives; counts datagrams.
-void read_until(std::vector<UdpListener*> sockets, std::atomic<bool>& stop, std::vector<long>& datagrams) {
+void read_until(std::vector<UdpListener*> sockets, std::atomic<bool>& stop,
+                std::vector<long>& datagrams) {
   std::vector<pollfd> fds;
   for (auto* s : sockets) fds.push_back({s->fd, POLLIN, 0});
   char buf[65536];
@@ -65,7 +66,8 @@ void read_until(std::vector<UdpListener*> sockets, std::atomic<bool>& stop, std:
   }
 }
 
-std::string scenario_json(std::uint16_t south_port, std::uint16_t north_port, int seed, double duration_s) {
+std::string scenario_json(std::uint16_t south_port, std::uint16_t north_port, int seed,
+                          double duration_s) {
   Json s = Json::parse(test::slurp(std::string(VW_SOURCE_DIR) + "/scenarios/ais_dense.json"));
   s["sumo"]["config"] = std::string(VW_SOURCE_DIR) + "/sumo_net/demo/dense/dense.sumocfg";
   s["seed"] = seed;
@@ -91,9 +93,11 @@ std::map<std::pair<std::string, long>, TruthRow> read_truth(const std::string& p
   while (std::getline(in, line)) {
     std::vector<std::string> f;
     std::size_t a = 0, b;
-    while ((b = line.find(',', a)) != std::string::npos) f.push_back(line.substr(a, b - a)), a = b + 1;
+    while ((b = line.find(',', a)) != std::string::npos)
+      f.push_back(line.substr(a, b - a)), a = b + 1;
     f.push_back(line.substr(a));
-    TruthRow r{std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[9]), std::stod(f[10])};
+    TruthRow r{std::stod(f[5]), std::stod(f[6]), std::stod(f[7]), std::stod(f[9]),
+               std::stod(f[10])};
     rows[{f[1], std::lround(std::stod(f[0]))}] = r;
   }
   return rows;
@@ -108,19 +112,22 @@ struct E2eRun {
 };
 
 // south_port_override: send the south station's stream there instead of to this test.
-E2eRun run_vwsim(const std::string& name, int seed, double duration_s, std::uint16_t south_port_override = 0) {
+E2eRun run_vwsim(const std::string& name, int seed, double duration_s,
+                 std::uint16_t south_port_override = 0) {
   E2eRun r;
   r.out = test::temp_dir(name);
   UdpListener south, north;
   const std::string scenario = r.out + "/scenario.json";
-  std::ofstream(scenario) << scenario_json(south_port_override ? south_port_override : south.port, north.port, seed,
-                                           duration_s);
+  std::ofstream(scenario) << scenario_json(south_port_override ? south_port_override : south.port,
+                                           north.port, seed, duration_s);
   std::atomic<bool> stop{false};
   std::vector<long> datagrams(2, 0);
-  std::thread reader(read_until, std::vector<UdpListener*>{&south, &north}, std::ref(stop), std::ref(datagrams));
+  std::thread reader(read_until, std::vector<UdpListener*>{&south, &north}, std::ref(stop),
+                     std::ref(datagrams));
   const std::string vwsim = std::string(VW_BINARY_DIR) + "/bin/vwsim";
-  r.status = std::system(("SUMO_HOME=/usr/share/sumo " + vwsim + " run " + scenario + " --out " + r.out +
-                          "/run --quiet > " + r.out + "/vwsim.log 2>&1").c_str());
+  r.status = std::system(("SUMO_HOME=/usr/share/sumo " + vwsim + " run " + scenario + " --out " +
+                          r.out + "/run --quiet > " + r.out + "/vwsim.log 2>&1")
+                             .c_str());
   stop = true;
   reader.join();
   r.south_stream = south.data;
@@ -129,7 +136,8 @@ E2eRun run_vwsim(const std::string& name, int seed, double duration_s, std::uint
   r.north_datagrams = datagrams[1];
   std::ofstream(r.out + "/south_udp.txt") << r.south_stream;
   std::ofstream(r.out + "/north_udp.txt") << r.north_stream;
-  if (std::ifstream(r.out + "/run/summary.json")) r.summary = Json::parse(test::slurp(r.out + "/run/summary.json"));
+  if (std::ifstream(r.out + "/run/summary.json"))
+    r.summary = Json::parse(test::slurp(r.out + "/run/summary.json"));
   return r;
 }
 
@@ -159,8 +167,9 @@ TEST(AisEndToEnd, TwoShoreStationsStreamWhatSumoTrafficDoes) {
   const auto truth = read_truth(r.out + "/run/truth.csv");
   std::map<std::uint32_t, std::string> id_of_mmsi;
   for (const auto& [key, row] : truth) {
-    const std::uint32_t mmsi = key.first == "dense_river_1_down.200" ? 211512340u
-                                                                      : default_static_data(key.first, test::cargo_type()).mmsi;
+    const std::uint32_t mmsi = key.first == "dense_river_1_down.200"
+                                   ? 211512340u
+                                   : default_static_data(key.first, test::cargo_type()).mmsi;
     id_of_mmsi[mmsi] = key.first;
   }
   std::set<std::uint32_t> heard;
@@ -182,14 +191,18 @@ TEST(AisEndToEnd, TwoShoreStationsStreamWhatSumoTrafficDoes) {
       EXPECT_NEAR(m["y"].get<double>(), tr.lat, kPosTol_deg) << m.dump();
       EXPECT_NEAR(m["x"].get<double>(), tr.lon, kPosTol_deg) << m.dump();
       EXPECT_NEAR(m["sog"].get<double>(), vw::core::mps_to_kn(tr.sog_mps), 0.05 + 1e-3) << m.dump();
-      EXPECT_LE(std::abs(std::remainder(m["cog"].get<double>() - tr.cog, 360.0)), 0.05 + 1e-3) << m.dump();
-      EXPECT_LE(std::abs(std::remainder(m["true_heading"].get<double>() - tr.heading, 360.0)), 0.5 + 1e-3) << m.dump();
+      EXPECT_LE(std::abs(std::remainder(m["cog"].get<double>() - tr.cog, 360.0)), 0.05 + 1e-3)
+          << m.dump();
+      EXPECT_LE(std::abs(std::remainder(m["true_heading"].get<double>() - tr.heading, 360.0)),
+                0.5 + 1e-3)
+          << m.dump();
       ++checked;
     }
   }
   EXPECT_GE(heard.size(), 50u);
   EXPECT_GT(checked, 2000);
-  std::printf("  %d position reports checked against truth.csv, %zu vessels heard\n", checked, heard.size());
+  std::printf("  %d position reports checked against truth.csv, %zu vessels heard\n", checked,
+              heard.size());
 }
 
 TEST(AisEndToEnd, NorthStationHearsOnlyWithinItsRange) {
@@ -209,7 +222,8 @@ TEST(AisEndToEnd, SameSeedSameAisLogs) {
   for (const char* log : {"ais_south.log", "ais_north.log", "ais_own_ship.log"}) {
     const std::string la = test::slurp(a.out + "/run/" + log);
     ASSERT_FALSE(la.empty()) << log;
-    EXPECT_TRUE(la == test::slurp(b.out + "/run/" + log)) << log << " differs between runs with one seed";
+    EXPECT_TRUE(la == test::slurp(b.out + "/run/" + log))
+        << log << " differs between runs with one seed";
   }
   EXPECT_EQ(a.south_stream, b.south_stream);
   const E2eRun c = run_vwsim("e2e_c", 8, 300.0);
@@ -227,7 +241,8 @@ TEST(AisEndToEnd, GpsdReadingOurUdpPortReportsTheTruePositions) {
   if (gpsd == 0) {
     const std::string port = std::to_string(control_port);
     const std::string source = "udp://127.0.0.1:" + std::to_string(udp_port);
-    ::execlp("gpsd", "gpsd", "-N", "-n", "-S", port.c_str(), source.c_str(), static_cast<char*>(nullptr));
+    ::execlp("gpsd", "gpsd", "-N", "-n", "-S", port.c_str(), source.c_str(),
+             static_cast<char*>(nullptr));
     ::_exit(127);
   }
   ASSERT_GT(gpsd, 0);
@@ -240,8 +255,10 @@ TEST(AisEndToEnd, GpsdReadingOurUdpPortReportsTheTruePositions) {
     a.sin_family = AF_INET;
     a.sin_port = htons(control_port);
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) client = fd;
-    else ::close(fd);
+    if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0)
+      client = fd;
+    else
+      ::close(fd);
   }
   ASSERT_GE(client, 0) << "gpsd did not start";
   const std::string watch = "?WATCH={\"enable\":true,\"json\":true};\n";
@@ -274,7 +291,9 @@ TEST(AisEndToEnd, GpsdReadingOurUdpPortReportsTheTruePositions) {
   const auto truth = read_truth(r.out + "/run/truth.csv");
   std::map<std::uint32_t, std::string> id_of_mmsi;
   for (const auto& [key, row] : truth) {
-    id_of_mmsi[key.first == "dense_river_1_down.200" ? 211512340u : default_static_data(key.first, test::cargo_type()).mmsi] = key.first;
+    id_of_mmsi[key.first == "dense_river_1_down.200"
+                   ? 211512340u
+                   : default_static_data(key.first, test::cargo_type()).mmsi] = key.first;
   }
   std::set<std::uint32_t> vessels;
   int positions = 0;
@@ -291,12 +310,14 @@ TEST(AisEndToEnd, GpsdReadingOurUdpPortReportsTheTruePositions) {
     // gpsd does not know the reception time: the report's second is unique within the
     // vessel's reports of the last minute, and the run's start is a whole minute.
     const int second = m["second"].get<int>();
-    const double lat = m["lat"].get<double>() / 600000.0, lon = m["lon"].get<double>() / 600000.0;  // unscaled
+    const double lat = m["lat"].get<double>() / 600000.0,
+                 lon = m["lon"].get<double>() / 600000.0;  // unscaled
     bool found = false;
     for (long t = second; t <= 120 && !found; t += 60) {
       const auto it = truth.find({id_of_mmsi[mmsi], t});
       if (it == truth.end()) continue;
-      found = std::abs(lat - it->second.lat) <= kPosTol_deg && std::abs(lon - it->second.lon) <= kPosTol_deg;
+      found = std::abs(lat - it->second.lat) <= kPosTol_deg &&
+              std::abs(lon - it->second.lon) <= kPosTol_deg;
     }
     EXPECT_TRUE(found) << "no true position at second " << second << " for " << line;
     vessels.insert(mmsi);

@@ -1,9 +1,10 @@
 // Reporting intervals against ITU-R M.1371-5 Annex 1 Tables 1 and 2, the course-change rule and
 // the 3-minute rule, checked on the tables themselves and on a running AIS system.
+#include "ais/ais_reporting.h"
+
 #include <gtest/gtest.h>
 
 #include "ais/ais_config.h"
-#include "ais/ais_reporting.h"
 #include "ais/ais_system.h"
 #include "ais_test_util.h"
 
@@ -69,7 +70,8 @@ std::vector<double> report_times(const std::vector<nlohmann::json>& messages, st
   std::vector<double> t;
   for (const auto& m : messages) {
     const int id = m["id"].get<int>();
-    if (m["mmsi"].get<std::uint32_t>() == mmsi && (id == 1 || id == 2 || id == 3 || id == 18)) t.push_back(m["c"].get<double>());
+    if (m["mmsi"].get<std::uint32_t>() == mmsi && (id == 1 || id == 2 || id == 3 || id == 18))
+      t.push_back(m["c"].get<double>());
   }
   return t;
 }

@@ -2,10 +2,10 @@
 // Helpers of the AIS tests: a small fake traffic (vessels placed by hand on the demo waterway's
 // geo-reference), temp directories, running the real decoders.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -93,9 +93,9 @@ inline std::string run(const std::string& command, int* status = nullptr) {
 // tag block time, when present) — see ais_libais_decode.py.
 inline std::vector<nlohmann::json> libais_decode(const std::string& file) {
   int status = 0;
-  const std::string out = run("/usr/bin/python3 " + std::string(VW_SOURCE_DIR) +
-                                  "/tests/ais/ais_libais_decode.py " + file,
-                              &status);
+  const std::string out = run(
+      "/usr/bin/python3 " + std::string(VW_SOURCE_DIR) + "/tests/ais/ais_libais_decode.py " + file,
+      &status);
   EXPECT_EQ(status, 0) << out;
   std::vector<nlohmann::json> messages;
   std::istringstream in(out);

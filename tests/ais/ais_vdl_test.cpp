@@ -1,12 +1,13 @@
 // The VHF data link: radio horizon, collisions and capture at one receiver, and a running AIS
 // system that loses messages when the channel is overloaded or stations are hidden from each
 // other — and none when it is lightly loaded.
+#include "ais/ais_vdl.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "ais/ais_system.h"
-#include "ais/ais_vdl.h"
 #include "ais_test_util.h"
 
 using namespace vw::ais;
@@ -31,7 +32,8 @@ TEST(AisVdl, SlotTiming) {
 }
 
 namespace {
-AirTransmission tx(std::int64_t slot, int channel, int station, double x_m, double power_dbm = 41.0) {
+AirTransmission tx(std::int64_t slot, int channel, int station, double x_m,
+                   double power_dbm = 41.0) {
   AirTransmission t;
   t.slot = slot;
   t.channel = channel;
@@ -45,7 +47,8 @@ AirTransmission tx(std::int64_t slot, int channel, int station, double x_m, doub
 
 TEST(AisVdl, OverlapDestroysBothWithoutCapture) {
   const ReceiverSite rx{0, 0, 30.0, 74000.0, -1};
-  const std::vector<AirTransmission> burst{tx(100, 0, 1, 5000), tx(100, 0, 2, -5000), tx(100, 1, 3, 6000)};
+  const std::vector<AirTransmission> burst{tx(100, 0, 1, 5000), tx(100, 0, 2, -5000),
+                                           tx(100, 1, 3, 6000)};
   ReceptionCounters c;
   const auto got = receive(burst, 0, burst.size(), rx, std::nullopt, c);
   ASSERT_EQ(got.size(), 1u);  // only the one on the other channel
@@ -92,8 +95,9 @@ struct LoadResult {
 
 // n vessels on a line through the station's area, all at the same speed; returns the
 // station's counters after `duration_s`.
-LoadResult run_load(const std::vector<std::pair<double, double>>& positions, double speed_kn, double rot_degps,
-                    double station_height_m, double duration_s, double max_range_km = 74.0) {
+LoadResult run_load(const std::vector<std::pair<double, double>>& positions, double speed_kn,
+                    double rot_degps, double station_height_m, double duration_s,
+                    double max_range_km = 74.0) {
   const std::string dir = test::temp_dir("load");
   AisConfig config;
   ShoreStationConfig st;
@@ -122,7 +126,8 @@ LoadResult run_load(const std::vector<std::pair<double, double>>& positions, dou
 std::vector<std::pair<double, double>> cluster(int n, double cx, double cy, double spacing_m) {
   std::vector<std::pair<double, double>> p;
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
-  for (int i = 0; i < n; ++i) p.emplace_back(cx + (i % side) * spacing_m, cy + (i / side) * spacing_m);
+  for (int i = 0; i < n; ++i)
+    p.emplace_back(cx + (i % side) * spacing_m, cy + (i / side) * spacing_m);
   return p;
 }
 
@@ -154,12 +159,14 @@ TEST(AisVdl, HiddenStationsCollideAtTheShoreStation) {
 
 TEST(AisVdl, RangeLimitedByHorizonAndMaximum) {
   // Station mast 10 m, ship antennas 8 m: horizon 4120·(√10 + √8) = 24.7 km.
-  const auto near_far = run_load({{2500, 8000 + 20000}, {2500, 8000 - 30000}}, 8.0, 0.0, 10.0, 120.0);
+  const auto near_far =
+      run_load({{2500, 8000 + 20000}, {2500, 8000 - 30000}}, 8.0, 0.0, 10.0, 120.0);
   EXPECT_GT(near_far.received, 8u);
-  EXPECT_LE(near_far.received, 14u);    // one vessel's reports only
+  EXPECT_LE(near_far.received, 14u);     // one vessel's reports only
   EXPECT_GE(near_far.out_of_range, 8u);  // the other's
   // A 5-km receiver limit cuts the 20-km vessel too.
-  const auto capped = run_load({{2500, 8000 + 20000}, {2500, 8000 + 3000}}, 8.0, 0.0, 10.0, 120.0, 5.0);
+  const auto capped =
+      run_load({{2500, 8000 + 20000}, {2500, 8000 + 3000}}, 8.0, 0.0, 10.0, 120.0, 5.0);
   EXPECT_LE(capped.received, 14u);
   EXPECT_GE(capped.out_of_range, 8u);
 }

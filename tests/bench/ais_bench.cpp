@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(r["lost_collision"].get<std::uint64_t>()),
                 static_cast<unsigned long long>(r["out_of_range"].get<std::uint64_t>()));
   }
-  std::printf("  CPU %.3f s for %.0f s simulated: %.2f %% of one core in real time\n", cpu_s, duration_s,
-              100.0 * cpu_s / duration_s);
+  std::printf("  CPU %.3f s for %.0f s simulated: %.2f %% of one core in real time\n", cpu_s,
+              duration_s, 100.0 * cpu_s / duration_s);
   return 0;
 }

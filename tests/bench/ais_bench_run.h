@@ -29,7 +29,8 @@ inline double thread_cpu_s() {
 }
 
 inline AisBenchResult run_ais_bench(int n, double duration_s) {
-  const core::NetGeoreference geo(core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml"));
+  const core::NetGeoreference geo(
+      core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml"));
   const std::string out = (std::filesystem::temp_directory_path() / "vw_ais_bench").string();
   std::filesystem::create_directories(out);
 
@@ -70,7 +71,7 @@ inline AisBenchResult run_ais_bench(int n, double duration_s) {
     s.y_m = rng.uniform(-30000, 30000);
     s.heading_rad = rng.uniform(0, 2 * core::kPi);
     s.speed_mps = i % 10 == 0 ? 0.0 : rng.uniform(1.0, 10.0);  // a tenth moored
-    s.rot_radps = i % 7 == 0 ? core::deg_to_rad(0.4) : 0.0;      // some turning
+    s.rot_radps = i % 7 == 0 ? core::deg_to_rad(0.4) : 0.0;    // some turning
     ids.push_back("v" + std::to_string(i));
     states.push_back(s);
   }

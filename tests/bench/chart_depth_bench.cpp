@@ -22,7 +22,8 @@ double cpu_s() {
 }
 
 // Best of five passes over the points, µs per query.
-double us_per_query(const vw::world::ChartDepth& chart, const std::vector<vw::core::NetPoint>& points) {
+double us_per_query(const vw::world::ChartDepth& chart,
+                    const std::vector<vw::core::NetPoint>& points) {
   double best_s = 1e300, sink = 0.0;
   for (int pass = 0; pass < 5; ++pass) {
     const double t0 = cpu_s();
@@ -36,7 +37,9 @@ double us_per_query(const vw::world::ChartDepth& chart, const std::vector<vw::co
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 && argv[1][0] ? argv[1] : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
+  const std::string file =
+      argc > 1 && argv[1][0] ? argv[1]
+                             : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
   const int queries = argc > 2 ? std::atoi(argv[2]) : 200000;
   const double t0 = cpu_s();
   const vw::world::ChartDepth chart(file);
@@ -51,12 +54,13 @@ int main(int argc, char** argv) {
     anywhere.push_back(p);
     if (chart.depth_m(p)) water.push_back(p);
   }
-  std::printf("%s: %zu depth areas, %zu land areas, load %.2f s CPU\n", file.c_str(), chart.depth_area_count(),
-              chart.land_area_count(), load_s);
-  for (const auto& [name, points] : {std::pair{"anywhere", &anywhere}, std::pair{"on water", &water}}) {
+  std::printf("%s: %zu depth areas, %zu land areas, load %.2f s CPU\n", file.c_str(),
+              chart.depth_area_count(), chart.land_area_count(), load_s);
+  for (const auto& [name, points] :
+       {std::pair{"anywhere", &anywhere}, std::pair{"on water", &water}}) {
     const double us = us_per_query(chart, *points);
-    std::printf("%-9s %7zu queries: %.3f us/query, 5,000 vessels at 1 Hz = %.3f %% of one core\n", name,
-                points->size(), us, 5000.0 * us * 1e-6 * 100.0);
+    std::printf("%-9s %7zu queries: %.3f us/query, 5,000 vessels at 1 Hz = %.3f %% of one core\n",
+                name, points->size(), us, 5000.0 * us * 1e-6 * 100.0);
   }
   return 0;
 }

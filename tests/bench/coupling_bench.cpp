@@ -1,10 +1,10 @@
 // Cost per vessel per step of the whole coupling (SUMO step, pilot + model, moveToXY) on the
 // demo waterway with N vessels placed at t = 0. Prints one line per N.
 // usage: vw_coupling_bench [N ...] (default: 100 1000 5000; above 1000 on a synthetic net)
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cmath>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -37,7 +37,8 @@ std::string write_routes(int n, const fs::path& dir) {
          "minGap=\"1\" maxSpeed=\"6\"/>\n";
   double total = 0.0;
   for (const auto& s : kStarts) total += s.length_m - 50.0;
-  for (const auto& s : kStarts) out << "  <route id=\"" << s.route << "\" edges=\"" << s.edges << "\"/>\n";
+  for (const auto& s : kStarts)
+    out << "  <route id=\"" << s.route << "\" edges=\"" << s.edges << "\"/>\n";
   // Spread the vessels evenly over the first edges, in order of departure position.
   std::vector<std::pair<double, std::string>> vehicles;
   const double spacing = total / n;
@@ -78,7 +79,8 @@ std::pair<std::string, std::string> synthetic_waterway(int n, const fs::path& di
     }
     for (int k = 0; k < segments; ++k) {
       std::vector<std::string> points;
-      for (double x = length_m * k / segments; x <= length_m * (k + 1) / segments + 1e-6; x += 100.0) {
+      for (double x = length_m * k / segments; x <= length_m * (k + 1) / segments + 1e-6;
+           x += 100.0) {
         points.push_back(std::to_string(x) + "," + std::to_string(y_at(x, y)));
       }
       std::string shape, reverse;
@@ -87,9 +89,13 @@ std::pair<std::string, std::string> synthetic_waterway(int n, const fs::path& di
       const std::string a = "n" + std::to_string(c) + "_" + std::to_string(k);
       const std::string b = "n" + std::to_string(c) + "_" + std::to_string(k + 1);
       edges << "  <edge id=\"c" << c << "_east_" << k << "\" from=\"" << a << "\" to=\"" << b
-            << "\" numLanes=\"1\" width=\"60\" speed=\"6\" allow=\"ship\" spreadType=\"right\" shape=\"" << shape << "\"/>\n"
+            << "\" numLanes=\"1\" width=\"60\" speed=\"6\" allow=\"ship\" spreadType=\"right\" "
+               "shape=\""
+            << shape << "\"/>\n"
             << "  <edge id=\"c" << c << "_west_" << k << "\" from=\"" << b << "\" to=\"" << a
-            << "\" numLanes=\"1\" width=\"60\" speed=\"6\" allow=\"ship\" spreadType=\"right\" shape=\"" << reverse << "\"/>\n";
+            << "\" numLanes=\"1\" width=\"60\" speed=\"6\" allow=\"ship\" spreadType=\"right\" "
+               "shape=\""
+            << reverse << "\"/>\n";
     }
   }
   nodes << "</nodes>\n";
@@ -123,8 +129,9 @@ std::pair<std::string, std::string> synthetic_waterway(int n, const fs::path& di
     const double pos = from_start_m - 2000.0 * first;
     vehicles.emplace_back(from_start_m, "  <vehicle id=\"s" + std::to_string(id) +
                                             "\" type=\"recreational\" depart=\"0\" departPos=\"" +
-                                            std::to_string(pos) + "\" departSpeed=\"0\"><route edges=\"" +
-                                            route + "\"/></vehicle>\n");
+                                            std::to_string(pos) +
+                                            "\" departSpeed=\"0\"><route edges=\"" + route +
+                                            "\"/></vehicle>\n");
   }
   for (const auto& [pos, text] : vehicles) out << text;
   out << "</routes>\n";
@@ -138,9 +145,9 @@ int main(int argc, char** argv) {
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   const fs::path dir = fs::temp_directory_path() / "vw_coupling_bench";
   fs::create_directories(dir);
-  std::printf("%8s %8s %10s | %12s %12s %12s %12s | %12s %10s %8s %10s\n", "vessels", "steps", "wall_s",
-              "sumo_us", "pilot+model", "moveToXY_us", "output_us", "work_us", "loop_us", "ours_%",
-              "x_realtime");
+  std::printf("%8s %8s %10s | %12s %12s %12s %12s | %12s %10s %8s %10s\n", "vessels", "steps",
+              "wall_s", "sumo_us", "pilot+model", "moveToXY_us", "output_us", "work_us", "loop_us",
+              "ours_%", "x_realtime");
   for (int n : counts) {
     vw::scenario::Scenario s = vw::scenario::default_scenario();
     s.sumo.config_file.clear();
@@ -160,7 +167,8 @@ int main(int argc, char** argv) {
     const auto r = vw::scenario::run_scenario(s, options);
     const double vs = static_cast<double>(std::max(1L, r.timing.vessel_steps));
     const double us = 1e6 / vs;
-    const double total = r.timing.sumo_step_s + r.timing.vessels_s + r.timing.move_s + r.timing.output_s;
+    const double total =
+        r.timing.sumo_step_s + r.timing.vessels_s + r.timing.move_s + r.timing.output_s;
     // "ours": pilot + model (what we add on top of SUMO's own step and moveToXY), as a share of
     // all the work of a step. The worker thread runs it beside SUMO's calls, so the step loop's
     // wall time ("loop_us") is less than the sum; real time is measured on the loop's wall time.

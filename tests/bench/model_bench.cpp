@@ -78,8 +78,8 @@ BENCHMARK(BM_Rk4StepPerVesselRiverAndGusts);
 // 10,000 vessels of mixed types, one RK4 sub-step each per iteration: the figure per vessel
 // includes cache misses of a large fleet (items/s = vessel-steps/s).
 void BM_Rk4StepFleetOf10000(benchmark::State& state) {
-  const char* names[] = {"inland_motor_cargo", "push_convoy", "passenger_rhine", "tug",
-                         "recreational", "coastal_feeder", "tanker", "ferry"};
+  const char* names[] = {"inland_motor_cargo", "push_convoy",    "passenger_rhine", "tug",
+                         "recreational",       "coastal_feeder", "tanker",          "ferry"};
   std::vector<const vw::vessel::VesselType*> types;
   std::vector<vw::vessel::VesselState> states(10000);
   for (std::size_t i = 0; i < states.size(); ++i) {

@@ -8,14 +8,15 @@
 // thread CPU times. With --fleet, N shore radars really run in real time on `threads` threads
 // (radar_fleet.h) for `simulated_s` and the largest N that keeps up is searched and printed.
 //   usage: vw_radar_bench [world.json or "" for the default] [revolutions]
-//                         [--fleet [simulated_s (20)] [threads (2)] [step_s (1)] [cpu|wall (cpu)] [N]]
+//                         [--fleet [simulated_s (20)] [threads (2)] [step_s (1)] [cpu|wall (cpu)]
+//                         [N]]
 // The search goes by CPU time (each thread's work per step shorter than the step; the two
 // threads run together) unless "wall" is given: on a shared machine other processes take
 // cores away and the wall clock measures them too. Both verdicts are printed for every trial.
 // With N, only N radars are run (no search).
-#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -71,7 +72,8 @@ RadarWorld synthetic_coast() {
   w.add_land_polygon(land);
   for (int k = 0; k < 40; ++k) {  // islands of 100 segments
     std::vector<std::vector<double>> island;
-    const double cx = 4000 * std::sin(k * 2.4), cy = 4000 * std::cos(k * 1.7), rad = 80 + 10 * (k % 7);
+    const double cx = 4000 * std::sin(k * 2.4), cy = 4000 * std::cos(k * 1.7),
+                 rad = 80 + 10 * (k % 7);
     for (int i = 0; i <= 100; ++i) {
       const double t = 2 * M_PI * i / 100;
       island.push_back({cx + rad * std::sin(t), cy + rad * std::cos(t)});
@@ -89,8 +91,13 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--fleet") positional = i;
   }
   const bool fleet = positional < argc;
-  auto fleet_arg = [&](int k, double fallback) { return positional + k < argc ? std::stod(argv[positional + k]) : fallback; };
-  std::string world_file = positional > 1 && argv[1][0] != 0 ? argv[1] : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
+  auto fleet_arg = [&](int k, double fallback) {
+    return positional + k < argc ? std::stod(argv[positional + k]) : fallback;
+  };
+  std::string world_file =
+      positional > 1 && argv[1][0] != 0
+          ? argv[1]
+          : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
   const int revolutions = positional > 2 ? std::stoi(argv[2]) : 5;
   RadarWorld world;
   double x0 = 0, y0 = 0;
@@ -109,8 +116,8 @@ int main(int argc, char** argv) {
   t0 = Clock::now();
   auto scene = std::make_shared<const StaticScene>(world);
   const double bvh_ms = ms_since(t0);
-  std::printf("world: %s\n  %zu walls, %zu point objects; load %.0f ms, BVH %.0f ms\n", which.c_str(),
-              world.walls.size(), world.points.size(), load_ms, bvh_ms);
+  std::printf("world: %s\n  %zu walls, %zu point objects; load %.0f ms, BVH %.0f ms\n",
+              which.c_str(), world.walls.size(), world.points.size(), load_ms, bvh_ms);
 
   RadarParameters p;
   p.max_range_m = 10000;
@@ -156,7 +163,8 @@ int main(int argc, char** argv) {
   double best = 1e9, sum = 0;
   for (int r = 0; r < revolutions; ++r) {
     t0 = Clock::now();
-    site.render(0, static_cast<std::uint32_t>(p.azimuths), static_cast<std::uint64_t>(r + 1), video.data());
+    site.render(0, static_cast<std::uint32_t>(p.azimuths), static_cast<std::uint64_t>(r + 1),
+                video.data());
     const double ms = ms_since(t0);
     best = std::min(best, ms);
     sum += ms;
@@ -173,8 +181,9 @@ int main(int argc, char** argv) {
     spoke.end_azimuth = cat::azimuth_from_acp(static_cast<std::uint32_t>(s + 1));
     spoke.cell_duration = p.cell_duration_fs();
     spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
-    spoke.cells = std::vector<std::uint8_t>(video.begin() + static_cast<long>(s) * p.range_cells,
-                                            video.begin() + static_cast<long>(s + 1) * p.range_cells);
+    spoke.cells =
+        std::vector<std::uint8_t>(video.begin() + static_cast<long>(s) * p.range_cells,
+                                  video.begin() + static_cast<long>(s + 1) * p.range_cells);
     spoke.time_of_day_s = 43200.0 + s * 2.0 / p.azimuths;
     const auto enc = cat::encode_video(spoke, seq);
     seq = enc.next_sequence_id;
@@ -189,7 +198,8 @@ int main(int argc, char** argv) {
   for (int r = 0; r < revolutions; ++r) {
     ship.set_antenna(x0 + 20.0 * r, y0);
     t0 = Clock::now();
-    ship.render(0, static_cast<std::uint32_t>(p.azimuths), static_cast<std::uint64_t>(r), video.data());
+    ship.render(0, static_cast<std::uint32_t>(p.azimuths), static_cast<std::uint64_t>(r),
+                video.data());
     ship_ms += ms_since(t0);
   }
   ship_ms /= revolutions;
@@ -197,18 +207,25 @@ int main(int argc, char** argv) {
 
   const double mean = sum / revolutions;
   std::printf("video checksums (FNV-1a of the last revolution): shore %016llx, ship %016llx\n",
-              static_cast<unsigned long long>(shore_hash), static_cast<unsigned long long>(ship_hash));
+              static_cast<unsigned long long>(shore_hash),
+              static_cast<unsigned long long>(ship_hash));
   std::printf("vessels: 300 (update of the dynamic scene %.3f ms)\n", update_ms);
-  std::printf("shore site: static cache %.0f ms once; revolution %d x %d cells, all artefacts: "
-              "best %.2f ms, mean %.2f ms\n",
-              cache_ms, p.azimuths, p.range_cells, best, mean);
-  std::printf("CAT240 encoding of a revolution: %.2f ms (%zu datagrams, %.1f MB)\n", encode_ms, datagrams, static_cast<double>(octets) / 1e6);
+  std::printf(
+      "shore site: static cache %.0f ms once; revolution %d x %d cells, all artefacts: "
+      "best %.2f ms, mean %.2f ms\n",
+      cache_ms, p.azimuths, p.range_cells, best, mean);
+  std::printf("CAT240 encoding of a revolution: %.2f ms (%zu datagrams, %.1f MB)\n", encode_ms,
+              datagrams, static_cast<double>(octets) / 1e6);
   std::printf("ship radar (static traced every revolution): %.1f ms per revolution\n", ship_ms);
   const double per_rev = mean + encode_ms + update_ms, per_rev_best = best + encode_ms + update_ms;
-  std::printf("shore radars at 2 s/rev in real time on one core: %.0f from the mean (%.2f ms), %.0f from the best "
-              "(%.2f ms); x2 cores: %.0f / %.0f\n",
-              2000.0 / per_rev, per_rev, 2000.0 / per_rev_best, per_rev_best, 4000.0 / per_rev, 4000.0 / per_rev_best);
-  std::printf("ship radars at 2 s/rev in real time on one core: %.0f\n", 2000.0 / (ship_ms + encode_ms + update_ms));
+  std::printf(
+      "shore radars at 2 s/rev in real time on one core: %.0f from the mean (%.2f ms), %.0f from "
+      "the best "
+      "(%.2f ms); x2 cores: %.0f / %.0f\n",
+      2000.0 / per_rev, per_rev, 2000.0 / per_rev_best, per_rev_best, 4000.0 / per_rev,
+      4000.0 / per_rev_best);
+  std::printf("ship radars at 2 s/rev in real time on one core: %.0f\n",
+              2000.0 / (ship_ms + encode_ms + update_ms));
   if (!fleet) return 0;
 
   vw::bench::FleetSetup setup;
@@ -222,10 +239,14 @@ int main(int argc, char** argv) {
   setup.threads = static_cast<int>(fleet_arg(2, 2.0));
   setup.step_s = fleet_arg(3, 1.0);
   const bool by_cpu = !(positional + 4 < argc && std::string(argv[positional + 4]) == "wall");
-  std::printf("fleet: shore radars %.0f m apart spiralling out from the bench site, one static world, one scene of "
-              "%zu vessels sailing at %.0f m/s; render + CAT240 encoding of the spokes due each %.1f s step on %d "
-              "threads, paced by the wall clock for %.0f simulated s (datagrams counted, not sent)\n",
-              setup.site_spacing_m, boxes.size(), setup.vessel_speed_mps, setup.step_s, setup.threads, setup.simulated_s);
+  std::printf(
+      "fleet: shore radars %.0f m apart spiralling out from the bench site, one static world, one "
+      "scene of "
+      "%zu vessels sailing at %.0f m/s; render + CAT240 encoding of the spokes due each %.1f s "
+      "step on %d "
+      "threads, paced by the wall clock for %.0f simulated s (datagrams counted, not sent)\n",
+      setup.site_spacing_m, boxes.size(), setup.vessel_speed_mps, setup.step_s, setup.threads,
+      setup.simulated_s);
   std::fflush(stdout);
   vw::bench::RadarFleet radars(setup);
   std::vector<vw::bench::FleetRun> trials;
@@ -234,19 +255,22 @@ int main(int argc, char** argv) {
   const int largest = fixed > 0 ? 0 : radars.largest_real_time(first_guess, by_cpu, trials);
   if (fixed > 0) trials.push_back(radars.run(fixed));
   for (const auto& t : trials) {
-    std::printf("  %4d radars: CPU %s (threads %.0f %% busy, worst step %.3f s of %.1f s); wall clock %s (busy %.0f %%, "
-                "worst step done %.3f s after due); %.2f Mdatagrams, %.2f GB\n",
-                t.radars, t.fits_cpu ? "fits" : "too much", 100.0 * t.cpu_fraction, t.max_step_cpu_s, setup.step_s,
-                t.kept_up ? "kept up" : "fell behind", 100.0 * t.busy_fraction, t.max_lag_s,
-                static_cast<double>(t.datagrams) / 1e6, static_cast<double>(t.octets) / 1e9);
+    std::printf(
+        "  %4d radars: CPU %s (threads %.0f %% busy, worst step %.3f s of %.1f s); wall clock %s "
+        "(busy %.0f %%, "
+        "worst step done %.3f s after due); %.2f Mdatagrams, %.2f GB\n",
+        t.radars, t.fits_cpu ? "fits" : "too much", 100.0 * t.cpu_fraction, t.max_step_cpu_s,
+        setup.step_s, t.kept_up ? "kept up" : "fell behind", 100.0 * t.busy_fraction, t.max_lag_s,
+        static_cast<double>(t.datagrams) / 1e6, static_cast<double>(t.octets) / 1e9);
     std::fflush(stdout);
   }
   if (fixed > 0) {
     const auto& t = trials.back();
-    std::printf("CPU per radar and revolution: %.2f ms\n", t.cpu_fraction * setup.threads * p.rotation_period_s * 1e3 / fixed);
+    std::printf("CPU per radar and revolution: %.2f ms\n",
+                t.cpu_fraction * setup.threads * p.rotation_period_s * 1e3 / fixed);
     return 0;
   }
-  std::printf("largest number of radars at %.1f s/rev in real time on %d threads (by %s): %d\n", p.rotation_period_s,
-              setup.threads, by_cpu ? "CPU time" : "wall clock", largest);
+  std::printf("largest number of radars at %.1f s/rev in real time on %d threads (by %s): %d\n",
+              p.rotation_period_s, setup.threads, by_cpu ? "CPU time" : "wall clock", largest);
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "radar_fleet.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <barrier>
 #include <chrono>
@@ -7,8 +9,6 @@
 #include <cmath>
 #include <string>
 #include <thread>
-
-#include <time.h>
 
 #include "protocols/asterix_cat240.h"
 
@@ -55,7 +55,8 @@ void spiral(int k, int& i, int& j) {
 void advance(RadarFleet::Radar& r, double t_s, const RadarParameters& p) {
   const auto A = static_cast<std::uint64_t>(p.azimuths);
   const auto N = static_cast<std::size_t>(p.range_cells);
-  const auto due = r.phase + static_cast<std::uint64_t>(std::floor(t_s / p.rotation_period_s * static_cast<double>(A)));
+  const auto due = r.phase + static_cast<std::uint64_t>(
+                                 std::floor(t_s / p.rotation_period_s * static_cast<double>(A)));
   while (r.emitted < due) {
     const std::uint64_t rev = r.emitted / A;
     const auto s0 = static_cast<std::uint32_t>(r.emitted % A);
@@ -64,9 +65,13 @@ void advance(RadarFleet::Radar& r, double t_s, const RadarParameters& p) {
     r.video->render(s0, n, rev, r.spokes.data());
     for (std::uint32_t i = 0; i < n; ++i) {
       const std::uint32_t s = s0 + i;
-      const double tod = std::fmod(43200.0 + (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) * p.rotation_period_s, 86400.0);
+      const double tod =
+          std::fmod(43200.0 + (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) *
+                                  p.rotation_period_s,
+                    86400.0);
       if (s == 0) {
-        const auto summary = cat::encode_video_summary({{1, r.sic}, "Virtual Waterway radar fleet " + std::to_string(r.sic), tod});
+        const auto summary = cat::encode_video_summary(
+            {{1, r.sic}, "Virtual Waterway radar fleet " + std::to_string(r.sic), tod});
         ++r.datagrams;
         r.octets += summary.size();
       }
@@ -77,8 +82,9 @@ void advance(RadarFleet::Radar& r, double t_s, const RadarParameters& p) {
       spoke.cell_duration = p.cell_duration_fs();
       spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
       spoke.bits_per_cell = p.video_bits;
-      spoke.cells = std::vector<std::uint8_t>(r.spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
-                                              r.spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+      spoke.cells =
+          std::vector<std::uint8_t>(r.spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
+                                    r.spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
       spoke.time_of_day_s = tod;
       const auto enc = cat::encode_video(spoke, r.sequence);
       r.sequence = enc.next_sequence_id;
@@ -117,12 +123,14 @@ void RadarFleet::grow(int radars) {
       int i = 0, j = 0;
       spiral(k, i, j);
       auto r = std::make_unique<Radar>();
-      r->video = std::make_unique<RadarVideo>(setup_.parameters, setup_.world, vessel_scene_, setup_.effects,
-                                              1000 + static_cast<std::uint64_t>(k));
-      r->video->set_antenna(setup_.centre_x_m + i * setup_.site_spacing_m, setup_.centre_y_m + j * setup_.site_spacing_m);
+      r->video = std::make_unique<RadarVideo>(setup_.parameters, setup_.world, vessel_scene_,
+                                              setup_.effects, 1000 + static_cast<std::uint64_t>(k));
+      r->video->set_antenna(setup_.centre_x_m + i * setup_.site_spacing_m,
+                            setup_.centre_y_m + j * setup_.site_spacing_m);
       r->video->render(0, 1, 0, one.data());  // builds the static cache
       r->sic = static_cast<std::uint8_t>(k % 256);
-      r->phase = static_cast<std::uint64_t>(k) * 977u % static_cast<std::uint64_t>(setup_.parameters.azimuths);
+      r->phase = static_cast<std::uint64_t>(k) * 977u %
+                 static_cast<std::uint64_t>(setup_.parameters.azimuths);
       radars_[static_cast<std::size_t>(k)] = std::move(r);
     }
   };
@@ -145,10 +153,12 @@ FleetRun RadarFleet::run(int radars) {
   const int steps = std::max(1, static_cast<int>(std::lround(setup_.simulated_s / setup_.step_s)));
   const int threads = setup_.threads;
   std::barrier sync(threads);
-  std::vector<double> step_cpu_s(static_cast<std::size_t>(threads), 0.0), total_cpu_s(static_cast<std::size_t>(threads), 0.0);
+  std::vector<double> step_cpu_s(static_cast<std::size_t>(threads), 0.0),
+      total_cpu_s(static_cast<std::size_t>(threads), 0.0);
   auto work = [&](int id, int step) {
     const double t_s = step * setup_.step_s, cpu0 = thread_cpu_s();
-    for (int k = id; k < radars; k += threads) advance(*radars_[static_cast<std::size_t>(k)], t_s, setup_.parameters);
+    for (int k = id; k < radars; k += threads)
+      advance(*radars_[static_cast<std::size_t>(k)], t_s, setup_.parameters);
     step_cpu_s[static_cast<std::size_t>(id)] = thread_cpu_s() - cpu0;
     total_cpu_s[static_cast<std::size_t>(id)] += step_cpu_s[static_cast<std::size_t>(id)];
   };
@@ -169,7 +179,8 @@ FleetRun RadarFleet::run(int radars) {
   for (int step = 1; step <= steps; ++step) {
     // A real-time run starts step k when the wall clock reaches its time, and must be done
     // before step k + 1 is due.
-    const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(std::chrono::duration<double>(step * setup_.step_s));
+    const auto deadline = start + std::chrono::duration_cast<WallClock::duration>(
+                                      std::chrono::duration<double>(step * setup_.step_s));
     std::this_thread::sleep_until(deadline);
     const auto begin = WallClock::now();
     for (VesselBox& b : boxes) {
@@ -203,8 +214,10 @@ int RadarFleet::largest_real_time(int first_guess, bool by_cpu, std::vector<Flee
   while (true) {
     const FleetRun r = run(n);
     trials.push_back(r);
-    if (by_cpu ? r.fits_cpu : r.kept_up) lo = n;
-    else hi = n;
+    if (by_cpu ? r.fits_cpu : r.kept_up)
+      lo = n;
+    else
+      hi = n;
     if (hi == INT_MAX) {
       if (n >= kMaxRadars) break;
       n = std::min(kMaxRadars, static_cast<int>(std::ceil(n * 1.1)));

@@ -19,7 +19,7 @@ struct FleetSetup {
   radar::RadarEffects effects;
   double centre_x_m = 0, centre_y_m = 0;  // sites on a square grid spiralling out from here
   double site_spacing_m = 250;
-  double step_s = 1.0;                    // the scenarios' step_length_s
+  double step_s = 1.0;  // the scenarios' step_length_s
   double simulated_s = 20;
   int threads = 2;
 };
@@ -29,12 +29,12 @@ struct FleetSetup {
 // work fits when the two cores are ours).
 struct FleetRun {
   int radars = 0;
-  bool kept_up = false;        // wall clock: every step's video was out before the next step was due
-  double max_lag_s = 0;        // latest end of a step's work after that step's wall-clock time
-  double busy_fraction = 0;    // wall time spent working / simulated time
-  bool fits_cpu = false;       // CPU: no thread spent more than a step's length on any step
-  double max_step_cpu_s = 0;   // largest CPU time of one thread on one step
-  double cpu_fraction = 0;     // CPU time of all threads / (threads × simulated time)
+  bool kept_up = false;       // wall clock: every step's video was out before the next step was due
+  double max_lag_s = 0;       // latest end of a step's work after that step's wall-clock time
+  double busy_fraction = 0;   // wall time spent working / simulated time
+  bool fits_cpu = false;      // CPU: no thread spent more than a step's length on any step
+  double max_step_cpu_s = 0;  // largest CPU time of one thread on one step
+  double cpu_fraction = 0;    // CPU time of all threads / (threads × simulated time)
   std::uint64_t datagrams = 0, octets = 0;
 };
 

@@ -50,14 +50,17 @@ Fleet make_fleet(int n) {
   return f;
 }
 
-double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::core::NetGeoreference& geo,
-           std::uint64_t* sentences, const std::string& log_file = "") {
+double run(const nlohmann::json& equipment, int vessels, int seconds,
+           const vw::core::NetGeoreference& geo, std::uint64_t* sentences,
+           const std::string& log_file = "") {
   nlohmann::json outputs = nlohmann::json::array();
-  if (!log_file.empty()) outputs.push_back({{"type", "log"}, {"file", log_file}, {"timestamps", true}});
-  nlohmann::json section = {{"outputs", outputs},
-                            {"depth", {{"constant_m", 6.0}}},
-                            {"world_segments", {{0.0, 2000.0, 5000.0, 2000.0}, {2500.0, 0.0, 2500.0, 6000.0}}},
-                            {"vessel_types", {{"bench_ship", equipment}}}};
+  if (!log_file.empty())
+    outputs.push_back({{"type", "log"}, {"file", log_file}, {"timestamps", true}});
+  nlohmann::json section = {
+      {"outputs", outputs},
+      {"depth", {{"constant_m", 6.0}}},
+      {"world_segments", {{0.0, 2000.0, 5000.0, 2000.0}, {2500.0, 0.0, 2500.0, 6000.0}}},
+      {"vessel_types", {{"bench_ship", equipment}}}};
   auto observer = vw::sensors::build_navigation_sensors(section, "bench.json", 1, &geo, "/tmp");
   Fleet f = make_fleet(vessels);
   vw::world::Environment env;
@@ -73,7 +76,9 @@ double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::
     view.utc_s = 1781078400.0 + t;
     view.georeference = &geo;
     view.environment = &env;
-    for (int i = 0; i < vessels; ++i) view.vessels.push_back({f.ids[static_cast<std::size_t>(i)], f.type, f.states[static_cast<std::size_t>(i)]});
+    for (int i = 0; i < vessels; ++i)
+      view.vessels.push_back(
+          {f.ids[static_cast<std::size_t>(i)], f.type, f.states[static_cast<std::size_t>(i)]});
     const double t0 = vw::bench::thread_cpu_s();
     observer->on_step(view);
     // The first step builds every vessel's equipment: not part of the steady cost.
@@ -89,7 +94,8 @@ double run(const nlohmann::json& equipment, int vessels, int seconds, const vw::
 int main(int argc, char** argv) {
   const int vessels = argc > 1 ? std::atoi(argv[1]) : 5000;
   const int seconds = argc > 2 ? std::atoi(argv[2]) : 21;
-  const vw::core::NetGeoreference geo(vw::core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml"));
+  const vw::core::NetGeoreference geo(
+      vw::core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml"));
   const std::vector<std::pair<const char*, nlohmann::json>> sets = {
       {"gps (1 Hz: GGA RMC VTG ZDA)", {{{"type", "gps"}, {"grade", "dgps"}}}},
       {"angular_gps (10 Hz: HDT THS)", {{{"type", "angular_gps"}}}},
@@ -118,30 +124,37 @@ int main(int argc, char** argv) {
     std::printf("%llu sentences logged to %s\n", static_cast<unsigned long long>(n), argv[3]);
     return 0;
   }
-  std::printf("navigation sensors + NMEA encoding, %d vessels, %d simulated s (no sink)\n", vessels, seconds - 1);
+  std::printf("navigation sensors + NMEA encoding, %d vessels, %d simulated s (no sink)\n", vessels,
+              seconds - 1);
   std::uint64_t n = 0;
   for (const auto& [label, e] : sets) {
     const double pct = run(e, vessels, seconds, geo, &n);
-    std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", label, pct, static_cast<double>(n) / seconds);
+    std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", label, pct,
+                static_cast<double>(n) / seconds);
   }
   const double pct = run(all, vessels, seconds, geo, &n);
-  std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors per vessel", pct,
-              static_cast<double>(n) / seconds);
+  std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors per vessel",
+              pct, static_cast<double>(n) / seconds);
   // The same equipment with every sensor at 1 Hz (a lighter, also common set-up).
   nlohmann::json all_1hz = all;
   for (auto& e : all_1hz) e["rate_hz"] = 1.0;
   std::uint64_t n_1hz = 0;
   const double pct_1hz = run(all_1hz, vessels, seconds, geo, &n_1hz);
-  std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors, each at 1 Hz", pct_1hz,
-              static_cast<double>(n_1hz) / seconds);
+  std::printf("  %-36s %7.2f %% of one core  %9.0f sentences/s\n", "ALL nine sensors, each at 1 Hz",
+              pct_1hz, static_cast<double>(n_1hz) / seconds);
   // AIS: the run of vw_ais_bench (same fleet size, 300 simulated s), measured here.
   const double ais_s = 300.0;
   const vw::bench::AisBenchResult ais = vw::bench::run_ais_bench(vessels, ais_s);
   const double ais_pct = 100.0 * ais.cpu_s / ais_s;
-  std::printf("AIS (vw_ais_bench run in this process: %d vessels, %.0f s, 2 shore stations + own ship): %.2f %% of one core\n",
-              vessels, ais_s, ais_pct);
-  std::printf("sensors + NMEA + AIS, %d vessels: %.2f %% of one core (all nine sensors at default rates %.2f + AIS %.2f)\n",
-              vessels, pct + ais_pct, pct, ais_pct);
-  std::printf("  with every sensor at 1 Hz: %.2f %% of one core (%.2f + AIS %.2f)\n", pct_1hz + ais_pct, pct_1hz, ais_pct);
+  std::printf(
+      "AIS (vw_ais_bench run in this process: %d vessels, %.0f s, 2 shore stations + own ship): "
+      "%.2f %% of one core\n",
+      vessels, ais_s, ais_pct);
+  std::printf(
+      "sensors + NMEA + AIS, %d vessels: %.2f %% of one core (all nine sensors at default rates "
+      "%.2f + AIS %.2f)\n",
+      vessels, pct + ais_pct, pct, ais_pct);
+  std::printf("  with every sensor at 1 Hz: %.2f %% of one core (%.2f + AIS %.2f)\n",
+              pct_1hz + ais_pct, pct_1hz, ais_pct);
   return 0;
 }

@@ -1,7 +1,5 @@
 // Damaged or mis-assembled charts: each case is made here from the real NOAA cells in a temporary
 // folder, and the error or warning must name the file at fault and what is wrong with it.
-#include "enc2sumo/chart.h"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+
+#include "enc2sumo/chart.h"
 
 namespace fs = std::filesystem;
 using namespace vw::converters;
@@ -22,7 +22,8 @@ const fs::path kInland = VW_CONVERTERS_TEST_DIR "/data/inland_fixture";
 struct TempFolder {
   fs::path path;
   explicit TempFolder(const std::string& name)
-      : path(fs::temp_directory_path() / ("chart_damage_" + name + "_" + std::to_string(::getpid()))) {
+      : path(fs::temp_directory_path() /
+             ("chart_damage_" + name + "_" + std::to_string(::getpid()))) {
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -106,7 +107,8 @@ TEST(ChartDamage, AZeroedBlockNamesTheFileAndTheOffset) {
   const std::string cell = t.copy("US5MA1BO.000");
   std::string bytes = bytes_of(cell);
   const std::size_t at = bytes.size() / 2;
-  std::fill(bytes.begin() + static_cast<std::ptrdiff_t>(at), bytes.begin() + static_cast<std::ptrdiff_t>(at + 4096), '\0');
+  std::fill(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+            bytes.begin() + static_cast<std::ptrdiff_t>(at + 4096), '\0');
   write_bytes(cell, bytes);
   const std::string e = read_error({cell});
   EXPECT_NE(e.find(cell + ": damaged at byte"), std::string::npos) << e;
@@ -125,23 +127,27 @@ TEST(ChartDamage, ADamagedUpdateIsNamedNotTheCell) {
 
 TEST(ChartDamage, AnInvalidGeometryIsRepairedAndNamedWithItsFeature) {
   TempFolder t("invalid_geometry");
-  for (const auto& e : fs::directory_iterator(kInland)) fs::copy_file(e.path(), t.path / e.path().filename());
+  for (const auto& e : fs::directory_iterator(kInland))
+    fs::copy_file(e.path(), t.path / e.path().filename());
   // A depth area whose ring crosses itself (a bow tie), as a damaged coordinate makes one.
   const std::string depare = (t.path / "DEPARE.geojson").string();
   std::string text = bytes_of(depare);
   const std::string features = "\"features\": [\n";
   const std::size_t at = text.find(features);
   ASSERT_NE(at, std::string::npos);
-  text.insert(at + features.size(),
-              R"({ "type": "Feature", "properties": { "DRVAL1": 5.0, "DRVAL2": 10.0 }, "geometry": { "type": "Polygon",)"
-              R"( "coordinates": [ [ [ 7.601, 50.301 ], [ 7.603, 50.303 ], [ 7.603, 50.301 ], [ 7.601, 50.303 ], [ 7.601, 50.301 ] ] ] } },)"
-              "\n");
+  text.insert(
+      at + features.size(),
+      R"({ "type": "Feature", "properties": { "DRVAL1": 5.0, "DRVAL2": 10.0 }, "geometry": { "type": "Polygon",)"
+      R"( "coordinates": [ [ [ 7.601, 50.301 ], [ 7.603, 50.303 ], [ 7.603, 50.301 ], [ 7.601, 50.303 ], [ 7.601, 50.301 ] ] ] } },)"
+      "\n");
   write_bytes(depare, text);
   const ChartSet set = ChartSet::read({t.path.string()});
   ASSERT_EQ(set.warnings().size(), 1u);
   const std::string& w = set.warnings()[0];
-  EXPECT_NE(w.find("DEPARE.geojson: layer DEPARE, FID 0: invalid geometry"), std::string::npos) << w;
-  EXPECT_NE(w.find("Self-intersection"), std::string::npos) << w;  // GEOS's reason, kept in the warning
+  EXPECT_NE(w.find("DEPARE.geojson: layer DEPARE, FID 0: invalid geometry"), std::string::npos)
+      << w;
+  EXPECT_NE(w.find("Self-intersection"), std::string::npos)
+      << w;  // GEOS's reason, kept in the warning
   EXPECT_NE(w.find("repaired"), std::string::npos) << w;
   for (const Feature* f : set.of_class("DEPARE")) EXPECT_TRUE(f->geometry->IsValid());
   // The undamaged fixture reads without a warning.

@@ -1,12 +1,13 @@
 // Chart reading in the library: UTM zone choice, class names from layer and file names, merging.
 #include "enc2sumo/chart.h"
-#include "enc2sumo/network.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
+
+#include "enc2sumo/network.h"
 
 namespace fs = std::filesystem;
 using namespace vw::converters;
@@ -23,7 +24,8 @@ TEST(UtmZone, MatchesTheStandardZoneFormula) {
   EXPECT_EQ(utm_zone_for(-180.0, 0.0).zone, 1);
   EXPECT_EQ(utm_zone_for(179.9, 0.0).zone, 60);
   EXPECT_FALSE(utm_zone_for(151.2, -33.9).north);
-  EXPECT_EQ(utm_zone_for(-76.3, 38.9).proj_string(), "+proj=utm +zone=18 +ellps=WGS84 +datum=WGS84 +units=m +no_defs");
+  EXPECT_EQ(utm_zone_for(-76.3, 38.9).proj_string(),
+            "+proj=utm +zone=18 +ellps=WGS84 +datum=WGS84 +units=m +no_defs");
   EXPECT_NE(utm_zone_for(151.2, -33.9).proj_string().find("+south"), std::string::npos);
 }
 
@@ -34,7 +36,8 @@ TEST(ChartSet, MergesSourcesGivenOneByOneOrAsAFolder) {
   ChartSet one_by_one = ChartSet::read(files);
   EXPECT_EQ(folder.features().size(), one_by_one.features().size());
   EXPECT_EQ(folder.sources().size(), files.size());
-  for (const char* cls : {"WTWAXS", "DISMAR", "DEPARE", "LNDARE", "BRIDGE", "LOKBSN"}) EXPECT_TRUE(folder.has_class(cls)) << cls;
+  for (const char* cls : {"WTWAXS", "DISMAR", "DEPARE", "LNDARE", "BRIDGE", "LOKBSN"})
+    EXPECT_TRUE(folder.has_class(cls)) << cls;
   EXPECT_EQ(folder.of_class("DISMAR").size(), 13u);
   EXPECT_EQ(folder.zone().zone, 32);
   // Attributes are upper case and numbers parse.
@@ -44,7 +47,8 @@ TEST(ChartSet, MergesSourcesGivenOneByOneOrAsAFolder) {
 TEST(ChartSet, TakesTheClassFromTheLastTokenOfAFileName) {
   fs::path dir = fs::temp_directory_path() / ("chart_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  fs::copy_file(kInland + "/LOKBSN.geojson", dir / "my_river-lokbsn.geojson", fs::copy_options::overwrite_existing);
+  fs::copy_file(kInland + "/LOKBSN.geojson", dir / "my_river-lokbsn.geojson",
+                fs::copy_options::overwrite_existing);
   // GeoJSON written by OGR carries its layer name; drop it so the file name counts.
   std::ifstream in(dir / "my_river-lokbsn.geojson");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -1,9 +1,12 @@
 // enc2sumo end to end: each chart is converted once per build (the nets are cached beside the
 // test executable and redone when the executable or the chart is newer), then the net is checked
 // against the source chart, read here with GDAL independently of the converter.
+#include <fcntl.h>
 #include <gdal_priv.h>
 #include <gtest/gtest.h>
 #include <ogrsf_frmts.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,10 +20,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
 
 #include "core/geodesy.h"
 
@@ -61,7 +60,8 @@ struct CommandResult {
 
 CommandResult run(const std::string& cmd) {
   static int n = 0;
-  fs::path log = fs::temp_directory_path() / ("enc2sumo_test_" + std::to_string(::getpid()) + "_" + std::to_string(n++) + ".log");
+  fs::path log = fs::temp_directory_path() / ("enc2sumo_test_" + std::to_string(::getpid()) + "_" +
+                                              std::to_string(n++) + ".log");
   int status = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream ss;
@@ -83,7 +83,7 @@ struct NetEdge {
 };
 struct NetFile {
   std::map<std::string, NetEdge> edges;
-  std::map<std::string, std::set<std::string>> next;  // normal edge -> normal edges
+  std::map<std::string, std::set<std::string>> next;                  // normal edge -> normal edges
   std::map<std::string, std::pair<NetPoint, std::string>> junctions;  // id -> position, type
 };
 
@@ -117,7 +117,8 @@ NetFile read_net(const std::string& file) {
       e.internal = attr(line, "function") == "internal";
       current = e.id;
       net.edges[e.id] = e;
-    } else if (line.find("<lane ") != std::string::npos && !current.empty() && net.edges[current].lane.empty()) {
+    } else if (line.find("<lane ") != std::string::npos && !current.empty() &&
+               net.edges[current].lane.empty()) {
       net.edges[current].lane = parse_shape(attr(line, "shape"));
       net.edges[current].allow = attr(line, "allow");
     } else if (line.find("<param ") != std::string::npos && !current.empty()) {
@@ -125,7 +126,8 @@ NetFile read_net(const std::string& file) {
     } else if (line.find("</edge>") != std::string::npos) {
       current.clear();
     } else if (line.find("<junction ") != std::string::npos) {
-      net.junctions[attr(line, "id")] = {{std::stod(attr(line, "x")), std::stod(attr(line, "y"))}, attr(line, "type")};
+      net.junctions[attr(line, "id")] = {{std::stod(attr(line, "x")), std::stod(attr(line, "y"))},
+                                         attr(line, "type")};
     } else if (line.find("<connection ") != std::string::npos) {
       std::string from = attr(line, "from"), to = attr(line, "to");
       if (!from.empty() && from[0] != ':' && to[0] != ':') net.next[from].insert(to);
@@ -147,7 +149,8 @@ fs::file_time_type newest_input(const ChartCase& c) {
   auto t = fs::last_write_time("/proc/self/exe");
   for (const auto& in : c.inputs) {
     if (fs::is_directory(in)) {
-      for (const auto& e : fs::directory_iterator(in)) t = std::max(t, fs::last_write_time(e.path()));
+      for (const auto& e : fs::directory_iterator(in))
+        t = std::max(t, fs::last_write_time(e.path()));
     } else {
       t = std::max(t, fs::last_write_time(in));
     }
@@ -160,7 +163,8 @@ const Converted& converted(const std::string& key) {
   static std::map<std::string, std::unique_ptr<Converted>> cache;
   auto& slot = cache[key];
   if (slot) return *slot;
-  const ChartCase& c = *std::find_if(cases().begin(), cases().end(), [&](const auto& x) { return x.key == key; });
+  const ChartCase& c =
+      *std::find_if(cases().begin(), cases().end(), [&](const auto& x) { return x.key == key; });
   slot = std::make_unique<Converted>();
   Converted& r = *slot;
   r.dir = std::string(VW_CONVERTERS_OUT_DIR) + "/" + key;
@@ -172,12 +176,14 @@ const Converted& converted(const std::string& key) {
   fs::create_directories(VW_CONVERTERS_OUT_DIR);
   const std::string lock_file = std::string(VW_CONVERTERS_OUT_DIR) + "/" + key + ".lock";
   int lock_fd = ::open(lock_file.c_str(), O_CREAT | O_RDWR, 0644);
-  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + lock_file);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX) != 0)
+    throw std::runtime_error("cannot lock " + lock_file);
   struct Unlock {
     int fd;
     ~Unlock() { ::flock(fd, LOCK_UN), ::close(fd); }
   } unlock{lock_fd};
-  if (!fs::exists(r.net_file) || !fs::exists(summary_file) || fs::last_write_time(r.net_file) < newest_input(c)) {
+  if (!fs::exists(r.net_file) || !fs::exists(summary_file) ||
+      fs::last_write_time(r.net_file) < newest_input(c)) {
     std::string cmd = std::string(VW_ENC2SUMO);
     for (const auto& in : c.inputs) cmd += " " + shq(in);
     std::ostringstream draft;
@@ -216,14 +222,17 @@ std::vector<SourceFeature> read_source(const ChartCase& c, const std::string& cl
   std::vector<SourceFeature> out;
   std::vector<std::string> files;
   for (const auto& in : c.inputs) {
-    if (fs::is_directory(in)) files.push_back(in + "/" + cls + ".geojson");
-    else files.push_back(in);
+    if (fs::is_directory(in))
+      files.push_back(in + "/" + cls + ".geojson");
+    else
+      files.push_back(in);
   }
   for (const auto& f : files) {
     if (!fs::exists(f)) continue;
     const char* oo[] = {"UPDATES=APPLY", "SPLIT_MULTIPOINT=ON", nullptr};
     bool cell = f.ends_with(".000");
-    std::unique_ptr<GDALDataset> ds(GDALDataset::Open(f.c_str(), GDAL_OF_VECTOR, nullptr, cell ? oo : nullptr));
+    std::unique_ptr<GDALDataset> ds(
+        GDALDataset::Open(f.c_str(), GDAL_OF_VECTOR, nullptr, cell ? oo : nullptr));
     if (!ds) continue;
     OGRLayer* layer = cell ? ds->GetLayerByName(cls.c_str()) : ds->GetLayer(0);
     if (!layer) continue;
@@ -233,7 +242,8 @@ std::vector<SourceFeature> read_source(const ChartCase& c, const std::string& cl
       sf.g.reset(feat->GetGeometryRef()->clone());
       sf.g->getEnvelope(&sf.env);
       for (int i = 0; i < feat->GetFieldCount(); ++i)
-        if (feat->IsFieldSetAndNotNull(i)) sf.attrs[feat->GetFieldDefnRef(i)->GetNameRef()] = feat->GetFieldAsString(i);
+        if (feat->IsFieldSetAndNotNull(i))
+          sf.attrs[feat->GetFieldDefnRef(i)->GetNameRef()] = feat->GetFieldAsString(i);
       out.push_back(std::move(sf));
     }
   }
@@ -246,11 +256,16 @@ OGRLineString geo_line(const Converted& c, const std::vector<NetPoint>& pts) {
   OGRLineString l;
   for (size_t i = 0; i < pts.size(); ++i) {
     int steps = 1;
-    if (i + 1 < pts.size()) steps = std::max(1, static_cast<int>(std::hypot(pts[i + 1].x_m - pts[i].x_m, pts[i + 1].y_m - pts[i].y_m) / 20.0));
+    if (i + 1 < pts.size())
+      steps = std::max(
+          1, static_cast<int>(std::hypot(pts[i + 1].x_m - pts[i].x_m, pts[i + 1].y_m - pts[i].y_m) /
+                              20.0));
     for (int s = 0; s < (i + 1 < pts.size() ? steps : 1); ++s) {
       double t = static_cast<double>(s) / steps;
       NetPoint p = pts[i];
-      if (i + 1 < pts.size()) p = {pts[i].x_m + t * (pts[i + 1].x_m - pts[i].x_m), pts[i].y_m + t * (pts[i + 1].y_m - pts[i].y_m)};
+      if (i + 1 < pts.size())
+        p = {pts[i].x_m + t * (pts[i + 1].x_m - pts[i].x_m),
+             pts[i].y_m + t * (pts[i + 1].y_m - pts[i].y_m)};
       GeoPoint g = c.geo->to_geo(p);
       l.addPoint(g.lon_deg, g.lat_deg);
     }
@@ -259,7 +274,8 @@ OGRLineString geo_line(const Converted& c, const std::vector<NetPoint>& pts) {
 }
 
 // Metres of a lon/lat line that fall into the given areas.
-double metres_inside(const Converted& c, const OGRLineString& line, const std::vector<const SourceFeature*>& areas) {
+double metres_inside(const Converted& c, const OGRLineString& line,
+                     const std::vector<const SourceFeature*>& areas) {
   OGREnvelope env;
   line.getEnvelope(&env);
   double inside_deg_fraction = 0.0;
@@ -273,12 +289,14 @@ double metres_inside(const Converted& c, const OGRLineString& line, const std::v
     if (t == wkbMultiLineString) inside_deg_fraction += part->toMultiLineString()->get_Length();
     if (t == wkbGeometryCollection)
       for (const auto* p : *part->toGeometryCollection())
-        if (wkbFlatten(p->getGeometryType()) == wkbLineString) inside_deg_fraction += p->toLineString()->get_Length();
+        if (wkbFlatten(p->getGeometryType()) == wkbLineString)
+          inside_deg_fraction += p->toLineString()->get_Length();
   }
   // Convert degrees of line length into metres by the line's own ratio.
   double metres = 0.0;
   for (int i = 0; i + 1 < line.getNumPoints(); ++i) {
-    NetPoint a = c.geo->to_net({line.getY(i), line.getX(i)}), b = c.geo->to_net({line.getY(i + 1), line.getX(i + 1)});
+    NetPoint a = c.geo->to_net({line.getY(i), line.getX(i)}),
+             b = c.geo->to_net({line.getY(i + 1), line.getX(i + 1)});
     metres += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
   }
   return total_deg > 0 ? metres * inside_deg_fraction / total_deg : 0.0;
@@ -289,7 +307,8 @@ class Enc2sumo : public ::testing::TestWithParam<ChartCase> {};
 TEST_P(Enc2sumo, ConvertsWithExpectedStructure) {
   const auto& c = converted(GetParam().key);
   std::cout << "[ summary  ] " << c.summary << "\n";
-  if (c.seconds >= 0) std::cout << "[ time     ] " << GetParam().key << " converted in " << c.seconds << " s\n";
+  if (c.seconds >= 0)
+    std::cout << "[ time     ] " << GetParam().key << " converted in " << c.seconds << " s\n";
   EXPECT_NE(c.summary.find("structure " + GetParam().structure), std::string::npos) << c.summary;
   EXPECT_GE(c.net.edges.size(), 4u);
   if (GetParam().key == "US4MD81M" && c.seconds >= 0) {
@@ -299,7 +318,8 @@ TEST_P(Enc2sumo, ConvertsWithExpectedStructure) {
 
 TEST_P(Enc2sumo, NetLoadsInSumo) {
   const auto& c = converted(GetParam().key);
-  auto r = run("sumo --net-file " + shq(c.net_file) + " --end 1 --no-step-log --duration-log.disable");
+  auto r =
+      run("sumo --net-file " + shq(c.net_file) + " --end 1 --no-step-log --duration-log.disable");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(r.out.find("Error"), std::string::npos) << r.out;
 }
@@ -358,7 +378,8 @@ TEST_P(Enc2sumo, NoLaneCrossesLand) {
   }
   for (const auto& [id, e] : c.net.edges) {
     OGRLineString l = geo_line(c, e.lane);
-    EXPECT_LT(metres_inside(c, l, polys), 1.0) << id << (e.internal ? " (internal lane)" : "") << " crosses land";
+    EXPECT_LT(metres_inside(c, l, polys), 1.0)
+        << id << (e.internal ? " (internal lane)" : "") << " crosses land";
   }
 }
 
@@ -377,8 +398,10 @@ TEST_P(Enc2sumo, EveryLaneLiesInWaterAtLeastAsDeepAsTheDraft) {
     if (e.internal) continue;
     OGRLineString l = geo_line(c, e.lane);
     double total = 0.0;
-    for (size_t i = 0; i + 1 < e.lane.size(); ++i) total += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
-    EXPECT_GT(metres_inside(c, l, deep), total - 1.0) << id << " leaves water of " << GetParam().draft_m << " m";
+    for (size_t i = 0; i + 1 < e.lane.size(); ++i)
+      total += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
+    EXPECT_GT(metres_inside(c, l, deep), total - 1.0)
+        << id << " leaves water of " << GetParam().draft_m << " m";
     EXPECT_GE(std::stod(e.params.at("min_depth_m")), GetParam().draft_m) << id;
   }
 }
@@ -412,12 +435,14 @@ TEST_P(Enc2sumo, GeoPositionsRoundTripToTheSourceChart) {
     std::string cls = f["properties"]["class"];
     if (cls == "SOUNDG") continue;
     auto src = read_source(GetParam(), cls);
-    NetPoint p{f["geometry"]["coordinates"][0].get<double>(), f["geometry"]["coordinates"][1].get<double>()};
+    NetPoint p{f["geometry"]["coordinates"][0].get<double>(),
+               f["geometry"]["coordinates"][1].get<double>()};
     GeoPoint g = c.geo->to_geo(p);
     double best = 1e9;
     for (const auto& s : src)
       if (wkbFlatten(s.g->getGeometryType()) == wkbPoint)
-        best = std::min(best, std::hypot(s.g->toPoint()->getX() - g.lon_deg, s.g->toPoint()->getY() - g.lat_deg));
+        best = std::min(best, std::hypot(s.g->toPoint()->getX() - g.lon_deg,
+                                         s.g->toPoint()->getY() - g.lat_deg));
     EXPECT_LT(best, 2e-7) << cls << " at " << p.x_m << "," << p.y_m;  // 2e-7 deg: about 2 cm
     ++points;
   }
@@ -431,14 +456,16 @@ TEST_P(Enc2sumo, ShipRouteExistsBetweenTheTwoFarthestEdges) {
   for (const auto& [ia, ea] : c.net.edges)
     for (const auto& [ib, eb] : c.net.edges) {
       if (ea.internal || eb.internal) continue;
-      double d = std::hypot(ea.lane.front().x_m - eb.lane.back().x_m, ea.lane.front().y_m - eb.lane.back().y_m);
+      double d = std::hypot(ea.lane.front().x_m - eb.lane.back().x_m,
+                            ea.lane.front().y_m - eb.lane.back().y_m);
       if (d > best) best = d, a = ia, b = ib;
     }
   fs::path trips = fs::path(c.dir) / "far.trips.xml", routes = fs::path(c.dir) / "far.rou.xml";
-  std::ofstream(trips) << "<routes>\n  <vType id=\"ship\" vClass=\"ship\"/>\n  <trip id=\"far\" type=\"ship\" depart=\"0\" from=\"" << a
-                       << "\" to=\"" << b << "\"/>\n</routes>\n";
-  auto r = run("duarouter --net-file " + shq(c.net_file) + " --route-files " + shq(trips.string()) + " --output-file " +
-               shq(routes.string()) + " --no-step-log");
+  std::ofstream(trips) << "<routes>\n  <vType id=\"ship\" vClass=\"ship\"/>\n  <trip id=\"far\" "
+                          "type=\"ship\" depart=\"0\" from=\""
+                       << a << "\" to=\"" << b << "\"/>\n</routes>\n";
+  auto r = run("duarouter --net-file " + shq(c.net_file) + " --route-files " + shq(trips.string()) +
+               " --output-file " + shq(routes.string()) + " --no-step-log");
   ASSERT_EQ(r.rc, 0) << r.out;
   std::ifstream in(routes);
   std::stringstream ss;
@@ -449,8 +476,8 @@ TEST_P(Enc2sumo, ShipRouteExistsBetweenTheTwoFarthestEdges) {
   std::string edges = m[1];
   EXPECT_EQ(edges.rfind(a, 0), 0u) << edges;
   EXPECT_TRUE(edges.ends_with(b)) << edges;
-  std::cout << "[ route    ] " << a << " -> " << b << " (" << best / 1000.0 << " km apart): "
-            << std::count(edges.begin(), edges.end(), ' ') + 1 << " edges\n";
+  std::cout << "[ route    ] " << a << " -> " << b << " (" << best / 1000.0
+            << " km apart): " << std::count(edges.begin(), edges.end(), ' ') + 1 << " edges\n";
 }
 
 TEST_P(Enc2sumo, WorldGeometryHasTheChartLayers) {
@@ -500,12 +527,14 @@ TEST(Enc2sumoInland, RiverKmIncreasesAlongTheAxisAndMatchesTheDistanceMarks) {
       // Continuity: the next forward edge starts where this one ends.
       for (const auto& n : c.net.next.at(id)) {
         if (n[0] != '-' && c.net.edges.at(n).params.count("km_from")) {
-          EXPECT_NEAR(std::stod(c.net.edges.at(n).params.at("km_from")), to, 1e-3) << id << " -> " << n;
+          EXPECT_NEAR(std::stod(c.net.edges.at(n).params.at("km_from")), to, 1e-3)
+              << id << " -> " << n;
         }
       }
       // km per metre of edge: close to 1/1000.
       double len = 0;
-      for (size_t i = 0; i + 1 < e.lane.size(); ++i) len += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
+      for (size_t i = 0; i + 1 < e.lane.size(); ++i)
+        len += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
       if (len > 200.0) {
         EXPECT_NEAR((to - from) * 1000.0 / len, 1.0, 0.15) << id;
       }
@@ -572,7 +601,9 @@ TEST(Enc2sumoCoastal, TrafficSeparationLanesCarryTheirDirection) {
   for (const auto& [id, e] : c.net.edges) {
     if (e.internal || !e.params.count("tss_orient_deg")) continue;
     double orient = std::stod(e.params.at("tss_orient_deg"));
-    double bearing = std::atan2(e.lane.back().x_m - e.lane.front().x_m, e.lane.back().y_m - e.lane.front().y_m) * 180.0 / M_PI;
+    double bearing =
+        std::atan2(e.lane.back().x_m - e.lane.front().x_m, e.lane.back().y_m - e.lane.front().y_m) *
+        180.0 / M_PI;
     double diff = std::fmod(std::abs(bearing - orient) + 360.0, 360.0);
     diff = std::min(diff, 360.0 - diff);
     bool conform = e.params.at("tss_with_traffic") == "true";
@@ -591,7 +622,9 @@ TEST(Enc2sumoCoastal, ReachesTheHarbourAndFollowsTheTrackAvoidingHazards) {
   EXPECT_NE(ss.str().find("terminal:HRBFAC"), std::string::npos);
   EXPECT_NE(ss.str().find("terminal:track"), std::string::npos);
   int on_track = 0;
-  for (const auto& [id, e] : c.net.edges) on_track += !e.internal && e.params.count("structure") && e.params.at("structure") == "fairway_or_track";
+  for (const auto& [id, e] : c.net.edges)
+    on_track += !e.internal && e.params.count("structure") &&
+                e.params.at("structure") == "fairway_or_track";
   EXPECT_GT(on_track, 0);
   // No lane through the separation zone, none within 25 m of the wreck.
   auto zone = read_source(cases()[3], "TSSEPZ");
@@ -621,7 +654,9 @@ struct BadRun {
 BadRun run_bad(const std::string& name, const std::string& args) {
   fs::path out = fs::path(VW_CONVERTERS_OUT_DIR) / ("bad_" + name);
   fs::remove_all(out);
-  return {run(std::string(VW_ENC2SUMO) + " " + args + " --out " + shq(out.string()) + " --name bad"), out};
+  return {
+      run(std::string(VW_ENC2SUMO) + " " + args + " --out " + shq(out.string()) + " --name bad"),
+      out};
 }
 
 void expect_nothing_presented(const fs::path& out) {
@@ -646,7 +681,8 @@ TEST(Enc2sumoBadInput, TruncatedCellIsNamed) {
     std::ifstream in(kCharts + "/US5MA1BO.000", std::ios::binary);
     std::vector<char> buf(40000);
     in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    std::ofstream(cell, std::ios::binary).write(buf.data(), static_cast<std::streamsize>(buf.size()));
+    std::ofstream(cell, std::ios::binary)
+        .write(buf.data(), static_cast<std::streamsize>(buf.size()));
   }
   auto b = run_bad("truncated", shq(cell.string()));
   EXPECT_NE(b.r.rc, 0);
@@ -698,8 +734,8 @@ TEST(Enc2sumoBadInput, FailingNetconvertLeavesNoNet) {
   fs::permissions(bin / "netconvert", fs::perms::owner_all, fs::perm_options::add);
   fs::path out = fs::path(VW_CONVERTERS_OUT_DIR) / "bad_netconvert";
   fs::remove_all(out);
-  auto r = run("PATH=" + shq(bin.string()) + ":\"$PATH\" " + std::string(VW_ENC2SUMO) + " " + shq(kFixture) +
-               " --out " + shq(out.string()) + " --name bad");
+  auto r = run("PATH=" + shq(bin.string()) + ":\"$PATH\" " + std::string(VW_ENC2SUMO) + " " +
+               shq(kFixture) + " --out " + shq(out.string()) + " --name bad");
   EXPECT_EQ(r.rc, 1) << r.out;
   EXPECT_NE(r.out.find("netconvert failed (exit 3)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("simulated netconvert failure"), std::string::npos) << r.out;
@@ -711,7 +747,8 @@ TEST(Enc2sumoBadInput, DirectoryWithoutChartsIsNamed) {
   fs::create_directories(empty);
   auto b = run_bad("empty_dir", shq(empty.string()));
   EXPECT_EQ(b.r.rc, 1);
-  EXPECT_NE(b.r.out.find("no_charts_here: directory holds no chart file"), std::string::npos) << b.r.out;
+  EXPECT_NE(b.r.out.find("no_charts_here: directory holds no chart file"), std::string::npos)
+      << b.r.out;
   expect_nothing_presented(b.out);
 }
 

@@ -51,7 +51,7 @@ TEST(StrictNumber, RefusesHexInfinityNanAndOverflow) {
   EXPECT_FALSE(parse_strict_number("NaN"));
   EXPECT_FALSE(parse_strict_number("1e999"));
   EXPECT_FALSE(parse_strict_number("-1e999"));
-  EXPECT_FALSE(parse_strict_number("1e-400"));  // would silently become 0
+  EXPECT_FALSE(parse_strict_number("1e-400"));     // would silently become 0
   EXPECT_EQ(parse_strict_number("1e308"), 1e308);  // the largest decade still fits
 }
 

@@ -16,7 +16,8 @@ using namespace vw::coupling;
 namespace {
 
 void put_u32(std::string& out, std::uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((v >> shift) & 0xff));
+  for (int shift = 24; shift >= 0; shift -= 8)
+    out.push_back(static_cast<char>((v >> shift) & 0xff));
 }
 void put_text(std::string& out, const std::string& s) {
   put_u32(out, static_cast<std::uint32_t>(s.size()));
@@ -24,7 +25,8 @@ void put_text(std::string& out, const std::string& s) {
 }
 
 // vehicle.setParameter(id, key, value) as SUMO's Python client encodes it.
-std::string set_parameter_message(const std::string& id, const std::string& key, const std::string& value) {
+std::string set_parameter_message(const std::string& id, const std::string& key,
+                                  const std::string& value) {
   std::string content;
   content.push_back(static_cast<char>(0x7e));
   put_text(content, id);
@@ -77,7 +79,8 @@ std::string receive(int fd, std::size_t n) {
 }  // namespace
 
 TEST(TraciMessages, ParsesTheOneSetParameterCommandOfAMessage) {
-  const auto c = parse_vehicle_set_parameter(set_parameter_message("ship_1", "vw.rudder_deg", "20"));
+  const auto c =
+      parse_vehicle_set_parameter(set_parameter_message("ship_1", "vw.rudder_deg", "20"));
   ASSERT_TRUE(c);
   EXPECT_EQ(c->object_id, "ship_1");
   EXPECT_EQ(c->key, "vw.rudder_deg");
@@ -91,10 +94,10 @@ TEST(TraciMessages, ParsesTheOneSetParameterCommandOfAMessage) {
 TEST(TraciMessages, ErrorStatusLayout) {
   const std::string m = error_status_message(0xc4, "vw.rudder_deg=500 rejected");
   ASSERT_EQ(m.size(), 4u + 7u + 26u);
-  EXPECT_EQ(static_cast<unsigned char>(m[3]), m.size());        // whole length
-  EXPECT_EQ(static_cast<unsigned char>(m[4]), 7u + 26u);        // status command length
-  EXPECT_EQ(static_cast<unsigned char>(m[5]), 0xc4);            // answers the set command
-  EXPECT_EQ(static_cast<unsigned char>(m[6]), 0xff);            // RTYPE_ERR
+  EXPECT_EQ(static_cast<unsigned char>(m[3]), m.size());  // whole length
+  EXPECT_EQ(static_cast<unsigned char>(m[4]), 7u + 26u);  // status command length
+  EXPECT_EQ(static_cast<unsigned char>(m[5]), 0xc4);      // answers the set command
+  EXPECT_EQ(static_cast<unsigned char>(m[6]), 0xff);      // RTYPE_ERR
   EXPECT_EQ(m.substr(11), "vw.rudder_deg=500 rejected");
   EXPECT_LT(error_status_message(0xc4, std::string(1000, 'x')).size(), 256u);  // one-byte length
 }
@@ -103,9 +106,10 @@ TEST(TraciProxy, PassesCommandsThroughAndRefusesRejectedOnes) {
   std::uint16_t sumo_port = 0;
   const int sumo_listen = listen_local(sumo_port);
   const int client_port = free_local_port();
-  TraciProxy proxy(client_port, sumo_port, [](const std::string&, const std::string& key, const std::string&) {
-    return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
-  });
+  TraciProxy proxy(
+      client_port, sumo_port, [](const std::string&, const std::string& key, const std::string&) {
+        return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
+      });
   const int client = connect_local(client_port);
   ASSERT_GE(client, 0);
   const int sumo = ::accept(sumo_listen, nullptr, nullptr);
@@ -115,7 +119,7 @@ TEST(TraciProxy, PassesCommandsThroughAndRefusesRejectedOnes) {
   ::send(client, good.data(), good.size(), 0);
   EXPECT_EQ(receive(sumo, good.size()), good);  // SUMO got it unchanged
   ::send(sumo, "answer", 6, 0);
-  EXPECT_EQ(receive(client, 6), "answer");      // and its answer came back
+  EXPECT_EQ(receive(client, 6), "answer");  // and its answer came back
 
   const std::string bad = set_parameter_message("v1", "vw.bad", "1");
   ::send(client, bad.data(), bad.size(), 0);

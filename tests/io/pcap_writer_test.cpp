@@ -65,11 +65,11 @@ TEST(UdpIpv4Packet, HasLengthsChecksumAndPayload) {
   const auto p = build_udp_ipv4_packet({0x0A000001, 40000}, {0x0A000002, 8600}, payload, 7, 33);
   ASSERT_EQ(p.size(), 20u + 8u + 5u);
   EXPECT_EQ(p[0], 0x45);
-  EXPECT_EQ(be16(p, 2), 33);      // total length
-  EXPECT_EQ(be16(p, 4), 7);       // identification
-  EXPECT_EQ(be16(p, 6), 0);       // no fragmentation
-  EXPECT_EQ(p[8], 33);            // TTL
-  EXPECT_EQ(p[9], 17);            // UDP
+  EXPECT_EQ(be16(p, 2), 33);  // total length
+  EXPECT_EQ(be16(p, 4), 7);   // identification
+  EXPECT_EQ(be16(p, 6), 0);   // no fragmentation
+  EXPECT_EQ(p[8], 33);        // TTL
+  EXPECT_EQ(p[9], 17);        // UDP
   EXPECT_EQ(be32(p, 12), 0x0A000001u);
   EXPECT_EQ(be32(p, 16), 0x0A000002u);
   EXPECT_EQ(ipv4_header_checksum(std::span(p.data(), 20)), 0);
@@ -143,11 +143,11 @@ TEST(PcapWriter, RawIpv4AndSnaplenTruncation) {
   writer.write_udp({10, 20}, {0x7F000001, 1}, {0x7F000001, 2}, payload);
   writer.flush();
   auto f = read_file(path);
-  EXPECT_EQ(le32(f, 20), 101u);  // LINKTYPE_RAW
-  EXPECT_EQ(le32(f, 24 + 8), 64u);            // incl_len
-  EXPECT_EQ(le32(f, 24 + 12), 28u + 200u);    // orig_len
+  EXPECT_EQ(le32(f, 20), 101u);             // LINKTYPE_RAW
+  EXPECT_EQ(le32(f, 24 + 8), 64u);          // incl_len
+  EXPECT_EQ(le32(f, 24 + 12), 28u + 200u);  // orig_len
   ASSERT_EQ(f.size(), 24u + 16u + 64u);
-  EXPECT_EQ(f[40], 0x45);  // frame starts with the IPv4 header
+  EXPECT_EQ(f[40], 0x45);   // frame starts with the IPv4 header
   EXPECT_EQ(f[40 + 8], 1);  // TTL
   writer.close();
   EXPECT_FALSE(writer.is_open());

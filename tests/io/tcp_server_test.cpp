@@ -1,18 +1,19 @@
 // The TCP server with real sockets on 127.0.0.1: every consumer gets the same bytes, a consumer
 // that stops reading is dropped once its queue is full, one that left is counted, and
 // broadcast never blocks the caller.
+#include "io/tcp_server.h"
+
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <gtest/gtest.h>
 #include <string>
 #include <thread>
 
 #include "io/nmea_log_writer.h"
-#include "io/tcp_server.h"
 
 using vw::io::TcpServer;
 
@@ -83,9 +84,11 @@ TEST(TcpServer, SlowConsumerIsDroppedAndTheCallerNeverBlocks) {
     server.broadcast(chunk);
     char buf[65536];
     ssize_t n;
-    while ((n = ::recv(fast, buf, sizeof buf, MSG_DONTWAIT)) > 0) got.append(buf, static_cast<std::size_t>(n));
+    while ((n = ::recv(fast, buf, sizeof buf, MSG_DONTWAIT)) > 0)
+      got.append(buf, static_cast<std::size_t>(n));
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(seconds, 2.0);
   EXPECT_EQ(server.counters().clients_dropped_slow, 1u);
   EXPECT_GT(server.counters().bytes_dropped, 0u);
@@ -110,7 +113,8 @@ TEST(TcpServer, ConsumersOverTheLimitAreRejectedAndBusyPortIsAnError) {
     TcpServer clash({"127.0.0.1", server.local_port(), 1, 4096});
     FAIL() << "a second server on the same port";
   } catch (const vw::io::TcpServerError& e) {
-    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(server.local_port())), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(server.local_port())),
+              std::string::npos);
   }
 }
 

@@ -24,11 +24,15 @@ std::string nmea_checksum(const std::string& body) {
 
 TEST(AisBits, UnsignedAndSignedFieldsMsbFirst) {
   BitWriter w;
-  w.put_unsigned(5, 4);    // 0101
-  w.put_signed(-1, 3);     // 111
-  w.put_signed(-128, 8);   // 10000000
-  w.put_bool(true);        // 1
-  EXPECT_EQ(bit_string(w), "0101" "111" "10000000" "1");
+  w.put_unsigned(5, 4);   // 0101
+  w.put_signed(-1, 3);    // 111
+  w.put_signed(-128, 8);  // 10000000
+  w.put_bool(true);       // 1
+  EXPECT_EQ(bit_string(w),
+            "0101"
+            "111"
+            "10000000"
+            "1");
   EXPECT_THROW(w.put_unsigned(16, 4), AisError);
   EXPECT_THROW(w.put_signed(8, 4), AisError);
   EXPECT_THROW(w.put_signed(-9, 4), AisError);
@@ -91,7 +95,8 @@ TEST(AisBits, MultiFragmentSplitsAt60CharactersAndCountsIds) {
   ASSERT_EQ(first.size(), 2u);
   EXPECT_EQ(first[0].substr(0, 15), "!AIVDM,2,1,0,A,");
   EXPECT_EQ(first[1].substr(0, 15), "!AIVDM,2,2,0,A,");
-  EXPECT_NE(first[0].find("," + std::string("5") + std::string(59, '0') + ",0*"), std::string::npos);
+  EXPECT_NE(first[0].find("," + std::string("5") + std::string(59, '0') + ",0*"),
+            std::string::npos);
   EXPECT_NE(first[1].find("," + std::string(11, '0') + ",2*"), std::string::npos);
   for (const auto& s : first) EXPECT_LE(s.size(), 82u);
   // Sequential ids advance 0..9 and wrap.

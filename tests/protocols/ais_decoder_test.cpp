@@ -1,9 +1,9 @@
 // Our AIS sentences decoded by the real, independent decoders: gpsd's gpsdecode (JSON) and
 // libais (python3-ais). Every decoded value must equal the input within the field resolution.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "ais_nmea_test_util.h"
 #include "protocols/ais_messages.h"

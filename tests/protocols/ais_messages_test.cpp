@@ -4,10 +4,10 @@
 #include "protocols/ais_messages.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "ais_nmea_test_util.h"
 
@@ -39,9 +39,9 @@ std::int64_t sfield(const Bits& b, std::size_t start, int width) {
 TEST(AisFields, PositionIsTenThousandthsOfAMinute) {
   EXPECT_EQ(longitude_field(1.0), 600000);
   EXPECT_EQ(longitude_field(-123.3953833), -74037230);
-  EXPECT_EQ(latitude_field(0.00001 / 60.0 * 0.6), 0);          // 0.6e-5' rounds to 0
-  EXPECT_EQ(latitude_field(0.00001 / 60.0 * 0.5000001), 0);    // 0.5 step rounds to 0 (binary)
-  EXPECT_EQ(latitude_field(0.0001 / 60.0 * 0.6), 1);           // 0.6 of a step rounds up
+  EXPECT_EQ(latitude_field(0.00001 / 60.0 * 0.6), 0);        // 0.6e-5' rounds to 0
+  EXPECT_EQ(latitude_field(0.00001 / 60.0 * 0.5000001), 0);  // 0.5 step rounds to 0 (binary)
+  EXPECT_EQ(latitude_field(0.0001 / 60.0 * 0.6), 1);         // 0.6 of a step rounds up
   EXPECT_EQ(longitude_field(std::nullopt), 181 * 600000);
   EXPECT_EQ(latitude_field(std::nullopt), 91 * 600000);
   EXPECT_THROW(latitude_field(90.5), AisError);
@@ -202,10 +202,22 @@ SotdmaState sotdma_of(std::uint32_t radio) {
   s.slot_timeout = static_cast<int>((radio >> 14) & 7);
   const int sub = static_cast<int>(radio & 0x3FFF);
   switch (s.slot_timeout) {
-    case 3: case 5: case 7: s.received_stations = sub; break;
-    case 2: case 4: case 6: s.slot_number = sub; break;
-    case 1: s.utc_hour = sub >> 9; s.utc_minute = (sub >> 2) & 0x7F; break;
-    default: s.slot_offset = sub;
+    case 3:
+    case 5:
+    case 7:
+      s.received_stations = sub;
+      break;
+    case 2:
+    case 4:
+    case 6:
+      s.slot_number = sub;
+      break;
+    case 1:
+      s.utc_hour = sub >> 9;
+      s.utc_minute = (sub >> 2) & 0x7F;
+      break;
+    default:
+      s.slot_offset = sub;
   }
   return s;
 }

@@ -2,13 +2,13 @@
 // Helpers shared by the NMEA and AIS tests: temp files, running the real decoders, reading the
 // sample logs in VW_TEST_DATA_DIR (tests/data, provenance in tests/data/PROVENANCE.md).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace vw::protocols::test {

@@ -51,8 +51,8 @@ TEST(Cat240Fields, AzimuthIn360Over2To16Units) {
   EXPECT_EQ(azimuth_from_deg(450.0), 0x4000);
   EXPECT_EQ(azimuth_from_deg(360.0), 0x0000);
   EXPECT_EQ(azimuth_from_deg(360.0 - 360.0 / 65536 / 4), 0x0000);  // rounds up to 360 = 0
-  EXPECT_EQ(azimuth_from_deg(360.0 / 65536), 0x0001);               // 1 LSB ≈ 0.0055°
-  EXPECT_EQ(azimuth_from_deg(360.0 / 65536 * 0.6), 0x0001);         // nearest
+  EXPECT_EQ(azimuth_from_deg(360.0 / 65536), 0x0001);              // 1 LSB ≈ 0.0055°
+  EXPECT_EQ(azimuth_from_deg(360.0 / 65536 * 0.6), 0x0001);        // nearest
   EXPECT_EQ(azimuth_from_deg(360.0 / 65536 * 0.4), 0x0000);
   EXPECT_DOUBLE_EQ(azimuth_to_deg(0x4000), 90.0);
   EXPECT_DOUBLE_EQ(azimuth_to_deg(0x0010), 360.0 / 4096);
@@ -105,14 +105,16 @@ TEST(Cat240Summary, ExactBytes) {
   const auto b = encode_video_summary({.source = {1, 2}, .text = "VW", .time_of_day_s = 1.0});
   // CAT, LEN = 14, FSPEC 010|000|030|FX = 1101 0001, then 140 = 0000 1000, SAC, SIC, type 1,
   // REP 2, 'V', 'W', ToD 1 s = 128 = 0x000080.
-  const std::vector<std::uint8_t> expected = {240, 0,   14,  0xD1, 0x08, 1,    2,
-                                              1,   2,   'V', 'W',  0x00, 0x00, 0x80};
+  const std::vector<std::uint8_t> expected = {240, 0, 14,  0xD1, 0x08, 1,    2,
+                                              1,   2, 'V', 'W',  0x00, 0x00, 0x80};
   EXPECT_EQ(b, expected);
   const auto no_tod = encode_video_summary({.source = {1, 2}, .text = "", .time_of_day_s = {}});
   EXPECT_EQ(no_tod, (std::vector<std::uint8_t>{240, 0, 8, 0xD0, 1, 2, 1, 0}));
-  EXPECT_THROW(encode_video_summary({.source = {}, .text = std::string(256, 'x'), .time_of_day_s = {}}),
-               std::invalid_argument);
-  EXPECT_NO_THROW(encode_video_summary({.source = {}, .text = std::string(255, 'x'), .time_of_day_s = {}}));
+  EXPECT_THROW(
+      encode_video_summary({.source = {}, .text = std::string(256, 'x'), .time_of_day_s = {}}),
+      std::invalid_argument);
+  EXPECT_NO_THROW(
+      encode_video_summary({.source = {}, .text = std::string(255, 'x'), .time_of_day_s = {}}));
 }
 
 TEST(Cat240Video, ExactBytesOfASmallSpoke) {
@@ -124,19 +126,19 @@ TEST(Cat240Video, ExactBytesOfASmallSpoke) {
   EXPECT_EQ(enc.saturated_cells, 0u);
   const auto& b = enc.datagrams[0];
   const std::vector<std::uint8_t> expected = {
-      240, 0, 43,                  // CAT, LEN = 3 + 2 + 2 + 1 + 4 + 12 + 2 + 5 + 1 + 8 + 3
-      0xEB, 0xC8,                  // FSPEC 010 000 020 - 040 - 048 FX | 049 050 - - 140 - - -
-      0x12, 0x34,                  // I240/010
-      0x02,                        // I240/000 video message
-      0, 0, 0, 7,                  // I240/020
-      0x40, 0x00, 0x40, 0x10,      // STARTAZ 90°, ENDAZ 90° + 1 ACP
-      0, 0, 0, 1,                  // STARTRG
-      0, 0, 0, 50,                 // CELLDUR ns
-      0x00, 0x04,                  // I240/048 C=0, RES=4 (8 bits)
+      240,  0,    43,                // CAT, LEN = 3 + 2 + 2 + 1 + 4 + 12 + 2 + 5 + 1 + 8 + 3
+      0xEB, 0xC8,                    // FSPEC 010 000 020 - 040 - 048 FX | 049 050 - - 140 - - -
+      0x12, 0x34,                    // I240/010
+      0x02,                          // I240/000 video message
+      0,    0,    0,    7,           // I240/020
+      0x40, 0x00, 0x40, 0x10,        // STARTAZ 90°, ENDAZ 90° + 1 ACP
+      0,    0,    0,    1,           // STARTRG
+      0,    0,    0,    50,          // CELLDUR ns
+      0x00, 0x04,                    // I240/048 C=0, RES=4 (8 bits)
       0x00, 0x05, 0x00, 0x00, 0x05,  // I240/049 NBVB 5, NBCELLS 5
-      0x02,                        // I240/050 REP 2
-      10, 20, 30, 40, 50, 0, 0, 0,  // cells + zero padding to 2 × 4 octets
-      0x07, 0x08, 0x00};           // I240/140 3600 s × 128 = 0x070800
+      0x02,                          // I240/050 REP 2
+      10,   20,   30,   40,   50,   0, 0, 0,  // cells + zero padding to 2 × 4 octets
+      0x07, 0x08, 0x00};                      // I240/140 3600 s × 128 = 0x070800
   EXPECT_EQ(b, expected);
   EXPECT_EQ(be16(b, 1), b.size());
 }
@@ -278,8 +280,8 @@ TEST(Cat240Video, LargeDatagramsFitOneSpoke) {
   const auto enc = encode_video(s, 0, {.max_datagram_bytes = 65507});
   ASSERT_EQ(enc.datagrams.size(), 1u);
   const auto& b = enc.datagrams[0];
-  EXPECT_EQ(b[4] & 0x70, 0x10);        // 052
-  EXPECT_EQ(b[kRep], 157);              // ceil(40000 / 256)
+  EXPECT_EQ(b[4] & 0x70, 0x10);  // 052
+  EXPECT_EQ(b[kRep], 157);       // ceil(40000 / 256)
   EXPECT_EQ(be16(b, 26), 40000u);
   EXPECT_EQ(be16(b, 1), b.size());
 }

@@ -1,24 +1,22 @@
 // End to end with a real decoder: CAT240 messages -> pcap (UDP port 8600) -> tshark (Wireshark's
 // ASTERIX dissector) -> every decoded item compared with what was sent.
-#include <nlohmann/json.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "ais_nmea_test_util.h"
 #include "io/pcap_writer.h"
 #include "protocols/asterix_cat240.h"
-#include "ais_nmea_test_util.h"
 
 using namespace vw::protocols::cat240;
 using nlohmann::json;
 
 namespace {
-
 
 bool have_tshark() { return std::system("command -v tshark > /dev/null 2>&1") == 0; }
 
@@ -100,16 +98,16 @@ TEST(Cat240Tshark, DecodedItemsEqualWhatWasSent) {
     v.options.block_size = block;
     videos.push_back(v);
   };
-  add(1, 77, BlockSize::kAuto, 2);                  // 050
-  add(2, 130, BlockSize::kAuto, 4);                 // 050
-  add(4, 301, BlockSize::kAuto, 16);                // 050, odd cell count
-  add(8, 100, BlockSize::kAuto, 256);               // 050
-  add(16, 600, BlockSize::kAuto, 65536);            // 1200 octets: 051
-  add(32, 300, BlockSize::kAuto, 0xFFFFFFFFu);      // 1200 octets: 051
-  add(8, 1100, BlockSize::kHigh256, 256);           // 052, padding
-  add(8, 40, BlockSize::kMedium64, 256);            // 051 forced, mostly padding
-  add(8, 3000, BlockSize::kAuto, 256);              // split: 1344 + 1344 + 312
-  add(8, 50, BlockSize::kAuto, 256);                // femto header, ACP azimuths
+  add(1, 77, BlockSize::kAuto, 2);              // 050
+  add(2, 130, BlockSize::kAuto, 4);             // 050
+  add(4, 301, BlockSize::kAuto, 16);            // 050, odd cell count
+  add(8, 100, BlockSize::kAuto, 256);           // 050
+  add(16, 600, BlockSize::kAuto, 65536);        // 1200 octets: 051
+  add(32, 300, BlockSize::kAuto, 0xFFFFFFFFu);  // 1200 octets: 051
+  add(8, 1100, BlockSize::kHigh256, 256);       // 052, padding
+  add(8, 40, BlockSize::kMedium64, 256);        // 051 forced, mostly padding
+  add(8, 3000, BlockSize::kAuto, 256);          // split: 1344 + 1344 + 312
+  add(8, 50, BlockSize::kAuto, 256);            // femto header, ACP azimuths
   videos.back().spoke.cell_duration_unit = CellDurationUnit::kFemtoseconds;
   videos.back().spoke.cell_duration = 41666667;
   videos.back().spoke.start_azimuth = azimuth_from_acp(1023);
@@ -140,8 +138,9 @@ TEST(Cat240Tshark, DecodedItemsEqualWhatWasSent) {
     std::size_t first = 0;
     for (const auto& d : enc.datagrams) {
       const std::size_t count = static_cast<std::size_t>(d[28]) << 16 | d[29] << 8 | d[30];
-      expected.push_back({&v, sequence++, v.spoke.start_range_cell + static_cast<std::uint32_t>(first),
-                          first, count, d});
+      expected.push_back({&v, sequence++,
+                          v.spoke.start_range_cell + static_cast<std::uint32_t>(first), first,
+                          count, d});
       first += count;
     }
     ASSERT_EQ(first, v.expected_cells.size());
@@ -154,19 +153,23 @@ TEST(Cat240Tshark, DecodedItemsEqualWhatWasSent) {
     const vw::io::Ipv4Endpoint src{0x7F000001, 40000}, dst{0x7F000001, 8600};
     writer.write_udp({1700000000, 0}, src, dst, encode_video_summary(summary));
     std::uint32_t usec = 0;
-    for (const auto& e : expected) writer.write_udp({1700000000, usec += 1000}, src, dst, e.datagram);
+    for (const auto& e : expected)
+      writer.write_udp({1700000000, usec += 1000}, src, dst, e.datagram);
   }
 
   // 1. The dissector finds nothing wrong: no malformed block, no expert info of any level.
-  const std::string verbose = vw::protocols::test::run_command("tshark -o ip.check_checksum:TRUE -r '" + path + "' -V 2>&1");
-  ASSERT_NE(verbose.find("ASTERIX packet, Category 240"), std::string::npos) << verbose.substr(0, 2000);
+  const std::string verbose = vw::protocols::test::run_command(
+      "tshark -o ip.check_checksum:TRUE -r '" + path + "' -V 2>&1");
+  ASSERT_NE(verbose.find("ASTERIX packet, Category 240"), std::string::npos)
+      << verbose.substr(0, 2000);
   EXPECT_EQ(verbose.find("Malformed"), std::string::npos);
   EXPECT_EQ(verbose.find("Expert Info"), std::string::npos);
   EXPECT_EQ(verbose.find("[Checksum Status: Bad]"), std::string::npos);
 
   // 2. Every item as decoded.
-  const std::string text = vw::protocols::test::run_command("tshark -o ip.check_checksum:TRUE -r '" + path +
-                               "' -T json -x --no-duplicate-keys 2>/dev/null");
+  const std::string text =
+      vw::protocols::test::run_command("tshark -o ip.check_checksum:TRUE -r '" + path +
+                                       "' -T json -x --no-duplicate-keys 2>/dev/null");
   const json packets = json::parse(text);
   ASSERT_EQ(packets.size(), expected.size() + 1);
 

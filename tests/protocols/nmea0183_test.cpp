@@ -138,9 +138,10 @@ TEST(Nmea0183, EveryTypedEncoderStaysWithinLimitsAndChecksums) {
   EXPECT_NE(all[11].find("$SDDBT,40.5,f,12.3,M,6.7,F*"), std::string::npos) << all[11];
   EXPECT_NE(all[12].find("$SDDPT,12.3,-1.2,100*"), std::string::npos) << all[12];
   // Talker configurable (GNSS receiver), absent position gives empty fields.
-  EXPECT_EQ(strip_crlf(encode_gll({t, std::nullopt, false, ModeIndicator::kNotValid},
-                                  talker::kGnss)).substr(0, 25),
-            "$GNGLL,,,,,083015.50,V,N*");
+  EXPECT_EQ(
+      strip_crlf(encode_gll({t, std::nullopt, false, ModeIndicator::kNotValid}, talker::kGnss))
+          .substr(0, 25),
+      "$GNGLL,,,,,083015.50,V,N*");
 }
 
 TEST(Iec61162_450, TagBlockAndDatagram) {
@@ -199,8 +200,15 @@ TEST(Nmea0183Reproduce, ZeusChartPlotter) {
   f.time_decimals = 0;
   f.hdop_decimals = 2;
   f.altitude_decimals = 0;
-  GgaData gga{unix_time(2018, 8, 20, 9, 47, 36), dm(52, 51.0094, 5, 18.8172), 1, 12, 0.60, -4.0,
-              46.8, std::nullopt, std::nullopt};
+  GgaData gga{unix_time(2018, 8, 20, 9, 47, 36),
+              dm(52, 51.0094, 5, 18.8172),
+              1,
+              12,
+              0.60,
+              -4.0,
+              46.8,
+              std::nullopt,
+              std::nullopt};
   expect_recorded(kZeus, "$GPGGA,094736,5251.0094,N,00518.8172,E,1,12,0.60,-4,M,46.8,M,,*4B",
                   encode_gga(gga, talker::kGps, f));
   expect_recorded(kZeus, "$GPGLL,5251.0093,N,00518.8170,E,094736,A,A*43",
@@ -211,8 +219,9 @@ TEST(Nmea0183Reproduce, ZeusChartPlotter) {
                   encode_rmc({unix_time(2018, 8, 20, 9, 47, 37), true, dm(52, 51.0093, 5, 18.8170),
                               5.6, 230.5, 1.4, ModeIndicator::kAutonomous},
                              talker::kGps, f));
-  expect_recorded(kZeus, "$GPVTG,230.5,T,229.1,M,5.6,N,10.4,K,A*19",
-                  encode_vtg({230.5, 229.1, 5.6, true, ModeIndicator::kAutonomous}, talker::kGps, f));
+  expect_recorded(
+      kZeus, "$GPVTG,230.5,T,229.1,M,5.6,N,10.4,K,A*19",
+      encode_vtg({230.5, 229.1, 5.6, true, ModeIndicator::kAutonomous}, talker::kGps, f));
   expect_recorded(kZeus, "$GPZDA,094737,20,08,2018,-01,00*6B",
                   encode_zda({unix_time(2018, 8, 20, 9, 47, 37), -1, 0}, talker::kGps, f));
   expect_recorded(kZeus, "$SDDPT,5.4,0.4,*7E", encode_dpt({5.4, 0.4, std::nullopt}));
@@ -232,9 +241,9 @@ TEST(Nmea0183Reproduce, SaabR4Transponder) {
                              talker::kGps, f));
   NmeaFormat v;
   v.speed_decimals = 2;
-  expect_recorded(kSaab, "$GPVTG,3.0,T,,,0.50,N,,,D*16",
-                  encode_vtg({3.0, std::nullopt, 0.5, false, ModeIndicator::kDifferential},
-                             talker::kGps, v));
+  expect_recorded(
+      kSaab, "$GPVTG,3.0,T,,,0.50,N,,,D*16",
+      encode_vtg({3.0, std::nullopt, 0.5, false, ModeIndicator::kDifferential}, talker::kGps, v));
   expect_recorded(kSaab, "$GPZDA,130711,01,06,2011,01,00*49",
                   encode_zda({unix_time(2011, 6, 1, 13, 7, 11), 1, 0}, talker::kGps, f));
   expect_recorded(kSaab, "$HEHDT,4.0,T*2B", encode_hdt({4.0}));
@@ -248,13 +257,12 @@ TEST(Nmea0183Reproduce, HaicomGpsMillisecondTimes) {
   f.speed_decimals = 2;
   f.angle_decimals = 2;
   const double t = unix_time(2007, 4, 8, 9, 53, 18.799);
-  expect_recorded(kHaicom,
-                  "$GPRMC,095318.799,A,2712.6409,S,15303.1239,E,2.69,129.81,080407,,,A*77",
+  expect_recorded(kHaicom, "$GPRMC,095318.799,A,2712.6409,S,15303.1239,E,2.69,129.81,080407,,,A*77",
                   encode_rmc({t, true, dm(-27, 12.6409, 153, 3.1239), 2.69, 129.81, std::nullopt,
                               ModeIndicator::kAutonomous},
                              talker::kGps, f));
   // 2.686 kn -> "2.69" kn and 4.974 km/h "4.97", as recorded.
-  expect_recorded(kHaicom, "$GPVTG,129.81,T,,,2.69,N,4.97,K,A*74",
-                  encode_vtg({129.81, std::nullopt, 2.686, true, ModeIndicator::kAutonomous},
-                             talker::kGps, f));
+  expect_recorded(
+      kHaicom, "$GPVTG,129.81,T,,,2.69,N,4.97,K,A*74",
+      encode_vtg({129.81, std::nullopt, 2.686, true, ModeIndicator::kAutonomous}, talker::kGps, f));
 }

@@ -3,6 +3,7 @@
 // gpsdecode only decodes AIS/RTCM payloads (it prints nothing for NMEA 0183 sentences), so the
 // NMEA side is checked with pynmea2 only.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "ais_nmea_test_util.h"
@@ -18,7 +19,9 @@ using Json = nlohmann::json;
 
 namespace {
 
-double num(const Json& fields, const char* name) { return std::stod(fields.at(name).get<std::string>()); }
+double num(const Json& fields, const char* name) {
+  return std::stod(fields.at(name).get<std::string>());
+}
 
 }  // namespace
 

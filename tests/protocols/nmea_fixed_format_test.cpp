@@ -41,10 +41,37 @@ TEST(NmeaFixedFormat, EqualsPrintfOverManyMagnitudes) {
 TEST(NmeaFixedFormat, EqualsPrintfAtDecimalTiesAndEdges) {
   // Ties that are exact in binary (0.125, 2.5) round to even in printf; ties that are not
   // exact (0.15, 2.675) round by their true binary value.
-  for (double v : {0.05, 0.15, 0.25, 0.35, 0.45, 0.125, 0.375, 2.5, 3.5, 2.675, 1.0005, 1.005, 0.5,
-                   1.5, 10.25, 359.95, 359.96, 0.0, -0.0, -0.04, -0.05, -0.06, -1.25, 1e-320,
-                   123456789.125, 4503599627370495.5, 9007199254740993.0, 1e300, -1e300}) {
-    for (int d = 0; d <= 9; ++d) EXPECT_EQ(format_fixed(v, d), printf_fixed(v, d)) << v << " with " << d;
+  for (double v : {0.05,
+                   0.15,
+                   0.25,
+                   0.35,
+                   0.45,
+                   0.125,
+                   0.375,
+                   2.5,
+                   3.5,
+                   2.675,
+                   1.0005,
+                   1.005,
+                   0.5,
+                   1.5,
+                   10.25,
+                   359.95,
+                   359.96,
+                   0.0,
+                   -0.0,
+                   -0.04,
+                   -0.05,
+                   -0.06,
+                   -1.25,
+                   1e-320,
+                   123456789.125,
+                   4503599627370495.5,
+                   9007199254740993.0,
+                   1e300,
+                   -1e300}) {
+    for (int d = 0; d <= 9; ++d)
+      EXPECT_EQ(format_fixed(v, d), printf_fixed(v, d)) << v << " with " << d;
   }
   // Every value k/200 for k < 100000: all ties of one and two decimals in 0..500.
   for (int k = 0; k < 100000; ++k) {
@@ -57,11 +84,15 @@ TEST(NmeaFixedFormat, EqualsPrintfAtDecimalTiesAndEdges) {
 
 TEST(NmeaFixedFormat, BufferEncodersWriteWhatTheStringEncodersReturn) {
   SentenceBuffer buf;
-  const GgaData gga{1781078400.25, vw::core::GeoPoint{-38.5, 176.25}, 2, 9, 0.9, 12.3, -33.1, 3.0, 123};
+  const GgaData gga{
+      1781078400.25, vw::core::GeoPoint{-38.5, 176.25}, 2, 9, 0.9, 12.3, -33.1, 3.0, 123};
   EXPECT_EQ(std::string(encode_gga(gga, buf)), encode_gga(gga));
-  EXPECT_EQ(std::string(encode_rot({-3.25, true}, buf, talker::kGyro)), encode_rot({-3.25, true}, talker::kGyro));
-  EXPECT_EQ(std::string(encode_zda({1781078400.0, 0, -30}, buf)), encode_zda({1781078400.0, 0, -30}));
-  EXPECT_EQ(encode_zda({1781078400.0, 0, -30}).substr(0, 35), "$GPZDA,080000.00,10,06,2026,-00,30*");
+  EXPECT_EQ(std::string(encode_rot({-3.25, true}, buf, talker::kGyro)),
+            encode_rot({-3.25, true}, talker::kGyro));
+  EXPECT_EQ(std::string(encode_zda({1781078400.0, 0, -30}, buf)),
+            encode_zda({1781078400.0, 0, -30}));
+  EXPECT_EQ(encode_zda({1781078400.0, 0, -30}).substr(0, 35),
+            "$GPZDA,080000.00,10,06,2026,-00,30*");
   // The checksum kept while writing equals the XOR over the finished body.
   const std::string s(encode_vbw({7.1, -0.2, true, 7.3, -0.4, true, 0.1, true, 0.2, true}, buf));
   const std::size_t star = s.find('*');

@@ -15,8 +15,8 @@ using namespace vw::radar::test;
 
 namespace {
 
-std::unique_ptr<RadarVideo> make(const RadarParameters& p, const RadarEffects& fx, std::vector<VesselBox> boats = {},
-                                 RadarWorld w = {}) {
+std::unique_ptr<RadarVideo> make(const RadarParameters& p, const RadarEffects& fx,
+                                 std::vector<VesselBox> boats = {}, RadarWorld w = {}) {
   auto scene = std::make_shared<VesselScene>();
   scene->update(boats);
   auto v = std::make_unique<RadarVideo>(p, std::make_shared<StaticScene>(w), scene, fx, 9);
@@ -56,8 +56,10 @@ TEST(RadarArtefacts, StcDarkensNearRange) {
   RadarEffects fx = no_effects();
   fx.receiver_noise = true;
   const Picture pic = revolution(*make(p, fx));
-  const int near = static_cast<int>(500 / p.cell_size_m()), far = static_cast<int>(5000 / p.cell_size_m());
-  EXPECT_LT(mean_count(pic, 0, 4095, near, near + 20), 0.1 * mean_count(pic, 0, 4095, far, far + 20));
+  const int near = static_cast<int>(500 / p.cell_size_m()),
+            far = static_cast<int>(5000 / p.cell_size_m());
+  EXPECT_LT(mean_count(pic, 0, 4095, near, near + 20),
+            0.1 * mean_count(pic, 0, 4095, far, far + 20));
 }
 
 TEST(RadarArtefacts, StrongNearTargetShowsInTheSideLobes) {
@@ -67,9 +69,12 @@ TEST(RadarArtefacts, StrongNearTargetShowsInTheSideLobes) {
   const int cell = static_cast<int>((range - 2) / p.cell_size_m());
   const int k_main = main_lobe_half_width_spokes(p);
   const int offset = k_main + 25;  // well outside the main lobe
-  const double pattern_db = 10 * std::log10(two_way_pattern(offset * 2 * M_PI / p.azimuths, p.horizontal_beam_rad(), p.side_lobe_level_db));
+  const double pattern_db =
+      10 * std::log10(two_way_pattern(offset * 2 * M_PI / p.azimuths, p.horizontal_beam_rad(),
+                                      p.side_lobe_level_db));
   auto video = make(p, fx, {boat(0, range, 4, 4, 10, rcs)});
-  ASSERT_GT(video->counts_for(video->snr_db(rcs, range) + pattern_db, range), 5) << "the test needs a visible side lobe";
+  ASSERT_GT(video->counts_for(video->snr_db(rcs, range) + pattern_db, range), 5)
+      << "the test needs a visible side lobe";
   fx.side_lobes = true;
   auto lobed = make(p, fx, {boat(0, range, 4, 4, 10, rcs)});
   const Picture off = revolution(*video), on = revolution(*lobed);
@@ -92,13 +97,16 @@ TEST(RadarArtefacts, SeaClutterFallsWithRangeIsStrongerUpwindAndShortLived) {
   const Picture a = revolution(*video, 0), b = revolution(*video, 1), a2 = revolution(*video, 0);
   EXPECT_EQ(a.counts, a2.counts) << "same revolution, same video";
   EXPECT_NE(a.counts, b.counts) << "clutter decorrelates from scan to scan";
-  const int c500 = static_cast<int>(500 / p.cell_size_m()), c4000 = static_cast<int>(4000 / p.cell_size_m());
+  const int c500 = static_cast<int>(500 / p.cell_size_m()),
+            c4000 = static_cast<int>(4000 / p.cell_size_m());
   EXPECT_GT(mean_count(a, 0, 4095, c500, c500 + 10), mean_count(a, 0, 4095, c4000, c4000 + 10) + 5);
   // Upwind (090°) versus downwind (270°): +3 dB against −3 dB in mean power.
-  EXPECT_GT(mean_count(a, 1024 - 200, 1024 + 200, c500, c500 + 30), mean_count(a, 3072 - 200, 3072 + 200, c500, c500 + 30) + 3);
+  EXPECT_GT(mean_count(a, 1024 - 200, 1024 + 200, c500, c500 + 30),
+            mean_count(a, 3072 - 200, 3072 + 200, c500, c500 + 30) + 3);
   // σ0 grows with sea state.
   EXPECT_GT(sea_clutter_sigma0(5, 0.01, p), 3 * sea_clutter_sigma0(2, 0.01, p));
-  EXPECT_LT(sea_clutter_sigma0(3, 0.001, p), 0.1 * sea_clutter_sigma0(3, 0.01, p)) << "interference region";
+  EXPECT_LT(sea_clutter_sigma0(3, 0.001, p), 0.1 * sea_clutter_sigma0(3, 0.01, p))
+      << "interference region";
 }
 
 TEST(RadarArtefacts, InterferenceFromAnotherRadarOnTheBand) {
@@ -118,7 +126,10 @@ TEST(RadarArtefacts, InterferenceFromAnotherRadarOnTheBand) {
   for (int s = 0; s < p.azimuths; ++s) {
     int first = -1, count = 0;
     for (int c = 0; c < p.range_cells; ++c) {
-      if (n.at(s, c) > 0) { if (first < 0) first = c; ++count; }
+      if (n.at(s, c) > 0) {
+        if (first < 0) first = c;
+        ++count;
+      }
     }
     if (first >= 0) {
       ++spokes_hit;
@@ -135,12 +146,14 @@ TEST(RadarArtefacts, FtcKeepsTheLeadingEdgeOfRainAndSuppressesItsInside) {
   RadarParameters p = quiet_parameters();
   RadarEffects fx = no_effects();
   fx.rain.push_back({0, 5000, 2000, 30});
-  const int edge = static_cast<int>(3000 / p.cell_size_m()), inside = static_cast<int>(5000 / p.cell_size_m());
+  const int edge = static_cast<int>(3000 / p.cell_size_m()),
+            inside = static_cast<int>(5000 / p.cell_size_m());
   const Picture plain = revolution(*make(p, fx));
   p.ftc_time_constant_s = 1e-6;  // 150 m of mean subtracted
   const Picture ftc = revolution(*make(p, fx));
   EXPECT_GT(mean_count(plain, -5, 5, inside, inside + 20), 20);
-  EXPECT_LT(mean_count(ftc, -5, 5, inside, inside + 20), 0.3 * mean_count(plain, -5, 5, inside, inside + 20));
+  EXPECT_LT(mean_count(ftc, -5, 5, inside, inside + 20),
+            0.3 * mean_count(plain, -5, 5, inside, inside + 20));
   EXPECT_GT(mean_count(ftc, -5, 5, edge, edge + 3), 0.5 * mean_count(plain, -5, 5, edge, edge + 3));
 }
 
@@ -163,12 +176,15 @@ TEST(RadarWeather, NewRainAndSeaStateChangeTheVideoAndGoingBackRestoresItExactly
   fx.sea_state = 1;
   auto video = make(p, fx);
   const Picture calm = revolution(*video);
-  const int near = static_cast<int>(300 / p.cell_size_m()), inside = static_cast<int>(5000 / p.cell_size_m());
+  const int near = static_cast<int>(300 / p.cell_size_m()),
+            inside = static_cast<int>(5000 / p.cell_size_m());
 
   video->set_weather(5, 0, {{0, 5000, 2000, 30}});
   const Picture storm = revolution(*video);
-  EXPECT_GT(mean_count(storm, -5, 5, inside, inside + 20), mean_count(calm, -5, 5, inside, inside + 20) + 10);
-  EXPECT_GT(mean_count(storm, 0, 4095, near, near + 10), mean_count(calm, 0, 4095, near, near + 10) + 1);
+  EXPECT_GT(mean_count(storm, -5, 5, inside, inside + 20),
+            mean_count(calm, -5, 5, inside, inside + 20) + 10);
+  EXPECT_GT(mean_count(storm, 0, 4095, near, near + 10),
+            mean_count(calm, 0, 4095, near, near + 10) + 1);
 
   video->set_weather(1, 0, {});
   EXPECT_EQ(revolution(*video).counts, calm.counts);  // the tables are rebuilt, not patched

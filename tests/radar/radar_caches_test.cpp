@@ -57,8 +57,12 @@ TEST(RadarCaches, RadarThatMovedRendersWhatOneBuiltThereRenders) {
   EXPECT_EQ(a.counts, b.counts);
   EXPECT_EQ(moved.counters().static_cache_builds, 2u);
   // Both islands are in the picture: land clutter or coast echoes at their bearings.
-  EXPECT_GT(peak(a, spoke_of_bearing(300, p.azimuths), spoke_of_bearing(310, p.azimuths), 150, 511).count, 0);
-  EXPECT_GT(peak(a, spoke_of_bearing(150, p.azimuths), spoke_of_bearing(160, p.azimuths), 150, 511).count, 0);
+  EXPECT_GT(
+      peak(a, spoke_of_bearing(300, p.azimuths), spoke_of_bearing(310, p.azimuths), 150, 511).count,
+      0);
+  EXPECT_GT(
+      peak(a, spoke_of_bearing(150, p.azimuths), spoke_of_bearing(160, p.azimuths), 150, 511).count,
+      0);
 }
 
 TEST(RadarCaches, RadarsWithOtherSeedsGetOtherNoise) {
@@ -68,7 +72,8 @@ TEST(RadarCaches, RadarsWithOtherSeedsGetOtherNoise) {
   fx.sea_clutter = true;
   const auto world = std::make_shared<StaticScene>(RadarWorld{});
   const auto vessels = std::make_shared<VesselScene>();
-  RadarVideo a(p, world, vessels, fx, 11), b(p, world, vessels, fx, 12), a2(p, world, vessels, fx, 11);
+  RadarVideo a(p, world, vessels, fx, 11), b(p, world, vessels, fx, 12),
+      a2(p, world, vessels, fx, 11);
   const Picture pa = revolution(a), pb = revolution(b), pa2 = revolution(a2);
   EXPECT_EQ(pa.counts, pa2.counts) << "same seed, same video";
   EXPECT_NE(pa.counts, pb.counts);

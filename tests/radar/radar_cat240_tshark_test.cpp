@@ -4,11 +4,10 @@
 // sent (summary text, sequence, azimuths per ACP, range start, cell duration, resolution, cells,
 // time of day), and the datagrams received over UDP are byte for byte those of the pcap.
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
@@ -31,10 +30,10 @@ namespace cat = vw::protocols::cat240;
 
 namespace {
 
-
 std::vector<std::uint8_t> from_hex(const std::string& hex) {
   std::vector<std::uint8_t> out;
-  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out.push_back(static_cast<std::uint8_t>(std::stoul(hex.substr(i, 2), nullptr, 16)));
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2)
+    out.push_back(static_cast<std::uint8_t>(std::stoul(hex.substr(i, 2), nullptr, 16)));
   return out;
 }
 std::uint64_t as_uint(const json& v) { return std::stoull(v.get<std::string>(), nullptr, 0); }
@@ -48,8 +47,10 @@ std::vector<json> repetitions(const json& item, const std::string& name) {
 }  // namespace
 
 TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
-  if (std::system("command -v tshark > /dev/null 2>&1") != 0) GTEST_SKIP() << "tshark not installed";
-  const auto dir = std::filesystem::temp_directory_path() / ("vw_radar_tshark_" + std::to_string(::getpid()));
+  if (std::system("command -v tshark > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "tshark not installed";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vw_radar_tshark_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
 
   // A receiver on a free loopback port.
@@ -69,7 +70,8 @@ TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
     "sites": [{ "id": "pier", "x_m": 0, "y_m": 0, "sac": 7, "sic": 9,
                 "parameters": { "range_cells": 64, "max_range_m": 3000, "rotation_period_s": 1.0,
                                 "video_bits": 4, "stc_depth_db": 0 },
-                "udp": { "host": "127.0.0.1", "port": )" + std::to_string(port) + R"( },
+                "udp": { "host": "127.0.0.1", "port": )" +
+                                   std::to_string(port) + R"( },
                 "pcap": "pier.pcap" }],
     "effects": { "sea_state": 2 }
   })");
@@ -122,12 +124,14 @@ TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
   for (std::size_t i = 0; i < frames.size(); ++i) ASSERT_EQ(received[i], frames[i].payload) << i;
 
   const std::string decode_as = " -d udp.port==" + std::to_string(port) + ",asterix ";
-  const std::string verbose = vw::protocols::test::run_command("tshark -r '" + pcap + "'" + decode_as + "-V 2>&1");
+  const std::string verbose =
+      vw::protocols::test::run_command("tshark -r '" + pcap + "'" + decode_as + "-V 2>&1");
   ASSERT_NE(verbose.find("Category 240"), std::string::npos) << verbose.substr(0, 1000);
   EXPECT_EQ(verbose.find("Malformed"), std::string::npos);
   EXPECT_EQ(verbose.find("Expert Info"), std::string::npos);
 
-  const json packets = json::parse(vw::protocols::test::run_command("tshark -r '" + pcap + "'" + decode_as + "-T json -x --no-duplicate-keys 2>/dev/null"));
+  const json packets = json::parse(vw::protocols::test::run_command(
+      "tshark -r '" + pcap + "'" + decode_as + "-T json -x --no-duplicate-keys 2>/dev/null"));
   ASSERT_EQ(packets.size(), frames.size());
   std::uint64_t expected_seq = 0;
   int spoke = 0, echo_spokes = 0;
@@ -156,8 +160,11 @@ TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
     EXPECT_EQ(as_uint(msg.at("asterix.240_020").at("asterix.240_020_VALUE")), expected_seq++);
     ASSERT_TRUE(msg.contains("asterix.240_041"));
     const json& h = msg.at("asterix.240_041");
-    EXPECT_DOUBLE_EQ(as_double(h.at("asterix.240_041_STARTAZ")), cat::azimuth_to_deg(cat::azimuth_from_acp(static_cast<std::uint32_t>(spoke))));
-    EXPECT_DOUBLE_EQ(as_double(h.at("asterix.240_041_ENDAZ")), cat::azimuth_to_deg(cat::azimuth_from_acp(static_cast<std::uint32_t>(spoke + 1))));
+    EXPECT_DOUBLE_EQ(as_double(h.at("asterix.240_041_STARTAZ")),
+                     cat::azimuth_to_deg(cat::azimuth_from_acp(static_cast<std::uint32_t>(spoke))));
+    EXPECT_DOUBLE_EQ(
+        as_double(h.at("asterix.240_041_ENDAZ")),
+        cat::azimuth_to_deg(cat::azimuth_from_acp(static_cast<std::uint32_t>(spoke + 1))));
     EXPECT_EQ(as_uint(h.at("asterix.240_041_STARTRG")), 0u);
     EXPECT_DOUBLE_EQ(as_double(h.at("asterix.240_041_CELLDUR")), p.cell_duration_fs());
     EXPECT_EQ(as_uint(msg.at("asterix.240_048").at("asterix.240_048_RES")), 3u);  // 4 bits
@@ -167,17 +174,21 @@ TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
     for (const char* name : {"asterix.240_050", "asterix.240_051", "asterix.240_052"}) {
       if (!msg.contains(name)) continue;
       for (const json& r : repetitions(msg.at(name), name)) {
-        const auto chunk = from_hex(r.at(std::string(name) + "_VALUE_raw").at(0).get<std::string>());
+        const auto chunk =
+            from_hex(r.at(std::string(name) + "_VALUE_raw").at(0).get<std::string>());
         octets.insert(octets.end(), chunk.begin(), chunk.end());
       }
     }
     ASSERT_EQ(octets.size() % 4, 0u);
     ASSERT_GE(octets.size(), 32u);
     const std::vector<std::uint8_t>& d = frames[i].payload;
-    EXPECT_TRUE(std::equal(octets.begin(), octets.end(), d.end() - static_cast<long>(octets.size()) - 3)) << "cells";
+    EXPECT_TRUE(
+        std::equal(octets.begin(), octets.end(), d.end() - static_cast<long>(octets.size()) - 3))
+        << "cells";
     // The vessel shows on its bearing: a cell near 1500 m well above the noise.
     int strongest = 0;
-    for (std::size_t c = 28; c < 36; ++c) strongest = std::max(strongest, (octets[c / 2] >> (c % 2 == 0 ? 4 : 0)) & 15);
+    for (std::size_t c = 28; c < 36; ++c)
+      strongest = std::max(strongest, (octets[c / 2] >> (c % 2 == 0 ? 4 : 0)) & 15);
     if (std::abs(spoke % p.azimuths - target_spoke) <= 3) echo_spokes += strongest >= 10;
     ++spoke;
   }

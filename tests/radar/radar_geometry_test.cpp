@@ -20,7 +20,8 @@ struct Rig {
   std::shared_ptr<StaticScene> world;
   std::shared_ptr<VesselScene> vessels = std::make_shared<VesselScene>();
   std::unique_ptr<RadarVideo> video;
-  Rig(const RadarParameters& p, const RadarEffects& e, RadarWorld w = {}, std::vector<VesselBox> boats = {}) {
+  Rig(const RadarParameters& p, const RadarEffects& e, RadarWorld w = {},
+      std::vector<VesselBox> boats = {}) {
     world = std::make_shared<StaticScene>(w);
     vessels->update(boats);
     video = std::make_unique<RadarVideo>(p, world, vessels, e, 42);
@@ -28,7 +29,9 @@ struct Rig {
   }
 };
 
-double bearing_deg(double x, double y) { return vw::core::rad_to_deg(vw::core::wrap_two_pi(std::atan2(x, y))); }
+double bearing_deg(double x, double y) {
+  return vw::core::rad_to_deg(vw::core::wrap_two_pi(std::atan2(x, y)));
+}
 
 }  // namespace
 
@@ -36,7 +39,8 @@ TEST(RadarGeometry, PointTargetInItsRangeCellAndAzimuth) {
   const RadarParameters p = quiet_parameters();
   for (const auto& [range, bearing] : {std::pair{3000.0, 60.0}, {7321.0, 200.5}, {850.0, 359.0}}) {
     SCOPED_TRACE(range);
-    const double x = range * std::sin(deg_to_rad(bearing)), y = range * std::cos(deg_to_rad(bearing));
+    const double x = range * std::sin(deg_to_rad(bearing)),
+                 y = range * std::cos(deg_to_rad(bearing));
     Rig rig(p, no_effects(), {}, {boat(x, y, 4.0, 4.0, 5.0, 100.0)});
     const Picture pic = revolution(*rig.video);
     const Peak pk = peak(pic, 0, p.azimuths - 1, 0, p.range_cells - 1);
@@ -67,7 +71,8 @@ TEST(RadarGeometry, TargetsCloserThanHalfThePulseLengthMerge) {
     const Picture pic = revolution(*rig.video);
     const int spoke = spoke_of_bearing(0.0, p.azimuths);
     int zeros = 0;
-    for (int c = static_cast<int>((r1 - 2) / p.cell_size_m()); c < static_cast<int>((r2 - 2) / p.cell_size_m()); ++c) {
+    for (int c = static_cast<int>((r1 - 2) / p.cell_size_m());
+         c < static_cast<int>((r2 - 2) / p.cell_size_m()); ++c) {
       zeros += pic.at(spoke, c) == 0;
     }
     return zeros;
@@ -108,12 +113,15 @@ TEST(RadarGeometry, VesselBehindAnIslandIsShadowed) {
   Rig rig(p, no_effects(), w, {boat(0, 3000, 60, 10, 12, 2000), boat(3000, 0, 60, 10, 12, 2000)});
   const Picture pic = revolution(*rig.video);
   const int cell = static_cast<int>(2970 / p.cell_size_m());
-  const Peak hidden = peak(pic, spoke_of_bearing(355, p.azimuths), spoke_of_bearing(365, p.azimuths), cell - 5, cell + 10);
-  const Peak open = peak(pic, spoke_of_bearing(85, p.azimuths), spoke_of_bearing(95, p.azimuths), cell - 5, cell + 10);
+  const Peak hidden = peak(pic, spoke_of_bearing(355, p.azimuths),
+                           spoke_of_bearing(365, p.azimuths), cell - 5, cell + 10);
+  const Peak open = peak(pic, spoke_of_bearing(85, p.azimuths), spoke_of_bearing(95, p.azimuths),
+                         cell - 5, cell + 10);
   EXPECT_EQ(hidden.count, 0);
   EXPECT_GT(open.count, 100);
   // The island's face is seen, its lee is not.
-  const Peak face = peak(pic, -5, 5, static_cast<int>(1480 / p.cell_size_m()), static_cast<int>(1560 / p.cell_size_m()));
+  const Peak face = peak(pic, -5, 5, static_cast<int>(1480 / p.cell_size_m()),
+                         static_cast<int>(1560 / p.cell_size_m()));
   EXPECT_GT(face.count, 50);
 
   // A low antenna under a low island top sees over nothing; raise the antenna well above the
@@ -135,18 +143,29 @@ TEST(RadarGeometry, LowTargetBeyondTheHorizonUnseenTallOneSeen) {
   const double range = 25000;
   ASSERT_GT(range, radar_horizon_m(15, 3, re));   // 3 m boat: horizon ≈ 23 km
   ASSERT_LT(range, radar_horizon_m(15, 40, re));  // 40 m superstructure: ≈ 42 km
-  Rig rig(p, no_effects(), {}, {boat(range * std::sin(deg_to_rad(45)), range * std::cos(deg_to_rad(45)), 30, 8, 3, 1e6),
-                                boat(range * std::sin(deg_to_rad(135)), range * std::cos(deg_to_rad(135)), 30, 8, 40, 1e6)});
+  Rig rig(
+      p, no_effects(), {},
+      {boat(range * std::sin(deg_to_rad(45)), range * std::cos(deg_to_rad(45)), 30, 8, 3, 1e6),
+       boat(range * std::sin(deg_to_rad(135)), range * std::cos(deg_to_rad(135)), 30, 8, 40, 1e6)});
   const Picture pic = revolution(*rig.video);
   const int cell = static_cast<int>((range - 20) / p.cell_size_m());
-  EXPECT_EQ(peak(pic, spoke_of_bearing(40, 4096), spoke_of_bearing(50, 4096), cell - 3, cell + 10).count, 0);
-  EXPECT_GT(peak(pic, spoke_of_bearing(130, 4096), spoke_of_bearing(140, 4096), cell - 3, cell + 10).count, 0);
+  EXPECT_EQ(
+      peak(pic, spoke_of_bearing(40, 4096), spoke_of_bearing(50, 4096), cell - 3, cell + 10).count,
+      0);
+  EXPECT_GT(peak(pic, spoke_of_bearing(130, 4096), spoke_of_bearing(140, 4096), cell - 3, cell + 10)
+                .count,
+            0);
 
   // Superrefraction (k = 4) lifts the low one over the horizon.
   p.refraction_k = 4.0;
   ASSERT_LT(range, radar_horizon_m(15, 3, p.effective_earth_radius_m()));
-  Rig duct(p, no_effects(), {}, {boat(range * std::sin(deg_to_rad(45)), range * std::cos(deg_to_rad(45)), 30, 8, 3, 1e6)});
-  EXPECT_GT(peak(revolution(*duct.video), spoke_of_bearing(40, 4096), spoke_of_bearing(50, 4096), cell - 3, cell + 10).count, 0);
+  Rig duct(
+      p, no_effects(), {},
+      {boat(range * std::sin(deg_to_rad(45)), range * std::cos(deg_to_rad(45)), 30, 8, 3, 1e6)});
+  EXPECT_GT(peak(revolution(*duct.video), spoke_of_bearing(40, 4096), spoke_of_bearing(50, 4096),
+                 cell - 3, cell + 10)
+                .count,
+            0);
 }
 
 TEST(RadarGeometry, MultipathGhostWhereTheMirrorPutsIt) {
@@ -198,5 +217,6 @@ TEST(RadarGeometry, RainAttenuatesFarEchoes) {
   ASSERT_GT(expected_db, 2.0);
   EXPECT_NEAR((dry - wet) / p.counts_per_db(), expected_db, 0.5);
   // S band barely notices the same rain.
-  EXPECT_LT(rain_attenuation_db_per_km(rate, RadarParameters{.band = Band::kS}), 0.1 * rain_attenuation_db_per_km(rate, p));
+  EXPECT_LT(rain_attenuation_db_per_km(rate, RadarParameters{.band = Band::kS}),
+            0.1 * rain_attenuation_db_per_km(rate, p));
 }

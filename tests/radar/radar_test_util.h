@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
-#include <string>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "radar/radar_video.h"
@@ -33,7 +33,8 @@ struct Picture {
   int azimuths = 0, cells = 0;
   std::vector<std::uint8_t> counts;
   int at(int spoke, int cell) const {
-    return counts[static_cast<std::size_t>(((spoke % azimuths) + azimuths) % azimuths) * cells + cell];
+    return counts[static_cast<std::size_t>(((spoke % azimuths) + azimuths) % azimuths) * cells +
+                  cell];
   }
 };
 
@@ -55,7 +56,8 @@ inline Peak peak(const Picture& pic, int s0, int s1, int c0, int c1) {
   Peak best;
   for (int s = s0; s <= s1; ++s) {
     for (int c = std::max(0, c0); c <= std::min(pic.cells - 1, c1); ++c) {
-      if (pic.at(s, c) > best.count) best = {((s % pic.azimuths) + pic.azimuths) % pic.azimuths, c, pic.at(s, c)};
+      if (pic.at(s, c) > best.count)
+        best = {((s % pic.azimuths) + pic.azimuths) % pic.azimuths, c, pic.at(s, c)};
     }
   }
   return best;
@@ -86,12 +88,15 @@ struct Frame {
 inline std::vector<Frame> read_pcap(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), {});
-  auto u32 = [&](std::size_t o) { return b[o] | b[o + 1] << 8 | b[o + 2] << 16 | static_cast<std::uint32_t>(b[o + 3]) << 24; };
+  auto u32 = [&](std::size_t o) {
+    return b[o] | b[o + 1] << 8 | b[o + 2] << 16 | static_cast<std::uint32_t>(b[o + 3]) << 24;
+  };
   std::vector<Frame> frames;
   for (std::size_t o = 24; o + 16 <= b.size();) {
     const std::uint32_t len = u32(o + 8);
     const double t = u32(o) + u32(o + 4) * 1e-6;
-    frames.push_back({t, std::vector<std::uint8_t>(b.begin() + static_cast<long>(o + 16 + 42), b.begin() + static_cast<long>(o + 16 + len))});
+    frames.push_back({t, std::vector<std::uint8_t>(b.begin() + static_cast<long>(o + 16 + 42),
+                                                   b.begin() + static_cast<long>(o + 16 + len))});
     o += 16 + len;
   }
   return frames;

@@ -58,7 +58,9 @@ TEST(RadarWeatherEvents, ScheduledRainReachesTheRadarAtItsTime) {
   vw::world::Environment calm;
   vw::world::Environment rainy;
   auto schedule = std::make_shared<vw::world::SeaAndRainSchedule>();
-  schedule->add(1.0, vw::world::SeaAndRain{std::nullopt, std::vector<vw::world::RainCell>{{0, 2500, 800, 40}}, nullptr});
+  schedule->add(
+      1.0, vw::world::SeaAndRain{std::nullopt, std::vector<vw::world::RainCell>{{0, 2500, 800, 40}},
+                                 nullptr});
   rainy.sea_and_rain = schedule;
   const RadarRun before = run(calm, "calm");
   const RadarRun after = run(rainy, "rainy");
@@ -69,7 +71,8 @@ TEST(RadarWeatherEvents, ScheduledRainReachesTheRadarAtItsTime) {
   ASSERT_GE(before.frames.size(), 2 * A);
   // Spokes are rendered at each step for the time since the last one: the step at t = 1 s,
   // where the rain begins, renders the last tenth of the first revolution.
-  for (std::size_t k = 0; k < 9 * A / 10; ++k) ASSERT_EQ(before.frames[k].payload, after.frames[k].payload) << k;
+  for (std::size_t k = 0; k < 9 * A / 10; ++k)
+    ASSERT_EQ(before.frames[k].payload, after.frames[k].payload) << k;
   // The rain from t = 1 s: more echo in the second revolution.
   EXPECT_GT(video_sum(after.frames, A, 2 * A), video_sum(before.frames, A, 2 * A) * 1.01);
 }

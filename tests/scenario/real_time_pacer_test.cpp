@@ -19,7 +19,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double kLateS = 0.12;
 constexpr double kEarlyS = 0.001;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 TEST(RealTimePacer, ReleasesEachStepOnItsDeadlineWithoutDrift) {
   RealTimePacer pacer(10.0);  // 0.5 s simulated steps = 50 ms wall
@@ -65,7 +67,8 @@ TEST(RealTimePacer, CatchesUpAfterAStallAtTwiceRealTimeAtMost) {
 TEST(RealTimePacer, StartSamplesTheSystemClock) {
   RealTimePacer pacer(1.0);
   pacer.start();
-  const double now = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const double now =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   EXPECT_NEAR(pacer.start_utc_s(), now, 0.5);
   EXPECT_THROW(RealTimePacer(0.0), std::invalid_argument);
 }

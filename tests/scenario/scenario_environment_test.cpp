@@ -12,7 +12,8 @@ namespace {
 const std::string kBase = std::string(VW_SOURCE_DIR) + "/scenarios";
 
 std::string with_environment(const std::string& environment) {
-  return R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, "environment": )" + environment + "}";
+  return R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, "environment": )" + environment +
+         "}";
 }
 
 std::string error_for(const std::string& environment) {
@@ -47,7 +48,9 @@ TEST(ScenarioEnvironment, UnknownKeysAreErrorsWithTheirPath) {
   EXPECT_NE(e.find("s.json: /environment/tide: unknown field"), std::string::npos) << e;
   e = error_for(R"({"current": {"river": {"axis": [[0, 0], [0, 10]], "bank_distance_m": 50,
       "speed_by_km": {"km": [0], "speed_mps": [1]}, "fairway_m": 3}}})");
-  EXPECT_NE(e.find("s.json: /environment/current/river/fairway_m: unknown field"), std::string::npos) << e;
+  EXPECT_NE(e.find("s.json: /environment/current/river/fairway_m: unknown field"),
+            std::string::npos)
+      << e;
   e = error_for(R"({"wind": {"speed_mps": 3, "gusts": {"sigma": 1}}})");
   EXPECT_NE(e.find("s.json: /environment/wind/gusts/sigma: unknown field"), std::string::npos) << e;
 }

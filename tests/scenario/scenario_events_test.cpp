@@ -83,14 +83,18 @@ TEST(ScenarioEvents, ErrorsNameTheJsonPathAndTheFix) {
        "(channels of this sensor: heading_deg, rot_deg_per_min)"},
       {R"([{"t_s": 5, "sensor_failure": {"vessel": "own", "sensor": "gps", "mode": "broken"}}])",
        "/events/0/sensor_failure/mode: unknown failure mode 'broken'"},
-      {R"([{"t_s": 5, "weather": {"wind": {"speed_mps": 3}, "rain": 2}}])", "/events/0/weather/rain: unknown field"},
-      {R"([{"t_s": 5, "take_over": {"vessel": "a"}, "hand_back": {"vessel": "a"}}])", "an event has exactly one kind"},
+      {R"([{"t_s": 5, "weather": {"wind": {"speed_mps": 3}, "rain": 2}}])",
+       "/events/0/weather/rain: unknown field"},
+      {R"([{"t_s": 5, "take_over": {"vessel": "a"}, "hand_back": {"vessel": "a"}}])",
+       "an event has exactly one kind"},
       {R"([{"t": 5}])", "/events/0/t_s: is missing"},
       {R"([{"t_s": 5}])", "/events/0: has no kind"},
-      {R"([{"t_s": 5, "hand_back": {"vessel": "a"}}])", "/events/0/hand_back/vessel: vessel 'a' is not taken over"},
+      {R"([{"t_s": 5, "hand_back": {"vessel": "a"}}])",
+       "/events/0/hand_back/vessel: vessel 'a' is not taken over"},
       {R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder_deg": 10, "heading_deg": 90}}])",
        "/events/0/take_over/heading_deg: cannot be given with rudder_deg"},
-      {R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder": 10}}])", "/events/0/take_over/rudder: unknown field"},
+      {R"([{"t_s": 5, "take_over": {"vessel": "a", "rudder": 10}}])",
+       "/events/0/take_over/rudder: unknown field"},
       {R"({"t_s": 5})", "/events: must be an array"},
   };
   for (const auto& [events, expected] : cases) {
@@ -112,7 +116,8 @@ TEST(ScenarioEvents, SensorFailuresGoToTheirPlatforms) {
   EXPECT_DOUBLE_EQ(gyro.end_s, 30.0);
   EXPECT_DOUBLE_EQ(f.vessel_types.at("tug").at("rate_gyro").at(0).factor, 3.0);
   EXPECT_TRUE(std::isinf(f.vessel_types.at("tug").at("rate_gyro").at(0).end_s));
-  EXPECT_EQ(f.shore_stations.at("quay").at("quay1").at(0).mode, sensors::FailureMode::kTotalFailure);
+  EXPECT_EQ(f.shore_stations.at("quay").at("quay1").at(0).mode,
+            sensors::FailureMode::kTotalFailure);
 }
 
 TEST(ScheduledWeather, ChangesAtItsTimeAndRampsLinearly) {
@@ -140,7 +145,8 @@ TEST(ScheduledWeather, SeaStateAndRainForTheRadarsInForceFromTheirTime) {
   const auto s = parse(R"([
     {"t_s": 100, "weather": {"sea_state": 4, "rain_cells": [{"x_m": 10, "y_m": 20, "radius_m": 500, "rate_mm_h": 8}]}},
     {"t_s": 200, "weather": {"wind": {"speed_mps": 12, "towards_deg": 90}, "rain_cells": []}}])");
-  const world::Environment e = scenario::environment_with_weather(world::Environment{}, s.events, 1);
+  const world::Environment e =
+      scenario::environment_with_weather(world::Environment{}, s.events, 1);
   ASSERT_TRUE(e.sea_and_rain);
   EXPECT_EQ(e.sea_and_rain->changes_at(99.0), 0u);
   EXPECT_FALSE(e.sea_and_rain->at(99.0).sea_state);
@@ -149,13 +155,18 @@ TEST(ScheduledWeather, SeaStateAndRainForTheRadarsInForceFromTheirTime) {
   ASSERT_EQ(mid.rain_cells->size(), 1u);
   EXPECT_EQ((*mid.rain_cells)[0].rate_mm_h, 8.0);
   const auto late = e.sea_and_rain->at(250.0);
-  EXPECT_EQ(*late.sea_state, 4.0);  // kept: the second event does not set it
+  EXPECT_EQ(*late.sea_state, 4.0);        // kept: the second event does not set it
   EXPECT_TRUE(late.rain_cells->empty());  // the rain stopped
   ASSERT_TRUE(late.wind);
   EXPECT_NEAR(late.wind->at(0, 0, 250.0).east_mps, 12.0, 1e-9);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"sea_state": 9}}])").find("/events/0/weather/sea_state"), std::string::npos);
-  EXPECT_NE(error_for(R"([{"t_s": 5, "weather": {"rain_cells": [{"x_m": 0, "y_m": 0, "radius_m": 0, "rate_mm_h": 3}]}}])")
-                .find("/events/0/weather/rain_cells/0/radius_m"), std::string::npos);
+  EXPECT_NE(
+      error_for(R"([{"t_s": 5, "weather": {"sea_state": 9}}])").find("/events/0/weather/sea_state"),
+      std::string::npos);
+  EXPECT_NE(
+      error_for(
+          R"([{"t_s": 5, "weather": {"rain_cells": [{"x_m": 0, "y_m": 0, "radius_m": 0, "rate_mm_h": 3}]}}])")
+          .find("/events/0/weather/rain_cells/0/radius_m"),
+      std::string::npos);
 }
 
 TEST(ScheduledWeather, NoWeatherEventsLeaveTheFieldsAlone) {
@@ -213,8 +224,9 @@ TEST(ScenarioEvents, FailuresOfVesselTypesAndShoreStationsSilenceTheirSensors) {
      "vessel_types": {"tug": [{"type": "rate_gyro"}, {"type": "rudder_indicator"}]},
      "shore_stations": [{"id": "quay", "x_m": 0, "y_m": 0,
                          "equipment": [{"type": "laser_distance", "id": "quay1"}]}]})");
-  const std::string text = std::string(R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, "sensors": )") +
-                           section.dump() + R"(, "events": [
+  const std::string text =
+      std::string(R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"}, "sensors": )") +
+      section.dump() + R"(, "events": [
     {"t_s": 5, "sensor_failure": {"vessel_type": "tug", "sensor": "rate_gyro", "mode": "dropout", "duration_s": 10}},
     {"t_s": 0, "sensor_failure": {"shore_station": "quay", "sensor": "quay1", "mode": "dropout"}}]})";
   const auto s = scenario::parse_scenario(text, "s.json", kBase);

@@ -18,7 +18,8 @@ const std::string kSumo = R"("sumo": {"config": "../sumo_net/demo/demo.sumocfg"}
 // The message of the ConfigError for a scenario with `fields` besides the demo SUMO config.
 std::string error_for(const std::string& fields) {
   try {
-    scenario::parse_scenario("{" + kSumo + (fields.empty() ? "" : ", " + fields) + "}", "s.json", kBase);
+    scenario::parse_scenario("{" + kSumo + (fields.empty() ? "" : ", " + fields) + "}", "s.json",
+                             kBase);
   } catch (const core::ConfigError& e) {
     return e.what();
   }
@@ -40,27 +41,33 @@ TEST(ScenarioValues, EnvironmentOutsidePhysicalRanges) {
   const std::string current = error_for(R"("environment": {"current": {"speed_mps": 500}})");
   EXPECT_TRUE(names(current, "/environment/current/speed_mps")) << current;
   for (const std::string dir : {"1e300", "-1e300"}) {
-    const std::string e = error_for(R"("environment": {"current": {"speed_mps": 1, "towards_deg": )" + dir + "}}");
+    const std::string e =
+        error_for(R"("environment": {"current": {"speed_mps": 1, "towards_deg": )" + dir + "}}");
     EXPECT_TRUE(names(e, "/environment/current/towards_deg")) << e;
   }
   // Inside the ranges: accepted.
-  EXPECT_EQ(error_for(R"("environment": {"wind": {"speed_mps": 30, "towards_deg": -90}})"), "no error");
+  EXPECT_EQ(error_for(R"("environment": {"wind": {"speed_mps": 30, "towards_deg": -90}})"),
+            "no error");
 }
 
 TEST(ScenarioValues, TimingBoundsStepCounts) {
   EXPECT_TRUE(names(error_for(R"("time": {"step_length_s": 1e9})"), "/time/step_length_s"));
-  EXPECT_TRUE(names(error_for(R"("time": {"step_length_s": 10, "duration_s": 5})"), "/time/duration_s"));
+  EXPECT_TRUE(
+      names(error_for(R"("time": {"step_length_s": 10, "duration_s": 5})"), "/time/duration_s"));
   const std::string substep = error_for(R"("time": {"model_substep_s": 1e-7})");
   EXPECT_TRUE(names(substep, "/time/model_substep_s")) << substep;
-  const std::string per_step = error_for(R"("time": {"step_length_s": 60, "model_substep_s": 0.001})");
+  const std::string per_step =
+      error_for(R"("time": {"step_length_s": 60, "model_substep_s": 0.001})");
   EXPECT_TRUE(names(per_step, "/time/model_substep_s")) << per_step;
   EXPECT_NE(per_step.find("sub-steps per step"), std::string::npos) << per_step;
-  EXPECT_TRUE(names(error_for(R"("outputs": {"truth_interval_s": 1e-9})"), "/outputs/truth_interval_s"));
+  EXPECT_TRUE(
+      names(error_for(R"("outputs": {"truth_interval_s": 1e-9})"), "/outputs/truth_interval_s"));
 }
 
 TEST(ScenarioValues, StartUtcMustBeARealTime) {
-  for (const std::string t : {"2026-02-31T00:00:00Z", "-999-01-01T00:00:00Z", "2026-06-10T08:00:00Zjunk",
-                              "2026-06-10T08:00:00Z ", "1900-01-01T00:00:00Z", "2026-13-01T00:00:00Z"}) {
+  for (const std::string t :
+       {"2026-02-31T00:00:00Z", "-999-01-01T00:00:00Z", "2026-06-10T08:00:00Zjunk",
+        "2026-06-10T08:00:00Z ", "1900-01-01T00:00:00Z", "2026-13-01T00:00:00Z"}) {
     const std::string e = error_for(R"("start_utc": ")" + t + "\"");
     EXPECT_TRUE(names(e, "/start_utc")) << t << ": " << e;
   }
@@ -72,7 +79,8 @@ TEST(ScenarioValues, JsonThatTheLibraryWouldAcceptSilently) {
   const std::string twice = error_for(R"("time": {"duration_s": 60, "duration_s": 120})");
   EXPECT_TRUE(names(twice, "/time/duration_s")) << twice;
   EXPECT_NE(twice.find("twice"), std::string::npos) << twice;
-  const std::string nested = error_for(R"("radar": {"sites": [{"id": "a"}, {"id": "b", "id": "c"}]})");
+  const std::string nested =
+      error_for(R"("radar": {"sites": [{"id": "a"}, {"id": "b", "id": "c"}]})");
   EXPECT_TRUE(names(nested, "/radar/sites/1/id")) << nested;
   const std::string overflow = error_for(R"("seed": 1e999)");
   EXPECT_NE(overflow.find("s.json"), std::string::npos) << overflow;
@@ -80,12 +88,14 @@ TEST(ScenarioValues, JsonThatTheLibraryWouldAcceptSilently) {
 }
 
 TEST(ScenarioValues, SumoConfigAndNetTogether) {
-  const std::string e = error_for(R"("sumo": {"config": "../sumo_net/demo/demo.sumocfg", "net": "../sumo_net/demo/demo.net.xml", "routes": ["../sumo_net/demo/demo.rou.xml"]})");
+  const std::string e = error_for(
+      R"("sumo": {"config": "../sumo_net/demo/demo.sumocfg", "net": "../sumo_net/demo/demo.net.xml", "routes": ["../sumo_net/demo/demo.rou.xml"]})");
   // error_for already gives a "sumo" key: this one repeats it, so test with a scenario of its own.
   try {
-    scenario::parse_scenario(R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg", "net": "../sumo_net/demo/demo.net.xml",
+    scenario::parse_scenario(
+        R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg", "net": "../sumo_net/demo/demo.net.xml",
                                           "routes": ["../sumo_net/demo/demo.rou.xml"]}})",
-                             "s.json", kBase);
+        "s.json", kBase);
     FAIL() << "config with net accepted";
   } catch (const core::ConfigError& err) {
     EXPECT_TRUE(names(err.what(), "/sumo/net")) << err.what();
@@ -109,9 +119,11 @@ TEST(ScenarioValues, OwnShipAndVesselRadarMustNameAVesselOfTheDemand) {
   EXPECT_NE(ais.find("demo.rou.xml"), std::string::npos) << ais;
   const std::string radar = error_for(R"("radar": {"vessels": [{"vessel_id": "ghost"}]})");
   EXPECT_TRUE(names(radar, "/radar/vessels/0/vessel_id")) << radar;
-  EXPECT_EQ(error_for(R"("ais": {"own_ship": {"vessel": "start_U_D_inland_motor_cargo.3"}})"), "no error");
+  EXPECT_EQ(error_for(R"("ais": {"own_ship": {"vessel": "start_U_D_inland_motor_cargo.3"}})"),
+            "no error");
   // With external TraCI clients the demand is not known before the run: no error at load time.
-  EXPECT_EQ(error_for(R"("traci": {}, "ais": {"own_ship": {"vessel": "added_later"}})"), "no error");
+  EXPECT_EQ(error_for(R"("traci": {}, "ais": {"own_ship": {"vessel": "added_later"}})"),
+            "no error");
 }
 
 TEST(ScenarioValues, ScenarioFileSizeIsLimited) {

@@ -43,7 +43,8 @@ class FakeBackend final : public coupling::TrafficBackend {
   std::string type_parameter(const std::string&, const std::string&) override { return ""; }
   void move(const std::string&, const std::string& edge, int, double x, double y, double) override {
     EXPECT_EQ(edge, "a");
-    if (steps_ == fail_move_at_step) throw coupling::BackendError("vessel v1: moveToXY failed: test");
+    if (steps_ == fail_move_at_step)
+      throw coupling::BackendError("vessel v1: moveToXY failed: test");
     moves.emplace_back(x, y);
   }
   void remove(const std::string& id) override { removed.push_back(id); }

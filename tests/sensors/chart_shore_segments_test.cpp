@@ -18,19 +18,21 @@ const std::string kScenario = std::string(VW_SOURCE_DIR) + "/scenarios/ownship_c
 const std::string kChart = "../sumo_net/charts/US4MD81M.world.json";
 
 sensors::SensorsConfig config_with(const nlohmann::json& world_segments) {
-  return sensors::read_sensors_section({{"outputs", nlohmann::json::array()}, {"world_segments", world_segments}},
-                                       kScenario, true);
+  return sensors::read_sensors_section(
+      {{"outputs", nlohmann::json::array()}, {"world_segments", world_segments}}, kScenario, true);
 }
 
 }  // namespace
 
 TEST(ChartShoreSegments, AreTheChartsLandEdgesCoastlinesAndConstructions) {
-  const auto world = world::read_world_file(std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json");
+  const auto world =
+      world::read_world_file(std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json");
   const auto shore = world::shore_segments(world);
   std::size_t coastline_vertices = 0;
   for (const auto& f : world.at("features")) {
     if (f.at("properties").value("class", "") != "COALNE") continue;
-    for (const auto& line : world::polylines_of(f.at("geometry"))) coastline_vertices += line.size() - 1;
+    for (const auto& line : world::polylines_of(f.at("geometry")))
+      coastline_vertices += line.size() - 1;
   }
   ASSERT_GT(coastline_vertices, 1000u);
   EXPECT_GT(shore.size(), coastline_vertices);  // coastline plus land edges and constructions
@@ -69,7 +71,9 @@ TEST(ChartShoreSegments, BadChartEntriesNameThePath) {
     }
     return "no error";
   };
-  EXPECT_NE(error_of({{"chart", "nowhere.world.json"}}).find("/world_segments/chart"), std::string::npos);
-  EXPECT_NE(error_of({{"chart", kChart}, {"depth", 3}}).find("depth"), std::string::npos);  // unknown key
+  EXPECT_NE(error_of({{"chart", "nowhere.world.json"}}).find("/world_segments/chart"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"chart", kChart}, {"depth", 3}}).find("depth"),
+            std::string::npos);  // unknown key
   EXPECT_NE(error_of("coast").find("/world_segments"), std::string::npos);
 }

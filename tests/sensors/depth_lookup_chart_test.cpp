@@ -19,7 +19,8 @@ namespace {
 const std::string kScenario = std::string(VW_SOURCE_DIR) + "/scenarios/ownship_coastal.json";
 const std::string kChart = "../sumo_net/charts/US4MD81M.world.json";
 
-std::unique_ptr<DepthLookup> chart_lookup(const std::string& chart, const std::string& scenario = kScenario) {
+std::unique_ptr<DepthLookup> chart_lookup(const std::string& chart,
+                                          const std::string& scenario = kScenario) {
   return read_depth_lookup(nlohmann::json{{"chart", chart}}, scenario, "/sensors/depth");
 }
 
@@ -46,7 +47,8 @@ TEST(ChartDepthLookup, PathRelativeToTheScenarioFile) {
   ASSERT_TRUE(depth->depth_m({1620.0, 32350.0}).has_value());
   EXPECT_DOUBLE_EQ(*depth->depth_m({1620.0, 32350.0}), 1.6);
   // The same file by an absolute path gives the same answer.
-  const auto absolute = chart_lookup(std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json", "elsewhere.json");
+  const auto absolute = chart_lookup(
+      std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json", "elsewhere.json");
   EXPECT_DOUBLE_EQ(*absolute->depth_m({1620.0, 32350.0}), 1.6);
 }
 
@@ -65,24 +67,34 @@ TEST(ChartDepthLookup, SounderReadsTheChartBelowItsTransducer) {
 }
 
 TEST(ChartDepthLookup, BadChartEntriesNameThePathAndTheFile) {
-  EXPECT_NE(error_of({{"chart", "../sumo_net/charts/NOPE.world.json"}}).find("/sensors/depth/chart: file not found: "),
+  EXPECT_NE(error_of({{"chart", "../sumo_net/charts/NOPE.world.json"}})
+                .find("/sensors/depth/chart: file not found: "),
             std::string::npos);
-  EXPECT_NE(error_of({{"chart", "../sumo_net/charts/NOPE.world.json"}}).find("NOPE.world.json"), std::string::npos);
-  EXPECT_NE(error_of({{"chart", 5}}).find("/sensors/depth/chart: must be a string"), std::string::npos);
-  EXPECT_NE(error_of({{"chart", ""}}).find("/sensors/depth/chart: must name a world file"), std::string::npos);
-  EXPECT_NE(error_of({{"chart", kChart}, {"constant", 3}}).find("/sensors/depth/constant: unknown field"), std::string::npos);
+  EXPECT_NE(error_of({{"chart", "../sumo_net/charts/NOPE.world.json"}}).find("NOPE.world.json"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"chart", 5}}).find("/sensors/depth/chart: must be a string"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"chart", ""}}).find("/sensors/depth/chart: must name a world file"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of({{"chart", kChart}, {"constant", 3}}).find("/sensors/depth/constant: unknown field"),
+      std::string::npos);
   EXPECT_NE(error_of(nlohmann::json::object()).find("\"chart\""), std::string::npos);
 
   // A broken file: the JSON path, the file and what is wrong with it.
-  const auto dir = std::filesystem::temp_directory_path() / ("vw_depth_chart_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vw_depth_chart_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "broken.world.json") << "{\"vw_world\": ";
   std::ofstream(dir / "net.world.json") << R"({"type": "FeatureCollection", "features": []})";
   const std::string scenario = (dir / "scn.json").string();
   const std::string broken = error_of({{"chart", "broken.world.json"}}, scenario);
-  EXPECT_NE(broken.find("/sensors/depth/chart: " + (dir / "broken.world.json").string() + ": not JSON"), std::string::npos)
+  EXPECT_NE(
+      broken.find("/sensors/depth/chart: " + (dir / "broken.world.json").string() + ": not JSON"),
+      std::string::npos)
       << broken;
-  EXPECT_NE(error_of({{"chart", "net.world.json"}}, scenario).find("not a vw-world-geojson file"), std::string::npos);
+  EXPECT_NE(error_of({{"chart", "net.world.json"}}, scenario).find("not a vw-world-geojson file"),
+            std::string::npos);
 }
 
 }  // namespace

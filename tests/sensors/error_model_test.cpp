@@ -1,13 +1,14 @@
 // The channel error model: a first-order Gauss–Markov process has the configured stationary σ
 // and correlation time (its autocorrelation at lag τ is 1/e), bias/drift/scale add as stated,
 // and failure schedules switch at their times.
+#include "sensors/error_model.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/config_error.h"
 #include "navigation_test_util.h"
-#include "sensors/error_model.h"
 #include "sensors/failure_schedule.h"
 
 using namespace vw::sensors;
@@ -104,15 +105,21 @@ TEST(FailureSchedule, ModesSwitchAtTheirTimes) {
 TEST(FailureSchedule, BadEntriesNameTheirPath) {
   auto message = [](const char* text) {
     try {
-      read_failures(nlohmann::json::parse(text), "s.json", "/sensors/vessels/own/0/failures", {"a"});
+      read_failures(nlohmann::json::parse(text), "s.json", "/sensors/vessels/own/0/failures",
+                    {"a"});
     } catch (const vw::core::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(R"([{"mode": "explode"}])").find("/sensors/vessels/own/0/failures/0/mode"), std::string::npos);
-  EXPECT_NE(message(R"([{"mode": "dropout", "start_s": 5, "end_s": 2}])").find("/0/end_s"), std::string::npos);
-  EXPECT_NE(message(R"([{"mode": "degraded", "factor": 0.5}])").find("/0/factor"), std::string::npos);
-  EXPECT_NE(message(R"([{"mode": "step_offset", "offset": 1, "channel": "zz"}])").find("/0/channel"), std::string::npos);
+  EXPECT_NE(message(R"([{"mode": "explode"}])").find("/sensors/vessels/own/0/failures/0/mode"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{"mode": "dropout", "start_s": 5, "end_s": 2}])").find("/0/end_s"),
+            std::string::npos);
+  EXPECT_NE(message(R"([{"mode": "degraded", "factor": 0.5}])").find("/0/factor"),
+            std::string::npos);
+  EXPECT_NE(
+      message(R"([{"mode": "step_offset", "offset": 1, "channel": "zz"}])").find("/0/channel"),
+      std::string::npos);
   EXPECT_NE(message(R"([{"mode": "dropout", "typo": 1}])").find("/0/typo"), std::string::npos);
 }

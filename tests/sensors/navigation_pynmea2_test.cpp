@@ -72,7 +72,8 @@ for line in open(sys.argv[1], newline=''):
 }  // namespace
 
 TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
-  const auto location = vw::core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml");
+  const auto location =
+      vw::core::read_net_location(std::string(VW_SOURCE_DIR) + "/sumo_net/demo/demo.net.xml");
   const vw::core::NetGeoreference geo(location);
   const std::vector<std::string> entries = {
       R"({"type": "gps", "grade": "dgps", "sentences": ["GGA", "RMC", "VTG", "GLL", "ZDA"]})",
@@ -84,7 +85,8 @@ TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
       R"({"type": "depth_sounder"})",
       R"({"type": "laser_distance", "id": "bow", "bearing_deg": 0, "forward_m": 50, "max_range_m": 1000})"};
   std::vector<std::unique_ptr<Sensor>> sensors;
-  for (std::size_t i = 0; i < entries.size(); ++i) sensors.push_back(sensor_from(entries[i], true, 3, "own/" + std::to_string(i)));
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    sensors.push_back(sensor_from(entries[i], true, 3, "own/" + std::to_string(i)));
 
   ConstantDepth depth(8.0);
   SegmentGrid quay(std::vector<Segment>{Segment{{-5000, 3000}, {5000, 3000}}});
@@ -143,10 +145,15 @@ TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
       EXPECT_GT(lat, on_line0.lat_deg - 5 * 0.76 * lat_per_m) << line;
       EXPECT_LT(lat, on_line1.lat_deg + 5 * 0.76 * lat_per_m) << line;
       const double lon_mid = 0.5 * (on_line0.lon_deg + on_line1.lon_deg);
-      EXPECT_NEAR(lon, lon_mid, 5 * 0.76 * lat_per_m / std::cos(vw::core::deg_to_rad(lat)) + 1e-5) << line;
+      EXPECT_NEAR(lon, lon_mid, 5 * 0.76 * lat_per_m / std::cos(vw::core::deg_to_rad(lat)) + 1e-5)
+          << line;
     }
-    if (key == "GPGGA") { EXPECT_EQ(d.at("gps_qual"), 2.0); }
-    if (key == "GPRMC") { EXPECT_NEAR(d.at("spd_over_grnd").get<double>(), vw::core::mps_to_kn(4.0), 0.35); }
+    if (key == "GPGGA") {
+      EXPECT_EQ(d.at("gps_qual"), 2.0);
+    }
+    if (key == "GPRMC") {
+      EXPECT_NEAR(d.at("spd_over_grnd").get<double>(), vw::core::mps_to_kn(4.0), 0.35);
+    }
     if (key == "GPVTG") {
       EXPECT_NEAR(d.at("spd_over_grnd_kts").get<double>(), vw::core::mps_to_kn(4.0), 0.35);
       const double cog = d.at("true_track");
@@ -156,27 +163,37 @@ TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
       const double h = d.at("heading");
       EXPECT_LT(std::min(h, 360.0 - h), 2.0) << line;  // north within 5σ of either compass
     }
-    if (key == "HEROT" || key == "TIROT") { EXPECT_NEAR(d.at("rate_of_turn").get<double>(), 0.0, 5.0) << line; }
-    if (key == "AGRSA") { EXPECT_NEAR(d.at("rsa_starboard").get<double>(), 5.0, 1.0) << line; }
+    if (key == "HEROT" || key == "TIROT") {
+      EXPECT_NEAR(d.at("rate_of_turn").get<double>(), 0.0, 5.0) << line;
+    }
+    if (key == "AGRSA") {
+      EXPECT_NEAR(d.at("rsa_starboard").get<double>(), 5.0, 1.0) << line;
+    }
     if (key == "VDVBW") {
       EXPECT_NEAR(d.at("lon_water_spd").get<double>(), vw::core::mps_to_kn(4.0), 0.6) << line;
       EXPECT_NEAR(d.at("trans_grnd_spd").get<double>(), 0.0, 0.6) << line;
     }
-    if (key == "VDVHW") { EXPECT_NEAR(d.at("water_speed_knots").get<double>(), vw::core::mps_to_kn(4.0), 0.6) << line; }
-    if (key == "SDDBT") { EXPECT_NEAR(d.at("depth_meters").get<double>(), 8.0 - 3.0, 0.55) << line; }
+    if (key == "VDVHW") {
+      EXPECT_NEAR(d.at("water_speed_knots").get<double>(), vw::core::mps_to_kn(4.0), 0.6) << line;
+    }
+    if (key == "SDDBT") {
+      EXPECT_NEAR(d.at("depth_meters").get<double>(), 8.0 - 3.0, 0.55) << line;
+    }
     if (key == "SDDPT") {
       EXPECT_NEAR(d.at("depth").get<double>(), 5.0, 0.55) << line;
       EXPECT_NEAR(d.at("offset").get<double>(), 0.0, 1e-9) << line;
     }
     if (d["type"] == "P") {
-      // pynmea2 splits "$PVWWDST" into manufacturer VWW and data DST, id, kind, bearing, range, status.
+      // pynmea2 splits "$PVWWDST" into manufacturer VWW and data DST, id, kind, bearing, range,
+      // status.
       const auto& f = d["data"];
       ASSERT_EQ(f.size(), 6u) << line;
       EXPECT_EQ(d["talker"], "VWW");
       EXPECT_EQ(f[0], "DST");
       EXPECT_EQ(f[1], "bow");
       EXPECT_EQ(f[5], "A");
-      // The bow (50 m ahead) sailed from y = 2504 to y_end towards the quay at y = 3000; 5σ = 0.1 m.
+      // The bow (50 m ahead) sailed from y = 2504 to y_end towards the quay at y = 3000; 5σ = 0.1
+      // m.
       const double range = std::stod(f[4].get<std::string>());
       EXPECT_GE(range, 3000.0 - y_end - 50.0 - 4.0 - 0.1) << line;  // up to one step of 4 m older
       EXPECT_LE(range, 3000.0 - 2500.0 - 50.0 + 0.1) << line;

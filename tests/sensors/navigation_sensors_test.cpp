@@ -43,7 +43,9 @@ double field(const std::string& sentence, int index) {
     }
   }
   f.push_back(cur);
-  return f.at(static_cast<std::size_t>(index)).empty() ? NAN : std::stod(f.at(static_cast<std::size_t>(index)));
+  return f.at(static_cast<std::size_t>(index)).empty()
+             ? NAN
+             : std::stod(f.at(static_cast<std::size_t>(index)));
 }
 
 }  // namespace
@@ -54,7 +56,8 @@ TEST_P(GpsGradeStatistics, MeanSigmaAndCorrelationTimeMatchTheGradeTable) {
   GpsGrade grade;
   ASSERT_TRUE(parse_gps_grade(GetParam(), grade));
   const GpsGradeModel& g = gps_grade(grade);
-  auto s = sensor_from(std::string(R"({"type": "gps", "sentences": ["GGA"], "grade": ")") + GetParam() + "\"}");
+  auto s = sensor_from(std::string(R"({"type": "gps", "sentences": ["GGA"], "grade": ")") +
+                       GetParam() + "\"}");
   OneVesselWorld w;
   w.state.x_m = 1000.0;
   w.state.y_m = 2000.0;
@@ -74,11 +77,13 @@ TEST_P(GpsGradeStatistics, MeanSigmaAndCorrelationTimeMatchTheGradeTable) {
     EXPECT_NEAR(st.sigma, total, 0.08 * total) << GetParam();
     // At lag τ only the Gauss–Markov part is left, at 1/e of its variance.
     const double expected = g.gm_sigma_m * g.gm_sigma_m / (total * total) * std::exp(-1.0);
-    EXPECT_NEAR(st.autocorrelation(*e, static_cast<std::size_t>(g.gm_tau_s)), expected, 0.08) << GetParam();
+    EXPECT_NEAR(st.autocorrelation(*e, static_cast<std::size_t>(g.gm_tau_s)), expected, 0.08)
+        << GetParam();
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Grades, GpsGradeStatistics, ::testing::Values("standard", "dgps", "pdgps", "cpdgps"));
+INSTANTIATE_TEST_SUITE_P(Grades, GpsGradeStatistics,
+                         ::testing::Values("standard", "dgps", "pdgps", "cpdgps"));
 
 TEST(GpsReceiver, LatencyReportsTheTruthOfEarlier) {
   auto s = sensor_from(R"({"type": "gps", "latency_s": 2.0, "errors": {
@@ -93,7 +98,8 @@ TEST(GpsReceiver, LatencyReportsTheTruthOfEarlier) {
 }
 
 TEST(GpsReceiver, AntennaOffsetMovesThePosition) {
-  auto s = sensor_from(R"({"type": "gps", "antenna_forward_m": 20, "antenna_starboard_m": 3, "errors": {
+  auto s =
+      sensor_from(R"({"type": "gps", "antenna_forward_m": 20, "antenna_starboard_m": 3, "errors": {
       "x_m": {"gm_sigma": 0, "noise_sigma": 0}, "y_m": {"gm_sigma": 0, "noise_sigma": 0}}})");
   OneVesselWorld w;
   w.state.heading_rad = deg_to_rad(90.0);  // bow east: forward = +x, starboard = −y
@@ -115,8 +121,10 @@ TEST(Sensor, RatesGiveTheirSamplesInTimeOrder) {
   // t = 1..40 s: the gyro samples t = 1.0, 1.1, ... 40.0, the 0.5 Hz one t = 2, 4, ... 40.
   EXPECT_EQ(a.texts("HDT").size(), 391u);
   EXPECT_EQ(b.texts("ROT").size(), 20u);
-  for (std::size_t i = 1; i < a.sentences.size(); ++i) EXPECT_LT(a.sentences[i - 1].utc_s, a.sentences[i].utc_s);
-  EXPECT_NEAR(a.sentences[1].utc_s - a.sentences[0].utc_s, 0.1, 1e-6);  // UTC ≈ 1.8e9 s: 0.2 µs steps
+  for (std::size_t i = 1; i < a.sentences.size(); ++i)
+    EXPECT_LT(a.sentences[i - 1].utc_s, a.sentences[i].utc_s);
+  EXPECT_NEAR(a.sentences[1].utc_s - a.sentences[0].utc_s, 0.1,
+              1e-6);  // UTC ≈ 1.8e9 s: 0.2 µs steps
   EXPECT_NEAR(b.sentences[0].utc_s - wb.utc0_s, 2.0, 1e-6);
 }
 
@@ -192,7 +200,8 @@ TEST(GyroCompass, UncorrectedSteamingErrorMatchesTheFormula) {
   w.state.ground_north_mps = 5.0;  // due north at 5 m/s
   CapturingSink sink;
   for (int i = 0; i < 5; ++i) w.step(*gyro, sink);
-  const double expected = vw::core::rad_to_deg(std::atan2(5.0, 7.2921150e-5 * 6378137.0 * std::cos(deg_to_rad(50.0))));
+  const double expected =
+      vw::core::rad_to_deg(std::atan2(5.0, 7.2921150e-5 * 6378137.0 * std::cos(deg_to_rad(50.0))));
   EXPECT_NEAR(gyro_steaming_error_deg(0.0, 5.0, 50.0), expected, 1e-12);
   EXPECT_NEAR(expected, 0.958, 0.01);
   EXPECT_NEAR(gyro->last_measured()[0], expected, 1e-9);
@@ -220,7 +229,8 @@ TEST(AngularGps, HeadingSigmaFollowsTheBaseline) {
   p.baseline_m = 2.0;
   p.baseline_sigma_m = 0.01;
   EXPECT_NEAR(AngularGps::heading_sigma_deg(p), vw::core::rad_to_deg(std::atan(0.005)), 1e-12);
-  auto s = sensor_from(R"({"type": "angular_gps", "rate_hz": 1, "baseline_m": 0.5, "baseline_sigma_m": 0.005,
+  auto s = sensor_from(
+      R"({"type": "angular_gps", "rate_hz": 1, "baseline_m": 0.5, "baseline_sigma_m": 0.005,
       "heading_tau_s": 20})");
   OneVesselWorld w;
   w.state.heading_rad = deg_to_rad(45.0);
@@ -241,7 +251,8 @@ TEST(SpeedLog, WaterAndGroundComponentsWithACrossCurrent) {
       "water_longitudinal_kn": {"gm_sigma": 0, "noise_sigma": 0}, "water_transverse_kn": {"gm_sigma": 0, "noise_sigma": 0},
       "ground_longitudinal_kn": {"gm_sigma": 0, "noise_sigma": 0}, "ground_transverse_kn": {"gm_sigma": 0, "noise_sigma": 0}}})");
   OneVesselWorld w;
-  w.environment.current = std::make_shared<vw::world::UniformFlowField>(vw::world::FlowVector{1.0, 0.0});
+  w.environment.current =
+      std::make_shared<vw::world::UniformFlowField>(vw::world::FlowVector{1.0, 0.0});
   w.state.ground_east_mps = 1.0;  // heading north at 3 m/s through water, set east by 1 m/s
   w.state.ground_north_mps = 3.0;
   CapturingSink sink;
@@ -292,11 +303,13 @@ TEST(DepthSounder, ProfileAroundTheAxisAndNoBottom) {
 TEST(DistanceMeter, RangesToAnotherHullAndToASegment) {
   SegmentGrid quay(std::vector<Segment>{Segment{{-100, 30}, {100, 30}}});
   RayWorld rays(&quay);
-  auto laser = sensor_from(R"({"type": "laser_distance", "id": "bow", "bearing_deg": 0, "forward_m": 50,
+  auto laser =
+      sensor_from(R"({"type": "laser_distance", "id": "bow", "bearing_deg": 0, "forward_m": 50,
       "errors": {"range_m": {"noise_sigma": 0}}})");
-  auto us = sensor_from(R"({"type": "ultrasonic_distance", "id": "stb", "bearing_deg": 90, "starboard_m": 5,
+  auto us = sensor_from(
+      R"({"type": "ultrasonic_distance", "id": "stb", "bearing_deg": 90, "starboard_m": 5,
       "beam_width_deg": 0, "errors": {"range_m": {"noise_sigma": 0}}})");
-  OneVesselWorld w;  // at the origin, bow north, hull 100 × 10
+  OneVesselWorld w;      // at the origin, bow north, hull 100 × 10
   w.state.y_m = -100.0;  // bow at y = −50: 80 m to the quay
   vw::vessel::VesselState other;
   other.x_m = 17.0;  // 17 − 5 (its half beam) − 5 (mount) = 7 m from the starboard meter
@@ -328,18 +341,31 @@ TEST(RayWorld, OwnHullIsIgnoredAndNothingBeyondRange) {
 
 TEST(SensorConfig, BadEntriesNameTheirJsonPath) {
   const std::string at = "/sensors/vessels/own/0";
-  EXPECT_NE(config_error(R"({"type": "sonar"})").find(at + "/type: unknown sensor type 'sonar'"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "grade": "rtk"})").find(at + "/grade: unknown GPS grade"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "rate_hz": 0})").find(at + "/rate_hz"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "errors": {"x_m": {"noise_sigma": -1}}})").find(at + "/errors/x_m/noise_sigma"),
+  EXPECT_NE(config_error(R"({"type": "sonar"})").find(at + "/type: unknown sensor type 'sonar'"),
             std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "errors": {"z_m": {}}})").find(at + "/errors/z_m: unknown channel"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gyro_compass", "colour": "red"})").find(at + "/colour: unknown field"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "sentences": ["HDT"]})").find(at + "/sentences/0"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "rate_gyro", "talker": "ti"})").find(at + "/talker"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "laser_distance"})").find(at + "/id: is missing"), std::string::npos);
+  EXPECT_NE(
+      config_error(R"({"type": "gps", "grade": "rtk"})").find(at + "/grade: unknown GPS grade"),
+      std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gps", "rate_hz": 0})").find(at + "/rate_hz"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gps", "errors": {"x_m": {"noise_sigma": -1}}})")
+                .find(at + "/errors/x_m/noise_sigma"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gps", "errors": {"z_m": {}}})")
+                .find(at + "/errors/z_m: unknown channel"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gyro_compass", "colour": "red"})")
+                .find(at + "/colour: unknown field"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gps", "sentences": ["HDT"]})").find(at + "/sentences/0"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "rate_gyro", "talker": "ti"})").find(at + "/talker"),
+            std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "laser_distance"})").find(at + "/id: is missing"),
+            std::string::npos);
   EXPECT_NE(config_error(R"({"type": "gps"})", false).find("geo-referenced"), std::string::npos);
-  EXPECT_NE(config_error(R"({"type": "gps", "latency_s": -1})").find(at + "/latency_s"), std::string::npos);
+  EXPECT_NE(config_error(R"({"type": "gps", "latency_s": -1})").find(at + "/latency_s"),
+            std::string::npos);
 }
 
 TEST(SensorsSection, SectionErrorsNameTheirJsonPath) {
@@ -351,22 +377,36 @@ TEST(SensorsSection, SectionErrorsNameTheirJsonPath) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(R"({"vesels": {}})").find("scn.json: /sensors/vesels: unknown field"), std::string::npos);
-  EXPECT_NE(message(R"({"outputs": [{"type": "serial"}]})").find("/sensors/outputs/0/type"), std::string::npos);
-  EXPECT_NE(message(R"({"outputs": [{"type": "udp", "port": 70000}]})").find("/sensors/outputs/0/port"), std::string::npos);
-  EXPECT_NE(message(R"({"vessel_types": {"tug": [{"type": "gps", "grade": "x"}]}})").find("/sensors/vessel_types/tug/0/grade"),
+  EXPECT_NE(message(R"({"vesels": {}})").find("scn.json: /sensors/vesels: unknown field"),
             std::string::npos);
-  EXPECT_NE(message(R"({"vessels": {"a": [{"type": "gps"}, {"type": "gps"}]}})").find("/sensors/vessels/a/1/id"), std::string::npos);
-  EXPECT_NE(message(R"({"shore_stations": [{"id": "s", "x_m": 0, "y_m": 0, "equipment": [{"type": "gps"}]}]})")
-                .find("/sensors/shore_stations/0/equipment/0/type"),
+  EXPECT_NE(message(R"({"outputs": [{"type": "serial"}]})").find("/sensors/outputs/0/type"),
             std::string::npos);
-  EXPECT_NE(message(R"({"depth": {"constant_m": -3}})").find("/sensors/depth/constant_m"), std::string::npos);
-  EXPECT_EQ(message(R"({"vessels": {"a": [{"type": "gps"}, {"type": "gps", "id": "gps2"}]}, "outputs": []})"), "no error");
+  EXPECT_NE(
+      message(R"({"outputs": [{"type": "udp", "port": 70000}]})").find("/sensors/outputs/0/port"),
+      std::string::npos);
+  EXPECT_NE(message(R"({"vessel_types": {"tug": [{"type": "gps", "grade": "x"}]}})")
+                .find("/sensors/vessel_types/tug/0/grade"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"vessels": {"a": [{"type": "gps"}, {"type": "gps"}]}})")
+                .find("/sensors/vessels/a/1/id"),
+            std::string::npos);
+  EXPECT_NE(
+      message(
+          R"({"shore_stations": [{"id": "s", "x_m": 0, "y_m": 0, "equipment": [{"type": "gps"}]}]})")
+          .find("/sensors/shore_stations/0/equipment/0/type"),
+      std::string::npos);
+  EXPECT_NE(message(R"({"depth": {"constant_m": -3}})").find("/sensors/depth/constant_m"),
+            std::string::npos);
+  EXPECT_EQ(
+      message(
+          R"({"vessels": {"a": [{"type": "gps"}, {"type": "gps", "id": "gps2"}]}, "outputs": []})"),
+      "no error");
 }
 
 TEST(Determinism, SameSeedAndNameSameSentencesOtherNameOthers) {
   auto run = [](std::uint64_t seed, const std::string& name) {
-    auto s = sensor_from(R"({"type": "gyro_compass", "sentences": ["HDT", "ROT"]})", false, seed, name);
+    auto s =
+        sensor_from(R"({"type": "gyro_compass", "sentences": ["HDT", "ROT"]})", false, seed, name);
     OneVesselWorld w;
     w.state.rot_radps = 0.01;
     CapturingSink sink;
@@ -389,7 +429,8 @@ TEST(LocalGeoFrame, AgreesWithProjWithinTwoMillimetres) {
     const vw::core::NetPoint p{1000.0 + i, 2000.0 + i};
     const auto a = frame.to_geo(geo, p), b = geo.to_geo(p);
     const double dn = (a.lat_deg - b.lat_deg) * 111200.0;
-    const double de = (a.lon_deg - b.lon_deg) * 111200.0 * std::cos(vw::core::deg_to_rad(b.lat_deg));
+    const double de =
+        (a.lon_deg - b.lon_deg) * 111200.0 * std::cos(vw::core::deg_to_rad(b.lat_deg));
     worst_m = std::max(worst_m, std::hypot(dn, de));
   }
   EXPECT_LT(worst_m, 0.002);
@@ -398,28 +439,36 @@ TEST(LocalGeoFrame, AgreesWithProjWithinTwoMillimetres) {
 
 TEST(SensorConfig, ValuesOutsideTheirPhysicalRangeNameTheirJsonPath) {
   const std::string at = "/sensors/vessels/own/0";
-  const std::string offset = config_error(R"({"type": "depth_sounder", "transducer_forward_m": -1e300})");
-  EXPECT_NE(offset.find(at + "/transducer_forward_m: must be within -500…500"), std::string::npos) << offset;
+  const std::string offset =
+      config_error(R"({"type": "depth_sounder", "transducer_forward_m": -1e300})");
+  EXPECT_NE(offset.find(at + "/transducer_forward_m: must be within -500…500"), std::string::npos)
+      << offset;
   const std::string slow = config_error(R"({"type": "gps", "rate_hz": 1e-12})");
   EXPECT_NE(slow.find(at + "/rate_hz: must be within 0.001…100"), std::string::npos) << slow;
-  EXPECT_NE(config_error(R"({"type": "gps", "antenna_forward_m": 1e9})").find(at + "/antenna_forward_m"), std::string::npos);
+  EXPECT_NE(
+      config_error(R"({"type": "gps", "antenna_forward_m": 1e9})").find(at + "/antenna_forward_m"),
+      std::string::npos);
   const std::string id = config_error(R"({"type": "gps", "id": ")" + std::string(500, 'g') + "\"}");
   EXPECT_NE(id.find(at + "/id: is 500 characters long"), std::string::npos) << id;
-  EXPECT_EQ(config_error(R"({"type": "depth_sounder", "transducer_forward_m": 40, "rate_hz": 0.01})"), "no error");
+  EXPECT_EQ(
+      config_error(R"({"type": "depth_sounder", "transducer_forward_m": 40, "rate_hz": 0.01})"),
+      "no error");
 }
 
 TEST(SensorsSection, LogOutputsStayInsideTheOutputFolder) {
   auto message = [](const std::string& file) {
     try {
-      read_sensors_section(nlohmann::json::parse(R"({"outputs": [{"type": "log", "file": ")" + file + "\"}]}"),
-                           "scn.json", true);
+      read_sensors_section(
+          nlohmann::json::parse(R"({"outputs": [{"type": "log", "file": ")" + file + "\"}]}"),
+          "scn.json", true);
     } catch (const vw::core::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
   };
   for (const std::string bad : {"", "/tmp/nmea.log", "../nmea.log", "logs/../../nmea.log"}) {
-    EXPECT_NE(message(bad).find("scn.json: /sensors/outputs/0/file:"), std::string::npos) << bad << ": " << message(bad);
+    EXPECT_NE(message(bad).find("scn.json: /sensors/outputs/0/file:"), std::string::npos)
+        << bad << ": " << message(bad);
   }
   EXPECT_EQ(message("logs/nmea.log"), "no error");
 }

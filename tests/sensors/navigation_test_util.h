@@ -26,7 +26,8 @@ struct CapturedSentence {
 struct CapturingSink : SentenceSink {
   std::vector<CapturedSentence> sentences;
   void emit(const Sentence& s) override {
-    sentences.push_back({std::string(s.platform_id), std::string(s.source), s.utc_s, std::string(s.text)});
+    sentences.push_back(
+        {std::string(s.platform_id), std::string(s.source), s.utc_s, std::string(s.text)});
   }
   std::vector<std::string> texts(const std::string& formatter) const {
     std::vector<std::string> out;
@@ -47,7 +48,8 @@ inline vessel::VesselType test_type() {
 }
 
 inline std::unique_ptr<Sensor> sensor_from(const std::string& json, bool georeferenced = true,
-                                           std::uint64_t seed = 42, const std::string& stream = "own/s") {
+                                           std::uint64_t seed = 42,
+                                           const std::string& stream = "own/s") {
   SensorBuild b{seed, stream, georeferenced, false};
   return make_sensor(nlohmann::json::parse(json), "test.json", "/sensors/vessels/own/0", b);
 }

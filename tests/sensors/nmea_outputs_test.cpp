@@ -1,17 +1,17 @@
 // The NMEA sinks as the observer drives them: UDP datagrams to a real socket (one sentence
 // each, in time order), the source filter, drops counted when nobody listens, and sinks that
 // cannot be opened reported with the scenario's JSON path.
+#include "sensors/nmea_outputs.h"
+
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
 #include "../loopback_socket.h"
 #include "core/config_error.h"
 #include "io/tcp_server.h"
-#include "sensors/nmea_outputs.h"
 #include "sensors/sensors_section.h"
 
 using namespace vw::sensors;
@@ -47,9 +47,11 @@ TEST(NmeaOutputs, UdpGetsOneSentencePerDatagramInTimeOrderFilteredBySource) {
   out.flush();
   char buf[256];
   ssize_t n = ::recv(rx, buf, sizeof buf, 0);
-  EXPECT_EQ(std::string(buf, static_cast<std::size_t>(std::max<ssize_t>(n, 0))), "$GPHDT,1.0,T*00\r\n");
+  EXPECT_EQ(std::string(buf, static_cast<std::size_t>(std::max<ssize_t>(n, 0))),
+            "$GPHDT,1.0,T*00\r\n");
   n = ::recv(rx, buf, sizeof buf, 0);
-  EXPECT_EQ(std::string(buf, static_cast<std::size_t>(std::max<ssize_t>(n, 0))), "$GPHDT,2.0,T*00\r\n");
+  EXPECT_EQ(std::string(buf, static_cast<std::size_t>(std::max<ssize_t>(n, 0))),
+            "$GPHDT,2.0,T*00\r\n");
   EXPECT_LT(::recv(rx, buf, sizeof buf, MSG_DONTWAIT), 0);  // "other" was filtered out
   EXPECT_EQ(out.metrics()[0]["sentences"], 2);
   ::close(rx);

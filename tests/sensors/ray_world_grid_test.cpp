@@ -25,8 +25,9 @@ struct Fleet {
 };
 
 // Every side of every other hull and every segment: the smallest t.
-std::optional<double> brute_force(const Fleet& f, const std::vector<Segment>& segments, vw::core::NetPoint o,
-                                  double bearing, double max_m, const std::string& exclude) {
+std::optional<double> brute_force(const Fleet& f, const std::vector<Segment>& segments,
+                                  vw::core::NetPoint o, double bearing, double max_m,
+                                  const std::string& exclude) {
   const double dx = std::sin(bearing), dy = std::cos(bearing);
   std::optional<double> best;
   auto consider = [&](const Segment& s) {
@@ -41,8 +42,10 @@ std::optional<double> brute_force(const Fleet& f, const std::vector<Segment>& se
     auto corner = [&](double fw, double st) {
       return vw::core::NetPoint{s.x_m + fw * sn + st * cs, s.y_m + fw * cs - st * sn};
     };
-    const auto bs = corner(hl, hb), bp = corner(hl, -hb), ss = corner(-hl, hb), sp = corner(-hl, -hb);
-    for (const Segment& side : {Segment{bp, bs}, Segment{bs, ss}, Segment{ss, sp}, Segment{sp, bp}}) consider(side);
+    const auto bs = corner(hl, hb), bp = corner(hl, -hb), ss = corner(-hl, hb),
+               sp = corner(-hl, -hb);
+    for (const Segment& side : {Segment{bp, bs}, Segment{bs, ss}, Segment{ss, sp}, Segment{sp, bp}})
+      consider(side);
   }
   for (const Segment& s : segments) consider(s);
   return best;
@@ -54,13 +57,15 @@ int compare_casts(const Fleet& f, const std::vector<Segment>& segments, double m
   const SegmentGrid grid(segments);
   RayWorld world(&grid);
   vw::vessel::TrafficView view;
-  for (std::size_t i = 0; i < f.ids.size(); ++i) view.vessels.push_back({f.ids[i], f.type, f.states[i]});
+  for (std::size_t i = 0; i < f.ids.size(); ++i)
+    view.vessels.push_back({f.ids[i], f.type, f.states[i]});
   world.update(view);
   int hits = 0;
   for (int k = 0; k < rays; ++k) {
     const std::size_t i = static_cast<std::size_t>(rng.next_u64() % f.ids.size());
     const auto& s = f.states[i];
-    const vw::core::NetPoint o{s.x_m + 50.0 * std::sin(s.heading_rad), s.y_m + 50.0 * std::cos(s.heading_rad)};
+    const vw::core::NetPoint o{s.x_m + 50.0 * std::sin(s.heading_rad),
+                               s.y_m + 50.0 * std::cos(s.heading_rad)};
     const double bearing = rng.uniform(0.0, 6.283185307179586);
     const auto got = world.cast(o, bearing, max_m, f.ids[i]);
     const auto want = brute_force(f, segments, o, bearing, max_m, f.ids[i]);

@@ -64,7 +64,8 @@ TEST(SweepResults, SummaryCsvHasOneRowPerCaseWithValuesStatusAndMetrics) {
   cases[1].values = {nlohmann::json(2), nlohmann::json(1)};
   std::vector<RunOutcome> outcomes(2);
   outcomes[0].status = RunStatus::ok;
-  outcomes[0].summary = nlohmann::json::parse(R"({"vessels_arrived": 7, "travel_time_s": {"mean": 12.5},
+  outcomes[0].summary =
+      nlohmann::json::parse(R"({"vessels_arrived": 7, "travel_time_s": {"mean": 12.5},
       "observers": {"ais": {"messages_lost": 4, "name": "x"}}})");
   outcomes[1].status = RunStatus::failed;
   outcomes[1].error = "bad \"scale\", really";

@@ -29,7 +29,9 @@ class SweepSpecTest : public ::testing::Test {
                                 R"(", "extra_args": ["--scale", "1"]}, "seed": 1,
            "time": {"duration_s": 100}, "environment": {"wind": {"speed_mps": 2, "towards_deg": 0}}})");
   }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
   SweepSpec sweep(const std::string& body) {
     write("sweep.json", R"({"base": "base/base.json", )" + body + "}");
     return read_sweep_file((dir_ / "sweep.json").string());
@@ -78,7 +80,8 @@ TEST_F(SweepSpecTest, NumberIntoAStringSlotBecomesTextAndPathsBecomeAbsolute) {
 TEST_F(SweepSpecTest, RandomSamplesAreSeededAndWithinBounds) {
   auto values = [&](int seed) {
     const auto spec = sweep(R"("parameters": [{"pointer": "/environment/wind/speed_mps",
-        "random": {"min": 2, "max": 9, "count": 20, "seed": )" + std::to_string(seed) + "}}]");
+        "random": {"min": 2, "max": 9, "count": 20, "seed": )" +
+                            std::to_string(seed) + "}}]");
     return spec.parameters[0].values;
   };
   const auto a = values(3), b = values(3), c = values(4);
@@ -104,21 +107,24 @@ TEST_F(SweepSpecTest, BadInputNamesTheSweepFileAndTheJsonPath) {
   EXPECT_NE(nowhere.find("/parameters/0/pointer"), std::string::npos) << nowhere;
   EXPECT_NE(nowhere.find("points nowhere"), std::string::npos) << nowhere;
 
-  const std::string grid = error_of(R"("parameters": [{"pointer": "/seed", "grid": {"from": 4, "to": 1, "step": 1}}])");
+  const std::string grid =
+      error_of(R"("parameters": [{"pointer": "/seed", "grid": {"from": 4, "to": 1, "step": 1}}])");
   EXPECT_NE(grid.find(file + ": /parameters/0/grid/to"), std::string::npos) << grid;
   EXPECT_NE(grid.find("empty"), std::string::npos) << grid;
 
   const std::string list = error_of(R"("parameters": [{"pointer": "/seed", "values": []}])");
   EXPECT_NE(list.find("/parameters/0/values"), std::string::npos) << list;
 
-  const std::string set = error_of(R"("set": {"/time/begin_s": 3}, "parameters": [{"pointer": "/seed", "values": [1]}])");
+  const std::string set = error_of(
+      R"("set": {"/time/begin_s": 3}, "parameters": [{"pointer": "/seed", "values": [1]}])");
   EXPECT_NE(set.find("/set/~1time~1begin_s"), std::string::npos) << set;
 
   const std::string typo = error_of(R"("parameters": [{"pointer": "/seed", "valeus": [1]}])");
   EXPECT_NE(typo.find("/parameters/0"), std::string::npos) << typo;
 
   // A swept value the scenario format rejects: named with the case.
-  const std::string invalid = error_of(R"("parameters": [{"pointer": "/time/duration_s", "values": [10, -5]}])");
+  const std::string invalid =
+      error_of(R"("parameters": [{"pointer": "/time/duration_s", "values": [10, -5]}])");
   EXPECT_NE(invalid.find("run_0001"), std::string::npos) << invalid;
   EXPECT_NE(invalid.find("/time/duration_s"), std::string::npos) << invalid;
 }

@@ -41,7 +41,8 @@ class Fleet {
   FleetVessel& add(const std::string& id, const std::string& type_name, pilot::RoutePath path,
                    double along_m, double speed_mps) {
     const auto type = library_type(type_name);
-    auto v = std::make_unique<FleetVessel>(FleetVessel{id, type, std::move(path), pilot::RoutePilot(*type), {}, {}, {}, {}});
+    auto v = std::make_unique<FleetVessel>(
+        FleetVessel{id, type, std::move(path), pilot::RoutePilot(*type), {}, {}, {}, {}});
     const auto [x, y] = v->path.point_at(along_m);
     v->state.x_m = x;
     v->state.y_m = y;
@@ -101,8 +102,8 @@ class Fleet {
 };
 
 // A straight lane northwards from (x, 0), `length_m` long.
-inline pilot::RoutePath straight_north(const std::string& edge, double x_m, double length_m, double width_m,
-                                       double speed_limit_mps = 10.0) {
+inline pilot::RoutePath straight_north(const std::string& edge, double x_m, double length_m,
+                                       double width_m, double speed_limit_mps = 10.0) {
   pilot::RoutePath p;
   p.append_lane(edge, 0, speed_limit_mps, {{x_m, 0.0}, {x_m, length_m}}, width_m);
   return p;

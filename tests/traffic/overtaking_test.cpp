@@ -105,12 +105,18 @@ TEST(HeadOn, ComingDownTheOwnLaneIsHeadOnTheOtherLaneOfTheRiverIsNot) {
   // In the bend, on the other lane (to port of the path, 55 m off), heading against it: not
   // head-on, although on straight courses they would seem to close in on each other.
   const double r = core::deg_to_rad(30.0);
-  traffic::SeenHull in_bend{700.0 - 755.0 * std::cos(r), 1000.0 + 755.0 * std::sin(r),
-                            core::wrap_two_pi(r + M_PI), -4.5 * std::sin(r), -4.5 * std::cos(r), 110, 11.4};
+  traffic::SeenHull in_bend{700.0 - 755.0 * std::cos(r),
+                            1000.0 + 755.0 * std::sin(r),
+                            core::wrap_two_pi(r + M_PI),
+                            -4.5 * std::sin(r),
+                            -4.5 * std::cos(r),
+                            110,
+                            11.4};
   EXPECT_FALSE(traffic::is_head_on(a_path, 0.0, a, in_bend));
   traffic::SeenHull same_way{0, 900, 0.0, 0, 3.0, 110, 11.4};
   EXPECT_FALSE(traffic::is_head_on(a_path, 0.0, a, same_way));
-  traffic::SeenHull far_away{0, 1000, M_PI, 0, -0.1, 110, 11.4};  // met only in more than the warning time
+  traffic::SeenHull far_away{0,    1000, M_PI, 0,
+                             -0.1, 110,  11.4};  // met only in more than the warning time
   a.north_mps = 0.1;
   EXPECT_FALSE(traffic::is_head_on(a_path, 0.0, a, far_away));
 }

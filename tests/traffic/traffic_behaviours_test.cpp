@@ -13,7 +13,8 @@ using namespace vw;
 
 namespace {
 
-pilot::RoutePath straight_south(const std::string& edge, double x_m, double length_m, double width_m) {
+pilot::RoutePath straight_south(const std::string& edge, double x_m, double length_m,
+                                double width_m) {
   pilot::RoutePath p;
   p.append_lane(edge, 0, 10.0, {{x_m, length_m}, {x_m, 0.0}}, width_m);
   return p;
@@ -32,16 +33,18 @@ Meeting meet(bool keep_to_starboard) {
   settings.head_on = keep_to_starboard;
   traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
-  fleet.add("a", "inland_motor_cargo", fleet_test::straight_north("fairway_north", 0.0, 8000.0, 100.0), 500.0, 4.0);
-  fleet.add("b", "inland_motor_cargo", straight_south("fairway_south", 0.0, 8000.0, 100.0), 500.0, 4.0);
+  fleet.add("a", "inland_motor_cargo",
+            fleet_test::straight_north("fairway_north", 0.0, 8000.0, 100.0), 500.0, 4.0);
+  fleet.add("b", "inland_motor_cargo", straight_south("fairway_south", 0.0, 8000.0, 100.0), 500.0,
+            4.0);
   Meeting m;
   double best_dy = 1e9;
   for (double t = 0; t < 1500; t += 1.0) {
     fleet.step(behaviours, t, 1.0);
     const auto& a = fleet.at(0);
     const auto& b = fleet.at(1);
-    m.min_hull_clearance_m =
-        std::min(m.min_hull_clearance_m, vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
+    m.min_hull_clearance_m = std::min(m.min_hull_clearance_m,
+                                      vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
     const double dy = std::abs(a.state.y_m - b.state.y_m);
     if (dy < best_dy) {
       best_dy = dy;
@@ -64,20 +67,24 @@ struct Pass {
 Pass tug_behind_cargo(double lane_width_m) {
   traffic::TrafficBehaviours behaviours;
   fleet_test::Fleet fleet;
-  fleet.add("cargo", "inland_motor_cargo", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1500.0, 4.5);
-  fleet.add("tug", "tug", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1000.0, 5.5);
+  fleet.add("cargo", "inland_motor_cargo",
+            fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1500.0, 4.5);
+  fleet.add("tug", "tug", fleet_test::straight_north("river", 0.0, 12000.0, lane_width_m), 1000.0,
+            5.5);
   Pass p;
   double best_abeam = 1e9;
   for (double t = 0; t < 1500; t += 1.0) {  // both still under way at the end
     fleet.step(behaviours, t, 1.0);
     const auto& cargo = fleet.at(0);
     const auto& tug = fleet.at(1);
-    p.min_hull_clearance_m = std::min(p.min_hull_clearance_m,
-                                      vessel::hull_clearance_m(*cargo.type, cargo.state, *tug.type, tug.state));
+    p.min_hull_clearance_m =
+        std::min(p.min_hull_clearance_m,
+                 vessel::hull_clearance_m(*cargo.type, cargo.state, *tug.type, tug.state));
     const double abeam = std::abs(tug.last.along_m - cargo.last.along_m);
     if (abeam < best_abeam) {
       best_abeam = abeam;
-      p.overtaker_cross_minus_leader_when_abeam_m = tug.last.cross_track_m - cargo.last.cross_track_m;
+      p.overtaker_cross_minus_leader_when_abeam_m =
+          tug.last.cross_track_m - cargo.last.cross_track_m;
     }
     p.overtaker_ahead_at_end_m = tug.last.along_m - cargo.last.along_m;
   }
@@ -134,7 +141,8 @@ Crossing cross(bool give_way) {
   settings.give_way_at_crossings = give_way;
   traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
-  fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0), 200.0, 4.5);
+  fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0),
+            200.0, 4.5);
   pilot::RoutePath arm;
   arm.append_lane("arm", 0, 10.0, {{-2000.0, 2000.0}, {-60.0, 2000.0}}, 40.0);
   arm.append_lane("east", 0, 10.0, {{60.0, 2000.0}, {3000.0, 2000.0}}, 40.0);
@@ -144,7 +152,8 @@ Crossing cross(bool give_way) {
     fleet.step(behaviours, t, 1.0);
     const auto& m = fleet.at(0);
     const auto& a = fleet.at(1);
-    c.min_hull_clearance_m = std::min(c.min_hull_clearance_m, vessel::hull_clearance_m(*m.type, m.state, *a.type, a.state));
+    c.min_hull_clearance_m = std::min(c.min_hull_clearance_m,
+                                      vessel::hull_clearance_m(*m.type, m.state, *a.type, a.state));
     if (c.main_at_crossing_s < 0 && m.state.y_m >= 2000.0) c.main_at_crossing_s = t;
     if (c.arm_at_crossing_s < 0 && a.state.x_m >= 0.0) c.arm_at_crossing_s = t;
   }
@@ -159,7 +168,7 @@ TEST(GiveWay, VesselOutOfASideArmLetsTheFairwayTrafficPass) {
   EXPECT_LE(without.min_hull_clearance_m, 0.0);  // they meet at the crossing
   const Crossing with = cross(true);
   EXPECT_GT(with.give_way_steps, 0);
-  EXPECT_GT(with.min_hull_clearance_m, 11.4);  // not even a near miss
+  EXPECT_GT(with.min_hull_clearance_m, 11.4);                  // not even a near miss
   EXPECT_GT(with.arm_at_crossing_s, with.main_at_crossing_s);  // the fairway vessel first
   EXPECT_GT(with.main_at_crossing_s, 0.0);
 }

@@ -30,7 +30,8 @@ std::vector<double> bow_crossings(fleet_test::Fleet& fleet, traffic::TrafficBeha
     fleet.step(behaviours, t, 1.0);
     for (std::size_t i = 0; i < fleet.size(); ++i) {
       const auto& v = fleet.at(i);
-      if (when[i] < 0.0 && (v.arrived || v.last.along_m + 0.5 * v.type->length_m >= along_m)) when[i] = t;
+      if (when[i] < 0.0 && (v.arrived || v.last.along_m + 0.5 * v.type->length_m >= along_m))
+        when[i] = t;
     }
   }
   return when;
@@ -43,7 +44,8 @@ TEST(WaterwayStructures, ParsesLocksAndBridges) {
     {"kind": "lock", "name": "L", "edge": "canal", "position_m": 900, "capacity": 2, "cycle_s": 600,
      "doors_s": 90, "chamber_length_m": 190},
     {"kind": "bridge", "edge": "canal", "position_m": 200, "clearance_m": 5.5,
-     "schedule": {"period_s": 1800, "open_s": 300, "offset_s": 60}}])"), "s.json");
+     "schedule": {"period_s": 1800, "open_s": 300, "offset_s": 60}}])"),
+                                           "s.json");
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].kind, traffic::StructureSpec::Kind::lock);
   EXPECT_EQ(s[0].capacity, 2);
@@ -58,13 +60,20 @@ TEST(WaterwayStructures, ParsesLocksAndBridges) {
 
 TEST(WaterwayStructures, BadInputNamesTheJsonPath) {
   EXPECT_EQ(error_path(R"({"kind": "lock"})"), "/structures");
-  EXPECT_EQ(error_path(R"([{"kind": "weir", "edge": "e", "position_m": 1}])"), "/structures/0/kind");
-  EXPECT_EQ(error_path(R"([{"kind": "lock", "edge": "e", "position_m": 300, "cycle_s": 600, "capcity": 2}])"),
-            "/structures/0/capcity");
-  EXPECT_EQ(error_path(R"([{"kind": "lock", "edge": "e", "position_m": 300, "cycle_s": 600, "capacity": 1.5}])"),
-            "/structures/0/capacity");
-  EXPECT_EQ(error_path(R"([{"kind": "lock", "edge": "e", "position_m": 300}])"), "/structures/0/cycle_s");
-  EXPECT_EQ(error_path(R"([{"kind": "bridge", "edge": "e", "position_m": 300}])"), "/structures/0/schedule");
+  EXPECT_EQ(error_path(R"([{"kind": "weir", "edge": "e", "position_m": 1}])"),
+            "/structures/0/kind");
+  EXPECT_EQ(
+      error_path(
+          R"([{"kind": "lock", "edge": "e", "position_m": 300, "cycle_s": 600, "capcity": 2}])"),
+      "/structures/0/capcity");
+  EXPECT_EQ(
+      error_path(
+          R"([{"kind": "lock", "edge": "e", "position_m": 300, "cycle_s": 600, "capacity": 1.5}])"),
+      "/structures/0/capacity");
+  EXPECT_EQ(error_path(R"([{"kind": "lock", "edge": "e", "position_m": 300}])"),
+            "/structures/0/cycle_s");
+  EXPECT_EQ(error_path(R"([{"kind": "bridge", "edge": "e", "position_m": 300}])"),
+            "/structures/0/schedule");
   EXPECT_EQ(error_path(R"([{"kind": "bridge", "edge": "e", "position_m": 3,
                            "schedule": {"period_s": 100, "open_s": 300}}])"),
             "/structures/0/schedule/open_s");
@@ -82,7 +91,8 @@ TEST(WaterwayStructures, BadInputNamesTheJsonPath) {
 TEST(WaterwayStructures, NetCheckNamesUnknownEdgesAndPositionsBeyondTheEdge) {
   const auto s = traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "bridge", "edge": "canal", "position_m": 200, "schedule": {"period_s": 1800, "open_s": 300}},
-    {"kind": "lock", "edge": "canal", "position_m": 900, "cycle_s": 600}])"), "s.json");
+    {"kind": "lock", "edge": "canal", "position_m": 900, "cycle_s": 600}])"),
+                                           "s.json");
   auto length = [](double canal_m) {
     return [canal_m](const std::string& e) { return e == "canal" ? canal_m : -1.0; };
   };
@@ -106,7 +116,8 @@ TEST(WaterwayStructures, ClosedBridgeHoldsTallVesselsUntilItOpens) {
   // Closed from t = 0 to 900 s, then open for 300 s of every 1200 s. Clearance 5 m when closed.
   traffic::TrafficBehaviours behaviours(traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "bridge", "name": "B", "edge": "canal", "position_m": 3000, "clearance_m": 5.0,
-     "schedule": {"period_s": 1200, "open_s": 300, "offset_s": 900}}])"), "s.json"));
+     "schedule": {"period_s": 1200, "open_s": 300, "offset_s": 900}}])"),
+                                                                  "s.json"));
   fleet_test::Fleet fleet;
   const auto lane = fleet_test::straight_north("canal", 0.0, 6000.0, 40.0, 3.5);
   fleet.add("cargo_1", "inland_motor_cargo", lane, 2000.0, 3.0);
@@ -129,7 +140,8 @@ TEST(WaterwayStructures, ClosedBridgeHoldsTallVesselsUntilItOpens) {
 TEST(WaterwayStructures, LockPassesAtMostItsCapacityPerCycle) {
   traffic::TrafficBehaviours behaviours(traffic::parse_structures(nlohmann::json::parse(R"([
     {"kind": "lock", "name": "L", "edge": "canal", "position_m": 3000, "capacity": 2,
-     "cycle_s": 300, "doors_s": 60, "chamber_length_m": 200}])"), "s.json"));
+     "cycle_s": 300, "doors_s": 60, "chamber_length_m": 200}])"),
+                                                                  "s.json"));
   fleet_test::Fleet fleet;
   const auto lane = fleet_test::straight_north("canal", 0.0, 5000.0, 40.0, 3.5);
   for (int i = 0; i < 4; ++i) {

@@ -69,7 +69,8 @@ TEST(Maneuvers, FrigateNorrbinSteadyRateSolvesTheCubic) {
     const auto r = vessel::run_maneuver(*frigate, s);
     const double kd = k * deg_to_rad(35.0);
     double rate = kd;  // Newton on n3 r³ + r − Kδ
-    for (int i = 0; i < 60; ++i) rate -= (n3 * rate * rate * rate + rate - kd) / (3 * n3 * rate * rate + 1);
+    for (int i = 0; i < 60; ++i)
+      rate -= (n3 * rate * rate * rate + rate - kd) / (3 * n3 * rate * rate + 1);
     ASSERT_TRUE(r.steady_rot_degps && r.steady_radius_m);
     EXPECT_NEAR(*r.steady_rot_degps, rad_to_deg(rate), 0.005 * rad_to_deg(rate)) << speed;
     EXPECT_NEAR(*r.steady_radius_m, speed / rate, 0.005 * speed / rate) << speed;

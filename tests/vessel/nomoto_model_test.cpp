@@ -71,7 +71,8 @@ TEST(NomotoModel, NorrbinSteadyStateSolvesCubic) {
   auto s = straight_ahead(u);
   const double delta = core::deg_to_rad(30.0);
   const auto env = calm();
-  for (int i = 0; i < 6000; ++i) vessel::advance_vessel(type, {delta, 0, 0}, env, i * 0.1, 0.1, 0.1, s);
+  for (int i = 0; i < 6000; ++i)
+    vessel::advance_vessel(type, {delta, 0, 0}, env, i * 0.1, 0.1, 0.1, s);
   // Newton's method on f(r) = n3 r³ + r − Kδ, independent of the model code.
   double r = k * delta;
   for (int i = 0; i < 50; ++i) r -= (n3 * r * r * r + r - k * delta) / (3 * n3 * r * r + 1);
@@ -106,7 +107,8 @@ TEST(NomotoModel, SpeedApproachesSteadySpeedWithTimeConstant) {
   auto s = straight_ahead(0.0);
   s.rpm_starboard = s.rpm_port = 60.0;  // steady speed 3 m/s
   const auto env = calm();
-  for (int i = 0; i < 500; ++i) vessel::advance_vessel(type, {0, 60, 60}, env, i * 0.1, 0.1, 0.1, s);
+  for (int i = 0; i < 500; ++i)
+    vessel::advance_vessel(type, {0, 60, 60}, env, i * 0.1, 0.1, 0.1, s);
   EXPECT_NEAR(s.speed_mps, 3.0 * (1.0 - std::exp(-50.0 / 50.0)), 1e-7);
 }
 
@@ -171,6 +173,7 @@ TEST(NomotoModel, DifferentialThrustTurnsAwayFromTheStrongerScrew) {
   auto s = straight_ahead(2.0);
   s.rpm_starboard = 20.0;
   s.rpm_port = 80.0;
-  for (int i = 0; i < 4000; ++i) vessel::advance_vessel(type, {0.0, 20.0, 80.0}, calm(), i * 0.1, 0.1, 0.1, s);
+  for (int i = 0; i < 4000; ++i)
+    vessel::advance_vessel(type, {0.0, 20.0, 80.0}, calm(), i * 0.1, 0.1, 0.1, s);
   EXPECT_NEAR(s.rot_radps, 2e-4 * (80.0 - 20.0), 1e-9);
 }

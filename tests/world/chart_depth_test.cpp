@@ -19,7 +19,8 @@ namespace {
 using nlohmann::json;
 
 std::string temp_world(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / ("vw_chart_depth_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vw_chart_depth_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto file = dir / name;
   std::ofstream(file) << text;
@@ -33,23 +34,29 @@ json square(double x0, double y0, double x1, double y1) {
 json feature(const std::string& cls, json rings, json extra = json::object()) {
   json props = {{"class", cls}, {"layer", cls == "LNDARE" ? "land" : "depth_area"}};
   props.update(extra);
-  return {{"type", "Feature"}, {"properties", props}, {"geometry", {{"type", "Polygon"}, {"coordinates", rings}}}};
+  return {{"type", "Feature"},
+          {"properties", props},
+          {"geometry", {{"type", "Polygon"}, {"coordinates", rings}}}};
 }
 
 json world_of(json features) {
-  return {{"type", "FeatureCollection"}, {"vw_world", {{"format", "vw-world-geojson"}, {"version", 1}}},
+  return {{"type", "FeatureCollection"},
+          {"vw_world", {{"format", "vw-world-geojson"}, {"version", 1}}},
           {"features", features}};
 }
 
 // A 1 km basin 5.4 m deep with a 200 m island (a hole in the basin, charted as land), a
 // dredged channel inside the basin, and a drying flat beside it.
 std::string basin_file() {
-  json basin = feature("DEPARE", json::array({square(0, 0, 1000, 1000), square(400, 400, 600, 600)}),
-                       {{"DRVAL1", 5.4}, {"DRVAL2", 9.1}});
+  json basin =
+      feature("DEPARE", json::array({square(0, 0, 1000, 1000), square(400, 400, 600, 600)}),
+              {{"DRVAL1", 5.4}, {"DRVAL2", 9.1}});
   json island = feature("LNDARE", json::array({square(400, 400, 600, 600)}));
   json channel = feature("DRGARE", json::array({square(0, 100, 1000, 150)}), {{"DRVAL1", 7.0}});
-  json flat = feature("DEPARE", json::array({square(1000, 0, 1500, 1000)}), {{"DRVAL1", -0.4}, {"DRVAL2", 0.0}});
-  return temp_world("basin.world.json", world_of(json::array({basin, island, channel, flat})).dump());
+  json flat = feature("DEPARE", json::array({square(1000, 0, 1500, 1000)}),
+                      {{"DRVAL1", -0.4}, {"DRVAL2", 0.0}});
+  return temp_world("basin.world.json",
+                    world_of(json::array({basin, island, channel, flat})).dump());
 }
 
 TEST(ChartDepth, KnownAreasOfAHandMadeChart) {
@@ -68,8 +75,9 @@ TEST(ChartDepth, KnownAreasOfAHandMadeChart) {
   // The drying flat: a negative depth (drying height), not "no depth".
   EXPECT_DOUBLE_EQ(*chart.depth_m({1200, 500}), -0.4);
   // Off the chart, also below, above and beside every strip.
-  for (core::NetPoint p : {core::NetPoint{-10, 500}, core::NetPoint{1600, 500}, core::NetPoint{500, -1},
-                           core::NetPoint{500, 1001}, core::NetPoint{NAN, 500}}) {
+  for (core::NetPoint p :
+       {core::NetPoint{-10, 500}, core::NetPoint{1600, 500}, core::NetPoint{500, -1},
+        core::NetPoint{500, 1001}, core::NetPoint{NAN, 500}}) {
     EXPECT_FALSE(chart.depth_m(p).has_value()) << p.x_m << " " << p.y_m;
     EXPECT_EQ(chart.area_at(p).kind, ChartAreaKind::kUncharted);
   }
@@ -88,10 +96,12 @@ TEST(ChartDepth, BadFilesNameTheFile) {
   EXPECT_NE(message_of(missing).find(missing + ": cannot open"), std::string::npos);
   const std::string broken = temp_world("broken.world.json", "{\"features\": [");
   EXPECT_NE(message_of(broken).find(broken + ": not JSON"), std::string::npos);
-  const std::string plain = temp_world("plain.world.json", R"({"type": "FeatureCollection", "features": []})");
+  const std::string plain =
+      temp_world("plain.world.json", R"({"type": "FeatureCollection", "features": []})");
   EXPECT_NE(message_of(plain).find("not a vw-world-geojson file"), std::string::npos);
-  const std::string dry =
-      temp_world("dry.world.json", world_of(json::array({feature("LNDARE", json::array({square(0, 0, 1, 1)}))})).dump());
+  const std::string dry = temp_world(
+      "dry.world.json",
+      world_of(json::array({feature("LNDARE", json::array({square(0, 0, 1, 1)}))})).dump());
   EXPECT_NE(message_of(dry).find(dry + ": no depth areas"), std::string::npos);
 }
 
@@ -125,7 +135,9 @@ TEST(ChartDepth, ChesapeakeAgreesWithBruteForce) {
   std::vector<BruteForceArea> areas;
   for (const auto& f : w["features"]) {
     const std::string cls = f["properties"].value("class", "");
-    if ((cls != "DEPARE" && cls != "DRGARE" && cls != "LNDARE") || f["geometry"]["type"] != "Polygon") continue;
+    if ((cls != "DEPARE" && cls != "DRGARE" && cls != "LNDARE") ||
+        f["geometry"]["type"] != "Polygon")
+      continue;
     BruteForceArea a{cls, f["properties"].value("DRVAL1", 0.0), {}};
     for (const auto& ring : f["geometry"]["coordinates"]) {
       a.rings.emplace_back();

@@ -77,22 +77,30 @@ TEST(FlowSpec, GustsOnWindAreSeeded) {
 
 TEST(FlowSpec, BadInputNamesTheJsonPathAndTheRule) {
   std::string e = error_for(R"({"speed_mps": 1, "towrds_deg": 3})");
-  EXPECT_NE(e.find("s.json: /environment/current/towrds_deg: unknown field"), std::string::npos) << e;
+  EXPECT_NE(e.find("s.json: /environment/current/towrds_deg: unknown field"), std::string::npos)
+      << e;
   e = error_for(R"({"speed_mps": 1, "river": {}})");
   EXPECT_NE(e.find("give one of"), std::string::npos) << e;
   e = error_for(kRiver, world::FlowKind::wind);
-  EXPECT_NE(e.find("/environment/current/river: a river profile is a water current"), std::string::npos) << e;
+  EXPECT_NE(e.find("/environment/current/river: a river profile is a water current"),
+            std::string::npos)
+      << e;
   e = error_for(R"({"speed_mps": 1, "gusts": {"speed_sigma_mps": 1}})");
   EXPECT_NE(e.find("/environment/current/gusts: unknown field"), std::string::npos) << e;
   e = error_for(R"({"river": {"axis": [[0, 0], [0, 1000]], "bank_distance_m": 80,
     "speed_by_km": {"km": [2, 1], "speed_mps": [1, 1]}}})");
-  EXPECT_NE(e.find("/environment/current/river/speed_by_km/km/1: must increase strictly"), std::string::npos) << e;
+  EXPECT_NE(e.find("/environment/current/river/speed_by_km/km/1: must increase strictly"),
+            std::string::npos)
+      << e;
   e = error_for(R"({"river": {"axis": [[0, 0], [0, 1000]], "bank_distance_m": 20,
     "fairway_half_width_m": 30, "speed_by_km": {"km": [0], "speed_mps": [1]}}})");
-  EXPECT_NE(e.find("/environment/current/river/bank_distance_m: must be larger"), std::string::npos) << e;
+  EXPECT_NE(e.find("/environment/current/river/bank_distance_m: must be larger"), std::string::npos)
+      << e;
   e = error_for(R"({"river": {"axis": [[0, 0]], "bank_distance_m": 20,
     "speed_by_km": {"km": [0], "speed_mps": [1]}}})");
-  EXPECT_NE(e.find("/environment/current/river/axis: must be an array of at least two"), std::string::npos) << e;
+  EXPECT_NE(e.find("/environment/current/river/axis: must be an array of at least two"),
+            std::string::npos)
+      << e;
   e = error_for(R"({"speed_mps": 1, "gusts": {"step_s": 0}})", world::FlowKind::wind);
   EXPECT_NE(e.find("/environment/current/gusts/step_s: must be > 0"), std::string::npos) << e;
 }

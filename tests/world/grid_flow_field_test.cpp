@@ -75,7 +75,7 @@ TEST(GridFlowField, CellCentreIsTheMeanOfItsFourNodes) {
   g.east_mps[5] = 6.0;  // node (1, 1)
   const world::GridFlowField field(g);
   EXPECT_NEAR(field.at(1050.0, 2025.0, 0.0).east_mps, 3.0, 1e-12);
-  EXPECT_NEAR(field.at(1000.0, 2050.0, 0.0).east_mps, 3.0, 1e-12);  // on a node
+  EXPECT_NEAR(field.at(1000.0, 2050.0, 0.0).east_mps, 3.0, 1e-12);   // on a node
   EXPECT_NEAR(field.at(1075.0, 2000.0, 0.0).east_mps, 1.75, 1e-12);  // on an edge
 }
 
@@ -104,7 +104,8 @@ TEST(GridFlowField, ReadsTheDocumentedFileFormat) {
 TEST(GridFlowField, BadFilesNameFileFieldAndRule) {
   std::string e = error_for(R"({"origin_x_m": 0, "origin_y_m": 0, "spacing_x_m": 10,
     "spacing_y_m": 20, "columns": 2, "rows": 2, "east_mps": [0, 1, 2], "north_mps": [0, 0, 0, 4]})");
-  EXPECT_NE(e.find("bad.json: /east_mps: has 3 values, columns x rows = 4"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.json: /east_mps: has 3 values, columns x rows = 4"), std::string::npos)
+      << e;
   e = error_for(R"({"origin_x_m": 0, "origin_y_m": 0, "spacing_x_m": 10, "spacing_y_m": 20,
     "columns": 2, "rows": 2, "east_mps": [0, 1, 2, 3], "north_mps": [0, 0, 0, 4], "time_s": 3})");
   EXPECT_NE(e.find("bad.json: /time_s: unknown field"), std::string::npos) << e;

@@ -71,17 +71,18 @@ TEST(GustWindField, LongRunStatisticsMatchTheConfiguration) {
   for (int k = 0; k < n; ++k) {
     const auto v = wind.at(0.0, 0.0, k * g.step_s);
     speed.push_back(std::hypot(v.east_mps, v.north_mps));
-    direction.push_back(core::rad_to_deg(core::wrap_pi(core::heading_of_rad(v.east_mps, v.north_mps) -
-                                                       core::deg_to_rad(60.0))));
+    direction.push_back(core::rad_to_deg(
+        core::wrap_pi(core::heading_of_rad(v.east_mps, v.north_mps) - core::deg_to_rad(60.0))));
   }
   const auto s = statistics(speed, g.step_s);
   EXPECT_NEAR(s.mean, 10.0, 0.05);
   EXPECT_NEAR(s.sigma, 1.5, 0.03 * 1.5);
   EXPECT_NEAR(s.correlation_time_s, 8.0, 0.05 * 8.0);
   const auto d = statistics(direction, g.step_s);
-  std::printf("gusts over 200,000 s: speed mean %.4f sigma %.4f tau %.3f s; direction mean %.4f "
-              "sigma %.4f tau %.3f s\n", s.mean, s.sigma, s.correlation_time_s, d.mean, d.sigma,
-              d.correlation_time_s);
+  std::printf(
+      "gusts over 200,000 s: speed mean %.4f sigma %.4f tau %.3f s; direction mean %.4f "
+      "sigma %.4f tau %.3f s\n",
+      s.mean, s.sigma, s.correlation_time_s, d.mean, d.sigma, d.correlation_time_s);
   EXPECT_NEAR(d.mean, 0.0, 1.0);
   EXPECT_NEAR(d.sigma, 12.0, 0.06 * 12.0);
   EXPECT_NEAR(d.correlation_time_s, 40.0, 0.1 * 40.0);
