@@ -32,7 +32,7 @@ std::vector<std::string> cell_update_files(const std::string& cell) {
   int expected = 1;
   for (const auto& [n, file] : updates) {
     if (n != expected) {
-      char missing[8];
+      char missing[16];  // "." and up to 10 digits
       std::snprintf(missing, sizeof missing, ".%03d", expected);
       throw ChartError(
           cell, "update " + stem + missing + " is missing but " +

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "core/config_error.h"
@@ -54,9 +55,12 @@ nlohmann::json parse_config_json(const std::string& text, const std::string& fil
       case Event::object_start:
         frames.push_back(Frame{});
         break;
-      case Event::array_start:
-        frames.push_back(Frame{true});
+      case Event::array_start: {
+        Frame array_frame;
+        array_frame.array = true;
+        frames.push_back(std::move(array_frame));
         break;
+      }
       case Event::key: {
         Frame& f = frames.back();
         f.key = parsed.get<std::string>();

@@ -69,40 +69,15 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
   duration_s_ = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
   behaviours_ = traffic_behaviours_of(scenario, summary_.scenario, backend);
 
-  library_.add_directory(vessel::default_vessel_library_directory());
-  for (const auto& d : scenario.vessel_type_directories) library_.add_directory(d);
-  for (const auto& f : scenario.vessel_type_files) library_.add_file(f);
-  // External clients add vessels of library types by name (vehicle.add): SUMO must know them.
-  if (scenario.traci.enabled) {
-    for (const auto& name : library_.names()) {
-      const auto t = library_.find(name);
-      backend.ensure_vessel_type({name, t->length_m, t->beam_m, t->service_speed_mps});
-    }
-  }
+  load_vessel_library();
 
   // Gusts draw from their own stream of the run's seed.
   environment_ = environment_with_weather(
       world::build_environment(scenario.current, scenario.wind, summary_.seed), scenario.events,
       summary_.seed);
 
-  geo_ = georeference_of(scenario);
-  fs::create_directories(options.out_dir);
-  truth_.emplace((fs::path(options.out_dir) / "truth.csv").string(), geo_.has_value());
-  summary_path_ = (fs::path(options.out_dir) / "summary.json").string();
-
-  const ObserverContext observer_context{options.out_dir, summary_.seed, geo_ ? &*geo_ : nullptr};
-  observers_ = build_step_observers(scenario, observer_context);
-
-  if (!scenario.world_file.empty()) {
-    try {
-      grounding_.emplace(std::make_shared<const world::ChartDepth>(scenario.world_file));
-    } catch (const std::runtime_error& e) {
-      throw core::ConfigError(
-          summary_.scenario, "/world", e.what(),
-          "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
-    }
-    summary_.grounding_chart = scenario.world_file;
-  }
+  open_outputs();
+  load_grounding_chart();
 
   vessel_types_.emplace(library_, scenario.mooring_dwell_s, summary_.scenario);
   dt_s_ = backend.step_length_s();
@@ -114,6 +89,43 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
     real_time_host_ = prepare_real_time_host();
   }
   next_progress_ = Clock::now() + std::chrono::seconds(2);
+}
+
+// The library's types, the scenario's own, and (for TraCI clients that add vessels by type
+// name, vehicle.add) every type made known to SUMO.
+void RunLoop::load_vessel_library() {
+  library_.add_directory(vessel::default_vessel_library_directory());
+  for (const auto& d : scenario_.vessel_type_directories) library_.add_directory(d);
+  for (const auto& f : scenario_.vessel_type_files) library_.add_file(f);
+  if (scenario_.traci.enabled) {
+    for (const auto& name : library_.names()) {
+      const auto t = library_.find(name);
+      backend_.ensure_vessel_type({name, t->length_m, t->beam_m, t->service_speed_mps});
+    }
+  }
+}
+
+// truth.csv and the observers' outputs (sensors, AIS, radar), written as NAME.partial.
+void RunLoop::open_outputs() {
+  geo_ = georeference_of(scenario_);
+  fs::create_directories(options_.out_dir);
+  truth_.emplace((fs::path(options_.out_dir) / "truth.csv").string(), geo_.has_value());
+  summary_path_ = (fs::path(options_.out_dir) / "summary.json").string();
+  const ObserverContext observer_context{options_.out_dir, summary_.seed, geo_ ? &*geo_ : nullptr};
+  observers_ = build_step_observers(scenario_, observer_context);
+}
+
+// The chart's depth areas for the grounding check, when the scenario names a world file.
+void RunLoop::load_grounding_chart() {
+  if (scenario_.world_file.empty()) return;
+  try {
+    grounding_.emplace(std::make_shared<const world::ChartDepth>(scenario_.world_file));
+  } catch (const std::runtime_error& e) {
+    throw core::ConfigError(
+        summary_.scenario, "/world", e.what(),
+        "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
+  }
+  summary_.grounding_chart = scenario_.world_file;
 }
 
 // ---- the loop -------------------------------------------------------------------------------

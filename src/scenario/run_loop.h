@@ -58,6 +58,11 @@ class RunLoop {
     std::size_t edge_index;
   };
 
+  // Preparation, called by the constructor.
+  void load_vessel_library();
+  void open_outputs();
+  void load_grounding_chart();
+
   // The steps, in the order run_steps() calls them.
   void run_steps();
   double step_sumo();       // 1. SUMO steps; the worker's last step is settled
