@@ -1,6 +1,7 @@
 add_library(vw_core
   random_stream.cpp
   geodesy.cpp
+  true_north_cache.cpp
   angles.cpp
   interpolation.cpp)
 add_library(vw::core ALIAS vw_core)

@@ -2,10 +2,13 @@
 
 #include <ogr_spatialref.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/angles.h"
 
 namespace vw::core {
 
@@ -73,5 +76,36 @@ NetPoint NetGeoreference::to_net(GeoPoint g) const {
   to_projected_->Transform(1, &x, &y);
   return NetPoint{x + location_.offset_x_m, y + location_.offset_y_m};
 }
+
+double NetGeoreference::true_north_grid_rad(NetPoint p) const {
+  // 1e-4° of latitude (11 m): far above PROJ's round-off, far below the scale on which the
+  // meridian's image bends.
+  constexpr double kStepDeg = 1e-4;
+  const GeoPoint g = to_geo(p);
+  const double step_deg = g.lat_deg + kStepDeg > 90.0 ? -kStepDeg : kStepDeg;
+  const NetPoint n = to_net({g.lat_deg + step_deg, g.lon_deg});
+  const double a = std::atan2(n.x_m - p.x_m, n.y_m - p.y_m);
+  return wrap_pi(step_deg > 0 ? a : a + kPi);
+}
+
+double true_north_grid_rad(const NetGeoreference* georeference, NetPoint p) {
+  return georeference ? georeference->true_north_grid_rad(p) : 0.0;
+}
+
+double grid_to_true_rad(double grid_bearing_rad, double true_north_grid_rad) {
+  return wrap_two_pi(grid_bearing_rad - true_north_grid_rad);
+}
+
+double true_to_grid_rad(double true_bearing_rad, double true_north_grid_rad) {
+  return wrap_two_pi(true_bearing_rad + true_north_grid_rad);
+}
+
+EastNorth grid_to_true(EastNorth v, double gamma_rad) {
+  // A vector at grid bearing θ has true bearing θ − γ.
+  const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
+  return {v.east * c - v.north * s, v.north * c + v.east * s};
+}
+
+EastNorth true_to_grid(EastNorth v, double gamma_rad) { return grid_to_true(v, -gamma_rad); }
 
 }  // namespace vw::core

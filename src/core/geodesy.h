@@ -41,6 +41,10 @@ class NetGeoreference {
 
   GeoPoint to_geo(NetPoint p) const;
   NetPoint to_net(GeoPoint g) const;
+  // Grid convergence γ at p: the bearing of true north in the net frame, clockwise from the
+  // net's +y axis (grid north), taken from the projected direction of a short northward step.
+  // It varies across a chart; a true bearing β is the grid bearing β + γ.
+  double true_north_grid_rad(NetPoint p) const;
 
  private:
   struct TransformDeleter {
@@ -50,5 +54,20 @@ class NetGeoreference {
   std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_geo_;
   std::unique_ptr<OGRCoordinateTransformation, TransformDeleter> to_projected_;
 };
+
+// γ at p, or 0 when the net has no projection (its grid north is taken as true north).
+double true_north_grid_rad(const NetGeoreference* georeference, NetPoint p);
+
+// Bearings between the frames, with γ from true_north_grid_rad; results in [0, 2π).
+double grid_to_true_rad(double grid_bearing_rad, double true_north_grid_rad);
+double true_to_grid_rad(double true_bearing_rad, double true_north_grid_rad);
+
+// A horizontal vector (east, north) turned from the grid frame into the true frame.
+struct EastNorth {
+  double east = 0.0;
+  double north = 0.0;
+};
+EastNorth grid_to_true(EastNorth grid, double true_north_grid_rad);
+EastNorth true_to_grid(EastNorth true_frame, double true_north_grid_rad);
 
 }  // namespace vw::core
