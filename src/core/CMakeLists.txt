@@ -2,6 +2,7 @@ add_library(vw_core
   random_stream.cpp
   geodesy.cpp
   true_north_cache.cpp
+  true_north_plane.cpp
   angles.cpp
   interpolation.cpp)
 add_library(vw::core ALIAS vw_core)

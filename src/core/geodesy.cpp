@@ -25,6 +25,10 @@ NetLocation read_net_location(const std::string& net_file) {
       location.offset_x_m = std::stod(m[1]);
       location.offset_y_m = std::stod(m[2]);
     }
+    const std::string number = "([-0-9.eE+]+)";
+    if (std::regex_search(line, m, std::regex("convBoundary=\"" + number + "," + number + "," + number + "," + number + "\""))) {
+      location.centre = {0.5 * (std::stod(m[1]) + std::stod(m[3])), 0.5 * (std::stod(m[2]) + std::stod(m[4]))};
+    }
     if (std::regex_search(line, m, std::regex(R"re(projParameter="([^"]*)")re"))) {
       location.proj_parameter = m[1];
     }
@@ -107,5 +111,10 @@ EastNorth grid_to_true(EastNorth v, double gamma_rad) {
 }
 
 EastNorth true_to_grid(EastNorth v, double gamma_rad) { return grid_to_true(v, -gamma_rad); }
+
+double true_course_rad(EastNorth v, double gamma_rad) {
+  if (v.east == 0.0 && v.north == 0.0) return 0.0;
+  return grid_to_true_rad(heading_of_rad(v.east, v.north), gamma_rad);
+}
 
 }  // namespace vw::core

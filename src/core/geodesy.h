@@ -24,6 +24,7 @@ struct NetLocation {
   double offset_x_m = 0.0;  // netOffset: net = projected + offset
   double offset_y_m = 0.0;
   std::string proj_parameter;  // PROJ string, "!" when the net has no projection
+  NetPoint centre;             // of convBoundary (the net's extent), net frame
   bool is_georeferenced() const { return !proj_parameter.empty() && proj_parameter != "!"; }
 };
 
@@ -45,6 +46,7 @@ class NetGeoreference {
   // net's +y axis (grid north), taken from the projected direction of a short northward step.
   // It varies across a chart; a true bearing β is the grid bearing β + γ.
   double true_north_grid_rad(NetPoint p) const;
+  const NetLocation& location() const { return location_; }
 
  private:
   struct TransformDeleter {
@@ -69,5 +71,7 @@ struct EastNorth {
 };
 EastNorth grid_to_true(EastNorth grid, double true_north_grid_rad);
 EastNorth true_to_grid(EastNorth true_frame, double true_north_grid_rad);
+// True course of a velocity given in the grid; 0 when it is zero (no course), as heading_of_rad.
+double true_course_rad(EastNorth grid_velocity, double true_north_grid_rad);
 
 }  // namespace vw::core

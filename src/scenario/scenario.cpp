@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "core/config_error.h"
+#include "core/geodesy.h"
+#include "core/true_north_plane.h"
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
 #include "scenario/waterway_structures.h"
@@ -17,6 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using core::ConfigError;
 using core::ObjectReader;
+
+// Uniform and gridded flows are given from true north: the plane of the net's convergence.
+void set_true_north_of_flows(Scenario& s);
 
 std::string resolve(const std::string& base, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -188,8 +193,28 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   }
   if (!s.sections.structures.is_null()) parse_structures(s.sections.structures, file);  // errors now
   root.reject_unknown_keys();
+  set_true_north_of_flows(s);
   return s;
 }
+
+namespace {
+void set_true_north_of_flows(Scenario& s) {
+  const std::string net = net_file_of(s);
+  if (net.empty() || !fs::exists(net)) return;
+  const core::NetLocation location = core::read_net_location(net);
+  if (!location.is_georeferenced()) return;
+  const auto plane = std::make_shared<const core::TrueNorthPlane>(
+      core::TrueNorthPlane::around(core::NetGeoreference(location), location.centre));
+  s.current.true_north = plane;
+  s.wind.true_north = plane;
+  for (auto& e : s.events) {
+    if (auto* w = std::get_if<WeatherEvent>(&e.what)) {
+      if (w->wind) w->wind->true_north = plane;
+      if (w->current) w->current->true_north = plane;
+    }
+  }
+}
+}  // namespace
 
 std::string net_file_of(const Scenario& s) {
   if (!s.sumo.net_file.empty()) return s.sumo.net_file;

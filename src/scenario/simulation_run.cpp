@@ -418,10 +418,12 @@ RunSummary run_on_backend(const Scenario& scenario, const RunOptions& options,
         row.lat_deg = g.lat_deg;
         row.lon_deg = g.lon_deg;
       }
-      row.heading_deg = core::rad_to_deg(s.heading_rad);
+      // Heading and course from true north at the vessel (the model integrates in the grid).
+      const double gamma = core::true_north_grid_rad(geo ? &*geo : nullptr, {s.x_m, s.y_m});
+      row.heading_deg = core::rad_to_deg(core::grid_to_true_rad(s.heading_rad, gamma));
       row.speed_mps = s.speed_mps;
       row.sog_mps = std::hypot(s.ground_east_mps, s.ground_north_mps);
-      row.cog_deg = core::rad_to_deg(core::heading_of_rad(s.ground_east_mps, s.ground_north_mps));
+      row.cog_deg = core::rad_to_deg(core::true_course_rad({s.ground_east_mps, s.ground_north_mps}, gamma));
       row.rot_degps = core::rad_to_deg(s.rot_radps);
       row.rudder_deg = core::rad_to_deg(s.rudder_rad);
       row.rpm = 0.5 * (s.rpm_s + s.rpm_p);

@@ -166,8 +166,9 @@ void AisSystem::update_vessel(Station& s, const vessel::VesselView& v, double t_
   s.x_m = st.x_m;
   s.y_m = st.y_m;
   s.sog_kn = core::mps_to_kn(std::hypot(st.ground_east_mps, st.ground_north_mps));
-  s.cog_deg = core::wrap_360(core::rad_to_deg(core::heading_of_rad(st.ground_east_mps, st.ground_north_mps)));
-  s.heading_deg = core::wrap_360(core::rad_to_deg(st.heading_rad));
+  const double gamma = s.north.true_north_grid_rad(setup_.georeference, {st.x_m, st.y_m});
+  s.cog_deg = core::rad_to_deg(core::true_course_rad({st.ground_east_mps, st.ground_north_mps}, gamma));
+  s.heading_deg = core::rad_to_deg(core::grid_to_true_rad(st.heading_rad, gamma));
   s.rot_deg_per_min = core::rad_to_deg(st.rot_radps) * 60.0;
   s.fix_utc_s = utc_s;
   const double wanted =

@@ -12,6 +12,7 @@
 
 #include "core/geodesy.h"
 #include "core/random_stream.h"
+#include "core/true_north_cache.h"
 #include "sensors/ais_config.h"
 #include "sensors/ais_output.h"
 #include "sensors/ais_reporting.h"
@@ -55,8 +56,9 @@ class AisSystem : public vessel::StepObserver {
     bool active = true;
     double x_m = 0.0, y_m = 0.0, antenna_height_m = 0.0, power_dbm = 41.0;
     core::GeoPoint fixed_position;  // base stations and aids
-    // the latest true state (ships)
+    // the latest true state (ships); course and heading from true north
     double sog_kn = 0.0, cog_deg = 0.0, heading_deg = 0.0, rot_deg_per_min = 0.0;
+    core::TrueNorthCache north;
     double fix_utc_s = 0.0;
     core::RandomStream rng{0};
     // schedule

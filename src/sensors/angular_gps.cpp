@@ -17,8 +17,9 @@ double AngularGps::heading_sigma_deg(const AngularGpsParameters& p) {
   return core::rad_to_deg(std::atan2(p.baseline_sigma_m, p.baseline_m));
 }
 
-void AngularGps::truth_values(const Truth& t, const SensorWorld&, double* v) {
-  v[0] = core::rad_to_deg(t.state.heading_rad);
+void AngularGps::truth_values(const Truth& t, const SensorWorld& w, double* v) {
+  const double gamma = north_.true_north_grid_rad(w.view ? w.view->georeference : nullptr, {t.state.x_m, t.state.y_m});
+  v[0] = core::rad_to_deg(core::grid_to_true_rad(t.state.heading_rad, gamma));
 }
 
 void encode_heading(const std::vector<std::string>& sentences, const std::string& talker,

@@ -5,6 +5,7 @@
 // Channel: heading_deg. Sentences: HDT, THS (talker GP).
 #include <memory>
 
+#include "core/true_north_cache.h"
 #include "sensors/sensor.h"
 #include "sensors/sensor_build.h"
 
@@ -29,6 +30,9 @@ class AngularGps final : public Sensor {
   void truth_values(const Truth& truth, const SensorWorld& world, double* values) override;
   void encode(const Truth& truth, const SensorWorld& world, const double* measured, bool valid,
               SampleSentences& out) override;
+
+ private:
+  core::TrueNorthCache north_;
 };
 
 std::unique_ptr<Sensor> build_angular_gps(core::ObjectReader& r, const SensorBuild& b);

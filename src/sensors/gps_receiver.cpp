@@ -41,12 +41,15 @@ GpsReceiver::GpsReceiver(SensorCommon common, std::vector<ChannelErrorConfig> er
                          core::RandomStream rng, GpsParameters p)
     : Sensor(std::move(common), channel_names(), std::move(errors), rng), p_(p) {}
 
-void GpsReceiver::truth_values(const Truth& t, const SensorWorld&, double* v) {
+void GpsReceiver::truth_values(const Truth& t, const SensorWorld& w, double* v) {
   const core::NetPoint a = mount_point(t.state, p_.antenna_forward_m, p_.antenna_starboard_m);
   v[0] = a.x_m;
   v[1] = a.y_m;
-  v[2] = t.state.ground_east_mps;
-  v[3] = t.state.ground_north_mps;
+  // Velocity east and north of true north: the course over ground (RMC, VTG) is true.
+  const double gamma = north_.true_north_grid_rad(w.view ? w.view->georeference : nullptr, a);
+  const core::EastNorth ground = core::grid_to_true({t.state.ground_east_mps, t.state.ground_north_mps}, gamma);
+  v[2] = ground.east;
+  v[3] = ground.north;
 }
 
 void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, bool valid,

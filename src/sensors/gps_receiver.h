@@ -2,12 +2,13 @@
 // GNSS position receiver in four grades. Position errors per horizontal axis are a first-order
 // Gauss–Markov process plus white noise (values and sources: docs/sensors.md, "GPS grades");
 // velocity errors are white. Channels: x_m, y_m (antenna position east/north, network frame),
-// ve_mps, vn_mps (velocity over ground east/north).
+// ve_mps, vn_mps (velocity over ground east/north of true north: RMC/VTG courses are true).
 // Sentences: GGA, RMC, VTG, GLL, ZDA (talker GP).
 #include <memory>
 #include <string>
 
 #include "core/json_object_reader.h"
+#include "core/true_north_cache.h"
 #include "sensors/local_geo_frame.h"
 #include "sensors/sensor.h"
 #include "sensors/sensor_build.h"
@@ -56,6 +57,7 @@ class GpsReceiver final : public Sensor {
  private:
   GpsParameters p_;
   LocalGeoFrame frame_;
+  core::TrueNorthCache north_;
 };
 
 std::unique_ptr<Sensor> build_gps(core::ObjectReader& r, const SensorBuild& b);

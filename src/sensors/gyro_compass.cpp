@@ -34,7 +34,8 @@ void GyroCompass::update_latitude(const Truth& t, const SensorWorld& w) {
 
 void GyroCompass::truth_values(const Truth& t, const SensorWorld& w, double* v) {
   update_latitude(t, w);
-  v[0] = core::rad_to_deg(t.state.heading_rad);
+  true_north_grid_rad_ = north_.true_north_grid_rad(w.view ? w.view->georeference : nullptr, {t.state.x_m, t.state.y_m});
+  v[0] = core::rad_to_deg(core::grid_to_true_rad(t.state.heading_rad, true_north_grid_rad_));
   v[1] = core::rad_to_deg(t.state.rot_radps) * 60.0;
 }
 
@@ -45,7 +46,8 @@ double GyroCompass::sigma_factor(const Truth& t, const SensorWorld& w) {
 }
 
 void GyroCompass::dynamic_errors(const Truth& t, double dt, double* v) {
-  const double target = gyro_steaming_error_deg(t.state.ground_east_mps, t.state.ground_north_mps, latitude_deg_);
+  const core::EastNorth ground = core::grid_to_true({t.state.ground_east_mps, t.state.ground_north_mps}, true_north_grid_rad_);
+  const double target = gyro_steaming_error_deg(ground.east, ground.north, latitude_deg_);
   if (!deflection_started_) {
     deflection_deg_ = target;  // the compass was settled when the run began
     deflection_started_ = true;

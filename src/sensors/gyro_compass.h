@@ -7,9 +7,11 @@
 //   latitude removes the *settled* value, so after a change of course or speed a transient
 //   (ballistic-like) error remains that decays with settling_tau_s.
 // - a slowly wandering settle-point error (Gauss–Markov) and white noise, both × sec φ.
+// Headings are true (from true north at the ship, docs/sensors.md "Frames").
 // Channels: heading_deg, rot_deg_per_min. Sentences: HDT, THS, ROT (talker HE).
 #include <memory>
 
+#include "core/true_north_cache.h"
 #include "sensors/sensor.h"
 #include "sensors/sensor_build.h"
 
@@ -47,6 +49,8 @@ class GyroCompass final : public Sensor {
   double latitude_t_s_ = -1e300;  // latitude is refreshed once a minute (a PROJ call)
   double deflection_deg_ = 0.0;   // the compass's settled north deflection
   bool deflection_started_ = false;
+  core::TrueNorthCache north_;
+  double true_north_grid_rad_ = 0.0;  // γ of the current sample
 };
 
 std::unique_ptr<Sensor> build_gyro_compass(core::ObjectReader& r, const SensorBuild& b);

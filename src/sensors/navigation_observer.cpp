@@ -28,7 +28,7 @@ NavigationSensors::NavigationSensors(SensorsConfig config, std::uint64_t seed, b
     Station st{s, {}, {}};
     st.state.x_m = s.x_m;
     st.state.y_m = s.y_m;
-    st.state.heading_rad = core::wrap_two_pi(core::deg_to_rad(s.heading_deg));
+    st.state.heading_rad = core::wrap_two_pi(core::deg_to_rad(s.heading_deg));  // true; grid at the first step
     stations_.push_back(std::move(st));
   }
   for (auto& st : stations_) {
@@ -99,6 +99,11 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
     for (auto& s : e->sensors) s->on_step(p, world, *outputs_);
   }
   for (auto& st : stations_) {
+    if (!st.heading_in_grid) {  // the station's reference direction is given from true north
+      const double gamma = core::true_north_grid_rad(view.georeference, {st.state.x_m, st.state.y_m});
+      st.state.heading_rad = core::true_to_grid_rad(core::deg_to_rad(st.config.heading_deg), gamma);
+      st.heading_in_grid = true;
+    }
     const Platform p{st.config.id, nullptr, &st.state};
     for (auto& s : st.equipment.sensors) s->on_step(p, world, *outputs_);
   }

@@ -43,8 +43,9 @@ class NavigationSensors final : public vessel::StepObserver {
   };
   struct Station {
     ShoreStationConfig config;
-    vessel::VesselState state;
+    vessel::VesselState state;  // heading_rad in the grid once the first step has given γ
     Equipment equipment;
+    bool heading_in_grid = false;
   };
   Equipment build(const nlohmann::json& list, const std::string& path, const std::string& platform, bool shore);
   void retire(const Equipment& e);

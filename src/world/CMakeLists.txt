@@ -1,5 +1,5 @@
 add_library(vw_world environment.cpp river_current_field.cpp grid_flow_field.cpp
-  gust_wind_field.cpp flow_spec.cpp chart_depth.cpp world_file.cpp)
+  gust_wind_field.cpp flow_spec.cpp chart_depth.cpp world_file.cpp true_north_flow_field.cpp)
 add_library(vw::world ALIAS vw_world)
 target_include_directories(vw_world PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vw_world PUBLIC vw::core vw::options nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 #include "core/json_object_reader.h"
 #include "world/grid_flow_field.h"
 #include "world/river_current_field.h"
+#include "world/true_north_flow_field.h"
 
 namespace vw::world {
 namespace {
@@ -126,12 +127,14 @@ FlowSpec parse_flow_spec(const nlohmann::json& j, const std::string& file,
              "paths are relative to the scenario file");
     }
     spec.field = std::make_shared<GridFlowField>(read_flow_grid_file(path));
+    spec.from_true_north = true;
   } else {
     const double speed = r.non_negative("speed_mps", 0.0);
     const double towards = r.number("towards_deg", 0.0);
     const FlowVector v = flow_towards(speed, towards);
     spec.east_mps = v.east_mps;
     spec.north_mps = v.north_mps;
+    spec.from_true_north = true;
   }
   if (kind == FlowKind::wind && r.optional("gusts")) spec.gusts = read_gusts(r);
   r.reject_unknown_keys();
@@ -143,8 +146,10 @@ std::shared_ptr<const FlowField> build_flow_field(const FlowSpec& spec, std::uin
   std::shared_ptr<const FlowField> base =
       spec.field ? spec.field
                  : std::make_shared<UniformFlowField>(FlowVector{spec.east_mps, spec.north_mps});
-  if (!spec.gusts) return base;
-  return std::make_shared<GustWindField>(base, *spec.gusts, core::RandomStream(seed, stream_name));
+  if (spec.gusts) base = std::make_shared<GustWindField>(base, *spec.gusts, core::RandomStream(seed, stream_name));
+  const bool calm = !spec.field && !spec.gusts && spec.east_mps == 0.0 && spec.north_mps == 0.0;
+  if (spec.from_true_north && spec.true_north && !calm) base = std::make_shared<TrueNorthFlowField>(base, *spec.true_north);
+  return base;
 }
 
 Environment build_environment(const FlowSpec& current, const FlowSpec& wind, std::uint64_t seed) {

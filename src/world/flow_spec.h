@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/true_north_plane.h"
 #include "world/environment.h"
 #include "world/gust_wind_field.h"
 
@@ -18,6 +19,11 @@ struct FlowSpec {
   double north_mps = 0.0;
   std::shared_ptr<const FlowField> field;  // a river profile or a grid (shared, immutable)
   std::optional<GustSettings> gusts;       // wind only
+  // A uniform flow's towards_deg and a grid file's vectors are from true north; a river follows
+  // its axis in the net. With a plane (the scenario sets it from a geo-referenced net) the
+  // field turns them into the grid; without one the grid is taken as true.
+  bool from_true_north = false;
+  std::shared_ptr<const core::TrueNorthPlane> true_north;
 };
 
 enum class FlowKind { current, wind };

@@ -101,3 +101,9 @@ TEST(Geodesy, BearingsAndVectorsBetweenFrames) {
   EXPECT_NEAR(g.north, 2.0 * std::cos(gamma), 1e-12);
   EXPECT_EQ(true_north_grid_rad(nullptr, {1.0, 2.0}), 0.0);
 }
+
+TEST(Geodesy, TrueCourseOfAGridVelocity) {
+  const double gamma = rad(0.9);
+  EXPECT_NEAR(deg(true_course_rad({1.0, 0.0}, gamma)), 89.1, 1e-9);
+  EXPECT_EQ(true_course_rad({0.0, 0.0}, gamma), 0.0);  // standing still: no course
+}

@@ -13,7 +13,8 @@ namespace vw::sensors::radar {
 
 void write_ppi_png(const std::string& path, const RadarParameters& p, double antenna_x_m,
                    double antenna_y_m, const std::vector<std::uint8_t>& video,
-                   const RadarWorld& world, const std::vector<PpiMarker>& markers, int size_px) {
+                   const RadarWorld& world, const std::vector<PpiMarker>& markers, int size_px,
+                   double true_north_grid_rad) {
   const int w = size_px, h = size_px;
   const double half = size_px / 2.0, m_per_px = p.max_range_m / half;
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3, 0);
@@ -55,7 +56,7 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
       const double ex = (c + 0.5 - half) * m_per_px, ny = (half - r - 0.5) * m_per_px;
       const double range = std::hypot(ex, ny);
       if (range >= p.max_range_m) continue;
-      const double az = core::wrap_two_pi(std::atan2(ex, ny));
+      const double az = core::wrap_two_pi(std::atan2(ex, ny) - true_north_grid_rad);
       const auto s = std::min(p.azimuths - 1, static_cast<int>(az / (2 * core::kPi) * p.azimuths));
       const auto k = std::min(p.range_cells - 1, static_cast<int>(range / cell));
       const double a = video[static_cast<std::size_t>(s) * p.range_cells + k] / static_cast<double>(max_count);

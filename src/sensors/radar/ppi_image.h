@@ -14,11 +14,12 @@ struct PpiMarker {  // true vessel positions, drawn as small rings (to compare w
   double x_m = 0, y_m = 0;
 };
 
-// `video`: azimuths × range_cells counts, spoke 0 first. Throws std::runtime_error naming the
-// file when it cannot be written.
+// `video`: azimuths × range_cells counts, spoke 0 first, spoke 0 at true north, which is
+// `true_north_grid_rad` (γ) from the picture's up (grid north of the net). Throws
+// std::runtime_error naming the file when it cannot be written.
 void write_ppi_png(const std::string& path, const RadarParameters& p, double antenna_x_m,
                    double antenna_y_m, const std::vector<std::uint8_t>& video,
                    const RadarWorld& world, const std::vector<PpiMarker>& markers,
-                   int size_px = 1024);
+                   int size_px = 1024, double true_north_grid_rad = 0.0);
 
 }  // namespace vw::sensors::radar

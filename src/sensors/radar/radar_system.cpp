@@ -8,6 +8,7 @@
 #include "core/angles.h"
 #include "core/config_error.h"
 #include "core/random_stream.h"
+#include "core/true_north_cache.h"
 #include "io/pcap_writer.h"
 #include "io/udp_sender.h"
 #include "protocols/asterix_cat240.h"
@@ -47,6 +48,7 @@ struct RadarSystem::Unit {
   std::uint32_t sequence = 0;
   std::vector<std::uint8_t> spokes, revolution_video;
   std::uint64_t datagrams = 0, bytes = 0, saturated = 0, pictures = 0;
+  core::TrueNorthCache north;  // γ along a vessel radar's track
 
   Unit(const RadarSiteConfig& c, std::shared_ptr<const StaticScene> world,
        std::shared_ptr<const VesselScene> vessels, const RadarEffects& fx, std::uint64_t seed)
@@ -81,7 +83,7 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
   u->vessel_id = vessel_id;
   if (on_vessel) u->config.id = c.id + "." + vessel_id;
   if (!on_vessel) {
-    u->video.set_antenna(c.x_m, c.y_m);
+    u->video.set_antenna(c.x_m, c.y_m, -1, core::true_north_grid_rad(setup_.georeference, {c.x_m, c.y_m}));
     if (u->video.antenna_over_land() && c.parameters.antenna_height_m <= world_->world().land_height_m) {
       throw core::ConfigError(config_.file, c.json_path + "/parameters/antenna_height_m",
                               "the site is on land and its antenna (" + std::to_string(c.parameters.antenna_height_m) +
@@ -181,7 +183,8 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         u->active = false;
         continue;
       }
-      u->video.set_antenna(it->state.x_m, it->state.y_m, static_cast<int>(it - view.vessels.begin()));
+      u->video.set_antenna(it->state.x_m, it->state.y_m, static_cast<int>(it - view.vessels.begin()),
+                           u->north.true_north_grid_rad(setup_.georeference, {it->state.x_m, it->state.y_m}));
     }
     const RadarParameters& p = u->video.parameters();
     const auto A = static_cast<std::uint64_t>(p.azimuths);
@@ -248,7 +251,7 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         const std::string png = (std::filesystem::path(setup_.out_dir) /
                                  ("radar_" + u->config.id + "_rev" + std::to_string(rev) + ".png")).string();
         write_ppi_png(png, p, u->video.antenna_x_m(), u->video.antenna_y_m(), u->revolution_video, world_->world(),
-                      markers, u->config.output.ppi_size_px);
+                      markers, u->config.output.ppi_size_px, u->video.true_north_grid_rad());
         ++u->pictures;
       }
     }

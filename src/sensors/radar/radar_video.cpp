@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <tuple>
 #include <mutex>
 
 #include "core/angles.h"
@@ -348,26 +349,7 @@ RadarVideo::RadarVideo(const RadarParameters& p, std::shared_ptr<const StaticSce
     }
     m.stc_gain[c] = static_cast<float>(std::pow(10.0, -stc_db / 10.0));
   }
-  const auto A = static_cast<std::size_t>(p_.azimuths);
-  const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
-  m.directions = shared_table<SpokeDirections>(std::pair{A, n_sub}, [&] {
-    SpokeDirections d;
-    d.spoke_dx.resize(A);
-    d.spoke_dy.resize(A);
-    d.ray_dx.resize(A * n_sub);
-    d.ray_dy.resize(A * n_sub);
-    for (std::size_t s = 0; s < A; ++s) {
-      const double az = (static_cast<double>(s) + 0.5) * dphi;
-      d.spoke_dx[s] = std::sin(az);
-      d.spoke_dy[s] = std::cos(az);
-      for (std::size_t j = 0; j < n_sub; ++j) {
-        const double ray_az = (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi;
-        d.ray_dx[s * n_sub + j] = std::sin(ray_az);
-        d.ray_dy[s * n_sub + j] = std::cos(ray_az);
-      }
-    }
-    return d;
-  });
+  build_directions();
   m.land_gain.resize(n);
   const double land_sigma0 = std::pow(10.0, effects_.land_backscatter_db / 10.0);
   for (std::size_t c = 0; c < n; ++c) {
@@ -431,7 +413,7 @@ void RadarVideo::build_weather_tables() {
   const double dphi = 2.0 * kPi / p_.azimuths;
   m.wind_factor.resize(A);
   for (std::size_t s = 0; s < A; ++s) {
-    const double az = (static_cast<double>(s) + 0.5) * dphi;
+    const double az = (static_cast<double>(s) + 0.5) * dphi + north_built_rad_;  // grid, as upwind_deg
     m.wind_factor[s] = static_cast<float>(std::pow(10.0, 0.3 * std::cos(az - core::deg_to_rad(effects_.upwind_deg))));
   }
   m.rain_eta.clear();
@@ -442,6 +424,32 @@ void RadarVideo::build_weather_tables() {
   }
 }
 
+void RadarVideo::build_directions() {
+  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
+  const double dphi = 2.0 * kPi / p_.azimuths, north = north_built_rad_;
+  // Spoke s is centred on the true azimuth (s + ½)·Δφ: grid azimuth (s + ½)·Δφ + γ.
+  impl_->directions = shared_table<SpokeDirections>(std::tuple{A, n_sub, north}, [&] {
+    SpokeDirections d;
+    d.spoke_dx.resize(A);
+    d.spoke_dy.resize(A);
+    d.ray_dx.resize(A * n_sub);
+    d.ray_dy.resize(A * n_sub);
+    for (std::size_t s = 0; s < A; ++s) {
+      const double az = (static_cast<double>(s) + 0.5) * dphi + north;
+      d.spoke_dx[s] = std::sin(az);
+      d.spoke_dy[s] = std::cos(az);
+      for (std::size_t j = 0; j < n_sub; ++j) {
+        const double ray_az =
+            (static_cast<double>(s) + (static_cast<double>(j) + 0.5) / static_cast<double>(n_sub)) * dphi + north;
+        d.ray_dx[s * n_sub + j] = std::sin(ray_az);
+        d.ray_dy[s * n_sub + j] = std::cos(ray_az);
+      }
+    }
+    return d;
+  });
+}
+
 void RadarVideo::set_weather(double sea_state, double upwind_deg, std::vector<RainCell> rain) {
   effects_.sea_state = sea_state;
   effects_.upwind_deg = upwind_deg;
@@ -449,10 +457,11 @@ void RadarVideo::set_weather(double sea_state, double upwind_deg, std::vector<Ra
   build_weather_tables();
 }
 
-void RadarVideo::set_antenna(double x_m, double y_m, int own_vessel) {
+void RadarVideo::set_antenna(double x_m, double y_m, int own_vessel, double true_north_grid_rad) {
   x_m_ = x_m;
   y_m_ = y_m;
   own_vessel_ = own_vessel;
+  north_rad_ = true_north_grid_rad;
 }
 
 bool RadarVideo::antenna_over_land() {
@@ -556,7 +565,7 @@ void RadarVideo::build_static_cache() {
     const PointObject& o = world.points[i];
     const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
     if (d < 1.0 || d >= max_range) continue;
-    const double az = core::wrap_two_pi(std::atan2(ex, ey));
+    const double az = core::wrap_two_pi(std::atan2(ex, ey) - north_built_rad_);
     aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / dphi)), static_cast<std::uint32_t>(i), d});
   }
   std::stable_sort(aids.begin(), aids.end(), [](const Aid& a, const Aid& b) { return a.spoke < b.spoke; });
@@ -573,7 +582,7 @@ void RadarVideo::build_static_cache() {
     v.to_us_rad = to_them + kPi;
     v.our_gain.resize(A);
     for (std::uint32_t s = 0; s < A; ++s) {
-      v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi - to_them),
+      v.our_gain[s] = static_cast<float>(std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi + north_built_rad_ - to_them),
                                                                    p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
     }
   }
@@ -599,18 +608,18 @@ void RadarVideo::build_static_cache() {
   for (std::uint32_t s = 0; s < A; ++s) {
     ray_x[s] = static_cast<float>(m.directions->spoke_dx[s]);
     ray_y[s] = static_cast<float>(m.directions->spoke_dy[s]);
-    ray_surface[s] = ray_end((s + 0.5) * dphi, ray_m[s]);
+    ray_surface[s] = ray_end((s + 0.5) * dphi + north_built_rad_, ray_m[s]);
   }
   m.static_hits.resize(A);
   world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), A, m.static_hits.data());
 
   for (std::uint32_t s = 0; s < A; ++s) {
-    double az = (s + 0.5) * dphi;
+    double az = (s + 0.5) * dphi + north_built_rad_;
     m.hits.swap(m.static_hits[s]);
     Surface end = ray_surface[s];
     for (int attempt = 1; attempt < 4 && !parity_ok(m.hits, end); ++attempt) {
       ++counters_.parity_retries;
-      az = (s + 0.5 + 0.11 * attempt) * dphi;
+      az = (s + 0.5 + 0.11 * attempt) * dphi + north_built_rad_;
       float trace_m = 0;
       end = ray_end(az, trace_m);
       world_->hits(x_m_, y_m_, az, trace_m, m.hits);
@@ -713,7 +722,15 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   const auto A = static_cast<std::uint32_t>(p_.azimuths);
   const auto N = static_cast<std::uint32_t>(p_.range_cells);
   count = std::min(count, A);
-  if (std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_spans.empty()) {
+  // The spokes turn with true north: γ changes along a vessel radar's track (a 64th of a spoke
+  // in ~200 m).
+  const bool north_moved = std::fabs(north_rad_ - north_built_rad_) > 2.0 * kPi / A / 64.0;
+  if (north_moved) {
+    north_built_rad_ = north_rad_;
+    build_directions();
+    build_weather_tables();
+  }
+  if (north_moved || std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m() || m.static_spans.empty()) {
     m.over_land = -1;
     build_static_cache();
   }
@@ -751,7 +768,7 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
       std::fill(vessel_spoke.begin(), vessel_spoke.end(), 1);
       continue;
     }
-    const double az = core::wrap_two_pi(std::atan2(ex, ey)), half = std::asin(r / d);
+    const double az = core::wrap_two_pi(std::atan2(ex, ey) - north_built_rad_), half = std::asin(r / d);
     const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
     for (std::int64_t t = s0; t <= s1; ++t) vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;

@@ -61,7 +61,9 @@ class RadarVideo {
   const RadarEffects& effects() const { return effects_; }
   // Moves the antenna (net frame). The static cache is rebuilt when it moved more than half a
   // range cell. `own_vessel` is the index in the vessel scene of the ship carrying it, or −1.
-  void set_antenna(double x_m, double y_m, int own_vessel = -1);
+  // `true_north_grid_rad` is the grid convergence γ at the antenna (core/geodesy.h): spoke 0
+  // starts at true north, so spoke s points at grid azimuth (s + ½)·Δφ + γ.
+  void set_antenna(double x_m, double y_m, int own_vessel = -1, double true_north_grid_rad = 0.0);
   // Spokes [first, first + count) (count ≤ azimuths, wrapping) of revolution `revolution` at
   // simulation times spread over the revolution; writes count × range_cells counts (one byte per
   // cell, values < 2^video_bits). Deterministic in (seed, revolution, spoke).
@@ -72,6 +74,7 @@ class RadarVideo {
   const RadarVideoCounters& counters() const { return counters_; }
   double antenna_x_m() const { return x_m_; }
   double antenna_y_m() const { return y_m_; }
+  double true_north_grid_rad() const { return north_built_rad_; }
   // Whether the antenna sits over land (shore site) — from the ray parity of land edges.
   bool antenna_over_land();
   // Video count of an echo `snr_db` above the noise (after gain and STC at `range_m`).
@@ -82,6 +85,7 @@ class RadarVideo {
  private:
   struct Impl;
   void build_static_cache();
+  void build_directions();
   void build_weather_tables();
   RadarParameters p_;
   RadarEffects effects_;
@@ -91,6 +95,7 @@ class RadarVideo {
   double x_m_ = 0, y_m_ = 0;
   double cache_x_m_ = 1e300, cache_y_m_ = 1e300;
   int own_vessel_ = -1;
+  double north_rad_ = 0.0, north_built_rad_ = 0.0;  // γ asked for, γ the tables were made for
   RadarVideoCounters counters_;
   std::unique_ptr<Impl> impl_;
 };
