@@ -14,11 +14,17 @@ option(VW_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(VW_BUILD_CONVERTERS "Build enc2sumo (chart to SUMO network)" ON)
 option(VW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VW_WARNINGS_AS_ERRORS "Fail the build on any compiler warning (.ci/setup turns it on in CI)" OFF)
 
 # Warnings and sanitizers apply to our own targets only, through this interface target.
 add_library(vw_options INTERFACE)
 add_library(vw::options ALIAS vw_options)
 target_compile_options(vw_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(VW_WARNINGS_AS_ERRORS)
+  # GCC 12 warns -Wrestrict inside libstdc++ for `"text" + std::string` (GCC bug 105329, a
+  # false positive): it stays a warning, every other warning fails the build.
+  target_compile_options(vw_options INTERFACE -Werror -Wno-error=restrict)
+endif()
 if(VW_SANITIZE)
   target_compile_options(vw_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(vw_options INTERFACE -fsanitize=address,undefined)
@@ -35,8 +41,9 @@ find_package(Threads REQUIRED)
 # Where the SUMO installation lives, passed to code that starts SUMO.
 set(VW_SUMO_HOME /usr/share/sumo CACHE PATH "SUMO_HOME for libsumo")
 
-# One library target per src/ folder; folders that do not exist yet are skipped.
-foreach(module core world vessel pilot coupling sensors protocols io scenario app)
+# One library target per src/ folder (vw::<folder>, tested in tests/<folder>), listed so that each
+# comes after the targets it links; folders that do not exist yet are skipped.
+foreach(module core world vessel pilot traffic coupling protocols io sensors ais radar scenario sweep app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

@@ -11,7 +11,7 @@
 #include "core/true_north_plane.h"
 #include "core/json_object_reader.h"
 #include "scenario/default_scenario_text.h"
-#include "scenario/waterway_structures.h"
+#include "traffic/waterway_structures.h"
 
 namespace vw::scenario {
 namespace {
