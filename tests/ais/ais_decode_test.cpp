@@ -78,8 +78,10 @@ const DecodeRun& run_once() {
         tr.lat = g.lat_deg;
         tr.lon = g.lon_deg;
         tr.sog_kn = vw::core::mps_to_kn(std::hypot(v.state.ground_east_mps, v.state.ground_north_mps));
-        tr.cog_deg = vw::core::wrap_360(vw::core::rad_to_deg(std::atan2(v.state.ground_east_mps, v.state.ground_north_mps)));
-        tr.heading_deg = vw::core::wrap_360(vw::core::rad_to_deg(v.state.heading_rad));
+        // AIS angles are from true north: the grid's turned by the convergence (≈ 1.9° here).
+        const double gamma_deg = vw::core::rad_to_deg(test::demo_georeference().true_north_grid_rad({v.state.x_m, v.state.y_m}));
+        tr.cog_deg = vw::core::wrap_360(vw::core::rad_to_deg(std::atan2(v.state.ground_east_mps, v.state.ground_north_mps)) - gamma_deg);
+        tr.heading_deg = vw::core::wrap_360(vw::core::rad_to_deg(v.state.heading_rad) - gamma_deg);
         r.truth[{system.mmsi_of(v.id), static_cast<long>(kStart + t)}] = tr;
         r.name_of[system.mmsi_of(v.id)] = v.id;
       }

@@ -61,3 +61,11 @@ add_test(NAME vwsim_real_time
 set_tests_properties(vwsim_real_time PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 # Pacing is checked against the wall clock: run it alone, not beside two other busy tests.
 set_tests_properties(vwsim_real_time PROPERTIES RUN_SERIAL TRUE LABELS realtime)
+
+# End to end: every direction written is from true north (docs/frames.md): truth course on the
+# Chesapeake and demo nets, radar echo azimuths read by tshark, AIS decoded by gpsdecode.
+add_test(NAME vwsim_true_north_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_true_north.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/true_north ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_true_north_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600
+  RESOURCE_LOCK example_scenario_ports)

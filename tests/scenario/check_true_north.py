@@ -47,7 +47,6 @@ def step_bearing_deg(lat0, lon0, lat1, lon1):
 
 def geodesic_azimuth_deg(lat1, lon1, lat2, lon2):
     """Forward azimuth at point 1 of the geodesic to point 2 (Vincenty's inverse iteration)."""
-    b = A_M * (1 - F)
     u1, u2 = math.atan((1 - F) * math.tan(math.radians(lat1))), math.atan((1 - F) * math.tan(math.radians(lat2)))
     big_l = math.radians(lon2 - lon1)
     lam = big_l
@@ -64,7 +63,6 @@ def geodesic_azimuth_deg(lat1, lon1, lat2, lon2):
         lam = big_l + (1 - c) * F * sin_a * (sigma + c * sin_s * (cos_2sm + c * cos_s * (-1 + 2 * cos_2sm ** 2)))
         if abs(lam - previous) < 1e-13:
             break
-    del b
     return math.degrees(math.atan2(math.cos(u2) * math.sin(lam),
                                    math.cos(u1) * math.sin(u2) - math.sin(u1) * math.cos(u2) * math.cos(lam))) % 360
 
@@ -232,7 +230,8 @@ ais_case = case_file("ais_demo.json", lambda s: None)
 ais_out = run(ais_case, os.path.join(out_dir, "ais"), 600)
 sentences = []
 for log in sorted(glob.glob(os.path.join(ais_out, "*.log"))):
-    sentences += [line for line in open(log, errors="replace") if line.startswith("!AIVDM")]
+    # The log's NMEA 4.0 tag block goes: gpsdecode reads the bare sentence.
+    sentences += [line[line.index("!AIVDM"):] for line in open(log, errors="replace") if "!AIVDM" in line]
     if sentences:
         break
 check(len(sentences) > 200, f"AIS: {len(sentences)} !AIVDM sentences")

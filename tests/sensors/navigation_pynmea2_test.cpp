@@ -129,6 +129,9 @@ TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
   std::istringstream lines(out);
   std::string line;
   const double lat_per_m = 1.0 / 111200.0;
+  // Due north in the grid is 360° − γ from true north (γ ≈ 1.9° on the demo net).
+  const double true_north_deg = vw::core::wrap_360(-vw::core::rad_to_deg(geo.true_north_grid_rad({2000.0, 2600.0})));
+  const auto off_north = [&](double deg) { return std::fabs(vw::core::rad_to_deg(vw::core::wrap_pi(vw::core::deg_to_rad(deg - true_north_deg)))); };
   const double y_end = w.state.y_m;
   while (std::getline(lines, line)) {
     SCOPED_TRACE(line);
@@ -150,11 +153,11 @@ TEST(NavigationSentences, Pynmea2DecodesEverySentenceWithinTheErrorBudget) {
     if (key == "GPVTG") {
       EXPECT_NEAR(d.at("spd_over_grnd_kts").get<double>(), vw::core::mps_to_kn(4.0), 0.35);
       const double cog = d.at("true_track");
-      EXPECT_LT(std::min(cog, 360.0 - cog), 3.0);  // 5σ of 0.03 m/s across 4 m/s ≈ 2.1°
+      EXPECT_LT(off_north(cog), 3.0);  // 5σ of 0.03 m/s across 4 m/s ≈ 2.1°
     }
     if (key == "GPHDT" || key == "HEHDT" || key == "GPTHS" || key == "HETHS") {
       const double h = d.at("heading");
-      EXPECT_LT(std::min(h, 360.0 - h), 2.0) << line;  // north within 5σ of either compass
+      EXPECT_LT(off_north(h), 2.0) << line;  // grid north within 5σ of either compass
     }
     if (key == "HEROT" || key == "TIROT") { EXPECT_NEAR(d.at("rate_of_turn").get<double>(), 0.0, 5.0) << line; }
     if (key == "AGRSA") { EXPECT_NEAR(d.at("rsa_starboard").get<double>(), 5.0, 1.0) << line; }
