@@ -26,16 +26,20 @@ NetLocation read_net_location(const std::string& net_file) {
       location.offset_y_m = std::stod(m[2]);
     }
     const std::string number = "([-0-9.eE+]+)";
-    if (std::regex_search(line, m, std::regex("convBoundary=\"" + number + "," + number + "," + number + "," + number + "\""))) {
-      location.centre = {0.5 * (std::stod(m[1]) + std::stod(m[3])), 0.5 * (std::stod(m[2]) + std::stod(m[4]))};
+    if (std::regex_search(line, m,
+                          std::regex("convBoundary=\"" + number + "," + number + "," + number +
+                                     "," + number + "\""))) {
+      location.centre = {0.5 * (std::stod(m[1]) + std::stod(m[3])),
+                         0.5 * (std::stod(m[2]) + std::stod(m[4]))};
     }
     if (std::regex_search(line, m, std::regex(R"re(projParameter="([^"]*)")re"))) {
       location.proj_parameter = m[1];
     }
     return location;
   }
-  throw std::runtime_error(net_file + ": no <location> element in the first 200 lines; is this a "
-                                      "SUMO .net.xml written by netconvert?");
+  throw std::runtime_error(net_file +
+                           ": no <location> element in the first 200 lines; is this a "
+                           "SUMO .net.xml written by netconvert?");
 }
 
 void NetGeoreference::TransformDeleter::operator()(OGRCoordinateTransformation* t) const {

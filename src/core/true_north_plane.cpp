@@ -8,9 +8,11 @@ TrueNorthPlane TrueNorthPlane::around(const NetGeoreference& geo, NetPoint c) {
   plane.centre = c;
   plane.gamma_rad = geo.true_north_grid_rad(c);
   plane.dgamma_dx_per_m = (geo.true_north_grid_rad({c.x_m + kHalfSpanM, c.y_m}) -
-                           geo.true_north_grid_rad({c.x_m - kHalfSpanM, c.y_m})) / (2.0 * kHalfSpanM);
+                           geo.true_north_grid_rad({c.x_m - kHalfSpanM, c.y_m})) /
+                          (2.0 * kHalfSpanM);
   plane.dgamma_dy_per_m = (geo.true_north_grid_rad({c.x_m, c.y_m + kHalfSpanM}) -
-                           geo.true_north_grid_rad({c.x_m, c.y_m - kHalfSpanM})) / (2.0 * kHalfSpanM);
+                           geo.true_north_grid_rad({c.x_m, c.y_m - kHalfSpanM})) /
+                          (2.0 * kHalfSpanM);
   return plane;
 }
 

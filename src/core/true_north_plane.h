@@ -10,7 +10,7 @@ namespace vw::core {
 
 struct TrueNorthPlane {
   NetPoint centre;
-  double gamma_rad = 0.0;       // at the centre
+  double gamma_rad = 0.0;  // at the centre
   double dgamma_dx_per_m = 0.0;
   double dgamma_dy_per_m = 0.0;
 

@@ -15,7 +15,8 @@ constexpr double kEarthRadiusM = 6378137.0;       // R, WGS-84 equatorial
 }  // namespace
 
 double gyro_steaming_error_deg(double ve, double vn, double lat_deg) {
-  const double eastward = kEarthRateRadps * kEarthRadiusM * std::cos(core::deg_to_rad(lat_deg)) + ve;
+  const double eastward =
+      kEarthRateRadps * kEarthRadiusM * std::cos(core::deg_to_rad(lat_deg)) + ve;
   return core::rad_to_deg(std::atan2(vn, eastward));
 }
 
@@ -34,7 +35,8 @@ void GyroCompass::update_latitude(const Truth& t, const SensorWorld& w) {
 
 void GyroCompass::truth_values(const Truth& t, const SensorWorld& w, double* v) {
   update_latitude(t, w);
-  true_north_grid_rad_ = north_.true_north_grid_rad(w.view ? w.view->georeference : nullptr, {t.state.x_m, t.state.y_m});
+  true_north_grid_rad_ = north_.true_north_grid_rad(w.view ? w.view->georeference : nullptr,
+                                                    {t.state.x_m, t.state.y_m});
   v[0] = core::rad_to_deg(core::grid_to_true_rad(t.state.heading_rad, true_north_grid_rad_));
   v[1] = core::rad_to_deg(t.state.rot_radps) * 60.0;
 }
@@ -46,7 +48,8 @@ double GyroCompass::sigma_factor(const Truth& t, const SensorWorld& w) {
 }
 
 void GyroCompass::dynamic_errors(const Truth& t, double dt, double* v) {
-  const core::EastNorth ground = core::grid_to_true({t.state.ground_east_mps, t.state.ground_north_mps}, true_north_grid_rad_);
+  const core::EastNorth ground =
+      core::grid_to_true({t.state.ground_east_mps, t.state.ground_north_mps}, true_north_grid_rad_);
   const double target = gyro_steaming_error_deg(ground.east, ground.north, latitude_deg_);
   if (!deflection_started_) {
     deflection_deg_ = target;  // the compass was settled when the run began
@@ -61,7 +64,8 @@ void GyroCompass::encode(const Truth&, const SensorWorld&, const double* m, bool
                          SampleSentences& out) {
   encode_heading(common().sentences, common().talker, m[0], valid, out);
   if (wants("ROT")) {
-    out.emit(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid}, out.buffer, common().talker));
+    out.emit(nmea::encode_rot({valid ? std::optional<double>(m[1]) : std::nullopt, valid},
+                              out.buffer, common().talker));
   }
 }
 
@@ -72,7 +76,8 @@ std::unique_ptr<Sensor> build_gyro_compass(core::ObjectReader& r, const SensorBu
   p.settling_tau_s = r.number("settling_tau_s", p.settling_tau_s);
   if (!(p.settling_tau_s > 0.0)) r.fail(r.at("settling_tau_s"), "must be > 0 s");
   p.latitude_deg = r.number("latitude_deg", p.latitude_deg);
-  if (std::abs(p.latitude_deg) > 80.0) r.fail(r.at("latitude_deg"), "must be within ±80° (gyros fail near the poles)");
+  if (std::abs(p.latitude_deg) > 80.0)
+    r.fail(r.at("latitude_deg"), "must be within ±80° (gyros fail near the poles)");
   const auto& ch = GyroCompass::channel_names();
   SensorCommon c = b.read_common(r, {10.0, "HE", {"HDT"}, {"HDT", "THS", "ROT"}}, ch);
   ChannelErrorConfig h;  // settle-point wander 0.1° (×sec φ), white 0.05°

@@ -17,16 +17,16 @@
 #include "traffic/vessel_spacing.h"
 #include "traffic/waterway_structures.h"
 
-namespace vw::scenario {
+namespace vw::traffic {
 
 struct BehaviourSettings {
   bool overtaking = true;
   bool head_on = true;
   bool give_way_at_crossings = true;
   double crossing_look_ahead_s = 120.0;  // predicted conflicts this far ahead are acted on
-  traffic::SpacingSettings spacing;
-  traffic::OvertakingSettings overtaking_settings;
-  traffic::HeadOnSettings head_on_settings;
+  SpacingSettings spacing;
+  OvertakingSettings overtaking_settings;
+  HeadOnSettings head_on_settings;
 };
 
 struct BehaviourCounters {
@@ -42,7 +42,8 @@ class TrafficBehaviours {
   explicit TrafficBehaviours(std::vector<StructureSpec> structures = {}, BehaviourSettings s = {});
 
   // One order per vessel (same order as `vessels`); external vessels get none (defaults).
-  std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s, double dt_s);
+  std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s,
+                                   double dt_s);
 
   const BehaviourCounters& counters() const { return counters_; }
   // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
@@ -53,7 +54,7 @@ class TrafficBehaviours {
  private:
   struct Overtaking {
     std::string leader;
-    traffic::PassingOffsets offsets;
+    PassingOffsets offsets;
     double until_s = 0.0;  // given up if not done by then
   };
   void keep_to_starboard(const std::vector<EncounterVessel>& vessels,
@@ -62,14 +63,16 @@ class TrafficBehaviours {
   void apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
                                const std::map<std::string, std::size_t>& index,
                                std::vector<TrafficOrder>& orders) const;
-  void overtake(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+  void overtake(const std::vector<EncounterVessel>& vessels,
+                const std::vector<std::optional<Leader>>& leaders,
                 const std::map<std::string, std::size_t>& index, double t_s,
                 std::vector<TrafficOrder>& orders);
-  void give_way(const std::vector<EncounterVessel>& vessels, const std::vector<std::optional<Leader>>& leaders,
+  void give_way(const std::vector<EncounterVessel>& vessels,
+                const std::vector<std::optional<Leader>>& leaders,
                 std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
-                     const std::vector<std::optional<Leader>>& leaders, const std::vector<bool>& in_chamber,
-                     std::vector<TrafficOrder>& orders) const;
+                     const std::vector<std::optional<Leader>>& leaders,
+                     const std::vector<bool>& in_chamber, std::vector<TrafficOrder>& orders) const;
 
   BehaviourSettings settings_;
   WaterwayStructures structures_;
@@ -84,6 +87,6 @@ class TrafficBehaviours {
 double free_speed_mps(const EncounterVessel& v);
 
 // What the head-on logic sees of a vessel.
-traffic::SeenHull seen_hull(const EncounterVessel& v);
+SeenHull seen_hull(const EncounterVessel& v);
 
-}  // namespace vw::scenario
+}  // namespace vw::traffic

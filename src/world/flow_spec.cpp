@@ -13,6 +13,15 @@ namespace {
 
 using core::ObjectReader;
 
+// Physical ranges (docs/scenario.md §environment). The fastest tidal races run about 8 m/s; the
+// strongest gust ever measured was 113 m/s. A direction beyond one turn is a typo, not a bearing.
+constexpr double kMaxCurrent_mps = 15.0;
+constexpr double kMaxWind_mps = 120.0;
+constexpr double kMaxDirection_deg = 360.0;
+const char* const kCurrentWhy = "m/s of water current: the fastest tidal races run about 8 m/s";
+const char* const kWindWhy = "m/s of wind: the strongest gust ever measured was 113 m/s";
+const char* const kDirectionWhy = "degrees clockwise from north, −360…360";
+
 std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
   ObjectReader r = parent.child("river");
   RiverCurrentSettings s;
@@ -34,8 +43,8 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
   if (r.optional("km")) {
     s.axis_km = r.numbers("km");
     if (s.axis_km.size() != s.axis_m.size()) {
-      r.fail(r.at("km"), "needs one river kilometre per axis point (" +
-                             std::to_string(s.axis_m.size()) + ")");
+      r.fail(r.at("km"),
+             "needs one river kilometre per axis point (" + std::to_string(s.axis_m.size()) + ")");
     }
     const bool up = s.axis_km[1] > s.axis_km[0];
     for (std::size_t i = 1; i < s.axis_km.size(); ++i) {
@@ -66,7 +75,8 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
     if (i > 0 && !(km[i] > km[i - 1])) {
       m.fail(m.at("km") + "/" + std::to_string(i), "must increase strictly");
     }
-    if (speed[i] < 0.0) m.fail(m.at("speed_mps") + "/" + std::to_string(i), "must be ≥ 0");
+    m.check_range(m.at("speed_mps") + "/" + std::to_string(i), speed[i], 0.0, kMaxCurrent_mps,
+                  kCurrentWhy);
   }
   s.speed_mps_by_km = core::LinearTable(km, speed);
   s.fairway_half_width_m = r.non_negative("fairway_half_width_m", 0.0);
@@ -83,11 +93,15 @@ std::shared_ptr<const FlowField> read_river(ObjectReader& parent) {
 GustSettings read_gusts(ObjectReader& parent) {
   ObjectReader g = parent.child("gusts");
   GustSettings s;
-  s.speed_sigma_mps = g.non_negative("speed_sigma_mps", 0.0);
+  s.speed_sigma_mps =
+      g.in_range("speed_sigma_mps", 0.0, 0.0, 50.0, "m/s standard deviation of the gust speed");
   s.speed_time_constant_s = g.number("speed_time_constant_s", s.speed_time_constant_s);
-  s.direction_sigma_deg = g.non_negative("direction_sigma_deg", 0.0);
+  s.direction_sigma_deg = g.in_range("direction_sigma_deg", 0.0, 0.0, 180.0,
+                                     "degrees standard deviation of the gust direction");
   s.direction_time_constant_s = g.number("direction_time_constant_s", s.direction_time_constant_s);
-  s.step_s = g.number("step_s", s.step_s);
+  // The gust process advances in steps of step_s: at least 10 ms so a run's step count stays
+  // bounded.
+  s.step_s = g.in_range("step_s", s.step_s, 0.01, 3600.0, "seconds between gust updates");
   g.reject_unknown_keys();
   for (const char* key : {"speed_time_constant_s", "direction_time_constant_s", "step_s"}) {
     const double v = std::string(key) == "step_s"                  ? s.step_s
@@ -129,8 +143,11 @@ FlowSpec parse_flow_spec(const nlohmann::json& j, const std::string& file,
     spec.field = std::make_shared<GridFlowField>(read_flow_grid_file(path));
     spec.from_true_north = true;
   } else {
-    const double speed = r.non_negative("speed_mps", 0.0);
-    const double towards = r.number("towards_deg", 0.0);
+    const double speed = kind == FlowKind::current
+                             ? r.in_range("speed_mps", 0.0, 0.0, kMaxCurrent_mps, kCurrentWhy)
+                             : r.in_range("speed_mps", 0.0, 0.0, kMaxWind_mps, kWindWhy);
+    const double towards =
+        r.in_range("towards_deg", 0.0, -kMaxDirection_deg, kMaxDirection_deg, kDirectionWhy);
     const FlowVector v = flow_towards(speed, towards);
     spec.east_mps = v.east_mps;
     spec.north_mps = v.north_mps;
@@ -146,9 +163,12 @@ std::shared_ptr<const FlowField> build_flow_field(const FlowSpec& spec, std::uin
   std::shared_ptr<const FlowField> base =
       spec.field ? spec.field
                  : std::make_shared<UniformFlowField>(FlowVector{spec.east_mps, spec.north_mps});
-  if (spec.gusts) base = std::make_shared<GustWindField>(base, *spec.gusts, core::RandomStream(seed, stream_name));
+  if (spec.gusts)
+    base =
+        std::make_shared<GustWindField>(base, *spec.gusts, core::RandomStream(seed, stream_name));
   const bool calm = !spec.field && !spec.gusts && spec.east_mps == 0.0 && spec.north_mps == 0.0;
-  if (spec.from_true_north && spec.true_north && !calm) base = std::make_shared<TrueNorthFlowField>(base, *spec.true_north);
+  if (spec.from_true_north && spec.true_north && !calm)
+    base = std::make_shared<TrueNorthFlowField>(base, *spec.true_north);
   return base;
 }
 

@@ -36,7 +36,8 @@ NetLocation utm_location(int zone) {
   NetLocation loc;
   loc.offset_x_m = -350000.0;
   loc.offset_y_m = -4000000.0;
-  loc.proj_parameter = "+proj=utm +zone=" + std::to_string(zone) + " +ellps=WGS84 +datum=WGS84 +units=m +no_defs";
+  loc.proj_parameter =
+      "+proj=utm +zone=" + std::to_string(zone) + " +ellps=WGS84 +datum=WGS84 +units=m +no_defs";
   return loc;
 }
 
@@ -56,7 +57,8 @@ double short_step_bearing_deg(GeoPoint a, GeoPoint b) {
   const double e2 = 6.69437999014e-3, phi = rad(0.5 * (a.lat_deg + b.lat_deg));
   const double w = 1.0 - e2 * std::sin(phi) * std::sin(phi);
   const double n = 1.0 / std::sqrt(w), m = (1.0 - e2) / (w * std::sqrt(w));
-  return deg(std::atan2(rad(b.lon_deg - a.lon_deg) * std::cos(phi) * n, rad(b.lat_deg - a.lat_deg) * m));
+  return deg(
+      std::atan2(rad(b.lon_deg - a.lon_deg) * std::cos(phi) * n, rad(b.lat_deg - a.lat_deg) * m));
 }
 
 }  // namespace
@@ -67,14 +69,17 @@ TEST(Geodesy, TrueNorthFollowsTheMeridianConvergence) {
     double lat_deg, lon_deg;
   };
   // Chesapeake Bay (zone 18, CM 75°W), the demo river (zone 32, CM 9°E), east of a CM, south.
-  for (const Case c : {Case{18, 37.0, -76.3}, Case{32, 51.0, 6.6}, Case{32, 48.0, 11.5}, Case{33, -33.0, 13.0}}) {
+  for (const Case c :
+       {Case{18, 37.0, -76.3}, Case{32, 51.0, 6.6}, Case{32, 48.0, 11.5}, Case{33, -33.0, 13.0}}) {
     NetGeoreference geo(utm_location(c.zone));
     const NetPoint p = geo.to_net({c.lat_deg, c.lon_deg});
     const double central = -183.0 + 6.0 * c.zone;
     const double gamma_deg = deg(geo.true_north_grid_rad(p));
-    EXPECT_NEAR(gamma_deg, spherical_convergence_deg(c.lat_deg, c.lon_deg, central), 1e-5) << c.zone << " " << c.lat_deg;
+    EXPECT_NEAR(gamma_deg, spherical_convergence_deg(c.lat_deg, c.lon_deg, central), 1e-5)
+        << c.zone << " " << c.lat_deg;
     // A step along grid north, read back as latitude/longitude, has true bearing −γ.
-    const double grid_north_true_deg = short_step_bearing_deg(geo.to_geo(p), geo.to_geo({p.x_m, p.y_m + 100.0}));
+    const double grid_north_true_deg =
+        short_step_bearing_deg(geo.to_geo(p), geo.to_geo({p.x_m, p.y_m + 100.0}));
     EXPECT_NEAR(grid_north_true_deg, -gamma_deg, 1e-4);
   }
 }
@@ -83,7 +88,10 @@ TEST(Geodesy, ConvergenceChangesAcrossAChart) {
   NetGeoreference geo(utm_location(18));
   const double west = geo.true_north_grid_rad(geo.to_net({37.0, -76.6}));
   const double east = geo.true_north_grid_rad(geo.to_net({37.0, -76.0}));
-  EXPECT_NEAR(deg(west - east), spherical_convergence_deg(37.0, -76.6, -75.0) - spherical_convergence_deg(37.0, -76.0, -75.0), 1e-5);
+  EXPECT_NEAR(
+      deg(west - east),
+      spherical_convergence_deg(37.0, -76.6, -75.0) - spherical_convergence_deg(37.0, -76.0, -75.0),
+      1e-5);
   EXPECT_GT(deg(west - east), 0.3);
 }
 

@@ -1,5 +1,5 @@
-vw_add_test(scenario_test SOURCES scenario_test.cpp simulation_run_test.cpp step_worker_test.cpp
-  real_time_pacer_test.cpp scenario_environment_test.cpp
+vw_add_test(scenario_test SOURCES scenario_test.cpp scenario_values_test.cpp simulation_run_test.cpp
+  step_worker_test.cpp real_time_pacer_test.cpp scenario_environment_test.cpp
   LIBS vw::scenario vw::sensors vw::vessel vw::world vw::core)
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp
   LIBS vw::scenario vw::sensors vw::vessel vw::core)
