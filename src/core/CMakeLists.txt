@@ -3,6 +3,8 @@
 add_library(vw_core
   random_stream.cpp
   geodesy.cpp
+  true_north_cache.cpp
+  true_north_plane.cpp
   angles.cpp
   interpolation.cpp
   strict_number.cpp

@@ -2,10 +2,13 @@
 
 #include <ogr_spatialref.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/angles.h"
 
 namespace vw::core {
 
@@ -21,6 +24,13 @@ NetLocation read_net_location(const std::string& net_file) {
     if (std::regex_search(line, m, std::regex(R"re(netOffset="([-0-9.eE+]+),([-0-9.eE+]+)")re"))) {
       location.offset_x_m = std::stod(m[1]);
       location.offset_y_m = std::stod(m[2]);
+    }
+    const std::string number = "([-0-9.eE+]+)";
+    if (std::regex_search(line, m,
+                          std::regex("convBoundary=\"" + number + "," + number + "," + number +
+                                     "," + number + "\""))) {
+      location.centre = {0.5 * (std::stod(m[1]) + std::stod(m[3])),
+                         0.5 * (std::stod(m[2]) + std::stod(m[4]))};
     }
     if (std::regex_search(line, m, std::regex(R"re(projParameter="([^"]*)")re"))) {
       location.proj_parameter = m[1];
@@ -73,6 +83,42 @@ NetPoint NetGeoreference::to_net(GeoPoint g) const {
   double y = g.lat_deg;
   to_projected_->Transform(1, &x, &y);
   return NetPoint{x + location_.offset_x_m, y + location_.offset_y_m};
+}
+
+double NetGeoreference::true_north_grid_rad(NetPoint p) const {
+  // 1e-4° of latitude (11 m): far above PROJ's round-off, far below the scale on which the
+  // meridian's image bends.
+  constexpr double kStepDeg = 1e-4;
+  const GeoPoint g = to_geo(p);
+  const double step_deg = g.lat_deg + kStepDeg > 90.0 ? -kStepDeg : kStepDeg;
+  const NetPoint n = to_net({g.lat_deg + step_deg, g.lon_deg});
+  const double a = std::atan2(n.x_m - p.x_m, n.y_m - p.y_m);
+  return wrap_pi(step_deg > 0 ? a : a + kPi);
+}
+
+double true_north_grid_rad(const NetGeoreference* georeference, NetPoint p) {
+  return georeference ? georeference->true_north_grid_rad(p) : 0.0;
+}
+
+double grid_to_true_rad(double grid_bearing_rad, double true_north_grid_rad) {
+  return wrap_two_pi(grid_bearing_rad - true_north_grid_rad);
+}
+
+double true_to_grid_rad(double true_bearing_rad, double true_north_grid_rad) {
+  return wrap_two_pi(true_bearing_rad + true_north_grid_rad);
+}
+
+EastNorth grid_to_true(EastNorth v, double gamma_rad) {
+  // A vector at grid bearing θ has true bearing θ − γ.
+  const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
+  return {v.east * c - v.north * s, v.north * c + v.east * s};
+}
+
+EastNorth true_to_grid(EastNorth v, double gamma_rad) { return grid_to_true(v, -gamma_rad); }
+
+double true_course_rad(EastNorth v, double gamma_rad) {
+  if (v.east == 0.0 && v.north == 0.0) return 0.0;
+  return grid_to_true_rad(heading_of_rad(v.east, v.north), gamma_rad);
 }
 
 }  // namespace vw::core
