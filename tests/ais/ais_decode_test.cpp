@@ -191,9 +191,10 @@ TEST(AisDecode, GpsdecodeGivesTheTrueValues) {
     ASSERT_EQ(g["type"].get<int>(), l["id"].get<int>());
     ASSERT_EQ(g["mmsi"].get<std::uint32_t>(), l["mmsi"].get<std::uint32_t>());
     if (!is_position_report(g["type"].get<int>())) {
-      if (g["type"].get<int>() == 5)
+      if (g["type"].get<int>() == 5) {
         EXPECT_EQ(test::trim_ais_text(g["shipname"].get<std::string>()),
                   test::trim_ais_text(l["name"].get<std::string>()));
+      }
       continue;
     }
     EXPECT_EQ(g["second"].get<int>(), l["timestamp"].get<int>());
