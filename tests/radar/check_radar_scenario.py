@@ -32,7 +32,14 @@ if not os.path.exists(world):  # the committed world was removed: convert the ch
     world = os.path.join(out_dir, "chart", "US4MD81M.world.json")
 
 rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-rx.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 64 << 20)
+# A revolution arrives as a burst of datagrams: the receive buffer must hold seconds of video.
+# SO_RCVBUF is capped by net.core.rmem_max (4 MiB on a stock Debian 12); as root, SO_RCVBUFFORCE
+# is not, so the check does not depend on a sysctl someone set by hand.
+SO_RCVBUFFORCE = getattr(socket, "SO_RCVBUFFORCE", 33)  # Linux <asm-generic/socket.h>
+try:
+    rx.setsockopt(socket.SOL_SOCKET, SO_RCVBUFFORCE, 64 << 20)
+except PermissionError:
+    rx.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 64 << 20)
 rx.bind(("127.0.0.1", 0))
 rx.settimeout(0.5)
 port = rx.getsockname()[1]
@@ -108,7 +115,11 @@ for name, m in radars.items():
     path = os.path.join(out_dir, "run1", pcaps[name])
     decode = ["-d", f"udp.port=={port},asterix"]
     verbose = subprocess.run(["tshark", "-r", path] + decode + ["-V"], capture_output=True, text=True).stdout
-    check("Malformed" not in verbose and "Expert Info" not in verbose, f"{name}: tshark flags malformed frames")
+    # Expert notes of severity Chat are no fault of the data (a port that the kernel picked in
+    # 33434-33534 reads as "possible traceroute"); notes, warnings and errors are.
+    flagged = "Malformed" in verbose or any(
+        f"[Severity level: {level}]" in verbose for level in ("Note", "Warning", "Error"))
+    check(not flagged, f"{name}: tshark flags malformed frames")
     fields = subprocess.run(["tshark", "-r", path] + decode + ["-T", "fields", "-e", "asterix.category", "-e",
                              "asterix.240_010_SIC", "-e", "asterix.240_000_VALUE", "-e", "asterix.240_041_STARTAZ",
                              "-e", "asterix.240_049_NBCELLS"], capture_output=True, text=True).stdout.splitlines()

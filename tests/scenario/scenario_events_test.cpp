@@ -33,6 +33,20 @@ scenario::Scenario parse(const std::string& events) {
   return scenario::parse_scenario(scenario_with(events), "s.json", kBase);
 }
 
+// The same, with the weather events' directions taken in the net's grid frame: the tests below
+// check the schedule and the ramps; the turn from true north is checked end to end
+// (vwsim_true_north_end_to_end).
+scenario::Scenario parse_in_grid_frame(const std::string& events) {
+  scenario::Scenario s = parse(events);
+  for (auto& e : s.events) {
+    if (auto* w = std::get_if<scenario::WeatherEvent>(&e.what)) {
+      if (w->wind) w->wind->true_north = nullptr;
+      if (w->current) w->current->true_north = nullptr;
+    }
+  }
+  return s;
+}
+
 std::string error_for(const std::string& events) {
   try {
     parse(events);
@@ -121,7 +135,7 @@ TEST(ScenarioEvents, SensorFailuresGoToTheirPlatforms) {
 }
 
 TEST(ScheduledWeather, ChangesAtItsTimeAndRampsLinearly) {
-  const auto s = parse(R"([
+  const auto s = parse_in_grid_frame(R"([
     {"t_s": 100, "weather": {"wind": {"speed_mps": 10, "towards_deg": 90}, "ramp_s": 50}},
     {"t_s": 200, "weather": {"wind": {"speed_mps": 4, "towards_deg": 0},
                              "current": {"speed_mps": 1, "towards_deg": 180}}}])");
@@ -142,7 +156,7 @@ TEST(ScheduledWeather, ChangesAtItsTimeAndRampsLinearly) {
 }
 
 TEST(ScheduledWeather, SeaStateAndRainForTheRadarsInForceFromTheirTime) {
-  const auto s = parse(R"([
+  const auto s = parse_in_grid_frame(R"([
     {"t_s": 100, "weather": {"sea_state": 4, "rain_cells": [{"x_m": 10, "y_m": 20, "radius_m": 500, "rate_mm_h": 8}]}},
     {"t_s": 200, "weather": {"wind": {"speed_mps": 12, "towards_deg": 90}, "rain_cells": []}}])");
   const world::Environment e =

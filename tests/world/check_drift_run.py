@@ -6,6 +6,9 @@ the demo river's axis with a visible bank decay. From truth.csv alone, the veloc
 ground of every step (position difference) minus the velocity through the water (speed along
 the heading, averaged over the step's two ends) must equal w_d*current + w_w*wind, with the
 hull weights read from the type files and the river profile recomputed here independently.
+Headings in truth.csv and the scenario's towards_deg are from true north (docs/frames.md),
+positions are the net's grid: the meridian convergence that turns one into the other is
+computed here with GDAL/OSR from the net's projection, independently of vwsim.
 usage: check_drift_run.py VWSIM OUT_DIR SOURCE_DIR
 """
 import csv
@@ -17,6 +20,7 @@ import subprocess
 import sys
 
 import sumolib
+from osgeo import osr
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
@@ -25,8 +29,32 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from check_list import check, failures  # noqa: E402
 
 
-def towards(speed, deg):
-    a = math.radians(deg)
+def demo_net_projection():
+    """(to lon/lat, to grid, net offset) of the demo net's <location>."""
+    location = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))._location
+    offset = [float(v) for v in location["netOffset"].split(",")]
+    grid = osr.SpatialReference()
+    grid.ImportFromProj4(location["projParameter"])
+    geo = osr.SpatialReference()
+    geo.ImportFromEPSG(4326)
+    for ref in (grid, geo):
+        ref.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    return osr.CoordinateTransformation(grid, geo), osr.CoordinateTransformation(geo, grid), offset
+
+
+to_geo, to_grid, net_offset = demo_net_projection()
+
+
+def convergence_deg(x, y):
+    """Grid bearing of true north at net point (x, y): a short step north, projected."""
+    lon, lat, _ = to_geo.TransformPoint(x - net_offset[0], y - net_offset[1])
+    nx, ny, _ = to_grid.TransformPoint(lon, lat + 1e-4)
+    return math.degrees(math.atan2(nx + net_offset[0] - x, ny + net_offset[1] - y))
+
+
+def towards(speed, deg, x, y):
+    """A flow of `speed` towards `deg` from true north, in the grid at (x, y)."""
+    a = math.radians(deg + convergence_deg(x, y))
     return speed * math.sin(a), speed * math.cos(a)
 
 
@@ -59,9 +87,13 @@ def run(name, environment):
             dt = float(b["t_s"]) - float(a["t_s"])
             ge = (float(b["x_m"]) - float(a["x_m"])) / dt
             gn = (float(b["y_m"]) - float(a["y_m"])) / dt
-            we = 0.5 * sum(float(r["speed_mps"]) * math.sin(math.radians(float(r["heading_deg"]))) for r in (a, b))
-            wn = 0.5 * sum(float(r["speed_mps"]) * math.cos(math.radians(float(r["heading_deg"]))) for r in (a, b))
             mid = (0.5 * (float(a["x_m"]) + float(b["x_m"])), 0.5 * (float(a["y_m"]) + float(b["y_m"])))
+            # Headings are true: turn them into the grid of the positions.
+            gamma = convergence_deg(*mid)
+            we = 0.5 * sum(float(r["speed_mps"]) * math.sin(math.radians(float(r["heading_deg"]) + gamma))
+                           for r in (a, b))
+            wn = 0.5 * sum(float(r["speed_mps"]) * math.cos(math.radians(float(r["heading_deg"]) + gamma))
+                           for r in (a, b))
             # Steady: speed and rate of turn nearly constant over the step, so the two-end average
             # of the water velocity is exact to well below a millimetre per second.
             steady = (abs(float(b["speed_mps"]) - float(a["speed_mps"])) < 0.02 and
@@ -73,13 +105,13 @@ def run(name, environment):
 
 
 # 1. Uniform current and wind.
-current = towards(0.4, 100.0)
-wind = towards(8.0, 210.0)
 steps = run("uniform", {"current": {"speed_mps": 0.4, "towards_deg": 100.0},
                         "wind": {"speed_mps": 8.0, "towards_deg": 210.0}})
 worst, worst_steady, mean_error = 0.0, 0.0, [0.0, 0.0]
-for vtype, _, re, rn, _, _, steady in steps:
+for vtype, mid, re, rn, _, _, steady in steps:
     wd, ww = weights[vtype]
+    current = towards(0.4, 100.0, *mid)
+    wind = towards(8.0, 210.0, *mid)
     ee = wd * current[0] + ww * wind[0]
     en = wd * current[1] + ww * wind[1]
     error = math.hypot(re - ee, rn - en)

@@ -102,5 +102,7 @@ TEST(FlowSpec, BadInputNamesTheJsonPathAndTheRule) {
             std::string::npos)
       << e;
   e = error_for(R"({"speed_mps": 1, "gusts": {"step_s": 0}})", world::FlowKind::wind);
-  EXPECT_NE(e.find("/environment/current/gusts/step_s: must be > 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("/environment/current/gusts/step_s: must be within 0.01…3600, got 0"),
+            std::string::npos)
+      << e;
 }
