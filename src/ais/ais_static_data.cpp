@@ -45,7 +45,7 @@ AisStaticData default_static_data(const std::string& vessel_id, const vessel::Ve
   const std::uint64_t h = core::hash_name(vessel_id);
   d.mmsi = kMmsiBlock + static_cast<std::uint32_t>(h % 1000000u);
   d.name = ais_name_of(vessel_id);
-  static const char* kAlnum = "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+  static const char* const kAlnum = "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
   d.callsign = std::string(1, 'D');  // not = "D": GCC 12 warns falsely (-Wrestrict) on that
   std::uint64_t k = h / 1000000u;
   for (int i = 0; i < 5; ++i, k /= 36) d.callsign.push_back(kAlnum[k % 36]);

@@ -20,7 +20,7 @@
 
 namespace {
 
-const char* kUsage =
+const char* const kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
     "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N] [--gui]\n"
     "                 [--threads 1|2]\n"

@@ -437,10 +437,10 @@ void RadarVideo::build_weather_tables() {
       m.sea_mean[c] = static_cast<float>(m.snr_constant * sigma / (r * r * r * r));
     }
   }
-  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const auto azimuth_count = static_cast<std::size_t>(p_.azimuths);
   const double dphi = 2.0 * kPi / p_.azimuths;
-  m.wind_factor.resize(A);
-  for (std::size_t s = 0; s < A; ++s) {
+  m.wind_factor.resize(azimuth_count);
+  for (std::size_t s = 0; s < azimuth_count; ++s) {
     const double az =
         (static_cast<double>(s) + 0.5) * dphi + north_built_rad_;  // grid, as upwind_deg
     m.wind_factor[s] = static_cast<float>(
@@ -456,17 +456,17 @@ void RadarVideo::build_weather_tables() {
 }
 
 void RadarVideo::build_directions() {
-  const auto A = static_cast<std::size_t>(p_.azimuths);
+  const auto azimuth_count = static_cast<std::size_t>(p_.azimuths);
   const auto n_sub = static_cast<std::size_t>(p_.rays_per_azimuth);
   const double dphi = 2.0 * kPi / p_.azimuths, north = north_built_rad_;
   // Spoke s is centred on the true azimuth (s + ½)·Δφ: grid azimuth (s + ½)·Δφ + γ.
-  impl_->directions = shared_table<SpokeDirections>(std::tuple{A, n_sub, north}, [&] {
+  impl_->directions = shared_table<SpokeDirections>(std::tuple{azimuth_count, n_sub, north}, [&] {
     SpokeDirections d;
-    d.spoke_dx.resize(A);
-    d.spoke_dy.resize(A);
-    d.ray_dx.resize(A * n_sub);
-    d.ray_dy.resize(A * n_sub);
-    for (std::size_t s = 0; s < A; ++s) {
+    d.spoke_dx.resize(azimuth_count);
+    d.spoke_dy.resize(azimuth_count);
+    d.ray_dx.resize(azimuth_count * n_sub);
+    d.ray_dy.resize(azimuth_count * n_sub);
+    for (std::size_t s = 0; s < azimuth_count; ++s) {
       const double az = (static_cast<double>(s) + 0.5) * dphi + north;
       d.spoke_dx[s] = std::sin(az);
       d.spoke_dy[s] = std::cos(az);
@@ -553,7 +553,7 @@ struct StaticAid {
 // What the stages of one static cache build share.
 struct RadarVideo::StaticBuild {
   const RadarWorld& world;
-  std::uint32_t A, N;
+  std::uint32_t azimuth_count, cell_count;
   double dphi, cell, ha, max_range;
   double horizon_all;  // horizon of the highest land
   LandTexture texture;
@@ -584,7 +584,7 @@ void RadarVideo::build_static_cache() {
   list_point_targets(b);
   locate_interferers(b);
   trace_first_rays(b);
-  for (std::uint32_t s = 0; s < b.A; ++s) trace_static_spoke(b, s);
+  for (std::uint32_t s = 0; s < b.azimuth_count; ++s) trace_static_spoke(b, s);
   b.rows.finish([&](std::uint32_t t, const float* row) { finish_static_row(b, t, row); });
 
   cache_x_m_ = x_m_;
@@ -595,9 +595,9 @@ void RadarVideo::build_static_cache() {
 RadarVideo::StaticBuild RadarVideo::start_static_build() {
   Impl& m = *impl_;
   const RadarWorld& world = world_->world();
-  const auto A = static_cast<std::uint32_t>(p_.azimuths);
-  const auto N = static_cast<std::uint32_t>(p_.range_cells);
-  const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
+  const auto azimuth_count = static_cast<std::uint32_t>(p_.azimuths);
+  const auto cell_count = static_cast<std::uint32_t>(p_.range_cells);
+  const double dphi = 2.0 * kPi / azimuth_count, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
   const double max_range = p_.max_range_m;
   const double horizon_all = radar_horizon_m(ha, world.max_height_m, m.earth_m);
   const auto sea_cells = static_cast<std::uint32_t>(
@@ -610,8 +610,8 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
   const double lambda = p_.wavelength_m();
   const bool start_on_land = antenna_over_land();
   StaticBuild b{world,
-                A,
-                N,
+                azimuth_count,
+                cell_count,
                 dphi,
                 cell,
                 ha,
@@ -623,8 +623,8 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
                 wall_gamma,
                 lambda,
                 start_on_land,
-                StaticRows(A, N, static_cast<std::uint32_t>(m.k_side)),
-                std::vector<std::uint16_t>(N),
+                StaticRows(azimuth_count, cell_count, static_cast<std::uint32_t>(m.k_side)),
+                std::vector<std::uint16_t>(cell_count),
                 0.0f,
                 {},
                 0,
@@ -633,14 +633,14 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
   const std::size_t values_before = m.static_values.size();
   m.static_runs.clear();
   m.static_values.clear();
-  m.static_values.reserve(
-      std::max<std::size_t>(values_before, static_cast<std::size_t>(A) * N / 4));
-  m.static_spans.assign(A, RunSpan{});
-  m.land_e.resize(N);
-  m.sea_e.resize(N);
-  for (std::uint32_t c = 0; c < N; ++c)
+  m.static_values.reserve(std::max<std::size_t>(
+      values_before, static_cast<std::size_t>(azimuth_count) * cell_count / 4));
+  m.static_spans.assign(azimuth_count, RunSpan{});
+  m.land_e.resize(cell_count);
+  m.sea_e.resize(cell_count);
+  for (std::uint32_t c = 0; c < cell_count; ++c)
     m.sea_e[c] = static_cast<float>(elevation_rad(0.0, ha, m.range_m[c], m.earth_m));
-  for (std::uint32_t c = 0; c < N; ++c)
+  for (std::uint32_t c = 0; c < cell_count; ++c)
     m.land_e[c] =
         static_cast<float>(elevation_rad(world.land_height_m, ha, m.range_m[c], m.earth_m));
   b.side_peak = m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))];
@@ -648,19 +648,19 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
   m.sea_begin.assign(1, 0);
   m.obstacles.clear();
   m.sea_runs.clear();
-  m.mirrors.assign(A, Mirror{});
+  m.mirrors.assign(azimuth_count, Mirror{});
   return b;
 }
 
 // Aids to navigation and other small objects in range, by spoke.
 void RadarVideo::list_point_targets(StaticBuild& b) {
-  const std::uint32_t A = b.A;
+  const std::uint32_t azimuth_count = b.azimuth_count;
   for (std::size_t i = 0; i < b.world.points.size(); ++i) {
     const PointObject& o = b.world.points[i];
     const double ex = o.x_m - x_m_, ey = o.y_m - y_m_, d = std::hypot(ex, ey);
     if (d < 1.0 || d >= b.max_range) continue;
     const double az = core::wrap_two_pi(std::atan2(ex, ey) - north_built_rad_);
-    b.aids.push_back({std::min(A - 1, static_cast<std::uint32_t>(az / b.dphi)),
+    b.aids.push_back({std::min(azimuth_count - 1, static_cast<std::uint32_t>(az / b.dphi)),
                       static_cast<std::uint32_t>(i), d});
   }
   std::stable_sort(b.aids.begin(), b.aids.end(),
@@ -671,15 +671,15 @@ void RadarVideo::list_point_targets(StaticBuild& b) {
 // The interferers' bearings from here and our one-way gain towards them per spoke.
 void RadarVideo::locate_interferers(const StaticBuild& b) {
   Impl& m = *impl_;
-  const std::uint32_t A = b.A;
+  const std::uint32_t azimuth_count = b.azimuth_count;
   const double dphi = b.dphi;
   for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
     const Interferer& f = effects_.interferers[q];
     InterfererView& v = m.interferer_views[q];
     const double to_them = std::atan2(f.x_m - x_m_, f.y_m - y_m_);
     v.to_us_rad = to_them + kPi;
-    v.our_gain.resize(A);
-    for (std::uint32_t s = 0; s < A; ++s) {
+    v.our_gain.resize(azimuth_count);
+    for (std::uint32_t s = 0; s < azimuth_count; ++s) {
       v.our_gain[s] = static_cast<float>(
           std::sqrt(two_way_pattern(core::wrap_pi((s + 0.5) * dphi + north_built_rad_ - to_them),
                                     p_.horizontal_beam_rad(), p_.side_lobe_level_db)));
@@ -712,16 +712,17 @@ inline bool RadarVideo::static_parity_ok(const StaticBuild& b, const std::vector
 // First tries of all spokes in packets of 16 rays.
 void RadarVideo::trace_first_rays(StaticBuild& b) {
   Impl& m = *impl_;
-  const std::uint32_t A = b.A;
-  std::vector<float> ray_x(A), ray_y(A), ray_m(A);
-  b.ray_surface.resize(A);
-  for (std::uint32_t s = 0; s < A; ++s) {
+  const std::uint32_t azimuth_count = b.azimuth_count;
+  std::vector<float> ray_x(azimuth_count), ray_y(azimuth_count), ray_m(azimuth_count);
+  b.ray_surface.resize(azimuth_count);
+  for (std::uint32_t s = 0; s < azimuth_count; ++s) {
     ray_x[s] = static_cast<float>(m.directions->spoke_dx[s]);
     ray_y[s] = static_cast<float>(m.directions->spoke_dy[s]);
     b.ray_surface[s] = static_ray_end(b, (s + 0.5) * b.dphi + north_built_rad_, ray_m[s]);
   }
-  m.static_hits.resize(A);
-  world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), A, m.static_hits.data());
+  m.static_hits.resize(azimuth_count);
+  world_->hits_from(x_m_, y_m_, ray_x.data(), ray_y.data(), ray_m.data(), azimuth_count,
+                    m.static_hits.data());
 }
 
 // Spoke s: its ray's walls and the land and sea between them, then its point targets.
@@ -736,7 +737,7 @@ void RadarVideo::trace_static_spoke(StaticBuild& b, std::uint32_t s) {
     if (!static_wall_hit(b, ray, s, h)) break;
   }
   if (ray.last_d < b.max_range) static_interval(b, ray, ray.last_d, b.max_range);
-  if (ray.sea_start != UINT32_MAX) m.sea_runs.push_back({ray.sea_start, b.N});
+  if (ray.sea_start != UINT32_MAX) m.sea_runs.push_back({ray.sea_start, b.cell_count});
   m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
   m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
   add_point_targets(b, s);
@@ -770,7 +771,7 @@ inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uin
   static_interval(b, ray, ray.last_d, d);
   if (ray.sea_start != UINT32_MAX) {
     m.sea_runs.push_back(
-        {ray.sea_start, static_cast<std::uint32_t>(std::min<double>(b.N, d / b.cell))});
+        {ray.sea_start, static_cast<std::uint32_t>(std::min<double>(b.cell_count, d / b.cell))});
     ray.sea_start = UINT32_MAX;
   }
   ray.last_d = d;
@@ -805,11 +806,13 @@ inline bool RadarVideo::static_wall_hit(StaticBuild& b, StaticRay& ray, std::uin
 // Land surface or open sea between two hits.
 inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d0, double d1) {
   Impl& m = *impl_;
-  const std::uint32_t N = b.N;
+  const std::uint32_t cell_count = b.cell_count;
   const double cell = b.cell;
   float* row = ray.row;
-  const auto c0 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d0 / cell - 0.5)));
-  const auto c1 = static_cast<std::uint32_t>(std::min<double>(N, std::ceil(d1 / cell - 0.5)));
+  const auto c0 =
+      static_cast<std::uint32_t>(std::min<double>(cell_count, std::ceil(d0 / cell - 0.5)));
+  const auto c1 =
+      static_cast<std::uint32_t>(std::min<double>(cell_count, std::ceil(d1 / cell - 0.5)));
   if (ray.land) {  // land seen above everything nearer: clutter (texture × per-range gain)
     float max_e = ray.max_e;
     for (std::uint32_t c = c0; c < std::min(c1, b.land_cells); ++c) {
@@ -847,10 +850,10 @@ inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d
 inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m,
                                           float snr) {
   Impl& m = *impl_;
-  const std::uint32_t A = b.A, N = b.N;
+  const std::uint32_t azimuth_count = b.azimuth_count, cell_count = b.cell_count;
   const auto c0 = static_cast<std::uint32_t>(range_m / b.cell);
-  if (c0 >= N) return;
-  const std::uint32_t c1 = std::min(N, c0 + static_cast<std::uint32_t>(m.pulse_cells));
+  if (c0 >= cell_count) return;
+  const std::uint32_t c1 = std::min(cell_count, c0 + static_cast<std::uint32_t>(m.pulse_cells));
   const float need = 0.02f / snr;
   const auto reach =
       static_cast<int>(std::partition_point(m.pattern_envelope.begin(), m.pattern_envelope.end(),
@@ -861,7 +864,9 @@ inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, d
   for (int o = -k; o <= k; ++o) {
     const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
     if (v < 0.02f) continue;
-    float* row = b.rows.row((spoke + A + static_cast<std::uint32_t>(o + static_cast<int>(A))) % A);
+    float* row = b.rows.row(
+        (spoke + azimuth_count + static_cast<std::uint32_t>(o + static_cast<int>(azimuth_count))) %
+        azimuth_count);
     for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
   }
 }
@@ -888,10 +893,10 @@ inline void RadarVideo::add_point_targets(StaticBuild& b, std::uint32_t s) {
 // A finished row, rounded to bfloat16, into the cache as its runs.
 inline void RadarVideo::finish_static_row(StaticBuild& b, std::uint32_t t, const float* row) {
   Impl& m = *impl_;
-  const std::uint32_t N = b.N;
-  to_bfloat16(N, row, b.row16.data());
+  const std::uint32_t cell_count = b.cell_count;
+  to_bfloat16(cell_count, row, b.row16.data());
   m.static_spans[t].begin = static_cast<std::uint32_t>(m.static_runs.size());
-  append_runs(b.row16.data(), N, m.static_runs, m.static_values);
+  append_runs(b.row16.data(), cell_count, m.static_runs, m.static_values);
   m.static_spans[t].end = static_cast<std::uint32_t>(m.static_runs.size());
 }
 
@@ -936,7 +941,7 @@ struct RadarVideo::SideRow {
 
 // What the stages of one render call share.
 struct RadarVideo::RenderFrame {
-  std::uint32_t A, N;
+  std::uint32_t azimuth_count, cell_count;
   double dphi, cell, ha, max_range;
   int n_sub;
   double band_rcs;                         // vessel RCS is given at X band
@@ -977,7 +982,8 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
 
   // 2. Each spoke: echoes, clutter, rain, noise, interference -> log video counts.
   for (std::uint32_t i = 0; i < count; ++i) {
-    render_spoke(f, (first_spoke + i) % f.A, revolution, out + static_cast<std::size_t>(i) * f.N);
+    render_spoke(f, (first_spoke + i) % f.azimuth_count, revolution,
+                 out + static_cast<std::size_t>(i) * f.cell_count);
   }
 }
 
@@ -1001,13 +1007,14 @@ void RadarVideo::refresh_static_cache() {
 RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
                                                       std::uint32_t count) {
   Impl& m = *impl_;
-  const auto A = static_cast<std::uint32_t>(p_.azimuths);
-  const auto N = static_cast<std::uint32_t>(p_.range_cells);
-  const double dphi = 2.0 * kPi / A, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
+  const auto azimuth_count = static_cast<std::uint32_t>(p_.azimuths);
+  const auto cell_count = static_cast<std::uint32_t>(p_.range_cells);
+  const double dphi = 2.0 * kPi / azimuth_count, cell = p_.cell_size_m(), ha = p_.antenna_height_m;
   const int n_sub = p_.rays_per_azimuth;
   const std::uint32_t margin = static_cast<std::uint32_t>(m.k_side);
-  const std::uint32_t window = std::min<std::uint32_t>(A, count + 2 * margin);
-  const std::uint32_t window_first = (first_spoke + A - (window == A ? 0 : margin)) % A;
+  const std::uint32_t window = std::min<std::uint32_t>(azimuth_count, count + 2 * margin);
+  const std::uint32_t window_first =
+      (first_spoke + azimuth_count - (window == azimuth_count ? 0 : margin)) % azimuth_count;
   const int ftc_cells =
       p_.ftc_time_constant_s > 0
           ? std::max(1, static_cast<int>(p_.ftc_time_constant_s * kSpeedOfLightMps / 2 / cell))
@@ -1016,11 +1023,11 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
   // Hulls rising above everything nearer, per sub-ray of the window: one list, offsets per sub-ray.
   m.occluders.clear();
   m.occluder_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
-  m.side_a.assign(N, 0.0f);
-  m.side_b.assign(N, 0.0f);
+  m.side_a.assign(cell_count, 0.0f);
+  m.side_b.assign(cell_count, 0.0f);
   // Members in declaration order (RenderFrame).
-  return RenderFrame{A,
-                     N,
+  return RenderFrame{azimuth_count,
+                     cell_count,
                      dphi,
                      cell,
                      ha,
@@ -1030,7 +1037,7 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
                      window,
                      window_first,
                      std::vector<std::uint32_t>(vessels_->vessels().size() * 2, 0),
-                     std::vector<std::uint8_t>(A, 0),
+                     std::vector<std::uint8_t>(azimuth_count, 0),
                      0,
                      {},
                      {},
@@ -1044,16 +1051,16 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
                      ftc_cells,
                      static_cast<float>(p_.counts_per_db()),
                      static_cast<float>(p_.gain_db),
-                     std::vector<float>(N),
-                     std::vector<float>(N),
-                     std::vector<float>(N)};
+                     std::vector<float>(cell_count),
+                     std::vector<float>(cell_count),
+                     std::vector<float>(cell_count)};
 }
 
 // Spokes a vessel's bounding circle reaches into: only those need vessel rays.
 void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
   Impl& m = *impl_;
   const auto& boxes = vessels_->vessels();
-  const std::uint32_t A = f.A;
+  const std::uint32_t azimuth_count = f.azimuth_count;
   const double dphi = f.dphi;
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     if (static_cast<int>(k) == own_vessel_) continue;
@@ -1070,7 +1077,8 @@ void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
     const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
     for (std::int64_t t = s0; t <= s1; ++t)
-      f.vessel_spoke[static_cast<std::size_t>((t % A + A) % A)] = 1;
+      f.vessel_spoke[static_cast<std::size_t>((t % azimuth_count + azimuth_count) %
+                                              azimuth_count)] = 1;
   }
   m.heading_cos.resize(boxes.size());
   m.heading_sin.resize(boxes.size());
@@ -1083,12 +1091,12 @@ void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
 // All vessel rays of the window in packets of 16; their hits are taken in spoke order.
 void RadarVideo::trace_vessel_rays(RenderFrame& f) {
   Impl& m = *impl_;
-  const std::uint32_t A = f.A;
+  const std::uint32_t azimuth_count = f.azimuth_count;
   const int n_sub = f.n_sub;
   m.ray_dx.clear();
   m.ray_dy.clear();
   for (std::uint32_t w = 0; w < f.window; ++w) {
-    const std::uint32_t s = (f.window_first + w) % A;
+    const std::uint32_t s = (f.window_first + w) % azimuth_count;
     if (f.vessel_spoke[s] == 0) continue;
     for (int j = 0; j < n_sub; ++j) {
       m.ray_dx.push_back(
@@ -1106,7 +1114,7 @@ void RadarVideo::trace_vessel_rays(RenderFrame& f) {
 // Window spoke w: on each sub-ray the vessel parts it sees and, off a smooth wall, a ghost.
 inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
   Impl& m = *impl_;
-  const std::uint32_t s = (f.window_first + w) % f.A;
+  const std::uint32_t s = (f.window_first + w) % f.azimuth_count;
   const bool traced = f.vessel_spoke[s] != 0;
   const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
   if (!traced && !mirrored) return;
@@ -1270,7 +1278,8 @@ void RadarVideo::group_strong_echoes(RenderFrame& f) {
 inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint64_t revolution,
                                      std::uint8_t* o) {
   Impl& m = *impl_;
-  const std::uint32_t w = (s + f.A - f.window_first) % f.A;  // index in the traced window
+  const std::uint32_t w =
+      (s + f.azimuth_count - f.window_first) % f.azimuth_count;  // index in the traced window
   lay_static_echoes(f, s);
   subtract_vessel_shadows(f, w);
   add_vessel_echoes(f, w);
@@ -1280,7 +1289,7 @@ inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint6
 
   // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
   const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
-  const std::size_t span = m.deviates->noise.size() - f.N;
+  const std::size_t span = m.deviates->noise.size() - f.cell_count;
   const float* noise =
       effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
   const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);
@@ -1298,7 +1307,7 @@ inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint6
 inline void RadarVideo::lay_static_echoes(const RenderFrame& f, std::uint32_t s) {
   Impl& m = *impl_;
   float* buf = m.buf.data();
-  std::fill(buf, buf + f.N, 0.0f);
+  std::fill(buf, buf + f.cell_count, 0.0f);
   for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
     const StaticRun& run = m.static_runs[k];
     const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
@@ -1311,7 +1320,7 @@ inline void RadarVideo::lay_static_echoes(const RenderFrame& f, std::uint32_t s)
 // in a sub-ray when a vessel in front rises above the land top there).
 inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint32_t w) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   const double cell = f.cell;
   const int n_sub = f.n_sub;
   const std::vector<std::uint32_t>& occ_begin = m.occluder_begin;
@@ -1320,7 +1329,7 @@ inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint3
   bool shadowed = false;
   const std::size_t sub0 = static_cast<std::size_t>(w) * n_sub;
   for (int j = 0; j < n_sub; ++j) shadowed |= occ_begin[sub0 + j + 1] > occ_begin[sub0 + j];
-  if (shadowed) std::copy(buf, buf + N, m.sea.data());
+  if (shadowed) std::copy(buf, buf + cell_count, m.sea.data());
   for (int j = 0; j < n_sub; ++j) {
     const Occluder* occ = m.occluders.data() + occ_begin[sub0 + j];
     const std::size_t n_occ = occ_begin[sub0 + j + 1] - occ_begin[sub0 + j];
@@ -1328,12 +1337,12 @@ inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint3
     // Behind occluder k (elevation rising with k) until the land top rises above it or the
     // next occluder takes over; land_e rises with range where it matters (antenna above land).
     for (std::size_t k = 0; k < n_occ; ++k) {
-      const auto c0 =
-          std::min<std::uint32_t>(N, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
+      const auto c0 = std::min<std::uint32_t>(
+          cell_count, static_cast<std::uint32_t>(occ[k].range_m / cell) + 1);
       const std::uint32_t stop =
           k + 1 < n_occ ? std::min<std::uint32_t>(
-                              N, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
-                        : N;
+                              cell_count, static_cast<std::uint32_t>(occ[k + 1].range_m / cell) + 1)
+                        : cell_count;
       const float e = occ[k].max_e;
       const float* end = std::partition_point(m.land_e.data() + c0, m.land_e.data() + stop,
                                               [e](float v) { return v <= e; });
@@ -1347,15 +1356,16 @@ inline void RadarVideo::subtract_vessel_shadows(const RenderFrame& f, std::uint3
 // as each one reaches.
 inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   float* buf = m.buf.data();
   const std::vector<VesselEcho>& echoes = m.echoes;
   const std::vector<std::uint32_t>& echo_begin = m.echo_begin;
   const std::uint32_t pulse = static_cast<std::uint32_t>(m.pulse_cells);
   auto splat = [&](const VesselEcho& e, std::uint32_t offset) {
     const float v = e.snr * m.pattern[offset];
-    if (v < 0.05f || e.cell >= N) return;  // 5 % of the noise power: nothing a display shows
-    const std::uint32_t c1 = std::min(N, e.cell + pulse);
+    if (v < 0.05f || e.cell >= cell_count)
+      return;  // 5 % of the noise power: nothing a display shows
+    const std::uint32_t c1 = std::min(cell_count, e.cell + pulse);
     for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
   };
   for (int o = -m.k_main; o <= m.k_main; ++o) {
@@ -1396,22 +1406,23 @@ inline void RadarVideo::add_side_lobes(RenderFrame& f, std::uint32_t w) {
 // The side lobes of the strong echoes at window spoke g into a sample row.
 inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::int64_t g) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   const std::vector<SideEcho>& strong = m.strong;
   float* cells = row.cells->data();
   if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
   row.spoke = g;
-  row.c0 = N;
+  row.c0 = cell_count;
   row.c1 = 0;
   const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
                                    [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
   for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
     const auto ao = static_cast<std::uint32_t>(std::abs(g - it->spoke));
-    if (ao > it->reach || it->cell >= N) continue;
+    if (ao > it->reach || it->cell >= cell_count) continue;
     const float v =
         it->snr * (ao > static_cast<std::uint32_t>(m.k_main) ? m.pattern[ao] : f.side_peak);
     if (v < 0.05f) continue;
-    const std::uint32_t c1 = std::min(N, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
+    const std::uint32_t c1 =
+        std::min(cell_count, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
     for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
     row.c0 = std::min(row.c0, it->cell);
     row.c1 = std::max(row.c1, c1);
@@ -1422,10 +1433,10 @@ inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::i
 // the cells the rain covers.
 inline RadarVideo::SpokeRain RadarVideo::rain_along_spoke(RenderFrame& f, std::uint32_t s) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   const double cell = f.cell;
   const double dx = m.directions->spoke_dx[s], dy = m.directions->spoke_dy[s];
-  SpokeRain rain{false, N, 0, 1.0f};
+  SpokeRain rain{false, cell_count, 0, 1.0f};
   for (std::size_t q = 0; q < effects_.rain.size(); ++q) {
     const RainCell& rc = effects_.rain[q];
     const double cx = rc.x_m - x_m_, cy = rc.y_m - y_m_;
@@ -1441,7 +1452,7 @@ inline RadarVideo::SpokeRain RadarVideo::rain_along_spoke(RenderFrame& f, std::u
       rain.any = true;
     }
     const auto c0 = static_cast<std::uint32_t>(t0 / cell);
-    const auto c1 = std::min<std::uint32_t>(N, static_cast<std::uint32_t>(t1 / cell) + 1);
+    const auto c1 = std::min<std::uint32_t>(cell_count, static_cast<std::uint32_t>(t1 / cell) + 1);
     rain.c0 = std::min(rain.c0, c0);
     rain.c1 = std::max(rain.c1, c1);
     const float att_db = m.rain_att_db_per_cell[q], eta = m.rain_eta[q];
@@ -1479,7 +1490,7 @@ inline void RadarVideo::rain_to_linear(RenderFrame& f, SpokeRain& rain) {
 inline void RadarVideo::fill_sea_clutter(const RenderFrame& f, std::uint32_t s) {
   Impl& m = *impl_;
   float* sea = m.sea.data();
-  std::fill(sea, sea + f.N, 0.0f);
+  std::fill(sea, sea + f.cell_count, 0.0f);
   if (effects_.sea_clutter) {
     const float wind = m.wind_factor[s];
     for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
@@ -1493,17 +1504,17 @@ inline void RadarVideo::fill_sea_clutter(const RenderFrame& f, std::uint32_t s) 
 inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain,
                                    const float* speckle) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   float* buf = m.buf.data();
   float* sea = m.sea.data();
   const float* rain_att = f.rain_att.data();
   const float* rain_clutter = f.rain_clutter.data();
   for (std::uint32_t c = rain.c0; c < rain.c1; ++c) {
-    buf[c] = (buf[c] + rain_clutter[c] * speckle[N - 1 - c]) * rain_att[c];
+    buf[c] = (buf[c] + rain_clutter[c] * speckle[cell_count - 1 - c]) * rain_att[c];
     sea[c] *= rain_att[c];
   }
   const float rain_behind = rain.behind;
-  for (std::uint32_t c = rain.c1; c < N; ++c) {
+  for (std::uint32_t c = rain.c1; c < cell_count; ++c) {
     buf[c] *= rain_behind;
     sea[c] *= rain_behind;
   }
@@ -1513,10 +1524,11 @@ inline void RadarVideo::apply_rain(const RenderFrame& f, const SpokeRain& rain,
 inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s,
                                          std::uint64_t revolution) {
   Impl& m = *impl_;
-  const std::uint32_t A = f.A, N = f.N;
+  const std::uint32_t azimuth_count = f.azimuth_count, cell_count = f.cell_count;
   const double cell = f.cell;
   float* buf = m.buf.data();
-  const double t_spoke = (static_cast<double>(revolution) + (s + 0.5) / A) * p_.rotation_period_s;
+  const double t_spoke =
+      (static_cast<double>(revolution) + (s + 0.5) / azimuth_count) * p_.rotation_period_s;
   for (std::size_t q = 0; q < effects_.interferers.size(); ++q) {
     const Interferer& fi = effects_.interferers[q];
     const InterfererView& view = m.interferer_views[q];
@@ -1531,7 +1543,8 @@ inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s,
     if (r >= f.max_range) continue;
     const auto c0 = static_cast<std::uint32_t>(r / cell);
     for (std::uint32_t c = c0;
-         c < std::min<std::uint32_t>(N, c0 + static_cast<std::uint32_t>(fi.pulse_cells)); ++c) {
+         c < std::min<std::uint32_t>(cell_count, c0 + static_cast<std::uint32_t>(fi.pulse_cells));
+         ++c) {
       buf[c] += static_cast<float>(level);
     }
   }
@@ -1541,7 +1554,7 @@ inline void RadarVideo::add_interference(const RenderFrame& f, std::uint32_t s,
 inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_runs,
                                 const float* noise, const float* speckle, std::uint8_t* o) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   const float cpdb = f.cpdb, gain_db = f.gain_db;
   const float* buf = m.buf.data();
   const float* sea = m.sea.data();
@@ -1558,9 +1571,9 @@ inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_run
         c = c1;
       }
     }
-    cells_to_counts_dry(N - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
+    cells_to_counts_dry(cell_count - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
   } else if (f.ftc_cells == 0) {
-    cells_to_counts(N, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
+    cells_to_counts(cell_count, buf, sea, speckle, noise, stc, gain_db, cpdb, top, o);
   } else {
     receive_with_ftc(f, noise, speckle, o);
   }
@@ -1570,7 +1583,7 @@ inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_run
 inline void RadarVideo::receive_with_ftc(RenderFrame& f, const float* noise, const float* speckle,
                                          std::uint8_t* o) {
   Impl& m = *impl_;
-  const std::uint32_t N = f.N;
+  const std::uint32_t cell_count = f.cell_count;
   const int ftc_cells = f.ftc_cells;
   const float cpdb = f.cpdb, gain_db = f.gain_db;
   const float top = static_cast<float>(f.max_count);
@@ -1578,12 +1591,12 @@ inline void RadarVideo::receive_with_ftc(RenderFrame& f, const float* noise, con
   const float* sea = m.sea.data();
   float* logv = f.logv.data();
   const float db_per_log2 = 3.0102999566f;
-  for (std::uint32_t c = 0; c < N; ++c) {
+  for (std::uint32_t c = 0; c < cell_count; ++c) {
     const float p = (buf[c] + sea[c] * speckle[c] + noise[c]) * m.stc_gain[c];
     logv[c] = (db_per_log2 * fast_log2(std::max(p, 1e-6f)) + gain_db) * cpdb;
   }
   float sum = 0.0f;
-  for (std::uint32_t c = 0; c < N; ++c) {
+  for (std::uint32_t c = 0; c < cell_count; ++c) {
     const auto n = std::min<std::uint32_t>(c, static_cast<std::uint32_t>(ftc_cells));
     const float mean = n > 0 ? sum / static_cast<float>(n) : 0.0f;
     const float v = logv[c] - std::max(0.0f, mean);

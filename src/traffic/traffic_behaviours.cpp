@@ -191,7 +191,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   // that stays on its edge; both changing: the one farther from it. It slows down so that it
   // gets there only after the other has cleared it.
   constexpr double kSample_s = 5.0;
-  const double kMinCrossing_rad = core::deg_to_rad(30.0);
+  const double min_crossing_rad = core::deg_to_rad(30.0);
   const double look_ahead_s = settings_.crossing_look_ahead_s;
   // The pairs are judged every kGiveWayEvery steps (the cost grows with the square of the
   // density); the caps found hold in between.
@@ -217,7 +217,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     for (double ha : headings[i]) {
       for (double hb : headings[j]) {
         const double d = std::abs(core::wrap_pi(ha - hb));
-        if (d >= kMinCrossing_rad && d <= M_PI - kMinCrossing_rad) return true;
+        if (d >= min_crossing_rad && d <= M_PI - min_crossing_rad) return true;
       }
     }
     return false;
@@ -244,7 +244,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       // spacing's; lanes of the two directions side by side are no conflict.
       const double crossing_rad = std::abs(
           core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
-      if (crossing_rad < kMinCrossing_rad || crossing_rad > M_PI - kMinCrossing_rad) continue;
+      if (crossing_rad < min_crossing_rad || crossing_rad > M_PI - min_crossing_rad) continue;
       // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
       const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
       const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;

@@ -34,7 +34,6 @@ namespace {
 
 // CPU time of this thread: other processes on the shared machine do not count.
 struct Clock {
-  using time_point = double;
   static double now() {
     timespec ts{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);

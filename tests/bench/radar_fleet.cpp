@@ -53,22 +53,23 @@ void spiral(int k, int& i, int& j) {
 // The spokes that came due by `t_s`, rendered and encoded as CAT240 (summary at north, one
 // video message per spoke), as vwsim's radar observer does; the datagrams are counted, not sent.
 void advance(RadarFleet::Radar& r, double t_s, const RadarParameters& p) {
-  const auto A = static_cast<std::uint64_t>(p.azimuths);
-  const auto N = static_cast<std::size_t>(p.range_cells);
-  const auto due = r.phase + static_cast<std::uint64_t>(
-                                 std::floor(t_s / p.rotation_period_s * static_cast<double>(A)));
+  const auto azimuth_count = static_cast<std::uint64_t>(p.azimuths);
+  const auto cell_count = static_cast<std::size_t>(p.range_cells);
+  const auto due = r.phase + static_cast<std::uint64_t>(std::floor(
+                                 t_s / p.rotation_period_s * static_cast<double>(azimuth_count)));
   while (r.emitted < due) {
-    const std::uint64_t rev = r.emitted / A;
-    const auto s0 = static_cast<std::uint32_t>(r.emitted % A);
-    const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(due - r.emitted, A - s0));
-    r.spokes.resize(static_cast<std::size_t>(n) * N);
+    const std::uint64_t rev = r.emitted / azimuth_count;
+    const auto s0 = static_cast<std::uint32_t>(r.emitted % azimuth_count);
+    const auto n =
+        static_cast<std::uint32_t>(std::min<std::uint64_t>(due - r.emitted, azimuth_count - s0));
+    r.spokes.resize(static_cast<std::size_t>(n) * cell_count);
     r.video->render(s0, n, rev, r.spokes.data());
     for (std::uint32_t i = 0; i < n; ++i) {
       const std::uint32_t s = s0 + i;
-      const double tod =
-          std::fmod(43200.0 + (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) *
-                                  p.rotation_period_s,
-                    86400.0);
+      const double tod = std::fmod(
+          43200.0 + (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(azimuth_count)) *
+                        p.rotation_period_s,
+          86400.0);
       if (s == 0) {
         const auto summary = cat::encode_video_summary(
             {{1, r.sic}, "Virtual Waterway radar fleet " + std::to_string(r.sic), tod});
@@ -77,14 +78,14 @@ void advance(RadarFleet::Radar& r, double t_s, const RadarParameters& p) {
       }
       cat::Spoke spoke;
       spoke.source = {1, r.sic};
-      spoke.start_azimuth = cat::azimuth_from_acp(s, static_cast<std::uint32_t>(A));
-      spoke.end_azimuth = cat::azimuth_from_acp(s + 1, static_cast<std::uint32_t>(A));
+      spoke.start_azimuth = cat::azimuth_from_acp(s, static_cast<std::uint32_t>(azimuth_count));
+      spoke.end_azimuth = cat::azimuth_from_acp(s + 1, static_cast<std::uint32_t>(azimuth_count));
       spoke.cell_duration = p.cell_duration_fs();
       spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
       spoke.bits_per_cell = p.video_bits;
-      spoke.cells =
-          std::vector<std::uint8_t>(r.spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
-                                    r.spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+      spoke.cells = std::vector<std::uint8_t>(
+          r.spokes.begin() + static_cast<std::ptrdiff_t>(i * cell_count),
+          r.spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * cell_count));
       spoke.time_of_day_s = tod;
       const auto enc = cat::encode_video(spoke, r.sequence);
       r.sequence = enc.next_sequence_id;

@@ -41,7 +41,10 @@ struct ChartCase {
   std::string structure;
 };
 
-void PrintTo(const ChartCase& c, std::ostream* os) { *os << c.key; }
+// GoogleTest finds a printer by this name.
+void PrintTo(const ChartCase& c, std::ostream* os) {  // NOLINT(readability-identifier-naming)
+  *os << c.key;
+}
 
 const std::vector<ChartCase>& cases() {
   static const std::vector<ChartCase> c{

@@ -66,13 +66,14 @@ TEST(RadarWeatherEvents, ScheduledRainReachesTheRadarAtItsTime) {
   const RadarRun after = run(rainy, "rainy");
   EXPECT_EQ(after.metrics.at("weather_changes"), 1);
   EXPECT_EQ(before.metrics.at("weather_changes"), 0);
-  const std::size_t A = 4096;
+  const std::size_t azimuth_count = 4096;
   ASSERT_EQ(before.frames.size(), after.frames.size());
-  ASSERT_GE(before.frames.size(), 2 * A);
+  ASSERT_GE(before.frames.size(), 2 * azimuth_count);
   // Spokes are rendered at each step for the time since the last one: the step at t = 1 s,
   // where the rain begins, renders the last tenth of the first revolution.
-  for (std::size_t k = 0; k < 9 * A / 10; ++k)
+  for (std::size_t k = 0; k < 9 * azimuth_count / 10; ++k)
     ASSERT_EQ(before.frames[k].payload, after.frames[k].payload) << k;
   // The rain from t = 1 s: more echo in the second revolution.
-  EXPECT_GT(video_sum(after.frames, A, 2 * A), video_sum(before.frames, A, 2 * A) * 1.01);
+  EXPECT_GT(video_sum(after.frames, azimuth_count, 2 * azimuth_count),
+            video_sum(before.frames, azimuth_count, 2 * azimuth_count) * 1.01);
 }

@@ -17,7 +17,7 @@ namespace {
 
 const std::string kBase = std::string(VW_SOURCE_DIR) + "/scenarios";
 
-const char* kSensors = R"("sensors": {"outputs": [],
+const char* const kSensors = R"("sensors": {"outputs": [],
    "vessels": {"own": [{"type": "gps"}, {"type": "gyro_compass"},
                        {"type": "laser_distance", "id": "laser_bow"}]},
    "vessel_types": {"tug": [{"type": "rate_gyro"}]},

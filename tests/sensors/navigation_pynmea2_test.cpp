@@ -32,7 +32,7 @@ std::string run(const std::string& command, int* status) {
   return out;
 }
 
-const char* kDecoder = R"(
+const char* const kDecoder = R"(
 import json, sys, pynmea2
 for line in open(sys.argv[1], newline=''):
     line = line.strip()

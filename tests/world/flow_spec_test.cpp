@@ -28,7 +28,7 @@ std::string error_for(const std::string& text, world::FlowKind kind = world::Flo
   return "no error";
 }
 
-const char* kRiver = R"({"river": {"axis": [[0, 0], [0, 1000]], "km_at_start": 20,
+const char* const kRiver = R"({"river": {"axis": [[0, 0], [0, 1000]], "km_at_start": 20,
   "speed_by_km": {"km": [20, 21], "speed_mps": [1.0, 3.0]},
   "fairway_half_width_m": 30, "bank_distance_m": 80}})";
 
