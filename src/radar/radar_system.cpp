@@ -204,33 +204,34 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
           u->north.true_north_grid_rad(setup_.georeference, {it->state.x_m, it->state.y_m}));
     }
     const RadarParameters& p = u->video.parameters();
-    const auto A = static_cast<std::uint64_t>(p.azimuths);
-    const auto N = static_cast<std::size_t>(p.range_cells);
+    const auto azimuth_count = static_cast<std::uint64_t>(p.azimuths);
+    const auto cell_count = static_cast<std::size_t>(p.range_cells);
     if (!u->started) {
       u->started = true;
       u->start_t_s = view.t_s;
     }
-    const auto due = static_cast<std::uint64_t>(
-        std::floor((view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(A)));
+    const auto due = static_cast<std::uint64_t>(std::floor(
+        (view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(azimuth_count)));
     while (u->emitted < due) {
-      const std::uint64_t rev = u->emitted / A;
-      const auto s0 = static_cast<std::uint32_t>(u->emitted % A);
-      const auto n = static_cast<std::uint32_t>(std::min<std::uint64_t>(due - u->emitted, A - s0));
-      u->spokes.resize(static_cast<std::size_t>(n) * N);
+      const std::uint64_t rev = u->emitted / azimuth_count;
+      const auto s0 = static_cast<std::uint32_t>(u->emitted % azimuth_count);
+      const auto n =
+          static_cast<std::uint32_t>(std::min<std::uint64_t>(due - u->emitted, azimuth_count - s0));
+      u->spokes.resize(static_cast<std::size_t>(n) * cell_count);
       u->video.render(s0, n, rev, u->spokes.data());
       const bool picture = std::find(u->config.output.ppi_revolutions.begin(),
                                      u->config.output.ppi_revolutions.end(),
                                      rev) != u->config.output.ppi_revolutions.end();
       if (picture) {
-        u->revolution_video.resize(static_cast<std::size_t>(A) * N);
+        u->revolution_video.resize(static_cast<std::size_t>(azimuth_count) * cell_count);
         std::copy(u->spokes.begin(), u->spokes.end(),
-                  u->revolution_video.begin() + static_cast<std::ptrdiff_t>(s0 * N));
+                  u->revolution_video.begin() + static_cast<std::ptrdiff_t>(s0 * cell_count));
       }
       for (std::uint32_t i = 0; i < n; ++i) {
         const std::uint32_t s = s0 + i;
-        const double t =
-            u->start_t_s +
-            (static_cast<double>(rev) + (s + 0.5) / static_cast<double>(A)) * p.rotation_period_s;
+        const double t = u->start_t_s + (static_cast<double>(rev) +
+                                         (s + 0.5) / static_cast<double>(azimuth_count)) *
+                                            p.rotation_period_s;
         const double utc = view.utc_s + (t - view.t_s);
         const double tod = std::fmod(utc, 86400.0);
         auto send = [&](const std::vector<std::uint8_t>& d) {
@@ -256,15 +257,15 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         }
         cat::Spoke spoke;
         spoke.source = {u->config.output.sac, u->config.output.sic};
-        spoke.start_azimuth = cat::azimuth_from_acp(s, static_cast<std::uint32_t>(A));
-        spoke.end_azimuth = cat::azimuth_from_acp(s + 1, static_cast<std::uint32_t>(A));
+        spoke.start_azimuth = cat::azimuth_from_acp(s, static_cast<std::uint32_t>(azimuth_count));
+        spoke.end_azimuth = cat::azimuth_from_acp(s + 1, static_cast<std::uint32_t>(azimuth_count));
         spoke.start_range_cell = 0;
         spoke.cell_duration = p.cell_duration_fs();
         spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
         spoke.bits_per_cell = p.video_bits;
-        spoke.cells =
-            std::vector<std::uint8_t>(u->spokes.begin() + static_cast<std::ptrdiff_t>(i * N),
-                                      u->spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * N));
+        spoke.cells = std::vector<std::uint8_t>(
+            u->spokes.begin() + static_cast<std::ptrdiff_t>(i * cell_count),
+            u->spokes.begin() + static_cast<std::ptrdiff_t>((i + 1) * cell_count));
         spoke.time_of_day_s = tod;
         const auto enc = cat::encode_video(spoke, u->sequence);
         u->sequence = enc.next_sequence_id;
@@ -272,7 +273,7 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         for (const auto& d : enc.datagrams) send(d);
       }
       u->emitted += n;
-      if (picture && u->emitted % A == 0) {
+      if (picture && u->emitted % azimuth_count == 0) {
         const std::string png = (std::filesystem::path(setup_.out_dir) /
                                  ("radar_" + u->config.id + "_rev" + std::to_string(rev) + ".png"))
                                     .string();
