@@ -11,6 +11,7 @@
 #include "app/demand_command.h"
 #include "app/maneuver_command.h"
 #include "app/report_command.h"
+#include "app/score_command.h"
 #include "app/sweep_command.h"
 #include "core/config_error.h"
 #include "core/strict_number.h"
@@ -38,6 +39,11 @@ const char* const kUsage =
     "  finished runs, and writes DIR/summary.csv. Exit status 1 when some runs failed.\n"
     "usage: vwsim report DIR\n"
     "  Draws PNG plots of a run or a sweep directory into DIR/report/.\n"
+    "usage: vwsim score RUN_DIR --tracks FILE... [--out DIR] [--scenario FILE] [--gate M]\n"
+    "                   [--coverage auto|all|radar|ais|radar+ais] [--coverage-area GEOJSON]\n"
+    "                   [--areas GEOJSON] [--own-ship VESSEL] [--no-plots] ...\n"
+    "  Scores a tracker's tracks (CSV, NMEA TTM/TLL, ASTERIX CAT010/062 pcap) against the run's\n"
+    "  truth into DIR/score.json and plots (default RUN_DIR/score/; docs/score.md).\n"
     "usage: vwsim demand OD.json --out ROUTES.rou.xml [--seed N]\n"
     "  Turns an origin-destination table (docs/demand.md) into SUMO routes with duarouter.\n"
     "usage: vwsim maneuver --vessel NAME | --vessel-file FILE [--test turn|zigzag|step] ...\n"
@@ -148,6 +154,7 @@ int main(int argc, char** argv) {
     if (command == "run") return run_command(args);
     if (command == "sweep") return vw::app::sweep_command(args);
     if (command == "report") return vw::app::report_command(args);
+    if (command == "score") return vw::app::score_command(args);
     if (command == "maneuver") return vw::app::maneuver_command(args);
     if (command == "demand") return vw::app::demand_command(args);
     return usage_error("unknown command '" + command + "'");

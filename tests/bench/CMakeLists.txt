@@ -26,3 +26,8 @@ if(VW_BUILD_BENCHMARKS)
   target_link_libraries(vw_chart_depth_bench PRIVATE vw::world vw::core vw::options)
   target_compile_definitions(vw_chart_depth_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(VW_BUILD_BENCHMARKS)
+  add_executable(vw_score_bench score_bench.cpp)
+  target_link_libraries(vw_score_bench PRIVATE vw::score vw::options)
+endif()
