@@ -255,7 +255,7 @@ for cat, make, tol in [(10, cat010, 0.02), (62, cat062, 0.6)]:
         for r in truth:
             by_number.setdefault(str(number[r["id"]]), []).append(float(r["lat_deg"]))
         for tnum, la in decoded[:50]:
-            check(any(abs(float(la) - x) < 1e-5 for x in by_number.get(tnum, [])), f"cat{cat}: tshark track {tnum} lat {la} not in the truth")
+            check(any(abs(float(la) - x) < 1e-5 for x in by_number.get(str(int(tnum, 0)), [])), f"cat{cat}: tshark track {tnum} lat {la} not in the truth")
     s = score(f"cat{cat}", [path])
     check(s["siap"]["completeness"] == 1.0, f"cat{cat}: completeness {s['siap']['completeness']}")
     near(s["siap"]["positional_accuracy_m"], 0.0, tol, f"cat{cat}: positional accuracy (format resolution)")
