@@ -223,7 +223,7 @@ class PcapTracks {
     warn(non_udp_, "packets other than IPv4 UDP skipped");
   }
 
-  long non_udp_ = 0;
+  void count_non_udp() { ++non_udp_; }
 
  private:
   void block(int category, Bytes b, double packet_utc_s, long packet) {
@@ -321,7 +321,7 @@ class PcapTracks {
   std::string path_;
   const TrackReadContext& context_;
   TrackFile& out_;
-  long malformed_ = 0, unsupported_ = 0, no_position_ = 0, other_categories_ = 0;
+  long malformed_ = 0, unsupported_ = 0, no_position_ = 0, other_categories_ = 0, non_udp_ = 0;
 };
 
 }  // namespace
@@ -394,7 +394,7 @@ TrackFile read_asterix_pcap(const std::string& path, const TrackReadContext& con
     }
     at += 16 + caplen;
     if (!ipv4 || n < ip + 20) {
-      ++tracks.non_udp_;
+      tracks.count_non_udp();
       continue;
     }
     const std::uint8_t* h = p + ip;
@@ -402,13 +402,13 @@ TrackFile read_asterix_pcap(const std::string& path, const TrackReadContext& con
     const std::size_t total = u16(h + 2);
     const bool fragment = (u16(h + 6) & 0x3fff) != 0;
     if (h[9] != 17 || fragment || ihl < 20 || n < ip + ihl + 8) {
-      ++tracks.non_udp_;
+      tracks.count_non_udp();
       continue;
     }
     const std::size_t udp_len = u16(h + ihl + 4);
     n = std::min({n - ip - ihl, total >= ihl ? total - ihl : 0, udp_len});
     if (n < 8) {
-      ++tracks.non_udp_;
+      tracks.count_non_udp();
       continue;
     }
     tracks.datagram({h + ihl + 8, n - 8}, ts, packet);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 #include <unordered_map>
 
 #include "core/random_stream.h"
@@ -15,6 +16,10 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kSameTimeS = 1e-6;
 constexpr double kFarOutsideM = 20000.0;  // a track this far outside the truth's extent is odd
+
+// std::hypot guards against overflow we cannot have here, at several times the cost.
+double length(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+double power(double v, double p) { return p == 1.0 ? v : std::pow(v, p); }
 
 struct PlaneSample {
   double t_s = 0.0;
@@ -128,7 +133,10 @@ std::vector<TrackSeries> build_series(const TruthTable& truth, const std::vector
           first_far = "track " + s.track_id + " at t = " + std::to_string(s.t_s) + " s";
       }
       auto [it, added] = index.try_emplace(s.track_id, series.size());
-      if (added) series.emplace_back();
+      if (added) {
+        series.emplace_back();
+        series.back().samples.reserve(64);
+      }
       series[it->second].samples.push_back(p);
       ++result.samples_used;
     }
@@ -356,6 +364,15 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
   const double gamma_p = std::pow(options.switch_penalty_m, options.gospa_p);
 
   std::vector<TrackState> states;
+  // Series by their first report, so that each step visits only the tracks alive then.
+  std::vector<std::size_t> by_start(series.size());
+  std::iota(by_start.begin(), by_start.end(), 0);
+  std::stable_sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
+    return series[a].samples.front().t_s < series[b].samples.front().t_s;
+  });
+  std::size_t next_to_start = 0;
+  std::vector<std::size_t> active;
+  const double linger_s = std::max(options.max_gap_s, options.hold_s);
   std::vector<PlanePoint> truth_xy, track_xy, x_set, y_set;
   std::vector<char> covered;
   std::vector<int> truth_of_track, vessel_pos, x_truth, y_track;
@@ -366,9 +383,16 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
     const int gi = static_cast<int>(g);
     StepScore score;
     score.t_s = step.t_s;
-    // Tracks present now.
+    // Tracks present now: the series that have begun and not long ended, in series order.
+    while (next_to_start < by_start.size() &&
+           series[by_start[next_to_start]].samples.front().t_s <= step.t_s + kSameTimeS)
+      active.push_back(by_start[next_to_start++]);
+    std::sort(active.begin(), active.end());
+    std::erase_if(active, [&](std::size_t s) {
+      return series[s].samples.back().t_s + linger_s < step.t_s - kSameTimeS;
+    });
     states.clear();
-    for (std::size_t s = 0; s < series.size(); ++s) {
+    for (std::size_t s : active) {
       TrackState st;
       st.series = static_cast<int>(s);
       if (state_at(series[s], step.t_s, options, st)) states.push_back(st);
@@ -396,7 +420,7 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
           cx = step.points[static_cast<std::size_t>(at)].x_m;
           cy = step.points[static_cast<std::size_t>(at)].y_m;
         }
-        if (std::hypot(p.x_m - cx, p.y_m - cy) <= c.r_m) {
+        if (length(p.x_m - cx, p.y_m - cy) <= c.r_m) {
           in = true;
           break;
         }
@@ -462,11 +486,10 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
       const TruthPoint& p = step.points[static_cast<std::size_t>(i)];
       ++tracks_of_truth[static_cast<std::size_t>(i)];
       ++score.tracks_assigned;
-      const double d = std::hypot(track_xy[j].x_m - p.x_m, track_xy[j].y_m - p.y_m);
+      const double d = length(track_xy[j].x_m - p.x_m, track_xy[j].y_m - p.y_m);
       score.position_error_sum_m += d;
       const TrackState& st = states[j];
-      const double dv =
-          st.has_velocity ? std::hypot(st.vx_mps - p.vx_mps, st.vy_mps - p.vy_mps) : 0.0;
+      const double dv = st.has_velocity ? length(st.vx_mps - p.vx_mps, st.vy_mps - p.vy_mps) : 0.0;
       const int id =
           !st.mmsi ? 0 : (*st.mmsi == truth_mmsi[static_cast<std::size_t>(p.vessel)] ? 1 : -1);
       history[static_cast<std::size_t>(p.vessel)].associations.push_back({gi, st.series});
@@ -522,8 +545,7 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
       if (gmatch[a] >= 0) {
         ++matches;
         const PlanePoint& t = y_set[static_cast<std::size_t>(gmatch[a])];
-        localisation +=
-            std::pow(std::hypot(t.x_m - x_set[a].x_m, t.y_m - x_set[a].y_m), options.gospa_p);
+        localisation += power(length(t.x_m - x_set[a].x_m, t.y_m - x_set[a].y_m), options.gospa_p);
         now = states[static_cast<std::size_t>(y_track[static_cast<std::size_t>(gmatch[a])])].series;
       }
       // Switches only between consecutive steps a truth counts in (docs/score.md).

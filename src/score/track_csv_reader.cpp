@@ -1,5 +1,6 @@
 // The documented CSV of tracks (docs/score.md): t_s, id, lat_deg/lon_deg or x_m/y_m, optional
 // sog_mps + cog_deg and mmsi; any other column is ignored, so a truth.csv reads as tracks.
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -32,6 +33,11 @@ TrackFile read_track_csv(const std::string& path) {
         header_line + "'");
   const int sog_col = column_index(header, "sog_mps"), cog_col = column_index(header, "cog_deg");
   const int mmsi_col = column_index(header, "mmsi");
+  {  // rows of an hour of a thousand vessels: grow once, not by doubling
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    if (!ec) out.samples.reserve(static_cast<std::size_t>(bytes / 48));
+  }
   long line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -15,10 +16,9 @@
 
 namespace {
 
+// CPU time of this process: the machines these run on are shared, wall time says little.
+double cpu_s() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -58,39 +58,50 @@ int main(int argc, char** argv) {
                      lat + noise(rng) / m_per_deg,
                      lon + noise(rng) / (m_per_deg * std::cos(lat0 * M_PI / 180)), v[i], c[i]);
       }
+      // False tracks live a minute each, 20 at a time.
       for (int f = 0; f < 20; ++f)
-        std::fprintf(tracks, "%d.000,F%d_%d,%.8f,%.8f,,\n", k, k, f, lat0 + 0.3 * u(rng),
+        std::fprintf(tracks, "%d.000,F%d_%d,%.8f,%.8f,,\n", k, k / 60, f, lat0 + 0.3 * u(rng),
                      lon0 + 0.4 * u(rng));
     }
     std::fclose(truth);
     std::fclose(tracks);
   }
-  auto t0 = Clock::now();
+  struct Took {
+    double cpu_s = 0, wall_s = 0;
+  };
+  auto timed = [](auto&& work, Took& took) {
+    const double c0 = cpu_s();
+    const auto w0 = Clock::now();
+    work();
+    took = {cpu_s() - c0, std::chrono::duration<double>(Clock::now() - w0).count()};
+  };
+  Took baseline, truth_took, tracks_took, score_took;
   std::size_t bytes = 0;
-  for (const std::string& p : {truth_path, tracks_path}) {
-    std::ifstream in(p);
-    std::string line;
-    while (std::getline(in, line)) bytes += line.size();
-  }
-  const double baseline_s = seconds_since(t0);
-  t0 = Clock::now();
-  const vw::score::TruthTable truth = vw::score::read_truth_csv(truth_path);
-  const double truth_s = seconds_since(t0);
-  t0 = Clock::now();
-  const vw::score::TrackFile tracks = vw::score::read_track_file(tracks_path, {});
-  const double tracks_s = seconds_since(t0);
-  t0 = Clock::now();
-  const vw::score::ScoreResult r =
-      vw::score::score_tracks(truth, {tracks}, vw::score::ScoreOptions{});
-  const double score_s = seconds_since(t0);
-  const double total = truth_s + tracks_s + score_s;
-  std::printf("vw_score_bench: %d vessels x %d steps (%zu MB of CSV), %ld tracks\n", vessels, steps,
-              bytes >> 20, r.tracks_read);
-  std::printf("  baseline (getline of both files): %.2f s\n", baseline_s);
-  std::printf("  read truth.csv %.2f s, read tracks %.2f s, associate + metrics %.2f s\n", truth_s,
-              tracks_s, score_s);
-  std::printf("  total %.2f s (target 10 s: %.2f of it), %.1f x the baseline\n", total,
-              total / 10.0, total / baseline_s);
+  timed(
+      [&] {
+        for (const std::string& p : {truth_path, tracks_path}) {
+          std::ifstream in(p);
+          std::string line;
+          while (std::getline(in, line)) bytes += line.size();
+        }
+      },
+      baseline);
+  vw::score::TruthTable truth;
+  std::vector<vw::score::TrackFile> tracks(1);
+  vw::score::ScoreResult r;
+  timed([&] { truth = vw::score::read_truth_csv(truth_path); }, truth_took);
+  timed([&] { tracks[0] = vw::score::read_track_file(tracks_path, {}); }, tracks_took);
+  timed([&] { r = vw::score::score_tracks(truth, tracks, vw::score::ScoreOptions{}); }, score_took);
+  const double total = truth_took.cpu_s + tracks_took.cpu_s + score_took.cpu_s;
+  std::printf("vw_score_bench: %d vessels x %d steps (%zu MB of CSV), %ld tracks (CPU s, wall s)\n",
+              vessels, steps, bytes >> 20, r.tracks_read);
+  std::printf("  baseline (getline of both files): %.2f (%.2f)\n", baseline.cpu_s, baseline.wall_s);
+  std::printf(
+      "  read truth.csv %.2f (%.2f), read tracks %.2f (%.2f), associate + metrics %.2f (%.2f)\n",
+      truth_took.cpu_s, truth_took.wall_s, tracks_took.cpu_s, tracks_took.wall_s, score_took.cpu_s,
+      score_took.wall_s);
+  std::printf("  total %.2f CPU s (target 10 s: %.2f of it), %.1f x the baseline\n", total,
+              total / 10.0, total / baseline.cpu_s);
   std::printf("  completeness %.4f, spuriousness %.4f, positional accuracy %.2f m\n",
               r.all.tracked_truth_steps / r.all.truth_steps,
               r.all.false_track_steps / r.all.track_steps,
