@@ -1,6 +1,7 @@
 #include "score/truth_table.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -40,6 +41,9 @@ TruthTable read_truth_csv(const std::string& path) {
   const std::size_t b_col = table.geographic ? need("lon_deg") : need("y_m");
   std::unordered_map<std::string, int> vessel_index;
   std::map<long long, std::size_t> step_of_ms;
+  long long last_ms = LLONG_MIN;
+  std::size_t last_step = 0;
+  std::string id;
   std::optional<LocalPlane> plane;
   long line_no = 1;
   bool first = true;
@@ -71,7 +75,7 @@ TruthTable read_truth_csv(const std::string& path) {
     } else {
       p.x_m = a, p.y_m = b;
     }
-    const std::string id(f[id_col]);
+    id.assign(f[id_col]);
     auto [it, added] = vessel_index.try_emplace(id, static_cast<int>(table.vessels.size()));
     if (added) table.vessels.push_back({id, std::string(f[type_col])});
     p.vessel = it->second;
@@ -80,9 +84,14 @@ TruthTable read_truth_csv(const std::string& path) {
     p.vy_mps = sog * std::cos(cog_rad);
     p.heading_deg = heading;
     const long long ms = std::llround(t * 1000.0);
-    auto [step, new_step] = step_of_ms.try_emplace(ms, table.steps.size());
-    if (new_step) table.steps.push_back({t, {}});
-    table.steps[step->second].points.push_back(p);
+    // Rows come step by step: look the step up only when the time changes.
+    if (ms != last_ms) {
+      auto [step, new_step] = step_of_ms.try_emplace(ms, table.steps.size());
+      if (new_step) table.steps.push_back({t, {}});
+      last_step = step->second;
+      last_ms = ms;
+    }
+    table.steps[last_step].points.push_back(p);
     if (first) {
       table.min_x_m = table.max_x_m = p.x_m;
       table.min_y_m = table.max_y_m = p.y_m;

@@ -45,7 +45,9 @@ def run(args, expect=0):
 
 def score(name, tracks, *extra):
     d = os.path.join(out, name)
-    run(["score", run_dir, "--tracks", *tracks, "--out", d, *extra])
+    # Plots only for the first scoring: gnuplot is the slow part and is checked once.
+    plots = [] if name == "truth" else ["--no-plots"]
+    run(["score", run_dir, "--tracks", *tracks, "--out", d, *plots, *extra])
     with open(os.path.join(d, "score.json")) as f:
         return json.load(f)
 
@@ -272,9 +274,9 @@ check(s["partial"] is True and s["partial_where"] and "cut.pcap" in s["partial_w
 check(0.4 < s["siap"]["completeness"] < 0.9, f"cut: completeness {s['siap']['completeness']}")
 
 # 10. Coverage of the radar scenario's sites (10 km circles): fewer truths count.
-s_all = score("cov_all", [os.path.join(run_dir, "truth.csv")], "--coverage", "all", "--no-plots")
+s_all = score("cov_all", [os.path.join(run_dir, "truth.csv")], "--coverage", "all")
 s_radar = score("cov_radar", [os.path.join(run_dir, "truth.csv")], "--scenario",
-                os.path.join(source, "scenarios/radar_chesapeake.json"), "--no-plots")
+                os.path.join(source, "scenarios/radar_chesapeake.json"))
 check(s_radar["coverage"]["rule"] == "radar" and len(s_radar["coverage"]["circles"]) == 3, f"coverage: {s_radar['coverage']}")
 check(0 < s_radar["siap"]["counts"]["truth_steps"] <= s_all["siap"]["counts"]["truth_steps"], "coverage: truth steps")
 check(s_radar["siap"]["completeness"] == 1.0, "coverage: completeness")
