@@ -22,14 +22,16 @@ namespace {
 
 const char* const kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
-    "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N] [--gui]\n"
+    "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N]\n"
+    "                 [--traci-wait S] [--gui]\n"
     "                 [--threads 1|2]\n"
     "  Runs a scenario (the embedded default when none is given) and writes\n"
     "  DIR/truth.csv and DIR/summary.json (DIR defaults to vw-out/<scenario name>).\n"
     "  --real-time paces the run to the wall clock (FACTOR simulated s per wall s, default 1)\n"
     "  and stamps outputs with the real UTC.\n"
     "  --traci-port serves TraCI on port P to N external clients (default 1) that can take\n"
-    "  the helm of any vessel (docs/traci.md); --gui shows the run in sumo-gui.\n"
+    "  the helm of any vessel (docs/traci.md), waiting S seconds for them (default 60);\n"
+    "  --gui shows the run in sumo-gui.\n"
     "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
     "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
     "usage: vwsim sweep SWEEP.json --out DIR [--jobs N] [--backend local|slurm] [--timeout S]\n"
@@ -53,6 +55,7 @@ int run_command(const std::vector<std::string>& args) {
   vw::scenario::RunOptions options;
   std::optional<int> traci_port;
   std::optional<int> traci_clients;
+  std::optional<double> traci_wait_s;
   bool gui = false;
   auto whole_number = [](const std::string& flag, double v, double low, double high) {
     if (v < low || v > high || v != static_cast<double>(static_cast<long long>(v))) {
@@ -93,6 +96,11 @@ int run_command(const std::vector<std::string>& args) {
       traci_port = whole_number(a, vw::core::parse_cli_number(a, value()), 1, 65535);
     } else if (a == "--traci-clients") {
       traci_clients = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 64);
+    } else if (a == "--traci-wait") {
+      traci_wait_s = vw::core::parse_cli_number(a, value());
+      if (!(*traci_wait_s > 0.0 && *traci_wait_s <= vw::scenario::kMaxTraciWaitS))
+        throw std::invalid_argument("--traci-wait must be a number of seconds above 0, at most " +
+                                    std::to_string(static_cast<int>(vw::scenario::kMaxTraciWaitS)));
     } else if (a == "--gui") {
       gui = true;
     } else if (a == "--threads") {
@@ -109,7 +117,8 @@ int run_command(const std::vector<std::string>& args) {
   vw::scenario::Scenario scenario = scenario_file.empty()
                                         ? vw::scenario::default_scenario()
                                         : vw::scenario::read_scenario_file(scenario_file);
-  if (traci_port || traci_clients) scenario.traci.enabled = true;
+  if (traci_port || traci_clients || traci_wait_s) scenario.traci.enabled = true;
+  if (traci_wait_s) scenario.traci.wait_for_client_s = *traci_wait_s;
   if (traci_port) scenario.traci.port = *traci_port;
   if (traci_clients) scenario.traci.clients = *traci_clients;
   if (gui) scenario.traci.gui = true;

@@ -2,6 +2,7 @@
 // The SUMO backend, written once for both of SUMO's C++ APIs: included by libsumo_backend.cpp
 // (in-process) and libtraci_backend.cpp (TraCI client), which define SUMO_API first. Each
 // includes it in its own translation unit; the class lives in an unnamed namespace there.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -40,7 +41,14 @@ class SumoBackend final : public TrafficBackend {
   ~SumoBackend() override { close(); }
   // Something that must live as long as the connection to SUMO (the TraCI port in front of it);
   // released after SUMO is closed.
-  void keep_alive(std::shared_ptr<void> companion) { companion_ = std::move(companion); }
+  // `counters` reads the TraCI port's counters.
+  void keep_alive(std::shared_ptr<void> companion, std::function<TraciPortCounters()> counters) {
+    companion_ = std::move(companion);
+    port_counters_ = std::move(counters);
+  }
+  TraciPortCounters traci_port_counters() const override {
+    return port_counters_ ? port_counters_() : TraciPortCounters{};
+  }
 
   double step() override {
     try {
@@ -227,6 +235,7 @@ class SumoBackend final : public TrafficBackend {
   std::set<std::string> known_types_;
   std::optional<std::set<std::string>> edge_ids_;
   std::shared_ptr<void> companion_;
+  std::function<TraciPortCounters()> port_counters_;
 };
 
 }  // namespace

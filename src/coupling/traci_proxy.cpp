@@ -11,6 +11,10 @@
 #include <cstdint>
 #include <cstring>
 
+#include <chrono>
+#include <cstdio>
+
+#include "coupling/traci_framing.h"
 #include "coupling/traffic_backend.h"
 
 namespace vw::coupling {
@@ -67,7 +71,7 @@ bool send_all(int fd, const char* data, std::size_t n) {
 }
 
 int connect_local(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -139,9 +143,9 @@ int free_local_port() {
   return ntohs(a.sin_port);
 }
 
-TraciProxy::TraciProxy(int listen_port, int sumo_port, ParameterCheck check)
-    : sumo_port_(sumo_port), check_(std::move(check)) {
-  listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+TraciProxy::TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check)
+    : sumo_port_(sumo_port), places_(places), check_(std::move(check)) {
+  listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in a{};
@@ -167,72 +171,200 @@ TraciProxy::~TraciProxy() {
   for (auto& t : relays_) t.join();
 }
 
+TraciPortCounters TraciProxy::counters() const {
+  return {places_taken_.load(), lost_.load(), refused_.load()};
+}
+
+int TraciProxy::wait_for_clients(std::chrono::steady_clock::time_point deadline,
+                                 const std::function<bool()>& keep_waiting) const {
+  while (places_taken_ < places_ && std::chrono::steady_clock::now() < deadline &&
+         keep_waiting()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return places_taken_;
+}
+
+void TraciProxy::refuse(const std::string& why) {
+  ++refused_;
+  std::fprintf(stderr, "vwsim: TraCI port: connection refused: %s\n", why.c_str());
+}
+
 void TraciProxy::accept_clients() {
   while (!stop_) {
     pollfd p{listen_fd_, POLLIN, 0};
     if (::poll(&p, 1, 100) <= 0) continue;
-    const int client = ::accept(listen_fd_, nullptr, nullptr);
+    const int client = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
     if (client < 0) continue;
+    if (waiting_connections_ >= kMaxWaitingConnections) {
+      ::close(client);
+      refuse("more than " + std::to_string(kMaxWaitingConnections) +
+             " connections waiting to send their first message");
+      continue;
+    }
+    ++waiting_connections_;
     const int one = 1;
     ::setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
     std::lock_guard lock(threads_mutex_);
-    relays_.emplace_back([this, client] { relay(client); });
+    relays_.emplace_back([this, client] { serve(client); });
   }
 }
 
-void TraciProxy::relay(int client_fd) {
-  // SUMO may still be starting when the first client arrives: retry for a while.
-  int sumo_fd = -1;
-  for (int attempt = 0; attempt < 600 && sumo_fd < 0 && !stop_; ++attempt) {
-    sumo_fd = connect_local(sumo_port_);
-    if (sumo_fd < 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+bool TraciProxy::receive_first_message(int client_fd, std::string& pending) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(kFirstMessageTimeoutS);
+  char buffer[65536];
+  while (!stop_) {
+    const FramedMessage m = frame_client_message(pending);
+    if (m.verdict == FramedMessage::Verdict::not_traci) {
+      refuse("not TraCI: " + m.reason);
+      return false;
+    }
+    if (m.verdict == FramedMessage::Verdict::whole) {
+      for (const int id : m.command_ids) {
+        if (is_first_message_command(id)) continue;
+        refuse("the first message must be getVersion or setOrder, not command " +
+               std::to_string(id));
+        return false;
+      }
+      return true;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) {
+      refuse("no whole TraCI message within " + std::to_string(int(kFirstMessageTimeoutS)) + " s");
+      return false;
+    }
+    pollfd p{client_fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, 0);
+    if (n <= 0) {
+      refuse(pending.empty() ? "closed without sending anything"
+                             : "closed after " + std::to_string(pending.size()) +
+                                   " bytes, before a whole TraCI message");
+      return false;
+    }
+    pending.append(buffer, static_cast<std::size_t>(n));
   }
+  return false;
+}
+
+int TraciProxy::connect_to_sumo() {
+  // SUMO may still be loading the network when the first client arrives: retry until it
+  // listens (or the run ends).
+  while (!stop_) {
+    const int fd = connect_local(sumo_port_);
+    if (fd >= 0) return fd;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return -1;
+}
+
+void TraciProxy::serve(int client_fd) {
+  std::string pending;
+  const bool traci = receive_first_message(client_fd, pending);
+  --waiting_connections_;
+  if (!traci) {
+    ::close(client_fd);
+    return;
+  }
+  if (places_taken_.fetch_add(1) >= places_) {
+    --places_taken_;
+    const FramedMessage first = frame_client_message(pending);
+    const std::string text = "vwsim serves " + std::to_string(places_) +
+                             " TraCI client(s) and all have connected (--traci-clients)";
+    const std::string reply = error_status_message(first.command_ids.front(), text);
+    send_all(client_fd, reply.data(), reply.size());
+    refuse(text);
+    ::close(client_fd);
+    return;
+  }
+  const int sumo_fd = connect_to_sumo();
   if (sumo_fd < 0) {
     ::close(client_fd);
     return;
   }
-  std::string pending;  // bytes of the client's message being received
+  relay(client_fd, sumo_fd, std::move(pending));
+  ::close(client_fd);
+  ::close(sumo_fd);
+}
+
+void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
+  bool order_set = false;     // the client's setOrder went to SUMO
+  bool close_sent = false;    // the client's close went to SUMO
+  bool client_gone = false;   // EOF, reset or a failed send
+  bool client_faulty = false; // bytes that are not TraCI
   char buffer[65536];
-  bool open = true;
-  while (open && !stop_) {
+  while (!stop_) {
+    // Whole messages only: TraCI clients wait for the answer before they send the next one.
+    while (!client_gone && !client_faulty) {
+      const FramedMessage m = frame_client_message(pending);
+      if (m.verdict == FramedMessage::Verdict::incomplete) break;
+      if (m.verdict == FramedMessage::Verdict::not_traci) {
+        refuse("not TraCI: " + m.reason);
+        client_faulty = true;
+        break;
+      }
+      const std::string message = pending.substr(0, m.length);
+      pending.erase(0, m.length);
+      const auto set = parse_vehicle_set_parameter(message);
+      std::optional<std::string> error;
+      if (set && set->key.rfind("vw.", 0) == 0 && check_)
+        error = check_(set->object_id, set->key, set->value);
+      if (error) {
+        ++rejected_;
+        const std::string reply = error_status_message(kCmdSetVehicleVariable, *error);
+        client_gone = !send_all(client_fd, reply.data(), reply.size());
+        continue;
+      }
+      if (!send_all(sumo_fd, message.data(), message.size())) return;  // SUMO is gone
+      for (const int id : m.command_ids) {
+        order_set = order_set || id == traci_command::kSetOrder;
+        close_sent = close_sent || id == traci_command::kClose;
+      }
+    }
+    if (client_gone || client_faulty) break;
     pollfd p[2] = {{client_fd, POLLIN, 0}, {sumo_fd, POLLIN, 0}};
     if (::poll(p, 2, 100) <= 0) continue;
     if (p[1].revents & (POLLIN | POLLHUP | POLLERR)) {
       const ssize_t n = ::recv(sumo_fd, buffer, sizeof buffer, 0);
-      open = n > 0 && send_all(client_fd, buffer, static_cast<std::size_t>(n));
+      if (n <= 0) return;  // SUMO closed (after the client's close, or SUMO ended)
+      client_gone = !send_all(client_fd, buffer, static_cast<std::size_t>(n));
     }
-    if (open && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
+    if (!client_gone && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
       const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, 0);
-      if (n <= 0) break;
-      pending.append(buffer, static_cast<std::size_t>(n));
-      // Whole messages only: TraCI clients wait for the answer before they send the next one.
-      while (open && pending.size() >= 4) {
-        Reader r(pending, 0);
-        const std::uint32_t length = *r.u32();
-        if (length < 4) {  // not TraCI: pass it through and let SUMO answer
-          open = send_all(sumo_fd, pending.data(), pending.size());
-          pending.clear();
-          break;
-        }
-        if (pending.size() < length) break;
-        const std::string message = pending.substr(0, length);
-        pending.erase(0, length);
-        const auto set = parse_vehicle_set_parameter(message);
-        std::optional<std::string> error;
-        if (set && set->key.rfind("vw.", 0) == 0 && check_)
-          error = check_(set->object_id, set->key, set->value);
-        if (error) {
-          ++rejected_;
-          const std::string reply = error_status_message(kCmdSetVehicleVariable, *error);
-          open = send_all(client_fd, reply.data(), reply.size());
-        } else {
-          open = send_all(sumo_fd, message.data(), message.size());
-        }
+      if (n <= 0) {
+        client_gone = true;
+      } else {
+        pending.append(buffer, static_cast<std::size_t>(n));
       }
     }
+    if (client_gone) break;
   }
-  ::close(client_fd);
-  ::close(sumo_fd);
+  if (stop_) return;
+  if (close_sent) {
+    drain_until_sumo_hangs_up(sumo_fd);  // SUMO has the client's close
+    return;
+  }
+  if (client_gone) {
+    ++lost_;
+    std::fprintf(stderr,
+                 "vwsim: TraCI port: a client went away without close(); the run goes on "
+                 "(its vessels return to their pilots when their lease runs out)\n");
+  }
+  // Leave SUMO the way a client does. Before the first step SUMO takes nothing but getVersion
+  // and setOrder, so a client gone that early first gets an order of its own.
+  const std::string bye =
+      (order_set ? "" : set_order_message(kFirstOrderOfReleasedPlaces + ++released_places_)) +
+      close_message();
+  send_all(sumo_fd, bye.data(), bye.size());
+  drain_until_sumo_hangs_up(sumo_fd);
+}
+
+void TraciProxy::drain_until_sumo_hangs_up(int sumo_fd) {
+  char buffer[65536];
+  while (!stop_) {
+    pollfd p{sumo_fd, POLLIN, 0};
+    if (::poll(&p, 1, 100) <= 0) continue;
+    if (::recv(sumo_fd, buffer, sizeof buffer, 0) <= 0) return;
+  }
 }
 
 }  // namespace vw::coupling

@@ -1,11 +1,23 @@
 #pragma once
 // The TraCI port external clients connect to, in front of SUMO's own (docs/traci.md). It passes
-// every byte through, except a vehicle.setParameter on a "vw." key that the simulation rejects
-// (an unknown key, a value out of range): that command never reaches SUMO and the client gets a
-// TraCI error naming the key, the value and the allowed range, as from any other bad command.
-// A message with several commands is passed through unchecked (the standard clients send one
-// command a message; the order then still gets its vw.error reply from the run).
+// every well-framed message through, except a vehicle.setParameter on a "vw." key that the
+// simulation rejects (an unknown key, a value out of range): that command never reaches SUMO and
+// the client gets a TraCI error naming the key, the value and the allowed range, as from any
+// other bad command. A message with several commands is passed through unchecked (the standard
+// clients send one command a message; the order then still gets its vw.error reply from the run).
+//
+// Faults (docs/traci.md, "Faults"): SUMO takes a fixed number of clients and ends on any socket
+// error or malformed message, so the port stands between them.
+// - A connection becomes a client only with a well-framed first message that SUMO accepts before
+//   setOrder (getVersion, setOrder); then it takes one of the `places` and is relayed to SUMO.
+//   Bytes that are not TraCI (traci_framing.h), silence for kFirstMessageTimeoutS, a close
+//   before a whole message, or no place left: the connection is refused (closed, counted;
+//   with no place left the client first gets a TraCI error saying so). SUMO never sees it.
+// - A client that goes away without close() (killed, reset, network gone), or sends bytes that
+//   are not TraCI later on: the port closes its SUMO connection the proper way (setOrder if it
+//   had not, then close), so SUMO and the other clients go on. Counted as lost (or refused).
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -20,24 +32,50 @@ namespace vw::coupling {
 
 class TraciProxy {
  public:
-  // Listens on 127.0.0.1:listen_port and forwards each client to SUMO at 127.0.0.1:sumo_port.
-  // Throws BackendError when the port cannot be bound.
-  TraciProxy(int listen_port, int sumo_port, ParameterCheck check);
+  // A connection that has sent no whole TraCI message in this time is refused.
+  static constexpr double kFirstMessageTimeoutS = 30.0;
+  // Connections still to send their first message; more are refused at once.
+  static constexpr int kMaxWaitingConnections = 16;
+
+  // Listens on 127.0.0.1:listen_port and relays up to `places` clients to SUMO at
+  // 127.0.0.1:sumo_port. Throws BackendError when the port cannot be bound.
+  TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check);
   ~TraciProxy();
   TraciProxy(const TraciProxy&) = delete;
   TraciProxy& operator=(const TraciProxy&) = delete;
 
   long rejected_commands() const { return rejected_; }
+  TraciPortCounters counters() const;
+  // Waits until every place is taken, `keep_waiting` says no, or the deadline passes; returns
+  // the number of places taken.
+  int wait_for_clients(std::chrono::steady_clock::time_point deadline,
+                       const std::function<bool()>& keep_waiting) const;
 
  private:
   void accept_clients();
-  void relay(int client_fd);
+  void serve(int client_fd);
+  // Reads until the client's first whole message is at the front of `pending` (true), or
+  // refuses the connection (false).
+  bool receive_first_message(int client_fd, std::string& pending);
+  int connect_to_sumo();
+  void relay(int client_fd, int sumo_fd, std::string pending);
+  // Reads (and drops) SUMO's answers to a client that is gone until SUMO closes its connection.
+  void drain_until_sumo_hangs_up(int sumo_fd);
+  void refuse(const std::string& why);
 
   int listen_fd_ = -1;
   int sumo_port_;
+  int places_;
   ParameterCheck check_;
   std::atomic<bool> stop_{false};
   std::atomic<long> rejected_{0};
+  std::atomic<int> places_taken_{0};
+  std::atomic<int> waiting_connections_{0};
+  std::atomic<long> lost_{0};
+  std::atomic<long> refused_{0};
+  // setOrder values for clients gone before their own: far above the orders clients choose.
+  static constexpr int kFirstOrderOfReleasedPlaces = 1000000;
+  std::atomic<int> released_places_{0};
   std::mutex threads_mutex_;
   std::vector<std::thread> relays_;
   std::thread acceptor_;
@@ -46,9 +84,7 @@ class TraciProxy {
 // A TCP port on 127.0.0.1 that nothing listens on right now (for SUMO behind the proxy).
 int free_local_port();
 
-// The pieces of a TraCI message, for the proxy and its tests. A message is a 4-byte big-endian
-// length (itself included) and commands; a command is a length byte (0: a 4-byte length
-// follows), an id and its content.
+// The pieces of a TraCI message, for the proxy and its tests (framing: traci_framing.h).
 struct SetParameterCommand {
   std::string object_id, key, value;
 };

@@ -45,6 +45,13 @@ class BackendError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What vwsim's TraCI port saw of its external clients (docs/traci.md, "Faults").
+struct TraciPortCounters {
+  long clients_served = 0;       // took one of the places and were relayed to SUMO
+  long clients_lost = 0;         // went away without close(): killed, reset, network gone
+  long connections_refused = 0;  // not TraCI, silent, cut off mid-message, or no place left
+};
+
 class TrafficBackend {
  public:
   virtual ~TrafficBackend() = default;
@@ -78,6 +85,8 @@ class TrafficBackend {
     (void)edge_id;
     return std::numeric_limits<double>::infinity();
   }
+  // The TraCI port's counters (all zero without external clients).
+  virtual TraciPortCounters traci_port_counters() const { return {}; }
   virtual void close() = 0;
 };
 
@@ -88,7 +97,8 @@ std::unique_ptr<TrafficBackend> start_libsumo(const std::vector<std::string>& su
 // Starts `sumo` (or `sumo-gui`) as a separate process serving TraCI on `port` to
 // `external_clients` clients besides us, and connects to it with libtraci as client number 1.
 // External clients (Python traci, libtraci, ...) connect to the same port; one that closes its
-// connection does not end the run. Throws BackendError.
+// connection, or dies without closing it, does not end the run. Throws BackendError, also when
+// the clients do not all connect within settings.wait_for_clients_s (SUMO is then stopped).
 // (vehicle id, key, value) of a client's vehicle.setParameter on a "vw." key → the error the
 // client gets as a TraCI error, or nullopt to let it through to SUMO.
 using ParameterCheck = std::function<std::optional<std::string>(
@@ -99,7 +109,10 @@ struct TraciServerSettings {
   int external_clients = 1;
   bool gui = false;
   ParameterCheck check_parameter;  // empty: every parameter goes through
+  // How long to wait for the external clients before giving up with an error.
+  double wait_for_clients_s = 60.0;
 };
+
 std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string>& sumo_args,
                                                    const TraciServerSettings& settings);
 

@@ -56,7 +56,6 @@ std::optional<std::string> check_order(const vessel::VesselType& type, const std
 std::optional<std::string> check_helm_parameter(const vessel::VesselType* type,
                                                 const std::string& key, const std::string& value) {
   using namespace helm_keys;
-  if (value.empty()) return std::nullopt;  // clearing a key is always allowed
   if (key == kControl) {
     if (value == "external" || value == "pilot") return std::nullopt;
     return key + "=" + value + " rejected: must be external or pilot";
@@ -68,7 +67,9 @@ std::optional<std::string> check_helm_parameter(const vessel::VesselType* type,
     return std::nullopt;
   }
   for (const char* published : kPublishedKeys) {
-    if (key == published) return key + " is written by vwsim: read it, do not set it";
+    if (key != published) continue;
+    if (value.empty()) return std::nullopt;  // a client may clear it (to see the next error)
+    return key + " is written by vwsim: read it, do not set it";
   }
   std::string known = kControl;
   for (const char* order : kOrderKeys) known += std::string(", ") + order;

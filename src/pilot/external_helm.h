@@ -40,7 +40,8 @@ std::optional<std::string> check_order(const vessel::VesselType& type, const std
 // What a TraCI client may set on a "vw." key, checked before SUMO takes it: vw.control's two
 // values, orders against the type (null: the vessel is not under way yet, so only that the value
 // is a number), keys vwsim writes are read-only, any other vw.* key is unknown (a misspelling).
-// An empty value (clearing the key) always passes.
+// An empty value is refused like any other text that is not a control mode or a number (only
+// the keys vwsim writes may be cleared).
 std::optional<std::string> check_helm_parameter(const vessel::VesselType* type,
                                                 const std::string& key, const std::string& value);
 

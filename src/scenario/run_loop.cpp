@@ -533,6 +533,9 @@ void RunLoop::finish() {
   count_events();
   if (helm_gate_)
     summary_.traci.orders_rejected += helm_gate_->refused();  // refused at the TraCI port
+  const coupling::TraciPortCounters port = backend_.traci_port_counters();
+  summary_.traci.clients_lost = port.clients_lost;
+  summary_.traci.connections_refused = port.connections_refused;
   count_encounters();
   summary_.under_way_at_end = 0;
   for (const auto& [id, v] : vessels_)

@@ -53,6 +53,8 @@ struct TraciCounters {
   long timeouts = 0;
   long orders_applied = 0;
   long orders_rejected = 0;
+  long clients_lost = 0;         // TraCI clients gone without close() (the run went on)
+  long connections_refused = 0;  // connections to the TraCI port that were not TraCI clients
 };
 
 struct RunSummary {

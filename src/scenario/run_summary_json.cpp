@@ -85,7 +85,9 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
                 {"hand_backs", s.traci.hand_backs},
                 {"timeouts", s.traci.timeouts},
                 {"orders_applied", s.traci.orders_applied},
-                {"orders_rejected", s.traci.orders_rejected}};
+                {"orders_rejected", s.traci.orders_rejected},
+                {"clients_lost", s.traci.clients_lost},
+                {"connections_refused", s.traci.connections_refused}};
   std::ofstream out(path + ".partial");
   out << j.dump(2) << "\n";
   out.close();

@@ -253,7 +253,11 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     const double port = t.number("port", 8813.0);
     const double clients = t.number("clients", 1.0);
     s.traci.gui = t.boolean("gui", false);
+    const double wait_s = t.number("wait_for_client_s", 60.0);
     t.reject_unknown_keys();
+    if (!(wait_s > 0.0 && wait_s <= kMaxTraciWaitS))
+      t.fail("/traci/wait_for_client_s", "must be a number of seconds above 0, at most 86400");
+    s.traci.wait_for_client_s = wait_s;
     if (port < 1.0 || port > 65535.0 || port != std::floor(port))
       t.fail("/traci/port", "must be a TCP port 1..65535");
     if (clients < 0.0 || clients > 64.0 || clients != std::floor(clients)) {

@@ -34,7 +34,10 @@ struct TraciSettings {
   int port = 8813;
   int clients = 1;   // external clients besides vwsim; SUMO waits for all before the first step
   bool gui = false;  // run sumo-gui instead of sumo (also without external clients)
+  double wait_for_client_s = 60.0;  // then the run ends with an error (docs/traci.md)
 };
+// The longest wait for TraCI clients: a day (someone starts a client by hand, not a week later).
+inline constexpr double kMaxTraciWaitS = 86400.0;
 
 struct Scenario {
   std::string file;            // where it was read from ("" for the embedded default)

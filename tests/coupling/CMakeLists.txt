@@ -13,6 +13,16 @@ add_test(NAME traci_cpp_client_example
 set_tests_properties(traci_python_client_takes_the_helm traci_cpp_client_example
   PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600)
 
+# Faults (docs/traci.md, "Faults"): a client killed mid-run, bytes that are not TraCI, nobody
+# connecting, vwsim killed with SIGKILL; real SUMO, Python traci and raw sockets.
+foreach(fault lost garbage no_client kill9)
+  add_test(NAME traci_fault_${fault}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/traci_faults.py
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/traci_faults ${fault})
+  set_tests_properties(traci_fault_${fault} PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
+    TIMEOUT 300)
+endforeach()
+
 # A plain shell: no SUMO_HOME in the test's environment (.ci/test exports one), vwsim finds SUMO.
 add_test(NAME vwsim_traci_without_sumo_home
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plain_shell_traci.py

@@ -115,6 +115,14 @@ check(error and "unknown key vw.ruder_deg" in error and "vw.rudder_deg" in error
       f"no TraCI error for a misspelt key: {error}")
 error = refusal("vw.rot_degps", "3")
 check(error and "written by vwsim" in error, f"no TraCI error for setting a published key: {error}")
+# Malformed numbers and an empty control mode: refused with the same text as any non-number.
+for bad in ("", " 20", "0x10"):
+    error = refusal("vw.rudder_deg", bad)
+    check(error and f"vw.rudder_deg={bad} rejected: must be a number from -" in error,
+          f"no TraCI error for vw.rudder_deg {bad!r}: {error}")
+error = refusal("vw.control", "")
+check(error and "vw.control= rejected: must be external or pilot" in error,
+      f"no TraCI error for an empty vw.control: {error}")
 check(refusal("my.own_key", "anything") is None, "a key outside vw.* was refused")
 steps(2)
 check(abs(float(param(vid, "vw.rudder_actual_deg")) - 20.0) < 1e-6, "refused order changed the rudder")
@@ -158,7 +166,8 @@ check(summary["complete"] and summary["sim_time_s"] == duration,
       f"run stopped at {summary['sim_time_s']} (client left at {end_of_client})")
 t = summary["traci"]
 check(t["take_overs"] == 2 and t["hand_backs"] == 1 and t["timeouts"] == 1, f"counters {t}")
-check(t["orders_rejected"] == 5, f"rejected {t['orders_rejected']}")
+check(t["orders_rejected"] == 9, f"rejected {t['orders_rejected']}")
+check(t["clients_lost"] == 0 and t["connections_refused"] == 0, f"port counters {t}")
 with open(os.path.join(out_dir, "truth.csv")) as f:
     check(any(line.split(",")[1:3] == ["client_mariner", "mariner"] for line in f),
           "the added mariner is not in truth.csv")

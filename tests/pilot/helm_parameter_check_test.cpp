@@ -54,11 +54,26 @@ TEST(HelmParameterCheck, AnOrderMustBeTheWholeTextAsADecimalNumber) {
   const auto type = cargo();
   for (const char* bad : {"", " 20", "20 ", "0x10", "2.5x", "inf", "nan", "1e999"}) {
     EXPECT_TRUE(pilot::check_order(*type, "vw.rudder_deg", bad)) << "'" << bad << "'";
-    // Before the vessel is under way only the number is checked: the same texts are refused.
-    if (*bad) {
-      EXPECT_TRUE(pilot::check_helm_parameter(nullptr, "vw.rudder_deg", bad)) << "'" << bad << "'";
-    }
+    // At the TraCI port, with the type and before the vessel is under way (only the number is
+    // checked then): the same texts are refused, with the same text as any other non-number.
+    const auto with_type = pilot::check_helm_parameter(type.get(), "vw.rudder_deg", bad);
+    ASSERT_TRUE(with_type) << "'" << bad << "'";
+    EXPECT_EQ(*with_type, *pilot::check_order(*type, "vw.rudder_deg", bad));
+    EXPECT_NE(with_type->find("must be a number from -"), std::string::npos) << *with_type;
+    const auto without_type = pilot::check_helm_parameter(nullptr, "vw.rudder_deg", bad);
+    ASSERT_TRUE(without_type) << "'" << bad << "'";
+    EXPECT_EQ(*without_type, std::string("vw.rudder_deg=") + bad + " rejected: must be a number");
   }
+  for (const char* key : {"vw.rpm_s", "vw.rpm_p", "vw.heading_deg", "vw.speed_mps",
+                          "vw.timeout_s"}) {
+    EXPECT_TRUE(pilot::check_helm_parameter(type.get(), key, "")) << key;
+    EXPECT_TRUE(pilot::check_helm_parameter(nullptr, key, "")) << key;
+  }
+  // vw.control: "" is no mode, refused as "autopilot" is.
+  EXPECT_EQ(pilot::check_helm_parameter(nullptr, "vw.control", "").value_or(""),
+            "vw.control= rejected: must be external or pilot");
+  EXPECT_EQ(pilot::check_helm_parameter(nullptr, "vw.control", "autopilot").value_or(""),
+            "vw.control=autopilot rejected: must be external or pilot");
   EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "+4"));
   EXPECT_FALSE(pilot::check_order(*type, "vw.rudder_deg", "-3"));
   EXPECT_FALSE(pilot::check_order(*type, "vw.timeout_s", "1e1"));
