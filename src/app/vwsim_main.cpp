@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "vwsim: configuration error: %s\n", e.what());
     return 1;
   } catch (const vw::coupling::BackendError& e) {
-    std::fprintf(stderr, "vwsim: SUMO error: %s\n", e.what());
+    std::fprintf(stderr, "vwsim: SUMO/TraCI error: %s\n", e.what());
     return 1;
   } catch (const std::invalid_argument& e) {
     return usage_error(e.what());

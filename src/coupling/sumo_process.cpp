@@ -1,5 +1,6 @@
 #include "coupling/sumo_process.h"
 
+#include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -41,9 +42,15 @@ SumoProcess::SumoProcess(const std::vector<std::string>& command) {
   std::vector<char*> argv;
   for (const auto& a : command) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // SUMO's progress messages (stdout) would mix with vwsim's; its errors (stderr) stay visible.
+  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   const pid_t parent = ::getpid();
   pid_ = ::fork();
-  if (pid_ < 0) throw BackendError(std::string("cannot start SUMO: fork: ") + std::strerror(errno));
+  if (pid_ < 0) {
+    const int err = errno;
+    ::close(null_fd);
+    throw BackendError(std::string("cannot start SUMO: fork: ") + std::strerror(err));
+  }
   if (pid_ == 0) {
     // The kernel kills SUMO when vwsim ends, however it ends; if vwsim already ended, give up.
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -55,10 +62,12 @@ SumoProcess::SumoProcess(const std::vector<std::string>& command) {
     ::sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
     for (const int s : {SIGTERM, SIGINT, SIGHUP, SIGPIPE}) ::signal(s, SIG_DFL);
+    if (null_fd >= 0) ::dup2(null_fd, STDOUT_FILENO);
     ::close_range(3, ~0u, 0);  // vwsim's sockets and files are not SUMO's
     ::execv(program.c_str(), argv.data());
     ::_exit(127);
   }
+  ::close(null_fd);
 }
 
 SumoProcess::~SumoProcess() { stop(3.0); }  // SUMO ends by itself once its clients are gone

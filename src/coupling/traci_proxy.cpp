@@ -204,6 +204,12 @@ void TraciProxy::accept_clients() {
     ++waiting_connections_;
     const int one = 1;
     ::setsockopt(client, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    // A peer whose network is gone (no FIN, no reset) is noticed within about 25 s.
+    const int idle_s = 10, interval_s = 5, probes = 3;
+    ::setsockopt(client, SOL_SOCKET, SO_KEEPALIVE, &one, sizeof one);
+    ::setsockopt(client, IPPROTO_TCP, TCP_KEEPIDLE, &idle_s, sizeof idle_s);
+    ::setsockopt(client, IPPROTO_TCP, TCP_KEEPINTVL, &interval_s, sizeof interval_s);
+    ::setsockopt(client, IPPROTO_TCP, TCP_KEEPCNT, &probes, sizeof probes);
     std::lock_guard lock(threads_mutex_);
     relays_.emplace_back([this, client] { serve(client); });
   }

@@ -44,7 +44,7 @@ def run_client(port):
     traci.vehicle.setParameter(vid, "vw.timeout_s", "5")
     traci.vehicle.setParameter(vid, "vw.rudder_deg", "10")
     traci.simulationStep()
-    print(vid, flush=True)
+    print("took", vid, flush=True)  # traci prints its connection retries on stdout too
     while True:
         traci.simulationStep()
         time.sleep(0.005)  # slow enough to be killed mid-run
@@ -96,7 +96,11 @@ def lost_client(vwsim, out_dir):
     sim = start_vwsim(vwsim, out_dir, port, duration)
     client = subprocess.Popen([sys.executable, os.path.abspath(__file__), "--client", str(port)],
                               stdout=subprocess.PIPE, text=True)
-    vid = client.stdout.readline().strip()
+    vid = ""
+    for line in client.stdout:
+        if line.startswith("took "):
+            vid = line.split()[1]
+            break
     check(vid != "", "lost: the client did not take a vessel over")
     time.sleep(0.3)
     client.send_signal(signal.SIGKILL)
@@ -170,7 +174,7 @@ def garbage(vwsim, out_dir):
     check(b"all have connected" in reply, f"garbage: the error does not say why: {reply!r}")
     expect_closed(extra, "a client beyond the places")
     steps = 0
-    while traci.simulation.getMinExpectedNumber() >= 0 and steps < duration + 5:
+    while steps < duration + 5:
         try:
             traci.simulationStep()
         except traci.FatalTraCIError:
