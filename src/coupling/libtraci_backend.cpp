@@ -1,10 +1,11 @@
 // SUMO as a separate process, reached over TraCI through libtraci: for external clients that
 // take the helm, and for watching the run in sumo-gui.
 #define LIBTRACI 1
+#include <libsumo/libtraci.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <libsumo/libtraci.h>
 
 #define SUMO_API libtraci
 #include "core/sumo_home.h"
@@ -45,9 +46,8 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
   int sumo_port = settings.port;
   if (settings.external_clients > 0) {
     sumo_port = free_local_port();
-    companions->port = std::make_unique<TraciProxy>(settings.port, sumo_port,
-                                                    settings.external_clients,
-                                                    settings.check_parameter);
+    companions->port = std::make_unique<TraciProxy>(
+        settings.port, sumo_port, settings.external_clients, settings.check_parameter);
   }
   std::vector<std::string> command{settings.gui ? "sumo-gui" : "sumo"};
   command.insert(command.end(), sumo_args.begin(), sumo_args.end());
@@ -62,12 +62,11 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
   companions->sumo = std::make_unique<SumoProcess>(command);
   if (companions->port) {
     // SUMO waits for every client before the first step, and so do we, but not forever.
-    const auto deadline =
-        std::chrono::steady_clock::now() +
-        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(settings.wait_for_clients_s));
-    const int connected = companions->port->wait_for_clients(
-        deadline, [&] { return companions->sumo->running(); });
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(settings.wait_for_clients_s));
+    const int connected =
+        companions->port->wait_for_clients(deadline, [&] { return companions->sumo->running(); });
     if (!companions->sumo->running()) {
       throw BackendError("SUMO could not load the scenario (" +
                          companions->sumo->ending().value_or("ended") +
@@ -77,8 +76,8 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
       companions->sumo->stop(0.0);
       throw BackendError(
           std::to_string(connected) + " of " + std::to_string(settings.external_clients) +
-          " TraCI client(s) connected to 127.0.0.1:" + std::to_string(settings.port) +
-          " within " + seconds_text(settings.wait_for_clients_s) +
+          " TraCI client(s) connected to 127.0.0.1:" + std::to_string(settings.port) + " within " +
+          seconds_text(settings.wait_for_clients_s) +
           " s; start the clients sooner, wait longer (--traci-wait S or traci.wait_for_client_s)"
           " or lower --traci-clients");
     }

@@ -8,11 +8,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdint>
-#include <cstring>
-
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 
 #include "coupling/traci_framing.h"
 #include "coupling/traffic_backend.h"
@@ -177,8 +176,7 @@ TraciPortCounters TraciProxy::counters() const {
 
 int TraciProxy::wait_for_clients(std::chrono::steady_clock::time_point deadline,
                                  const std::function<bool()>& keep_waiting) const {
-  while (places_taken_ < places_ && std::chrono::steady_clock::now() < deadline &&
-         keep_waiting()) {
+  while (places_taken_ < places_ && std::chrono::steady_clock::now() < deadline && keep_waiting()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return places_taken_;
@@ -216,8 +214,8 @@ void TraciProxy::accept_clients() {
 }
 
 bool TraciProxy::receive_first_message(int client_fd, std::string& pending) {
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(kFirstMessageTimeoutS);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kFirstMessageTimeoutS);
   char buffer[65536];
   while (!stop_) {
     const FramedMessage m = frame_client_message(pending);
@@ -293,10 +291,10 @@ void TraciProxy::serve(int client_fd) {
 }
 
 void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
-  bool order_set = false;     // the client's setOrder went to SUMO
-  bool close_sent = false;    // the client's close went to SUMO
-  bool client_gone = false;   // EOF, reset or a failed send
-  bool client_faulty = false; // bytes that are not TraCI
+  bool order_set = false;      // the client's setOrder went to SUMO
+  bool close_sent = false;     // the client's close went to SUMO
+  bool client_gone = false;    // EOF, reset or a failed send
+  bool client_faulty = false;  // bytes that are not TraCI
   char buffer[65536];
   while (!stop_) {
     // Whole messages only: TraCI clients wait for the answer before they send the next one.

@@ -42,10 +42,9 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
                            const std::string& value) { return helm_gate->check(id, key, value); };
   std::unique_ptr<coupling::TrafficBackend> backend =
       traci.enabled || traci.gui
-          ? coupling::start_traci_server(
-                sumo_arguments(scenario, seed),
-                {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check,
-                 traci.wait_for_client_s})
+          ? coupling::start_traci_server(sumo_arguments(scenario, seed),
+                                         {traci.port, traci.enabled ? traci.clients : 0, traci.gui,
+                                          check, traci.wait_for_client_s})
           : coupling::start_libsumo(sumo_arguments(scenario, seed));
   RunSummary summary = run_on_backend(scenario, options, *backend, helm_gate.get());
   backend->close();

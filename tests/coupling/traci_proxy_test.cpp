@@ -1,20 +1,18 @@
 #include "coupling/traci_proxy.h"
 
-#include "coupling/traci_framing.h"
-
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <poll.h>
 
 #include <chrono>
 #include <cstdint>
 #include <thread>
 
 #include "../loopback_socket.h"
+#include "coupling/traci_framing.h"
 
 using namespace vw::coupling;
 
@@ -202,8 +200,8 @@ TEST(TraciFraming, RefusesWhatIsNotTraci) {
   const auto verdict = [](const std::string& bytes) { return frame_client_message(bytes); };
   using V = FramedMessage::Verdict;
   // Length prefixes below the smallest message (2: SUMO aborts on it) or above the limit.
-  for (std::uint32_t length : {0u, 2u, 4u, 5u, 0x80000000u,
-                               static_cast<std::uint32_t>(kMaxClientMessageBytes + 1)}) {
+  for (std::uint32_t length :
+       {0u, 2u, 4u, 5u, 0x80000000u, static_cast<std::uint32_t>(kMaxClientMessageBytes + 1)}) {
     const FramedMessage m = verdict(prefix(length));
     EXPECT_EQ(m.verdict, V::not_traci) << length;
     EXPECT_NE(m.reason.find("length prefix " + std::to_string(length)), std::string::npos)
@@ -283,8 +281,8 @@ TEST(TraciProxy, RefusesBytesThatAreNotTraciBeforeSumoSeesThem) {
   put_u32(huge, 0x80000000u);
   const std::string half = set_parameter_message("v1", "vw.rudder_deg", "5").substr(0, 9);
   const std::string not_first = set_parameter_message("v1", "vw.rudder_deg", "5");
-  const std::vector<std::string> faults{"\x13\x37garbage bytes here......", length_two + "xx",
-                                        huge + "xxxx", half, "", not_first};
+  const std::vector<std::string> faults{
+      "\x13\x37garbage bytes here......", length_two + "xx", huge + "xxxx", half, "", not_first};
   for (const std::string& bytes : faults) {
     const int client = connect_local(bench.client_port);
     ASSERT_GE(client, 0);
@@ -369,9 +367,9 @@ TEST(TraciProxy, AClientBeyondThePlacesGetsATraciError) {
 TEST(TraciProxy, WaitsForItsClientsUntilTheDeadline) {
   ProxyBench bench(2);
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(bench.proxy->wait_for_clients(start + std::chrono::milliseconds(300),
-                                          [] { return true; }),
-            0);
+  EXPECT_EQ(
+      bench.proxy->wait_for_clients(start + std::chrono::milliseconds(300), [] { return true; }),
+      0);
   EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(300));
   // It also stops when told to (SUMO ended).
   EXPECT_EQ(bench.proxy->wait_for_clients(start + std::chrono::hours(1), [] { return false; }), 0);

@@ -64,8 +64,8 @@ TEST(HelmParameterCheck, AnOrderMustBeTheWholeTextAsADecimalNumber) {
     ASSERT_TRUE(without_type) << "'" << bad << "'";
     EXPECT_EQ(*without_type, std::string("vw.rudder_deg=") + bad + " rejected: must be a number");
   }
-  for (const char* key : {"vw.rpm_s", "vw.rpm_p", "vw.heading_deg", "vw.speed_mps",
-                          "vw.timeout_s"}) {
+  for (const char* key :
+       {"vw.rpm_s", "vw.rpm_p", "vw.heading_deg", "vw.speed_mps", "vw.timeout_s"}) {
     EXPECT_TRUE(pilot::check_helm_parameter(type.get(), key, "")) << key;
     EXPECT_TRUE(pilot::check_helm_parameter(nullptr, key, "")) << key;
   }
