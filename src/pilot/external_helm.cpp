@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/angles.h"
+#include "core/geodesy.h"
 #include "core/strict_number.h"
 
 namespace vw::pilot {
@@ -22,7 +23,7 @@ std::string range_error(const std::string& key, const std::string& value, double
 void ExternalHelm::take_over(const vessel::VesselState& state, double t_s) {
   external_ = true;
   direct_ = {state.rudder_rad, state.rpm_starboard, state.rpm_port};
-  heading_set_point_rad_.reset();
+  heading_set_point_true_rad_.reset();
   speed_set_point_mps_.reset();
   last_order_t_s_ = t_s;
 }
@@ -82,12 +83,12 @@ std::optional<std::string> ExternalHelm::apply(const std::string& key, const std
   const double v = *core::parse_strict_number(value);
   if (key == kRudderDeg) {
     direct_.rudder_rad = core::deg_to_rad(v);
-    heading_set_point_rad_.reset();  // a rudder order switches the autopilot off
+    heading_set_point_true_rad_.reset();  // a rudder order switches the autopilot off
   } else if (key == kRpmStarboard || key == kRpmPort) {
     (key == kRpmStarboard ? direct_.rpm_starboard : direct_.rpm_port) = v;
     speed_set_point_mps_.reset();
   } else if (key == kHeadingDeg) {
-    heading_set_point_rad_ = core::deg_to_rad(v);
+    heading_set_point_true_rad_ = core::deg_to_rad(v);
   } else if (key == kSpeedMps) {
     speed_set_point_mps_ = v;
   } else if (key == kTimeoutS) {
@@ -97,11 +98,13 @@ std::optional<std::string> ExternalHelm::apply(const std::string& key, const std
   return std::nullopt;
 }
 
-vessel::VesselOrders ExternalHelm::orders(const RoutePilot& pilot,
-                                          const vessel::VesselState& state) const {
+vessel::VesselOrders ExternalHelm::orders(const RoutePilot& pilot, const vessel::VesselState& state,
+                                          double true_north_grid_rad) const {
   vessel::VesselOrders o = direct_;
-  if (heading_set_point_rad_) {
-    const double error = core::wrap_pi(*heading_set_point_rad_ - state.heading_rad);
+  if (heading_set_point_true_rad_) {
+    const double set_point_grid_rad =
+        core::true_to_grid_rad(*heading_set_point_true_rad_, true_north_grid_rad);
+    const double error = core::wrap_pi(set_point_grid_rad - state.heading_rad);
     o.rudder_rad = pilot.rudder_order_rad(error, state.rot_radps, state.speed_mps);
   }
   if (speed_set_point_mps_) {

@@ -17,7 +17,7 @@ inline constexpr const char* kControl = "vw.control";  // "external" | "pilot"
 inline constexpr const char* kRudderDeg = "vw.rudder_deg";
 inline constexpr const char* kRpmStarboard = "vw.rpm_s";
 inline constexpr const char* kRpmPort = "vw.rpm_p";
-inline constexpr const char* kHeadingDeg = "vw.heading_deg";  // autopilot set point
+inline constexpr const char* kHeadingDeg = "vw.heading_deg";  // autopilot set point, true
 inline constexpr const char* kSpeedMps = "vw.speed_mps";      // autopilot set point
 inline constexpr const char* kTimeoutS = "vw.timeout_s";      // lease without orders
 inline constexpr const char* kError = "vw.error";             // written by us
@@ -26,10 +26,12 @@ inline constexpr const char* kStwMps = "vw.stw_mps";
 inline constexpr const char* kRudderActualDeg = "vw.rudder_actual_deg";
 inline constexpr const char* kRpmStarboardActual = "vw.rpm_s_actual";
 inline constexpr const char* kRpmPortActual = "vw.rpm_p_actual";
+inline constexpr const char* kTrueHeadingDeg = "vw.true_heading_deg";  // SUMO's angle is grid
 inline constexpr const char* kOrderKeys[] = {kRudderDeg,  kRpmStarboard, kRpmPort,
                                              kHeadingDeg, kSpeedMps,     kTimeoutS};
 inline constexpr const char* kPublishedKeys[] = {
-    kError, kRotDegps, kStwMps, kRudderActualDeg, kRpmStarboardActual, kRpmPortActual};
+    kError,         kRotDegps,      kStwMps, kRudderActualDeg, kRpmStarboardActual,
+    kRpmPortActual, kTrueHeadingDeg};
 }  // namespace helm_keys
 
 // One order (an order key of helm_keys) against the type's limits: the error naming the key, the
@@ -62,14 +64,18 @@ class ExternalHelm {
   double timeout_s() const { return timeout_s_; }
 
   // The orders for this step: direct orders, with the autopilot set points (when given)
-  // steering the rudder and the engines through the pilot's controllers.
-  vessel::VesselOrders orders(const RoutePilot& pilot, const vessel::VesselState& state) const;
+  // steering the rudder and the engines through the pilot's controllers. The heading set point
+  // is from true north (docs/frames.md): the model's grid heading is compared with it through
+  // the grid convergence γ at the vessel (core::true_north_grid_rad, 0 for a net without
+  // projection).
+  vessel::VesselOrders orders(const RoutePilot& pilot, const vessel::VesselState& state,
+                              double true_north_grid_rad) const;
 
  private:
   const vessel::VesselType* type_;
   bool external_ = false;
   vessel::VesselOrders direct_;
-  std::optional<double> heading_set_point_rad_;
+  std::optional<double> heading_set_point_true_rad_;
   std::optional<double> speed_set_point_mps_;
   double last_order_t_s_ = 0.0;
   double timeout_s_ = 30.0;

@@ -237,7 +237,7 @@ void RunLoop::exchange_client_orders(double t_s) {
   const auto t0 = Clock::now();
   for (auto& [id, v] : vessels_) {
     try {
-      exchange_traci_orders(backend_, *v, t_s, summary_.traci);
+      exchange_traci_orders(backend_, *v, geo_ ? &*geo_ : nullptr, t_s, summary_.traci);
     } catch (const coupling::BackendError& e) {
       warnings_.add(e.what());
     }
@@ -314,7 +314,9 @@ bool RunLoop::step_vessel(Vessel& v, double t_s) {
     return t_s + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
   v.last = v.pilot.steer(v.path, v.state);           // also where on its route the vessel is
   if (v.helm_in_command) {
-    v.last.orders = v.helm_in_command->orders(v.pilot, v.state);
+    const double gamma_rad =
+        v.true_north.true_north_grid_rad(geo_ ? &*geo_ : nullptr, {v.state.x_m, v.state.y_m});
+    v.last.orders = v.helm_in_command->orders(v.pilot, v.state, gamma_rad);
     v.last.arrived = false;  // an external helm decides where the vessel goes
   }
   if (v.last.arrived) {

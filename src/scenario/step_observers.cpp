@@ -19,7 +19,7 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
   if (!scenario.sections.sensors.is_null()) {
     observers.push_back(sensors::build_navigation_sensors(
         scenario.sections.sensors, scenario.file, context.seed, context.georeference,
-        context.out_dir, scheduled_sensor_failures(scenario.events)));
+        context.out_dir, scheduled_sensor_failures(scenario.events), scenario.world_file));
   }
   if (!scenario.sections.radar.is_null()) {
     const vw::radar::RadarSystemSetup radar{context.out_dir,

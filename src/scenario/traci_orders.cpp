@@ -8,7 +8,8 @@
 
 namespace vw::scenario {
 
-void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v, double t_s,
+void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v,
+                           const core::NetGeoreference* georeference, double t_s,
                            TraciCounters& counters) {
   const std::string& id = v.id;
   namespace keys = pilot::helm_keys;
@@ -59,6 +60,10 @@ void exchange_traci_orders(coupling::TrafficBackend& backend, Vessel& v, double 
   publish(keys::kRudderActualDeg, core::rad_to_deg(v.state.rudder_rad));
   publish(keys::kRpmStarboardActual, v.state.rpm_starboard);
   publish(keys::kRpmPortActual, v.state.rpm_port);
+  const double gamma_rad =
+      v.true_north.true_north_grid_rad(georeference, {v.state.x_m, v.state.y_m});
+  publish(keys::kTrueHeadingDeg,
+          core::rad_to_deg(core::grid_to_true_rad(v.state.heading_rad, gamma_rad)));
 }
 
 }  // namespace vw::scenario

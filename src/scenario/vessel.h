@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/true_north_cache.h"
 #include "pilot/external_helm.h"
 #include "pilot/route_path.h"
 #include "pilot/route_pilot.h"
@@ -40,6 +41,8 @@ struct Vessel {
   // The helm the vessel obeys this step, chosen once before the models run (one order path:
   // a scheduled take-over, else the client's helm, else null for the pilot).
   const pilot::ExternalHelm* helm_in_command = nullptr;
+  // γ at the vessel, for its helms' true heading set points and the published true heading.
+  core::TrueNorthCache true_north;
   std::vector<std::pair<std::string, int>> route_edges;  // (edge, lane) in route order
   std::vector<double> edge_lengths_m;
   double dwell_s = 0.0;                // moored this long at the route's end before leaving

@@ -12,7 +12,9 @@ import subprocess
 import sys
 import time
 
+import sumolib
 import traci
+from osgeo import osr
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
@@ -37,6 +39,31 @@ def connect():
             time.sleep(0.2)
     sim.kill()
     sys.exit("cannot connect to vwsim's TraCI port")
+
+
+def demo_net_convergence():
+    """γ(x, y) of the demo net: the grid bearing of true north, from a short step north."""
+    location = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))._location
+    offset = [float(v) for v in location["netOffset"].split(",")]
+    grid, geo = osr.SpatialReference(), osr.SpatialReference()
+    grid.ImportFromProj4(location["projParameter"])
+    geo.ImportFromEPSG(4326)
+    for ref in (grid, geo):
+        ref.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
+    to_geo, to_grid = osr.CoordinateTransformation(grid, geo), osr.CoordinateTransformation(geo, grid)
+
+    def gamma_deg(x, y):
+        lon, lat, _ = to_geo.TransformPoint(x - offset[0], y - offset[1])
+        nx, ny, _ = to_grid.TransformPoint(lon, lat + 1e-4)
+        return math.degrees(math.atan2(nx + offset[0] - x, ny + offset[1] - y))
+    return gamma_deg
+
+
+convergence_deg = demo_net_convergence()
+
+
+def signed_deg(a):
+    return (a + 180.0) % 360.0 - 180.0
 
 
 def param(vid, key):
@@ -121,11 +148,17 @@ check(abs(float(param(vid, "vw.rudder_actual_deg")) - 20.0) < 1e-6, "refused ord
 check(param(vid, "vw.control") == "external", "refused control mode changed the mode")
 check(param(vid, "vw.ruder_deg") == "", "a refused parameter reached SUMO")
 
-# 3. Heading autopilot: steady on 90 deg.
+# 3. Heading autopilot: steady on 90 deg true. SUMO's angle is grid: it reads 90 + γ, with γ the
+#    grid bearing of true north at the vessel (GDAL/OSR here); vwsim publishes the true heading.
 traci.vehicle.setParameter(vid, "vw.heading_deg", "90")
 steps(300)
 angle = traci.vehicle.getAngle(vid)
-check(abs((angle - 90.0 + 180.0) % 360.0 - 180.0) < 1.0, f"heading autopilot holds {angle}, not 90")
+true_heading = float(param(vid, "vw.true_heading_deg"))
+gamma = convergence_deg(*traci.vehicle.getPosition(vid))
+check(abs(signed_deg(true_heading - 90.0)) < 0.2, f"heading autopilot holds {true_heading} true, not 90")
+check(abs(signed_deg(angle - true_heading - gamma)) < 0.01,
+      f"SUMO angle {angle} − published true heading {true_heading} is not the convergence {gamma:.4f}")
+print(f"heading set point 90 true: published {true_heading:.3f}, SUMO grid angle {angle:.3f} (γ {gamma:.3f})")
 
 # 4. Hand back to the pilot.
 traci.vehicle.setParameter(vid, "vw.control", "pilot")

@@ -71,12 +71,34 @@ TEST(ExternalHelm, ARefusedOrderLeavesTheLastOneInForce) {
   helm.take_over(state, 0.0);
   ASSERT_FALSE(helm.apply("vw.rudder_deg", "10", 1.0));
   const pilot::RoutePilot route_pilot(*type);
-  const double ordered_rad = helm.orders(route_pilot, state).rudder_rad;
+  const double ordered_rad = helm.orders(route_pilot, state, 0.0).rudder_rad;
   EXPECT_DOUBLE_EQ(ordered_rad, core::deg_to_rad(10.0));
   for (const char* bad : {" 20", "0x10", ""}) {
     const auto error = helm.apply("vw.rudder_deg", bad, 2.0);
     ASSERT_TRUE(error) << "'" << bad << "'";
     EXPECT_NE(error->find(std::string("vw.rudder_deg=") + bad + " rejected"), std::string::npos);
-    EXPECT_EQ(helm.orders(route_pilot, state).rudder_rad, ordered_rad) << "'" << bad << "'";
+    EXPECT_EQ(helm.orders(route_pilot, state, 0.0).rudder_rad, ordered_rad) << "'" << bad << "'";
   }
+}
+
+// The heading set point is from true north; the model's heading is grid. Where true north lies
+// at grid bearing γ, a vessel on grid heading X + γ is on true heading X: no rudder.
+TEST(ExternalHelm, TheHeadingSetPointIsTrue) {
+  const auto type = cargo();
+  const pilot::RoutePilot route_pilot(*type);
+  vessel::VesselState state;
+  state.speed_mps = 3.0;
+  pilot::ExternalHelm helm(*type);
+  helm.take_over(state, 0.0);
+  ASSERT_FALSE(helm.apply("vw.heading_deg", "90", 0.0));
+  const double gamma_rad = core::deg_to_rad(1.9);  // the demo river
+  state.heading_rad = core::deg_to_rad(90.0) + gamma_rad;
+  EXPECT_NEAR(helm.orders(route_pilot, state, gamma_rad).rudder_rad, 0.0, 1e-12);
+  // On grid heading 090 the vessel heads 1.9° port of its true set point: starboard rudder.
+  state.heading_rad = core::deg_to_rad(90.0);
+  const double rudder_rad = helm.orders(route_pilot, state, gamma_rad).rudder_rad;
+  EXPECT_GT(rudder_rad, 0.0);
+  EXPECT_NEAR(rudder_rad, route_pilot.rudder_order_rad(gamma_rad, 0.0, 3.0), 1e-12);
+  // Without a projection (γ = 0) grid and true coincide.
+  EXPECT_NEAR(helm.orders(route_pilot, state, 0.0).rudder_rad, 0.0, 1e-12);
 }

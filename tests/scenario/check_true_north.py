@@ -10,6 +10,8 @@ our C++ code (geodesy on the WGS-84 ellipsoid written here, tshark and gpsdecode
    |median| within one spoke.
 3. AIS (scenarios/ais_demo.json, demo net): course and heading as gpsdecode decodes them against
    the bearing of successive reported positions of the vessel.
+4. A scheduled take-over with a heading set point of X° (true) on the demo net: truth.csv's
+   heading settles on X°.
 usage: check_true_north.py VWSIM OUT_DIR SOURCE_DIR
 """
 import bisect
@@ -262,9 +264,28 @@ ais_heading = statistics.median(heading_errors) if heading_errors else float("na
 check(abs(ais_course) < 0.1, f"AIS course − bearing of the positions, median {ais_course:+.3f}°")
 check(abs(ais_heading) < 0.5, f"AIS heading − bearing of the positions, median {ais_heading:+.3f}°")
 
+# 4. A heading set point is true: a scheduled take-over steering 047° true on the demo net
+#    (γ ≈ 1.9°, so a grid set point would read 045.1° in truth.csv) settles on 047° true.
+TURNER, SET_POINT_DEG, TAKE_OVER_S, HAND_BACK_S = "start_U_D_inland_motor_cargo.1", 47.0, 250.0, 450.0
+
+
+def with_heading_event(s):
+    s["sensors"]["outputs"] = [{"type": "log", "file": "nmea.log"}]
+    s["events"] = [{"t_s": TAKE_OVER_S, "take_over": {"vessel": TURNER, "heading_deg": SET_POINT_DEG}},
+                   {"t_s": HAND_BACK_S, "hand_back": {"vessel": TURNER}}]
+
+
+heading_out = run(case_file("sensors_own_ship.json", with_heading_event), os.path.join(out_dir, "heading"), 500)
+held = [float(r["heading_deg"]) for r in read_truth(heading_out)[TURNER]
+        if HAND_BACK_S - 60.0 <= float(r["t_s"]) < HAND_BACK_S]
+check(len(held) >= 50, f"heading set point: {len(held)} truth rows of {TURNER} in the last minute of the take-over")
+held_error = statistics.median(signed_deg(h - SET_POINT_DEG) for h in held) if held else float("nan")
+check(abs(held_error) < 0.1, f"heading set point {SET_POINT_DEG}° true: truth heading off by {held_error:+.3f}°")
+
 print("truth cog − bearing: " + ", ".join(f"{k} {v:+.4f}°" for k, v in medians.items()) +
       "; radar echo − geodesic: " + ", ".join(f"{k} {v:+.3f}°" for k, v in radar_medians.items()) +
-      f"; AIS course {ais_course:+.3f}°, heading {ais_heading:+.3f}° ({len(course_errors)} reports)")
+      f"; AIS course {ais_course:+.3f}°, heading {ais_heading:+.3f}° ({len(course_errors)} reports)"
+      f"; heading set point {SET_POINT_DEG}° true held at {held_error:+.3f}°")
 if failures:
     print("\n".join(failures))
     sys.exit(1)

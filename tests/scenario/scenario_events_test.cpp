@@ -220,7 +220,7 @@ TEST(ScheduledHelm, TakesOverWhenTheVesselIsUnderWayAndHandsBack) {
   ASSERT_EQ(r.messages.size(), 1u);
   EXPECT_NE(r.messages[0].find("/events/1"), std::string::npos);
   const pilot::RoutePilot pilot(*type);
-  const vessel::VesselOrders o = helm.helm("v1")->orders(pilot, state);
+  const vessel::VesselOrders o = helm.helm("v1")->orders(pilot, state, 0.0);
   EXPECT_NEAR(o.rudder_rad, 20.0 * M_PI / 180.0, 1e-9);  // the rejected order left 20° in force
   EXPECT_DOUBLE_EQ(o.rpm_starboard, 100.0);
   EXPECT_DOUBLE_EQ(o.rpm_port, 100.0);
