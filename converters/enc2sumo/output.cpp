@@ -294,15 +294,16 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& world_layer
       {"fairway", {"FAIRWY", "RECTRC", "NAVLNE", "TSSLPT", "TSSEPZ", "TSSBND"}},
       {"waterway_axis", {"WTWAXS"}},
       {"distance_mark", {"DISMAR"}},
+      {"magnetic_variation", {"MAGVAR"}},
   };
   return layers;
 }
 
 bool numeric_attr(const std::string& a) {
-  static const std::set<std::string> n{"DRVAL1", "DRVAL2", "VERCLR", "HORCLR", "VERCCL", "VERCOP",
-                                       "VALSOU", "VALDCO", "WTWDIS", "DEPTH",  "HEIGHT", "ORIENT",
-                                       "SIGPER", "VALNMR", "HORLEN", "HORWID", "CATLAM", "CATCAM",
-                                       "BOYSHP", "BCNSHP", "WATLEV", "CATOBS", "CATWRK", "CATBRG"};
+  static const std::set<std::string> n{
+      "DRVAL1", "DRVAL2", "VERCLR", "HORCLR", "VERCCL", "VERCOP", "VALSOU", "VALDCO", "WTWDIS",
+      "DEPTH",  "HEIGHT", "ORIENT", "SIGPER", "VALNMR", "HORLEN", "HORWID", "CATLAM", "CATCAM",
+      "BOYSHP", "BCNSHP", "WATLEV", "CATOBS", "CATWRK", "CATBRG", "VALMAG", "VALACM"};
   return n.count(a) > 0;
 }
 bool skipped_attr(const std::string& a) {

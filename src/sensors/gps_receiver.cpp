@@ -4,6 +4,7 @@
 
 #include "core/angles.h"
 #include "protocols/nmea0183.h"
+#include "world/magnetic_variation.h"
 
 namespace vw::sensors {
 namespace nmea = protocols::nmea;
@@ -66,6 +67,13 @@ void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, 
     cog_deg = core::rad_to_deg(core::heading_of_rad(m[2], m[3]));
   }
   const bool fix = pos.has_value();
+  // Magnetic fields: the variation at the fix (docs/frames.md, "Magnetic"); empty without one.
+  std::optional<double> variation_deg, cog_magnetic_deg;
+  if (fix && w.magnetic_variation) {
+    variation_deg =
+        w.magnetic_variation->variation_deg({m[0], m[1]}, world::decimal_year_of_utc(t.utc_s));
+  }
+  if (variation_deg && cog_deg) cog_magnetic_deg = core::wrap_360(*cog_deg - *variation_deg);
   for (const auto& f : common().sentences) {
     if (f == "GGA") {
       nmea::GgaData d;
@@ -86,11 +94,11 @@ void GpsReceiver::encode(const Truth& t, const SensorWorld& w, const double* m, 
       }
       out.emit(nmea::encode_gga(d, out.buffer, common().talker));
     } else if (f == "RMC") {
-      out.emit(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, std::nullopt,
+      out.emit(nmea::encode_rmc({t.utc_s, fix, pos, sog_kn, cog_deg, variation_deg,
                                  fix ? mode : nmea::ModeIndicator::kNotValid},
                                 out.buffer, common().talker));
     } else if (f == "VTG") {
-      out.emit(nmea::encode_vtg({cog_deg, std::nullopt, sog_kn, true, mode}, out.buffer,
+      out.emit(nmea::encode_vtg({cog_deg, cog_magnetic_deg, sog_kn, true, mode}, out.buffer,
                                 common().talker));
     } else if (f == "GLL") {
       out.emit(nmea::encode_gll({t.utc_s, pos, fix, fix ? mode : nmea::ModeIndicator::kNotValid},

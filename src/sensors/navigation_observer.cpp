@@ -4,7 +4,10 @@
 #include <cstdio>
 
 #include "core/angles.h"
+#include "core/config_error.h"
 #include "sensors/sensor_factory.h"
+#include "world/magnetic_variation.h"
+#include "world/world_file.h"
 
 namespace vw::sensors {
 
@@ -80,7 +83,7 @@ void NavigationSensors::retire(const Equipment& e) {
 void NavigationSensors::on_step(const vessel::TrafficView& view) {
   ++step_;
   if (rays_) rays_->update(view);
-  SensorWorld world{&view, config_.depth.get(), rays_.get()};
+  SensorWorld world{&view, config_.depth.get(), rays_.get(), config_.magnetic_variation.get()};
   for (std::size_t i = 0; i < view.vessels.size(); ++i) {
     const auto& v = view.vessels[i];
     Equipment* e = i < by_view_index_.size() && *by_view_index_[i].first == v.id
@@ -167,9 +170,22 @@ nlohmann::json NavigationSensors::metrics() const {
 std::unique_ptr<vessel::StepObserver> build_navigation_sensors(
     const nlohmann::json& section, const std::string& scenario_file, std::uint64_t seed,
     const core::NetGeoreference* georeference, const std::string& out_dir,
-    ExtraFailures extra_failures) {
+    ExtraFailures extra_failures, const std::string& chart_world_file) {
   if (section.is_null()) return nullptr;
   SensorsConfig c = read_sensors_section(section, scenario_file, georeference != nullptr);
+  if (!c.magnetic_variation_given && !chart_world_file.empty()) {
+    // The scenario's chart gives the variation when the section does not.
+    try {
+      auto v = world::MagneticVariation::from_world(world::read_world_file(chart_world_file),
+                                                    chart_world_file);
+      if (v.has_values())
+        c.magnetic_variation = std::make_shared<world::MagneticVariation>(std::move(v));
+    } catch (const std::runtime_error& e) {
+      throw core::ConfigError(scenario_file, "/world", e.what(),
+                              "repair the chart's MAGVAR features, or give "
+                              "/sensors/magnetic_variation (degrees east, or false)");
+    }
+  }
   return std::make_unique<NavigationSensors>(std::move(c), seed, georeference != nullptr, out_dir,
                                              std::move(extra_failures));
 }

@@ -72,10 +72,12 @@ class NavigationSensors final : public vessel::StepObserver {
   std::map<std::string, std::uint64_t> sentences_by_type_;  // of retired sensors + at finish
 };
 
-// The one call step_observers.cpp makes: null section → no observer.
+// The one call step_observers.cpp makes: null section → no observer. `chart_world_file`: the
+// scenario's world file ("": none), whose MAGVAR features give the magnetic variation when the
+// section has no "magnetic_variation".
 std::unique_ptr<vessel::StepObserver> build_navigation_sensors(
     const nlohmann::json& section, const std::string& scenario_file, std::uint64_t seed,
     const core::NetGeoreference* georeference, const std::string& out_dir,
-    ExtraFailures extra_failures = {});
+    ExtraFailures extra_failures = {}, const std::string& chart_world_file = "");
 
 }  // namespace vw::sensors

@@ -15,6 +15,10 @@
 #include "sensors/failure_schedule.h"
 #include "vessel/traffic_view.h"
 
+namespace vw::world {
+class MagneticVariation;
+}
+
 namespace vw::sensors {
 
 class DepthLookup;
@@ -23,8 +27,9 @@ class RayWorld;
 // What every sensor may read besides its own platform, shared by all sensors of a step.
 struct SensorWorld {
   const vessel::TrafficView* view = nullptr;
-  const DepthLookup* depth = nullptr;  // null: no depth known
-  const RayWorld* rays = nullptr;      // null: nothing to range against
+  const DepthLookup* depth = nullptr;                            // null: no depth known
+  const RayWorld* rays = nullptr;                                // null: nothing to range against
+  const world::MagneticVariation* magnetic_variation = nullptr;  // null: magnetic fields empty
 };
 
 // The platform a sensor is mounted on. Shore stations have no type and a fixed pose.

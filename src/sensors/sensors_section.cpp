@@ -85,6 +85,37 @@ void validate_equipment(const nlohmann::json& list, const std::string& file,
   }
 }
 
+// "magnetic_variation": degrees east (a number), {"chart": WORLD_FILE} (its MAGVAR features) or
+// false (none, also when the scenario has a chart).
+std::shared_ptr<const world::MagneticVariation> read_magnetic_variation(core::ObjectReader& r) {
+  const std::string key = "magnetic_variation";
+  const auto& v = r.required(key);
+  if (v.is_boolean() && !v.get<bool>()) return nullptr;
+  if (v.is_number()) {
+    const double deg = r.in_range(key, 0.0, -180.0, 180.0, "degrees, east positive");
+    return std::make_shared<world::MagneticVariation>(world::MagneticVariation::uniform(deg));
+  }
+  if (!v.is_object()) {
+    r.fail(r.at(key), "must be degrees east (a number), {\"chart\": WORLD_FILE} or false");
+  }
+  core::ObjectReader chart(v, r.file(), r.at(key));
+  const std::string world = chart_file_path(chart, r.file());
+  std::shared_ptr<const world::MagneticVariation> out;
+  try {
+    out = std::make_shared<world::MagneticVariation>(
+        world::MagneticVariation::from_world(world::read_world_file(world), world));
+  } catch (const std::exception& e) {
+    chart.fail(chart.at("chart"), e.what(),
+               "give the NAME.world.json that enc2sumo writes beside NAME.net.xml");
+  }
+  if (!out->has_values()) {
+    chart.fail(chart.at("chart"), world + " has no MAGVAR features",
+               "give the variation in degrees east, or false");
+  }
+  chart.reject_unknown_keys();
+  return out;
+}
+
 }  // namespace
 
 SensorsConfig read_sensors_section(const nlohmann::json& section, const std::string& file,
@@ -102,6 +133,10 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
     c.outputs.back().json_path = r.at("outputs");
   }
   if (const auto* d = r.optional("depth")) c.depth = read_depth_lookup(*d, file, r.at("depth"));
+  if (r.optional("magnetic_variation")) {
+    c.magnetic_variation = read_magnetic_variation(r);
+    c.magnetic_variation_given = true;
+  }
   if (const auto* w = r.optional("world_segments")) {
     std::vector<Segment> segs;
     if (w->is_object()) {

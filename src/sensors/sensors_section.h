@@ -11,6 +11,7 @@
 
 #include "sensors/depth_lookup.h"
 #include "sensors/ray_world.h"
+#include "world/magnetic_variation.h"
 
 namespace vw::sensors {
 
@@ -42,6 +43,10 @@ struct SensorsConfig {
   std::vector<OutputConfig> outputs;
   std::shared_ptr<const DepthLookup> depth;     // null: no chart depth
   std::shared_ptr<const SegmentGrid> segments;  // null: no world segments
+  // Magnetic variation for the sentences that carry magnetic angles (RMC, VTG); null: none
+  // (those fields stay empty). "magnetic_variation" in the section, else the scenario's chart.
+  std::shared_ptr<const world::MagneticVariation> magnetic_variation;
+  bool magnetic_variation_given = false;  // the section has the key (false included)
   // Equipment arrays with their JSON paths.
   std::map<std::string, std::pair<nlohmann::json, std::string>> by_type;
   std::map<std::string, std::pair<nlohmann::json, std::string>> by_vessel;

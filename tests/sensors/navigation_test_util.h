@@ -65,6 +65,7 @@ struct OneVesselWorld {
   const core::NetGeoreference* geo = nullptr;
   const DepthLookup* depth = nullptr;
   const RayWorld* rays = nullptr;
+  const world::MagneticVariation* magnetic_variation = nullptr;
   world::Environment environment;
   std::vector<std::pair<std::string, vessel::VesselState>> others;  // other vessels (same type)
 
@@ -86,7 +87,7 @@ struct OneVesselWorld {
     state.y_m += state.ground_north_mps * step_s;
     state.heading_rad += state.rot_radps * step_s;
     const vessel::TrafficView v = view();
-    SensorWorld w{&v, depth, rays};
+    SensorWorld w{&v, depth, rays, magnetic_variation};
     s.on_step(Platform{id, &type, &state}, w, sink);
   }
 };

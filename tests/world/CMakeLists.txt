@@ -1,5 +1,5 @@
 vw_add_test(world_test SOURCES river_current_field_test.cpp grid_flow_field_test.cpp
-  gust_wind_field_test.cpp flow_spec_test.cpp LIBS vw::world vw::core)
+  gust_wind_field_test.cpp flow_spec_test.cpp magnetic_variation_test.cpp LIBS vw::world vw::core)
 vw_add_test(chart_depth_test SOURCES chart_depth_test.cpp LIBS vw::world vw::core)
 
 # End to end: vwsim runs the demo net through real SUMO with a uniform current and wind, then a
