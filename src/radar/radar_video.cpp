@@ -851,7 +851,7 @@ inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, d
                                           float snr) {
   Impl& m = *impl_;
   const std::uint32_t azimuth_count = b.azimuth_count, cell_count = b.cell_count;
-  const auto c0 = static_cast<std::uint32_t>(range_m / b.cell);
+  const auto c0 = static_cast<std::uint32_t>(range_m / b.cell + 0.5);  // as a vessel's echo
   if (c0 >= cell_count) return;
   const std::uint32_t c1 = std::min(cell_count, c0 + static_cast<std::uint32_t>(m.pulse_cells));
   const float need = 0.02f / snr;
@@ -1208,7 +1208,9 @@ void RadarVideo::form_vessel_echoes(RenderFrame& f) {
     const double d = r.range_m;
     const double snr = m.snr_constant * b.rcs_m2 * f.band_rcs * share * r.frac * r.aspect *
                        r.reflect / (d * d * d * d);
-    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / f.cell), r.range_m,
+    // The leading edge in the cell whose start is nearest the near face, as land and sea
+    // (docs/radar.md, "Range"): a receiver reading cell starts places the face within ±½ cell.
+    echoes.push_back({r.w, static_cast<std::uint32_t>(r.range_m / f.cell + 0.5), r.range_m,
                       static_cast<float>(snr), 0});
     ++echo_begin[r.w + 1];
   }

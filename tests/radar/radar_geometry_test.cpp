@@ -46,8 +46,10 @@ TEST(RadarGeometry, PointTargetInItsRangeCellAndAzimuth) {
     const Peak pk = peak(pic, 0, p.azimuths - 1, 0, p.range_cells - 1);
     ASSERT_GT(pk.count, 0);
     // The near face of a 4 m box is 2…2√2 m short of its centre; the pulse fills c·τ/2 behind it.
-    const int first_cell = static_cast<int>((range - 2.0 * std::sqrt(2.0)) / p.cell_size_m());
-    const int last_cell = static_cast<int>((range - 2.0) / p.cell_size_m());
+    // The leading edge is the cell whose start is nearest the face.
+    const int first_cell =
+        static_cast<int>(std::floor((range - 2.0 * std::sqrt(2.0)) / p.cell_size_m() + 0.5));
+    const int last_cell = static_cast<int>(std::floor((range - 2.0) / p.cell_size_m() + 0.5));
     const int pulse_cells = static_cast<int>(std::lround(p.range_resolution_m() / p.cell_size_m()));
     int echo_start = 0;
     while (echo_start < p.range_cells && pic.at(pk.spoke, echo_start) == 0) ++echo_start;
@@ -58,6 +60,32 @@ TEST(RadarGeometry, PointTargetInItsRangeCellAndAzimuth) {
     const int spoke = spoke_of_bearing(bearing, p.azimuths);
     EXPECT_LE(std::abs(pk.spoke - spoke), 1) << pk.spoke << " vs " << spoke;
   }
+}
+
+// The range convention of docs/radar.md and docs/protocols-asterix.md: cell k read at its start
+// k·Δr (CAT240: CELL_DUR · (START_RG + n − 1) · c/2) gives the hull's near face within ±½ cell
+// and without bias. Hulls end-on at ranges spread over one cell: the error of the first lit
+// cell's start averages to zero (it was −½ cell, 5 m, while echoes took the cell they fell in).
+TEST(RadarGeometry, LeadingEdgeReadAtCellStartsIsTheNearFaceWithoutBias) {
+  const RadarParameters p = quiet_parameters();
+  const double cell = p.cell_size_m();
+  double sum_m = 0.0, worst_m = 0.0;
+  const int n = 20;
+  for (int i = 0; i < n; ++i) {
+    const double face_m = 4000.0 + (i + 0.5) * cell / n;
+    // A 40 m hull along the beam (heading 0, due north of the antenna): its stern is the face.
+    Rig rig(p, no_effects(), {}, {boat(0.0, face_m + 20.0, 40.0, 8.0, 5.0, 100.0)});
+    const Picture pic = revolution(*rig.video);
+    const Peak pk = peak(pic, 0, p.azimuths - 1, 0, p.range_cells - 1);
+    ASSERT_GT(pk.count, 0);
+    int first = 0;
+    while (first < p.range_cells && pic.at(pk.spoke, first) == 0) ++first;
+    const double error_m = first * cell - face_m;
+    sum_m += error_m;
+    worst_m = std::max(worst_m, std::abs(error_m));
+  }
+  EXPECT_NEAR(sum_m / n, 0.0, 0.1 * cell) << "mean leading-edge error, cells of " << cell << " m";
+  EXPECT_LE(worst_m, 0.5 * cell + 0.01);
 }
 
 TEST(RadarGeometry, TargetsCloserThanHalfThePulseLengthMerge) {
@@ -71,8 +99,8 @@ TEST(RadarGeometry, TargetsCloserThanHalfThePulseLengthMerge) {
     const Picture pic = revolution(*rig.video);
     const int spoke = spoke_of_bearing(0.0, p.azimuths);
     int zeros = 0;
-    for (int c = static_cast<int>((r1 - 2) / p.cell_size_m());
-         c < static_cast<int>((r2 - 2) / p.cell_size_m()); ++c) {
+    for (int c = static_cast<int>((r1 - 2) / p.cell_size_m() + 0.5);
+         c < static_cast<int>((r2 - 2) / p.cell_size_m() + 0.5); ++c) {
       zeros += pic.at(spoke, c) == 0;
     }
     return zeros;
