@@ -5,9 +5,9 @@ our C++ code (geodesy on the WGS-84 ellipsoid written here, tshark and gpsdecode
 1. truth.csv cog_deg against the bearing between the fixes before and after (lat_deg/lon_deg),
    on the Chesapeake chart net (UTM 18, ~1.4° west of its central meridian: convergence ≈ 0.9°)
    and on the demo net (UTM 32, ~2.4° west: ≈ 1.9°): |median| < 0.05°.
-2. Radar (scenarios/radar_chesapeake.json): the azimuth of each vessel's echo in the CAT240
-   pcap (tshark's field values) against the geodesic azimuth from the site to the vessel:
-   |median| within one spoke.
+2. Radar (scenarios/radar_chesapeake.json, both shore sites: X and S band): the azimuth of each
+   vessel's echo in the CAT240 pcap (tshark's field values) against the geodesic azimuth from the
+   site to the vessel: |median| within one spoke.
 3. AIS (scenarios/ais_demo.json, demo net): course and heading as gpsdecode decodes them against
    the bearing of successive reported positions of the vessel.
 4. A scheduled take-over with a heading set point of X° (true) on the demo net: truth.csv's
@@ -133,8 +133,17 @@ for label, case, duration in (("chesapeake", case_file("chesapeake.json", lambda
     check(abs(medians[label]) < 0.05, f"{label}: truth cog − bearing of the fixes, median {medians[label]:+.4f}°")
 
 # 2. Radar echoes against the geodesic azimuth from the site.
-radar_case = case_file("radar_chesapeake.json", lambda s: [r.update({"udp": dict(r["udp"], port=9)})
-                                                           for r in s["radar"]["sites"] + s["radar"]["vessels"]])
+def radar_edit(s):
+    for r in s["radar"]["sites"] + s["radar"]["vessels"]:
+        r["udp"] = dict(r["udp"], port=9)
+    # The S-band site sees land and clutter out to ~2 km and its vessels lie 11–16 km out: its
+    # video reaches 20 km here (same cell size), so that it has echoes to measure.
+    for r in s["radar"]["sites"]:
+        if r["id"] == "kent_island":
+            r["parameters"].update({"max_range_m": 20000, "range_cells": 2048})
+
+
+radar_case = case_file("radar_chesapeake.json", radar_edit)
 radar_out = run(radar_case, os.path.join(out_dir, "radar"), 20)
 radar_scenario = json.load(open(radar_case))
 truth = read_truth(radar_out)
@@ -144,8 +153,9 @@ for vid, track in truth.items():
 start_utc_s = 1781078400.0  # the scenario gives no start_utc: the default, 2026-06-10T08:00:00Z
 check("start_utc" not in radar_scenario, "the radar scenario sets start_utc: read it here")
 radar_medians = {}
-# The X-band site; the S-band site (kent_island) gives no echo this reader can isolate yet.
-for site in [r for r in radar_scenario["radar"]["sites"] if r["id"] == "western_shore"]:
+# Both shore sites: X band (western_shore) and S band (kent_island, other parameters and its own
+# convergence at the site).
+for site in radar_scenario["radar"]["sites"]:
     pcap = os.path.join(radar_out, site["pcap"])
     fields = subprocess.run(["tshark", "-r", pcap, "-d", "udp.port==9,asterix", "-T", "fields", "-e", "frame.time_epoch",
                              "-e", "asterix.240_000_VALUE", "-e", "asterix.240_041_STARTAZ", "-e", "asterix.240_041_ENDAZ",
