@@ -137,7 +137,7 @@ TEST(MagneticFields, NoVariationLeavesTheFieldsEmpty) {
   const auto rmc = sink.texts("RMC"), vtg = sink.texts("VTG");
   ASSERT_EQ(rmc.size(), 1u);
   ASSERT_EQ(vtg.size(), 1u);
-  EXPECT_NE(rmc[0].find(",,,"), std::string::npos) << rmc[0];  // variation and its E/W empty
+  EXPECT_NE(rmc[0].find(",,,"), std::string::npos) << rmc[0];    // variation and its E/W empty
   EXPECT_NE(vtg[0].find(",T,,,"), std::string::npos) << vtg[0];  // magnetic course and its M
 }
 
