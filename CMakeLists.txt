@@ -43,7 +43,7 @@ set(VW_SUMO_HOME /usr/share/sumo CACHE PATH "SUMO_HOME for libsumo")
 
 # One library target per src/ folder (vw::<folder>, tested in tests/<folder>), listed so that each
 # comes after the targets it links; folders that do not exist yet are skipped.
-foreach(module core world vessel pilot traffic coupling protocols io sensors ais radar scenario sweep app)
+foreach(module core world vessel pilot traffic coupling protocols io sensors ais radar web scenario sweep app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})
   endif()

@@ -12,6 +12,7 @@
 #include "app/maneuver_command.h"
 #include "app/report_command.h"
 #include "app/sweep_command.h"
+#include "app/web_run.h"
 #include "core/config_error.h"
 #include "core/strict_number.h"
 #include "coupling/traffic_backend.h"
@@ -23,7 +24,7 @@ namespace {
 const char* const kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
     "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N] [--gui]\n"
-    "                 [--threads 1|2]\n"
+    "                 [--threads 1|2] [--web PORT]\n"
     "  Runs a scenario (the embedded default when none is given) and writes\n"
     "  DIR/truth.csv and DIR/summary.json (DIR defaults to vw-out/<scenario name>).\n"
     "  --real-time paces the run to the wall clock (FACTOR simulated s per wall s, default 1)\n"
@@ -32,6 +33,9 @@ const char* const kUsage =
     "  the helm of any vessel (docs/traci.md); --gui shows the run in sumo-gui.\n"
     "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
     "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
+    "  --web serves the live picture and an instructor's helm in the browser on\n"
+    "  127.0.0.1:PORT (0: a free port), in real time unless --real-time says otherwise;\n"
+    "  the URL with its token is printed (docs/web-station.md).\n"
     "usage: vwsim sweep SWEEP.json --out DIR [--jobs N] [--backend local|slurm] [--timeout S]\n"
     "                   [--quiet]\n"
     "  Runs every case of a sweep (docs/sweeps.md) as its own vwsim run, N at a time, resuming\n"
@@ -54,6 +58,8 @@ int run_command(const std::vector<std::string>& args) {
   std::optional<int> traci_port;
   std::optional<int> traci_clients;
   bool gui = false;
+  std::optional<int> web_port;
+  bool real_time_given = false;
   auto whole_number = [](const std::string& flag, double v, double low, double high) {
     if (v < low || v > high || v != static_cast<double>(static_cast<long long>(v))) {
       throw std::invalid_argument(flag + " must be a whole number from " +
@@ -82,6 +88,7 @@ int run_command(const std::vector<std::string>& args) {
     } else if (a == "--quiet") {
       options.quiet = true;
     } else if (a == "--real-time") {
+      real_time_given = true;
       options.real_time_factor = 1.0;
       if (i + 1 < args.size() && !args[i + 1].empty() &&
           (std::isdigit(static_cast<unsigned char>(args[i + 1][0])) || args[i + 1][0] == '.')) {
@@ -93,6 +100,8 @@ int run_command(const std::vector<std::string>& args) {
       traci_port = whole_number(a, vw::core::parse_cli_number(a, value()), 1, 65535);
     } else if (a == "--traci-clients") {
       traci_clients = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 64);
+    } else if (a == "--web") {
+      web_port = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 65535);
     } else if (a == "--gui") {
       gui = true;
     } else if (a == "--threads") {
@@ -118,6 +127,13 @@ int run_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "vwsim: running %s (%s) into %s\n", scenario.name.c_str(),
                  scenario.file.empty() ? "embedded default" : scenario.file.c_str(),
                  options.out_dir.c_str());
+  }
+  // A picture to watch goes at the pace of the wall clock unless asked otherwise.
+  if (web_port && !real_time_given) options.real_time_factor = 1.0;
+  std::unique_ptr<vw::web::WebStation> web_station;
+  if (web_port) {
+    web_station = vw::app::start_web_station(scenario, *web_port, options.out_dir);
+    options.web_station = web_station.get();
   }
   const auto summary = vw::scenario::run_scenario(scenario, options);
   const auto out = std::filesystem::absolute(options.out_dir).string();

@@ -14,6 +14,7 @@
 #include "scenario/scheduled_weather.h"
 #include "scenario/step_observers.h"
 #include "scenario/traci_orders.h"
+#include "scenario/web_link.h"
 #include "traffic/waterway_structures.h"
 #include "vessel/hull_reference.h"
 #include "vessel/nomoto_model.h"
@@ -154,6 +155,7 @@ void RunLoop::run_steps() {
     const double t = step_sumo();
     admit_departures();
     take_snapshot();
+    if (options_.web_station) publish_to_web(t);
     report_progress(t, false);
     if (run_is_over(t)) {
       write_outputs(t);
@@ -209,6 +211,12 @@ void RunLoop::take_snapshot() {
   }
 }
 
+// The browser station's picture of t: the snapshot's states (nothing has moved yet).
+void RunLoop::publish_to_web(double t_s) {
+  const double utc_s = (pacer_ ? pacer_->start_utc_s() : scenario_.start_utc_s) + t_s;
+  options_.web_station->publish(live_picture_of(vessels_, geo_ ? &*geo_ : nullptr, t_s, utc_s));
+}
+
 bool RunLoop::run_is_over(double t_s) const {
   return t_s >= duration_s_ - 1e-9 || (vessels_.empty() && backend_.expected_count() == 0);
 }
@@ -217,7 +225,8 @@ bool RunLoop::run_is_over(double t_s) const {
 // before the models move any of them.
 void RunLoop::decide_serially(double t_s) {
   if (!scenario_.events.empty()) apply_scheduled_helm_events(t_s);
-  if (scenario_.traci.enabled) exchange_client_orders(t_s);
+  if (options_.web_station) hand_web_orders_to_sumo(*options_.web_station, vessels_, backend_);
+  if (scenario_.traci.enabled || options_.web_station) exchange_client_orders(t_s);
   choose_helms();
   decide_traffic(t_s);
 }
@@ -534,6 +543,7 @@ void RunLoop::finish() {
   if (helm_gate_)
     summary_.traci.orders_rejected += helm_gate_->refused();  // refused at the TraCI port
   count_encounters();
+  if (options_.web_station) summary_.web = options_.web_station->counters_json();
   summary_.under_way_at_end = 0;
   for (const auto& [id, v] : vessels_)
     ++(v->moored_at_s ? summary_.moored_at_end : summary_.under_way_at_end);

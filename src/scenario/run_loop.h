@@ -68,6 +68,7 @@ class RunLoop {
   double step_sumo();       // 1. SUMO steps; the worker's last step is settled
   void admit_departures();  // 2. SUMO's departures become vessels
   void take_snapshot();     // 3. every vessel's state at t
+  void publish_to_web(double t_s);
   bool run_is_over(double t_s) const;
   void decide_serially(double t_s);  // 4. events, client orders, helms, behaviours
   void apply_scheduled_helm_events(double t_s);

@@ -86,6 +86,7 @@ struct RunSummary {
   std::vector<Trip> trips;          // in order of arrival
   RealTimeFigures real_time;
   EventCounters events;
+  nlohmann::json web;  // the browser station's counters (--web), null without one
 };
 
 }  // namespace vw::scenario

@@ -13,6 +13,10 @@
 #include "scenario/run_summary.h"
 #include "scenario/scenario.h"
 
+namespace vw::web {
+class WebStation;
+}
+
 namespace vw::scenario {
 
 struct RunOptions {
@@ -24,6 +28,9 @@ struct RunOptions {
   // From this many vessels under way on, pilots, models and outputs run on a second thread
   // beside SUMO's calls (the outputs are the same either way; tests compare both).
   std::size_t parallel_min_vessels = 64;
+  // The browser station of --web (src/web): shown every step's picture, its helm orders applied
+  // as TraCI's are. Null: none.
+  web::WebStation* web_station = nullptr;
 };
 
 // Runs with SUMO in-process (libsumo). Writes OUT/truth.csv and OUT/summary.json.

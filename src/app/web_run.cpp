@@ -1,0 +1,54 @@
+#include "app/web_run.h"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+
+#include "core/geodesy.h"
+#include "web/chart_layers.h"
+
+namespace vw::app {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
+                                                   const std::string& out_dir) {
+  web::WebStationSettings settings;
+  settings.port = port;
+  settings.scenario_name = scenario.name;
+  settings.chart_geojson = settings.net_geojson = web::empty_geojson();
+  const std::string net = scenario::net_file_of(scenario);
+  std::optional<core::NetGeoreference> geo;
+  if (!net.empty() && fs::exists(net)) {
+    const core::NetLocation location = core::read_net_location(net);
+    if (location.is_georeferenced()) geo.emplace(location);
+  }
+  if (geo) {
+    settings.net_geojson = web::net_geojson(net, *geo);
+    if (!scenario.world_file.empty())
+      settings.chart_geojson = web::world_geojson(scenario.world_file, *geo);
+  } else {
+    std::fprintf(stderr,
+                 "vwsim: warning: the SUMO net has no georeference: the web station cannot place "
+                 "the vessels on a chart\n");
+  }
+  auto station = std::make_unique<web::WebStation>(std::move(settings));
+
+  // The token, readable by the user only: whoever has it may steer the run's vessels.
+  fs::create_directories(out_dir);
+  const fs::path token_file = fs::path(out_dir) / "web_token";
+  {
+    std::ofstream out(token_file, std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + token_file.string());
+    out << station->token() << "\n";
+  }
+  ::chmod(token_file.c_str(), 0600);
+  std::fprintf(stderr, "vwsim: web station at %s\n", station->url().c_str());
+  return station;
+}
+
+}  // namespace vw::app

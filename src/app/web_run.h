@@ -1,0 +1,16 @@
+#pragma once
+// `vwsim run --web PORT`: the browser station started before the run, with the scenario's chart
+// (world file) and SUMO net, its URL printed and its token written to OUT/web_token
+// (docs/web-station.md).
+#include <memory>
+#include <string>
+
+#include "scenario/scenario.h"
+#include "web/web_station.h"
+
+namespace vw::app {
+
+std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
+                                                   const std::string& out_dir);
+
+}  // namespace vw::app

@@ -1,0 +1,274 @@
+#include "web/web_station.h"
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <sstream>
+
+#include "web/helm_request.h"
+#include "web/http_server.h"
+#include "web/run_token.h"
+#include "web/state_json.h"
+
+namespace vw::web {
+namespace {
+
+namespace fs = std::filesystem;
+namespace http = boost::beast::http;
+
+// At most this many helm orders wait for the next step; more are refused (HTTP 503).
+constexpr std::size_t kOrderQueueCapacity = 256;
+
+// The page's files, by the path they are served at: nothing else on disk is reachable.
+const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
+    {"/", {"index.html", "text/html; charset=utf-8"}},
+    {"/index.html", {"index.html", "text/html; charset=utf-8"}},
+    {"/station.js", {"station.js", "text/javascript; charset=utf-8"}},
+    {"/station.css", {"station.css", "text/css; charset=utf-8"}},
+    {"/ol.js", {"ol.js", "text/javascript; charset=utf-8"}},
+    {"/ol.css", {"ol.css", "text/css; charset=utf-8"}},
+};
+
+HttpResponse response(http::status status, std::string body,
+                      const std::string& content_type = "application/json") {
+  HttpResponse r(status, 11);
+  r.set(http::field::content_type, content_type);
+  r.set(http::field::cache_control, "no-store");
+  r.body() = std::move(body);
+  return r;
+}
+
+HttpResponse error_response(http::status status, const std::string& message) {
+  return response(status, nlohmann::json{{"error", message}}.dump());
+}
+
+// "/api/state?token=x" → ("/api/state", "token=x").
+std::pair<std::string, std::string> split_target(const std::string& target) {
+  const auto q = target.find('?');
+  if (q == std::string::npos) return {target, ""};
+  return {target.substr(0, q), target.substr(q + 1)};
+}
+
+std::optional<std::string> query_value(const std::string& query, const std::string& name) {
+  std::istringstream parts(query);
+  std::string part;
+  while (std::getline(parts, part, '&')) {
+    if (part.rfind(name + "=", 0) == 0) return part.substr(name.size() + 1);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string default_web_root() { return VW_WEB_ROOT; }
+
+struct WebStation::Impl {
+  explicit Impl(WebStationSettings s) : settings(std::move(s)), orders(kOrderQueueCapacity) {}
+
+  HttpResponse handle(const HttpRequest& request);
+  HttpResponse post_helm(const HttpRequest& request, const std::string& vessel_id);
+  HttpResponse serve_file(const std::string& path) const;
+  bool host_allowed(const HttpRequest& request) const;
+  bool token_given(const HttpRequest& request) const;
+  void take_picture();
+
+  WebStationSettings settings;
+  HelmOrderQueue orders;
+
+  // Handed over from the run loop.
+  std::mutex mutex;
+  std::optional<LivePicture> waiting;
+  bool take_posted = false;
+  long published = 0;
+  long dropped = 0;
+  std::atomic<long> unapplied{0};
+
+  // The web thread's own (counters read by counters_json from the run loop).
+  LivePicture picture;
+  std::map<std::string, const LiveVessel*> by_id;
+  std::shared_ptr<const std::string> state;
+  std::mutex state_mutex;  // state is also read by the greeting of a new WebSocket client
+  std::atomic<long> orders_accepted{0};
+  std::atomic<long> orders_refused{0};  // out of range, unknown key, unknown vessel, queue full
+  std::atomic<long> token_refused{0};
+
+  std::unique_ptr<HttpServer> server;
+};
+
+WebStation::WebStation(WebStationSettings settings)
+    : impl_(std::make_unique<Impl>(std::move(settings))) {
+  Impl& impl = *impl_;
+  if (impl.settings.token.empty()) impl.settings.token = make_run_token();
+  impl.state = std::make_shared<const std::string>(state_json(impl.picture));
+  impl.server = std::make_unique<HttpServer>(
+      impl.settings.address, impl.settings.port,
+      [&impl](const HttpRequest& r) { return impl.handle(r); },
+      [&impl] {
+        std::lock_guard lock(impl.state_mutex);
+        return impl.state;
+      });
+}
+
+WebStation::~WebStation() { stop(); }
+
+void WebStation::stop() {
+  if (impl_->server) impl_->server->stop();
+}
+
+int WebStation::port() const { return impl_->server->port(); }
+const std::string& WebStation::token() const { return impl_->settings.token; }
+
+std::string WebStation::url() const {
+  return "http://" + impl_->settings.address + ":" + std::to_string(port()) +
+         "/?token=" + impl_->settings.token;
+}
+
+void WebStation::publish(LivePicture picture) {
+  Impl& impl = *impl_;
+  bool post = false;
+  {
+    std::lock_guard lock(impl.mutex);
+    ++impl.published;
+    if (impl.waiting) ++impl.dropped;
+    impl.waiting = std::move(picture);
+    post = !std::exchange(impl.take_posted, true);
+  }
+  if (post) impl.server->post([&impl] { impl.take_picture(); });
+}
+
+std::vector<HelmOrder> WebStation::take_orders() { return impl_->orders.take_all(); }
+
+void WebStation::count_unapplied(long n) { impl_->unapplied += n; }
+
+nlohmann::json WebStation::counters_json() const {
+  const Impl& impl = *impl_;
+  const HttpServerCounters& c = impl.server->counters();
+  std::lock_guard lock(impl_->mutex);
+  return {{"url_port", impl.server->port()},
+          {"pictures_published", impl.published},
+          {"pictures_dropped", impl.dropped},
+          {"messages_sent", c.messages_sent.load()},
+          {"messages_dropped", c.messages_dropped.load()},
+          {"clients_max", c.clients_max.load()},
+          {"requests", c.requests.load()},
+          {"orders_accepted", impl.orders_accepted.load()},
+          {"orders_refused", impl.orders_refused.load()},
+          {"orders_unapplied", impl.unapplied.load()},
+          {"token_refused", impl.token_refused.load()}};
+}
+
+// On the web thread: the newest picture becomes the state, encoded once for every client.
+void WebStation::Impl::take_picture() {
+  {
+    std::lock_guard lock(mutex);
+    if (!waiting) return;
+    picture = std::move(*waiting);
+    waiting.reset();
+    take_posted = false;
+  }
+  by_id.clear();
+  for (const auto& v : picture.vessels) by_id[v.id] = &v;
+  auto encoded = std::make_shared<const std::string>(state_json(picture));
+  {
+    std::lock_guard lock(state_mutex);
+    state = encoded;
+  }
+  server->broadcast(std::move(encoded));
+}
+
+// A page served on loopback answers only to loopback names: another site's page in the same
+// browser cannot reach it through a name of its own that resolves to 127.0.0.1.
+bool WebStation::Impl::host_allowed(const HttpRequest& request) const {
+  const std::string& a = settings.address;
+  if (a != "127.0.0.1" && a != "::1") return true;
+  const std::string host(request[http::field::host]);
+  const std::string port = ":" + std::to_string(server->port());
+  return host == "127.0.0.1" + port || host == "localhost" + port || host == "[::1]" + port;
+}
+
+bool WebStation::Impl::token_given(const HttpRequest& request) const {
+  const auto [path, query] = split_target(std::string(request.target()));
+  if (const auto t = query_value(query, "token")) return token_matches(settings.token, *t);
+  const std::string authorization(request[http::field::authorization]);
+  const std::string bearer = "Bearer ";
+  if (authorization.rfind(bearer, 0) == 0)
+    return token_matches(settings.token, std::string_view(authorization).substr(bearer.size()));
+  return false;
+}
+
+HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
+  if (!host_allowed(request))
+    return error_response(http::status::forbidden, "this server answers to 127.0.0.1 only");
+  const auto [path, query] = split_target(std::string(request.target()));
+  if (request.method() == http::verb::get) {
+    if (path == "/api/state") {
+      std::lock_guard lock(state_mutex);
+      return response(http::status::ok, *state);
+    }
+    if (path == "/api/chart") return response(http::status::ok, settings.chart_geojson);
+    if (path == "/api/net") return response(http::status::ok, settings.net_geojson);
+    if (path == "/api/info") {
+      return response(http::status::ok,
+                      nlohmann::json{{"scenario", settings.scenario_name},
+                                     {"token_valid", token_given(request)}}
+                          .dump());
+    }
+    return serve_file(path);
+  }
+  const std::string prefix = "/api/vessels/";
+  const std::string suffix = "/helm";
+  if (request.method() == http::verb::post && path.rfind(prefix, 0) == 0 &&
+      path.size() > prefix.size() + suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return post_helm(request,
+                     path.substr(prefix.size(), path.size() - prefix.size() - suffix.size()));
+  }
+  return error_response(http::status::not_found, "no such resource: " + path);
+}
+
+HttpResponse WebStation::Impl::post_helm(const HttpRequest& request,
+                                         const std::string& vessel_id) {
+  if (!token_given(request)) {
+    ++token_refused;
+    return error_response(http::status::forbidden,
+                          "orders need the run's token (?token= or Authorization: Bearer), "
+                          "printed with the URL and written to the output folder as web_token");
+  }
+  const auto it = by_id.find(vessel_id);
+  if (it == by_id.end() || !it->second->type) {
+    ++orders_refused;
+    return error_response(http::status::not_found, "vessel " + vessel_id + " is not under way");
+  }
+  HelmRequest parsed = parse_helm_request(request.body(), *it->second->type);
+  if (parsed.error) {
+    ++orders_refused;
+    return error_response(http::status::bad_request, *parsed.error);
+  }
+  if (!orders.push({vessel_id, std::move(parsed.parameters)})) {
+    ++orders_refused;
+    return error_response(http::status::service_unavailable,
+                          "too many orders waiting for the next step; send again");
+  }
+  ++orders_accepted;
+  return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
+}
+
+HttpResponse WebStation::Impl::serve_file(const std::string& path) const {
+  const auto it = kPageFiles.find(path);
+  if (it == kPageFiles.end())
+    return error_response(http::status::not_found, "no such resource: " + path);
+  std::ifstream in(fs::path(settings.web_root) / it->second.first, std::ios::binary);
+  if (!in) {
+    return error_response(http::status::service_unavailable,
+                          "the page's file " + it->second.first + " is not in " +
+                              settings.web_root + ": build vwsim with npm installed (.ci/setup)");
+  }
+  std::ostringstream body;
+  body << in.rdbuf();
+  return response(http::status::ok, body.str(), it->second.second);
+}
+
+}  // namespace vw::web

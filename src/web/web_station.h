@@ -1,0 +1,61 @@
+#pragma once
+// The live browser station of `vwsim run --web PORT` (docs/web-station.md): an HTTP and
+// WebSocket server on a thread of its own that shows the run's picture and takes helm orders.
+// The run loop talks to it through two calls that never wait for the network:
+//  - publish(): the picture of step t, handed over (a picture the web thread has not taken yet is
+//    replaced and counted as dropped);
+//  - take_orders(): the checked helm orders that came in since the last step, to be applied in
+//    the run loop's decide_serially stage as TraCI's are (one order path).
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "web/helm_order_queue.h"
+#include "web/live_picture.h"
+
+namespace vw::web {
+
+// Where the build put the page (build/web/root): its own files and OpenLayers from npm.
+std::string default_web_root();
+
+struct WebStationSettings {
+  std::string address = "127.0.0.1";
+  int port = 0;               // 0: one the system picks (printed in the URL)
+  std::string web_root = default_web_root();
+  std::string scenario_name;  // shown on the page
+  std::string chart_geojson;  // world_geojson(), or empty_geojson()
+  std::string net_geojson;
+  std::string token;  // empty: make_run_token()
+};
+
+class WebStation {
+ public:
+  // Starts serving. Throws std::runtime_error when the address cannot be bound.
+  explicit WebStation(WebStationSettings settings);
+  ~WebStation();
+  WebStation(const WebStation&) = delete;
+  WebStation& operator=(const WebStation&) = delete;
+
+  int port() const;
+  const std::string& token() const;
+  // http://ADDRESS:PORT/?token=TOKEN
+  std::string url() const;
+
+  // From the run loop: never blocks on the network.
+  void publish(LivePicture picture);
+  std::vector<HelmOrder> take_orders();
+  // Orders the run loop could not apply (their vessel left before the step), counted.
+  void count_unapplied(long n);
+
+  // For summary.json "web": pictures published and dropped, WebSocket messages, orders.
+  // Call after stop() (or from the run loop, approximately).
+  nlohmann::json counters_json() const;
+  void stop();
+
+ private:
+  struct Impl;  // the server and the web thread's state (web_station.cpp)
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vw::web

@@ -1,0 +1,21 @@
+# The browser station (src/web): unit tests of its pieces, the API end to end with real SUMO,
+# and the page in Debian's chromium driven by puppeteer-core (from the build's npm folder).
+find_package(Boost 1.74 REQUIRED CONFIG)
+vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
+  LIBS vw::web vw::vessel vw::pilot vw::core Boost::headers)
+
+add_test(NAME vwsim_web_api
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_api.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/web_api ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_web_api PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+
+find_program(VW_NODE node)
+if(VW_NODE)
+  # The chesapeake chart (enc2sumo's world file of NOAA's US4MD81M) under the vessels.
+  add_test(NAME vwsim_web_browser
+    COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_station.js
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/browser
+            ${PROJECT_SOURCE_DIR}/scenarios/chesapeake.json 1000)
+  set_tests_properties(vwsim_web_browser PROPERTIES
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400)
+endif()
