@@ -132,7 +132,8 @@ int run_command(const std::vector<std::string>& args) {
   if (web_port && !real_time_given) options.real_time_factor = 1.0;
   std::unique_ptr<vw::web::WebStation> web_station;
   if (web_port) {
-    web_station = vw::app::start_web_station(scenario, *web_port, options.out_dir);
+    web_station =
+        vw::app::start_web_station(scenario, *web_port, options.out_dir, options.real_time_factor);
     options.web_station = web_station.get();
   }
   const auto summary = vw::scenario::run_scenario(scenario, options);

@@ -16,9 +16,10 @@ namespace vw::app {
 namespace fs = std::filesystem;
 
 std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
-                                                   const std::string& out_dir) {
+                                                   const std::string& out_dir, double factor) {
   web::WebStationSettings settings;
   settings.port = port;
+  settings.factor = factor;
   settings.scenario_name = scenario.name;
   settings.chart_geojson = settings.net_geojson = web::empty_geojson();
   const std::string net = scenario::net_file_of(scenario);

@@ -11,6 +11,6 @@
 namespace vw::app {
 
 std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
-                                                   const std::string& out_dir);
+                                                   const std::string& out_dir, double factor);
 
 }  // namespace vw::app

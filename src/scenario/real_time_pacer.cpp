@@ -31,6 +31,15 @@ void RealTimePacer::start(double sim_time_s) {
   steps_ = late_steps_ = 0;
 }
 
+void RealTimePacer::change_factor(double factor, double sim_time_s) {
+  if (!(factor > 0.0)) throw std::invalid_argument("the real-time factor must be > 0");
+  factor_ = factor;
+  const Clock::time_point now = Clock::now();
+  start_ = now - seconds(sim_time_s / factor_);
+  last_release_ = now;
+  last_sim_time_s_ = sim_time_s;
+}
+
 double RealTimePacer::wait_for(double sim_time_s) {
   max_work_s_ =
       std::max(max_work_s_, std::chrono::duration<double>(Clock::now() - last_release_).count());

@@ -25,6 +25,9 @@ class RealTimePacer {
   void start(double sim_time_s = 0.0);
   // Blocks until simulated time t_s may be released; returns its lag in seconds (≥ 0).
   double wait_for(double sim_time_s);
+  // A new factor from simulated time sim_time_s on, which is now (after a pause, too: the time
+  // paused is no lag). The UTC of simulated time 0 stays as start() sampled it.
+  void change_factor(double factor, double sim_time_s);
 
   double factor() const { return factor_; }
   // UTC (seconds since the Unix epoch) of simulated time 0, from start().

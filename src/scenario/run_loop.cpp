@@ -178,6 +178,7 @@ double RunLoop::step_sumo() {
   summary_.timing.sumo_step_s += seconds_since(t0);
   settle_step();
   if (pacer_ && summary_.steps == 0) pacer_->start(t);  // SUMO's start-up is no lag
+  if (pacer_ && options_.web_station) follow_web_run_control(*options_.web_station, *pacer_, t);
   if (pacer_) pacer_->wait_for(t);
   ++summary_.steps;
   summary_.sim_time_s = t;

@@ -32,12 +32,16 @@ web::LivePicture live_picture_of(const VesselsById& vessels, const core::NetGeor
     w.rot_degps = core::rad_to_deg(s.rot_radps);
     w.rudder_deg = core::rad_to_deg(s.rudder_rad);
     w.rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
-    w.control = v->client_helm.external() ? "external"
-                : v->helm_in_command      ? "scheduled"
-                                          : "pilot";
+    w.control = v->client_helm.external() ? "external" : v->helm_in_command ? "scheduled" : "pilot";
     picture.vessels.push_back(std::move(w));
   }
   return picture;
+}
+
+void follow_web_run_control(web::WebStation& station, RealTimePacer& pacer, double t_s) {
+  const bool was_paused = station.wait_while_paused();
+  const double factor = station.run_factor();
+  if (was_paused || factor != pacer.factor()) pacer.change_factor(factor, t_s);
 }
 
 void hand_web_orders_to_sumo(web::WebStation& station, const VesselsById& vessels,

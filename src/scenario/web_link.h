@@ -9,6 +9,7 @@
 
 #include "core/geodesy.h"
 #include "coupling/traffic_backend.h"
+#include "scenario/real_time_pacer.h"
 #include "scenario/vessel.h"
 #include "web/live_picture.h"
 #include "web/web_station.h"
@@ -19,6 +20,10 @@ using VesselsById = std::map<std::string, std::unique_ptr<Vessel>>;
 
 web::LivePicture live_picture_of(const VesselsById& vessels, const core::NetGeoreference* geo,
                                  double t_s, double utc_s);
+
+// Pause, resume and the speed factor asked for from the page: waits while paused, then paces
+// from t_s on at the factor asked for.
+void follow_web_run_control(web::WebStation& station, RealTimePacer& pacer, double t_s);
 
 // Orders for vessels that left since the page sent them are dropped and counted.
 void hand_web_orders_to_sumo(web::WebStation& station, const VesselsById& vessels,

@@ -55,8 +55,8 @@ nlohmann::json shape_to_lon_lat(const char* shape, const core::NetGeoreference& 
   while (points >> point) {
     const auto comma = point.find(',');
     if (comma == std::string::npos) continue;
-    line.push_back(lon_lat(geo, std::stod(point.substr(0, comma)),
-                           std::stod(point.substr(comma + 1))));
+    line.push_back(
+        lon_lat(geo, std::stod(point.substr(0, comma)), std::stod(point.substr(comma + 1))));
   }
   return line;
 }

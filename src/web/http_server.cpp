@@ -13,11 +13,11 @@ namespace asio = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
 namespace websocket = beast::websocket;
-using tcp = asio::ip::tcp;
+using Tcp = asio::ip::tcp;
 
 class WebSocketClient : public std::enable_shared_from_this<WebSocketClient> {
  public:
-  WebSocketClient(tcp::socket socket, HttpServer& server)
+  WebSocketClient(Tcp::socket socket, HttpServer& server)
       : ws_(std::move(socket)), server_(server) {}
 
   void start(HttpRequest request) {
@@ -80,7 +80,7 @@ class WebSocketClient : public std::enable_shared_from_this<WebSocketClient> {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket socket, HttpServer& server)
+  HttpSession(Tcp::socket socket, HttpServer& server)
       : stream_(std::move(socket)), server_(server) {}
 
   void read() {
@@ -115,7 +115,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void shut_down() {
     beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    stream_.socket().shutdown(Tcp::socket::shutdown_send, ignored);
   }
 
   beast::tcp_stream stream_;
@@ -129,7 +129,7 @@ HttpServer::HttpServer(const std::string& address, int port, Handler handler, Gr
   beast::error_code ec;
   const auto ip = asio::ip::make_address(address, ec);
   if (ec) throw std::runtime_error("web station: '" + address + "' is not an IP address");
-  const tcp::endpoint endpoint(ip, static_cast<unsigned short>(port));
+  const Tcp::endpoint endpoint(ip, static_cast<unsigned short>(port));
   acceptor_.open(endpoint.protocol(), ec);
   if (!ec) acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
   if (!ec) acceptor_.bind(endpoint, ec);
@@ -158,7 +158,7 @@ void HttpServer::stop() {
 }
 
 void HttpServer::accept() {
-  acceptor_.async_accept([this](beast::error_code ec, tcp::socket socket) {
+  acceptor_.async_accept([this](beast::error_code ec, Tcp::socket socket) {
     if (ec) return;  // closed: the server stops
     std::make_shared<HttpSession>(std::move(socket), *this)->read();
     accept();

@@ -28,6 +28,9 @@ struct LivePicture {
   double t_s = 0.0;
   double utc_s = 0.0;
   std::vector<LiveVessel> vessels;  // in id order
+  // The pace asked for from the page (filled in by the station, not by the run loop).
+  bool paused = false;
+  double factor = 0.0;
 };
 
 }  // namespace vw::web

@@ -22,7 +22,11 @@ std::string state_json(const LivePicture& picture) {
                        {"beam_m", v.type ? v.type->beam_m : 0.0},
                        {"control", v.control}});
   }
-  return nlohmann::json{{"t_s", picture.t_s}, {"utc_s", picture.utc_s}, {"vessels", vessels}}
+  return nlohmann::json{{"t_s", picture.t_s},
+                        {"utc_s", picture.utc_s},
+                        {"paused", picture.paused},
+                        {"factor", picture.factor},
+                        {"vessels", vessels}}
       .dump();
 }
 

@@ -1,6 +1,7 @@
 #include "web/web_station.h"
 
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -21,6 +22,9 @@ namespace http = boost::beast::http;
 
 // At most this many helm orders wait for the next step; more are refused (HTTP 503).
 constexpr std::size_t kOrderQueueCapacity = 256;
+// The real-time factors the page may ask for.
+constexpr double kMinFactor = 0.1;
+constexpr double kMaxFactor = 1000.0;
 
 // The page's files, by the path they are served at: nothing else on disk is reachable.
 const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
@@ -70,6 +74,7 @@ struct WebStation::Impl {
 
   HttpResponse handle(const HttpRequest& request);
   HttpResponse post_helm(const HttpRequest& request, const std::string& vessel_id);
+  HttpResponse post_run(const HttpRequest& request);
   HttpResponse serve_file(const std::string& path) const;
   bool host_allowed(const HttpRequest& request) const;
   bool token_given(const HttpRequest& request) const;
@@ -95,6 +100,13 @@ struct WebStation::Impl {
   std::atomic<long> orders_refused{0};  // out of range, unknown key, unknown vessel, queue full
   std::atomic<long> token_refused{0};
 
+  // Pause and pace, set by the web thread, followed by the run loop.
+  mutable std::mutex run_mutex;
+  std::condition_variable run_changed;
+  bool paused = false;
+  bool stopping = false;
+  double factor = 1.0;
+
   std::unique_ptr<HttpServer> server;
 };
 
@@ -102,6 +114,7 @@ WebStation::WebStation(WebStationSettings settings)
     : impl_(std::make_unique<Impl>(std::move(settings))) {
   Impl& impl = *impl_;
   if (impl.settings.token.empty()) impl.settings.token = make_run_token();
+  impl.factor = impl.settings.factor;
   impl.state = std::make_shared<const std::string>(state_json(impl.picture));
   impl.server = std::make_unique<HttpServer>(
       impl.settings.address, impl.settings.port,
@@ -115,7 +128,24 @@ WebStation::WebStation(WebStationSettings settings)
 WebStation::~WebStation() { stop(); }
 
 void WebStation::stop() {
+  {
+    std::lock_guard lock(impl_->run_mutex);
+    impl_->stopping = true;
+  }
+  impl_->run_changed.notify_all();
   if (impl_->server) impl_->server->stop();
+}
+
+bool WebStation::wait_while_paused() {
+  std::unique_lock lock(impl_->run_mutex);
+  if (!impl_->paused) return false;
+  impl_->run_changed.wait(lock, [this] { return !impl_->paused || impl_->stopping; });
+  return true;
+}
+
+double WebStation::run_factor() const {
+  std::lock_guard lock(impl_->run_mutex);
+  return impl_->factor;
 }
 
 int WebStation::port() const { return impl_->server->port(); }
@@ -171,6 +201,11 @@ void WebStation::Impl::take_picture() {
   }
   by_id.clear();
   for (const auto& v : picture.vessels) by_id[v.id] = &v;
+  {
+    std::lock_guard lock(run_mutex);
+    picture.paused = paused;
+    picture.factor = factor;
+  }
   auto encoded = std::make_shared<const std::string>(state_json(picture));
   {
     std::lock_guard lock(state_mutex);
@@ -211,13 +246,13 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
     if (path == "/api/chart") return response(http::status::ok, settings.chart_geojson);
     if (path == "/api/net") return response(http::status::ok, settings.net_geojson);
     if (path == "/api/info") {
-      return response(http::status::ok,
-                      nlohmann::json{{"scenario", settings.scenario_name},
-                                     {"token_valid", token_given(request)}}
-                          .dump());
+      return response(http::status::ok, nlohmann::json{{"scenario", settings.scenario_name},
+                                                       {"token_valid", token_given(request)}}
+                                            .dump());
     }
     return serve_file(path);
   }
+  if (request.method() == http::verb::post && path == "/api/run") return post_run(request);
   const std::string prefix = "/api/vessels/";
   const std::string suffix = "/helm";
   if (request.method() == http::verb::post && path.rfind(prefix, 0) == 0 &&
@@ -229,8 +264,7 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
   return error_response(http::status::not_found, "no such resource: " + path);
 }
 
-HttpResponse WebStation::Impl::post_helm(const HttpRequest& request,
-                                         const std::string& vessel_id) {
+HttpResponse WebStation::Impl::post_helm(const HttpRequest& request, const std::string& vessel_id) {
   if (!token_given(request)) {
     ++token_refused;
     return error_response(http::status::forbidden,
@@ -253,6 +287,33 @@ HttpResponse WebStation::Impl::post_helm(const HttpRequest& request,
                           "too many orders waiting for the next step; send again");
   }
   ++orders_accepted;
+  return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
+}
+
+// {"paused": true|false, "factor": F}: either or both; F simulated seconds per wall second.
+HttpResponse WebStation::Impl::post_run(const HttpRequest& request) {
+  if (!token_given(request)) {
+    ++token_refused;
+    return error_response(http::status::forbidden, "pausing or pacing the run needs its token");
+  }
+  const nlohmann::json j = nlohmann::json::parse(request.body(), nullptr, false);
+  const bool paused_ok = j.is_object() && (!j.contains("paused") || j["paused"].is_boolean());
+  const bool factor_ok =
+      j.is_object() && (!j.contains("factor") ||
+                        (j["factor"].is_number() && j["factor"].get<double>() >= kMinFactor &&
+                         j["factor"].get<double>() <= kMaxFactor));
+  if (!paused_ok || !factor_ok || j.empty()) {
+    return error_response(http::status::bad_request,
+                          "give {\"paused\": true|false} and/or {\"factor\": F} with F from " +
+                              nlohmann::json(kMinFactor).dump() + " to " +
+                              nlohmann::json(kMaxFactor).dump());
+  }
+  {
+    std::lock_guard lock(run_mutex);
+    if (j.contains("paused")) paused = j["paused"].get<bool>();
+    if (j.contains("factor")) factor = j["factor"].get<double>();
+  }
+  run_changed.notify_all();
   return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
 }
 

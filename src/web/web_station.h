@@ -21,12 +21,13 @@ std::string default_web_root();
 
 struct WebStationSettings {
   std::string address = "127.0.0.1";
-  int port = 0;               // 0: one the system picks (printed in the URL)
+  int port = 0;  // 0: one the system picks (printed in the URL)
   std::string web_root = default_web_root();
   std::string scenario_name;  // shown on the page
   std::string chart_geojson;  // world_geojson(), or empty_geojson()
   std::string net_geojson;
-  std::string token;  // empty: make_run_token()
+  std::string token;    // empty: make_run_token()
+  double factor = 1.0;  // the run's real-time factor at the start
 };
 
 class WebStation {
@@ -45,6 +46,10 @@ class WebStation {
   // From the run loop: never blocks on the network.
   void publish(LivePicture picture);
   std::vector<HelmOrder> take_orders();
+  // Pause and pace from the page (POST /api/run): blocks while the run is paused (returns
+  // whether it was), and the real-time factor asked for.
+  bool wait_while_paused();
+  double run_factor() const;
   // Orders the run loop could not apply (their vessel left before the step), counted.
   void count_unapplied(long n);
 

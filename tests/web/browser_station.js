@@ -25,7 +25,7 @@ const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 function startRun() {
   fs.rmSync(out, { recursive: true, force: true });
   fs.mkdirSync(out, { recursive: true });
-  const run = spawn(vwsim, ['run', scenario, '--web', '0', '--real-time', '4', '--duration', '240',
+  const run = spawn(vwsim, ['run', scenario, '--web', '0', '--real-time', '4', '--duration', '900',
     '--out', path.join(out, 'run')], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
   const url = new Promise((resolve, reject) => {
@@ -77,10 +77,14 @@ async function main() {
     defaultViewport: { width: 1400, height: 900 },
   });
   const blocked = [];
+  const posts = [];
   const consoleErrors = [];
   try {
     const page = await browser.newPage();
     await page.setRequestInterception(true);
+    page.on('response', (a) => {
+      if (a.request().method() === 'POST') posts.push(`${a.url()} ${a.status()}`);
+    });
     page.on('request', (q) => {
       const u = new URL(q.url());
       if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
@@ -88,7 +92,10 @@ async function main() {
       blocked.push(q.url());
       return q.abort();
     });
-    page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    // The refused order (HTTP 400) is expected; anything else is an error of the page.
+    page.on('console', (m) => {
+      if (m.type() === 'error' && !/status of 400/.test(m.text())) consoleErrors.push(m.text());
+    });
     page.on('pageerror', (e) => consoleErrors.push(String(e)));
 
     // Read-only without the token.
@@ -141,7 +148,11 @@ async function main() {
     await waitFor(page, (id) => {
       const v = window.vwStation.lastState().vessels.find((x) => x.id === id);
       return v && v.control === 'external';
-    }, vid, 30000);
+    }, vid, 30000).catch(async (e) => {
+      await page.screenshot({ path: path.join(out, 'failed-take-over.png') });
+      throw new Error(`${vid} not taken over (posts: ${posts.join(', ')}): panel says '${
+        await page.$eval('#helm-message', (m) => m.textContent)}' (${e.message})`);
+    });
     await page.$eval('#rudder-deg', (e) => { e.value = '15'; });
     await page.click('#send-rudder');
     const turning = await waitFor(page, (id) => {
@@ -161,12 +172,25 @@ async function main() {
     await sleep(500);
     await page.screenshot({ path: path.join(out, 'web-station.png') });
 
+    // Pause: the picture's time stands still; resume: it goes on.
+    await page.click('#pause');
+    await waitFor(page, () => window.vwStation.lastState().paused, null, 10000);
+    const pausedAt = await page.evaluate(() => window.vwStation.lastState().t_s);
+    await sleep(1500);
+    check(await page.evaluate(() => window.vwStation.lastState().t_s) === pausedAt,
+      `paused at t=${pausedAt}: the time stands still`);
+    await page.click('#resume');
+    await waitFor(page, (t) => window.vwStation.lastState().t_s > t + 1, pausedAt, 10000)
+      .catch(() => check(false, 'resumed: the time goes on'));
+
     await page.click('#hand-back');
     await waitFor(page, (id) => {
       const v = window.vwStation.lastState().vessels.find((x) => x.id === id);
       return v && v.control === 'pilot';
     }, vid, 30000).catch(() => check(false, `${vid} back under its pilot`));
 
+    // The rest of the run as fast as it goes.
+    await page.select('#factor', '1000');
     const code = await r.ended;
     check(code === 0, `vwsim ends normally (exit ${code}): ${r.stderr().slice(-1500)}`);
     const truth = truthAt(path.join(out, 'run', 'truth.csv'), drawn.t_s);

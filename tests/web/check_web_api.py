@@ -24,6 +24,7 @@ from check_list import check, failures  # noqa: E402
 from web_run import WebRun, truth_rows, write_scenario  # noqa: E402
 
 vwsim, out, source = sys.argv[1:4]
+source = os.path.abspath(source)
 shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 DURATION_S = 150

@@ -33,9 +33,8 @@ TEST(HelmRequest, OutOfRangeGivesTheTraciPortsText) {
 
 TEST(HelmRequest, RefusesWhatIsNotAnOrder) {
   const auto type = library_type("tug");
-  for (const char* body : {"", "[]", "{}", "not json", R"({"rudder": 5})",
-                           R"({"rot_degps": 1})", R"({"rudder_deg": [1]})",
-                           R"({"control": "steer"})"}) {
+  for (const char* body : {"", "[]", "{}", "not json", R"({"rudder": 5})", R"({"rot_degps": 1})",
+                           R"({"rudder_deg": [1]})", R"({"control": "steer"})"}) {
     EXPECT_TRUE(parse_helm_request(body, type).error) << body;
   }
   const auto r = parse_helm_request(R"({"heading_deg": "90.5", "speed_mps": 2})", type);

@@ -21,7 +21,7 @@ namespace {
 namespace asio = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
-using tcp = asio::ip::tcp;
+using Tcp = asio::ip::tcp;
 
 struct Answer {
   int status = 0;
@@ -32,8 +32,8 @@ Answer call(int port, http::verb verb, const std::string& target, const std::str
             const std::string& host = "") {
   asio::io_context io;
   beast::tcp_stream stream(io);
-  stream.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"),
-                               static_cast<unsigned short>(port)));
+  stream.connect(
+      Tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
   http::request<http::string_body> request(verb, target, 11);
   request.set(http::field::host, host.empty() ? "127.0.0.1:" + std::to_string(port) : host);
   request.body() = body;
@@ -75,7 +75,8 @@ TEST(WebStation, ServesTheStateAndQueuesOnlyCheckedOrdersWithTheToken) {
   WebStation station(WebStationSettings{});
   const int port = station.port();
   ASSERT_GT(port, 0);
-  EXPECT_EQ(station.url(), "http://127.0.0.1:" + std::to_string(port) + "/?token=" + station.token());
+  EXPECT_EQ(station.url(),
+            "http://127.0.0.1:" + std::to_string(port) + "/?token=" + station.token());
   station.publish(picture_at(7.0));
   const auto state = state_at(port, 7.0);
   ASSERT_FALSE(state.is_null());
@@ -87,13 +88,13 @@ TEST(WebStation, ServesTheStateAndQueuesOnlyCheckedOrdersWithTheToken) {
   const std::string order = R"({"control": "external", "rudder_deg": 10})";
   EXPECT_EQ(call(port, http::verb::post, helm, order).status, 403);
   EXPECT_EQ(call(port, http::verb::post, helm + "?token=x", order).status, 403);
-  EXPECT_EQ(call(port, http::verb::post, helm + "?token=" + station.token(),
-                 R"({"rudder_deg": 90})")
-                .status,
-            400);
-  EXPECT_EQ(call(port, http::verb::post, "/api/vessels/v2/helm?token=" + station.token(), order)
-                .status,
-            404);
+  EXPECT_EQ(
+      call(port, http::verb::post, helm + "?token=" + station.token(), R"({"rudder_deg": 90})")
+          .status,
+      400);
+  EXPECT_EQ(
+      call(port, http::verb::post, "/api/vessels/v2/helm?token=" + station.token(), order).status,
+      404);
   EXPECT_TRUE(station.take_orders().empty());
   EXPECT_EQ(call(port, http::verb::post, helm + "?token=" + station.token(), order).status, 202);
   const auto orders = station.take_orders();
@@ -103,9 +104,9 @@ TEST(WebStation, ServesTheStateAndQueuesOnlyCheckedOrdersWithTheToken) {
   EXPECT_EQ(orders[0].parameters[0].first, "vw.control");
 
   // Another site's name for 127.0.0.1 is not served; unknown paths are not found.
-  EXPECT_EQ(call(port, http::verb::get, "/api/state", "", "evil.example:" + std::to_string(port))
-                .status,
-            403);
+  EXPECT_EQ(
+      call(port, http::verb::get, "/api/state", "", "evil.example:" + std::to_string(port)).status,
+      403);
   EXPECT_EQ(call(port, http::verb::get, "/../CMakeLists.txt").status, 404);
   station.stop();
   const auto counters = station.counters_json();
@@ -119,9 +120,9 @@ TEST(WebStation, AWebSocketClientGetsThePicturesAndAStalledOneHoldsNothingUp) {
   const int port = station.port();
   asio::io_context io;
   auto open = [&] {
-    auto ws = std::make_unique<beast::websocket::stream<tcp::socket>>(io);
-    ws->next_layer().connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"),
-                                           static_cast<unsigned short>(port)));
+    auto ws = std::make_unique<beast::websocket::stream<Tcp::socket>>(io);
+    ws->next_layer().connect(
+        Tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)));
     ws->handshake("127.0.0.1:" + std::to_string(port), "/ws");
     return ws;
   };

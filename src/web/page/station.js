@@ -41,8 +41,9 @@ function chartStyle(feature, resolution) {
     case 'aid': {
       const c = String(feature.get('COLOUR') || '');
       const color = c.startsWith('3') ? '#d32f2f' : c.startsWith('4') ? '#2e7d32' : '#f9a825';
+      // Small diamonds: not to be taken for vessels.
       return new ol.style.Style({
-        image: new ol.style.Circle({ radius: 3.5, fill: fill(color), stroke: stroke('#222', 0.8) }),
+        image: new ol.style.RegularShape({ points: 4, radius: 3, fill: fill(color), stroke: stroke('#222', 0.5) }),
       });
     }
     case 'berth':
@@ -106,8 +107,12 @@ function vesselStyle(feature, resolution) {
       stroke: stroke(selected ? '#000' : color, selected ? 2 : 1),
     }));
   } else {
+    // A triangle pointing along the heading (true north up: the map's rotation is 0).
     styles.push(new ol.style.Style({
-      image: new ol.style.Circle({ radius: selected ? 6 : 4.5, fill: fill(color), stroke: stroke(selected ? '#000' : '#fff', selected ? 2 : 1) }),
+      image: new ol.style.RegularShape({
+        points: 3, radius: selected ? 9 : 7, rotation: v.heading_deg * Math.PI / 180,
+        fill: fill(color), stroke: stroke(selected ? '#000' : '#fff', selected ? 2 : 1.2),
+      }),
     }));
   }
   // Heading line: a fixed length on screen (40 px), from true north as truth.csv.
@@ -141,10 +146,14 @@ const trailStyle = (feature) => new ol.style.Style({
 });
 
 function showState(state) {
-  lastState = state;
   document.getElementById('sim-time').textContent = state.t_s.toFixed(0);
   document.getElementById('utc').textContent = new Date(state.utc_s * 1000).toISOString().replace('.000', '') ;
   document.getElementById('vessel-count').textContent = state.vessels.length;
+  document.getElementById('paused-flag').textContent = state.paused ? 'paused' : `${state.factor}×`;
+  const factor = document.getElementById('factor');
+  if (!lastState && [...factor.options].some((o) => Number(o.value) === state.factor)) {
+    factor.value = String(state.factor);
+  }
   const seen = new Set();
   for (const v of state.vessels) {
     seen.add(v.id);
@@ -180,6 +189,7 @@ function showState(state) {
       trails.delete(f.getId());
     }
   }
+  lastState = state;
   showSelected();
 }
 
@@ -234,10 +244,23 @@ async function order(body) {
   message.textContent = r.ok ? `${id}: ${JSON.stringify(body)} sent` : `${id}: ${answer.error || r.status}`;
 }
 
+async function pace(body) {
+  const r = await fetch('/api/run', {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json', Authorization: 'Bearer ' + token },
+    body: JSON.stringify(body),
+  });
+  if (!r.ok) document.getElementById('paused-flag').textContent = (await r.json()).error;
+}
+
 const numberOf = (id) => Number(document.getElementById(id).value);
 function wirePanel() {
   // The lease of a TraCI take-over (vw.timeout_s) would hand back after 30 s without orders;
   // an instructor at the page holds the helm for up to an hour.
+  document.getElementById('run-control').hidden = !token;
+  document.getElementById('pause').onclick = () => pace({ paused: true });
+  document.getElementById('resume').onclick = () => pace({ paused: false });
+  document.getElementById('factor').onchange = () => pace({ factor: numberOf('factor') });
   document.getElementById('take-helm').onclick = () => order({ control: 'external', timeout_s: 3600 });
   document.getElementById('hand-back').onclick = () => order({ control: 'pilot' });
   document.getElementById('send-rudder').onclick = () => order({ rudder_deg: numberOf('rudder-deg') });
