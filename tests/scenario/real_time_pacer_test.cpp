@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -71,6 +72,26 @@ TEST(RealTimePacer, StartSamplesTheSystemClock) {
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   EXPECT_NEAR(pacer.start_utc_s(), now, 0.5);
   EXPECT_THROW(RealTimePacer(0.0), std::invalid_argument);
+}
+
+// The page's pause and speed factor (docs/web-station.md): from the step of the change on, steps
+// go at the new factor, the time paused counts as no lag, and the UTC of simulated 0 stays.
+TEST(RealTimePacer, ChangeFactorPacesOnFromNowAfterAPause) {
+  RealTimePacer pacer(10.0);
+  pacer.start();
+  const double utc_s = pacer.start_utc_s();
+  pacer.wait_for(0.5);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // paused
+  pacer.change_factor(2.0, 0.5);
+  const auto t0 = Clock::now();
+  pacer.wait_for(1.0);  // 0.5 simulated s at 2x: 250 ms from the change
+  const double gap_s = since(t0);
+  EXPECT_GE(gap_s, 0.25 - kEarlyS);
+  EXPECT_LE(gap_s, 0.25 + kLateS);
+  EXPECT_LT(pacer.max_lag_s(), kLateS) << "the pause counted as lag";
+  EXPECT_EQ(pacer.factor(), 2.0);
+  EXPECT_EQ(pacer.start_utc_s(), utc_s);
+  EXPECT_THROW(pacer.change_factor(0.0, 1.0), std::invalid_argument);
 }
 
 }  // namespace

@@ -17,5 +17,6 @@ if(VW_NODE)
             $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/browser
             ${PROJECT_SOURCE_DIR}/scenarios/chesapeake.json 1000)
   set_tests_properties(vwsim_web_browser PROPERTIES
-    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400)
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
+    LABELS "e2e;slow")  # 80-90 s: the Chesapeake chart and a 900 s run, partly paced
 endif()
