@@ -13,6 +13,7 @@
 #include "app/report_command.h"
 #include "app/score_command.h"
 #include "app/sweep_command.h"
+#include "app/web_run.h"
 #include "core/config_error.h"
 #include "core/strict_number.h"
 #include "coupling/traffic_backend.h"
@@ -25,7 +26,7 @@ const char* const kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
     "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N]\n"
     "                 [--traci-wait S] [--gui]\n"
-    "                 [--threads 1|2]\n"
+    "                 [--threads 1|2] [--web PORT]\n"
     "  Runs a scenario (the embedded default when none is given) and writes\n"
     "  DIR/truth.csv and DIR/summary.json (DIR defaults to vw-out/<scenario name>).\n"
     "  --real-time paces the run to the wall clock (FACTOR simulated s per wall s, default 1)\n"
@@ -35,6 +36,9 @@ const char* const kUsage =
     "  --gui shows the run in sumo-gui.\n"
     "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
     "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
+    "  --web serves the live picture and an instructor's helm in the browser on\n"
+    "  127.0.0.1:PORT (0: a free port), in real time unless --real-time says otherwise;\n"
+    "  the URL with its token is printed (docs/web-station.md).\n"
     "usage: vwsim sweep SWEEP.json --out DIR [--jobs N] [--backend local|slurm] [--timeout S]\n"
     "                   [--quiet]\n"
     "  Runs every case of a sweep (docs/sweeps.md) as its own vwsim run, N at a time, resuming\n"
@@ -63,6 +67,8 @@ int run_command(const std::vector<std::string>& args) {
   std::optional<int> traci_clients;
   std::optional<double> traci_wait_s;
   bool gui = false;
+  std::optional<int> web_port;
+  bool real_time_given = false;
   auto whole_number = [](const std::string& flag, double v, double low, double high) {
     if (v < low || v > high || v != static_cast<double>(static_cast<long long>(v))) {
       throw std::invalid_argument(flag + " must be a whole number from " +
@@ -91,6 +97,7 @@ int run_command(const std::vector<std::string>& args) {
     } else if (a == "--quiet") {
       options.quiet = true;
     } else if (a == "--real-time") {
+      real_time_given = true;
       options.real_time_factor = 1.0;
       if (i + 1 < args.size() && !args[i + 1].empty() &&
           (std::isdigit(static_cast<unsigned char>(args[i + 1][0])) || args[i + 1][0] == '.')) {
@@ -107,6 +114,8 @@ int run_command(const std::vector<std::string>& args) {
       if (!(*traci_wait_s > 0.0 && *traci_wait_s <= vw::scenario::kMaxTraciWaitS))
         throw std::invalid_argument("--traci-wait must be a number of seconds above 0, at most " +
                                     std::to_string(static_cast<int>(vw::scenario::kMaxTraciWaitS)));
+    } else if (a == "--web") {
+      web_port = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 65535);
     } else if (a == "--gui") {
       gui = true;
     } else if (a == "--threads") {
@@ -133,6 +142,14 @@ int run_command(const std::vector<std::string>& args) {
     std::fprintf(stderr, "vwsim: running %s (%s) into %s\n", scenario.name.c_str(),
                  scenario.file.empty() ? "embedded default" : scenario.file.c_str(),
                  options.out_dir.c_str());
+  }
+  // A picture to watch goes at the pace of the wall clock unless asked otherwise.
+  if (web_port && !real_time_given) options.real_time_factor = 1.0;
+  std::unique_ptr<vw::web::WebStation> web_station;
+  if (web_port) {
+    web_station =
+        vw::app::start_web_station(scenario, *web_port, options.out_dir, options.real_time_factor);
+    options.web_station = web_station.get();
   }
   const auto summary = vw::scenario::run_scenario(scenario, options);
   const auto out = std::filesystem::absolute(options.out_dir).string();
