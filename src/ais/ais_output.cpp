@@ -28,15 +28,15 @@ AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_na
   if (!config.log_file.empty()) {
     const std::filesystem::path p(config.log_file);
     log_path_ = p.is_absolute() ? p.string() : (std::filesystem::path(out_dir) / p).string();
-    std::error_code ec;
-    std::filesystem::create_directories(std::filesystem::path(log_path_).parent_path(), ec);
-    log_ = std::fopen(log_path_.c_str(), "wb");
-    if (!log_)
-      throw core::ConfigError(scenario_file, json_path + "/log_file", "cannot create " + log_path_);
+    try {
+      log_ = std::make_unique<io::OutputFile>(log_path_);
+    } catch (const io::OutputError& e) {
+      throw core::ConfigError(scenario_file, json_path + "/log_file", e.what());
+    }
   }
 }
 
-AisOutput::~AisOutput() { finish(); }
+AisOutput::~AisOutput() = default;
 
 void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s) {
   ++messages_;
@@ -56,16 +56,13 @@ void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s
       datagram += (udp_tag_block_ ? tag : std::string()) + bare(s) + "\r\n";
     udp_->send({reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()});
   }
-  if (log_) {
-    for (const auto& s : sentences) std::fprintf(log_, "%s%s\r\n", tag.c_str(), bare(s).c_str());
+  if (log_ && log_->is_open()) {
+    for (const auto& s : sentences) log_->print("%s%s\r\n", tag.c_str(), bare(s).c_str());
   }
 }
 
 void AisOutput::finish() {
-  if (log_) {
-    std::fclose(log_);
-    log_ = nullptr;
-  }
+  if (log_) log_->close();
 }
 
 nlohmann::json AisOutput::metrics() const {

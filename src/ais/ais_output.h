@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ais/ais_config.h"
+#include "io/output_file.h"
 #include "io/udp_sender.h"
 
 namespace vw::ais {
@@ -27,7 +28,7 @@ class AisOutput {
   AisOutput& operator=(const AisOutput&) = delete;
 
   void write(const std::vector<std::string>& sentences, double rx_utc_s);
-  void finish();
+  void finish();  // closes the log; throws io::OutputError when it could not be written
   nlohmann::json metrics() const;
   const std::string& log_path() const { return log_path_; }
 
@@ -35,7 +36,7 @@ class AisOutput {
   std::string source_;
   bool udp_tag_block_ = false;
   std::unique_ptr<io::UdpSender> udp_;
-  std::FILE* log_ = nullptr;
+  std::unique_ptr<io::OutputFile> log_;  // NAME.partial until the run completes
   std::string log_path_;
   std::uint64_t messages_ = 0, sentences_ = 0;
 };

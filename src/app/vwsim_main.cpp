@@ -11,6 +11,7 @@
 #include "app/demand_command.h"
 #include "app/maneuver_command.h"
 #include "app/report_command.h"
+#include "app/stop_signals.h"
 #include "app/sweep_command.h"
 #include "core/config_error.h"
 #include "core/strict_number.h"
@@ -32,6 +33,9 @@ const char* const kUsage =
     "  the helm of any vessel (docs/traci.md); --gui shows the run in sumo-gui.\n"
     "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
     "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
+    "  Outputs are written as NAME.partial and renamed when the run completes. SIGTERM, SIGINT\n"
+    "  or SIGHUP end the run after its step (summary.json \"complete\": false). Exit status:\n"
+    "  0 complete, 1 error or incomplete, 2 bad command line, 128+N stopped by signal N.\n"
     "usage: vwsim sweep SWEEP.json --out DIR [--jobs N] [--backend local|slurm] [--timeout S]\n"
     "                   [--quiet]\n"
     "  Runs every case of a sweep (docs/sweeps.md) as its own vwsim run, N at a time, resuming\n"
@@ -72,7 +76,9 @@ int run_command(const std::vector<std::string>& args) {
       options.out_dir = value();
     } else if (a == "--duration") {
       options.duration_s = vw::core::parse_cli_number(a, value());
-      if (!(options.duration_s > 0)) throw std::invalid_argument("--duration must be > 0");
+      // The scenario's own bound (docs/scenario.md, time.duration_s): a year of simulated time.
+      if (!(options.duration_s > 0 && options.duration_s <= 366.0 * 86400.0))
+        throw std::invalid_argument("--duration must be > 0 and at most a year (31622400 s)");
     } else if (a == "--seed") {
       const double seed = vw::core::parse_cli_number(a, value());
       if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed))) {
@@ -119,12 +125,14 @@ int run_command(const std::vector<std::string>& args) {
                  scenario.file.empty() ? "embedded default" : scenario.file.c_str(),
                  options.out_dir.c_str());
   }
+  vw::app::install_stop_signals();
+  options.stop_signal = &vw::app::stop_signal();
   const auto summary = vw::scenario::run_scenario(scenario, options);
   const auto out = std::filesystem::absolute(options.out_dir).string();
   if (!summary.complete) {
-    std::fprintf(stderr, "vwsim: run failed: %s\n  partial results in %s\n", summary.error.c_str(),
-                 out.c_str());
-    return 1;
+    std::fprintf(stderr, "vwsim: run %s: %s\n  partial results (NAME.partial) in %s\n",
+                 summary.stop_signal ? "stopped" : "failed", summary.error.c_str(), out.c_str());
+    return summary.stop_signal ? 128 + summary.stop_signal : 1;
   }
   std::printf(
       "vwsim: %s done: %.0f s simulated in %.2f s wall, %ld vessels departed, %ld arrived, "

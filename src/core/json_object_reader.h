@@ -105,8 +105,9 @@ class ObjectReader {
   }
   static constexpr std::size_t kMaxNameLength = 100;
 
-  // A file the run writes, relative to the run's output folder: never empty, never absolute, never
-  // climbing out with "..", so a scenario cannot write outside the output folder.
+  // A file the run writes: relative to the run's output folder and never climbing out of it with
+  // "..", or an absolute path given on purpose (never a folder or a device). Never empty, so an
+  // output is never skipped silently.
   std::string output_file(const std::string& key, const std::string& fallback) {
     const std::string f = text(key, fallback);
     check_output_file(at(key), f);
@@ -114,15 +115,23 @@ class ObjectReader {
   }
   void check_output_file(const std::string& path, const std::string& f) const {
     const std::string hint =
-        "a file name relative to the run's output folder (--out), e.g. \"ais.log\"";
+        "a file name relative to the run's output folder (--out), e.g. \"ais.log\", or an "
+        "absolute path of a file";
     if (f.empty()) fail(path, "is an empty file name: the output would be silently skipped", hint);
+    if (f.find('\0') != std::string::npos) fail(path, "contains a NUL character", hint);
     const std::filesystem::path p(f);
-    if (p.is_absolute())
-      fail(path, "'" + f + "' is absolute: outputs stay inside the output folder", hint);
     for (const auto& part : p) {
       if (part == "..") fail(path, "'" + f + "' climbs out of the output folder with '..'", hint);
       if (part.string().size() > 255)
         fail(path, "has a path component longer than 255 bytes", hint);
+    }
+    const std::string leaf = p.filename().string();
+    if (leaf.empty() || leaf == ".") fail(path, "'" + f + "' names a folder, not a file", hint);
+    std::error_code ec;
+    const auto status = std::filesystem::status(p, ec);
+    if (p.is_absolute() && std::filesystem::exists(status) &&
+        !std::filesystem::is_regular_file(status)) {
+      fail(path, "'" + f + "' exists and is not a regular file (a folder or a device)", hint);
     }
   }
 

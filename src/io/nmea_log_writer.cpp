@@ -3,8 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <ctime>
-#include <filesystem>
-#include <stdexcept>
+#include <cstdio>
 
 namespace vw::io {
 namespace {
@@ -30,18 +29,10 @@ std::string iso8601_utc_ms(double utc_s) {
 }
 
 NmeaLogWriter::NmeaLogWriter(std::string path, bool timestamps)
-    : path_(std::move(path)), timestamps_(timestamps) {
-  file_ = std::fopen((path_ + ".partial").c_str(), "wb");
-  if (!file_)
-    throw std::runtime_error(path_ + ": cannot create the NMEA log: " + std::strerror(errno));
-}
-
-NmeaLogWriter::~NmeaLogWriter() {
-  if (file_) std::fclose(file_);
-}
+    : file_(std::move(path)), timestamps_(timestamps) {}
 
 void NmeaLogWriter::write(double utc_s, std::string_view sentence) {
-  if (!file_) return;
+  if (!file_.is_open()) return;
   if (timestamps_) {
     const double ms_total = std::floor(utc_s * 1000.0 + 1e-6);
     const auto second = static_cast<std::int64_t>(std::floor(ms_total / 1000.0));
@@ -50,23 +41,16 @@ void NmeaLogWriter::write(double utc_s, std::string_view sentence) {
       cached_second_ = second;
     }
     const int ms = static_cast<int>(ms_total - static_cast<double>(second) * 1000.0);
-    std::fprintf(file_, "%s.%03dZ ", prefix_, ms);
     // The line ends with LF only: strip the wire's CR LF.
     std::string_view s = sentence;
     while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
-    std::fwrite(s.data(), 1, s.size(), file_);
-    std::fputc('\n', file_);
+    file_.print("%s.%03dZ %.*s\n", prefix_, ms, static_cast<int>(s.size()), s.data());
   } else {
-    std::fwrite(sentence.data(), 1, sentence.size(), file_);
+    file_.write(sentence.data(), sentence.size());
   }
   ++lines_;
 }
 
-void NmeaLogWriter::finish() {
-  if (!file_) return;
-  std::fclose(file_);
-  file_ = nullptr;
-  std::filesystem::rename(path_ + ".partial", path_);
-}
+void NmeaLogWriter::finish() { file_.close(); }
 
 }  // namespace vw::io

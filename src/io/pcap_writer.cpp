@@ -123,17 +123,8 @@ std::vector<std::uint8_t> build_udp_ipv4_packet(Ipv4Endpoint source, Ipv4Endpoin
   return out;
 }
 
-void PcapWriter::FileCloser::operator()(std::FILE* f) const {
-  if (f != nullptr) std::fclose(f);
-}
-
 PcapWriter::PcapWriter(const std::string& path, PcapWriterOptions options)
-    : path_(path), options_(options) {
-  file_.reset(std::fopen(path.c_str(), "wb"));
-  if (!file_) {
-    throw std::runtime_error("cannot open pcap file '" + path +
-                             "' for writing: " + std::strerror(errno));
-  }
+    : path_(path), options_(options), file_(std::make_unique<OutputFile>(path)) {
   std::vector<std::uint8_t> header;
   header.reserve(kPcapGlobalHeaderSize);
   put_le32(header, kPcapMagic);
@@ -152,9 +143,7 @@ PcapWriter& PcapWriter::operator=(PcapWriter&&) noexcept = default;
 
 void PcapWriter::write_bytes(const void* data, std::size_t size) {
   if (!file_) throw std::runtime_error("pcap file '" + path_ + "' is closed");
-  if (std::fwrite(data, 1, size, file_.get()) != size) {
-    throw std::runtime_error("cannot write pcap file '" + path_ + "': " + std::strerror(errno));
-  }
+  file_->write(data, size);
 }
 
 void PcapWriter::write_udp(PcapTimestamp time, Ipv4Endpoint source, Ipv4Endpoint destination,
@@ -189,18 +178,13 @@ void PcapWriter::write_udp(PcapTimestamp time, Ipv4Endpoint source, Ipv4Endpoint
 }
 
 void PcapWriter::flush() {
-  if (!file_) return;
-  if (std::fflush(file_.get()) != 0) {
-    throw std::runtime_error("cannot flush pcap file '" + path_ + "': " + std::strerror(errno));
-  }
+  if (file_) file_->flush();
 }
 
 void PcapWriter::close() {
   if (!file_) return;
-  std::FILE* f = file_.release();
-  if (std::fclose(f) != 0) {
-    throw std::runtime_error("cannot close pcap file '" + path_ + "': " + std::strerror(errno));
-  }
+  const std::unique_ptr<OutputFile> f = std::move(file_);
+  f->close();
 }
 
 }  // namespace vw::io

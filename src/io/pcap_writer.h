@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "io/output_file.h"
+
 namespace vw::io {
 
 // An IPv4 address in host byte order plus a UDP port.
@@ -64,17 +66,17 @@ struct PcapWriterOptions {
 
 class PcapWriter {
  public:
-  // Creates (truncates) `path` and writes the global header. Throws std::runtime_error naming
-  // the path and the reason when the file cannot be opened or written.
+  // Creates (truncates) `path` as an output file (io/output_file.h: PATH.partial until renamed)
+  // and writes the global header. Throws OutputError naming the file when it cannot be written.
   explicit PcapWriter(const std::string& path, PcapWriterOptions options = {});
-  ~PcapWriter();  // closes; errors on this last flush are ignored (call close() to see them)
+  ~PcapWriter();  // leaves an unclosed file as PATH.partial (call close() to finish it)
   PcapWriter(PcapWriter&&) noexcept;
   PcapWriter& operator=(PcapWriter&&) noexcept;
   PcapWriter(const PcapWriter&) = delete;
   PcapWriter& operator=(const PcapWriter&) = delete;
 
-  // One UDP datagram. IPv4 identification counts up per packet from 0. Throws
-  // std::runtime_error on a write error or when closed; std::invalid_argument when too large.
+  // One UDP datagram. IPv4 identification counts up per packet from 0. Throws OutputError on a
+  // write error, std::runtime_error when closed; std::invalid_argument when too large.
   void write_udp(PcapTimestamp time, Ipv4Endpoint source, Ipv4Endpoint destination,
                  std::span<const std::uint8_t> payload);
   void flush();
@@ -85,14 +87,11 @@ class PcapWriter {
   const std::string& path() const { return path_; }
 
  private:
-  struct FileCloser {
-    void operator()(std::FILE* f) const;
-  };
   void write_bytes(const void* data, std::size_t size);
 
   std::string path_;
   PcapWriterOptions options_;
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  std::unique_ptr<OutputFile> file_;
   std::uint64_t packets_written_ = 0;
   std::uint16_t next_identification_ = 0;
 };

@@ -1,9 +1,11 @@
 #pragma once
-// The truth log: one row per vessel per output step. Written to NAME.partial and renamed when
-// the run completes, so an interrupted run never leaves a file that looks complete.
-#include <cstdio>
+// The truth log: one row per vessel per output step. An output file (io/output_file.h): written
+// to NAME.partial and renamed when the run completes, so an interrupted run never leaves a file
+// that looks complete.
 #include <optional>
 #include <string>
+
+#include "io/output_file.h"
 
 namespace vw::io {
 
@@ -28,22 +30,19 @@ struct TruthRow {
 
 class TruthCsvWriter {
  public:
-  // Throws std::runtime_error naming the file when it cannot be created.
+  // Throws OutputError naming the file when it cannot be created or written.
   TruthCsvWriter(std::string path, bool georeferenced);
-  ~TruthCsvWriter();
   TruthCsvWriter(const TruthCsvWriter&) = delete;
   TruthCsvWriter& operator=(const TruthCsvWriter&) = delete;
 
   void write(const TruthRow& row);
-  // Flushes, closes and renames NAME.partial to NAME.
+  // Flushes and closes (renamed with the run's other outputs).
   void finish();
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file_.path(); }
   long rows() const { return rows_; }
 
  private:
-  std::string path_;
-  std::string partial_path_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
   bool georeferenced_ = false;
   long rows_ = 0;
 };

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/angles.h"
+#include "io/output_file.h"
 
 namespace vw::radar {
 
@@ -99,16 +100,15 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
     }
   }
 
-  FILE* fp = std::fopen(path.c_str(), "wb");
-  if (fp == nullptr) throw std::runtime_error(path + ": cannot write the PPI picture");
+  // An output file (io/output_file.h): PATH.partial until the run completes.
+  io::OutputFile out(path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    std::fclose(fp);
-    throw std::runtime_error(path + ": libpng failed");
+    throw io::OutputError(out.partial_path() + ": libpng failed to write the PPI picture");
   }
-  png_init_io(png, fp);
+  png_init_io(png, out.stream());
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
                PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -116,7 +116,7 @@ void write_ppi_png(const std::string& path, const RadarParameters& p, double ant
   for (int y = 0; y < h; ++y) png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * w * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(fp) != 0) throw std::runtime_error(path + ": write failed");
+  out.close();
 }
 
 }  // namespace vw::radar

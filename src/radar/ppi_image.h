@@ -16,7 +16,7 @@ struct PpiMarker {  // true vessel positions, drawn as small rings (to compare w
 
 // `video`: azimuths × range_cells counts, spoke 0 first, spoke 0 at true north, which is
 // `true_north_grid_rad` (γ) from the picture's up (grid north of the net). Throws
-// std::runtime_error naming the file when it cannot be written.
+// io::OutputError naming the file when it cannot be written (PATH.partial until the run ends).
 void write_ppi_png(const std::string& path, const RadarParameters& p, double antenna_x_m,
                    double antenna_y_m, const std::vector<std::uint8_t>& video,
                    const RadarWorld& world, const std::vector<PpiMarker>& markers,

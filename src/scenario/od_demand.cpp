@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/config_error.h"
+#include "core/config_json.h"
 #include "core/geodesy.h"
 #include "core/json_object_reader.h"
 #include "core/sumo_home.h"
@@ -69,14 +70,7 @@ std::string nearest_node(const NetGraph& g, double x, double y) {
 }  // namespace
 
 OdDemand read_od_demand(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, "", "cannot open the demand table", "check the path");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw ConfigError(file, "", std::string("is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = core::parse_config_json(core::read_config_file(file), file);
   ObjectReader root(j, file, "");
   OdDemand d;
   d.file = file;

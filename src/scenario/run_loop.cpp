@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -51,6 +52,26 @@ traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario,
   return traffic::TrafficBehaviours(std::move(structures));
 }
 
+std::string signal_name(int signal_number) {
+  switch (signal_number) {
+    case SIGTERM: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(signal_number);
+  }
+}
+
+// The topmost folder of `dir` that does not exist yet ("" when `dir` exists).
+std::string first_missing_folder(const fs::path& dir) {
+  fs::path missing;
+  for (fs::path p = fs::absolute(dir).lexically_normal(); !p.empty() && !fs::exists(p);
+       p = p.parent_path()) {
+    missing = p;
+    if (p == p.parent_path()) break;
+  }
+  return missing.string();
+}
+
 }  // namespace
 
 // ---- preparation ----------------------------------------------------------------------------
@@ -67,6 +88,9 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
   summary_.scenario = scenario.file.empty() ? "<embedded default>" : scenario.file;
   summary_.seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   duration_s_ = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
+  // Everything that can be wrong with the scenario is found before the first output exists.
+  geo_ = georeference_of(scenario);
+  check_step_observer_sections(scenario, geo_ ? &*geo_ : nullptr);
   behaviours_ = traffic_behaviours_of(scenario, summary_.scenario, backend);
 
   load_vessel_library();
@@ -75,12 +99,16 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
   environment_ = environment_with_weather(
       world::build_environment(scenario.current, scenario.wind, summary_.seed), scenario.events,
       summary_.seed);
-
-  open_outputs();
   load_grounding_chart();
-
   vessel_types_.emplace(library_, scenario.mooring_dwell_s, summary_.scenario);
   dt_s_ = backend.step_length_s();
+
+  try {
+    open_outputs();
+  } catch (...) {
+    remove_what_setup_created();  // a run that never started leaves nothing behind
+    throw;
+  }
 
   // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock;
   // SCHED_FIFO and locked memory for the paced thread (and the threads it starts later).
@@ -107,12 +135,32 @@ void RunLoop::load_vessel_library() {
 
 // truth.csv and the observers' outputs (sensors, AIS, radar), written as NAME.partial.
 void RunLoop::open_outputs() {
-  geo_ = georeference_of(scenario_);
-  fs::create_directories(options_.out_dir);
-  truth_.emplace((fs::path(options_.out_dir) / "truth.csv").string(), geo_.has_value());
+  created_out_dir_ = first_missing_folder(options_.out_dir);
+  std::error_code ec;
+  fs::create_directories(options_.out_dir, ec);
+  if (ec) {
+    throw io::OutputError(options_.out_dir + ": cannot create the output folder: " + ec.message());
+  }
   summary_path_ = (fs::path(options_.out_dir) / "summary.json").string();
+  reserve_summary_json(summary_path_);
+  truth_.emplace((fs::path(options_.out_dir) / "truth.csv").string(), geo_.has_value());
   const ObserverContext observer_context{options_.out_dir, summary_.seed, geo_ ? &*geo_ : nullptr};
   observers_ = build_step_observers(scenario_, observer_context);
+}
+
+// The outputs' .partial files, and the folders setup created when they are empty now.
+void RunLoop::remove_what_setup_created() {
+  truth_.reset();
+  observers_.clear();
+  outputs_.discard();
+  std::error_code ec;
+  if (!summary_path_.empty()) fs::remove(summary_path_ + io::kPartialSuffix, ec);
+  if (created_out_dir_.empty()) return;
+  for (fs::path p = fs::absolute(options_.out_dir).lexically_normal(); !p.empty();
+       p = p.parent_path()) {
+    if (!fs::is_directory(p, ec) || !fs::is_empty(p, ec) || !fs::remove(p, ec)) break;
+    if (p == fs::path(created_out_dir_)) break;
+  }
 }
 
 // The chart's depth areas for the grounding check, when the scenario names a world file.
@@ -133,16 +181,23 @@ void RunLoop::load_grounding_chart() {
 RunSummary RunLoop::run() {
   try {
     run_steps();
-  } catch (const coupling::BackendError& e) {
-    summary_.error = e.what();
-    worker_.wait();
   } catch (const core::ConfigError& e) {
     worker_.wait();
     // Found only once SUMO runs (e.g. a vType without a library type): report, then fail.
     summary_.error = e.what();
+    close_outputs();
     summary_.wall_time_s = seconds_since(wall_start_);
     write_summary_json(summary_path_, summary_);
     throw;
+  } catch (const std::exception& e) {
+    // SUMO failed, or an output could not be written (disk full): the run ends here, its
+    // summary says why and its outputs stay NAME.partial.
+    summary_.error = e.what();
+    try {
+      worker_.wait();
+    } catch (const std::exception& also) {
+      warnings_.add(also.what());
+    }
   }
   finish();
   return summary_;
@@ -163,6 +218,7 @@ void RunLoop::run_steps() {
     const bool on_worker = step_vessels(t);
     hand_over_to_sumo(t);
     if (!on_worker) settle_step();
+    if (stop_requested()) break;
   }
   settle_step();
   summary_.timing.loop_s = seconds_since(loop_start);
@@ -211,6 +267,15 @@ void RunLoop::take_snapshot() {
 
 bool RunLoop::run_is_over(double t_s) const {
   return t_s >= duration_s_ - 1e-9 || (vessels_.empty() && backend_.expected_count() == 0);
+}
+
+bool RunLoop::stop_requested() {
+  const int signal_number = options_.stop_signal ? options_.stop_signal->load() : 0;
+  if (signal_number == 0) return false;
+  summary_.stop_signal = signal_number;
+  summary_.error = "stopped by " + signal_name(signal_number) + " after the step at t = " +
+                   std::to_string(summary_.sim_time_s) + " s";
+  return true;
 }
 
 // 4. The serial part: everything that changes helms or needs every vessel's state at t runs
@@ -511,12 +576,10 @@ void RunLoop::report_progress(double t_s, bool last) {
 
 // ---- the end --------------------------------------------------------------------------------
 
-// 7. What the run counted goes into the summary; truth.csv is renamed only when complete.
+// 7. What the run counted goes into the summary; the outputs are renamed only when complete.
 void RunLoop::finish() {
-  for (auto& o : observers_) {
-    o->finish();
-    summary_.observer_metrics[o->name()] = o->metrics();
-  }
+  close_outputs();  // observers send what they still hold, then close their files
+  for (auto& o : observers_) summary_.observer_metrics[o->name()] = o->metrics();
   if (summary_.steps > 0) report_progress(summary_.sim_time_s, true);
   if (pacer_) {
     summary_.real_time = {pacer_->factor(),
@@ -538,12 +601,34 @@ void RunLoop::finish() {
   for (const auto& [id, v] : vessels_)
     ++(v->moored_at_s ? summary_.moored_at_end : summary_.under_way_at_end);
   summary_.truth_rows = truth_->rows();
-  summary_.wall_time_s = seconds_since(wall_start_);
   if (summary_.error.empty()) {
-    truth_->finish();
-    summary_.complete = true;
+    try {
+      outputs_.commit();  // the one place where NAME.partial becomes NAME
+      summary_.complete = true;
+    } catch (const io::OutputError& e) {
+      summary_.error = e.what();
+    }
   }
+  summary_.wall_time_s = seconds_since(wall_start_);
   write_summary_json(summary_path_, summary_);
+}
+
+// Flushes and closes every output file (observers first: they send what they still hold). A file
+// that cannot be written makes the run incomplete; its name is in the error.
+void RunLoop::close_outputs() {
+  auto attempt = [this](auto&& close) {
+    try {
+      close();
+    } catch (const std::exception& e) {
+      if (summary_.error.empty()) {
+        summary_.error = e.what();
+      } else {
+        warnings_.add(e.what());
+      }
+    }
+  };
+  for (auto& o : observers_) attempt([&] { o->finish(); });
+  attempt([&] { truth_->finish(); });
 }
 
 void RunLoop::count_events() {

@@ -14,6 +14,7 @@
 
 #include "core/geodesy.h"
 #include "coupling/traffic_backend.h"
+#include "io/output_file.h"
 #include "io/truth_csv_writer.h"
 #include "pilot/helm_parameter_gate.h"
 #include "scenario/grounding_check.h"
@@ -61,6 +62,7 @@ class RunLoop {
   // Preparation, called by the constructor.
   void load_vessel_library();
   void open_outputs();
+  void remove_what_setup_created();
   void load_grounding_chart();
 
   // The steps, in the order run_steps() calls them.
@@ -69,6 +71,7 @@ class RunLoop {
   void admit_departures();  // 2. SUMO's departures become vessels
   void take_snapshot();     // 3. every vessel's state at t
   bool run_is_over(double t_s) const;
+  bool stop_requested();  // a signal asked the run to end after this step
   void decide_serially(double t_s);  // 4. events, client orders, helms, behaviours
   void apply_scheduled_helm_events(double t_s);
   void exchange_client_orders(double t_s);
@@ -78,6 +81,7 @@ class RunLoop {
   void hand_over_to_sumo(double t_s);  // 6. new positions into SUMO, arrivals out
   void settle_step();                  //    the worker's results: warnings, arrivals, times
   void finish();                       // 7. observers, counters, summary.json
+  void close_outputs();
 
   // Pieces of the stages.
   void admit(const std::string& id);
@@ -98,6 +102,9 @@ class RunLoop {
   pilot::HelmParameterGate* helm_gate_;  // may be null
 
   const Clock::time_point wall_start_;
+  // Every output file of the run: NAME.partial until finish() renames them all (io/output_file.h).
+  io::RunOutputs outputs_;
+  std::string created_out_dir_;  // the topmost folder setup created ("" when --out existed)
   RunSummary summary_;
   RunWarnings warnings_;
   double duration_s_ = 0.0;

@@ -1,8 +1,15 @@
 #include "scenario/run_summary_json.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+
+#include "io/output_file.h"
 
 namespace vw::scenario {
 namespace {
@@ -22,6 +29,22 @@ nlohmann::ordered_json trip_statistics(const std::vector<Trip>& trips, double Tr
 }
 
 }  // namespace
+
+void reserve_summary_json(const std::string& path) {
+  const std::string partial = path + ".partial";
+  const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    throw io::OutputError(partial + ": cannot create the run's summary: " +
+                          std::strerror(errno));
+  }
+  // Blocks of the file system, not a hole: a disk that fills up later cannot take them.
+  const int error_number = ::posix_fallocate(fd, 0, kSummaryReserveBytes);
+  ::close(fd);
+  if (error_number != 0 && error_number != EOPNOTSUPP && error_number != EINVAL) {
+    throw io::OutputError(partial + ": cannot reserve room for the run's summary: " +
+                          std::strerror(error_number));
+  }
+}
 
 void write_summary_json(const std::string& path, const RunSummary& s) {
   nlohmann::ordered_json j;
@@ -86,10 +109,24 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
                 {"timeouts", s.traci.timeouts},
                 {"orders_applied", s.traci.orders_applied},
                 {"orders_rejected", s.traci.orders_rejected}};
-  std::ofstream out(path + ".partial");
-  out << j.dump(2) << "\n";
-  out.close();
-  std::filesystem::rename(path + ".partial", path);
+  // The run's record, written whatever happened to the run (its "complete" says whether the
+  // outputs are), into the room reserve_summary_json kept for it: a full disk still gets it.
+  const std::string text = j.dump(2) + "\n";
+  const std::string partial = path + ".partial";
+  std::FILE* f = std::fopen(partial.c_str(), "r+b");
+  if (!f) f = std::fopen(partial.c_str(), "wb");
+  const bool written = f && std::fwrite(text.data(), 1, text.size(), f) == text.size() &&
+                       std::fflush(f) == 0 &&
+                       ::ftruncate(::fileno(f), static_cast<off_t>(text.size())) == 0;
+  const int error_number = errno;
+  if (f) std::fclose(f);
+  std::error_code ec;
+  if (!written) {
+    std::fprintf(stderr, "vwsim: %s: cannot write the run's summary: %s\n", partial.c_str(),
+                 std::strerror(error_number));
+  } else if (std::filesystem::rename(partial, path, ec); ec) {
+    std::fprintf(stderr, "vwsim: %s: cannot rename: %s\n", partial.c_str(), ec.message().c_str());
+  }
 }
 
 }  // namespace vw::scenario

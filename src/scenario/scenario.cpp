@@ -12,6 +12,7 @@
 #include "core/config_json.h"
 #include "core/geodesy.h"
 #include "core/json_object_reader.h"
+#include "core/strict_number.h"
 #include "core/true_north_plane.h"
 #include "scenario/default_scenario_text.h"
 #include "scenario/demand_vessel_ids.h"
@@ -29,6 +30,9 @@ void set_true_north_of_flows(Scenario& s);
 
 // Bounds the work of one step: step_length_s / model_substep_s RK4 sub-steps per vessel.
 constexpr int kMaxSubstepsPerStep = 10000;
+
+// SUMO's --scale: a hundred times a route file's demand is far beyond any waterway's capacity.
+constexpr double kMaxDemandScale = 100.0;
 
 std::string resolve(const std::string& base, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -133,6 +137,31 @@ void check_named_vessels(const Scenario& s, const ObjectReader& root) {
   }
 }
 
+// SUMO's options that vwsim sets itself must not be given twice; --scale multiplies the demand,
+// so its value is bounded like every other number (SUMO takes "nan" and 1e12 and then runs
+// forever).
+void check_extra_args(const ObjectReader& sumo, const std::vector<std::string>& args) {
+  const std::string at = "/sumo/extra_args/";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    for (const char* own : {"--step-length", "--seed", "--time-to-teleport", "--remote-port"}) {
+      if (a == own) {
+        sumo.fail(at + std::to_string(i), "'" + a + "' is set by vwsim",
+                  "remove it: time.step_length_s, seed and traci.port set it");
+      }
+    }
+    if (a != "--scale") continue;
+    if (i + 1 >= args.size()) sumo.fail(at + std::to_string(i), "--scale needs a value");
+    const auto scale = core::parse_strict_number(args[i + 1]);
+    if (!scale || *scale < 0.0 || *scale > kMaxDemandScale) {
+      sumo.fail(at + std::to_string(i + 1),
+                "--scale '" + args[i + 1] + "' must be a number within 0…" +
+                    ObjectReader::format_number(kMaxDemandScale),
+                "SUMO's demand factor: 1 is the route files' demand");
+    }
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& json_text, const std::string& file,
@@ -180,6 +209,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   sumo.optional("routes");
   sumo.optional("config");
   s.sumo.extra_args = strings(sumo, "extra_args");
+  check_extra_args(sumo, s.sumo.extra_args);
   sumo.reject_unknown_keys();
 
   if (const nlohmann::json* time = root.optional("time")) {

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/config_error.h"
 #include "scenario/run_loop.h"
 
 namespace vw::scenario {
@@ -40,12 +41,20 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
   auto helm_gate = std::make_shared<pilot::HelmParameterGate>();
   auto check = [helm_gate](const std::string& id, const std::string& key,
                            const std::string& value) { return helm_gate->check(id, key, value); };
-  std::unique_ptr<coupling::TrafficBackend> backend =
-      traci.enabled || traci.gui
-          ? coupling::start_traci_server(
-                sumo_arguments(scenario, seed),
-                {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check})
-          : coupling::start_libsumo(sumo_arguments(scenario, seed));
+  std::unique_ptr<coupling::TrafficBackend> backend;
+  try {
+    backend = traci.enabled || traci.gui
+                  ? coupling::start_traci_server(
+                        sumo_arguments(scenario, seed),
+                        {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check})
+                  : coupling::start_libsumo(sumo_arguments(scenario, seed));
+  } catch (const coupling::BackendError& e) {
+    // SUMO's own message names its option or file, not where the scenario gave it.
+    throw core::ConfigError(scenario.file.empty() ? "<embedded default>" : scenario.file, "/sumo",
+                            std::string("SUMO did not start: ") + e.what(),
+                            "check the files /sumo names and SUMO's options in /sumo/extra_args" +
+                                std::string(traci.enabled ? " (and that /traci/port is free)" : ""));
+  }
   RunSummary summary = run_on_backend(scenario, options, *backend, helm_gate.get());
   backend->close();
   return summary;

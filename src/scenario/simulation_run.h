@@ -1,6 +1,7 @@
 #pragma once
 // One run of a scenario: SUMO steps the traffic, every vessel is moved by its pilot and the
 // Nomoto model, and the truth is logged (docs/architecture.md, "One simulation step").
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -24,10 +25,14 @@ struct RunOptions {
   // From this many vessels under way on, pilots, models and outputs run on a second thread
   // beside SUMO's calls (the outputs are the same either way; tests compare both).
   std::size_t parallel_min_vessels = 64;
+  // When it becomes non-zero (a signal handler stores the signal's number), the run ends after its
+  // current step: outputs flushed but left as NAME.partial, summary.json "complete": false.
+  const std::atomic<int>* stop_signal = nullptr;
 };
 
 // Runs with SUMO in-process (libsumo). Writes OUT/truth.csv and OUT/summary.json.
-// Configuration errors throw core::ConfigError before anything is written.
+// Configuration errors throw core::ConfigError before anything is written; SUMO refusing its
+// files or options is reported as a ConfigError on /sumo.
 RunSummary run_scenario(const Scenario& scenario, const RunOptions& options);
 
 // The SUMO command line a scenario asks for (without the program name).

@@ -1,10 +1,24 @@
 #include "scenario/step_observers.h"
 
+#include "ais/ais_config.h"
 #include "ais/ais_system.h"
+#include "radar/radar_section.h"
 #include "radar/radar_system.h"
 #include "sensors/navigation_observer.h"
+#include "sensors/sensors_section.h"
 
 namespace vw::scenario {
+
+void check_step_observer_sections(const Scenario& scenario,
+                                  const core::NetGeoreference* georeference) {
+  const SubsystemSections& s = scenario.sections;
+  if (!s.ais.is_null() || !s.shore_stations.is_null())
+    vw::ais::parse_ais_config(s.ais, s.shore_stations, scenario.file, scenario.base_directory);
+  if (!s.sensors.is_null())
+    sensors::read_sensors_section(s.sensors, scenario.file, georeference != nullptr);
+  if (!s.radar.is_null())
+    vw::radar::read_radar_section(s.radar, scenario.file, scenario.base_directory, georeference);
+}
 
 std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
     const Scenario& scenario, const ObserverContext& context) {

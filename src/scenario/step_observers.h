@@ -15,6 +15,12 @@ struct ObserverContext {
   const core::NetGeoreference* georeference = nullptr;
 };
 
+// Parses and checks the observers' sections (sensors, ais, shore_stations, radar) without
+// creating anything: called before the run creates its first output.
+// Throws core::ConfigError naming the scenario file and the JSON path of a bad entry.
+void check_step_observer_sections(const Scenario& scenario,
+                                  const core::NetGeoreference* georeference);
+
 // Throws core::ConfigError naming the scenario file and the JSON path of a bad entry.
 std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
     const Scenario& scenario, const ObserverContext& context);

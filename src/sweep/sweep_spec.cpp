@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/config_error.h"
+#include "core/config_json.h"
 #include "core/json_object_reader.h"
 #include "core/random_stream.h"
 #include "scenario/scenario.h"
@@ -29,14 +30,6 @@ double tidy(double v) {
 json number_value(double v) {
   if (v == std::floor(v) && std::fabs(v) < 9e15) return json(static_cast<std::int64_t>(v));
   return json(v);
-}
-
-std::string read_text(const std::string& file, const std::string& what) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, "", "cannot open the " + what, "check the path");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Relative file paths resolve against the base scenario's folder; a case scenario lives in its
@@ -142,12 +135,8 @@ std::string sweep_value_text(const json& value) {
 }
 
 SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
-  json j;
-  try {
-    j = json::parse(json_text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(file, "", std::string("is not valid JSON: ") + e.what());
-  }
+  // The strict reader: repeated keys and overflowing numbers refused.
+  const json j = core::parse_config_json(json_text, file);
   ObjectReader root(j, file, "");
   SweepSpec spec;
   spec.file = file;
@@ -161,11 +150,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
     root.fail("/base", "file '" + spec.base_scenario + "' does not exist",
               "paths are relative to the sweep file");
   }
-  try {
-    spec.base = json::parse(read_text(spec.base_scenario, "base scenario"));
-  } catch (const json::parse_error& e) {
-    throw ConfigError(spec.base_scenario, "", std::string("is not valid JSON: ") + e.what());
-  }
+  spec.base = core::parse_config_json(core::read_config_file(spec.base_scenario),
+                                      spec.base_scenario);
   make_paths_absolute(spec.base, fs::path(spec.base_scenario).parent_path(), false);
 
   if (const json* set = root.optional("set")) {
@@ -234,7 +220,7 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
 }
 
 SweepSpec read_sweep_file(const std::string& file) {
-  return parse_sweep(read_text(file, "sweep file"), file);
+  return parse_sweep(core::read_config_file(file), file);
 }
 
 std::vector<SweepCase> expand_sweep(const SweepSpec& spec) {

@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/config_error.h"
+#include "core/config_json.h"
 #include "core/json_object_reader.h"
 
 namespace vw::vessel {
@@ -117,15 +118,8 @@ VesselType vessel_type_from_json(const json& j, const std::string& file) {
 }
 
 VesselType read_vessel_type_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file, "", "cannot open the vessel type file", "check the path");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(file, "", std::string("is not valid JSON: ") + e.what());
-  }
-  return vessel_type_from_json(j, file);
+  // The strict reader: a size limit, repeated keys and overflowing numbers refused.
+  return vessel_type_from_json(core::parse_config_json(core::read_config_file(file), file), file);
 }
 
 }  // namespace vw::vessel

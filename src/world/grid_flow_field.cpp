@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/config_error.h"
+#include "core/config_json.h"
 #include "core/json_object_reader.h"
 
 namespace vw::world {
@@ -42,14 +43,7 @@ FlowVector GridFlowField::at(double x_m, double y_m, double) const {
 }
 
 FlowGrid read_flow_grid_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw core::ConfigError(file, "", "cannot open the flow grid file", "check the path");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw core::ConfigError(file, "", std::string("is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = core::parse_config_json(core::read_config_file(file), file);
   core::ObjectReader r(j, file, "");
   FlowGrid g;
   g.origin_x_m = r.number("origin_x_m");

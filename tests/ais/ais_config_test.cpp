@@ -168,9 +168,9 @@ TEST(AisConfig, UnbindableDestinationIsAConfigError) {
 }
 
 TEST(AisConfig, OutputFilesAndOwnShipNamesAreChecked) {
-  // An empty log file name would skip the log silently; absolute names and ".." leave the output
-  // folder.
-  for (const std::string bad : {"", "/tmp/ais.log", "../ais.log"}) {
+  // An empty log file name would skip the log silently; ".." leaves the output folder; "/" and
+  // "/dev/null" are no files (an absolute path of a file is allowed: given on purpose).
+  for (const std::string bad : {"", "/", "/dev/null", "../ais.log", "logs/"}) {
     const Json ais = {
         {"own_ship", {{"vessel", "v1"}, {"output", {{"udp", false}, {"log_file", bad}}}}}};
     EXPECT_EQ(error_path(ais), "/ais/own_ship/output/log_file") << bad;

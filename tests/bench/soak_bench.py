@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Soak benchmark: a long run of a scenario, with vwsim's resident memory (VmRSS) sampled against
+simulated time. Prints RSS at 1/4, 1/2, 3/4 and the end of the run and the growth per simulated
+hour over each half: memory that levels off grows (much) less in the second half than in the first.
+No time is asserted; the figures go to docs/performance.md.
+
+usage: soak_bench.py VWSIM [--scenario FILE] [--hours H] [--out DIR]
+  default scenario: scenarios/ais_demo.json (AIS with two shore stations and an own ship, sensors
+  off) of this checkout, 24 simulated hours.
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+source = os.path.dirname(os.path.dirname(here))
+parser = argparse.ArgumentParser()
+parser.add_argument("vwsim")
+parser.add_argument("--scenario", default=os.path.join(source, "scenarios", "ais_demo.json"))
+parser.add_argument("--hours", type=float, default=24.0)
+parser.add_argument("--out", default=None)
+args = parser.parse_args()
+
+duration_s = args.hours * 3600.0
+out = args.out or tempfile.mkdtemp(prefix="vw_soak_")
+shutil.rmtree(out, ignore_errors=True)
+env = dict(os.environ)
+env.setdefault("SUMO_HOME", "/usr/share/sumo")
+proc = subprocess.Popen([args.vwsim, "run", args.scenario, "--out", out, "--duration",
+                         str(duration_s)], stderr=subprocess.PIPE, stdout=subprocess.PIPE,
+                        env=env)
+
+# vwsim prints "t = T / D s simulated" every 2 s of wall time; each line is paired with VmRSS.
+samples = []  # (simulated s, RSS MiB)
+progress = re.compile(rb"t = (\d+) / \d+ s simulated")
+
+
+def rss_mib(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return None
+
+
+def read_progress():
+    buffer = b""
+    while True:
+        chunk = proc.stderr.read1(4096)
+        if not chunk:
+            return
+        *lines, buffer = (buffer + chunk).split(b"\r")
+        for line in lines:
+            match = progress.search(line)
+            rss = rss_mib(proc.pid) if match else None
+            if rss is not None:
+                samples.append((float(match.group(1)), rss))
+
+
+reader = threading.Thread(target=read_progress, daemon=True)
+wall0 = time.monotonic()
+reader.start()
+stdout = proc.stdout.read()
+proc.wait()
+reader.join(timeout=5)
+wall_s = time.monotonic() - wall0
+if proc.returncode != 0 or len(samples) < 8:
+    sys.exit(f"soak run failed (exit {proc.returncode}, {len(samples)} samples): "
+             f"{stdout.decode(errors='replace')}")
+
+
+def rss_at(t_s):
+    """The last sample at or before simulated time t_s."""
+    best = samples[0]
+    for s in samples:
+        if s[0] <= t_s:
+            best = s
+    return best
+
+
+print(f"soak: {os.path.basename(args.scenario)}, {args.hours:g} simulated h in {wall_s:.0f} s wall, "
+      f"{len(samples)} RSS samples")
+for label, fraction in (("1/4", 0.25), ("1/2", 0.5), ("3/4", 0.75), ("end", 1.0)):
+    t, rss = rss_at(fraction * duration_s)
+    print(f"  RSS at {label:>3} ({t / 3600.0:6.2f} h): {rss:8.1f} MiB")
+first = rss_at(0.5 * duration_s)[1] - rss_at(0.05 * duration_s)[1]
+second = rss_at(duration_s)[1] - rss_at(0.5 * duration_s)[1]
+hours_first = 0.45 * args.hours
+print(f"  growth, first half (from 5 %): {first / hours_first:+.3f} MiB per simulated h")
+print(f"  growth, second half:           {second / (0.5 * args.hours):+.3f} MiB per simulated h")
+print(f"  peak RSS: {max(r for _, r in samples):.1f} MiB")
+if not args.out:
+    shutil.rmtree(out, ignore_errors=True)
