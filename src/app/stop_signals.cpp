@@ -8,7 +8,8 @@ namespace {
 constexpr int kStopSignals[] = {SIGTERM, SIGINT, SIGHUP};
 
 std::atomic<int> received{0};
-static_assert(std::atomic<int>::is_always_lock_free, "the handler may only touch lock-free atomics");
+static_assert(std::atomic<int>::is_always_lock_free,
+              "the handler may only touch lock-free atomics");
 
 // Only async-signal-safe calls: a lock-free store and sigaction.
 void on_stop_signal(int signal_number) {

@@ -1,9 +1,9 @@
 #include "io/nmea_log_writer.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
-#include <cstdio>
 
 namespace vw::io {
 namespace {

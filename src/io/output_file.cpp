@@ -18,8 +18,8 @@ RunOutputs* active_run = nullptr;
 void rename_partial(const std::string& path) {
   std::error_code ec;
   fs::rename(path + kPartialSuffix, path, ec);
-  if (ec) throw OutputError(path + kPartialSuffix + ": cannot rename to its final name: " +
-                            ec.message());
+  if (ec)
+    throw OutputError(path + kPartialSuffix + ": cannot rename to its final name: " + ec.message());
 }
 
 }  // namespace
@@ -81,9 +81,14 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   const fs::path parent = fs::path(path_).parent_path();
   std::error_code ec;
   if (!parent.empty()) fs::create_directories(parent, ec);
-  if (ec) throw OutputError(parent.string() + ": cannot create the folder: " + ec.message());
+  if (ec) {
+    throw OutputError(partial_path() + ": cannot create its folder " + parent.string() + ": " +
+                      ec.message());
+  }
   file_ = std::fopen(partial_path().c_str(), "wb");
   if (!file_) fail("cannot create", errno);
+  // A file of an earlier run under the final name would look like this run's output.
+  if (run && fs::is_regular_file(path_, ec)) fs::remove(path_, ec);
 }
 
 OutputFile::~OutputFile() {
@@ -122,8 +127,7 @@ void OutputFile::close() {
   const int flush_errno = errno;
   const bool closed = std::fclose(f) == 0;
   const int close_errno = errno;
-  if (had_error || !flushed || !closed)
-    fail("write failed", !flushed ? flush_errno : close_errno);
+  if (had_error || !flushed || !closed) fail("write failed", !flushed ? flush_errno : close_errno);
   if (!RunOutputs::active()) rename_partial(path_);
 }
 

@@ -137,7 +137,14 @@ PcapWriter::PcapWriter(const std::string& path, PcapWriterOptions options)
   write_bytes(header.data(), header.size());
 }
 
-PcapWriter::~PcapWriter() = default;
+PcapWriter::~PcapWriter() {
+  if (!file_) return;
+  try {
+    file_->close();  // renamed now only outside a run; a run renames its files when complete
+  } catch (const OutputError&) {
+    // Already unwinding or never checked: the file stays PATH.partial.
+  }
+}
 PcapWriter::PcapWriter(PcapWriter&&) noexcept = default;
 PcapWriter& PcapWriter::operator=(PcapWriter&&) noexcept = default;
 

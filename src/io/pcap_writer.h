@@ -69,7 +69,9 @@ class PcapWriter {
   // Creates (truncates) `path` as an output file (io/output_file.h: PATH.partial until renamed)
   // and writes the global header. Throws OutputError naming the file when it cannot be written.
   explicit PcapWriter(const std::string& path, PcapWriterOptions options = {});
-  ~PcapWriter();  // leaves an unclosed file as PATH.partial (call close() to finish it)
+  // Closes like close(), but a failed write leaves PATH.partial without an exception (call close()
+  // to see errors).
+  ~PcapWriter();
   PcapWriter(PcapWriter&&) noexcept;
   PcapWriter& operator=(PcapWriter&&) noexcept;
   PcapWriter(const PcapWriter&) = delete;

@@ -33,7 +33,8 @@ double seconds_since(Clock::time_point t0) {
 
 std::optional<core::NetGeoreference> georeference_of(const Scenario& s) {
   const std::string net = net_file_of(s);
-  if (net.empty() || !fs::exists(net)) return std::nullopt;
+  std::error_code ec;
+  if (net.empty() || !fs::is_regular_file(net, ec)) return std::nullopt;
   const core::NetLocation location = core::read_net_location(net);
   if (!location.is_georeferenced()) return std::nullopt;
   return core::NetGeoreference(location);
@@ -54,10 +55,14 @@ traffic::TrafficBehaviours traffic_behaviours_of(const Scenario& scenario,
 
 std::string signal_name(int signal_number) {
   switch (signal_number) {
-    case SIGTERM: return "SIGTERM";
-    case SIGINT: return "SIGINT";
-    case SIGHUP: return "SIGHUP";
-    default: return "signal " + std::to_string(signal_number);
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGINT:
+      return "SIGINT";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "signal " + std::to_string(signal_number);
   }
 }
 
@@ -89,19 +94,29 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
   summary_.seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   duration_s_ = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
   // Everything that can be wrong with the scenario is found before the first output exists.
-  geo_ = georeference_of(scenario);
-  check_step_observer_sections(scenario, geo_ ? &*geo_ : nullptr);
-  behaviours_ = traffic_behaviours_of(scenario, summary_.scenario, backend);
+  try {
+    prepare();
+  } catch (const fs::filesystem_error& e) {
+    throw core::ConfigError(summary_.scenario, "",
+                            std::string("names a path the file system refuses: ") + e.what(),
+                            "check the file paths of the scenario");
+  }
+}
+
+void RunLoop::prepare() {
+  geo_ = georeference_of(scenario_);
+  check_step_observer_sections(scenario_, geo_ ? &*geo_ : nullptr);
+  behaviours_ = traffic_behaviours_of(scenario_, summary_.scenario, backend_);
 
   load_vessel_library();
 
   // Gusts draw from their own stream of the run's seed.
   environment_ = environment_with_weather(
-      world::build_environment(scenario.current, scenario.wind, summary_.seed), scenario.events,
+      world::build_environment(scenario_.current, scenario_.wind, summary_.seed), scenario_.events,
       summary_.seed);
   load_grounding_chart();
-  vessel_types_.emplace(library_, scenario.mooring_dwell_s, summary_.scenario);
-  dt_s_ = backend.step_length_s();
+  vessel_types_.emplace(library_, scenario_.mooring_dwell_s, summary_.scenario);
+  dt_s_ = backend_.step_length_s();
 
   try {
     open_outputs();
@@ -112,8 +127,8 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
 
   // Real time: paced to the wall clock, outputs stamped with the UTC of the wall clock;
   // SCHED_FIFO and locked memory for the paced thread (and the threads it starts later).
-  if (options.real_time_factor > 0.0) {
-    pacer_.emplace(options.real_time_factor);
+  if (options_.real_time_factor > 0.0) {
+    pacer_.emplace(options_.real_time_factor);
     real_time_host_ = prepare_real_time_host();
   }
   next_progress_ = Clock::now() + std::chrono::seconds(2);
@@ -273,8 +288,8 @@ bool RunLoop::stop_requested() {
   const int signal_number = options_.stop_signal ? options_.stop_signal->load() : 0;
   if (signal_number == 0) return false;
   summary_.stop_signal = signal_number;
-  summary_.error = "stopped by " + signal_name(signal_number) + " after the step at t = " +
-                   std::to_string(summary_.sim_time_s) + " s";
+  summary_.error = "stopped by " + signal_name(signal_number) +
+                   " after the step at t = " + std::to_string(summary_.sim_time_s) + " s";
   return true;
 }
 

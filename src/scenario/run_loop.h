@@ -60,6 +60,7 @@ class RunLoop {
   };
 
   // Preparation, called by the constructor.
+  void prepare();
   void load_vessel_library();
   void open_outputs();
   void remove_what_setup_created();
@@ -71,7 +72,7 @@ class RunLoop {
   void admit_departures();  // 2. SUMO's departures become vessels
   void take_snapshot();     // 3. every vessel's state at t
   bool run_is_over(double t_s) const;
-  bool stop_requested();  // a signal asked the run to end after this step
+  bool stop_requested();             // a signal asked the run to end after this step
   void decide_serially(double t_s);  // 4. events, client orders, helms, behaviours
   void apply_scheduled_helm_events(double t_s);
   void exchange_client_orders(double t_s);

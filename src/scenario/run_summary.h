@@ -58,8 +58,8 @@ struct TraciCounters {
 struct RunSummary {
   std::string scenario;
   bool complete = false;
-  std::string error;       // why the run is incomplete
-  int stop_signal = 0;     // the signal that stopped the run (SIGTERM, SIGINT, SIGHUP), or 0
+  std::string error;    // why the run is incomplete
+  int stop_signal = 0;  // the signal that stopped the run (SIGTERM, SIGINT, SIGHUP), or 0
   long steps = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;

@@ -32,17 +32,18 @@ nlohmann::ordered_json trip_statistics(const std::vector<Trip>& trips, double Tr
 
 void reserve_summary_json(const std::string& path) {
   const std::string partial = path + ".partial";
+  std::error_code ec;
+  std::filesystem::remove(path, ec);  // an earlier run's summary would speak for this one
   const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw io::OutputError(partial + ": cannot create the run's summary: " +
-                          std::strerror(errno));
+    throw io::OutputError(partial + ": cannot create the run's summary: " + std::strerror(errno));
   }
   // Blocks of the file system, not a hole: a disk that fills up later cannot take them.
   const int error_number = ::posix_fallocate(fd, 0, kSummaryReserveBytes);
   ::close(fd);
   if (error_number != 0 && error_number != EOPNOTSUPP && error_number != EINVAL) {
-    throw io::OutputError(partial + ": cannot reserve room for the run's summary: " +
-                          std::strerror(error_number));
+    throw io::OutputError(
+        partial + ": cannot reserve room for the run's summary: " + std::strerror(error_number));
   }
 }
 

@@ -27,12 +27,21 @@ using core::ObjectReader;
 
 // Uniform and gridded flows are given from true north: the plane of the net's convergence.
 void set_true_north_of_flows(Scenario& s);
+Scenario parse_scenario_checked(const std::string& json_text, const std::string& file,
+                                const std::string& base);
 
 // Bounds the work of one step: step_length_s / model_substep_s RK4 sub-steps per vessel.
 constexpr int kMaxSubstepsPerStep = 10000;
 
 // SUMO's --scale: a hundred times a route file's demand is far beyond any waterway's capacity.
 constexpr double kMaxDemandScale = 100.0;
+
+// Without throwing: a name too long for the file system is "no such file" here, and the error
+// that follows names the JSON path.
+bool is_file(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
 
 std::string resolve(const std::string& base, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
@@ -43,7 +52,7 @@ std::string existing_file(ObjectReader& r, const std::string& key, const std::st
   const nlohmann::json& v = r.required(key);
   if (!v.is_string()) r.fail(r.at(key), "must be a file path (string)");
   const std::string path = resolve(base, v.get<std::string>());
-  if (!fs::is_regular_file(path)) {
+  if (!is_file(path)) {
     r.fail(r.at(key), "file '" + path + "' does not exist",
            "paths are relative to the scenario file");
   }
@@ -76,7 +85,7 @@ std::string world_file_of(ObjectReader& root, const Scenario& s, const std::stri
   if (const nlohmann::json* world = root.optional("world")) {
     if (world->is_boolean() && !world->get<bool>()) return "";
     const std::string p = resolve(base, world->is_string() ? world->get<std::string>() : "");
-    if (!world->is_string() || !fs::is_regular_file(p)) {
+    if (!world->is_string() || !is_file(p)) {
       root.fail("/world", "world file '" + p + "' does not exist",
                 "give enc2sumo's NAME.world.json (relative to the scenario file) or false");
     }
@@ -88,7 +97,7 @@ std::string world_file_of(ObjectReader& root, const Scenario& s, const std::stri
       net.compare(net.size() - suffix.size(), suffix.size(), suffix) != 0)
     return "";
   const std::string sibling = net.substr(0, net.size() - suffix.size()) + ".world.json";
-  return fs::is_regular_file(sibling) ? sibling : "";
+  return is_file(sibling) ? sibling : "";
 }
 
 // Sections that name a vessel (the AIS own ship, vessel radars) are checked against the demand of
@@ -166,6 +175,18 @@ void check_extra_args(const ObjectReader& sumo, const std::vector<std::string>& 
 
 Scenario parse_scenario(const std::string& json_text, const std::string& file,
                         const std::string& base) {
+  try {
+    return parse_scenario_checked(json_text, file, base);
+  } catch (const fs::filesystem_error& e) {
+    // A path the file system refuses (too long, a loop of links) in a section read elsewhere.
+    throw ConfigError(file, "", std::string("names a path the file system refuses: ") + e.what(),
+                      "check the file paths of the scenario");
+  }
+}
+
+namespace {
+Scenario parse_scenario_checked(const std::string& json_text, const std::string& file,
+                                const std::string& base) {
   const nlohmann::json j = core::parse_config_json(json_text, file);
   ObjectReader root(j, file, "");
   Scenario s;
@@ -196,7 +217,7 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
     for (std::size_t i = 0; i < routes.size(); ++i) {
       const std::string p =
           resolve(base, routes[i].is_string() ? routes[i].get<std::string>() : "");
-      if (!fs::is_regular_file(p)) {
+      if (!is_file(p)) {
         sumo.fail("/sumo/routes/" + std::to_string(i), "route file '" + p + "' does not exist",
                   "paths are relative to the scenario file");
       }
@@ -315,11 +336,12 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   set_true_north_of_flows(s);
   return s;
 }
+}  // namespace
 
 namespace {
 void set_true_north_of_flows(Scenario& s) {
   const std::string net = net_file_of(s);
-  if (net.empty() || !fs::exists(net)) return;
+  if (net.empty() || !is_file(net)) return;
   const core::NetLocation location = core::read_net_location(net);
   if (!location.is_georeferenced()) return;
   const auto plane = std::make_shared<const core::TrueNorthPlane>(

@@ -14,6 +14,10 @@
 namespace vw::scenario {
 namespace {
 
+// The longest run (time.duration_s): events later than that can never happen.
+constexpr double kYear_s = 366.0 * 86400.0;
+
+
 using core::ObjectReader;
 
 constexpr std::array<const char*, 4> kKinds{"sensor_failure", "weather", "take_over", "hand_back"};
@@ -136,13 +140,16 @@ SensorFailureEvent read_sensor_failure(ObjectReader& r, double t_s, const std::s
     r.fail(r.at("sensor"), "is missing", "the sensor's id on its platform, e.g. \"gps\"");
   e.failure.mode = failure_mode(r);
   e.failure.start_s = t_s;
-  if (r.optional("duration_s")) e.failure.end_s = t_s + r.positive("duration_s");
+  if (r.optional("duration_s"))
+    e.failure.end_s = t_s + r.in_range("duration_s", 0.001, kYear_s, "seconds, up to a year");
   using M = sensors::FailureMode;
-  if (e.failure.mode == M::kStepOffset) e.failure.offset = r.number("offset");
+  if (e.failure.mode == M::kStepOffset) {
+    e.failure.offset = r.in_range("offset", -1e6, 1e6,
+                                  "in the channel's unit (m, °, m/s, …): a step, not a new world");
+  }
   if (e.failure.mode == M::kDegraded) {
-    e.failure.factor = r.number("factor");
-    if (!(e.failure.factor >= 1.0))
-      r.fail(r.at("factor"), "must be ≥ 1", "σ of noise and drift is multiplied by it");
+    e.failure.factor =
+        r.in_range("factor", 1.0, 1e6, "σ of noise and drift is multiplied by it (≥ 1)");
   }
   const bool per_channel = e.failure.mode == M::kStepOffset || e.failure.mode == M::kDegraded;
   const std::string channel = per_channel ? r.text("channel", "") : "";
@@ -198,15 +205,17 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
     std::vector<world::RainCell> cells;
     for (std::size_t i = 0; i < rain->size(); ++i) {
       ObjectReader c((*rain)[i], file, r.at("rain_cells") + "/" + std::to_string(i));
-      world::RainCell cell{c.number("x_m"), c.number("y_m"), c.positive("radius_m"),
-                           c.positive("rate_mm_h")};
-      if (cell.rate_mm_h > 300.0) c.fail(c.at("rate_mm_h"), "must be ≤ 300 mm/h");
+      const char* const net_m = "metres in the net's coordinates";
+      world::RainCell cell{c.in_range("x_m", -1e7, 1e7, net_m), c.in_range("y_m", -1e7, 1e7, net_m),
+                           c.in_range("radius_m", 1.0, 1e5, "a rain cell is up to 100 km across"),
+                           c.in_range("rate_mm_h", 0.001, 300.0,
+                                      "mm/h: cloudbursts reach about 300 mm/h")};
       c.reject_unknown_keys();
       cells.push_back(cell);
     }
     e.sea_and_rain.rain_cells = std::move(cells);
   }
-  e.ramp_s = r.non_negative("ramp_s", 0.0);
+  e.ramp_s = r.in_range("ramp_s", 0.0, 0.0, 86400.0, "seconds of the change, up to a day");
   r.reject_unknown_keys();
   if (!e.wind && !e.current && !e.sea_and_rain.sea_state && !e.sea_and_rain.rain_cells) {
     r.fail(r.at("wind"), "is missing",
@@ -271,7 +280,7 @@ std::vector<ScenarioEvent> parse_events(const nlohmann::json& events, const std:
     ObjectReader r(events[i], file, e.json_path);
     if (!r.optional("t_s"))
       r.fail(r.at("t_s"), "is missing", "the simulation time of the event, in seconds");
-    e.t_s = r.non_negative("t_s", 0.0);
+    e.t_s = r.in_range("t_s", 0.0, 0.0, kYear_s, "seconds of simulated time, up to a year");
     std::string kind;
     for (const char* k : kKinds) {
       if (!r.optional(k)) continue;

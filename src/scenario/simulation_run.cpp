@@ -50,10 +50,11 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
                   : coupling::start_libsumo(sumo_arguments(scenario, seed));
   } catch (const coupling::BackendError& e) {
     // SUMO's own message names its option or file, not where the scenario gave it.
-    throw core::ConfigError(scenario.file.empty() ? "<embedded default>" : scenario.file, "/sumo",
-                            std::string("SUMO did not start: ") + e.what(),
-                            "check the files /sumo names and SUMO's options in /sumo/extra_args" +
-                                std::string(traci.enabled ? " (and that /traci/port is free)" : ""));
+    throw core::ConfigError(
+        scenario.file.empty() ? "<embedded default>" : scenario.file, "/sumo",
+        std::string("SUMO did not start: ") + e.what(),
+        "check the files /sumo names and SUMO's options in /sumo/extra_args" +
+            std::string(traci.enabled ? " (and that /traci/port is free)" : ""));
   }
   RunSummary summary = run_on_backend(scenario, options, *backend, helm_gate.get());
   backend->close();

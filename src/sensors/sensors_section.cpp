@@ -128,6 +128,11 @@ SensorsConfig read_sensors_section(const nlohmann::json& section, const std::str
         r.fail(r.at("world_segments") + "/" + std::to_string(i),
                "must be [x1_m, y1_m, x2_m, y2_m]");
       }
+      for (std::size_t k = 0; k < 4; ++k) {
+        // Net coordinates: a projected net spans at most a few thousand km.
+        r.check_range(r.at("world_segments") + "/" + std::to_string(i) + "/" + std::to_string(k),
+                      s[k].get<double>(), -1e7, 1e7, "metres in the net's coordinates");
+      }
       segs.push_back(
           {{s[0].get<double>(), s[1].get<double>()}, {s[2].get<double>(), s[3].get<double>()}});
     }

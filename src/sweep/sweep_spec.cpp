@@ -150,8 +150,8 @@ SweepSpec parse_sweep(const std::string& json_text, const std::string& file) {
     root.fail("/base", "file '" + spec.base_scenario + "' does not exist",
               "paths are relative to the sweep file");
   }
-  spec.base = core::parse_config_json(core::read_config_file(spec.base_scenario),
-                                      spec.base_scenario);
+  spec.base =
+      core::parse_config_json(core::read_config_file(spec.base_scenario), spec.base_scenario);
   make_paths_absolute(spec.base, fs::path(spec.base_scenario).parent_path(), false);
 
   if (const json* set = root.optional("set")) {

@@ -142,7 +142,7 @@ TEST(PcapWriter, RawIpv4AndSnaplenTruncation) {
   PcapWriter writer(path, {.link_type = PcapLinkType::kRawIpv4, .snaplen = 64, .ttl = 1});
   writer.write_udp({10, 20}, {0x7F000001, 1}, {0x7F000001, 2}, payload);
   writer.flush();
-  auto f = read_file(path);
+  auto f = read_file(path + ".partial");    // renamed when closed
   EXPECT_EQ(le32(f, 20), 101u);             // LINKTYPE_RAW
   EXPECT_EQ(le32(f, 24 + 8), 64u);          // incl_len
   EXPECT_EQ(le32(f, 24 + 12), 28u + 200u);  // orig_len
@@ -151,6 +151,7 @@ TEST(PcapWriter, RawIpv4AndSnaplenTruncation) {
   EXPECT_EQ(f[40 + 8], 1);  // TTL
   writer.close();
   EXPECT_FALSE(writer.is_open());
+  EXPECT_EQ(read_file(path), f);
   EXPECT_THROW(writer.write_udp({}, {}, {}, payload), std::runtime_error);
   writer.close();  // idempotent
   std::filesystem::remove(path);
@@ -171,7 +172,7 @@ TEST(PcapWriter, SameInputGivesSameBytes) {
 }
 
 TEST(PcapWriter, OpenFailureNamesThePath) {
-  const std::string path = "/nonexistent-dir-vw/capture.pcap";
+  const std::string path = "/dev/null/capture.pcap";  // no folder can be made under a device
   try {
     PcapWriter writer(path);
     FAIL() << "expected an exception";

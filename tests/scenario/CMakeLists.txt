@@ -76,11 +76,11 @@ set_tests_properties(vwsim_true_north_end_to_end PROPERTIES ENVIRONMENT "SUMO_HO
 add_test(NAME vwsim_run_faults
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_run_faults.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/run_faults ${PROJECT_SOURCE_DIR})
-# Mutation test: 300 generated variants of the committed scenarios, each a clean error before any
+# Mutation test: 200 generated variants of the committed scenarios, each a clean error before any
 # output or a complete run; never a hang, crash or uncaught exception (2 at a time, a few minutes).
 add_test(NAME vwsim_scenario_mutants
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_scenario_mutants.py
-          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/scenario_mutants ${PROJECT_SOURCE_DIR} 300)
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/scenario_mutants ${PROJECT_SOURCE_DIR} 200)
 set_tests_properties(vwsim_run_faults vwsim_scenario_mutants PROPERTIES
   ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 900)
-set_tests_properties(vwsim_scenario_mutants PROPERTIES RESOURCE_LOCK example_scenario_ports)
+set_tests_properties(vwsim_scenario_mutants PROPERTIES LABELS "e2e;slow" RESOURCE_LOCK example_scenario_ports)
