@@ -17,7 +17,6 @@ namespace {
 // The longest run (time.duration_s): events later than that can never happen.
 constexpr double kYear_s = 366.0 * 86400.0;
 
-
 using core::ObjectReader;
 
 constexpr std::array<const char*, 4> kKinds{"sensor_failure", "weather", "take_over", "hand_back"};
@@ -206,10 +205,10 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
     for (std::size_t i = 0; i < rain->size(); ++i) {
       ObjectReader c((*rain)[i], file, r.at("rain_cells") + "/" + std::to_string(i));
       const char* const net_m = "metres in the net's coordinates";
-      world::RainCell cell{c.in_range("x_m", -1e7, 1e7, net_m), c.in_range("y_m", -1e7, 1e7, net_m),
-                           c.in_range("radius_m", 1.0, 1e5, "a rain cell is up to 100 km across"),
-                           c.in_range("rate_mm_h", 0.001, 300.0,
-                                      "mm/h: cloudbursts reach about 300 mm/h")};
+      world::RainCell cell{
+          c.in_range("x_m", -1e7, 1e7, net_m), c.in_range("y_m", -1e7, 1e7, net_m),
+          c.in_range("radius_m", 1.0, 1e5, "a rain cell is up to 100 km across"),
+          c.in_range("rate_mm_h", 0.001, 300.0, "mm/h: cloudbursts reach about 300 mm/h")};
       c.reject_unknown_keys();
       cells.push_back(cell);
     }

@@ -73,16 +73,20 @@ FailureSchedule read_failures(const nlohmann::json& j, const std::string& file,
     else
       r.fail(r.at("mode"), "unknown failure mode '" + mode + "'",
              "one of dropout, frozen, step_offset, total_failure, degraded");
-    f.start_s = r.non_negative("start_s", 0.0);
+    // Times of simulation, up to a year (the longest run); offsets and factors as for the
+    // scheduled failures of the scenario's events.
+    constexpr double kYear_s = 366.0 * 86400.0;
+    f.start_s = r.in_range("start_s", 0.0, 0.0, kYear_s, "seconds of simulated time");
     if (r.optional("end_s")) {
-      f.end_s = r.number("end_s");
+      f.end_s = r.in_range("end_s", 0.0, kYear_s, "seconds of simulated time");
       if (!(f.end_s > f.start_s)) r.fail(r.at("end_s"), "must be after start_s");
     }
-    if (f.mode == FailureMode::kStepOffset) f.offset = r.number("offset");
-    if (f.mode == FailureMode::kDegraded) {
-      f.factor = r.number("factor");
-      if (!(f.factor >= 1.0)) r.fail(r.at("factor"), "must be ≥ 1", "σ is multiplied by it");
+    if (f.mode == FailureMode::kStepOffset) {
+      f.offset = r.in_range("offset", -1e6, 1e6,
+                            "in the channel's unit (m, °, m/s, …): a step, not a new world");
     }
+    if (f.mode == FailureMode::kDegraded)
+      f.factor = r.in_range("factor", 1.0, 1e6, "σ is multiplied by it (≥ 1)");
     if (f.mode == FailureMode::kStepOffset || f.mode == FailureMode::kDegraded) {
       const std::string ch = r.text("channel", "");
       if (!ch.empty()) {

@@ -5,10 +5,12 @@ hour over each half: memory that levels off grows (much) less in the second half
 No time is asserted; the figures go to docs/performance.md.
 
 usage: soak_bench.py VWSIM [--scenario FILE] [--hours H] [--out DIR]
-  default scenario: scenarios/ais_demo.json (AIS with two shore stations and an own ship, sensors
-  off) of this checkout, 24 simulated hours.
+  default scenario: scenarios/ais_demo.json (AIS with two shore stations and an own ship) of this
+  checkout, 24 simulated hours. The flows of its route files end after an hour, so the benchmark
+  runs a copy whose flows go on for the whole run (vessels keep departing and arriving).
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -28,11 +30,43 @@ parser.add_argument("--out", default=None)
 args = parser.parse_args()
 
 duration_s = args.hours * 3600.0
-out = args.out or tempfile.mkdtemp(prefix="vw_soak_")
+work = tempfile.mkdtemp(prefix="vw_soak_")
+out = args.out or os.path.join(work, "out")
 shutil.rmtree(out, ignore_errors=True)
+
+
+def endless_copy(scenario_file):
+    """The scenario with net and routes given directly, the flows' end moved to the run's end."""
+    s = json.load(open(scenario_file))
+    base = os.path.dirname(os.path.abspath(scenario_file))
+    sumo = s["sumo"]
+    if "config" in sumo:
+        config = os.path.normpath(os.path.join(base, sumo.pop("config")))
+        text = open(config).read()
+        net = re.search(r'<net-file value="([^"]+)"', text).group(1)
+        routes = re.search(r'<route-files value="([^"]+)"', text).group(1).split(",")
+        sumo["net"] = os.path.join(os.path.dirname(config), net)
+        sumo["routes"] = [os.path.join(os.path.dirname(config), r) for r in routes]
+    else:
+        sumo["net"] = os.path.normpath(os.path.join(base, sumo["net"]))
+        sumo["routes"] = [os.path.normpath(os.path.join(base, r)) for r in sumo["routes"]]
+    endless = []
+    for i, r in enumerate(sumo["routes"]):
+        text = re.sub(r'(<flow [^>]*\bend=")[^"]*"', lambda m: m.group(1) + f'{duration_s:.0f}"',
+                      open(r).read())
+        endless.append(os.path.join(work, f"endless_{i}.rou.xml"))
+        open(endless[-1], "w").write(text)
+    sumo["routes"] = endless
+    s.setdefault("time", {})["duration_s"] = duration_s
+    path = os.path.join(work, "soak.json")
+    json.dump(s, open(path, "w"), indent=1)
+    return path
+
+
+scenario = endless_copy(args.scenario)
 env = dict(os.environ)
 env.setdefault("SUMO_HOME", "/usr/share/sumo")
-proc = subprocess.Popen([args.vwsim, "run", args.scenario, "--out", out, "--duration",
+proc = subprocess.Popen([args.vwsim, "run", scenario, "--out", out, "--duration",
                          str(duration_s)], stderr=subprocess.PIPE, stdout=subprocess.PIPE,
                         env=env)
 
@@ -73,7 +107,7 @@ stdout = proc.stdout.read()
 proc.wait()
 reader.join(timeout=5)
 wall_s = time.monotonic() - wall0
-if proc.returncode != 0 or len(samples) < 8:
+if proc.returncode != 0 or len(samples) < 8 or samples[-1][0] < 0.9 * duration_s:
     sys.exit(f"soak run failed (exit {proc.returncode}, {len(samples)} samples): "
              f"{stdout.decode(errors='replace')}")
 
@@ -98,5 +132,7 @@ hours_first = 0.45 * args.hours
 print(f"  growth, first half (from 5 %): {first / hours_first:+.3f} MiB per simulated h")
 print(f"  growth, second half:           {second / (0.5 * args.hours):+.3f} MiB per simulated h")
 print(f"  peak RSS: {max(r for _, r in samples):.1f} MiB")
-if not args.out:
-    shutil.rmtree(out, ignore_errors=True)
+summary = json.load(open(os.path.join(out, "summary.json")))
+print(f"  vessels departed {summary['vessels_departed']}, arrived {summary['vessels_arrived']}, "
+      f"under way at the end {summary['vessels_under_way_at_end']}")
+shutil.rmtree(work, ignore_errors=True)

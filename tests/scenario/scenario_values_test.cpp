@@ -135,3 +135,45 @@ TEST(ScenarioValues, ScenarioFileSizeIsLimited) {
     EXPECT_NE(std::string(e.what()).find("16 MiB"), std::string::npos) << e.what();
   }
 }
+
+TEST(ScenarioValues, SumoDemandScaleAndOwnOptions) {
+  const std::string sumo = R"("sumo": {"config": "../sumo_net/demo/demo.sumocfg", "extra_args": )";
+  auto error_with_args = [&](const std::string& args) {
+    try {
+      scenario::parse_scenario("{" + sumo + args + "}}", "s.json", kBase);
+    } catch (const core::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // SUMO itself takes these and then runs forever (1e12) or with no demand at all (nan).
+  for (const std::string bad : {"nan", "1e12", "-1", "101", " 2", "0x10"}) {
+    const std::string e = error_with_args(R"(["--scale", ")" + bad + R"("])");
+    EXPECT_TRUE(names(e, "/sumo/extra_args/1")) << bad << ": " << e;
+  }
+  EXPECT_TRUE(names(error_with_args(R"(["--scale"])"), "/sumo/extra_args/0"));
+  EXPECT_TRUE(
+      names(error_with_args(R"(["--no-warnings", "true", "--seed", "3"])"), "/sumo/extra_args/2"));
+  EXPECT_EQ(error_with_args(R"(["--scale", "1.5", "--random-depart-offset", "300"])"), "no error");
+}
+
+TEST(ScenarioValues, EventTimesAndAmountsHaveRanges) {
+  const std::string failure =
+      R"({"vessel": "v", "sensor": "gps", "mode": "step_offset", "offset": OFFSET})";
+  auto event = [](const std::string& t, const std::string& kind, const std::string& body) {
+    return R"("events": [{"t_s": )" + t + R"(, ")" + kind + R"(": )" + body + "}]";
+  };
+  const std::string late = error_for(event("1e300", "hand_back", R"({"vessel": "v"})"));
+  EXPECT_TRUE(names(late, "/events/0/t_s")) << late;
+  std::string huge = failure;
+  huge.replace(huge.find("OFFSET"), 6, "-1e300");
+  const std::string offset = error_for(event("10", "sensor_failure", huge));
+  EXPECT_TRUE(names(offset, "/events/0/sensor_failure/offset")) << offset;
+  const std::string ramp = error_for(
+      event("10", "weather", R"({"wind": {"speed_mps": 5, "towards_deg": 0}, "ramp_s": 1e300})"));
+  EXPECT_TRUE(names(ramp, "/events/0/weather/ramp_s")) << ramp;
+  const std::string rain = error_for(
+      event("10", "weather",
+            R"({"rain_cells": [{"x_m": 7e22, "y_m": 0, "radius_m": 100, "rate_mm_h": 5}]})"));
+  EXPECT_TRUE(names(rain, "/events/0/weather/rain_cells/0/x_m")) << rain;
+}
