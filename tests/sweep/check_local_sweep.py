@@ -109,17 +109,28 @@ ca, cb = u.sweep_checksums(a), u.sweep_checksums(b)
 check(ca == cb, "run outputs differ between --jobs 1 and --jobs 2")
 check(all("truth.csv" in c for c in ca.values()), "checksums miss truth.csv")
 
+# A demand scale that is no number is refused before any run (vwsim checks --scale itself).
+scale_file = os.path.join(out, "bad_scale.json")
+json.dump({"base": os.path.join(source, "scenarios", "sweep_base_density.json"),
+           "parameters": [{"name": "traffic_scale", "pointer": "/sumo/extra_args/1",
+                           "values": [1, "lots"]}]}, open(scale_file, "w"))
+r = sweep(scale_file, "--jobs", "2", "--out", os.path.join(out, "bad_scale"))
+check(r.returncode == 1 and "bad_scale.json" in r.stderr and "/sumo/extra_args/1" in r.stderr,
+      f"a bad --scale is refused naming the sweep file: {r.stderr}")
+check(not os.path.exists(os.path.join(out, "bad_scale", "runs", "run_0000", "truth.csv")),
+      "no run started for a bad --scale")
+
 # A run that fails (SUMO rejects the argument) and one that times out: the others go on.
 bad_file = os.path.join(out, "failing.json")
 json.dump({"base": os.path.join(source, "scenarios", "sweep_base_density.json"),
            "set": {"/time/duration_s": 120},
-           "parameters": [{"name": "traffic_scale", "pointer": "/sumo/extra_args/1",
-                           "values": [1, "lots", 1.5]}]}, open(bad_file, "w"))
+           "parameters": [{"name": "depart_offset", "pointer": "/sumo/extra_args/3",
+                           "values": [300, "lots", 200]}]}, open(bad_file, "w"))
 c = os.path.join(out, "failing")
 r = sweep(bad_file, "--jobs", "2", "--out", c)
 check(r.returncode == 1, f"exit status {r.returncode} with a failed run")
-rows = {x["traffic_scale"]: x for x in u.read_csv(os.path.join(c, "summary.csv"))}
-check(rows["1"]["status"] == "ok" and rows["1.5"]["status"] == "ok", f"the other runs: {rows}")
+rows = {x["depart_offset"]: x for x in u.read_csv(os.path.join(c, "summary.csv"))}
+check(rows["300"]["status"] == "ok" and rows["200"]["status"] == "ok", f"the other runs: {rows}")
 check(rows["lots"]["status"] == "failed" and rows["lots"]["error"], f"failed run: {rows['lots']}")
 check(rows["lots"]["vessels_departed"] == "", "a failed run has metrics")
 
