@@ -466,7 +466,9 @@ TEST(SensorsSection, LogOutputsStayInsideTheOutputFolder) {
     }
     return std::string("no error");
   };
-  for (const std::string bad : {"", "/tmp/nmea.log", "../nmea.log", "logs/../../nmea.log"}) {
+  // An absolute path of a file is allowed (given on purpose); a folder or a device is not.
+  for (const std::string bad :
+       {"", "/", "/dev/null", "logs/", "../nmea.log", "logs/../../nmea.log"}) {
     EXPECT_NE(message(bad).find("scn.json: /sensors/outputs/0/file:"), std::string::npos)
         << bad << ": " << message(bad);
   }

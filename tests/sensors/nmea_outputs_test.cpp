@@ -84,7 +84,7 @@ TEST(NmeaOutputs, SinksThatCannotOpenNameTheirJsonPath) {
   not_multicast.json_path = "/sensors/outputs/2";
   OutputConfig no_dir;
   no_dir.kind = OutputConfig::Kind::kLog;
-  no_dir.file = "/nonexistent-dir/x.log";
+  no_dir.file = "/dev/null/x.log";  // no folder can be made under a device
   no_dir.json_path = "/sensors/outputs/3";
   auto message = [](const OutputConfig& o) {
     try {
