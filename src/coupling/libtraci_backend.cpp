@@ -74,7 +74,7 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
     }
     if (connected < settings.external_clients) {
       companions->sumo->stop(0.0);
-      throw BackendError(
+      throw NoClientError(
           std::to_string(connected) + " of " + std::to_string(settings.external_clients) +
           " TraCI client(s) connected to 127.0.0.1:" + std::to_string(settings.port) + " within " +
           seconds_text(settings.wait_for_clients_s) +

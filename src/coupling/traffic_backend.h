@@ -45,6 +45,12 @@ class BackendError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Too few TraCI clients connected within the wait: a fault of the clients, not of the scenario.
+class NoClientError : public BackendError {
+ public:
+  using BackendError::BackendError;
+};
+
 // What vwsim's TraCI port saw of its external clients (docs/traci.md, "Faults").
 struct TraciPortCounters {
   long clients_served = 0;       // took one of the places and were relayed to SUMO
