@@ -164,6 +164,8 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
     if (const auto* pj = rr.optional("parameters"))
       c.parameters = read_radar_parameters(*pj, file, rr.at("parameters"), defaults);
     c.output = read_output(rr, index);
+    if (const auto* pj = rr.optional("processing"))
+      c.processing = read_processing_config(*pj, file, rr.at("processing"));
     rr.reject_unknown_keys();
     return c;
   };
@@ -191,11 +193,15 @@ RadarSectionConfig read_radar_section(const nlohmann::json& section, const std::
         r.fail(c.json_path + "/id", "radar id '" + c.id + "' is used by " + it->second + " too",
                "give each radar its own \"id\": outputs are named after it");
       }
-      if (c.output.pcap_file.empty()) continue;
-      if (const auto [it, fresh] = pcap_paths.emplace(c.output.pcap_file, c.json_path); !fresh) {
-        r.fail(c.json_path + "/pcap",
-               "pcap file '" + c.output.pcap_file + "' is written by " + it->second + " too",
-               "give each radar its own pcap file");
+      // The video's pcap and the plots' pcap (CAT010) of each radar.
+      for (const auto& [pcap, owner] :
+           {std::pair{c.output.pcap_file, c.json_path},
+            std::pair{c.processing.output.pcap_file, c.json_path + "/processing"}}) {
+        if (pcap.empty()) continue;
+        if (const auto [it, fresh] = pcap_paths.emplace(pcap, owner); !fresh) {
+          r.fail(owner + "/pcap", "pcap file '" + pcap + "' is written by " + it->second + " too",
+                 "give each radar its own pcap file");
+        }
       }
     }
   }

@@ -9,6 +9,7 @@
 
 #include "core/geodesy.h"
 #include "radar/radar_parameters.h"
+#include "radar/radar_processing_config.h"
 #include "radar/radar_video.h"
 #include "radar/radar_world.h"
 
@@ -32,6 +33,7 @@ struct RadarSiteConfig {
   std::string vessel_id, vessel_type;  // vessel radars: one of them
   RadarParameters parameters;
   RadarOutputConfig output;
+  ProcessingConfig processing;  // mode kNone: no plots or tracks
 };
 
 struct RadarSectionConfig {

@@ -14,6 +14,7 @@
 #include "protocols/asterix_cat240.h"
 #include "radar/ppi_image.h"
 #include "radar/radar_physics.h"
+#include "radar/radar_processor.h"
 #include "radar/radar_video.h"
 
 namespace vw::radar {
@@ -48,7 +49,8 @@ struct RadarSystem::Unit {
   std::uint32_t sequence = 0;
   std::vector<std::uint8_t> spokes, revolution_video;
   std::uint64_t datagrams = 0, bytes = 0, saturated = 0, pictures = 0;
-  core::TrueNorthCache north;  // γ along a vessel radar's track
+  core::TrueNorthCache north;                 // γ along a vessel radar's track
+  std::unique_ptr<RadarProcessor> processor;  // plots and tracks, when configured
 
   Unit(const RadarSiteConfig& c, std::shared_ptr<const StaticScene> world,
        std::shared_ptr<const VesselScene> vessels, const RadarEffects& fx, std::uint64_t seed)
@@ -128,6 +130,22 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
       throw core::ConfigError(config_.file, c.json_path + "/pcap", e.what());
     }
   }
+  if (c.processing.mode != ProcessingMode::kNone) {
+    RadarProcessorSetup ps;
+    ps.scenario_file = config_.file;
+    ps.json_path = c.json_path;
+    ps.radar_id = u->config.id;
+    ps.out_dir = setup_.out_dir;
+    if (on_vessel) ps.file_suffix = "." + vessel_id;
+    ps.georeference = setup_.georeference;
+    ps.seed = setup_.seed;
+    ps.index = index;
+    ps.sac = c.output.sac;
+    ps.sic = c.output.sic;
+    ps.ship_radar = on_vessel;
+    ps.sea_state = u->video.effects().sea_state;
+    u->processor = std::make_unique<RadarProcessor>(c.processing, c.parameters, world_, ps);
+  }
   units_.push_back(std::move(u));
 }
 
@@ -161,6 +179,7 @@ void RadarSystem::follow_weather(const vessel::TrafficView& view) {
         upwind_deg = core::rad_to_deg(core::heading_of_rad(-w.east_mps, -w.north_mps));
     }
     u->video.set_weather(sea_state, upwind_deg, config_.effects.rain);
+    if (u->processor) u->processor->set_sea_state(sea_state);
   }
   if (now.wind && !units_.empty()) {
     config_.effects.sea_state = units_.front()->video.effects().sea_state;
@@ -190,6 +209,7 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
 
   std::vector<PpiMarker> markers;
   for (const auto& b : boxes) markers.push_back({b.x_m, b.y_m});
+  std::vector<ModelTarget> targets;  // for radars in model mode
   for (auto& u : units_) {
     if (!u->active) continue;
     if (u->on_vessel) {
@@ -203,15 +223,44 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
           it->state.x_m, it->state.y_m, static_cast<int>(it - view.vessels.begin()),
           u->north.true_north_grid_rad(setup_.georeference, {it->state.x_m, it->state.y_m}));
     }
+    if (u->processor) {
+      double own_east = 0, own_north = 0;
+      int own = -1;
+      if (u->on_vessel) {
+        const auto it = std::find_if(view.vessels.begin(), view.vessels.end(),
+                                     [&](const auto& v) { return v.id == u->vessel_id; });
+        own = static_cast<int>(it - view.vessels.begin());
+        own_east = it->state.ground_east_mps;
+        own_north = it->state.ground_north_mps;
+      }
+      const double x = u->video.antenna_x_m(), y = u->video.antenna_y_m();
+      u->processor->set_antenna(x, y, u->north.true_north_grid_rad(setup_.georeference, {x, y}),
+                                own, own_east, own_north);
+    }
     const RadarParameters& p = u->video.parameters();
     const auto azimuth_count = static_cast<std::uint64_t>(p.azimuths);
     const auto cell_count = static_cast<std::size_t>(p.range_cells);
     if (!u->started) {
       u->started = true;
       u->start_t_s = view.t_s;
+      if (u->processor) u->processor->start(view.t_s);
     }
     const auto due = static_cast<std::uint64_t>(std::floor(
         (view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(azimuth_count)));
+    // Model mode renders no video: the processor draws plots for the swept sector instead.
+    if (u->processor && u->processor->mode() == ProcessingMode::kModel) {
+      if (targets.empty() && !boxes.empty()) {
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+          const auto& st = view.vessels[k].state;
+          targets.push_back({boxes[k].x_m, boxes[k].y_m, st.ground_east_mps, st.ground_north_mps,
+                             boxes[k].superstructure_height_m, boxes[k].rcs_m2});
+        }
+      }
+      u->processor->sweep(u->emitted, due - u->emitted, targets, view.t_s);
+      u->emitted = std::max(u->emitted, due);
+      u->processor->end_step(view.t_s, view.utc_s);
+      continue;
+    }
     while (u->emitted < due) {
       const std::uint64_t rev = u->emitted / azimuth_count;
       const auto s0 = static_cast<std::uint32_t>(u->emitted % azimuth_count);
@@ -219,6 +268,7 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
           static_cast<std::uint32_t>(std::min<std::uint64_t>(due - u->emitted, azimuth_count - s0));
       u->spokes.resize(static_cast<std::size_t>(n) * cell_count);
       u->video.render(s0, n, rev, u->spokes.data());
+      if (u->processor) u->processor->add_spokes(u->emitted, n, u->spokes.data());
       const bool picture = std::find(u->config.output.ppi_revolutions.begin(),
                                      u->config.output.ppi_revolutions.end(),
                                      rev) != u->config.output.ppi_revolutions.end();
@@ -283,12 +333,14 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         ++u->pictures;
       }
     }
+    if (u->processor) u->processor->end_step(view.t_s, view.utc_s);
   }
 }
 
 void RadarSystem::finish() {
   for (auto& u : units_) {
     if (u->pcap) u->pcap->close();
+    if (u->processor) u->processor->finish();
   }
 }
 
@@ -311,6 +363,7 @@ nlohmann::json RadarSystem::metrics() const {
       m["udp_sent"] = c.sent_datagrams;
       m["udp_dropped"] = c.dropped();
     }
+    if (u->processor) m["processing"] = u->processor->metrics();
     radars[u->config.id] = m;
   }
   return {{"radars", radars}};

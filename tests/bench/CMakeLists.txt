@@ -14,6 +14,10 @@ if(VW_BUILD_BENCHMARKS)
   target_link_libraries(vw_radar_bench PRIVATE vw::radar vw::protocols vw::core vw::options)
   target_compile_definitions(vw_radar_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+  add_executable(vw_radar_processing_bench radar_processing_bench.cpp)
+  target_link_libraries(vw_radar_processing_bench PRIVATE vw::radar vw::core vw::options)
+  target_compile_definitions(vw_radar_processing_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   add_executable(vw_ais_bench ais_bench.cpp)
   target_link_libraries(vw_ais_bench PRIVATE vw::ais vw::core vw::options)
   target_compile_definitions(vw_ais_bench PRIVATE VW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

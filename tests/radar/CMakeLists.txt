@@ -11,3 +11,10 @@ add_test(NAME radar_chesapeake_scenario_end_to_end
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_radar_scenario.py
           $<TARGET_FILE:vwsim> ${radar_enc2sumo} ${CMAKE_CURRENT_BINARY_DIR}/chesapeake_run ${PROJECT_SOURCE_DIR})
 set_tests_properties(radar_chesapeake_scenario_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+
+# End to end: plots and tracks (CAT010, tracks CSV, TTM/TLL) of the Chesapeake radar scenario,
+# decoded by tshark and pynmea2 and compared with truth.csv.
+add_test(NAME radar_processing_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_radar_processing.py
+          $<TARGET_FILE:vwsim> ${radar_enc2sumo} ${CMAKE_CURRENT_BINARY_DIR}/processing_run ${PROJECT_SOURCE_DIR})
+set_tests_properties(radar_processing_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600)

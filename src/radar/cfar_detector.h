@@ -1,0 +1,37 @@
+#pragma once
+// Cell-averaging CFAR along one spoke (docs/radar-processing.md §2): the video counts are turned
+// back into power over the receiver's log law, and a cell is detected when its power exceeds
+// the mean power of the training cells on both sides (guard cells next to it left out) by the
+// threshold factor α = 10^(threshold_db/10). At the ends of the spoke the side that exists is
+// used alone.
+#include <cstdint>
+#include <vector>
+
+#include "radar/radar_processing_config.h"
+
+namespace vw::radar {
+
+struct CellDetection {
+  int cell = 0;
+  float power = 0;     // linear, relative to the power of count 0
+  float ratio_db = 0;  // over the CFAR mean
+};
+
+class CfarDetector {
+ public:
+  // counts_per_db: the receiver's log law (RadarParameters::counts_per_db), video_bits its depth.
+  CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits);
+  // Appends the detected cells of one spoke (ascending cell) to `out` (not cleared).
+  void detect(const std::uint8_t* counts, int cells, std::vector<CellDetection>& out);
+  const CfarSettings& settings() const { return s_; }
+
+ private:
+  CfarSettings s_;
+  double alpha_;
+  int min_count_ = 0;  // lowest count whose power exceeds α × the power of count 0
+  std::vector<float> power_of_count_;
+  std::vector<double> prefix_;  // running sum of the spoke's powers
+  std::vector<float> power_;
+};
+
+}  // namespace vw::radar

@@ -1,0 +1,181 @@
+#include "radar/plot_model.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/angles.h"
+#include "radar/plot_extractor.h"
+#include "radar/radar_physics.h"
+
+namespace vw::radar {
+
+using core::kPi;
+
+PlotModel::PlotModel(const ProcessingConfig& config, const RadarParameters& p,
+                     std::shared_ptr<const StaticScene> world, double sea_state, std::uint64_t seed,
+                     double start_t_s)
+    : config_(config),
+      p_(p),
+      world_(std::move(world)),
+      sea_state_(sea_state),
+      random_(seed),
+      start_t_s_(start_t_s) {
+  signal_per_rcs_ = radar_equation_constant(p_) / p_.noise_power_w();
+  resolution_m_ = std::max(p_.cell_size_m(), p_.range_resolution_m());
+  set_sea_state(sea_state);
+}
+
+void PlotModel::set_antenna(double x_m, double y_m, double true_north_grid_rad, int own_target) {
+  x_m_ = x_m;
+  y_m_ = y_m;
+  gamma_rad_ = true_north_grid_rad;
+  own_target_ = own_target;
+}
+
+double PlotModel::clutter_to_noise(double range_m) const {
+  const double kre = p_.effective_earth_radius_m();
+  const double grazing = p_.antenna_height_m / range_m - range_m / (2.0 * kre);
+  if (grazing <= 0) return 0;
+  const double area_m2 = range_m * p_.horizontal_beam_rad() * resolution_m_;
+  const double r2 = range_m * range_m;
+  return signal_per_rcs_ * sea_clutter_sigma0(sea_state_, grazing, p_) * area_m2 / (r2 * r2);
+}
+
+void PlotModel::set_sea_state(double sea_state) {
+  sea_state_ = sea_state;
+  // Out to where the mean sea clutter falls below the noise (it falls with range beyond the
+  // STC region): the cells where clutter makes false plots.
+  clutter_range_m_ = 0;
+  for (double r = resolution_m_; r <= p_.max_range_m; r += resolution_m_) {
+    if (clutter_to_noise(r) >= 1.0) clutter_range_m_ = r;
+  }
+}
+
+double PlotModel::detection_probability(double rcs_m2, double range_m) const {
+  const double r2 = range_m * range_m;
+  const double snr = signal_per_rcs_ * rcs_m2 / (r2 * r2);
+  const double scnr = snr / (1.0 + clutter_to_noise(range_m));
+  return std::pow(config_.model.false_alarm_probability, 1.0 / (1.0 + scnr));
+}
+
+double PlotModel::false_plots_per_scan() const {
+  const double azimuth_cells = 2.0 * kPi / p_.horizontal_beam_rad();
+  return azimuth_cells *
+         (config_.model.false_alarm_probability * p_.max_range_m +
+          config_.model.clutter_false_alarm_probability * clutter_range_m_) /
+         resolution_m_;
+}
+
+bool PlotModel::visible(double range_m, double grid_azimuth_rad, double height_m) {
+  const double kre = p_.effective_earth_radius_m();
+  if (range_m > radar_horizon_m(p_.antenna_height_m, height_m, kre)) return false;
+  if (!world_) return true;
+  const double top = elevation_rad(height_m, p_.antenna_height_m, range_m, kre);
+  hits_.clear();
+  world_->hits(x_m_, y_m_, grid_azimuth_rad, range_m, hits_);
+  const auto& walls = world_->world().walls;
+  for (const RayHit& h : hits_) {
+    if (h.primitive >= walls.size()) continue;
+    const Wall& w = walls[h.primitive];
+    if (!w.occludes || !w.reflective) continue;
+    if (elevation_rad(w.top_m, p_.antenna_height_m, h.range_m, kre) >= top) return false;
+  }
+  return true;
+}
+
+int PlotModel::poisson(double mean) {
+  if (mean <= 0) return 0;
+  if (mean > 50) {
+    return std::max(0, static_cast<int>(std::lround(mean + std::sqrt(mean) * random_.normal())));
+  }
+  const double limit = std::exp(-mean);  // Knuth: multiply uniforms until below e^−λ
+  int k = 0;
+  for (double prod = random_.uniform(); prod > limit; prod *= random_.uniform()) ++k;
+  return k;
+}
+
+void PlotModel::sweep(std::uint64_t first_spoke, std::uint64_t count,
+                      const std::vector<ModelTarget>& targets, double t_s,
+                      std::vector<RadarPlot>& out) {
+  if (count == 0) return;
+  const auto azimuths = static_cast<std::uint64_t>(p_.azimuths);
+  const double spoke_rad = 2.0 * kPi / p_.azimuths;
+  const double sigma_r = plot_range_sigma_m(p_), sigma_a = plot_azimuth_sigma_rad(p_);
+  auto spoke_time = [&](double spoke) {
+    return start_t_s_ + spoke / static_cast<double>(azimuths) * p_.rotation_period_s;
+  };
+  sector_.clear();
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    if (static_cast<int>(i) == own_target_) continue;
+    const ModelTarget& g = targets[i];
+    double dx = g.x_m - x_m_, dy = g.y_m - y_m_;
+    double range = std::hypot(dx, dy);
+    if (range < resolution_m_ || range > p_.max_range_m) continue;
+    double true_az = core::wrap_two_pi(std::atan2(dx, dy) - gamma_rad_);
+    const auto in_revolution = static_cast<std::uint64_t>(true_az / spoke_rad) % azimuths;
+    std::uint64_t spoke = first_spoke - first_spoke % azimuths + in_revolution;
+    if (spoke < first_spoke) spoke += azimuths;
+    if (spoke >= first_spoke + count) continue;
+    // Where the target was when the beam crossed it.
+    const double t = spoke_time(static_cast<double>(spoke) + 0.5);
+    dx -= g.vx_mps * (t_s - t);
+    dy -= g.vy_mps * (t_s - t);
+    range = std::hypot(dx, dy);
+    true_az = core::wrap_two_pi(std::atan2(dx, dy) - gamma_rad_);
+    const double draw = random_.uniform();  // drawn for every target swept: the stream stays
+    const double error_r = random_.normal(), error_a = random_.normal();  // aligned
+    if (!visible(range, true_az + gamma_rad_, g.height_m)) {
+      ++hidden_;
+      continue;
+    }
+    if (draw >= detection_probability(g.rcs_m2, range)) continue;
+    RadarPlot plot;
+    plot.t_s = t;
+    plot.range_m = std::max(0.0, range + sigma_r * error_r);
+    plot.azimuth_true_rad = core::wrap_two_pi(true_az + sigma_a * error_a);
+    const double r2 = range * range;
+    plot.peak_db = 10.0 * std::log10(signal_per_rcs_ * g.rcs_m2 / (r2 * r2));
+    plot.range_extent_m = resolution_m_;
+    plot.azimuth_extent_rad = p_.horizontal_beam_rad();
+    plot.sigma_range_m = sigma_r;
+    plot.sigma_azimuth_rad = sigma_a;
+    sector_.push_back(plot);
+  }
+  // False plots: noise over the whole coverage, clutter inside the clutter range.
+  const double fraction = static_cast<double>(count) / static_cast<double>(azimuths);
+  const double azimuth_cells = 2.0 * kPi / p_.horizontal_beam_rad();
+  const double noise_mean = fraction * azimuth_cells * config_.model.false_alarm_probability *
+                            p_.max_range_m / resolution_m_;
+  const double clutter_mean = fraction * azimuth_cells *
+                              config_.model.clutter_false_alarm_probability * clutter_range_m_ /
+                              resolution_m_;
+  for (const auto& [mean, max_range] :
+       {std::pair{noise_mean, p_.max_range_m}, std::pair{clutter_mean, clutter_range_m_}}) {
+    const int k = poisson(mean);
+    for (int n = 0; n < k; ++n) {
+      RadarPlot plot;
+      const double spoke =
+          static_cast<double>(first_spoke) + random_.uniform() * static_cast<double>(count);
+      plot.t_s = spoke_time(spoke);
+      const double revolutions = spoke / static_cast<double>(azimuths);
+      plot.azimuth_true_rad = (revolutions - std::floor(revolutions)) * 2.0 * kPi;
+      plot.range_m = random_.uniform(resolution_m_, std::max(resolution_m_, max_range));
+      plot.range_extent_m = resolution_m_;
+      plot.azimuth_extent_rad = p_.horizontal_beam_rad();
+      plot.sigma_range_m = sigma_r;
+      plot.sigma_azimuth_rad = sigma_a;
+      plot.false_alarm = true;
+      sector_.push_back(plot);
+    }
+  }
+  std::stable_sort(sector_.begin(), sector_.end(),
+                   [](const RadarPlot& a, const RadarPlot& b) { return a.t_s < b.t_s; });
+  for (RadarPlot& plot : sector_) {
+    const double grid = plot.azimuth_true_rad + gamma_rad_;
+    plot.x_m = x_m_ + plot.range_m * std::sin(grid);
+    plot.y_m = y_m_ + plot.range_m * std::cos(grid);
+    out.push_back(plot);
+  }
+}
+
+}  // namespace vw::radar

@@ -1,0 +1,66 @@
+#pragma once
+// Plots drawn from the truth without rendering video (`model` mode, docs/radar-processing.md
+// §3). As the antenna sweeps past a vessel it is detected with the probability of a Swerling I
+// target behind a CFAR, P_d = P_fa^(1/(1 + SCNR)), its signal from the radar equation and its
+// clutter the sea clutter of its range cell; hidden below the radar horizon or behind the
+// static world (the viewshed of docs/radar.md §3) it is not. The plot lies off the truth by
+// normal errors of the plot σ (plot_extractor.h). False plots come as a Poisson number per
+// swept sector: P_fa per resolution cell over the coverage, plus the clutter false-alarm
+// probability per cell where sea clutter stands above the noise.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/random_stream.h"
+#include "radar/radar_parameters.h"
+#include "radar/radar_plot.h"
+#include "radar/radar_processing_config.h"
+#include "radar/radar_scene.h"
+
+namespace vw::radar {
+
+struct ModelTarget {
+  double x_m = 0, y_m = 0;        // net frame, at the step's time
+  double vx_mps = 0, vy_mps = 0;  // net frame
+  double height_m = 0;            // its top above the water
+  double rcs_m2 = 1;
+};
+
+class PlotModel {
+ public:
+  PlotModel(const ProcessingConfig& config, const RadarParameters& p,
+            std::shared_ptr<const StaticScene> world, double sea_state, std::uint64_t seed,
+            double start_t_s);
+  void set_antenna(double x_m, double y_m, double true_north_grid_rad, int own_target = -1);
+  void set_sea_state(double sea_state);
+  // Spokes [first_spoke, first_spoke + count) (counted from the start) were swept; targets as
+  // at `t_s`. Appends the plots of the sector in order of their spoke.
+  void sweep(std::uint64_t first_spoke, std::uint64_t count,
+             const std::vector<ModelTarget>& targets, double t_s, std::vector<RadarPlot>& out);
+  // Probability of detection of σ at a range, clutter included (no viewshed).
+  double detection_probability(double rcs_m2, double range_m) const;
+  double sea_state() const { return sea_state_; }
+  double clutter_range_m() const { return clutter_range_m_; }
+  double false_plots_per_scan() const;
+  std::uint64_t hidden() const { return hidden_; }
+
+ private:
+  bool visible(double range_m, double grid_azimuth_rad, double height_m);
+  double clutter_to_noise(double range_m) const;
+  int poisson(double mean);
+  ProcessingConfig config_;
+  RadarParameters p_;
+  std::shared_ptr<const StaticScene> world_;
+  double sea_state_;
+  core::RandomStream random_;
+  double start_t_s_;
+  double x_m_ = 0, y_m_ = 0, gamma_rad_ = 0;
+  int own_target_ = -1;
+  double signal_per_rcs_ = 0;  // P_r/N of 1 m² at 1 m (× σ / R⁴)
+  double resolution_m_ = 0, clutter_range_m_ = 0;
+  std::vector<RayHit> hits_;
+  std::vector<RadarPlot> sector_;
+  std::uint64_t hidden_ = 0;
+};
+
+}  // namespace vw::radar

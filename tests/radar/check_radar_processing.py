@@ -1,0 +1,319 @@
+#!/usr/bin/python3
+"""End to end: radar processing on the Chesapeake radar scenario (real SUMO, the chart world).
+A copy of scenarios/radar_chesapeake.json gets a "processing" key per radar: the western shore
+site extracts plots from its video, the Kent Island site draws them from the truth (model), the
+ferry's radar extracts from its video and reports ARPA targets (TTM/TLL). Checks: CAT010 plots
+and tracks arrive over UDP as the pcap holds them; tshark decodes every CAT010 frame with no
+malformed or expert mark; the plots lie within the radar's resolution of a vessel of truth.csv
+(range cell or pulse, half the beam across, half the hull along); confirmed tracks follow the
+vessels and keep their numbers; the tracks CSV has the columns of truth.csv; pynmea2 parses
+every TTM/TLL and TLL positions follow the vessels; a second run gives the same bytes.
+usage: check_radar_processing.py VWSIM ENC2SUMO OUT_DIR SOURCE_DIR
+"""
+import bisect
+import collections
+import hashlib
+import json
+import math
+import os
+import shutil
+import socket
+import struct
+import subprocess
+import sys
+import threading
+import xml.etree.ElementTree as ET
+
+vwsim, enc2sumo, out_dir, source_dir = sys.argv[1:5]
+shutil.rmtree(out_dir, ignore_errors=True)
+os.makedirs(out_dir)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
+
+DURATION_S = 60
+C = 299792458.0
+
+world = os.path.join(source_dir, "sumo_net", "charts", "US4MD81M.world.json")
+if not os.path.exists(world):
+    chart = os.path.join(source_dir, "tests", "data", "charts", "US4MD81M.000")
+    subprocess.run([enc2sumo, chart, "--out", os.path.join(out_dir, "chart"), "--name", "US4MD81M",
+                    "--draft-m", "2.5"], check=True, capture_output=True)
+    world = os.path.join(out_dir, "chart", "US4MD81M.world.json")
+
+rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+rx.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
+rx.bind(("127.0.0.1", 0))
+rx.settimeout(0.5)
+port = rx.getsockname()[1]
+received = collections.defaultdict(list)  # SIC -> payloads
+stop = False
+
+
+def receive():
+    while not stop:
+        try:
+            data = rx.recv(65536)
+        except socket.timeout:
+            continue
+        # CAT, LEN(2), then the first record: FSPEC (1+ octets), I010/010 SAC, SIC.
+        fspec_end = 3
+        while data[fspec_end] & 1:
+            fspec_end += 1
+        received[data[fspec_end + 2]].append(data)
+
+
+scenario_file = os.path.join(source_dir, "scenarios", "radar_chesapeake.json")
+scenario = json.load(open(scenario_file))
+base = os.path.dirname(scenario_file)
+scenario["sumo"]["net"] = os.path.normpath(os.path.join(base, scenario["sumo"]["net"]))
+routes = [os.path.normpath(os.path.join(base, r)) for r in scenario["sumo"]["routes"]]
+scenario["sumo"]["routes"] = routes
+scenario["radar"]["world"] = world
+sites = {r["id"]: r for r in scenario["radar"]["sites"]}
+ship = scenario["radar"]["vessels"][0]
+for r in scenario["radar"]["sites"] + scenario["radar"]["vessels"]:
+    r["udp"] = False  # no video over UDP: this test is about plots and tracks
+    r.pop("pcap", None)
+    r.pop("ppi_revolutions", None)
+sites["western_shore"]["processing"] = {
+    "mode": "video", "udp": {"host": "127.0.0.1", "port": port}, "pcap": "plots_western_shore.pcap",
+    "tracks_csv": "tracks_western_shore.csv"}
+sites["kent_island"]["processing"] = {
+    "mode": "model", "udp": {"host": "127.0.0.1", "port": port}, "pcap": "plots_kent_island.pcap",
+    "tracks_csv": "tracks_kent_island.csv"}
+ship["processing"] = {"mode": "video", "udp": False, "pcap": "plots_ship.pcap",
+                      "tracks_csv": "tracks_ship.csv", "nmea_log": "arpa_ship.nmea"}
+case = os.path.join(out_dir, "processing_case.json")
+json.dump(scenario, open(case, "w"), indent=1)
+
+
+def run(out):
+    r = subprocess.run([vwsim, "run", case, "--out", out, "--duration", str(DURATION_S), "--quiet"],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"vwsim failed ({r.returncode}): {r.stderr}")
+    return json.load(open(os.path.join(out, "summary.json")))
+
+
+thread = threading.Thread(target=receive)
+thread.start()
+run1 = os.path.join(out_dir, "run1")
+summary = run(run1)
+import time  # noqa: E402
+time.sleep(1.0)
+stop = True
+thread.join()
+
+# Truth: positions per vessel over time, hull lengths from the routes' vTypes.
+lengths = {}
+for rf in routes:
+    for vt in ET.parse(rf).getroot().iter("vType"):
+        lengths[vt.get("id")] = float(vt.get("length"))
+truth = collections.defaultdict(list)  # id -> [(t, lat, lon)]
+vessel_length = {}
+with open(os.path.join(run1, "truth.csv")) as f:
+    header = f.readline().strip().split(",")
+    col = {n: i for i, n in enumerate(header)}
+    for line in f:
+        v = line.strip().split(",")
+        truth[v[col["id"]]].append((float(v[col["t_s"]]), float(v[col["lat_deg"]]), float(v[col["lon_deg"]])))
+        vessel_length[v[col["id"]]] = lengths.get(v[col["type"]], 100.0)
+
+
+def metres(lat1, lon1, lat2, lon2):
+    k = math.pi / 180 * 6371000.0
+    return math.hypot((lat2 - lat1) * k, (lon2 - lon1) * k * math.cos(lat1 * math.pi / 180))
+
+
+def truth_at(vid, t):
+    rows = truth[vid]
+    times = [r[0] for r in rows]
+    i = bisect.bisect_left(times, t)
+    if i == 0 or i == len(rows):
+        if i == len(rows) and rows and t - rows[-1][0] < 1.01:
+            return rows[-1][1:]
+        if i == 0 and rows and rows[0][0] - t < 1.01:
+            return rows[0][1:]
+        return None
+    (t0, a0, o0), (t1, a1, o1) = rows[i - 1], rows[i]
+    w = (t - t0) / (t1 - t0)
+    return a0 + w * (a1 - a0), o0 + w * (o1 - o0)
+
+
+def nearest_vessel(t, lat, lon):
+    best = (1e18, None)
+    for vid in truth:
+        p = truth_at(vid, t)
+        if p is not None:
+            best = min(best, (metres(lat, lon, p[0], p[1]), vid))
+    return best
+
+
+def pcap_payloads(path):
+    data = open(path, "rb").read()
+    out, offset = [], 24
+    while offset + 16 <= len(data):
+        sec, usec, incl, _ = struct.unpack_from("<IIII", data, offset)
+        out.append(data[offset + 16 + 42: offset + 16 + incl])
+        offset += 16 + incl
+    return out
+
+
+start_tod = 8 * 3600.0  # start_utc 2026-06-10T08:00:00Z (the scenario's default)
+FIELDS = ["asterix.010_010_SIC", "asterix.010_000_VALUE", "asterix.010_140_VALUE", "asterix.010_041_LAT",
+          "asterix.010_041_LON", "asterix.010_040_RHO", "asterix.010_161_TRK", "asterix.010_170_CNF"]
+
+
+def records(path, udp_port):
+    """Per record: dict of the fields above (tshark, one occurrence per record)."""
+    decode = ["-d", f"udp.port=={udp_port},asterix"]
+    verbose = subprocess.run(["tshark", "-r", path] + decode + ["-V"], capture_output=True, text=True).stdout
+    flagged = "Malformed" in verbose or any(
+        f"[Severity level: {level}]" in verbose for level in ("Note", "Warning", "Error"))
+    check(not flagged, f"{path}: tshark flags malformed frames or expert notes")
+    cats = subprocess.run(["tshark", "-r", path] + decode + ["-T", "fields", "-e", "asterix.category"],
+                          capture_output=True, text=True).stdout.split()
+    frames = pcap_payloads(path)
+    check(len(cats) >= len(frames) and set(cats) == {"10"}, f"{path}: not every frame decodes as CAT010")
+    out = []
+    # One frame may carry several records: decode each frame's records separately via the JSON tree.
+    js = json.loads(subprocess.run(["tshark", "-r", path] + decode + ["-T", "json", "--no-duplicate-keys"],
+                                   capture_output=True, text=True).stdout)
+    def walk(node, found):
+        if isinstance(node, dict):
+            for k, v in node.items():
+                if k in FIELDS:
+                    found[k] = v if not isinstance(v, list) else v[0]
+                walk(v, found)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v, found)
+    for pkt in js:
+        ast = pkt["_source"]["layers"].get("asterix")
+        blocks = ast if isinstance(ast, list) else [ast]
+        for block in blocks:
+            msgs = [v for k, v in block.items() if k.startswith("asterix.message")]
+            flat = []
+            for m in msgs:
+                flat.extend(m if isinstance(m, list) else [m])
+            for m in flat:
+                rec = {}
+                walk(m, rec)
+                out.append(rec)
+    return out, len(frames)
+
+
+radars = summary["observers"]["radar"]["radars"]
+check(set(radars) == {"western_shore", "kent_island", "ferry_1.ferry_1"}, f"radars: {sorted(radars)}")
+cases = {"western_shore": ("plots_western_shore.pcap", port, 1), "kent_island": ("plots_kent_island.pcap", port, 2),
+         "ferry_1.ferry_1": ("plots_ship.ferry_1.pcap", 8610, 10)}
+report = []
+for name, (pcap, udp_port, sic) in cases.items():
+    m = radars[name]
+    proc = m.get("processing", {})
+    check(proc.get("plots", 0) > 0, f"{name}: no plots ({proc})")
+    path = os.path.join(run1, pcap)
+    check(os.path.exists(path), f"{name}: {pcap} missing")
+    if not os.path.exists(path):
+        continue
+    frames = pcap_payloads(path)
+    check(len(frames) == proc.get("cat010_datagrams"), f"{name}: pcap {len(frames)} frames, {proc.get('cat010_datagrams')} datagrams")
+    if udp_port == port:
+        got = received.get(sic, [])
+        check(proc["udp_sent"] + proc["udp_dropped"] == proc["cat010_datagrams"], f"{name}: sent + dropped != datagrams")
+        check(len(got) == proc["udp_sent"], f"{name}: received {len(got)}, sent {proc['udp_sent']}")
+        check(got == frames[:len(got)], f"{name}: received datagrams differ from the pcap")
+    recs, _ = records(path, udp_port)
+    check(all(int(r.get("asterix.010_010_SIC", "-1"), 0) == sic for r in recs), f"{name}: wrong SIC")
+    p = dict(scenario["radar"]["defaults"])
+    p.update((sites.get(name) or ship).get("parameters", {}))
+    cell_m = p.get("max_range_m", 10000) / p.get("range_cells", 1024)
+    resolution = max(cell_m, C * p.get("pulse_length_ns", 250) * 1e-9 / 2)
+    lam = C / (9.41e9 if p.get("band", "X") == "X" else 3.05e9)
+    beam = 1.2 * lam / p.get("antenna_length_m", 2.4)
+    plots = [r for r in recs if r.get("asterix.010_000_VALUE") == "1" and "asterix.010_161_TRK" not in r]
+    tracks = [r for r in recs if "asterix.010_161_TRK" in r and r.get("asterix.010_170_CNF") == "0"]
+    check(len(plots) > 0, f"{name}: no plot reports")
+    near, matched, per_vessel = 0, 0, collections.Counter()
+    for r in plots:
+        t = float(r["asterix.010_140_VALUE"]) - start_tod
+        lat, lon = float(r["asterix.010_041_LAT"]), float(r["asterix.010_041_LON"])
+        rng = float(r["asterix.010_040_RHO"])
+        d, vid = nearest_vessel(t, lat, lon)
+        if vid is None:
+            continue
+        # Within the resolution: a range cell or the pulse, half the beam across, the hull's
+        # half length along (the echo is the near face), and the motion in one step.
+        tol = resolution + rng * beam / 2 + vessel_length[vid] / 2 + 8.0
+        if d < 3 * tol:
+            matched += 1
+            near += d < tol
+            per_vessel[vid] += d < tol
+    check(matched > 0 and near >= 0.9 * matched, f"{name}: {near} of {matched} plots near a vessel within the resolution")
+    check(len([v for v, n in per_vessel.items() if n >= 5]) >= 2, f"{name}: fewer than 2 vessels with plots: {dict(per_vessel)}")
+    numbers = collections.defaultdict(collections.Counter)
+    track_near = 0
+    for r in tracks:
+        t = float(r["asterix.010_140_VALUE"]) - start_tod
+        d, vid = nearest_vessel(t, float(r["asterix.010_041_LAT"]), float(r["asterix.010_041_LON"]))
+        rng = float(r["asterix.010_040_RHO"])
+        if vid is not None and d < resolution + rng * beam / 2 + vessel_length[vid] / 2 + 20:
+            track_near += 1
+            numbers[vid][r["asterix.010_161_TRK"]] += 1
+    check(len(tracks) > 0, f"{name}: no confirmed track reports")
+    # Tracks on vessels keep one number each.
+    for vid, c in numbers.items():
+        top = c.most_common(1)[0][1]
+        check(top >= 0.8 * sum(c.values()), f"{name}: {vid} tracked under numbers {dict(c)}")
+    csv_path = os.path.join(run1, "tracks_" + ("ship.ferry_1" if name.startswith("ferry") else name) + ".csv")
+    check(os.path.exists(csv_path), f"{name}: {csv_path} missing")
+    if os.path.exists(csv_path):
+        lines = open(csv_path).read().splitlines()
+        check(lines[0] == "t_s,id,x_m,y_m,lat_deg,lon_deg,sog_mps,cog_deg", f"{name}: CSV header {lines[0]}")
+        check(len(lines) - 1 == len([r for r in tracks]), f"{name}: CSV rows {len(lines) - 1}, track reports {len(tracks)}")
+    report.append(f"{name}: {len(plots)} plots ({near} of {matched} near a vessel), {len(tracks)} track reports "
+                  f"({track_near} near), vessels tracked {sorted(numbers)}")
+
+# ARPA targets of the ship radar: every line through pynmea2 (checksum checked).
+nmea_path = os.path.join(run1, "arpa_ship.ferry_1.nmea")
+check(os.path.exists(nmea_path), "arpa_ship.ferry_1.nmea missing")
+if os.path.exists(nmea_path):
+    script = (
+        "import pynmea2, sys, json\n"
+        "for line in open(sys.argv[1]):\n"
+        "    s = line.strip().split(' ', 1)[1]\n"
+        "    m = pynmea2.parse(s, check=True)\n"
+        "    d = {'type': m.sentence_type, 'n': int(m.target_number), 't': m.timestamp.isoformat()}\n"
+        "    if m.sentence_type == 'TLL': d['lat'], d['lon'] = m.latitude, m.longitude\n"
+        "    print(json.dumps(d))\n")
+    r = subprocess.run(["/usr/bin/python3", "-c", script, nmea_path], capture_output=True, text=True)
+    check(r.returncode == 0, f"pynmea2 failed: {r.stderr[-2000:]}")
+    decoded = [json.loads(line) for line in r.stdout.splitlines()]
+    lines = open(nmea_path).read().splitlines()
+    check(len(decoded) == len(lines) and len(lines) > 0, f"pynmea2 decoded {len(decoded)} of {len(lines)} lines")
+    check({d["type"] for d in decoded} <= {"TTM", "TLL"}, "other sentences in the ARPA log")
+    tll = [d for d in decoded if d["type"] == "TLL"]
+    near = 0
+    for d in tll:
+        hh, mm, ss = d["t"].split(":")
+        t = int(hh) * 3600 + int(mm) * 60 + float(ss) - start_tod
+        dist, vid = nearest_vessel(t, d["lat"], d["lon"])
+        near += vid is not None and dist < 150
+    check(len(tll) > 0 and near >= 0.8 * len(tll), f"TLL: {near} of {len(tll)} near a vessel")
+    report.append(f"ship ARPA: {len(lines)} sentences, {near} of {len(tll)} TLL near a vessel")
+
+# Same scenario and seed: the same bytes.
+run2 = os.path.join(out_dir, "run2")
+run(run2)
+for f in ["plots_western_shore.pcap", "plots_kent_island.pcap", "plots_ship.ferry_1.pcap",
+          "tracks_western_shore.csv", "tracks_kent_island.csv", "tracks_ship.ferry_1.csv", "arpa_ship.ferry_1.nmea"]:
+    a, b = (os.path.join(d, f) for d in (run1, run2))
+    same = os.path.exists(a) and os.path.exists(b) and \
+        hashlib.sha256(open(a, "rb").read()).digest() == hashlib.sha256(open(b, "rb").read()).digest()
+    check(same, f"{f} differs between two runs")
+
+if failures:
+    print("\n".join(failures))
+    print("\n".join(report))
+    sys.exit(1)
+print("radar processing: " + "; ".join(report))
