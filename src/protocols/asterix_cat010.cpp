@@ -86,8 +86,8 @@ std::vector<std::uint8_t> encode_record(const TargetReport& r, int* clamped) {
   }
   if (r.vx_mps && r.vy_mps) {  // FRN 9: I010/202.
     present[8] = true;
-    put(items, static_cast<std::uint16_t>(f.scaled(*r.vx_mps, 0.25, -32768, 32767)), 2);
-    put(items, static_cast<std::uint16_t>(f.scaled(*r.vy_mps, 0.25, -32768, 32767)), 2);
+    put(items, static_cast<std::uint16_t>(f.scaled(*r.vx_mps, 0.0625, -32768, 32767)), 2);
+    put(items, static_cast<std::uint16_t>(f.scaled(*r.vy_mps, 0.0625, -32768, 32767)), 2);
   }
   if (r.track_number) {  // FRN 10: I010/161, 4 spare bits + 12 bits.
     present[9] = true;

@@ -73,7 +73,7 @@ struct TargetReport {
   std::optional<double> range_m, azimuth_deg;               // I010/040: 1 m, 360/2^16 °
   std::optional<double> x_m, y_m;                           // I010/042: 1 m, east/north
   std::optional<double> ground_speed_mps, track_angle_deg;  // I010/200: 2^-14 NM/s, 360/2^16 °
-  std::optional<double> vx_mps, vy_mps;                     // I010/202: 0.25 m/s
+  std::optional<double> vx_mps, vy_mps;                     // I010/202: 1/16 m/s
   std::optional<std::uint16_t> track_number;                // I010/161, 0…4095
   std::optional<TrackStatus> status;                        // I010/170
   std::optional<TargetSize> size;                           // I010/270

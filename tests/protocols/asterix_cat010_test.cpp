@@ -27,7 +27,7 @@ TEST(Cat010, TrackRecordVelocityNumberStatusAndSigma) {
   r.source = {0, 9};
   r.ground_speed_mps = 1852.0 / 16384.0 * 100;  // 100 LSB of 2^-14 NM/s
   r.track_angle_deg = -90.0;                    // wraps to 270°: 0xC000
-  r.vx_mps = -2.5;                              // −10 LSB of 0.25 m/s
+  r.vx_mps = -2.5;                              // −40 LSB of 1/16 m/s
   r.vy_mps = 1.0;
   r.track_number = 4095;
   r.status = TrackStatus{false, true, Coasting::kUnpredictableAbsence, true};
@@ -44,8 +44,8 @@ TEST(Cat010, TrackRecordVelocityNumberStatusAndSigma) {
   EXPECT_EQ(b[3], 0x80);
   const std::vector<std::uint8_t> items(b.begin() + 4, b.end());
   const std::vector<std::uint8_t> want = {0,    9,    1,    0x60, 0x00,
-                                          100,  0xC0, 0x00, 0xFF, 0xF6,
-                                          0x00, 0x04, 0x0F, 0xFF, 0x80 | 0x40 | 0x30 | 0x02,
+                                          100,  0xC0, 0x00, 0xFF, 0xD8,
+                                          0x00, 0x10, 0x0F, 0xFF, 0x80 | 0x40 | 0x30 | 0x02,
                                           10,   255,  0xFF, 0xFC};
   EXPECT_EQ(items, want);
 }

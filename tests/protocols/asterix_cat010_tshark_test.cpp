@@ -82,8 +82,7 @@ TEST(Cat010Tshark, PlotsTracksAndCyclesDecodeAsSent) {
   EXPECT_EQ(verbose.find("Malformed"), std::string::npos);
   EXPECT_EQ(verbose.find("[Expert Info"), std::string::npos) << verbose.substr(0, 4000);
 
-  // One line per record (-E occurrence per field aggregated per frame; use -T json would be
-  // heavier): decode per record by asking tshark for the fields of each frame as lists.
+  // One line per frame, each field's occurrences (one per record that has it) joined by ';'.
   const char* fields[] = {
       "asterix.010_010_SIC",   "asterix.010_000_VALUE",  "asterix.010_020_TYP",
       "asterix.010_140_VALUE", "asterix.010_040_RHO",    "asterix.010_040_TH",
@@ -91,10 +90,10 @@ TEST(Cat010Tshark, PlotsTracksAndCyclesDecodeAsSent) {
       "asterix.010_161_TRK",   "asterix.010_170_CNF",    "asterix.010_202_VX",
       "asterix.010_200_TRA",   "asterix.010_270_LENGTH", "asterix.010_131_VALUE",
       "asterix.010_500_DEVX"};
-  std::string cmd = decode + "-T fields -E occurrence=a -E aggregator=/s ";
+  std::string cmd = decode + "-T fields -E occurrence=a -E 'aggregator=;' ";
   for (const char* f : fields) cmd += std::string("-e ") + f + " ";
   int rc = 0;
-  const std::string out = run_command(cmd + "2>&1", &rc);
+  const std::string out = run_command(cmd + "2>/dev/null", &rc);
   ASSERT_EQ(rc, 0) << out;
   std::vector<std::vector<std::string>> columns(std::size(fields));
   for (const auto& line : split_lines(out)) {
@@ -105,7 +104,7 @@ TEST(Cat010Tshark, PlotsTracksAndCyclesDecodeAsSent) {
       std::string v = cells[f];
       std::size_t at = 0;
       while (!v.empty()) {
-        const std::size_t end = v.find('/', at);
+        const std::size_t end = v.find(';', at);
         columns[f].push_back(v.substr(at, end == std::string::npos ? std::string::npos : end - at));
         if (end == std::string::npos) break;
         at = end + 1;
@@ -133,7 +132,7 @@ TEST(Cat010Tshark, PlotsTracksAndCyclesDecodeAsSent) {
     EXPECT_NEAR(std::stod(columns[8][plot]), 38.98 + k * 1e-4, 1e-7);
     EXPECT_EQ(std::stoi(columns[9][static_cast<std::size_t>(k)]), 100 + k);
     EXPECT_EQ(std::stoi(columns[10][static_cast<std::size_t>(k)]), k % 2 == 0 ? 0 : 1);
-    EXPECT_NEAR(std::stod(columns[11][static_cast<std::size_t>(k)]), -4.0 + 0.25 * k, 0.125);
+    EXPECT_NEAR(std::stod(columns[11][static_cast<std::size_t>(k)]), -4.0 + 0.25 * k, 1.0 / 32);
     double tra = std::stod(columns[12][static_cast<std::size_t>(k)]);
     double want = 359.0 - 9.0 * k;
     if (want < 0) want += 360.0;

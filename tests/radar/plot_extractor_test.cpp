@@ -71,6 +71,7 @@ TEST(PlotExtractor, BlobAcrossSpokesIsOnePlotAtItsCentroid) {
 
 TEST(PlotExtractor, WeightedCentroidAndJoiningArms) {
   Feed f;
+  f.config.cfar.guard_cells = 12;  // the 12-cell run of spoke 23 is not its own background
   // A U: two arms on spokes 20–22 at cells 50–51 and 60–61, joined on spoke 23 by 50–61.
   for (int s = 20; s <= 22; ++s) {
     f.set(s, 50, 51);

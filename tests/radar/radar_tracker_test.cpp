@@ -101,6 +101,9 @@ TEST(RadarTracker, TwoCrossingTargetsKeepTheirNumbers) {
           plot_at(t + 0.2, bx + sigma * random.normal(), by + sigma * random.normal(), sigma)});
     tracker.prune(t + 0.2);
     if (t < 20) continue;  // confirmation
+    // While the two are within a few σ of each other "nearest track" says nothing; their numbers
+    // before and after the crossing are what must agree.
+    if (std::fabs(t - 100) < 10) continue;
     for (int target = 0; target < 2; ++target) {
       const auto [tx, ty] = target == 0 ? a(t) : b(t + 0.2);
       double best = 1e9;
