@@ -162,6 +162,8 @@ void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
   plot.peak_db = c.peak_db;
   const double across_m = plot.range_m * plot.azimuth_extent_rad;
   if (c.cells < config_.cluster.min_cells || c.cells > config_.cluster.max_cells ||
+      plot.azimuth_extent_rad < config_.cluster.min_beam_fraction * p_.horizontal_beam_rad() ||
+      plot.range_m < config_.cluster.min_range_m ||
       plot.range_extent_m > config_.cluster.max_extent_m ||
       across_m > config_.cluster.max_extent_m + plot.range_m * p_.horizontal_beam_rad()) {
     ++dropped_clusters_;

@@ -110,7 +110,8 @@ void PlotModel::sweep(std::uint64_t first_spoke, std::uint64_t count,
     const ModelTarget& g = targets[i];
     double dx = g.x_m - x_m_, dy = g.y_m - y_m_;
     double range = std::hypot(dx, dy);
-    if (range < resolution_m_ || range > p_.max_range_m) continue;
+    if (range < std::max(resolution_m_, config_.cluster.min_range_m) || range > p_.max_range_m)
+      continue;
     double true_az = core::wrap_two_pi(std::atan2(dx, dy) - gamma_rad_);
     const auto in_revolution = static_cast<std::uint64_t>(true_az / spoke_rad) % azimuths;
     std::uint64_t spoke = first_spoke - first_spoke % azimuths + in_revolution;

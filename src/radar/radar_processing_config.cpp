@@ -45,6 +45,10 @@ ProcessingConfig read_processing_config(const nlohmann::json& j, const std::stri
     c.cluster.max_cells = integer(cr, "max_cells", c.cluster.max_cells, 1, 10000000);
     if (c.cluster.max_cells < c.cluster.min_cells)
       cr.fail(cr.at("max_cells"), "is below min_cells");
+    c.cluster.min_beam_fraction = cr.in_range("min_beam_fraction", c.cluster.min_beam_fraction, 0.0,
+                                              10.0, "of the beam width Θ");
+    c.cluster.min_range_m =
+        cr.in_range("min_range_m", c.cluster.min_range_m, 0.0, 100000.0, "metres");
     c.cluster.max_extent_m =
         cr.in_range("max_extent_m", c.cluster.max_extent_m, 1.0, 100000.0, "metres");
     cr.reject_unknown_keys();

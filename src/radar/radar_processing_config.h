@@ -20,7 +20,11 @@ struct CfarSettings {
 
 // Detected cells joined into plots across adjacent spokes.
 struct ClusterSettings {
-  int min_cells = 2;          // smaller clusters are dropped (single noise spikes)
+  int min_cells = 4;  // smaller clusters are dropped (single noise spikes)
+  // A target is spread over the beam width Θ in azimuth; clutter spikes that change from spoke
+  // to spoke are not: clusters narrower than this fraction of Θ are dropped.
+  double min_beam_fraction = 0.5;
+  double min_range_m = 0;     // plots nearer than this are dropped (a ship radar's own hull)
   int max_cells = 4000;       // larger ones are area echoes (coast, rain), dropped
   double max_extent_m = 400;  // longer in range or across than this: dropped as area echo
 };
