@@ -10,6 +10,7 @@
 #include "core/config_error.h"
 #include "core/random_stream.h"
 #include "io/nmea_log_writer.h"
+#include "io/output_file.h"
 #include "io/pcap_writer.h"
 #include "io/udp_sender.h"
 #include "protocols/asterix_cat010.h"
@@ -26,44 +27,29 @@ namespace {
 
 constexpr double kMetresPerNauticalMile = 1852.0;
 
-// The tracks as CSV (t_s,id,x_m,y_m,lat_deg,lon_deg,sog_mps,cog_deg), written to NAME.partial
-// and renamed at the end of the run.
+// The tracks as CSV (t_s,id,x_m,y_m,lat_deg,lon_deg,sog_mps,cog_deg): an io::OutputFile, so it
+// stays NAME.partial until the run completes, as every output does.
 class TracksCsv {
  public:
-  explicit TracksCsv(std::string path) : path_(std::move(path)), partial_(path_ + ".partial") {
-    file_ = std::fopen(partial_.c_str(), "w");
-    if (!file_) throw std::runtime_error(partial_ + ": cannot create the tracks file");
-    std::fputs("t_s,id,x_m,y_m,lat_deg,lon_deg,sog_mps,cog_deg\n", file_);
+  explicit TracksCsv(std::string path) : file_(std::move(path)) {
+    file_.write("t_s,id,x_m,y_m,lat_deg,lon_deg,sog_mps,cog_deg\n");
   }
-  ~TracksCsv() {
-    if (file_) std::fclose(file_);
-  }
-  TracksCsv(const TracksCsv&) = delete;
-  TracksCsv& operator=(const TracksCsv&) = delete;
   void write(double t_s, int id, double x_m, double y_m, const std::optional<core::GeoPoint>& g,
              double sog_mps, double cog_deg) {
-    std::fprintf(file_, "%.3f,%d,%.3f,%.3f,", t_s, id, x_m, y_m);
+    file_.print("%.3f,%d,%.3f,%.3f,", t_s, id, x_m, y_m);
     if (g) {
-      std::fprintf(file_, "%.8f,%.8f,", g->lat_deg, g->lon_deg);
+      file_.print("%.8f,%.8f,", g->lat_deg, g->lon_deg);
     } else {
-      std::fputs(",,", file_);
+      file_.write(",,");
     }
-    std::fprintf(file_, "%.4f,%.4f\n", sog_mps, cog_deg);
+    file_.print("%.4f,%.4f\n", sog_mps, cog_deg);
     ++rows_;
   }
-  void finish() {
-    if (!file_) return;
-    const bool ok = std::fflush(file_) == 0;
-    std::fclose(file_);
-    file_ = nullptr;
-    if (!ok) throw std::runtime_error(partial_ + ": writing the tracks failed");
-    std::filesystem::rename(partial_, path_);
-  }
+  void finish() { file_.close(); }
   std::uint64_t rows() const { return rows_; }
 
  private:
-  std::string path_, partial_;
-  std::FILE* file_ = nullptr;
+  io::OutputFile file_;
   std::uint64_t rows_ = 0;
 };
 
