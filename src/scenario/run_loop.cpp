@@ -10,6 +10,7 @@
 
 #include "core/angles.h"
 #include "core/config_error.h"
+#include "coupling/hand_over_rule.h"
 #include "scenario/run_summary_json.h"
 #include "scenario/scheduled_weather.h"
 #include "scenario/step_observers.h"
@@ -67,6 +68,10 @@ RunLoop::RunLoop(const Scenario& scenario, const RunOptions& options,
   summary_.scenario = scenario.file.empty() ? "<embedded default>" : scenario.file;
   summary_.seed = options.seed >= 0 ? static_cast<std::uint64_t>(options.seed) : scenario.seed;
   duration_s_ = options.duration_s > 0.0 ? options.duration_s : scenario.duration_s;
+  // Over TraCI (clients, sumo-gui) reading where SUMO has a vessel is a round trip, dearer than
+  // the move itself; and clients see every vessel where the model has it.
+  hand_over_.tolerance_m =
+      scenario.traci.enabled || scenario.traci.gui ? 0.0 : options.hand_over_tolerance_m;
   behaviours_ = traffic_behaviours_of(scenario, summary_.scenario, backend);
 
   load_vessel_library();
@@ -386,8 +391,9 @@ void RunLoop::log_truth(double t_s) {
   }
 }
 
-// 6. Each vessel's new position into SUMO as soon as its model is done; vessels at the end of
-// their trip leave SUMO.
+// 6. Each vessel's new position into SUMO as soon as its model is done, unless SUMO's own step
+// carries it to within the tolerance (coupling/hand_over_rule.h); vessels at the end of their
+// trip leave SUMO.
 void RunLoop::hand_over_to_sumo(double t_s) {
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < order_.size(); ++i) {
@@ -395,12 +401,51 @@ void RunLoop::hand_over_to_sumo(double t_s) {
     if (!under_way_[i]) continue;
     Vessel& v = *order_[i];
     count_grounding(v, t_s);
-    move_in_sumo(v);
+    if (needs_hand_over(v)) {
+      move_in_sumo(v);
+      ++summary_.timing.hand_overs;
+    }
   }
   for (std::size_t i = 0; i < order_.size(); ++i) {
     if (!under_way_[i]) end_trip(*order_[i], t_s);
   }
   summary_.timing.move_s += seconds_since(t0);
+}
+
+// Whether the vessel's new position goes to SUMO this step. A tolerance of 0 hands every
+// vessel over at every step.
+bool RunLoop::needs_hand_over(Vessel& v) {
+  if (hand_over_.tolerance_m <= 0.0) return true;
+  const core::NetPoint bow = vessel::bow_position(*v.type, v.state);
+  coupling::HandOverCase c;
+  c.bow_x_m = bow.x_m;
+  c.bow_y_m = bow.y_m;
+  c.step_s = dt_s_;
+  c.exact_required =
+      v.helm_in_command || v.moored_at_s || !v.handed_on_lane || near_route_end_or_lane_edge(v);
+  if (!c.exact_required) {
+    try {
+      c.sumo = backend_.placement(v.id);
+    } catch (const coupling::BackendError&) {
+      c.exact_required = true;  // moveToXY reports what is wrong
+    }
+  }
+  return coupling::needs_hand_over(c, hand_over_);
+}
+
+// SUMO ends a trip it carries to the route's end, and no longer carries a vessel moved off its
+// lane: such vessels are handed over at every step. The margins cover a few steps' sailing.
+bool RunLoop::near_route_end_or_lane_edge(Vessel& v) const {
+  const auto& path = v.path;
+  const double half_m = 0.5 * v.type->length_m;
+  const double bow_along_m = v.last.along_m + half_m;
+  const double speed_mps = std::max(std::abs(v.state.speed_mps), 1.0);
+  if (path.length_m() - bow_along_m < 100.0 + v.type->length_m + 5.0 * speed_mps * dt_s_)
+    return true;
+  const double width_m = path.edge_at(std::min(bow_along_m, path.length_m())).width_m;
+  const double yaw_rad = v.state.heading_rad - path.heading_at_rad(v.last.along_m);
+  const double bow_off_m = std::abs(v.last.cross_track_m) + half_m * std::abs(std::sin(yaw_rad));
+  return width_m <= 0.0 || bow_off_m + 0.5 * v.type->beam_m + 2.0 > 0.5 * width_m;
 }
 
 // A grounding counts once, when the vessel first touches.
@@ -422,12 +467,13 @@ void RunLoop::count_grounding(Vessel& v, double t_s) {
   }
 }
 
-void RunLoop::move_in_sumo(const Vessel& v) {
+void RunLoop::move_in_sumo(Vessel& v) {
   const auto& edge = v.path.edges()[v.last.edge_index];
   try {
     const core::NetPoint bow = vessel::bow_position(*v.type, v.state);
     backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
                   core::rad_to_deg(v.state.heading_rad));
+    v.handed_on_lane = !near_route_end_or_lane_edge(v);
   } catch (const coupling::BackendError& e) {
     warnings_.add(e.what());
   }

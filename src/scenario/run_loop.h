@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geodesy.h"
+#include "coupling/hand_over_rule.h"
 #include "coupling/traffic_backend.h"
 #include "io/truth_csv_writer.h"
 #include "pilot/helm_parameter_gate.h"
@@ -86,7 +87,9 @@ class RunLoop {
   void write_outputs(double t_s);
   void log_truth(double t_s);
   void count_grounding(Vessel& v, double t_s);
-  void move_in_sumo(const Vessel& v);
+  bool needs_hand_over(Vessel& v);
+  bool near_route_end_or_lane_edge(Vessel& v) const;
+  void move_in_sumo(Vessel& v);
   void end_trip(const Vessel& v, double t_s);
   void report_progress(double t_s, bool last);
   void count_events();
@@ -123,8 +126,9 @@ class RunLoop {
 
   // Per step.
   std::vector<VesselSnapshot> snapshots_;
-  std::vector<Vessel*> order_;               // vessels of this step, in id order
-  std::vector<char> under_way_;              // per vessel of order_: false once it arrived
+  std::vector<Vessel*> order_;   // vessels of this step, in id order
+  std::vector<char> under_way_;  // per vessel of order_: false once it arrived
+  coupling::HandOverSettings hand_over_;
   std::atomic<std::size_t> stepped_{0};      // vessels of order_ the models are done with
   std::vector<std::string> finished_;        // erased once the worker no longer reads them
   std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order

@@ -45,6 +45,7 @@ struct StepTiming {
   double loop_s = 0.0;       // wall time of the step loop: less than the sum of the parts
                              // above when the worker thread overlaps them with SUMO's calls
   long vessel_steps = 0;
+  long hand_overs = 0;  // moveToXY calls; the other vessel-steps SUMO carried itself
 };
 
 struct TraciCounters {

@@ -24,6 +24,9 @@ struct RunOptions {
   // From this many vessels under way on, pilots, models and outputs run on a second thread
   // beside SUMO's calls (the outputs are the same either way; tests compare both).
   std::size_t parallel_min_vessels = 64;
+  // SUMO's own step may carry a vessel while its position stays within this of the model's
+  // (coupling/hand_over_rule.h); 0: every vessel is handed over at every step.
+  double hand_over_tolerance_m = 2.0;
 };
 
 // Runs with SUMO in-process (libsumo). Writes OUT/truth.csv and OUT/summary.json.

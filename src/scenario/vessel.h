@@ -46,6 +46,9 @@ struct Vessel {
   std::optional<double> moored_at_s;   // when it made fast at the end of its route
   std::optional<GroundingAt> aground;  // this step (set by the model's thread)
   bool was_aground = false;            // last step (main thread): a grounding counts once
+  // Its last hand-over to SUMO left it well inside its lane, away from its route's end: SUMO's
+  // own step may carry it (coupling/hand_over_rule.h). SUMO inserts departures on their lane.
+  bool handed_on_lane = true;
 
   // The pilot steers again after a hand-back: it finds where on its route the vessel now is.
   void return_to_pilot() { pilot.locate(path, state); }

@@ -1,6 +1,16 @@
 // Cost per vessel per step of the whole coupling (SUMO step, pilot + model, moveToXY) on the
-// demo waterway with N vessels placed at t = 0. Prints one line per N.
-// usage: vw_coupling_bench [N ...] (default: 100 1000 5000; above 1000 on a synthetic net)
+// demo waterway with N vessels placed at t = 0, side by side with plain `sumo` (its own
+// kinematics) on the same net and demand with the same options. Prints one line per N.
+// usage: vw_coupling_bench [--runs K] [--tolerance M] [N ...] (default: 100 1000 5000; above 1000
+// on a synthetic net). With K runs, sumo and vwsim alternate K times; medians are printed, the
+// ratio is the median of the pairs' ratios (pairing keeps it meaningful on a busy machine). Two
+// hand-overs are run: every vessel at every step, and SUMO carrying vessels within M metres
+// (default: vwsim's, RunOptions::hand_over_tolerance_m).
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -138,16 +148,77 @@ std::pair<std::string, std::string> synthetic_waterway(int n, const fs::path& di
   return {net.string(), routes.string()};
 }
 
+namespace {
+
+struct PlainSumoRun {
+  double wall_s = 0.0;      // the whole process: load and simulation
+  double duration_s = 0.0;  // SUMO's own "Duration" (--duration-log.statistics): the simulation
+};
+
+// Plain `sumo` as its own process on the scenario's net and demand, with vwsim's SUMO options.
+PlainSumoRun run_plain_sumo(const vw::scenario::Scenario& s) {
+  std::string command = "sumo";
+  for (const auto& a : vw::scenario::sumo_arguments(s, s.seed)) command += " '" + a + "'";
+  command += " --end " + std::to_string(s.duration_s) + " --duration-log.statistics true 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) throw std::runtime_error("cannot start: " + command);
+  PlainSumoRun run;
+  std::array<char, 512> line{};
+  while (std::fgets(line.data(), line.size(), pipe)) {
+    const std::string text(line.data());
+    // "Performance: Duration: 2.30s" (or "850ms"); the statistics later have another Duration.
+    const auto at = text.find("Duration: ");
+    if (at != std::string::npos && run.duration_s == 0.0) {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str() + at + 10, &end);
+      run.duration_s = end && end[0] == 'm' ? value / 1000.0 : value;
+    }
+  }
+  if (pclose(pipe) != 0) throw std::runtime_error("sumo failed: " + command);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+// Peak resident memory (MiB) of this process, or of the largest child process waited for.
+double peak_mib(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<int> counts;
-  for (int i = 1; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
+  int runs = 1;
+  double tolerance_m = vw::scenario::RunOptions().hand_over_tolerance_m;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--runs" && i + 1 < argc) {
+      runs = std::max(1, std::atoi(argv[++i]));
+    } else if (std::string(argv[i]) == "--tolerance" && i + 1 < argc) {
+      tolerance_m = std::atof(argv[++i]);
+    } else {
+      counts.push_back(std::atoi(argv[i]));
+    }
+  }
   if (counts.empty()) counts = {100, 1000, 5000};
   setenv("SUMO_HOME", "/usr/share/sumo", 0);
   const fs::path dir = fs::temp_directory_path() / "vw_coupling_bench";
   fs::create_directories(dir);
-  std::printf("%8s %8s %10s | %12s %12s %12s %12s | %12s %10s %8s %10s\n", "vessels", "steps",
-              "wall_s", "sumo_us", "pilot+model", "moveToXY_us", "output_us", "work_us", "loop_us",
-              "ours_%", "x_realtime");
+  std::printf("%8s %-9s %6s | %8s %11s %8s %9s %9s | %8s %8s %6s | %8s %8s %8s %6s | %7s %7s %7s\n",
+              "vessels", "hand-over", "steps", "sumo_us", "pilot+model", "move_us", "output_us",
+              "handed_%", "work_us", "loop_us", "ours_%", "vwsim_s", "sumo_s", "sumo_sim", "ratio",
+              "x_loop", "x_vwsim", "x_sumo");
+  // Two hand-overs side by side: every vessel at every step (tolerance 0), and the default
+  // (SUMO's own step carries a vessel while it stays within 1 m of the model).
+  const double tolerances_m[] = {0.0, tolerance_m};
   for (int n : counts) {
     vw::scenario::Scenario s = vw::scenario::default_scenario();
     s.sumo.config_file.clear();
@@ -161,22 +232,60 @@ int main(int argc, char** argv) {
       s.sumo.route_files = {routes};
       s.duration_s = 120.0;
     }
-    vw::scenario::RunOptions options;
-    options.out_dir = (dir / ("out_" + std::to_string(n))).string();
-    options.quiet = true;
-    const auto r = vw::scenario::run_scenario(s, options);
-    const double vs = static_cast<double>(std::max(1L, r.timing.vessel_steps));
-    const double us = 1e6 / vs;
-    const double total =
-        r.timing.sumo_step_s + r.timing.vessels_s + r.timing.move_s + r.timing.output_s;
-    // "ours": pilot + model (what we add on top of SUMO's own step and moveToXY), as a share of
-    // all the work of a step. The worker thread runs it beside SUMO's calls, so the step loop's
-    // wall time ("loop_us") is less than the sum; real time is measured on the loop's wall time.
-    std::printf("%8ld %8ld %10.2f | %12.2f %12.2f %12.2f %12.2f | %12.2f %10.2f %8.1f %10.1f\n",
-                r.max_under_way, r.steps, r.wall_time_s, us * r.timing.sumo_step_s,
-                us * r.timing.vessels_s, us * r.timing.move_s, us * r.timing.output_s, us * total,
-                us * r.timing.loop_s, 100.0 * r.timing.vessels_s / total,
-                r.sim_time_s / r.timing.loop_s);
+    struct Figures {
+      std::vector<double> vwsim_wall, ratios, loop;
+      vw::scenario::RunSummary last;
+    };
+    Figures figures[2];
+    std::vector<double> sumo_wall, sumo_sim;
+    for (int k = 0; k < runs; ++k) {
+      const PlainSumoRun plain = run_plain_sumo(s);
+      sumo_wall.push_back(plain.wall_s);
+      sumo_sim.push_back(plain.duration_s);
+      for (int h = 0; h < 2; ++h) {
+        vw::scenario::RunOptions options;
+        options.out_dir = (dir / ("out_" + std::to_string(n) + "_" + std::to_string(h))).string();
+        options.quiet = true;
+        options.hand_over_tolerance_m = tolerances_m[h];
+        const auto r = vw::scenario::run_scenario(s, options);
+        figures[h].vwsim_wall.push_back(r.wall_time_s);
+        figures[h].ratios.push_back(r.wall_time_s / plain.wall_s);
+        figures[h].loop.push_back(r.timing.loop_s);
+        figures[h].last = r;
+      }
+    }
+    for (int h = 0; h < 2; ++h) {
+      // The breakdown is the last run's; the walls and the ratio are medians over the runs.
+      const auto& r = figures[h].last;
+      const double vs = static_cast<double>(std::max(1L, r.timing.vessel_steps));
+      const double us = 1e6 / vs;
+      const double total =
+          r.timing.sumo_step_s + r.timing.vessels_s + r.timing.move_s + r.timing.output_s;
+      // "ours": pilot + model (what we add on top of SUMO's own step and the hand-over), as a
+      // share of all the work of a step. The worker thread runs it beside SUMO's calls, so the
+      // step loop's wall time ("loop_us") is less than the sum. "ratio": vwsim's whole run
+      // (SUMO's load included) over plain sumo's whole process; x_loop: real time over the step
+      // loop alone. "handed_%": vessel-steps handed to SUMO by moveToXY.
+      const double sim_s = r.sim_time_s;
+      const double loop_s = median(figures[h].loop);
+      std::printf(
+          "%8ld %-9s %6ld | %8.2f %11.2f %8.2f %9.2f %9.1f | %8.2f %8.2f %6.1f | %8.2f %8.2f "
+          "%8.2f %6.2f | %7.1f %7.1f %7.1f\n",
+          r.max_under_way, h == 0 ? "every" : "tolerance", r.steps, us * r.timing.sumo_step_s,
+          us * r.timing.vessels_s, us * r.timing.move_s, us * r.timing.output_s,
+          100.0 * static_cast<double>(r.timing.hand_overs) / vs, us * total, us * loop_s,
+          100.0 * r.timing.vessels_s / total, median(figures[h].vwsim_wall), median(sumo_wall),
+          median(sumo_sim), median(figures[h].ratios), sim_s / loop_s,
+          sim_s / median(figures[h].vwsim_wall), sim_s / median(sumo_wall));
+    }
+    // In-process: the peak covers SUMO (libsumo) and vwsim together, and the runs of the smaller
+    // counts before: run one count alone for its own figure.
+    const double vwsim_mib = peak_mib(RUSAGE_SELF), sumo_mib = peak_mib(RUSAGE_CHILDREN);
+    std::printf(
+        "%8d peak memory: vwsim (SUMO in-process) %.0f MiB = %.1f kB per vessel; plain "
+        "sumo %.0f MiB = %.1f kB per vessel\n",
+        n, vwsim_mib, 1024.0 * vwsim_mib / n, sumo_mib, 1024.0 * sumo_mib / n);
+    std::fflush(stdout);
   }
   return 0;
 }

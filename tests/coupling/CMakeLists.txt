@@ -1,5 +1,6 @@
 # External control over TraCI, end to end: real SUMO serving TraCI, real clients.
 vw_add_test(traci_proxy_test SOURCES traci_proxy_test.cpp LIBS vw::coupling)
+vw_add_test(hand_over_rule_test SOURCES hand_over_rule_test.cpp LIBS vw::coupling)
 add_executable(traci_client_example traci_client_example.cpp)
 target_link_libraries(traci_client_example PRIVATE SUMO::libtracicpp)
 
