@@ -422,7 +422,7 @@ bool RunLoop::needs_hand_over(Vessel& v) {
   c.bow_y_m = bow.y_m;
   c.step_s = dt_s_;
   c.exact_required =
-      v.helm_in_command || v.moored_at_s || !v.handed_on_lane || near_route_end_or_lane_edge(v);
+      v.helm_in_command || v.moored_at_s || !v.handed_on_lane || near_route_ends_or_lane_edge(v);
   if (!c.exact_required) {
     try {
       c.sumo = backend_.placement(v.id);
@@ -434,14 +434,18 @@ bool RunLoop::needs_hand_over(Vessel& v) {
 }
 
 // SUMO ends a trip it carries to the route's end, and no longer carries a vessel moved off its
-// lane: such vessels are handed over at every step. The margins cover a few steps' sailing.
-bool RunLoop::near_route_end_or_lane_edge(Vessel& v) const {
+// lane; near the route's start it inserts the vessels departing behind: such vessels are handed
+// over at every step. The margins cover a few steps' sailing.
+bool RunLoop::near_route_ends_or_lane_edge(Vessel& v) const {
   const auto& path = v.path;
   const double half_m = 0.5 * v.type->length_m;
   const double bow_along_m = v.last.along_m + half_m;
   const double speed_mps = std::max(std::abs(v.state.speed_mps), 1.0);
   if (path.length_m() - bow_along_m < 100.0 + v.type->length_m + 5.0 * speed_mps * dt_s_)
     return true;
+  // Near where it departed, where the next vessels of its flow depart: SUMO inserts them only
+  // where it sees room, so it sees this one where the model has it.
+  if (v.last.along_m < 300.0 + 2.0 * v.type->length_m) return true;
   const double width_m = path.edge_at(std::min(bow_along_m, path.length_m())).width_m;
   const double yaw_rad = v.state.heading_rad - path.heading_at_rad(v.last.along_m);
   const double bow_off_m = std::abs(v.last.cross_track_m) + half_m * std::abs(std::sin(yaw_rad));
@@ -473,7 +477,7 @@ void RunLoop::move_in_sumo(Vessel& v) {
     const core::NetPoint bow = vessel::bow_position(*v.type, v.state);
     backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
                   core::rad_to_deg(v.state.heading_rad));
-    v.handed_on_lane = !near_route_end_or_lane_edge(v);
+    v.handed_on_lane = !near_route_ends_or_lane_edge(v);
   } catch (const coupling::BackendError& e) {
     warnings_.add(e.what());
   }
