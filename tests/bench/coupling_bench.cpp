@@ -180,10 +180,10 @@ PlainSumoRun run_plain_sumo(const vw::scenario::Scenario& s) {
   return run;
 }
 
-// Peak resident memory (MiB) of this process, or of the largest child process waited for.
-double peak_mib(int who) {
+// Peak resident memory (MiB) of this process.
+double peak_mib() {
   rusage u{};
-  getrusage(who, &u);
+  getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
@@ -279,12 +279,11 @@ int main(int argc, char** argv) {
           sim_s / median(figures[h].vwsim_wall), sim_s / median(sumo_wall));
     }
     // In-process: the peak covers SUMO (libsumo) and vwsim together, and the runs of the smaller
-    // counts before: run one count alone for its own figure.
-    const double vwsim_mib = peak_mib(RUSAGE_SELF), sumo_mib = peak_mib(RUSAGE_CHILDREN);
-    std::printf(
-        "%8d peak memory: vwsim (SUMO in-process) %.0f MiB = %.1f kB per vessel; plain "
-        "sumo %.0f MiB = %.1f kB per vessel\n",
-        n, vwsim_mib, 1024.0 * vwsim_mib / n, sumo_mib, 1024.0 * sumo_mib / n);
+    // counts before: run one count alone for its own figure. (Plain sumo's peak is not taken
+    // from the children's rusage: the forked child counts this process's memory before exec.)
+    const double vwsim_mib = peak_mib();
+    std::printf("%8d peak memory: vwsim (SUMO in-process) %.0f MiB = %.1f kB per vessel\n", n,
+                vwsim_mib, 1024.0 * vwsim_mib / n);
     std::fflush(stdout);
   }
   return 0;
