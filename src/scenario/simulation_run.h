@@ -35,6 +35,9 @@ struct RunOptions {
   // When it becomes non-zero (a signal handler stores the signal's number), the run ends after its
   // current step: outputs flushed but left as NAME.partial, summary.json "complete": false.
   const std::atomic<int>* stop_signal = nullptr;
+  // SUMO's own step may carry a vessel while its position stays within this of the model's
+  // (coupling/hand_over_rule.h); 0: every vessel is handed over at every step.
+  double hand_over_tolerance_m = 2.0;
 };
 
 // Runs with SUMO in-process (libsumo). Writes OUT/truth.csv and OUT/summary.json.
