@@ -641,6 +641,14 @@ void AisSystem::on_step(const vessel::TrafficView& view) {
   for (auto& t : fresh) {
     if (t.message_type < 28) ++sent_by_type_[t.message_type];
   }
+  for (const auto& listener : burst_listeners_) {
+    for (const auto& t : fresh) {
+      const Station& s = stations_[static_cast<std::size_t>(t.station)];
+      const core::GeoPoint sender =
+          s.kind == Kind::kShip ? setup_.georeference->to_geo({s.x_m, s.y_m}) : s.fixed_position;
+      listener({slot_start_utc_s(t.slot), sender, t.mmsi, channel_letter(t.channel)});
+    }
+  }
   // fresh starts at w0 or later; everything pending is earlier, so the order holds.
   pending_.insert(pending_.end(), std::make_move_iterator(fresh.begin()),
                   std::make_move_iterator(fresh.end()));
@@ -744,11 +752,11 @@ nlohmann::json AisSystem::metrics() const {
           {"receivers", receivers}};
 }
 
-std::unique_ptr<vessel::StepObserver> build_ais_system(const nlohmann::json& ais_section,
-                                                       const nlohmann::json& shore_stations_section,
-                                                       const std::string& scenario_file,
-                                                       const std::string& base_directory,
-                                                       const AisSystemSetup& setup) {
+std::unique_ptr<AisSystem> build_ais_system(const nlohmann::json& ais_section,
+                                            const nlohmann::json& shore_stations_section,
+                                            const std::string& scenario_file,
+                                            const std::string& base_directory,
+                                            const AisSystemSetup& setup) {
   AisConfig config =
       parse_ais_config(ais_section, shore_stations_section, scenario_file, base_directory);
   if (ais_section.is_null() && config.stations.empty())

@@ -4,6 +4,7 @@
 // shore station's receiver and the own ship write what they decode (ais_output.h).
 // docs/ais.md describes the model.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -29,8 +30,19 @@ struct AisSystemSetup {
   const core::NetGeoreference* georeference = nullptr;  // required
 };
 
+// One burst as it goes on the air, for listeners that only need to know who sent when and
+// from where (direction finders take a bearing on every burst they hear).
+struct BurstOnAir {
+  double utc_s = 0.0;  // start of the burst's first slot
+  core::GeoPoint sender;
+  std::uint32_t mmsi = 0;
+  char channel = 'A';
+};
+
 class AisSystem : public vessel::StepObserver {
  public:
+  using BurstListener = std::function<void(const BurstOnAir&)>;
+
   // Throws core::ConfigError (bad outputs, no geo-reference).
   AisSystem(AisConfig config, const AisSystemSetup& setup);
   ~AisSystem() override;
@@ -39,6 +51,12 @@ class AisSystem : public vessel::StepObserver {
   void finish() override;
   std::string name() const override { return "ais"; }
   nlohmann::json metrics() const override;
+
+  // `listener` hears every burst of every station, in slot order, during the on_step that
+  // generated it (the slots of [t, t + step)); the sender's position is its fix at t.
+  void add_burst_listener(BurstListener listener) {
+    burst_listeners_.push_back(std::move(listener));
+  }
 
   // For tests: the MMSI given to a vessel (0 if it has none yet).
   std::uint32_t mmsi_of(const std::string& vessel_id) const;
@@ -132,6 +150,7 @@ class AisSystem : public vessel::StepObserver {
   std::size_t judged_ = 0;
   std::int64_t window_end_ = -1;
   bool finished_ = false;
+  std::vector<BurstListener> burst_listeners_;
 
   std::uint64_t sent_by_type_[28] = {};
   std::uint64_t slot_reuse_ = 0, class_b_deferred_ = 0, mmsi_clashes_ = 0, without_ais_ = 0;
@@ -139,10 +158,10 @@ class AisSystem : public vessel::StepObserver {
 
 // Builds the AIS observer when the scenario has an "ais" or "shore_stations" section with AIS
 // equipment; nullptr when there is nothing to do. Throws core::ConfigError.
-std::unique_ptr<vessel::StepObserver> build_ais_system(const nlohmann::json& ais_section,
-                                                       const nlohmann::json& shore_stations_section,
-                                                       const std::string& scenario_file,
-                                                       const std::string& base_directory,
-                                                       const AisSystemSetup& setup);
+std::unique_ptr<AisSystem> build_ais_system(const nlohmann::json& ais_section,
+                                            const nlohmann::json& shore_stations_section,
+                                            const std::string& scenario_file,
+                                            const std::string& base_directory,
+                                            const AisSystemSetup& setup);
 
 }  // namespace vw::ais

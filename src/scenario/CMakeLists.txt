@@ -14,4 +14,4 @@ target_sources(vw_scenario PRIVATE scenario_events.cpp scheduled_helm.cpp schedu
 target_include_directories(vw_scenario PUBLIC ${PROJECT_SOURCE_DIR}/src
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vw_scenario PUBLIC vw::world vw::vessel vw::pilot vw::coupling vw::sensors vw::options
-  nlohmann_json::nlohmann_json PRIVATE vw::core vw::io vw::traffic vw::ais vw::radar)
+  nlohmann_json::nlohmann_json PRIVATE vw::core vw::io vw::traffic vw::ais vw::radar vw::direction_finder)

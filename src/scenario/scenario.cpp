@@ -13,6 +13,7 @@
 #include "core/geodesy.h"
 #include "core/json_object_reader.h"
 #include "core/true_north_plane.h"
+#include "direction_finder/df_config.h"
 #include "scenario/default_scenario_text.h"
 #include "scenario/demand_vessel_ids.h"
 #include "traffic/waterway_structures.h"
@@ -266,7 +267,9 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
        {std::pair{"sensors", &s.sections.sensors}, std::pair{"ais", &s.sections.ais},
         std::pair{"radar", &s.sections.radar},
         std::pair{"shore_stations", &s.sections.shore_stations},
-        std::pair{"structures", &s.sections.structures}}) {
+        std::pair{"structures", &s.sections.structures},
+        std::pair{"direction_finders", &s.sections.direction_finders},
+        std::pair{"voice_calls", &s.sections.voice_calls}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
   if (const nlohmann::json* mooring = root.optional("mooring")) {
@@ -280,6 +283,8 @@ Scenario parse_scenario(const std::string& json_text, const std::string& file,
   }
   if (!s.sections.structures.is_null())
     traffic::parse_structures(s.sections.structures, file);  // errors now
+  direction_finder::parse_direction_finders(s.sections.direction_finders, s.sections.voice_calls,
+                                            file);  // errors now, before any output exists
   check_named_vessels(s, root);
   root.reject_unknown_keys();
   set_true_north_of_flows(s);

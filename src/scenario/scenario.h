@@ -25,7 +25,9 @@ struct SubsystemSections {
   nlohmann::json ais;
   nlohmann::json radar;
   nlohmann::json shore_stations;
-  nlohmann::json structures;  // locks and bridges (waterway_structures.h)
+  nlohmann::json structures;         // locks and bridges (waterway_structures.h)
+  nlohmann::json direction_finders;  // VHF DFs (docs/direction-finder.md)
+  nlohmann::json voice_calls;
 };
 
 // External control over TraCI (docs/traci.md): SUMO runs as its own process serving `port`.

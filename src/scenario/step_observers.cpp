@@ -1,6 +1,7 @@
 #include "scenario/step_observers.h"
 
 #include "ais/ais_system.h"
+#include "direction_finder/df_system.h"
 #include "radar/radar_system.h"
 #include "sensors/navigation_observer.h"
 
@@ -10,12 +11,23 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
     const Scenario& scenario, const ObserverContext& context) {
   std::vector<std::unique_ptr<vessel::StepObserver>> observers;
   // Each subsystem parses and validates its own section.
+  std::unique_ptr<vw::ais::AisSystem> ais_system;
   if (!scenario.sections.ais.is_null() || !scenario.sections.shore_stations.is_null()) {
     vw::ais::AisSystemSetup ais{scenario.file, context.out_dir, context.seed, context.georeference};
-    auto system = vw::ais::build_ais_system(scenario.sections.ais, scenario.sections.shore_stations,
-                                            scenario.file, scenario.base_directory, ais);
-    if (system) observers.push_back(std::move(system));
+    ais_system = vw::ais::build_ais_system(scenario.sections.ais, scenario.sections.shore_stations,
+                                           scenario.file, scenario.base_directory, ais);
   }
+  auto direction_finders = direction_finder::build_df_system(
+      scenario.sections.direction_finders, scenario.sections.voice_calls,
+      {scenario.file, context.out_dir, context.seed});
+  if (ais_system && direction_finders) {
+    // The DFs take a bearing on every AIS burst; they step after the AIS system.
+    ais_system->add_burst_listener([df = direction_finders.get()](const vw::ais::BurstOnAir& b) {
+      df->hear_ais_burst(b.utc_s, b.sender, b.mmsi, b.channel);
+    });
+  }
+  if (ais_system) observers.push_back(std::move(ais_system));
+  if (direction_finders) observers.push_back(std::move(direction_finders));
   if (!scenario.sections.sensors.is_null()) {
     observers.push_back(sensors::build_navigation_sensors(
         scenario.sections.sensors, scenario.file, context.seed, context.georeference,
