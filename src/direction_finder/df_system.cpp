@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "core/config_error.h"
@@ -91,11 +92,15 @@ void DfSystem::add_voice_calls(const vessel::TrafficView& view) {
   }
 }
 
-void DfSystem::measure_all() {
+void DfSystem::measure_before(double utc_s) {
   std::stable_sort(pending_.begin(), pending_.end(),
                    [](const Transmission& a, const Transmission& b) { return a.utc_s < b.utc_s; });
+  const auto end =
+      std::lower_bound(pending_.begin(), pending_.end(), utc_s,
+                       [](const Transmission& t, double limit) { return t.utc_s < limit; });
   for (Station& s : stations_) {
-    for (const Transmission& t : pending_) {
+    for (auto it = pending_.begin(); it != end; ++it) {
+      const Transmission& t = *it;
       // The distance to land is not known to the run yet: no multipath term (docs).
       const auto b = measure_bearing(s.config.position, t.sender, -1.0, s.config.model, s.rng);
       if (!b) {
@@ -116,18 +121,21 @@ void DfSystem::measure_all() {
         s.udp->send({reinterpret_cast<const std::uint8_t*>(sentence.data()), sentence.size()});
     }
   }
-  pending_.clear();
+  pending_.erase(pending_.begin(), end);
 }
 
 void DfSystem::on_step(const vessel::TrafficView& view) {
   if (finished_) return;
   add_voice_calls(view);
-  measure_all();
+  // Later steps add only transmissions from their own start on (AIS slots at or after it), so
+  // everything before the end of this step is complete; a random-access AIS burst may be due
+  // seconds ahead and waits.
+  measure_before(view.utc_s + view.step_s);
 }
 
 void DfSystem::finish() {
   if (finished_) return;
-  measure_all();
+  measure_before(std::numeric_limits<double>::infinity());
   finished_ = true;
   for (Station& s : stations_) {
     if (s.log) s.log->finish();

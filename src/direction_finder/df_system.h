@@ -30,8 +30,8 @@ class DfSystem : public vessel::StepObserver {
   DfSystem(DirectionFinderSetup setup, const DfSystemContext& context);
   ~DfSystem() override;
 
-  // An AIS burst on the air at utc_s from `sender`; measured at the next on_step (bursts of a
-  // step arrive before that step's on_step, in slot order).
+  // An AIS burst on the air at utc_s from `sender`, heard during the AIS system's on_step (before
+  // this observer's); measured at the on_step whose step contains utc_s.
   void hear_ais_burst(double utc_s, core::GeoPoint sender, std::uint32_t mmsi, char channel);
 
   void on_step(const vessel::TrafficView& view) override;
@@ -54,7 +54,8 @@ class DfSystem : public vessel::StepObserver {
     std::uint64_t bearings = 0, out_of_range = 0;
   };
   void add_voice_calls(const vessel::TrafficView& view);
-  void measure_all();
+  // Measures, in time order, the pending transmissions that started before utc_s.
+  void measure_before(double utc_s);
 
   DfSystemContext context_;
   VoiceCallConfig voice_calls_;

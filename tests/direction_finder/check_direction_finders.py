@@ -87,8 +87,9 @@ def parse_df_log(path):
     rows = []
     with open(path, "rb") as f:
         for n, raw in enumerate(f, 1):
-            check(raw.endswith(b"\r\n"), f"{path}:{n}: a sentence ends with CR LF")
-            line = raw.decode("ascii").rstrip("\r\n")
+            check(raw.endswith(b"\n") and not raw.endswith(b"\r\n"),
+                  f"{path}:{n}: a timestamped log line ends with LF (io::NmeaLogWriter)")
+            line = raw.decode("ascii").rstrip("\n")
             stamp, _, sentence = line.partition(" ")
             check(sentence.startswith("$") and sentence[-3] == "*", f"{path}:{n}: {sentence!r}")
             body, given = sentence[1:-3], sentence[-2:]
@@ -219,7 +220,7 @@ e = errors(ais_bursts, (51.2050, 6.7150), 0.5, 1.5)
 check(len(e) >= 0.95 * len(ais_bursts), f"truth found for {len(e)} of {len(ais_bursts)} bursts")
 mean = sum(e) / len(e)
 sd = math.sqrt(sum((x - mean) ** 2 for x in e) / (len(e) - 1))
-print(f"south_df: {len(e)} bearings checked, mean error {mean:.3f}° (bias 0.5), sd {sd:.3f}° (σ 1.5)")
+print(f"south_df: {len(e)} of {len(ais_bursts)} AIS bearings checked, mean error {mean:.3f}° (bias 0.5), sd {sd:.3f}° (σ 1.5)")
 check(abs(mean - 0.5) < 4 * 1.5 / math.sqrt(len(e)) + 0.05, f"mean error {mean}")
 check(abs(sd - 1.5) < 0.15 * 1.5, f"sd {sd}")
 check(sorted(r["day_s"] for r in south) == [r["day_s"] for r in south], "south_df log in time order")
@@ -265,11 +266,17 @@ for r in voice:
     bearings = [geodesic(51.2050, 6.7150, *pos)[0] for v in truth if (pos := truth_at(v, t))]
     check(any(abs(wrap180(r["bearing"] - b) - 0.5) <= 6.0 for b in bearings),
           f"voice bearing {r} points at no vessel")
-print(f"voice calls: 2 scheduled, {drawn} drawn at 20 per vessel-hour")
+# Drawn calls: a Poisson count; the mean is the vessel-steps of the run (truth has one row per
+# vessel and step) times 20 per hour.
+vessel_steps = sum(len(rows) for rows in truth.values())
+expected_drawn = vessel_steps * 20.0 / 3600.0
+check(abs(drawn - expected_drawn) <= 4 * math.sqrt(expected_drawn),
+      f"drawn voice calls {drawn}, expected {expected_drawn:.1f} ± {4 * math.sqrt(expected_drawn):.1f}")
+print(f"voice calls: 2 scheduled, {drawn} drawn at 20 per vessel-hour (mean {expected_drawn:.1f})")
 
 # UDP: one datagram per north_df sentence, the log's sentences byte for byte.
 with open(os.path.join(run_dir, "df/north.log"), "rb") as f:
-    logged = [line.split(b" ", 1)[1] for line in f]
+    logged = [line.split(b" ", 1)[1].rstrip(b"\n") + b"\r\n" for line in f]  # CR LF on the wire
 check(datagrams == logged, f"UDP: {len(datagrams)} datagrams, log {len(logged)} sentences")
 
 # pynmea2 reads the sentence as a proprietary one.

@@ -48,26 +48,22 @@ TEST(DfConfig, DefaultsAndGivenValues) {
 }
 
 TEST(DfConfig, BadInputNamesThePath) {
-  const char* pos = R"("position": {"lat_deg": 51.2, "lon_deg": 6.7})";
-  auto one = [&](const std::string& extra) {
-    return "[{\"id\": \"k\", " + std::string(pos) + extra + "}]";
+  const auto has = [](const char* dfs, const char* part) {
+    return error_of(dfs).find(part) != std::string::npos;
   };
-  EXPECT_NE(error_of(one(", \"sigma_deg\": 31").c_str()).find("/direction_finders/0/sigma_deg"),
-            std::string::npos);
-  EXPECT_NE(error_of(one(", \"range_m\": 1e6").c_str()).find("/direction_finders/0/range_m"),
-            std::string::npos);
-  EXPECT_NE(error_of(one(", \"sigma\": 1").c_str()).find("unknown field"), std::string::npos);
-  EXPECT_NE(error_of(R"([{"id": "a*b", "position": {"lat_deg": 1, "lon_deg": 2}}])")
-                .find("/direction_finders/0/id"),
-            std::string::npos);
-  EXPECT_NE(error_of(R"([{"id": "k", "position": {"lat_deg": 91, "lon_deg": 2}}])")
-                .find("/direction_finders/0/position/lat_deg"),
-            std::string::npos);
-  EXPECT_NE(error_of(("[" + one("").substr(1, one("").size() - 2) + "," +
-                      one("").substr(1, one("").size() - 2) + "]")
-                         .c_str())
-                .find("used twice"),
-            std::string::npos);
+  EXPECT_TRUE(has(R"([{"id": "k", "position": {"lat_deg": 1, "lon_deg": 2}, "sigma_deg": 31}])",
+                  "/direction_finders/0/sigma_deg"));
+  EXPECT_TRUE(has(R"([{"id": "k", "position": {"lat_deg": 1, "lon_deg": 2}, "range_m": 1e6}])",
+                  "/direction_finders/0/range_m"));
+  EXPECT_TRUE(has(R"([{"id": "k", "position": {"lat_deg": 1, "lon_deg": 2}, "sigma": 1}])",
+                  "unknown field"));
+  EXPECT_TRUE(has(R"([{"id": "a*b", "position": {"lat_deg": 1, "lon_deg": 2}}])",
+                  "/direction_finders/0/id"));
+  EXPECT_TRUE(has(R"([{"id": "k", "position": {"lat_deg": 91, "lon_deg": 2}}])",
+                  "/direction_finders/0/position/lat_deg"));
+  EXPECT_TRUE(has(R"([{"id": "k", "position": {"lat_deg": 1, "lon_deg": 2}},
+                      {"id": "k", "position": {"lat_deg": 1, "lon_deg": 3}}])",
+                  "used twice"));
   EXPECT_NE(error_of(R"({"id": "k"})").find("must be an array"), std::string::npos);
   EXPECT_NE(error_of("null", R"([{"t_s": 5}])").find("/voice_calls/0/vessel"), std::string::npos);
   EXPECT_NE(error_of("null", R"({"rate_per_vessel_h": -1})").find("rate_per_vessel_h"),
