@@ -108,6 +108,18 @@ void check_named_vessels(const Scenario& s, const ObjectReader& root) {
       }
     }
   }
+  // Scheduled voice calls (docs/direction-finder.md): an array, or an object with "scheduled".
+  const nlohmann::json& calls = s.sections.voice_calls;
+  const bool calls_in_object = calls.is_object() && calls.contains("scheduled");
+  const nlohmann::json& scheduled = calls_in_object ? calls["scheduled"] : calls;
+  if (scheduled.is_array()) {
+    const std::string base = calls_in_object ? "/voice_calls/scheduled/" : "/voice_calls/";
+    for (std::size_t i = 0; i < scheduled.size(); ++i) {
+      const nlohmann::json& c = scheduled[i];
+      if (c.is_object() && c.contains("vessel") && c["vessel"].is_string())
+        named.emplace_back(base + std::to_string(i) + "/vessel", c["vessel"].get<std::string>());
+    }
+  }
   if (named.empty() || s.traci.enabled) return;
   for (const auto& a : s.sumo.extra_args) {
     if (a == "-r" || a == "--route-files" || a == "-a" || a == "--additional-files" || a == "-c")

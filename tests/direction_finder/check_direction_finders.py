@@ -308,6 +308,8 @@ for path, change, words in [
         ("/direction_finders/1/id", lambda s: s["direction_finders"][1].update(id="south_df"), "twice"),
         ("/direction_finders/0/id", lambda s: s["direction_finders"][0].update(id="a,b"), "character"),
         ("/voice_calls/scheduled/0/vessel", lambda s: s["voice_calls"]["scheduled"][0].pop("vessel"), "missing"),
+        ("/voice_calls/scheduled/1/vessel", lambda s: s["voice_calls"]["scheduled"][1].update(vessel="nobody"),
+         "never produces"),
         ("/direction_finders/0/log_file", lambda s: s["direction_finders"][0].update(log_file="../x.log"), "climbs")]:
     bad = json.loads(json.dumps(local))
     change(bad)
