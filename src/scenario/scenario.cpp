@@ -14,6 +14,7 @@
 #include "core/json_object_reader.h"
 #include "core/strict_number.h"
 #include "core/true_north_plane.h"
+#include "direction_finder/df_config.h"
 #include "scenario/default_scenario_text.h"
 #include "scenario/demand_vessel_ids.h"
 #include "traffic/waterway_structures.h"
@@ -118,6 +119,18 @@ void check_named_vessels(const Scenario& s, const ObjectReader& root) {
         named.emplace_back("/radar/vessels/" + std::to_string(i) + "/vessel_id",
                            r["vessel_id"].get<std::string>());
       }
+    }
+  }
+  // Scheduled voice calls (docs/direction-finder.md): an array, or an object with "scheduled".
+  const nlohmann::json& calls = s.sections.voice_calls;
+  const bool calls_in_object = calls.is_object() && calls.contains("scheduled");
+  const nlohmann::json& scheduled = calls_in_object ? calls["scheduled"] : calls;
+  if (scheduled.is_array()) {
+    const std::string base = calls_in_object ? "/voice_calls/scheduled/" : "/voice_calls/";
+    for (std::size_t i = 0; i < scheduled.size(); ++i) {
+      const nlohmann::json& c = scheduled[i];
+      if (c.is_object() && c.contains("vessel") && c["vessel"].is_string())
+        named.emplace_back(base + std::to_string(i) + "/vessel", c["vessel"].get<std::string>());
     }
   }
   if (named.empty() || s.traci.enabled) return;
@@ -321,7 +334,9 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
        {std::pair{"sensors", &s.sections.sensors}, std::pair{"ais", &s.sections.ais},
         std::pair{"radar", &s.sections.radar},
         std::pair{"shore_stations", &s.sections.shore_stations},
-        std::pair{"structures", &s.sections.structures}}) {
+        std::pair{"structures", &s.sections.structures},
+        std::pair{"direction_finders", &s.sections.direction_finders},
+        std::pair{"voice_calls", &s.sections.voice_calls}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
   if (const nlohmann::json* mooring = root.optional("mooring")) {
@@ -335,6 +350,8 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
   }
   if (!s.sections.structures.is_null())
     traffic::parse_structures(s.sections.structures, file);  // errors now
+  direction_finder::parse_direction_finders(s.sections.direction_finders, s.sections.voice_calls,
+                                            file);  // errors now, before any output exists
   check_named_vessels(s, root);
   root.reject_unknown_keys();
   set_true_north_of_flows(s);
