@@ -268,7 +268,9 @@ void RunLoop::decide_traffic(double t_s) {
                     v->last.along_m - v->path.edges()[e].start_m, &v->path, v->last.along_m,
                     v->last.cross_track_m, v->client_helm.external()});
   }
-  encounters_.update(seen, t_s);
+  encounters_.update(seen, t_s, [this](const std::string& a, const std::string& b) {
+    return behaviours_.explain(a, b);
+  });
   const auto traffic = behaviours_.decide(seen, t_s, dt_s_);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
@@ -474,6 +476,19 @@ void RunLoop::admit(const std::string& id) {
                           lane.width_m);
     }
   }
+  // A route with a turn tighter than the hull can make is refused, not left to collide.
+  if (const auto turn = v->pilot.tightest_unsailable_turn(v->path)) {
+    backend_.remove(id);
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "vessel %s (%s) refused at departure: its route turns at a radius of %.0f m "
+                  "on %s (%.0f m along it, over one hull length), tighter than the %.0f m the "
+                  "type can turn at full rudder; give it a route without that turn",
+                  id.c_str(), type->name.c_str(), turn->radius_m, turn->edge_id.c_str(),
+                  turn->along_m, turn->hull_radius_m);
+    warnings_.add(text);
+    return;
+  }
   const coupling::Placement p = backend_.placement(id);
   v->state.heading_rad = core::wrap_two_pi(core::deg_to_rad(p.angle_deg));
   const core::NetPoint midships =
@@ -566,7 +581,14 @@ void RunLoop::count_encounters() {
     summary_.encounters.push_back({{"t_s", e.t_s},
                                    {"a", e.a},
                                    {"b", e.b},
-                                   {"kind", e.collision ? "collision" : "near_miss"}});
+                                   {"kind", e.collision ? "collision" : "near_miss"},
+                                   {"behaviour", e.behaviour},
+                                   {"edges", {e.a_edge, e.b_edge}}});
+  }
+  // Which behaviour had the pairs in hand ("none": no behaviour saw them coming).
+  if (summary_.behaviours.is_object()) {
+    summary_.behaviours["near_misses_by_behaviour"] = encounters_.near_misses_by_behaviour();
+    summary_.behaviours["collisions_by_behaviour"] = encounters_.collisions_by_behaviour();
   }
 }
 

@@ -16,6 +16,19 @@ constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
 constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
 
+// True when the two routes run onto the same lane within their next `edges_ahead` edges but the
+// vessels are not on it yet: they are about to merge.
+bool about_to_merge(const EncounterVessel& a, const EncounterVessel& b, std::size_t edges_ahead) {
+  const auto& ra = *a.route_edges;
+  const auto& rb = *b.route_edges;
+  for (std::size_t k = a.edge_index + 1; k < ra.size() && k <= a.edge_index + edges_ahead; ++k) {
+    for (std::size_t m = b.edge_index + 1; m < rb.size() && m <= b.edge_index + edges_ahead; ++m) {
+      if (ra[k] == rb[m]) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 double free_speed_mps(const EncounterVessel& v) {
@@ -40,6 +53,9 @@ nlohmann::ordered_json TrafficBehaviours::counters_json() const {
   j["overtakings_aborted"] = counters_.overtakings_aborted;
   j["head_on_encounters"] = counters_.head_on_encounters;
   j["give_way_vessel_steps"] = counters_.give_way_steps;
+  j["colreg_encounters"] = counters_.colreg_encounters;
+  j["colreg_give_way_vessel_steps"] = counters_.colreg_give_way_steps;
+  j["colreg_stand_on_acted"] = counters_.colreg_stand_on_acted;
   return j;
 }
 
@@ -52,14 +68,48 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   for (std::size_t i = 0; i < vessels.size(); ++i) index.emplace(*vessels[i].id, i);
   const auto leaders = find_leaders(vessels);
   if (!structures_.empty()) structures_.update(vessels, t_s, dt_s, orders, in_chamber);
+  held_.clear();
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (in_chamber[i] || orders[i].speed_cap_mps < 1e8) held_.insert(*vessels[i].id);
+  }
   if (settings_.head_on) keep_to_starboard(vessels, index, orders);
   if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
+  if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, orders);
   if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
   keep_distance(vessels, leaders, in_chamber, orders);
+  following_.clear();
+  situations_.clear();
   for (std::size_t i = 0; i < vessels.size(); ++i) {
+    situations_.emplace(*vessels[i].id, vessels[i].path->heading_at_rad(vessels[i].along_m));
+    if (leaders[i]) following_.emplace(*vessels[i].id, *vessels[leaders[i]->index].id);
     if (vessels[i].external) orders[i] = TrafficOrder{};
   }
   return orders;
+}
+
+bool TrafficBehaviours::in_a_pass_together(const std::string& a, const std::string& b) const {
+  const auto pass_a = overtaking_.find(a), pass_b = overtaking_.find(b);
+  return (pass_a != overtaking_.end() && pass_a->second.leader == b) ||
+         (pass_b != overtaking_.end() && pass_b->second.leader == a);
+}
+
+std::string TrafficBehaviours::explain(const std::string& a, const std::string& b) const {
+  const auto pair = std::minmax(a, b);
+  if (head_on_.count(pair)) return "head_on";
+  if (in_a_pass_together(a, b)) return "overtaking";
+  if (give_way_pairs_.count(pair)) return "crossing_give_way";
+  const auto colreg = colreg_pairs_.find(pair);
+  if (colreg != colreg_pairs_.end()) return std::string("colreg_") + situation_name(colreg->second);
+  if (following_.count({a, b}) || following_.count({b, a})) return "following";
+  if (held_.count(a) || held_.count(b)) return "held_at_structure";
+  // No behaviour had them in hand: say how they met (on separate lanes, where each should
+  // have kept to its own).
+  const auto sa = situations_.find(a), sb = situations_.find(b);
+  if (sa == situations_.end() || sb == situations_.end()) return "none";
+  const double difference = std::abs(core::wrap_pi(sa->second - sb->second));
+  if (difference > M_PI - core::deg_to_rad(30.0)) return "none_opposite_lanes";
+  if (difference < core::deg_to_rad(30.0)) return "none_same_direction";
+  return "none_crossing";
 }
 
 void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& vessels,
@@ -205,6 +255,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     return;
   }
   give_way_caps_.clear();
+  give_way_pairs_.clear();
   // Each route's heading now, half-way and at the end of the look-ahead: two vessels whose
   // headings are all parallel or reciprocal (channels side by side) cannot cross.
   std::vector<std::array<double, 3>> headings(vessels.size());
@@ -226,11 +277,13 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    if (a.external || b.external || !may_cross(i, j)) return;
+    const bool merge = about_to_merge(a, b, 2);
+    if (a.external || b.external || (!merge && !may_cross(i, j))) return;
     if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
     if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
     if (head_on_.count(std::minmax(*a.id, *b.id))) return;
-    if (overtaking_.count(*a.id) || overtaking_.count(*b.id)) return;
+    if (in_a_pass_together(*a.id, *b.id)) return;
+    if (colreg_pairs_.count(std::minmax(*a.id, *b.id))) return;  // the open-water rules have it
     const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
     const double reach_m = 0.5 * std::max(a.type->length_m, b.type->length_m) +
                            std::max(a.type->beam_m, b.type->beam_m);
@@ -240,33 +293,172 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       const auto [ax, ay] = a.path->point_at(along_a);
       const auto [bx, by] = b.path->point_at(along_b);
       if (std::hypot(ax - bx, ay - by) > reach_m) continue;
-      // Only crossing courses: meeting (reciprocal) is the head-on logic's, the same way
-      // spacing's; lanes of the two directions side by side are no conflict.
+      // Only crossing courses and merges: meeting (reciprocal) is the head-on logic's, the
+      // same way spacing's; lanes of the two directions side by side are no conflict.
       const double crossing_rad = std::abs(
           core::wrap_pi(a.path->heading_at_rad(along_a) - b.path->heading_at_rad(along_b)));
-      if (crossing_rad < min_crossing_rad || crossing_rad > M_PI - min_crossing_rad) continue;
+      const bool merging_here =
+          merge && a.path->edges()[a.path->edge_index_at(along_a)].edge_id ==
+                       b.path->edges()[b.path->edge_index_at(along_b)].edge_id;
+      if (!merging_here &&
+          (crossing_rad < min_crossing_rad || crossing_rad > M_PI - min_crossing_rad)) {
+        continue;
+      }
       // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
       const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
       const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;
-      const bool a_gives_way = a_changes != b_changes
-                                   ? a_changes
-                                   : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
+      // Both changing edges: at a merge the vessel that turns more onto the common lane (out
+      // of the side arm) gives way to the one that keeps its course (the main waterway);
+      // otherwise, and when they turn alike, the one farther from the conflict.
+      const double a_turn = std::abs(
+          core::wrap_pi(a.path->heading_at_rad(along_a) - a.path->heading_at_rad(a.along_m)));
+      const double b_turn = std::abs(
+          core::wrap_pi(b.path->heading_at_rad(along_b) - b.path->heading_at_rad(b.along_m)));
+      const bool by_turn = merging_here && std::abs(a_turn - b_turn) > core::deg_to_rad(10.0);
+      const bool a_gives_way = a_changes != b_changes ? a_changes
+                               : by_turn              ? a_turn > b_turn
+                                         : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);
       const std::size_t k = a_gives_way ? i : j;
       const auto& yielder = vessels[k];
       const auto& other = a_gives_way ? b : a;
       const double v_other = a_gives_way ? vb : va;
-      // Reach the conflict only when the other is a hull length (both hulls) past it.
-      const double distance_m = (a_gives_way ? va : vb) * t - yielder.type->length_m;
-      const double other_clear_s = t + (yielder.type->length_m + other.type->length_m) / v_other;
+      // Reach the conflict only when the other is a hull length (both hulls) past it; at a
+      // merge also the gap the yielder will keep behind it on the common lane.
+      const double v_yielder = a_gives_way ? va : vb;
+      const double distance_m = v_yielder * t - yielder.type->length_m;
+      const double merge_gap_m =
+          merging_here ? desired_clearance_m(yielder.type->length_m, v_yielder, settings_.spacing)
+                       : 0.0;
+      const double other_clear_s =
+          t + (yielder.type->length_m + other.type->length_m + merge_gap_m) / v_other;
       const double cap_mps = std::max(0.0, distance_m / other_clear_s);
       orders[k].speed_cap_mps = std::min(orders[k].speed_cap_mps, cap_mps);
       auto [it, fresh] = give_way_caps_.emplace(*yielder.id, cap_mps);
       if (!fresh) it->second = std::min(it->second, cap_mps);
       slowed[k] = true;
+      give_way_pairs_.insert(std::minmax(*a.id, *b.id));
       return;
     }
   });
   counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
+}
+
+namespace {
+
+// How far ahead the route keeps within `within_rad` of its course now (at most `reach_m`).
+double straight_ahead_m(const EncounterVessel& v, double reach_m, double within_rad) {
+  constexpr double kStep_m = 100.0;
+  const double course = v.path->heading_at_rad(v.along_m);
+  double d = 0.0;
+  while (d < reach_m && v.along_m + d < v.path->length_m()) {
+    if (std::abs(core::wrap_pi(v.path->heading_at_rad(v.along_m + d + kStep_m) - course)) >
+        within_rad) {
+      break;
+    }
+    d += kStep_m;
+  }
+  return d;
+}
+
+}  // namespace
+
+void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
+                                                 const std::vector<std::optional<Leader>>& leaders,
+                                                 std::vector<TrafficOrder>& orders) {
+  // COLREG 13-17 where both vessels sail straight courses over the time to their closest
+  // approach (open water; in bends and junctions the along-route rules above decide). Judged
+  // every kGiveWayEvery steps; the orders hold in between.
+  const auto& s = settings_.colreg;
+  auto apply = [&] {
+    for (std::size_t i = 0; i < vessels.size(); ++i) {
+      const auto it = colreg_orders_.find(*vessels[i].id);
+      if (it == colreg_orders_.end()) continue;
+      orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, it->second.speed_cap_mps);
+      orders[i].track_offset_m = std::max(orders[i].track_offset_m, it->second.track_offset_m);
+      if (it->second.speed_cap_mps < 1e8) ++counters_.colreg_give_way_steps;
+    }
+  };
+  if (step_ % kGiveWayEvery != 0) return apply();
+  colreg_orders_.clear();
+  colreg_pairs_.clear();
+  const double within_rad = core::deg_to_rad(settings_.straight_within_deg);
+  std::vector<double> straight_m(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    straight_m[i] = straight_ahead_m(
+        vessels[i], std::max(free_speed_mps(vessels[i]), 0.5) * s.look_ahead_s, within_rad);
+  }
+  std::set<std::pair<std::string, std::string>> on_now;
+  for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
+    const auto& a = vessels[i];
+    const auto& b = vessels[j];
+    if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
+    if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
+    const auto pair = std::minmax(*a.id, *b.id);
+    if (head_on_.count(pair) || in_a_pass_together(*a.id, *b.id)) return;
+    if (about_to_merge(a, b, 3)) return;  // the along-route rule's (and then spacing's)
+    if (a.path->edges()[a.edge_index].width_m < s.min_lane_width_m ||
+        b.path->edges()[b.edge_index].width_m < s.min_lane_width_m) {
+      return;
+    }
+    const SeenHull ha = seen_hull(a), hb = seen_hull(b);
+    ColregEncounter e;
+    const auto engaged = colreg_engaged_.find(pair);
+    if (engaged != colreg_engaged_.end()) {
+      // An encounter holds, with the roles it began with, until the two draw apart.
+      e.cpa = closest_approach(ha, hb);
+      if (e.cpa.time_s <= 0.0) return;
+      e.situation = engaged->second.situation;
+      e.a_gives_way = engaged->second.first_gives_way == (*a.id == pair.first) ||
+                      e.situation == Situation::head_on;
+      e.b_gives_way = !e.a_gives_way || e.situation == Situation::head_on;
+    } else {
+      e = judge_encounter(ha, hb, s);
+      if (e.situation == Situation::none) return;
+      const double half_length_m = 0.5 * std::max(a.type->length_m, b.type->length_m);
+      if (straight_m[i] < free_speed_mps(a) * e.cpa.time_s + half_length_m ||
+          straight_m[j] < free_speed_mps(b) * e.cpa.time_s + half_length_m) {
+        return;
+      }
+      colreg_engaged_[pair] = {e.situation, e.a_gives_way == (*a.id == pair.first)};
+      ++counters_.colreg_encounters;
+    }
+    colreg_pairs_[pair] = e.situation;
+    on_now.insert(pair);
+    if (e.situation == Situation::head_on) {
+      // Both alter to starboard, as far as the lane allows.
+      for (const auto& [own, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+        const double offset = starboard_offset_m(own->type->beam_m, other->type->beam_m,
+                                                 own->path->edges()[own->edge_index].width_m,
+                                                 settings_.head_on_settings);
+        auto& o = colreg_orders_[*own->id];
+        o.track_offset_m = std::max(o.track_offset_m, offset);
+      }
+      return;
+    }
+    const double safe_m = safe_passing_distance_m(ha, hb, s);
+    const bool a_gives_way = e.a_gives_way;
+    const EncounterVessel& yielder = a_gives_way ? a : b;
+    const EncounterVessel& stand_on = a_gives_way ? b : a;
+    const SeenHull& hy = a_gives_way ? ha : hb;
+    const SeenHull& hs = a_gives_way ? hb : ha;
+    const double cap_mps =
+        give_way_speed_mps(hy, hs, free_speed_mps(yielder), safe_m, s.look_ahead_s);
+    if (cap_mps >= 0.0) {
+      auto& o = colreg_orders_[*yielder.id];
+      o.speed_cap_mps = std::min(o.speed_cap_mps, cap_mps);
+      return;
+    }
+    // Slowing down does not keep the give-way vessel clear (the other would run into it where
+    // it stops): the stand-on vessel acts (rule 17 b) and slows down instead.
+    const double stand_on_cap_mps =
+        give_way_speed_mps(hs, hy, free_speed_mps(stand_on), safe_m, s.look_ahead_s);
+    auto& o = colreg_orders_[*stand_on.id];
+    o.speed_cap_mps = std::min(o.speed_cap_mps, std::max(stand_on_cap_mps, 0.0));
+    ++counters_.colreg_stand_on_acted;
+  });
+  for (auto it = colreg_engaged_.begin(); it != colreg_engaged_.end();)
+    it = on_now.count(it->first) ? std::next(it) : colreg_engaged_.erase(it);
+  apply();
 }
 
 void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessels,

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "traffic/colreg.h"
 #include "traffic/head_on.h"
 #include "traffic/overtaking.h"
 #include "traffic/traffic_encounters.h"
@@ -23,10 +24,13 @@ struct BehaviourSettings {
   bool overtaking = true;
   bool head_on = true;
   bool give_way_at_crossings = true;
+  bool colreg_in_open_water = true;      // crossing, head-on, overtaking on straight courses
   double crossing_look_ahead_s = 120.0;  // predicted conflicts this far ahead are acted on
   SpacingSettings spacing;
   OvertakingSettings overtaking_settings;
   HeadOnSettings head_on_settings;
+  ColregSettings colreg;
+  double straight_within_deg = 15.0;  // a route this close to its heading counts as straight
 };
 
 struct BehaviourCounters {
@@ -34,7 +38,10 @@ struct BehaviourCounters {
   long overtakings_completed = 0;
   long overtakings_aborted = 0;  // the leader turned off, sped up, or an oncoming vessel came
   long head_on_encounters = 0;
-  long give_way_steps = 0;  // vessel-steps slowed down to let a crossing or merging vessel pass
+  long give_way_steps = 0;     // vessel-steps slowed down to let a crossing or merging vessel pass
+  long colreg_encounters = 0;  // open-water pairs acted on (a pair counted once)
+  long colreg_give_way_steps = 0;  // vessel-steps slowed down by a COLREG encounter
+  long colreg_stand_on_acted = 0;  // encounters where the stand-on vessel had to act (rule 17)
 };
 
 class TrafficBehaviours {
@@ -48,6 +55,11 @@ class TrafficBehaviours {
   const BehaviourCounters& counters() const { return counters_; }
   // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
   nlohmann::ordered_json counters_json() const;
+  // Which behaviour had the pair in hand at the last decision (for the encounter log):
+  // "head_on", "overtaking", "crossing_give_way", "colreg_crossing", "colreg_head_on",
+  // "colreg_overtaking", "following", "held_at_structure"; with none of them "none_crossing",
+  // "none_opposite_lanes" (meeting on the two lanes of a waterway), "none_same_direction".
+  std::string explain(const std::string& a, const std::string& b) const;
   // Per structure (summary.json "structures").
   nlohmann::ordered_json structures_json() const { return structures_.summary(); }
 
@@ -70,6 +82,10 @@ class TrafficBehaviours {
   void give_way(const std::vector<EncounterVessel>& vessels,
                 const std::vector<std::optional<Leader>>& leaders,
                 std::vector<TrafficOrder>& orders);
+  bool in_a_pass_together(const std::string& a, const std::string& b) const;
+  void keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
+                                const std::vector<std::optional<Leader>>& leaders,
+                                std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
                      const std::vector<std::optional<Leader>>& leaders,
                      const std::vector<bool>& in_chamber, std::vector<TrafficOrder>& orders) const;
@@ -80,6 +96,22 @@ class TrafficBehaviours {
   std::set<std::pair<std::string, std::string>> head_on_;  // pairs keeping to starboard
   BehaviourCounters counters_;
   std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
+  std::set<std::pair<std::string, std::string>> give_way_pairs_;  // from the last judgement
+  struct ColregOrder {
+    double speed_cap_mps = 1e9;
+    double track_offset_m = 0.0;
+  };
+  std::map<std::string, ColregOrder> colreg_orders_;  // by vessel, from the last judgement
+  std::map<std::pair<std::string, std::string>, Situation> colreg_pairs_;  // the last judgement
+  struct ColregEngagement {
+    Situation situation = Situation::none;
+    bool first_gives_way = false;  // the pair's first id (crossing, overtaking)
+  };
+  // Pairs in an open-water encounter, kept with their roles until they draw apart.
+  std::map<std::pair<std::string, std::string>, ColregEngagement> colreg_engaged_;
+  std::set<std::pair<std::string, std::string>> following_;  // (follower, leader), last step
+  std::set<std::string> held_;                               // by a structure, last step
+  std::map<std::string, double> situations_;  // each vessel's route course, last step
   long step_ = -1;
 };
 

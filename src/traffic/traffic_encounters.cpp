@@ -95,11 +95,26 @@ double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b) 
   return 0.0;
 }
 
-void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, double t_s) {
+void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, double t_s,
+                              const ExplainPair& explain) {
   // Candidate pairs from a grid of cells as large as the largest vessel plus margin.
   double cell = 200.0;
   for (const auto& v : vessels) cell = std::max(cell, 2.0 * v.type->length_m);
   std::set<std::pair<std::string, std::string>> close_now, touching_now;
+  std::map<std::string, std::size_t> index;
+  auto event = [&](const std::pair<std::string, std::string>& p, bool collision) {
+    EncounterEvent e{t_s, p.first, p.second, collision, explain ? explain(p.first, p.second) : "",
+                     "",  ""};
+    if (index.empty()) {
+      for (std::size_t i = 0; i < vessels.size(); ++i) index.emplace(*vessels[i].id, i);
+    }
+    for (auto [id, edge] : {std::pair{&p.first, &e.a_edge}, std::pair{&p.second, &e.b_edge}}) {
+      const auto& v = vessels[index.at(*id)];
+      *edge = (*v.route_edges)[v.edge_index].first;
+    }
+    ++(collision ? collisions_by_behaviour_ : near_misses_by_behaviour_)[e.behaviour];
+    if (events_.size() < 100) events_.push_back(std::move(e));
+  };
   for_each_pair_within(vessels, cell, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
@@ -115,12 +130,12 @@ void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, doubl
   for (const auto& p : close_now) {
     if (close_.count(p)) continue;
     ++near_misses_;
-    if (events_.size() < 100) events_.push_back({t_s, p.first, p.second, false});
+    event(p, false);
   }
   for (const auto& p : touching_now) {
     if (touching_.count(p)) continue;
     ++collisions_;
-    if (events_.size() < 100) events_.push_back({t_s, p.first, p.second, true});
+    event(p, true);
   }
   close_ = std::move(close_now);
   touching_ = std::move(touching_now);

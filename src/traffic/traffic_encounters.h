@@ -4,6 +4,7 @@
 // encounter.
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -67,22 +68,37 @@ struct EncounterEvent {
   double t_s = 0.0;
   std::string a, b;
   bool collision = false;
+  std::string behaviour;  // what had the pair in hand (TrafficBehaviours::explain)
+  std::string a_edge, b_edge;
 };
+
+// Names the behaviour that had a pair in hand when it came too close.
+using ExplainPair = std::function<std::string(const std::string&, const std::string&)>;
 
 class EncounterCounter {
  public:
   // Near miss: hull clearance below the larger of the two beams.
-  void update(const std::vector<EncounterVessel>& vessels, double t_s);
+  void update(const std::vector<EncounterVessel>& vessels, double t_s,
+              const ExplainPair& explain = {});
   // The first encounters (at most 100), for the user to look at.
   const std::vector<EncounterEvent>& events() const { return events_; }
   long near_misses() const { return near_misses_; }
   long collisions() const { return collisions_; }
   double min_clearance_m() const { return min_clearance_m_; }
+  // Near misses and collisions counted by the behaviour that had the pair in hand.
+  const std::map<std::string, long>& near_misses_by_behaviour() const {
+    return near_misses_by_behaviour_;
+  }
+  const std::map<std::string, long>& collisions_by_behaviour() const {
+    return collisions_by_behaviour_;
+  }
 
  private:
   std::set<std::pair<std::string, std::string>> close_;     // pairs now in a near miss
   std::set<std::pair<std::string, std::string>> touching_;  // pairs now in contact
   std::vector<EncounterEvent> events_;
+  std::map<std::string, long> near_misses_by_behaviour_;
+  std::map<std::string, long> collisions_by_behaviour_;
   long near_misses_ = 0;
   long collisions_ = 0;
   double min_clearance_m_ = 1e300;

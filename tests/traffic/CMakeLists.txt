@@ -1,4 +1,5 @@
 vw_add_test(traffic_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp overtaking_test.cpp
+  colreg_test.cpp
   LIBS vw::traffic vw::pilot vw::vessel vw::core)
 
 # Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
@@ -6,3 +7,12 @@ add_test(NAME vwsim_structures_end_to_end
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_structures_run.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
+
+# More than 200 vessels crossing in open water (scenarios/bay_dense.json) with real SUMO: no hulls
+# overlap, the open-water rules act; prints the histogram of closest approaches. 20 simulated
+# minutes (the whole hour: tests/traffic/check_bay_run.py by hand, docs/traffic-behaviours.md).
+add_test(NAME vwsim_bay_dense_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bay_run.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/bay_run ${PROJECT_SOURCE_DIR} 1200)
+set_tests_properties(vwsim_bay_dense_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
+  LABELS "e2e;slow")

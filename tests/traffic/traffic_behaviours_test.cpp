@@ -31,6 +31,7 @@ struct Meeting {
 Meeting meet(bool keep_to_starboard) {
   traffic::BehaviourSettings settings;
   settings.head_on = keep_to_starboard;
+  settings.colreg_in_open_water = keep_to_starboard;  // its head-on rule would see them too
   traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
   fleet.add("a", "inland_motor_cargo",
@@ -139,6 +140,7 @@ struct Crossing {
 Crossing cross(bool give_way) {
   traffic::BehaviourSettings settings;
   settings.give_way_at_crossings = give_way;
+  settings.colreg_in_open_water = false;  // the along-route rule alone (colreg_test.cpp)
   traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
   fleet.add("main", "inland_motor_cargo", fleet_test::straight_north("main", 0.0, 5000.0, 55.0),

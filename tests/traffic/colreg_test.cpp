@@ -1,0 +1,131 @@
+// The open-water rules (COLREG 13-17): closest approach, the situations and who gives way, and
+// two coastal feeders crossing at right angles with real pilots and the Nomoto model.
+#include "traffic/colreg.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "fleet_on_lanes.h"
+#include "vessel/hull_clearance.h"
+
+using namespace vw;
+
+namespace {
+
+traffic::SeenHull hull(double x_m, double y_m, double heading_deg, double speed_mps,
+                       double length_m = 150.0, double beam_m = 23.0) {
+  const double h = heading_deg * M_PI / 180.0;
+  return {x_m, y_m, h, speed_mps * std::sin(h), speed_mps * std::cos(h), length_m, beam_m};
+}
+
+}  // namespace
+
+TEST(ClosestApproach, TwoCoursesMeetingAtOnePoint) {
+  // a northwards through (0, 1000), b westwards through it: both there after 200 s.
+  const auto c = traffic::closest_approach(hull(0, 0, 0, 5), hull(1000, 1000, 270, 5));
+  EXPECT_NEAR(c.distance_m, 0.0, 1e-6);
+  EXPECT_NEAR(c.time_s, 200.0, 1e-6);
+  // Drawing apart: the closest approach lies in the past.
+  EXPECT_LT(traffic::closest_approach(hull(0, 0, 180, 5), hull(0, 500, 0, 5)).time_s, 0.0);
+}
+
+TEST(JudgeEncounter, CrossingTheVesselWithTheOtherToStarboardGivesWay) {
+  const auto a = hull(0, 0, 0, 5);
+  const auto from_starboard = traffic::judge_encounter(a, hull(1000, 1000, 270, 5));
+  EXPECT_EQ(from_starboard.situation, traffic::Situation::crossing);
+  EXPECT_TRUE(from_starboard.a_gives_way);
+  EXPECT_FALSE(from_starboard.b_gives_way);
+  const auto from_port = traffic::judge_encounter(a, hull(-1000, 1000, 90, 5));
+  EXPECT_EQ(from_port.situation, traffic::Situation::crossing);
+  EXPECT_FALSE(from_port.a_gives_way);
+  EXPECT_TRUE(from_port.b_gives_way);
+}
+
+TEST(JudgeEncounter, HeadOnBothGiveWayOvertakerKeepsClear) {
+  const auto head_on = traffic::judge_encounter(hull(0, 0, 0, 5), hull(20, 2000, 180, 5));
+  EXPECT_EQ(head_on.situation, traffic::Situation::head_on);
+  EXPECT_TRUE(head_on.a_gives_way && head_on.b_gives_way);
+  // a comes up from right astern of the slower b.
+  const auto overtaking = traffic::judge_encounter(hull(0, 0, 0, 8), hull(10, 800, 0, 4));
+  EXPECT_EQ(overtaking.situation, traffic::Situation::overtaking);
+  EXPECT_TRUE(overtaking.a_gives_way);
+  EXPECT_FALSE(overtaking.b_gives_way);
+  // The same, seen from b.
+  const auto overtaken = traffic::judge_encounter(hull(10, 800, 0, 4), hull(0, 0, 0, 8));
+  EXPECT_TRUE(overtaken.b_gives_way);
+  EXPECT_FALSE(overtaken.a_gives_way);
+}
+
+TEST(JudgeEncounter, NoSituationWhenTheyPassClearOrFarAhead) {
+  // Reciprocal courses on tracks 300 m apart: they pass abeam, clear.
+  EXPECT_EQ(traffic::judge_encounter(hull(0, 0, 0, 5), hull(300, 2000, 180, 5)).situation,
+            traffic::Situation::none);
+  // Crossing, but the closest approach is 20 min away (beyond the look-ahead).
+  EXPECT_EQ(traffic::judge_encounter(hull(0, 0, 0, 5), hull(3000, 3000, 270, 2.5)).situation,
+            traffic::Situation::none);
+}
+
+TEST(GiveWaySpeed, SlowsDownJustEnoughToPassAstern) {
+  const auto own = hull(0, 0, 0, 5), other = hull(1000, 1000, 270, 5);
+  const double safe_m = traffic::safe_passing_distance_m(own, other);
+  const double v = traffic::give_way_speed_mps(own, other, 5.0, safe_m, 480.0);
+  ASSERT_GE(v, 0.0);
+  EXPECT_LT(v, 5.0);
+  const auto slowed = traffic::closest_approach(hull(0, 0, 0, v), other);
+  EXPECT_GE(slowed.distance_m, safe_m);
+  // A tenth faster would not keep clear.
+  EXPECT_LT(traffic::closest_approach(hull(0, 0, 0, v + 0.5), other).distance_m, safe_m);
+  // Slow, in the other's way: no speed up to 0.5 m/s keeps clear, stopping neither; the other
+  // must act. At 5 m/s it would get out of the way.
+  EXPECT_LT(traffic::give_way_speed_mps(hull(0, 1000, 0, 0.0), other, 0.5, safe_m, 480.0), 0.0);
+  EXPECT_EQ(traffic::give_way_speed_mps(hull(0, 1000, 0, 0.0), other, 5.0, safe_m, 480.0), 5.0);
+}
+
+namespace {
+
+struct Crossing {
+  double min_hull_clearance_m = 1e9;
+  double a_at_crossing_s = -1.0, b_at_crossing_s = -1.0;
+  long colreg_encounters = 0;
+};
+
+// Two coastal feeders on straight tracks in open water, a northwards, b westwards from a's
+// starboard side; both would reach the crossing at (0, 3000) at the same time.
+Crossing feeders_crossing(bool colreg) {
+  traffic::BehaviourSettings settings;
+  settings.give_way_at_crossings = false;  // the rules of the open water only
+  settings.colreg_in_open_water = colreg;
+  traffic::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  fleet.add("a", "coastal_feeder", fleet_test::straight_north("north", 0.0, 8000.0, 300.0), 300.0,
+            9.5);
+  pilot::RoutePath west;
+  west.append_lane("west", 0, 10.0, {{3000.0, 3000.0}, {-5000.0, 3000.0}}, 300.0);
+  fleet.add("b", "coastal_feeder", west, 300.0, 9.5);
+  Crossing c;
+  for (double t = 0; t < 700; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    const auto& a = fleet.at(0);
+    const auto& b = fleet.at(1);
+    c.min_hull_clearance_m = std::min(c.min_hull_clearance_m,
+                                      vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
+    if (c.a_at_crossing_s < 0 && a.state.y_m >= 3000.0) c.a_at_crossing_s = t;
+    if (c.b_at_crossing_s < 0 && b.state.x_m <= 0.0) c.b_at_crossing_s = t;
+  }
+  c.colreg_encounters = behaviours.counters().colreg_encounters;
+  return c;
+}
+
+}  // namespace
+
+TEST(OpenWaterCrossing, GiveWayVesselPassesAsternOfTheStandOnVessel) {
+  const Crossing without = feeders_crossing(false);
+  EXPECT_LE(without.min_hull_clearance_m, 0.0);  // they meet at the crossing
+  const Crossing with = feeders_crossing(true);
+  EXPECT_EQ(with.colreg_encounters, 1);
+  EXPECT_GT(with.min_hull_clearance_m, 23.25);  // not even a near miss (the larger beam)
+  EXPECT_GT(with.b_at_crossing_s, 0.0);         // the stand-on vessel crosses first
+  EXPECT_GT(with.a_at_crossing_s, with.b_at_crossing_s);
+}
