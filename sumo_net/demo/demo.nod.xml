@@ -6,8 +6,6 @@
     <node id="harbour_junction" x="6.700302181" y="51.244645123" type="unregulated"/>
     <node id="canal_junction" x="6.685024674" y="51.291864218" type="unregulated"/>
     <node id="river_downstream_end" x="6.692969309" y="51.345080425" type="unregulated"/>
-    <node id="harbour_fork" x="6.693220537" y="51.240195996" type="unregulated"/>
-    <node id="canal_fork" x="6.675948040" y="51.289205097" type="unregulated"/>
-    <node id="harbour" x="6.680651692" y="51.237524022" type="unregulated"/>
-    <node id="canal_end" x="6.622176199" y="51.288103872" type="unregulated"/>
+    <node id="harbour" x="6.687290761" y="51.246279389" type="unregulated"/>
+    <node id="canal_end" x="6.632470910" y="51.302305461" type="unregulated"/>
 </nodes>

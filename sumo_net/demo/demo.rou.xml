@@ -17,45 +17,45 @@
         <param key="vw.type" value="recreational"/>
     </vType>
     <route id="U_D" edges="river_1_down river_2_down river_3_down"/>
-    <route id="U_H" edges="river_1_down harbour_arm_u_in harbour_1_in"/>
-    <route id="U_C" edges="river_1_down river_2_down canal_arm_u_out canal_1_out"/>
+    <route id="U_H" edges="river_1_down harbour_1_in"/>
+    <route id="U_C" edges="river_1_down river_2_down canal_1_out"/>
     <route id="D_U" edges="river_3_up river_2_up river_1_up"/>
-    <route id="D_H" edges="river_3_up river_2_up harbour_arm_d_in harbour_1_in"/>
-    <route id="D_C" edges="river_3_up canal_arm_d_out canal_1_out"/>
-    <route id="H_U" edges="harbour_1_out harbour_arm_u_out river_1_up"/>
-    <route id="H_D" edges="harbour_1_out harbour_arm_d_out river_2_down river_3_down"/>
-    <route id="H_C" edges="harbour_1_out harbour_arm_d_out river_2_down canal_arm_u_out canal_1_out"/>
-    <route id="C_U" edges="canal_1_in canal_arm_u_in river_2_up river_1_up"/>
-    <route id="C_D" edges="canal_1_in canal_arm_d_in river_3_down"/>
-    <route id="C_H" edges="canal_1_in canal_arm_u_in river_2_up harbour_arm_d_in harbour_1_in"/>
+    <route id="D_H" edges="river_3_up river_2_up harbour_1_in"/>
+    <route id="D_C" edges="river_3_up canal_1_out"/>
+    <route id="H_U" edges="harbour_1_out river_1_up"/>
+    <route id="H_D" edges="harbour_1_out river_2_down river_3_down"/>
+    <route id="H_C" edges="harbour_1_out river_2_down canal_1_out"/>
+    <route id="C_U" edges="canal_1_in river_2_up river_1_up"/>
+    <route id="C_D" edges="canal_1_in river_3_down"/>
+    <route id="C_H" edges="canal_1_in river_2_up harbour_1_in"/>
     <vehicle id="start_U_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="3150" departSpeed="3.0">
         <route edges="river_1_down river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="741" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="777" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3891" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3927" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="1445" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="1497" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="4595" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="4647" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
     <vehicle id="start_D_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="3150" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="6084" departSpeed="3.0">
+        <route edges="river_3_up river_2_up river_1_up"/>
+    </vehicle>
+    <vehicle id="start_D_U_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3022" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="2930" departSpeed="3.0">
-        <route edges="river_2_up river_1_up"/>
-    </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="465" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="565" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="3615" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="3715" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
     <vehicle id="start_U_D_push_convoy.0" type="push_convoy" depart="0" departLane="best" departPos="4725" departSpeed="3.0">
@@ -64,98 +64,86 @@
     <vehicle id="start_U_D_push_convoy.1" type="push_convoy" depart="0" departLane="best" departPos="250" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_push_convoy.2" type="push_convoy" depart="0" departLane="best" departPos="6018" departSpeed="3.0">
+    <vehicle id="start_U_D_push_convoy.2" type="push_convoy" depart="0" departLane="best" departPos="6070" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="2841" departSpeed="3.0">
+    <vehicle id="start_U_D_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="2877" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_D_U_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="5030" departSpeed="3.0">
+    <vehicle id="start_D_U_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="5122" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
     <vehicle id="start_U_D_recreational.0" type="recreational" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_1_down river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_recreational.1" type="recreational" depart="0" departLane="best" departPos="4941" departSpeed="3.0">
+    <vehicle id="start_U_D_recreational.1" type="recreational" depart="0" departLane="best" departPos="4977" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
     <vehicle id="start_D_U_recreational.0" type="recreational" depart="0" departLane="best" departPos="1050" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_recreational.1" type="recreational" depart="0" departLane="best" departPos="830" departSpeed="3.0">
+    <vehicle id="start_D_U_recreational.1" type="recreational" depart="0" departLane="best" departPos="922" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_recreational.2" type="recreational" depart="0" departLane="best" departPos="1515" departSpeed="3.0">
+    <vehicle id="start_D_U_recreational.2" type="recreational" depart="0" departLane="best" departPos="1615" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_H_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="350" departSpeed="2.0">
-        <route edges="harbour_1_out harbour_arm_u_out river_1_up"/>
-    </vehicle>
-    <vehicle id="start_H_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="4785" departSpeed="3.0">
+    <vehicle id="start_H_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="5138" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_H_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="5600" departSpeed="3.0">
-        <route edges="river_3_up river_2_up harbour_arm_d_in harbour_1_in"/>
+    <vehicle id="start_H_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="1747" departSpeed="3.0">
+        <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_D_H_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="2.0">
-        <route edges="harbour_arm_d_in harbour_1_in"/>
+    <vehicle id="start_H_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2467" departSpeed="3.0">
+        <route edges="river_3_down"/>
     </vehicle>
     <vehicle id="start_D_H_tug.0" type="tug" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
-        <route edges="river_3_up river_2_up harbour_arm_d_in harbour_1_in"/>
+        <route edges="river_3_up river_2_up harbour_1_in"/>
     </vehicle>
-    <vehicle id="start_H_D_tug.0" type="tug" depart="0" departLane="best" departPos="2970" departSpeed="3.0">
+    <vehicle id="start_H_D_tug.0" type="tug" depart="0" departLane="best" departPos="3867" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="325" departSpeed="3.0">
+    <vehicle id="start_U_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="1052" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="start_C_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="700" departSpeed="3.0">
-        <route edges="canal_1_in canal_arm_u_in river_2_up river_1_up"/>
-    </vehicle>
-    <vehicle id="start_C_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2238" departSpeed="3.0">
+    <vehicle id="start_C_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="2299" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_C_U_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="2924" departSpeed="3.0">
+    <vehicle id="start_C_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2993" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="1950" departSpeed="3.0">
+    <vehicle id="start_D_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2709" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="start_C_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="3645" departSpeed="3.0">
-        <route edges="canal_1_in canal_arm_d_in river_3_down"/>
-    </vehicle>
-    <vehicle id="start_C_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="5318" departSpeed="3.0">
+    <vehicle id="start_C_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="841" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_C_push_convoy.0" type="push_convoy" depart="0" departLane="best" departPos="1791" departSpeed="3.0">
-        <route edges="river_2_down canal_arm_u_out canal_1_out"/>
-    </vehicle>
-    <vehicle id="start_C_D_push_convoy.0" type="push_convoy" depart="0" departLane="best" departPos="768" departSpeed="3.0">
-        <route edges="river_3_down"/>
+    <vehicle id="start_D_C_recreational.0" type="recreational" depart="0" departLane="best" departPos="3409" departSpeed="3.0">
+        <route edges="canal_1_out"/>
     </vehicle>
     <flow id="U_D_inland_motor_cargo" type="inland_motor_cargo" route="U_D" begin="0" end="3600" period="900" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_U_inland_motor_cargo" type="inland_motor_cargo" route="D_U" begin="0" end="3600" period="900" departLane="best" departPos="base" departSpeed="3.0"/>
+    <flow id="H_U_inland_motor_cargo" type="inland_motor_cargo" route="H_U" begin="0" end="3600" period="1800" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="U_H_tug" type="tug" route="U_H" begin="0" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
+    <flow id="C_U_inland_motor_cargo" type="inland_motor_cargo" route="C_U" begin="0" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="C_H_inland_motor_cargo" type="inland_motor_cargo" route="C_H" begin="100" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_C_inland_motor_cargo" type="inland_motor_cargo" route="U_C" begin="120" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_H_inland_motor_cargo" type="inland_motor_cargo" route="D_H" begin="200" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_U_passenger_rhine" type="passenger_rhine" route="D_U" begin="300" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_H_inland_motor_cargo" type="inland_motor_cargo" route="U_H" begin="300" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
+    <flow id="C_D_inland_motor_cargo" type="inland_motor_cargo" route="C_D" begin="400" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_D_push_convoy" type="push_convoy" route="U_D" begin="450" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="C_U_recreational" type="recreational" route="C_U" begin="500" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_D_recreational" type="recreational" route="U_D" begin="600" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="H_D_tug" type="tug" route="H_D" begin="600" end="3600" period="3600" departLane="best" departPos="base" departSpeed="2.0"/>
-    <flow id="C_D_inland_motor_cargo" type="inland_motor_cargo" route="C_D" begin="700" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
+    <flow id="D_C_recreational" type="recreational" route="D_C" begin="800" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_U_push_convoy" type="push_convoy" route="D_U" begin="900" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="H_D_inland_motor_cargo" type="inland_motor_cargo" route="H_D" begin="1000" end="3600" period="1800" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="D_C_inland_motor_cargo" type="inland_motor_cargo" route="D_C" begin="1000" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
-    <flow id="D_C_recreational" type="recreational" route="D_C" begin="1100" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_D_passenger_rhine" type="passenger_rhine" route="U_D" begin="1200" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="H_U_tug" type="tug" route="H_U" begin="1200" end="3600" period="3600" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="D_U_recreational" type="recreational" route="D_U" begin="1500" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="U_C_push_convoy" type="push_convoy" route="U_C" begin="1500" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
-    <flow id="C_U_inland_motor_cargo" type="inland_motor_cargo" route="C_U" begin="1600" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
-    <flow id="H_U_inland_motor_cargo" type="inland_motor_cargo" route="H_U" begin="1700" end="3600" period="1800" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="H_C_inland_motor_cargo" type="inland_motor_cargo" route="H_C" begin="1800" end="3600" period="3600" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="C_D_push_convoy" type="push_convoy" route="C_D" begin="2000" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_H_tug" type="tug" route="D_H" begin="2400" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>

@@ -52,28 +52,16 @@ RIVER_PATH = [
 HARBOUR_AT = (4, 0.5)
 CANAL_AT = (8, 0.5)
 # Branch paths; the first heading is relative to the river heading at the junction (+ = right).
-HARBOUR_REL_HEADING_DEG = -90.0  # left (west) bank; the arms meet it square to the river
-HARBOUR_PATH = [("S", 1000.0), ("A", 400.0, +50.0), ("S", 350.0)]
-CANAL_REL_HEADING_DEG = -90.0  # left (west) bank
+HARBOUR_REL_HEADING_DEG = -60.0  # left (west) bank
+HARBOUR_PATH = [("S", 300.0), ("A", 400.0, +50.0), ("S", 350.0)]
+CANAL_REL_HEADING_DEG = -70.0  # left (west) bank
 CANAL_PATH = [
-    ("S", 1400.0),
+    ("S", 800.0),
     ("A", 1000.0, +40.0),
     ("S", 1500.0),
     ("A", 800.0, -30.0),
     ("S", 600.0),
 ]
-
-# A branch does not meet the river in one T: from a fork FORK_DISTANCE_M out along its first
-# straight, two arms run to the river junction, one turning into each direction of the river
-# (a harbour mouth with two entrances). No junction turn is then sharper than
-# MAX_JUNCTION_TURN_DEG and no arm bends tighter than MIN_ARM_RADIUS_M: a T would ask for
-# 110-120 deg turns on a junction a few lanes wide, which no hull of the library can make (the
-# steady turning radius at 20 deg rudder is 1.4-2 ship lengths, 150-370 m).
-FORK_DISTANCE_M = 700.0
-ARM_LEAVES_RIVER_DEG = 35.0  # an arm leaves the river this far off the river's direction
-ARM_JOINS_BRANCH_DEG = 40.0  # and joins the branch this far off the branch's direction
-MAX_JUNCTION_TURN_DEG = 40.0  # connections turning more than this are not built
-MIN_ARM_RADIUS_M = 300.0
 
 # WGS84, for the local tangent-plane conversion.
 WGS84_A = 6378137.0
@@ -155,65 +143,6 @@ def fmt(xy):
     return "%.9f,%.9f" % (lon, lat)
 
 
-def direction(heading_deg):
-    h = math.radians(heading_deg)
-    return math.sin(h), math.cos(h)
-
-
-def bezier(p0, h0_deg, p3, h3_deg, reach_m):
-    """Cubic Bezier from p0 (leaving at h0) to p3 (arriving at h3), ~25 m between points."""
-    d0, d3 = direction(h0_deg), direction(h3_deg)
-    p1 = (p0[0] + reach_m * d0[0], p0[1] + reach_m * d0[1])
-    p2 = (p3[0] - reach_m * d3[0], p3[1] - reach_m * d3[1])
-    n = max(8, int(math.ceil(length([p0, p1, p2, p3]) / 25.0)))
-    pts = []
-    for i in range(n + 1):
-        t = i / n
-        c = ((1 - t) ** 3, 3 * (1 - t) ** 2 * t, 3 * (1 - t) * t * t, t**3)
-        pts.append((sum(w * p[0] for w, p in zip(c, (p0, p1, p2, p3))),
-                    sum(w * p[1] for w, p in zip(c, (p0, p1, p2, p3)))))
-    return pts
-
-
-def min_radius_m(pts):
-    """Least radius of the circles through three consecutive points."""
-    best = math.inf
-    for a, b, c in zip(pts, pts[1:], pts[2:]):
-        cross = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-        if abs(cross) > 1e-9:
-            best = min(best, math.dist(a, b) * math.dist(b, c) * math.dist(a, c) / (2 * abs(cross)))
-    return best
-
-
-def arm(p0, h0_deg, p3, h3_deg):
-    """The arm between river junction and fork with the widest least radius."""
-    chord = math.dist(p0, p3)
-    candidates = [bezier(p0, h0_deg, p3, h3_deg, k * chord) for k in (0.3, 0.4, 0.5, 0.6, 0.7)]
-    pts = max(candidates, key=min_radius_m)
-    if min_radius_m(pts) < MIN_ARM_RADIUS_M:
-        raise SystemExit("an arm bends with a radius of %.0f m (< %.0f m)" % (min_radius_m(pts), MIN_ARM_RADIUS_M))
-    return pts
-
-
-def forked_branch(junction, river_heading_deg, rel_heading_deg, path):
-    """Two arms from the river junction to a fork, and the branch beyond it: (arm_u, arm_d, fork, trunk).
-
-    arm_u serves the traffic to and from upstream (it leaves the junction turned from the
-    downstream direction), arm_d that to and from downstream."""
-    side = 1.0 if rel_heading_deg > 0 else -1.0  # branch on the right (+) or left (-) bank
-    branch_heading = river_heading_deg + rel_heading_deg
-    fork, _ = turtle(junction, branch_heading, [("S", FORK_DISTANCE_M)])
-    fork = fork[-1]
-    rest = [("S", path[0][1] - FORK_DISTANCE_M)] + path[1:]
-    trunk, _ = turtle(fork, branch_heading, rest)
-    a, b = ARM_LEAVES_RIVER_DEG, ARM_JOINS_BRANCH_DEG
-    # Each arm leaves the river turned towards the branch and bends round to meet the branch
-    # from its own side.
-    arm_u = arm(junction, river_heading_deg + side * a, fork, branch_heading + side * b)
-    arm_d = arm(junction, river_heading_deg + 180.0 - side * a, fork, branch_heading - side * b)
-    return arm_u, arm_d, fork, trunk
-
-
 def build_geometry():
     """Nodes {id: (x, y)} and waterways [(base_id, fwd, bwd, from, to, pts, cls)] in local metres."""
     river, _ = turtle((0.0, 0.0), RIVER_START_HEADING_DEG, RIVER_PATH)
@@ -221,15 +150,13 @@ def build_geometry():
     c_pt, c_head = reach_point((0.0, 0.0), RIVER_START_HEADING_DEG, RIVER_PATH, *CANAL_AT)
     river_1, rest = split_polyline(river, h_pt)
     river_2, river_3 = split_polyline(rest, c_pt)
-    h_arm_u, h_arm_d, h_fork, harbour = forked_branch(h_pt, h_head, HARBOUR_REL_HEADING_DEG, HARBOUR_PATH)
-    c_arm_u, c_arm_d, c_fork, canal = forked_branch(c_pt, c_head, CANAL_REL_HEADING_DEG, CANAL_PATH)
+    harbour, _ = turtle(h_pt, h_head + HARBOUR_REL_HEADING_DEG, HARBOUR_PATH)
+    canal, _ = turtle(c_pt, c_head + CANAL_REL_HEADING_DEG, CANAL_PATH)
     nodes = {
         "river_upstream_end": river[0],
         "harbour_junction": h_pt,
         "canal_junction": c_pt,
         "river_downstream_end": river[-1],
-        "harbour_fork": h_fork,
-        "canal_fork": c_fork,
         "harbour": harbour[-1],
         "canal_end": canal[-1],
     }
@@ -237,12 +164,8 @@ def build_geometry():
         ("river_1", "down", "up", "river_upstream_end", "harbour_junction", river_1, RIVER),
         ("river_2", "down", "up", "harbour_junction", "canal_junction", river_2, RIVER),
         ("river_3", "down", "up", "canal_junction", "river_downstream_end", river_3, RIVER),
-        ("harbour_arm_u", "in", "out", "harbour_junction", "harbour_fork", h_arm_u, HARBOUR),
-        ("harbour_arm_d", "in", "out", "harbour_junction", "harbour_fork", h_arm_d, HARBOUR),
-        ("harbour_1", "in", "out", "harbour_fork", "harbour", harbour, HARBOUR),
-        ("canal_arm_u", "out", "in", "canal_junction", "canal_fork", c_arm_u, CANAL),
-        ("canal_arm_d", "out", "in", "canal_junction", "canal_fork", c_arm_d, CANAL),
-        ("canal_1", "out", "in", "canal_fork", "canal_end", canal, CANAL),
+        ("harbour_1", "in", "out", "harbour_junction", "harbour", harbour, HARBOUR),
+        ("canal_1", "out", "in", "canal_junction", "canal_end", canal, CANAL),
     ]
     return nodes, ways
 
@@ -295,38 +218,20 @@ def write_plain(outdir, nodes, ways):
         f.write("</edges>\n")
 
 
-def heading_deg(a, b):
-    return math.degrees(math.atan2(b[0] - a[0], b[1] - a[1]))
-
-
-def junction_turns(ways):
-    """(incoming edge, outgoing edge, turn in degrees) for every pair meeting at a node."""
-    inc, out = {}, {}
-    for base, fwd, bwd, frm, to, pts, _ in ways:
-        back = list(reversed(pts))
-        for eid, a, b, shape in (("%s_%s" % (base, fwd), frm, to, pts), ("%s_%s" % (base, bwd), to, frm, back)):
-            out.setdefault(a, []).append((eid, heading_deg(shape[0], shape[1])))
-            inc.setdefault(b, []).append((eid, heading_deg(shape[-2], shape[-1])))
-    turns = []
-    for node in inc:
-        for e_in, h_in in inc[node]:
-            for e_out, h_out in out.get(node, []):
-                turns.append((e_in, e_out, abs((h_out - h_in + 180.0) % 360.0 - 180.0)))
-    return turns
-
-
 def connections(ways):
-    """Every incoming edge to every outgoing edge at each junction whose turn a hull can make."""
-    return [(a, b) for a, b, turn in junction_turns(ways) if turn <= MAX_JUNCTION_TURN_DEG]
-
-
-def check_routes(ways):
-    cons = set(connections(ways))
-    for rid, edges in ROUTES.items():
-        e = edges.split()
-        for a, b in zip(e, e[1:]):
-            if (a, b) not in cons:
-                raise SystemExit("route %s: no connection %s -> %s" % (rid, a, b))
+    """Every incoming edge to every outgoing edge at each junction, except the U-turn."""
+    inc, out = {}, {}
+    for base, fwd, bwd, frm, to, _, _ in ways:
+        for eid, a, b in (("%s_%s" % (base, fwd), frm, to), ("%s_%s" % (base, bwd), to, frm)):
+            out.setdefault(a, []).append((eid, b))
+            inc.setdefault(b, []).append((eid, a))
+    cons = []
+    for node in inc:
+        for e_in, came_from in inc[node]:
+            for e_out, goes_to in out.get(node, []):
+                if goes_to != came_from:
+                    cons.append((e_in, e_out))
+    return cons
 
 
 def write_connections(outdir, ways):
@@ -342,17 +247,17 @@ def write_connections(outdir, ways):
 # Demand. Ends: U = river_upstream_end, D = river_downstream_end, C = canal_end, H = harbour.
 ROUTES = {
     "U_D": "river_1_down river_2_down river_3_down",
-    "U_H": "river_1_down harbour_arm_u_in harbour_1_in",
-    "U_C": "river_1_down river_2_down canal_arm_u_out canal_1_out",
+    "U_H": "river_1_down harbour_1_in",
+    "U_C": "river_1_down river_2_down canal_1_out",
     "D_U": "river_3_up river_2_up river_1_up",
-    "D_H": "river_3_up river_2_up harbour_arm_d_in harbour_1_in",
-    "D_C": "river_3_up canal_arm_d_out canal_1_out",
-    "H_U": "harbour_1_out harbour_arm_u_out river_1_up",
-    "H_D": "harbour_1_out harbour_arm_d_out river_2_down river_3_down",
-    "H_C": "harbour_1_out harbour_arm_d_out river_2_down canal_arm_u_out canal_1_out",
-    "C_U": "canal_1_in canal_arm_u_in river_2_up river_1_up",
-    "C_D": "canal_1_in canal_arm_d_in river_3_down",
-    "C_H": "canal_1_in canal_arm_u_in river_2_up harbour_arm_d_in harbour_1_in",
+    "D_H": "river_3_up river_2_up harbour_1_in",
+    "D_C": "river_3_up canal_1_out",
+    "H_U": "harbour_1_out river_1_up",
+    "H_D": "harbour_1_out river_2_down river_3_down",
+    "H_C": "harbour_1_out river_2_down canal_1_out",
+    "C_U": "canal_1_in river_2_up river_1_up",
+    "C_D": "canal_1_in river_3_down",
+    "C_H": "canal_1_in river_2_up harbour_1_in",
 }
 
 # id, length, width, maxSpeed (m/s), accel, decel, colour. Names and maxSpeed = the vessel library
@@ -373,16 +278,16 @@ FLOWS = [
     ("U_D", "passenger_rhine", 3600, 1200), ("D_U", "passenger_rhine", 3600, 300),
     ("U_D", "recreational", 1800, 600), ("D_U", "recreational", 1800, 1500),
     # harbour calls
-    ("U_H", "inland_motor_cargo", 1800, 300), ("H_U", "inland_motor_cargo", 1800, 1700),
+    ("U_H", "inland_motor_cargo", 1800, 300), ("H_U", "inland_motor_cargo", 1800, 0),
     ("D_H", "inland_motor_cargo", 1800, 200), ("H_D", "inland_motor_cargo", 1800, 1000),
     ("C_H", "inland_motor_cargo", 3600, 100), ("H_C", "inland_motor_cargo", 3600, 1800),
     ("U_H", "tug", 3600, 0), ("H_U", "tug", 3600, 1200),
     ("D_H", "tug", 3600, 2400), ("H_D", "tug", 3600, 600),
     # canal traffic
-    ("U_C", "inland_motor_cargo", 1800, 120), ("C_U", "inland_motor_cargo", 1800, 1600),
-    ("D_C", "inland_motor_cargo", 1800, 1000), ("C_D", "inland_motor_cargo", 1800, 700),
+    ("U_C", "inland_motor_cargo", 1800, 120), ("C_U", "inland_motor_cargo", 1800, 0),
+    ("D_C", "inland_motor_cargo", 1800, 1000), ("C_D", "inland_motor_cargo", 1800, 400),
     ("U_C", "push_convoy", 3600, 1500), ("C_D", "push_convoy", 3600, 2000),
-    ("C_U", "recreational", 3600, 500), ("D_C", "recreational", 3600, 1100),
+    ("C_U", "recreational", 3600, 500), ("D_C", "recreational", 3600, 800),
 ]
 
 END_S = 3600
@@ -522,7 +427,6 @@ def main():
 
     nodes, ways = build_geometry()
     check_clearance(ways)
-    check_routes(ways)
     write_plain(args.outdir, nodes, ways)
     write_connections(args.outdir, ways)
     env = dict(os.environ)
@@ -530,14 +434,9 @@ def main():
     subprocess.run([args.netconvert] + NETCONVERT_OPTIONS, cwd=args.outdir, check=True, env=env)
     # the demand places vessels under way at t = 0 by the built net's lane lengths
     write_demand(args.outdir, *read_net_lengths(args.outdir))
-    axis_m = {w[0]: length(w[5]) for w in ways}
-    print("river axis %.0f m, harbour %.0f m + arms %.0f / %.0f m, canal %.0f m + arms %.0f / %.0f m"
-          % (sum(v for k, v in axis_m.items() if k.startswith("river")), axis_m["harbour_1"],
-             axis_m["harbour_arm_u"], axis_m["harbour_arm_d"], axis_m["canal_1"], axis_m["canal_arm_u"],
-             axis_m["canal_arm_d"]), file=sys.stderr)
-    for a, b, turn in junction_turns(ways):
-        if turn <= MAX_JUNCTION_TURN_DEG:
-            print("  %s -> %s: %.0f deg" % (a, b, turn), file=sys.stderr)
+    river_m = sum(length(w[5]) for w in ways if w[0].startswith("river"))
+    print("river axis %.0f m, harbour %.0f m, canal %.0f m"
+          % (river_m, length(ways[3][5]), length(ways[4][5])), file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ CHAINS = {  # first edge -> the route from it to the end of its waterway
     "river_2_up": ["river_2_up", "river_1_up"],
     "river_1_up": ["river_1_up"],
     "canal_1_out": ["canal_1_out"],
-    "canal_1_in": ["canal_1_in", "canal_arm_d_in", "river_3_down"],
+    "canal_1_in": ["canal_1_in", "river_3_down"],
 }
 
 
