@@ -46,29 +46,6 @@ double RoutePilot::rpm_order(double target_speed_mps, double speed_mps) const {
                     type_->rpm_max);
 }
 
-double RoutePilot::turning_radius_m() const {
-  const double v_ref = std::max(type_->service_speed_mps, 0.5);
-  return v_ref / std::max(type_->yaw_gain_per_s_by_speed(v_ref) * type_->rudder_max_rad, 1e-6);
-}
-
-std::optional<TightTurn> RoutePilot::tightest_unsailable_turn(const RoutePath& path) const {
-  const double window_m = type_->length_m;
-  const double step_m = std::max(5.0, 0.1 * window_m);
-  // Twin engines turn the hull tighter than the rudder alone when slow (differential thrust,
-  // which the pilot uses in tight bends): such a hull is allowed turns down to 70 %.
-  const double hull_radius_m = turning_radius_m() * (type_->engine_count == 2 ? 0.7 : 1.0);
-  std::optional<TightTurn> tightest;
-  for (double s = 0.0; s + window_m <= path.length_m(); s += step_m) {
-    const double turn_rad =
-        std::abs(core::wrap_pi(path.heading_at_rad(s + window_m) - path.heading_at_rad(s)));
-    const double radius_m = window_m / std::max(turn_rad, 1e-9);
-    if (radius_m >= hull_radius_m || (tightest && radius_m >= tightest->radius_m)) continue;
-    tightest = TightTurn{path.edge_at(s + 0.5 * window_m).edge_id, s + 0.5 * window_m, radius_m,
-                         hull_radius_m};
-  }
-  return tightest;
-}
-
 void RoutePilot::locate(const RoutePath& path, const vessel::VesselState& state) {
   const PathProjection p = path.project(state.x_m, state.y_m, 0, 0.0, path.length_m() + 1.0);
   segment_hint_ = p.segment;

@@ -3,8 +3,6 @@
 // heading with a PD controller tuned on the type's Nomoto K and T, and keep the speed limit.
 #include <algorithm>
 #include <cstddef>
-#include <optional>
-#include <string>
 
 #include "pilot/route_path.h"
 #include "vessel/vessel_state.h"
@@ -28,15 +26,6 @@ struct PilotSettings {
   double differential_rpm_fraction = 0.3;  // of rpm_max, added/subtracted per engine there
   double drift_compensation_min_sog_mps = 0.5;  // below this the course is too noisy to use
   double max_drift_compensation_rad = 0.35;     // at most 20° into the drift
-};
-
-// A turn of a route tighter than a hull can sail (RoutePilot::tightest_unsailable_turn).
-struct TightTurn {
-  std::string edge_id;         // the route edge where it is (a junction counts to the edge before)
-  double along_m = 0.0;        // where along the path the turn is tightest
-  double radius_m = 0.0;       // the route's radius there: one hull length / its turn over it
-  double hull_radius_m = 0.0;  // the least radius the hull makes (turning_radius_m, twin
-                               // engines: 70 % of it)
 };
 
 struct PilotOutput {
@@ -72,13 +61,6 @@ class RoutePilot {
                           double rot_feed_forward_radps = 0.0) const;
   // Revolutions for a target speed (inverse of the speed model, docs/traffic-behaviours.md).
   double rpm_order(double target_speed_mps, double speed_mps) const;
-  // The hull's steady turning radius at full rudder and service speed (Nomoto K).
-  double turning_radius_m() const;
-  // The tightest turn of the path, averaged over one hull length (a hull cannot follow a
-  // sharper corner than that), when its radius is below the hull's turning radius (twin
-  // engines: 70 % of it); none when
-  // the hull can make every turn. A vessel given such a route is refused at departure.
-  std::optional<TightTurn> tightest_unsailable_turn(const RoutePath& path) const;
 
  private:
   const vessel::VesselType* type_;

@@ -476,19 +476,6 @@ void RunLoop::admit(const std::string& id) {
                           lane.width_m);
     }
   }
-  // A route with a turn tighter than the hull can make is refused, not left to collide.
-  if (const auto turn = v->pilot.tightest_unsailable_turn(v->path)) {
-    backend_.remove(id);
-    char text[400];
-    std::snprintf(text, sizeof text,
-                  "vessel %s (%s) refused at departure: its route turns at a radius of %.0f m "
-                  "on %s (%.0f m along it, over one hull length), tighter than the %.0f m the "
-                  "type can turn at full rudder; give it a route without that turn",
-                  id.c_str(), type->name.c_str(), turn->radius_m, turn->edge_id.c_str(),
-                  turn->along_m, turn->hull_radius_m);
-    warnings_.add(text);
-    return;
-  }
   const coupling::Placement p = backend_.placement(id);
   v->state.heading_rad = core::wrap_two_pi(core::deg_to_rad(p.angle_deg));
   const core::NetPoint midships =

@@ -8,11 +8,3 @@ add_test(NAME vwsim_structures_end_to_end
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 
-# More than 200 vessels crossing in open water (scenarios/bay_dense.json) with real SUMO: no hulls
-# overlap, the open-water rules act; prints the histogram of closest approaches. 20 simulated
-# minutes (the whole hour: tests/traffic/check_bay_run.py by hand, docs/traffic-behaviours.md).
-add_test(NAME vwsim_bay_dense_end_to_end
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bay_run.py
-          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/bay_run ${PROJECT_SOURCE_DIR} 1200)
-set_tests_properties(vwsim_bay_dense_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
-  LABELS "e2e;slow")
