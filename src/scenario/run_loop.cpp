@@ -363,7 +363,9 @@ void RunLoop::decide_traffic(double t_s) {
                     v->last.along_m - v->path.edges()[e].start_m, &v->path, v->last.along_m,
                     v->last.cross_track_m, v->client_helm.external()});
   }
-  encounters_.update(seen, t_s);
+  encounters_.update(seen, t_s, [this](const std::string& a, const std::string& b) {
+    return behaviours_.explain(a, b);
+  });
   const auto traffic = behaviours_.decide(seen, t_s, dt_s_);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
@@ -732,7 +734,14 @@ void RunLoop::count_encounters() {
     summary_.encounters.push_back({{"t_s", e.t_s},
                                    {"a", e.a},
                                    {"b", e.b},
-                                   {"kind", e.collision ? "collision" : "near_miss"}});
+                                   {"kind", e.collision ? "collision" : "near_miss"},
+                                   {"behaviour", e.behaviour},
+                                   {"edges", {e.a_edge, e.b_edge}}});
+  }
+  // Which behaviour had the pairs in hand ("none": no behaviour saw them coming).
+  if (summary_.behaviours.is_object()) {
+    summary_.behaviours["near_misses_by_behaviour"] = encounters_.near_misses_by_behaviour();
+    summary_.behaviours["collisions_by_behaviour"] = encounters_.collisions_by_behaviour();
   }
 }
 
