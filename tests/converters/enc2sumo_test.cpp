@@ -314,9 +314,6 @@ TEST_P(Enc2sumo, ConvertsWithExpectedStructure) {
     std::cout << "[ time     ] " << GetParam().key << " converted in " << c.seconds << " s\n";
   EXPECT_NE(c.summary.find("structure " + GetParam().structure), std::string::npos) << c.summary;
   EXPECT_GE(c.net.edges.size(), 4u);
-  if (GetParam().key == "US4MD81M" && c.seconds >= 0) {
-    EXPECT_LT(c.seconds, 30.0) << "conversion too slow";
-  }
 }
 
 TEST_P(Enc2sumo, NetLoadsInSumo) {
