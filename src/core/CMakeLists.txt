@@ -1,6 +1,7 @@
 # Shared basics: angles, geodesy, interpolation, seeded random streams, config errors, JSON reading.
 # Public interface: every header.
 add_library(vw_core
+  assignment.cpp
   random_stream.cpp
   geodesy.cpp
   true_north_cache.cpp

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "radar/assignment.h"
+#include "core/assignment.h"
 
 namespace vw::radar {
 
@@ -60,7 +60,7 @@ void RadarTracker::process(const std::vector<PositionMeasurement>& plots,
     }
     cost_[static_cast<std::size_t>(i * columns + m + i)] = no_plot;
   }
-  const std::vector<int> column = solve_assignment(cost_, n, columns, forbidden);
+  const std::vector<int> column = core::solve_assignment(cost_, n, columns, forbidden);
   std::vector<char> plot_taken(static_cast<std::size_t>(m), 0);
   for (int i = 0; i < n; ++i) {
     const int j = column[static_cast<std::size_t>(i)];

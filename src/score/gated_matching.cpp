@@ -4,11 +4,12 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <utility>
 
-#include "score/hungarian.h"
+#include "core/assignment.h"
 
 namespace vw::score {
 namespace {
@@ -165,7 +166,8 @@ std::vector<int> optimal_matching(const std::vector<GatedPair>& pairs, int truth
            static_cast<std::size_t>(c)] =
           (p == 1.0 ? pairs[k].distance_m : std::pow(pairs[k].distance_m, p)) - gate_p;
     }
-    const std::vector<int> col_of_row = min_cost_assignment(cost, rows, cols);
+    const std::vector<int> col_of_row =
+        core::solve_assignment(cost, rows, cols, std::numeric_limits<double>::infinity());
     for (int r = 0; r < rows; ++r) {
       const int c = col_of_row[static_cast<std::size_t>(r)];
       if (c < 0) continue;

@@ -1,7 +1,7 @@
 #pragma once
 // One-to-one matching of truths and tracks in a plane, restricted to pairs closer than a gate:
 // the pairs within the gate are found through a grid of gate-sized cells, split into connected
-// groups, and each group is solved exactly by the Hungarian method (hungarian.h). Pairs at or
+// groups, and each group is solved exactly by the Hungarian method (core/assignment.h). Pairs at or
 // beyond the gate are never matched, so the result is the optimum of
 //   Σ over matched pairs of (dᵖ − gateᵖ)
 // which is what GOSPA (α = 2) and OSPA minimise with cut-off c = gate, and with p = 1 the

@@ -183,7 +183,9 @@ TEST(RadarConfig, IdsAndPcapFilesAreUniqueAndStayInsideTheOutputFolder) {
               read_radar_section(section(json::array({a_pcap, b_pcap})), "s.json", ".", nullptr);
             }),
             "/radar/sites/1/pcap");
-  for (const std::string bad : {"", "/tmp/radar.pcap", "../radar.pcap"}) {
+  // An absolute file is the user's explicit choice (docs/scenario.md); a folder, a device and a
+  // way out of the output folder are not.
+  for (const std::string bad : {"", "/", "/dev/null", "../radar.pcap"}) {
     json c = a;
     c["pcap"] = bad;
     EXPECT_EQ(

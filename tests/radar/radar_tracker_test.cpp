@@ -1,6 +1,6 @@
-// The tracker against known answers: the assignment solver on matrices whose optimum is known,
-// the Kalman filter's velocity converging on a constant-velocity target, M-of-N confirmation
-// and deletion after K missed revolutions, and two crossing targets keeping their numbers.
+// The tracker against known answers: the Kalman filter's velocity converging on a constant-velocity
+// target, M-of-N confirmation and deletion after K missed revolutions, and two crossing targets
+// keeping their numbers.
 #include "radar/radar_tracker.h"
 
 #include <gtest/gtest.h>
@@ -10,24 +10,8 @@
 #include <set>
 
 #include "core/random_stream.h"
-#include "radar/assignment.h"
 
 using namespace vw::radar;
-
-TEST(Assignment, KnownOptimaSquareAndRectangular) {
-  // Greedy takes row 0 → column 0 (1) and then pays 100 for row 1; the optimum gives row 1
-  // its only cheap column: 0 → 1 (2), 1 → 0 (3), 2 → 2 (5) = 10 (next best 105).
-  const std::vector<double> c = {1, 2, 100, 3, 100, 100, 100, 4, 5};
-  EXPECT_EQ(solve_assignment(c, 3, 3, 1e9), (std::vector<int>{1, 0, 2}));
-  // Forbidden entries are never chosen: row 1 gets nothing.
-  const std::vector<double> f = {1, 1e9, 1e9, 1e9};
-  EXPECT_EQ(solve_assignment(f, 2, 2, 1e9), (std::vector<int>{0, -1}));
-  // More rows than columns, and more columns than rows.
-  const std::vector<double> tall = {5, 1, 2, 9, 1, 7};  // 3 × 2
-  EXPECT_EQ(solve_assignment(tall, 3, 2, 1e9), (std::vector<int>{1, -1, 0}));
-  const std::vector<double> wide = {5, 2, 1, 9, 1, 7};  // 2 × 3
-  EXPECT_EQ(solve_assignment(wide, 2, 3, 1e9), (std::vector<int>{2, 1}));
-}
 
 namespace {
 

@@ -1,10 +1,10 @@
-#include "radar/assignment.h"
+#include "core/assignment.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace vw::radar {
+namespace vw::core {
 
 namespace {
 
@@ -99,4 +99,4 @@ std::vector<int> solve_assignment(const std::vector<double>& cost, int rows, int
   return result;
 }
 
-}  // namespace vw::radar
+}  // namespace vw::core

@@ -1,10 +1,11 @@
 #pragma once
 // The assignment problem (rows to columns, least total cost), solved exactly by the Hungarian
 // method with row and column potentials (Kuhn 1955, Munkres 1957), O(n²·m) for n ≤ m rows.
-// Used by the tracker's global nearest neighbour association.
+// Used by the radar tracker's global nearest neighbour association and by the scorer's
+// truth-to-track matching.
 #include <vector>
 
-namespace vw::radar {
+namespace vw::core {
 
 // cost is rows × columns, row-major; entries ≥ `forbidden` may not be chosen. Returns for each
 // row the column it gets, or −1 (a row whose every cheaper choice is taken, or only forbidden
@@ -12,4 +13,4 @@ namespace vw::radar {
 std::vector<int> solve_assignment(const std::vector<double>& cost, int rows, int columns,
                                   double forbidden);
 
-}  // namespace vw::radar
+}  // namespace vw::core

@@ -1,13 +1,17 @@
-#include "score/hungarian.h"
+// The assignment solver (core/assignment.h) against brute force and known optima.
+#include "core/assignment.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <random>
 
-namespace vw::score {
+namespace vw::core {
 namespace {
+
+constexpr double kNone = std::numeric_limits<double>::infinity();  // no forbidden entries
 
 // The cheapest assignment of every row (rows ≤ cols) by trying every permutation.
 double brute_force(const std::vector<double>& cost, int rows, int cols) {
@@ -32,7 +36,7 @@ double cost_of(const std::vector<double>& cost, int cols, const std::vector<int>
   return sum;
 }
 
-TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
+TEST(Assignment, MatchesBruteForceOnRandomMatrices) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-5.0, 10.0);
   for (const auto& [rows, cols] :
@@ -40,7 +44,7 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
     for (int trial = 0; trial < 20; ++trial) {
       std::vector<double> cost(static_cast<std::size_t>(rows * cols));
       for (double& c : cost) c = std::round(u(rng) * 10) / 10;
-      const std::vector<int> got = min_cost_assignment(cost, rows, cols);
+      const std::vector<int> got = solve_assignment(cost, rows, cols, kNone);
       ASSERT_EQ(got.size(), static_cast<std::size_t>(rows));
       // Distinct columns, and as many assigned as the smaller side.
       std::vector<int> used;
@@ -67,13 +71,28 @@ TEST(Hungarian, MatchesBruteForceOnRandomMatrices) {
   }
 }
 
-TEST(Hungarian, PrefersTheCrossingFreeAssignmentOverGreedy) {
+TEST(Assignment, PrefersTheCrossingFreeAssignmentOverGreedy) {
   // Greedy would take the 1.0 pair and leave 10 + 10; the optimum is 2 + 2.
   const std::vector<double> cost = {1.0, 2.0, 2.0, 10.0};
-  const std::vector<int> got = min_cost_assignment(cost, 2, 2);
+  const std::vector<int> got = solve_assignment(cost, 2, 2, kNone);
   EXPECT_EQ(got[0], 1);
   EXPECT_EQ(got[1], 0);
 }
 
+TEST(Assignment, KnownOptimaSquareAndRectangular) {
+  // Greedy takes row 0 → column 0 (1) and then pays 100 for row 1; the optimum gives row 1
+  // its only cheap column: 0 → 1 (2), 1 → 0 (3), 2 → 2 (5) = 10 (next best 105).
+  const std::vector<double> c = {1, 2, 100, 3, 100, 100, 100, 4, 5};
+  EXPECT_EQ(solve_assignment(c, 3, 3, 1e9), (std::vector<int>{1, 0, 2}));
+  // Forbidden entries are never chosen: row 1 gets nothing.
+  const std::vector<double> f = {1, 1e9, 1e9, 1e9};
+  EXPECT_EQ(solve_assignment(f, 2, 2, 1e9), (std::vector<int>{0, -1}));
+  // More rows than columns, and more columns than rows.
+  const std::vector<double> tall = {5, 1, 2, 9, 1, 7};  // 3 × 2
+  EXPECT_EQ(solve_assignment(tall, 3, 2, 1e9), (std::vector<int>{1, -1, 0}));
+  const std::vector<double> wide = {5, 2, 1, 9, 1, 7};  // 2 × 3
+  EXPECT_EQ(solve_assignment(wide, 2, 3, 1e9), (std::vector<int>{2, 1}));
+}
+
 }  // namespace
-}  // namespace vw::score
+}  // namespace vw::core
