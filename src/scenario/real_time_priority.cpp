@@ -49,6 +49,13 @@ RealTimeHost prepare_real_time_host(int fifo_priority) {
   return host;
 }
 
+bool share_fifo_with(pthread_t thread, const RealTimeHost& host) {
+  if (!host.fifo) return false;
+  sched_param param{};
+  param.sched_priority = host.fifo_priority;
+  return pthread_setschedparam(thread, SCHED_FIFO, &param) == 0;
+}
+
 void release_real_time_host(const RealTimeHost& host) {
   if (host.fifo) {
     sched_param param{};

@@ -10,6 +10,8 @@
 //  - a pre-faulted stack.
 // Each is tried; what the host does not permit (no root, no CAP_SYS_NICE / CAP_IPC_LOCK, a
 // container) is skipped, and the note says so (summary.json real_time.host).
+#include <pthread.h>
+
 #include <string>
 
 namespace vw::scenario {
@@ -23,6 +25,11 @@ struct RealTimeHost {
 
 // Call on the thread that steps and paces the simulation, before it starts other threads.
 RealTimeHost prepare_real_time_host(int fifo_priority = 50);
+
+// The same SCHED_FIFO priority for a thread started before the host was prepared (the step
+// worker, which the run loop owns from its start): without it, other processes' work runs in
+// front of the half of each step that renders the radars and AIS. False when refused.
+bool share_fifo_with(pthread_t thread, const RealTimeHost& host);
 
 // Back to SCHED_OTHER and unlocked memory (tests; the end of a run in a longer-lived process).
 void release_real_time_host(const RealTimeHost& host);

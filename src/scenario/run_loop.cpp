@@ -136,6 +136,8 @@ void RunLoop::prepare() {
   if (options_.real_time_factor > 0.0) {
     pacer_.emplace(options_.real_time_factor);
     real_time_host_ = prepare_real_time_host();
+    if (share_fifo_with(worker_.native_handle(), *real_time_host_))
+      real_time_host_->note += ", step worker too";
   }
   next_progress_ = Clock::now() + std::chrono::seconds(2);
 }

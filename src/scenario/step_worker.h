@@ -23,6 +23,8 @@ class StepWorker {
   // Blocks until the job started last has finished; rethrows what it threw. No-op when idle.
   void wait();
   bool busy() const { return busy_; }
+  // The worker thread's handle, for its scheduling (real-time runs).
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
 
  private:
   void loop();

@@ -1,12 +1,15 @@
 // The host preparation of real-time runs: what it reports is what the kernel granted, threads
-// started afterwards inherit the real-time policy, and release undoes both.
+// started afterwards inherit the real-time policy, one started before gets it when shared, and
+// release undoes both.
 #include "scenario/real_time_priority.h"
 
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
 
+#include <condition_variable>
 #include <fstream>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -51,4 +54,34 @@ TEST(RealTimeHost, ReportsWhatTheKernelGrantedAndReleasesIt) {
   vw::scenario::release_real_time_host(host);
   EXPECT_EQ(policy_of_this_thread(), SCHED_OTHER);
   EXPECT_EQ(locked_kib(), 0);
+}
+
+TEST(RealTimeHost, AThreadStartedBeforeGetsTheSamePolicyWhenShared) {
+  // The run loop's step worker exists before the host is prepared: it does not inherit.
+  std::mutex mutex;
+  std::condition_variable asked;
+  bool measure = false, measured = false;
+  int worker_policy = -1, worker_priority = 0;
+  std::thread worker([&] {
+    std::unique_lock lock(mutex);
+    asked.wait(lock, [&] { return measure; });
+    worker_policy = policy_of_this_thread(&worker_priority);
+    measured = true;
+    asked.notify_all();
+  });
+  const vw::scenario::RealTimeHost host = vw::scenario::prepare_real_time_host(12);
+  const bool shared = vw::scenario::share_fifo_with(worker.native_handle(), host);
+  EXPECT_EQ(shared, host.fifo) << host.note;
+  {
+    std::unique_lock lock(mutex);
+    measure = true;
+    asked.notify_all();
+    asked.wait(lock, [&] { return measured; });
+  }
+  worker.join();
+  EXPECT_EQ(worker_policy, host.fifo ? SCHED_FIFO : SCHED_OTHER) << host.note;
+  if (host.fifo) {
+    EXPECT_EQ(worker_priority, 12);
+  }
+  vw::scenario::release_real_time_host(host);
 }
