@@ -152,6 +152,7 @@ int run_command(const std::vector<std::string>& args) {
   // A picture to watch goes at the pace of the wall clock unless asked otherwise.
   if (web_port && !real_time_given) options.real_time_factor = 1.0;
   std::unique_ptr<vw::web::WebStation> web_station;
+  const bool out_dir_existed = std::filesystem::exists(options.out_dir);
   if (web_port) {
     web_station =
         vw::app::start_web_station(scenario, *web_port, options.out_dir, options.real_time_factor);
@@ -159,7 +160,13 @@ int run_command(const std::vector<std::string>& args) {
   }
   vw::app::install_stop_signals();
   options.stop_signal = &vw::app::stop_signal();
-  const auto summary = vw::scenario::run_scenario(scenario, options);
+  vw::scenario::RunSummary summary;
+  try {
+    summary = vw::scenario::run_scenario(scenario, options);
+  } catch (const vw::core::ConfigError&) {
+    if (web_station) vw::app::remove_web_token(options.out_dir, !out_dir_existed);
+    throw;
+  }
   const auto out = std::filesystem::absolute(options.out_dir).string();
   if (!summary.complete) {
     std::fprintf(stderr, "vwsim: run %s: %s\n  partial results (NAME.partial) in %s\n",

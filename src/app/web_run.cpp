@@ -52,4 +52,10 @@ std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& sce
   return station;
 }
 
+void remove_web_token(const std::string& out_dir, bool remove_out_dir) {
+  std::error_code ec;
+  fs::remove(fs::path(out_dir) / "web_token", ec);
+  if (remove_out_dir && fs::is_empty(out_dir, ec)) fs::remove(out_dir, ec);
+}
+
 }  // namespace vw::app

@@ -13,4 +13,8 @@ namespace vw::app {
 std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
                                                    const std::string& out_dir, double factor);
 
+// A run that never started (a configuration error) leaves nothing behind: the token file goes,
+// and the output folder too when the station created it and it is empty.
+void remove_web_token(const std::string& out_dir, bool remove_out_dir);
+
 }  // namespace vw::app
