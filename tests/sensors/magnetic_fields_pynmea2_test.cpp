@@ -22,16 +22,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-std::string run(const std::string& command, int* status) {
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  *status = ::pclose(pipe);
-  return out;
-}
-
 // argv: sentences file, S-57 cell, latitude, longitude, decimal year.
 const char* const kDecoder = R"(
 import json, math, sys, pynmea2

@@ -1,9 +1,11 @@
 #pragma once
 // Small fakes for the navigation sensor tests: one vessel on a straight course in a TrafficView,
-// a sink that keeps the sentences, and sensors built from JSON entries as the scenario gives them.
+// a sink that keeps the sentences, sensors built from JSON entries as the scenario gives them, and
+// a shell runner for the independent decoders.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -113,6 +115,17 @@ inline SeriesStats stats_of(const std::vector<double>& x) {
   for (double v : x) s.sigma += (v - s.mean) * (v - s.mean);
   s.sigma = std::sqrt(s.sigma / static_cast<double>(x.size() - 1));
   return s;
+}
+
+// Runs a shell command (an independent decoder) and returns its standard output.
+inline std::string run(const std::string& command, int* status) {
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  *status = ::pclose(pipe);
+  return out;
 }
 
 }  // namespace vw::sensors::test
