@@ -26,12 +26,23 @@ class CfarDetector {
   const CfarSettings& settings() const { return s_; }
 
  private:
+  // The training sums as a running sum in doubles over [span0, span1): the definition, used
+  // when the exact integer sums could differ from it.
+  void detect_summing_doubles(const std::uint8_t* counts, int cells, int first, int last, int span0,
+                              int span1, std::vector<CellDetection>& out);
   CfarSettings s_;
   double alpha_;
   int min_count_ = 0;  // lowest count whose power exceeds α × the power of count 0
   std::vector<float> power_of_count_;
   std::vector<double> prefix_;  // running sum of the spoke's powers
   std::vector<float> power_;
+  std::vector<std::int64_t> fixed_of_count_;  // power in units of 2⁻²³ (exact)
+  std::int64_t max_fixed_ = 0;
+  bool exact_sums_ = false;   // every power is a whole number of units
+  double screen_counts_ = 0;  // a detected cell is this many counts above its training mean
+  std::vector<std::int32_t> count_prefix_;
+  std::vector<std::int64_t> fixed_prefix_;
+  std::vector<std::uint8_t> flags_;  // cells that pass the screen
 };
 
 }  // namespace vw::radar

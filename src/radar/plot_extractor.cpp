@@ -86,20 +86,52 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
     r.peak_db = std::max(r.peak_db, d.ratio_db);
   }
   const double spoke_centre = static_cast<double>(spoke) + 0.5;
+  // Spokes in order (the usual case): every open cluster was extended by the previous spoke.
+  // Then a run touches the clusters whose cells on the previous spoke overlap it, or what
+  // absorbed them earlier on this spoke; found by a sweep over those intervals sorted by their
+  // start, as runs come in ascending cells (an interval that ended before a run cannot touch a
+  // later one). A merged cluster's joined interval touches a later run only where one of its
+  // parts does: the run that joined them covered the gap between them.
+  bool in_order = true;
+  for (const Cluster& c : clusters_) in_order = in_order && c.last_spoke + 1 == spoke;
+  previous_.clear();
+  for (std::size_t k = 0; k < clusters_.size() && in_order; ++k) {
+    const Cluster& c = clusters_[k];
+    if (c.last_hi >= c.last_lo) previous_.push_back({c.last_lo, c.last_hi, k});
+  }
+  std::sort(previous_.begin(), previous_.end(),
+            [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
+  absorbed_into_.resize(clusters_.size());
+  for (std::size_t k = 0; k < clusters_.size(); ++k) absorbed_into_[k] = k;
+  auto survivor = [&](std::size_t k) {
+    while (absorbed_into_[k] != k) k = absorbed_into_[k];
+    return k;
+  };
+  std::size_t next_interval = 0;
+  active_.clear();
   for (const Run& r : runs_) {
     touching_.clear();
-    for (std::size_t k = 0; k < clusters_.size(); ++k) {
-      const Cluster& c = clusters_[k];
-      if (!c.open) continue;
-      int lo = 0, hi = -1;  // the cluster's cells on the previous spoke
-      if (c.last_spoke + 1 == spoke) {
-        lo = c.last_lo;
-        hi = c.last_hi;
-      } else if (c.last_spoke == spoke) {
-        lo = c.prev_lo;
-        hi = c.prev_hi;
+    if (in_order) {
+      while (next_interval < previous_.size() && previous_[next_interval].lo <= r.hi)
+        active_.push_back(next_interval++);
+      std::erase_if(active_, [&](std::size_t a) { return previous_[a].hi < r.lo; });
+      for (const std::size_t a : active_) touching_.push_back(survivor(previous_[a].cluster));
+      std::sort(touching_.begin(), touching_.end());
+      touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
+    } else {
+      for (std::size_t k = 0; k < clusters_.size(); ++k) {
+        const Cluster& c = clusters_[k];
+        if (!c.open) continue;
+        int lo = 0, hi = -1;  // the cluster's cells on the previous spoke
+        if (c.last_spoke + 1 == spoke) {
+          lo = c.last_lo;
+          hi = c.last_hi;
+        } else if (c.last_spoke == spoke) {
+          lo = c.prev_lo;
+          hi = c.prev_hi;
+        }
+        if (hi >= lo && r.lo <= hi && r.hi >= lo) touching_.push_back(k);
       }
-      if (hi >= lo && r.lo <= hi && r.hi >= lo) touching_.push_back(k);
     }
     if (touching_.empty()) {
       Cluster c;
@@ -110,7 +142,10 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
       touching_.push_back(clusters_.size() - 1);
     }
     Cluster& c = clusters_[touching_.front()];
-    for (std::size_t k = 1; k < touching_.size(); ++k) absorb(c, clusters_[touching_[k]], spoke);
+    for (std::size_t k = 1; k < touching_.size(); ++k) {
+      absorb(c, clusters_[touching_[k]], spoke);
+      if (touching_[k] < absorbed_into_.size()) absorbed_into_[touching_[k]] = touching_.front();
+    }
     if (c.last_spoke + 1 == spoke) {
       c.prev_lo = c.last_lo;
       c.prev_hi = c.last_hi;

@@ -57,7 +57,14 @@ class PlotExtractor {
   std::vector<CellDetection> detections_;
   std::vector<Run> runs_;
   std::vector<Cluster> clusters_;
+  struct Interval {  // a cluster's cells on the previous spoke
+    int lo, hi;
+    std::size_t cluster;
+  };
   std::vector<std::size_t> touching_;
+  std::vector<Interval> previous_;          // by lo
+  std::vector<std::size_t> active_;         // into previous_: may touch the current run
+  std::vector<std::size_t> absorbed_into_;  // per cluster, while a spoke joins them
   std::uint64_t detected_cells_ = 0, dropped_clusters_ = 0;
 };
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include "core/assignment.h"
+#include <limits>
+#include <utility>
 
 namespace vw::radar {
 
@@ -34,17 +34,51 @@ void RadarTracker::process(const std::vector<PositionMeasurement>& plots,
   // GNN: cost d² + ln|S| (the negative log-likelihood up to a constant) for a plot inside the
   // gate; each track also has its own "no plot" column at the cost of the gate, so a far plot
   // is left for a new track rather than forced onto a track.
-  const double forbidden = 1e300;
-  const int columns = m + n;
-  cost_.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(columns), forbidden);
-  for (int i = 0; i < n; ++i) {
+  // Only pairs inside the gate are allowed: the matrix is sparse (radar/gated_assignment.h).
+  edges_.clear();
+  no_plot_.assign(static_cast<std::size_t>(n), s_.gate_chi2);
+  // Plots sorted by x: each track looks only at those within a radius that bounds its gate
+  // over the batch's time span (the exact tests below decide).
+  by_x_.resize(static_cast<std::size_t>(m));
+  double t_lo = 0, t_hi = 0, r_max = 0;
+  for (int j = 0; j < m; ++j) {
+    const PositionMeasurement& z = plots[static_cast<std::size_t>(j)];
+    by_x_[static_cast<std::size_t>(j)] = {z.x_m, j};
+    t_lo = j == 0 ? z.t_s : std::min(t_lo, z.t_s);
+    t_hi = j == 0 ? z.t_s : std::max(t_hi, z.t_s);
+    r_max = std::max(r_max, z.r_xx + z.r_yy);
+  }
+  std::sort(by_x_.begin(), by_x_.end());
+  for (int i = 0; i < n && m > 0; ++i) {
     const RadarTrack& t = tracks_[static_cast<std::size_t>(i)];
-    double no_plot = s_.gate_chi2;
-    for (int j = 0; j < m; ++j) {
+    const Vector4& x = t.filter.state();
+    const Matrix4& p = t.filter.covariance();
+    // The cheap reject below is |e|² > χ²·trace(dt), trace convex in dt: its largest value over
+    // the batch is at an end of the span. Around the prediction at the span's middle, every
+    // plot that passes lies within √(χ²·trace_max) + ½ span·|v|.
+    const double dt_lo = t_lo - t.filter.t_s(), dt_hi = t_hi - t.filter.t_s();
+    auto trace_at = [&](double dt) {
+      const double adt = std::fabs(dt);
+      return p[0][0] + p[1][1] + 2.0 * dt * (p[0][2] + p[1][3]) + dt * dt * (p[2][2] + p[3][3]) +
+             2.0 * q_ * adt * adt * adt / 3.0 + r_max;
+    };
+    const double dt_mid = 0.5 * (dt_lo + dt_hi);
+    const double px = x[0] + dt_mid * x[2], py = x[1] + dt_mid * x[3];
+    double reach = std::numeric_limits<double>::infinity();
+    if (p[2][2] + p[3][3] >= 0) {
+      const double trace_max = std::max(trace_at(dt_lo), trace_at(dt_hi));
+      reach = (std::sqrt(s_.gate_chi2 * std::max(trace_max, 0.0)) +
+               0.5 * (dt_hi - dt_lo) * std::hypot(x[2], x[3])) *
+                  (1.0 + 1e-6) +
+              1e-3;  // a margin far above rounding
+    }
+    auto it = std::lower_bound(by_x_.begin(), by_x_.end(), std::pair{px - reach, -1});
+    double& no_plot = no_plot_[static_cast<std::size_t>(i)];
+    for (; it != by_x_.end() && it->first <= px + reach; ++it) {
+      const int j = it->second;
       const PositionMeasurement& z = plots[static_cast<std::size_t>(j)];
+      if (std::fabs(z.y_m - py) > reach) continue;
       // Cheap reject first: the squared distance over the trace of S bounds d² from below.
-      const Vector4& x = t.filter.state();
-      const Matrix4& p = t.filter.covariance();
       const double dt = z.t_s - t.filter.t_s(), adt = std::fabs(dt);
       const double ex = z.x_m - x[0] - dt * x[2], ey = z.y_m - x[1] - dt * x[3];
       const double trace = p[0][0] + p[1][1] + 2.0 * dt * (p[0][2] + p[1][3]) +
@@ -55,12 +89,11 @@ void RadarTracker::process(const std::vector<PositionMeasurement>& plots,
       const double d2 = v.distance2();
       if (d2 > s_.gate_chi2) continue;
       const double c = d2 + v.log_det();
-      cost_[static_cast<std::size_t>(i * columns + j)] = c;
+      edges_.push_back({i, j, c});
       no_plot = std::max(no_plot, c + 1.0);  // ln|S| shifts costs: keep "no plot" dearer
     }
-    cost_[static_cast<std::size_t>(i * columns + m + i)] = no_plot;
   }
-  const std::vector<int> column = core::solve_assignment(cost_, n, columns, forbidden);
+  const std::vector<int>& column = assignment_.solve(n, m, edges_, no_plot_);
   std::vector<char> plot_taken(static_cast<std::size_t>(m), 0);
   for (int i = 0; i < n; ++i) {
     const int j = column[static_cast<std::size_t>(i)];

@@ -4,8 +4,10 @@
 // assignment with a cost for leaving a track without a plot), M-of-N initiation, deletion after
 // K revolutions without a plot, track numbers that persist (1…4095, reused last).
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "radar/gated_assignment.h"
 #include "radar/kalman_cv.h"
 #include "radar/radar_processing_config.h"
 
@@ -44,7 +46,11 @@ class RadarTracker {
   std::vector<char> number_in_use_;
   std::uint16_t last_number_ = 0;
   std::uint64_t started_ = 0, confirmed_ = 0;
-  std::vector<double> cost_;
+  // Scratch of process(), kept between calls.
+  std::vector<GatedPair> edges_;
+  std::vector<double> no_plot_;
+  std::vector<std::pair<double, int>> by_x_;  // plots by x
+  GatedAssignment assignment_;
 };
 
 }  // namespace vw::radar

@@ -4,6 +4,9 @@
 //     Chesapeake chart world or a synthetic coast, 300 vessels sailing) are rendered first; then
 //     plot extraction + tracking + CAT010 encoding of each revolution (RadarProcessor, no
 //     sockets or files) is timed, side by side with the rendering of the same revolution.
+//     Then the same revolutions again, untimed, with the CAT010 pcap and the tracks CSV written
+//     (to the temporary directory): their FNV-1a checksums are printed, so two builds can be
+//     shown to give the same plots and tracks.
 //  2. model mode: 20 shore sites and 2,000 vessels, 1 s steps, each site drawing the plots of
 //     its swept sector, tracking them and encoding CAT010; CPU per simulated second against
 //     the real time it stands for.
@@ -14,6 +17,8 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +80,15 @@ Fleet make_fleet(int n, double x0, double y0, double radius_m, std::uint64_t see
   return f;
 }
 
+// FNV-1a of a file's bytes.
+std::uint64_t file_hash(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::istreambuf_iterator<char> it(in), end; it != end; ++it)
+    h = (h ^ static_cast<std::uint8_t>(*it)) * 1099511628211ull;
+  return h;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,25 +141,47 @@ int main(int argc, char** argv) {
   ProcessingConfig config;
   config.mode = ProcessingMode::kVideo;
   config.output.udp = false;
+  const int steps_per_rev = 2;  // 1 s steps at 2 s per revolution
+  const auto spokes_per_step = static_cast<std::uint32_t>(p.azimuths / steps_per_rev);
+  // Every revolution through a processor; the CPU time of each.
+  auto process_all = [&](RadarProcessor& processor) {
+    processor.set_antenna(x0, y0, 0, -1, 0, 0);
+    processor.start(0);
+    std::vector<double> per_rev;
+    for (int r = 0; r < revolutions; ++r) {
+      const double t0 = cpu_ms();
+      for (int k = 0; k < steps_per_rev; ++k) {
+        const std::uint64_t first =
+            static_cast<std::uint64_t>(r) * p.azimuths + k * spokes_per_step;
+        processor.add_spokes(first, spokes_per_step,
+                             revs[static_cast<std::size_t>(r)].data() +
+                                 static_cast<std::size_t>(k) * spokes_per_step * p.range_cells);
+        processor.end_step((r * steps_per_rev + k + 1) * 1.0, 1.7e9);
+      }
+      per_rev.push_back(cpu_ms() - t0);
+    }
+    return per_rev;
+  };
   RadarProcessorSetup setup;
   setup.radar_id = "bench";
   RadarProcessor processor(config, p, scene, setup);
-  processor.set_antenna(x0, y0, 0, -1, 0, 0);
-  processor.start(0);
-  std::vector<double> per_rev;
-  const int steps_per_rev = 2;  // 1 s steps at 2 s per revolution
-  const auto spokes_per_step = static_cast<std::uint32_t>(p.azimuths / steps_per_rev);
-  for (int r = 0; r < revolutions; ++r) {
-    const double t0 = cpu_ms();
-    for (int k = 0; k < steps_per_rev; ++k) {
-      const std::uint64_t first = static_cast<std::uint64_t>(r) * p.azimuths + k * spokes_per_step;
-      processor.add_spokes(first, spokes_per_step,
-                           revs[static_cast<std::size_t>(r)].data() +
-                               static_cast<std::size_t>(k) * spokes_per_step * p.range_cells);
-      processor.end_step((r * steps_per_rev + k + 1) * 1.0, 1.7e9);
-    }
-    per_rev.push_back(cpu_ms() - t0);
+  const std::vector<double> per_rev = process_all(processor);
+  // The same again with the outputs written, for their checksums.
+  const std::filesystem::path out_dir =
+      std::filesystem::temp_directory_path() / "vw_radar_processing_bench";
+  std::filesystem::create_directories(out_dir);
+  ProcessingConfig written = config;
+  written.output.pcap_file = "plots_tracks.pcap";
+  written.output.tracks_csv = "tracks.csv";
+  RadarProcessorSetup written_setup = setup;
+  written_setup.out_dir = out_dir.string();
+  {
+    RadarProcessor checked(written, p, scene, written_setup);
+    process_all(checked);
+    checked.finish();
   }
+  const std::uint64_t pcap_hash = file_hash(out_dir / "plots_tracks.pcap");
+  const std::uint64_t csv_hash = file_hash(out_dir / "tracks.csv");
   const auto m = processor.metrics();
   double sum = 0;
   for (double v : per_rev) sum += v;
@@ -163,6 +199,9 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(m["dropped_clusters"].get<std::uint64_t>()),
       static_cast<unsigned long long>(m["tracks_started"].get<std::uint64_t>()),
       static_cast<unsigned long long>(m["tracks_confirmed"].get<std::uint64_t>()));
+  std::printf("  checksums (FNV-1a): CAT010 pcap %016llx, tracks CSV %016llx\n",
+              static_cast<unsigned long long>(pcap_hash),
+              static_cast<unsigned long long>(csv_hash));
 
   // 2. Model mode: 20 sites 3 km apart on a line through the bay, 2,000 vessels within 15 km.
   RadarParameters pm = p;

@@ -72,3 +72,83 @@ TEST(CfarDetector, FalseAlarmRateInExponentialNoiseMatchesTheFormula) {
   // 0.24 dB count steps move the threshold by up to ±0.12 dB: a few % of P_fa.
   EXPECT_NEAR(measured, expected, 0.15 * expected) << measured << " vs " << expected;
 }
+
+namespace {
+
+// The definition, written plainly: powers over the log law, the training means from a running
+// sum in doubles over the spoke, the test against α × mean.
+std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts_per_db,
+                                            const std::vector<std::uint8_t>& counts) {
+  const int cells = static_cast<int>(counts.size());
+  const double alpha = std::pow(10.0, s.threshold_db / 10.0);
+  std::vector<float> power(counts.size());
+  std::vector<double> prefix(counts.size() + 1, 0.0);
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    power[i] = static_cast<float>(std::pow(10.0, counts[i] / counts_per_db / 10.0));
+    prefix[i + 1] = prefix[i] + power[i];
+  }
+  const float floor_power = static_cast<float>(std::pow(10.0, 0.0));
+  std::vector<CellDetection> out;
+  for (int i = 0; i < cells; ++i) {
+    const auto at = [](int k) { return static_cast<std::size_t>(k); };
+    if (!(power[at(i)] > alpha * floor_power)) continue;  // cannot beat even count 0 around it
+    const int lead0 = std::max(0, i - s.guard_cells - s.training_cells),
+              lead1 = std::max(0, i - s.guard_cells);
+    const int lag0 = std::min(cells, i + s.guard_cells + 1),
+              lag1 = std::min(cells, i + s.guard_cells + 1 + s.training_cells);
+    const int n = (lead1 - lead0) + (lag1 - lag0);
+    if (n == 0) continue;
+    const double mean =
+        ((prefix[at(lead1)] - prefix[at(lead0)]) + (prefix[at(lag1)] - prefix[at(lag0)])) / n;
+    const float p = power[at(i)];
+    if (p > alpha * mean) out.push_back({i, p, static_cast<float>(10.0 * std::log10(p / mean))});
+  }
+  return out;
+}
+
+}  // namespace
+
+// The detector sums powers as exact integers around the candidate cells only (and falls back to
+// a running sum in doubles where that could have rounded): the detections must be those of the
+// plain definition bit for bit, on spokes of noise, clutter patches and targets, for the
+// default 60 dB log law, for a 90 dB one (exact or not spoke by spoke) and for a 200 dB one
+// whose large powers make the running sum round.
+TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
+  vw::core::RandomStream random(11, "cfar.reference");
+  std::size_t compared = 0;
+  for (const double dynamic_range_db : {60.0, 90.0, 200.0}) {
+    const double counts_per_db = 255.0 / dynamic_range_db;
+    for (int k = 0; k < 200; ++k) {
+      CfarSettings s;
+      s.guard_cells = static_cast<int>(random.uniform(0, 4));
+      s.training_cells = static_cast<int>(random.uniform(1, 24));
+      s.threshold_db = random.uniform(3, 20);
+      CfarDetector cfar(s, counts_per_db, 8);
+      std::vector<std::uint8_t> spoke(static_cast<std::size_t>(random.uniform(40, 1500)));
+      const double floor_db = random.uniform(-5, 30);
+      for (auto& c : spoke) {
+        const double power = -std::log(1.0 - random.uniform());
+        const double db = floor_db + 10.0 * std::log10(std::max(power, 1e-6));
+        c = static_cast<std::uint8_t>(std::clamp(std::lround(db * counts_per_db), 0L, 255L));
+      }
+      for (int patch = 0; patch < 4; ++patch) {  // clutter patches and point targets
+        const auto c0 =
+            static_cast<std::size_t>(random.uniform(0, static_cast<double>(spoke.size())));
+        const auto len = static_cast<std::size_t>(random.uniform(1, 120));
+        const auto level = static_cast<std::uint8_t>(random.uniform(0, 256));
+        for (std::size_t c = c0; c < std::min(spoke.size(), c0 + len); ++c) spoke[c] = level;
+      }
+      const std::vector<CellDetection> expected = reference_detect(s, counts_per_db, spoke);
+      std::vector<CellDetection> found;
+      cfar.detect(spoke.data(), static_cast<int>(spoke.size()), found);
+      ASSERT_EQ(found.size(), expected.size()) << dynamic_range_db << " dB, spoke " << k;
+      for (std::size_t i = 0; i < found.size(); ++i) {
+        EXPECT_EQ(found[i].cell, expected[i].cell);
+        EXPECT_EQ(found[i].power, expected[i].power);
+        EXPECT_EQ(found[i].ratio_db, expected[i].ratio_db);
+      }
+      compared += found.size();
+    }
+  }
+  EXPECT_GT(compared, 2000u);  // the spokes had detections to compare
+}
