@@ -14,6 +14,7 @@
 #include "app/score_command.h"
 #include "app/stop_signals.h"
 #include "app/sweep_command.h"
+#include "app/view_command.h"
 #include "app/web_run.h"
 #include "core/config_error.h"
 #include "core/strict_number.h"
@@ -54,6 +55,9 @@ const char* const kUsage =
     "                   [--areas GEOJSON] [--own-ship VESSEL] [--no-plots] ...\n"
     "  Scores a tracker's tracks (CSV, NMEA TTM/TLL, ASTERIX CAT010/062 pcap) against the run's\n"
     "  truth into DIR/score.json and plots (default RUN_DIR/score/; docs/score.md).\n"
+    "usage: vwsim view RUN_DIR [--web PORT] [--scenario FILE]\n"
+    "  Replays a finished run in the browser station's page with a time slider, read-only,\n"
+    "  on 127.0.0.1:PORT (default 0: a free port; docs/web-station.md).\n"
     "usage: vwsim demand OD.json --out ROUTES.rou.xml [--seed N]\n"
     "  Turns an origin-destination table (docs/demand.md) into SUMO routes with duarouter.\n"
     "usage: vwsim maneuver --vessel NAME | --vessel-file FILE [--test turn|zigzag|step] ...\n"
@@ -196,6 +200,7 @@ int main(int argc, char** argv) {
     if (command == "sweep") return vw::app::sweep_command(args);
     if (command == "report") return vw::app::report_command(args);
     if (command == "score") return vw::app::score_command(args);
+    if (command == "view") return vw::app::view_command(args);
     if (command == "maneuver") return vw::app::maneuver_command(args);
     if (command == "demand") return vw::app::demand_command(args);
     return usage_error("unknown command '" + command + "'");

@@ -10,6 +10,10 @@
 
 namespace vw::app {
 
+// The chart (world file) and the SUMO net of the scenario, as the page draws them; a net without
+// georeference gives empty layers and a warning.
+void add_chart_layers(const scenario::Scenario& scenario, web::WebStationSettings& settings);
+
 std::unique_ptr<web::WebStation> start_web_station(const scenario::Scenario& scenario, int port,
                                                    const std::string& out_dir, double factor);
 

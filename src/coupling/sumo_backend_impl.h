@@ -169,6 +169,29 @@ class SumoBackend final : public TrafficBackend {
     }
   }
 
+  void add_vessel(const std::string& id, const std::string& type,
+                  const std::vector<std::string>& edges, const std::string& from,
+                  const std::string& to) override {
+    std::vector<std::string> route = edges;
+    try {
+      if (route.empty()) route = SUMO_API::Simulation::findRoute(from, to, type).edges;
+    } catch (const libsumo::TraCIException& e) {
+      throw BackendError("vessel " + id + ": no route from " + from + " to " + to + ": " +
+                         e.what());
+    }
+    if (route.empty()) {
+      throw BackendError("vessel " + id + ": no route from " + from + " to " + to + " for a " +
+                         type);
+    }
+    try {
+      const std::string route_id = "vw.route." + id;
+      SUMO_API::Route::add(route_id, route);
+      SUMO_API::Vehicle::add(id, route_id, type, "now", "best", "base", "max");
+    } catch (const libsumo::TraCIException& e) {
+      throw BackendError("vessel " + id + ": SUMO refused it: " + e.what());
+    }
+  }
+
   double edge_length_m(const std::string& edge_id) override {
     try {
       if (!edge_ids_) {

@@ -85,6 +85,15 @@ class TrafficBackend {
                                     const std::string& value) = 0;
   // Makes a vType of this name known to SUMO (for vehicle.add by clients) unless it exists.
   virtual void ensure_vessel_type(const VesselTypeSpec& spec) = 0;
+  // A new vessel of a known vType on a route of edges, departing at SUMO's next step (the web
+  // station's "add a vessel"); `edges` empty: SUMO's fastest route from `from` to `to`.
+  // Throws BackendError with SUMO's reason (unknown edge, edges not connected, id in use).
+  virtual void add_vessel(const std::string& vessel_id, const std::string& type_id,
+                          const std::vector<std::string>& edges, const std::string& from,
+                          const std::string& to) {
+    (void)type_id, (void)edges, (void)from, (void)to;
+    throw BackendError("vessel " + vessel_id + ": this traffic backend cannot add vessels");
+  }
   // Length of a normal edge (its first lane), negative when the net has no such edge; backends
   // that cannot tell answer +infinity (waterway structures are then not checked against the net).
   virtual double edge_length_m(const std::string& edge_id) {

@@ -49,7 +49,8 @@ struct RadarSystem::Unit {
   std::uint32_t sequence = 0;
   std::vector<std::uint8_t> spokes, revolution_video;
   std::uint64_t datagrams = 0, bytes = 0, saturated = 0, pictures = 0;
-  core::TrueNorthCache north;                 // γ along a vessel radar's track
+  std::uint64_t spokes_lost = 0;  // swept while the radar was out of order (radar_failure)
+  core::TrueNorthCache north;     // γ along a vessel radar's track
   std::unique_ptr<RadarProcessor> processor;  // plots and tracks, when configured
 
   Unit(const RadarSiteConfig& c, std::shared_ptr<const StaticScene> world,
@@ -247,6 +248,11 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
     }
     const auto due = static_cast<std::uint64_t>(std::floor(
         (view.t_s - u->start_t_s) / p.rotation_period_s * static_cast<double>(azimuth_count)));
+    if (out_of_order(*u, view.t_s)) {  // a failed radar sends nothing; its sweep is lost
+      u->spokes_lost += due - std::min(due, u->emitted);
+      u->emitted = std::max(u->emitted, due);
+      continue;
+    }
     // Model mode renders no video: the processor draws plots for the swept sector instead.
     if (u->processor && u->processor->mode() == ProcessingMode::kModel) {
       if (targets.empty() && !boxes.empty()) {
@@ -344,6 +350,21 @@ void RadarSystem::finish() {
   }
 }
 
+bool RadarSystem::out_of_order(const Unit& u, double t_s) const {
+  const auto it = setup_.outages.find(u.config.id);
+  if (it == setup_.outages.end()) return false;
+  return std::any_of(it->second.begin(), it->second.end(), [&](const RadarOutage& o) {
+    return t_s + 1e-9 >= o.start_s && t_s + 1e-9 < o.end_s;
+  });
+}
+
+void RadarSystem::add_outages(const RadarOutages& outages) {
+  for (const auto& [id, list] : outages) {
+    auto& mine = setup_.outages[id];
+    mine.insert(mine.end(), list.begin(), list.end());
+  }
+}
+
 nlohmann::json RadarSystem::metrics() const {
   nlohmann::json radars = nlohmann::json::object();
   for (const auto& u : units_) {
@@ -364,6 +385,7 @@ nlohmann::json RadarSystem::metrics() const {
       m["udp_dropped"] = c.dropped();
     }
     if (u->processor) m["processing"] = u->processor->metrics();
+    if (setup_.outages.count(u->config.id)) m["spokes_lost_to_failure"] = u->spokes_lost;
     radars[u->config.id] = m;
   }
   return {{"radars", radars}};

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/geodesy.h"
+#include "radar/radar_outage.h"
 #include "radar/radar_scene.h"
 #include "radar/radar_section.h"
 #include "vessel/traffic_view.h"
@@ -21,6 +22,7 @@ struct RadarSystemSetup {
   std::uint64_t seed = 1;
   const core::NetGeoreference* georeference = nullptr;
   world::FlowVector wind;  // sea state and clutter direction when the section gives none
+  RadarOutages outages;    // the scenario's radar_failure events
 };
 
 // Box model of a vessel type at a state (hull to the freeboard, superstructure to the air draft).
@@ -39,11 +41,15 @@ class RadarSystem final : public vessel::StepObserver {
   void finish() override;
   std::string name() const override { return "radar"; }
   nlohmann::json metrics() const override;
+  // Failures added while the run goes on (an event from the web station): the same schedule as
+  // the scenario's, in force from the next step.
+  void add_outages(const RadarOutages& outages);
 
  private:
   struct Unit;
   void add_unit(const RadarSiteConfig& c, bool on_vessel, const std::string& vessel_id);
   void follow_weather(const vessel::TrafficView& view);
+  bool out_of_order(const Unit& u, double t_s) const;
   std::size_t weather_changes_ = 0;  // weather events in force so far
   RadarSectionConfig config_;
   RadarSystemSetup setup_;

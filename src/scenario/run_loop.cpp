@@ -12,6 +12,7 @@
 #include "core/angles.h"
 #include "core/config_error.h"
 #include "coupling/hand_over_rule.h"
+#include "scenario/added_events.h"
 #include "scenario/run_summary_json.h"
 #include "scenario/scheduled_weather.h"
 #include "scenario/step_observers.h"
@@ -117,9 +118,8 @@ void RunLoop::prepare() {
   load_vessel_library();
 
   // Gusts draw from their own stream of the run's seed.
-  environment_ = environment_with_weather(
-      world::build_environment(scenario_.current, scenario_.wind, summary_.seed), scenario_.events,
-      summary_.seed);
+  base_environment_ = world::build_environment(scenario_.current, scenario_.wind, summary_.seed);
+  environment_ = environment_with_weather(base_environment_, scenario_.events, summary_.seed);
   load_grounding_chart();
   vessel_types_.emplace(library_, scenario_.mooring_dwell_s, summary_.scenario);
   dt_s_ = backend_.step_length_s();
@@ -145,9 +145,7 @@ void RunLoop::prepare() {
 // The library's types, the scenario's own, and (for TraCI clients that add vessels by type
 // name, vehicle.add) every type made known to SUMO.
 void RunLoop::load_vessel_library() {
-  library_.add_directory(vessel::default_vessel_library_directory());
-  for (const auto& d : scenario_.vessel_type_directories) library_.add_directory(d);
-  for (const auto& f : scenario_.vessel_type_files) library_.add_file(f);
+  library_ = vessel_library_of(scenario_);
   if (scenario_.traci.enabled) {
     for (const auto& name : library_.names()) {
       const auto t = library_.find(name);
@@ -312,11 +310,79 @@ bool RunLoop::stop_requested() {
 // 4. The serial part: everything that changes helms or needs every vessel's state at t runs
 // before the models move any of them.
 void RunLoop::decide_serially(double t_s) {
+  if (options_.web_station) take_web_requests(t_s);
   if (!scenario_.events.empty()) apply_scheduled_helm_events(t_s);
   if (options_.web_station) hand_web_orders_to_sumo(*options_.web_station, vessels_, backend_);
   if (scenario_.traci.enabled || options_.web_station) exchange_client_orders(t_s);
   choose_helms();
   decide_traffic(t_s);
+}
+
+// The instructor's events and vessels, checked by the web station when they were sent: an event
+// without t_s happens now, at t.
+void RunLoop::take_web_requests(double t_s) {
+  web::WebStation& station = *options_.web_station;
+  const EventContext context{scenario_.file, scenario_.base_directory, &scenario_.sections.sensors,
+                             &scenario_.sections.radar};
+  for (auto& request : station.take_events()) {
+    nlohmann::json entry{{"json_path", request.json_path}};
+    try {
+      if (!request.event.contains("t_s")) request.event["t_s"] = t_s;
+      add_event(parse_event(request.event, request.json_path, context), "web station");
+      entry["t_s"] = request.event["t_s"];
+      entry["status"] = "applied";
+    } catch (const core::ConfigError& e) {
+      entry["status"] = std::string("refused: ") + e.what();
+      warnings_.add(std::string("web station event refused: ") + e.what());
+    }
+    station.report_instructor(std::move(entry));
+  }
+  for (const auto& request : station.take_vessel_requests()) add_vessel(request, t_s);
+}
+
+// One event more in the schedules the scenario's events were built into.
+void RunLoop::add_event(ScenarioEvent event, const std::string& from) {
+  added_events_.push_back(event);
+  if (std::holds_alternative<WeatherEvent>(event.what)) {
+    environment_ = environment_with_weather(
+        base_environment_, all_events(scenario_.events, added_events_), summary_.seed);
+  }
+  add_event_to_observers(event, observers_);
+  summary_.events.added.push_back({{"t_s", event.t_s},
+                                   {"json_path", event.json_path},
+                                   {"from", from},
+                                   {"event", event.source}});
+  if (!options_.quiet) {
+    std::fprintf(stderr, "\nvwsim: event %s from the %s at t = %.1f s: %s\n",
+                 event.json_path.c_str(), from.c_str(), event.t_s, event.source.dump().c_str());
+  }
+}
+
+// A vessel of a library type on a route, inserted by SUMO (it departs at SUMO's next step and is
+// admitted as any departure).
+void RunLoop::add_vessel(const web::VesselRequest& r, double t_s) {
+  nlohmann::json entry{{"t_s", t_s}, {"id", r.id}, {"type", r.type}};
+  if (r.route.empty()) {
+    entry["from"] = r.from;
+    entry["to"] = r.to;
+  } else {
+    entry["route"] = r.route;
+  }
+  try {
+    const auto type = library_.find(r.type);
+    if (!type) throw coupling::BackendError("unknown vessel type '" + r.type + "'");
+    backend_.ensure_vessel_type({r.type, type->length_m, type->beam_m, type->service_speed_mps});
+    backend_.add_vessel(r.id, r.type, r.route, r.from, r.to);
+    entry["status"] = "inserted";
+  } catch (const coupling::BackendError& e) {
+    entry["status"] = std::string("refused: ") + e.what();
+  }
+  if (!options_.quiet) {
+    std::fprintf(stderr, "\nvwsim: vessel %s from the web station at t = %.1f s: %s\n",
+                 r.id.c_str(), t_s, entry["status"].get<std::string>().c_str());
+  }
+  summary_.vessels_added.push_back(entry);
+  options_.web_station->report_instructor(std::move(entry));
 }
 
 // The events' take-overs and hand-backs due at t.
@@ -722,6 +788,9 @@ void RunLoop::count_events() {
     if (!reached) ++summary_.events.not_reached;
     // Failures and weather are in force once reached; take-overs count when they applied.
     if (reached && !std::holds_alternative<HelmEvent>(e.what)) ++summary_.events.applied;
+  }
+  for (const auto& e : added_events_) {
+    ++(e.t_s <= summary_.sim_time_s + 1e-9 ? summary_.events.applied : summary_.events.not_reached);
   }
   summary_.events.applied += scheduled_helm_.applied();
   summary_.events.waiting = scheduled_helm_.waiting(summary_.sim_time_s);

@@ -33,6 +33,7 @@
 #include "traffic/traffic_encounters.h"
 #include "vessel/traffic_view.h"
 #include "vessel/vessel_library.h"
+#include "web/instructor_desk.h"
 #include "world/environment.h"
 
 namespace vw::scenario {
@@ -74,8 +75,11 @@ class RunLoop {
   void take_snapshot();     // 3. every vessel's state at t
   void publish_to_web(double t_s);
   bool run_is_over(double t_s) const;
-  bool stop_requested();             // a signal asked the run to end after this step
-  void decide_serially(double t_s);  // 4. events, client orders, helms, behaviours
+  bool stop_requested();               // a signal asked the run to end after this step
+  void decide_serially(double t_s);    // 4. events, client orders, helms, behaviours
+  void take_web_requests(double t_s);  // the instructor's events and new vessels
+  void add_event(ScenarioEvent event, const std::string& from);
+  void add_vessel(const web::VesselRequest& request, double t_s);
   void apply_scheduled_helm_events(double t_s);
   void exchange_client_orders(double t_s);
   void choose_helms();
@@ -119,7 +123,9 @@ class RunLoop {
   // Prepared before the first step.
   traffic::TrafficBehaviours behaviours_;
   vessel::VesselLibrary library_;
+  world::Environment base_environment_;  // before the events: added events rebuild from it
   world::Environment environment_;
+  std::vector<ScenarioEvent> added_events_;  // from the web station, in the order added
   std::optional<core::NetGeoreference> geo_;
   std::optional<io::TruthCsvWriter> truth_;
   std::vector<std::unique_ptr<vessel::StepObserver>> observers_;

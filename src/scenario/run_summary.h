@@ -34,6 +34,9 @@ struct EventCounters {
   long applied = 0;
   long waiting = 0;      // due take-overs / hand-backs whose vessel was not under way
   long not_reached = 0;  // t_s after the end of the run
+  // Events added while the run went on (the web station): {"t_s", "json_path", "from", "event"},
+  // "event" as the scenario's "events" array would hold it.
+  nlohmann::json added = nlohmann::json::array();
 };
 
 struct StepTiming {
@@ -91,6 +94,9 @@ struct RunSummary {
   RealTimeFigures real_time;
   EventCounters events;
   nlohmann::json web;  // the browser station's counters (--web), null without one
+  // Vessels added while the run went on (the web station): {"t_s", "id", "type", "route"|"from"
+  // and "to", "status"}.
+  nlohmann::json vessels_added = nlohmann::json::array();
 };
 
 }  // namespace vw::scenario

@@ -96,7 +96,9 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
   j["events"] = {{"applied", s.events.applied},
                  {"waiting", s.events.waiting},
                  {"not_reached", s.events.not_reached}};
+  if (!s.events.added.empty()) j["events"]["added"] = s.events.added;
   if (!s.web.is_null()) j["web"] = s.web;
+  if (!s.vessels_added.empty()) j["vessels_added"] = s.vessels_added;
   j["observers"] = s.observer_metrics.is_null() ? nlohmann::json::object() : s.observer_metrics;
   const double n = static_cast<double>(std::max<long>(1, s.timing.vessel_steps));
   j["timing"] = {{"vessel_steps", s.timing.vessel_steps},

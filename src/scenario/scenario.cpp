@@ -1,5 +1,7 @@
 #include "scenario/scenario.h"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -24,6 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 using core::ConfigError;
+
+bool is_ip_literal(const std::string& text) {
+  unsigned char address[16];
+  return inet_pton(AF_INET, text.c_str(), address) == 1 ||
+         inet_pton(AF_INET6, text.c_str(), address) == 1;
+}
 using core::ObjectReader;
 
 // Uniform and gridded flows are given from true north: the plane of the net's convergence.
@@ -339,6 +347,16 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
         std::pair{"voice_calls", &s.sections.voice_calls}}) {
     if (const nlohmann::json* section = root.optional(key)) *target = *section;
   }
+  if (const nlohmann::json* web = root.optional("web")) {
+    ObjectReader w(*web, file, "/web");
+    s.web.bind_address = w.text("bind_address", s.web.bind_address);
+    w.reject_unknown_keys();
+    if (!is_ip_literal(s.web.bind_address)) {
+      w.fail(w.at("bind_address"), "'" + s.web.bind_address + "' is not an IP address",
+             "an IPv4 or IPv6 literal such as 127.0.0.1 (loopback only, the default), ::1 or "
+             "0.0.0.0 (every interface: anyone who can reach it sees the run)");
+    }
+  }
   if (const nlohmann::json* mooring = root.optional("mooring")) {
     ObjectReader m(*mooring, file, "/mooring");
     s.mooring_dwell_s = m.non_negative("dwell_s", 0.0);
@@ -346,7 +364,7 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
   }
   s.world_file = world_file_of(root, s, base);
   if (const nlohmann::json* events = root.optional("events")) {
-    s.events = parse_events(*events, file, base, s.sections.sensors);
+    s.events = parse_events(*events, file, base, s.sections.sensors, s.sections.radar);
   }
   if (!s.sections.structures.is_null())
     traffic::parse_structures(s.sections.structures, file);  // errors now
@@ -450,6 +468,14 @@ Scenario read_scenario_file(const std::string& file) {
 
 Scenario default_scenario() {
   return parse_scenario(kDefaultScenarioJson, "", kDefaultScenarioDirectory);
+}
+
+vessel::VesselLibrary vessel_library_of(const Scenario& scenario) {
+  vessel::VesselLibrary library;
+  library.add_directory(vessel::default_vessel_library_directory());
+  for (const auto& d : scenario.vessel_type_directories) library.add_directory(d);
+  for (const auto& f : scenario.vessel_type_files) library.add_file(f);
+  return library;
 }
 
 }  // namespace vw::scenario

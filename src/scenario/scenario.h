@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scenario/scenario_events.h"
+#include "vessel/vessel_library.h"
 #include "world/environment.h"
 #include "world/flow_spec.h"
 
@@ -41,6 +42,11 @@ struct TraciSettings {
 // The longest wait for TraCI clients: a day (someone starts a client by hand, not a week later).
 inline constexpr double kMaxTraciWaitS = 86400.0;
 
+// The browser station of `vwsim run --web PORT` (docs/web-station.md).
+struct WebSettings {
+  std::string bind_address = "127.0.0.1";  // an IP literal; loopback unless the scenario says
+};
+
 struct Scenario {
   std::string file;            // where it was read from ("" for the embedded default)
   std::string base_directory;  // relative paths in the file resolve against this
@@ -60,6 +66,7 @@ struct Scenario {
   double start_utc_s = 1781078400.0;  // 2026-06-10T08:00:00Z
   SubsystemSections sections;
   TraciSettings traci;
+  WebSettings web;
   std::vector<ScenarioEvent> events;  // in time order
   // The chart's world geometry (enc2sumo's NAME.world.json) for grounding checks; "" for none.
   // Default: the world file beside the net (NAME.net.xml → NAME.world.json) when there is one.
@@ -71,6 +78,10 @@ struct Scenario {
 
 // The network file of a scenario: its net, or the one its .sumocfg names; "" when unknown.
 std::string net_file_of(const Scenario& scenario);
+
+// The vessel types a run of the scenario knows: the library's, then the scenario's own
+// directories and files. Throws core::ConfigError for a bad type file.
+vessel::VesselLibrary vessel_library_of(const Scenario& scenario);
 
 // Parses "YYYY-MM-DDThh:mm:ss[.fff]Z"; throws std::invalid_argument otherwise.
 double parse_utc_iso8601(const std::string& text);

@@ -19,7 +19,8 @@ constexpr double kYear_s = 366.0 * 86400.0;
 
 using core::ObjectReader;
 
-constexpr std::array<const char*, 4> kKinds{"sensor_failure", "weather", "take_over", "hand_back"};
+constexpr std::array<const char*, 5> kKinds{"sensor_failure", "weather", "take_over", "hand_back",
+                                            "radar_failure"};
 
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
@@ -263,47 +264,84 @@ HelmEvent read_hand_back(ObjectReader& r) {
   return e;
 }
 
+RadarFailureEvent read_radar_failure(ObjectReader& r, double t_s, const nlohmann::json& radar) {
+  RadarFailureEvent e;
+  e.radar = r.text("radar", "");
+  if (e.radar.empty())
+    r.fail(r.at("radar"), "is missing", "the id of a radar site or vessel radar in /radar");
+  e.outage.start_s = t_s;
+  if (r.optional("duration_s"))
+    e.outage.end_s = t_s + r.in_range("duration_s", 0.001, kYear_s, "seconds, up to a year");
+  r.reject_unknown_keys();
+  if (radar.is_null())
+    r.fail(r.at("radar"), "the scenario has no \"radar\" section", "configure the radar first");
+  std::vector<std::string> ids;
+  for (const char* list : {"sites", "vessels"}) {
+    if (!radar.contains(list) || !radar[list].is_array()) continue;
+    for (const auto& entry : radar[list]) {
+      if (entry.is_object() && entry.contains("id") && entry["id"].is_string())
+        ids.push_back(entry["id"].get<std::string>());
+    }
+  }
+  if (std::find(ids.begin(), ids.end(), e.radar) == ids.end())
+    r.fail(r.at("radar"), "unknown radar '" + e.radar + "' in /radar", "known: " + joined(ids));
+  return e;
+}
+
 }  // namespace
 
+ScenarioEvent parse_event(const nlohmann::json& event, const std::string& json_path,
+                          const EventContext& context) {
+  const std::string& file = context.file;
+  const nlohmann::json none;
+  const nlohmann::json& sensors = context.sensors_section ? *context.sensors_section : none;
+  const nlohmann::json& radar = context.radar_section ? *context.radar_section : none;
+  ScenarioEvent e;
+  e.json_path = json_path;
+  e.source = event;
+  ObjectReader r(event, file, e.json_path);
+  if (!r.optional("t_s"))
+    r.fail(r.at("t_s"), "is missing", "the simulation time of the event, in seconds");
+  e.t_s = r.in_range("t_s", 0.0, 0.0, kYear_s, "seconds of simulated time, up to a year");
+  std::string kind;
+  for (const char* k : kKinds) {
+    if (!r.optional(k)) continue;
+    if (!kind.empty())
+      r.fail(r.at(k), "an event has exactly one kind, this one also has " + kind,
+             "split it into two events");
+    kind = k;
+  }
+  r.reject_unknown_keys();
+  if (kind.empty()) {
+    r.fail(e.json_path, "has no kind",
+           "give one of sensor_failure, weather, take_over, hand_back, radar_failure");
+  }
+  ObjectReader k(r.required(kind), file, r.at(kind));
+  if (kind == "sensor_failure")
+    e.what = read_sensor_failure(k, e.t_s, file, sensors);
+  else if (kind == "weather")
+    e.what = read_weather(k, file, context.base_directory);
+  else if (kind == "take_over")
+    e.what = read_take_over(k);
+  else if (kind == "hand_back")
+    e.what = read_hand_back(k);
+  else
+    e.what = read_radar_failure(k, e.t_s, radar);
+  return e;
+}
+
 std::vector<ScenarioEvent> parse_events(const nlohmann::json& events, const std::string& file,
-                                        const std::string& base, const nlohmann::json& sensors) {
+                                        const std::string& base, const nlohmann::json& sensors,
+                                        const nlohmann::json& radar) {
   if (!events.is_array()) {
-    throw core::ConfigError(
-        file, "/events", "must be an array of events",
-        "each {\"t_s\": ..., plus one of sensor_failure, weather, take_over, hand_back}");
+    throw core::ConfigError(file, "/events", "must be an array of events",
+                            "each {\"t_s\": ..., plus one of sensor_failure, weather, take_over, "
+                            "hand_back, radar_failure}");
   }
+  const EventContext context{file, base, &sensors, &radar};
   std::vector<ScenarioEvent> out;
-  for (std::size_t i = 0; i < events.size(); ++i) {
-    ScenarioEvent e;
-    e.json_path = "/events/" + std::to_string(i);
-    ObjectReader r(events[i], file, e.json_path);
-    if (!r.optional("t_s"))
-      r.fail(r.at("t_s"), "is missing", "the simulation time of the event, in seconds");
-    e.t_s = r.in_range("t_s", 0.0, 0.0, kYear_s, "seconds of simulated time, up to a year");
-    std::string kind;
-    for (const char* k : kKinds) {
-      if (!r.optional(k)) continue;
-      if (!kind.empty())
-        r.fail(r.at(k), "an event has exactly one kind, this one also has " + kind,
-               "split it into two events");
-      kind = k;
-    }
-    r.reject_unknown_keys();
-    if (kind.empty()) {
-      r.fail(e.json_path, "has no kind",
-             "give one of sensor_failure, weather, take_over, hand_back");
-    }
-    ObjectReader k(r.required(kind), file, r.at(kind));
-    if (kind == "sensor_failure")
-      e.what = read_sensor_failure(k, e.t_s, file, sensors);
-    else if (kind == "weather")
-      e.what = read_weather(k, file, base);
-    else if (kind == "take_over")
-      e.what = read_take_over(k);
-    else
-      e.what = read_hand_back(k);
-    out.push_back(std::move(e));
-  }
+  for (std::size_t i = 0; i < events.size(); ++i)
+    out.push_back(parse_event(events[i], "/events/" + std::to_string(i), context));
   std::stable_sort(out.begin(), out.end(),
                    [](const ScenarioEvent& a, const ScenarioEvent& b) { return a.t_s < b.t_s; });
   // A hand-back needs an earlier take-over of the same vessel.
@@ -330,6 +368,13 @@ sensors::ExtraFailures scheduled_sensor_failures(const std::vector<ScenarioEvent
                                                         : out.shore_stations;
     by_platform[f->platform_id][f->sensor].push_back(f->failure);
   }
+  return out;
+}
+
+radar::RadarOutages scheduled_radar_outages(const std::vector<ScenarioEvent>& events) {
+  radar::RadarOutages out;
+  for (const auto& [event, f] : events_of_kind<RadarFailureEvent>(events))
+    out[f->radar].push_back(f->outage);
   return out;
 }
 

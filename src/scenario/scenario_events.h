@@ -5,15 +5,19 @@
 //   "weather"         new wind and/or current, optionally ramped over ramp_s
 //   "take_over"       a vessel steered by given orders instead of its pilot
 //   "hand_back"       the vessel returned to its pilot
-// All events are known before the run: sensor failures become the sensors' FailureSchedules,
-// weather changes become time-dependent flow fields, and only take-overs and hand-backs act
-// in the step loop (ScheduledHelm).
+//   "radar_failure"   a radar sends nothing for a while
+// The scenario's events are known before the run: sensor and radar failures become the
+// sensors' and radars' schedules, weather changes become time-dependent flow fields, and only
+// take-overs and hand-backs act in the step loop (ScheduledHelm). Events the web station adds
+// while the run goes on (docs/web-station.md) are parsed by parse_event too and join the same
+// schedules (RunLoop::add_event).
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "radar/radar_outage.h"
 #include "sensors/failure_schedule.h"
 #include "sensors/navigation_observer.h"
 #include "world/flow_spec.h"
@@ -44,20 +48,42 @@ struct HelmEvent {
   std::optional<double> speed_mps;
 };
 
-struct ScenarioEvent {
-  double t_s = 0.0;
-  std::string json_path;  // "/events/3", for messages
-  std::variant<SensorFailureEvent, WeatherEvent, HelmEvent> what;
+struct RadarFailureEvent {
+  std::string radar;  // the id of a site or of a vessel radar in the "radar" section
+  radar::RadarOutage outage;
 };
 
+struct ScenarioEvent {
+  double t_s = 0.0;
+  std::string json_path;  // "/events/3", for messages (and the stream of a new wind's gusts)
+  std::variant<SensorFailureEvent, WeatherEvent, HelmEvent, RadarFailureEvent> what;
+  nlohmann::json source;  // the event as written, for summary.json
+};
+
+// The sections an event is checked against (null: the scenario has none).
+struct EventContext {
+  std::string file;
+  std::string base_directory;
+  const nlohmann::json* sensors_section = nullptr;
+  const nlohmann::json* radar_section = nullptr;
+};
+
+// Parses and validates one event object at `json_path` ("/events/3"). Throws core::ConfigError.
+ScenarioEvent parse_event(const nlohmann::json& event, const std::string& json_path,
+                          const EventContext& context);
+
 // Parses and validates the "events" array (json_path "/events"). Sensor names are checked
-// against the scenario's "sensors" section (null: no sensors). Throws core::ConfigError.
+// against the scenario's "sensors" section, radar ids against its "radar" section (null: none).
+// Throws core::ConfigError.
 std::vector<ScenarioEvent> parse_events(const nlohmann::json& events, const std::string& file,
                                         const std::string& base_directory,
-                                        const nlohmann::json& sensors_section);
+                                        const nlohmann::json& sensors_section,
+                                        const nlohmann::json& radar_section = nullptr);
 
 // The sensor failures of the events, for the navigation sensors' schedules.
 sensors::ExtraFailures scheduled_sensor_failures(const std::vector<ScenarioEvent>& events);
+// The radar failures of the events, for the radars' schedules.
+radar::RadarOutages scheduled_radar_outages(const std::vector<ScenarioEvent>& events);
 
 // The events of one kind, in time order (stable: file order at equal times).
 template <typename Kind>

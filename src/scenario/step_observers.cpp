@@ -51,7 +51,8 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
     const vw::radar::RadarSystemSetup radar{context.out_dir,
                                             context.seed,
                                             context.georeference,
-                                            {scenario.wind.east_mps, scenario.wind.north_mps}};
+                                            {scenario.wind.east_mps, scenario.wind.north_mps},
+                                            scheduled_radar_outages(scenario.events)};
     observers.push_back(vw::radar::build_radar_system(scenario.sections.radar, scenario.file,
                                                       scenario.base_directory, radar));
   }

@@ -76,6 +76,27 @@ void NavigationSensors::add_failures(
   }
 }
 
+void NavigationSensors::add_extra_failures(const ExtraFailures& more) {
+  auto merge = [](std::map<std::string, ExtraFailures::BySensor>& into,
+                  const std::map<std::string, ExtraFailures::BySensor>& from) {
+    for (const auto& [platform, by_sensor] : from) {
+      for (const auto& [sensor, failures] : by_sensor) {
+        auto& list = into[platform][sensor];
+        list.insert(list.end(), failures.begin(), failures.end());
+      }
+    }
+  };
+  merge(extra_failures_.vessels, more.vessels);
+  merge(extra_failures_.vessel_types, more.vessel_types);
+  merge(extra_failures_.shore_stations, more.shore_stations);
+  for (auto& [id, equipment] : vessels_) {
+    add_failures(equipment, more.vessels, id);
+    if (!equipment.type_name.empty())
+      add_failures(equipment, more.vessel_types, equipment.type_name);
+  }
+  for (auto& st : stations_) add_failures(st.equipment, more.shore_stations, st.config.id);
+}
+
 void NavigationSensors::retire(const Equipment& e) {
   for (const auto& s : e.sensors) sentences_by_type_[std::string(s->type())] += s->sentences();
 }
@@ -101,6 +122,7 @@ void NavigationSensors::on_step(const vessel::TrafficView& view) {
         it = vessels_
                  .emplace(v.id, spec ? build(spec->first, spec->second, v.id, false) : Equipment{})
                  .first;
+        it->second.type_name = v.type.name;
         add_failures(it->second, extra_failures_.vessels, v.id);
         add_failures(it->second, extra_failures_.vessel_types, v.type.name);
       }

@@ -35,11 +35,15 @@ class NavigationSensors final : public vessel::StepObserver {
   std::string name() const override { return "navigation_sensors"; }
   nlohmann::json metrics() const override;
   const NmeaOutputs& outputs() const { return *outputs_; }
+  // Failures added while the run goes on (an event from the web station): added to the sensors
+  // already built as the scenario's are when they are built, and to those built later.
+  void add_extra_failures(const ExtraFailures& more);
 
  private:
   struct Equipment {
     std::vector<std::unique_ptr<Sensor>> sensors;
     std::uint64_t seen_step = 0;
+    std::string type_name;  // a vessel's type (failures scheduled by vessel type)
   };
   struct Station {
     ShoreStationConfig config;

@@ -8,7 +8,7 @@ set(VW_WEB_ROOT ${CMAKE_BINARY_DIR}/web/root)
 set(VW_WEB_NPM_DIR ${CMAKE_BINARY_DIR}/web/npm CACHE INTERNAL "node_modules of the page and its tests")
 
 add_library(vw_web run_token.cpp state_json.cpp helm_request.cpp helm_order_queue.cpp
-  chart_layers.cpp http_server.cpp web_station.cpp)
+  chart_layers.cpp http_server.cpp web_station.cpp instructor_desk.cpp run_replay.cpp)
 add_library(vw::web ALIAS vw_web)
 target_include_directories(vw_web PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vw_web PUBLIC vw::vessel vw::core vw::options nlohmann_json::nlohmann_json
@@ -19,7 +19,8 @@ set_source_files_properties(web_station.cpp PROPERTIES COMPILE_DEFINITIONS VW_WE
 # again only when package-lock.json changes). puppeteer-core, a dev dependency, drives Debian's
 # chromium in tests/web.
 set(page ${CMAKE_CURRENT_SOURCE_DIR}/page)
-set(page_files ${page}/index.html ${page}/station.js ${page}/station.css)
+set(page_files ${page}/index.html ${page}/station.js ${page}/station.css ${page}/instructor.js
+  ${page}/replay.js)
 find_program(VW_NPM npm)
 set(page_outputs)
 foreach(f ${page_files})

@@ -2,11 +2,13 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "web/helm_request.h"
@@ -32,6 +34,8 @@ const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
     {"/index.html", {"index.html", "text/html; charset=utf-8"}},
     {"/station.js", {"station.js", "text/javascript; charset=utf-8"}},
     {"/station.css", {"station.css", "text/css; charset=utf-8"}},
+    {"/instructor.js", {"instructor.js", "text/javascript; charset=utf-8"}},
+    {"/replay.js", {"replay.js", "text/javascript; charset=utf-8"}},
     {"/ol.js", {"ol.js", "text/javascript; charset=utf-8"}},
     {"/ol.css", {"ol.css", "text/css; charset=utf-8"}},
 };
@@ -70,11 +74,13 @@ std::optional<std::string> query_value(const std::string& query, const std::stri
 std::string default_web_root() { return VW_WEB_ROOT; }
 
 struct WebStation::Impl {
-  explicit Impl(WebStationSettings s) : settings(std::move(s)), orders(kOrderQueueCapacity) {}
+  explicit Impl(WebStationSettings s)
+      : settings(std::move(s)), orders(kOrderQueueCapacity), desk(settings.instructor) {}
 
   HttpResponse handle(const HttpRequest& request);
   HttpResponse post_helm(const HttpRequest& request, const std::string& vessel_id);
   HttpResponse post_run(const HttpRequest& request);
+  HttpResponse post_to_desk(const HttpRequest& request, const std::string& path);
   HttpResponse serve_file(const std::string& path) const;
   bool host_allowed(const HttpRequest& request) const;
   bool token_given(const HttpRequest& request) const;
@@ -82,6 +88,7 @@ struct WebStation::Impl {
 
   WebStationSettings settings;
   HelmOrderQueue orders;
+  InstructorDesk desk;
 
   // Handed over from the run loop.
   std::mutex mutex;
@@ -152,8 +159,9 @@ int WebStation::port() const { return impl_->server->port(); }
 const std::string& WebStation::token() const { return impl_->settings.token; }
 
 std::string WebStation::url() const {
-  return "http://" + impl_->settings.address + ":" + std::to_string(port()) +
-         "/?token=" + impl_->settings.token;
+  const std::string& a = impl_->settings.address;
+  const std::string host = a.find(':') != std::string::npos ? "[" + a + "]" : a;  // IPv6
+  return "http://" + host + ":" + std::to_string(port()) + "/?token=" + impl_->settings.token;
 }
 
 void WebStation::publish(LivePicture picture) {
@@ -170,6 +178,9 @@ void WebStation::publish(LivePicture picture) {
 }
 
 std::vector<HelmOrder> WebStation::take_orders() { return impl_->orders.take_all(); }
+std::vector<EventRequest> WebStation::take_events() { return impl_->desk.take_events(); }
+std::vector<VesselRequest> WebStation::take_vessel_requests() { return impl_->desk.take_vessels(); }
+void WebStation::report_instructor(nlohmann::json entry) { impl_->desk.report(std::move(entry)); }
 
 void WebStation::count_unapplied(long n) { impl_->unapplied += n; }
 
@@ -239,20 +250,34 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
     return error_response(http::status::forbidden, "this server answers to 127.0.0.1 only");
   const auto [path, query] = split_target(std::string(request.target()));
   if (request.method() == http::verb::get) {
+    if (path == "/api/state" && settings.replay) {
+      const auto t = query_value(query, "t_s");
+      const double t_s = t ? std::atof(t->c_str()) : settings.replay->times_s().front();
+      return response(http::status::ok, state_json(settings.replay->at(t_s)));
+    }
     if (path == "/api/state") {
       std::lock_guard lock(state_mutex);
       return response(http::status::ok, *state);
     }
+    if (path == "/api/instructor") return response(http::status::ok, desk.log_json().dump());
     if (path == "/api/chart") return response(http::status::ok, settings.chart_geojson);
     if (path == "/api/net") return response(http::status::ok, settings.net_geojson);
     if (path == "/api/info") {
-      return response(http::status::ok, nlohmann::json{{"scenario", settings.scenario_name},
-                                                       {"token_valid", token_given(request)}}
-                                            .dump());
+      nlohmann::json info{{"scenario", settings.scenario_name},
+                          {"token_valid", token_given(request)}};
+      if (settings.replay) info["replay"] = {{"times_s", settings.replay->times_s()}};
+      return response(http::status::ok, info.dump());
     }
     return serve_file(path);
   }
+  if (request.method() == http::verb::post && settings.replay) {
+    return error_response(http::status::method_not_allowed,
+                          "this is a replay of a finished run (vwsim view): it is read-only, "
+                          "orders and events are refused");
+  }
   if (request.method() == http::verb::post && path == "/api/run") return post_run(request);
+  if (request.method() == http::verb::post && (path == "/api/events" || path == "/api/vessels"))
+    return post_to_desk(request, path);
   const std::string prefix = "/api/vessels/";
   const std::string suffix = "/helm";
   if (request.method() == http::verb::post && path.rfind(prefix, 0) == 0 &&
@@ -288,6 +313,21 @@ HttpResponse WebStation::Impl::post_helm(const HttpRequest& request, const std::
   }
   ++orders_accepted;
   return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
+}
+
+// Events and new vessels (instructor_desk.h): checked here, applied by the run loop.
+HttpResponse WebStation::Impl::post_to_desk(const HttpRequest& request, const std::string& path) {
+  if (!token_given(request)) {
+    ++token_refused;
+    return error_response(http::status::forbidden,
+                          "events and new vessels need the run's token (?token= or "
+                          "Authorization: Bearer), written to the output folder as web_token");
+  }
+  std::set<std::string> under_way;
+  for (const auto& v : picture.vessels) under_way.insert(v.id);
+  const DeskAnswer a = path == "/api/events" ? desk.post_event(request.body(), picture.t_s)
+                                             : desk.post_vessel(request.body(), under_way);
+  return response(static_cast<http::status>(a.status), a.body.dump());
 }
 
 // {"paused": true|false, "factor": F}: either or both; F simulated seconds per wall second.

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "web/helm_order_queue.h"
+#include "web/instructor_desk.h"
 #include "web/live_picture.h"
+#include "web/run_replay.h"
 
 namespace vw::web {
 
@@ -26,8 +28,11 @@ struct WebStationSettings {
   std::string scenario_name;  // shown on the page
   std::string chart_geojson;  // world_geojson(), or empty_geojson()
   std::string net_geojson;
-  std::string token;    // empty: make_run_token()
-  double factor = 1.0;  // the run's real-time factor at the start
+  std::string token;            // empty: make_run_token()
+  double factor = 1.0;          // the run's real-time factor at the start
+  InstructorChecks instructor;  // events and new vessels (POST /api/events, /api/vessels)
+  // `vwsim view`: the finished run's pictures, served read-only (null: a live run).
+  std::shared_ptr<const RunReplay> replay;
 };
 
 class WebStation {
@@ -46,6 +51,10 @@ class WebStation {
   // From the run loop: never blocks on the network.
   void publish(LivePicture picture);
   std::vector<HelmOrder> take_orders();
+  std::vector<EventRequest> take_events();
+  std::vector<VesselRequest> take_vessel_requests();
+  // What the run made of an event or a new vessel, for the log of GET /api/instructor.
+  void report_instructor(nlohmann::json entry);
   // Pause and pace from the page (POST /api/run): blocks while the run is paused (returns
   // whether it was), and the real-time factor asked for.
   bool wait_while_paused();

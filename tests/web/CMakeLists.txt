@@ -2,6 +2,7 @@
 # and the page in Debian's chromium driven by puppeteer-core (from the build's npm folder).
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
+  instructor_desk_test.cpp
   LIBS vw::web vw::vessel vw::pilot vw::core Boost::headers)
 
 add_test(NAME vwsim_web_api
@@ -19,4 +20,16 @@ if(VW_NODE)
   set_tests_properties(vwsim_web_browser PROPERTIES
     ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
     LABELS "e2e;slow")  # 80-90 s: the Chesapeake chart and a 900 s run, partly paced
+  # vwsim view of a short run of the default scenario: the time slider in the browser.
+  add_test(NAME vwsim_web_view_browser
+    COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_view.js
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/view_browser
+            ${PROJECT_SOURCE_DIR}/scenarios/default.json)
+  set_tests_properties(vwsim_web_view_browser PROPERTIES
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 300)
 endif()
+
+add_test(NAME vwsim_web_instructor
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_instructor.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/web_instructor ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_web_instructor PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)

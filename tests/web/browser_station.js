@@ -5,7 +5,8 @@
 //   each where the state puts it (within 1 m), and the state at that t is the truth's (1 m);
 // - a click on a vessel selects it; "Take the helm" and a rudder order from the panel change its
 //   control and its rudder in the run; "Hand back" returns it to the pilot;
-// - without the token the page is read-only (no helm panel);
+// - without the token the page is read-only (no helm panel, no instructor panel);
+// - a wind change sent from the instructor panel is queued and shown applied;
 // - screenshots are written to OUT/.
 // usage: node browser_station.js VWSIM OUT_DIR SCENARIO [MIN_CHART_FEATURES]
 'use strict';
@@ -102,6 +103,7 @@ async function main() {
     await page.goto(base + '/', { waitUntil: 'load' });
     await waitFor(page, () => window.vwStation && window.vwStation.ready);
     check(await page.$eval('#mode', (e) => e.textContent) === 'read-only', 'without the token: read-only');
+    check(await page.$('#instructor-panel') === null, 'without the token: no instructor panel');
 
     await page.goto(url, { waitUntil: 'load' });
     await waitFor(page, () => window.vwStation && window.vwStation.ready &&
@@ -182,6 +184,16 @@ async function main() {
     await page.click('#resume');
     await waitFor(page, (t) => window.vwStation.lastState().t_s > t + 1, pausedAt, 10000)
       .catch(() => check(false, 'resumed: the time goes on'));
+
+    // An event from the instructor panel: the wind template, sent as it is.
+    await page.select('#event-kind', 'wind');
+    await page.click('#send-event');
+    await waitFor(page, () => /queued as \/events\/0/.test(
+      document.getElementById('event-message').textContent), null, 10000)
+      .catch(() => check(false, 'the wind change from the panel is queued as /events/0'));
+    await waitFor(page, () => [...document.querySelectorAll('#instructor-log li')]
+      .some((li) => /\/events\/0 .*applied/.test(li.textContent)), null, 10000)
+      .catch(() => check(false, 'the panel shows the wind change applied'));
 
     await page.click('#hand-back');
     await waitFor(page, (id) => {

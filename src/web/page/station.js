@@ -311,7 +311,12 @@ async function start() {
   netSource.addFeatures(geojson.readFeatures(net));
   window.vwStation.fit();
   wirePanel();
-  connect();
+  if (info.replay) {
+    await window.vwReplay.start(info);  // replay.js: states from the time slider
+  } else {
+    if (info.token_valid) window.vwInstructor.build();  // instructor.js
+    connect();
+  }
   window.vwStation.ready = true;
 }
 
