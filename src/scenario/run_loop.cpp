@@ -318,8 +318,9 @@ void RunLoop::decide_serially(double t_s) {
   decide_traffic(t_s);
 }
 
-// The instructor's events and vessels, checked by the web station when they were sent: an event
-// without t_s happens now, at t.
+// The instructor's events and vessels, checked by the web station when they were sent. An event
+// acts from the next step on, t + dt, as the same event scheduled at t + dt would: the step from
+// t to t + dt already samples the flow fields at its end (a later t_s stays as given).
 void RunLoop::take_web_requests(double t_s) {
   web::WebStation& station = *options_.web_station;
   const EventContext context{scenario_.file, scenario_.base_directory, &scenario_.sections.sensors,
@@ -327,8 +328,13 @@ void RunLoop::take_web_requests(double t_s) {
   for (auto& request : station.take_events()) {
     nlohmann::json entry{{"json_path", request.json_path}};
     try {
-      if (!request.event.contains("t_s")) request.event["t_s"] = t_s;
-      add_event(parse_event(request.event, request.json_path, context), "web station");
+      const double next_s = t_s + dt_s_;
+      if (!request.event.contains("t_s") || !request.event["t_s"].is_number() ||
+          request.event["t_s"].get<double>() < next_s)
+        request.event["t_s"] = next_s;
+      ScenarioEvent event = parse_event(request.event, request.json_path, context);
+      orient_event_flows(scenario_, event);
+      add_event(std::move(event), "web station");
       entry["t_s"] = request.event["t_s"];
       entry["status"] = "applied";
     } catch (const core::ConfigError& e) {

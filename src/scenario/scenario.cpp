@@ -387,14 +387,17 @@ void set_true_north_of_flows(Scenario& s) {
       core::TrueNorthPlane::around(core::NetGeoreference(location), location.centre));
   s.current.true_north = plane;
   s.wind.true_north = plane;
-  for (auto& e : s.events) {
-    if (auto* w = std::get_if<WeatherEvent>(&e.what)) {
-      if (w->wind) w->wind->true_north = plane;
-      if (w->current) w->current->true_north = plane;
-    }
-  }
+  s.flows_true_north = plane;
+  for (auto& e : s.events) orient_event_flows(s, e);
 }
 }  // namespace
+
+void orient_event_flows(const Scenario& s, ScenarioEvent& e) {
+  if (auto* w = std::get_if<WeatherEvent>(&e.what)) {
+    if (w->wind) w->wind->true_north = s.flows_true_north;
+    if (w->current) w->current->true_north = s.flows_true_north;
+  }
+}
 
 std::string net_file_of(const Scenario& s) {
   if (!s.sumo.net_file.empty()) return s.sumo.net_file;

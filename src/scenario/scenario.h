@@ -2,6 +2,7 @@
 // A scenario file (format: docs/scenario.md): network and demand, timing, seed, vessel types,
 // environment and outputs. Paths are resolved relative to the scenario file.
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -67,6 +68,9 @@ struct Scenario {
   SubsystemSections sections;
   TraciSettings traci;
   WebSettings web;
+  // The plane of the net's convergence that turns flows given from true north into the grid
+  // (null: the net has no georeference).
+  std::shared_ptr<const core::TrueNorthPlane> flows_true_north;
   std::vector<ScenarioEvent> events;  // in time order
   // The chart's world geometry (enc2sumo's NAME.world.json) for grounding checks; "" for none.
   // Default: the world file beside the net (NAME.net.xml → NAME.world.json) when there is one.
@@ -78,6 +82,10 @@ struct Scenario {
 
 // The network file of a scenario: its net, or the one its .sumocfg names; "" when unknown.
 std::string net_file_of(const Scenario& scenario);
+
+// A weather event's flows are given from true north, as the scenario's: the scenario's plane
+// turns them into the grid (also for events added while the run goes on).
+void orient_event_flows(const Scenario& scenario, ScenarioEvent& event);
 
 // The vessel types a run of the scenario knows: the library's, then the scenario's own
 // directories and files. Throws core::ConfigError for a bad type file.

@@ -180,15 +180,6 @@ if added and len(added) > 1:
     check(abs(ratio - 20.0 / (summary["sim_time_s"] - 1)) < 0.05,
           f"the lost spokes are 20 s of the run's sweep: {ratio:.3f}")
 
-# The same refusal text from `vwsim run` for the event written into the scenario.
-s = json.load(open(web_scenario))
-s["events"] = [{"t_s": 10, **bad}]
-json.dump(s, open(web_scenario, "w"), indent=1)
-r = subprocess.run([vwsim, "run", web_scenario, "--out", os.path.join(out, "bad"), "--quiet"],
-                   capture_output=True, text=True)
-check(r.returncode != 0 and bad_answer.get("error", "?") in r.stderr,
-      f"vwsim run prints the API's text '{bad_answer.get('error')}' ({r.stderr.strip()})")
-
 # ---- vwsim view ------------------------------------------------------------------------------
 
 
@@ -256,6 +247,15 @@ shutil.copytree(web_out, partial)
 shutil.move(os.path.join(partial, "truth.csv"), os.path.join(partial, "truth.csv.partial"))
 r = subprocess.run([vwsim, "view", partial, "--web", "0"], capture_output=True, text=True, timeout=30)
 check(r.returncode != 0 and "truth.csv.partial" in r.stderr, f"a .partial file is refused: {r.stderr}")
+
+# The same refusal text from `vwsim run` for the event written into the scenario.
+s = json.load(open(web_scenario))
+s["events"] = [{"t_s": 10, **bad}]
+json.dump(s, open(web_scenario, "w"), indent=1)
+r = subprocess.run([vwsim, "run", web_scenario, "--out", os.path.join(out, "bad"), "--quiet"],
+                   capture_output=True, text=True)
+check(r.returncode != 0 and bad_answer.get("error", "?") in r.stderr,
+      f"vwsim run prints the API's text '{bad_answer.get('error')}' ({r.stderr.strip()})")
 
 print(f"{len(failures)} failed checks" if failures else "web instructor: all checks passed")
 sys.exit(1 if failures else 0)
