@@ -97,9 +97,12 @@ async function main() {
     });
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
     page.on('pageerror', (e) => errors.push(String(e)));
-    await page.goto(base + '/', { waitUntil: 'load' });
+    await page.goto(base, { waitUntil: 'load' });  // the printed URL ends in /
     await page.waitForFunction(() => window.vwStation && window.vwStation.ready &&
-      window.vwStation.lastState(), { timeout: 60000, polling: 100 });
+      window.vwStation.lastState(), { timeout: 60000, polling: 100 }).catch((e) => {
+      throw new Error(`the replay page is not ready: ${e.message}; page errors: ${errors.join(' | ')}; ${
+        stderr}`);
+    });
     check(await page.$eval('#mode', (e) => e.textContent) === 'read-only replay', 'the page says read-only replay');
     check(await page.$('#instructor-panel') === null && await page.$eval('#helm-panel', (e) => e.hidden),
       'no instructor or helm panel in a replay');
