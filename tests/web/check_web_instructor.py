@@ -4,10 +4,11 @@ real SUMO and real sockets, on the default scenario with one shore radar, paced 
 - POST /api/events: without the token 403; an event the scenario's parser refuses gets 400 with
   the text `vwsim run` prints for the same event written into the scenario (same file, same
   /events/N), and nothing is added; a take-over is sent to the helm API; a wind change and a
-  radar failure are accepted (202) and applied at the next step;
+  radar failure and a GPS failure of a vessel type are accepted (202) and applied at the next step;
 - one path: the web run's truth equals, to the printed digit, a second run's (no web station)
-  with the same two events scheduled in the scenario at the t_s summary.json recorded for them,
+  with the same three events scheduled in the scenario at the t_s summary.json recorded for them,
   and differs from a run without them (the wind moves the vessels);
+- the GPS failure: no RMC of those vessels in nmea.log while it lasts, RMC before and after;
 - the radar failure: no CAT240 datagram in the pcap during the failure (UTC from summary.json),
   summary.json counts the spokes lost; the radar sends again afterwards;
 - POST /api/vessels: unknown type or edge 400; a vessel of a library type from/to two edges is
@@ -45,10 +46,18 @@ RADAR = {
 }
 
 
+# The demo's tugs carry a GPS sending RMC once a second into nmea.log.
+SENSORS = {"outputs": [{"type": "log", "file": "nmea.log"}],
+           "vessel_types": {"tug": [{"type": "gps", "grade": "standard", "sentences": ["RMC"]}]}}
+gps_failure = {"sensor_failure": {"vessel_type": "tug", "sensor": "gps", "mode": "dropout",
+                                  "duration_s": 20}}
+
+
 def scenario_file(name, events=None):
     path = write_scenario(source, os.path.join(out, name), DURATION_S, events)
     s = json.load(open(path))
     s["radar"] = RADAR
+    s["sensors"] = SENSORS
     json.dump(s, open(path, "w"), indent=1)
     return path
 
@@ -90,6 +99,13 @@ run.wait_for(lambda s: s["t_s"] >= 25)
 status, body = run.post("/api/events?token=" + run.token, radar_failure)
 check(status == 202 and body.get("json_path") == "/events/1", f"the radar failure: 202 ({body})")
 
+run.wait_for(lambda s: s["t_s"] >= 35)
+status, body = run.post("/api/events", {"sensor_failure": {"vessel_type": "tug", "sensor": "gpz",
+                                                           "mode": "dropout"}}, bearer)
+check(status == 400 and "unknown sensor 'gpz'" in body.get("error", ""), f"an unknown sensor: 400 ({body})")
+status, body = run.post("/api/events", gps_failure, bearer)
+check(status == 202 and body.get("json_path") == "/events/2", f"the GPS failure: 202 ({body})")
+
 # A new vessel: the first and last edges of a route of the demo's.
 run.wait_for(lambda s: s["t_s"] >= 60)
 status, body = run.post("/api/vessels", {"type": "no_such_type", "from": "river_1_down",
@@ -110,16 +126,17 @@ if seen:
     v = next(v for v in seen["vessels"] if v["id"] == "web.0")
     check(v["type"] == "inland_motor_cargo" and v["control"] == "pilot", f"web.0 sails under its pilot: {v}")
 status, desk = run.get("/api/instructor")
-check(status == 200 and [e.get("status") for e in desk["log"]] == ["applied", "applied", "inserted"],
+check(status == 200 and [e.get("status") for e in desk["log"]] == ["applied"] * 3 + ["inserted"],
       f"the instructor's log: {desk}")
 code, _, stderr = run.finish()
 check(code == 0, f"the web run ends normally: {stderr[-2000:]}")
 
 summary = json.load(open(os.path.join(web_out, "summary.json")))
 added = summary["events"].get("added", [])
-check([a["json_path"] for a in added] == ["/events/0", "/events/1"], f"summary.json events.added: {added}")
+check([a["json_path"] for a in added] == ["/events/0", "/events/1", "/events/2"],
+      f"summary.json events.added: {added}")
 check(all(a["from"] == "web station" for a in added), "each added event says where it came from")
-check(summary["events"]["applied"] == 2, f"both events applied: {summary['events']}")
+check(summary["events"]["applied"] == 3, f"the three events applied: {summary['events']}")
 check([v["id"] for v in summary.get("vessels_added", [])] == ["web.0"] and
       summary["vessels_added"][0]["status"] == "inserted", f"vessels_added: {summary.get('vessels_added')}")
 truth = truth_rows(os.path.join(web_out, "truth.csv"))
@@ -247,6 +264,19 @@ shutil.copytree(web_out, partial)
 shutil.move(os.path.join(partial, "truth.csv"), os.path.join(partial, "truth.csv.partial"))
 r = subprocess.run([vwsim, "view", partial, "--web", "0"], capture_output=True, text=True, timeout=30)
 check(r.returncode != 0 and "truth.csv.partial" in r.stderr, f"a .partial file is refused: {r.stderr}")
+
+# The GPS failure in nmea.log: no RMC of the tugs while it lasts (stamped with the run's UTC).
+if len(added) > 2:
+    import datetime
+    t0 = summary["real_time"]["start_utc_s"] + added[2]["t_s"]
+
+    def stamp(line):
+        return datetime.datetime.strptime(line.split()[0], "%Y-%m-%dT%H:%M:%S.%fZ").replace(
+            tzinfo=datetime.timezone.utc).timestamp()
+    stamps = [stamp(line) for line in open(os.path.join(web_out, "nmea.log")) if "RMC" in line]
+    check(not [t for t in stamps if t0 + 0.5 < t < t0 + 19.5], "no RMC during the GPS failure")
+    check(any(t < t0 for t in stamps) and any(t > t0 + 20.5 for t in stamps),
+          f"RMC before and after the GPS failure ({len(stamps)} sentences)")
 
 # The same refusal text from `vwsim run` for the event written into the scenario.
 s = json.load(open(web_scenario))
