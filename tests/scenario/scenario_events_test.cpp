@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/config_error.h"
 #include "scenario/scenario.h"
 #include "scenario/scheduled_helm.h"
@@ -271,4 +273,54 @@ TEST(ScenarioEvents, FailuresOfVesselTypesAndShoreStationsSilenceTheirSensors) {
   EXPECT_EQ(without["rudder_indicator"], with["rudder_indicator"]);
   EXPECT_GT(without["laser_distance"].get<int>(), 0);
   EXPECT_EQ(with.value("laser_distance", 0), 0);
+}
+
+TEST(ScheduledEvents, ARadarFailureNamesARadarOfTheSectionAndBecomesItsOutage) {
+  const nlohmann::json radar = nlohmann::json::parse(
+      R"({"sites": [{"id": "quay_radar"}], "vessels": [{"id": "ship_radar", "vessel_id": "v"}]})");
+  const nlohmann::json events = nlohmann::json::parse(
+      R"([{"t_s": 50, "radar_failure": {"radar": "ship_radar"}},
+          {"t_s": 10, "radar_failure": {"radar": "quay_radar", "duration_s": 20}}])");
+  const auto parsed = scenario::parse_events(events, "s.json", kBase, nullptr, radar);
+  const radar::RadarOutages outages = scenario::scheduled_radar_outages(parsed);
+  ASSERT_EQ(outages.at("quay_radar").size(), 1u);
+  EXPECT_DOUBLE_EQ(outages.at("quay_radar")[0].start_s, 10.0);
+  EXPECT_DOUBLE_EQ(outages.at("quay_radar")[0].end_s, 30.0);
+  EXPECT_TRUE(std::isinf(outages.at("ship_radar")[0].end_s));  // to the end of the run
+  auto error_of = [&](const char* text, const nlohmann::json& section) {
+    try {
+      scenario::parse_events(nlohmann::json::parse(text), "s.json", kBase, nullptr, section);
+    } catch (const core::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error_of(R"([{"t_s": 1, "radar_failure": {"radar": "nope"}}])", radar),
+            "s.json: /events/0/radar_failure/radar: unknown radar 'nope' in /radar (known: "
+            "quay_radar, ship_radar)");
+  EXPECT_NE(error_of(R"([{"t_s": 1, "radar_failure": {"radar": "quay_radar"}}])", nullptr)
+                .find("no \"radar\" section"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of(R"([{"t_s": 1, "radar_failure": {"radar": "quay_radar", "duration_s": 0}}])", radar)
+          .find("/events/0/radar_failure/duration_s"),
+      std::string::npos);
+}
+
+TEST(ScheduledEvents, OneEventParsedAloneIsTheSameAsInTheArray) {
+  const nlohmann::json event = nlohmann::json::parse(
+      R"({"t_s": 7, "weather": {"wind": {"speed_mps": 9, "towards_deg": 90}, "ramp_s": 4}})");
+  const scenario::EventContext context{"s.json", kBase, nullptr, nullptr};
+  const scenario::ScenarioEvent alone = scenario::parse_event(event, "/events/5", context);
+  EXPECT_EQ(alone.json_path, "/events/5");
+  EXPECT_DOUBLE_EQ(alone.t_s, 7.0);
+  EXPECT_EQ(alone.source, event);  // what summary.json records
+  EXPECT_DOUBLE_EQ(std::get<scenario::WeatherEvent>(alone.what).ramp_s, 4.0);
+  try {
+    scenario::parse_event(nlohmann::json::parse(R"({"t_s": 7, "weather": {"ramp_s": -1}})"),
+                          "/events/5", context);
+    FAIL() << "a negative ramp was accepted";
+  } catch (const core::ConfigError& e) {
+    EXPECT_EQ(e.json_path(), "/events/5/weather/ramp_s");
+  }
 }

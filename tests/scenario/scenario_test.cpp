@@ -87,3 +87,17 @@ TEST(Scenario, StartUtcAndSubsystemSections) {
                 .find("/start_utc"),
             std::string::npos);
 }
+
+TEST(Scenario, TheWebStationListensWhereTheScenarioSaysOnAnIpAddressOnly) {
+  const std::string demo = R"({"sumo": {"config": "../sumo_net/demo/demo.sumocfg"})";
+  EXPECT_EQ(scenario::parse_scenario(demo + "}", "s.json", kBase).web.bind_address, "127.0.0.1");
+  EXPECT_EQ(scenario::parse_scenario(demo + R"(, "web": {"bind_address": "::1"}})", "s.json", kBase)
+                .web.bind_address,
+            "::1");
+  const std::string e = error_for(demo + R"(, "web": {"bind_address": "localhost"}})");
+  EXPECT_NE(e.find("s.json: /web/bind_address: 'localhost' is not an IP address"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(error_for(demo + R"(, "web": {"port": 80}})").find("/web/port: unknown field"),
+            std::string::npos);
+}
