@@ -53,6 +53,21 @@ ProcessingConfig read_processing_config(const nlohmann::json& j, const std::stri
         cr.in_range("max_extent_m", c.cluster.max_extent_m, 1.0, 100000.0, "metres");
     cr.reject_unknown_keys();
   }
+  if (const auto* lj = r.optional("land_mask")) {
+    if (lj->is_boolean()) {
+      c.land_mask.enabled = lj->get<bool>();
+    } else {
+      ObjectReader lr(*lj, file, r.at("land_mask"));
+      c.land_mask.enabled = lr.boolean("enabled", c.land_mask.enabled);
+      c.land_mask.margin_m =
+          lr.in_range("margin_m", c.land_mask.margin_m, 0.0, 5000.0, "metres each side in range");
+      c.land_mask.azimuth_margin_beams =
+          lr.in_range("azimuth_margin_beams", c.land_mask.azimuth_margin_beams, 0.0, 20.0,
+                      "horizontal beam widths each side");
+      c.land_mask.structures = lr.boolean("structures", c.land_mask.structures);
+      lr.reject_unknown_keys();
+    }
+  }
   if (const auto* mj = r.optional("model")) {
     ObjectReader mr(*mj, file, r.at("model"));
     c.model.false_alarm_probability = mr.in_range(
@@ -86,6 +101,18 @@ ProcessingConfig read_processing_config(const nlohmann::json& j, const std::stri
       o.udp_host = ur.text("host", o.udp_host);
       o.udp_port = static_cast<std::uint16_t>(integer(ur, "port", o.udp_port, 1, 65535));
       o.source_port = static_cast<std::uint16_t>(integer(ur, "source_port", 0, 0, 65535));
+      ur.reject_unknown_keys();
+    }
+  }
+  if (const auto* u = r.optional("nmea_udp")) {
+    if (u->is_boolean()) {
+      o.nmea_udp = u->get<bool>();
+    } else {
+      ObjectReader ur(*u, file, r.at("nmea_udp"));
+      o.nmea_udp = true;
+      o.nmea_udp_host = ur.text("host", o.nmea_udp_host);
+      o.nmea_udp_port = static_cast<std::uint16_t>(integer(ur, "port", o.nmea_udp_port, 1, 65535));
+      o.nmea_udp_bind_address = ur.text("bind_address", o.nmea_udp_bind_address);
       ur.reject_unknown_keys();
     }
   }

@@ -29,6 +29,14 @@ struct ClusterSettings {
   double max_extent_m = 400;  // longer in range or across than this: dropped as area echo
 };
 
+// Cells over charted land, widened by margins, blanked before the CFAR detector (land_mask.h).
+struct LandMaskSettings {
+  bool enabled = true;
+  double margin_m = 50;               // each side in range: c·τ/2 and the cell a coast straddles
+  double azimuth_margin_beams = 0.5;  // each side in azimuth, in horizontal beam widths Θ
+  bool structures = true;             // also shore constructions (piers, quays) and bridges
+};
+
 // Plots drawn from the truth (no video).
 struct ModelSettings {
   double false_alarm_probability = 1e-6;          // per resolution cell and scan, in noise
@@ -52,13 +60,18 @@ struct ProcessingOutputConfig {
   std::string pcap_file;          // CAT010; "" = none
   std::string tracks_csv;         // "" = none
   std::string nmea_log;           // ship radars: TTM/TLL; "" = none
-  bool send_plots = true;         // CAT010 plot reports (tracks are always sent)
+  bool nmea_udp = false;          // TTM/TLL datagrams, one sentence each
+  std::string nmea_udp_host = "127.0.0.1";
+  std::uint16_t nmea_udp_port = 10110;  // the NMEA-over-UDP convention (OpenCPN, gpsd)
+  std::string nmea_udp_bind_address = "127.0.0.1";
+  bool send_plots = true;  // CAT010 plot reports (tracks are always sent)
 };
 
 struct ProcessingConfig {
   ProcessingMode mode = ProcessingMode::kNone;
   CfarSettings cfar;
   ClusterSettings cluster;
+  LandMaskSettings land_mask;
   ModelSettings model;
   TrackerSettings tracker;
   ProcessingOutputConfig output;

@@ -15,6 +15,8 @@
 #include "io/udp_sender.h"
 #include "protocols/asterix_cat010.h"
 #include "protocols/nmea_arpa.h"
+#include "radar/arpa_target_numbers.h"
+#include "radar/land_mask.h"
 #include "radar/plot_extractor.h"
 #include "radar/radar_tracker.h"
 
@@ -67,6 +69,7 @@ struct RadarProcessor::Impl {
   RadarProcessorSetup setup;
   std::optional<PlotExtractor> extractor;
   std::optional<PlotModel> model;
+  std::optional<LandMask> land_mask;
   RadarTracker tracker;
   std::vector<RadarPlot> plots;  // of the current step
   double x_m = 0, y_m = 0, gamma_rad = 0, own_east_mps = 0, own_north_mps = 0;
@@ -76,8 +79,11 @@ struct RadarProcessor::Impl {
   io::Ipv4Endpoint source, destination;
   std::optional<TracksCsv> csv;
   std::optional<io::NmeaLogWriter> nmea_log;
+  std::optional<io::UdpSender> nmea_udp;
+  ArpaTargetNumbers ttm_numbers;
   std::uint64_t last_revolution = ~std::uint64_t{0};
   std::vector<double> cycle_starts_t_s;  // revolutions begun during the step
+  std::uint64_t masked_plots = 0;        // model mode: plots inside the land mask, dropped
   std::uint64_t plot_count = 0, false_plots = 0, reports = 0, datagrams = 0, sentences = 0;
   int clamped = 0;
   std::vector<PositionMeasurement> measurements;
@@ -93,6 +99,7 @@ struct RadarProcessor::Impl {
         setup(s),
         tracker(c.tracker, params.rotation_period_s),
         world(std::move(w)) {
+    if (c.land_mask.enabled && world) land_mask.emplace(c.land_mask, params);
     start(s.start_t_s);
   }
 
@@ -128,6 +135,13 @@ struct RadarProcessor::Impl {
                       source, destination, d);
     }
     ++datagrams;
+  }
+
+  void send_nmea(double utc_s, const std::string& sentence) {
+    if (nmea_log) nmea_log->write(utc_s, sentence);
+    if (nmea_udp)
+      nmea_udp->send({reinterpret_cast<const std::uint8_t*>(sentence.data()), sentence.size()});
+    ++sentences;
   }
 
   std::optional<core::GeoPoint> geo(double x, double y) const {
@@ -171,6 +185,18 @@ RadarProcessor::RadarProcessor(const ProcessingConfig& config, const RadarParame
   } else {
     m.destination = {0x7F000001, o.udp_port};
   }
+  if (o.nmea_udp) {
+    io::UdpSenderOptions u;
+    u.host = o.nmea_udp_host;
+    u.port = o.nmea_udp_port;
+    u.bind_address = o.nmea_udp_bind_address;
+    try {
+      m.nmea_udp.emplace(u);
+    } catch (const io::UdpSenderError& e) {
+      throw core::ConfigError(setup.scenario_file, at + "/nmea_udp", e.what(),
+                              "a reachable host and port");
+    }
+  }
   auto path = [&](const std::string& name) {
     return (std::filesystem::path(setup.out_dir) / with_suffix(name, setup.file_suffix)).string();
   };
@@ -204,6 +230,7 @@ void RadarProcessor::set_antenna(double x_m, double y_m, double true_north_grid_
   m.own_north_mps = own_north_mps;
   if (m.extractor) m.extractor->set_antenna(x_m, y_m, true_north_grid_rad);
   if (m.model) m.model->set_antenna(x_m, y_m, true_north_grid_rad, own_vessel);
+  if (m.land_mask) m.land_mask->place(*m.world, x_m, y_m, true_north_grid_rad);
 }
 
 void RadarProcessor::set_sea_state(double sea_state) {
@@ -216,8 +243,13 @@ void RadarProcessor::add_spokes(std::uint64_t first_spoke, std::uint32_t count,
   if (!m.extractor) return;
   m.note_revolutions(first_spoke, count);
   const auto n = static_cast<std::size_t>(m.p.range_cells);
-  for (std::uint32_t i = 0; i < count; ++i)
-    m.extractor->add_spoke(first_spoke + i, cells + i * n, m.plots);
+  const auto azimuths = static_cast<std::uint64_t>(m.p.azimuths);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::uint8_t* spoke = cells + i * n;
+    if (m.land_mask)
+      spoke = m.land_mask->apply(static_cast<std::uint32_t>((first_spoke + i) % azimuths), spoke);
+    m.extractor->add_spoke(first_spoke + i, spoke, m.plots);
+  }
 }
 
 void RadarProcessor::sweep(std::uint64_t first_spoke, std::uint64_t count,
@@ -225,7 +257,15 @@ void RadarProcessor::sweep(std::uint64_t first_spoke, std::uint64_t count,
   Impl& m = *impl_;
   if (!m.model) return;
   m.note_revolutions(first_spoke, count);
+  const std::size_t before = m.plots.size();
   m.model->sweep(first_spoke, count, targets, t_s, m.plots);
+  if (m.land_mask) {
+    const auto masked = std::remove_if(
+        m.plots.begin() + static_cast<std::ptrdiff_t>(before), m.plots.end(),
+        [&](const RadarPlot& q) { return m.land_mask->masked(q.range_m, q.azimuth_true_rad); });
+    m.masked_plots += static_cast<std::uint64_t>(m.plots.end() - masked);
+    m.plots.erase(masked, m.plots.end());
+  }
 }
 
 void RadarProcessor::end_step(double t_s, double utc_s) {
@@ -302,7 +342,11 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
     m.records.push_back(cat::encode_record(r, &m.clamped));
     ++m.reports;
     if (m.csv && !last) m.csv->write(t.filter.t_s(), t.number, x[0], x[1], g, sog, cog_deg);
-    if (m.nmea_log) {
+    std::optional<int> ttm_number;
+    if (m.nmea_log || m.nmea_udp)
+      ttm_number = last ? m.ttm_numbers.held_by(t.number) : m.ttm_numbers.number_of(t.number);
+    if (last) m.ttm_numbers.release(t.number);
+    if (ttm_number) {
       const double utc = utc_s + (t.filter.t_s() - t_s);
       const double range_nm = std::hypot(e.east, e.north) / kMetresPerNauticalMile;
       // CPA/TCPA from the relative motion (target minus own ship, true frame).
@@ -313,7 +357,7 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
       double tcpa_s = rv2 > 1e-9 ? -(e.east * rvx + e.north * rvy) / rv2 : 0.0;
       const double cx = e.east + rvx * tcpa_s, cy = e.north + rvy * tcpa_s;
       nmea::TtmData ttm;
-      ttm.target_number = t.number % 100;
+      ttm.target_number = *ttm_number;
       ttm.distance_nm = range_nm;
       ttm.bearing_true_deg = core::rad_to_deg(core::heading_of_rad(e.east, e.north));
       ttm.speed_kn = core::mps_to_kn(sog);
@@ -322,14 +366,13 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
       ttm.tcpa_min = tcpa_s / 60.0;
       ttm.status = last ? nmea::TargetStatus::kLost : nmea::TargetStatus::kTracking;
       ttm.utc_s = utc;
-      m.nmea_log->write(utc_s, nmea::encode_ttm(ttm));
+      m.send_nmea(utc_s, nmea::encode_ttm(ttm));
       nmea::TllData tll;
       tll.target_number = ttm.target_number;
       tll.position = g.value_or(core::GeoPoint{});
       tll.utc_s = utc;
       tll.status = ttm.status;
-      if (g) m.nmea_log->write(utc_s, nmea::encode_tll(tll));
-      m.sentences += g ? 2 : 1;
+      if (g) m.send_nmea(utc_s, nmea::encode_tll(tll));
     }
   };
   for (const RadarTrack& t : m.tracker.tracks()) {
@@ -364,7 +407,20 @@ nlohmann::json RadarProcessor::metrics() const {
     j["detected_cells"] = m.extractor->detected_cells();
     j["dropped_clusters"] = m.extractor->dropped_clusters();
   }
-  if (m.nmea_log) j["nmea_sentences"] = m.sentences;
+  if (m.land_mask) {
+    j["land_mask_cells"] = m.land_mask->masked_cells_per_revolution();
+    j["land_mask_builds"] = m.land_mask->builds();
+    if (m.model) j["land_masked_plots"] = m.masked_plots;
+  }
+  if (m.nmea_log || m.nmea_udp) {
+    j["nmea_sentences"] = m.sentences;
+    j["ttm_unnumbered_reports"] = m.ttm_numbers.refused();
+  }
+  if (m.nmea_udp) {
+    const auto c = m.nmea_udp->counters();
+    j["nmea_udp_sent"] = c.sent_datagrams;
+    j["nmea_udp_dropped"] = c.dropped();
+  }
   if (m.udp) {
     const auto c = m.udp->counters();
     j["udp_sent"] = c.sent_datagrams;

@@ -48,6 +48,21 @@ rx.settimeout(0.5)
 port = rx.getsockname()[1]
 received = collections.defaultdict(list)  # SIC -> payloads
 stop = False
+# The ship radar's TTM/TLL over UDP (nmea_udp), one sentence per datagram.
+nmea_rx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+nmea_rx.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
+nmea_rx.bind(("127.0.0.1", 0))
+nmea_rx.settimeout(0.5)
+nmea_port = nmea_rx.getsockname()[1]
+nmea_datagrams = []
+
+
+def receive_nmea():
+    while not stop:
+        try:
+            nmea_datagrams.append(nmea_rx.recv(65536))
+        except socket.timeout:
+            continue
 
 
 def receive():
@@ -83,7 +98,8 @@ sites["kent_island"]["processing"] = {
     "mode": "model", "udp": {"host": "127.0.0.1", "port": port}, "pcap": "plots_kent_island.pcap",
     "tracks_csv": "tracks_kent_island.csv"}
 ship["processing"] = {"mode": "video", "udp": False, "clusters": {"min_range_m": 60}, "pcap": "plots_ship.pcap",
-                      "tracks_csv": "tracks_ship.csv", "nmea_log": "arpa_ship.nmea"}
+                      "tracks_csv": "tracks_ship.csv", "nmea_log": "arpa_ship.nmea",
+                      "nmea_udp": {"host": "127.0.0.1", "port": nmea_port}}
 case = os.path.join(out_dir, "processing_case.json")
 json.dump(scenario, open(case, "w"), indent=1)
 
@@ -98,12 +114,15 @@ def run(out):
 
 thread = threading.Thread(target=receive, daemon=True)
 thread.start()
+nmea_thread = threading.Thread(target=receive_nmea, daemon=True)
+nmea_thread.start()
 run1 = os.path.join(out_dir, "run1")
 summary = run(run1)
 import time  # noqa: E402
 time.sleep(1.0)
 stop = True
 thread.join()
+nmea_thread.join()
 
 # Truth: positions per vessel over time, hull lengths from the routes' vTypes.
 lengths = {}
@@ -301,16 +320,50 @@ if os.path.exists(nmea_path):
     tll = [d for d in decoded if d["type"] == "TLL"]
     ttm = [d for d in decoded if d["type"] == "TTM"]
     check(len(tll) == len(ttm), f"{len(ttm)} TTM but {len(tll)} TLL")
-    # Each TLL is a track of the ship radar's tracks CSV (number mod 100, position).
-    csv_rows = collections.defaultdict(list)
+    # Each TLL is a track of the ship radar's tracks CSV (same time and position); a CSV track
+    # keeps one TTM number, numbers are 1…99, and no two tracks hold one number at once.
+    csv_rows = collections.defaultdict(list)  # position → track ids
+    spans = collections.defaultdict(lambda: [1e18, -1e18])  # track id → first, last t_s
     for line in open(os.path.join(run1, "tracks_ship.ferry_1.csv")).read().splitlines()[1:]:
         v = line.split(",")
-        csv_rows[int(v[1]) % 100].append((float(v[4]), float(v[5])))
+        csv_rows[(round(float(v[4]), 5), round(float(v[5]), 5))].append(int(v[1]))
+        spans[int(v[1])][0] = min(spans[int(v[1])][0], float(v[0]))
+        spans[int(v[1])][1] = max(spans[int(v[1])][1], float(v[0]))
     tracking = [d for d in tll if d["st"] == "T"]  # "L": the last report, not in the CSV
-    near = sum(any(abs(a - d["lat"]) < 1e-5 and abs(o - d["lon"]) < 1e-5 for a, o in csv_rows[d["n"]])
-               for d in tracking)
+    number_of = collections.defaultdict(set)  # CSV track → TTM numbers
+    near = 0
+    for d in tracking:
+        ids = csv_rows.get((round(d["lat"], 5), round(d["lon"], 5)), [])
+        near += bool(ids)
+        for i in ids[:1]:
+            number_of[i].add(d["n"])
     check(len(tracking) > 0 and near == len(tracking), f"TLL: {near} of {len(tracking)} match a track of the CSV")
-    report.append(f"ship ARPA: {len(lines)} sentences, {near} of {len(tll)} TLL match the tracks CSV")
+    check(all(len(n) == 1 for n in number_of.values()), f"a track changed its TTM number: {dict(number_of)}")
+    check(all(1 <= d["n"] <= 99 for d in decoded), "a TTM/TLL target number outside 1…99")
+    holders = collections.defaultdict(list)
+    for i, n in number_of.items():
+        holders[next(iter(n))].append(spans[i])
+    overlap = [n for n, ss in holders.items()
+               if any(a[0] <= b[1] and b[0] <= a[1] for k, a in enumerate(ss) for b in ss[k + 1:])]
+    check(not overlap, f"TTM numbers {overlap} held by two live tracks at once")
+    # The UDP datagrams are the log's sentences, in order, each parsed by pynmea2.
+    sentences = [line.split(" ", 1)[1] for line in lines]
+    got = [d.decode("ascii").rstrip("\r\n") for d in nmea_datagrams]
+    check(got == sentences, f"nmea_udp: {len(got)} datagrams, the log has {len(sentences)} sentences "
+          f"(first differing: {next((a, b) for a, b in zip(got + [''], sentences + ['']) if a != b) if got != sentences else ''})")
+    check(all(d.endswith(b"\r\n") and d.count(b"$") == 1 for d in nmea_datagrams), "a datagram is not one CRLF sentence")
+    udp_script = ("import pynmea2, sys\n"
+                  "n = 0\n"
+                  "for line in sys.stdin:\n"
+                  "    pynmea2.parse(line.strip(), check=True); n += 1\n"
+                  "print(n)\n")
+    r = subprocess.run(["/usr/bin/python3", "-c", udp_script], input="\n".join(got), capture_output=True, text=True)
+    check(r.returncode == 0 and r.stdout.strip() == str(len(got)), f"pynmea2 on the UDP datagrams: {r.stderr[-500:]}")
+    proc = summary["observers"]["radar"]["radars"]
+    ship_metrics = next((v["processing"] for k, v in proc.items() if "ferry_1" in k and "processing" in v), {})
+    check(ship_metrics.get("nmea_udp_sent") == len(sentences), f"nmea_udp_sent {ship_metrics.get('nmea_udp_sent')}")
+    report.append(f"ship ARPA: {len(lines)} sentences ({len(got)} over UDP), {near} of {len(tll)} TLL match "
+                  f"the tracks CSV, {len(number_of)} tracks numbered")
 
 # Same scenario and seed: the same bytes.
 run2 = os.path.join(out_dir, "run2")
