@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <set>
 #include <stdexcept>
 
+#include "app/score_sensor_coverage.h"
 #include "core/strict_number.h"
 #include "scenario/scenario.h"
 #include "score/csv_line.h"
@@ -46,6 +49,7 @@ int score_command(const std::vector<std::string>& args) {
   std::vector<std::string> track_files, limit_area_files, report_area_files;
   std::string mmsi_map;
   bool plots = true;
+  double ais_window_s = 30.0, target_height_m = 5.0;
   score::ScoreOptions options;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -82,9 +86,17 @@ int score_command(const std::vector<std::string>& args) {
       options.step_s = positive(0.0);
     } else if (a == "--coverage") {
       coverage = value();
-      if (coverage != "auto" && coverage != "all" && coverage != "radar" && coverage != "ais" &&
-          coverage != "radar+ais")
-        throw std::invalid_argument("--coverage must be auto, all, radar, ais or radar+ais");
+      if (coverage.find(':') != std::string::npos) {
+        score::parse_sensor_choices(coverage);  // checked now, before anything is read
+      } else if (coverage != "auto" && coverage != "all" && coverage != "radar" &&
+                 coverage != "ais" && coverage != "radar+ais") {
+        throw std::invalid_argument(
+            "--coverage must be auto, all, radar, ais, radar+ais or a list radar:ID,ais:STATION");
+      }
+    } else if (a == "--ais-window") {
+      ais_window_s = positive(0.0);
+    } else if (a == "--target-height") {
+      target_height_m = positive(0.0);
     } else if (a == "--coverage-area") {
       limit_area_files.push_back(value());
     } else if (a == "--areas") {
@@ -112,11 +124,12 @@ int score_command(const std::vector<std::string>& args) {
   // Everything is read and checked before any output is written.
   score::TrackReadContext context;
   nlohmann::json radar, stations;
+  std::optional<scenario::Scenario> scen;
   if (!scenario_file.empty()) {
-    const scenario::Scenario s = scenario::read_scenario_file(scenario_file);
-    context.start_utc_s = s.start_utc_s;
-    radar = s.sections.radar;
-    stations = s.sections.shore_stations;
+    scen = scenario::read_scenario_file(scenario_file);
+    context.start_utc_s = scen->start_utc_s;
+    radar = scen->sections.radar;
+    stations = scen->sections.shore_stations;
   }
   const fs::path summary_path = fs::path(run_dir) / "summary.json";
   if (std::ifstream summary(summary_path); summary) {
@@ -149,6 +162,36 @@ int score_command(const std::vector<std::string>& args) {
             site["lat_deg"].get<double>(), site["lon_deg"].get<double>()};
     }
   }
+  if (!mmsi_map.empty()) options.mmsi_of_vessel = read_mmsi_map(mmsi_map);
+  score::ScoreInputs inputs;
+  inputs.run_dir = run_dir;
+  inputs.truth_file = (fs::path(run_dir) / "truth.csv").string();
+  const score::TruthTable truth = score::read_truth_csv(inputs.truth_file);
+  for (const std::string& f : track_files)
+    inputs.tracks.push_back(score::read_track_file(f, context));
+  std::vector<std::string> coverage_notes;
+  std::shared_ptr<score::SensorCoverage> sensors;
+  // auto: the radars whose SAC/SIC the CAT010 tracks carry, when every file has them.
+  if (coverage == "auto" && scen && !radar_circles.empty()) {
+    std::set<std::pair<int, int>> sources;
+    bool all_cat010 = true;
+    for (const auto& f : inputs.tracks) {
+      all_cat010 = all_cat010 && !f.cat010_sources.empty();
+      sources.insert(f.cat010_sources.begin(), f.cat010_sources.end());
+    }
+    std::vector<std::pair<int, int>> unmatched;
+    const auto chosen = all_cat010 ? radars_of_sources(*scen, sources, unmatched)
+                                   : std::vector<score::SensorChoice>{};
+    if (all_cat010 && unmatched.empty() && !chosen.empty()) {
+      coverage.clear();
+      for (const auto& c : chosen) coverage += (coverage.empty() ? "radar:" : ",radar:") + c.id;
+    } else if (all_cat010 && !unmatched.empty()) {
+      coverage_notes.push_back("coverage: SAC/SIC " + std::to_string(unmatched.front().first) +
+                               "/" + std::to_string(unmatched.front().second) +
+                               " of the tracks is no radar site of " + scenario_name +
+                               "; scoring against every site's range circle");
+    }
+  }
   if (coverage == "auto") coverage = radar_circles.empty() ? "all" : "radar";
   auto& spec = options.coverage;
   spec.description = coverage;
@@ -164,6 +207,24 @@ int score_command(const std::vector<std::string>& args) {
                                   " has no shore station with an AIS receiver");
     spec.circles.insert(spec.circles.end(), ais_circles.begin(), ais_circles.end());
   }
+  if (coverage.find(':') != std::string::npos) {
+    if (!scen)
+      throw std::invalid_argument("--coverage " + coverage +
+                                  " needs the run's scenario (--scenario FILE)");
+    SensorCoverageRequest request;
+    request.run_dir = run_dir;
+    request.sensors = score::parse_sensor_choices(coverage);
+    request.start_utc_s = context.start_utc_s;
+    request.ais_window_s = ais_window_s;
+    request.default_height_m = target_height_m;
+    request.mmsi_of_vessel = options.mmsi_of_vessel;
+    sensors = build_sensor_coverage(*scen, request, truth);
+    for (const std::string& w : sensors->warnings()) coverage_notes.push_back(w);
+    spec.description = coverage;
+    spec.sensors = [sensors](std::size_t step, std::size_t point) {
+      return sensors->covers(step, point);
+    };
+  }
   for (const std::string& f : limit_area_files) {
     for (auto& a : score::read_area_file(f)) spec.limit_areas.push_back(std::move(a));
     spec.description += "+area";
@@ -171,16 +232,12 @@ int score_command(const std::vector<std::string>& args) {
   for (const std::string& f : report_area_files) {
     for (auto& a : score::read_area_file(f)) spec.report_areas.push_back(std::move(a));
   }
-  if (!mmsi_map.empty()) options.mmsi_of_vessel = read_mmsi_map(mmsi_map);
 
-  score::ScoreInputs inputs;
-  inputs.run_dir = run_dir;
-  inputs.truth_file = (fs::path(run_dir) / "truth.csv").string();
-  const score::TruthTable truth = score::read_truth_csv(inputs.truth_file);
-  for (const std::string& f : track_files)
-    inputs.tracks.push_back(score::read_track_file(f, context));
   inputs.options = options;
-  const score::ScoreResult result = score::score_tracks(truth, inputs.tracks, options);
+  score::ScoreResult result = score::score_tracks(truth, inputs.tracks, options);
+  if (sensors)
+    for (const std::string& w : sensors->silent_sensors()) coverage_notes.push_back(w);
+  result.warnings.insert(result.warnings.begin(), coverage_notes.begin(), coverage_notes.end());
   const auto written = score::write_score(inputs, result, out_dir, plots);
 
   for (const std::string& w : result.warnings)

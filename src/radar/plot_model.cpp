@@ -6,6 +6,7 @@
 #include "core/angles.h"
 #include "radar/plot_extractor.h"
 #include "radar/radar_physics.h"
+#include "radar/radar_viewshed.h"
 
 namespace vw::radar {
 
@@ -67,20 +68,7 @@ double PlotModel::false_plots_per_scan() const {
 }
 
 bool PlotModel::visible(double range_m, double grid_azimuth_rad, double height_m) {
-  const double kre = p_.effective_earth_radius_m();
-  if (range_m > radar_horizon_m(p_.antenna_height_m, height_m, kre)) return false;
-  if (!world_) return true;
-  const double top = elevation_rad(height_m, p_.antenna_height_m, range_m, kre);
-  hits_.clear();
-  world_->hits(x_m_, y_m_, grid_azimuth_rad, range_m, hits_);
-  const auto& walls = world_->world().walls;
-  for (const RayHit& h : hits_) {
-    if (h.primitive >= walls.size()) continue;
-    const Wall& w = walls[h.primitive];
-    if (!w.occludes || !w.reflective) continue;
-    if (elevation_rad(w.top_m, p_.antenna_height_m, h.range_m, kre) >= top) return false;
-  }
-  return true;
+  return in_viewshed(world_.get(), p_, x_m_, y_m_, grid_azimuth_rad, range_m, height_m, hits_);
 }
 
 int PlotModel::poisson(double mean) {

@@ -281,6 +281,7 @@ class PcapTracks {
       if (packet_utc_s - utc > 43200.0) utc += 86400.0;
     }
     s.t_s = utc - context_.start_utc_s;
+    if (category == 10) out_.cat010_sources.insert({r.sac, r.sic});
     s.track_id = "cat" + std::to_string(category) + ":" + std::to_string(r.sac) + "/" +
                  std::to_string(r.sic) + ":" + std::to_string(*r.track);
     if (r.wgs84) {

@@ -3,6 +3,7 @@
 // counts at a time step when it lies inside one of the circles (none given: everywhere) and
 // inside one of the limiting areas (none given: everywhere). Report areas only split the tables.
 #include <array>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -22,8 +23,11 @@ struct NamedArea {
 };
 
 struct CoverageSpec {
-  std::string description = "all";  // "all", "radar", "area", "radar+area"
+  std::string description = "all";  // "all", "radar", "area", "radar+area", "radar:ID,…"
   std::vector<CoverageCircle> circles;
+  // When set, replaces the circles: whether point i of truth step k is covered by the chosen
+  // sensors (sensor_coverage.h).
+  std::function<bool(std::size_t step, std::size_t point)> sensors;
   std::vector<NamedArea> limit_areas;
   std::vector<NamedArea> report_areas;
 };

@@ -323,11 +323,15 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
     int vessel = -1;  // ≥ 0: centred on that vessel
     bool fixed = true;
     double x_m = 0, y_m = 0, r_m = 0;
+    std::string name;
+    bool seen = false;  // covered a truth at some step
   };
   std::vector<Circle> circles;
+  std::size_t circles_seen = 0;
   for (const CoverageCircle& c : options.coverage.circles) {
     Circle k;
     k.r_m = c.radius_m;
+    k.name = c.name;
     if (!c.vessel_id.empty()) {
       k.fixed = false;
       for (std::size_t v = 0; v < truth.vessels.size(); ++v) {
@@ -411,8 +415,10 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
     for (std::size_t i = 0; i < n_truth; ++i) {
       const TruthPoint& p = step.points[i];
       truth_xy[i] = {p.x_m, p.y_m};
-      bool in = circles.empty();
-      for (const Circle& c : circles) {
+      bool in = circles.empty() && !options.coverage.sensors;
+      if (options.coverage.sensors) in = options.coverage.sensors(grid[g], i);
+      for (Circle& c : circles) {
+        if (in && c.seen) continue;  // unseen circles are all asked, for the warning below
         double cx = c.x_m, cy = c.y_m;
         if (!c.fixed) {
           const int at = vessel_pos[static_cast<std::size_t>(c.vessel)];
@@ -422,7 +428,8 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
         }
         if (length(p.x_m - cx, p.y_m - cy) <= c.r_m) {
           in = true;
-          break;
+          if (!c.seen) c.seen = true, ++circles_seen;
+          if (circles_seen == circles.size()) break;
         }
       }
       if (in && !limits.empty()) {
@@ -574,6 +581,11 @@ ScoreResult score_tracks(const TruthTable& truth, const std::vector<TrackFile>& 
                       result.by_type[truth.vessels[v].type]);
   }
   for (auto& [type, sums] : result.by_type) sums.has_false_tracks = false;
+  for (const Circle& c : circles)
+    if (!c.seen)
+      result.warnings.push_back("coverage: " + c.name + ": no truth within " +
+                                std::to_string(static_cast<long>(c.r_m)) +
+                                " m at any step: that sensor adds nothing to the score");
   return result;
 }
 

@@ -4,7 +4,9 @@
 // without a geo-reference, metres in the network frame.
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vw::score {
@@ -34,6 +36,7 @@ struct TrackFile {
   std::vector<TrackSample> samples;
   std::vector<std::string> warnings;
   std::optional<PartialRead> partial;
+  std::set<std::pair<int, int>> cat010_sources;  // (SAC, SIC) of the CAT010 track reports
 };
 
 }  // namespace vw::score

@@ -39,6 +39,7 @@ TruthTable read_truth_csv(const std::string& path) {
   table.geographic = column_index(header, "lat_deg") >= 0 && column_index(header, "lon_deg") >= 0;
   const std::size_t a_col = table.geographic ? need("lat_deg") : need("x_m");
   const std::size_t b_col = table.geographic ? need("lon_deg") : need("y_m");
+  const int net_x_col = column_index(header, "x_m"), net_y_col = column_index(header, "y_m");
   std::unordered_map<std::string, int> vessel_index;
   std::map<long long, std::size_t> step_of_ms;
   long long last_ms = LLONG_MIN;
@@ -74,6 +75,10 @@ TruthTable read_truth_csv(const std::string& path) {
       plane->to_plane(a, b, p.x_m, p.y_m);
     } else {
       p.x_m = a, p.y_m = b;
+    }
+    if (net_x_col >= 0 && net_y_col >= 0) {
+      number(static_cast<std::size_t>(net_x_col), p.net_x_m);
+      number(static_cast<std::size_t>(net_y_col), p.net_y_m);
     }
     id.assign(f[id_col]);
     auto [it, added] = vessel_index.try_emplace(id, static_cast<int>(table.vessels.size()));

@@ -15,6 +15,7 @@ struct TruthPoint {
   double x_m = 0.0, y_m = 0.0;
   double vx_mps = 0.0, vy_mps = 0.0;  // over ground
   double heading_deg = 0.0;
+  double net_x_m = 0.0, net_y_m = 0.0;  // network frame (x_m, y_m of truth.csv; 0 without them)
 };
 
 struct TruthStep {

@@ -1,5 +1,5 @@
 vw_add_test(vw_score_test
-  SOURCES scorer_test.cpp track_readers_test.cpp coverage_test.cpp
+  SOURCES scorer_test.cpp track_readers_test.cpp coverage_test.cpp sensor_coverage_test.cpp
   LIBS vw::score)
 
 # End to end: a real run scored against its own truth and against copies a script perturbs

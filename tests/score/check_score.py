@@ -281,6 +281,59 @@ check(s_radar["coverage"]["rule"] == "radar" and len(s_radar["coverage"]["circle
 check(0 < s_radar["siap"]["counts"]["truth_steps"] <= s_all["siap"]["counts"]["truth_steps"], "coverage: truth steps")
 check(s_radar["siap"]["completeness"] == 1.0, "coverage: completeness")
 
+# 10b. Coverage of chosen sensors. radar:ID is that site's viewshed: within its circle, never
+# more truth-steps than the circle; a site far from every vessel covers nothing and says so.
+s_ws = score("cov_ws", [os.path.join(run_dir, "truth.csv")], "--scenario",
+             os.path.join(source, "scenarios/radar_chesapeake.json"), "--coverage", "radar:western_shore")
+check(s_ws["coverage"]["rule"] == "radar:western_shore", f"coverage rule: {s_ws['coverage']['rule']}")
+check(0 < s_ws["siap"]["counts"]["truth_steps"] <= s_radar["siap"]["counts"]["truth_steps"],
+      f"viewshed: {s_ws['siap']['counts']['truth_steps']} truth steps, circles {s_radar['siap']['counts']['truth_steps']}")
+check(s_ws["siap"]["completeness"] == 1.0 and "by_type" in s_ws and len(s_ws["by_type"]) > 0, "viewshed: by_type table")
+far = json.load(open(os.path.join(source, "scenarios/radar_chesapeake.json")))
+base = os.path.join(source, "scenarios")
+far["sumo"]["net"] = os.path.normpath(os.path.join(base, far["sumo"]["net"]))
+far["sumo"]["routes"] = [os.path.normpath(os.path.join(base, r)) for r in far["sumo"]["routes"]]
+far["radar"]["world"] = os.path.normpath(os.path.join(base, far["radar"]["world"]))
+far["radar"]["sites"][1]["lat_deg"] = 38.5  # Kent Island moved 50 km south: no vessel in range
+far_path = os.path.join(out, "far_site.json")
+json.dump(far, open(far_path, "w"))
+p = run(["score", run_dir, "--tracks", os.path.join(run_dir, "truth.csv"), "--scenario", far_path,
+         "--coverage", "radar:western_shore,radar:kent_island", "--out", os.path.join(out, "far"), "--no-plots"])
+check("radar:kent_island covers no truth" in p.stderr, f"far site: no warning: {p.stderr}")
+p = run(["score", run_dir, "--tracks", os.path.join(run_dir, "truth.csv"), "--scenario", far_path,
+         "--coverage", "radar:nowhere", "--out", os.path.join(out, "nowhere"), "--no-plots"], expect=1)
+check("radar:nowhere" in p.stderr and "far_site.json" in p.stderr, f"unknown radar: {p.stderr}")
+check(not os.path.exists(os.path.join(out, "nowhere", "score.json")), "unknown radar: a score.json was written")
+
+# 10c. ais:STATION is what the station received in the run: a copy of the run with a shore
+# station (3 km range); its log decoded by python3-ais gives, per truth step, whether a message
+# from that vessel came within the last 30 s: the scorer must count exactly those truth-steps.
+ais_case = json.load(open(os.path.join(source, "tests/score/data/score_run.json")))
+sbase = os.path.join(source, "tests/score/data")
+ais_case["sumo"]["net"] = os.path.normpath(os.path.join(sbase, ais_case["sumo"]["net"]))
+ais_case["sumo"]["routes"] = [os.path.normpath(os.path.join(sbase, r)) for r in ais_case["sumo"]["routes"]]
+ais_case["shore_stations"] = {"annapolis": {
+    "position": {"lat_deg": 38.975, "lon_deg": -76.43}, "antenna_height_m": 20,
+    "ais": {"receiver": True, "base_station_mmsi": 3669001, "max_range_km": 4,
+            "output": {"udp": False, "log_file": "ais_annapolis.log"}}}}
+ais_path = os.path.join(out, "ais_case.json")
+json.dump(ais_case, open(ais_path, "w"))
+ais_run = os.path.join(out, "ais_run")
+run(["run", ais_path, "--out", ais_run, "--quiet"])
+s_ais = score("cov_ais", [os.path.join(ais_run, "truth.csv")], "--scenario", ais_path, "--coverage", "ais:annapolis")
+decoder = os.path.join(source, "tests/score/ais_receptions.py")
+log = os.path.join(ais_run, "ais_annapolis.log")
+r = subprocess.run(["/usr/bin/python3", decoder, log, os.path.join(ais_run, "truth.csv"), str(START_UTC), "30"],
+                   capture_output=True, text=True)
+check(r.returncode == 0, f"python3-ais on {log}: {r.stderr[-800:]}")
+if r.returncode == 0:
+    e = json.loads(r.stdout)
+    check(e["vessels_heard"] > 0 and 0 < e["covered_truth_rows"] < e["truth_rows"], f"ais: {e}")
+    check(s_ais["siap"]["counts"]["truth_steps"] == e["covered_truth_rows"],
+          f"ais coverage: the scorer counts {s_ais['siap']['counts']['truth_steps']} truth-steps, "
+          f"python3-ais on the log gives {e['covered_truth_rows']}")
+    check(s_ais["coverage"]["rule"] == "ais:annapolis", f"ais rule {s_ais['coverage']['rule']}")
+
 # 11. Bad input: clear errors naming the file; tracks outside the run's time: a warning.
 bad = os.path.join(out, "bad.txt")
 open(bad, "w").write("not tracks\n")
