@@ -33,6 +33,16 @@ DfSystem::DfSystem(DirectionFinderSetup setup, const DfSystemContext& context)
     }
     stations_.push_back(std::move(s));
   }
+  double search_m = 0.0;
+  for (const Station& s : stations_) search_m = std::max(search_m, s.config.model.multipath_land_m);
+  if (!context_.world_file.empty() && context_.georeference && search_m > 0.0) {
+    try {
+      shore_ = std::make_unique<ShoreDistance>(context_.world_file, search_m);
+    } catch (const std::runtime_error& e) {
+      throw core::ConfigError(context_.scenario_file, "/world", e.what(),
+                              "give enc2sumo's NAME.world.json, or set multipath_land_m to 0");
+    }
+  }
   // Logs last: every UDP destination is known good before a file exists.
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     Station& s = stations_[i];
@@ -98,16 +108,23 @@ void DfSystem::measure_before(double utc_s) {
   const auto end =
       std::lower_bound(pending_.begin(), pending_.end(), utc_s,
                        [](const Transmission& t, double limit) { return t.utc_s < limit; });
+  // The transmitter's distance to the nearest shore (negative: none within any station's
+  // multipath distance, or no chart), once per transmission for every station.
+  shore_m_.clear();
+  for (auto it = pending_.begin(); it != end; ++it)
+    shore_m_.push_back(shore_ ? shore_->distance_m(context_.georeference->to_net(it->sender))
+                              : -1.0);
   for (Station& s : stations_) {
     for (auto it = pending_.begin(); it != end; ++it) {
       const Transmission& t = *it;
-      // The distance to land is not known to the run yet: no multipath term (docs).
-      const auto b = measure_bearing(s.config.position, t.sender, -1.0, s.config.model, s.rng);
+      const double shore_m = shore_m_[static_cast<std::size_t>(it - pending_.begin())];
+      const auto b = measure_bearing(s.config.position, t.sender, shore_m, s.config.model, s.rng);
       if (!b) {
         ++s.out_of_range;
         continue;
       }
       ++s.bearings;
+      s.multipath += shore_m >= 0.0 && shore_m < s.config.model.multipath_land_m;
       DfReport r;
       r.station = s.config.id;
       r.utc_s = t.utc_s;
@@ -156,7 +173,9 @@ void DfSystem::finish() {
 nlohmann::json DfSystem::metrics() const {
   nlohmann::json stations = nlohmann::json::object();
   for (const Station& s : stations_) {
-    nlohmann::json j{{"bearings", s.bearings}, {"out_of_range", s.out_of_range}};
+    nlohmann::json j{{"bearings", s.bearings},
+                     {"out_of_range", s.out_of_range},
+                     {"multipath_bearings", s.multipath}};
     if (s.log) j["log_file"] = s.log->path();
     if (s.udp) {
       const auto c = s.udp->counters();
@@ -169,6 +188,7 @@ nlohmann::json DfSystem::metrics() const {
   return {{"ais_bursts_heard", ais_bursts_},
           {"voice_calls", voice_calls_made_},
           {"voice_calls_missed", missed_calls_.size()},
+          {"multipath", shore_ ? "on" : "off (no world file or no geo-reference)"},
           {"stations", stations}};
 }
 

@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "core/geodesy.h"
 #include "core/random_stream.h"
 #include "direction_finder/df_config.h"
+#include "direction_finder/shore_distance.h"
 #include "io/nmea_log_writer.h"
 #include "io/udp_sender.h"
 #include "vessel/traffic_view.h"
@@ -22,6 +24,8 @@ struct DfSystemContext {
   std::string scenario_file;  // for error messages
   std::string out_dir;        // relative log files go here
   std::uint64_t seed = 1;
+  std::string world_file;  // the run's chart ("" = none: no multipath term)
+  const core::NetGeoreference* georeference = nullptr;
 };
 
 class DfSystem : public vessel::StepObserver {
@@ -51,7 +55,7 @@ class DfSystem : public vessel::StepObserver {
     core::RandomStream rng{0};
     std::unique_ptr<io::NmeaLogWriter> log;
     std::unique_ptr<io::UdpSender> udp;
-    std::uint64_t bearings = 0, out_of_range = 0;
+    std::uint64_t bearings = 0, out_of_range = 0, multipath = 0;
   };
   void add_voice_calls(const vessel::TrafficView& view);
   // Measures, in time order, the pending transmissions that started before utc_s.
@@ -62,6 +66,8 @@ class DfSystem : public vessel::StepObserver {
   std::size_t next_scheduled_ = 0;
   std::vector<Station> stations_;
   std::vector<Transmission> pending_;
+  std::unique_ptr<ShoreDistance> shore_;  // when the run has a chart and a DF a multipath term
+  std::vector<double> shore_m_;           // per pending transmission measured now
   std::map<std::string, core::RandomStream> voice_rng_;  // drawn calls, per vessel
   std::vector<std::string> missed_calls_;                // scheduled for a vessel not there
   std::uint64_t voice_calls_made_ = 0, ais_bursts_ = 0;

@@ -33,7 +33,7 @@ std::vector<std::unique_ptr<vessel::StepObserver>> build_step_observers(
   }
   auto direction_finders = direction_finder::build_df_system(
       scenario.sections.direction_finders, scenario.sections.voice_calls,
-      {scenario.file, context.out_dir, context.seed});
+      {scenario.file, context.out_dir, context.seed, scenario.world_file, context.georeference});
   if (ais_system && direction_finders) {
     // The DFs take a bearing on every AIS burst; they step after the AIS system.
     ais_system->add_burst_listener([df = direction_finders.get()](const vw::ais::BurstOnAir& b) {

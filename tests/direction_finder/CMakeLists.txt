@@ -1,5 +1,5 @@
 vw_add_test(vw_direction_finder_test
-  SOURCES df_bearing_model_test.cpp df_sentence_test.cpp df_config_test.cpp
+  SOURCES df_bearing_model_test.cpp df_sentence_test.cpp df_config_test.cpp shore_distance_test.cpp
   LIBS vw::direction_finder)
 add_dependencies(vw_direction_finder_test vwsim)  # for the end-to-end test below
 
