@@ -60,7 +60,7 @@ std::shared_ptr<score::SensorCoverage> build_sensor_coverage(const scenario::Sce
                   [](const auto& c) { return c.kind == score::SensorChoice::Kind::kRadar; });
   if (any_radar) {
     if (!s.sections.radar.is_object())
-      throw std::invalid_argument("--coverage: " + scenario_name(s) + " has no radar section");
+      throw std::runtime_error("--coverage: " + scenario_name(s) + " has no radar section");
     const std::optional<core::NetGeoreference> geo = georeference_of(s);
     const radar::RadarSectionConfig rc = radar::read_radar_section(
         s.sections.radar, s.file, s.base_directory, geo ? &*geo : nullptr);
@@ -86,9 +86,9 @@ std::shared_ptr<score::SensorCoverage> build_sensor_coverage(const scenario::Sce
         found = true;
       }
       if (!found)
-        throw std::invalid_argument("--coverage radar:" + c.id + ": " + scenario_name(s) +
-                                    " has no radar site or ship radar with that id (/radar/sites/"
-                                    "*/id, /radar/vessels/*/vessel_id)");
+        throw std::runtime_error("--coverage radar:" + c.id + ": " + scenario_name(s) +
+                                 " has no radar site or ship radar with that id (/radar/sites/"
+                                 "*/id, /radar/vessels/*/vessel_id)");
     }
     vessel::VesselLibrary library;
     library.add_directory(vessel::default_vessel_library_directory());
@@ -103,18 +103,18 @@ std::shared_ptr<score::SensorCoverage> build_sensor_coverage(const scenario::Sce
     const nlohmann::json& stations = s.sections.shore_stations;
     if (!stations.is_object() || !stations.contains(c.id) || !stations[c.id].is_object() ||
         !stations[c.id].contains("ais"))
-      throw std::invalid_argument("--coverage ais:" + c.id + ": " + scenario_name(s) +
-                                  " has no shore station '" + c.id +
-                                  "' with an AIS receiver (/shore_stations/" + c.id + "/ais)");
+      throw std::runtime_error("--coverage ais:" + c.id + ": " + scenario_name(s) +
+                               " has no shore station '" + c.id +
+                               "' with an AIS receiver (/shore_stations/" + c.id + "/ais)");
     const nlohmann::json& ais = stations[c.id]["ais"];
     std::string log = "ais_" + c.id + ".log";
     if (ais.contains("output") && ais["output"].is_object() && ais["output"].contains("log_file")) {
       const auto& l = ais["output"]["log_file"];
       if (!l.is_string())
-        throw std::invalid_argument("--coverage ais:" + c.id + ": " + scenario_name(s) +
-                                    ": /shore_stations/" + c.id +
-                                    "/ais/output/log_file is off, so the run has no record of "
-                                    "what the station received (give it a log_file and run again)");
+        throw std::runtime_error("--coverage ais:" + c.id + ": " + scenario_name(s) +
+                                 ": /shore_stations/" + c.id +
+                                 "/ais/output/log_file is off, so the run has no record of "
+                                 "what the station received (give it a log_file and run again)");
       log = l.get<std::string>();
     }
     setup.ais.push_back(

@@ -23,8 +23,8 @@ struct SensorCoverageRequest {
   std::map<std::string, std::uint32_t> mmsi_of_vessel;
 };
 
-// Throws std::invalid_argument naming the scenario file and the sensor when it is not in the
-// scenario, std::runtime_error when a station's log cannot be read.
+// Throws std::runtime_error naming the scenario file and the sensor when it is not in the
+// scenario, or the log file when a station's log cannot be read.
 std::shared_ptr<score::SensorCoverage> build_sensor_coverage(const scenario::Scenario& s,
                                                              const SensorCoverageRequest& request,
                                                              const score::TruthTable& truth);

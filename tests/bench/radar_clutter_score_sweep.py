@@ -3,8 +3,9 @@
 
 Runs the sweep scenarios/radar_processing_clutter_sweep.json (sea state 1, 3, 5 x rain 0, 4,
 16 mm/h over the Bay Bridge channel, on scenarios/radar_chesapeake_processing.json), scores
-each radar's CAT010 pcap with `vwsim score` against the run's truth (coverage: the scenario's
-range circles), writes OUT_DIR/clutter_scores.csv and a PNG plot (gnuplot).
+each radar's CAT010 pcap with `vwsim score` against the run's truth (coverage: by default the
+viewshed of the radar whose SAC/SIC the pcap carries), writes OUT_DIR/clutter_scores.csv and a
+PNG plot (gnuplot).
 usage: radar_clutter_score_sweep.py VWSIM SOURCE_DIR OUT_DIR [PNG]
 """
 import csv
@@ -28,6 +29,7 @@ with open(os.path.join(sweep_dir, "summary.csv")) as f:
             sys.exit(f"{case['run']}: {case['status']} {case['error']}")
         run_dir = os.path.join(sweep_dir, "runs", case["run"])
         rain = json.load(open(os.path.join(run_dir, "scenario.json")))["radar"]["effects"]["rain_cells"]
+        radars = json.load(open(os.path.join(run_dir, "summary.json")))["observers"]["radar"]["radars"]
         rain_mm_h = rain[0]["rate_mm_h"] if rain else 0
         for radar, mode in RADARS:
             score_dir = os.path.join(run_dir, "score_" + radar)
@@ -43,7 +45,12 @@ with open(os.path.join(sweep_dir, "summary.csv")) as f:
                          "spuriousness": round(siap["spuriousness"] or 0, 4),
                          "positional_accuracy_m": round(siap["positional_accuracy_m"] or 0, 2),
                          "track_number_changes": siap["track_number_changes"],
-                         "gospa_mean_m": round(s["gospa"]["mean_m"], 1)})
+                         "gospa_mean_m": round(s["gospa"]["mean_m"], 1),
+                         "coverage": s["coverage"]["rule"],
+                         "truth_steps": siap["counts"]["truth_steps"],
+                         "false_track_steps": siap["counts"]["false_track_steps"],
+                         "detected_cells": radars[radar]["processing"].get("detected_cells", ""),
+                         "false_plots": radars[radar]["processing"].get("false_plots", "")})
 
 with open(os.path.join(out_dir, "clutter_scores.csv"), "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0]))

@@ -320,7 +320,9 @@ ais_path = os.path.join(out, "ais_case.json")
 json.dump(ais_case, open(ais_path, "w"))
 ais_run = os.path.join(out, "ais_run")
 run(["run", ais_path, "--out", ais_run, "--quiet"])
-s_ais = score("cov_ais", [os.path.join(ais_run, "truth.csv")], "--scenario", ais_path, "--coverage", "ais:annapolis")
+run(["score", ais_run, "--tracks", os.path.join(ais_run, "truth.csv"), "--scenario", ais_path,
+     "--coverage", "ais:annapolis", "--out", os.path.join(out, "cov_ais"), "--no-plots"])
+s_ais = json.load(open(os.path.join(out, "cov_ais", "score.json")))
 decoder = os.path.join(source, "tests/score/ais_receptions.py")
 log = os.path.join(ais_run, "ais_annapolis.log")
 r = subprocess.run(["/usr/bin/python3", decoder, log, os.path.join(ais_run, "truth.csv"), str(START_UTC), "30"],
