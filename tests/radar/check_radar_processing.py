@@ -7,7 +7,8 @@ and tracks arrive over UDP as the pcap holds them; tshark decodes every CAT010 f
 malformed or expert mark; the plots lie within the radar's resolution of a vessel of truth.csv
 (range cell or pulse, half the beam across, half the hull along); confirmed tracks follow the
 vessels and keep their numbers; the tracks CSV has the columns of truth.csv; pynmea2 parses
-every TTM/TLL and each TLL is a track of the CSV; a second run gives the same bytes.
+every TTM/TLL and each TLL is a track of the CSV, TTM numbers are 1-99 and unique among live
+tracks, the same sentences arrive over UDP (nmea_udp); a second run gives the same bytes.
 usage: check_radar_processing.py VWSIM ENC2SUMO OUT_DIR SOURCE_DIR
 """
 import bisect
@@ -322,18 +323,20 @@ if os.path.exists(nmea_path):
     check(len(tll) == len(ttm), f"{len(ttm)} TTM but {len(tll)} TLL")
     # Each TLL is a track of the ship radar's tracks CSV (same time and position); a CSV track
     # keeps one TTM number, numbers are 1…99, and no two tracks hold one number at once.
-    csv_rows = collections.defaultdict(list)  # position → track ids
+    csv_rows = collections.defaultdict(list)  # position to 3 decimals → (lat, lon, track id)
     spans = collections.defaultdict(lambda: [1e18, -1e18])  # track id → first, last t_s
     for line in open(os.path.join(run1, "tracks_ship.ferry_1.csv")).read().splitlines()[1:]:
         v = line.split(",")
-        csv_rows[(round(float(v[4]), 5), round(float(v[5]), 5))].append(int(v[1]))
+        csv_rows[(round(float(v[4]), 3), round(float(v[5]), 3))].append((float(v[4]), float(v[5]), int(v[1])))
         spans[int(v[1])][0] = min(spans[int(v[1])][0], float(v[0]))
         spans[int(v[1])][1] = max(spans[int(v[1])][1], float(v[0]))
     tracking = [d for d in tll if d["st"] == "T"]  # "L": the last report, not in the CSV
     number_of = collections.defaultdict(set)  # CSV track → TTM numbers
     near = 0
     for d in tracking:
-        ids = csv_rows.get((round(d["lat"], 5), round(d["lon"], 5)), [])
+        ids = [i for da in (-0.001, 0, 0.001) for do in (-0.001, 0, 0.001)
+               for a, o, i in csv_rows.get((round(d["lat"] + da, 3), round(d["lon"] + do, 3)), [])
+               if abs(a - d["lat"]) < 1e-5 and abs(o - d["lon"]) < 1e-5]
         near += bool(ids)
         for i in ids[:1]:
             number_of[i].add(d["n"])

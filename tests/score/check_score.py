@@ -306,15 +306,16 @@ check("radar:nowhere" in p.stderr and "far_site.json" in p.stderr, f"unknown rad
 check(not os.path.exists(os.path.join(out, "nowhere", "score.json")), "unknown radar: a score.json was written")
 
 # 10c. ais:STATION is what the station received in the run: a copy of the run with a shore
-# station (3 km range); its log decoded by python3-ais gives, per truth step, whether a message
+# station (6.5 km range, some vessels in it, some not); its log decoded by python3-ais gives, per truth step, whether a message
 # from that vessel came within the last 30 s: the scorer must count exactly those truth-steps.
 ais_case = json.load(open(os.path.join(source, "tests/score/data/score_run.json")))
 sbase = os.path.join(source, "tests/score/data")
 ais_case["sumo"]["net"] = os.path.normpath(os.path.join(sbase, ais_case["sumo"]["net"]))
 ais_case["sumo"]["routes"] = [os.path.normpath(os.path.join(sbase, r)) for r in ais_case["sumo"]["routes"]]
+ais_case["ais"] = {}  # every vessel gets a transponder
 ais_case["shore_stations"] = {"annapolis": {
-    "position": {"lat_deg": 38.975, "lon_deg": -76.43}, "antenna_height_m": 20,
-    "ais": {"receiver": True, "base_station_mmsi": 3669001, "max_range_km": 4,
+    "position": {"lat_deg": 38.96, "lon_deg": -76.40}, "antenna_height_m": 20,
+    "ais": {"receiver": True, "base_station_mmsi": 3669001, "max_range_km": 6.5,
             "output": {"udp": False, "log_file": "ais_annapolis.log"}}}}
 ais_path = os.path.join(out, "ais_case.json")
 json.dump(ais_case, open(ais_path, "w"))
