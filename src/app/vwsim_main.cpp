@@ -26,7 +26,7 @@ namespace {
 const char* const kUsage =
     "usage: vwsim run [SCENARIO.json] [--out DIR] [--duration S] [--seed N] [--quiet]\n"
     "                 [--real-time [FACTOR]] [--traci-port P] [--traci-clients N]\n"
-    "                 [--traci-wait S] [--gui]\n"
+    "                 [--traci-wait S] [--traci-timeout S] [--gui]\n"
     "                 [--threads 1|2] [--web PORT]\n"
     "  Runs a scenario (the embedded default when none is given) and writes\n"
     "  DIR/truth.csv and DIR/summary.json (DIR defaults to vw-out/<scenario name>).\n"
@@ -34,6 +34,7 @@ const char* const kUsage =
     "  and stamps outputs with the real UTC.\n"
     "  --traci-port serves TraCI on port P to N external clients (default 1) that can take\n"
     "  the helm of any vessel (docs/traci.md), waiting S seconds for them (default 60);\n"
+    "  --traci-timeout drops a client the run has waited S seconds for (default 60);\n"
     "  --gui shows the run in sumo-gui.\n"
     "  --threads 1 keeps the whole step on one thread; 2 always runs pilots, models and outputs\n"
     "  beside SUMO's calls (default: from 64 vessels under way on). Outputs are the same.\n"
@@ -70,6 +71,7 @@ int run_command(const std::vector<std::string>& args) {
   std::optional<int> traci_port;
   std::optional<int> traci_clients;
   std::optional<double> traci_wait_s;
+  std::optional<double> traci_timeout_s;
   bool gui = false;
   std::optional<int> web_port;
   bool real_time_given = false;
@@ -120,6 +122,13 @@ int run_command(const std::vector<std::string>& args) {
       if (!(*traci_wait_s > 0.0 && *traci_wait_s <= vw::scenario::kMaxTraciWaitS))
         throw std::invalid_argument("--traci-wait must be a number of seconds above 0, at most " +
                                     std::to_string(static_cast<int>(vw::scenario::kMaxTraciWaitS)));
+    } else if (a == "--traci-timeout") {
+      traci_timeout_s = vw::core::parse_cli_number(a, value());
+      if (!(*traci_timeout_s >= vw::scenario::kMinTraciClientTimeoutS &&
+            *traci_timeout_s <= vw::scenario::kMaxTraciClientTimeoutS))
+        throw std::invalid_argument(
+            "--traci-timeout must be a number of seconds from 0.5 to " +
+            std::to_string(static_cast<int>(vw::scenario::kMaxTraciClientTimeoutS)));
     } else if (a == "--web") {
       web_port = whole_number(a, vw::core::parse_cli_number(a, value()), 0, 65535);
     } else if (a == "--gui") {
@@ -138,8 +147,9 @@ int run_command(const std::vector<std::string>& args) {
   vw::scenario::Scenario scenario = scenario_file.empty()
                                         ? vw::scenario::default_scenario()
                                         : vw::scenario::read_scenario_file(scenario_file);
-  if (traci_port || traci_clients || traci_wait_s) scenario.traci.enabled = true;
+  if (traci_port || traci_clients || traci_wait_s || traci_timeout_s) scenario.traci.enabled = true;
   if (traci_wait_s) scenario.traci.wait_for_client_s = *traci_wait_s;
+  if (traci_timeout_s) scenario.traci.client_timeout_s = *traci_timeout_s;
   if (traci_port) scenario.traci.port = *traci_port;
   if (traci_clients) scenario.traci.clients = *traci_clients;
   if (gui) scenario.traci.gui = true;

@@ -40,14 +40,17 @@ std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string
   if (settings.external_clients < 0) throw BackendError("the number of TraCI clients must be >= 0");
   if (!(settings.wait_for_clients_s > 0.0) || !std::isfinite(settings.wait_for_clients_s))
     throw BackendError("the wait for TraCI clients must be a positive number of seconds");
+  if (!(settings.client_timeout_s > 0.0) || !std::isfinite(settings.client_timeout_s))
+    throw BackendError("the TraCI client timeout must be a positive number of seconds");
   vw::core::ensure_sumo_home();  // the sumo (or sumo-gui) child inherits it
   auto companions = std::make_shared<TraciCompanions>();
   // External clients connect to our port; SUMO serves a free port behind it (traci_proxy.h).
   int sumo_port = settings.port;
   if (settings.external_clients > 0) {
     sumo_port = free_local_port();
-    companions->port = std::make_unique<TraciProxy>(
-        settings.port, sumo_port, settings.external_clients, settings.check_parameter);
+    companions->port =
+        std::make_unique<TraciProxy>(settings.port, sumo_port, settings.external_clients,
+                                     settings.check_parameter, settings.client_timeout_s);
   }
   std::vector<std::string> command{settings.gui ? "sumo-gui" : "sumo"};
   command.insert(command.end(), sumo_args.begin(), sumo_args.end());

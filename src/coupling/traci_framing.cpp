@@ -1,5 +1,6 @@
 #include "coupling/traci_framing.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace vw::coupling {
@@ -66,8 +67,47 @@ FramedMessage frame_client_message(std::string_view bytes) {
   return m;
 }
 
+int MessageCounter::feed(std::string_view bytes) {
+  int completed = 0;
+  std::size_t at = 0;
+  while (at < bytes.size()) {
+    if (left_ > 0) {
+      const std::size_t take = std::min(left_, bytes.size() - at);
+      left_ -= take;
+      at += take;
+      if (left_ == 0) ++completed;
+      continue;
+    }
+    header_[header_bytes_++] = static_cast<unsigned char>(bytes[at++]);
+    if (header_bytes_ < 4) continue;
+    header_bytes_ = 0;
+    std::uint32_t length = 0;
+    for (const unsigned char b : header_) length = (length << 8) | b;
+    left_ = length > 4 ? length - 4 : 0;
+    if (left_ == 0) ++completed;
+  }
+  return completed;
+}
+
 bool is_first_message_command(int command_id) {
   return command_id == traci_command::kGetVersion || command_id == traci_command::kSetOrder;
+}
+
+std::string error_status(int command_id, const std::string& description) {
+  constexpr int kResultError = 0xff;
+  const std::string text = description.substr(0, 240);
+  std::string status;
+  status.push_back(static_cast<char>(1 + 1 + 1 + 4 + text.size()));
+  status.push_back(static_cast<char>(command_id));
+  status.push_back(static_cast<char>(kResultError));
+  put_u32(status, static_cast<std::uint32_t>(text.size()));
+  return status + text;
+}
+
+std::string whole_message(const std::string& content) {
+  std::string m;
+  put_u32(m, static_cast<std::uint32_t>(4 + content.size()));
+  return m + content;
 }
 
 std::string set_order_message(int order) {

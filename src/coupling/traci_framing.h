@@ -42,6 +42,25 @@ FramedMessage frame_client_message(std::string_view bytes);
 // getVersion and setOrder only; anything else ends SUMO).
 bool is_first_message_command(int command_id);
 
+// Counts the whole messages in a stream of SUMO's answers (each a 4-byte length, itself
+// included, and its content), fed in pieces as they arrive. SUMO answers every message of a
+// client with exactly one message: the port knows from it whether SUMO waits for the client.
+class MessageCounter {
+ public:
+  // The number of messages that `bytes` completes.
+  int feed(std::string_view bytes);
+
+ private:
+  unsigned char header_[4] = {};
+  std::size_t header_bytes_ = 0;
+  std::size_t left_ = 0;  // content bytes of the current message still to come
+};
+
+// One command's error status (as SUMO answers a command it refuses), and a whole message of
+// such statuses. Clients read a status's length as one byte: the description is cut to fit.
+std::string error_status(int command_id, const std::string& description);
+std::string whole_message(const std::string& content);
+
 // Whole messages vwsim sends in place of a client that is gone.
 std::string set_order_message(int order);
 std::string close_message();

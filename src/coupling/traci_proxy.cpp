@@ -7,12 +7,15 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <string_view>
 
+#include "coupling/traci_command_check.h"
 #include "coupling/traci_framing.h"
 #include "coupling/traffic_backend.h"
 
@@ -23,7 +26,6 @@ constexpr int kCmdSetVehicleVariable = 0xc4;
 constexpr int kVarParameter = 0x7e;
 constexpr int kTypeCompound = 0x0f;
 constexpr int kTypeString = 0x0c;
-constexpr int kResultError = 0xff;
 
 // Reads big-endian integers and TraCI strings from a message, failing softly at its end.
 class Reader {
@@ -52,11 +54,6 @@ class Reader {
   const std::string& s_;
   std::size_t at_;
 };
-
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int shift = 24; shift >= 0; shift -= 8)
-    out.push_back(static_cast<char>((v >> shift) & 0xff));
-}
 
 bool send_all(int fd, const char* data, std::size_t n) {
   while (n > 0) {
@@ -113,17 +110,7 @@ std::optional<SetParameterCommand> parse_vehicle_set_parameter(const std::string
 }
 
 std::string error_status_message(int command_id, const std::string& description) {
-  // Clients read the status length as one byte: keep the whole status under 256 bytes.
-  const std::string text = description.substr(0, 240);
-  std::string status;
-  status.push_back(static_cast<char>(1 + 1 + 1 + 4 + text.size()));
-  status.push_back(static_cast<char>(command_id));
-  status.push_back(static_cast<char>(kResultError));
-  put_u32(status, static_cast<std::uint32_t>(text.size()));
-  status += text;
-  std::string message;
-  put_u32(message, static_cast<std::uint32_t>(4 + status.size()));
-  return message + status;
+  return whole_message(error_status(command_id, description));
 }
 
 int free_local_port() {
@@ -142,8 +129,12 @@ int free_local_port() {
   return ntohs(a.sin_port);
 }
 
-TraciProxy::TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check)
-    : sumo_port_(sumo_port), places_(places), check_(std::move(check)) {
+TraciProxy::TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check,
+                       double client_timeout_s)
+    : sumo_port_(sumo_port),
+      places_(places),
+      check_(std::move(check)),
+      client_timeout_s_(client_timeout_s) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
@@ -171,7 +162,8 @@ TraciProxy::~TraciProxy() {
 }
 
 TraciPortCounters TraciProxy::counters() const {
-  return {places_taken_.load(), lost_.load(), refused_.load()};
+  return {places_taken_.load(), lost_.load(), refused_.load(), timed_out_.load(),
+          malformed_.load()};
 }
 
 int TraciProxy::wait_for_clients(std::chrono::steady_clock::time_point deadline,
@@ -224,6 +216,11 @@ bool TraciProxy::receive_first_message(int client_fd, std::string& pending) {
       return false;
     }
     if (m.verdict == FramedMessage::Verdict::whole) {
+      if (const auto problem =
+              check_client_commands(std::string_view(pending).substr(0, m.length))) {
+        refuse("malformed first message: " + problem->reason);
+        return false;
+      }
       for (const int id : m.command_ids) {
         if (is_first_message_command(id)) continue;
         refuse("the first message must be getVersion or setOrder, not command " +
@@ -290,84 +287,197 @@ void TraciProxy::serve(int client_fd) {
   ::close(sumo_fd);
 }
 
+namespace {
+
+// Sends what the socket takes now from the front of `out`; false when the peer is gone.
+bool send_some(int fd, std::string& out, bool& progressed) {
+  progressed = false;
+  while (!out.empty()) {
+    const ssize_t sent = ::send(fd, out.data(), out.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (sent < 0 && errno == EINTR) continue;
+    if (sent < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
+    if (sent <= 0) return false;
+    out.erase(0, static_cast<std::size_t>(sent));
+    progressed = true;
+  }
+  return true;
+}
+
+std::string seconds_text(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", s);
+  return buffer;
+}
+
+}  // namespace
+
 void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
-  bool order_set = false;      // the client's setOrder went to SUMO
-  bool close_sent = false;     // the client's close went to SUMO
-  bool client_gone = false;    // EOF, reset or a failed send
-  bool client_faulty = false;  // bytes that are not TraCI
+  using Clock = std::chrono::steady_clock;
+  enum class Ending { none, client_gone, client_faulty, silent, not_reading, sumo_gone };
+  Ending ending = Ending::none;
+  bool order_set = false;   // the client's setOrder went to SUMO
+  bool close_sent = false;  // the client's close went to SUMO
+  int unanswered = 0;       // the client's messages SUMO has not answered yet
+  MessageCounter answers;
+  std::string to_client, to_sumo;  // bytes on their way, whole messages
+  const auto timeout = std::chrono::duration<double>(client_timeout_s_);
+  // Since when SUMO (and so the run) waits for the client's next message, and since when the
+  // client has taken none of the bytes waiting for it.
+  Clock::time_point waited_for_since = Clock::now();
+  Clock::time_point stalled_since = Clock::now();
   char buffer[65536];
-  while (!stop_) {
-    // Whole messages only: TraCI clients wait for the answer before they send the next one.
-    while (!client_gone && !client_faulty) {
+  while (!stop_ && ending == Ending::none) {
+    // Whole messages only, and one batch at a time: while SUMO has not taken the last ones, the
+    // client's further bytes wait in its socket (TraCI clients wait for each answer anyway).
+    while (to_sumo.empty()) {
       const FramedMessage m = frame_client_message(pending);
       if (m.verdict == FramedMessage::Verdict::incomplete) break;
       if (m.verdict == FramedMessage::Verdict::not_traci) {
         refuse("not TraCI: " + m.reason);
-        client_faulty = true;
+        ending = Ending::client_faulty;
         break;
       }
-      const std::string message = pending.substr(0, m.length);
+      std::string message = pending.substr(0, m.length);
       pending.erase(0, m.length);
+      if (const auto problem = check_client_commands(message)) {
+        // The framing holds, so the client stays in step: it gets a TraCI error instead.
+        ++malformed_;
+        std::fprintf(stderr, "vwsim: TraCI port: malformed %s; answered with a TraCI error\n",
+                     problem->reason.c_str());
+        if (to_client.empty()) stalled_since = Clock::now();
+        to_client += malformed_message_reply(message, *problem);
+        waited_for_since = Clock::now();
+        continue;
+      }
       const auto set = parse_vehicle_set_parameter(message);
       std::optional<std::string> error;
       if (set && set->key.rfind("vw.", 0) == 0 && check_)
         error = check_(set->object_id, set->key, set->value);
       if (error) {
         ++rejected_;
-        const std::string reply = error_status_message(kCmdSetVehicleVariable, *error);
-        client_gone = !send_all(client_fd, reply.data(), reply.size());
+        if (to_client.empty()) stalled_since = Clock::now();
+        to_client += error_status_message(kCmdSetVehicleVariable, *error);
+        waited_for_since = Clock::now();
         continue;
       }
-      if (!send_all(sumo_fd, message.data(), message.size())) return;  // SUMO is gone
+      to_sumo += message;
+      ++unanswered;
       for (const int id : m.command_ids) {
         order_set = order_set || id == traci_command::kSetOrder;
         close_sent = close_sent || id == traci_command::kClose;
       }
     }
-    if (client_gone || client_faulty) break;
-    pollfd p[2] = {{client_fd, POLLIN, 0}, {sumo_fd, POLLIN, 0}};
+    if (ending != Ending::none) break;
+    const auto now = Clock::now();
+    // (A client that stopped reading has usually stopped sending too: say the first.)
+    if (!to_client.empty() && now - stalled_since > timeout) {
+      ending = Ending::not_reading;
+      break;
+    }
+    if (unanswered == 0 && to_sumo.empty() && !close_sent && now - waited_for_since > timeout) {
+      ending = Ending::silent;
+      break;
+    }
+    const bool take_more = to_sumo.empty() && pending.size() <= kMaxClientMessageBytes;
+    const short client_events =
+        static_cast<short>((take_more ? POLLIN : 0) | (to_client.empty() ? 0 : POLLOUT));
+    const short sumo_events = static_cast<short>(POLLIN | (to_sumo.empty() ? 0 : POLLOUT));
+    pollfd p[2] = {{client_fd, client_events, 0}, {sumo_fd, sumo_events, 0}};
     if (::poll(p, 2, 100) <= 0) continue;
     if (p[1].revents & (POLLIN | POLLHUP | POLLERR)) {
-      const ssize_t n = ::recv(sumo_fd, buffer, sizeof buffer, 0);
-      if (n <= 0) return;  // SUMO closed (after the client's close, or SUMO ended)
-      client_gone = !send_all(client_fd, buffer, static_cast<std::size_t>(n));
-    }
-    if (!client_gone && (p[0].revents & (POLLIN | POLLHUP | POLLERR))) {
-      const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, 0);
-      if (n <= 0) {
-        client_gone = true;
-      } else {
-        pending.append(buffer, static_cast<std::size_t>(n));
+      const ssize_t n = ::recv(sumo_fd, buffer, sizeof buffer, MSG_DONTWAIT);
+      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
+        ending = Ending::sumo_gone;  // after the client's close, or SUMO ended
+        break;
+      }
+      if (n > 0) {
+        const std::string_view got(buffer, static_cast<std::size_t>(n));
+        unanswered = std::max(0, unanswered - answers.feed(got));
+        if (unanswered == 0) waited_for_since = Clock::now();
+        if (to_client.empty()) stalled_since = Clock::now();
+        to_client.append(got);
+        if (to_client.size() > kMaxClientBacklogBytes) {
+          ending = Ending::not_reading;
+          break;
+        }
       }
     }
-    if (client_gone) break;
+    bool progressed = false;
+    if ((p[1].revents & POLLOUT) && !send_some(sumo_fd, to_sumo, progressed)) {
+      ending = Ending::sumo_gone;
+      break;
+    }
+    if (p[0].revents & POLLOUT) {
+      if (!send_some(client_fd, to_client, progressed)) {
+        ending = Ending::client_gone;
+        break;
+      }
+      if (progressed) stalled_since = Clock::now();
+    }
+    if (p[0].revents & (POLLIN | POLLHUP | POLLERR)) {
+      const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, MSG_DONTWAIT);
+      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
+        ending = Ending::client_gone;
+      } else if (n > 0) {
+        pending.append(buffer, static_cast<std::size_t>(n));
+        waited_for_since = Clock::now();
+      }
+    }
   }
   if (stop_) return;
-  if (close_sent) {
-    drain_until_sumo_hangs_up(sumo_fd);  // SUMO has the client's close
+  if (ending == Ending::sumo_gone) {
+    // SUMO's last answers (to the client's close, or before SUMO ended) still go to the client,
+    // if it takes them soon.
+    const auto end = Clock::now() + std::chrono::seconds(1);
+    bool progressed = false;
+    while (!to_client.empty() && Clock::now() < end) {
+      pollfd p{client_fd, POLLOUT, 0};
+      if (::poll(&p, 1, 50) > 0 && !send_some(client_fd, to_client, progressed)) break;
+    }
     return;
   }
-  if (client_gone) {
-    ++lost_;
-    std::fprintf(stderr,
-                 "vwsim: TraCI port: a client went away without close(); the run goes on "
-                 "(its vessels return to their pilots when their lease runs out)\n");
+  if (close_sent) {
+    leave_sumo(sumo_fd, std::move(to_sumo));  // SUMO has (or gets) the client's close
+    return;
   }
+  const char* const goes_on =
+      "; the run goes on (its vessels return to their pilots when their lease runs out)";
+  if (ending == Ending::client_gone) {
+    ++lost_;
+    std::fprintf(stderr, "vwsim: TraCI port: a client went away without close()%s\n", goes_on);
+  } else if (ending == Ending::silent) {
+    ++timed_out_;
+    std::fprintf(stderr,
+                 "vwsim: TraCI port: a client sent nothing for %s s while the run waited for it "
+                 "(hung or stopped?); it is dropped (traci.client_timeout_s)%s\n",
+                 seconds_text(client_timeout_s_).c_str(), goes_on);
+  } else if (ending == Ending::not_reading) {
+    ++timed_out_;
+    std::fprintf(stderr,
+                 "vwsim: TraCI port: a client stopped reading its answers (%zu bytes waiting for "
+                 "it, none taken for %s s); it is dropped (traci.client_timeout_s)%s\n",
+                 to_client.size(), seconds_text(client_timeout_s_).c_str(), goes_on);
+  }
+  ::shutdown(client_fd, SHUT_RDWR);  // a dropped client learns it at once
   // Leave SUMO the way a client does. Before the first step SUMO takes nothing but getVersion
   // and setOrder, so a client gone that early first gets an order of its own.
-  const std::string bye =
+  to_sumo +=
       (order_set ? "" : set_order_message(kFirstOrderOfReleasedPlaces + ++released_places_)) +
       close_message();
-  send_all(sumo_fd, bye.data(), bye.size());
-  drain_until_sumo_hangs_up(sumo_fd);
+  leave_sumo(sumo_fd, std::move(to_sumo));
 }
 
-void TraciProxy::drain_until_sumo_hangs_up(int sumo_fd) {
+void TraciProxy::leave_sumo(int sumo_fd, std::string rest) {
   char buffer[65536];
   while (!stop_) {
-    pollfd p{sumo_fd, POLLIN, 0};
+    pollfd p{sumo_fd, static_cast<short>(POLLIN | (rest.empty() ? 0 : POLLOUT)), 0};
     if (::poll(&p, 1, 100) <= 0) continue;
-    if (::recv(sumo_fd, buffer, sizeof buffer, 0) <= 0) return;
+    bool progressed = false;
+    if ((p.revents & POLLOUT) && !send_some(sumo_fd, rest, progressed)) return;
+    if (p.revents & (POLLIN | POLLHUP | POLLERR)) {
+      const ssize_t n = ::recv(sumo_fd, buffer, sizeof buffer, MSG_DONTWAIT);
+      if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) return;
+    }
   }
 }
 

@@ -16,6 +16,12 @@
 // - A client that goes away without close() (killed, reset, network gone), or sends bytes that
 //   are not TraCI later on: the port closes its SUMO connection the proper way (setOrder if it
 //   had not, then close), so SUMO and the other clients go on. Counted as lost (or refused).
+// - A client the run waits for that sends nothing for `client_timeout_s` (hung, stopped with
+//   SIGSTOP, silent after getVersion), or that takes none of the port's answers for that long
+//   (it stopped reading) or lets more than kMaxClientBacklogBytes of them pile up: dropped the
+//   same way, counted as timed out. The run waits for a client when SUMO has answered all its
+//   messages: SUMO answers each message with one, and in lock step reads the client's next one.
+//   Writes to a client never block: answers wait in a bounded buffer of the port's.
 #include <atomic>
 #include <chrono>
 #include <functional>
@@ -36,10 +42,15 @@ class TraciProxy {
   static constexpr double kFirstMessageTimeoutS = 30.0;
   // Connections still to send their first message; more are refused at once.
   static constexpr int kMaxWaitingConnections = 16;
+  // SUMO's answers a client has not taken yet, beyond its socket's buffers: far above one
+  // step's answers to a client subscribed to every vessel, and bounded per client.
+  static constexpr std::size_t kMaxClientBacklogBytes = 64u << 20;  // 64 MiB
 
   // Listens on 127.0.0.1:listen_port and relays up to `places` clients to SUMO at
-  // 127.0.0.1:sumo_port. Throws BackendError when the port cannot be bound.
-  TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check);
+  // 127.0.0.1:sumo_port; drops a client the run has waited for `client_timeout_s`. Throws
+  // BackendError when the port cannot be bound.
+  TraciProxy(int listen_port, int sumo_port, int places, ParameterCheck check,
+             double client_timeout_s);
   ~TraciProxy();
   TraciProxy(const TraciProxy&) = delete;
   TraciProxy& operator=(const TraciProxy&) = delete;
@@ -59,20 +70,24 @@ class TraciProxy {
   bool receive_first_message(int client_fd, std::string& pending);
   int connect_to_sumo();
   void relay(int client_fd, int sumo_fd, std::string pending);
-  // Reads (and drops) SUMO's answers to a client that is gone until SUMO closes its connection.
-  void drain_until_sumo_hangs_up(int sumo_fd);
+  // Sends `rest` (whole messages) to SUMO while reading (and dropping) its answers to a client
+  // that is gone, until SUMO closes that connection.
+  void leave_sumo(int sumo_fd, std::string rest);
   void refuse(const std::string& why);
 
   int listen_fd_ = -1;
   int sumo_port_;
   int places_;
   ParameterCheck check_;
+  double client_timeout_s_;
   std::atomic<bool> stop_{false};
   std::atomic<long> rejected_{0};
   std::atomic<int> places_taken_{0};
   std::atomic<int> waiting_connections_{0};
   std::atomic<long> lost_{0};
   std::atomic<long> refused_{0};
+  std::atomic<long> timed_out_{0};
+  std::atomic<long> malformed_{0};
   // setOrder values for clients gone before their own: far above the orders clients choose.
   static constexpr int kFirstOrderOfReleasedPlaces = 1000000;
   std::atomic<int> released_places_{0};

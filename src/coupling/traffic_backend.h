@@ -56,6 +56,8 @@ struct TraciPortCounters {
   long clients_served = 0;       // took one of the places and were relayed to SUMO
   long clients_lost = 0;         // went away without close(): killed, reset, network gone
   long connections_refused = 0;  // not TraCI, silent, cut off mid-message, or no place left
+  long clients_timed_out = 0;    // the run waited for them longer than the client timeout
+  long commands_refused = 0;     // malformed commands answered with a TraCI error, not sent on
 };
 
 class TrafficBackend {
@@ -117,6 +119,9 @@ struct TraciServerSettings {
   ParameterCheck check_parameter;  // empty: every parameter goes through
   // How long to wait for the external clients before giving up with an error.
   double wait_for_clients_s = 60.0;
+  // A client the run waits for this long (it sends nothing, or takes none of its answers) is
+  // dropped like one that went away (docs/traci.md, "Faults").
+  double client_timeout_s = 60.0;
 };
 
 std::unique_ptr<TrafficBackend> start_traci_server(const std::vector<std::string>& sumo_args,

@@ -680,6 +680,8 @@ void RunLoop::finish() {
   const coupling::TraciPortCounters port = backend_.traci_port_counters();
   summary_.traci.clients_lost = port.clients_lost;
   summary_.traci.connections_refused = port.connections_refused;
+  summary_.traci.clients_timed_out = port.clients_timed_out;
+  summary_.traci.commands_refused = port.commands_refused;
   count_encounters();
   if (options_.web_station) summary_.web = options_.web_station->counters_json();
   summary_.under_way_at_end = 0;

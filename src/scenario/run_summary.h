@@ -56,6 +56,8 @@ struct TraciCounters {
   long orders_rejected = 0;
   long clients_lost = 0;         // TraCI clients gone without close() (the run went on)
   long connections_refused = 0;  // connections to the TraCI port that were not TraCI clients
+  long clients_timed_out = 0;    // dropped: the run waited for them beyond traci.client_timeout_s
+  long commands_refused = 0;     // malformed TraCI commands answered with an error, not sent on
 };
 
 struct RunSummary {

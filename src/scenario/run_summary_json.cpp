@@ -113,7 +113,9 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
                 {"orders_applied", s.traci.orders_applied},
                 {"orders_rejected", s.traci.orders_rejected},
                 {"clients_lost", s.traci.clients_lost},
-                {"connections_refused", s.traci.connections_refused}};
+                {"connections_refused", s.traci.connections_refused},
+                {"clients_timed_out", s.traci.clients_timed_out},
+                {"commands_refused", s.traci.commands_refused}};
   // The run's record, written whatever happened to the run (its "complete" says whether the
   // outputs are), into the room reserve_summary_json kept for it: a full disk still gets it.
   const std::string text = j.dump(2) + "\n";

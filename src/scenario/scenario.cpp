@@ -318,10 +318,14 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
     const double clients = t.number("clients", 1.0);
     s.traci.gui = t.boolean("gui", false);
     const double wait_s = t.number("wait_for_client_s", 60.0);
+    const double timeout_s = t.number("client_timeout_s", 60.0);
     t.reject_unknown_keys();
     if (!(wait_s > 0.0 && wait_s <= kMaxTraciWaitS))
       t.fail("/traci/wait_for_client_s", "must be a number of seconds above 0, at most 86400");
     s.traci.wait_for_client_s = wait_s;
+    if (!(timeout_s >= kMinTraciClientTimeoutS && timeout_s <= kMaxTraciClientTimeoutS))
+      t.fail("/traci/client_timeout_s", "must be a number of seconds from 0.5 to 86400");
+    s.traci.client_timeout_s = timeout_s;
     if (port < 1.0 || port > 65535.0 || port != std::floor(port))
       t.fail("/traci/port", "must be a TCP port 1..65535");
     if (clients < 0.0 || clients > 64.0 || clients != std::floor(clients)) {

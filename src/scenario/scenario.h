@@ -37,9 +37,14 @@ struct TraciSettings {
   int clients = 1;   // external clients besides vwsim; SUMO waits for all before the first step
   bool gui = false;  // run sumo-gui instead of sumo (also without external clients)
   double wait_for_client_s = 60.0;  // then the run ends with an error (docs/traci.md)
+  double client_timeout_s = 60.0;   // a client the run waits for this long is dropped
 };
 // The longest wait for TraCI clients: a day (someone starts a client by hand, not a week later).
 inline constexpr double kMaxTraciWaitS = 86400.0;
+// The client timeout (docs/traci.md, "Faults"): below half a second a healthy client's pause (a
+// garbage collection, a busy machine) would drop it; above a day an exercise would stand still.
+inline constexpr double kMinTraciClientTimeoutS = 0.5;
+inline constexpr double kMaxTraciClientTimeoutS = 86400.0;
 
 struct Scenario {
   std::string file;            // where it was read from ("" for the embedded default)

@@ -44,9 +44,10 @@ RunSummary run_scenario(const Scenario& scenario, const RunOptions& options) {
   std::unique_ptr<coupling::TrafficBackend> backend;
   try {
     backend = traci.enabled || traci.gui
-                  ? coupling::start_traci_server(sumo_arguments(scenario, seed),
-                                                 {traci.port, traci.enabled ? traci.clients : 0,
-                                                  traci.gui, check, traci.wait_for_client_s})
+                  ? coupling::start_traci_server(
+                        sumo_arguments(scenario, seed),
+                        {traci.port, traci.enabled ? traci.clients : 0, traci.gui, check,
+                         traci.wait_for_client_s, traci.client_timeout_s})
                   : coupling::start_libsumo(sumo_arguments(scenario, seed));
   } catch (const coupling::NoClientError&) {
     throw;  // the clients' fault, not the scenario's: its message says what to do

@@ -1,5 +1,6 @@
 # External control over TraCI, end to end: real SUMO serving TraCI, real clients.
 vw_add_test(traci_proxy_test SOURCES traci_proxy_test.cpp LIBS vw::coupling)
+vw_add_test(traci_command_check_test SOURCES traci_command_check_test.cpp LIBS vw::coupling)
 vw_add_test(hand_over_rule_test SOURCES hand_over_rule_test.cpp LIBS vw::coupling)
 add_executable(traci_client_example traci_client_example.cpp)
 target_link_libraries(traci_client_example PRIVATE SUMO::libtracicpp)
@@ -15,8 +16,9 @@ set_tests_properties(traci_python_client_takes_the_helm traci_cpp_client_example
   PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600)
 
 # Faults (docs/traci.md, "Faults"): a client killed mid-run, bytes that are not TraCI, nobody
-# connecting, vwsim killed with SIGKILL; real SUMO, Python traci and raw sockets.
-foreach(fault lost garbage no_client kill9)
+# connecting, vwsim killed with SIGKILL, a client stopped (SIGSTOP), silent after getVersion or
+# not reading its answers, malformed commands; real SUMO, Python traci and raw sockets.
+foreach(fault lost garbage no_client kill9 stopped silent unread malformed)
   add_test(NAME traci_fault_${fault}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/traci_faults.py
             $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/traci_faults ${fault})

@@ -7,9 +7,18 @@ real SUMO, SUMO's own Python traci client and raw sockets:
            closes: each refused (closed, counted); a proper client after them steps the run to
            its end, and a client beyond the places gets a TraCI error;
   no_client nobody connects: a clear error after --traci-wait, exit non-zero, SUMO stopped;
-  kill9    vwsim killed with SIGKILL while waiting: its SUMO child does not outlive it.
+  kill9    vwsim killed with SIGKILL while waiting: its SUMO child does not outlive it;
+  stopped  of two Python clients, one is stopped with SIGSTOP mid-run: it is dropped after the
+           client timeout, its vessel returns to its pilot, the other client steps to the end;
+  silent   a raw client sends getVersion, then nothing: dropped after the client timeout
+           (before the first step), the Python client beside it steps the run to its end;
+  unread   a raw client that steps but reads none of its answers (a small receive buffer):
+           dropped, the Python client beside it steps to the end;
+  malformed well-framed messages with malformed commands from a Python client's socket: each
+           answered with a TraCI error (SUMO sees none), the client steps the run to its end.
 usage: traci_faults.py VWSIM OUT_DIR [CASE...]
-       traci_faults.py --client PORT  (the client the 'lost' case kills)
+       traci_faults.py --client PORT ORDER  (a client that takes a vessel, then steps forever)
+       traci_faults.py --stepper PORT ORDER  (a client that steps until the run ends)
 """
 import json
 import os
@@ -32,11 +41,11 @@ def free_port():
         return s.getsockname()[1]
 
 
-def run_client(port):
+def run_client(port, order=2):
     """Takes the helm of one vessel with a 5 s lease, says so, then steps until it is killed."""
     import traci
     traci.init(port)
-    traci.setOrder(2)
+    traci.setOrder(order)
     for _ in range(3):
         traci.simulationStep()
     vid = sorted(traci.vehicle.getIDList())[0]
@@ -50,11 +59,47 @@ def run_client(port):
         time.sleep(0.005)  # slow enough to be killed mid-run
 
 
-def start_vwsim(vwsim, out_dir, port, duration, *extra):
+def run_stepper(port, order):
+    """Steps until the run ends; prints how many steps it made."""
+    import traci
+    traci.init(port)
+    traci.setOrder(order)
+    steps = 0
+    try:
+        while True:
+            traci.simulationStep()
+            steps += 1
+    except traci.FatalTraCIError:
+        pass  # vwsim finished the run and SUMO closed
+    print("steps", steps, flush=True)
+
+
+def start_vwsim(vwsim, out_dir, port, duration, *extra, clients=1):
     shutil.rmtree(out_dir, ignore_errors=True)
-    return subprocess.Popen([vwsim, "run", "--traci-port", str(port), "--traci-clients", "1",
-                             "--duration", str(duration), "--out", out_dir, "--quiet", *extra],
+    return subprocess.Popen([vwsim, "run", "--traci-port", str(port), "--traci-clients",
+                             str(clients), "--duration", str(duration), "--out", out_dir,
+                             "--quiet", *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def start_helper(role, port, order):
+    return subprocess.Popen([sys.executable, os.path.abspath(__file__), role, str(port),
+                             str(order)], stdout=subprocess.PIPE, text=True)
+
+
+def stepper_steps(stepper, what):
+    try:
+        out, _ = stepper.communicate(timeout=120)
+    except subprocess.TimeoutExpired:
+        stepper.kill()
+        out, _ = stepper.communicate()
+        check(False, f"{what}: the well-behaved client hung")
+    words = out.split()
+    return int(words[words.index("steps") + 1]) if "steps" in words else -1
+
+
+def summary_of(out_dir):
+    return json.load(open(os.path.join(out_dir, "summary.json")))
 
 
 def finish(sim, what, timeout=300):
@@ -232,15 +277,210 @@ def kill9(vwsim, out_dir):
     print(f"kill9: SUMO {children} ended with vwsim")
 
 
+TIMEOUT_S = 2  # the client timeout of these cases: short in wall time, far above a step's work
+
+
+def stopped_client(vwsim, out_dir):
+    port = free_port()
+    duration = 60
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S),
+                      clients=2)
+    bad = start_helper("--client", port, 2)
+    good = start_helper("--stepper", port, 3)
+    vid = ""
+    for line in bad.stdout:
+        if line.startswith("took "):
+            vid = line.split()[1]
+            break
+    check(vid != "", "stopped: the client did not take a vessel over")
+    time.sleep(0.3)
+    bad.send_signal(signal.SIGSTOP)
+    steps = stepper_steps(good, "stopped")
+    out, err = finish(sim, "stopped")
+    bad.send_signal(signal.SIGKILL)
+    bad.wait()
+    check(sim.returncode == 0, f"stopped: vwsim exit {sim.returncode}: {err}")
+    summary = summary_of(out_dir)
+    t = summary["traci"]
+    print(f"stopped: vessel {vid}, the other client stepped {steps} times, summary traci {t}")
+    check(summary["complete"] and summary["sim_time_s"] == duration,
+          f"stopped: run stopped at {summary['sim_time_s']} s, complete {summary['complete']}")
+    check(steps >= duration - 2, f"stopped: the well-behaved client stepped only {steps} times")
+    check(t["clients_timed_out"] == 1 and t["clients_lost"] == 0,
+          f"stopped: not counted as timed out: {t}")
+    check(t["take_overs"] == 1 and t["timeouts"] == 1,
+          f"stopped: the vessel did not return to its pilot after its lease: {t}")
+    check(f"sent nothing for {TIMEOUT_S} s while the run waited for it" in err,
+          f"stopped: no word of the dropped client: {err}")
+
+
+def raw_connection(port):
+    for _ in range(100):
+        try:
+            return socket.create_connection(("127.0.0.1", port))
+        except OSError:
+            time.sleep(0.1)
+    sys.exit("cannot connect to vwsim's TraCI port")
+
+
+def silent_after_get_version(vwsim, out_dir):
+    port = free_port()
+    duration = 30
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S),
+                      clients=2)
+    silent = raw_connection(port)
+    silent.sendall(struct.pack(">IBB", 6, 2, 0x00))  # getVersion, then nothing more
+    good = start_helper("--stepper", port, 3)
+    silent.settimeout(30)
+    reply = silent.recv(4096)  # SUMO answers once every client has connected
+    check(len(reply) > 6 and reply[5] == 0x00 and reply[6] == 0x00,
+          f"silent: getVersion not answered: {reply!r}")
+    expect_closed(silent, "silence after getVersion")
+    steps = stepper_steps(good, "silent")
+    out, err = finish(sim, "silent")
+    check(sim.returncode == 0, f"silent: vwsim exit {sim.returncode}: {err}")
+    summary = summary_of(out_dir)
+    t = summary["traci"]
+    print(f"silent: the other client stepped {steps} times, summary traci {t}")
+    check(summary["complete"] and summary["sim_time_s"] == duration,
+          f"silent: run stopped at {summary['sim_time_s']} s")
+    check(steps >= duration - 2, f"silent: the well-behaved client stepped only {steps} times")
+    check(t["clients_timed_out"] == 1, f"silent: not counted as timed out: {t}")
+
+
+def unread_answers(vwsim, out_dir):
+    port = free_port()
+    duration = 30
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S),
+                      clients=2)
+    greedy = socket.socket()
+    greedy.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    for _ in range(100):
+        try:
+            greedy.connect(("127.0.0.1", port))
+            break
+        except OSError:
+            time.sleep(0.1)
+    good = start_helper("--stepper", port, 3)
+    # setOrder(2), then step after step without reading an answer; each step also asks for
+    # every vehicle id and position, so the answers pile up quickly.
+    greedy.sendall(struct.pack(">IBBi", 10, 6, 0x03, 2))
+    get_ids = struct.pack(">BBBi", 7, 0xa4, 0x00, 0)
+    step = struct.pack(">BBd", 10, 0x02, 0.0)
+    message = struct.pack(">I", 4 + len(get_ids) * 40 + len(step)) + get_ids * 40 + step
+    greedy.settimeout(0.05)
+    sent_steps = 0
+    end = time.monotonic() + 60
+    dropped = False
+    while time.monotonic() < end and not dropped:
+        try:
+            greedy.sendall(message)
+            sent_steps += 1
+        except socket.timeout:
+            pass
+        except (BrokenPipeError, ConnectionResetError):
+            dropped = True
+        if sim.poll() is not None:
+            break
+        if not dropped and sent_steps % 50 == 0:
+            time.sleep(0.01)
+    steps = stepper_steps(good, "unread")
+    out, err = finish(sim, "unread")
+    greedy.close()
+    check(sim.returncode == 0, f"unread: vwsim exit {sim.returncode}: {err}")
+    summary = summary_of(out_dir)
+    t = summary["traci"]
+    print(f"unread: the greedy client sent {sent_steps} steps, the other client stepped {steps} "
+          f"times, summary traci {t}")
+    check(summary["complete"] and summary["sim_time_s"] == duration,
+          f"unread: run stopped at {summary['sim_time_s']} s")
+    check(steps >= duration - 2, f"unread: the well-behaved client stepped only {steps} times")
+    check(t["clients_timed_out"] == 1, f"unread: not counted as timed out: {t}")
+    check("stopped reading its answers" in err or "sent nothing" in err,
+          f"unread: no word of the dropped client: {err}")
+
+
+def malformed_commands(vwsim, out_dir):
+    port = free_port()
+    duration = 30
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S))
+    import traci
+    traci.init(port)
+    traci.setOrder(2)
+    traci.simulationStep()
+    sock = traci.getConnection()._socket
+
+    def command(cid, content=b""):
+        return bytes([len(content) + 2, cid]) + content
+
+    def s(text):
+        return struct.pack(">I", len(text)) + text.encode()
+
+    faults = {
+        "unknown command id": command(0x60),
+        "simulationStep with 4 bytes": command(0x02, struct.pack(">i", 0)),
+        "a string length beyond the message": command(0xa4, b"\x00" + struct.pack(">I", 1000)),
+        "a string length beyond the command": command(0xa4, b"\x00" + struct.pack(">I", 10)) +
+        command(0x00),
+        "bytes after what SUMO reads": command(0xa4, b"\x00" + s("") + b"\x09" + bytes(4)),
+        "getParameter without its key": command(0xa4, b"\x7e" + s("x")),
+        "getParameter with an integer key": command(0xa4, b"\x7e" + s("x") + b"\x09" + bytes(4)),
+        "a truncated compound": command(0xc4, b"\x7e" + s("x") + b"\x0f" + struct.pack(">i", 2) +
+                                        b"\x0c" + s("vw.control")),
+        "a truncated subscription": command(0xd4, struct.pack(">dd", 0, 1e9) + s("x")),
+    }
+    answered = 0
+    sock.settimeout(10)
+    for what, commands in faults.items():
+        sock.sendall(struct.pack(">I", 4 + len(commands)) + commands)
+        head = sock.recv(4)
+        length = struct.unpack(">I", head)[0]
+        body = b""
+        while len(body) < length - 4:
+            body += sock.recv(length - 4 - len(body))
+        ok = body[2] == 0xFF and b"malformed" in body
+        check(ok, f"malformed: {what}: not a TraCI error: {body!r}")
+        answered += ok
+    # The client and SUMO go on: the Python client steps the run to its end.
+    steps = 1
+    while steps < duration + 5:
+        try:
+            traci.simulationStep()
+        except traci.FatalTraCIError:
+            break
+        steps += 1
+    try:
+        traci.close()
+    except Exception:
+        pass
+    out, err = finish(sim, "malformed")
+    check(sim.returncode == 0, f"malformed: vwsim exit {sim.returncode}: {err}")
+    summary = summary_of(out_dir)
+    t = summary["traci"]
+    print(f"malformed: {answered} of {len(faults)} answered with a TraCI error, client stepped "
+          f"{steps} times, summary traci {t}")
+    check(summary["complete"] and summary["sim_time_s"] == duration,
+          f"malformed: run stopped at {summary['sim_time_s']} s")
+    check(steps >= duration - 2, f"malformed: the client stepped only {steps} times")
+    check(t["commands_refused"] == len(faults),
+          f"malformed: commands_refused {t['commands_refused']}, not {len(faults)}")
+    check(t["clients_lost"] == 0 and t["clients_timed_out"] == 0 and
+          t["connections_refused"] == 0, f"malformed: the client was dropped: {t}")
+
+
 if sys.argv[1] == "--client":
-    run_client(int(sys.argv[2]))
+    run_client(int(sys.argv[2]), int(sys.argv[3]) if len(sys.argv) > 3 else 2)
+    sys.exit(0)
+if sys.argv[1] == "--stepper":
+    run_stepper(int(sys.argv[2]), int(sys.argv[3]))
     sys.exit(0)
 
+CASES = {"lost": lost_client, "garbage": garbage, "no_client": no_client, "kill9": kill9,
+         "stopped": stopped_client, "silent": silent_after_get_version, "unread": unread_answers,
+         "malformed": malformed_commands}
 vwsim, out_dir, *cases = sys.argv[1:]
-cases = cases or ["lost", "garbage", "no_client", "kill9"]
-for case in cases:
-    {"lost": lost_client, "garbage": garbage, "no_client": no_client, "kill9": kill9}[case](
-        vwsim, os.path.join(out_dir, case))
+for case in cases or list(CASES):
+    CASES[case](vwsim, os.path.join(out_dir, case))
 if failures:
     sys.exit(f"{len(failures)} checks failed")
 print("all checks passed")

@@ -120,10 +120,11 @@ bool becomes_true_within(int ms, Condition condition) {
 
 // A proxy in front of a listening socket that stands for SUMO.
 struct ProxyBench {
-  explicit ProxyBench(int places = 1, ParameterCheck check = {}) {
+  explicit ProxyBench(int places = 1, ParameterCheck check = {}, double client_timeout_s = 60.0) {
     sumo_listen = listen_local(sumo_port);
     client_port = free_local_port();
-    proxy = std::make_unique<TraciProxy>(client_port, sumo_port, places, std::move(check));
+    proxy = std::make_unique<TraciProxy>(client_port, sumo_port, places, std::move(check),
+                                         client_timeout_s);
   }
   ~ProxyBench() {
     proxy.reset();
@@ -373,4 +374,90 @@ TEST(TraciProxy, WaitsForItsClientsUntilTheDeadline) {
   EXPECT_GE(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(300));
   // It also stops when told to (SUMO ended).
   EXPECT_EQ(bench.proxy->wait_for_clients(start + std::chrono::hours(1), [] { return false; }), 0);
+}
+
+// SUMO's answer to one message (any whole message will do for the port's count).
+const std::string kAnswer = one_command_message(0x00, std::string(4, '\0'));
+
+TEST(TraciProxy, DropsAClientThatIsSilentWhileTheRunWaitsForIt) {
+  ProxyBench bench(1, {}, 0.5);
+  const int client = connect_local(bench.client_port);
+  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
+  const int sumo = accept_within(bench.sumo_listen, 5000);
+  ASSERT_GE(sumo, 0);
+  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
+  // While SUMO has not answered, the client waits for SUMO, not the other way round.
+  std::this_thread::sleep_for(std::chrono::milliseconds(900));
+  EXPECT_EQ(bench.proxy->counters().clients_timed_out, 0);
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
+  // Now SUMO waits for the client's setOrder; it sends nothing: dropped, SUMO left properly.
+  const std::string expected = set_order_message(1000001) + close_message();
+  EXPECT_EQ(receive(sumo, expected.size()), expected);
+  EXPECT_TRUE(closed_within(client, 5000));
+  EXPECT_EQ(bench.proxy->counters().clients_timed_out, 1);
+  EXPECT_EQ(bench.proxy->counters().clients_lost, 0);
+  ::close(client);
+  ::close(sumo);
+}
+
+TEST(TraciProxy, DropsAClientThatStopsReadingWithoutBlockingSumo) {
+  ProxyBench bench(1, {}, 0.5);
+  const int client = connect_local(bench.client_port);
+  const int small = 4096;
+  ::setsockopt(client, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  std::string order;
+  put_u32(order, 2);
+  const std::string set_order = one_command_message(0x03, order);
+  ::send(client, set_order.data(), set_order.size(), 0);
+  const int sumo = accept_within(bench.sumo_listen, 5000);
+  ASSERT_GE(sumo, 0);
+  EXPECT_EQ(receive(sumo, set_order.size()), set_order);
+  // SUMO sends far more than the client's socket takes; the client reads none of it. The
+  // port keeps taking SUMO's bytes (SUMO never blocks on this client) and drops the client.
+  std::string flood;
+  while (flood.size() < (8u << 20)) flood += kAnswer;
+  std::size_t sent = 0;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (sent < flood.size() && std::chrono::steady_clock::now() < end) {
+    const ssize_t n = ::send(sumo, flood.data() + sent, flood.size() - sent, MSG_DONTWAIT);
+    if (n > 0)
+      sent += static_cast<std::size_t>(n);
+    else
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  EXPECT_EQ(sent, flood.size()) << "SUMO was blocked by a client that does not read";
+  const std::string close = close_message();
+  EXPECT_EQ(receive(sumo, close.size()), close);  // it had set its order: close only
+  EXPECT_TRUE(
+      becomes_true_within(5000, [&] { return bench.proxy->counters().clients_timed_out == 1; }));
+  ::close(client);
+  ::close(sumo);
+}
+
+TEST(TraciProxy, AnswersAMalformedCommandWithAnErrorAndKeepsTheClient) {
+  ProxyBench bench(1, {}, 60.0);
+  const int client = connect_local(bench.client_port);
+  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
+  const int sumo = accept_within(bench.sumo_listen, 5000);
+  ASSERT_GE(sumo, 0);
+  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
+  // simulationStep with 4 bytes instead of a double: SUMO would quit reading past the message.
+  const std::string short_step = one_command_message(0x02, std::string(4, '\0'));
+  ::send(client, short_step.data(), short_step.size(), 0);
+  const std::string head = receive(client, 7);
+  ASSERT_EQ(head.size(), 7u);
+  EXPECT_EQ(static_cast<unsigned char>(head[5]), 0x02);
+  EXPECT_EQ(static_cast<unsigned char>(head[6]), 0xff);
+  EXPECT_EQ(bench.proxy->counters().commands_refused, 1);
+  // SUMO saw nothing of it; the client's next proper message goes through.
+  pollfd p{sumo, POLLIN, 0};
+  EXPECT_EQ(::poll(&p, 1, 200), 0);
+  const std::string step = one_command_message(0x02, std::string(8, '\0'));
+  ::send(client, step.data(), step.size(), 0);
+  EXPECT_EQ(receive(sumo, step.size()), step);
+  ::close(client);
+  ::close(sumo);
 }
