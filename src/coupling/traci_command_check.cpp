@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <vector>
 
 #include "coupling/traci_framing.h"
 
@@ -238,6 +239,18 @@ void parameter(Cursor& c, int get_id, int variable) {
 }  // namespace
 
 std::optional<CommandProblem> check_client_commands(std::string_view message) {
+  // SUMO serves the control commands only alone in a message: with several clients it sends the
+  // answers of a simulationStep's message-mates to the next client, and before the first step
+  // it reads only the first command of a message.
+  const std::vector<int> ids = frame_client_message(message).command_ids;
+  if (ids.size() > 1) {
+    for (const int id : ids) {
+      if (id == traci_command::kGetVersion || id == traci_command::kSimulationStep ||
+          id == traci_command::kSetOrder || id == traci_command::kClose || id == kCmdLoad)
+        return CommandProblem{id, "command " + hex(id) + " must be alone in its message, not one of " +
+                                      std::to_string(ids.size())};
+    }
+  }
   std::size_t at = 4;
   while (at < message.size()) {
     const std::size_t start = at;

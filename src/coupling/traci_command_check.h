@@ -6,7 +6,8 @@
 // quits with "Storage::readChar(): invalid position", or closes every connection after "Wrong
 // position in requestMessage"). So every command must have the shape SUMO reads:
 // - getVersion, close: nothing; simulationStep: a double; setOrder: an integer; load: a string
-//   list;
+//   list; each alone in its message (SUMO sends the answers of a simulationStep's message-mates
+//   to the next client, and reads only the first command of a message before the first step);
 // - get: variable, object id, and a typed parameter exactly for the variables that take one (of
 //   the type they take), nothing else;
 // - set: variable, object id, one typed value (none for the two setters that take none);

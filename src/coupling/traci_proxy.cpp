@@ -197,6 +197,10 @@ void TraciProxy::accept_clients() {
     // A peer whose network is gone (no FIN, no reset) is noticed within about 25 s.
     const int idle_s = 10, interval_s = 5, probes = 3;
     ::setsockopt(client, SOL_SOCKET, SO_KEEPALIVE, &one, sizeof one);
+    // A bounded socket buffer: what a client does not read waits in the port's own buffer,
+    // where its size and age are known (kMaxClientBacklogBytes, the client timeout).
+    const int send_buffer_bytes = 1 << 20;
+    ::setsockopt(client, SOL_SOCKET, SO_SNDBUF, &send_buffer_bytes, sizeof send_buffer_bytes);
     ::setsockopt(client, IPPROTO_TCP, TCP_KEEPIDLE, &idle_s, sizeof idle_s);
     ::setsockopt(client, IPPROTO_TCP, TCP_KEEPINTVL, &interval_s, sizeof interval_s);
     ::setsockopt(client, IPPROTO_TCP, TCP_KEEPCNT, &probes, sizeof probes);

@@ -18,7 +18,7 @@ set_tests_properties(traci_python_client_takes_the_helm traci_cpp_client_example
 # Faults (docs/traci.md, "Faults"): a client killed mid-run, bytes that are not TraCI, nobody
 # connecting, vwsim killed with SIGKILL, a client stopped (SIGSTOP), silent after getVersion or
 # not reading its answers, malformed commands; real SUMO, Python traci and raw sockets.
-foreach(fault lost garbage no_client kill9 stopped silent unread malformed)
+foreach(fault lost garbage no_client kill9 stopped silent unread paced malformed)
   add_test(NAME traci_fault_${fault}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/traci_faults.py
             $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/traci_faults ${fault})

@@ -103,6 +103,9 @@ TEST(TraciCommandCheck, RefusesWhatWouldEndSumo) {
       {message(0xd4, std::string(16, '\0') + text("v1") + byte(1) + byte(0x7e)),
        "needs a parameter"},
       {message(0xd4, std::string(16, '\0') + text("v1")), "number of variables missing"},
+      {whole_message(byte(7) + byte(0xa4) + byte(0x00) + u32(0) + byte(10) + byte(0x02) +
+                     std::string(8, '\0')),
+       "command 0x02 must be alone in its message, not one of 2"},
   };
   for (const Case& c : bad) {
     ASSERT_EQ(frame_client_message(c.message).verdict, FramedMessage::Verdict::whole);
@@ -112,15 +115,16 @@ TEST(TraciCommandCheck, RefusesWhatWouldEndSumo) {
 }
 
 TEST(TraciCommandCheck, AnswersEachCommandOfARefusedMessageWithAnError) {
-  const std::string two = whole_message(byte(2) + byte(0x00) + byte(3) + byte(0x60) + "x");
+  const std::string two = whole_message(byte(7) + byte(0xa4) + byte(0x00) + u32(0) + byte(3) +
+                                       byte(0x60) + "x");
   const auto problem = check_client_commands(two);
   ASSERT_TRUE(problem.has_value());
   EXPECT_EQ(problem->command_id, 0x60);
   const std::string reply = malformed_message_reply(two, *problem);
   ASSERT_EQ(frame_client_message(reply).verdict, FramedMessage::Verdict::whole);
-  // Two statuses: for getVersion (0x00) and the unknown 0x60, each an error (0xff).
+  // Two statuses: for vehicle.getIDList (0xa4) and the unknown 0x60, each an error (0xff).
   const auto ids = frame_client_message(reply).command_ids;
-  EXPECT_EQ(ids, (std::vector<int>{0x00, 0x60}));
+  EXPECT_EQ(ids, (std::vector<int>{0xa4, 0x60}));
   EXPECT_NE(reply.find("malformed command 0x60: unknown command id"), std::string::npos);
   EXPECT_EQ(static_cast<unsigned char>(reply[6]), 0xff);
 }

@@ -14,6 +14,8 @@ real SUMO, SUMO's own Python traci client and raw sockets:
            (before the first step), the Python client beside it steps the run to its end;
   unread   a raw client that steps but reads none of its answers (a small receive buffer):
            dropped, the Python client beside it steps to the end;
+  paced    a client waiting for its answers longer than the client timeout (a run paced by
+           --real-time): not dropped;
   malformed well-framed messages with malformed commands from a Python client's socket: each
            answered with a TraCI error (SUMO sees none), the client steps the run to its end.
 usage: traci_faults.py VWSIM OUT_DIR [CASE...]
@@ -23,6 +25,7 @@ usage: traci_faults.py VWSIM OUT_DIR [CASE...]
 import json
 import os
 import random
+import select
 import shutil
 import signal
 import socket
@@ -351,8 +354,9 @@ def silent_after_get_version(vwsim, out_dir):
 def unread_answers(vwsim, out_dir):
     port = free_port()
     duration = 30
+    # Paced (4 simulated s per wall s), so the run lasts longer than the client timeout.
     sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S),
-                      clients=2)
+                      "--real-time", "4", clients=2)
     greedy = socket.socket()
     greedy.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
     for _ in range(100):
@@ -362,28 +366,26 @@ def unread_answers(vwsim, out_dir):
         except OSError:
             time.sleep(0.1)
     good = start_helper("--stepper", port, 3)
-    # setOrder(2), then step after step without reading an answer; each step also asks for
-    # every vehicle id and position, so the answers pile up quickly.
+    # setOrder(2), then step after step without reading an answer (each message on its own,
+    # as TraCI wants); each step also asks for every vehicle id, so the answers pile up.
     greedy.sendall(struct.pack(">IBBi", 10, 6, 0x03, 2))
-    get_ids = struct.pack(">BBBi", 7, 0xa4, 0x00, 0)
-    step = struct.pack(">BBd", 10, 0x02, 0.0)
-    message = struct.pack(">I", 4 + len(get_ids) * 40 + len(step)) + get_ids * 40 + step
-    greedy.settimeout(0.05)
-    sent_steps = 0
+    get_ids = struct.pack(">IBBBi", 11, 7, 0xa4, 0x00, 0)  # vehicle.getIDList
+    step = struct.pack(">IBBd", 14, 10, 0x02, 0.0)
+    flood = (get_ids * 200 + step) * 100
+    greedy.setblocking(False)
+    sent = 0
     end = time.monotonic() + 60
     dropped = False
-    while time.monotonic() < end and not dropped:
+    while time.monotonic() < end and sent < len(flood) and sim.poll() is None:
+        select.select([], [greedy], [], 0.1)
         try:
-            greedy.sendall(message)
-            sent_steps += 1
-        except socket.timeout:
+            sent += greedy.send(flood[sent:sent + 65536])
+        except BlockingIOError:
             pass
         except (BrokenPipeError, ConnectionResetError):
             dropped = True
-        if sim.poll() is not None:
             break
-        if not dropped and sent_steps % 50 == 0:
-            time.sleep(0.01)
+    sent_steps = sent // len(get_ids * 200 + step)
     steps = stepper_steps(good, "unread")
     out, err = finish(sim, "unread")
     greedy.close()
@@ -396,8 +398,28 @@ def unread_answers(vwsim, out_dir):
           f"unread: run stopped at {summary['sim_time_s']} s")
     check(steps >= duration - 2, f"unread: the well-behaved client stepped only {steps} times")
     check(t["clients_timed_out"] == 1, f"unread: not counted as timed out: {t}")
-    check("stopped reading its answers" in err or "sent nothing" in err,
-          f"unread: no word of the dropped client: {err}")
+    check("stopped reading its answers" in err, f"unread: no word of the dropped client: {err}")
+
+
+def paced(vwsim, out_dir):
+    """A client that waits longer for its answer than the client timeout (the run is paced to
+    1 s per step, the timeout is 0.5 s) is not dropped: the run waits for vwsim, not for it."""
+    port = free_port()
+    duration = 4
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", "0.5", "--real-time",
+                      "1")
+    good = start_helper("--stepper", port, 2)
+    steps = stepper_steps(good, "paced")
+    out, err = finish(sim, "paced")
+    check(sim.returncode == 0, f"paced: vwsim exit {sim.returncode}: {err}")
+    summary = summary_of(out_dir)
+    t = summary["traci"]
+    print(f"paced: the client stepped {steps} times in {summary['wall_time_s']:.1f} s, "
+          f"summary traci {t}")
+    check(summary["complete"] and summary["sim_time_s"] == duration,
+          f"paced: run stopped at {summary['sim_time_s']} s")
+    check(steps >= duration - 1, f"paced: the client stepped only {steps} times")
+    check(t["clients_timed_out"] == 0, f"paced: a waiting client was dropped: {t}")
 
 
 def malformed_commands(vwsim, out_dir):
@@ -421,7 +443,9 @@ def malformed_commands(vwsim, out_dir):
         "simulationStep with 4 bytes": command(0x02, struct.pack(">i", 0)),
         "a string length beyond the message": command(0xa4, b"\x00" + struct.pack(">I", 1000)),
         "a string length beyond the command": command(0xa4, b"\x00" + struct.pack(">I", 10)) +
-        command(0x00),
+        command(0xab, b"\x66" + s("")),
+        "simulationStep beside another command": command(0xab, b"\x66" + s("")) +
+        command(0x02, bytes(8)),
         "bytes after what SUMO reads": command(0xa4, b"\x00" + s("") + b"\x09" + bytes(4)),
         "getParameter without its key": command(0xa4, b"\x7e" + s("x")),
         "getParameter with an integer key": command(0xa4, b"\x7e" + s("x") + b"\x09" + bytes(4)),
@@ -477,7 +501,7 @@ if sys.argv[1] == "--stepper":
 
 CASES = {"lost": lost_client, "garbage": garbage, "no_client": no_client, "kill9": kill9,
          "stopped": stopped_client, "silent": silent_after_get_version, "unread": unread_answers,
-         "malformed": malformed_commands}
+         "paced": paced, "malformed": malformed_commands}
 vwsim, out_dir, *cases = sys.argv[1:]
 for case in cases or list(CASES):
     CASES[case](vwsim, os.path.join(out_dir, case))
