@@ -247,7 +247,8 @@ std::optional<CommandProblem> check_client_commands(std::string_view message) {
     for (const int id : ids) {
       if (id == traci_command::kGetVersion || id == traci_command::kSimulationStep ||
           id == traci_command::kSetOrder || id == traci_command::kClose || id == kCmdLoad)
-        return CommandProblem{id, "command " + hex(id) + " must be alone in its message, not one of " +
+        return CommandProblem{id, "command " + hex(id) +
+                                      " must be alone in its message, not one of " +
                                       std::to_string(ids.size())};
     }
   }

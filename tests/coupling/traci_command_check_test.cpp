@@ -115,8 +115,8 @@ TEST(TraciCommandCheck, RefusesWhatWouldEndSumo) {
 }
 
 TEST(TraciCommandCheck, AnswersEachCommandOfARefusedMessageWithAnError) {
-  const std::string two = whole_message(byte(7) + byte(0xa4) + byte(0x00) + u32(0) + byte(3) +
-                                       byte(0x60) + "x");
+  const std::string two =
+      whole_message(byte(7) + byte(0xa4) + byte(0x00) + u32(0) + byte(3) + byte(0x60) + "x");
   const auto problem = check_client_commands(two);
   ASSERT_TRUE(problem.has_value());
   EXPECT_EQ(problem->command_id, 0x60);

@@ -177,3 +177,19 @@ TEST(ScenarioValues, EventTimesAndAmountsHaveRanges) {
             R"({"rain_cells": [{"x_m": 7e22, "y_m": 0, "radius_m": 100, "rate_mm_h": 5}]})"));
   EXPECT_TRUE(names(rain, "/events/0/weather/rain_cells/0/x_m")) << rain;
 }
+
+TEST(ScenarioValues, TraciClientTimeoutHasARange) {
+  for (const std::string timeout : {"0", "0.1", "-5", "1e9", "\"60\""}) {
+    const std::string e = error_for(R"("traci": {"client_timeout_s": )" + timeout + "}");
+    EXPECT_TRUE(names(e, "/traci/client_timeout_s")) << timeout << ": " << e;
+  }
+  EXPECT_NE(error_for(R"("traci": {"client_timeout_s": 0.1})").find("from 0.5 to 86400"),
+            std::string::npos);
+  EXPECT_EQ(error_for(R"("traci": {"client_timeout_s": 0.5})"), "no error");
+  const scenario::Scenario s = scenario::parse_scenario(
+      "{" + kSumo + R"(, "traci": {"client_timeout_s": 600})" + "}", "s.json", kBase);
+  EXPECT_EQ(s.traci.client_timeout_s, 600.0);
+  EXPECT_EQ(scenario::parse_scenario("{" + kSumo + R"(, "traci": {}})", "s.json", kBase)
+                .traci.client_timeout_s,
+            60.0);
+}
