@@ -403,11 +403,11 @@ def unread_answers(vwsim, out_dir):
 
 def paced(vwsim, out_dir):
     """A client that waits longer for its answer than the client timeout (the run is paced to
-    1 s per step, the timeout is 0.5 s) is not dropped: the run waits for vwsim, not for it."""
+    2 s per step, the timeout is 1 s) is not dropped: the run waits for vwsim, not for it."""
     port = free_port()
-    duration = 4
-    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", "0.5", "--real-time",
-                      "1")
+    duration = 3
+    sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", "1", "--real-time",
+                      "0.5")
     good = start_helper("--stepper", port, 2)
     steps = stepper_steps(good, "paced")
     out, err = finish(sim, "paced")
