@@ -1,5 +1,6 @@
 #include "coupling/traci_command_check.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
@@ -280,8 +281,14 @@ std::optional<CommandProblem> check_client_commands(std::string_view message) {
       for (std::uint32_t k = 0; k < n && c.ok(); ++k) c.string("string list item");
       expect_end(c);
     } else if (id == kCmdSubscriptionFilter) {
-      c.u8("filter type");
-      if (c.ok() && !c.done()) c.typed_value();
+      // Lanes: a count and that many untyped lane offsets; none, no opposite, lead/follow:
+      // nothing; the others one typed value (a distance, a list of classes or types).
+      const int filter = c.u8("filter type");
+      if (filter == 0x01) {
+        c.skip(static_cast<std::size_t>(std::max(0, c.u8("number of lanes"))), "lanes");
+      } else if (c.ok() && filter != 0x00 && filter != 0x02 && filter != 0x05) {
+        c.typed_value();
+      }
       expect_end(c);
     } else if (is_get_domain(id)) {
       const int variable = c.u8("variable");

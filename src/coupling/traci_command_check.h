@@ -14,7 +14,8 @@
 //   setParameter: a compound of exactly two strings (SUMO ignores the count and reads two);
 // - subscribe: begin, end, object id, the variables (each with its parameter as for get);
 //   context subscribe: begin, end, object id, domain, range, the variables;
-// - subscription filter: its type and at most one typed value.
+// - subscription filter: its type and what that type takes (lanes: a count and the lane
+//   offsets; none, no-opposite, lead/follow: nothing; the others one typed value).
 // Typed values are checked down to their last byte (compounds item by item). Whether a value
 // makes sense (a vehicle that exists, a speed in range) is SUMO's to answer, with a TraCI error.
 #include <optional>

@@ -64,6 +64,9 @@ TEST(TraciCommandCheck, PassesWhatTheStandardClientsSend) {
       // vehicle.subscribeContext(v1, vehicle domain, 100 m, [speed])
       message(0x84, std::string(16, '\0') + text("v1") + byte(0xa4) + std::string(8, '\0') +
                         byte(1) + byte(0x40)),
+      message(0x7e, byte(0x01) + byte(2) + byte(0) + byte(255)),  // addSubscriptionFilterLanes
+      message(0x7e, byte(0x03) + typed_double()),                 // ...DownstreamDistance
+      message(0x7e, byte(0x02)),                                  // ...NoOpposite
       message(0xc8, byte(0x06) + text("p") + byte(0x06) + byte(2) + std::string(32, '\0')),
       message(0xc4, byte(0x80) + text("v1") + byte(0x0f) + u32(1) + byte(0x0e) + u32(2) +
                         text("a") + text(std::string(300, 'b'))),  // 4-byte command length

@@ -16,8 +16,9 @@ real SUMO, SUMO's own Python traci client and raw sockets:
            dropped, the Python client beside it steps to the end;
   paced    a client waiting for its answers longer than the client timeout (a run paced by
            --real-time): not dropped;
-  malformed well-framed messages with malformed commands from a Python client's socket: each
-           answered with a TraCI error (SUMO sees none), the client steps the run to its end.
+  malformed standard calls of every kind pass; then well-framed messages with malformed commands
+           from the Python client's socket: each answered with a TraCI error (SUMO sees none),
+           and the client steps the run to its end.
 usage: traci_faults.py VWSIM OUT_DIR [CASE...]
        traci_faults.py --client PORT ORDER  (a client that takes a vessel, then steps forever)
        traci_faults.py --stepper PORT ORDER  (a client that steps until the run ends)
@@ -430,6 +431,50 @@ def malformed_commands(vwsim, out_dir):
     traci.init(port)
     traci.setOrder(2)
     traci.simulationStep()
+    # First, calls of the standard client across the domains and command kinds (gets with and
+    # without parameters, setters, subscriptions with parameters, context subscriptions and
+    # their filters): none may be taken for malformed (SUMO answers its own errors, if any).
+    tc = traci.constants
+    v = sorted(traci.vehicle.getIDList())[0]
+    edge, lane = traci.vehicle.getRoadID(v), traci.vehicle.getLaneID(v)
+    standard = [
+        lambda: traci.getVersion(),
+        lambda: traci.simulation.getDistance2D(0, 0, 100, 100),
+        lambda: traci.simulation.getDistanceRoad(edge, 1.0, edge, 5.0),
+        lambda: traci.simulation.convert2D(edge, 1.0),
+        lambda: traci.simulation.convertGeo(0, 0),
+        lambda: traci.simulation.findRoute(edge, traci.vehicle.getRoute(v)[-1]),
+        lambda: traci.vehicle.getParameter(v, "vw.rot_degps"),
+        lambda: traci.vehicle.getLeader(v, 100),
+        lambda: traci.vehicle.getDrivingDistance2D(v, 0, 0),
+        lambda: traci.vehicle.getDrivingDistance(v, edge, 10),
+        lambda: traci.vehicle.getNeighbors(v, 0),
+        lambda: traci.vehicle.getFollowSpeed(v, 3, 10, 3, 1),
+        lambda: traci.vehicle.couldChangeLane(v, 1),
+        lambda: traci.vehicle.getAdaptedTraveltime(v, 0, edge),
+        lambda: traci.vehicle.setColor(v, (255, 0, 0)),
+        lambda: traci.vehicle.setParameter(v, "my.key", "x"),
+        lambda: traci.vehicle.updateBestLanes(v),
+        lambda: traci.vehicle.subscribe(v, [tc.VAR_SPEED, tc.VAR_POSITION]),
+        lambda: traci.vehicle.subscribe(v, [tc.VAR_LEADER], parameters={tc.VAR_LEADER: ("d", 50.0)}),
+        lambda: traci.vehicle.subscribeParameterWithKey(v, "vw.rot_degps"),
+        lambda: traci.vehicle.subscribeContext(v, tc.CMD_GET_VEHICLE_VARIABLE, 500, [tc.VAR_SPEED]),
+        lambda: traci.vehicle.addSubscriptionFilterLanes([0, -1]),
+        lambda: traci.vehicle.add("extra1", traci.vehicle.getRouteID(v),
+                                  typeID=traci.vehicle.getTypeID(v)),
+        lambda: traci.edge.getEffort(edge, 0),
+        lambda: traci.lane.getLinks(lane),
+        lambda: traci.polygon.add("p1", [(0, 0), (10, 0), (10, 10)], (0, 255, 0, 255)),
+        lambda: traci.poi.add("poi1", 1, 2, (1, 2, 3, 4)),
+        lambda: traci.route.add("r_extra", traci.vehicle.getRoute(v)),
+        lambda: traci.vehicletype.copy(traci.vehicle.getTypeID(v), "copied"),
+        lambda: traci.vehicle.slowDown(v, 2, 3),
+    ]
+    for k, call in enumerate(standard):
+        try:
+            call()
+        except traci.TraCIException as e:
+            check("malformed" not in str(e), f"malformed: standard call {k} refused: {e}")
     sock = traci.getConnection()._socket
 
     def command(cid, content=b""):
