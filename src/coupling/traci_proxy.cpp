@@ -372,6 +372,18 @@ void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
       }
     }
     if (ending != Ending::none) break;
+    // Send at once what the sockets take (most of the time all of it): a TraCI call is a round
+    // trip, and waiting for the next poll would add to every one.
+    bool progressed = false;
+    if (!send_some(sumo_fd, to_sumo, progressed)) {
+      ending = Ending::sumo_gone;
+      break;
+    }
+    if (!send_some(client_fd, to_client, progressed)) {
+      ending = Ending::client_gone;
+      break;
+    }
+    if (progressed) stalled_since = Clock::now();
     const auto now = Clock::now();
     // (A client that stopped reading has usually stopped sending too: say the first.)
     if (!to_client.empty() && now - stalled_since > timeout) {
@@ -404,9 +416,13 @@ void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
           ending = Ending::not_reading;
           break;
         }
+        if (!send_some(client_fd, to_client, progressed)) {
+          ending = Ending::client_gone;
+          break;
+        }
+        if (progressed) stalled_since = Clock::now();
       }
     }
-    bool progressed = false;
     if ((p[1].revents & POLLOUT) && !send_some(sumo_fd, to_sumo, progressed)) {
       ending = Ending::sumo_gone;
       break;
