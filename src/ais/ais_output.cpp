@@ -38,7 +38,8 @@ AisOutput::AisOutput(const AisOutputConfig& config, const std::string& source_na
 
 AisOutput::~AisOutput() = default;
 
-void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s) {
+void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s,
+                      const TimedRelease* release) {
   ++messages_;
   sentences_ += sentences.size();
   const auto second = static_cast<std::int64_t>(std::floor(rx_utc_s));
@@ -54,7 +55,11 @@ void AisOutput::write(const std::vector<std::string>& sentences, double rx_utc_s
     std::string datagram;
     for (const auto& s : sentences)
       datagram += (udp_tag_block_ ? tag : std::string()) + bare(s) + "\r\n";
-    udp_->send({reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()});
+    if (release) {
+      release->queue->post(release->due, *udp_, released_, std::move(datagram));
+    } else {
+      udp_->send({reinterpret_cast<const std::uint8_t*>(datagram.data()), datagram.size()});
+    }
   }
   if (log_ && log_->is_open()) {
     for (const auto& s : sentences) log_->print("%s%s\r\n", tag.c_str(), bare(s).c_str());
@@ -72,6 +77,17 @@ nlohmann::json AisOutput::metrics() const {
     j["udp"] = {{"destination", udp_->destination_name()},
                 {"sent_datagrams", c.sent_datagrams},
                 {"dropped", c.dropped()}};
+    if (released_.queued > 0 || released_.dropped_queue_full > 0) {
+      // Real time: datagrams queued for their slot's time, refused by a full queue (not sent,
+      // not in `dropped`), due after the run's end (not sent), sent more than 10 ms after their
+      // slot time, the latest of them.
+      j["udp"]["slot_release"] = {
+          {"queued", released_.queued.load()},
+          {"dropped_queue_full", released_.dropped_queue_full.load()},
+          {"unsent_after_end", released_.unsent_after_end.load()},
+          {"late", released_.released_late.load()},
+          {"max_late_s", static_cast<double>(released_.max_late_us.load()) * 1e-6}};
+    }
   }
   if (!log_path_.empty()) j["log_file"] = log_path_;
   return j;

@@ -3,6 +3,8 @@
 // CRLF-terminated) and a log file with an NMEA 4.0 tag block on every line:
 //   \s:<station>,c:<unix seconds>*hh\!AIVDM,...
 // c: is the UTC second of reception (the slot time). Never blocks; UDP drops are counted.
+// In real-time runs the datagram leaves at its slot's wall-clock time (ais_slot_release.h); the
+// log line is written at once (files never depend on the clock).
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -11,10 +13,17 @@
 #include <vector>
 
 #include "ais/ais_config.h"
+#include "ais/ais_slot_release.h"
 #include "io/output_file.h"
 #include "io/udp_sender.h"
 
 namespace vw::ais {
+
+// When a real-time run's datagram leaves: on `queue`, at `due`.
+struct TimedRelease {
+  SlotReleaseQueue* queue = nullptr;
+  SlotReleaseQueue::Clock::time_point due;
+};
 
 class AisOutput {
  public:
@@ -27,7 +36,9 @@ class AisOutput {
   AisOutput(const AisOutput&) = delete;
   AisOutput& operator=(const AisOutput&) = delete;
 
-  void write(const std::vector<std::string>& sentences, double rx_utc_s);
+  // rx_utc_s: the slot's UTC (the c: tag). release: real-time runs only; null sends at once.
+  void write(const std::vector<std::string>& sentences, double rx_utc_s,
+             const TimedRelease* release = nullptr);
   void finish();  // closes the log; throws io::OutputError when it could not be written
   nlohmann::json metrics() const;
   const std::string& log_path() const { return log_path_; }
@@ -39,6 +50,7 @@ class AisOutput {
   std::unique_ptr<io::OutputFile> log_;  // NAME.partial until the run completes
   std::string log_path_;
   std::uint64_t messages_ = 0, sentences_ = 0;
+  SlotReleaseCounters released_;  // real-time runs
 };
 
 }  // namespace vw::ais

@@ -56,16 +56,16 @@ pa::SotdmaState sotdma_state(int timeout, std::int64_t slot, int received, std::
   return s;
 }
 
-// The fields every position report (types 1-3, 18, 19) carries: identity, motion and position of
-// the station's last fix. Station: AisSystem's station record.
-template <class Report, class Station>
-void fill_position_fields(Report& m, const Station& s, const core::GeoPoint& position) {
+// The fields every position report (types 1-3, 18, 19) carries: identity, motion and the
+// position of its fix, stamped with the fix's second. Station, Fix: AisSystem's.
+template <class Report, class Station, class Fix>
+void fill_position_fields(Report& m, const Station& s, const Fix& fix) {
   m.mmsi = s.data.mmsi;
   m.sog_kn = s.sog_kn;
-  m.position = position;
+  m.position = fix.position;
   m.cog_deg = s.cog_deg;
   m.heading_deg = std::fmod(std::round(s.heading_deg), 360.0);  // whole degrees, 360 sent as 0
-  m.utc_second = pa::utc_second_of(s.fix_utc_s);
+  m.utc_second = pa::utc_second_of(fix.utc_s);
 }
 
 }  // namespace
@@ -204,18 +204,43 @@ void AisSystem::update_vessel(Station& s, const vessel::VesselView& v, double t_
   const auto& st = v.state;
   s.x_m = st.x_m;
   s.y_m = st.y_m;
+  s.ground_east_mps = st.ground_east_mps;
+  s.ground_north_mps = st.ground_north_mps;
   s.sog_kn = core::mps_to_kn(std::hypot(st.ground_east_mps, st.ground_north_mps));
   const double gamma = s.north.true_north_grid_rad(setup_.georeference, {st.x_m, st.y_m});
   s.cog_deg =
       core::rad_to_deg(core::true_course_rad({st.ground_east_mps, st.ground_north_mps}, gamma));
   s.heading_deg = core::rad_to_deg(core::grid_to_true_rad(st.heading_rad, gamma));
   s.rot_deg_per_min = core::rad_to_deg(st.rot_radps) * 60.0;
-  s.fix_utc_s = utc_s;
+  s.state_utc_s = utc_s;
   const double wanted = s.cls == TransponderClass::kA
                             ? class_a_interval_s(s.sog_kn, is_changing_course(s.rot_deg_per_min),
                                                  nav_status_from_motion(s.sog_kn))
                             : class_b_interval_s(s.sog_kn, s.cls == TransponderClass::kBCs);
   s.governor.update(utc_s, wanted);
+}
+
+// A transponder's GNSS gives a fix every whole UTC second; the report in a slot carries the
+// latest one, which is the slot's second, except that the simulation knows no truth after the
+// step that composes the report: then the step's last whole second (e.g. a class B CS report
+// deferred into the next second, or static data sent by random access up to 4 s later).
+double AisSystem::fix_second_of(std::int64_t slot) const {
+  const double last_in_step_s = std::ceil(step_end_utc_s_ - 1e-6) - 1.0;
+  return std::min(std::floor(slot_start_utc_s(slot)), last_in_step_s);
+}
+
+AisSystem::Fix AisSystem::fix_for(const Station& s, std::int64_t slot) const {
+  const double utc_s = fix_second_of(slot);
+  // From the step's state to the fix second: at most a second back, or forward within the step;
+  // along the velocity over ground (the turn in that time is left out). Runs stepped on whole
+  // seconds have their state at the fix second already and take it as it is.
+  const double ahead_s = utc_s - s.state_utc_s;
+  core::NetPoint p{s.x_m, s.y_m};
+  if (ahead_s != 0.0) {
+    p.x_m += s.ground_east_mps * ahead_s;
+    p.y_m += s.ground_north_mps * ahead_s;
+  }
+  return {utc_s, setup_.georeference->to_geo(p)};
 }
 
 double AisSystem::station_range_m(const Station& a, const Station& b) const {
@@ -332,7 +357,7 @@ AirTransmission AisSystem::burst_of(const Station& s, std::int64_t slot, int cha
   t.antenna_height_m = s.antenna_height_m;
   t.power_dbm = s.power_dbm;
   t.bits = std::move(bits);
-  t.fix_utc_s = s.kind == Kind::kShip ? s.fix_utc_s : slot_start_utc_s(slot);
+  t.fix_utc_s = s.kind == Kind::kShip ? fix_second_of(slot) : slot_start_utc_s(slot);
   return t;
 }
 
@@ -369,7 +394,6 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
   }
   s.next_slot = std::max(s.next_slot, w0);
   const pa::NavStatus nav = nav_status_from_motion(s.sog_kn);
-  const core::GeoPoint geo = setup_.georeference->to_geo({s.x_m, s.y_m});
   while (s.next_slot < w1) {
     const std::int64_t slot = s.next_slot;
     const int channel = s.next_channel;
@@ -401,7 +425,7 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
     if (s.cls == TransponderClass::kA) {
       pa::PositionReportA m;
       m.message_type = itdma ? 3 : 1;
-      fill_position_fields(m, s, geo);
+      fill_position_fields(m, s, fix_for(s, slot));
       m.nav_status = nav;
       m.rot_deg_per_min = s.rot_deg_per_min;
       m.special_manoeuvre = 0;
@@ -411,7 +435,7 @@ void AisSystem::generate_ship_sotdma(std::size_t index, std::int64_t w0, std::in
       bits = pa::encode_position_report_a(m);
     } else {
       pa::ClassBPositionReport m;
-      fill_position_fields(m, s, geo);
+      fill_position_fields(m, s, fix_for(s, slot));
       m.cs_unit = false;
       m.itdma_selected = itdma;
       m.sotdma = sotdma;
@@ -452,7 +476,7 @@ void AisSystem::generate_class_b_cs(std::size_t index, std::int64_t w0, std::int
     }
     reservations_.reserve(chosen, s.next_channel, static_cast<int>(index));
     pa::ClassBPositionReport m;
-    fill_position_fields(m, s, setup_.georeference->to_geo({s.x_m, s.y_m}));
+    fill_position_fields(m, s, fix_for(s, chosen));
     m.cs_unit = true;
     out.push_back(burst_of(s, chosen, s.next_channel, pa::encode_class_b_position_report(m), 18));
     s.next_slot = chosen + ni;
@@ -478,11 +502,12 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
       reservations_.reserve(c + l, s.static_channel, static_cast<int>(index));
     return c;
   };
-  // Sends on this cycle's channel; returns the first slot after the burst.
-  auto emit = [&](std::int64_t earliest, std::vector<std::uint8_t> bits, int type) {
-    const int length = slots_for_payload_bits(bits.size());
+  // Sends on this cycle's channel; returns the first slot after the burst. bits_for(slot): the
+  // message (type 19 carries the fix of its slot; the length does not depend on the slot).
+  auto emit = [&](std::int64_t earliest, const auto& bits_for, int type) {
+    const int length = slots_for_payload_bits(bits_for(earliest).size());
     const std::int64_t slot = random_slot(earliest, length);
-    out.push_back(burst_of(s, slot, s.static_channel, std::move(bits), type));
+    out.push_back(burst_of(s, slot, s.static_channel, bits_for(slot), type));
     return slot + length;
   };
   const AisStaticData& d = s.data;
@@ -498,22 +523,29 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     m.epfd = pa::Epfd::kGps;
     m.draught_m = d.draught_m;
     m.destination = d.destination;
-    emit(due, pa::encode_static_voyage_data(m), 5);
+    emit(
+        due, [&](std::int64_t) { return pa::encode_static_voyage_data(m); }, 5);
   } else if (d.extended_class_b) {
     pa::ExtendedClassBPositionReport m;
-    fill_position_fields(m, s, setup_.georeference->to_geo({s.x_m, s.y_m}));
     m.name = d.name;
     m.ship_type = d.ship_type;
     m.dimensions = d.dimensions;
     m.epfd = pa::Epfd::kGps;
-    emit(due, pa::encode_extended_class_b_position_report(m), 19);
+    emit(
+        due,
+        [&](std::int64_t slot) {
+          fill_position_fields(m, s, fix_for(s, slot));
+          return pa::encode_extended_class_b_position_report(m);
+        },
+        19);
   } else {
     pa::StaticDataReportA a;
     a.mmsi = d.mmsi;
     a.name = d.name;
     // Part B follows part A on A's channel, well within the minute ITU-R M.1371-5 (message 24)
     // allows: receivers (gpsd among them) pair a part B with the part A before it.
-    const std::int64_t after_part_a = emit(due, pa::encode_static_data_report_a(a), 24);
+    const std::int64_t after_part_a = emit(
+        due, [&](std::int64_t) { return pa::encode_static_data_report_a(a); }, 24);
     pa::StaticDataReportB b;
     b.mmsi = d.mmsi;
     b.ship_type = d.ship_type;
@@ -521,7 +553,8 @@ void AisSystem::generate_static(std::size_t index, std::int64_t w0, std::int64_t
     b.callsign = d.callsign;
     b.dimensions = d.dimensions;
     b.epfd = pa::Epfd::kGps;
-    emit(after_part_a, pa::encode_static_data_report_b(b), 24);
+    emit(
+        after_part_a, [&](std::int64_t) { return pa::encode_static_data_report_b(b); }, 24);
   }
   s.static_channel = 1 - s.static_channel;  // one cycle on one channel, the next on the other
 }
@@ -600,6 +633,11 @@ void AisSystem::on_step(const vessel::TrafficView& view) {
   const std::int64_t w0 = first_slot_from(view.utc_s);
   const std::int64_t w1 = std::max(w0 + 1, first_slot_from(view.utc_s + view.step_s));
   window_end_ = w1;
+  step_utc_s_ = view.utc_s;
+  step_end_utc_s_ = view.utc_s + view.step_s;
+  step_wall_time_ = view.wall_time;
+  wall_factor_ = view.wall_factor;
+  if (wall_factor_ > 0.0 && !release_) release_ = std::make_unique<SlotReleaseQueue>();
   std::vector<char> seen(stations_.size(), 0);
   for (const auto& v : view.vessels) {
     auto it = station_of_vessel_.find(v.id);
@@ -655,8 +693,9 @@ void AisSystem::on_step(const vessel::TrafficView& view) {
   std::stable_sort(
       pending_.begin() + static_cast<std::ptrdiff_t>(judged_), pending_.end(),
       [](const AirTransmission& a, const AirTransmission& b) { return a.slot < b.slot; });
-  // Judge the previous window now that everything overlapping it is known (1 step latency).
-  deliver(w0);
+  // Judge this window now: later steps only add slots from w1 on, so everything that overlaps a
+  // transmission ending by w1 is known. One that runs past w1 waits for the next step.
+  deliver(w1);
   reservations_.advance_to(w0);
 }
 
@@ -666,12 +705,26 @@ void AisSystem::write_to(Receiver& r, const AirTransmission& t, bool own) {
   options.channel = channel_letter(t.channel);
   const auto sentences = pa::vdm_sentences(t.bits, options, r.next_sequential_id);
   if (sentences.size() > 1) r.next_sequential_id = (r.next_sequential_id + 1) % 10;
-  r.output->write(sentences, slot_start_utc_s(t.slot));
+  if (!release_) {
+    r.output->write(sentences, slot_start_utc_s(t.slot));
+    return;
+  }
+  // Real time: it leaves when the receiver has heard the whole burst (the end of its slots).
+  const TimedRelease release{release_.get(),
+                             wall_time_of(slot_start_utc_s(t.slot + t.length_slots))};
+  r.output->write(sentences, slot_start_utc_s(t.slot), &release);
 }
 
-void AisSystem::deliver(std::int64_t before_slot) {
+SlotReleaseQueue::Clock::time_point AisSystem::wall_time_of(double utc_s) const {
+  const std::chrono::duration<double> after_step((utc_s - step_utc_s_) / wall_factor_);
+  return step_wall_time_ +
+         std::chrono::duration_cast<SlotReleaseQueue::Clock::duration>(after_step);
+}
+
+void AisSystem::deliver(std::int64_t end_slot) {
   std::size_t end = judged_;
-  while (end < pending_.size() && pending_[end].slot < before_slot) ++end;
+  while (end < pending_.size() && pending_[end].slot + pending_[end].length_slots <= end_slot)
+    ++end;
   if (end > judged_) {
     for (auto& r : receivers_) {
       const bool own_active =
@@ -692,8 +745,11 @@ void AisSystem::deliver(std::int64_t before_slot) {
     }
   }
   judged_ = end;
+  // Keep what may still overlap a transmission not judged yet (none is longer than 3 slots).
+  const std::int64_t open_from =
+      judged_ < pending_.size() ? std::min(end_slot, pending_[judged_].slot) : end_slot;
   std::size_t drop = 0;
-  while (drop < judged_ && pending_[drop].slot + 3 < before_slot) ++drop;
+  while (drop < judged_ && pending_[drop].slot + 3 < open_from) ++drop;
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(drop));
   judged_ -= drop;
 }
@@ -701,6 +757,9 @@ void AisSystem::deliver(std::int64_t before_slot) {
 void AisSystem::finish() {
   if (finished_) return;
   deliver(INT64_MAX);
+  // Real time: the last step's slots still go out at their times, before the sockets close
+  // (what random access put after the end of the run is in the logs only).
+  if (release_) release_->drain(wall_time_of(step_end_utc_s_));
   for (auto& r : receivers_) r.output->finish();
   finished_ = true;
   // Checked at load time when the demand is known (scenario.cpp); with TraCI clients or extra

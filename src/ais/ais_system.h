@@ -3,6 +3,7 @@
 // B), base stations and aids to navigation, all sharing one VHF data link (ais_vdl.h); each
 // shore station's receiver and the own ship write what they decode (ais_output.h).
 // docs/ais.md describes the model.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "ais/ais_config.h"
 #include "ais/ais_output.h"
 #include "ais/ais_reporting.h"
+#include "ais/ais_slot_release.h"
 #include "ais/ais_static_data.h"
 #include "ais/ais_vdl.h"
 #include "core/geodesy.h"
@@ -53,7 +55,7 @@ class AisSystem : public vessel::StepObserver {
   nlohmann::json metrics() const override;
 
   // `listener` hears every burst of every station, in slot order, during the on_step that
-  // generated it (the slots of [t, t + step)); the sender's position is its fix at t.
+  // generated it (the slots of [t, t + step)); the sender's position is its true one at t.
   void add_burst_listener(BurstListener listener) {
     burst_listeners_.push_back(std::move(listener));
   }
@@ -74,10 +76,12 @@ class AisSystem : public vessel::StepObserver {
     bool active = true;
     double x_m = 0.0, y_m = 0.0, antenna_height_m = 0.0, power_dbm = 41.0;
     core::GeoPoint fixed_position;  // base stations and aids
-    // the latest true state (ships); course and heading from true north
+    // the latest true state (ships) at state_utc_s; course and heading from true north, the
+    // velocity over ground in the net's grid frame
     double sog_kn = 0.0, cog_deg = 0.0, heading_deg = 0.0, rot_deg_per_min = 0.0;
+    double ground_east_mps = 0.0, ground_north_mps = 0.0;
     core::TrueNorthCache north;
-    double fix_utc_s = 0.0;
+    double state_utc_s = 0.0;
     core::RandomStream rng{0};
     // schedule
     std::int64_t next_slot = -1;
@@ -99,6 +103,14 @@ class AisSystem : public vessel::StepObserver {
     bool own_ship = false;
   };
 
+  // What a ship's report in `slot` says of its position: the fix of a whole UTC second, the
+  // step's true position moved along its velocity over ground to that second.
+  struct Fix {
+    double utc_s = 0.0;
+    core::GeoPoint position;
+  };
+  Fix fix_for(const Station& s, std::int64_t slot) const;
+  double fix_second_of(std::int64_t slot) const;
   void admit_vessel(const vessel::VesselView& v, double utc_s);
   void update_vessel(Station& s, const vessel::VesselView& v, double t_s, double utc_s);
   void generate(std::size_t index, std::int64_t w0, std::int64_t w1,
@@ -134,8 +146,11 @@ class AisSystem : public vessel::StepObserver {
   int received_stations(std::size_t index) const;
   AirTransmission burst_of(const Station& s, std::int64_t slot, int channel,
                            std::vector<std::uint8_t> bits, int type) const;
-  void deliver(std::int64_t before_slot);
+  // Judges and writes the pending transmissions that end by `end_slot`, in slot order.
+  void deliver(std::int64_t end_slot);
   void write_to(Receiver& r, const AirTransmission& t, bool own);
+  // Real-time runs: the steady-clock instant of a UTC time, from the latest step's pacing.
+  SlotReleaseQueue::Clock::time_point wall_time_of(double utc_s) const;
 
   AisConfig config_;
   AisSystemSetup setup_;
@@ -149,11 +164,17 @@ class AisSystem : public vessel::StepObserver {
   std::vector<AirTransmission> pending_;  // ordered by slot; the first judged_ are delivered
   std::size_t judged_ = 0;
   std::int64_t window_end_ = -1;
+  double step_utc_s_ = 0.0, step_end_utc_s_ = 0.0;  // the latest step's [t, t + step) in UTC
+  std::chrono::steady_clock::time_point step_wall_time_{};  // real time: when that t is due
+  double wall_factor_ = 0.0;                                // 0: not a real-time run
   bool finished_ = false;
   std::vector<BurstListener> burst_listeners_;
 
   std::uint64_t sent_by_type_[28] = {};
   std::uint64_t slot_reuse_ = 0, class_b_deferred_ = 0, mmsi_clashes_ = 0, without_ais_ = 0;
+  // Real-time runs: sends the receivers' datagrams at their slots' times. Declared last, so it
+  // stops before the outputs whose sockets it uses are destroyed.
+  std::unique_ptr<SlotReleaseQueue> release_;
 };
 
 // Builds the AIS observer when the scenario has an "ais" or "shore_stations" section with AIS

@@ -40,10 +40,14 @@ void RealTimePacer::change_factor(double factor, double sim_time_s) {
   last_sim_time_s_ = sim_time_s;
 }
 
+RealTimePacer::Clock::time_point RealTimePacer::wall_time_of(double sim_time_s) const {
+  return start_ + seconds(sim_time_s / factor_);
+}
+
 double RealTimePacer::wait_for(double sim_time_s) {
   max_work_s_ =
       std::max(max_work_s_, std::chrono::duration<double>(Clock::now() - last_release_).count());
-  const Clock::time_point ideal = start_ + seconds(sim_time_s / factor_);
+  const Clock::time_point ideal = wall_time_of(sim_time_s);
   // While late, consecutive releases keep at least 1/catch_up_ratio of their nominal spacing.
   const double nominal_gap_s = std::max(0.0, sim_time_s - last_sim_time_s_) / factor_;
   const Clock::time_point earliest = last_release_ + seconds(nominal_gap_s / catch_up_ratio_);

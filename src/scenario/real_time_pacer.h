@@ -30,6 +30,8 @@ class RealTimePacer {
   void change_factor(double factor, double sim_time_s);
 
   double factor() const { return factor_; }
+  // The instant simulated time sim_time_s is due (its ideal release, lag not counted).
+  Clock::time_point wall_time_of(double sim_time_s) const;
   // UTC (seconds since the Unix epoch) of simulated time 0, from start().
   double start_utc_s() const { return start_utc_s_; }
   double max_lag_s() const { return max_lag_s_; }

@@ -446,6 +446,10 @@ void RunLoop::write_outputs(double t_s) {
     view.t_s = t_s;
     view.step_s = dt_s_;
     view.utc_s = (pacer_ ? pacer_->start_utc_s() : scenario_.start_utc_s) + t_s;
+    if (pacer_) {  // AIS sends each slot at its time within the step
+      view.wall_time = pacer_->wall_time_of(t_s);
+      view.wall_factor = pacer_->factor();
+    }
     view.georeference = geo_ ? &*geo_ : nullptr;
     view.environment = &environment_;
     view.vessels.reserve(snapshots_.size());
