@@ -686,6 +686,10 @@ void AisSystem::deliver(std::int64_t before_slot) {
           write_to(r, t, true);  // the own transponder's (or base station's) reports: VDO
         } else if (g < got.size() && got[g] == k) {
           write_to(r, t, false);
+          for (const auto& listener : reception_listeners_) {
+            const Station& sender = stations_[static_cast<std::size_t>(t.station)];
+            listener({r.name, slot_start_utc_s(t.slot), t.bits, sender.vessel_id});
+          }
           ++g;
         }
       }
@@ -696,6 +700,14 @@ void AisSystem::deliver(std::int64_t before_slot) {
   while (drop < judged_ && pending_[drop].slot + 3 < before_slot) ++drop;
   pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(drop));
   judged_ -= drop;
+}
+
+std::vector<ReceiverPlace> AisSystem::receiver_places() const {
+  std::vector<ReceiverPlace> places;
+  for (const auto& r : receivers_) {
+    places.push_back({r.name, setup_.georeference->to_geo({r.site.x_m, r.site.y_m})});
+  }
+  return places;
 }
 
 void AisSystem::finish() {

@@ -39,9 +39,25 @@ struct BurstOnAir {
   char channel = 'A';
 };
 
+// One message as a receiver decoded it (losses to collisions and range already taken), for
+// listeners that show what a station receives (the web station's AIS picture).
+struct MessageReceived {
+  const std::string& receiver;  // the shore station's name, or "own_ship"
+  double rx_utc_s = 0.0;        // start of the burst's first slot
+  const std::vector<std::uint8_t>& bits;  // the payload, one bit per element (ais_bits.h)
+  const std::string& vessel_id;           // the sender's vessel; empty for base stations, aids
+};
+
+// A receiver of the system, by its name, where it is.
+struct ReceiverPlace {
+  std::string name;
+  core::GeoPoint position;
+};
+
 class AisSystem : public vessel::StepObserver {
  public:
   using BurstListener = std::function<void(const BurstOnAir&)>;
+  using ReceptionListener = std::function<void(const MessageReceived&)>;
 
   // Throws core::ConfigError (bad outputs, no geo-reference).
   AisSystem(AisConfig config, const AisSystemSetup& setup);
@@ -57,6 +73,13 @@ class AisSystem : public vessel::StepObserver {
   void add_burst_listener(BurstListener listener) {
     burst_listeners_.push_back(std::move(listener));
   }
+
+  // `listener` hears every message any receiver decodes (not its own transmitter's), when it is
+  // judged (one step after it went on the air), in slot order per receiver.
+  void add_reception_listener(ReceptionListener listener) {
+    reception_listeners_.push_back(std::move(listener));
+  }
+  std::vector<ReceiverPlace> receiver_places() const;
 
   // For tests: the MMSI given to a vessel (0 if it has none yet).
   std::uint32_t mmsi_of(const std::string& vessel_id) const;
@@ -151,6 +174,7 @@ class AisSystem : public vessel::StepObserver {
   std::int64_t window_end_ = -1;
   bool finished_ = false;
   std::vector<BurstListener> burst_listeners_;
+  std::vector<ReceptionListener> reception_listeners_;
 
   std::uint64_t sent_by_type_[28] = {};
   std::uint64_t slot_reuse_ = 0, class_b_deferred_ = 0, mmsi_clashes_ = 0, without_ais_ = 0;

@@ -69,6 +69,7 @@ struct RadarProcessor::Impl {
   std::optional<PlotModel> model;
   RadarTracker tracker;
   std::vector<RadarPlot> plots;  // of the current step
+  std::vector<RadarPlot> last_plots;  // of the step end_step finished
   double x_m = 0, y_m = 0, gamma_rad = 0, own_east_mps = 0, own_north_mps = 0;
   int own_vessel = -1;
   std::optional<io::UdpSender> udp;
@@ -269,6 +270,7 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
     m.records.push_back(cat::encode_record(r, &m.clamped));
   }
   m.tracker.process(m.measurements, m.ranges, m.azimuths);
+  m.last_plots.swap(m.plots);
   m.plots.clear();
 
   auto report_track = [&](const RadarTrack& t, bool last) {
@@ -339,6 +341,9 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
 
   for (const auto& d : cat::pack_records(m.records)) m.send(d, utc_s);
 }
+
+const std::vector<RadarPlot>& RadarProcessor::step_plots() const { return impl_->last_plots; }
+const std::vector<RadarTrack>& RadarProcessor::tracks() const { return impl_->tracker.tracks(); }
 
 void RadarProcessor::finish() {
   Impl& m = *impl_;

@@ -14,7 +14,9 @@
 #include "radar/plot_model.h"
 #include "radar/radar_parameters.h"
 #include "radar/radar_processing_config.h"
+#include "radar/radar_plot.h"
 #include "radar/radar_scene.h"
+#include "radar/radar_tracker.h"
 
 namespace vw::radar {
 
@@ -55,6 +57,9 @@ class RadarProcessor {
   void end_step(double t_s, double utc_s);
   void finish();
   nlohmann::json metrics() const;
+  // After end_step: that step's plots, and the tracks (tentative and confirmed) as they stand.
+  const std::vector<RadarPlot>& step_plots() const;
+  const std::vector<RadarTrack>& tracks() const;
 
  private:
   struct Impl;

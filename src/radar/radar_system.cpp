@@ -259,6 +259,11 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       u->processor->sweep(u->emitted, due - u->emitted, targets, view.t_s);
       u->emitted = std::max(u->emitted, due);
       u->processor->end_step(view.t_s, view.utc_s);
+      if (listener_) {
+        listener_->processed(u->config.id, p, view.t_s, u->video.antenna_x_m(),
+                             u->video.antenna_y_m(), u->video.true_north_grid_rad(),
+                             u->processor->step_plots(), u->processor->tracks());
+      }
       continue;
     }
     while (u->emitted < due) {
@@ -269,6 +274,10 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       u->spokes.resize(static_cast<std::size_t>(n) * cell_count);
       u->video.render(s0, n, rev, u->spokes.data());
       if (u->processor) u->processor->add_spokes(u->emitted, n, u->spokes.data());
+      if (listener_) {
+        listener_->spokes(u->config.id, p, view.t_s, u->video.antenna_x_m(),
+                          u->video.antenna_y_m(), u->emitted, n, u->spokes.data());
+      }
       const bool picture = std::find(u->config.output.ppi_revolutions.begin(),
                                      u->config.output.ppi_revolutions.end(),
                                      rev) != u->config.output.ppi_revolutions.end();
@@ -333,7 +342,14 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
         ++u->pictures;
       }
     }
-    if (u->processor) u->processor->end_step(view.t_s, view.utc_s);
+    if (u->processor) {
+      u->processor->end_step(view.t_s, view.utc_s);
+      if (listener_) {
+        listener_->processed(u->config.id, p, view.t_s, u->video.antenna_x_m(),
+                             u->video.antenna_y_m(), u->video.true_north_grid_rad(),
+                             u->processor->step_plots(), u->processor->tracks());
+      }
+    }
   }
 }
 

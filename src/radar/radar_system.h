@@ -9,7 +9,9 @@
 #include <string>
 
 #include "core/geodesy.h"
+#include "radar/radar_plot.h"
 #include "radar/radar_scene.h"
+#include "radar/radar_tracker.h"
 #include "radar/radar_section.h"
 #include "vessel/traffic_view.h"
 #include "world/environment.h"
@@ -26,6 +28,24 @@ struct RadarSystemSetup {
 // Box model of a vessel type at a state (hull to the freeboard, superstructure to the air draft).
 VesselBox vessel_box(const vessel::VesselType& type, const vessel::VesselState& state);
 
+// Hears what each radar produces, as it produces it, for a live picture (the web station's PPI
+// overlay). Called from on_step, on the thread that steps the observers.
+class RadarListener {
+ public:
+  virtual ~RadarListener() = default;
+  // `count` spokes from spoke number `first_spoke` (counted from the radar's start; spoke
+  // s mod azimuths of a revolution, 0 at true north, clockwise), cells row by row: the cells
+  // CAT240 carries. The antenna is at (x, y) in the net frame.
+  virtual void spokes(const std::string& radar_id, const RadarParameters& p, double t_s,
+                      double antenna_x_m, double antenna_y_m, std::uint64_t first_spoke,
+                      std::uint32_t count, const std::uint8_t* cells) = 0;
+  // With processing, at the end of each step: the step's plots and the tracker's tracks.
+  virtual void processed(const std::string& radar_id, const RadarParameters& p, double t_s,
+                         double antenna_x_m, double antenna_y_m, double true_north_grid_rad,
+                         const std::vector<RadarPlot>& plots,
+                         const std::vector<RadarTrack>& tracks) = 0;
+};
+
 class RadarSystem final : public vessel::StepObserver {
  public:
   // Throws core::ConfigError (bad values, a site on land below the terrain, an unreachable
@@ -39,6 +59,8 @@ class RadarSystem final : public vessel::StepObserver {
   void finish() override;
   std::string name() const override { return "radar"; }
   nlohmann::json metrics() const override;
+  // One listener at most (null: none).
+  void set_listener(std::shared_ptr<RadarListener> listener) { listener_ = std::move(listener); }
 
  private:
   struct Unit;
@@ -50,6 +72,7 @@ class RadarSystem final : public vessel::StepObserver {
   std::shared_ptr<const StaticScene> world_;
   std::shared_ptr<VesselScene> vessels_;
   std::vector<std::unique_ptr<Unit>> units_;
+  std::shared_ptr<RadarListener> listener_;
 };
 
 std::unique_ptr<vessel::StepObserver> build_radar_system(const nlohmann::json& section,

@@ -3,23 +3,25 @@
 # so that the page needs no internet connection.
 # Public interface: web_station.h, live_picture.h, chart_layers.h, run_token.h.
 find_package(Boost 1.74 REQUIRED CONFIG)
+find_package(PNG REQUIRED)
 
 set(VW_WEB_ROOT ${CMAKE_BINARY_DIR}/web/root)
 set(VW_WEB_NPM_DIR ${CMAKE_BINARY_DIR}/web/npm CACHE INTERNAL "node_modules of the page and its tests")
 
 add_library(vw_web run_token.cpp state_json.cpp helm_request.cpp helm_order_queue.cpp
-  chart_layers.cpp http_server.cpp web_station.cpp)
+  chart_layers.cpp http_server.cpp web_station.cpp ais_report_decoder.cpp ais_picture.cpp
+  radar_picture.cpp sensor_pictures.cpp)
 add_library(vw::web ALIAS vw_web)
 target_include_directories(vw_web PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vw_web PUBLIC vw::vessel vw::core vw::options nlohmann_json::nlohmann_json
-  PRIVATE vw::pilot vw::world Boost::headers GDAL::GDAL Threads::Threads)
+  PRIVATE vw::pilot vw::world Boost::headers GDAL::GDAL Threads::Threads PNG::PNG)
 set_source_files_properties(web_station.cpp PROPERTIES COMPILE_DEFINITIONS VW_WEB_ROOT="${VW_WEB_ROOT}")
 
 # The page: its own files, and OpenLayers' full build from the locked npm packages (npm ci runs
 # again only when package-lock.json changes). puppeteer-core, a dev dependency, drives Debian's
 # chromium in tests/web.
 set(page ${CMAKE_CURRENT_SOURCE_DIR}/page)
-set(page_files ${page}/index.html ${page}/station.js ${page}/station.css)
+set(page_files ${page}/index.html ${page}/station.js ${page}/station.css ${page}/sensor_layers.js)
 find_program(VW_NPM npm)
 set(page_outputs)
 foreach(f ${page_files})

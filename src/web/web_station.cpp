@@ -12,6 +12,7 @@
 #include "web/helm_request.h"
 #include "web/http_server.h"
 #include "web/run_token.h"
+#include "web/sensor_pictures.h"
 #include "web/state_json.h"
 
 namespace vw::web {
@@ -32,6 +33,7 @@ const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
     {"/index.html", {"index.html", "text/html; charset=utf-8"}},
     {"/station.js", {"station.js", "text/javascript; charset=utf-8"}},
     {"/station.css", {"station.css", "text/css; charset=utf-8"}},
+    {"/sensor_layers.js", {"sensor_layers.js", "text/javascript; charset=utf-8"}},
     {"/ol.js", {"ol.js", "text/javascript; charset=utf-8"}},
     {"/ol.css", {"ol.css", "text/css; charset=utf-8"}},
 };
@@ -82,6 +84,7 @@ struct WebStation::Impl {
 
   WebStationSettings settings;
   HelmOrderQueue orders;
+  SensorPictures sensors;
 
   // Handed over from the run loop.
   std::mutex mutex;
@@ -173,6 +176,8 @@ std::vector<HelmOrder> WebStation::take_orders() { return impl_->orders.take_all
 
 void WebStation::count_unapplied(long n) { impl_->unapplied += n; }
 
+SensorPictures& WebStation::sensor_pictures() { return impl_->sensors; }
+
 nlohmann::json WebStation::counters_json() const {
   const Impl& impl = *impl_;
   const HttpServerCounters& c = impl.server->counters();
@@ -187,7 +192,8 @@ nlohmann::json WebStation::counters_json() const {
           {"orders_accepted", impl.orders_accepted.load()},
           {"orders_refused", impl.orders_refused.load()},
           {"orders_unapplied", impl.unapplied.load()},
-          {"token_refused", impl.token_refused.load()}};
+          {"token_refused", impl.token_refused.load()},
+          {"sensors", impl.sensors.counters_json()}};
 }
 
 // On the web thread: the newest picture becomes the state, encoded once for every client.
@@ -250,6 +256,7 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
                                                        {"token_valid", token_given(request)}}
                                             .dump());
     }
+    if (auto r = sensors.handle(path, query, picture.utc_s)) return std::move(*r);
     return serve_file(path);
   }
   if (request.method() == http::verb::post && path == "/api/run") return post_run(request);

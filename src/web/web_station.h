@@ -16,6 +16,8 @@
 
 namespace vw::web {
 
+class SensorPictures;  // web/sensor_pictures.h
+
 // Where the build put the page (build/web/root): its own files and OpenLayers from npm.
 std::string default_web_root();
 
@@ -50,6 +52,8 @@ class WebStation {
   // whether it was), and the real-time factor asked for.
   bool wait_while_paused();
   double run_factor() const;
+  // The AIS and radar pictures the run's sensors feed (thread-safe, never waits).
+  SensorPictures& sensor_pictures();
   // Orders the run loop could not apply (their vessel left before the step), counted.
   void count_unapplied(long n);
 

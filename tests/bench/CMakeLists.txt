@@ -35,3 +35,10 @@ if(VW_BUILD_BENCHMARKS)
   add_executable(vw_score_bench score_bench.cpp)
   target_link_libraries(vw_score_bench PRIVATE vw::score vw::options)
 endif()
+
+if(VW_BUILD_BENCHMARKS)
+  # The web station: server CPU for 5,000 vessels to 3 clients; `serve` mode for the page bench.
+  find_package(Boost 1.74 REQUIRED CONFIG)
+  add_executable(vw_web_bench web_bench.cpp)
+  target_link_libraries(vw_web_bench PRIVATE vw::web vw::vessel Boost::headers Threads::Threads)
+endif()

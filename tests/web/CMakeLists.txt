@@ -20,3 +20,17 @@ if(VW_NODE)
     ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
     LABELS "e2e;slow")  # 80-90 s: the Chesapeake chart and a 900 s run, partly paced
 endif()
+
+# The sensors on the page's API: AIS as a shore station received it, radar video, plots, tracks.
+add_test(NAME vwsim_web_sensors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_sensors.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/web_sensors ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_web_sensors PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+if(VW_NODE)
+  add_test(NAME vwsim_web_browser_sensors
+    COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_sensors.js
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/browser_sensors ${PROJECT_SOURCE_DIR})
+  set_tests_properties(vwsim_web_browser_sensors PROPERTIES
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
+    LABELS "e2e;slow")
+endif()

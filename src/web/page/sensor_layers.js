@@ -1,0 +1,334 @@
+// The sensors on the live station page (docs/web-station.md): the AIS picture of a chosen shore
+// station beside the truth (each target where its last report put it, its age, lost ones grey,
+// a line to where the truth has the vessel now), and the radar video of a chosen radar as a PPI
+// overlay at its place (the latest complete revolution, drawn by vwsim as a PNG, north up), with
+// range rings, plots and tracks. Loaded after station.js: it uses its `map` and `lastState`.
+'use strict';
+
+(() => {
+  const AIS_POLL_MS = 1000;
+  const RADAR_POLL_MS = 100;  // a revolution shows within this (and the drawing) of its end
+  const RING_COUNT = 4;
+
+  const stroke = (color, width, lineDash) => new ol.style.Stroke({ color, width, lineDash });
+  const fill = (color) => new ol.style.Fill({ color });
+
+  // ---- AIS ------------------------------------------------------------------------------
+
+  const aisSource = new ol.source.Vector();
+  let aisStation = '';
+  let aisTargets = [];
+
+  function aisStyle(feature) {
+    if (feature.get('kind') === 'offset') {
+      return new ol.style.Style({ stroke: stroke('rgba(25,90,200,0.8)', 1, [2, 2]) });
+    }
+    const t = feature.get('target');
+    const color = t.lost ? '#9e9e9e' : '#1565c0';
+    return new ol.style.Style({
+      image: new ol.style.RegularShape({
+        points: 4, radius: 7, angle: Math.PI / 4, fill: fill('rgba(255,255,255,0.1)'),
+        stroke: stroke(color, t.lost ? 1 : 2),
+      }),
+      text: new ol.style.Text({
+        text: `${t.name || t.mmsi} ${t.age_s.toFixed(0)} s${t.lost ? ' lost' : ''}`,
+        font: '10px sans-serif', offsetX: 10, offsetY: 10, textAlign: 'left',
+        fill: fill(color), stroke: stroke('rgba(255,255,255,0.85)', 3),
+      }),
+    });
+  }
+
+  function truthOf(vesselId) {
+    // station.js's latest picture of the truth
+    return (typeof lastState !== 'undefined' && lastState)
+      ? lastState.vessels.find((v) => v.id === vesselId) : null;
+  }
+
+  function showAis(answer) {
+    aisTargets = answer.targets;
+    const features = [];
+    for (const t of answer.targets) {
+      const p = ol.proj.fromLonLat([t.lon_deg, t.lat_deg]);
+      const f = new ol.Feature({ geometry: new ol.geom.Point(p), kind: 'target', target: t });
+      f.setId('ais:' + t.mmsi);
+      features.push(f);
+      const v = truthOf(t.vessel_id);
+      if (v) {
+        features.push(new ol.Feature({
+          geometry: new ol.geom.LineString([p, ol.proj.fromLonLat([v.lon_deg, v.lat_deg])]),
+          kind: 'offset',
+        }));
+      }
+    }
+    aisSource.clear(true);
+    aisSource.addFeatures(features);
+  }
+
+  async function pollAis() {
+    if (aisStation) {
+      try {
+        const r = await fetch('/api/ais?station=' + encodeURIComponent(aisStation));
+        if (r.ok) showAis(await r.json());
+      } catch (e) { /* the run is over: keep the last picture */ }
+    }
+    setTimeout(pollAis, AIS_POLL_MS);
+  }
+
+  // ---- radar ----------------------------------------------------------------------------
+
+  const radarLayer = new ol.layer.Image({ opacity: 0.9 });
+  const ringSource = new ol.source.Vector();
+  const processingSource = new ol.source.Vector();
+  let radarId = '';
+  let shownRevolution = -1;
+  let requestedRevolution = -1;
+  let ringsFor = '';
+  const latenciesMs = [];  // revolution complete (server clock) → drawn on the page
+
+  function ringStyle(feature) {
+    return new ol.style.Style({
+      stroke: stroke('rgba(255,200,40,0.8)', 1),
+      text: new ol.style.Text({
+        text: feature.get('label'), placement: 'point', font: '10px sans-serif',
+        fill: fill('#8a5a00'), stroke: stroke('rgba(255,255,255,0.8)', 3),
+      }),
+      geometry: feature.get('kind') === 'ring' ? undefined : feature.getGeometry(),
+    });
+  }
+
+  function drawRings(radar) {
+    const key = `${radar.id}:${radar.lat_deg.toFixed(5)}:${radar.lon_deg.toFixed(5)}`;
+    if (key === ringsFor) return;
+    ringsFor = key;
+    ringSource.clear(true);
+    for (let k = 1; k <= RING_COUNT; ++k) {
+      const radius = radar.max_range_m * k / RING_COUNT;
+      const circle = ol.geom.Polygon.circular([radar.lon_deg, radar.lat_deg], radius, 128)
+        .transform('EPSG:4326', 'EPSG:3857');
+      const ring = new ol.Feature({ geometry: new ol.geom.LineString(circle.getCoordinates()[0]), kind: 'ring', label: '' });
+      ring.setId('ring:' + k);
+      ringSource.addFeature(ring);
+      // The ring's range, at its north.
+      const north = circle.getCoordinates()[0].reduce((a, b) => (b[1] > a[1] ? b : a));
+      ringSource.addFeature(new ol.Feature({
+        geometry: new ol.geom.Point(north), kind: 'label', label: `${(radius / 1852).toFixed(1)} NM`,
+      }));
+    }
+  }
+
+  // North up, the antenna in the centre: in Web Mercator the range is 1/cos(latitude) as long.
+  function extentOf(radar) {
+    const c = ol.proj.fromLonLat([radar.lon_deg, radar.lat_deg]);
+    const r = radar.max_range_m / Math.cos(radar.lat_deg * Math.PI / 180);
+    return [c[0] - r, c[1] - r, c[0] + r, c[1] + r];
+  }
+
+  function processingStyle(feature) {
+    if (feature.get('kind') === 'plot') {
+      return new ol.style.Style({
+        image: new ol.style.RegularShape({ points: 4, radius: 4, radius2: 0, angle: Math.PI / 4, stroke: stroke('#ff6f00', 1.5) }),
+      });
+    }
+    const t = feature.get('track');
+    const color = t.confirmed ? '#e65100' : '#bcaaa4';
+    return new ol.style.Style({
+      image: new ol.style.Circle({ radius: 6, stroke: stroke(color, 1.5) }),
+      text: new ol.style.Text({
+        text: String(t.number), font: '9px sans-serif', offsetX: -10, offsetY: -8,
+        fill: fill(color), stroke: stroke('rgba(255,255,255,0.8)', 3),
+      }),
+    });
+  }
+
+  function showProcessing(radar) {
+    const features = [];
+    for (const p of radar.plots) {
+      features.push(new ol.Feature({ geometry: new ol.geom.Point(ol.proj.fromLonLat([p.lon_deg, p.lat_deg])), kind: 'plot' }));
+    }
+    for (const t of radar.tracks) {
+      const f = new ol.Feature({ geometry: new ol.geom.Point(ol.proj.fromLonLat([t.lon_deg, t.lat_deg])), kind: 'track', track: t });
+      f.setId('track:' + t.number);
+      features.push(f);
+    }
+    processingSource.clear(true);
+    processingSource.addFeatures(features);
+  }
+
+  function showRevolution(radar) {
+    requestedRevolution = radar.revolution;
+    const source = new ol.source.ImageStatic({
+      url: `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`,
+      imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
+    });
+    source.once('imageloadend', () => {
+      map.once('rendercomplete', () => {
+        shownRevolution = radar.revolution;
+        latenciesMs.push(Date.now() - radar.completed_unix_ms);
+        if (latenciesMs.length > 1000) latenciesMs.shift();
+      });
+      map.render();
+    });
+    radarLayer.setSource(source);
+  }
+
+  async function pollRadar() {
+    if (radarId) {
+      try {
+        const r = await fetch('/api/radar/' + encodeURIComponent(radarId));
+        if (r.ok) {
+          const radar = await r.json();
+          drawRings(radar);
+          showProcessing(radar);
+          if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
+            showRevolution(radar);
+          }
+        }
+      } catch (e) { /* the run is over */ }
+    }
+    setTimeout(pollRadar, RADAR_POLL_MS);
+  }
+
+  function chooseRadar(id) {
+    radarId = id;
+    shownRevolution = requestedRevolution = -1;
+    ringsFor = '';
+    ringSource.clear(true);
+    processingSource.clear(true);
+    radarLayer.setSource(null);
+  }
+
+  function chooseAisStation(name) {
+    aisStation = name;
+    aisTargets = [];
+    aisSource.clear(true);
+  }
+
+  // ---- the panel ------------------------------------------------------------------------
+
+  function selector(label, id, names, onchange) {
+    const l = document.createElement('label');
+    l.textContent = label + ' ';
+    const s = document.createElement('select');
+    s.id = id;
+    for (const n of ['', ...names]) {
+      const o = document.createElement('option');
+      o.value = n;
+      o.textContent = n || 'off';
+      s.append(o);
+    }
+    s.onchange = () => onchange(s.value);
+    l.append(s);
+    return l;
+  }
+
+  // The options of a selector from a list of names; the first one is chosen when none is.
+  function offer(id, names, choose, chosen, preferred = names) {
+    const s = document.getElementById(id);
+    const have = [...s.options].map((o) => o.value).slice(1);
+    if (have.join('\n') !== names.join('\n')) {
+      s.replaceChildren(...['', ...names].map((n) => {
+        const o = document.createElement('option');
+        o.value = n;
+        o.textContent = n || 'off';
+        return o;
+      }));
+      s.value = chosen;
+    }
+    if (!chosen && preferred.length && !s.dataset.touched) { s.value = preferred[0]; choose(preferred[0]); }
+  }
+
+  let refreshes = 0;
+  // Radars appear with their first spokes or plots (ship radars with their ships): asked again.
+  async function refreshLists() {
+    try {
+      const [ais, radars] = await Promise.all([
+        fetch('/api/ais').then((r) => r.json()), fetch('/api/radar').then((r) => r.json()),
+      ]);
+      offer('ais-station', ais.stations.map((s) => s.name), chooseAisStation, aisStation);
+      const withVideo = radars.radars.filter((r) => r.video).map((r) => r.id);
+      const others = radars.radars.filter((r) => !r.video).map((r) => r.id);
+      // A radar with video first; one without (processing in model mode) when no other comes.
+      refreshes += 1;
+      offer('radar-id', [...withVideo, ...others], chooseRadar, radarId,
+        withVideo.length || refreshes < 4 ? withVideo : others);
+    } catch (e) { /* the run is over */ }
+    setTimeout(refreshLists, 3000);
+  }
+
+  async function start() {
+    const section = document.createElement('section');
+    section.id = 'sensor-panel';
+    const h = document.createElement('h2');
+    h.textContent = 'Sensors';
+    section.append(h);
+    section.append(selector('AIS as received at', 'ais-station', [], chooseAisStation));
+    section.append(document.createElement('br'));
+    section.append(selector('Radar', 'radar-id', [], chooseRadar));
+    for (const id of ['ais-station', 'radar-id']) {
+      section.querySelector('#' + id).addEventListener('change', (e) => { e.target.dataset.touched = '1'; });
+    }
+    const legend = document.createElement('p');
+    legend.textContent = 'AIS: squares at the last report, age in s, grey when lost, dotted to ' +
+      'the truth. Radar: amber video of the last revolution, rings every ¼ of the range, ' +
+      'crosses: plots, circles: tracks.';
+    section.append(legend);
+    const aside = document.querySelector('aside');
+    aside.insertBefore(section, document.getElementById('legend'));
+    // The video above the chart and below the vessels of the truth; the rest on top.
+    const layers = map.getLayers();
+    layers.insertAt(Math.max(0, layers.getLength() - 2), radarLayer);
+    layers.push(new ol.layer.Vector({ source: ringSource, style: ringStyle }));
+    layers.push(new ol.layer.Vector({ source: processingSource, style: processingStyle }));
+    layers.push(new ol.layer.Vector({ source: aisSource, style: aisStyle }));
+    await refreshLists();
+    pollAis();
+    pollRadar();
+    window.vwSensors.ready = true;
+  }
+
+  // For scripts and tests: what the page shows.
+  window.vwSensors = {
+    ready: false,
+    aisStation: () => aisStation,
+    aisTargets: () => aisTargets,
+    aisFeatureCount: () => aisSource.getFeatures().filter((f) => f.get('kind') === 'target').length,
+    aisPositionOf: (mmsi) => {
+      const f = aisSource.getFeatureById('ais:' + mmsi);
+      return f ? ol.proj.toLonLat(f.getGeometry().getCoordinates()) : null;
+    },
+    chooseAisStation: (name) => { chooseAisStation(name); document.getElementById('ais-station').value = name; },
+    radarIds: () => [...document.getElementById('radar-id').options].map((o) => o.value).filter((v) => v),
+    radarId: () => radarId,
+    chooseRadar: (id) => { chooseRadar(id); document.getElementById('radar-id').value = id; },
+    shownRevolution: () => shownRevolution,
+    latenciesMs: () => latenciesMs.slice(),
+    ringCount: () => ringSource.getFeatures().filter((f) => f.get('kind') === 'ring').length,
+    trackCount: () => processingSource.getFeatures().filter((f) => f.get('kind') === 'track').length,
+    plotCount: () => processingSource.getFeatures().filter((f) => f.get('kind') === 'plot').length,
+    // The overlay's RGBA at a place (null where it draws nothing).
+    videoAt: (lonDeg, latDeg) => {
+      const pixel = map.getPixelFromCoordinate(ol.proj.fromLonLat([lonDeg, latDeg]));
+      return pixel ? radarLayer.getData(pixel) : null;
+    },
+    // The strongest video (alpha) within radiusPx of a place.
+    videoNear: (lonDeg, latDeg, radiusPx) => {
+      const c = map.getPixelFromCoordinate(ol.proj.fromLonLat([lonDeg, latDeg]));
+      let best = 0;
+      for (let dx = -radiusPx; dx <= radiusPx; ++dx) {
+        for (let dy = -radiusPx; dy <= radiusPx; ++dy) {
+          const d = radarLayer.getData([c[0] + dx, c[1] + dy]);
+          if (d && d[3] > best) best = d[3];
+        }
+      }
+      return best;
+    },
+    pixelOf: (lonDeg, latDeg) => map.getPixelFromCoordinate(ol.proj.fromLonLat([lonDeg, latDeg])),
+    // The whole range of the chosen radar on the screen.
+    fitRadar: (radar) => {
+      map.getView().fit(extentOf(radar), { padding: [10, 10, 10, 10] });
+      map.renderSync();
+    },
+  };
+
+  start().catch((e) => { console.error('sensor layers: ' + e); });
+})();

@@ -1,0 +1,252 @@
+#include "web/radar_picture.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace vw::web {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+long unix_ms_now() {
+  return static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count());
+}
+
+void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
+  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+  out->append(reinterpret_cast<const char*>(data), length);
+}
+void flush_nothing(png_structp) {}
+
+// RGBA rows to PNG in memory; fast compression: it is drawn once per revolution.
+std::string encode_png(const std::vector<std::uint8_t>& rgba, int size_px) {
+  std::string out;
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return {};
+  }
+  png_set_write_fn(png, &out, append_png_bytes, flush_nothing);
+  png_set_compression_level(png, 1);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(size_px), static_cast<png_uint_32>(size_px), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < size_px; ++y) {
+    png_write_row(png, rgba.data() + static_cast<std::size_t>(y) * size_px * 4);
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+}  // namespace
+
+struct RadarPicture::Radar {
+  std::string id;
+  RadarGeometry geometry;
+  bool video = false;  // spokes came (a radar whose processing is in model mode has none)
+  int azimuth_bins = 0, range_bins = 0;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  std::vector<std::uint8_t> current;  // azimuth_bins × range_bins, the revolution under way
+  std::vector<int> bin_of_cell;       // range cell → range bin
+  // The latest complete revolution.
+  std::shared_ptr<const std::vector<std::uint8_t>> completed;
+  long revolution = -1;
+  double completed_t_s = 0.0;
+  long completed_unix_ms = 0;
+  double completed_lat_deg = 0.0, completed_lon_deg = 0.0;
+  bool asked_for = false;  // a browser took the completed one
+  // Drawn on request (web thread only).
+  long png_revolution = -1;
+  std::shared_ptr<const std::string> png;
+  std::vector<int> bin_of_pixel;  // image pixel → polar bin, or -1 beyond the range
+  std::vector<RadarPlotPlace> plots;
+  std::vector<RadarTrackPlace> tracks;
+};
+
+RadarPicture::Radar& RadarPicture::radar_of(const std::string& radar_id,
+                                            const RadarGeometry& geometry) {
+  auto& slot = radars_[radar_id];
+  if (slot) return *slot;
+  slot = std::make_shared<Radar>();
+  Radar& r = *slot;
+  r.id = radar_id;
+  r.geometry = geometry;
+  r.azimuth_bins = std::min(geometry.azimuths, kMaxAzimuthBins);
+  r.range_bins = std::min(geometry.range_cells, kMaxRangeBins);
+  r.current.assign(static_cast<std::size_t>(r.azimuth_bins) * r.range_bins, 0);
+  r.bin_of_cell.resize(static_cast<std::size_t>(geometry.range_cells));
+  for (int k = 0; k < geometry.range_cells; ++k) {
+    r.bin_of_cell[static_cast<std::size_t>(k)] =
+        static_cast<int>(static_cast<long>(k) * r.range_bins / geometry.range_cells);
+  }
+  return r;
+}
+
+void RadarPicture::add_spokes(const std::string& radar_id, const RadarGeometry& geometry,
+                              double antenna_lat_deg, double antenna_lon_deg, double t_s,
+                              std::uint64_t first_spoke, std::uint32_t count,
+                              const std::uint8_t* cells) {
+  std::lock_guard lock(mutex_);
+  Radar& r = radar_of(radar_id, geometry);
+  r.video = true;
+  r.lat_deg = antenna_lat_deg;
+  r.lon_deg = antenna_lon_deg;
+  const auto azimuths = static_cast<std::uint64_t>(r.geometry.azimuths);
+  const auto cell_count = static_cast<std::size_t>(r.geometry.range_cells);
+  // Full scale of the cells' depth → 255.
+  const int full_scale = (1 << r.geometry.video_bits) - 1;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::uint64_t s = (first_spoke + i) % azimuths;
+    const auto bin = static_cast<std::size_t>(s * static_cast<std::uint64_t>(r.azimuth_bins) /
+                                              azimuths);
+    std::uint8_t* row = &r.current[bin * static_cast<std::size_t>(r.range_bins)];
+    const std::uint8_t* spoke = cells + static_cast<std::size_t>(i) * cell_count;
+    for (std::size_t k = 0; k < cell_count; ++k) {
+      const auto v = static_cast<std::uint8_t>(std::min(255, spoke[k] * 255 / full_scale));
+      std::uint8_t& b = row[r.bin_of_cell[k]];
+      b = std::max(b, v);
+    }
+  }
+  const std::uint64_t end = first_spoke + count;
+  if (count == 0 || end % azimuths != 0) return;
+  // A revolution is complete: it replaces the one kept, the next starts from nothing.
+  ++counters_.revolutions;
+  if (r.completed && !r.asked_for) ++counters_.unseen;
+  r.completed = std::make_shared<const std::vector<std::uint8_t>>(std::move(r.current));
+  r.current.assign(static_cast<std::size_t>(r.azimuth_bins) * r.range_bins, 0);
+  r.revolution = static_cast<long>(end / azimuths) - 1;
+  r.completed_t_s = t_s;
+  r.completed_unix_ms = unix_ms_now();
+  r.completed_lat_deg = antenna_lat_deg;
+  r.completed_lon_deg = antenna_lon_deg;
+  r.asked_for = false;
+}
+
+void RadarPicture::processed(const std::string& radar_id, const RadarGeometry& geometry,
+                             double antenna_lat_deg, double antenna_lon_deg, double t_s,
+                             std::vector<RadarPlotPlace> plots,
+                             std::vector<RadarTrackPlace> tracks) {
+  std::lock_guard lock(mutex_);
+  Radar& r = radar_of(radar_id, geometry);
+  r.lat_deg = antenna_lat_deg;
+  r.lon_deg = antenna_lon_deg;
+  const double rotation_period_s = r.geometry.rotation_period_s;
+  std::erase_if(r.plots, [&](const RadarPlotPlace& p) { return p.t_s < t_s - rotation_period_s; });
+  r.plots.insert(r.plots.end(), plots.begin(), plots.end());
+  r.tracks = std::move(tracks);
+}
+
+std::string RadarPicture::list_json() const {
+  std::lock_guard lock(mutex_);
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [id, r] : radars_) {
+    list.push_back({{"id", id},
+                    {"lat_deg", r->lat_deg},
+                    {"lon_deg", r->lon_deg},
+                    {"max_range_m", r->geometry.max_range_m},
+                    {"video", r->video},
+                    {"revolution", r->revolution}});
+  }
+  return nlohmann::json{{"radars", list}}.dump();
+}
+
+std::optional<std::string> RadarPicture::radar_json(const std::string& radar_id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = radars_.find(radar_id);
+  if (it == radars_.end()) return std::nullopt;
+  const Radar& r = *it->second;
+  nlohmann::json plots = nlohmann::json::array();
+  for (const auto& p : r.plots) plots.push_back({{"t_s", p.t_s}, {"lat_deg", p.lat_deg}, {"lon_deg", p.lon_deg}});
+  nlohmann::json tracks = nlohmann::json::array();
+  for (const auto& t : r.tracks) {
+    tracks.push_back({{"number", t.number},
+                      {"confirmed", t.confirmed},
+                      {"lat_deg", t.lat_deg},
+                      {"lon_deg", t.lon_deg},
+                      {"sog_mps", t.sog_mps},
+                      {"cog_deg", t.cog_deg}});
+  }
+  return nlohmann::json{{"id", r.id},
+                        {"video", r.video},
+                        {"revolution", r.revolution},
+                        {"t_s", r.completed_t_s},
+                        {"completed_unix_ms", r.completed_unix_ms},
+                        {"lat_deg", r.revolution >= 0 ? r.completed_lat_deg : r.lat_deg},
+                        {"lon_deg", r.revolution >= 0 ? r.completed_lon_deg : r.lon_deg},
+                        {"max_range_m", r.geometry.max_range_m},
+                        {"rotation_period_s", r.geometry.rotation_period_s},
+                        {"image_px", 2 * r.range_bins},
+                        {"plots", plots},
+                        {"tracks", tracks}}
+      .dump();
+}
+
+std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture::png(
+    const std::string& radar_id) {
+  std::shared_ptr<Radar> r;
+  std::shared_ptr<const std::vector<std::uint8_t>> polar;
+  long revolution = -1;
+  {
+    std::lock_guard lock(mutex_);
+    const auto it = radars_.find(radar_id);
+    if (it == radars_.end() || !it->second->completed) return std::nullopt;
+    r = it->second;
+    if (r->png_revolution == r->revolution) return std::make_pair(r->revolution, r->png);
+    polar = r->completed;
+    revolution = r->revolution;
+    r->asked_for = true;
+  }
+  // Drawn outside the lock (only the web thread draws, and only it touches png and bin_of_pixel).
+  const int size = 2 * r->range_bins;
+  if (r->bin_of_pixel.empty()) {
+    // North up, the antenna in the centre; a pixel's bin: its range and its azimuth from north.
+    r->bin_of_pixel.assign(static_cast<std::size_t>(size) * size, -1);
+    const double half = size / 2.0;
+    const double m_per_px = r->geometry.max_range_m / half;
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        const double east = (x + 0.5 - half) * m_per_px, north = (half - y - 0.5) * m_per_px;
+        const double range_m = std::hypot(east, north);
+        const auto cell = static_cast<int>(range_m / r->geometry.cell_size_m);
+        if (range_m >= r->geometry.max_range_m || cell >= r->geometry.range_cells) continue;
+        double az = std::atan2(east, north);
+        if (az < 0) az += 2 * kPi;
+        const int a = std::min(r->azimuth_bins - 1, static_cast<int>(az / (2 * kPi) * r->azimuth_bins));
+        r->bin_of_pixel[static_cast<std::size_t>(y) * size + x] =
+            a * r->range_bins + r->bin_of_cell[static_cast<std::size_t>(cell)];
+      }
+    }
+  }
+  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(size) * size * 4, 0);
+  for (std::size_t i = 0; i < r->bin_of_pixel.size(); ++i) {
+    const int b = r->bin_of_pixel[i];
+    if (b < 0) continue;
+    const int v = (*polar)[static_cast<std::size_t>(b)];
+    // Amber echoes, as the PPI pictures (ppi_image.cpp); weak video fades out.
+    rgba[4 * i] = 255;
+    rgba[4 * i + 1] = 200;
+    rgba[4 * i + 2] = 40;
+    rgba[4 * i + 3] = static_cast<std::uint8_t>(std::min(255, v * 8 / 5));
+  }
+  auto encoded = std::make_shared<const std::string>(encode_png(rgba, size));
+  std::lock_guard lock(mutex_);
+  r->png = encoded;
+  r->png_revolution = revolution;
+  ++counters_.drawn;
+  return std::make_pair(revolution, encoded);
+}
+
+RadarPicture::Counters RadarPicture::counters() const {
+  std::lock_guard lock(mutex_);
+  return counters_;
+}
+
+}  // namespace vw::web

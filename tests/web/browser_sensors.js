@@ -1,0 +1,197 @@
+// The sensors on the web station's page (docs/web-station.md) in Debian's chromium, headless,
+// driven by puppeteer-core, on `vwsim run --web 0` of the Chesapeake radar scenario with an AIS
+// shore station (web_sensors_run.py). Every request that does not go to 127.0.0.1 is blocked.
+// - the radar overlay appears: the video radar is chosen, a revolution is drawn, the overlay has
+//   echoes (opaque pixels) at vessels of the truth within its range and nothing beyond its
+//   range; the four range rings are drawn on the screen (amber where the ring is, not beside);
+// - the AIS layer shows one target per target of GET /api/ais?station=, where the API puts it
+//   (1 m), and each within its age's run (SOG x age, plus a step) of the truth's vessel;
+// - screenshots in OUT/ (docs/images/web-station-sensors.png is one of them); the latencies
+//   from a revolution's end to its drawing are printed (the benchmark reports them).
+// usage: node browser_sensors.js VWSIM OUT_DIR SOURCE_DIR
+'use strict';
+const { spawn, spawnSync } = require('child_process');
+const fs = require('fs');
+const path = require('path');
+const puppeteer = require('puppeteer-core');
+
+const [vwsim, out, source] = process.argv.slice(2);
+const failures = [];
+const check = (ok, message) => {
+  if (!ok) { failures.push(message); console.log('FAIL:', message); }
+};
+
+function metres(lat1, lon1, lat2, lon2) {
+  const R = 6371008.8, k = Math.PI / 180;
+  const dn = (lat2 - lat1) * k * R, de = (lon2 - lon1) * k * R * Math.cos(lat1 * k);
+  return Math.hypot(dn, de);
+}
+
+function startRun(scenario) {
+  const run = spawn(vwsim, ['run', scenario, '--web', '0', '--real-time', '2',
+    '--out', path.join(out, 'run')], { stdio: ['ignore', 'pipe', 'pipe'] });
+  let stderr = '';
+  const url = new Promise((resolve, reject) => {
+    run.stderr.on('data', (d) => {
+      stderr += d;
+      const m = /web station at (\S+)/.exec(stderr);
+      if (m) resolve(m[1]);
+    });
+    run.on('exit', (code) => reject(new Error(`vwsim ended (${code}) before serving:\n${stderr}`)));
+    setTimeout(() => reject(new Error('no URL from vwsim in 120 s:\n' + stderr)), 120000);
+  });
+  const ended = new Promise((resolve) => run.on('exit', (code) => resolve(code)));
+  return { run, url, ended, stderr: () => stderr };
+}
+
+const waitFor = (page, fn, arg, timeoutMs = 60000) =>
+  page.waitForFunction(fn, { timeout: timeoutMs, polling: 100 }, arg);
+
+// The colours on the screen (all layers) at map pixels, read back from a screenshot.
+async function screenColours(page, pixels) {
+  const box = await (await page.$('#map')).boundingBox();
+  const shot = await page.screenshot({ encoding: 'base64', clip: box });
+  return page.evaluate(async (data, points) => {
+    const image = new Image();
+    image.src = 'data:image/png;base64,' + data;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const g = canvas.getContext('2d');
+    g.drawImage(image, 0, 0);
+    const scale = image.width / document.getElementById('map').clientWidth;
+    return points.map(([x, y]) => Array.from(g.getImageData(Math.round(x * scale), Math.round(y * scale), 1, 1).data));
+  }, shot, pixels);
+}
+
+async function main() {
+  fs.rmSync(out, { recursive: true, force: true });
+  fs.mkdirSync(out, { recursive: true });
+  const scenario = path.join(out, 'sensors.json');
+  const made = spawnSync('/usr/bin/python3', [path.join(__dirname, 'web_sensors_run.py'), source, scenario, '240']);
+  if (made.status !== 0) throw new Error('cannot write the scenario: ' + made.stderr);
+  const r = startRun(scenario);
+  const url = await r.url;
+  const base = url.split('/?')[0];
+  const browser = await puppeteer.launch({
+    executablePath: '/usr/bin/chromium',
+    headless: true,
+    args: [...(process.getuid && process.getuid() === 0 ? ['--no-sandbox'] : []),
+      '--disable-gpu', '--window-size=1400,900'],
+    defaultViewport: { width: 1400, height: 900 },
+  });
+  const blocked = [];
+  const consoleErrors = [];
+  try {
+    const page = await browser.newPage();
+    await page.setRequestInterception(true);
+    page.on('request', (q) => {
+      const u = new URL(q.url());
+      if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
+      if (u.protocol === 'data:' || u.protocol === 'blob:') return q.continue();
+      blocked.push(q.url());
+      return q.abort();
+    });
+    page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+    page.on('pageerror', (e) => consoleErrors.push(String(e)));
+
+    await page.goto(url, { waitUntil: 'load' });
+    await waitFor(page, () => window.vwStation && window.vwStation.ready && window.vwSensors &&
+      window.vwSensors.ready);
+    check(await page.evaluate(() => window.vwSensors.radarId()) === 'western_shore',
+      'the radar with video is chosen');
+    check(await page.evaluate(() => window.vwSensors.aisStation()) === 'annapolis',
+      'the AIS station is chosen');
+    const radar = await (await fetch(base + '/api/radar/western_shore')).json();
+    await page.evaluate((rd) => window.vwSensors.fitRadar(rd), radar);
+    // Two revolutions on the screen after the fit (the second one drawn at this zoom).
+    const first = await waitFor(page, () => window.vwSensors.shownRevolution() >= 0 &&
+      window.vwSensors.shownRevolution(), null, 90000).then((h) => h.jsonValue());
+    await waitFor(page, (n) => window.vwSensors.shownRevolution() > n, first, 30000);
+    await waitFor(page, () => window.vwSensors.aisFeatureCount() > 0, null, 60000);
+
+    // Echoes at the vessels within range (the revolution is at most one rotation old: a few
+    // pixels of run at this zoom), nothing beyond the range.
+    const seen = await page.evaluate((rd) => {
+      const s = window.vwStation.lastState();
+      return s.vessels.map((v) => ({ id: v.id, lat: v.lat_deg, lon: v.lon_deg,
+        alpha: window.vwSensors.videoNear(v.lon_deg, v.lat_deg, 3) }));
+    }, radar);
+    const inRange = seen.filter((v) => metres(radar.lat_deg, radar.lon_deg, v.lat, v.lon) < 0.9 * radar.max_range_m &&
+      metres(radar.lat_deg, radar.lon_deg, v.lat, v.lon) > 500);
+    check(inRange.length >= 2, `${inRange.length} vessels within the radar's range`);
+    const echoing = inRange.filter((v) => v.alpha >= 128);
+    check(echoing.length >= Math.max(1, inRange.length - 1),
+      `the overlay has echoes at the vessels: ${JSON.stringify(inRange)}`);
+    const beyond = await page.evaluate((rd) => {
+      const east = rd.lon_deg + 1.1 * rd.max_range_m / (111320 * Math.cos(rd.lat_deg * Math.PI / 180));
+      return window.vwSensors.videoNear(east, rd.lat_deg, 2);
+    }, radar);
+    check(beyond === 0, `nothing drawn beyond the range (alpha ${beyond})`);
+
+    // The range rings, on the screen: amber on the outer ring's north, not 12 px outside it.
+    check(await page.evaluate(() => window.vwSensors.ringCount()) === 4, 'four range rings');
+    const ringPixels = await page.evaluate((rd) => {
+      const north = rd.lat_deg + rd.max_range_m / 111195;
+      const p = window.vwSensors.pixelOf(rd.lon_deg, north);
+      return [[p[0], p[1]], [p[0], p[1] - 12]];
+    }, radar);
+    const [onRing, offRing] = await screenColours(page, ringPixels);
+    check(onRing[0] > 170 && onRing[2] < 130, `the outer ring is drawn (amber): ${onRing}`);
+    check(!(offRing[0] > 170 && offRing[2] < 130), `beside the ring it is not: ${offRing}`);
+
+    // The AIS picture: the page's targets where the API has them, near the truth.
+    const api = await (await fetch(base + '/api/ais?station=annapolis')).json();
+    const page_ais = await page.evaluate(() => ({
+      targets: window.vwSensors.aisTargets(),
+      positions: window.vwSensors.aisTargets().map((t) => window.vwSensors.aisPositionOf(t.mmsi)),
+      count: window.vwSensors.aisFeatureCount(),
+      truth: window.vwStation.lastState(),
+    }));
+    check(page_ais.count === page_ais.targets.length && page_ais.count > 0,
+      `one AIS feature per target: ${page_ais.count} of ${page_ais.targets.length}`);
+    check(Math.abs(page_ais.targets.length - api.targets.length) <= 1,
+      `the page shows the API's targets: ${page_ais.targets.length} vs ${api.targets.length}`);
+    const apiBy = new Map(api.targets.map((t) => [t.mmsi, t]));
+    let compared = 0;
+    page_ais.targets.forEach((t, i) => {
+      const p = page_ais.positions[i];
+      check(p && metres(t.lat_deg, t.lon_deg, p[1], p[0]) < 1, `${t.mmsi} drawn where its report puts it`);
+      const a = apiBy.get(t.mmsi);
+      if (a && a.report_utc_s === t.report_utc_s) {
+        check(metres(a.lat_deg, a.lon_deg, p[1], p[0]) < 1, `${t.mmsi} drawn where the API has it`);
+        compared += 1;
+      }
+      const v = page_ais.truth.vessels.find((x) => x.id === t.vessel_id);
+      if (v) {
+        const lag_s = Math.max(0, page_ais.truth.utc_s - t.report_utc_s) + 1;
+        const allowed = v.sog_mps * lag_s + 2;
+        const d = metres(v.lat_deg, v.lon_deg, p[1], p[0]);
+        check(d <= allowed, `${t.mmsi} (${v.id}): ${d.toFixed(1)} m from the truth, at most ${allowed.toFixed(1)}`);
+      }
+    });
+    check(compared >= 1, `${compared} targets compared with the API`);
+    await page.screenshot({ path: path.join(out, 'web-station-sensors.png') });
+
+    const latencies = await page.evaluate(() => window.vwSensors.latenciesMs());
+    console.log(`revolution end -> on screen (ms): ${latencies.join(' ')}`);
+    check(blocked.length === 0, `no request left the machine: ${blocked.join(', ')}`);
+    check(consoleErrors.length === 0, `no errors in the page: ${consoleErrors.join(' | ')}`);
+    // The rest of the run as fast as it goes.
+    await fetch(base + '/api/run', {
+      method: 'POST', headers: { Authorization: 'Bearer ' + url.split('token=')[1] },
+      body: JSON.stringify({ factor: 1000 }),
+    });
+    const code = await r.ended;
+    check(code === 0, `vwsim ends normally (exit ${code}): ${r.stderr().slice(-1500)}`);
+  } finally {
+    await browser.close();
+    if (r.run.exitCode === null) r.run.kill();
+  }
+}
+
+main().then(() => {
+  console.log(failures.length ? `${failures.length} failed checks` : 'browser sensors: all checks passed');
+  process.exit(failures.length ? 1 : 0);
+}, (e) => { console.log('FAIL:', e); process.exit(1); });
