@@ -2,7 +2,8 @@
 # and the page in Debian's chromium driven by puppeteer-core (from the build's npm folder).
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
-  LIBS vw::web vw::vessel vw::pilot vw::core Boost::headers)
+  ais_report_decoder_test.cpp radar_picture_test.cpp
+  LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols Boost::headers)
 
 add_test(NAME vwsim_web_api
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_api.py

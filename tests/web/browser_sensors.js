@@ -130,16 +130,18 @@ async function main() {
     }, radar);
     check(beyond === 0, `nothing drawn beyond the range (alpha ${beyond})`);
 
-    // The range rings, on the screen: amber on the outer ring's north, not 12 px outside it.
+    // The range rings, on the screen: amber at the outer ring's north (the ring is a pixel wide:
+    // the nearest of 7 pixels down the meridian), not 12 px outside it.
     check(await page.evaluate(() => window.vwSensors.ringCount()) === 4, 'four range rings');
     const ringPixels = await page.evaluate((rd) => {
       const north = rd.lat_deg + rd.max_range_m / 111195;
       const p = window.vwSensors.pixelOf(rd.lon_deg, north);
-      return [[p[0], p[1]], [p[0], p[1] - 12]];
+      return [-3, -2, -1, 0, 1, 2, 3, -12, -13].map((d) => [p[0], p[1] + d]);
     }, radar);
-    const [onRing, offRing] = await screenColours(page, ringPixels);
-    check(onRing[0] > 170 && onRing[2] < 130, `the outer ring is drawn (amber): ${onRing}`);
-    check(!(offRing[0] > 170 && offRing[2] < 130), `beside the ring it is not: ${offRing}`);
+    const colours = await screenColours(page, ringPixels);
+    const amber = (c) => c[0] > 170 && c[2] < 130;
+    check(colours.slice(0, 7).some(amber), `the outer ring is drawn (amber): ${JSON.stringify(colours.slice(0, 7))}`);
+    check(!colours.slice(7).some(amber), `beside the ring it is not: ${JSON.stringify(colours.slice(7))}`);
 
     // The AIS picture: the page's targets where the API has them, near the truth.
     const api = await (await fetch(base + '/api/ais?station=annapolis')).json();

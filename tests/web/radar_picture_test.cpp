@@ -1,0 +1,54 @@
+// The radar picture of the web station: a revolution counts once its last spoke came, the one
+// kept is replaced by the next (counted unseen when no browser asked for it), and the PNG is
+// drawn once per revolution, at the size the JSON announces.
+#include "web/radar_picture.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+namespace vw::web {
+namespace {
+
+RadarGeometry small_radar() { return {64, 100, 8, 10.0, 1000.0, 2.0}; }
+
+void feed(RadarPicture& p, std::uint64_t first, std::uint32_t count, double t_s) {
+  std::vector<std::uint8_t> cells(static_cast<std::size_t>(count) * 100, 0);
+  for (std::uint32_t i = 0; i < count; ++i) cells[i * 100 + 50] = 255;  // an echo at 500 m
+  p.add_spokes("r1", small_radar(), 38.9, -76.4, t_s, first, count, cells.data());
+}
+
+TEST(RadarPicture, ARevolutionCountsWhenItsLastSpokeCame) {
+  RadarPicture p;
+  feed(p, 0, 40, 1.0);
+  EXPECT_EQ(nlohmann::json::parse(*p.radar_json("r1"))["revolution"], -1);
+  EXPECT_FALSE(p.png("r1"));
+  feed(p, 40, 24, 2.0);
+  const auto j = nlohmann::json::parse(*p.radar_json("r1"));
+  EXPECT_EQ(j["revolution"], 0);
+  EXPECT_EQ(j["image_px"], 200);
+  EXPECT_DOUBLE_EQ(j["t_s"].get<double>(), 2.0);
+  EXPECT_EQ(p.counters().revolutions, 1);
+}
+
+TEST(RadarPicture, DrawsOncePerRevolutionAndCountsTheUnseen) {
+  RadarPicture p;
+  feed(p, 0, 64, 2.0);
+  feed(p, 64, 64, 4.0);  // replaces revolution 0 before anyone asked
+  EXPECT_EQ(p.counters().unseen, 1);
+  const auto a = p.png("r1");
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->first, 1);
+  EXPECT_EQ(a->second->substr(1, 3), "PNG");
+  const auto b = p.png("r1");
+  EXPECT_EQ(b->second.get(), a->second.get());  // the same drawing
+  EXPECT_EQ(p.counters().drawn, 1);
+  feed(p, 128, 64, 6.0);
+  EXPECT_EQ(p.counters().unseen, 1);  // revolution 1 was asked for
+  EXPECT_EQ(p.png("r1")->first, 2);
+  EXPECT_EQ(p.counters().drawn, 2);
+  EXPECT_FALSE(p.radar_json("other"));
+}
+
+}  // namespace
+}  // namespace vw::web
