@@ -42,8 +42,8 @@ struct BurstOnAir {
 // One message as a receiver decoded it (losses to collisions and range already taken), for
 // listeners that show what a station receives (the web station's AIS picture).
 struct MessageReceived {
-  const std::string& receiver;  // the shore station's name, or "own_ship"
-  double rx_utc_s = 0.0;        // start of the burst's first slot
+  const std::string& receiver;            // the shore station's name, or "own_ship"
+  double rx_utc_s = 0.0;                  // start of the burst's first slot
   const std::vector<std::uint8_t>& bits;  // the payload, one bit per element (ais_bits.h)
   const std::string& vessel_id;           // the sender's vessel; empty for base stations, aids
 };

@@ -68,7 +68,7 @@ struct RadarProcessor::Impl {
   std::optional<PlotExtractor> extractor;
   std::optional<PlotModel> model;
   RadarTracker tracker;
-  std::vector<RadarPlot> plots;  // of the current step
+  std::vector<RadarPlot> plots;       // of the current step
   std::vector<RadarPlot> last_plots;  // of the step end_step finished
   double x_m = 0, y_m = 0, gamma_rad = 0, own_east_mps = 0, own_north_mps = 0;
   int own_vessel = -1;

@@ -13,8 +13,8 @@
 #include "core/geodesy.h"
 #include "radar/plot_model.h"
 #include "radar/radar_parameters.h"
-#include "radar/radar_processing_config.h"
 #include "radar/radar_plot.h"
+#include "radar/radar_processing_config.h"
 #include "radar/radar_scene.h"
 #include "radar/radar_tracker.h"
 

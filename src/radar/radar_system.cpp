@@ -275,8 +275,8 @@ void RadarSystem::on_step(const vessel::TrafficView& view) {
       u->video.render(s0, n, rev, u->spokes.data());
       if (u->processor) u->processor->add_spokes(u->emitted, n, u->spokes.data());
       if (listener_) {
-        listener_->spokes(u->config.id, p, view.t_s, u->video.antenna_x_m(),
-                          u->video.antenna_y_m(), u->emitted, n, u->spokes.data());
+        listener_->spokes(u->config.id, p, view.t_s, u->video.antenna_x_m(), u->video.antenna_y_m(),
+                          u->emitted, n, u->spokes.data());
       }
       const bool picture = std::find(u->config.output.ppi_revolutions.begin(),
                                      u->config.output.ppi_revolutions.end(),

@@ -11,8 +11,8 @@
 #include "core/geodesy.h"
 #include "radar/radar_plot.h"
 #include "radar/radar_scene.h"
-#include "radar/radar_tracker.h"
 #include "radar/radar_section.h"
+#include "radar/radar_tracker.h"
 #include "vessel/traffic_view.h"
 #include "world/environment.h"
 

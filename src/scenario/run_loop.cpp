@@ -170,7 +170,8 @@ void RunLoop::open_outputs() {
   truth_.emplace((fs::path(options_.out_dir) / "truth.csv").string(), geo_.has_value());
   const ObserverContext observer_context{options_.out_dir, summary_.seed, geo_ ? &*geo_ : nullptr};
   observers_ = build_step_observers(scenario_, observer_context);
-  if (options_.web_station) connect_sensors_to_web(observers_, *options_.web_station, geo_ ? &*geo_ : nullptr);
+  if (options_.web_station)
+    connect_sensors_to_web(observers_, *options_.web_station, geo_ ? &*geo_ : nullptr);
 }
 
 // The outputs' .partial files, and the folders setup created when they are empty now.

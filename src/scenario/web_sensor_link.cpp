@@ -11,8 +11,8 @@ namespace vw::scenario {
 namespace {
 
 web::RadarGeometry geometry_of(const radar::RadarParameters& p) {
-  return {p.azimuths,       p.range_cells,   p.video_bits,
-          p.cell_size_m(),  p.max_range_m,   p.rotation_period_s};
+  return {p.azimuths,      p.range_cells, p.video_bits,
+          p.cell_size_m(), p.max_range_m, p.rotation_period_s};
 }
 
 // Net frame → latitude and longitude for the page.

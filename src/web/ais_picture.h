@@ -25,7 +25,7 @@ struct AisTarget {
   std::string vessel_id;  // the truth's vessel that sent it (empty: a base station or aid)
   std::string name;       // from its static messages, once received
   char transponder_class = 'A';
-  int message_type = 0;   // of the last position report
+  int message_type = 0;  // of the last position report
   int nav_status = 15;
   double lat_deg = 0.0, lon_deg = 0.0;
   std::optional<double> sog_kn, cog_deg, heading_deg;

@@ -13,10 +13,10 @@ namespace vw::web {
 struct AisReport {
   int message_type = 0;
   std::uint32_t mmsi = 0;
-  char transponder_class = 'A';          // 'B' for types 18, 19, 24
+  char transponder_class = 'A';            // 'B' for types 18, 19, 24
   std::optional<double> lat_deg, lon_deg;  // position reports only
   std::optional<double> sog_kn, cog_deg, heading_deg;
-  int nav_status = 15;  // class A: 0 under way, 1 at anchor, 5 moored, 15 not defined
+  int nav_status = 15;              // class A: 0 under way, 1 at anchor, 5 moored, 15 not defined
   std::optional<std::string> name;  // types 5, 19, 24A, trailing '@' and spaces removed
 };
 

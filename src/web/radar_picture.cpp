@@ -23,8 +23,10 @@ void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
 }
 void flush_nothing(png_structp) {}
 
-// RGBA rows to PNG in memory; fast compression: it is drawn once per revolution.
-std::string encode_png(const std::vector<std::uint8_t>& rgba, int size_px) {
+// Echo strength rows (0: none … 255: full) to a PNG in memory: an indexed image whose palette is
+// amber at every opacity (one byte a pixel: a quarter of RGBA to compress), fast compression: it
+// is drawn once per revolution.
+std::string encode_png(const std::vector<std::uint8_t>& strength, int size_px) {
   std::string out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png_create_info_struct(png);
@@ -35,11 +37,17 @@ std::string encode_png(const std::vector<std::uint8_t>& rgba, int size_px) {
   png_set_write_fn(png, &out, append_png_bytes, flush_nothing);
   png_set_compression_level(png, 1);
   png_set_IHDR(png, info, static_cast<png_uint_32>(size_px), static_cast<png_uint_32>(size_px), 8,
-               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
+  // Amber echoes, as the PPI pictures (ppi_image.cpp); the index is the opacity.
+  std::vector<png_color> palette(256, png_color{255, 200, 40});
+  std::vector<png_byte> alpha(256);
+  for (int i = 0; i < 256; ++i) alpha[static_cast<std::size_t>(i)] = static_cast<png_byte>(i);
+  png_set_PLTE(png, info, palette.data(), 256);
+  png_set_tRNS(png, info, alpha.data(), 256, nullptr);
   png_write_info(png, info);
   for (int y = 0; y < size_px; ++y) {
-    png_write_row(png, rgba.data() + static_cast<std::size_t>(y) * size_px * 4);
+    png_write_row(png, strength.data() + static_cast<std::size_t>(y) * size_px);
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
@@ -105,8 +113,8 @@ void RadarPicture::add_spokes(const std::string& radar_id, const RadarGeometry& 
   const int full_scale = (1 << r.geometry.video_bits) - 1;
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::uint64_t s = (first_spoke + i) % azimuths;
-    const auto bin = static_cast<std::size_t>(s * static_cast<std::uint64_t>(r.azimuth_bins) /
-                                              azimuths);
+    const auto bin =
+        static_cast<std::size_t>(s * static_cast<std::uint64_t>(r.azimuth_bins) / azimuths);
     std::uint8_t* row = &r.current[bin * static_cast<std::size_t>(r.range_bins)];
     const std::uint8_t* spoke = cells + static_cast<std::size_t>(i) * cell_count;
     for (std::size_t k = 0; k < cell_count; ++k) {
@@ -164,7 +172,8 @@ std::optional<std::string> RadarPicture::radar_json(const std::string& radar_id)
   if (it == radars_.end()) return std::nullopt;
   const Radar& r = *it->second;
   nlohmann::json plots = nlohmann::json::array();
-  for (const auto& p : r.plots) plots.push_back({{"t_s", p.t_s}, {"lat_deg", p.lat_deg}, {"lon_deg", p.lon_deg}});
+  for (const auto& p : r.plots)
+    plots.push_back({{"t_s", p.t_s}, {"lat_deg", p.lat_deg}, {"lon_deg", p.lon_deg}});
   nlohmann::json tracks = nlohmann::json::array();
   for (const auto& t : r.tracks) {
     tracks.push_back({{"number", t.number},
@@ -219,24 +228,23 @@ std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture:
         if (range_m >= r->geometry.max_range_m || cell >= r->geometry.range_cells) continue;
         double az = std::atan2(east, north);
         if (az < 0) az += 2 * kPi;
-        const int a = std::min(r->azimuth_bins - 1, static_cast<int>(az / (2 * kPi) * r->azimuth_bins));
+        const int a =
+            std::min(r->azimuth_bins - 1, static_cast<int>(az / (2 * kPi) * r->azimuth_bins));
         r->bin_of_pixel[static_cast<std::size_t>(y) * size + x] =
             a * r->range_bins + r->bin_of_cell[static_cast<std::size_t>(cell)];
       }
     }
   }
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(size) * size * 4, 0);
+  // Weak video fades out: opacity 1.6 times the strength, as ppi_image.cpp brightens it.
+  std::vector<std::uint8_t> opacity(static_cast<std::size_t>(size) * size, 0);
   for (std::size_t i = 0; i < r->bin_of_pixel.size(); ++i) {
     const int b = r->bin_of_pixel[i];
-    if (b < 0) continue;
-    const int v = (*polar)[static_cast<std::size_t>(b)];
-    // Amber echoes, as the PPI pictures (ppi_image.cpp); weak video fades out.
-    rgba[4 * i] = 255;
-    rgba[4 * i + 1] = 200;
-    rgba[4 * i + 2] = 40;
-    rgba[4 * i + 3] = static_cast<std::uint8_t>(std::min(255, v * 8 / 5));
+    if (b >= 0) {
+      opacity[i] =
+          static_cast<std::uint8_t>(std::min(255, (*polar)[static_cast<std::size_t>(b)] * 8 / 5));
+    }
   }
-  auto encoded = std::make_shared<const std::string>(encode_png(rgba, size));
+  auto encoded = std::make_shared<const std::string>(encode_png(opacity, size));
   std::lock_guard lock(mutex_);
   r->png = encoded;
   r->png_revolution = revolution;

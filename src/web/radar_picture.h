@@ -45,13 +45,13 @@ class RadarPicture {
  public:
   // The run's side. `first_spoke` counts from the radar's start; a block never crosses the end
   // of a revolution (RadarSystem renders up to it).
-  void add_spokes(const std::string& radar_id, const RadarGeometry& geometry, double antenna_lat_deg,
-                  double antenna_lon_deg, double t_s, std::uint64_t first_spoke,
-                  std::uint32_t count, const std::uint8_t* cells);
+  void add_spokes(const std::string& radar_id, const RadarGeometry& geometry,
+                  double antenna_lat_deg, double antenna_lon_deg, double t_s,
+                  std::uint64_t first_spoke, std::uint32_t count, const std::uint8_t* cells);
   // Plots of the step and tracks as they stand; plots of the last revolution are kept.
-  void processed(const std::string& radar_id, const RadarGeometry& geometry,
-                 double antenna_lat_deg, double antenna_lon_deg, double t_s,
-                 std::vector<RadarPlotPlace> plots, std::vector<RadarTrackPlace> tracks);
+  void processed(const std::string& radar_id, const RadarGeometry& geometry, double antenna_lat_deg,
+                 double antenna_lon_deg, double t_s, std::vector<RadarPlotPlace> plots,
+                 std::vector<RadarTrackPlace> tracks);
 
   // The web thread's side. {"radars": [{"id", "lat_deg", "lon_deg", "max_range_m",
   // "revolution"}]}.

@@ -92,7 +92,8 @@ struct Figures {
   long messages_dropped = 0;
 };
 
-Figures measure(int vessels, int clients, double seconds, const vw::vessel::VesselLibrary& library) {
+Figures measure(int vessels, int clients, double seconds,
+                const vw::vessel::VesselLibrary& library) {
   vw::web::WebStationSettings settings;
   settings.chart_geojson = settings.net_geojson = R"({"type":"FeatureCollection","features":[]})";
   vw::web::WebStation station(settings);
@@ -107,7 +108,8 @@ Figures measure(int vessels, int clients, double seconds, const vw::vessel::Vess
   }
   // The pictures are made before the clock starts: the run loop's work, not the server's.
   std::vector<vw::web::LivePicture> pictures;
-  for (int k = 0; k < static_cast<int>(seconds); ++k) pictures.push_back(fleet_at(vessels, k, library));
+  for (int k = 0; k < static_cast<int>(seconds); ++k)
+    pictures.push_back(fleet_at(vessels, k, library));
   const double self0 = cpu_s(RUSAGE_SELF), main0 = cpu_s(RUSAGE_THREAD);
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < pictures.size(); ++k) {
@@ -137,7 +139,8 @@ int serve(int vessels, double hz, double seconds, const vw::vessel::VesselLibrar
   std::fflush(stdout);
   const auto t0 = Clock::now();
   for (long k = 0; k < static_cast<long>(seconds * hz); ++k) {
-    std::this_thread::sleep_until(t0 + std::chrono::microseconds(static_cast<long>(1e6 * k / hz)));
+    std::this_thread::sleep_until(
+        t0 + std::chrono::microseconds(static_cast<long>(1e6 * static_cast<double>(k) / hz)));
     station.publish(fleet_at(vessels, static_cast<double>(k) / hz, library));
   }
   return 0;
@@ -155,8 +158,8 @@ int main(int argc, char** argv) {
   const int vessels = argc > 1 ? std::atoi(argv[1]) : 5000;
   const double seconds = argc > 2 ? std::atof(argv[2]) : 20.0;
   std::printf("web station server cost: %d vessels, 1 Hz, %.0f s per case\n", vessels, seconds);
-  std::printf("%8s %22s %18s %10s %10s\n", "clients", "server CPU (% core)", "publish (ms)",
-              "sent", "dropped");
+  std::printf("%8s %22s %18s %10s %10s\n", "clients", "server CPU (% core)", "publish (ms)", "sent",
+              "dropped");
   double base = 0.0;
   for (int clients : {0, 1, 3}) {
     const Figures f = measure(vessels, clients, seconds, library);

@@ -86,6 +86,12 @@ async function radarLatency() {
     await page.goto(url, { waitUntil: 'load' });
     await page.waitForFunction(() => window.vwSensors && window.vwSensors.ready, { timeout: 60000 });
     await new Promise((r) => setTimeout(r, 40000));
+    const stages = await page.evaluate(() => window.vwSensors.latencyStagesMs());
+    const median = (k) => percentile(stages.map((x) => x[k]), 0.5);
+    if (stages.length) {
+      console.log(`  by stage (median ms after the revolution's end): seen by the poll ${median('seen')}, ` +
+        `PNG loaded ${median('loaded')}, drawn ${median('shown')}`);
+    }
     return await page.evaluate(() => window.vwSensors.latenciesMs());
   } finally {
     await browser.close();

@@ -84,6 +84,7 @@
   let requestedRevolution = -1;
   let ringsFor = '';
   const latenciesMs = [];  // revolution complete (server clock) → drawn on the page
+  const stagesMs = [];     // the same, by stage: seen by the poll, image loaded, drawn
 
   function ringStyle(feature) {
     return new ol.style.Style({
@@ -140,7 +141,12 @@
     });
   }
 
+  let processingShown = '';
   function showProcessing(radar) {
+    // Polled 10 times a second: redrawn only when they changed.
+    const key = JSON.stringify([radar.plots, radar.tracks]);
+    if (key === processingShown) return;
+    processingShown = key;
     const features = [];
     for (const p of radar.plots) {
       features.push(new ol.Feature({ geometry: new ol.geom.Point(ol.proj.fromLonLat([p.lon_deg, p.lat_deg])), kind: 'plot' }));
@@ -156,15 +162,19 @@
 
   function showRevolution(radar) {
     requestedRevolution = radar.revolution;
+    const seenMs = Date.now() - radar.completed_unix_ms;
+    let loadedMs = 0;
     const source = new ol.source.ImageStatic({
       url: `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`,
       imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
     });
     source.once('imageloadend', () => {
+      loadedMs = Date.now() - radar.completed_unix_ms;
       map.once('rendercomplete', () => {
         shownRevolution = radar.revolution;
         latenciesMs.push(Date.now() - radar.completed_unix_ms);
-        if (latenciesMs.length > 1000) latenciesMs.shift();
+        stagesMs.push({ seen: seenMs, loaded: loadedMs, shown: latenciesMs[latenciesMs.length - 1] });
+        if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
       });
       map.render();
     });
@@ -191,7 +201,7 @@
   function chooseRadar(id) {
     radarId = id;
     shownRevolution = requestedRevolution = -1;
-    ringsFor = '';
+    ringsFor = processingShown = '';
     ringSource.clear(true);
     processingSource.clear(true);
     radarLayer.setSource(null);
@@ -302,6 +312,7 @@
     chooseRadar: (id) => { chooseRadar(id); document.getElementById('radar-id').value = id; },
     shownRevolution: () => shownRevolution,
     latenciesMs: () => latenciesMs.slice(),
+    latencyStagesMs: () => stagesMs.slice(),
     ringCount: () => ringSource.getFeatures().filter((f) => f.get('kind') === 'ring').length,
     trackCount: () => processingSource.getFeatures().filter((f) => f.get('kind') === 'track').length,
     plotCount: () => processingSource.getFeatures().filter((f) => f.get('kind') === 'plot').length,

@@ -8,6 +8,8 @@ const token = new URLSearchParams(location.search).get('token') || '';
 const TRAIL_POINTS = 120;          // per vessel
 const SPEED_VECTOR_S = 60;         // the speed arrow shows where the vessel is in a minute
 const HULL_MAX_RESOLUTION = 3;     // m per pixel: below, hulls are drawn at their true size
+const LABEL_MAX_VESSELS = 200;     // more vessels: labelled only below LABEL_MAX_RESOLUTION
+const LABEL_MAX_RESOLUTION = 5;    // m per pixel
 
 const colours = { pilot: '#1b5e20', external: '#d32f2f', scheduled: '#ef6c00' };
 
@@ -94,6 +96,20 @@ function hullOutline(v, p) {
   ]);
 }
 
+// A RegularShape draws its own canvas when made: one per colour, size and whole degree of
+// rotation, made once, keeps 1,000 vessels' frames cheap.
+const shapes = new Map();
+function shape(options) {
+  const key = JSON.stringify([options.points, options.radius, Math.round(options.rotation * 180 / Math.PI),
+    options.fill && options.fill.getColor(), options.stroke && [options.stroke.getColor(), options.stroke.getWidth()]]);
+  let s = shapes.get(key);
+  if (!s) {
+    s = new ol.style.RegularShape({ ...options, rotation: Math.round(options.rotation * 180 / Math.PI) * Math.PI / 180 });
+    shapes.set(key, s);
+  }
+  return s;
+}
+
 function vesselStyle(feature, resolution) {
   const v = feature.get('vessel');
   const color = colours[v.control] || '#333';
@@ -109,7 +125,7 @@ function vesselStyle(feature, resolution) {
   } else {
     // A triangle pointing along the heading (true north up: the map's rotation is 0).
     styles.push(new ol.style.Style({
-      image: new ol.style.RegularShape({
+      image: shape({
         points: 3, radius: selected ? 9 : 7, rotation: v.heading_deg * Math.PI / 180,
         fill: fill(color), stroke: stroke(selected ? '#000' : '#fff', selected ? 2 : 1.2),
       }),
@@ -127,8 +143,14 @@ function vesselStyle(feature, resolution) {
     styles.push(new ol.style.Style({ geometry: new ol.geom.LineString([p, end]), stroke: stroke(color, 1, [3, 3]) }));
     styles.push(new ol.style.Style({
       geometry: new ol.geom.Point(end),
-      image: new ol.style.RegularShape({ points: 3, radius: 4, rotation: v.cog_deg * Math.PI / 180, fill: fill(color) }),
+      image: shape({ points: 3, radius: 4, rotation: v.cog_deg * Math.PI / 180, fill: fill(color) }),
     }));
+  }
+  // Labels of a crowded picture would cover each other (and cost most of a frame): the
+  // selected vessel's always, the others' when few are shown or when zoomed in.
+  if (!selected && lastState && lastState.vessels.length > LABEL_MAX_VESSELS &&
+      resolution > LABEL_MAX_RESOLUTION) {
+    return styles;
   }
   styles.push(new ol.style.Style({
     text: new ol.style.Text({
@@ -274,7 +296,8 @@ function wirePanel() {
 const map = new ol.Map({
   target: 'map',
   layers: [
-    new ol.layer.Vector({ source: chartSource, style: chartStyle }),
+    // Drawn as an image, again only when the view changes: not at every step's picture.
+    new ol.layer.VectorImage({ source: chartSource, style: chartStyle }),
     new ol.layer.Vector({ source: netSource, style: laneStyle }),
     new ol.layer.Vector({ source: trailSource, style: trailStyle }),
     new ol.layer.Vector({ source: vesselSource, style: vesselStyle }),
