@@ -3,7 +3,7 @@
 // shore station (web_sensors_run.py). Every request that does not go to 127.0.0.1 is blocked.
 // - the radar overlay appears: the video radar is chosen, a revolution is drawn, the overlay has
 //   echoes (opaque pixels) at vessels of the truth within its range and nothing beyond its
-//   range; the four range rings are drawn on the screen (amber where the ring is, not beside);
+//   range; the four range rings are drawn on the screen (amber on the outer one, not beside it);
 // - the AIS layer shows one target per target of GET /api/ais?station=, where the API puts it
 //   (1 m), and each within its age's run (SOG x age, plus a step) of the truth's vessel;
 // - screenshots in OUT/ (docs/images/web-station-sensors.png is one of them); the latencies
@@ -130,13 +130,14 @@ async function main() {
     }, radar);
     check(beyond === 0, `nothing drawn beyond the range (alpha ${beyond})`);
 
-    // The range rings, on the screen: amber at the outer ring's north (the ring is a pixel wide:
-    // the nearest of 7 pixels down the meridian), not 12 px outside it.
+    // The range rings, on the screen: amber at the outer ring's east (its label is at its
+    // north; the ring is a pixel wide: the nearest of 7 pixels along the parallel), not 12 px
+    // outside it.
     check(await page.evaluate(() => window.vwSensors.ringCount()) === 4, 'four range rings');
     const ringPixels = await page.evaluate((rd) => {
-      const north = rd.lat_deg + rd.max_range_m / 111195;
-      const p = window.vwSensors.pixelOf(rd.lon_deg, north);
-      return [-3, -2, -1, 0, 1, 2, 3, -12, -13].map((d) => [p[0], p[1] + d]);
+      const east = rd.lon_deg + rd.max_range_m / (111320 * Math.cos(rd.lat_deg * Math.PI / 180));
+      const p = window.vwSensors.pixelOf(east, rd.lat_deg);
+      return [-3, -2, -1, 0, 1, 2, 3, 12, 13].map((d) => [p[0] + d, p[1]]);
     }, radar);
     const colours = await screenColours(page, ringPixels);
     const amber = (c) => c[0] > 170 && c[2] < 130;

@@ -76,7 +76,7 @@
 
   // ---- radar ----------------------------------------------------------------------------
 
-  const radarLayer = new ol.layer.Image({ opacity: 0.9 });
+  const radarLayer = new ol.layer.Image({ opacity: 0.75 });  // the chart shows through
   const ringSource = new ol.source.Vector();
   const processingSource = new ol.source.Vector();
   let radarId = '';
