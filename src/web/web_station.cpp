@@ -14,6 +14,7 @@
 #include "web/helm_request.h"
 #include "web/http_server.h"
 #include "web/run_token.h"
+#include "web/sensor_pictures.h"
 #include "web/state_json.h"
 
 namespace vw::web {
@@ -36,6 +37,7 @@ const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
     {"/station.css", {"station.css", "text/css; charset=utf-8"}},
     {"/instructor.js", {"instructor.js", "text/javascript; charset=utf-8"}},
     {"/replay.js", {"replay.js", "text/javascript; charset=utf-8"}},
+    {"/sensor_layers.js", {"sensor_layers.js", "text/javascript; charset=utf-8"}},
     {"/ol.js", {"ol.js", "text/javascript; charset=utf-8"}},
     {"/ol.css", {"ol.css", "text/css; charset=utf-8"}},
 };
@@ -89,6 +91,7 @@ struct WebStation::Impl {
   WebStationSettings settings;
   HelmOrderQueue orders;
   InstructorDesk desk;
+  SensorPictures sensors;
 
   // Handed over from the run loop.
   std::mutex mutex;
@@ -184,6 +187,8 @@ void WebStation::report_instructor(nlohmann::json entry) { impl_->desk.report(st
 
 void WebStation::count_unapplied(long n) { impl_->unapplied += n; }
 
+SensorPictures& WebStation::sensor_pictures() { return impl_->sensors; }
+
 nlohmann::json WebStation::counters_json() const {
   const Impl& impl = *impl_;
   const HttpServerCounters& c = impl.server->counters();
@@ -198,7 +203,8 @@ nlohmann::json WebStation::counters_json() const {
           {"orders_accepted", impl.orders_accepted.load()},
           {"orders_refused", impl.orders_refused.load()},
           {"orders_unapplied", impl.unapplied.load()},
-          {"token_refused", impl.token_refused.load()}};
+          {"token_refused", impl.token_refused.load()},
+          {"sensors", impl.sensors.counters_json()}};
 }
 
 // On the web thread: the newest picture becomes the state, encoded once for every client.
@@ -268,6 +274,7 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
       if (settings.replay) info["replay"] = {{"times_s", settings.replay->times_s()}};
       return response(http::status::ok, info.dump());
     }
+    if (auto r = sensors.handle(path, query, picture.utc_s)) return std::move(*r);
     return serve_file(path);
   }
   if (request.method() == http::verb::post && settings.replay) {

@@ -2,8 +2,8 @@
 # and the page in Debian's chromium driven by puppeteer-core (from the build's npm folder).
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
-  instructor_desk_test.cpp
-  LIBS vw::web vw::vessel vw::pilot vw::core Boost::headers)
+  instructor_desk_test.cpp ais_report_decoder_test.cpp radar_picture_test.cpp
+  LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols Boost::headers)
 
 add_test(NAME vwsim_web_api
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_api.py
@@ -33,3 +33,16 @@ add_test(NAME vwsim_web_instructor
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_instructor.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/web_instructor ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_web_instructor PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+# The sensors on the page's API: AIS as a shore station received it, radar video, plots, tracks.
+add_test(NAME vwsim_web_sensors
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_sensors.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/web_sensors ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_web_sensors PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+if(VW_NODE)
+  add_test(NAME vwsim_web_browser_sensors
+    COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_sensors.js
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/browser_sensors ${PROJECT_SOURCE_DIR})
+  set_tests_properties(vwsim_web_browser_sensors PROPERTIES
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
+    LABELS "e2e;slow")
+endif()
