@@ -52,6 +52,17 @@ void RoutePilot::locate(const RoutePath& path, const vessel::VesselState& state)
   along_m_ = p.along_m;
 }
 
+bool RoutePilot::has_corner(const RoutePath& path, double from_m, double length_m) const {
+  const double step_m = settings_.corner_window_m;
+  double before = path.heading_at_rad(from_m);
+  for (double d = step_m; d <= length_m + 1e-9; d += step_m) {
+    const double after = path.heading_at_rad(from_m + d);
+    if (std::abs(core::wrap_pi(after - before)) > settings_.corner_turn_rad) return true;
+    before = after;
+  }
+  return false;
+}
+
 PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& state) {
   PilotOutput out;
   const double window = std::max(500.0, 4.0 * type_->length_m);
@@ -77,7 +88,11 @@ PilotOutput RoutePilot::steer(const RoutePath& path, const vessel::VesselState& 
   // Guidance follows the offset track; the output's cross-track stays that of the route.
   const double cross_track_m = p.cross_track_m - track_offset_m_;
   const bool far_off = std::abs(cross_track_m) > 0.5 * look_ahead;
-  const bool sharp_corner = std::abs(bend_rad) > settings_.pursuit_bend_rad;
+  // A polyline corner (the heading jumps within a short stretch) is cut by pure pursuit; a
+  // curve drawn with many points (a river bend, a junction's turn) is followed with LOS and the
+  // curvature feed-forward, however much it turns within the look-ahead.
+  const bool sharp_corner =
+      std::abs(bend_rad) > settings_.pursuit_bend_rad && has_corner(path, p.along_m, look_ahead);
   double desired = 0.0;
   double rot_needed = 0.0;
   if (tight_bend || sharp_corner || far_off) {

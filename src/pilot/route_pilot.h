@@ -22,6 +22,8 @@ struct PilotSettings {
   double min_approach_speed_mps = 0.8;
   double pursuit_bend_rad = 0.5;  // heading change within the look-ahead above which the pilot
                                   // steers for the look-ahead point (corners) instead of the track
+  double corner_window_m = 25.0;  // ... if the path turns more than corner_turn_rad within this
+  double corner_turn_rad = 0.26;  // (15°) somewhere in the look-ahead: a corner, not a curve
   double tight_bend_speed_fraction = 0.5;  // of the service speed, in bends the rudder cannot make
   double differential_rpm_fraction = 0.3;  // of rpm_max, added/subtracted per engine there
   double drift_compensation_min_sog_mps = 0.5;  // below this the course is too noisy to use
@@ -61,6 +63,9 @@ class RoutePilot {
                           double rot_feed_forward_radps = 0.0) const;
   // Revolutions for a target speed (inverse of the speed model, docs/traffic-behaviours.md).
   double rpm_order(double target_speed_mps, double speed_mps) const;
+  // True when the path turns more than corner_turn_rad within a corner_window_m stretch
+  // somewhere between from_m and from_m + length_m.
+  bool has_corner(const RoutePath& path, double from_m, double length_m) const;
 
  private:
   const vessel::VesselType* type_;

@@ -285,7 +285,10 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     if (in_a_pass_together(*a.id, *b.id)) return;
     if (colreg_pairs_.count(std::minmax(*a.id, *b.id))) return;  // the open-water rules have it
     const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
-    const double reach_m = 0.5 * std::max(a.type->length_m, b.type->length_m) +
+    // Hulls converging at a shallow angle (a merge) touch end to end, crossing ones about
+    // midships: at a merge the reach is both half lengths.
+    const double reach_m = (merge ? 0.5 * (a.type->length_m + b.type->length_m)
+                                  : 0.5 * std::max(a.type->length_m, b.type->length_m)) +
                            std::max(a.type->beam_m, b.type->beam_m);
     for (double t = 0.0; t <= look_ahead_s; t += kSample_s) {
       const double along_a = a.along_m + va * t, along_b = b.along_m + vb * t;
@@ -300,10 +303,12 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       const bool merging_here =
           merge && a.path->edges()[a.path->edge_index_at(along_a)].edge_id ==
                        b.path->edges()[b.path->edge_index_at(along_b)].edge_id;
-      if (!merging_here &&
-          (crossing_rad < min_crossing_rad || crossing_rad > M_PI - min_crossing_rad)) {
+      // Converging onto the common lane counts at any angle, also inside the junction where
+      // the two turns' lanes run together before the common lane begins.
+      if (!merge && (crossing_rad < min_crossing_rad || crossing_rad > M_PI - min_crossing_rad)) {
         continue;
       }
+      if (merge && !merging_here && crossing_rad > M_PI - min_crossing_rad) continue;  // meeting
       // Leaving its edge at (or just past) the conflict: out of a side arm, across a lane.
       const bool a_changes = a.path->edge_index_at(along_a + 2.0 * reach_m) != a.edge_index;
       const bool b_changes = b.path->edge_index_at(along_b + 2.0 * reach_m) != b.edge_index;
@@ -314,7 +319,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
           core::wrap_pi(a.path->heading_at_rad(along_a) - a.path->heading_at_rad(a.along_m)));
       const double b_turn = std::abs(
           core::wrap_pi(b.path->heading_at_rad(along_b) - b.path->heading_at_rad(b.along_m)));
-      const bool by_turn = merging_here && std::abs(a_turn - b_turn) > core::deg_to_rad(10.0);
+      const bool by_turn = merge && std::abs(a_turn - b_turn) > core::deg_to_rad(10.0);
       const bool a_gives_way = a_changes != b_changes ? a_changes
                                : by_turn              ? a_turn > b_turn
                                          : va * t > vb * t || (va * t == vb * t && *a.id > *b.id);

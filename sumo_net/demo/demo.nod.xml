@@ -3,9 +3,9 @@
 <!-- x = longitude, y = latitude (WGS84); netconvert projects them to UTM -->
 <nodes>
     <node id="river_upstream_end" x="6.700000000" y="51.200000000" type="unregulated"/>
-    <node id="harbour_junction" x="6.700302181" y="51.244645123" type="unregulated"/>
-    <node id="canal_junction" x="6.685024674" y="51.291864218" type="unregulated"/>
+    <node id="harbour_junction" x="6.700302181" y="51.244645123" type="unregulated" radius="300"/>
+    <node id="canal_junction" x="6.685024674" y="51.291864218" type="unregulated" radius="300"/>
     <node id="river_downstream_end" x="6.692969309" y="51.345080425" type="unregulated"/>
-    <node id="harbour" x="6.687290761" y="51.246279389" type="unregulated"/>
-    <node id="canal_end" x="6.632470910" y="51.302305461" type="unregulated"/>
+    <node id="harbour" x="6.687847905" y="51.240584459" type="unregulated"/>
+    <node id="canal_end" x="6.629956171" y="51.290383118" type="unregulated"/>
 </nodes>

@@ -31,31 +31,31 @@
     <vehicle id="start_U_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="3150" departSpeed="3.0">
         <route edges="river_1_down river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="777" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="519" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3927" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3669" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="1497" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="1223" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="4647" departSpeed="3.0">
+    <vehicle id="start_U_D_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="4373" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
     <vehicle id="start_D_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="3150" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="6084" departSpeed="3.0">
-        <route edges="river_3_up river_2_up river_1_up"/>
-    </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="3022" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="565" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.2" type="inland_motor_cargo" depart="0" departLane="best" departPos="2708" departSpeed="3.0">
+        <route edges="river_2_up river_1_up"/>
+    </vehicle>
+    <vehicle id="start_D_U_inland_motor_cargo.3" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="3715" departSpeed="3.0">
+    <vehicle id="start_D_U_inland_motor_cargo.4" type="inland_motor_cargo" depart="0" departLane="best" departPos="3394" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
     <vehicle id="start_U_D_push_convoy.0" type="push_convoy" depart="0" departLane="best" departPos="4725" departSpeed="3.0">
@@ -64,61 +64,61 @@
     <vehicle id="start_U_D_push_convoy.1" type="push_convoy" depart="0" departLane="best" departPos="250" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_push_convoy.2" type="push_convoy" depart="0" departLane="best" departPos="6070" departSpeed="3.0">
+    <vehicle id="start_U_D_push_convoy.2" type="push_convoy" depart="0" departLane="best" departPos="5796" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="2877" departSpeed="3.0">
+    <vehicle id="start_U_D_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="2619" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_D_U_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="5122" departSpeed="3.0">
+    <vehicle id="start_D_U_passenger_rhine.0" type="passenger_rhine" depart="0" departLane="best" departPos="4684" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
     <vehicle id="start_U_D_recreational.0" type="recreational" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_1_down river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_D_recreational.1" type="recreational" depart="0" departLane="best" departPos="4977" departSpeed="3.0">
+    <vehicle id="start_U_D_recreational.1" type="recreational" depart="0" departLane="best" departPos="4665" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
     <vehicle id="start_D_U_recreational.0" type="recreational" depart="0" departLane="best" departPos="1050" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_U_recreational.1" type="recreational" depart="0" departLane="best" departPos="922" departSpeed="3.0">
-        <route edges="river_2_up river_1_up"/>
-    </vehicle>
-    <vehicle id="start_D_U_recreational.2" type="recreational" depart="0" departLane="best" departPos="1615" departSpeed="3.0">
+    <vehicle id="start_D_U_recreational.2" type="recreational" depart="0" departLane="best" departPos="1294" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_H_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="5138" departSpeed="3.0">
-        <route edges="river_1_up"/>
+    <vehicle id="start_U_H_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="2.0">
+        <route edges="harbour_1_in"/>
     </vehicle>
-    <vehicle id="start_H_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="1747" departSpeed="3.0">
+    <vehicle id="start_D_H_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="5600" departSpeed="3.0">
+        <route edges="river_3_up river_2_up harbour_1_in"/>
+    </vehicle>
+    <vehicle id="start_H_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="1156" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="start_H_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2467" departSpeed="3.0">
+    <vehicle id="start_H_D_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="1860" departSpeed="3.0">
         <route edges="river_3_down"/>
+    </vehicle>
+    <vehicle id="start_H_C_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="250" departSpeed="3.0">
+        <route edges="canal_1_out"/>
     </vehicle>
     <vehicle id="start_D_H_tug.0" type="tug" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_3_up river_2_up harbour_1_in"/>
     </vehicle>
-    <vehicle id="start_H_D_tug.0" type="tug" depart="0" departLane="best" departPos="3867" departSpeed="3.0">
+    <vehicle id="start_H_D_tug.0" type="tug" depart="0" departLane="best" departPos="3610" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="start_U_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="1052" departSpeed="3.0">
+    <vehicle id="start_U_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="901" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="start_C_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="2299" departSpeed="3.0">
+    <vehicle id="start_C_U_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="2134" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="start_C_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2993" departSpeed="3.0">
+    <vehicle id="start_C_U_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2819" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="start_D_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2709" departSpeed="3.0">
+    <vehicle id="start_D_C_inland_motor_cargo.1" type="inland_motor_cargo" depart="0" departLane="best" departPos="2529" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="start_C_D_inland_motor_cargo.0" type="inland_motor_cargo" depart="0" departLane="best" departPos="841" departSpeed="3.0">
-        <route edges="river_3_down"/>
-    </vehicle>
-    <vehicle id="start_D_C_recreational.0" type="recreational" depart="0" departLane="best" departPos="3409" departSpeed="3.0">
+    <vehicle id="start_D_C_recreational.0" type="recreational" depart="0" departLane="best" departPos="3229" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
     <flow id="U_D_inland_motor_cargo" type="inland_motor_cargo" route="U_D" begin="0" end="3600" period="900" departLane="best" departPos="base" departSpeed="3.0"/>
@@ -138,8 +138,8 @@
     <flow id="H_D_tug" type="tug" route="H_D" begin="600" end="3600" period="3600" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="D_C_recreational" type="recreational" route="D_C" begin="800" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="D_U_push_convoy" type="push_convoy" route="D_U" begin="900" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
-    <flow id="H_D_inland_motor_cargo" type="inland_motor_cargo" route="H_D" begin="1000" end="3600" period="1800" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="D_C_inland_motor_cargo" type="inland_motor_cargo" route="D_C" begin="1000" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>
+    <flow id="H_D_inland_motor_cargo" type="inland_motor_cargo" route="H_D" begin="1100" end="3600" period="1800" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="U_D_passenger_rhine" type="passenger_rhine" route="U_D" begin="1200" end="3600" period="3600" departLane="best" departPos="base" departSpeed="3.0"/>
     <flow id="H_U_tug" type="tug" route="H_U" begin="1200" end="3600" period="3600" departLane="best" departPos="base" departSpeed="2.0"/>
     <flow id="D_U_recreational" type="recreational" route="D_U" begin="1500" end="3600" period="1800" departLane="best" departPos="base" departSpeed="3.0"/>

@@ -52,9 +52,9 @@ RIVER_PATH = [
 HARBOUR_AT = (4, 0.5)
 CANAL_AT = (8, 0.5)
 # Branch paths; the first heading is relative to the river heading at the junction (+ = right).
-HARBOUR_REL_HEADING_DEG = -60.0  # left (west) bank
-HARBOUR_PATH = [("S", 300.0), ("A", 400.0, +50.0), ("S", 350.0)]
-CANAL_REL_HEADING_DEG = -70.0  # left (west) bank
+HARBOUR_REL_HEADING_DEG = -90.0  # left (west) bank, at right angles
+HARBOUR_PATH = [("S", 500.0), ("A", 400.0, +50.0), ("S", 200.0)]
+CANAL_REL_HEADING_DEG = -90.0  # left (west) bank, at right angles
 CANAL_PATH = [
     ("S", 800.0),
     ("A", 1000.0, +40.0),
@@ -203,7 +203,8 @@ def write_plain(outdir, nodes, ways):
         f.write("<nodes>\n")
         for nid, xy in nodes.items():
             lon, lat = to_lonlat(xy)
-            f.write('    <node id="%s" x="%.9f" y="%.9f" type="unregulated"/>\n' % (nid, lon, lat))
+            radius = ' radius="%.0f"' % JUNCTION_RADIUS_M if nid in BRANCH_JUNCTIONS else ""
+            f.write('    <node id="%s" x="%.9f" y="%.9f" type="unregulated"%s/>\n' % (nid, lon, lat, radius))
         f.write("</nodes>\n")
     with open(os.path.join(outdir, "demo.edg.xml"), "w") as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n' + HEADER)
@@ -234,13 +235,117 @@ def connections(ways):
     return cons
 
 
-def write_connections(outdir, ways):
+def write_connections(outdir, ways, turn_shapes=None):
+    """The connections; `turn_shapes` {(from, to): local points} gives the junction turns' lanes."""
     with open(os.path.join(outdir, "demo.con.xml"), "w") as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n' + HEADER)
         f.write("<connections>\n")
         for a, b in connections(ways):
-            f.write('    <connection from="%s" to="%s" fromLane="0" toLane="0"/>\n' % (a, b))
+            shape = (turn_shapes or {}).get((a, b))
+            extra = ' shape="%s"' % " ".join(fmt(p) for p in shape) if shape else ""
+            f.write('    <connection from="%s" to="%s" fromLane="0" toLane="0"%s/>\n' % (a, b, extra))
         f.write("</connections>\n")
+
+
+# The branches meet the river at right angles in junctions this large (netconvert's node radius:
+# lanes end about this far from the node), and each turn through a junction is drawn as a smooth
+# curve between the lane ends (netconvert itself draws them straight in junctions this large):
+# the turn radius then stays >= MIN_TURN_RADIUS_M, which the longest hull (the push convoy,
+# 185 m) can sail on its rudder.
+BRANCH_JUNCTIONS = ("harbour_junction", "canal_junction")
+JUNCTION_RADIUS_M = 300.0
+MIN_TURN_RADIUS_M = 250.0
+TURN_POINTS = 24
+BEZIER_ROUND = 0.5523  # control arm / tangent leg of a cubic Bezier close to a circular arc
+
+
+def affine_fit(src, dst):
+    """Least-squares affine map src -> dst (lists of (x, y)); returns f(x, y) -> (x', y')."""
+    def solve3(m, v):
+        det = lambda a: (a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+                         - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+                         + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]))
+        d = det(m)
+        out = []
+        for k in range(3):
+            mk = [row[:] for row in m]
+            for r in range(3):
+                mk[r][k] = v[r]
+            out.append(det(mk) / d)
+        return out
+
+    rows = [(x, y, 1.0) for x, y in src]
+    ata = [[sum(r[i] * r[j] for r in rows) for j in range(3)] for i in range(3)]
+    cx = solve3(ata, [sum(r[i] * q[0] for r, q in zip(rows, dst)) for i in range(3)])
+    cy = solve3(ata, [sum(r[i] * q[1] for r, q in zip(rows, dst)) for i in range(3)])
+    return lambda x, y: (cx[0] * x + cx[1] * y + cx[2], cy[0] * x + cy[1] * y + cy[2])
+
+
+def turn_curve(p0, d0, p3, d1):
+    """Cubic Bezier from p0 (heading along unit d0) to p3 (leaving along unit d1)."""
+    cross = d0[0] * d1[1] - d0[1] * d1[0]
+    if abs(cross) < 1e-3:
+        return None  # straight on: netconvert's straight lane is right
+    # Where the two lane directions meet: p0 + s d0 = p3 - u d1.
+    rx, ry = p3[0] - p0[0], p3[1] - p0[1]
+    s = (rx * d1[1] - ry * d1[0]) / cross
+    u = (d0[0] * ry - d0[1] * rx) / cross
+    p1 = (p0[0] + BEZIER_ROUND * s * d0[0], p0[1] + BEZIER_ROUND * s * d0[1])
+    p2 = (p3[0] - BEZIER_ROUND * u * d1[0], p3[1] - BEZIER_ROUND * u * d1[1])
+    pts = []
+    for i in range(TURN_POINTS + 1):
+        t = i / TURN_POINTS
+        a, b, c, d = (1 - t) ** 3, 3 * t * (1 - t) ** 2, 3 * t * t * (1 - t), t ** 3
+        pts.append((a * p0[0] + b * p1[0] + c * p2[0] + d * p3[0],
+                    a * p0[1] + b * p1[1] + c * p2[1] + d * p3[1]))
+    return pts
+
+
+def min_radius_m(pts):
+    """Smallest radius of the circles through three consecutive points."""
+    r = float("inf")
+    for a, b, c in zip(pts, pts[1:], pts[2:]):
+        area2 = abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
+        if area2 > 1e-9:
+            r = min(r, math.dist(a, b) * math.dist(b, c) * math.dist(a, c) / (2.0 * area2))
+    return r
+
+
+def junction_turn_shapes(outdir, nodes):
+    """Smooth lanes for the turns through the branch junctions of the net built in `outdir`."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(os.path.join(outdir, "demo.net.xml")).getroot()
+    net_xy = {j.get("id"): (float(j.get("x")), float(j.get("y"))) for j in root.iter("junction")}
+    to_local = affine_fit([net_xy[n] for n in nodes], [nodes[n] for n in nodes])
+    lanes = {}
+    for edge in root.iter("edge"):
+        if edge.get("function") is None:
+            lane = edge.find("lane")
+            pts = [tuple(map(float, p.split(","))) for p in lane.get("shape").split()]
+            lanes[edge.get("id")] = [to_local(*p) for p in pts]
+
+    def unit(a, b):
+        d = math.dist(a, b)
+        return ((b[0] - a[0]) / d, (b[1] - a[1]) / d)
+
+    shapes = {}
+    for c in root.iter("connection"):
+        a, b = c.get("from"), c.get("to")
+        if a not in lanes or b not in lanes or c.get("via") is None:
+            continue
+        edge_to = next(e for e in root.iter("edge") if e.get("id") == a).get("to")
+        if edge_to not in BRANCH_JUNCTIONS:
+            continue
+        la, lb = lanes[a], lanes[b]
+        curve = turn_curve(la[-1], unit(la[-2], la[-1]), lb[0], unit(lb[0], lb[1]))
+        if curve is None:
+            continue
+        radius = min_radius_m(curve)
+        if radius < MIN_TURN_RADIUS_M:
+            raise SystemExit("turn %s -> %s: radius %.0f m < %.0f m" % (a, b, radius, MIN_TURN_RADIUS_M))
+        shapes[(a, b)] = curve
+    return shapes
 
 
 # ---------------------------------------------------------------------------------------------
@@ -279,7 +384,7 @@ FLOWS = [
     ("U_D", "recreational", 1800, 600), ("D_U", "recreational", 1800, 1500),
     # harbour calls
     ("U_H", "inland_motor_cargo", 1800, 300), ("H_U", "inland_motor_cargo", 1800, 0),
-    ("D_H", "inland_motor_cargo", 1800, 200), ("H_D", "inland_motor_cargo", 1800, 1000),
+    ("D_H", "inland_motor_cargo", 1800, 200), ("H_D", "inland_motor_cargo", 1800, 1100),
     ("C_H", "inland_motor_cargo", 3600, 100), ("H_C", "inland_motor_cargo", 3600, 1800),
     ("U_H", "tug", 3600, 0), ("H_U", "tug", 3600, 1200),
     ("D_H", "tug", 3600, 2400), ("H_D", "tug", 3600, 600),
@@ -431,6 +536,9 @@ def main():
     write_connections(args.outdir, ways)
     env = dict(os.environ)
     env.setdefault("SUMO_HOME", "/usr/share/sumo")
+    subprocess.run([args.netconvert] + NETCONVERT_OPTIONS, cwd=args.outdir, check=True, env=env)
+    # Second pass: the junction turns drawn between the lane ends the first pass cut.
+    write_connections(args.outdir, ways, junction_turn_shapes(args.outdir, nodes))
     subprocess.run([args.netconvert] + NETCONVERT_OPTIONS, cwd=args.outdir, check=True, env=env)
     # the demand places vessels under way at t = 0 by the built net's lane lengths
     write_demand(args.outdir, *read_net_lengths(args.outdir))

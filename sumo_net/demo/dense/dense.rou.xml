@@ -46,223 +46,208 @@
     <vehicle id="dense_river_1_down.4700" type="recreational" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_1_down river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_1_down.5200" type="inland_motor_cargo" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
-        <route edges="river_1_down river_2_down river_3_down"/>
-    </vehicle>
-    <vehicle id="dense_river_2_down.200" type="push_convoy" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.200" type="inland_motor_cargo" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.700" type="passenger_rhine" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.700" type="push_convoy" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.1200" type="tug" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.1200" type="passenger_rhine" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.1700" type="recreational" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.1700" type="tug" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.2200" type="inland_motor_cargo" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.2200" type="recreational" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.2700" type="push_convoy" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.2700" type="inland_motor_cargo" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.3200" type="passenger_rhine" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.3200" type="push_convoy" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.3700" type="tug" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.3700" type="passenger_rhine" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.4200" type="recreational" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.4200" type="tug" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.4700" type="inland_motor_cargo" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
+    <vehicle id="dense_river_2_down.4700" type="recreational" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_2_down river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_2_down.5200" type="push_convoy" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
-        <route edges="river_2_down river_3_down"/>
-    </vehicle>
-    <vehicle id="dense_river_3_down.200" type="passenger_rhine" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.200" type="inland_motor_cargo" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.700" type="tug" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.700" type="push_convoy" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.1200" type="recreational" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.1200" type="passenger_rhine" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.1700" type="inland_motor_cargo" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.1700" type="tug" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.2200" type="push_convoy" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.2200" type="recreational" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.2700" type="passenger_rhine" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.2700" type="inland_motor_cargo" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.3200" type="tug" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.3200" type="push_convoy" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.3700" type="recreational" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.3700" type="passenger_rhine" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.4200" type="inland_motor_cargo" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.4200" type="tug" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.4700" type="push_convoy" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.4700" type="recreational" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.5200" type="passenger_rhine" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.5200" type="inland_motor_cargo" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_down.5700" type="tug" depart="0" departLane="best" departPos="5700" departSpeed="3.0">
+    <vehicle id="dense_river_3_down.5700" type="push_convoy" depart="0" departLane="best" departPos="5700" departSpeed="3.0">
         <route edges="river_3_down"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.200" type="recreational" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.200" type="passenger_rhine" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.700" type="inland_motor_cargo" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.700" type="tug" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.1200" type="push_convoy" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.1200" type="recreational" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.1700" type="passenger_rhine" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.1700" type="inland_motor_cargo" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.2200" type="tug" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.2200" type="push_convoy" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.2700" type="recreational" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.2700" type="passenger_rhine" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.3200" type="inland_motor_cargo" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.3200" type="tug" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.3700" type="push_convoy" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.3700" type="recreational" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.4200" type="passenger_rhine" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.4200" type="inland_motor_cargo" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.4700" type="tug" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.4700" type="push_convoy" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.5200" type="recreational" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.5200" type="passenger_rhine" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_3_up.5700" type="inland_motor_cargo" depart="0" departLane="best" departPos="5700" departSpeed="3.0">
+    <vehicle id="dense_river_3_up.5700" type="tug" depart="0" departLane="best" departPos="5700" departSpeed="3.0">
         <route edges="river_3_up river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.200" type="push_convoy" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.200" type="recreational" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.700" type="passenger_rhine" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.700" type="inland_motor_cargo" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.1200" type="tug" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.1200" type="push_convoy" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.1700" type="recreational" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.1700" type="passenger_rhine" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.2200" type="inland_motor_cargo" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.2200" type="tug" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.2700" type="push_convoy" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.2700" type="recreational" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.3200" type="passenger_rhine" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.3200" type="inland_motor_cargo" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.3700" type="tug" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.3700" type="push_convoy" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.4200" type="recreational" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.4200" type="passenger_rhine" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.4700" type="inland_motor_cargo" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
+    <vehicle id="dense_river_2_up.4700" type="tug" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_2_up river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_2_up.5200" type="push_convoy" depart="0" departLane="best" departPos="5200" departSpeed="3.0">
-        <route edges="river_2_up river_1_up"/>
-    </vehicle>
-    <vehicle id="dense_river_1_up.200" type="passenger_rhine" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.200" type="recreational" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.700" type="tug" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.700" type="inland_motor_cargo" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.1200" type="recreational" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.1200" type="push_convoy" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.1700" type="inland_motor_cargo" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.1700" type="passenger_rhine" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.2200" type="push_convoy" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.2200" type="tug" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.2700" type="passenger_rhine" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.2700" type="recreational" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.3200" type="tug" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.3200" type="inland_motor_cargo" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.3700" type="recreational" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.3700" type="push_convoy" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.4200" type="inland_motor_cargo" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.4200" type="passenger_rhine" depart="0" departLane="best" departPos="4200" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_river_1_up.4700" type="push_convoy" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
+    <vehicle id="dense_river_1_up.4700" type="tug" depart="0" departLane="best" departPos="4700" departSpeed="3.0">
         <route edges="river_1_up"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.200" type="passenger_rhine" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.200" type="recreational" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.700" type="tug" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.700" type="inland_motor_cargo" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.1200" type="recreational" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.1200" type="push_convoy" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.1700" type="inland_motor_cargo" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.1700" type="passenger_rhine" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.2200" type="push_convoy" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.2200" type="tug" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.2700" type="passenger_rhine" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.2700" type="recreational" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.3200" type="tug" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_out.3200" type="inland_motor_cargo" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="canal_1_out"/>
     </vehicle>
-    <vehicle id="dense_canal_1_out.3700" type="recreational" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
-        <route edges="canal_1_out"/>
-    </vehicle>
-    <vehicle id="dense_canal_1_in.200" type="inland_motor_cargo" depart="0" departLane="best" departPos="200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.200" type="push_convoy" depart="0" departLane="best" departPos="200" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.700" type="push_convoy" depart="0" departLane="best" departPos="700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.700" type="passenger_rhine" depart="0" departLane="best" departPos="700" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.1200" type="passenger_rhine" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.1200" type="tug" depart="0" departLane="best" departPos="1200" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.1700" type="tug" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.1700" type="recreational" depart="0" departLane="best" departPos="1700" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.2200" type="recreational" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.2200" type="inland_motor_cargo" depart="0" departLane="best" departPos="2200" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.2700" type="inland_motor_cargo" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.2700" type="push_convoy" depart="0" departLane="best" departPos="2700" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
-    <vehicle id="dense_canal_1_in.3200" type="push_convoy" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
-        <route edges="canal_1_in river_3_down"/>
-    </vehicle>
-    <vehicle id="dense_canal_1_in.3700" type="passenger_rhine" depart="0" departLane="best" departPos="3700" departSpeed="3.0">
+    <vehicle id="dense_canal_1_in.3200" type="passenger_rhine" depart="0" departLane="best" departPos="3200" departSpeed="3.0">
         <route edges="canal_1_in river_3_down"/>
     </vehicle>
 </routes>
