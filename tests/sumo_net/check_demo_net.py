@@ -19,6 +19,8 @@ ENDS = ["river_upstream_end", "river_downstream_end", "canal_end", "harbour"]
 MIN_RIVER_AXIS_M = 15000.0
 MIN_CANAL_AXIS_M = 3000.0
 MAX_LANE_TURN_DEG = 30.0
+HULL_WINDOW_M = 185.0  # the push convoy, the library's longest inland hull
+MIN_TURN_RADIUS_M = 200.0
 WIDTHS_M = {"river": (50.0, 60.0), "canal": (35.0, 45.0), "harbour": (35.0, 45.0)}
 SPEEDS_MPS = {"river": (4.0, 6.0), "canal": (3.0, 4.0), "harbour": (2.0, 3.0)}
 
@@ -116,6 +118,38 @@ class GeoConverter:
         return x + self.offset[0], y + self.offset[1] - (1e7 if self.south else 0.0)
 
 
+def clipped(shape, length_m, at_end):
+    """The last (at_end) or first length_m of a polyline."""
+    pts = list(reversed(shape)) if at_end else list(shape)
+    out, run = [pts[0]], 0.0
+    for a, b in zip(pts, pts[1:]):
+        out.append(b)
+        run += math.dist(a, b)
+        if run >= length_m:
+            break
+    return list(reversed(out)) if at_end else out
+
+
+def least_radius_over_m(line, window_m, step_m=5.0):
+    """window / heading change over window, least over the polyline (sampled every step_m)."""
+    cum = [0.0]
+    for a, b in zip(line, line[1:]):
+        cum.append(cum[-1] + math.dist(a, b))
+
+    def heading(s):
+        i = max(0, min(len(line) - 2, next((k for k in range(len(cum) - 1) if cum[k + 1] > s), len(cum) - 2)))
+        while i < len(line) - 2 and math.dist(line[i], line[i + 1]) < 1e-6:
+            i += 1
+        return math.atan2(line[i + 1][0] - line[i][0], line[i + 1][1] - line[i][1])
+
+    least, s = float("inf"), 0.0
+    while s + window_m <= cum[-1]:
+        d = abs((heading(s + window_m) - heading(s) + math.pi) % (2 * math.pi) - math.pi)
+        least = min(least, window_m / max(d, 1e-9))
+        s += step_m
+    return least
+
+
 def waterway_class(edge_id):
     return edge_id.split("_")[0]
 
@@ -177,6 +211,20 @@ def check_net(net, demo_dir):
                 t = turn_deg(s[i], s[i + 1], s[i + 2])
                 if not check(t <= MAX_LANE_TURN_DEG, "%s: turn of %.1f deg at point %d" % (lane.getID(), t, i + 1)):
                     break
+
+    # every turn through a junction (lane end, junction lane, next lane start) sailable by the
+    # longest hull of the library: over one push-convoy length the heading turns no more than
+    # a circle of MIN_TURN_RADIUS_M allows (the push convoy turns at about 140 m)
+    for n in net.getNodes():
+        for c in n.getConnections():
+            if not c.getViaLaneID():
+                continue
+            via = net.getLane(c.getViaLaneID()).getShape()
+            line = clipped(c.getFromLane().getShape(), 400.0, at_end=True) + via + \
+                clipped(c.getToLane().getShape(), 400.0, at_end=False)
+            r = least_radius_over_m(line, HULL_WINDOW_M)
+            check(r >= MIN_TURN_RADIUS_M, "%s -> %s: turns at a radius of %.0f m over %.0f m (< %.0f m)"
+                  % (c.getFromLane().getID(), c.getToLane().getID(), r, HULL_WINDOW_M, MIN_TURN_RADIUS_M))
 
     # junctions: unregulated everywhere (internal junction points excepted)
     for n in net.getNodes():

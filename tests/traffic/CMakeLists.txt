@@ -8,3 +8,10 @@ add_test(NAME vwsim_structures_end_to_end
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/structures_run ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_structures_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 
+
+# Issue 19: the default scenario for an hour with seeds 1-3 has no collisions (40-80 s).
+add_test(NAME vwsim_default_no_collisions
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_default_seeds.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/default_seeds)
+set_tests_properties(vwsim_default_no_collisions PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
+  LABELS "e2e;slow")
