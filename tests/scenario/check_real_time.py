@@ -88,8 +88,11 @@ for factor, duration in (("1", 20), ("4", 8)):
             check(utc_before <= utc <= utc_after, f"NMEA stamp {stamp} outside the run's wall-clock time")
             if sentence[3:6] == "RMC":
                 hhmmss = sentence.split(",")[1]
-                check(hhmmss[:6] == datetime.datetime.fromtimestamp(utc, datetime.timezone.utc).strftime("%H%M%S"),
-                      f"RMC time {hhmmss} differs from the stamp {stamp}")
+                # RMC carries hundredths, rounded (12.997 s is sent as 13.00); the stamp has milliseconds, cut.
+                rmc_s = int(hhmmss[0:2]) * 3600 + int(hhmmss[2:4]) * 60 + float(hhmmss[4:])
+                stamp_s = utc % 86400.0
+                gap_s = abs((rmc_s - stamp_s + 43200.0) % 86400.0 - 43200.0)
+                check(gap_s <= 0.0061, f"RMC time {hhmmss} differs from the stamp {stamp} by {gap_s:.4f} s")
                 stamps += 1
         check(stamps > duration, f"only {stamps} RMC sentences")
         print(f"  {stamps} RMC sentences stamped with the wall clock's UTC")
