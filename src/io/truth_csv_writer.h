@@ -4,15 +4,17 @@
 // that looks complete.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "io/output_file.h"
 
 namespace vw::io {
 
+// The texts are views: the caller's strings outlive the write() of the row (no copy per row).
 struct TruthRow {
   double t_s = 0.0;
-  std::string id;
-  std::string type;
+  std::string_view id;
+  std::string_view type;
   double x_m = 0.0;
   double y_m = 0.0;
   std::optional<double> lat_deg;
@@ -25,7 +27,7 @@ struct TruthRow {
   double rudder_deg = 0.0;
   double rpm = 0.0;  // mean of the engines
   double cross_track_m = 0.0;
-  std::string edge;
+  std::string_view edge;
 };
 
 class TruthCsvWriter {

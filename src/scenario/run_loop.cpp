@@ -482,7 +482,7 @@ void RunLoop::log_truth(double t_s) {
     row.rudder_deg = core::rad_to_deg(s.rudder_rad);
     row.rpm = 0.5 * (s.rpm_starboard + s.rpm_port);
     row.cross_track_m = snap.cross_track_m;
-    row.edge = v.path.edges().empty() ? "" : v.path.edges()[snap.edge_index].edge_id;
+    if (!v.path.edges().empty()) row.edge = v.path.edges()[snap.edge_index].edge_id;
     truth_->write(row);
   }
 }

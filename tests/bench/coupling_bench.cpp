@@ -1,11 +1,13 @@
 // Cost per vessel per step of the whole coupling (SUMO step, pilot + model, moveToXY) on the
 // demo waterway with N vessels placed at t = 0, side by side with plain `sumo` (its own
 // kinematics) on the same net and demand with the same options. Prints one line per N.
-// usage: vw_coupling_bench [--runs K] [--tolerance M] [N ...] (default: 100 1000 5000; above 1000
-// on a synthetic net). With K runs, sumo and vwsim alternate K times; medians are printed, the
-// ratio is the median of the pairs' ratios (pairing keeps it meaningful on a busy machine). Two
-// hand-overs are run: every vessel at every step, and SUMO carrying vessels within M metres
-// (default: vwsim's, RunOptions::hand_over_tolerance_m).
+// usage: vw_coupling_bench [--runs K] [--tolerance M] [--duration S] [--only every|tolerance]
+// [N ...] (default: 100 1000 5000; above 1000 on a synthetic net; S: simulated seconds, default
+// 300 on the demo waterway and 120 on the synthetic net; a short S, or one hand-over only, saves
+// the machine when profiling). With K runs, sumo and vwsim alternate K times; medians are
+// printed, the ratio is the median of the pairs' ratios (pairing keeps it meaningful on a busy
+// machine). Two hand-overs are run: every vessel at every step, and SUMO carrying vessels within M
+// metres (default: vwsim's, RunOptions::hand_over_tolerance_m).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -187,6 +189,11 @@ double peak_mib() {
   return static_cast<double>(u.ru_maxrss) / 1024.0;
 }
 
+// Hand-over h (0: every vessel, every step; 1: the tolerance) under --only.
+bool runs_hand_over(const std::string& only, int h) {
+  return only.empty() || only == (h == 0 ? "every" : "tolerance");
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -199,11 +206,22 @@ int main(int argc, char** argv) {
   std::vector<int> counts;
   int runs = 1;
   double tolerance_m = vw::scenario::RunOptions().hand_over_tolerance_m;
+  double duration_s = 0.0;  // 0: the defaults below
+  std::string only;         // "": both hand-overs
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
     } else if (std::string(argv[i]) == "--tolerance" && i + 1 < argc) {
       tolerance_m = std::atof(argv[++i]);
+    } else if (std::string(argv[i]) == "--duration" && i + 1 < argc) {
+      duration_s = std::atof(argv[++i]);
+    } else if (std::string(argv[i]) == "--only" && i + 1 < argc) {
+      only = argv[++i];
+      if (only != "every" && only != "tolerance") {
+        std::fprintf(stderr, "vw_coupling_bench: --only takes every or tolerance, not %s\n",
+                     only.c_str());
+        return 2;
+      }
     } else {
       counts.push_back(std::atoi(argv[i]));
     }
@@ -232,6 +250,7 @@ int main(int argc, char** argv) {
       s.sumo.route_files = {routes};
       s.duration_s = 120.0;
     }
+    if (duration_s > 0.0) s.duration_s = duration_s;
     struct Figures {
       std::vector<double> vwsim_wall, ratios, loop;
       vw::scenario::RunSummary last;
@@ -243,6 +262,7 @@ int main(int argc, char** argv) {
       sumo_wall.push_back(plain.wall_s);
       sumo_sim.push_back(plain.duration_s);
       for (int h = 0; h < 2; ++h) {
+        if (!runs_hand_over(only, h)) continue;
         vw::scenario::RunOptions options;
         options.out_dir = (dir / ("out_" + std::to_string(n) + "_" + std::to_string(h))).string();
         options.quiet = true;
@@ -255,6 +275,7 @@ int main(int argc, char** argv) {
       }
     }
     for (int h = 0; h < 2; ++h) {
+      if (!runs_hand_over(only, h)) continue;
       // The breakdown is the last run's; the walls and the ratio are medians over the runs.
       const auto& r = figures[h].last;
       const double vs = static_cast<double>(std::max(1L, r.timing.vessel_steps));
