@@ -457,26 +457,10 @@ void RunLoop::decide_traffic(double t_s) {
 // to SUMO as soon as it is ready and step SUMO while the worker writes the outputs; small runs
 // stay on one thread (a hand-over costs more than their work). Returns whether the worker runs.
 bool RunLoop::step_vessels(double t_s) {
-  const std::size_t n = order_.size();
-  under_way_.assign(n, 1);
-  model_warnings_.assign(n, std::string());
-  if (model_done_capacity_ < n) {
-    model_done_capacity_ = std::max<std::size_t>(n, 2 * model_done_capacity_);
-    model_done_ = std::make_unique<std::atomic<bool>[]>(model_done_capacity_);
-  }
-  for (std::size_t i = 0; i < n; ++i) model_done_[i].store(false, std::memory_order_relaxed);
-  next_model_.store(0, std::memory_order_relaxed);
-  helm_true_north_rad_.assign(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    Vessel& v = *order_[i];
-    if (v.helm_in_command && !v.moored_at_s) {
-      helm_true_north_rad_[i] =
-          v.true_north.true_north_grid_rad(geo_ ? &*geo_ : nullptr, {v.state.x_m, v.state.y_m});
-    }
-  }
-  const bool on_worker = n >= options_.parallel_min_vessels;
+  under_way_.assign(order_.size(), 1);
+  stepped_.store(0, std::memory_order_relaxed);
+  const bool on_worker = order_.size() >= options_.parallel_min_vessels;
   if (on_worker) {
-    prepare_shared_environment(t_s);
     worker_.start([this, t_s] {
       run_models(t_s);
       write_outputs(t_s);
@@ -490,40 +474,23 @@ bool RunLoop::step_vessels(double t_s) {
 
 void RunLoop::run_models(double t_s) {
   const auto start = Clock::now();
-  while (step_next_vessel(t_s)) {
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    under_way_[i] = step_vessel(*order_[i], t_s);
+    stepped_.store(i + 1, std::memory_order_release);
   }
   vessels_s_ += seconds_since(start);
 }
 
-bool RunLoop::step_next_vessel(double t_s) {
-  const std::size_t i = next_model_.fetch_add(1, std::memory_order_relaxed);
-  if (i >= order_.size()) return false;
-  under_way_[i] = step_vessel(*order_[i], t_s, helm_true_north_rad_[i], model_warnings_[i]);
-  model_done_[i].store(true, std::memory_order_release);
-  return true;
-}
-
-// The wind's gusts grow their samples lazily (world/gust_wind_field.h): taken here, at every time
-// the models of this step ask for, before two threads read them.
-void RunLoop::prepare_shared_environment(double t_s) {
-  const int substeps =
-      std::max(1, static_cast<int>(std::ceil(dt_s_ / scenario_.model_substep_s - 1e-9)));
-  const double h = dt_s_ / substeps;
-  for (int i = 0; i < substeps; ++i) {
-    const double t = t_s + i * h;  // as vessel::advance_vessel takes them
-    environment_.current->at(0.0, 0.0, t);
-    environment_.wind->at(0.0, 0.0, t);
-  }
-}
-
 // Helm and model of one vessel: state at t → state at t + dt. Touches only this vessel, so it
-// may run on either thread.
-bool RunLoop::step_vessel(Vessel& v, double t_s, double helm_true_north_rad, std::string& warning) {
+// may run on the worker thread.
+bool RunLoop::step_vessel(Vessel& v, double t_s) {
   if (v.moored_at_s)
     return t_s + 1e-9 < *v.moored_at_s + v.dwell_s;  // leaves when the dwell is over
   v.last = v.pilot.steer(v.path, v.state);           // also where on its route the vessel is
   if (v.helm_in_command) {
-    v.last.orders = v.helm_in_command->orders(v.pilot, v.state, helm_true_north_rad);
+    const double gamma_rad =
+        v.true_north.true_north_grid_rad(geo_ ? &*geo_ : nullptr, {v.state.x_m, v.state.y_m});
+    v.last.orders = v.helm_in_command->orders(v.pilot, v.state, gamma_rad);
     v.last.arrived = false;  // an external helm decides where the vessel goes
   }
   if (v.last.arrived) {
@@ -535,9 +502,8 @@ bool RunLoop::step_vessel(Vessel& v, double t_s, double helm_true_north_rad, std
   if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt_s_;
   if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, dt_s_,
                               scenario_.model_substep_s, v.state)) {
-    warning = "vessel " + v.id +
-              ": the model step gave a non-finite state at t=" + std::to_string(t_s) +
-              " s; held in its last valid state";
+    model_warnings_.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
+                              std::to_string(t_s) + " s; held in its last valid state");
   }
   if (grounding_) v.aground = grounding_->touches(*v.type, v.state);
   return true;
@@ -606,15 +572,7 @@ void RunLoop::log_truth(double t_s) {
 void RunLoop::hand_over_to_sumo(double t_s) {
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < order_.size(); ++i) {
-    // Rather than wait for the worker, step the next vessel nobody has claimed yet.
-    while (!model_done_[i].load(std::memory_order_acquire)) {
-      const auto m0 = Clock::now();
-      if (step_next_vessel(t_s)) {
-        main_models_s_ += seconds_since(m0);
-      } else {
-        std::this_thread::yield();
-      }
-    }
+    while (stepped_.load(std::memory_order_acquire) <= i) std::this_thread::yield();
     if (!under_way_[i]) continue;
     Vessel& v = *order_[i];
     count_grounding(v, t_s);
@@ -626,8 +584,7 @@ void RunLoop::hand_over_to_sumo(double t_s) {
   for (std::size_t i = 0; i < order_.size(); ++i) {
     if (!under_way_[i]) end_trip(*order_[i], t_s);
   }
-  summary_.timing.move_s += seconds_since(t0) - main_models_s_;
-  summary_.timing.vessels_s += std::exchange(main_models_s_, 0.0);
+  summary_.timing.move_s += seconds_since(t0);
 }
 
 // Whether the vessel's new position goes to SUMO this step. A tolerance of 0 hands every
@@ -718,9 +675,7 @@ void RunLoop::end_trip(const Vessel& v, double t_s) {
 // Waits for the worker, then settles what it left: warnings, arrived vessels, timings.
 void RunLoop::settle_step() {
   worker_.wait();
-  for (const auto& w : model_warnings_) {
-    if (!w.empty()) warnings_.add(w);
-  }
+  for (const auto& w : model_warnings_) warnings_.add(w);
   model_warnings_.clear();
   for (const auto& id : finished_) {
     if (helm_gate_) helm_gate_->vessel_left(id);

@@ -92,11 +92,8 @@ class RunLoop {
 
   // Pieces of the stages.
   void admit(const std::string& id);
-  // false: it reached its destination; a model failure is told in `warning`.
-  bool step_vessel(Vessel& v, double t_s, double helm_true_north_rad, std::string& warning);
+  bool step_vessel(Vessel& v, double t_s);  // false: it reached its destination
   void run_models(double t_s);
-  bool step_next_vessel(double t_s);  // the next vessel nobody has claimed; false: none left
-  void prepare_shared_environment(double t_s);
   void write_outputs(double t_s);
   void log_truth(double t_s);
   void count_grounding(Vessel& v, double t_s);
@@ -147,21 +144,13 @@ class RunLoop {
   std::vector<Vessel*> order_;   // vessels of this step, in id order
   std::vector<char> under_way_;  // per vessel of order_: false once it arrived
   coupling::HandOverSettings hand_over_;
-  // The models of a step are claimed vessel by vessel, in order, by the worker and by the main
-  // thread while it waits for the next vessel to hand over: which thread steps a vessel changes
-  // nothing in it, so the outputs stay the same.
-  std::atomic<std::size_t> next_model_{0};           // the next vessel of order_ to claim
-  std::unique_ptr<std::atomic<bool>[]> model_done_;  // per vessel of order_
-  std::size_t model_done_capacity_ = 0;
+  std::atomic<std::size_t> stepped_{0};      // vessels of order_ the models are done with
   std::vector<std::string> finished_;        // erased once the worker no longer reads them
-  std::vector<std::string> model_warnings_;  // per vessel of order_, reported in vessel order
-  std::vector<double> helm_true_north_rad_;  // per vessel under an external helm: γ (PROJ calls
-                                             // stay on one thread: the worker's truth log)
+  std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
   StepWorker worker_;
   double next_truth_t_s_ = 0.0;
-  double output_s_ = 0.0;       // written by whichever thread runs write_outputs
-  double vessels_s_ = 0.0;      // written by whichever thread runs the models
-  double main_models_s_ = 0.0;  // the models the main thread stepped while handing over
+  double output_s_ = 0.0;   // written by whichever thread runs write_outputs
+  double vessels_s_ = 0.0;  // written by whichever thread runs the models
 
   Clock::time_point next_progress_;
   bool progress_shown_ = false;  // short runs print no progress line at all
