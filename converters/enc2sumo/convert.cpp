@@ -28,8 +28,9 @@ ConvertResult convert(const ConvertOptions& options) {
       options.name.empty() ? fs::path(options.charts.front()).stem().string() : options.name;
 
   ChartSet charts = ChartSet::read(options.charts);
-  GeometryPtr water = navigable_water(charts, options.network);
-  Network net = build_network(charts, *water, options.network);
+  const std::vector<DepthClass> classes = depth_classes(charts, options.network);
+  const OGRGeometry& water = *classes[0].water;
+  Network net = build_network(charts, classes, options.network);
 
   fs::create_directories(options.out_dir);
   std::random_device rd;
@@ -40,9 +41,9 @@ ConvertResult convert(const ConvertOptions& options) {
   run_netconvert(charts, in_tmp(".nod.xml"), in_tmp(".edg.xml"), in_tmp(".net.xml"),
                  in_tmp(".netconvert.log"));
   FrameOffset offset = net_offset_of(charts, in_tmp(".net.xml"));
-  write_world(charts, *water, net, options.network, offset, name + ".net.xml",
+  write_world(charts, classes, net, options.network, offset, name + ".net.xml",
               in_tmp(".world.json"));
-  if (!options.render_png.empty()) render_png(charts, *water, net, options.render_png + ".tmp");
+  if (!options.render_png.empty()) render_png(charts, water, net, options.render_png + ".tmp");
 
   ConvertResult r;
   auto place = [&](const std::string& ext) {

@@ -1,6 +1,7 @@
-// enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--render PNG]
+// enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--deep-draft-m D,...] [--render PNG]
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "core/strict_number.h"
@@ -8,11 +9,13 @@
 
 namespace {
 void usage(std::ostream& out) {
-  out << "usage: enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--render PNG]\n"
-         "                [--grid-m M] [--speed-mps V] [--max-lane-width-m W]\n"
+  out << "usage: enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--deep-draft-m D,...]\n"
+         "                [--render PNG] [--grid-m M] [--speed-mps V] [--max-lane-width-m W]\n"
          "  CHART: S-57 cell (.000, updates .001... beside it are applied), or an OGR source\n"
          "         (GeoJSON, GeoPackage, Shapefile, or a folder of them) whose layer names are\n"
          "         S-57 object classes (DEPARE, LNDARE, WTWAXS, DISMAR, BRIDGE, LOKBSN, ...).\n"
+         "  --deep-draft-m: draughts of deep-draught classes, each with a connected network of\n"
+         "         its own in water of draught + under-keel clearance (docs/enc2sumo.md).\n"
          "  Writes DIR/NAME.nod.xml, .edg.xml, .net.xml (netconvert), .world.json.\n";
 }
 }  // namespace
@@ -32,7 +35,14 @@ int main(int argc, char** argv) {
         o.name = value();
       else if (a == "--draft-m")
         o.network.draft_m = vw::core::parse_cli_number(a, value());
-      else if (a == "--render")
+      else if (a == "--deep-draft-m") {
+        std::stringstream list(value());
+        for (std::string d; std::getline(list, d, ',');) {
+          const double draft = vw::core::parse_cli_number(a, d);
+          if (!(draft > 0.0)) throw std::invalid_argument(a + " wants draughts > 0 m, got " + d);
+          o.network.deep_drafts_m.push_back(draft);
+        }
+      } else if (a == "--render")
         o.render_png = value();
       else if (a == "--grid-m")
         o.network.grid_spacing_m = vw::core::parse_cli_number(a, value());

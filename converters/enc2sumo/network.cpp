@@ -13,6 +13,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/route_clearance.h"
+
 namespace vw::converters {
 
 namespace {
@@ -99,6 +101,17 @@ struct DepthArea {
   double drval1;
 };
 
+// Bridges that open (CATBRG opening, swing, lifting, bascule, pontoon, draw, transporter): their
+// VERCLR is the closed clearance, ships pass when they open.
+bool is_opening_bridge(const Feature& b) {
+  std::stringstream cats(b.text("CATBRG"));
+  for (std::string c; std::getline(cats, c, ',');) {
+    if (c == "2" || c == "3" || c == "4" || c == "5" || c == "6" || c == "7" || c == "8")
+      return true;
+  }
+  return false;
+}
+
 // Link attributes that come from the chart: depth, bridges, overhead, locks.
 class LinkAttributor {
  public:
@@ -113,6 +126,10 @@ class LinkAttributor {
         depth_.push_back(a);
       }
     }
+    for (const char* cls : {"OBSTRN", "WRECKS", "UWTROC"}) {
+      for (const Feature* f : charts.of_class(cls))
+        if (f->number("VALSOU")) soundings_.push_back(f);
+    }
     bridges_ = charts.of_class("BRIDGE");
     for (const char* cls : {"CBLOHD", "PIPOHD", "CONVYR"}) {
       auto v = charts.of_class(cls);
@@ -122,21 +139,32 @@ class LinkAttributor {
     tss_ = charts.of_class("TSSLPT");
   }
 
+  // Needs the link's lane width (set_width first): the strip both lanes cover is the link line
+  // widened by one lane width on either side.
   void apply(NetLink& link) const {
     OGRLineString line = make_line(link.shape);
+    GeometryPtr strip(line.Buffer(link.lane_width_m, 4));
     OGREnvelope env;
-    line.getEnvelope(&env);
+    strip->getEnvelope(&env);
     for (const auto& a : depth_) {
-      if (!a.env.Intersects(env) || (link.min_depth_m && a.drval1 >= *link.min_depth_m)) continue;
-      if (!a.f->geometry->Intersects(&line)) continue;
-      GeometryPtr part(a.f->geometry->Intersection(&line));
-      double len = 0.0;
-      if (part) {
-        for (const auto& pts : line_parts(part.get())) len += make_line(pts).get_Length();
-      }
-      if (len > 0.5) link.min_depth_m = a.drval1;
+      if (!a.env.Intersects(env) || (link.least_depth_m && a.drval1 >= *link.least_depth_m))
+        continue;
+      if (!a.f->geometry->Intersects(strip.get())) continue;
+      GeometryPtr part(a.f->geometry->Intersection(strip.get()));
+      if (part && OGR_G_Area(OGRGeometry::ToHandle(part.get())) > 0.01)
+        link.least_depth_m = a.drval1;
+    }
+    for (const Feature* h : soundings_) {
+      const double valsou = *h->number("VALSOU");
+      if (link.least_depth_m && valsou >= *link.least_depth_m) continue;
+      if (h->geometry->Intersects(strip.get())) link.least_depth_m = valsou;
     }
     for (const Feature* b : bridges_) {
+      if (!b->geometry->Intersects(strip.get())) continue;
+      const std::optional<double> clearance =
+          is_opening_bridge(*b) ? b->number("VERCOP") : b->number("VERCLR");
+      if (clearance)
+        link.vertical_clearance_m = std::min(link.vertical_clearance_m.value_or(kInf), *clearance);
       if (!b->geometry->Intersects(&line)) continue;
       if (auto v = b->number("VERCLR"))
         link.bridge_verclr_m = std::min(link.bridge_verclr_m.value_or(kInf), *v);
@@ -147,8 +175,11 @@ class LinkAttributor {
         link.bridge += (link.bridge.empty() ? "" : ";") + name;
     }
     for (const Feature* o : overhead_) {
-      if (!o->geometry->Intersects(&line)) continue;
-      if (auto v = o->number("VERCLR"))
+      if (!o->geometry->Intersects(strip.get())) continue;
+      auto v = o->number("VERCLR");
+      if (!v) continue;
+      link.vertical_clearance_m = std::min(link.vertical_clearance_m.value_or(kInf), *v);
+      if (o->geometry->Intersects(&line))
         link.overhead_verclr_m = std::min(link.overhead_verclr_m.value_or(kInf), *v);
     }
     for (const Feature* t : tss_) {
@@ -174,6 +205,7 @@ class LinkAttributor {
 
  private:
   std::vector<DepthArea> depth_;
+  std::vector<const Feature*> soundings_;  // hazards with a known least depth (VALSOU)
   std::vector<const Feature*> bridges_, overhead_, locks_, tss_;
 };
 
@@ -368,6 +400,7 @@ Network build_axis_network(const ChartSet& charts, const OGRGeometry& water,
         net.warnings.push_back(w.str());
         continue;
       }
+      link.laid_depth_m = o.draft_m;
       set_width(link, *boundary, o);
       attributor.apply(link);
       link.from = node_at(piece.front());
@@ -402,32 +435,46 @@ struct Arc {
   double cost;
 };
 
-// What the stages of a grid network share: the inputs, the grid and its water, the arcs, the
+// One depth class on the grid: its water, cells, arcs and the connected part the network uses.
+// Classes are nested (deeper water lies inside shallower water), so are their cells and arcs.
+struct Layer {
+  double draft_m = 0.0;
+  double depth_m = 0.0;
+  const OGRGeometry* water = nullptr;
+  Grid g;                // the build's grid with this class's water cells and clearance
+  GeometryPtr eroded;    // water less the safety margin
+  PreparedPtr prepared;  // of eroded
+  GeometryPtr boundary;  // of water, for lane widths
+  std::vector<std::vector<Arc>> adj;
+  std::vector<int> comp;  // connected component per cell
+  int main_comp = -1;
+  size_t first_terminal = 0;  // this class's terminals in GridBuild::terminals, from here on
+};
+
+// What the stages of a grid network share: the inputs, the grid, the classes' water, the
 // terminals, the tree over them, and the network as it is laid.
 struct GridBuild {
   GridBuild(const ChartSet& c, const OGRGeometry& w, const NetworkOptions& opt)
       : charts(c), water(w), o(opt) {}
   const ChartSet& charts;
-  const OGRGeometry& water;
+  const OGRGeometry& water;  // the shallow class's
   const NetworkOptions& o;
   Network net;
   OGREnvelope env;
-  Grid g;
-  int n = 0;             // cells
-  GeometryPtr eroded;    // water less the safety margin
-  PreparedPtr prepared;  // of eroded
+  Grid g;                     // spacing and extent (water cells: the shallow class's)
+  int n = 0;                  // cells
+  std::vector<Layer> layers;  // shallow first, then deeper; built deepest first
   std::vector<std::vector<XY>> tracks;
   std::vector<char> pref;  // preferred water per cell
-  std::vector<std::vector<Arc>> adj;
-  std::vector<int> comp;  // connected component per cell
-  int main_comp = -1;
   std::vector<std::pair<int, std::string>> terminals;
-  std::vector<char> in_tree, attached;  // per cell, per terminal
-  std::set<std::pair<int, int>> tree_arcs;
+  std::vector<char> in_tree, attached;              // per cell, per terminal
+  std::map<std::pair<int, int>, size_t> tree_arcs;  // arc -> class (layer) that laid it
   std::map<int, std::vector<int>> tree_adj;
   std::map<int, std::string> key_kind;  // cells that become nodes
   std::map<int, size_t> node_of;
 };
+
+std::pair<int, int> arc_key(int a, int c) { return {std::min(a, c), std::max(a, c)}; }
 
 // The net's structure, the grid over the water's envelope.
 void lay_grid(GridBuild& b) {
@@ -456,17 +503,19 @@ void lay_grid(GridBuild& b) {
 
 // Links keep a safety margin from the edge of navigable water: boundaries that run along a
 // link would otherwise leave it on the edge of shallower water to rounding.
-void mark_water_cells(GridBuild& b) {
-  Grid& g = b.g;
+void mark_water_cells(GridBuild& b, Layer& L) {
+  L.g = b.g;
+  Grid& g = L.g;
   const int n = b.n;
-  b.eroded.reset(b.water.Buffer(-b.o.safety_margin_m, 4));
-  if (!b.eroded || b.eroded->IsEmpty()) b.eroded.reset(b.water.clone());
-  b.prepared.reset(prepare(b.eroded.get()));
+  L.eroded.reset(L.water->Buffer(-b.o.safety_margin_m, 4));
+  if (!L.eroded || L.eroded->IsEmpty()) L.eroded.reset(L.water->clone());
+  L.prepared.reset(prepare(L.eroded.get()));
+  L.boundary.reset(L.water->Boundary());
   g.water.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     XY p = g.at(k);
     OGRPoint pt(p.x, p.y);
-    g.water[k] = OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
+    g.water[k] = OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
   }
 }
 
@@ -499,7 +548,7 @@ void measure_clearance(Grid& g, int n) {
 // Preferred water: fairways, dredged channels, and a corridor along tracks.
 void mark_preferred_water(GridBuild& b) {
   const ChartSet& charts = b.charts;
-  const Grid& g = b.g;
+  const Grid& g = b.layers[0].g;
   const int n = b.n;
   std::vector<GeometryPtr> preferred_parts;
   for (const char* cls : {"FAIRWY", "DRGARE"})
@@ -530,16 +579,16 @@ void mark_preferred_water(GridBuild& b) {
   }
 }
 
-// 8-connected arcs whose segment stays in water. Cost: length, more near shore, less in
-// fairways and along tracks.
-void connect_cells(GridBuild& b) {
-  const Grid& g = b.g;
+// 8-connected arcs whose segment stays in the class's water. Cost: length, more near its shore,
+// less in fairways and along tracks.
+void connect_cells(const GridBuild& b, Layer& L) {
+  const Grid& g = L.g;
   const int n = b.n;
   auto factor = [&](int k) {
     double f = 1.0 + 2.0 / std::max(1, g.clearance[k]);
     return b.pref[k] ? 0.35 * f : f;
   };
-  std::vector<std::vector<Arc>>& adj = b.adj;
+  std::vector<std::vector<Arc>>& adj = L.adj;
   adj.assign(n, {});
   const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}};
   for (int k = 0; k < n; ++k) {
@@ -554,7 +603,7 @@ void connect_cells(GridBuild& b) {
       OGRLineString seg;
       seg.addPoint(p.x, p.y);
       seg.addPoint(r.x, r.y);
-      if (!OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&seg))) continue;
+      if (!OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&seg))) continue;
       double cost = dist(p, r) * 0.5 * (factor(k) + factor(m));
       adj[k].push_back({m, cost});
       adj[m].push_back({k, cost});
@@ -562,15 +611,16 @@ void connect_cells(GridBuild& b) {
   }
 }
 
-// Connected components; the largest carries the network.
-void find_main_component(GridBuild& b) {
-  const Grid& g = b.g;
+// Connected components; the network uses the one the deeper classes' network lies in, else the
+// largest. Returns false when the class has no connected water at all.
+bool find_main_component(const GridBuild& b, Layer& L) {
+  const Grid& g = L.g;
   const int n = b.n;
-  std::vector<int>& comp = b.comp;
+  std::vector<int>& comp = L.comp;
   comp.assign(n, -1);
   std::vector<int> comp_size;
   for (int k = 0; k < n; ++k) {
-    if (!g.water[k] || comp[k] >= 0 || b.adj[k].empty()) continue;
+    if (!g.water[k] || comp[k] >= 0 || L.adj[k].empty()) continue;
     int c = static_cast<int>(comp_size.size());
     comp_size.push_back(0);
     std::vector<int> stack{k};
@@ -579,41 +629,51 @@ void find_main_component(GridBuild& b) {
       int u = stack.back();
       stack.pop_back();
       ++comp_size[c];
-      for (const auto& arc : b.adj[u])
+      for (const auto& arc : L.adj[u])
         if (comp[arc.to] < 0) comp[arc.to] = c, stack.push_back(arc.to);
     }
   }
-  if (comp_size.empty()) {
-    throw ChartError(b.charts.sources_text(),
-                     "navigable water at draft " + std::to_string(b.o.draft_m) +
-                         " m is narrower than the grid spacing (" + std::to_string(g.s) +
-                         " m); try --grid-m smaller");
-  }
-  b.main_comp =
+  if (comp_size.empty()) return false;
+  L.main_comp =
       static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
+  for (const auto& [arc, layer] : b.tree_arcs) {
+    if (comp[arc.first] >= 0) {
+      L.main_comp = comp[arc.first];
+      break;
+    }
+  }
+  return true;
 }
 
-// The cell of the main component nearest to p (cells next to shore count 1.5 times as far), or -1.
-int snap(const GridBuild& b, XY p) {
-  const Grid& g = b.g;
+// The cell of the class's main component nearest to p (cells next to its shore count 1.5 times
+// as far) within `radius_m`, or -1.
+int snap(const GridBuild& b, const Layer& L, XY p, double radius_m) {
+  const Grid& g = L.g;
   int c = g.nearest(p);
   int ci = c >= 0 ? c % g.nx : static_cast<int>(std::clamp((p.x - g.x0) / g.s, 0.0, g.nx - 1.0));
   int cj = c >= 0 ? c / g.nx : static_cast<int>(std::clamp((p.y - g.y0) / g.s, 0.0, g.ny - 1.0));
   int best = -1;
   double best_d = kInf;
-  const int r = std::max(3, static_cast<int>(1500.0 / g.s));
+  const int r = std::max(3, static_cast<int>(radius_m / g.s));
   for (int j = std::max(0, cj - r); j <= std::min(g.ny - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(g.nx - 1, ci + r); ++i) {
       int k = g.idx(i, j);
-      if (b.comp[k] != b.main_comp) continue;
+      if (L.comp[k] != L.main_comp) continue;
       double d = dist(g.at(k), p) * (g.clearance[k] >= 2 ? 1.0 : 1.5);
       if (d < best_d) best_d = d, best = k;
     }
+  (void)b;
   return best;
 }
 
-void add_terminal(GridBuild& b, XY p, const std::string& kind) {
-  int k = snap(b, p);
+// Chart features become terminals of the shallow class when they lie within 1.5 km of its water,
+// of a deep class only when they lie in its water (a creek's fairway is no deep-water terminal).
+void add_terminal(GridBuild& b, const Layer& L, XY p, const std::string& kind, bool deep) {
+  if (deep) {
+    OGRPoint pt(p.x, p.y);
+    if (!OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&pt))) return;
+  }
+  int k = snap(b, L, p, deep ? 2.0 * L.g.s : 1500.0);
   if (k < 0) return;
   for (const auto& t : b.terminals)
     if (t.first == k) return;
@@ -621,11 +681,11 @@ void add_terminal(GridBuild& b, XY p, const std::string& kind) {
 }
 
 // Terminals from the chart: fairway ends, track ends, harbours, berths, anchorages.
-void place_chart_terminals(GridBuild& b) {
+void place_chart_terminals(GridBuild& b, const Layer& L, bool deep) {
   for (const Feature* f : b.charts.of_class("FAIRWY")) {
     // The two farthest-apart vertices of the fairway: its ends; the path between them through
     // the preferred water is the fairway's centreline.
-    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(&b.water)) continue;
+    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(L.water)) continue;
     std::vector<XY> v;
     const OGRPolygon* poly = wkbFlatten(f->geometry->getGeometryType()) == wkbPolygon
                                  ? f->geometry->toPolygon()
@@ -637,12 +697,12 @@ void place_chart_terminals(GridBuild& b) {
     for (size_t i = 0; i < v.size(); i += step)
       for (size_t j = i + 1; j < v.size(); j += step)
         if (dist(v[i], v[j]) > best) best = dist(v[i], v[j]), a = v[i], c = v[j];
-    add_terminal(b, a, "terminal:FAIRWY");
-    add_terminal(b, c, "terminal:FAIRWY");
+    add_terminal(b, L, a, "terminal:FAIRWY", deep);
+    add_terminal(b, L, c, "terminal:FAIRWY", deep);
   }
   for (const auto& t : b.tracks) {
-    add_terminal(b, t.front(), "terminal:track");
-    add_terminal(b, t.back(), "terminal:track");
+    add_terminal(b, L, t.front(), "terminal:track", deep);
+    add_terminal(b, L, t.back(), "terminal:track", deep);
   }
   for (const char* cls : {"HRBFAC", "HRBARE", "HRBBSN", "BERTHS", "ACHARE", "ACHBRT", "SMCFAC"}) {
     for (const Feature* f : b.charts.of_class(cls)) {
@@ -655,14 +715,15 @@ void place_chart_terminals(GridBuild& b) {
         if (!s || wkbFlatten(s->getGeometryType()) != wkbPoint) continue;
         p = *s->toPoint();
       }
-      add_terminal(b, {p.getX(), p.getY()}, std::string("terminal:") + cls);
+      add_terminal(b, L, {p.getX(), p.getY()}, std::string("terminal:") + cls, deep);
     }
   }
 }
 
-// Far-apart points of open water (farthest-point sampling), the first from the centre.
-void place_open_water_terminals(GridBuild& b) {
-  const Grid& g = b.g;
+// Far-apart points of the class's water (farthest-point sampling), away from every terminal
+// placed so far; the first from the centre when there is none.
+void place_open_water_terminals(GridBuild& b, const Layer& L, const std::string& kind) {
+  const Grid& g = L.g;
   const int n = b.n;
   const OGREnvelope& env = b.env;
   std::vector<std::pair<int, std::string>>& terminals = b.terminals;
@@ -670,47 +731,54 @@ void place_open_water_terminals(GridBuild& b) {
   auto update = [&](int t) {
     XY pt = g.at(t);
     for (int k = 0; k < n; ++k)
-      if (b.comp[k] == b.main_comp) dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
+      if (L.comp[k] == L.main_comp) dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
   };
   for (const auto& t : terminals) update(t.first);
   if (terminals.empty()) {
-    add_terminal(b, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)},
-                 "terminal:open_water");
+    add_terminal(b, L, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, kind, false);
     if (!terminals.empty()) update(terminals.back().first);
   }
   if (terminals.empty()) {
     int best = -1;
     for (int k = 0; k < n; ++k)
-      if (b.comp[k] == b.main_comp && (best < 0 || g.clearance[k] > g.clearance[best])) best = k;
-    terminals.push_back({best, "terminal:open_water"});
+      if (L.comp[k] == L.main_comp && (best < 0 || g.clearance[k] > g.clearance[best])) best = k;
+    terminals.push_back({best, kind});
     update(best);
   }
   for (int c = 0; c < b.o.coverage_terminals; ++c) {
     int best = -1;
     for (int k = 0; k < n; ++k)
-      if (b.comp[k] == b.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best]))
+      if (L.comp[k] == L.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best]))
         best = k;
     if (best < 0 || dmin[best] < 4 * g.s) break;
-    terminals.push_back({best, "terminal:open_water"});
+    terminals.push_back({best, kind});
     update(best);
   }
   b.net.terminals = terminals.size();
 }
 
-// Steiner tree over the terminals (shortest-path heuristic): grow a tree, attach the terminal
-// nearest to it by its shortest path, repeat.
-void grow_steiner_tree(GridBuild& b) {
+// Steiner tree over the class's terminals (shortest-path heuristic): grow the tree (the deeper
+// classes' network, or the first terminal), attach the terminal nearest to it by its shortest
+// path, repeat. New arcs are the class's.
+void grow_steiner_tree(GridBuild& b, size_t layer) {
+  const Layer& L = b.layers[layer];
   const int n = b.n;
   const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
   std::vector<char>& in_tree = b.in_tree;
   std::vector<char>& attached = b.attached;
-  in_tree.assign(n, 0);
-  in_tree[terminals[0].first] = 1;
-  attached.assign(terminals.size(), 0);
-  attached[0] = 1;
+  if (in_tree.empty()) in_tree.assign(n, 0);
+  attached.resize(terminals.size(), 0);
+  bool any = false;
+  for (int k = 0; k < n && !any; ++k) any = in_tree[k] != 0;
+  if (!any) {
+    if (L.first_terminal >= terminals.size()) return;
+    in_tree[terminals[L.first_terminal].first] = 1;
+  }
+  for (size_t t = L.first_terminal; t < terminals.size(); ++t)
+    if (in_tree[terminals[t].first]) attached[t] = 1;
   std::vector<double> d(n);
   std::vector<int> prev(n);
-  for (size_t round = 1; round < terminals.size(); ++round) {
+  while (true) {
     std::fill(d.begin(), d.end(), kInf);
     std::fill(prev.begin(), prev.end(), -1);
     using QE = std::pair<double, int>;
@@ -719,8 +787,10 @@ void grow_steiner_tree(GridBuild& b) {
       if (in_tree[k]) d[k] = 0, pq.push({0.0, k});
     // Stop as soon as an unattached terminal is settled.
     std::vector<int> wanted(n, -1);
-    for (size_t t = 0; t < terminals.size(); ++t)
-      if (!attached[t]) wanted[terminals[t].first] = static_cast<int>(t);
+    bool left = false;
+    for (size_t t = L.first_terminal; t < terminals.size(); ++t)
+      if (!attached[t]) wanted[terminals[t].first] = static_cast<int>(t), left = true;
+    if (!left) break;
     int found = -1;
     while (!pq.empty()) {
       auto [du, u] = pq.top();
@@ -730,7 +800,7 @@ void grow_steiner_tree(GridBuild& b) {
         found = wanted[u];
         break;
       }
-      for (const auto& arc : b.adj[u]) {
+      for (const auto& arc : L.adj[u]) {
         if (du + arc.cost < d[arc.to])
           d[arc.to] = du + arc.cost, prev[arc.to] = u, pq.push({d[arc.to], arc.to});
       }
@@ -739,18 +809,16 @@ void grow_steiner_tree(GridBuild& b) {
     attached[found] = 1;
     for (int k = terminals[found].first; !in_tree[k]; k = prev[k]) {
       in_tree[k] = 1;
-      b.tree_arcs.insert({std::min(k, prev[k]), std::max(k, prev[k])});
+      b.tree_arcs.emplace(arc_key(k, prev[k]), layer);
     }
   }
 }
 
-// Shortest ways from src over all arcs, or (net_only) over the arcs of the tree only.
-void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<double>& dd,
-                    std::vector<int>& pp) {
+// Shortest ways from src over the class's arcs, or (net_only) over the arcs of the tree only.
+void shortest_paths(const GridBuild& b, const Layer& L, int src, bool net_only,
+                    std::vector<double>& dd, std::vector<int>& pp) {
   using QE = std::pair<double, int>;
-  auto in_net = [&](int x, int y) {
-    return b.tree_arcs.count({std::min(x, y), std::max(x, y)}) > 0;
-  };
+  auto in_net = [&](int x, int y) { return b.tree_arcs.count(arc_key(x, y)) > 0; };
   std::fill(dd.begin(), dd.end(), kInf);
   std::fill(pp.begin(), pp.end(), -1);
   std::priority_queue<QE, std::vector<QE>, std::greater<>> pq;
@@ -760,7 +828,7 @@ void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<doub
     auto [du, u] = pq.top();
     pq.pop();
     if (du > dd[u]) continue;
-    for (const auto& arc : b.adj[u]) {
+    for (const auto& arc : L.adj[u]) {
       if (net_only && !in_net(u, arc.to)) continue;
       if (du + arc.cost < dd[arc.to])
         dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
@@ -768,46 +836,55 @@ void shortest_paths(const GridBuild& b, int src, bool net_only, std::vector<doub
   }
 }
 
-// Alternatives: where the way through the tree between two terminals is much longer than the
-// shortest way over the water, add the shortest way (a greedy spanner with stretch
-// max_detour), so islands can be passed on either side.
-void add_alternatives(GridBuild& b) {
+// Alternatives: where the way through the tree between two of the class's terminals is much
+// longer than the shortest way over its water, add the shortest way (a greedy spanner with
+// stretch max_detour), so islands can be passed on either side.
+void add_alternatives(GridBuild& b, size_t layer) {
+  const Layer& L = b.layers[layer];
   const int n = b.n;
   const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
   std::vector<double> dg(n), dn(n);
   std::vector<int> pg(n), pn(n);
-  for (size_t i = 0; i < terminals.size(); ++i) {
+  for (size_t i = L.first_terminal; i < terminals.size(); ++i) {
     if (!b.attached[i]) continue;
-    shortest_paths(b, terminals[i].first, false, dg, pg);
+    shortest_paths(b, L, terminals[i].first, false, dg, pg);
     std::vector<size_t> others;
     for (size_t j = i + 1; j < terminals.size(); ++j)
       if (b.attached[j]) others.push_back(j);
     std::sort(others.begin(), others.end(),
               [&](size_t x, size_t y) { return dg[terminals[x].first] < dg[terminals[y].first]; });
     for (size_t j : others) {
-      shortest_paths(b, terminals[i].first, true, dn, pn);
+      shortest_paths(b, L, terminals[i].first, true, dn, pn);
       const int tj = terminals[j].first;
       if (!(dn[tj] > b.o.max_detour * dg[tj])) continue;
       for (int k = tj; k != terminals[i].first; k = pg[k]) {
         b.in_tree[k] = 1;
-        b.tree_arcs.insert({std::min(k, pg[k]), std::max(k, pg[k])});
+        b.tree_arcs.emplace(arc_key(k, pg[k]), layer);
       }
     }
   }
 }
 
-// Cells that become nodes: terminals on the tree, and where the tree branches or ends.
+// Cells that become nodes: terminals on the tree, where the tree branches or ends, and where
+// the class of its arcs changes (so that every link is laid in the water of one class).
 void find_key_cells(GridBuild& b) {
-  for (auto [x, y] : b.tree_arcs) b.tree_adj[x].push_back(y), b.tree_adj[y].push_back(x);
+  for (const auto& [arc, layer] : b.tree_arcs) {
+    b.tree_adj[arc.first].push_back(arc.second);
+    b.tree_adj[arc.second].push_back(arc.first);
+  }
   for (const auto& [k, kind] : b.terminals)
     if (b.tree_adj.count(k)) b.key_kind[k] = kind;
-  for (const auto& [k, nb] : b.tree_adj)
-    if (nb.size() != 2 && !b.key_kind.count(k)) b.key_kind[k] = "junction";
+  for (const auto& [k, nb] : b.tree_adj) {
+    if (b.key_kind.count(k)) continue;
+    if (nb.size() != 2 || b.tree_arcs.at(arc_key(k, nb[0])) != b.tree_arcs.at(arc_key(k, nb[1])))
+      b.key_kind[k] = "junction";
+  }
 }
 
-// Segment check for string pulling: in water and never closer to shore than the chain was.
-bool segment_ok(const GridBuild& b, XY p, XY q, int min_clear) {
-  const Grid& g = b.g;
+// Segment check for string pulling: in the class's water and never closer to its shore than the
+// chain was.
+bool segment_ok(const Layer& L, XY p, XY q, int min_clear) {
+  const Grid& g = L.g;
   double len = dist(p, q);
   int steps = static_cast<int>(std::ceil(len / (0.5 * g.s)));
   for (int s = 1; s < steps; ++s) {
@@ -818,7 +895,7 @@ bool segment_ok(const GridBuild& b, XY p, XY q, int min_clear) {
   OGRLineString seg;
   seg.addPoint(p.x, p.y);
   seg.addPoint(q.x, q.y);
-  return OGRPreparedGeometryContains(b.prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
+  return OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
 }
 
 size_t node_for(GridBuild& b, int k) {
@@ -839,11 +916,11 @@ std::vector<int> walk_chain(GridBuild& b, int start, int next) {
   return chain;
 }
 
-// A link along a chain, its shape string-pulled: from each kept vertex jump as far along the
-// chain as allowed.
-void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeometry& boundary,
-                    LinkAttributor& attributor) {
-  const Grid& g = b.g;
+// A link along a chain, its shape string-pulled in the water of the chain's class: from each
+// kept vertex jump as far along the chain as allowed.
+void add_chain_link(GridBuild& b, const std::vector<int>& chain, LinkAttributor& attributor) {
+  const Layer& L = b.layers[b.tree_arcs.at(arc_key(chain[0], chain[1]))];
+  const Grid& g = L.g;
   Network& net = b.net;
   std::vector<XY> shape{g.at(chain[0])};
   int min_clear = std::numeric_limits<int>::max(), pref_count = 0;
@@ -854,7 +931,7 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeomet
     int seg_clear = std::min(g.clearance[chain[i]], g.clearance[chain[j]]);
     while (j + 1 < chain.size()) {
       int c = std::min(seg_clear, g.clearance[chain[j + 1]]);
-      if (!segment_ok(b, g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
+      if (!segment_ok(L, g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
       seg_clear = c;
       ++j;
     }
@@ -869,7 +946,8 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeomet
   link.structure = pref_count * 2 >= static_cast<int>(chain.size())
                        ? (b.tracks.empty() ? "fairway" : "fairway_or_track")
                        : "open_water";
-  set_width(link, boundary, b.o);
+  link.laid_depth_m = L.depth_m;
+  set_width(link, *L.boundary, b.o);
   attributor.apply(link);
   net.links.push_back(std::move(link));
 }
@@ -877,7 +955,6 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, const OGRGeomet
 // One link per chain of the tree between key cells.
 void lay_links(GridBuild& b) {
   LinkAttributor attributor(b.charts);
-  GeometryPtr boundary(b.water.Boundary());
   std::set<std::pair<int, int>> walked;
   for (const auto& [start, kind] : b.key_kind) {
     for (int next : b.tree_adj[start]) {
@@ -885,7 +962,7 @@ void lay_links(GridBuild& b) {
       const std::vector<int> chain = walk_chain(b, start, next);
       walked.insert({chain.back(), chain[chain.size() - 2]});
       walked.insert({start, next});
-      add_chain_link(b, chain, *boundary, attributor);
+      add_chain_link(b, chain, attributor);
     }
   }
   if (b.net.links.empty()) {
@@ -895,19 +972,54 @@ void lay_links(GridBuild& b) {
   }
 }
 
-Network build_grid_network(const ChartSet& charts, const OGRGeometry& water,
+std::string metres_text(double m) {
+  std::ostringstream s;
+  s << m;
+  return s.str();
+}
+
+// The deep classes first, each growing the network from the deeper ones, then the shallow
+// class wherever its water reaches.
+Network build_grid_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
                            const NetworkOptions& o) {
-  GridBuild b(charts, water, o);
+  GridBuild b(charts, *classes[0].water, o);
   lay_grid(b);
-  mark_water_cells(b);
-  measure_clearance(b.g, b.n);
+  b.layers.resize(classes.size());
+  for (size_t c = 0; c < classes.size(); ++c) {
+    Layer& L = b.layers[c];
+    L.draft_m = classes[c].draft_m;
+    L.depth_m = classes[c].depth_m;
+    L.water = classes[c].water.get();
+    mark_water_cells(b, L);
+    measure_clearance(L.g, b.n);
+  }
   mark_preferred_water(b);
-  connect_cells(b);
-  find_main_component(b);
-  place_chart_terminals(b);
-  place_open_water_terminals(b);
-  grow_steiner_tree(b);
-  if (o.max_detour > 1.0) add_alternatives(b);
+  for (size_t c = classes.size(); c-- > 0;) {
+    Layer& L = b.layers[c];
+    const bool deep = c > 0;
+    connect_cells(b, L);
+    if (!find_main_component(b, L)) {
+      if (!deep) {
+        throw ChartError(charts.sources_text(),
+                         "navigable water at draft " + std::to_string(o.draft_m) +
+                             " m is narrower than the grid spacing (" + std::to_string(b.g.s) +
+                             " m); try --grid-m smaller");
+      }
+      b.net.warnings.push_back("deep draft " + metres_text(L.draft_m) + " m: water of " +
+                               metres_text(L.depth_m) +
+                               " m is narrower than the grid spacing: no network of its own");
+      continue;
+    }
+    L.first_terminal = b.terminals.size();
+    place_chart_terminals(b, L, deep);
+    place_open_water_terminals(b, L, deep ? "terminal:deep_water" : "terminal:open_water");
+    grow_steiner_tree(b, c);
+    if (o.max_detour > 1.0) add_alternatives(b, c);
+    if (deep && b.terminals.size() - L.first_terminal < 2) {
+      b.net.warnings.push_back("deep draft " + metres_text(L.draft_m) + " m: water of " +
+                               metres_text(L.depth_m) + " m holds fewer than two terminals");
+    }
+  }
   find_key_cells(b);
   lay_links(b);
   return std::move(b.net);
@@ -986,18 +1098,46 @@ GeometryPtr navigable_water(const ChartSet& charts, const NetworkOptions& o) {
   return water;
 }
 
-Network build_network(const ChartSet& charts, const OGRGeometry& water,
+std::vector<DepthClass> depth_classes(const ChartSet& charts, const NetworkOptions& options) {
+  std::vector<DepthClass> classes;
+  classes.push_back({options.draft_m, options.draft_m, navigable_water(charts, options)});
+  std::vector<double> drafts = options.deep_drafts_m;
+  std::sort(drafts.begin(), drafts.end());
+  for (double draft : drafts) {
+    const double depth = core::depth_needed_m(draft);
+    if (depth <= classes.back().depth_m) continue;  // no deeper than a class already laid
+    NetworkOptions at_depth = options;
+    at_depth.draft_m = depth;
+    try {
+      classes.push_back({draft, depth, navigable_water(charts, at_depth)});
+    } catch (const ChartError& e) {
+      throw ChartError(e.chart(), "--deep-draft-m " + metres_text(draft) + " (needs " +
+                                      metres_text(depth) +
+                                      " m with under-keel clearance): " + e.what());
+    }
+  }
+  return classes;
+}
+
+Network build_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
                       const NetworkOptions& options) {
   if (charts.has_class("WTWAXS")) {
-    Network net = build_axis_network(charts, water, options);
-    if (!net.links.empty()) return net;
-    Network grid = build_grid_network(charts, water, options);
+    Network net = build_axis_network(charts, *classes[0].water, options);
+    if (!net.links.empty()) {
+      if (classes.size() > 1) {
+        net.warnings.push_back(
+            "deep-draught classes are laid on grid networks only: the waterway axis carries "
+            "its least depths for routing");
+      }
+      return net;
+    }
+    Network grid = build_grid_network(charts, classes, options);
     grid.warnings.insert(grid.warnings.begin(), net.warnings.begin(), net.warnings.end());
     grid.warnings.push_back(
         "no waterway axis part lies in navigable water: fell back to a grid network");
     return grid;
   }
-  return build_grid_network(charts, water, options);
+  return build_grid_network(charts, classes, options);
 }
 
 }  // namespace vw::converters

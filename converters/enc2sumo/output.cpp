@@ -111,7 +111,9 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
       };
       param("structure", l.structure);
       param("water_width_m", fixed(l.water_width_m, 1));
-      if (l.min_depth_m) param("min_depth_m", fixed(*l.min_depth_m, 2));
+      if (l.least_depth_m) param("vw.least_depth_m", fixed(*l.least_depth_m, 2));
+      if (l.vertical_clearance_m)
+        param("vw.vertical_clearance_m", fixed(*l.vertical_clearance_m, 2));
       if (!l.bridge.empty()) param("bridge", l.bridge);
       if (l.bridge_verclr_m) param("bridge_verclr_m", fixed(*l.bridge_verclr_m, 2));
       if (l.bridge_horclr_m) param("bridge_horclr_m", fixed(*l.bridge_horclr_m, 2));
@@ -316,8 +318,8 @@ bool skipped_attr(const std::string& a) {
 
 }  // namespace
 
-void write_world(const ChartSet& charts, const OGRGeometry& water, const Network& net,
-                 const NetworkOptions& options, FrameOffset offset,
+void write_world(const ChartSet& charts, const std::vector<DepthClass>& class_waters,
+                 const Network& net, const NetworkOptions& options, FrameOffset offset,
                  const std::string& net_file_name, const std::string& world_file) {
   json features = json::array();
   for (const auto& [layer, classes] : world_layers()) {
@@ -338,29 +340,38 @@ void write_world(const ChartSet& charts, const OGRGeometry& water, const Network
       }
     }
   }
-  features.push_back(
-      {{"type", "Feature"},
-       {"properties",
-        {{"layer", "navigable_water"}, {"class", "enc2sumo"}, {"draft_m", options.draft_m}}},
-       {"geometry", geometry_json(&water, offset)}});
+  const auto& classes = class_waters;
+  for (size_t c = 0; c < classes.size(); ++c) {
+    json props{
+        {"layer", "navigable_water"}, {"class", "enc2sumo"}, {"draft_m", classes[c].draft_m}};
+    if (c > 0)
+      props["depth_m"] = classes[c].depth_m;  // deep classes: draught + under-keel clearance
+    features.push_back({{"type", "Feature"},
+                        {"properties", props},
+                        {"geometry", geometry_json(classes[c].water.get(), offset)}});
+  }
   json sources = json::array();
   for (const auto& si : charts.source_info()) {
     json j{{"file", si.file}, {"features", si.features}};
     if (!si.edition.empty()) j["edition"] = si.edition, j["update"] = si.update;
     sources.push_back(j);
   }
-  json world{{"type", "FeatureCollection"},
-             {"vw_world",
-              {{"format", "vw-world-geojson"},
-               {"version", 1},
-               {"frame", "SUMO network frame: x east, y north, metres (UTM + netOffset)"},
-               {"net_file", net_file_name},
-               {"proj", charts.zone().proj_string()},
-               {"net_offset_m", {offset.dx_m, offset.dy_m}},
-               {"draft_m", options.draft_m},
-               {"structure", to_string(net.structure)},
-               {"sources", sources}}},
-             {"features", features}};
+  json meta{{"format", "vw-world-geojson"},
+            {"version", 1},
+            {"frame", "SUMO network frame: x east, y north, metres (UTM + netOffset)"},
+            {"net_file", net_file_name},
+            {"proj", charts.zone().proj_string()},
+            {"net_offset_m", {offset.dx_m, offset.dy_m}},
+            {"draft_m", options.draft_m},
+            {"structure", to_string(net.structure)},
+            {"sources", sources}};
+  if (classes.size() > 1) {
+    json deep = json::array();
+    for (size_t c = 1; c < classes.size(); ++c)
+      deep.push_back({{"draft_m", classes[c].draft_m}, {"depth_m", classes[c].depth_m}});
+    meta["deep_draft_classes"] = deep;
+  }
+  json world{{"type", "FeatureCollection"}, {"vw_world", meta}, {"features", features}};
   std::ofstream out(world_file);
   if (!out) throw std::runtime_error(world_file + ": cannot write");
   out << world.dump() << "\n";

@@ -23,7 +23,8 @@ struct FrameOffset {
 };
 FrameOffset net_offset_of(const ChartSet& charts, const std::string& net_file);
 
-void write_world(const ChartSet& charts, const OGRGeometry& water, const Network& net,
+// One navigable_water feature per depth class (classes as depth_classes gives them).
+void write_world(const ChartSet& charts, const std::vector<DepthClass>& classes, const Network& net,
                  const NetworkOptions& options, FrameOffset offset,
                  const std::string& net_file_name, const std::string& world_file);
 

@@ -10,7 +10,8 @@ add_library(vw_core
   interpolation.cpp
   strict_number.cpp
   sumo_home.cpp
-  config_json.cpp)
+  config_json.cpp
+  route_clearance.cpp)
 add_library(vw::core ALIAS vw_core)
 target_include_directories(vw_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vw_core PUBLIC vw::options nlohmann_json::nlohmann_json PRIVATE GDAL::GDAL)

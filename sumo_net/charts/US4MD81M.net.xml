@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 00:45:22 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 11:49:13 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -480,158 +480,158 @@
 
     <edge id="-e0" from="n1" to="n0" priority="1" spreadType="center" shape="11241.63,17738.95 11266.63,14382.93 19635.07,-12.60">
         <lane id="-e0_0" index="0" allow="ship" speed="8.00" length="19952.77" width="50.00" shape="11242.03,17684.42 11266.63,14382.93 19635.07,-12.60"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="657.9"/>
     </edge>
     <edge id="-e1" from="n3" to="n2" priority="1" spreadType="center" shape="7413.57,19674.42 2858.91,15119.75">
         <lane id="-e1_0" index="0" allow="ship" speed="8.00" length="6401.44" width="50.00" shape="7385.41,19646.26 2858.91,15119.75"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="842.3"/>
     </edge>
     <edge id="-e10" from="n11" to="n9" priority="1" spreadType="center" shape="28029.03,29262.97 27548.96,28782.87">
         <lane id="-e10_0" index="0" allow="ship" speed="8.00" length="624.81" width="50.00" shape="28029.03,29262.97 27587.24,28821.15"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="695.3"/>
     </edge>
     <edge id="-e11" from="n7" to="n10" priority="1" spreadType="center" shape="13896.27,35710.38 15102.08,34519.03 15341.79,34519.03 15828.45,34991.23">
         <lane id="-e11_0" index="0" allow="ship" speed="8.00" length="2541.64" width="20.44" shape="13943.80,35663.42 15102.08,34519.03 15341.79,34519.03 15825.27,34988.15"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="81.8"/>
     </edge>
     <edge id="-e12" from="n12" to="n10" priority="1" spreadType="center" shape="16044.61,35257.11 15803.54,35016.14">
         <lane id="-e12_0" index="0" allow="ship" speed="8.00" length="336.84" width="50.00" shape="16044.61,35257.11 15806.38,35018.97"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="534.4"/>
     </edge>
     <edge id="-e13" from="n13" to="n12" priority="1" spreadType="center" shape="16540.40,35241.89 16060.94,35241.89">
         <lane id="-e13_0" index="0" allow="ship" speed="8.00" length="414.63" width="7.43" shape="16540.40,35241.89 16125.77,35241.89"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="29.7"/>
     </edge>
     <edge id="-e14" from="n14" to="n7" priority="1" spreadType="center" shape="13639.27,36911.28 13879.09,35712.20">
         <lane id="-e14_0" index="0" allow="ship" speed="8.00" length="1193.28" width="50.00" shape="13645.06,36882.31 13879.09,35712.20"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1775.3"/>
     </edge>
     <edge id="-e15" from="n15" to="n14" priority="1" spreadType="center" shape="10290.09,39055.95 11506.34,37875.05 13653.63,36893.34">
         <lane id="-e15_0" index="0" allow="ship" speed="8.00" length="3976.54" width="50.00" shape="10290.09,39055.95 11506.34,37875.05 13581.10,36926.50"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1389.4"/>
     </edge>
     <edge id="-e16" from="n16" to="n14" priority="1" spreadType="center" shape="13638.92,37158.49 13638.78,36916.18">
         <lane id="-e16_0" index="0" allow="ship" speed="8.00" length="128.75" width="50.00" shape="13638.90,37124.98 13638.83,36996.23"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1319.4"/>
     </edge>
     <edge id="-e17" from="n17" to="n16" priority="1" spreadType="center" shape="14611.99,37657.95 13652.60,37178.26">
         <lane id="-e17_0" index="0" allow="ship" speed="8.00" length="1041.27" width="50.00" shape="14611.47,37657.69 13680.12,37192.02"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="306.3"/>
     </edge>
     <edge id="-e18" from="n19" to="n18" priority="1" spreadType="center" shape="240.12,37405.44 0.00,37405.44">
         <lane id="-e18_0" index="0" allow="ship" speed="8.00" length="231.56" width="19.66" shape="231.56,37405.44 0.00,37405.44"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="78.7"/>
     </edge>
     <edge id="-e19" from="n20" to="n19" priority="1" spreadType="center" shape="472.68,37642.48 232.76,37402.57">
         <lane id="-e19_0" index="0" allow="ship" speed="8.00" length="310.35" width="19.66" shape="457.97,37627.76 238.52,37408.32"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="78.7"/>
     </edge>
     <edge id="-e2" from="n5" to="n4" priority="1" spreadType="center" shape="16762.41,17721.27 18218.38,16300.65 21334.68,16275.65">
         <lane id="-e2_0" index="0" allow="ship" speed="8.00" length="5115.95" width="50.00" shape="16786.92,17697.34 18218.38,16300.65 21334.28,16275.66"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="510.9"/>
     </edge>
     <edge id="-e20" from="n15" to="n20" priority="1" spreadType="center" shape="10307.77,39086.49 4314.88,39073.62 474.91,37647.38">
         <lane id="-e20_0" index="0" allow="ship" speed="8.00" length="10035.74" width="25.74" shape="10254.24,39086.38 4314.88,39073.62 474.84,37647.35"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="103.0"/>
     </edge>
     <edge id="-e21" from="n21" to="n15" priority="1" spreadType="center" shape="13646.10,44125.33 10307.77,40751.63 10282.77,39073.62">
         <lane id="-e21_0" index="0" allow="ship" speed="8.00" length="6359.96" width="50.00" shape="13621.85,44100.82 10307.77,40751.63 10283.21,39103.56"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1100.6"/>
     </edge>
     <edge id="-e22" from="n23" to="n22" priority="1" spreadType="center" shape="26365.72,52976.04 27327.56,50340.25 27327.56,49381.39 27087.85,47703.38 28046.71,46744.52 29005.57,45066.51 29005.57,44587.08 28765.86,44347.36 29005.57,44107.65 29245.29,43388.50 29002.57,42670.36">
         <lane id="-e22_0" index="0" allow="ship" speed="8.00" length="11365.07" width="6.34" shape="26385.22,52922.62 27327.56,50340.25 27327.56,49381.39 27087.85,47703.38 28046.71,46744.52 29005.57,45066.51 29005.57,44587.08 28765.86,44347.36 29005.57,44107.65 29245.29,43388.50 29002.57,42670.36"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="25.4"/>
     </edge>
     <edge id="-e23" from="n24" to="n21" priority="1" spreadType="center" shape="14862.55,44122.75 13663.78,44122.75">
         <lane id="-e23_0" index="0" allow="ship" speed="8.00" length="1147.78" width="30.21" shape="14856.53,44122.75 13708.75,44122.75"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="120.8"/>
     </edge>
     <edge id="-e24" from="n25" to="n21" priority="1" spreadType="center" shape="10762.20,53456.55 10787.20,52018.26 13640.29,44099.10">
         <lane id="-e24_0" index="0" allow="ship" speed="8.00" length="9809.18" width="50.00" shape="10762.41,53444.36 10787.20,52018.26 13628.57,44131.63"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1452.4"/>
     </edge>
     <edge id="-e25" from="n26" to="n24" priority="1" spreadType="center" shape="15093.79,44356.26 14853.76,44116.24">
         <lane id="-e25_0" index="0" allow="ship" speed="8.00" length="302.91" width="24.31" shape="15082.15,44344.62 14867.96,44130.43"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="97.2"/>
     </edge>
     <edge id="-e26" from="n26" to="n27" priority="1" spreadType="center" shape="15097.82,44343.11 15337.61,44103.32">
         <lane id="-e26_0" index="0" allow="ship" speed="8.00" length="285.15" width="12.03" shape="15135.90,44305.03 15337.54,44103.40"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="48.1"/>
     </edge>
     <edge id="-e27" from="n23" to="n26" priority="1" spreadType="center" shape="26368.70,53002.12 25409.84,52977.12 22772.97,50819.68 22053.82,50579.97 16540.37,45785.66 15084.40,44365.04">
         <lane id="-e27_0" index="0" allow="ship" speed="8.00" length="14424.49" width="50.00" shape="26343.47,53001.46 25409.84,52977.12 22772.97,50819.68 22053.82,50579.97 16540.37,45785.66 15095.21,44375.59"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="401.2"/>
     </edge>
     <edge id="-e28" from="n28" to="n23" priority="1" spreadType="center" shape="27542.62,57287.89 27807.00,55853.71 27807.00,54655.13 26349.72,52993.39">
         <lane id="-e28_0" index="0" allow="ship" speed="8.00" length="4840.84" width="50.00" shape="27542.78,57287.05 27807.00,55853.71 27807.00,54655.13 26366.49,53012.51"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="613.3"/>
     </edge>
     <edge id="-e29" from="n29" to="n25" priority="1" spreadType="center" shape="5266.90,56326.30 5753.17,55853.71 5753.17,55134.56 6472.32,54415.41 10785.10,53447.11">
         <lane id="-e29_0" index="0" allow="ship" speed="8.00" length="6768.28" width="19.34" shape="5267.10,56326.11 5753.17,55853.71 5753.17,55134.56 6472.32,54415.41 10720.85,53461.54"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="77.4"/>
     </edge>
     <edge id="-e3" from="n3" to="n1" priority="1" spreadType="center" shape="7419.87,19634.37 11255.45,17716.58">
         <lane id="-e3_0" index="0" allow="ship" speed="8.00" length="4203.73" width="50.00" shape="7464.56,19612.03 11224.49,17732.06"/>
-        <param key="min_depth_m" value="10.90"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="4.50"/>
         <param key="water_width_m" value="4423.6"/>
     </edge>
     <edge id="-e30" from="n30" to="n25" priority="1" spreadType="center" shape="9570.94,56794.89 10307.77,56093.42 10762.60,53452.08">
         <lane id="-e30_0" index="0" allow="ship" speed="8.00" length="3600.97" width="50.00" shape="9607.60,56759.99 10307.77,56093.42 10754.80,53497.38"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1334.0"/>
     </edge>
     <edge id="-e31" from="n30" to="n31" priority="1" spreadType="center" shape="9588.62,56837.57 8149.89,56837.57">
         <lane id="-e31_0" index="0" allow="ship" speed="8.00" length="1411.15" width="50.00" shape="9561.48,56837.57 8150.33,56837.57"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="-e32" from="n32" to="n30" priority="1" spreadType="center" shape="17483.23,65940.96 16060.94,64723.18 9569.27,56828.40">
@@ -639,200 +639,201 @@
         <param key="bridge" value="Eastern Channel"/>
         <param key="bridge_horclr_m" value="210.30"/>
         <param key="bridge_verclr_m" value="17.60"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
+        <param key="vw.vertical_clearance_m" value="17.60"/>
         <param key="water_width_m" value="645.1"/>
     </edge>
     <edge id="-e4" from="n5" to="n1" priority="1" spreadType="center" shape="16780.20,17763.95 11266.63,17763.95">
         <lane id="-e4_0" index="0" allow="ship" speed="8.00" length="5420.34" width="50.00" shape="16740.57,17763.95 11320.23,17763.95"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1241.8"/>
     </edge>
     <edge id="-e5" from="n6" to="n5" priority="1" spreadType="center" shape="21078.69,27586.26 19416.95,26128.99 16756.23,17746.44">
         <lane id="-e5_0" index="0" allow="ship" speed="8.00" length="10967.94" width="50.00" shape="21080.77,27588.09 19416.95,26128.99 16768.25,17784.31"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="259.4"/>
     </edge>
     <edge id="-e6" from="n7" to="n3" priority="1" spreadType="center" shape="13880.32,35726.98 7407.99,19666.01">
         <lane id="-e6_0" index="0" allow="ship" speed="8.00" length="17219.13" width="50.00" shape="13862.71,35683.28 7426.61,19712.22"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="2697.9"/>
     </edge>
     <edge id="-e7" from="n9" to="n8" priority="1" spreadType="center" shape="27549.60,28748.18 28765.86,27567.28 31402.73,26848.13 34758.74,24211.26 35477.89,23012.69 36676.47,21814.11 38114.76,21334.68 38354.48,21309.68">
         <lane id="-e7_0" index="0" allow="ship" speed="8.00" length="13486.11" width="50.00" shape="27589.09,28709.84 28765.86,27567.28 31402.73,26848.13 34758.74,24211.26 35477.89,23012.69 36676.47,21814.11 38114.76,21334.68 38349.30,21310.22"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="262.8"/>
     </edge>
     <edge id="-e8" from="n10" to="n6" priority="1" spreadType="center" shape="15818.64,35000.81 13424.07,32361.59 15341.79,27087.85 16780.08,26128.99 17978.66,25889.27 21096.62,27564.20">
         <lane id="-e8_0" index="0" allow="ship" speed="8.00" length="15658.47" width="6.99" shape="15815.63,34997.50 13424.07,32361.59 15341.79,27087.85 16780.08,26128.99 17978.66,25889.27 21094.35,27562.98"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="27.9"/>
     </edge>
     <edge id="-e9" from="n9" to="n6" priority="1" spreadType="center" shape="27567.28,28790.86 22293.54,28765.86 21077.28,27584.96">
         <lane id="-e9_0" index="0" allow="ship" speed="8.00" length="6943.49" width="50.00" shape="27542.67,28790.74 22293.54,28765.86 21077.95,27585.60"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="466.6"/>
     </edge>
     <edge id="e0" from="n0" to="n1" priority="1" spreadType="center" shape="19678.26,12.60 11266.63,14382.93 11291.63,17738.95">
         <lane id="e0_0" index="0" allow="ship" speed="8.00" length="19953.14" width="50.00" shape="19678.26,12.60 11266.63,14382.93 11291.22,17684.79"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="657.9"/>
     </edge>
     <edge id="e1" from="n2" to="n3" priority="1" spreadType="center" shape="2894.26,15084.40 7448.93,19639.06">
         <lane id="e1_0" index="0" allow="ship" speed="8.00" length="6401.44" width="50.00" shape="2894.26,15084.40 7420.77,19610.90"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="842.3"/>
     </edge>
     <edge id="e10" from="n9" to="n11" priority="1" spreadType="center" shape="27584.29,28747.54 28064.39,29227.61">
         <lane id="e10_0" index="0" allow="ship" speed="8.00" length="624.81" width="50.00" shape="27622.57,28785.81 28064.39,29227.61"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="695.3"/>
     </edge>
     <edge id="e11" from="n10" to="n7" priority="1" spreadType="center" shape="15814.00,35005.69 15341.79,34519.03 15102.08,34519.03 13910.72,35724.83">
         <lane id="e11_0" index="0" allow="ship" speed="8.00" length="2541.46" width="20.44" shape="15810.70,35002.29 15341.79,34519.03 15102.08,34519.03 13957.60,35677.39"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="81.8"/>
     </edge>
     <edge id="e12" from="n10" to="n12" priority="1" spreadType="center" shape="15838.90,34980.78 16079.87,35221.85">
         <lane id="e12_0" index="0" allow="ship" speed="8.00" length="336.83" width="50.00" shape="15841.74,34983.62 16079.87,35221.85"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="534.4"/>
     </edge>
     <edge id="e13" from="n12" to="n13" priority="1" spreadType="center" shape="16060.94,35234.46 16540.40,35234.46">
         <lane id="e13_0" index="0" allow="ship" speed="8.00" length="414.63" width="7.43" shape="16125.77,35234.46 16540.40,35234.46"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="29.7"/>
     </edge>
     <edge id="e14" from="n7" to="n14" priority="1" spreadType="center" shape="13928.11,35722.01 13688.30,36921.09">
         <lane id="e14_0" index="0" allow="ship" speed="8.00" length="1193.28" width="50.00" shape="13928.11,35722.01 13694.09,36892.12"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1775.3"/>
     </edge>
     <edge id="e15" from="n14" to="n15" priority="1" spreadType="center" shape="13673.94,36939.03 11506.34,37875.05 10325.44,39091.30">
         <lane id="e15_0" index="0" allow="ship" speed="8.00" length="3976.76" width="50.00" shape="13600.25,36970.85 11506.34,37875.05 10324.93,39091.83"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1389.4"/>
     </edge>
     <edge id="e16" from="n14" to="n16" priority="1" spreadType="center" shape="13688.78,36916.18 13688.65,37158.49">
         <lane id="e16_0" index="0" allow="ship" speed="8.00" length="128.69" width="50.00" shape="13688.74,36996.26 13688.67,37124.95"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1319.4"/>
     </edge>
     <edge id="e17" from="n16" to="n17" priority="1" spreadType="center" shape="13674.96,37133.54 14634.34,37613.24">
         <lane id="e17_0" index="0" allow="ship" speed="8.00" length="1041.27" width="50.00" shape="13702.49,37147.30 14633.82,37612.98"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="306.3"/>
     </edge>
     <edge id="e18" from="n18" to="n19" priority="1" spreadType="center" shape="-0.00,37385.78 240.12,37385.79">
         <lane id="e18_0" index="0" allow="ship" speed="8.00" length="231.56" width="19.66" shape="-0.00,37385.78 231.56,37385.79"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="78.7"/>
     </edge>
     <edge id="e19" from="n19" to="n20" priority="1" spreadType="center" shape="246.67,37388.66 486.58,37628.58">
         <lane id="e19_0" index="0" allow="ship" speed="8.00" length="310.35" width="19.66" shape="252.42,37394.41 471.86,37613.87"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="78.7"/>
     </edge>
     <edge id="e2" from="n4" to="n5" priority="1" spreadType="center" shape="21334.68,16325.65 18218.38,16300.65 16797.76,17756.62">
         <lane id="e2_0" index="0" allow="ship" speed="8.00" length="5116.56" width="50.00" shape="21334.28,16325.65 18218.38,16300.65 16821.26,17732.54"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="510.9"/>
     </edge>
     <edge id="e20" from="n20" to="n15" priority="1" spreadType="center" shape="483.95,37623.28 4314.88,39073.62 10307.77,39060.75">
         <lane id="e20_0" index="0" allow="ship" speed="8.00" length="10035.71" width="25.74" shape="483.95,37623.28 4314.88,39073.62 10254.30,39060.87"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="103.0"/>
     </edge>
     <edge id="e21" from="n15" to="n21" priority="1" spreadType="center" shape="10332.77,39073.62 10307.77,40751.63 13681.46,44089.97">
         <lane id="e21_0" index="0" allow="ship" speed="8.00" length="6359.49" width="50.00" shape="10332.31,39104.30 10307.77,40751.63 13657.14,44065.90"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1100.6"/>
     </edge>
     <edge id="e22" from="n22" to="n23" priority="1" spreadType="center" shape="29008.58,42668.35 29245.29,43388.50 29005.57,44107.65 28765.86,44347.36 29005.57,44587.08 29005.57,45066.51 28046.71,46744.52 27087.85,47703.38 27327.56,49381.39 27327.56,50340.25 26371.68,52978.20">
         <lane id="e22_0" index="0" allow="ship" speed="8.00" length="11365.08" width="6.34" shape="29008.58,42668.35 29245.29,43388.50 29005.57,44107.65 28765.86,44347.36 29005.57,44587.08 29005.57,45066.51 28046.71,46744.52 27087.85,47703.38 27327.56,49381.39 27327.56,50340.25 26391.05,52924.75"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="25.4"/>
     </edge>
     <edge id="e23" from="n21" to="n24" priority="1" spreadType="center" shape="13663.78,44092.54 14862.55,44092.54">
         <lane id="e23_0" index="0" allow="ship" speed="8.00" length="1147.78" width="30.21" shape="13708.75,44092.54 14856.53,44092.54"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="120.8"/>
     </edge>
     <edge id="e24" from="n21" to="n25" priority="1" spreadType="center" shape="13687.28,44116.19 10787.20,52018.26 10812.20,53456.55">
         <lane id="e24_0" index="0" allow="ship" speed="8.00" length="9809.90" width="50.00" shape="13675.32,44148.78 10787.20,52018.26 10812.00,53445.23"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1452.4"/>
     </edge>
     <edge id="e25" from="n24" to="n26" priority="1" spreadType="center" shape="14870.95,44099.05 15110.97,44339.08">
         <lane id="e25_0" index="0" allow="ship" speed="8.00" length="302.91" width="24.31" shape="14885.15,44113.25 15099.33,44327.44"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="97.2"/>
     </edge>
     <edge id="e26" from="n27" to="n26" priority="1" spreadType="center" shape="15346.12,44111.83 15106.33,44351.62">
         <lane id="e26_0" index="0" allow="ship" speed="8.00" length="285.15" width="12.03" shape="15346.04,44111.90 15144.41,44313.54"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="48.1"/>
     </edge>
     <edge id="e27" from="n26" to="n23" priority="1" spreadType="center" shape="15119.75,44329.69 16540.37,45785.66 22053.82,50579.97 22772.97,50819.68 25409.84,52977.12 26368.70,52952.12">
         <lane id="e27_0" index="0" allow="ship" speed="8.00" length="14425.17" width="50.00" shape="15130.73,44340.94 16540.37,45785.66 22053.82,50579.97 22772.97,50819.68 25409.84,52977.12 26344.75,52952.75"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="401.2"/>
     </edge>
     <edge id="e28" from="n23" to="n28" priority="1" spreadType="center" shape="26387.68,52960.85 27807.00,54655.13 27807.00,55853.71 27591.94,57296.11">
         <lane id="e28_0" index="0" allow="ship" speed="8.00" length="4840.28" width="50.00" shape="26404.38,52980.78 27807.00,54655.13 27807.00,55853.71 27592.07,57295.26"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="613.3"/>
     </edge>
     <edge id="e29" from="n25" to="n29" priority="1" spreadType="center" shape="10789.29,53465.99 6472.32,54415.41 5753.17,55134.56 5753.17,55853.71 5280.58,56339.98">
         <lane id="e29_0" index="0" allow="ship" speed="8.00" length="6768.23" width="19.34" shape="10724.94,53480.15 6472.32,54415.41 5753.17,55134.56 5753.17,55853.71 5280.77,56339.78"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="77.4"/>
     </edge>
     <edge id="e3" from="n1" to="n3" priority="1" spreadType="center" shape="11277.81,17761.31 7442.23,19679.09">
         <lane id="e3_0" index="0" allow="ship" speed="8.00" length="4203.73" width="50.00" shape="11246.85,17776.79 7486.92,19656.75"/>
-        <param key="min_depth_m" value="10.90"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="4.50"/>
         <param key="water_width_m" value="4423.6"/>
     </edge>
     <edge id="e30" from="n25" to="n30" priority="1" spreadType="center" shape="10811.79,53461.02 10307.77,56093.42 9606.30,56830.25">
         <lane id="e30_0" index="0" allow="ship" speed="8.00" length="3601.71" width="50.00" shape="10803.06,53506.62 10307.77,56093.42 9640.37,56794.45"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1334.0"/>
     </edge>
     <edge id="e31" from="n31" to="n30" priority="1" spreadType="center" shape="8149.89,56787.57 9588.62,56787.57">
         <lane id="e31_0" index="0" allow="ship" speed="8.00" length="1411.15" width="50.00" shape="8150.33,56787.57 9561.48,56787.57"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="e32" from="n30" to="n32" priority="1" spreadType="center" shape="9607.97,56796.74 16060.94,64723.18 17515.23,65902.55">
@@ -840,44 +841,45 @@
         <param key="bridge" value="Eastern Channel"/>
         <param key="bridge_horclr_m" value="210.30"/>
         <param key="bridge_verclr_m" value="17.60"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
+        <param key="vw.vertical_clearance_m" value="17.60"/>
         <param key="water_width_m" value="645.1"/>
     </edge>
     <edge id="e4" from="n1" to="n5" priority="1" spreadType="center" shape="11266.63,17713.95 16780.20,17713.95">
         <lane id="e4_0" index="0" allow="ship" speed="8.00" length="5420.34" width="50.00" shape="11320.23,17713.95 16740.57,17713.95"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1241.8"/>
     </edge>
     <edge id="e5" from="n5" to="n6" priority="1" spreadType="center" shape="16803.93,17731.45 19416.95,26128.99 21111.23,27548.30">
         <lane id="e5_0" index="0" allow="ship" speed="8.00" length="10957.00" width="50.00" shape="16815.78,17769.52 19416.95,26128.99 21105.08,27543.15"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="259.4"/>
     </edge>
     <edge id="e6" from="n3" to="n7" priority="1" spreadType="center" shape="7454.37,19647.32 13926.70,35708.30">
         <lane id="e6_0" index="0" allow="ship" speed="8.00" length="17219.13" width="50.00" shape="7472.99,19693.53 13909.09,35664.60"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="2697.9"/>
     </edge>
     <edge id="e7" from="n8" to="n9" priority="1" spreadType="center" shape="38354.48,21359.68 38114.76,21334.68 36676.47,21814.11 35477.89,23012.69 34758.74,24211.26 31402.73,26848.13 28765.86,27567.28 27584.96,28783.54">
         <lane id="e7_0" index="0" allow="ship" speed="8.00" length="13486.84" width="50.00" shape="38349.30,21359.14 38114.76,21334.68 36676.47,21814.11 35477.89,23012.69 34758.74,24211.26 31402.73,26848.13 28765.86,27567.28 27622.79,28744.57"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="262.8"/>
     </edge>
     <edge id="e8" from="n6" to="n10" priority="1" spreadType="center" shape="21093.31,27570.36 17978.66,25889.27 16780.08,26128.99 15341.79,27087.85 13424.07,32361.59 15823.81,34996.11">
         <lane id="e8_0" index="0" allow="ship" speed="8.00" length="15658.23" width="6.99" shape="21091.03,27569.13 17978.66,25889.27 16780.08,26128.99 15341.79,27087.85 13424.07,32361.59 15820.65,34992.64"/>
-        <param key="min_depth_m" value="3.60"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="27.9"/>
     </edge>
     <edge id="e9" from="n6" to="n9" priority="1" spreadType="center" shape="21112.64,27549.60 22293.54,28765.86 27567.28,28740.86">
         <lane id="e9_0" index="0" allow="ship" speed="8.00" length="6942.99" width="50.00" shape="21113.80,27550.80 22293.54,28765.86 27542.91,28740.97"/>
-        <param key="min_depth_m" value="5.40"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="466.6"/>
     </edge>
 

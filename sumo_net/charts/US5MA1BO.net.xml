@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 00:45:23 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 11:51:43 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -402,278 +402,278 @@
 
     <edge id="-e0" from="n1" to="n0" priority="1" spreadType="center" shape="230.08,250.81 -10.37,10.37">
         <lane id="-e0_0" index="0" allow="ship" speed="8.00" length="293.10" width="29.34" shape="196.89,217.62 -10.37,10.37"/>
-        <param key="min_depth_m" value="20.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="20.00"/>
         <param key="water_width_m" value="117.3"/>
     </edge>
     <edge id="-e1" from="n2" to="n1" priority="1" spreadType="center" shape="3033.34,1064.10 233.13,264.04">
         <lane id="-e1_0" index="0" allow="ship" speed="8.00" length="2693.53" width="50.00" shape="2894.83,1024.52 304.94,284.55"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="589.8"/>
     </edge>
     <edge id="-e10" from="n10" to="n5" priority="1" spreadType="center" shape="5142.32,3417.68 4102.02,2377.37">
         <lane id="-e10_0" index="0" allow="ship" speed="8.00" length="1383.66" width="50.00" shape="5109.30,3384.66 4130.91,2406.26"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="2232.7"/>
     </edge>
     <edge id="-e11" from="n8" to="n11" priority="1" spreadType="center" shape="85.29,2494.07 40.00,2495.03">
         <lane id="-e11_0" index="0" allow="ship" speed="8.00" length="0.20" width="30.06" shape="38.44,2495.06 38.24,2495.07"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="120.3"/>
     </edge>
     <edge id="-e12" from="n9" to="n8" priority="1" spreadType="center" shape="167.46,2503.86 80.00,2505.00">
         <lane id="-e12_0" index="0" allow="ship" speed="8.00" length="47.85" width="50.00" shape="131.19,2504.33 83.35,2504.96"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="200.2"/>
     </edge>
     <edge id="-e13" from="n12" to="n9" priority="1" spreadType="center" shape="1903.42,4058.71 143.22,2498.53">
         <lane id="-e13_0" index="0" allow="ship" speed="8.00" length="2286.44" width="50.00" shape="1890.80,4047.53 179.75,2530.91"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="360.2"/>
     </edge>
     <edge id="-e14" from="n13" to="n10" priority="1" spreadType="center" shape="2699.68,6745.43 5139.77,3385.31">
         <lane id="-e14_0" index="0" allow="ship" speed="8.00" length="3965.64" width="50.00" shape="2736.53,6694.69 5066.74,3485.88"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="1033.4"/>
     </edge>
     <edge id="-e15" from="n14" to="n10" priority="1" spreadType="center" shape="5582.42,6497.58 5560.00,6440.00 5560.00,6080.00 5135.42,3403.67">
         <lane id="-e15_0" index="0" allow="ship" speed="8.00" length="2946.61" width="49.71" shape="5560.70,6441.79 5560.00,6440.00 5560.00,6080.00 5155.02,3527.23"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="198.9"/>
     </edge>
     <edge id="-e16" from="n7" to="n12" priority="1" spreadType="center" shape="1973.25,4061.20 1920.00,4065.00">
         <lane id="-e16_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="1923.62,4064.74 1923.42,4064.76"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="3831.3"/>
     </edge>
     <edge id="-e17" from="n15" to="n7" priority="1" spreadType="center" shape="2055.04,6121.44 1935.03,4041.14">
         <lane id="-e17_0" index="0" allow="ship" speed="8.00" length="2031.68" width="50.00" shape="2055.04,6121.44 1938.03,4093.13"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="2199.9"/>
     </edge>
     <edge id="-e18" from="n16" to="n15" priority="1" spreadType="center" shape="110.38,8151.34 480.00,7760.00 2070.73,6110.96">
         <lane id="-e18_0" index="0" allow="ship" speed="8.00" length="2774.82" width="25.89" shape="110.81,8150.89 480.00,7760.00 2033.18,6149.89"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="103.6"/>
     </edge>
     <edge id="-e19" from="n13" to="n15" priority="1" spreadType="center" shape="2702.32,6777.68 2061.84,6137.18">
         <lane id="-e19_0" index="0" allow="ship" speed="8.00" length="812.32" width="50.00" shape="2658.09,6733.44 2083.70,6159.04"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="1033.4"/>
     </edge>
     <edge id="-e2" from="n3" to="n1" priority="1" spreadType="center" shape="335.07,2201.85 215.05,241.53">
         <lane id="-e2_0" index="0" allow="ship" speed="8.00" length="1813.71" width="50.00" shape="330.45,2126.39 219.61,316.07"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="589.8"/>
     </edge>
     <edge id="-e20" from="n17" to="n14" priority="1" spreadType="center" shape="2710.54,6830.54 3200.00,6360.00 4680.00,6360.00 4800.00,6400.00 4920.00,6480.00 5600.00,6466.63">
         <lane id="-e20_0" index="0" allow="ship" speed="8.00" length="2945.05" width="26.75" shape="2782.21,6761.65 3200.00,6360.00 4680.00,6360.00 4800.00,6400.00 4920.00,6480.00 5534.68,6467.91"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="107.0"/>
     </edge>
     <edge id="-e21" from="n18" to="n14" priority="1" spreadType="center" shape="5632.50,6532.84 5589.49,6490.51">
         <lane id="-e21_0" index="0" allow="ship" speed="8.00" length="44.84" width="29.74" shape="5629.89,6530.27 5597.93,6498.82"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="119.0"/>
     </edge>
     <edge id="-e22" from="n17" to="n13" priority="1" spreadType="center" shape="2696.14,6847.46 2695.00,6760.00">
         <lane id="-e22_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="2695.11,6768.61 2695.11,6768.41"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="907.2"/>
     </edge>
     <edge id="-e3" from="n5" to="n4" priority="1" spreadType="center" shape="4107.34,2347.25 6147.42,347.17">
         <lane id="-e3_0" index="0" allow="ship" speed="8.00" length="2802.50" width="35.93" shape="4146.24,2309.12 6147.42,347.17"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="143.7"/>
     </edge>
     <edge id="-e4" from="n3" to="n2" priority="1" spreadType="center" shape="349.87,2177.14 3030.07,1017.06">
         <lane id="-e4_0" index="0" allow="ship" speed="8.00" length="2701.16" width="50.00" shape="419.15,2147.16 2898.07,1074.19"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="621.4"/>
     </edge>
     <edge id="-e5" from="n6" to="n2" priority="1" spreadType="center" shape="3860.55,2135.71 3020.27,1055.35">
         <lane id="-e5_0" index="0" allow="ship" speed="8.00" length="1277.34" width="50.00" shape="3830.71,2097.35 3046.50,1089.08"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="2344.9"/>
     </edge>
     <edge id="-e6" from="n7" to="n6" priority="1" spreadType="center" shape="1942.16,4022.49 3862.32,2102.32">
         <lane id="-e6_0" index="0" allow="ship" speed="8.00" length="2634.93" width="50.00" shape="1961.00,4003.64 3824.18,2140.47"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="3770.8"/>
     </edge>
     <edge id="-e7" from="n5" to="n6" priority="1" spreadType="center" shape="4102.32,2377.68 3861.07,2136.33">
         <lane id="-e7_0" index="0" allow="ship" speed="8.00" length="245.96" width="50.00" shape="4074.43,2349.78 3900.54,2175.82"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="4282.0"/>
     </edge>
     <edge id="-e8" from="n8" to="n3" priority="1" spreadType="center" shape="61.24,2463.47 342.32,2182.32">
         <lane id="-e8_0" index="0" allow="ship" speed="8.00" length="375.13" width="50.00" shape="61.24,2463.47 326.47,2198.18"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="200.2"/>
     </edge>
     <edge id="-e9" from="n9" to="n3" priority="1" spreadType="center" shape="138.66,2466.98 339.66,2185.47">
         <lane id="-e9_0" index="0" allow="ship" speed="8.00" length="277.47" width="50.00" shape="167.95,2425.95 329.19,2200.13"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="360.2"/>
     </edge>
     <edge id="e0" from="n0" to="n1" priority="1" spreadType="center" shape="10.37,-10.37 250.81,230.08">
         <lane id="e0_0" index="0" allow="ship" speed="8.00" length="293.10" width="29.34" shape="10.37,-10.37 217.62,196.89"/>
-        <param key="min_depth_m" value="20.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="20.00"/>
         <param key="water_width_m" value="117.3"/>
     </edge>
     <edge id="e1" from="n1" to="n2" priority="1" spreadType="center" shape="246.87,215.96 3047.07,1016.02">
         <lane id="e1_0" index="0" allow="ship" speed="8.00" length="2693.53" width="50.00" shape="318.68,236.48 2908.57,976.45"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="589.8"/>
     </edge>
     <edge id="e10" from="n5" to="n10" priority="1" spreadType="center" shape="4137.37,2342.02 5177.68,3382.32">
         <lane id="e10_0" index="0" allow="ship" speed="8.00" length="1383.66" width="50.00" shape="4166.26,2370.91 5144.66,3349.30"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="2232.7"/>
     </edge>
     <edge id="e11" from="n11" to="n8" priority="1" spreadType="center" shape="40.00,2464.97 85.29,2465.93">
         <lane id="e11_0" index="0" allow="ship" speed="8.00" length="0.20" width="30.06" shape="38.09,2464.93 38.29,2464.93"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="120.3"/>
     </edge>
     <edge id="e12" from="n8" to="n9" priority="1" spreadType="center" shape="80.00,2455.00 167.46,2456.14">
         <lane id="e12_0" index="0" allow="ship" speed="8.00" length="46.57" width="50.00" shape="84.00,2455.05 130.57,2455.66"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="200.2"/>
     </edge>
     <edge id="e13" from="n9" to="n12" priority="1" spreadType="center" shape="176.38,2461.12 1936.58,4021.29">
         <lane id="e13_0" index="0" allow="ship" speed="8.00" length="2286.44" width="50.00" shape="212.92,2493.50 1923.97,4010.11"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="360.2"/>
     </edge>
     <edge id="e14" from="n10" to="n13" priority="1" spreadType="center" shape="5180.23,3414.69 2740.14,6774.81">
         <lane id="e14_0" index="0" allow="ship" speed="8.00" length="3965.64" width="50.00" shape="5107.19,3515.26 2776.99,6724.07"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="1033.4"/>
     </edge>
     <edge id="e15" from="n10" to="n14" priority="1" spreadType="center" shape="5184.58,3396.33 5560.00,6080.00 5560.00,6440.00 5617.58,6462.42">
         <lane id="e15_0" index="0" allow="ship" speed="8.00" length="2959.41" width="49.71" shape="5201.98,3520.67 5560.00,6080.00 5560.00,6440.00 5574.13,6445.50"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="198.9"/>
     </edge>
     <edge id="e16" from="n12" to="n7" priority="1" spreadType="center" shape="1920.00,4015.00 1973.25,4018.80">
         <lane id="e16_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="1925.16,4015.37 1925.36,4015.38"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="3831.3"/>
     </edge>
     <edge id="e17" from="n7" to="n15" priority="1" spreadType="center" shape="1984.94,4038.26 2104.96,6118.56">
         <lane id="e17_0" index="0" allow="ship" speed="8.00" length="2031.68" width="50.00" shape="1987.94,4090.25 2104.96,6118.56"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="2199.9"/>
     </edge>
     <edge id="e18" from="n15" to="n16" priority="1" spreadType="center" shape="2089.27,6129.04 480.00,7760.00 129.62,8168.66">
         <lane id="e18_0" index="0" allow="ship" speed="8.00" length="2774.68" width="25.89" shape="2051.17,6167.65 480.00,7760.00 130.03,8168.19"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="103.6"/>
     </edge>
     <edge id="e19" from="n15" to="n13" priority="1" spreadType="center" shape="2097.18,6101.84 2737.68,6742.32">
         <lane id="e19_0" index="0" allow="ship" speed="8.00" length="812.32" width="50.00" shape="2119.04,6123.70 2693.44,6698.09"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="1033.4"/>
     </edge>
     <edge id="e2" from="n1" to="n3" priority="1" spreadType="center" shape="264.95,238.47 384.97,2198.79">
         <lane id="e2_0" index="0" allow="ship" speed="8.00" length="1813.71" width="50.00" shape="269.52,313.01 380.35,2123.34"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="589.8"/>
     </edge>
     <edge id="e20" from="n14" to="n17" priority="1" spreadType="center" shape="5600.00,6493.38 4920.00,6480.00 4800.00,6400.00 4680.00,6360.00 3200.00,6360.00 2729.46,6849.46">
         <lane id="e20_0" index="0" allow="ship" speed="8.00" length="2945.04" width="26.75" shape="5534.18,6492.08 4920.00,6480.00 4800.00,6400.00 4680.00,6360.00 3200.00,6360.00 2798.02,6778.14"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="107.0"/>
     </edge>
     <edge id="e21" from="n14" to="n18" priority="1" spreadType="center" shape="5610.51,6469.49 5652.84,6512.50">
         <lane id="e21_0" index="0" allow="ship" speed="8.00" length="44.60" width="29.74" shape="5618.99,6478.10 5650.27,6509.89"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="119.0"/>
     </edge>
     <edge id="e22" from="n13" to="n17" priority="1" spreadType="center" shape="2745.00,6760.00 2743.86,6847.46">
         <lane id="e22_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="2744.89,6768.42 2744.89,6768.62"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="907.2"/>
     </edge>
     <edge id="e3" from="n4" to="n5" priority="1" spreadType="center" shape="6172.58,372.83 4132.50,2372.91">
         <lane id="e3_0" index="0" allow="ship" speed="8.00" length="2802.50" width="35.93" shape="6172.58,372.83 4171.39,2334.78"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="143.7"/>
     </edge>
     <edge id="e4" from="n2" to="n3" priority="1" spreadType="center" shape="3049.93,1062.94 369.73,2223.03">
         <lane id="e4_0" index="0" allow="ship" speed="8.00" length="2701.16" width="50.00" shape="2917.93,1120.08 439.01,2193.04"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="621.4"/>
     </edge>
     <edge id="e5" from="n2" to="n6" priority="1" spreadType="center" shape="3059.73,1024.65 3900.01,2105.01">
         <lane id="e5_0" index="0" allow="ship" speed="8.00" length="1277.34" width="50.00" shape="3085.97,1058.38 3870.18,2066.65"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="2344.9"/>
     </edge>
     <edge id="e6" from="n6" to="n7" priority="1" spreadType="center" shape="3897.68,2137.68 1977.51,4057.84">
         <lane id="e6_0" index="0" allow="ship" speed="8.00" length="2634.93" width="50.00" shape="3859.53,2175.82 1996.36,4039.00"/>
-        <param key="min_depth_m" value="5.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.00"/>
         <param key="water_width_m" value="3770.8"/>
     </edge>
     <edge id="e7" from="n6" to="n5" priority="1" spreadType="center" shape="3896.33,2101.07 4137.68,2342.32">
         <lane id="e7_0" index="0" allow="ship" speed="8.00" length="245.98" width="50.00" shape="3935.81,2140.54 4109.78,2314.44"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="4282.0"/>
     </edge>
     <edge id="e8" from="n3" to="n8" priority="1" spreadType="center" shape="377.68,2217.68 96.53,2498.76">
         <lane id="e8_0" index="0" allow="ship" speed="8.00" length="383.33" width="50.00" shape="367.62,2227.73 96.53,2498.76"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="200.2"/>
     </edge>
     <edge id="e9" from="n3" to="n9" priority="1" spreadType="center" shape="380.34,2214.53 179.24,2495.97">
         <lane id="e9_0" index="0" allow="ship" speed="8.00" length="277.34" width="50.00" shape="369.79,2229.30 208.55,2454.94"/>
-        <param key="min_depth_m" value="10.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="10.00"/>
         <param key="water_width_m" value="360.2"/>
     </edge>
 

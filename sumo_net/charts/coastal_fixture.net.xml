@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13 00:45:24 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 11:52:01 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -546,414 +546,414 @@
 
     <edge id="-e0" from="n1" to="n0" priority="1" spreadType="center" shape="4177.90,1827.88 12818.33,-23.64">
         <lane id="-e0_0" index="0" allow="ship" speed="8.00" length="8690.90" width="48.36" shape="4242.01,1814.14 12740.00,-6.86"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="-e1" from="n2" to="n0" priority="1" spreadType="center" shape="11496.91,5617.74 12799.84,-5.46">
         <lane id="-e1_0" index="0" allow="ship" speed="8.00" length="5661.59" width="48.36" shape="11503.79,5588.06 12781.76,72.59"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="-e10" from="n11" to="n6" priority="1" spreadType="center" shape="18771.69,6016.86 19663.51,5125.05">
         <lane id="-e10_0" index="0" allow="ship" speed="8.00" length="1197.79" width="50.00" shape="18789.16,5999.39 19636.13,5152.43"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="-e11" from="n12" to="n2" priority="1" spreadType="center" shape="11571.38,5709.35 11498.96,5635.80">
         <lane id="-e11_0" index="0" allow="ship" speed="8.00" length="42.70" width="50.00" shape="11553.61,5691.30 11523.65,5660.87"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="317.3"/>
     </edge>
     <edge id="-e12" from="n13" to="n12" priority="1" spreadType="center" shape="11495.49,8777.16 11564.07,5691.11">
         <lane id="-e12_0" index="0" allow="ship" speed="8.00" length="2769.88" width="50.00" shape="11496.72,8721.85 11558.26,5952.65"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
     <edge id="-e13" from="n14" to="n12" priority="1" spreadType="center" shape="12731.51,8786.53 11565.67,5700.50">
         <lane id="-e13_0" index="0" allow="ship" speed="8.00" length="2960.77" width="50.00" shape="12704.46,8714.94 11658.13,5945.23"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
     <edge id="-e14" from="n15" to="n11" priority="1" spreadType="center" shape="17326.96,8834.87 18767.11,6023.14">
         <lane id="-e14_0" index="0" allow="ship" speed="8.00" length="2905.13" width="50.00" shape="17346.41,8796.90 18670.79,6211.21"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1477.5"/>
     </edge>
     <edge id="-e15" from="n16" to="n11" priority="1" spreadType="center" shape="18764.37,10149.15 18764.37,6034.54">
         <lane id="-e15_0" index="0" allow="ship" speed="8.00" length="3782.73" width="50.00" shape="18764.37,10028.57 18764.37,6245.84"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1798.2"/>
     </edge>
     <edge id="-e16" from="n17" to="n9" priority="1" spreadType="center" shape="4158.03,8297.49 4159.55,8220.36">
         <lane id="-e16_0" index="0" allow="ship" speed="8.00" length="59.10" width="50.00" shape="4158.29,8284.53 4159.45,8225.43"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2522.8"/>
     </edge>
     <edge id="-e17" from="n18" to="n17" priority="1" spreadType="center" shape="4021.53,8771.86 4159.00,8290.63">
         <lane id="-e17_0" index="0" allow="ship" speed="8.00" length="250.02" width="50.00" shape="4041.17,8703.11 4109.84,8462.70"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1562.2"/>
     </edge>
     <edge id="-e18" from="n19" to="n17" priority="1" spreadType="center" shape="4296.52,8785.58 4159.00,8304.36">
         <lane id="-e18_0" index="0" allow="ship" speed="8.00" length="250.07" width="50.00" shape="4276.89,8716.88 4208.17,8476.44"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1563.3"/>
     </edge>
     <edge id="-e19" from="n20" to="n18" priority="1" spreadType="center" shape="1353.81,9719.88 1645.78,9463.26 4039.02,8753.48">
         <lane id="-e19_0" index="0" allow="ship" speed="8.00" length="2796.14" width="50.00" shape="1396.38,9682.46 1645.78,9463.26 4008.18,8762.62"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="312.9"/>
     </edge>
     <edge id="-e2" from="n3" to="n0" priority="1" spreadType="center" shape="17892.90,1120.85 12818.29,23.63">
         <lane id="-e2_0" index="0" allow="ship" speed="8.00" length="5074.50" width="48.36" shape="17828.66,1106.96 12868.77,34.55"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="-e20" from="n19" to="n18" priority="1" spreadType="center" shape="4322.45,8802.41 4045.89,8802.51">
         <lane id="-e20_0" index="0" allow="ship" speed="8.00" length="133.87" width="50.00" shape="4249.97,8802.44 4116.11,8802.49"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1562.2"/>
     </edge>
     <edge id="-e21" from="n13" to="n19" priority="1" spreadType="center" shape="11520.49,8802.51 4320.10,8802.51">
         <lane id="-e21_0" index="0" allow="ship" speed="8.00" length="7105.72" width="50.00" shape="11467.59,8802.51 4361.87,8802.51"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1563.3"/>
     </edge>
     <edge id="-e22" from="n14" to="n13" priority="1" spreadType="center" shape="12755.33,8802.51 11520.49,8802.51">
         <lane id="-e22_0" index="0" allow="ship" speed="8.00" length="1102.88" width="50.00" shape="12678.49,8802.51 11575.61,8802.51"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1591.7"/>
     </edge>
     <edge id="-e23" from="n15" to="n14" priority="1" spreadType="center" shape="17349.07,8871.09 12754.45,8802.51">
         <lane id="-e23_0" index="0" allow="ship" speed="8.00" length="4522.75" width="50.00" shape="17314.71,8870.57 12792.46,8803.08"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1477.5"/>
     </edge>
     <edge id="-e24" from="n16" to="n15" priority="1" spreadType="center" shape="18771.69,10166.68 18103.62,9463.26 17333.47,8865.44">
         <lane id="-e24_0" index="0" allow="ship" speed="8.00" length="1779.60" width="50.00" shape="18686.56,10077.05 18103.62,9463.26 17366.52,8891.09"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="460.1"/>
     </edge>
     <edge id="-e25" from="n21" to="n20" priority="1" spreadType="center" shape="-17.90,11091.59 1353.81,9719.88">
         <lane id="-e25_0" index="0" allow="ship" speed="8.00" length="1887.87" width="50.00" shape="-17.68,11091.37 1317.25,9756.44"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="205.7"/>
     </edge>
     <edge id="-e26" from="n22" to="n20" priority="1" spreadType="center" shape="12890.59,10791.13 1782.93,10149.00 1353.81,9755.23">
         <lane id="-e26_0" index="0" allow="ship" speed="8.00" length="11609.61" width="50.00" shape="12846.67,10788.59 1782.93,10149.00 1394.34,9792.43"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="270.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="401.1"/>
     </edge>
     <edge id="-e27" from="n23" to="n16" priority="1" spreadType="center" shape="18695.87,10695.62 18764.56,10145.90">
         <lane id="-e27_0" index="0" allow="ship" speed="8.00" length="307.92" width="50.00" shape="18701.85,10647.75 18740.03,10342.20"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1187.5"/>
     </edge>
     <edge id="-e28" from="n24" to="n16" priority="1" spreadType="center" shape="19177.82,11187.42 18766.15,10158.29">
         <lane id="-e28_0" index="0" allow="ship" speed="8.00" length="666.47" width="50.00" shape="19087.15,10960.76 18839.63,10341.96"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="229.4"/>
     </edge>
     <edge id="-e29" from="n22" to="n23" priority="1" spreadType="center" shape="12891.68,10741.17 18720.60,10672.60">
         <lane id="-e29_0" index="0" allow="ship" speed="8.00" length="5719.82" width="50.00" shape="12953.99,10740.44 18673.42,10673.15"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="270.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1027.4"/>
     </edge>
     <edge id="-e3" from="n1" to="n4" priority="1" spreadType="center" shape="4158.03,1851.51 4158.04,68.22">
         <lane id="-e3_0" index="0" allow="ship" speed="8.00" length="1718.76" width="50.00" shape="4158.03,1787.33 4158.04,68.57"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="559.9"/>
     </edge>
     <edge id="-e30" from="n24" to="n23" priority="1" spreadType="center" shape="19183.80,11195.93 18703.11,10715.27">
         <lane id="-e30_0" index="0" allow="ship" speed="8.00" length="407.38" width="50.00" shape="19010.92,11023.07 18722.85,10735.01"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="229.4"/>
     </edge>
     <edge id="-e31" from="n25" to="n22" priority="1" spreadType="center" shape="12936.18,11183.19 12867.31,10770.28">
         <lane id="-e31_0" index="0" allow="ship" speed="8.00" length="354.81" width="50.00" shape="12935.93,11181.72 12877.56,10831.75"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="204.7"/>
     </edge>
     <edge id="-e4" from="n3" to="n5" priority="1" spreadType="center" shape="17872.90,1097.19 17872.91,273.54">
         <lane id="-e4_0" index="0" allow="ship" speed="8.00" length="758.60" width="50.00" shape="17872.90,1032.90 17872.91,274.30"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="207.5"/>
     </edge>
     <edge id="-e5" from="n6" to="n3" priority="1" spreadType="center" shape="19658.01,5153.29 17875.02,1107.27">
         <lane id="-e5_0" index="0" allow="ship" speed="8.00" length="4322.48" width="50.00" shape="19629.17,5087.84 17886.10,1132.40"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="-e6" from="n7" to="n1" priority="1" spreadType="center" shape="4158.03,5006.12 4158.03,1851.51">
         <lane id="-e6_0" index="0" allow="ship" speed="8.00" length="3057.68" width="50.00" shape="4158.03,4951.93 4158.03,1894.25"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2479.8"/>
     </edge>
     <edge id="-e7" from="n7" to="n8" priority="1" spreadType="center" shape="4183.03,5030.93 -0.15,5030.93">
         <lane id="-e7_0" index="0" allow="ship" speed="8.00" length="4129.03" width="50.00" shape="4129.03,5030.93 -0.00,5030.93"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="205.7"/>
     </edge>
     <edge id="-e8" from="n9" to="n7" priority="1" spreadType="center" shape="4158.03,8229.11 4158.03,5005.93">
         <lane id="-e8_0" index="0" allow="ship" speed="8.00" length="3165.05" width="50.00" shape="4158.03,8224.97 4158.03,5059.93"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2659.9"/>
     </edge>
     <edge id="-e9" from="n6" to="n10" priority="1" spreadType="center" shape="19663.28,5129.15 19802.14,4990.08">
         <lane id="-e9_0" index="0" allow="ship" speed="8.00" length="118.94" width="44.81" shape="19718.10,5074.25 19802.14,4990.08"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="179.2"/>
     </edge>
     <edge id="e0" from="n0" to="n1" priority="1" spreadType="center" shape="12828.47,23.64 4188.04,1875.16">
         <lane id="e0_0" index="0" allow="ship" speed="8.00" length="8690.90" width="48.36" shape="12750.13,40.43 4252.14,1861.43"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="e1" from="n0" to="n2" priority="1" spreadType="center" shape="12846.96,5.46 11544.02,5628.65">
         <lane id="e1_0" index="0" allow="ship" speed="8.00" length="5661.59" width="48.36" shape="12828.87,83.51 11550.90,5598.97"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="e10" from="n6" to="n11" priority="1" spreadType="center" shape="19698.86,5160.40 18807.04,6052.22">
         <lane id="e10_0" index="0" allow="ship" speed="8.00" length="1197.79" width="50.00" shape="19671.48,5187.78 18824.52,6034.75"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="e11" from="n2" to="n12" priority="1" spreadType="center" shape="11533.19,5601.56 11606.74,5673.99">
         <lane id="e11_0" index="0" allow="ship" speed="8.00" length="43.46" width="50.00" shape="11558.00,5625.99 11588.96,5656.49"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="317.3"/>
     </edge>
     <edge id="e12" from="n12" to="n13" priority="1" spreadType="center" shape="11614.06,5692.22 11545.48,8778.27">
         <lane id="e12_0" index="0" allow="ship" speed="8.00" length="2769.88" width="50.00" shape="11608.24,5953.77 11546.70,8722.96"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
     <edge id="e13" from="n12" to="n14" priority="1" spreadType="center" shape="11612.45,5682.83 12778.28,8768.86">
         <lane id="e13_0" index="0" allow="ship" speed="8.00" length="2960.77" width="50.00" shape="11704.90,5927.56 12751.24,8697.27"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
     <edge id="e14" from="n11" to="n15" priority="1" spreadType="center" shape="18811.62,6045.94 17371.47,8857.66">
         <lane id="e14_0" index="0" allow="ship" speed="8.00" length="2905.13" width="50.00" shape="18715.29,6234.00 17390.91,8819.70"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1477.5"/>
     </edge>
     <edge id="e15" from="n11" to="n16" priority="1" spreadType="center" shape="18814.37,6034.54 18814.37,10149.15">
         <lane id="e15_0" index="0" allow="ship" speed="8.00" length="3782.73" width="50.00" shape="18814.37,6245.84 18814.37,10028.57"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1798.2"/>
     </edge>
     <edge id="e16" from="n9" to="n17" priority="1" spreadType="center" shape="4206.52,8220.36 4208.03,8297.49">
         <lane id="e16_0" index="0" allow="ship" speed="8.00" length="61.00" width="50.00" shape="4206.60,8224.51 4207.80,8285.50"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2522.8"/>
     </edge>
     <edge id="e17" from="n17" to="n18" priority="1" spreadType="center" shape="4207.07,8304.36 4069.55,8785.58">
         <lane id="e17_0" index="0" allow="ship" speed="8.00" length="250.02" width="50.00" shape="4157.90,8476.43 4089.20,8716.83"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1562.2"/>
     </edge>
     <edge id="e18" from="n17" to="n19" priority="1" spreadType="center" shape="4207.07,8290.63 4344.53,8771.86">
         <lane id="e18_0" index="0" allow="ship" speed="8.00" length="250.06" width="50.00" shape="4256.23,8462.71 4324.91,8703.15"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1563.3"/>
     </edge>
     <edge id="e19" from="n18" to="n20" priority="1" spreadType="center" shape="4052.75,8801.55 1645.78,9463.26 1389.16,9755.23">
         <lane id="e19_0" index="0" allow="ship" speed="8.00" length="2798.63" width="50.00" shape="4021.25,8810.21 1645.78,9463.26 1424.61,9714.90"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="312.9"/>
     </edge>
     <edge id="e2" from="n0" to="n3" priority="1" spreadType="center" shape="12828.51,-23.63 17903.12,1073.58">
         <lane id="e2_0" index="0" allow="ship" speed="8.00" length="5074.50" width="48.36" shape="12878.99,-12.72 17838.88,1059.69"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="193.4"/>
     </edge>
     <edge id="e20" from="n18" to="n19" priority="1" spreadType="center" shape="4045.89,8752.51 4322.45,8752.62">
         <lane id="e20_0" index="0" allow="ship" speed="8.00" length="133.83" width="50.00" shape="4116.13,8752.54 4249.96,8752.59"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1562.2"/>
     </edge>
     <edge id="e21" from="n19" to="n13" priority="1" spreadType="center" shape="4320.10,8752.51 11520.49,8752.51">
         <lane id="e21_0" index="0" allow="ship" speed="8.00" length="7105.72" width="50.00" shape="4361.87,8752.51 11467.59,8752.51"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1563.3"/>
     </edge>
     <edge id="e22" from="n13" to="n14" priority="1" spreadType="center" shape="11520.49,8752.51 12755.33,8752.52">
         <lane id="e22_0" index="0" allow="ship" speed="8.00" length="1102.88" width="50.00" shape="11575.61,8752.51 12678.49,8752.52"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1591.7"/>
     </edge>
     <edge id="e23" from="n14" to="n15" priority="1" spreadType="center" shape="12755.20,8752.52 17349.81,8821.09">
         <lane id="e23_0" index="0" allow="ship" speed="8.00" length="4522.75" width="50.00" shape="12793.20,8753.08 17315.45,8820.58"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1477.5"/>
     </edge>
     <edge id="e24" from="n15" to="n16" priority="1" spreadType="center" shape="17365.14,8826.74 18103.62,9463.26 18807.04,10131.32">
         <lane id="e24_0" index="0" allow="ship" speed="8.00" length="1779.55" width="50.00" shape="17397.78,8854.87 18103.62,9463.26 18718.28,10047.02"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="460.1"/>
     </edge>
     <edge id="e25" from="n20" to="n21" priority="1" spreadType="center" shape="1389.16,9755.23 17.45,11126.95">
         <lane id="e25_0" index="0" allow="ship" speed="8.00" length="1887.87" width="50.00" shape="1352.60,9791.79 17.68,11126.72"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="205.7"/>
     </edge>
     <edge id="e26" from="n20" to="n22" priority="1" spreadType="center" shape="1389.16,9719.88 1782.93,10149.00 12893.36,10741.21">
         <lane id="e26_0" index="0" allow="ship" speed="8.00" length="11607.68" width="50.00" shape="1427.74,9761.92 1782.93,10149.00 12849.55,10738.87"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="270.0"/>
         <param key="tss_with_traffic" value="false"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="401.1"/>
     </edge>
     <edge id="e27" from="n16" to="n23" priority="1" spreadType="center" shape="18814.17,10152.10 18745.43,10701.81">
         <lane id="e27_0" index="0" allow="ship" speed="8.00" length="307.92" width="50.00" shape="18789.63,10348.40 18751.42,10653.94"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1187.5"/>
     </edge>
     <edge id="e28" from="n16" to="n24" priority="1" spreadType="center" shape="18812.58,10139.72 19224.23,11168.86">
         <lane id="e28_0" index="0" allow="ship" speed="8.00" length="666.47" width="50.00" shape="18886.05,10323.40 19133.56,10942.20"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="229.4"/>
     </edge>
     <edge id="e29" from="n23" to="n22" priority="1" spreadType="center" shape="18721.19,10722.59 12892.27,10791.17">
         <lane id="e29_0" index="0" allow="ship" speed="8.00" length="5719.82" width="50.00" shape="18674.00,10723.15 12954.58,10790.43"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="270.0"/>
         <param key="tss_with_traffic" value="true"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="1027.4"/>
     </edge>
     <edge id="e3" from="n4" to="n1" priority="1" spreadType="center" shape="4208.03,68.22 4208.03,1851.51">
         <lane id="e3_0" index="0" allow="ship" speed="8.00" length="1718.76" width="50.00" shape="4208.03,68.57 4208.03,1787.33"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="559.9"/>
     </edge>
     <edge id="e30" from="n23" to="n24" priority="1" spreadType="center" shape="18738.47,10679.92 19219.13,11160.60">
         <lane id="e30_0" index="0" allow="ship" speed="8.00" length="407.38" width="50.00" shape="18758.21,10699.66 19046.26,10987.72"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="229.4"/>
     </edge>
     <edge id="e31" from="n22" to="n25" priority="1" spreadType="center" shape="12916.63,10762.06 12985.41,11174.99">
         <lane id="e31_0" index="0" allow="ship" speed="8.00" length="354.80" width="50.00" shape="12926.87,10823.53 12985.16,11173.52"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="204.7"/>
     </edge>
     <edge id="e4" from="n5" to="n3" priority="1" spreadType="center" shape="17922.89,273.54 17922.90,1097.19">
         <lane id="e4_0" index="0" allow="ship" speed="8.00" length="758.61" width="50.00" shape="17922.89,274.30 17922.90,1032.90"/>
-        <param key="min_depth_m" value="2.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="207.5"/>
     </edge>
     <edge id="e5" from="n3" to="n6" priority="1" spreadType="center" shape="17920.78,1087.11 19703.77,5133.12">
         <lane id="e5_0" index="0" allow="ship" speed="8.00" length="4322.48" width="50.00" shape="17931.85,1112.24 19674.92,5067.67"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="e6" from="n1" to="n7" priority="1" spreadType="center" shape="4208.03,1851.51 4208.03,5006.12">
         <lane id="e6_0" index="0" allow="ship" speed="8.00" length="3057.68" width="50.00" shape="4208.03,1894.25 4208.03,4951.93"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2479.8"/>
     </edge>
     <edge id="e7" from="n8" to="n7" priority="1" spreadType="center" shape="-0.15,4980.93 4183.03,4980.93">
         <lane id="e7_0" index="0" allow="ship" speed="8.00" length="4129.03" width="50.00" shape="-0.00,4980.93 4129.03,4980.93"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="205.7"/>
     </edge>
     <edge id="e8" from="n7" to="n9" priority="1" spreadType="center" shape="4208.03,5005.93 4208.03,8229.11">
         <lane id="e8_0" index="0" allow="ship" speed="8.00" length="3165.05" width="50.00" shape="4208.03,5059.93 4208.03,8224.97"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="fairway_or_track"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="2659.9"/>
     </edge>
     <edge id="e9" from="n10" to="n6" priority="1" spreadType="center" shape="19833.82,5021.77 19694.75,5160.63">
         <lane id="e9_0" index="0" allow="ship" speed="8.00" length="118.91" width="44.81" shape="19833.82,5021.77 19749.68,5105.79"/>
-        <param key="min_depth_m" value="15.00"/>
         <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="179.2"/>
     </edge>
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -39,6 +40,7 @@ struct ChartCase {
   std::vector<std::string> inputs;
   double draft_m;
   std::string structure;
+  std::string deep_drafts_m;  // --deep-draft-m, "" for none
 };
 
 // GoogleTest finds a printer by this name.
@@ -52,6 +54,8 @@ const std::vector<ChartCase>& cases() {
       {"US4MD81M", {kCharts + "/US4MD81M.000"}, 2.5, "tracks_and_fairways"},
       {"inland", {kFixture}, 2.0, "waterway_axis"},
       {"coastal", {kCoastal}, 2.0, "tracks_and_fairways"},
+      // The ferry, feeder and tanker draughts: classes in 7.15, 9.35 and 13.42 m of water.
+      {"US4MD81M_deep", {kCharts + "/US4MD81M.000"}, 2.5, "tracks_and_fairways", "6.5,8.5,12.2"},
   };
   return c;
 }
@@ -193,6 +197,7 @@ const Converted& converted(const std::string& key) {
     draft << c.draft_m;
     cmd += " --out " + shq(r.dir) + " --name " + key + " --draft-m " + draft.str() + " --render " +
            shq(r.dir + "/" + key + ".png");
+    if (!c.deep_drafts_m.empty()) cmd += " --deep-draft-m " + c.deep_drafts_m;
     auto t0 = std::chrono::steady_clock::now();
     auto res = run(cmd);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -333,7 +338,7 @@ TEST_P(Enc2sumo, EveryEdgeIsTwoWayShipOnlyWithUnregulatedJunctions) {
     ASSERT_TRUE(c.net.edges.count(opposite)) << id << " has no opposite edge";
     EXPECT_EQ(c.net.edges.at(opposite).from, e.to);
     EXPECT_TRUE(e.params.count("water_width_m")) << id;
-    EXPECT_TRUE(e.params.count("min_depth_m")) << id;
+    EXPECT_TRUE(e.params.count("vw.least_depth_m")) << id;
   }
   for (const auto& [id, j] : c.net.junctions) {
     if (id[0] != ':') {
@@ -402,7 +407,7 @@ TEST_P(Enc2sumo, EveryLaneLiesInWaterAtLeastAsDeepAsTheDraft) {
       total += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
     EXPECT_GT(metres_inside(c, l, deep), total - 1.0)
         << id << " leaves water of " << GetParam().draft_m << " m";
-    EXPECT_GE(std::stod(e.params.at("min_depth_m")), GetParam().draft_m) << id;
+    EXPECT_GE(std::stod(e.params.at("vw.least_depth_m")), GetParam().draft_m) << id;
   }
 }
 
@@ -493,6 +498,10 @@ TEST_P(Enc2sumo, WorldGeometryHasTheChartLayers) {
   }
   if (GetParam().key == "US4MD81M" || GetParam().key == "inland") {
     EXPECT_GT(layers["bridge"], 0);
+  }
+  if (GetParam().key == "US4MD81M_deep") {
+    EXPECT_EQ(layers["navigable_water"], 4);  // the shallow class and three deep ones
+    EXPECT_EQ(world["vw_world"]["deep_draft_classes"].size(), 3u);
   }
   if (GetParam().key == "US4MD81M") {
     EXPECT_GT(layers["sounding"], 0);
@@ -641,6 +650,89 @@ TEST(Enc2sumoCoastal, ReachesTheHarbourAndFollowsTheTrackAvoidingHazards) {
     for (const auto& p : e.lane) net_line.addPoint(p.x_m, p.y_m);
     OGRPoint w(wreck.x_m, wreck.y_m);
     EXPECT_GT(net_line.Distance(&w), 25.0) << id << " passes over the wreck";
+  }
+}
+
+// Every edge's recorded least depth holds under its lane: the lane lies (to 1 m) in depth areas
+// with DRVAL1 at least vw.least_depth_m, read from the chart here with GDAL.
+TEST(Enc2sumoUS4MD81MDeep, EveryLaneLiesInWaterOfItsRecordedLeastDepth) {
+  const auto& c = converted("US4MD81M_deep");
+  const ChartCase& chart = cases()[4];
+  auto depare = read_source(chart, "DEPARE");
+  auto drgare = read_source(chart, "DRGARE");
+  int deep_edges = 0;
+  for (const auto& [id, e] : c.net.edges) {
+    if (e.internal) continue;
+    const double least = std::stod(e.params.at("vw.least_depth_m"));
+    std::vector<const SourceFeature*> deep;
+    for (const auto* v : {&depare, &drgare})
+      for (const auto& f : *v) {
+        auto it = f.attrs.find("DRVAL1");
+        if (it != f.attrs.end() && std::stod(it->second) >= least) deep.push_back(&f);
+      }
+    OGRLineString l = geo_line(c, e.lane);
+    double total = 0.0;
+    for (size_t i = 0; i + 1 < e.lane.size(); ++i)
+      total += std::hypot(e.lane[i + 1].x_m - e.lane[i].x_m, e.lane[i + 1].y_m - e.lane[i].y_m);
+    EXPECT_GT(metres_inside(c, l, deep), total - 1.0) << id << " leaves water of " << least << " m";
+    deep_edges += least >= 9.35;
+  }
+  EXPECT_GE(deep_edges, 10);
+}
+
+// Each deep class has a connected network of its own: the largest connected part of the edges at
+// least as deep as the class spans its water from the south end of the chart to the north end.
+TEST(Enc2sumoUS4MD81MDeep, EveryDeepClassHasAConnectedNetworkAcrossItsWater) {
+  const auto& c = converted("US4MD81M_deep");
+  std::ifstream w(c.world_file);
+  auto world = nlohmann::json::parse(w);
+  for (const auto& cls : world["vw_world"]["deep_draft_classes"]) {
+    const double depth = cls["depth_m"].get<double>();
+    // The class's water: its navigable_water feature, y extent in the net frame.
+    double water_min_y = 1e300, water_max_y = -1e300;
+    for (const auto& f : world["features"]) {
+      if (f["properties"]["layer"] != "navigable_water" || !f["properties"].contains("depth_m") ||
+          f["properties"]["depth_m"].get<double>() != depth)
+        continue;
+      std::function<void(const nlohmann::json&)> walk = [&](const nlohmann::json& a) {
+        if (a.is_array() && a.size() >= 2 && a[0].is_number()) {
+          water_min_y = std::min(water_min_y, a[1].get<double>());
+          water_max_y = std::max(water_max_y, a[1].get<double>());
+        } else if (a.is_array()) {
+          for (const auto& x : a) walk(x);
+        }
+      };
+      walk(f["geometry"]["coordinates"]);
+    }
+    ASSERT_LT(water_min_y, water_max_y) << "no water feature of " << depth << " m";
+    // Connected parts of the deep-enough edges (junctions joined by them).
+    std::map<std::string, std::string> parent;
+    std::function<std::string(const std::string&)> find = [&](const std::string& j) {
+      return parent[j] == j ? j : parent[j] = find(parent[j]);
+    };
+    for (const auto& [id, e] : c.net.edges) {
+      if (e.internal || std::stod(e.params.at("vw.least_depth_m")) < depth) continue;
+      parent.emplace(e.from, e.from);
+      parent.emplace(e.to, e.to);
+      parent[find(e.from)] = find(e.to);
+    }
+    std::map<std::string, std::pair<double, double>> span;  // part -> y range of its junctions
+    std::map<std::string, int> size;
+    for (const auto& [j, p] : parent) {
+      auto& s = span.emplace(find(j), std::pair{1e300, -1e300}).first->second;
+      const double y = c.net.junctions.at(j).first.y_m;
+      s = {std::min(s.first, y), std::max(s.second, y)};
+      ++size[find(j)];
+    }
+    ASSERT_FALSE(size.empty()) << "no edge of " << depth << " m";
+    const auto largest = std::max_element(size.begin(), size.end(), [](auto& a, auto& b) {
+                           return a.second < b.second;
+                         })->first;
+    const auto [low, high] = span.at(largest);
+    std::cout << "[ class    ] " << depth << " m: " << size.at(largest) << " junctions over "
+              << (high - low) / 1000.0 << " km of " << (water_max_y - water_min_y) / 1000.0
+              << " km of water\n";
+    EXPECT_GT(high - low, 0.9 * (water_max_y - water_min_y)) << depth << " m";
   }
 }
 
