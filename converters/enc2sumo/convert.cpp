@@ -39,7 +39,7 @@ ConvertResult convert(const ConvertOptions& options) {
   auto in_tmp = [&](const std::string& ext) { return (tmp.path / (name + ext)).string(); };
   write_plain_xml(charts, net, options.network, in_tmp(".nod.xml"), in_tmp(".edg.xml"));
   run_netconvert(charts, in_tmp(".nod.xml"), in_tmp(".edg.xml"), in_tmp(".net.xml"),
-                 in_tmp(".netconvert.log"));
+                 in_tmp(".netconvert.log"), classes.size() > 1);
   FrameOffset offset = net_offset_of(charts, in_tmp(".net.xml"));
   write_world(charts, classes, net, options.network, offset, name + ".net.xml",
               in_tmp(".world.json"));

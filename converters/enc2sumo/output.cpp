@@ -169,7 +169,7 @@ int spawn_and_wait(const std::vector<std::string>& args, const std::string& cwd,
 
 void run_netconvert(const ChartSet& charts, const std::string& nod_file,
                     const std::string& edg_file, const std::string& net_file,
-                    const std::string& log_file) {
+                    const std::string& log_file, bool turn_anywhere) {
   // Run in the output folder with plain file names, so the net's header names no temporary paths.
   const std::string dir = std::filesystem::path(net_file).parent_path().string();
   auto base = [](const std::string& f) { return std::filesystem::path(f).filename().string(); };
@@ -183,6 +183,10 @@ void run_netconvert(const ChartSet& charts, const std::string& nod_file,
                                 base(net_file),
                                 "--junctions.corner-detail",
                                 "3"};
+  if (turn_anywhere) {
+    args.push_back("--no-turnarounds.geometry");
+    args.push_back("false");
+  }
   int rc = spawn_and_wait(args, dir.empty() ? "." : dir, base(log_file));
   if (rc != 0)
     throw std::runtime_error("netconvert failed (exit " + std::to_string(rc) + "):\n" +

@@ -13,9 +13,12 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
 
 // Runs netconvert on the plain XML; throws std::runtime_error with the tail of its log on failure.
 // The net's projection is checked against the chart set's UTM zone.
+// `turn_anywhere`: turnarounds at every node, also where a node only joins two links (netconvert
+// leaves those out by default); nets with depth classes need them, since a class's network can
+// end at a node that shallower links continue.
 void run_netconvert(const ChartSet& charts, const std::string& nod_file,
                     const std::string& edg_file, const std::string& net_file,
-                    const std::string& log_file);
+                    const std::string& log_file, bool turn_anywhere = false);
 
 // Offset from the chart set's UTM frame to the network frame (net = utm + offset).
 struct FrameOffset {

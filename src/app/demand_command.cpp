@@ -39,7 +39,16 @@ int demand_command(const std::vector<std::string>& args) {
   const std::string trips = out + ".flows.xml";
   scenario::write_routes(demand, trips, out, seed);
   std::printf("vwsim: %zu demand rows over %zu places routed into %s (flows in %s)\n",
-              demand.rows.size(), demand.place_nodes.size(), out.c_str(), trips.c_str());
+              demand.rows.size(), demand.places.size(), out.c_str(), trips.c_str());
+  // Where a type departs far from a place: the nearest junction it may use (deep enough).
+  for (const auto& [type, places] : demand.junctions) {
+    for (const auto& [place, at] : places) {
+      if (at.distance_m > 1000.0) {
+        std::printf("vwsim: %s uses %s for '%s', %.1f km away (the nearest junction it may use)\n",
+                    type.c_str(), at.junction.c_str(), place.c_str(), at.distance_m / 1000.0);
+      }
+    }
+  }
   return 0;
 }
 

@@ -7,7 +7,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 # Public interface: scenario.h, simulation_run.h (with run_summary.h), od_demand.h. The run loop's
 # own pieces (run_loop, vessel, traci_orders, sumo_vessel_types, run_summary_json) are internal.
 add_library(vw_scenario scenario.cpp demand_vessel_ids.cpp simulation_run.cpp run_loop.cpp run_summary_json.cpp sumo_vessel_types.cpp
-  traci_orders.cpp web_link.cpp step_observers.cpp od_demand.cpp real_time_pacer.cpp step_worker.cpp grounding_check.cpp)
+  traci_orders.cpp web_link.cpp step_observers.cpp od_demand.cpp real_time_pacer.cpp step_worker.cpp grounding_check.cpp
+  waterway_net.cpp departure_check.cpp)
 add_library(vw::scenario ALIAS vw_scenario)
 # Scheduled events of the scenario format (docs/scenario.md).
 target_sources(vw_scenario PRIVATE scenario_events.cpp scheduled_helm.cpp scheduled_weather.cpp real_time_priority.cpp)

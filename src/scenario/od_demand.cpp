@@ -16,7 +16,9 @@
 #include "core/config_json.h"
 #include "core/geodesy.h"
 #include "core/json_object_reader.h"
+#include "core/route_clearance.h"
 #include "core/sumo_home.h"
+#include "scenario/waterway_net.h"
 #include "vessel/vessel_library.h"
 
 namespace vw::scenario {
@@ -26,46 +28,13 @@ namespace fs = std::filesystem;
 using core::ConfigError;
 using core::ObjectReader;
 
-struct NetGraph {
-  std::map<std::string, std::pair<double, double>> node_xy;  // junction → (x, y)
-  std::map<std::string, std::vector<std::string>> outgoing;  // node → edges leaving
-  std::map<std::string, std::vector<std::string>> incoming;  // node → edges arriving
-};
-
-// The plain edges and junctions of a .net.xml (internal edges and junctions skipped).
-NetGraph read_graph(const std::string& net_file) {
-  std::ifstream in(net_file);
-  if (!in) throw std::runtime_error(net_file + ": cannot open the network");
-  NetGraph g;
-  const std::regex edge(R"re(<edge id="([^"]+)" from="([^"]+)" to="([^"]+)")re");
-  const std::regex junction(
-      R"re(<junction id="([^":][^"]*)" type="([^"]+)" x="([-0-9.eE+]+)" y="([-0-9.eE+]+)")re");
-  std::string line;
-  std::smatch m;
-  while (std::getline(in, line)) {
-    if (line.find("function=\"internal\"") != std::string::npos) continue;
-    if (std::regex_search(line, m, edge)) {
-      g.outgoing[m[2]].push_back(m[1]);
-      g.incoming[m[3]].push_back(m[1]);
-    } else if (std::regex_search(line, m, junction) && m[2] != "internal") {
-      g.node_xy[m[1]] = {std::stod(m[3]), std::stod(m[4])};
-    }
-  }
-  return g;
+// A number in its shortest form, for messages.
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
-
-std::string nearest_node(const NetGraph& g, double x, double y) {
-  std::string best;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (const auto& [id, xy] : g.node_xy) {
-    const double d = std::hypot(xy.first - x, xy.second - y);
-    if (d < best_d) {
-      best_d = d;
-      best = id;
-    }
-  }
-  return best;
-}
+std::string metres(double m) { return number_text(m) + " m"; }
 
 }  // namespace
 
@@ -81,31 +50,35 @@ OdDemand read_od_demand(const std::string& file) {
       fs::path(net).is_absolute() ? net : (fs::path(base) / net).lexically_normal().string();
   if (!fs::is_regular_file(d.net_file))
     root.fail("/net", "file '" + d.net_file + "' does not exist");
-  const NetGraph graph = read_graph(d.net_file);
+  const WaterwayNet waterways = read_waterway_net(d.net_file);
 
-  // Places: a node id, or a position snapped to the nearest node.
+  // Places: a node's position, or a position given by latitude and longitude.
   ObjectReader places = root.child("places");
   std::optional<core::NetGeoreference> geo;
+  std::map<std::string, std::pair<double, double>> place_xy;
   for (const auto& [name, spec] : places.value().items()) {
     places.optional(name);
     ObjectReader p(spec, file, "/places/" + name);
     if (spec.contains("node")) {
       const std::string node = p.text("node", "");
-      if (!graph.node_xy.count(node)) {
+      if (!waterways.junction_xy.count(node)) {
         p.fail("/places/" + name + "/node", "node '" + node + "' is not in " + d.net_file);
       }
-      d.place_nodes[name] = node;
+      place_xy[name] = waterways.junction_xy.at(node);
     } else if (spec.contains("lat_deg") || spec.contains("lon_deg")) {
       const double lat = p.number("lat_deg");
       const double lon = p.number("lon_deg");
       if (!geo) geo.emplace(core::read_net_location(d.net_file));
       const core::NetPoint xy = geo->to_net({lat, lon});
-      d.place_nodes[name] = nearest_node(graph, xy.x_m, xy.y_m);
+      place_xy[name] = {xy.x_m, xy.y_m};
     } else {
       p.fail("/places/" + name, "needs \"node\" or \"lat_deg\" and \"lon_deg\"");
     }
     p.reject_unknown_keys();
+    d.places.push_back(name);
   }
+  std::set<std::string> leaving, reaching;
+  for (const auto& [id, e] : waterways.edges) leaving.insert(e.from), reaching.insert(e.to);
 
   vessel::VesselLibrary library;
   library.add_directory(vessel::default_vessel_library_directory());
@@ -123,6 +96,46 @@ OdDemand read_od_demand(const std::string& file) {
   std::map<std::string, double> default_mix;
   if (const nlohmann::json* mix = root.optional("type_mix"))
     default_mix = read_mix(*mix, "/type_mix", root);
+  // The junctions a type may use (deep and high enough, in the largest connected part of its
+  // network), once per type.
+  struct UsableJunctions {
+    std::vector<std::pair<std::string, std::pair<double, double>>> at;
+    PlaceJunction nearest(std::pair<double, double> xy) const {
+      PlaceJunction best{"", std::numeric_limits<double>::infinity()};
+      for (const auto& [id, j] : at) {
+        const double dist = std::hypot(j.first - xy.first, j.second - xy.second);
+        if (dist < best.distance_m) best = {id, dist};
+      }
+      return best;
+    }
+  };
+  std::map<std::string, UsableJunctions> usable;
+  auto needed_by = [&](const std::string& type) {
+    const auto t = library.find(type);
+    return ClearanceNeeded{core::depth_needed_m(t->draft_m), core::height_needed_m(t->air_draft_m)};
+  };
+  auto type_junctions = [&](const std::string& type, const std::string& at_path,
+                            const ObjectReader& at) -> const UsableJunctions& {
+    auto it = usable.find(type);
+    if (it != usable.end()) return it->second;
+    const auto t = library.find(type);
+    const ClearanceNeeded needed = needed_by(type);
+    UsableJunctions u;
+    for (const auto& id : waterways.usable_junctions(needed))
+      u.at.emplace_back(id, waterways.junction_xy.at(id));
+    if (u.at.empty()) {
+      const auto deepest = waterways.deepest_edge_m();
+      at.fail(at_path,
+              "no waterway of " + d.net_file + " is deep and high enough for " + type +
+                  ": draught " + metres(t->draft_m) + " needs " + metres(needed.depth_m) +
+                  " of water with under-keel clearance, air draught " + metres(t->air_draft_m) +
+                  " needs " + metres(needed.height_m) +
+                  (deepest ? "; the deepest edge has " + metres(*deepest) : std::string()),
+              "convert the chart with enc2sumo --deep-draft-m " + number_text(t->draft_m) +
+                  " (docs/enc2sumo.md), or leave the type out");
+    }
+    return usable.emplace(type, std::move(u)).first->second;
+  };
   const nlohmann::json& rows = root.required("rows");
   if (!rows.is_array() || rows.empty())
     root.fail("/rows", "must be a non-empty array of demand rows");
@@ -133,9 +146,9 @@ OdDemand read_od_demand(const std::string& file) {
     row.from = r.text("from", "");
     row.to = r.text("to", "");
     for (const auto& [key, place] : {std::pair{"from", row.from}, std::pair{"to", row.to}}) {
-      if (!d.place_nodes.count(place)) {
+      if (!place_xy.count(place)) {
         std::string known;
-        for (const auto& [n, node] : d.place_nodes) known += (known.empty() ? "" : ", ") + n;
+        for (const auto& n : d.places) known += (known.empty() ? "" : ", ") + n;
         r.fail(path + "/" + key, "place '" + place + "' does not exist", "known places: " + known);
       }
     }
@@ -149,11 +162,28 @@ OdDemand read_od_demand(const std::string& file) {
     row.type_mix = mix ? read_mix(*mix, path + "/type_mix", r) : default_mix;
     if (row.type_mix.empty()) r.fail(path, "has no type_mix and the table gives none");
     r.reject_unknown_keys();
-    const std::string& from_node = d.place_nodes[row.from];
-    const std::string& to_node = d.place_nodes[row.to];
-    if (graph.outgoing.count(from_node) == 0)
-      r.fail(path + "/from", "no waterway leaves " + row.from);
-    if (graph.incoming.count(to_node) == 0) r.fail(path + "/to", "no waterway reaches " + row.to);
+    const std::string mix_path = mix ? path + "/type_mix" : std::string("/type_mix");
+    for (const auto& [type, share] : row.type_mix) {
+      const auto& ends = type_junctions(type, mix_path + "/" + type, r);
+      const PlaceJunction from = ends.nearest(place_xy.at(row.from));
+      const PlaceJunction to = ends.nearest(place_xy.at(row.to));
+      if (!leaving.count(from.junction)) r.fail(path + "/from", "no waterway leaves " + row.from);
+      if (!reaching.count(to.junction)) r.fail(path + "/to", "no waterway reaches " + row.to);
+      if (from.junction == to.junction) {
+        r.fail(path,
+               "for " + type + " both '" + row.from + "' and '" + row.to + "' are junction " +
+                   from.junction + " (the nearest it may use)",
+               "give places farther apart, or leave " + type + " out of this row's type_mix");
+      }
+      d.junctions[type][row.from] = from;
+      d.junctions[type][row.to] = to;
+      const auto way = waterways.end_edges(from.junction, to.junction, needed_by(type));
+      if (!way) {
+        r.fail(path, "no way for " + type + " from junction " + from.junction + " to " +
+                         to.junction + " over edges deep and high enough for it");
+      }
+      d.end_edges[{i, type}] = *way;
+    }
     d.rows.push_back(row);
   }
   root.reject_unknown_keys();
@@ -175,7 +205,12 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
     out << "    <vType id=\"" << name << "\" vClass=\"ship\" length=\"" << t->length_m
         << "\" width=\"" << t->beam_m << "\" maxSpeed=\"" << t->service_speed_mps << "\" minGap=\""
         << 0.5 * t->length_m << "\" sigma=\"0\">\n        <param key=\"vw.type\" value=\"" << name
-        << "\"/>\n    </vType>\n";
+        << "\"/>\n";
+    // What it needs of an edge, compared by duarouter --restriction-params with the edges' own
+    // params of the same keys (an edge restricts when the vType's value is the greater).
+    out << "        <param key=\"vw.least_depth_m\" value=\"" << core::depth_needed_m(t->draft_m)
+        << "\"/>\n        <param key=\"vw.vertical_clearance_m\" value=\""
+        << core::height_needed_m(t->air_draft_m) << "\"/>\n    </vType>\n";
   }
   // One flow per row and type; SUMO inserts them at a fixed period (deterministic).
   std::vector<std::pair<double, std::string>> flows;
@@ -209,10 +244,9 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
       std::ostringstream f;
       f.precision(10);
       f << "    <flow id=\"od" << i << "_" << row.from << "_" << row.to << "_" << type
-        << "\" type=\"" << type << "\" fromJunction=\"" << d.place_nodes.at(row.from)
-        << "\" toJunction=\"" << d.place_nodes.at(row.to) << "\" begin=\"" << begin << "\" end=\""
-        << row.end_s << "\" number=\"" << n
-        << "\" departLane=\"best\" departSpeed=\"2\" departPos=\"base\">\n"
+        << "\" type=\"" << type << "\" from=\"" << d.end_edges.at({i, type}).first << "\" to=\""
+        << d.end_edges.at({i, type}).second << "\" begin=\"" << begin << "\" end=\"" << row.end_s
+        << "\" number=\"" << n << "\" departLane=\"best\" departSpeed=\"2\" departPos=\"base\">\n"
         << "        <param key=\"vw.od_row\" value=\"" << i << "\"/>\n    </flow>\n";
       flows.emplace_back(begin, f.str());
     }
@@ -229,7 +263,9 @@ void write_routes(const OdDemand& d, const std::string& trips_file, const std::s
   const std::string command =
       "duarouter --net-file '" + d.net_file + "' --route-files '" + trips_file +
       "' --output-file '" + routes_file + "' --seed " + std::to_string(seed) +
-      " --junction-taz --no-step-log --no-warnings --write-license false > '" + log + "' 2>&1";
+      " --restriction-params vw.least_depth_m,vw.vertical_clearance_m --no-step-log "
+      "--no-warnings --write-license false > '" +
+      log + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::ifstream l(log);
     std::stringstream text;

@@ -1,7 +1,10 @@
 #pragma once
-// Origin–destination demand (docs/demand.md): places of a waterway network (nodes, or positions
-// snapped to the nearest node), a vessel type mix and vessels per hour per time band, turned into
-// SUMO flows and routed by SUMO's own duarouter into a route file vwsim runs.
+// Origin–destination demand (docs/demand.md): places of a waterway network (nodes, or positions),
+// a vessel type mix and vessels per hour per time band, turned into SUMO flows and routed by
+// SUMO's own duarouter into a route file vwsim runs. For every type a place is the nearest
+// junction that type may use (deep enough, high enough: core/route_clearance.h), and duarouter
+// routes it only over edges it may sail.
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,10 +20,20 @@ struct OdRow {
   std::map<std::string, double> type_mix;  // library type → share (normalised)
 };
 
+// Where a type departs from or arrives at for a place, and how far that is from the place.
+struct PlaceJunction {
+  std::string junction;
+  double distance_m = 0.0;
+};
+
 struct OdDemand {
   std::string file;
   std::string net_file;
-  std::map<std::string, std::string> place_nodes;  // place → network node id
+  std::vector<std::string> places;
+  // type → place → junction, for the types and places the rows use
+  std::map<std::string, std::map<std::string, PlaceJunction>> junctions;
+  // (row, type) → the first and last edge of its shortest sailable way between its junctions
+  std::map<std::pair<std::size_t, std::string>, std::pair<std::string, std::string>> end_edges;
   std::vector<OdRow> rows;
 };
 

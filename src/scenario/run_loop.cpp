@@ -121,6 +121,7 @@ void RunLoop::prepare() {
       world::build_environment(scenario_.current, scenario_.wind, summary_.seed), scenario_.events,
       summary_.seed);
   load_grounding_chart();
+  load_departure_check();
   vessel_types_.emplace(library_, scenario_.mooring_dwell_s, summary_.scenario);
   dt_s_ = backend_.step_length_s();
 
@@ -197,6 +198,18 @@ void RunLoop::load_grounding_chart() {
         "give enc2sumo's NAME.world.json, or \"world\": false for no grounding checks");
   }
   summary_.grounding_chart = scenario_.world_file;
+}
+
+// The net's recorded depths and clearances, which every departing vessel's route must allow.
+void RunLoop::load_departure_check() {
+  const std::string net = net_file_of(scenario_);
+  std::error_code ec;
+  if (net.empty() || !fs::is_regular_file(net, ec)) return;
+  try {
+    departure_check_ = DepartureCheck(read_waterway_net(net));
+  } catch (const std::runtime_error& e) {
+    throw core::ConfigError(summary_.scenario, "/sumo", e.what(), "give a net netconvert wrote");
+  }
 }
 
 // ---- the loop -------------------------------------------------------------------------------
@@ -611,8 +624,18 @@ void RunLoop::settle_step() {
 void RunLoop::admit(const std::string& id) {
   const SumoVesselType& info = vessel_types_->of(backend_, backend_.type_id(id));
   const auto type = info.type;
+  const std::vector<coupling::RouteLane> lanes = backend_.route_lanes(id);
+  std::vector<std::string> route_edges;
+  for (const auto& lane : lanes)
+    if (!lane.edge_id.empty()) route_edges.push_back(lane.edge_id);
+  if (const auto why = departure_check_.refusal(id, *type, route_edges)) {
+    backend_.remove(id);
+    warnings_.add(*why);
+    ++summary_.refused;
+    return;
+  }
   auto v = std::make_unique<Vessel>(id, type, summary_.sim_time_s);
-  for (const auto& lane : backend_.route_lanes(id)) {
+  for (const auto& lane : lanes) {
     if (lane.edge_id.empty()) {
       v->path.append_connector(lane.shape);
     } else {

@@ -18,6 +18,7 @@
 #include "io/output_file.h"
 #include "io/truth_csv_writer.h"
 #include "pilot/helm_parameter_gate.h"
+#include "scenario/departure_check.h"
 #include "scenario/grounding_check.h"
 #include "scenario/real_time_pacer.h"
 #include "scenario/real_time_priority.h"
@@ -66,6 +67,7 @@ class RunLoop {
   void open_outputs();
   void remove_what_setup_created();
   void load_grounding_chart();
+  void load_departure_check();
 
   // The steps, in the order run_steps() calls them.
   void run_steps();
@@ -124,6 +126,7 @@ class RunLoop {
   std::optional<io::TruthCsvWriter> truth_;
   std::vector<std::unique_ptr<vessel::StepObserver>> observers_;
   std::optional<GroundingCheck> grounding_;
+  DepartureCheck departure_check_;  // the net's depths and clearances against each route
   ScheduledHelm scheduled_helm_;
   std::optional<SumoVesselTypes> vessel_types_;
   traffic::EncounterCounter encounters_;

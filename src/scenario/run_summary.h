@@ -67,6 +67,7 @@ struct RunSummary {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   long departed = 0;
+  long refused = 0;  // refused at departure: no route for their draught or air draught
   long arrived = 0;
   long under_way_at_end = 0;
   long moored_at_end = 0;       // made fast at their destination, dwell not over

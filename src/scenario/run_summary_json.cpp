@@ -57,6 +57,7 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
   j["sim_time_s"] = s.sim_time_s;
   j["wall_time_s"] = s.wall_time_s;
   j["vessels_departed"] = s.departed;
+  j["vessels_refused"] = s.refused;
   j["vessels_arrived"] = s.arrived;
   j["vessels_under_way_at_end"] = s.under_way_at_end;
   j["vessels_under_way_max"] = s.max_under_way;

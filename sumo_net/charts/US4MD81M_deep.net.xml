@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17 11:50:43 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 12:07:20 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -17,6 +17,7 @@
     </projection>
 
     <junctions>
+        <no-turnarounds.geometry value="false"/>
         <junctions.corner-detail value="3"/>
     </junctions>
 
@@ -190,7 +191,13 @@
         <lane id=":n14_0_0" index="0" allow="ship" speed="8.00" length="7.90" width="50.00" shape="9135.38,15582.91 9134.55,15585.10 9134.05,15586.64 9133.75,15588.21 9133.51,15590.54"/>
     </edge>
     <edge id=":n14_1" function="internal">
-        <lane id=":n14_1_0" index="0" allow="ship" speed="8.00" length="23.52" width="50.00" shape="9083.80,15586.31 9084.58,15581.30 9086.11,15574.80 9087.95,15568.37 9089.63,15563.57"/>
+        <lane id=":n14_1_0" index="0" allow="ship" speed="8.00" length="72.53" width="50.00" shape="9135.38,15582.91 9116.69,15595.23 9102.83,15596.12 9093.82,15585.56 9089.63,15563.57"/>
+    </edge>
+    <edge id=":n14_2" function="internal">
+        <lane id=":n14_2_0" index="0" allow="ship" speed="8.00" length="23.52" width="50.00" shape="9083.80,15586.31 9084.58,15581.30 9086.11,15574.80 9087.95,15568.37 9089.63,15563.57"/>
+    </edge>
+    <edge id=":n14_3" function="internal">
+        <lane id=":n14_3_0" index="0" allow="ship" speed="8.00" length="72.86" width="50.00" shape="9083.80,15586.31 9097.81,15568.73 9110.77,15563.57 9122.67,15570.84 9133.51,15590.54"/>
     </edge>
     <edge id=":n15_0" function="internal">
         <lane id=":n15_0_0" index="0" allow="ship" speed="8.00" length="54.50" width="50.00" shape="9109.98,19949.92 9103.61,19939.04 9093.83,19932.43 9080.65,19930.09 9064.06,19932.02"/>
@@ -277,25 +284,49 @@
         <lane id=":n18_0_0" index="0" allow="ship" speed="8.00" length="19.44" width="50.00" shape="14138.86,19182.26 14120.02,19187.04"/>
     </edge>
     <edge id=":n18_1" function="internal">
-        <lane id=":n18_1_0" index="0" allow="ship" speed="8.00" length="18.93" width="12.85" shape="14163.25,19162.14 14149.58,19175.23"/>
+        <lane id=":n18_1_0" index="0" allow="ship" speed="7.32" length="18.73" width="12.85" shape="14138.86,19182.26 14138.90,19176.48 14140.70,19173.38 14144.26,19172.97 14149.58,19175.23"/>
+    </edge>
+    <edge id=":n18_2" function="internal">
+        <lane id=":n18_2_0" index="0" allow="ship" speed="8.00" length="18.93" width="12.85" shape="14163.25,19162.14 14149.58,19175.23"/>
+    </edge>
+    <edge id=":n18_3" function="internal">
+        <lane id=":n18_3_0" index="0" allow="ship" speed="8.00" length="72.87" width="50.00" shape="14163.25,19162.14 14161.78,19184.58 14154.09,19196.21 14140.16,19197.03 14120.02,19187.04"/>
     </edge>
     <edge id=":n19_0" function="internal">
         <lane id=":n19_0_0" index="0" allow="ship" speed="8.00" length="7.64" width="34.69" shape="10283.25,23976.66 10290.69,23974.89"/>
     </edge>
     <edge id=":n19_1" function="internal">
-        <lane id=":n19_1_0" index="0" allow="ship" speed="8.00" length="9.76" width="50.00" shape="10324.08,23965.53 10332.78,23969.95"/>
+        <lane id=":n19_1_0" index="0" allow="ship" speed="8.00" length="72.98" width="50.00" shape="10283.25,23976.66 10293.12,23956.41 10304.66,23948.54 10317.88,23953.06 10332.78,23969.95"/>
+    </edge>
+    <edge id=":n19_2" function="internal">
+        <lane id=":n19_2_0" index="0" allow="ship" speed="8.00" length="9.76" width="50.00" shape="10324.08,23965.53 10332.78,23969.95"/>
+    </edge>
+    <edge id=":n19_3" function="internal">
+        <lane id=":n19_3_0" index="0" allow="ship" speed="8.00" length="50.64" width="34.69" shape="10324.08,23965.53 10319.24,23980.39 10312.06,23986.90 10302.55,23985.07 10290.69,23974.89"/>
     </edge>
     <edge id=":n2_0" function="internal">
         <lane id=":n2_0_0" index="0" allow="ship" speed="8.00" length="30.99" width="50.00" shape="10816.29,3148.37 10808.15,3147.63 10801.00,3149.25 10794.84,3153.21 10789.66,3159.53"/>
     </edge>
     <edge id=":n2_1" function="internal">
-        <lane id=":n2_1_0" index="0" allow="ship" speed="8.00" length="92.91" width="50.00" shape="10747.51,3133.19 10762.88,3114.15 10781.27,3102.20 10802.68,3097.34 10827.13,3099.57"/>
+        <lane id=":n2_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="10816.29,3148.37 10800.69,3132.11 10797.30,3118.55 10806.12,3107.70 10827.13,3099.57"/>
+    </edge>
+    <edge id=":n2_2" function="internal">
+        <lane id=":n2_2_0" index="0" allow="ship" speed="8.00" length="92.91" width="50.00" shape="10747.51,3133.19 10762.88,3114.15 10781.27,3102.20 10802.68,3097.34 10827.13,3099.57"/>
+    </edge>
+    <edge id=":n2_3" function="internal">
+        <lane id=":n2_3_0" index="0" allow="ship" speed="8.00" length="72.58" width="50.00" shape="10747.51,3133.19 10767.93,3123.97 10781.76,3125.29 10789.00,3137.14 10789.66,3159.53"/>
     </edge>
     <edge id=":n20_0" function="internal">
         <lane id=":n20_0_0" index="0" allow="ship" speed="8.00" length="139.32" width="50.00" shape="5499.01,20438.66 5496.98,20398.43 5507.94,20371.18 5532.92,20355.71 5572.90,20350.82"/>
     </edge>
     <edge id=":n20_1" function="internal">
-        <lane id=":n20_1_0" index="0" allow="ship" speed="8.00" length="45.59" width="50.00" shape="5572.90,20400.81 5560.22,20402.64 5551.88,20408.13 5547.90,20417.28 5548.27,20430.10"/>
+        <lane id=":n20_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="5499.01,20438.66 5508.11,20418.05 5519.36,20409.75 5532.74,20413.76 5548.27,20430.10"/>
+    </edge>
+    <edge id=":n20_2" function="internal">
+        <lane id=":n20_2_0" index="0" allow="ship" speed="8.00" length="45.59" width="50.00" shape="5572.90,20400.81 5560.22,20402.64 5551.88,20408.13 5547.90,20417.28 5548.27,20430.10"/>
+    </edge>
+    <edge id=":n20_3" function="internal">
+        <lane id=":n20_3_0" index="0" allow="ship" speed="8.00" length="73.01" width="50.00" shape="5572.90,20400.81 5554.15,20388.31 5547.91,20375.82 5554.15,20363.32 5572.90,20350.82"/>
     </edge>
     <edge id=":n21_0" function="internal">
         <lane id=":n21_0_0" index="0" allow="ship" speed="8.00" length="79.96" width="50.00" shape="6500.41,25854.76 6495.79,25867.83 6485.78,25891.99 6475.18,25915.87 6468.82,25928.13"/>
@@ -439,7 +470,13 @@
         <lane id=":n27_0_0" index="0" allow="ship" speed="8.00" length="76.47" width="50.00" shape="21869.71,28055.41 21834.41,28055.97 21810.43,28057.66 21797.77,28060.46 21796.43,28064.39"/>
     </edge>
     <edge id=":n27_1" function="internal">
-        <lane id=":n27_1_0" index="0" allow="ship" speed="8.00" length="38.35" width="17.40" shape="21832.45,28029.67 21839.09,28032.44 21850.56,28035.14 21862.29,28037.20 21869.71,28038.01"/>
+        <lane id=":n27_1_0" index="0" allow="ship" speed="8.00" length="25.41" width="17.40" shape="21869.71,28055.41 21863.19,28051.06 21861.01,28046.71 21863.19,28042.36 21869.71,28038.01"/>
+    </edge>
+    <edge id=":n27_2" function="internal">
+        <lane id=":n27_2_0" index="0" allow="ship" speed="8.00" length="38.35" width="17.40" shape="21832.45,28029.67 21839.09,28032.44 21850.56,28035.14 21862.29,28037.20 21869.71,28038.01"/>
+    </edge>
+    <edge id=":n27_3" function="internal">
+        <lane id=":n27_3_0" index="0" allow="ship" speed="8.00" length="73.06" width="50.00" shape="21832.45,28029.67 21836.46,28051.86 21831.80,28065.04 21818.45,28069.22 21796.43,28064.39"/>
     </edge>
     <edge id=":n28_0" function="internal">
         <lane id=":n28_0_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="29462.64,23960.37 29482.21,23949.19 29496.18,23949.19 29504.57,23960.37 29507.36,23982.73"/>
@@ -475,7 +512,13 @@
         <lane id=":n3_0_0" index="0" allow="ship" speed="8.00" length="133.02" width="50.00" shape="7030.37,8252.33 7082.28,8129.86"/>
     </edge>
     <edge id=":n3_1" function="internal">
-        <lane id=":n3_1_0" index="0" allow="ship" speed="8.00" length="78.44" width="50.00" shape="7080.71,8170.84 7055.26,8174.43 7043.87,8182.94 7046.55,8196.36 7063.29,8214.71"/>
+        <lane id=":n3_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="7030.37,8252.33 7024.49,8230.58 7028.01,8217.06 7040.95,8211.77 7063.29,8214.71"/>
+    </edge>
+    <edge id=":n3_2" function="internal">
+        <lane id=":n3_2_0" index="0" allow="ship" speed="8.00" length="78.44" width="50.00" shape="7080.71,8170.84 7055.26,8174.43 7043.87,8182.94 7046.55,8196.36 7063.29,8214.71"/>
+    </edge>
+    <edge id=":n3_3" function="internal">
+        <lane id=":n3_3_0" index="0" allow="ship" speed="8.00" length="59.89" width="50.00" shape="7080.71,8170.84 7065.74,8160.01 7061.00,8149.57 7066.52,8139.52 7082.28,8129.86"/>
     </edge>
     <edge id=":n30_0" function="internal">
         <lane id=":n30_0_0" index="0" allow="ship" speed="8.00" length="149.42" width="50.00" shape="4679.30,27832.00 4529.88,27831.99"/>
@@ -574,7 +617,13 @@
         <lane id=":n37_0_0" index="0" allow="ship" speed="8.00" length="5.60" width="50.00" shape="9614.19,32602.97 9613.73,32604.57 9613.47,32605.68 9613.33,32606.81 9613.22,32608.47"/>
     </edge>
     <edge id=":n37_1" function="internal">
-        <lane id=":n37_1_0" index="0" allow="ship" speed="8.00" length="16.76" width="50.00" shape="9563.32,32605.35 9563.70,32601.34 9564.36,32597.03 9565.22,32592.76 9566.22,32588.86"/>
+        <lane id=":n37_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="9614.19,32602.97 9596.91,32617.43 9583.15,32619.90 9572.92,32610.38 9566.22,32588.86"/>
+    </edge>
+    <edge id=":n37_2" function="internal">
+        <lane id=":n37_2_0" index="0" allow="ship" speed="8.00" length="16.76" width="50.00" shape="9563.32,32605.35 9563.70,32601.34 9564.36,32597.03 9565.22,32592.76 9566.22,32588.86"/>
+    </edge>
+    <edge id=":n37_3" function="internal">
+        <lane id=":n37_3_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="9563.32,32605.35 9576.96,32587.41 9589.83,32581.96 9601.91,32588.97 9613.22,32608.47"/>
     </edge>
     <edge id=":n38_0" function="internal">
         <lane id=":n38_0_0" index="0" allow="ship" speed="8.00" length="112.72" width="50.00" shape="9323.91,36490.75 9327.52,36378.08"/>
@@ -634,13 +683,25 @@
         <lane id=":n4_0_0" index="0" allow="ship" speed="8.00" length="38.23" width="50.00" shape="13931.11,8384.06 13928.03,8390.74 13922.31,8401.02 13916.18,8411.06 13911.88,8417.02"/>
     </edge>
     <edge id=":n4_1" function="internal">
-        <lane id=":n4_1_0" index="0" allow="ship" speed="8.00" length="12.89" width="50.00" shape="13876.52,8381.66 13878.83,8379.13 13880.55,8376.65 13881.86,8373.93 13882.93,8370.68"/>
+        <lane id=":n4_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="13931.11,8384.06 13914.04,8398.78 13900.33,8401.46 13889.96,8392.09 13882.93,8370.68"/>
+    </edge>
+    <edge id=":n4_2" function="internal">
+        <lane id=":n4_2_0" index="0" allow="ship" speed="8.00" length="12.89" width="50.00" shape="13876.52,8381.66 13878.83,8379.13 13880.55,8376.65 13881.86,8373.93 13882.93,8370.68"/>
+    </edge>
+    <edge id=":n4_3" function="internal">
+        <lane id=":n4_3_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="13876.52,8381.66 13898.62,8377.24 13911.88,8381.66 13916.30,8394.92 13911.88,8417.02"/>
     </edge>
     <edge id=":n40_0" function="internal">
         <lane id=":n40_0_0" index="0" allow="ship" speed="8.00" length="82.69" width="50.00" shape="16125.77,34762.46 16111.48,34765.33 16084.64,34771.39 16058.08,34776.79 16044.61,34777.67"/>
     </edge>
     <edge id=":n40_1" function="internal">
-        <lane id=":n40_1_0" index="0" allow="ship" speed="8.00" length="48.67" width="7.43" shape="16079.87,34742.41 16087.46,34747.93 16097.65,34751.88 16110.42,34754.24 16125.77,34755.03"/>
+        <lane id=":n40_1_0" index="0" allow="ship" speed="5.56" length="10.85" width="7.43" shape="16125.77,34762.46 16122.98,34760.60 16122.05,34758.74 16122.98,34756.89 16125.77,34755.03"/>
+    </edge>
+    <edge id=":n40_2" function="internal">
+        <lane id=":n40_2_0" index="0" allow="ship" speed="8.00" length="48.67" width="7.43" shape="16079.87,34742.41 16087.46,34747.93 16097.65,34751.88 16110.42,34754.24 16125.77,34755.03"/>
+    </edge>
+    <edge id=":n40_3" function="internal">
+        <lane id=":n40_3_0" index="0" allow="ship" speed="8.00" length="72.82" width="50.00" shape="16079.87,34742.41 16084.27,34764.45 16079.87,34777.67 16066.64,34782.08 16044.61,34777.67"/>
     </edge>
     <edge id=":n41_0" function="internal">
         <lane id=":n41_0_0" index="0" allow="ship" speed="5.56" length="10.85" width="7.43" shape="16540.40,34755.03 16543.18,34756.89 16544.11,34758.74 16543.18,34760.60 16540.40,34762.46"/>
@@ -676,7 +737,13 @@
         <lane id=":n43_0_0" index="0" allow="ship" speed="8.00" length="24.03" width="50.00" shape="13659.67,36702.36 13655.25,36699.71 13649.63,36695.79 13644.18,36691.62 13640.29,36688.23"/>
     </edge>
     <edge id=":n43_1" function="internal">
-        <lane id=":n43_1_0" index="0" allow="ship" speed="8.00" length="8.07" width="50.00" shape="13675.54,36652.96 13677.25,36654.64 13678.51,36655.69 13679.91,36656.56 13682.03,36657.64"/>
+        <lane id=":n43_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="13659.67,36702.36 13648.49,36682.80 13648.49,36668.82 13659.67,36660.44 13682.03,36657.64"/>
+    </edge>
+    <edge id=":n43_2" function="internal">
+        <lane id=":n43_2_0" index="0" allow="ship" speed="8.00" length="8.07" width="50.00" shape="13675.54,36652.96 13677.25,36654.64 13678.51,36655.69 13679.91,36656.56 13682.03,36657.64"/>
+    </edge>
+    <edge id=":n43_3" function="internal">
+        <lane id=":n43_3_0" index="0" allow="ship" speed="8.00" length="72.83" width="50.00" shape="13675.54,36652.96 13679.95,36675.00 13675.55,36688.23 13662.32,36692.64 13640.29,36688.23"/>
     </edge>
     <edge id=":n44_0" function="internal">
         <lane id=":n44_0_0" index="0" allow="ship" speed="8.00" length="73.00" width="50.00" shape="14633.82,37133.54 14645.00,37153.11 14645.00,37167.08 14633.82,37175.46 14611.47,37178.25"/>
@@ -688,25 +755,49 @@
         <lane id=":n46_0_0" index="0" allow="ship" speed="8.00" length="7.72" width="19.66" shape="238.52,36928.89 237.00,36927.63 235.34,36926.73 233.53,36926.19 231.56,36926.01"/>
     </edge>
     <edge id=":n46_1" function="internal">
-        <lane id=":n46_1_0" index="0" allow="ship" speed="8.00" length="22.82" width="19.66" shape="231.56,36906.36 236.43,36907.21 242.54,36909.35 248.37,36912.15 252.42,36914.98"/>
+        <lane id=":n46_1_0" index="0" allow="ship" speed="8.00" length="28.71" width="19.66" shape="238.52,36928.89 236.78,36920.20 238.52,36914.98 243.73,36913.25 252.42,36914.98"/>
+    </edge>
+    <edge id=":n46_2" function="internal">
+        <lane id=":n46_2_0" index="0" allow="ship" speed="8.00" length="22.82" width="19.66" shape="231.56,36906.36 236.43,36907.21 242.54,36909.35 248.37,36912.15 252.42,36914.98"/>
+    </edge>
+    <edge id=":n46_3" function="internal">
+        <lane id=":n46_3_0" index="0" allow="ship" speed="8.00" length="28.69" width="19.66" shape="231.56,36906.36 238.93,36911.27 241.39,36916.18 238.93,36921.09 231.56,36926.01"/>
     </edge>
     <edge id=":n47_0" function="internal">
         <lane id=":n47_0_0" index="0" allow="ship" speed="8.00" length="15.95" width="19.66" shape="466.23,37177.17 471.90,37162.27"/>
     </edge>
     <edge id=":n47_1" function="internal">
-        <lane id=":n47_1_0" index="0" allow="ship" speed="8.00" length="15.21" width="50.00" shape="485.80,37148.37 495.76,37136.87"/>
+        <lane id=":n47_1_0" index="0" allow="ship" speed="8.00" length="72.96" width="50.00" shape="466.23,37177.17 458.50,37156.02 460.85,37142.26 473.27,37135.87 495.76,37136.87"/>
+    </edge>
+    <edge id=":n47_2" function="internal">
+        <lane id=":n47_2_0" index="0" allow="ship" speed="8.00" length="15.21" width="50.00" shape="485.80,37148.37 495.76,37136.87"/>
+    </edge>
+    <edge id=":n47_3" function="internal">
+        <lane id=":n47_3_0" index="0" allow="ship" speed="8.00" length="28.70" width="19.66" shape="485.80,37148.37 487.53,37157.05 485.80,37162.27 480.59,37164.00 471.90,37162.27"/>
     </edge>
     <edge id=":n48_0" function="internal">
         <lane id=":n48_0_0" index="0" allow="ship" speed="8.00" length="7.93" width="50.00" shape="6480.29,36941.18 6477.94,36941.20 6476.33,36941.34 6474.76,36941.71 6472.52,36942.42"/>
     </edge>
     <edge id=":n48_1" function="internal">
-        <lane id=":n48_1_0" index="0" allow="ship" speed="8.00" length="23.65" width="50.00" shape="6456.99,36894.99 6461.93,36893.71 6468.54,36892.48 6475.21,36891.55 6480.29,36891.18"/>
+        <lane id=":n48_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="6480.29,36941.18 6461.54,36928.68 6455.29,36916.18 6461.54,36903.68 6480.29,36891.18"/>
+    </edge>
+    <edge id=":n48_2" function="internal">
+        <lane id=":n48_2_0" index="0" allow="ship" speed="8.00" length="23.65" width="50.00" shape="6456.99,36894.99 6461.93,36893.71 6468.54,36892.48 6475.21,36891.55 6480.29,36891.18"/>
+    </edge>
+    <edge id=":n48_3" function="internal">
+        <lane id=":n48_3_0" index="0" allow="ship" speed="8.00" length="72.89" width="50.00" shape="6456.99,36894.99 6478.66,36901.02 6488.47,36910.94 6486.43,36924.74 6472.52,36942.42"/>
     </edge>
     <edge id=":n49_0" function="internal">
         <lane id=":n49_0_0" index="0" allow="ship" speed="8.00" length="6.00" width="50.00" shape="10044.92,41002.52 10044.54,41000.78 10044.25,40999.59 10043.85,40998.44 10043.15,40996.80"/>
     </edge>
     <edge id=":n49_1" function="internal">
-        <lane id=":n49_1_0" index="0" allow="ship" speed="8.00" length="17.93" width="50.00" shape="10088.49,40976.73 10090.24,40980.54 10091.77,40985.04 10093.00,40989.64 10093.87,40993.77"/>
+        <lane id=":n49_1_0" index="0" allow="ship" speed="8.00" length="72.62" width="50.00" shape="10044.92,41002.52 10053.88,40981.98 10065.02,40973.67 10078.36,40977.60 10093.87,40993.77"/>
+    </edge>
+    <edge id=":n49_2" function="internal">
+        <lane id=":n49_2_0" index="0" allow="ship" speed="8.00" length="17.93" width="50.00" shape="10088.49,40976.73 10090.24,40980.54 10091.77,40985.04 10093.00,40989.64 10093.87,40993.77"/>
+    </edge>
+    <edge id=":n49_3" function="internal">
+        <lane id=":n49_3_0" index="0" allow="ship" speed="8.00" length="72.41" width="50.00" shape="10088.49,40976.73 10084.68,40998.75 10075.86,41009.43 10062.01,41008.79 10043.15,40996.80"/>
     </edge>
     <edge id=":n5_0" function="internal">
         <lane id=":n5_0_0" index="0" allow="ship" speed="8.00" length="85.12" width="50.00" shape="10840.60,11488.30 10831.43,11499.79 10814.54,11521.96 10797.88,11544.30 10789.41,11556.30"/>
@@ -883,13 +974,25 @@
         <lane id=":n58_0_0" index="0" allow="ship" speed="8.00" length="81.57" width="50.00" shape="19720.17,48936.15 19706.19,48933.54 19679.77,48929.09 19653.54,48924.30 19640.13,48920.70"/>
     </edge>
     <edge id=":n58_1" function="internal">
-        <lane id=":n58_1_0" index="0" allow="ship" speed="8.00" length="62.12" width="25.30" shape="19673.38,48883.36 19682.85,48889.12 19700.37,48898.69 19718.07,48907.94 19728.09,48912.74"/>
+        <lane id=":n58_1_0" index="0" allow="ship" speed="8.00" length="36.08" width="25.30" shape="19720.17,48936.15 19713.38,48927.33 19712.43,48920.49 19717.33,48915.63 19728.09,48912.74"/>
+    </edge>
+    <edge id=":n58_2" function="internal">
+        <lane id=":n58_2_0" index="0" allow="ship" speed="8.00" length="62.12" width="25.30" shape="19673.38,48883.36 19682.85,48889.12 19700.37,48898.69 19718.07,48907.94 19728.09,48912.74"/>
+    </edge>
+    <edge id=":n58_3" function="internal">
+        <lane id=":n58_3_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="19673.38,48883.36 19679.07,48905.17 19675.43,48918.66 19662.45,48923.84 19640.13,48920.70"/>
     </edge>
     <edge id=":n59_0" function="internal">
         <lane id=":n59_0_0" index="0" allow="ship" speed="8.00" length="114.57" width="50.00" shape="7903.83,46077.55 7896.89,46047.25 7900.99,46021.43 7916.13,46000.08 7942.32,45983.20"/>
     </edge>
     <edge id=":n59_1" function="internal">
-        <lane id=":n59_1_0" index="0" allow="ship" speed="8.00" length="38.22" width="50.00" shape="7963.28,46028.60 7954.56,46034.22 7949.50,46041.34 7948.09,46049.96 7950.35,46060.08"/>
+        <lane id=":n59_1_0" index="0" allow="ship" speed="8.00" length="72.56" width="50.00" shape="7903.83,46077.55 7908.91,46055.74 7918.36,46045.56 7932.17,46047.01 7950.35,46060.08"/>
+    </edge>
+    <edge id=":n59_2" function="internal">
+        <lane id=":n59_2_0" index="0" allow="ship" speed="8.00" length="38.22" width="50.00" shape="7963.28,46028.60 7954.56,46034.22 7949.50,46041.34 7948.09,46049.96 7950.35,46060.08"/>
+    </edge>
+    <edge id=":n59_3" function="internal">
+        <lane id=":n59_3_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="7963.28,46028.60 7941.01,46025.11 7930.10,46016.38 7930.54,46002.41 7942.32,45983.20"/>
     </edge>
     <edge id=":n6_0" function="internal">
         <lane id=":n6_0_0" index="0" allow="ship" speed="8.00" length="46.77" width="50.00" shape="9803.36,13717.78 9801.55,13705.09 9796.12,13696.03 9787.05,13690.59 9774.37,13688.78"/>
@@ -949,7 +1052,13 @@
         <lane id=":n61_0_0" index="0" allow="ship" speed="8.00" length="39.50" width="25.30" shape="25195.12,52484.72 25180.55,52494.73 25170.59,52502.12 25165.23,52506.88 25164.47,52509.00"/>
     </edge>
     <edge id=":n61_1" function="internal">
-        <lane id=":n61_1_0" index="0" allow="ship" speed="8.00" length="17.22" width="6.34" shape="25176.32,52486.63 25178.33,52486.68 25181.57,52485.53 25186.04,52483.17 25191.73,52479.60"/>
+        <lane id=":n61_1_0" index="0" allow="ship" speed="5.09" length="8.96" width="6.34" shape="25195.12,52484.72 25192.35,52484.71 25190.86,52483.85 25190.66,52482.15 25191.73,52479.60"/>
+    </edge>
+    <edge id=":n61_2" function="internal">
+        <lane id=":n61_2_0" index="0" allow="ship" speed="8.00" length="17.22" width="6.34" shape="25176.32,52486.63 25178.33,52486.68 25181.57,52485.53 25186.04,52483.17 25191.73,52479.60"/>
+    </edge>
+    <edge id=":n61_3" function="internal">
+        <lane id=":n61_3_0" index="0" allow="ship" speed="8.00" length="36.98" width="25.30" shape="25176.32,52486.63 25181.75,52496.67 25181.58,52503.75 25175.82,52507.86 25164.47,52509.00"/>
     </edge>
     <edge id=":n62_0" function="internal">
         <lane id=":n62_0_0" index="0" allow="ship" speed="5.74" length="11.51" width="7.88" shape="31160.23,49858.03 31163.71,49857.34 31165.80,49858.03 31166.50,49860.12 31165.80,49863.61"/>
@@ -958,7 +1067,13 @@
         <lane id=":n63_0_0" index="0" allow="ship" speed="8.00" length="8.30" width="50.00" shape="12200.95,49147.18 12200.68,49144.73 12200.55,49143.05 12200.50,49141.36 12200.49,49138.90"/>
     </edge>
     <edge id=":n63_1" function="internal">
-        <lane id=":n63_1_0" index="0" allow="ship" speed="8.00" length="2.77" width="50.00" shape="12250.49,49138.90 12250.49,49139.72 12250.51,49140.28 12250.55,49140.84 12250.64,49141.66"/>
+        <lane id=":n63_1_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="12200.95,49147.18 12211.30,49127.16 12223.03,49119.57 12236.15,49124.40 12250.64,49141.66"/>
+    </edge>
+    <edge id=":n63_2" function="internal">
+        <lane id=":n63_2_0" index="0" allow="ship" speed="8.00" length="2.77" width="50.00" shape="12250.49,49138.90 12250.49,49139.72 12250.51,49140.28 12250.55,49140.84 12250.64,49141.66"/>
+    </edge>
+    <edge id=":n63_3" function="internal">
+        <lane id=":n63_3_0" index="0" allow="ship" speed="8.00" length="73.02" width="50.00" shape="12250.49,49138.90 12237.99,49157.65 12225.49,49163.89 12212.99,49157.65 12200.49,49138.90"/>
     </edge>
     <edge id=":n64_0" function="internal">
         <lane id=":n64_0_0" index="0" allow="ship" speed="8.00" length="64.68" width="50.00" shape="12708.67,53492.72 12697.84,53489.59 12677.32,53485.91 12656.57,53482.84 12645.06,53481.55"/>
@@ -1045,7 +1160,13 @@
         <lane id=":n67_0_0" index="0" allow="ship" speed="8.00" length="51.63" width="50.00" shape="8154.07,56359.73 8159.42,56308.37"/>
     </edge>
     <edge id=":n67_1" function="internal">
-        <lane id=":n67_1_0" index="0" allow="ship" speed="8.00" length="194.57" width="50.00" shape="8154.24,56358.04 8225.06,56353.17 8249.51,56343.47 8227.58,56328.94 8159.29,56309.57"/>
+        <lane id=":n67_1_0" index="0" allow="ship" speed="8.00" length="73.64" width="50.00" shape="8154.07,56359.73 8136.57,56345.23 8131.60,56332.04 8139.18,56320.15 8159.29,56309.57"/>
+    </edge>
+    <edge id=":n67_2" function="internal">
+        <lane id=":n67_2_0" index="0" allow="ship" speed="8.00" length="194.57" width="50.00" shape="8154.24,56358.04 8225.06,56353.17 8249.51,56343.47 8227.58,56328.94 8159.29,56309.57"/>
+    </edge>
+    <edge id=":n67_3" function="internal">
+        <lane id=":n67_3_0" index="0" allow="ship" speed="8.00" length="72.92" width="50.00" shape="8154.24,56358.04 8136.91,56343.68 8132.00,56330.62 8139.50,56318.85 8159.42,56308.37"/>
     </edge>
     <edge id=":n68_0" function="internal">
         <lane id=":n68_0_0" index="0" allow="ship" speed="8.00" length="28.23" width="19.34" shape="5280.77,55860.35 5272.23,55862.06 5267.10,55860.35 5265.39,55855.22 5267.10,55846.68"/>
@@ -1090,7 +1211,13 @@
         <lane id=":n8_0_0" index="0" allow="ship" speed="8.00" length="16.62" width="50.00" shape="18700.97,15590.40 18696.32,15606.35"/>
     </edge>
     <edge id=":n8_1" function="internal">
-        <lane id=":n8_1_0" index="0" allow="ship" speed="8.00" length="16.47" width="18.70" shape="18701.58,15556.11 18697.45,15572.05"/>
+        <lane id=":n8_1_0" index="0" allow="ship" speed="8.00" length="27.28" width="18.70" shape="18700.97,15590.40 18693.21,15587.13 18690.04,15582.99 18691.45,15577.96 18697.45,15572.05"/>
+    </edge>
+    <edge id=":n8_2" function="internal">
+        <lane id=":n8_2_0" index="0" allow="ship" speed="8.00" length="16.47" width="18.70" shape="18701.58,15556.11 18697.45,15572.05"/>
+    </edge>
+    <edge id=":n8_3" function="internal">
+        <lane id=":n8_3_0" index="0" allow="ship" speed="8.00" length="73.77" width="50.00" shape="18701.58,15556.11 18719.10,15570.64 18724.07,15583.86 18716.48,15595.76 18696.32,15606.35"/>
     </edge>
     <edge id=":n9_0" function="internal">
         <lane id=":n9_0_0" index="0" allow="ship" speed="8.00" length="72.82" width="50.00" shape="4536.96,13441.69 4532.55,13419.66 4536.96,13406.43 4550.18,13402.03 4572.22,13406.43"/>
@@ -2065,7 +2192,7 @@
     <junction id="n13" type="unregulated" x="13184.35" y="17259.51" incLanes="-e18_0 e16_0 e12_0" intLanes=":n13_0_0 :n13_1_0 :n13_2_0 :n13_3_0 :n13_4_0 :n13_5_0 :n13_6_0 :n13_7_0 :n13_8_0" shape="13136.83,17307.67 13231.60,17312.90 13232.69,17310.07 13233.90,17309.35 13235.56,17309.10 13236.37,17209.93 13228.07,17209.65 13221.93,17208.95 13217.96,17207.84 13216.14,17206.31 13123.95,17241.10 13129.51,17257.86 13133.22,17273.79 13135.51,17290.03">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n14" type="unregulated" x="9109.19" y="15581.51" incLanes="e13_0 -e14_0" intLanes=":n14_0_0 :n14_1_0" shape="9158.42,15592.65 9066.60,15553.84 9062.98,15562.47 9060.86,15568.57 9059.69,15574.89 9058.89,15584.20">
+    <junction id="n14" type="unregulated" x="9109.19" y="15581.51" incLanes="e13_0 -e14_0" intLanes=":n14_0_0 :n14_1_0 :n14_2_0 :n14_3_0" shape="9158.42,15592.65 9066.60,15553.84 9062.98,15562.47 9060.86,15568.57 9059.69,15574.89 9058.89,15584.20">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n15" type="unregulated" x="9109.19" y="19896.38" incLanes="-e21_0 e14_0 -e20_0" intLanes=":n15_0_0 :n15_1_0 :n15_2_0 :n15_3_0 :n15_4_0 :n15_5_0 :n15_6_0 :n15_7_0 :n15_8_0" shape="9093.38,19955.01 9157.48,19935.32 9153.54,19913.31 9151.63,19886.36 9150.09,19859.31 9147.25,19837.01 9050.86,19854.20 9050.43,19857.24 9049.38,19858.21 9047.79,19858.81 9069.48,19956.43 9079.45,19954.45 9086.76,19953.56 9091.40,19953.75">
@@ -2077,16 +2204,16 @@
     <junction id="n17" type="unregulated" x="17499.23" y="23731.83" incLanes="-e26_0 e17_0 e19_0" intLanes=":n17_0_0 :n17_1_0 :n17_2_0 :n17_3_0 :n17_4_0 :n17_5_0 :n17_6_0 :n17_7_0 :n17_8_0" shape="17449.23,23731.79 17549.23,23731.85 17543.07,23552.30 17443.13,23555.75 17441.76,23556.04 17419.56,23564.78 17428.06,23597.17 17437.83,23647.63 17445.88,23698.42">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n18" type="unregulated" x="14143.21" y="19177.24" incLanes="-e19_0 e18_0" intLanes=":n18_0_0 :n18_1_0" shape="14133.48,19185.79 14154.95,19171.70 14156.72,19163.91 14169.81,19160.76 14182.97,19157.57 14184.93,19149.66 14098.35,19199.52 14106.32,19202.07 14115.48,19192.93 14124.85,19183.64">
+    <junction id="n18" type="unregulated" x="14143.21" y="19177.24" incLanes="-e19_0 e18_0" intLanes=":n18_0_0 :n18_1_0 :n18_2_0 :n18_3_0" shape="14133.48,19185.79 14154.95,19171.70 14156.72,19163.91 14169.81,19160.76 14182.97,19157.57 14184.93,19149.66 14098.35,19199.52 14106.32,19202.07 14115.48,19192.93 14124.85,19183.64">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n19" type="unregulated" x="10307.77" y="23971.55" incLanes="-e27_0 e21_0" intLanes=":n19_0_0 :n19_1_0" shape="10258.48,23980.01 10357.55,23966.60 10354.78,23963.19 10349.65,23963.62 10344.28,23964.10 10340.78,23960.84 10273.99,23979.57">
+    <junction id="n19" type="unregulated" x="10307.77" y="23971.55" incLanes="-e27_0 e21_0" intLanes=":n19_0_0 :n19_1_0 :n19_2_0 :n19_3_0" shape="10258.48,23980.01 10357.55,23966.60 10354.78,23963.19 10349.65,23963.62 10344.28,23964.10 10340.78,23960.84 10273.99,23979.57">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n2" type="unregulated" x="10787.20" y="3116.30" incLanes="-e2_0 -e1_0" intLanes=":n2_0_0 :n2_1_0" shape="10810.86,3172.78 10832.56,3075.16 10799.91,3072.18 10771.33,3078.65 10746.79,3094.57 10726.31,3119.94">
+    <junction id="n2" type="unregulated" x="10787.20" y="3116.30" incLanes="-e2_0 -e1_0" intLanes=":n2_0_0 :n2_1_0 :n2_2_0 :n2_3_0" shape="10810.86,3172.78 10832.56,3075.16 10799.91,3072.18 10771.33,3078.65 10746.79,3094.57 10726.31,3119.94">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n20" type="unregulated" x="5513.46" y="20375.82" incLanes="-e23_0 -e22_0" intLanes=":n20_0_0 :n20_1_0" shape="5474.38,20442.95 5572.90,20425.81 5572.90,20325.82">
+    <junction id="n20" type="unregulated" x="5513.46" y="20375.82" incLanes="-e23_0 -e22_0" intLanes=":n20_0_0 :n20_1_0 :n20_2_0 :n20_3_0" shape="5474.38,20442.95 5572.90,20425.81 5572.90,20325.82">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n21" type="unregulated" x="6472.32" y="25889.27" incLanes="e24_0 e23_0 -e31_0" intLanes=":n21_0_0 :n21_1_0 :n21_2_0 :n21_3_0 :n21_4_0 :n21_5_0 :n21_6_0 :n21_7_0 :n21_8_0" shape="6525.87,25850.57 6417.93,25868.33 6417.73,25871.99 6416.98,25873.61 6415.78,25875.10 6486.49,25945.81 6499.80,25926.97 6512.00,25900.90 6521.29,25873.47">
@@ -2107,7 +2234,7 @@
     <junction id="n26" type="unregulated" x="15821.22" y="34519.03" incLanes="-e44_0 e28_0 -e43_0" intLanes=":n26_0_0 :n26_1_0 :n26_2_0 :n26_3_0 :n26_4_0 :n26_5_0 :n26_6_0 :n26_7_0 :n26_8_0" shape="15788.70,34557.22 15859.42,34486.52 15852.86,34485.96 15847.16,34493.35 15841.62,34500.60 15835.54,34499.61 15803.78,34530.41 15804.41,34537.72 15796.18,34543.87 15787.97,34549.99">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n27" type="unregulated" x="21814.11" y="28046.71" incLanes="-e38_0 e29_0" intLanes=":n27_0_0 :n27_1_0" shape="21869.71,28064.11 21869.71,28029.31 21862.59,28027.91 21858.74,28024.15 21855.57,28018.73 21850.46,28012.31 21778.43,28081.74">
+    <junction id="n27" type="unregulated" x="21814.11" y="28046.71" incLanes="-e38_0 e29_0" intLanes=":n27_0_0 :n27_1_0 :n27_2_0 :n27_3_0" shape="21869.71,28064.11 21869.71,28029.31 21862.59,28027.91 21858.74,28024.15 21855.57,28018.73 21850.46,28012.31 21778.43,28081.74">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n28" type="unregulated" x="29485.00" y="23971.55" incLanes="-e30_0" intLanes=":n28_0_0" shape="29485.00,23971.55 29440.28,23949.19 29485.00,23971.55">
@@ -2116,7 +2243,7 @@
     <junction id="n29" type="unregulated" x="28526.14" y="25889.27" incLanes="-e33_0 e30_0 -e32_0" intLanes=":n29_0_0 :n29_1_0 :n29_2_0 :n29_3_0 :n29_4_0 :n29_5_0 :n29_6_0 :n29_7_0 :n29_8_0" shape="28517.52,25958.52 28595.60,25896.06 28591.14,25890.15 28588.18,25885.47 28586.73,25882.02 28586.78,25879.79 28497.34,25835.07 28489.46,25848.62 28481.44,25857.62 28471.58,25864.97 28458.15,25873.54 28512.23,25957.66 28515.07,25956.90 28516.34,25957.41">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n3" type="unregulated" x="6951.75" y="8150.33" incLanes="-e4_0 e1_0" intLanes=":n3_0_0 :n3_1_0" shape="7013.90,8271.15 7079.75,8195.89 7083.23,8104.88">
+    <junction id="n3" type="unregulated" x="6951.75" y="8150.33" incLanes="-e4_0 e1_0" intLanes=":n3_0_0 :n3_1_0 :n3_2_0 :n3_3_0" shape="7013.90,8271.15 7079.75,8195.89 7083.23,8104.88">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n30" type="unregulated" x="4554.59" y="27807.00" incLanes="-e36_0 e31_0 e35_0" intLanes=":n30_0_0 :n30_1_0 :n30_2_0 :n30_3_0 :n30_4_0 :n30_5_0 :n30_6_0 :n30_7_0 :n30_8_0" shape="4679.30,27857.00 4679.30,27757.00 4677.01,27756.29 4677.14,27755.40 4678.13,27754.17 4607.42,27683.46 4591.36,27702.41 4571.40,27726.86 4550.06,27747.99 4529.88,27757.00 4529.88,27856.99">
@@ -2140,7 +2267,7 @@
     <junction id="n36" type="unregulated" x="12704.92" y="28526.14" incLanes="e40_0" intLanes=":n36_0_0" shape="12704.92,28526.14 12704.92,28476.14 12704.92,28526.14">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n37" type="unregulated" x="9588.62" y="32601.31" incLanes="e41_0 -e42_0" intLanes=":n37_0_0 :n37_1_0" shape="9638.17,32610.03 9542.24,32581.81 9540.40,32588.19 9539.38,32592.64 9538.82,32597.16 9538.37,32603.79">
+    <junction id="n37" type="unregulated" x="9588.62" y="32601.31" incLanes="e41_0 -e42_0" intLanes=":n37_0_0 :n37_1_0 :n37_2_0 :n37_3_0" shape="9638.17,32610.03 9542.24,32581.81 9540.40,32588.19 9539.38,32592.64 9538.82,32597.16 9538.37,32603.79">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n38" type="unregulated" x="9348.90" y="36436.75" incLanes="-e47_0 -e46_0 e42_0" intLanes=":n38_0_0 :n38_1_0 :n38_2_0 :n38_3_0 :n38_4_0 :n38_5_0 :n38_6_0 :n38_7_0 :n38_8_0" shape="9298.91,36490.75 9398.90,36490.75 9400.71,36487.75 9402.96,36487.00 9406.13,36486.75 9406.13,36386.75 9403.19,36385.75 9402.52,36384.51 9402.38,36382.76 9302.57,36376.52">
@@ -2149,10 +2276,10 @@
     <junction id="n39" type="unregulated" x="13424.07" y="36436.75" incLanes="-e48_0 e43_0 e46_0" intLanes=":n39_0_0 :n39_1_0 :n39_2_0 :n39_3_0 :n39_4_0 :n39_5_0 :n39_6_0 :n39_7_0 :n39_8_0" shape="13405.73,36489.12 13476.44,36418.43 13472.76,36414.45 13470.39,36411.21 13469.36,36408.72 13469.65,36406.97 13436.53,36383.62 13434.93,36384.99 13432.35,36385.97 13428.78,36386.56 13424.22,36386.75 13424.22,36486.75">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n4" type="unregulated" x="13903.50" y="8390.04" incLanes="e3_0 -e5_0" intLanes=":n4_0_0 :n4_1_0" shape="13955.19,8390.75 13858.84,8363.99 13929.55,8434.70 13940.08,8423.76 13946.49,8415.13 13950.85,8405.29">
+    <junction id="n4" type="unregulated" x="13903.50" y="8390.04" incLanes="e3_0 -e5_0" intLanes=":n4_0_0 :n4_1_0 :n4_2_0 :n4_3_0" shape="13955.19,8390.75 13858.84,8363.99 13929.55,8434.70 13940.08,8423.76 13946.49,8415.13 13950.85,8405.29">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n40" type="unregulated" x="16060.94" y="34758.74" incLanes="-e45_0 e44_0" intLanes=":n40_0_0 :n40_1_0" shape="16125.77,34766.17 16125.77,34751.31 16123.38,34749.65 16117.88,34744.67 16109.27,34736.36 16097.53,34724.73 16026.93,34795.36 16046.32,34798.25 16073.61,34787.39 16102.27,34773.22">
+    <junction id="n40" type="unregulated" x="16060.94" y="34758.74" incLanes="-e45_0 e44_0" intLanes=":n40_0_0 :n40_1_0 :n40_2_0 :n40_3_0" shape="16125.77,34766.17 16125.77,34751.31 16123.38,34749.65 16117.88,34744.67 16109.27,34736.36 16097.53,34724.73 16026.93,34795.36 16046.32,34798.25 16073.61,34787.39 16102.27,34773.22">
         <param key="kind" value="terminal:FAIRWY"/>
     </junction>
     <junction id="n41" type="unregulated" x="16540.37" y="34758.74" incLanes="e45_0" intLanes=":n41_0_0" shape="16540.37,34758.74 16540.37,34751.31 16540.37,34758.74">
@@ -2161,7 +2288,7 @@
     <junction id="n42" type="unregulated" x="9348.90" y="36916.18" incLanes="-e54_0 e47_0 e52_0" intLanes=":n42_0_0 :n42_1_0 :n42_2_0 :n42_3_0 :n42_4_0 :n42_5_0 :n42_6_0 :n42_7_0 :n42_8_0" shape="9315.51,36969.93 9408.81,36942.31 9404.26,36923.20 9401.17,36902.63 9399.42,36881.88 9398.87,36862.18 9298.93,36862.18 9297.93,36865.18 9296.68,36865.93 9294.93,36866.18 9294.93,36966.18 9303.41,36966.42 9309.67,36967.12 9313.70,36968.29">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n43" type="unregulated" x="13663.78" y="36676.47" incLanes="-e49_0 e48_0" intLanes=":n43_0_0 :n43_1_0" shape="13648.49,36724.73 13693.21,36635.28 13622.61,36705.91 13629.42,36712.62 13634.43,36716.88 13640.00,36720.36">
+    <junction id="n43" type="unregulated" x="13663.78" y="36676.47" incLanes="-e49_0 e48_0" intLanes=":n43_0_0 :n43_1_0 :n43_2_0 :n43_3_0" shape="13648.49,36724.73 13693.21,36635.28 13622.61,36705.91 13629.42,36712.62 13634.43,36716.88 13640.00,36720.36">
         <param key="kind" value="terminal:FAIRWY"/>
     </junction>
     <junction id="n44" type="unregulated" x="14622.64" y="37155.90" incLanes="e49_0" intLanes=":n44_0_0" shape="14622.65,37155.89 14645.00,37111.18 14622.64,37155.91">
@@ -2170,16 +2297,16 @@
     <junction id="n45" type="unregulated" x="0.00" y="36916.18" incLanes="-e50_0" intLanes=":n45_0_0" shape="-0.00,36916.18 0.00,36896.52 0.00,36935.84">
         <param key="kind" value="terminal:track"/>
     </junction>
-    <junction id="n46" type="unregulated" x="239.72" y="36916.18" incLanes="-e51_0 e50_0" intLanes=":n46_0_0 :n46_1_0" shape="231.56,36935.84 259.37,36908.03 252.65,36901.75 247.12,36898.29 240.76,36896.83 231.56,36896.53">
+    <junction id="n46" type="unregulated" x="239.72" y="36916.18" incLanes="-e51_0 e50_0" intLanes=":n46_0_0 :n46_1_0 :n46_2_0 :n46_3_0" shape="231.56,36935.84 259.37,36908.03 252.65,36901.75 247.12,36898.29 240.76,36896.83 231.56,36896.53">
         <param key="kind" value="terminal:track"/>
     </junction>
-    <junction id="n47" type="unregulated" x="479.43" y="37155.90" incLanes="e53_0 e51_0" intLanes=":n47_0_0 :n47_1_0" shape="451.45,37197.34 510.54,37116.71 492.75,37141.42 464.95,37169.22 465.69,37177.01 457.54,37184.07 449.71,37190.74">
+    <junction id="n47" type="unregulated" x="479.43" y="37155.90" incLanes="e53_0 e51_0" intLanes=":n47_0_0 :n47_1_0 :n47_2_0 :n47_3_0" shape="451.45,37197.34 510.54,37116.71 492.75,37141.42 464.95,37169.22 465.69,37177.01 457.54,37184.07 449.71,37190.74">
         <param key="kind" value="terminal:track"/>
     </junction>
-    <junction id="n48" type="unregulated" x="6472.32" y="36916.18" incLanes="-e52_0 -e53_0" intLanes=":n48_0_0 :n48_1_0" shape="6480.29,36966.18 6480.29,36866.18 6470.89,36866.26 6464.44,36866.81 6458.15,36868.30 6449.22,36871.22">
+    <junction id="n48" type="unregulated" x="6472.32" y="36916.18" incLanes="-e52_0 -e53_0" intLanes=":n48_0_0 :n48_1_0 :n48_2_0 :n48_3_0" shape="6480.29,36966.18 6480.29,36866.18 6470.89,36866.26 6464.44,36866.81 6458.15,36868.30 6449.22,36871.22">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n49" type="unregulated" x="10068.05" y="40991.35" incLanes="-e55_0 e54_0" intLanes=":n49_0_0 :n49_1_0" shape="10020.29,41006.92 10118.48,40989.37 10117.32,40982.32 10116.36,40977.47 10114.71,40972.87 10111.45,40966.57">
+    <junction id="n49" type="unregulated" x="10068.05" y="40991.35" incLanes="-e55_0 e54_0" intLanes=":n49_0_0 :n49_1_0 :n49_2_0 :n49_3_0" shape="10020.29,41006.92 10118.48,40989.37 10117.32,40982.32 10116.36,40977.47 10114.71,40972.87 10111.45,40966.57">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n5" type="unregulated" x="10787.20" y="11506.34" incLanes="e5_0 e4_0 -e6_0" intLanes=":n5_0_0 :n5_1_0 :n5_2_0 :n5_3_0 :n5_4_0 :n5_5_0 :n5_6_0 :n5_7_0 :n5_8_0" shape="10858.27,11505.98 10787.56,11435.27 10784.88,11436.63 10783.50,11436.36 10782.10,11435.45 10716.25,11510.70 10720.27,11514.52 10722.91,11517.73 10724.17,11520.32 10724.04,11522.31 10811.59,11567.83 10821.26,11551.29 10832.63,11535.21 10845.14,11519.98">
@@ -2209,10 +2336,10 @@
     <junction id="n57" type="unregulated" x="12225.49" y="46265.09" incLanes="-e67_0 e60_0 e63_0" intLanes=":n57_0_0 :n57_1_0 :n57_2_0 :n57_3_0 :n57_4_0 :n57_5_0 :n57_6_0 :n57_7_0 :n57_8_0" shape="12175.49,46298.52 12275.49,46298.52 12278.28,46294.54 12281.77,46292.07 12286.65,46289.27 12244.95,46200.66 12242.20,46201.04 12241.02,46200.46 12239.99,46199.36 12158.62,46257.48 12166.69,46268.39 12171.89,46276.45 12174.67,46285.29">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n58" type="unregulated" x="19656.67" y="48901.96" incLanes="-e68_0 e61_0" intLanes=":n58_0_0 :n58_1_0" shape="19716.12,48948.13 19732.14,48900.76 19718.21,48894.06 19709.25,48885.89 19701.20,48876.14 19690.01,48864.69 19623.50,48939.37 19642.51,48946.66 19667.91,48947.06 19694.26,48945.81">
+    <junction id="n58" type="unregulated" x="19656.67" y="48901.96" incLanes="-e68_0 e61_0" intLanes=":n58_0_0 :n58_1_0 :n58_2_0 :n58_3_0" shape="19716.12,48948.13 19732.14,48900.76 19718.21,48894.06 19709.25,48885.89 19701.20,48876.14 19690.01,48864.69 19623.50,48939.37 19642.51,48946.66 19667.91,48947.06 19694.26,48945.81">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n59" type="unregulated" x="7910.61" y="46025.37" incLanes="-e64_0 e62_0" intLanes=":n59_0_0 :n59_1_0" shape="7880.43,46086.34 7973.75,46051.30 7931.85,45960.50 7896.88,45983.02 7876.66,46011.50 7871.17,46045.94">
+    <junction id="n59" type="unregulated" x="7910.61" y="46025.37" incLanes="-e64_0 e62_0" intLanes=":n59_0_0 :n59_1_0 :n59_2_0 :n59_3_0" shape="7880.43,46086.34 7973.75,46051.30 7931.85,45960.50 7896.88,45983.02 7876.66,46011.50 7871.17,46045.94">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n6" type="unregulated" x="9828.33" y="13663.78" incLanes="-e11_0 e6_0 e9_0" intLanes=":n6_0_0 :n6_1_0 :n6_2_0 :n6_3_0 :n6_4_0 :n6_5_0 :n6_6_0 :n6_7_0 :n6_8_0" shape="9778.36,13717.78 9878.30,13717.78 9878.56,13699.07 9879.66,13680.49 9882.10,13662.11 9886.36,13643.99 9794.94,13610.03 9793.13,13611.67 9789.10,13612.85 9782.84,13613.55 9774.37,13613.78 9774.37,13713.78 9777.36,13714.78 9778.11,13716.03">
@@ -2221,13 +2348,13 @@
     <junction id="n60" type="unregulated" x="10068.05" y="53456.55" incLanes="-e71_0 e64_0 -e70_0" intLanes=":n60_0_0 :n60_1_0 :n60_2_0 :n60_3_0 :n60_4_0 :n60_5_0 :n60_6_0 :n60_7_0 :n60_8_0" shape="10186.71,53506.55 10186.71,53406.55 10184.39,53405.82 10184.49,53404.90 10185.44,53403.62 10123.69,53336.65 10106.83,53354.76 10085.75,53378.16 10063.42,53398.73 10042.85,53408.34 10050.52,53508.05">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n61" type="unregulated" x="25170.13" y="52497.69" incLanes="e65_0 e68_0" intLanes=":n61_0_0 :n61_1_0" shape="25196.86,52487.36 25189.98,52476.96 25187.11,52477.20 25184.93,52476.57 25182.25,52475.44 25158.55,52520.18 25158.73,52516.96 25165.18,52510.42 25177.89,52500.55">
+    <junction id="n61" type="unregulated" x="25170.13" y="52497.69" incLanes="e65_0 e68_0" intLanes=":n61_0_0 :n61_1_0 :n61_2_0 :n61_3_0" shape="25196.86,52487.36 25189.98,52476.96 25187.11,52477.20 25184.93,52476.57 25182.25,52475.44 25158.55,52520.18 25158.73,52516.96 25165.18,52510.42 25177.89,52500.55">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n62" type="unregulated" x="31163.01" y="49860.82" incLanes="e66_0" intLanes=":n62_0_0" shape="31163.01,49860.82 31168.52,49866.46 31157.38,49855.31">
         <param key="kind" value="terminal:open_water"/>
     </junction>
-    <junction id="n63" type="unregulated" x="12225.49" y="49141.67" incLanes="-e69_0 e67_0" intLanes=":n63_0_0 :n63_1_0" shape="12176.10,49149.94 12275.49,49138.90 12175.49,49138.90 12175.50,49142.18 12175.57,49144.43 12175.75,49146.67">
+    <junction id="n63" type="unregulated" x="12225.49" y="49141.67" incLanes="-e69_0 e67_0" intLanes=":n63_0_0 :n63_1_0 :n63_2_0 :n63_3_0" shape="12176.10,49149.94 12275.49,49138.90 12175.49,49138.90 12175.50,49142.18 12175.57,49144.43 12175.75,49146.67">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
     <junction id="n64" type="unregulated" x="12704.92" y="53456.55" incLanes="-e72_0 e69_0 e71_0" intLanes=":n64_0_0 :n64_1_0 :n64_2_0 :n64_3_0 :n64_4_0 :n64_5_0 :n64_6_0 :n64_7_0 :n64_8_0" shape="12689.47,53509.16 12762.38,53446.72 12753.63,53433.60 12750.10,53421.35 12749.12,53407.98 12748.00,53391.53 12648.62,53402.58 12647.95,53405.56 12646.78,53406.30 12645.06,53406.55 12645.06,53506.55 12659.01,53504.92 12669.29,53502.41 12678.55,53502.63">
@@ -2239,7 +2366,7 @@
     <junction id="n66" type="unregulated" x="13184.35" y="57531.72" incLanes="-e76_0 e72_0 e75_0" intLanes=":n66_0_0 :n66_1_0 :n66_2_0 :n66_3_0 :n66_4_0 :n66_5_0 :n66_6_0 :n66_7_0 :n66_8_0" shape="13143.50,57577.07 13240.94,57554.59 13238.20,57536.88 13237.93,57519.81 13239.41,57502.68 13241.90,57484.76 13145.45,57466.95 13143.93,57469.67 13142.58,57470.12 13140.84,57469.96 13117.67,57567.24 13128.64,57570.08 13136.60,57572.66 13141.55,57574.99">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n67" type="unregulated" x="8150.33" y="56333.14" incLanes="-e75_0 e73_0" intLanes=":n67_0_0 :n67_1_0" shape="8138.75,56381.78 8161.91,56284.50 8151.63,56383.11 8150.33,56333.13 8151.63,56283.16">
+    <junction id="n67" type="unregulated" x="8150.33" y="56333.14" incLanes="-e75_0 e73_0" intLanes=":n67_0_0 :n67_1_0 :n67_2_0 :n67_3_0" shape="8138.75,56381.78 8161.91,56284.50 8151.63,56383.11 8150.33,56333.13 8151.63,56283.16">
         <param key="kind" value="terminal:FAIRWY"/>
     </junction>
     <junction id="n68" type="unregulated" x="5273.74" y="55853.71" incLanes="e74_0" intLanes=":n68_0_0" shape="5273.74,55853.71 5260.26,55839.84 5287.61,55867.19">
@@ -2257,7 +2384,7 @@
     <junction id="n71" type="unregulated" x="16060.94" y="65442.33" incLanes="e78_0" intLanes=":n71_0_0" shape="16060.94,65442.33 16012.28,65453.84 16109.29,65429.59">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n8" type="unregulated" x="18697.81" y="15581.51" incLanes="e7_0 -e15_0" intLanes=":n8_0_0 :n8_1_0" shape="18702.73,15599.58 18695.68,15562.87 18704.24,15530.70 18693.72,15631.22 18699.77,15627.46 18698.32,15617.29 18696.83,15606.18">
+    <junction id="n8" type="unregulated" x="18697.81" y="15581.51" incLanes="e7_0 -e15_0" intLanes=":n8_0_0 :n8_1_0 :n8_2_0 :n8_3_0" shape="18702.73,15599.58 18695.68,15562.87 18704.24,15530.70 18693.72,15631.22 18699.77,15627.46 18698.32,15617.29 18696.83,15606.18">
         <param key="kind" value="terminal:open_water"/>
     </junction>
     <junction id="n9" type="unregulated" x="4554.59" y="13424.07" incLanes="-e8_0" intLanes=":n9_0_0" shape="4554.55,13424.11 4589.89,13388.75 4519.28,13459.37">
@@ -2265,7 +2392,8 @@
     </junction>
 
     <connection from="-e0" to="e0" fromLane="0" toLane="0" via=":n0_0_0" dir="t" state="M"/>
-    <connection from="-e1" to="e2" fromLane="0" toLane="0" via=":n2_1_0" dir="l" state="M"/>
+    <connection from="-e1" to="e2" fromLane="0" toLane="0" via=":n2_2_0" dir="l" state="M"/>
+    <connection from="-e1" to="e1" fromLane="0" toLane="0" via=":n2_3_0" dir="t" state="M"/>
     <connection from="-e10" to="-e8" fromLane="0" toLane="0" via=":n10_0_0" dir="s" state="M"/>
     <connection from="-e10" to="e9" fromLane="0" toLane="0" via=":n10_1_0" dir="l" state="M"/>
     <connection from="-e10" to="e10" fromLane="0" toLane="0" via=":n10_2_0" dir="t" state="M"/>
@@ -2278,8 +2406,10 @@
     <connection from="-e13" to="-e11" fromLane="0" toLane="0" via=":n12_6_0" dir="s" state="M"/>
     <connection from="-e13" to="e12" fromLane="0" toLane="0" via=":n12_7_0" dir="l" state="M"/>
     <connection from="-e13" to="e13" fromLane="0" toLane="0" via=":n12_8_0" dir="t" state="M"/>
-    <connection from="-e14" to="-e13" fromLane="0" toLane="0" via=":n14_1_0" dir="s" state="M"/>
-    <connection from="-e15" to="-e7" fromLane="0" toLane="0" via=":n8_1_0" dir="s" state="M"/>
+    <connection from="-e14" to="-e13" fromLane="0" toLane="0" via=":n14_2_0" dir="s" state="M"/>
+    <connection from="-e14" to="e14" fromLane="0" toLane="0" via=":n14_3_0" dir="t" state="M"/>
+    <connection from="-e15" to="-e7" fromLane="0" toLane="0" via=":n8_2_0" dir="s" state="M"/>
+    <connection from="-e15" to="e15" fromLane="0" toLane="0" via=":n8_3_0" dir="t" state="M"/>
     <connection from="-e16" to="-e15" fromLane="0" toLane="0" via=":n16_6_0" dir="s" state="M"/>
     <connection from="-e16" to="e17" fromLane="0" toLane="0" via=":n16_7_0" dir="l" state="M"/>
     <connection from="-e16" to="e16" fromLane="0" toLane="0" via=":n16_8_0" dir="t" state="M"/>
@@ -2290,15 +2420,19 @@
     <connection from="-e18" to="-e16" fromLane="0" toLane="0" via=":n13_1_0" dir="l" state="M"/>
     <connection from="-e18" to="e18" fromLane="0" toLane="0" via=":n13_2_0" dir="t" state="M"/>
     <connection from="-e19" to="-e18" fromLane="0" toLane="0" via=":n18_0_0" dir="s" state="M"/>
+    <connection from="-e19" to="e19" fromLane="0" toLane="0" via=":n18_1_0" dir="t" state="M"/>
     <connection from="-e2" to="e1" fromLane="0" toLane="0" via=":n2_0_0" dir="r" state="M"/>
+    <connection from="-e2" to="e2" fromLane="0" toLane="0" via=":n2_1_0" dir="t" state="M"/>
     <connection from="-e20" to="-e14" fromLane="0" toLane="0" via=":n15_6_0" dir="r" state="M"/>
     <connection from="-e20" to="e21" fromLane="0" toLane="0" via=":n15_7_0" dir="l" state="M"/>
     <connection from="-e20" to="e20" fromLane="0" toLane="0" via=":n15_8_0" dir="t" state="M"/>
     <connection from="-e21" to="e20" fromLane="0" toLane="0" via=":n15_0_0" dir="r" state="M"/>
     <connection from="-e21" to="-e14" fromLane="0" toLane="0" via=":n15_1_0" dir="s" state="M"/>
     <connection from="-e21" to="e21" fromLane="0" toLane="0" via=":n15_2_0" dir="t" state="M"/>
-    <connection from="-e22" to="e23" fromLane="0" toLane="0" via=":n20_1_0" dir="r" state="M"/>
+    <connection from="-e22" to="e23" fromLane="0" toLane="0" via=":n20_2_0" dir="r" state="M"/>
+    <connection from="-e22" to="e22" fromLane="0" toLane="0" via=":n20_3_0" dir="t" state="M"/>
     <connection from="-e23" to="e22" fromLane="0" toLane="0" via=":n20_0_0" dir="l" state="M"/>
+    <connection from="-e23" to="e23" fromLane="0" toLane="0" via=":n20_1_0" dir="t" state="M"/>
     <connection from="-e24" to="-e22" fromLane="0" toLane="0" via=":n11_12_0" dir="r" state="M"/>
     <connection from="-e24" to="-e10" fromLane="0" toLane="0" via=":n11_13_0" dir="s" state="M"/>
     <connection from="-e24" to="-e20" fromLane="0" toLane="0" via=":n11_14_0" dir="l" state="M"/>
@@ -2308,6 +2442,7 @@
     <connection from="-e26" to="-e17" fromLane="0" toLane="0" via=":n17_1_0" dir="s" state="M"/>
     <connection from="-e26" to="e26" fromLane="0" toLane="0" via=":n17_2_0" dir="t" state="M"/>
     <connection from="-e27" to="-e21" fromLane="0" toLane="0" via=":n19_0_0" dir="s" state="M"/>
+    <connection from="-e27" to="e27" fromLane="0" toLane="0" via=":n19_1_0" dir="t" state="M"/>
     <connection from="-e28" to="-e26" fromLane="0" toLane="0" via=":n24_6_0" dir="s" state="M"/>
     <connection from="-e28" to="e29" fromLane="0" toLane="0" via=":n24_7_0" dir="l" state="M"/>
     <connection from="-e28" to="e28" fromLane="0" toLane="0" via=":n24_8_0" dir="t" state="M"/>
@@ -2338,17 +2473,20 @@
     <connection from="-e37" to="-e27" fromLane="0" toLane="0" via=":n25_1_0" dir="s" state="M"/>
     <connection from="-e37" to="e37" fromLane="0" toLane="0" via=":n25_2_0" dir="t" state="M"/>
     <connection from="-e38" to="-e29" fromLane="0" toLane="0" via=":n27_0_0" dir="l" state="M"/>
+    <connection from="-e38" to="e38" fromLane="0" toLane="0" via=":n27_1_0" dir="t" state="M"/>
     <connection from="-e39" to="-e38" fromLane="0" toLane="0" via=":n31_0_0" dir="r" state="M"/>
     <connection from="-e39" to="-e32" fromLane="0" toLane="0" via=":n31_1_0" dir="l" state="M"/>
     <connection from="-e39" to="e39" fromLane="0" toLane="0" via=":n31_2_0" dir="t" state="M"/>
     <connection from="-e4" to="-e1" fromLane="0" toLane="0" via=":n3_0_0" dir="l" state="M"/>
+    <connection from="-e4" to="e4" fromLane="0" toLane="0" via=":n3_1_0" dir="t" state="M"/>
     <connection from="-e40" to="e41" fromLane="0" toLane="0" via=":n34_0_0" dir="r" state="M"/>
     <connection from="-e40" to="-e37" fromLane="0" toLane="0" via=":n34_1_0" dir="l" state="M"/>
     <connection from="-e40" to="e40" fromLane="0" toLane="0" via=":n34_2_0" dir="t" state="M"/>
     <connection from="-e41" to="-e37" fromLane="0" toLane="0" via=":n34_6_0" dir="s" state="M"/>
     <connection from="-e41" to="e40" fromLane="0" toLane="0" via=":n34_7_0" dir="l" state="M"/>
     <connection from="-e41" to="e41" fromLane="0" toLane="0" via=":n34_8_0" dir="t" state="M"/>
-    <connection from="-e42" to="-e41" fromLane="0" toLane="0" via=":n37_1_0" dir="s" state="M"/>
+    <connection from="-e42" to="-e41" fromLane="0" toLane="0" via=":n37_2_0" dir="s" state="M"/>
+    <connection from="-e42" to="e42" fromLane="0" toLane="0" via=":n37_3_0" dir="t" state="M"/>
     <connection from="-e43" to="e44" fromLane="0" toLane="0" via=":n26_6_0" dir="s" state="M"/>
     <connection from="-e43" to="-e28" fromLane="0" toLane="0" via=":n26_7_0" dir="r" state="M"/>
     <connection from="-e43" to="e43" fromLane="0" toLane="0" via=":n26_8_0" dir="t" state="M"/>
@@ -2356,6 +2494,7 @@
     <connection from="-e44" to="-e28" fromLane="0" toLane="0" via=":n26_1_0" dir="s" state="M"/>
     <connection from="-e44" to="e44" fromLane="0" toLane="0" via=":n26_2_0" dir="t" state="M"/>
     <connection from="-e45" to="-e44" fromLane="0" toLane="0" via=":n40_0_0" dir="l" state="M"/>
+    <connection from="-e45" to="e45" fromLane="0" toLane="0" via=":n40_1_0" dir="t" state="M"/>
     <connection from="-e46" to="e47" fromLane="0" toLane="0" via=":n38_3_0" dir="r" state="M"/>
     <connection from="-e46" to="-e42" fromLane="0" toLane="0" via=":n38_4_0" dir="l" state="M"/>
     <connection from="-e46" to="e46" fromLane="0" toLane="0" via=":n38_5_0" dir="t" state="M"/>
@@ -2366,15 +2505,21 @@
     <connection from="-e48" to="-e43" fromLane="0" toLane="0" via=":n39_1_0" dir="l" state="M"/>
     <connection from="-e48" to="e48" fromLane="0" toLane="0" via=":n39_2_0" dir="t" state="M"/>
     <connection from="-e49" to="-e48" fromLane="0" toLane="0" via=":n43_0_0" dir="s" state="M"/>
-    <connection from="-e5" to="-e3" fromLane="0" toLane="0" via=":n4_1_0" dir="s" state="M"/>
+    <connection from="-e49" to="e49" fromLane="0" toLane="0" via=":n43_1_0" dir="t" state="M"/>
+    <connection from="-e5" to="-e3" fromLane="0" toLane="0" via=":n4_2_0" dir="s" state="M"/>
+    <connection from="-e5" to="e5" fromLane="0" toLane="0" via=":n4_3_0" dir="t" state="M"/>
     <connection from="-e50" to="e50" fromLane="0" toLane="0" via=":n45_0_0" dir="t" state="M"/>
     <connection from="-e51" to="-e50" fromLane="0" toLane="0" via=":n46_0_0" dir="r" state="M"/>
+    <connection from="-e51" to="e51" fromLane="0" toLane="0" via=":n46_1_0" dir="t" state="M"/>
     <connection from="-e52" to="e53" fromLane="0" toLane="0" via=":n48_0_0" dir="s" state="M"/>
-    <connection from="-e53" to="e52" fromLane="0" toLane="0" via=":n48_1_0" dir="s" state="M"/>
+    <connection from="-e52" to="e52" fromLane="0" toLane="0" via=":n48_1_0" dir="t" state="M"/>
+    <connection from="-e53" to="e52" fromLane="0" toLane="0" via=":n48_2_0" dir="s" state="M"/>
+    <connection from="-e53" to="e53" fromLane="0" toLane="0" via=":n48_3_0" dir="t" state="M"/>
     <connection from="-e54" to="-e52" fromLane="0" toLane="0" via=":n42_0_0" dir="r" state="M"/>
     <connection from="-e54" to="-e47" fromLane="0" toLane="0" via=":n42_1_0" dir="s" state="M"/>
     <connection from="-e54" to="e54" fromLane="0" toLane="0" via=":n42_2_0" dir="t" state="M"/>
     <connection from="-e55" to="-e54" fromLane="0" toLane="0" via=":n49_0_0" dir="s" state="M"/>
+    <connection from="-e55" to="e55" fromLane="0" toLane="0" via=":n49_1_0" dir="t" state="M"/>
     <connection from="-e56" to="e56" fromLane="0" toLane="0" via=":n51_0_0" dir="t" state="M"/>
     <connection from="-e57" to="e57" fromLane="0" toLane="0" via=":n53_0_0" dir="t" state="M"/>
     <connection from="-e58" to="e58" fromLane="0" toLane="0" via=":n55_0_0" dir="t" state="M"/>
@@ -2397,6 +2542,7 @@
     <connection from="-e63" to="-e55" fromLane="0" toLane="0" via=":n50_1_0" dir="s" state="M"/>
     <connection from="-e63" to="e63" fromLane="0" toLane="0" via=":n50_2_0" dir="t" state="M"/>
     <connection from="-e64" to="-e62" fromLane="0" toLane="0" via=":n59_0_0" dir="l" state="M"/>
+    <connection from="-e64" to="e64" fromLane="0" toLane="0" via=":n59_1_0" dir="t" state="M"/>
     <connection from="-e65" to="-e56" fromLane="0" toLane="0" via=":n52_6_0" dir="s" state="M"/>
     <connection from="-e65" to="e66" fromLane="0" toLane="0" via=":n52_7_0" dir="l" state="M"/>
     <connection from="-e65" to="e65" fromLane="0" toLane="0" via=":n52_8_0" dir="t" state="M"/>
@@ -2407,7 +2553,9 @@
     <connection from="-e67" to="-e60" fromLane="0" toLane="0" via=":n57_1_0" dir="l" state="M"/>
     <connection from="-e67" to="e67" fromLane="0" toLane="0" via=":n57_2_0" dir="t" state="M"/>
     <connection from="-e68" to="-e61" fromLane="0" toLane="0" via=":n58_0_0" dir="s" state="M"/>
+    <connection from="-e68" to="e68" fromLane="0" toLane="0" via=":n58_1_0" dir="t" state="M"/>
     <connection from="-e69" to="-e67" fromLane="0" toLane="0" via=":n63_0_0" dir="s" state="M"/>
+    <connection from="-e69" to="e69" fromLane="0" toLane="0" via=":n63_1_0" dir="t" state="M"/>
     <connection from="-e7" to="e7" fromLane="0" toLane="0" via=":n7_0_0" dir="t" state="M"/>
     <connection from="-e70" to="-e64" fromLane="0" toLane="0" via=":n60_6_0" dir="R" state="M"/>
     <connection from="-e70" to="e71" fromLane="0" toLane="0" via=":n60_7_0" dir="s" state="M"/>
@@ -2425,6 +2573,7 @@
     <connection from="-e74" to="e73" fromLane="0" toLane="0" via=":n65_7_0" dir="L" state="M"/>
     <connection from="-e74" to="e74" fromLane="0" toLane="0" via=":n65_8_0" dir="t" state="M"/>
     <connection from="-e75" to="-e73" fromLane="0" toLane="0" via=":n67_0_0" dir="l" state="M"/>
+    <connection from="-e75" to="e75" fromLane="0" toLane="0" via=":n67_1_0" dir="t" state="M"/>
     <connection from="-e76" to="-e75" fromLane="0" toLane="0" via=":n66_0_0" dir="r" state="M"/>
     <connection from="-e76" to="-e72" fromLane="0" toLane="0" via=":n66_1_0" dir="s" state="M"/>
     <connection from="-e76" to="e76" fromLane="0" toLane="0" via=":n66_2_0" dir="t" state="M"/>
@@ -2441,7 +2590,8 @@
     <connection from="e0" to="e3" fromLane="0" toLane="0" via=":n1_0_0" dir="s" state="M"/>
     <connection from="e0" to="-e2" fromLane="0" toLane="0" via=":n1_1_0" dir="l" state="M"/>
     <connection from="e0" to="-e0" fromLane="0" toLane="0" via=":n1_2_0" dir="t" state="M"/>
-    <connection from="e1" to="e4" fromLane="0" toLane="0" via=":n3_1_0" dir="r" state="M"/>
+    <connection from="e1" to="e4" fromLane="0" toLane="0" via=":n3_2_0" dir="r" state="M"/>
+    <connection from="e1" to="-e1" fromLane="0" toLane="0" via=":n3_3_0" dir="t" state="M"/>
     <connection from="e10" to="-e20" fromLane="0" toLane="0" via=":n11_4_0" dir="r" state="M"/>
     <connection from="e10" to="e24" fromLane="0" toLane="0" via=":n11_5_0" dir="s" state="M"/>
     <connection from="e10" to="-e22" fromLane="0" toLane="0" via=":n11_6_0" dir="l" state="M"/>
@@ -2453,6 +2603,7 @@
     <connection from="e12" to="e18" fromLane="0" toLane="0" via=":n13_7_0" dir="s" state="M"/>
     <connection from="e12" to="-e12" fromLane="0" toLane="0" via=":n13_8_0" dir="t" state="M"/>
     <connection from="e13" to="e14" fromLane="0" toLane="0" via=":n14_0_0" dir="s" state="M"/>
+    <connection from="e13" to="-e13" fromLane="0" toLane="0" via=":n14_1_0" dir="t" state="M"/>
     <connection from="e14" to="e21" fromLane="0" toLane="0" via=":n15_3_0" dir="s" state="M"/>
     <connection from="e14" to="e20" fromLane="0" toLane="0" via=":n15_4_0" dir="l" state="M"/>
     <connection from="e14" to="-e14" fromLane="0" toLane="0" via=":n15_5_0" dir="t" state="M"/>
@@ -2465,7 +2616,8 @@
     <connection from="e17" to="e26" fromLane="0" toLane="0" via=":n17_3_0" dir="s" state="M"/>
     <connection from="e17" to="-e19" fromLane="0" toLane="0" via=":n17_4_0" dir="l" state="M"/>
     <connection from="e17" to="-e17" fromLane="0" toLane="0" via=":n17_5_0" dir="t" state="M"/>
-    <connection from="e18" to="e19" fromLane="0" toLane="0" via=":n18_1_0" dir="s" state="M"/>
+    <connection from="e18" to="e19" fromLane="0" toLane="0" via=":n18_2_0" dir="s" state="M"/>
+    <connection from="e18" to="-e18" fromLane="0" toLane="0" via=":n18_3_0" dir="t" state="M"/>
     <connection from="e19" to="-e17" fromLane="0" toLane="0" via=":n17_6_0" dir="r" state="M"/>
     <connection from="e19" to="e26" fromLane="0" toLane="0" via=":n17_7_0" dir="s" state="M"/>
     <connection from="e19" to="-e19" fromLane="0" toLane="0" via=":n17_8_0" dir="t" state="M"/>
@@ -2476,7 +2628,8 @@
     <connection from="e20" to="-e22" fromLane="0" toLane="0" via=":n11_1_0" dir="s" state="M"/>
     <connection from="e20" to="-e10" fromLane="0" toLane="0" via=":n11_2_0" dir="l" state="M"/>
     <connection from="e20" to="-e20" fromLane="0" toLane="0" via=":n11_3_0" dir="t" state="M"/>
-    <connection from="e21" to="e27" fromLane="0" toLane="0" via=":n19_1_0" dir="s" state="M"/>
+    <connection from="e21" to="e27" fromLane="0" toLane="0" via=":n19_2_0" dir="s" state="M"/>
+    <connection from="e21" to="-e21" fromLane="0" toLane="0" via=":n19_3_0" dir="t" state="M"/>
     <connection from="e22" to="-e10" fromLane="0" toLane="0" via=":n11_8_0" dir="r" state="M"/>
     <connection from="e22" to="-e20" fromLane="0" toLane="0" via=":n11_9_0" dir="s" state="M"/>
     <connection from="e22" to="e24" fromLane="0" toLane="0" via=":n11_10_0" dir="l" state="M"/>
@@ -2499,8 +2652,10 @@
     <connection from="e28" to="e44" fromLane="0" toLane="0" via=":n26_3_0" dir="s" state="M"/>
     <connection from="e28" to="e43" fromLane="0" toLane="0" via=":n26_4_0" dir="l" state="M"/>
     <connection from="e28" to="-e28" fromLane="0" toLane="0" via=":n26_5_0" dir="t" state="M"/>
-    <connection from="e29" to="e38" fromLane="0" toLane="0" via=":n27_1_0" dir="s" state="M"/>
+    <connection from="e29" to="e38" fromLane="0" toLane="0" via=":n27_2_0" dir="s" state="M"/>
+    <connection from="e29" to="-e29" fromLane="0" toLane="0" via=":n27_3_0" dir="t" state="M"/>
     <connection from="e3" to="e5" fromLane="0" toLane="0" via=":n4_0_0" dir="s" state="M"/>
+    <connection from="e3" to="-e3" fromLane="0" toLane="0" via=":n4_1_0" dir="t" state="M"/>
     <connection from="e30" to="e33" fromLane="0" toLane="0" via=":n29_3_0" dir="r" state="M"/>
     <connection from="e30" to="e32" fromLane="0" toLane="0" via=":n29_4_0" dir="s" state="M"/>
     <connection from="e30" to="-e30" fromLane="0" toLane="0" via=":n29_5_0" dir="t" state="M"/>
@@ -2532,13 +2687,15 @@
     <connection from="e4" to="-e4" fromLane="0" toLane="0" via=":n5_5_0" dir="t" state="M"/>
     <connection from="e40" to="-e40" fromLane="0" toLane="0" via=":n36_0_0" dir="t" state="M"/>
     <connection from="e41" to="e42" fromLane="0" toLane="0" via=":n37_0_0" dir="s" state="M"/>
+    <connection from="e41" to="-e41" fromLane="0" toLane="0" via=":n37_1_0" dir="t" state="M"/>
     <connection from="e42" to="e46" fromLane="0" toLane="0" via=":n38_6_0" dir="r" state="M"/>
     <connection from="e42" to="e47" fromLane="0" toLane="0" via=":n38_7_0" dir="s" state="M"/>
     <connection from="e42" to="-e42" fromLane="0" toLane="0" via=":n38_8_0" dir="t" state="M"/>
     <connection from="e43" to="e48" fromLane="0" toLane="0" via=":n39_3_0" dir="r" state="M"/>
     <connection from="e43" to="-e46" fromLane="0" toLane="0" via=":n39_4_0" dir="l" state="M"/>
     <connection from="e43" to="-e43" fromLane="0" toLane="0" via=":n39_5_0" dir="t" state="M"/>
-    <connection from="e44" to="e45" fromLane="0" toLane="0" via=":n40_1_0" dir="r" state="M"/>
+    <connection from="e44" to="e45" fromLane="0" toLane="0" via=":n40_2_0" dir="r" state="M"/>
+    <connection from="e44" to="-e44" fromLane="0" toLane="0" via=":n40_3_0" dir="t" state="M"/>
     <connection from="e45" to="-e45" fromLane="0" toLane="0" via=":n41_0_0" dir="t" state="M"/>
     <connection from="e46" to="-e43" fromLane="0" toLane="0" via=":n39_6_0" dir="r" state="M"/>
     <connection from="e46" to="e48" fromLane="0" toLane="0" via=":n39_7_0" dir="l" state="M"/>
@@ -2546,18 +2703,23 @@
     <connection from="e47" to="e54" fromLane="0" toLane="0" via=":n42_3_0" dir="s" state="M"/>
     <connection from="e47" to="-e52" fromLane="0" toLane="0" via=":n42_4_0" dir="l" state="M"/>
     <connection from="e47" to="-e47" fromLane="0" toLane="0" via=":n42_5_0" dir="t" state="M"/>
-    <connection from="e48" to="e49" fromLane="0" toLane="0" via=":n43_1_0" dir="s" state="M"/>
+    <connection from="e48" to="e49" fromLane="0" toLane="0" via=":n43_2_0" dir="s" state="M"/>
+    <connection from="e48" to="-e48" fromLane="0" toLane="0" via=":n43_3_0" dir="t" state="M"/>
     <connection from="e49" to="-e49" fromLane="0" toLane="0" via=":n44_0_0" dir="t" state="M"/>
     <connection from="e5" to="e6" fromLane="0" toLane="0" via=":n5_0_0" dir="s" state="M"/>
     <connection from="e5" to="-e4" fromLane="0" toLane="0" via=":n5_1_0" dir="l" state="M"/>
     <connection from="e5" to="-e5" fromLane="0" toLane="0" via=":n5_2_0" dir="t" state="M"/>
-    <connection from="e50" to="e51" fromLane="0" toLane="0" via=":n46_1_0" dir="l" state="M"/>
-    <connection from="e51" to="-e53" fromLane="0" toLane="0" via=":n47_1_0" dir="s" state="M"/>
+    <connection from="e50" to="e51" fromLane="0" toLane="0" via=":n46_2_0" dir="l" state="M"/>
+    <connection from="e50" to="-e50" fromLane="0" toLane="0" via=":n46_3_0" dir="t" state="M"/>
+    <connection from="e51" to="-e53" fromLane="0" toLane="0" via=":n47_2_0" dir="s" state="M"/>
+    <connection from="e51" to="-e51" fromLane="0" toLane="0" via=":n47_3_0" dir="t" state="M"/>
     <connection from="e52" to="-e47" fromLane="0" toLane="0" via=":n42_6_0" dir="r" state="M"/>
     <connection from="e52" to="e54" fromLane="0" toLane="0" via=":n42_7_0" dir="l" state="M"/>
     <connection from="e52" to="-e52" fromLane="0" toLane="0" via=":n42_8_0" dir="t" state="M"/>
     <connection from="e53" to="-e51" fromLane="0" toLane="0" via=":n47_0_0" dir="s" state="M"/>
-    <connection from="e54" to="e55" fromLane="0" toLane="0" via=":n49_1_0" dir="s" state="M"/>
+    <connection from="e53" to="-e53" fromLane="0" toLane="0" via=":n47_1_0" dir="t" state="M"/>
+    <connection from="e54" to="e55" fromLane="0" toLane="0" via=":n49_2_0" dir="s" state="M"/>
+    <connection from="e54" to="-e54" fromLane="0" toLane="0" via=":n49_3_0" dir="t" state="M"/>
     <connection from="e55" to="e63" fromLane="0" toLane="0" via=":n50_3_0" dir="s" state="M"/>
     <connection from="e55" to="e62" fromLane="0" toLane="0" via=":n50_4_0" dir="l" state="M"/>
     <connection from="e55" to="-e55" fromLane="0" toLane="0" via=":n50_5_0" dir="t" state="M"/>
@@ -2579,8 +2741,10 @@
     <connection from="e60" to="e67" fromLane="0" toLane="0" via=":n57_3_0" dir="r" state="M"/>
     <connection from="e60" to="-e63" fromLane="0" toLane="0" via=":n57_4_0" dir="l" state="M"/>
     <connection from="e60" to="-e60" fromLane="0" toLane="0" via=":n57_5_0" dir="t" state="M"/>
-    <connection from="e61" to="e68" fromLane="0" toLane="0" via=":n58_1_0" dir="s" state="M"/>
-    <connection from="e62" to="e64" fromLane="0" toLane="0" via=":n59_1_0" dir="r" state="M"/>
+    <connection from="e61" to="e68" fromLane="0" toLane="0" via=":n58_2_0" dir="s" state="M"/>
+    <connection from="e61" to="-e61" fromLane="0" toLane="0" via=":n58_3_0" dir="t" state="M"/>
+    <connection from="e62" to="e64" fromLane="0" toLane="0" via=":n59_2_0" dir="r" state="M"/>
+    <connection from="e62" to="-e62" fromLane="0" toLane="0" via=":n59_3_0" dir="t" state="M"/>
     <connection from="e63" to="-e60" fromLane="0" toLane="0" via=":n57_6_0" dir="r" state="M"/>
     <connection from="e63" to="e67" fromLane="0" toLane="0" via=":n57_7_0" dir="s" state="M"/>
     <connection from="e63" to="-e63" fromLane="0" toLane="0" via=":n57_8_0" dir="t" state="M"/>
@@ -2588,13 +2752,17 @@
     <connection from="e64" to="e70" fromLane="0" toLane="0" via=":n60_4_0" dir="s" state="M"/>
     <connection from="e64" to="-e64" fromLane="0" toLane="0" via=":n60_5_0" dir="t" state="M"/>
     <connection from="e65" to="-e68" fromLane="0" toLane="0" via=":n61_0_0" dir="l" state="M"/>
+    <connection from="e65" to="-e65" fromLane="0" toLane="0" via=":n61_1_0" dir="t" state="M"/>
     <connection from="e66" to="-e66" fromLane="0" toLane="0" via=":n62_0_0" dir="t" state="M"/>
-    <connection from="e67" to="e69" fromLane="0" toLane="0" via=":n63_1_0" dir="s" state="M"/>
-    <connection from="e68" to="-e65" fromLane="0" toLane="0" via=":n61_1_0" dir="r" state="M"/>
+    <connection from="e67" to="e69" fromLane="0" toLane="0" via=":n63_2_0" dir="s" state="M"/>
+    <connection from="e67" to="-e67" fromLane="0" toLane="0" via=":n63_3_0" dir="t" state="M"/>
+    <connection from="e68" to="-e65" fromLane="0" toLane="0" via=":n61_2_0" dir="r" state="M"/>
+    <connection from="e68" to="-e68" fromLane="0" toLane="0" via=":n61_3_0" dir="t" state="M"/>
     <connection from="e69" to="e72" fromLane="0" toLane="0" via=":n64_3_0" dir="s" state="M"/>
     <connection from="e69" to="-e71" fromLane="0" toLane="0" via=":n64_4_0" dir="l" state="M"/>
     <connection from="e69" to="-e69" fromLane="0" toLane="0" via=":n64_5_0" dir="t" state="M"/>
     <connection from="e7" to="e15" fromLane="0" toLane="0" via=":n8_0_0" dir="s" state="M"/>
+    <connection from="e7" to="-e7" fromLane="0" toLane="0" via=":n8_1_0" dir="t" state="M"/>
     <connection from="e70" to="e74" fromLane="0" toLane="0" via=":n65_3_0" dir="s" state="M"/>
     <connection from="e70" to="e73" fromLane="0" toLane="0" via=":n65_4_0" dir="r" state="M"/>
     <connection from="e70" to="-e70" fromLane="0" toLane="0" via=":n65_5_0" dir="t" state="M"/>
@@ -2604,7 +2772,8 @@
     <connection from="e72" to="e76" fromLane="0" toLane="0" via=":n66_3_0" dir="s" state="M"/>
     <connection from="e72" to="-e75" fromLane="0" toLane="0" via=":n66_4_0" dir="l" state="M"/>
     <connection from="e72" to="-e72" fromLane="0" toLane="0" via=":n66_5_0" dir="t" state="M"/>
-    <connection from="e73" to="e75" fromLane="0" toLane="0" via=":n67_1_0" dir="r" state="M"/>
+    <connection from="e73" to="e75" fromLane="0" toLane="0" via=":n67_2_0" dir="r" state="M"/>
+    <connection from="e73" to="-e73" fromLane="0" toLane="0" via=":n67_3_0" dir="t" state="M"/>
     <connection from="e74" to="-e74" fromLane="0" toLane="0" via=":n68_0_0" dir="t" state="M"/>
     <connection from="e75" to="-e72" fromLane="0" toLane="0" via=":n66_6_0" dir="r" state="M"/>
     <connection from="e75" to="e76" fromLane="0" toLane="0" via=":n66_7_0" dir="l" state="M"/>
@@ -2675,7 +2844,9 @@
     <connection from=":n13_7" to="e18" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n13_8" to="-e12" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n14_0" to="e14" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n14_1" to="-e13" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n14_1" to="-e13" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n14_2" to="-e13" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n14_3" to="e14" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n15_0" to="e20" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n15_1" to="-e14" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n15_2" to="e21" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2704,13 +2875,21 @@
     <connection from=":n17_7" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n17_8" to="-e19" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n18_0" to="-e18" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n18_1" to="e19" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n18_1" to="e19" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n18_2" to="e19" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n18_3" to="-e18" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n19_0" to="-e21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n19_1" to="e27" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n19_1" to="e27" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n19_2" to="e27" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n19_3" to="-e21" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n2_0" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n2_1" to="e2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n2_1" to="e2" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n2_2" to="e2" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n2_3" to="e1" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n20_0" to="e22" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n20_1" to="e23" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n20_1" to="e23" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n20_2" to="e23" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n20_3" to="e22" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n21_0" to="e31" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n21_1" to="-e23" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n21_2" to="-e24" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2758,7 +2937,9 @@
     <connection from=":n26_7" to="-e28" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n26_8" to="e43" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n27_0" to="-e29" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n27_1" to="e38" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n27_1" to="e38" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n27_2" to="e38" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n27_3" to="-e29" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n28_0" to="e30" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n29_0" to="e32" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n29_1" to="-e30" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -2770,7 +2951,9 @@
     <connection from=":n29_7" to="e33" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n29_8" to="e32" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n3_0" to="-e1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n3_1" to="e4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n3_1" to="e4" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n3_2" to="e4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n3_3" to="-e1" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n30_0" to="-e35" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n30_1" to="-e31" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n30_2" to="e36" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2803,7 +2986,9 @@
     <connection from=":n35_0" to="-e39" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n36_0" to="-e40" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n37_0" to="e42" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n37_1" to="-e41" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n37_1" to="-e41" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n37_2" to="-e41" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n37_3" to="e42" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n38_0" to="-e42" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n38_1" to="e46" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n38_2" to="e47" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2823,9 +3008,13 @@
     <connection from=":n39_7" to="e48" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n39_8" to="-e46" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n4_0" to="e5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n4_1" to="-e3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n4_1" to="-e3" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n4_2" to="-e3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n4_3" to="e5" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n40_0" to="-e44" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n40_1" to="e45" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n40_1" to="e45" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n40_2" to="e45" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n40_3" to="-e44" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n41_0" to="-e45" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n42_0" to="-e52" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n42_1" to="-e47" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2837,17 +3026,27 @@
     <connection from=":n42_7" to="e54" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n42_8" to="-e52" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n43_0" to="-e48" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n43_1" to="e49" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n43_1" to="e49" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n43_2" to="e49" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n43_3" to="-e48" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n44_0" to="-e49" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n45_0" to="e50" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n46_0" to="-e50" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n46_1" to="e51" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n46_1" to="e51" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n46_2" to="e51" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n46_3" to="-e50" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n47_0" to="-e51" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n47_1" to="-e53" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n47_1" to="-e53" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n47_2" to="-e53" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n47_3" to="-e51" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n48_0" to="e53" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n48_1" to="e52" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n48_1" to="e52" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n48_2" to="e52" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n48_3" to="e53" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n49_0" to="-e54" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n49_1" to="e55" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n49_1" to="e55" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n49_2" to="e55" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n49_3" to="-e54" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n5_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n5_1" to="-e4" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n5_2" to="-e5" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2906,9 +3105,13 @@
     <connection from=":n57_7" to="e67" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n57_8" to="-e63" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n58_0" to="-e61" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n58_1" to="e68" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n58_1" to="e68" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n58_2" to="e68" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n58_3" to="-e61" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n59_0" to="-e62" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n59_1" to="e64" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n59_1" to="e64" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n59_2" to="e64" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n59_3" to="-e62" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n6_0" to="-e9" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n6_1" to="-e6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n6_2" to="e11" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2928,10 +3131,14 @@
     <connection from=":n60_7" to="e71" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n60_8" to="e70" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n61_0" to="-e68" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n61_1" to="-e65" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n61_1" to="-e65" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n61_2" to="-e65" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n61_3" to="-e68" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n62_0" to="-e66" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n63_0" to="-e67" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n63_1" to="e69" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n63_1" to="e69" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n63_2" to="e69" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n63_3" to="-e67" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n64_0" to="-e71" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":n64_1" to="-e69" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n64_2" to="e72" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -2960,7 +3167,9 @@
     <connection from=":n66_7" to="e76" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n66_8" to="-e75" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n67_0" to="-e73" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n67_1" to="e75" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n67_1" to="e75" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n67_2" to="e75" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n67_3" to="-e73" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n68_0" to="-e74" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n69_0" to="e77" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n69_1" to="-e76" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2975,7 +3184,9 @@
     <connection from=":n70_0" to="-e77" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n71_0" to="-e78" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n8_0" to="e15" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n8_1" to="-e7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n8_1" to="-e7" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n8_2" to="-e7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n8_3" to="e15" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n9_0" to="e8" fromLane="0" toLane="0" dir="t" state="M"/>
 
 </net>

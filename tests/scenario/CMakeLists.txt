@@ -4,6 +4,7 @@ vw_add_test(scenario_test SOURCES scenario_test.cpp scenario_values_test.cpp sim
 vw_add_test(scenario_events_test SOURCES scenario_events_test.cpp
   LIBS vw::scenario vw::sensors vw::vessel vw::core)
 vw_add_test(real_time_priority_test SOURCES real_time_priority_test.cpp LIBS vw::scenario)
+vw_add_test(departure_check_test SOURCES departure_check_test.cpp LIBS vw::scenario vw::vessel vw::core)
 # End to end: scheduled events (GPS dropout, wind change, take-over with 20 deg rudder, hand-back,
 # a take-over that waits, --threads 2) in real SUMO runs of the own-ship sensor scenario, ~7 s.
 add_test(NAME vwsim_scheduled_events
@@ -84,3 +85,13 @@ add_test(NAME vwsim_scenario_mutants
 set_tests_properties(vwsim_run_faults vwsim_scenario_mutants PROPERTIES
   ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 900)
 set_tests_properties(vwsim_scenario_mutants PROPERTIES LABELS "e2e;slow" RESOURCE_LOCK example_scenario_ports)
+
+# End to end (issue 19, depth on the net): the feeder OD table on the Chesapeake chart converted
+# with deep-draught classes: routes by depth checked with sumolib and duarouter, the hour run
+# with 0 groundings and every position of a vessel deeper than 5 m in water at least its draught
+# deep (GDAL/OGR on the world file). About a minute on a quiet machine.
+add_test(NAME vwsim_od_feeders_keep_to_deep_water
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_od_feeders_depth.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/od_feeders ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_od_feeders_keep_to_deep_water PROPERTIES
+  ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 600 LABELS "e2e;slow")

@@ -3,8 +3,9 @@
 
 1. The demo waterway with "mooring": {"dwell_s": D}: every trip that ended has dwell_s = D (to a
    step), and truth.csv shows the vessel fast at one place, speed 0, for that time after arriving.
-2. The Chesapeake chart scenario (its world file is found beside the net): every grounding
-   reported lies, by an independent point-in-polygon test on the world file's depth and land
+2. The feeder OD table on the Chesapeake net converted for 2.5 m, its recorded depths taken out
+   (so nothing keeps the feeders off the shallows; its world file is found beside the net): every
+   grounding reported lies, by an independent point-in-polygon test on the world file's depth and land
    areas (GDAL/OGR), in an area shallower than the vessel's draught or on land; the demo net
    (no chart) reports no grounding check at all.
 3. A world file that does not exist is a configuration error naming /world.
@@ -62,16 +63,30 @@ for trip in trips:
 check(summary["vessels_moored_at_end"] + summary["vessels_under_way_at_end"] + summary["vessels_arrived"]
       == summary["vessels_departed"], "departed vessels do not add up")
 
-# 2. Groundings on the Chesapeake chart.
-chesapeake = json.load(open(os.path.join(source_dir, "scenarios/chesapeake.json")))
-for key in ("net",):
-    chesapeake["sumo"][key] = os.path.join(source_dir, "scenarios", chesapeake["sumo"][key])
-chesapeake["sumo"]["routes"] = [os.path.join(source_dir, "scenarios", r) for r in chesapeake["sumo"]["routes"]]
-chesapeake["time"]["duration_s"] = 900
+# 2. Groundings on the Chesapeake chart. The committed scenarios keep every vessel in water deep
+# enough for it (routing by depth, the departure check): to see groundings, run the feeder table
+# on the net converted for 2.5 m with its recorded depths taken out (nothing is then restricted or
+# refused, places snap to the nearest junction, feeders depart in 3.6-5.4 m of water). Its world
+# file is found beside the net.
+charts = os.path.join(source_dir, "sumo_net/charts")
+world = os.path.join(out_dir, "US4MD81M.world.json")
+os.symlink(os.path.join(charts, "US4MD81M.world.json"), world)
+blind_net = os.path.join(out_dir, "US4MD81M.net.xml")
+with open(os.path.join(charts, "US4MD81M.net.xml")) as src, open(blind_net, "w") as dst:
+    dst.writelines(line for line in src if 'key="vw.' not in line)
+table = json.load(open(os.path.join(charts, "demand/chesapeake_od_feeders.od.json")))
+table["net"] = blind_net
+json.dump(table, open(os.path.join(out_dir, "blind.od.json"), "w"))
+blind_routes = os.path.join(out_dir, "blind.rou.xml")
+r = subprocess.run([vwsim, "demand", os.path.join(out_dir, "blind.od.json"), "--out", blind_routes],
+                   capture_output=True, text=True)
+check(r.returncode == 0, f"vwsim demand on the blind net failed: {r.stderr}")
+chesapeake = {"name": "blind", "sumo": {"net": blind_net, "routes": [blind_routes]},
+              "time": {"duration_s": 900}, "seed": 1}
 _, out = run(chesapeake, "chesapeake")
 summary = json.load(open(os.path.join(out, "summary.json")))
-world = os.path.join(source_dir, "sumo_net/charts/US4MD81M.world.json")
 check(os.path.samefile(summary["grounding_chart"], world), f"chart checked: {summary['grounding_chart']}")
+check(summary["vessels_refused"] == 0, "a net without recorded depths refused a vessel")
 events = summary["grounding_events"]
 check(summary["groundings"] >= 1 and len(events) == min(100, summary["groundings"]),
       f"groundings {summary['groundings']}, events {len(events)}")

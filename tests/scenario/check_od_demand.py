@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """End-to-end: an origin-destination table becomes SUMO routes (vwsim demand, duarouter) and a
-run on the converted Chesapeake Bay chart carries exactly the requested traffic between the
-requested places, moved by the vessel model.
+run on the converted Chesapeake Bay chart (with deep-draught classes) carries exactly the
+requested traffic between the requested places, moved by the vessel model, without a grounding;
+a type deeper than any edge of a net is refused with the JSON path of the type.
 usage: check_od_demand.py VWSIM WORK_DIR SOURCE_DIR
 """
 import collections
@@ -29,7 +30,8 @@ table = json.load(open(table_file))
 routes = os.path.join(work, "od.rou.xml")
 run = subprocess.run([vwsim, "demand", table_file, "--out", routes], capture_output=True, text=True)
 check(run.returncode == 0, f"vwsim demand failed: {run.stderr}")
-net = sumolib.net.readNet(os.path.join(source, "sumo_net/charts/US4MD81M.net.xml"))
+net_file = os.path.join(source, "sumo_net/charts/US4MD81M_deep.net.xml")
+net = sumolib.net.readNet(net_file)
 
 # The committed route file is what this table gives today.
 check(open(routes).read() == open(os.path.join(source, "sumo_net/charts/demand/US4MD81M.rou.xml")).read(),
@@ -52,24 +54,27 @@ for v in vehicles:
     edges = v.find("route").get("edges").split()
     per_row[row] += 1
     types_per_row[row][v.get("type")] += 1
-    ends_per_row[row].add((net.getEdge(edges[0]).getFromNode().getID(),
-                           net.getEdge(edges[-1]).getToNode().getID()))
+    # Every type of a row has its own two ends: the nearest junctions it may use.
+    ends_per_row[(row, v.get("type"))].add((net.getEdge(edges[0]).getFromNode().getID(),
+                                            net.getEdge(edges[-1]).getToNode().getID()))
     depart = float(v.get("depart"))
     r = table["rows"][row]
     check(r.get("begin_s", 0) <= depart < r.get("end_s", 3600), f"{v.get('id')} departs at {depart}")
 for i, r in enumerate(table["rows"]):
     wanted = round(r["vessels_per_hour"] * (r["end_s"] - r["begin_s"]) / 3600)
     check(per_row[i] == wanted, f"row {i}: {per_row[i]} vessels, {wanted} requested")
-    check(len(ends_per_row[i]) == 1, f"row {i}: vessels start or end at different places {ends_per_row[i]}")
+    for t in types_per_row[i]:
+        check(len(ends_per_row[(i, t)]) == 1, f"row {i}, {t}: vessels start or end at different places")
     mix = r.get("type_mix", table["type_mix"])
     check(set(types_per_row[i]) <= set(mix), f"row {i}: types {dict(types_per_row[i])} not in the mix")
 # Rows between the same two places in opposite directions start where the other ends.
-check(ends_per_row[0] == {tuple(reversed(e)) for e in ends_per_row[1]}, "bay_south<->bay_north not mirrored")
+for t in types_per_row[0]:
+    check(ends_per_row[(0, t)] == {tuple(reversed(e)) for e in ends_per_row[(1, t)]},
+          f"bay_south<->bay_north not mirrored for {t}")
 
 # Run it on the chart with the vessel model.
 scenario = os.path.join(work, "ches.json")
-json.dump({"name": "ches", "sumo": {"net": os.path.join(source, "sumo_net/charts/US4MD81M.net.xml"),
-                                    "routes": [routes]},
+json.dump({"name": "ches", "sumo": {"net": net_file, "routes": [routes]},
            "time": {"duration_s": 3600}}, open(scenario, "w"))
 out = os.path.join(work, "out")
 run = subprocess.run([vwsim, "run", scenario, "--out", out, "--quiet"], capture_output=True, text=True)
@@ -77,6 +82,8 @@ check(run.returncode == 0, f"vwsim run failed: {run.stderr}")
 summary = json.load(open(os.path.join(out, "summary.json")))
 check(summary["vessels_departed"] == len(vehicles), f"{summary['vessels_departed']} of {len(vehicles)} departed")
 check(summary["warnings"] == 0, f"warnings {summary['warning_messages']}")
+check(summary["groundings"] == 0 and summary["vessels_refused"] == 0,
+      f"{summary['groundings']} groundings, {summary['vessels_refused']} refused")
 tracks = collections.defaultdict(list)
 for r in csv.DictReader(open(os.path.join(out, "truth.csv"))):
     tracks[r["id"]].append((float(r["x_m"]), float(r["y_m"]), float(r["cross_track_m"])))
@@ -88,7 +95,7 @@ for vid, t in tracks.items():
     check(max(abs(p[2]) for p in t) < 150.0, f"{vid} left its lane by {max(abs(p[2]) for p in t):.0f} m")
 
 # Bad input: a row naming a place that does not exist.
-bad = dict(table, net=os.path.join(source, "sumo_net/charts/US4MD81M.net.xml"))
+bad = dict(table, net=net_file)
 bad["rows"] = [dict(table["rows"][0], to="atlantis")]
 bad_file = os.path.join(work, "bad.od.json")
 json.dump(bad, open(bad_file, "w"))
@@ -97,6 +104,16 @@ run = subprocess.run([vwsim, "demand", bad_file, "--out", os.path.join(work, "ba
 check(run.returncode == 1 and "/rows/0/to" in run.stderr and "atlantis" in run.stderr,
       f"unknown place not reported clearly: {run.returncode} {run.stderr}")
 check(not os.path.exists(os.path.join(work, "bad.rou.xml")), "routes written for a bad table")
+
+# Bad input: the table on the net converted for 2.5 m only: no edge is deep enough for the first
+# deep type of the table's mix (coastal_feeder, 8.5 m: 9.35 m needed, the deepest edge 5.4 m).
+shallow = dict(table, net=os.path.join(source, "sumo_net/charts/US4MD81M.net.xml"))
+json.dump(shallow, open(bad_file, "w"))
+run = subprocess.run([vwsim, "demand", bad_file, "--out", os.path.join(work, "bad.rou.xml")],
+                     capture_output=True, text=True)
+check(run.returncode == 1 and "/type_mix/coastal_feeder" in run.stderr
+      and "deep and high enough" in run.stderr and "--deep-draft-m 8.5" in run.stderr, f"too deep a type not reported clearly: {run.stderr}")
+check(not os.path.exists(os.path.join(work, "bad.rou.xml")), "routes written for a type too deep")
 print(f"{len(vehicles)} vessels over {len(table['rows'])} rows, all departed; "
       f"{len(tracks)} tracks checked")
 if failures:
