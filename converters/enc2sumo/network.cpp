@@ -503,19 +503,21 @@ void lay_grid(GridBuild& b) {
 
 // Links keep a safety margin from the edge of navigable water: boundaries that run along a
 // link would otherwise leave it on the edge of shallower water to rounding.
-void mark_water_cells(GridBuild& b, Layer& L) {
-  L.g = b.g;
-  Grid& g = L.g;
+void mark_water_cells(GridBuild& b, Layer& water_class) {
+  water_class.g = b.g;
+  Grid& g = water_class.g;
   const int n = b.n;
-  L.eroded.reset(L.water->Buffer(-b.o.safety_margin_m, 4));
-  if (!L.eroded || L.eroded->IsEmpty()) L.eroded.reset(L.water->clone());
-  L.prepared.reset(prepare(L.eroded.get()));
-  L.boundary.reset(L.water->Boundary());
+  water_class.eroded.reset(water_class.water->Buffer(-b.o.safety_margin_m, 4));
+  if (!water_class.eroded || water_class.eroded->IsEmpty())
+    water_class.eroded.reset(water_class.water->clone());
+  water_class.prepared.reset(prepare(water_class.eroded.get()));
+  water_class.boundary.reset(water_class.water->Boundary());
   g.water.assign(n, 0);
   for (int k = 0; k < n; ++k) {
     XY p = g.at(k);
     OGRPoint pt(p.x, p.y);
-    g.water[k] = OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
+    g.water[k] =
+        OGRPreparedGeometryContains(water_class.prepared.get(), OGRGeometry::ToHandle(&pt)) ? 1 : 0;
   }
 }
 
@@ -581,14 +583,14 @@ void mark_preferred_water(GridBuild& b) {
 
 // 8-connected arcs whose segment stays in the class's water. Cost: length, more near its shore,
 // less in fairways and along tracks.
-void connect_cells(const GridBuild& b, Layer& L) {
-  const Grid& g = L.g;
+void connect_cells(const GridBuild& b, Layer& water_class) {
+  const Grid& g = water_class.g;
   const int n = b.n;
   auto factor = [&](int k) {
     double f = 1.0 + 2.0 / std::max(1, g.clearance[k]);
     return b.pref[k] ? 0.35 * f : f;
   };
-  std::vector<std::vector<Arc>>& adj = L.adj;
+  std::vector<std::vector<Arc>>& adj = water_class.adj;
   adj.assign(n, {});
   const int dirs[4][2] = {{1, 0}, {0, 1}, {1, 1}, {-1, 1}};
   for (int k = 0; k < n; ++k) {
@@ -603,7 +605,8 @@ void connect_cells(const GridBuild& b, Layer& L) {
       OGRLineString seg;
       seg.addPoint(p.x, p.y);
       seg.addPoint(r.x, r.y);
-      if (!OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&seg))) continue;
+      if (!OGRPreparedGeometryContains(water_class.prepared.get(), OGRGeometry::ToHandle(&seg)))
+        continue;
       double cost = dist(p, r) * 0.5 * (factor(k) + factor(m));
       adj[k].push_back({m, cost});
       adj[m].push_back({k, cost});
@@ -613,14 +616,14 @@ void connect_cells(const GridBuild& b, Layer& L) {
 
 // Connected components; the network uses the one the deeper classes' network lies in, else the
 // largest. Returns false when the class has no connected water at all.
-bool find_main_component(const GridBuild& b, Layer& L) {
-  const Grid& g = L.g;
+bool find_main_component(const GridBuild& b, Layer& water_class) {
+  const Grid& g = water_class.g;
   const int n = b.n;
-  std::vector<int>& comp = L.comp;
+  std::vector<int>& comp = water_class.comp;
   comp.assign(n, -1);
   std::vector<int> comp_size;
   for (int k = 0; k < n; ++k) {
-    if (!g.water[k] || comp[k] >= 0 || L.adj[k].empty()) continue;
+    if (!g.water[k] || comp[k] >= 0 || water_class.adj[k].empty()) continue;
     int c = static_cast<int>(comp_size.size());
     comp_size.push_back(0);
     std::vector<int> stack{k};
@@ -629,16 +632,16 @@ bool find_main_component(const GridBuild& b, Layer& L) {
       int u = stack.back();
       stack.pop_back();
       ++comp_size[c];
-      for (const auto& arc : L.adj[u])
+      for (const auto& arc : water_class.adj[u])
         if (comp[arc.to] < 0) comp[arc.to] = c, stack.push_back(arc.to);
     }
   }
   if (comp_size.empty()) return false;
-  L.main_comp =
+  water_class.main_comp =
       static_cast<int>(std::max_element(comp_size.begin(), comp_size.end()) - comp_size.begin());
   for (const auto& [arc, layer] : b.tree_arcs) {
     if (comp[arc.first] >= 0) {
-      L.main_comp = comp[arc.first];
+      water_class.main_comp = comp[arc.first];
       break;
     }
   }
@@ -647,8 +650,8 @@ bool find_main_component(const GridBuild& b, Layer& L) {
 
 // The cell of the class's main component nearest to p (cells next to its shore count 1.5 times
 // as far) within `radius_m`, or -1.
-int snap(const GridBuild& b, const Layer& L, XY p, double radius_m) {
-  const Grid& g = L.g;
+int snap(const GridBuild& b, const Layer& water_class, XY p, double radius_m) {
+  const Grid& g = water_class.g;
   int c = g.nearest(p);
   int ci = c >= 0 ? c % g.nx : static_cast<int>(std::clamp((p.x - g.x0) / g.s, 0.0, g.nx - 1.0));
   int cj = c >= 0 ? c / g.nx : static_cast<int>(std::clamp((p.y - g.y0) / g.s, 0.0, g.ny - 1.0));
@@ -658,7 +661,7 @@ int snap(const GridBuild& b, const Layer& L, XY p, double radius_m) {
   for (int j = std::max(0, cj - r); j <= std::min(g.ny - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(g.nx - 1, ci + r); ++i) {
       int k = g.idx(i, j);
-      if (L.comp[k] != L.main_comp) continue;
+      if (water_class.comp[k] != water_class.main_comp) continue;
       double d = dist(g.at(k), p) * (g.clearance[k] >= 2 ? 1.0 : 1.5);
       if (d < best_d) best_d = d, best = k;
     }
@@ -668,12 +671,14 @@ int snap(const GridBuild& b, const Layer& L, XY p, double radius_m) {
 
 // Chart features become terminals of the shallow class when they lie within 1.5 km of its water,
 // of a deep class only when they lie in its water (a creek's fairway is no deep-water terminal).
-void add_terminal(GridBuild& b, const Layer& L, XY p, const std::string& kind, bool deep) {
+void add_terminal(GridBuild& b, const Layer& water_class, XY p, const std::string& kind,
+                  bool deep) {
   if (deep) {
     OGRPoint pt(p.x, p.y);
-    if (!OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&pt))) return;
+    if (!OGRPreparedGeometryContains(water_class.prepared.get(), OGRGeometry::ToHandle(&pt)))
+      return;
   }
-  int k = snap(b, L, p, deep ? 2.0 * L.g.s : 1500.0);
+  int k = snap(b, water_class, p, deep ? 2.0 * water_class.g.s : 1500.0);
   if (k < 0) return;
   for (const auto& t : b.terminals)
     if (t.first == k) return;
@@ -681,11 +686,11 @@ void add_terminal(GridBuild& b, const Layer& L, XY p, const std::string& kind, b
 }
 
 // Terminals from the chart: fairway ends, track ends, harbours, berths, anchorages.
-void place_chart_terminals(GridBuild& b, const Layer& L, bool deep) {
+void place_chart_terminals(GridBuild& b, const Layer& water_class, bool deep) {
   for (const Feature* f : b.charts.of_class("FAIRWY")) {
     // The two farthest-apart vertices of the fairway: its ends; the path between them through
     // the preferred water is the fairway's centreline.
-    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(L.water)) continue;
+    if (!is_polygonal(f->geometry.get()) || !f->geometry->Intersects(water_class.water)) continue;
     std::vector<XY> v;
     const OGRPolygon* poly = wkbFlatten(f->geometry->getGeometryType()) == wkbPolygon
                                  ? f->geometry->toPolygon()
@@ -697,12 +702,12 @@ void place_chart_terminals(GridBuild& b, const Layer& L, bool deep) {
     for (size_t i = 0; i < v.size(); i += step)
       for (size_t j = i + 1; j < v.size(); j += step)
         if (dist(v[i], v[j]) > best) best = dist(v[i], v[j]), a = v[i], c = v[j];
-    add_terminal(b, L, a, "terminal:FAIRWY", deep);
-    add_terminal(b, L, c, "terminal:FAIRWY", deep);
+    add_terminal(b, water_class, a, "terminal:FAIRWY", deep);
+    add_terminal(b, water_class, c, "terminal:FAIRWY", deep);
   }
   for (const auto& t : b.tracks) {
-    add_terminal(b, L, t.front(), "terminal:track", deep);
-    add_terminal(b, L, t.back(), "terminal:track", deep);
+    add_terminal(b, water_class, t.front(), "terminal:track", deep);
+    add_terminal(b, water_class, t.back(), "terminal:track", deep);
   }
   for (const char* cls : {"HRBFAC", "HRBARE", "HRBBSN", "BERTHS", "ACHARE", "ACHBRT", "SMCFAC"}) {
     for (const Feature* f : b.charts.of_class(cls)) {
@@ -715,15 +720,15 @@ void place_chart_terminals(GridBuild& b, const Layer& L, bool deep) {
         if (!s || wkbFlatten(s->getGeometryType()) != wkbPoint) continue;
         p = *s->toPoint();
       }
-      add_terminal(b, L, {p.getX(), p.getY()}, std::string("terminal:") + cls, deep);
+      add_terminal(b, water_class, {p.getX(), p.getY()}, std::string("terminal:") + cls, deep);
     }
   }
 }
 
 // Far-apart points of the class's water (farthest-point sampling), away from every terminal
 // placed so far; the first from the centre when there is none.
-void place_open_water_terminals(GridBuild& b, const Layer& L, const std::string& kind) {
-  const Grid& g = L.g;
+void place_open_water_terminals(GridBuild& b, const Layer& water_class, const std::string& kind) {
+  const Grid& g = water_class.g;
   const int n = b.n;
   const OGREnvelope& env = b.env;
   std::vector<std::pair<int, std::string>>& terminals = b.terminals;
@@ -731,24 +736,29 @@ void place_open_water_terminals(GridBuild& b, const Layer& L, const std::string&
   auto update = [&](int t) {
     XY pt = g.at(t);
     for (int k = 0; k < n; ++k)
-      if (L.comp[k] == L.main_comp) dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
+      if (water_class.comp[k] == water_class.main_comp)
+        dmin[k] = std::min(dmin[k], dist(g.at(k), pt));
   };
   for (const auto& t : terminals) update(t.first);
   if (terminals.empty()) {
-    add_terminal(b, L, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, kind, false);
+    add_terminal(b, water_class, {0.5 * (env.MinX + env.MaxX), 0.5 * (env.MinY + env.MaxY)}, kind,
+                 false);
     if (!terminals.empty()) update(terminals.back().first);
   }
   if (terminals.empty()) {
     int best = -1;
     for (int k = 0; k < n; ++k)
-      if (L.comp[k] == L.main_comp && (best < 0 || g.clearance[k] > g.clearance[best])) best = k;
+      if (water_class.comp[k] == water_class.main_comp &&
+          (best < 0 || g.clearance[k] > g.clearance[best]))
+        best = k;
     terminals.push_back({best, kind});
     update(best);
   }
   for (int c = 0; c < b.o.coverage_terminals; ++c) {
     int best = -1;
     for (int k = 0; k < n; ++k)
-      if (L.comp[k] == L.main_comp && g.clearance[k] >= 2 && (best < 0 || dmin[k] > dmin[best]))
+      if (water_class.comp[k] == water_class.main_comp && g.clearance[k] >= 2 &&
+          (best < 0 || dmin[k] > dmin[best]))
         best = k;
     if (best < 0 || dmin[best] < 4 * g.s) break;
     terminals.push_back({best, kind});
@@ -761,7 +771,7 @@ void place_open_water_terminals(GridBuild& b, const Layer& L, const std::string&
 // classes' network, or the first terminal), attach the terminal nearest to it by its shortest
 // path, repeat. New arcs are the class's.
 void grow_steiner_tree(GridBuild& b, size_t layer) {
-  const Layer& L = b.layers[layer];
+  const Layer& water_class = b.layers[layer];
   const int n = b.n;
   const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
   std::vector<char>& in_tree = b.in_tree;
@@ -771,10 +781,10 @@ void grow_steiner_tree(GridBuild& b, size_t layer) {
   bool any = false;
   for (int k = 0; k < n && !any; ++k) any = in_tree[k] != 0;
   if (!any) {
-    if (L.first_terminal >= terminals.size()) return;
-    in_tree[terminals[L.first_terminal].first] = 1;
+    if (water_class.first_terminal >= terminals.size()) return;
+    in_tree[terminals[water_class.first_terminal].first] = 1;
   }
-  for (size_t t = L.first_terminal; t < terminals.size(); ++t)
+  for (size_t t = water_class.first_terminal; t < terminals.size(); ++t)
     if (in_tree[terminals[t].first]) attached[t] = 1;
   std::vector<double> d(n);
   std::vector<int> prev(n);
@@ -788,7 +798,7 @@ void grow_steiner_tree(GridBuild& b, size_t layer) {
     // Stop as soon as an unattached terminal is settled.
     std::vector<int> wanted(n, -1);
     bool left = false;
-    for (size_t t = L.first_terminal; t < terminals.size(); ++t)
+    for (size_t t = water_class.first_terminal; t < terminals.size(); ++t)
       if (!attached[t]) wanted[terminals[t].first] = static_cast<int>(t), left = true;
     if (!left) break;
     int found = -1;
@@ -800,7 +810,7 @@ void grow_steiner_tree(GridBuild& b, size_t layer) {
         found = wanted[u];
         break;
       }
-      for (const auto& arc : L.adj[u]) {
+      for (const auto& arc : water_class.adj[u]) {
         if (du + arc.cost < d[arc.to])
           d[arc.to] = du + arc.cost, prev[arc.to] = u, pq.push({d[arc.to], arc.to});
       }
@@ -815,7 +825,7 @@ void grow_steiner_tree(GridBuild& b, size_t layer) {
 }
 
 // Shortest ways from src over the class's arcs, or (net_only) over the arcs of the tree only.
-void shortest_paths(const GridBuild& b, const Layer& L, int src, bool net_only,
+void shortest_paths(const GridBuild& b, const Layer& water_class, int src, bool net_only,
                     std::vector<double>& dd, std::vector<int>& pp) {
   using QE = std::pair<double, int>;
   auto in_net = [&](int x, int y) { return b.tree_arcs.count(arc_key(x, y)) > 0; };
@@ -828,7 +838,7 @@ void shortest_paths(const GridBuild& b, const Layer& L, int src, bool net_only,
     auto [du, u] = pq.top();
     pq.pop();
     if (du > dd[u]) continue;
-    for (const auto& arc : L.adj[u]) {
+    for (const auto& arc : water_class.adj[u]) {
       if (net_only && !in_net(u, arc.to)) continue;
       if (du + arc.cost < dd[arc.to])
         dd[arc.to] = du + arc.cost, pp[arc.to] = u, pq.push({dd[arc.to], arc.to});
@@ -840,21 +850,21 @@ void shortest_paths(const GridBuild& b, const Layer& L, int src, bool net_only,
 // longer than the shortest way over its water, add the shortest way (a greedy spanner with
 // stretch max_detour), so islands can be passed on either side.
 void add_alternatives(GridBuild& b, size_t layer) {
-  const Layer& L = b.layers[layer];
+  const Layer& water_class = b.layers[layer];
   const int n = b.n;
   const std::vector<std::pair<int, std::string>>& terminals = b.terminals;
   std::vector<double> dg(n), dn(n);
   std::vector<int> pg(n), pn(n);
-  for (size_t i = L.first_terminal; i < terminals.size(); ++i) {
+  for (size_t i = water_class.first_terminal; i < terminals.size(); ++i) {
     if (!b.attached[i]) continue;
-    shortest_paths(b, L, terminals[i].first, false, dg, pg);
+    shortest_paths(b, water_class, terminals[i].first, false, dg, pg);
     std::vector<size_t> others;
     for (size_t j = i + 1; j < terminals.size(); ++j)
       if (b.attached[j]) others.push_back(j);
     std::sort(others.begin(), others.end(),
               [&](size_t x, size_t y) { return dg[terminals[x].first] < dg[terminals[y].first]; });
     for (size_t j : others) {
-      shortest_paths(b, L, terminals[i].first, true, dn, pn);
+      shortest_paths(b, water_class, terminals[i].first, true, dn, pn);
       const int tj = terminals[j].first;
       if (!(dn[tj] > b.o.max_detour * dg[tj])) continue;
       for (int k = tj; k != terminals[i].first; k = pg[k]) {
@@ -883,8 +893,8 @@ void find_key_cells(GridBuild& b) {
 
 // Segment check for string pulling: in the class's water and never closer to its shore than the
 // chain was.
-bool segment_ok(const Layer& L, XY p, XY q, int min_clear) {
-  const Grid& g = L.g;
+bool segment_ok(const Layer& water_class, XY p, XY q, int min_clear) {
+  const Grid& g = water_class.g;
   double len = dist(p, q);
   int steps = static_cast<int>(std::ceil(len / (0.5 * g.s)));
   for (int s = 1; s < steps; ++s) {
@@ -895,7 +905,7 @@ bool segment_ok(const Layer& L, XY p, XY q, int min_clear) {
   OGRLineString seg;
   seg.addPoint(p.x, p.y);
   seg.addPoint(q.x, q.y);
-  return OGRPreparedGeometryContains(L.prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
+  return OGRPreparedGeometryContains(water_class.prepared.get(), OGRGeometry::ToHandle(&seg)) != 0;
 }
 
 size_t node_for(GridBuild& b, int k) {
@@ -919,8 +929,8 @@ std::vector<int> walk_chain(GridBuild& b, int start, int next) {
 // A link along a chain, its shape string-pulled in the water of the chain's class: from each
 // kept vertex jump as far along the chain as allowed.
 void add_chain_link(GridBuild& b, const std::vector<int>& chain, LinkAttributor& attributor) {
-  const Layer& L = b.layers[b.tree_arcs.at(arc_key(chain[0], chain[1]))];
-  const Grid& g = L.g;
+  const Layer& water_class = b.layers[b.tree_arcs.at(arc_key(chain[0], chain[1]))];
+  const Grid& g = water_class.g;
   Network& net = b.net;
   std::vector<XY> shape{g.at(chain[0])};
   int min_clear = std::numeric_limits<int>::max(), pref_count = 0;
@@ -931,7 +941,7 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, LinkAttributor&
     int seg_clear = std::min(g.clearance[chain[i]], g.clearance[chain[j]]);
     while (j + 1 < chain.size()) {
       int c = std::min(seg_clear, g.clearance[chain[j + 1]]);
-      if (!segment_ok(L, g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
+      if (!segment_ok(water_class, g.at(chain[i]), g.at(chain[j + 1]), std::min(c, 3))) break;
       seg_clear = c;
       ++j;
     }
@@ -946,8 +956,8 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, LinkAttributor&
   link.structure = pref_count * 2 >= static_cast<int>(chain.size())
                        ? (b.tracks.empty() ? "fairway" : "fairway_or_track")
                        : "open_water";
-  link.laid_depth_m = L.depth_m;
-  set_width(link, *L.boundary, b.o);
+  link.laid_depth_m = water_class.depth_m;
+  set_width(link, *water_class.boundary, b.o);
   attributor.apply(link);
   net.links.push_back(std::move(link));
 }
@@ -986,38 +996,40 @@ Network build_grid_network(const ChartSet& charts, const std::vector<DepthClass>
   lay_grid(b);
   b.layers.resize(classes.size());
   for (size_t c = 0; c < classes.size(); ++c) {
-    Layer& L = b.layers[c];
-    L.draft_m = classes[c].draft_m;
-    L.depth_m = classes[c].depth_m;
-    L.water = classes[c].water.get();
-    mark_water_cells(b, L);
-    measure_clearance(L.g, b.n);
+    Layer& water_class = b.layers[c];
+    water_class.draft_m = classes[c].draft_m;
+    water_class.depth_m = classes[c].depth_m;
+    water_class.water = classes[c].water.get();
+    mark_water_cells(b, water_class);
+    measure_clearance(water_class.g, b.n);
   }
   mark_preferred_water(b);
   for (size_t c = classes.size(); c-- > 0;) {
-    Layer& L = b.layers[c];
+    Layer& water_class = b.layers[c];
     const bool deep = c > 0;
-    connect_cells(b, L);
-    if (!find_main_component(b, L)) {
+    connect_cells(b, water_class);
+    if (!find_main_component(b, water_class)) {
       if (!deep) {
         throw ChartError(charts.sources_text(),
                          "navigable water at draft " + std::to_string(o.draft_m) +
                              " m is narrower than the grid spacing (" + std::to_string(b.g.s) +
                              " m); try --grid-m smaller");
       }
-      b.net.warnings.push_back("deep draft " + metres_text(L.draft_m) + " m: water of " +
-                               metres_text(L.depth_m) +
+      b.net.warnings.push_back("deep draft " + metres_text(water_class.draft_m) + " m: water of " +
+                               metres_text(water_class.depth_m) +
                                " m is narrower than the grid spacing: no network of its own");
       continue;
     }
-    L.first_terminal = b.terminals.size();
-    place_chart_terminals(b, L, deep);
-    place_open_water_terminals(b, L, deep ? "terminal:deep_water" : "terminal:open_water");
+    water_class.first_terminal = b.terminals.size();
+    place_chart_terminals(b, water_class, deep);
+    place_open_water_terminals(b, water_class,
+                               deep ? "terminal:deep_water" : "terminal:open_water");
     grow_steiner_tree(b, c);
     if (o.max_detour > 1.0) add_alternatives(b, c);
-    if (deep && b.terminals.size() - L.first_terminal < 2) {
-      b.net.warnings.push_back("deep draft " + metres_text(L.draft_m) + " m: water of " +
-                               metres_text(L.depth_m) + " m holds fewer than two terminals");
+    if (deep && b.terminals.size() - water_class.first_terminal < 2) {
+      b.net.warnings.push_back("deep draft " + metres_text(water_class.draft_m) + " m: water of " +
+                               metres_text(water_class.depth_m) +
+                               " m holds fewer than two terminals");
     }
   }
   find_key_cells(b);

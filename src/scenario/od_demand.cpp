@@ -102,8 +102,8 @@ OdDemand read_od_demand(const std::string& file) {
     std::vector<std::pair<std::string, std::pair<double, double>>> at;
     PlaceJunction nearest(std::pair<double, double> xy) const {
       PlaceJunction best{"", std::numeric_limits<double>::infinity()};
-      for (const auto& [id, j] : at) {
-        const double dist = std::hypot(j.first - xy.first, j.second - xy.second);
+      for (const auto& [id, where] : at) {
+        const double dist = std::hypot(where.first - xy.first, where.second - xy.second);
         if (dist < best.distance_m) best = {id, dist};
       }
       return best;

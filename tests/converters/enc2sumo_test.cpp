@@ -50,10 +50,10 @@ void PrintTo(const ChartCase& c, std::ostream* os) {  // NOLINT(readability-iden
 
 const std::vector<ChartCase>& cases() {
   static const std::vector<ChartCase> c{
-      {"US5MA1BO", {kCharts + "/US5MA1BO.000"}, 2.0, "open_water"},
-      {"US4MD81M", {kCharts + "/US4MD81M.000"}, 2.5, "tracks_and_fairways"},
-      {"inland", {kFixture}, 2.0, "waterway_axis"},
-      {"coastal", {kCoastal}, 2.0, "tracks_and_fairways"},
+      {"US5MA1BO", {kCharts + "/US5MA1BO.000"}, 2.0, "open_water", ""},
+      {"US4MD81M", {kCharts + "/US4MD81M.000"}, 2.5, "tracks_and_fairways", ""},
+      {"inland", {kFixture}, 2.0, "waterway_axis", ""},
+      {"coastal", {kCoastal}, 2.0, "tracks_and_fairways", ""},
       // The ferry, feeder and tanker draughts: classes in 7.15, 9.35 and 13.42 m of water.
       {"US4MD81M_deep", {kCharts + "/US4MD81M.000"}, 2.5, "tracks_and_fairways", "6.5,8.5,12.2"},
   };

@@ -92,7 +92,9 @@ for vid, t in tracks.items():
     check(moved > 1000.0 or len(t) < 600, f"{vid} moved only {moved:.0f} m in {len(t)} s")
     for a, b in zip(t, t[1:]):
         check(math.dist(a[:2], b[:2]) < 12.0, f"{vid} jumped")
-    check(max(abs(p[2]) for p in t) < 150.0, f"{vid} left its lane by {max(abs(p[2]) for p in t):.0f} m")
+    # A 149 m feeder overshoots a sharp turn of the deep-water network by about its length (the
+    # water there is deep enough for it: check_od_feeders_depth.py checks every position).
+    check(max(abs(p[2]) for p in t) < 200.0, f"{vid} left its lane by {max(abs(p[2]) for p in t):.0f} m")
 
 # Bad input: a row naming a place that does not exist.
 bad = dict(table, net=net_file)
