@@ -204,7 +204,7 @@ void RunLoop::load_grounding_chart() {
 void RunLoop::load_departure_check() {
   const std::string net = net_file_of(scenario_);
   std::error_code ec;
-  if (net.empty() || !fs::is_regular_file(net, ec)) return;
+  if (!scenario_.departure_check || net.empty() || !fs::is_regular_file(net, ec)) return;
   try {
     departure_check_ = DepartureCheck(read_waterway_net(net));
   } catch (const std::runtime_error& e) {

@@ -345,6 +345,7 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
     m.reject_unknown_keys();
   }
   s.world_file = world_file_of(root, s, base);
+  s.departure_check = root.boolean("departure_check", true);
   if (const nlohmann::json* events = root.optional("events")) {
     s.events = parse_events(*events, file, base, s.sections.sensors);
   }

@@ -64,6 +64,9 @@ struct Scenario {
   // The chart's world geometry (enc2sumo's NAME.world.json) for grounding checks; "" for none.
   // Default: the world file beside the net (NAME.net.xml → NAME.world.json) when there is one.
   std::string world_file;
+  // Refuse departures whose route the vessel cannot sail (docs/demand.md, "Depth and clearance");
+  // "departure_check": false keeps scenarios whose routes ignore depth running as they were.
+  bool departure_check = true;
   // How long a vessel stays moored at the end of its route before it leaves the simulation
   // (a vType's <param key="vw.dwell_s"> overrides it).
   double mooring_dwell_s = 0.0;
