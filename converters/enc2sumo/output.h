@@ -13,9 +13,12 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
 
 // Runs netconvert on the plain XML; throws std::runtime_error with the tail of its log on failure.
 // The net's projection is checked against the chart set's UTM zone.
+// `turn_anywhere`: turnarounds at every node, also where a node only joins two links (netconvert
+// leaves those out by default); nets with depth classes need them, since a class's network can
+// end at a node that shallower links continue.
 void run_netconvert(const ChartSet& charts, const std::string& nod_file,
                     const std::string& edg_file, const std::string& net_file,
-                    const std::string& log_file);
+                    const std::string& log_file, bool turn_anywhere = false);
 
 // Offset from the chart set's UTM frame to the network frame (net = utm + offset).
 struct FrameOffset {
@@ -23,7 +26,8 @@ struct FrameOffset {
 };
 FrameOffset net_offset_of(const ChartSet& charts, const std::string& net_file);
 
-void write_world(const ChartSet& charts, const OGRGeometry& water, const Network& net,
+// One navigable_water feature per depth class (classes as depth_classes gives them).
+void write_world(const ChartSet& charts, const std::vector<DepthClass>& classes, const Network& net,
                  const NetworkOptions& options, FrameOffset offset,
                  const std::string& net_file_name, const std::string& world_file);
 
