@@ -1,32 +1,14 @@
 #include "web/sensor_pictures.h"
 
-#include <sstream>
+#include "web/http_answer.h"
 
 namespace vw::web {
 namespace {
 
 namespace http = boost::beast::http;
 
-HttpResponse answer(http::status status, std::string body,
-                    const std::string& content_type = "application/json") {
-  HttpResponse r(status, 11);
-  r.set(http::field::content_type, content_type);
-  r.set(http::field::cache_control, "no-store");
-  r.body() = std::move(body);
-  return r;
-}
-
 HttpResponse not_found(const std::string& message) {
-  return answer(http::status::not_found, nlohmann::json{{"error", message}}.dump());
-}
-
-std::optional<std::string> parameter(const std::string& query, const std::string& name) {
-  std::istringstream parts(query);
-  std::string part;
-  while (std::getline(parts, part, '&')) {
-    if (part.rfind(name + "=", 0) == 0) return part.substr(name.size() + 1);
-  }
-  return std::nullopt;
+  return error_answer(http::status::not_found, message);
 }
 
 }  // namespace
@@ -34,7 +16,7 @@ std::optional<std::string> parameter(const std::string& query, const std::string
 std::optional<HttpResponse> SensorPictures::handle(const std::string& path,
                                                    const std::string& query, double now_utc_s) {
   if (path == "/api/ais") {
-    const auto station = parameter(query, "station");
+    const auto station = query_value(query, "station");
     if (auto body = ais_.json(station, now_utc_s)) return answer(http::status::ok, *body);
     return not_found("no AIS shore station " + *station + " (GET /api/ais lists them)");
   }

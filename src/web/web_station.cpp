@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "web/helm_request.h"
+#include "web/http_answer.h"
 #include "web/http_server.h"
 #include "web/run_token.h"
 #include "web/sensor_pictures.h"
@@ -41,35 +42,6 @@ const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
     {"/ol.js", {"ol.js", "text/javascript; charset=utf-8"}},
     {"/ol.css", {"ol.css", "text/css; charset=utf-8"}},
 };
-
-HttpResponse response(http::status status, std::string body,
-                      const std::string& content_type = "application/json") {
-  HttpResponse r(status, 11);
-  r.set(http::field::content_type, content_type);
-  r.set(http::field::cache_control, "no-store");
-  r.body() = std::move(body);
-  return r;
-}
-
-HttpResponse error_response(http::status status, const std::string& message) {
-  return response(status, nlohmann::json{{"error", message}}.dump());
-}
-
-// "/api/state?token=x" → ("/api/state", "token=x").
-std::pair<std::string, std::string> split_target(const std::string& target) {
-  const auto q = target.find('?');
-  if (q == std::string::npos) return {target, ""};
-  return {target.substr(0, q), target.substr(q + 1)};
-}
-
-std::optional<std::string> query_value(const std::string& query, const std::string& name) {
-  std::istringstream parts(query);
-  std::string part;
-  while (std::getline(parts, part, '&')) {
-    if (part.rfind(name + "=", 0) == 0) return part.substr(name.size() + 1);
-  }
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -253,34 +225,34 @@ bool WebStation::Impl::token_given(const HttpRequest& request) const {
 
 HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
   if (!host_allowed(request))
-    return error_response(http::status::forbidden, "this server answers to 127.0.0.1 only");
+    return error_answer(http::status::forbidden, "this server answers to 127.0.0.1 only");
   const auto [path, query] = split_target(std::string(request.target()));
   if (request.method() == http::verb::get) {
     if (path == "/api/state" && settings.replay) {
       const auto t = query_value(query, "t_s");
       const double t_s = t ? std::atof(t->c_str()) : settings.replay->times_s().front();
-      return response(http::status::ok, state_json(settings.replay->at(t_s)));
+      return answer(http::status::ok, state_json(settings.replay->at(t_s)));
     }
     if (path == "/api/state") {
       std::lock_guard lock(state_mutex);
-      return response(http::status::ok, *state);
+      return answer(http::status::ok, *state);
     }
-    if (path == "/api/instructor") return response(http::status::ok, desk.log_json().dump());
-    if (path == "/api/chart") return response(http::status::ok, settings.chart_geojson);
-    if (path == "/api/net") return response(http::status::ok, settings.net_geojson);
+    if (path == "/api/instructor") return answer(http::status::ok, desk.log_json().dump());
+    if (path == "/api/chart") return answer(http::status::ok, settings.chart_geojson);
+    if (path == "/api/net") return answer(http::status::ok, settings.net_geojson);
     if (path == "/api/info") {
       nlohmann::json info{{"scenario", settings.scenario_name},
                           {"token_valid", token_given(request)}};
       if (settings.replay) info["replay"] = {{"times_s", settings.replay->times_s()}};
-      return response(http::status::ok, info.dump());
+      return answer(http::status::ok, info.dump());
     }
     if (auto r = sensors.handle(path, query, picture.utc_s)) return std::move(*r);
     return serve_file(path);
   }
   if (request.method() == http::verb::post && settings.replay) {
-    return error_response(http::status::method_not_allowed,
-                          "this is a replay of a finished run (vwsim view): it is read-only, "
-                          "orders and events are refused");
+    return error_answer(http::status::method_not_allowed,
+                        "this is a replay of a finished run (vwsim view): it is read-only, "
+                        "orders and events are refused");
   }
   if (request.method() == http::verb::post && path == "/api/run") return post_run(request);
   if (request.method() == http::verb::post && (path == "/api/events" || path == "/api/vessels"))
@@ -293,55 +265,55 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
     return post_helm(request,
                      path.substr(prefix.size(), path.size() - prefix.size() - suffix.size()));
   }
-  return error_response(http::status::not_found, "no such resource: " + path);
+  return error_answer(http::status::not_found, "no such resource: " + path);
 }
 
 HttpResponse WebStation::Impl::post_helm(const HttpRequest& request, const std::string& vessel_id) {
   if (!token_given(request)) {
     ++token_refused;
-    return error_response(http::status::forbidden,
-                          "orders need the run's token (?token= or Authorization: Bearer), "
-                          "printed with the URL and written to the output folder as web_token");
+    return error_answer(http::status::forbidden,
+                        "orders need the run's token (?token= or Authorization: Bearer), "
+                        "printed with the URL and written to the output folder as web_token");
   }
   const auto it = by_id.find(vessel_id);
   if (it == by_id.end() || !it->second->type) {
     ++orders_refused;
-    return error_response(http::status::not_found, "vessel " + vessel_id + " is not under way");
+    return error_answer(http::status::not_found, "vessel " + vessel_id + " is not under way");
   }
   HelmRequest parsed = parse_helm_request(request.body(), *it->second->type);
   if (parsed.error) {
     ++orders_refused;
-    return error_response(http::status::bad_request, *parsed.error);
+    return error_answer(http::status::bad_request, *parsed.error);
   }
   if (!orders.push({vessel_id, std::move(parsed.parameters)})) {
     ++orders_refused;
-    return error_response(http::status::service_unavailable,
-                          "too many orders waiting for the next step; send again");
+    return error_answer(http::status::service_unavailable,
+                        "too many orders waiting for the next step; send again");
   }
   ++orders_accepted;
-  return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
+  return answer(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
 }
 
 // Events and new vessels (instructor_desk.h): checked here, applied by the run loop.
 HttpResponse WebStation::Impl::post_to_desk(const HttpRequest& request, const std::string& path) {
   if (!token_given(request)) {
     ++token_refused;
-    return error_response(http::status::forbidden,
-                          "events and new vessels need the run's token (?token= or "
-                          "Authorization: Bearer), written to the output folder as web_token");
+    return error_answer(http::status::forbidden,
+                        "events and new vessels need the run's token (?token= or "
+                        "Authorization: Bearer), written to the output folder as web_token");
   }
   std::set<std::string> under_way;
   for (const auto& v : picture.vessels) under_way.insert(v.id);
   const DeskAnswer a = path == "/api/events" ? desk.post_event(request.body(), picture.t_s)
                                              : desk.post_vessel(request.body(), under_way);
-  return response(static_cast<http::status>(a.status), a.body.dump());
+  return answer(static_cast<http::status>(a.status), a.body.dump());
 }
 
 // {"paused": true|false, "factor": F}: either or both; F simulated seconds per wall second.
 HttpResponse WebStation::Impl::post_run(const HttpRequest& request) {
   if (!token_given(request)) {
     ++token_refused;
-    return error_response(http::status::forbidden, "pausing or pacing the run needs its token");
+    return error_answer(http::status::forbidden, "pausing or pacing the run needs its token");
   }
   const nlohmann::json j = nlohmann::json::parse(request.body(), nullptr, false);
   const bool paused_ok = j.is_object() && (!j.contains("paused") || j["paused"].is_boolean());
@@ -350,10 +322,10 @@ HttpResponse WebStation::Impl::post_run(const HttpRequest& request) {
                         (j["factor"].is_number() && j["factor"].get<double>() >= kMinFactor &&
                          j["factor"].get<double>() <= kMaxFactor));
   if (!paused_ok || !factor_ok || j.empty()) {
-    return error_response(http::status::bad_request,
-                          "give {\"paused\": true|false} and/or {\"factor\": F} with F from " +
-                              nlohmann::json(kMinFactor).dump() + " to " +
-                              nlohmann::json(kMaxFactor).dump());
+    return error_answer(http::status::bad_request,
+                        "give {\"paused\": true|false} and/or {\"factor\": F} with F from " +
+                            nlohmann::json(kMinFactor).dump() + " to " +
+                            nlohmann::json(kMaxFactor).dump());
   }
   {
     std::lock_guard lock(run_mutex);
@@ -361,22 +333,22 @@ HttpResponse WebStation::Impl::post_run(const HttpRequest& request) {
     if (j.contains("factor")) factor = j["factor"].get<double>();
   }
   run_changed.notify_all();
-  return response(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
+  return answer(http::status::accepted, nlohmann::json{{"queued", true}}.dump());
 }
 
 HttpResponse WebStation::Impl::serve_file(const std::string& path) const {
   const auto it = kPageFiles.find(path);
   if (it == kPageFiles.end())
-    return error_response(http::status::not_found, "no such resource: " + path);
+    return error_answer(http::status::not_found, "no such resource: " + path);
   std::ifstream in(fs::path(settings.web_root) / it->second.first, std::ios::binary);
   if (!in) {
-    return error_response(http::status::service_unavailable,
-                          "the page's file " + it->second.first + " is not in " +
-                              settings.web_root + ": build vwsim with npm installed (.ci/setup)");
+    return error_answer(http::status::service_unavailable,
+                        "the page's file " + it->second.first + " is not in " + settings.web_root +
+                            ": build vwsim with npm installed (.ci/setup)");
   }
   std::ostringstream body;
   body << in.rdbuf();
-  return response(http::status::ok, body.str(), it->second.second);
+  return answer(http::status::ok, body.str(), it->second.second);
 }
 
 }  // namespace vw::web

@@ -6,28 +6,12 @@
 //    on `vwsim run` of the Chesapeake radar scenario at real time (tests/web/web_sensors_run.py).
 // usage: NODE_PATH=build/web/npm/node_modules node web_page_bench.js VW_WEB_BENCH VWSIM SOURCE_DIR
 'use strict';
-const { spawn, spawnSync } = require('child_process');
+const { spawnSync } = require('child_process');
 const os = require('os');
 const path = require('path');
-const puppeteer = require('puppeteer-core');
+const { serve, launchChromium } = require('../web/browser_session.js');
 
 const [webBench, vwsim, source] = process.argv.slice(2);
-
-function serveUrl(command, args) {
-  const child = spawn(command, args, { stdio: ['ignore', 'pipe', 'pipe'] });
-  let text = '';
-  const url = new Promise((resolve, reject) => {
-    const look = (d) => {
-      text += d;
-      const m = /web station at (\S+)/.exec(text);
-      if (m) resolve(m[1]);
-    };
-    child.stdout.on('data', look);
-    child.stderr.on('data', look);
-    child.on('exit', (code) => reject(new Error(`${command} ended (${code}):\n${text}`)));
-  });
-  return { child, url };
-}
 
 async function framesIn(page, ms, pan) {
   return page.evaluate((duration, panning) => new Promise((done) => {
@@ -45,20 +29,10 @@ async function framesIn(page, ms, pan) {
   }), ms, pan);
 }
 
-async function launch() {
-  return puppeteer.launch({
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: [...(process.getuid && process.getuid() === 0 ? ['--no-sandbox'] : []),
-      '--disable-gpu', '--window-size=1400,900'],
-    defaultViewport: { width: 1400, height: 900 },
-  });
-}
-
 async function fleetFps(vessels) {
-  const s = serveUrl(webBench, ['serve', String(vessels), '1', '60']);
+  const s = serve(webBench, ['serve', String(vessels), '1', '60'], /web station at (\S+)/);
   const url = await s.url;
-  const browser = await launch();
+  const browser = await launchChromium();
   try {
     const page = await browser.newPage();
     await page.goto(url.split('/?')[0] + '/', { waitUntil: 'load' });
@@ -70,7 +44,7 @@ async function fleetFps(vessels) {
     return { still, panning };
   } finally {
     await browser.close();
-    s.child.kill();
+    s.run.kill();
   }
 }
 
@@ -78,9 +52,10 @@ async function radarLatency() {
   const scenario = path.join(os.tmpdir(), `vw_web_page_bench_${process.pid}.json`);
   spawnSync('/usr/bin/python3', [path.join(source, 'tests/web/web_sensors_run.py'), source, scenario, '90']);
   const out = path.join(os.tmpdir(), `vw_web_page_bench_${process.pid}`);
-  const s = serveUrl(vwsim, ['run', scenario, '--web', '0', '--real-time', '1', '--out', out, '--quiet']);
+  const s = serve(vwsim, ['run', scenario, '--web', '0', '--real-time', '1', '--out', out, '--quiet'],
+    /web station at (\S+)/);
   const url = await s.url;
-  const browser = await launch();
+  const browser = await launchChromium();
   try {
     const page = await browser.newPage();
     await page.goto(url, { waitUntil: 'load' });
@@ -95,7 +70,7 @@ async function radarLatency() {
     return await page.evaluate(() => window.vwSensors.latenciesMs());
   } finally {
     await browser.close();
-    s.child.kill();
+    s.run.kill();
   }
 }
 

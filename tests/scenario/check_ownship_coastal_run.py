@@ -9,8 +9,10 @@ Checks, independently of our C++ code (truth.csv of the run, the chart's own Geo
 - gpsd's TPV lat/lon of the own ship equal truth.csv within the DGPS error budget;
 - gpsd's AIS position reports (types 1, 2, 3, 18) come from >= 50 distinct MMSIs; each report's
   position is the truth of one vessel (always the same vessel for one MMSI) at the UTC second
-  the report stamps, within the AIS resolution (1/10000 minute), and that second lies within
-  the reporting delay (0..4 s, +1 step of output lag) before gpsd handed the report to us;
+  the report stamps (the step's truth moved along its course and speed over ground to that whole
+  second: the run starts at a fraction of a second), within the AIS resolution (1/10000 minute),
+  and that second lies within the reporting delay (0..4 s, +1 step) before gpsd handed the
+  report to us;
 - the depth sounder's DBT/DPT (nmea.log) and gpsd's TPV depth equal the chart depth (DRVAL1 of
   the depth area under the transducer, point-in-polygon here) minus the transducer depth.
 usage: check_ownship_coastal_run.py VWSIM OUT_DIR SOURCE_DIR
@@ -34,6 +36,7 @@ DURATION_S = 180
 REAL_TIME_FACTOR = 10.0
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from ground_track import moved_along_ground_track  # noqa: E402
 
 
 def unused_port(kind):
@@ -163,15 +166,23 @@ for wall, m in ais:
     t_received = first_t + (wall - start_utc - first_t) * REAL_TIME_FACTOR
     best = None  # (error_m, t, id)
     for t in range(math.floor(t_received - MAX_DELAY_S - 2 * SLACK_S), math.ceil(t_received + SLACK_S) + 1):
-        utc_second = math.floor(start_utc + t) % 60
-        if t not in truth_by_t or utc_second != m["second"]:
+        if t not in truth_by_t:
+            continue
+        # The fix second of a report composed at step t: the whole UTC second of its slot
+        # within the step (t, t + 1], so the second at or just after the step's UTC.
+        step_utc = start_utc + t
+        fix_utc = next((w for w in (math.floor(step_utc), math.floor(step_utc) + 1)
+                        if w % 60 == m["second"] and w <= math.ceil(step_utc + 1 - 1e-6) - 1), None)
+        if fix_utc is None:
             continue
         for vid, r in truth_by_t[t].items():
-            if abs(float(r["lat_deg"]) - lat) > 1e-4:
+            if abs(float(r["lat_deg"]) - lat) > 1e-3:
                 continue
-            e = metres_between(float(r["lat_deg"]), float(r["lon_deg"]), lat, lon)
+            r_lat, r_lon = moved_along_ground_track(float(r["lat_deg"]), float(r["lon_deg"]), float(r["sog_mps"]),
+                                                    float(r["cog_deg"]), fix_utc - step_utc)
+            e = metres_between(r_lat, r_lon, lat, lon)
             if best is None or e < best[0]:
-                best = (e, t, vid)
+                best = (e, fix_utc - start_utc, vid)
     if best is None or best[0] > RESOLUTION_M:
         misfits.append(f"MMSI {m['mmsi']} type {m['type']} second {m['second']} received at t={t_received:.1f}: "
                        f"nearest truth {best}")

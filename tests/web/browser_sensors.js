@@ -10,42 +10,18 @@
 //   from a revolution's end to its drawing are printed (the benchmark reports them).
 // usage: node browser_sensors.js VWSIM OUT_DIR SOURCE_DIR
 'use strict';
-const { spawn, spawnSync } = require('child_process');
+const { spawnSync } = require('child_process');
 const fs = require('fs');
 const path = require('path');
-const puppeteer = require('puppeteer-core');
+const { makeChecks, metres, serve, launchChromium, offlinePage, waitFor } = require('./browser_session.js');
 
 const [vwsim, out, source] = process.argv.slice(2);
-const failures = [];
-const check = (ok, message) => {
-  if (!ok) { failures.push(message); console.log('FAIL:', message); }
-};
-
-function metres(lat1, lon1, lat2, lon2) {
-  const R = 6371008.8, k = Math.PI / 180;
-  const dn = (lat2 - lat1) * k * R, de = (lon2 - lon1) * k * R * Math.cos(lat1 * k);
-  return Math.hypot(dn, de);
-}
+const { check, finish } = makeChecks('browser sensors');
 
 function startRun(scenario) {
-  const run = spawn(vwsim, ['run', scenario, '--web', '0', '--real-time', '2',
-    '--out', path.join(out, 'run')], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  const url = new Promise((resolve, reject) => {
-    run.stderr.on('data', (d) => {
-      stderr += d;
-      const m = /web station at (\S+)/.exec(stderr);
-      if (m) resolve(m[1]);
-    });
-    run.on('exit', (code) => reject(new Error(`vwsim ended (${code}) before serving:\n${stderr}`)));
-    setTimeout(() => reject(new Error('no URL from vwsim in 120 s:\n' + stderr)), 120000);
-  });
-  const ended = new Promise((resolve) => run.on('exit', (code) => resolve(code)));
-  return { run, url, ended, stderr: () => stderr };
+  return serve(vwsim, ['run', scenario, '--web', '0', '--real-time', '2', '--out', path.join(out, 'run')],
+    /web station at (\S+)/);
 }
-
-const waitFor = (page, fn, arg, timeoutMs = 60000) =>
-  page.waitForFunction(fn, { timeout: timeoutMs, polling: 100 }, arg);
 
 // The colours on the screen (all layers) at map pixels, read back from a screenshot.
 async function screenColours(page, pixels) {
@@ -74,27 +50,9 @@ async function main() {
   const r = startRun(scenario);
   const url = await r.url;
   const base = url.split('/?')[0];
-  const browser = await puppeteer.launch({
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: [...(process.getuid && process.getuid() === 0 ? ['--no-sandbox'] : []),
-      '--disable-gpu', '--window-size=1400,900'],
-    defaultViewport: { width: 1400, height: 900 },
-  });
-  const blocked = [];
-  const consoleErrors = [];
+  const browser = await launchChromium();
   try {
-    const page = await browser.newPage();
-    await page.setRequestInterception(true);
-    page.on('request', (q) => {
-      const u = new URL(q.url());
-      if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
-      if (u.protocol === 'data:' || u.protocol === 'blob:') return q.continue();
-      blocked.push(q.url());
-      return q.abort();
-    });
-    page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
-    page.on('pageerror', (e) => consoleErrors.push(String(e)));
+    const { page, blocked, errors: consoleErrors } = await offlinePage(browser);
 
     await page.goto(url, { waitUntil: 'load' });
     await waitFor(page, () => window.vwStation && window.vwStation.ready && window.vwSensors &&
@@ -194,7 +152,4 @@ async function main() {
   }
 }
 
-main().then(() => {
-  console.log(failures.length ? `${failures.length} failed checks` : 'browser sensors: all checks passed');
-  process.exit(failures.length ? 1 : 0);
-}, (e) => { console.log('FAIL:', e); process.exit(1); });
+main().then(finish, (e) => { console.log('FAIL:', e); process.exit(1); });

@@ -10,43 +10,20 @@
 // - screenshots are written to OUT/.
 // usage: node browser_station.js VWSIM OUT_DIR SCENARIO [MIN_CHART_FEATURES]
 'use strict';
-const { spawn } = require('child_process');
 const fs = require('fs');
 const path = require('path');
-const puppeteer = require('puppeteer-core');
+const { makeChecks, metres, serve, launchChromium, offlinePage, waitFor } = require('./browser_session.js');
 
 const [vwsim, out, scenario, minChartArg] = process.argv.slice(2);
 const minChart = Number(minChartArg || 0);
-const failures = [];
-const check = (ok, message) => {
-  if (!ok) { failures.push(message); console.log('FAIL:', message); }
-};
+const { check, finish } = makeChecks('browser station');
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 function startRun() {
   fs.rmSync(out, { recursive: true, force: true });
   fs.mkdirSync(out, { recursive: true });
-  const run = spawn(vwsim, ['run', scenario, '--web', '0', '--real-time', '4', '--duration', '900',
-    '--out', path.join(out, 'run')], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  const url = new Promise((resolve, reject) => {
-    run.stderr.on('data', (d) => {
-      stderr += d;
-      const m = /web station at (\S+)/.exec(stderr);
-      if (m) resolve(m[1]);
-    });
-    run.on('exit', (code) => reject(new Error(`vwsim ended (${code}) before serving:\n${stderr}`)));
-    setTimeout(() => reject(new Error('no URL from vwsim in 120 s:\n' + stderr)), 120000);
-  });
-  const ended = new Promise((resolve) => run.on('exit', (code) => resolve(code)));
-  return { run, url, ended, stderr: () => stderr };
-}
-
-// Distance in metres between two (lat, lon) in degrees, on the sphere (fine at 1 m).
-function metres(lat1, lon1, lat2, lon2) {
-  const R = 6371008.8, k = Math.PI / 180;
-  const dn = (lat2 - lat1) * k * R, de = (lon2 - lon1) * k * R * Math.cos(lat1 * k);
-  return Math.hypot(dn, de);
+  return serve(vwsim, ['run', scenario, '--web', '0', '--real-time', '4', '--duration', '900',
+    '--out', path.join(out, 'run')], /web station at (\S+)/);
 }
 
 function truthAt(file, t) {
@@ -62,42 +39,18 @@ function truthAt(file, t) {
   return rows;
 }
 
-async function waitFor(page, fn, arg, timeoutMs = 60000) {
-  return page.waitForFunction(fn, { timeout: timeoutMs, polling: 100 }, arg);
-}
-
 async function main() {
   const r = startRun();
   const url = await r.url;
   const base = url.split('/?')[0];
-  const browser = await puppeteer.launch({
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: [...(process.getuid && process.getuid() === 0 ? ['--no-sandbox'] : []),
-      '--disable-gpu', '--window-size=1400,900'],
-    defaultViewport: { width: 1400, height: 900 },
-  });
-  const blocked = [];
+  const browser = await launchChromium();
   const posts = [];
-  const consoleErrors = [];
   try {
-    const page = await browser.newPage();
-    await page.setRequestInterception(true);
+    // The refused order (HTTP 400) is expected; any other error is the page's.
+    const { page, blocked, errors: consoleErrors, serverEnding } = await offlinePage(browser, /status of 400/);
     page.on('response', (a) => {
       if (a.request().method() === 'POST') posts.push(`${a.url()} ${a.status()}`);
     });
-    page.on('request', (q) => {
-      const u = new URL(q.url());
-      if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
-      if (u.protocol === 'data:' || u.protocol === 'blob:') return q.continue();
-      blocked.push(q.url());
-      return q.abort();
-    });
-    // The refused order (HTTP 400) is expected; anything else is an error of the page.
-    page.on('console', (m) => {
-      if (m.type() === 'error' && !/status of 400/.test(m.text())) consoleErrors.push(m.text());
-    });
-    page.on('pageerror', (e) => consoleErrors.push(String(e)));
 
     // Read-only without the token.
     await page.goto(base + '/', { waitUntil: 'load' });
@@ -202,6 +155,7 @@ async function main() {
     }, vid, 30000).catch(() => check(false, `${vid} back under its pilot`));
 
     // The rest of the run as fast as it goes.
+    serverEnding();
     await page.select('#factor', '1000');
     const code = await r.ended;
     check(code === 0, `vwsim ends normally (exit ${code}): ${r.stderr().slice(-1500)}`);
@@ -219,7 +173,4 @@ async function main() {
   }
 }
 
-main().then(() => {
-  console.log(failures.length ? `${failures.length} failed checks` : 'browser station: all checks passed');
-  process.exit(failures.length ? 1 : 0);
-}, (e) => { console.log('FAIL:', e); process.exit(1); });
+main().then(finish, (e) => { console.log('FAIL:', e); process.exit(1); });

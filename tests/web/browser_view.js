@@ -9,22 +9,13 @@
 // - no errors in the page; a screenshot in OUT/.
 // usage: node browser_view.js VWSIM OUT_DIR SCENARIO
 'use strict';
-const { spawn, spawnSync } = require('child_process');
+const { spawnSync } = require('child_process');
 const fs = require('fs');
 const path = require('path');
-const puppeteer = require('puppeteer-core');
+const { makeChecks, metres, serve, launchChromium, offlinePage } = require('./browser_session.js');
 
 const [vwsim, out, scenario] = process.argv.slice(2);
-const failures = [];
-const check = (ok, message) => {
-  if (!ok) { failures.push(message); console.log('FAIL:', message); }
-};
-
-function metres(lat1, lon1, lat2, lon2) {
-  const R = 6371008.8, k = Math.PI / 180;
-  const dn = (lat2 - lat1) * k * R, de = (lon2 - lon1) * k * R * Math.cos(lat1 * k);
-  return Math.hypot(dn, de);
-}
+const { check, finish } = makeChecks('browser view');
 
 function truthByTime(file) {
   const lines = fs.readFileSync(file, 'utf8').trim().split('\n');
@@ -64,44 +55,18 @@ async function main() {
   const runDir = path.join(out, 'run');
   const made = spawnSync(vwsim, ['run', scenario, '--duration', '300', '--quiet', '--out', runDir]);
   check(made.status === 0, `the run to view: ${made.stderr}`);
-  const view = spawn(vwsim, ['view', runDir, '--web', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let stderr = '';
-  const base = await new Promise((resolve, reject) => {
-    view.stderr.on('data', (d) => {
-      stderr += d;
-      const m = /read-only at (\S+)/.exec(stderr);
-      if (m) resolve(m[1]);
-    });
-    view.on('exit', (code) => reject(new Error(`vwsim view ended (${code}):\n${stderr}`)));
-    setTimeout(() => reject(new Error('no URL from vwsim view in 60 s:\n' + stderr)), 60000);
-  });
+  const served = serve(vwsim, ['view', runDir, '--web', '0'], /read-only at (\S+)/, 60);
+  const view = served.run;
+  const base = await served.url;
   const truth = truthByTime(path.join(runDir, 'truth.csv'));
-  const browser = await puppeteer.launch({
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: [...(process.getuid && process.getuid() === 0 ? ['--no-sandbox'] : []),
-      '--disable-gpu', '--window-size=1400,900'],
-    defaultViewport: { width: 1400, height: 900 },
-  });
-  const blocked = [];
-  const errors = [];
+  const browser = await launchChromium();
   try {
-    const page = await browser.newPage();
-    await page.setRequestInterception(true);
-    page.on('request', (q) => {
-      const u = new URL(q.url());
-      if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
-      if (u.protocol === 'data:' || u.protocol === 'blob:') return q.continue();
-      blocked.push(q.url());
-      return q.abort();
-    });
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
+    const { page, blocked, errors } = await offlinePage(browser);
     await page.goto(base, { waitUntil: 'load' });  // the printed URL ends in /
     await page.waitForFunction(() => window.vwStation && window.vwStation.ready &&
       window.vwStation.lastState(), { timeout: 60000, polling: 100 }).catch((e) => {
       throw new Error(`the replay page is not ready: ${e.message}; page errors: ${errors.join(' | ')}; ${
-        stderr}`);
+        served.stderr()}`);
     });
     check(await page.$eval('#mode', (e) => e.textContent) === 'read-only replay', 'the page says read-only replay');
     check(await page.$('#instructor-panel') === null && await page.$eval('#helm-panel', (e) => e.hidden),
@@ -134,7 +99,4 @@ async function main() {
   }
 }
 
-main().then(() => {
-  console.log(failures.length ? `${failures.length} failed checks` : 'browser view: all checks passed');
-  process.exit(failures.length ? 1 : 0);
-}, (e) => { console.log('FAIL:', e); process.exit(1); });
+main().then(finish, (e) => { console.log('FAIL:', e); process.exit(1); });

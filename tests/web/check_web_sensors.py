@@ -30,6 +30,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
 from web_run import WebRun, truth_rows  # noqa: E402
+from ground_track import moved_along_ground_track  # noqa: E402
 from web_sensors_run import AIS_STATION, write_sensor_scenario  # noqa: E402
 
 vwsim, out, source = sys.argv[1:4]
@@ -139,20 +140,27 @@ for sample in samples:
         compared += 1
 check(compared >= 20, f"{compared} targets compared with the log")
 
-# Positions against the truth: a report carries the fix of the step it went out in (its t is
-# the slot's time since the start, rounded down to the step); within the field's 1/10000 minute
-# and one step's run of the vessel (the fix may be the step's end).
+# Positions against the truth: a report received at report_utc_s (its slot) carries the fix of
+# the slot's whole UTC second (or the second before, for a report deferred past its step): the
+# truth of the step it was composed in moved along its ground track to that second (the run
+# starts at a fraction of a second; tests/ground_track.py); within the field's 1/10000 minute.
 near = 0
 for sample in samples[-4:]:
     for t in sample["targets"]:
-        step_t = float(math.floor(t["report_utc_s"] - start_utc))
-        rows = [truth_by.get((step_t + d, t["vessel_id"])) for d in (0.0, 1.0)]
-        rows = [r for r in rows if r]
-        check(rows, f"{t['vessel_id']} is in truth.csv at t = {step_t}")
-        if not rows:
+        errors = []
+        for fix_utc in (math.floor(t["report_utc_s"]), math.floor(t["report_utc_s"]) - 1):
+            fix_t = fix_utc - start_utc
+            for step_t in (float(math.floor(fix_t)), float(math.floor(fix_t)) + 1.0):
+                r = truth_by.get((step_t, t["vessel_id"]))
+                if r and abs(fix_t - step_t) < 1.0:
+                    fix = moved_along_ground_track(r["lat_deg"], r["lon_deg"], r["sog_mps"], r["cog_deg"],
+                                                   fix_t - step_t)
+                    errors.append(metres(*fix, t["lat_deg"], t["lon_deg"]))
+        check(errors, f"{t['vessel_id']} is in truth.csv within a second of {t['report_utc_s']}")
+        if not errors:
             continue
-        error = min(metres(r["lat_deg"], r["lon_deg"], t["lat_deg"], t["lon_deg"]) for r in rows)
-        check(error < 1.0, f"{t['mmsi']} ({t['vessel_id']}) at t={step_t}: {error:.2f} m from the truth")
+        check(min(errors) < 0.3, f"{t['mmsi']} ({t['vessel_id']}) received at {t['report_utc_s']:.3f}: "
+              f"{min(errors):.2f} m from the truth at its fix")
         near += 1
 check(near >= 5, f"{near} AIS positions compared with the truth")
 
