@@ -77,7 +77,7 @@ class AisSystem : public vessel::StepObserver {
   }
 
   // `listener` hears every message any receiver decodes (not its own transmitter's), when it is
-  // judged (one step after it went on the air), in slot order per receiver.
+  // judged (in the step it went on the air), in slot order per receiver.
   void add_reception_listener(ReceptionListener listener) {
     reception_listeners_.push_back(std::move(listener));
   }

@@ -40,13 +40,13 @@ void RadarTracker::process(const std::vector<PositionMeasurement>& plots,
   // Plots sorted by x: each track looks only at those within a radius that bounds its gate
   // over the batch's time span (the exact tests below decide).
   by_x_.resize(static_cast<std::size_t>(m));
-  double t_lo = 0, t_hi = 0, r_max = 0;
+  double t_first_s = 0, t_last_s = 0, max_variance_m2 = 0;
   for (int j = 0; j < m; ++j) {
     const PositionMeasurement& z = plots[static_cast<std::size_t>(j)];
     by_x_[static_cast<std::size_t>(j)] = {z.x_m, j};
-    t_lo = j == 0 ? z.t_s : std::min(t_lo, z.t_s);
-    t_hi = j == 0 ? z.t_s : std::max(t_hi, z.t_s);
-    r_max = std::max(r_max, z.r_xx + z.r_yy);
+    t_first_s = j == 0 ? z.t_s : std::min(t_first_s, z.t_s);
+    t_last_s = j == 0 ? z.t_s : std::max(t_last_s, z.t_s);
+    max_variance_m2 = std::max(max_variance_m2, z.r_xx + z.r_yy);
   }
   std::sort(by_x_.begin(), by_x_.end());
   for (int i = 0; i < n && m > 0; ++i) {
@@ -56,11 +56,11 @@ void RadarTracker::process(const std::vector<PositionMeasurement>& plots,
     // The cheap reject below is |e|² > χ²·trace(dt), trace convex in dt: its largest value over
     // the batch is at an end of the span. Around the prediction at the span's middle, every
     // plot that passes lies within √(χ²·trace_max) + ½ span·|v|.
-    const double dt_lo = t_lo - t.filter.t_s(), dt_hi = t_hi - t.filter.t_s();
+    const double dt_lo = t_first_s - t.filter.t_s(), dt_hi = t_last_s - t.filter.t_s();
     auto trace_at = [&](double dt) {
       const double adt = std::fabs(dt);
       return p[0][0] + p[1][1] + 2.0 * dt * (p[0][2] + p[1][3]) + dt * dt * (p[2][2] + p[3][3]) +
-             2.0 * q_ * adt * adt * adt / 3.0 + r_max;
+             2.0 * q_ * adt * adt * adt / 3.0 + max_variance_m2;
     };
     const double dt_mid = 0.5 * (dt_lo + dt_hi);
     const double px = x[0] + dt_mid * x[2], py = x[1] + dt_mid * x[3];

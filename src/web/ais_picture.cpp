@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "core/angles.h"
+
 namespace vw::web {
 namespace {
-
-constexpr double kMpsPerKnot = 1852.0 / 3600.0;
 
 nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -79,21 +79,21 @@ std::optional<std::string> AisPicture::json(const std::optional<std::string>& st
   nlohmann::json targets = nlohmann::json::array();
   for (const AisTarget& t : copy) {
     const double age_s = std::max(0.0, now_utc_s - t.report_utc_s);
-    targets.push_back(
-        {{"mmsi", t.mmsi},
-         {"vessel_id", t.vessel_id},
-         {"name", t.name},
-         {"class", std::string(1, t.transponder_class)},
-         {"message_type", t.message_type},
-         {"lat_deg", t.lat_deg},
-         {"lon_deg", t.lon_deg},
-         {"sog_mps", t.sog_kn ? nlohmann::json(*t.sog_kn * kMpsPerKnot) : nlohmann::json(nullptr)},
-         {"cog_deg", optional_number(t.cog_deg)},
-         {"heading_deg", optional_number(t.heading_deg)},
-         {"report_utc_s", t.report_utc_s},
-         {"age_s", age_s},
-         {"lost", age_s > kLostAfterIntervals * nominal_report_interval_s(t)},
-         {"reports", t.reports}});
+    targets.push_back({{"mmsi", t.mmsi},
+                       {"vessel_id", t.vessel_id},
+                       {"name", t.name},
+                       {"class", std::string(1, t.transponder_class)},
+                       {"message_type", t.message_type},
+                       {"lat_deg", t.lat_deg},
+                       {"lon_deg", t.lon_deg},
+                       {"sog_mps", t.sog_kn ? nlohmann::json(core::kn_to_mps(*t.sog_kn))
+                                            : nlohmann::json(nullptr)},
+                       {"cog_deg", optional_number(t.cog_deg)},
+                       {"heading_deg", optional_number(t.heading_deg)},
+                       {"report_utc_s", t.report_utc_s},
+                       {"age_s", age_s},
+                       {"lost", age_s > kLostAfterIntervals * nominal_report_interval_s(t)},
+                       {"reports", t.reports}});
   }
   return nlohmann::json{{"station", *station}, {"utc_s", now_utc_s}, {"targets", targets}}.dump();
 }

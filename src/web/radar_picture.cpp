@@ -6,10 +6,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/angles.h"
+
 namespace vw::web {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 long unix_ms_now() {
   return static_cast<long>(std::chrono::duration_cast<std::chrono::milliseconds>(
@@ -28,9 +28,15 @@ void flush_nothing(png_structp) {}
 // is drawn once per revolution.
 std::string encode_png(const std::vector<std::uint8_t>& strength, int size_px) {
   std::string out;
+  // Amber echoes, as the PPI pictures (ppi_image.cpp); the index is the opacity. Made before the
+  // setjmp, so that a libpng error jumps past no constructor.
+  std::vector<png_color> palette(256, png_color{255, 200, 40});
+  std::vector<png_byte> alpha(256);
+  for (int i = 0; i < 256; ++i) alpha[static_cast<std::size_t>(i)] = static_cast<png_byte>(i);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (png == nullptr) return {};
   png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     return {};
   }
@@ -39,10 +45,6 @@ std::string encode_png(const std::vector<std::uint8_t>& strength, int size_px) {
   png_set_IHDR(png, info, static_cast<png_uint_32>(size_px), static_cast<png_uint_32>(size_px), 8,
                PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
-  // Amber echoes, as the PPI pictures (ppi_image.cpp); the index is the opacity.
-  std::vector<png_color> palette(256, png_color{255, 200, 40});
-  std::vector<png_byte> alpha(256);
-  for (int i = 0; i < 256; ++i) alpha[static_cast<std::size_t>(i)] = static_cast<png_byte>(i);
   png_set_PLTE(png, info, palette.data(), 256);
   png_set_tRNS(png, info, alpha.data(), 256, nullptr);
   png_write_info(png, info);
@@ -167,23 +169,12 @@ std::string RadarPicture::list_json() const {
 }
 
 std::optional<std::string> RadarPicture::radar_json(const std::string& radar_id) const {
-  std::lock_guard lock(mutex_);
+  // Copied under the lock, encoded outside it: the run's thread waits for no browser's poll.
+  std::unique_lock lock(mutex_);
   const auto it = radars_.find(radar_id);
   if (it == radars_.end()) return std::nullopt;
   const Radar& r = *it->second;
-  nlohmann::json plots = nlohmann::json::array();
-  for (const auto& p : r.plots)
-    plots.push_back({{"t_s", p.t_s}, {"lat_deg", p.lat_deg}, {"lon_deg", p.lon_deg}});
-  nlohmann::json tracks = nlohmann::json::array();
-  for (const auto& t : r.tracks) {
-    tracks.push_back({{"number", t.number},
-                      {"confirmed", t.confirmed},
-                      {"lat_deg", t.lat_deg},
-                      {"lon_deg", t.lon_deg},
-                      {"sog_mps", t.sog_mps},
-                      {"cog_deg", t.cog_deg}});
-  }
-  return nlohmann::json{{"id", r.id},
+  nlohmann::json answer{{"id", r.id},
                         {"video", r.video},
                         {"revolution", r.revolution},
                         {"t_s", r.completed_t_s},
@@ -192,10 +183,25 @@ std::optional<std::string> RadarPicture::radar_json(const std::string& radar_id)
                         {"lon_deg", r.revolution >= 0 ? r.completed_lon_deg : r.lon_deg},
                         {"max_range_m", r.geometry.max_range_m},
                         {"rotation_period_s", r.geometry.rotation_period_s},
-                        {"image_px", 2 * r.range_bins},
-                        {"plots", plots},
-                        {"tracks", tracks}}
-      .dump();
+                        {"image_px", 2 * r.range_bins}};
+  const auto plots_seen = r.plots;
+  const auto tracks_seen = r.tracks;
+  lock.unlock();
+  nlohmann::json plots = nlohmann::json::array();
+  for (const auto& p : plots_seen)
+    plots.push_back({{"t_s", p.t_s}, {"lat_deg", p.lat_deg}, {"lon_deg", p.lon_deg}});
+  nlohmann::json tracks = nlohmann::json::array();
+  for (const auto& t : tracks_seen) {
+    tracks.push_back({{"number", t.number},
+                      {"confirmed", t.confirmed},
+                      {"lat_deg", t.lat_deg},
+                      {"lon_deg", t.lon_deg},
+                      {"sog_mps", t.sog_mps},
+                      {"cog_deg", t.cog_deg}});
+  }
+  answer["plots"] = std::move(plots);
+  answer["tracks"] = std::move(tracks);
+  return answer.dump();
 }
 
 std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture::png(
@@ -227,9 +233,9 @@ std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture:
         const auto cell = static_cast<int>(range_m / r->geometry.cell_size_m);
         if (range_m >= r->geometry.max_range_m || cell >= r->geometry.range_cells) continue;
         double az = std::atan2(east, north);
-        if (az < 0) az += 2 * kPi;
+        if (az < 0) az += 2 * core::kPi;
         const int a =
-            std::min(r->azimuth_bins - 1, static_cast<int>(az / (2 * kPi) * r->azimuth_bins));
+            std::min(r->azimuth_bins - 1, static_cast<int>(az / (2 * core::kPi) * r->azimuth_bins));
         r->bin_of_pixel[static_cast<std::size_t>(y) * size + x] =
             a * r->range_bins + r->bin_of_cell[static_cast<std::size_t>(cell)];
       }

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/strict_number.h"
 #include "web/helm_request.h"
 #include "web/http_answer.h"
 #include "web/http_server.h"
@@ -230,8 +231,12 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
   if (request.method() == http::verb::get) {
     if (path == "/api/state" && settings.replay) {
       const auto t = query_value(query, "t_s");
-      const double t_s = t ? std::atof(t->c_str()) : settings.replay->times_s().front();
-      return answer(http::status::ok, state_json(settings.replay->at(t_s)));
+      const auto t_s = t ? core::parse_strict_number(*t) : settings.replay->times_s().front();
+      if (!t_s) {
+        return error_answer(http::status::bad_request,
+                            "t_s=" + *t + " is not a number of seconds (e.g. /api/state?t_s=120)");
+      }
+      return answer(http::status::ok, state_json(settings.replay->at(*t_s)));
     }
     if (path == "/api/state") {
       std::lock_guard lock(state_mutex);
