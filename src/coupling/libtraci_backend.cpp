@@ -9,6 +9,7 @@
 
 #define SUMO_API libtraci
 #include "core/sumo_home.h"
+#include "coupling/seconds_text.h"
 #include "coupling/sumo_backend_impl.h"
 #include "coupling/sumo_process.h"
 #include "coupling/traci_proxy.h"
@@ -26,12 +27,6 @@ struct TraciCompanions {
     sumo.reset();
   }
 };
-
-std::string seconds_text(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", s);
-  return buffer;
-}
 
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "coupling/seconds_text.h"
 #include "coupling/traci_command_check.h"
 #include "coupling/traci_framing.h"
 #include "coupling/traffic_backend.h"
@@ -305,12 +306,6 @@ bool send_some(int fd, std::string& out, bool& progressed) {
     progressed = true;
   }
   return true;
-}
-
-std::string seconds_text(double s) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", s);
-  return buffer;
 }
 
 }  // namespace
