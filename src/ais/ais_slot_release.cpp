@@ -15,6 +15,9 @@ SlotReleaseQueue::~SlotReleaseQueue() {
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
+  // Never drained (the run stopped before its end): what was still queued is never sent.
+  for (const Item& item : queue_)
+    item.counters->unsent_after_end.fetch_add(1, std::memory_order_relaxed);
 }
 
 bool SlotReleaseQueue::post(Clock::time_point due, io::UdpSender& udp,
@@ -22,8 +25,12 @@ bool SlotReleaseQueue::post(Clock::time_point due, io::UdpSender& udp,
   bool earliest = false;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    // Full, or past the end of the run (after drain nothing is sent any more).
-    if (queue_.size() >= capacity_ || stop_ || draining_) {
+    // Past the end of the run: after drain nothing is sent any more.
+    if (stop_ || draining_) {
+      counters.unsent_after_end.fetch_add(1, std::memory_order_relaxed);
+      return false;
+    }
+    if (queue_.size() >= capacity_) {
       counters.dropped_queue_full.fetch_add(1, std::memory_order_relaxed);
       return false;
     }

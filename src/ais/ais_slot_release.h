@@ -23,7 +23,7 @@ struct SlotReleaseCounters {
   std::atomic<std::uint64_t> queued{0};
   std::atomic<std::uint64_t> dropped_queue_full{0};
   std::atomic<std::uint64_t> released_late{0};     // more than kLateAfter after their slot time
-  std::atomic<std::uint64_t> unsent_after_end{0};  // due after the end of the run
+  std::atomic<std::uint64_t> unsent_after_end{0};  // due or posted after the end of the run
   std::atomic<std::int64_t> max_late_us{0};
 };
 
@@ -34,14 +34,15 @@ class SlotReleaseQueue {
   static constexpr std::chrono::milliseconds kLateAfter{10};
 
   explicit SlotReleaseQueue(std::size_t capacity = kDefaultCapacity);
-  ~SlotReleaseQueue();  // stops the thread; what is still queued is not sent
+  ~SlotReleaseQueue();  // stops the thread; what is still queued is not sent (counted)
   SlotReleaseQueue(const SlotReleaseQueue&) = delete;
   SlotReleaseQueue& operator=(const SlotReleaseQueue&) = delete;
 
   // Queues `datagram` for `udp` to leave at `due` (at once when `due` has passed). Never waits
-  // for the release; false (counted in `counters`) when the queue is full. `udp` and `counters`
-  // must outlive this queue. The thread starts with the first post, so it takes the scheduling
-  // policy of the thread that posts (SCHED_FIFO in a real-time run that got it).
+  // for the release; false (counted in `counters`) when the queue is full or the run has ended.
+  // `udp` and `counters` must outlive this queue. The thread starts with the first post, so it
+  // takes the scheduling policy of the thread that posts (SCHED_FIFO in a real-time run that got
+  // it).
   bool post(Clock::time_point due, io::UdpSender& udp, SlotReleaseCounters& counters,
             std::string datagram);
   // Sends what is queued and due by `until`, each at its time, drops the rest (counted in

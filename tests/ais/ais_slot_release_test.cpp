@@ -98,4 +98,22 @@ TEST(AisSlotRelease, DrainSendsTheLastStepOnTimeAndNothingAfterTheEnd) {
   EXPECT_FALSE(queue.post(Clock::now(), udp, counters, "too late"));
   EXPECT_EQ(rx.next(milliseconds(100)).first, "");
   EXPECT_EQ(udp.counters().sent_datagrams, 1u);
+  // A post after the end is not a full queue: it is one more datagram the run never sent.
+  EXPECT_EQ(counters.unsent_after_end.load(), 2u);
+  EXPECT_EQ(counters.dropped_queue_full.load(), 0u);
+}
+
+TEST(AisSlotRelease, AQueueStoppedBeforeTheEndCountsWhatItDiscards) {
+  Receiver rx;
+  auto udp = sender_to(rx.port);
+  SlotReleaseCounters counters;
+  {
+    SlotReleaseQueue queue;
+    const Clock::time_point later = Clock::now() + std::chrono::hours(1);
+    ASSERT_TRUE(queue.post(later, udp, counters, "1"));
+    ASSERT_TRUE(queue.post(later, udp, counters, "2"));
+  }  // destroyed without drain(), as when a run is stopped by an error
+  EXPECT_EQ(counters.queued.load(), 2u);
+  EXPECT_EQ(counters.unsent_after_end.load(), 2u);
+  EXPECT_EQ(udp.counters().sent_datagrams, 0u);
 }
