@@ -175,21 +175,40 @@ int TraciProxy::wait_for_clients(std::chrono::steady_clock::time_point deadline,
   return places_taken_;
 }
 
-void TraciProxy::refuse(const std::string& why) {
+void TraciProxy::refuse(const std::string& client, const std::string& why) {
   ++refused_;
-  std::fprintf(stderr, "vwsim: TraCI port: connection refused: %s\n", why.c_str());
+  std::fprintf(stderr, "vwsim: TraCI port: connection refused, %s: %s\n", client.c_str(),
+               why.c_str());
 }
+
+namespace {
+
+// "client 3 (127.0.0.1:40512)": the order of connection and the peer's address and port.
+std::string client_name(long number, const sockaddr_storage& peer) {
+  std::string name = "client " + std::to_string(number);
+  if (peer.ss_family != AF_INET) return name;
+  const auto& in = reinterpret_cast<const sockaddr_in&>(peer);
+  char address[INET_ADDRSTRLEN] = "";
+  if (::inet_ntop(AF_INET, &in.sin_addr, address, sizeof address) == nullptr) return name;
+  return name + " (" + address + ":" + std::to_string(ntohs(in.sin_port)) + ")";
+}
+
+}  // namespace
 
 void TraciProxy::accept_clients() {
   while (!stop_) {
     pollfd p{listen_fd_, POLLIN, 0};
     if (::poll(&p, 1, 100) <= 0) continue;
-    const int client = ::accept4(listen_fd_, nullptr, nullptr, SOCK_CLOEXEC);
+    sockaddr_storage peer{};
+    socklen_t peer_size = sizeof peer;
+    const int client =
+        ::accept4(listen_fd_, reinterpret_cast<sockaddr*>(&peer), &peer_size, SOCK_CLOEXEC);
     if (client < 0) continue;
+    const std::string name = client_name(++connections_accepted_, peer);
     if (waiting_connections_ >= kMaxWaitingConnections) {
       ::close(client);
-      refuse("more than " + std::to_string(kMaxWaitingConnections) +
-             " connections waiting to send their first message");
+      refuse(name, "more than " + std::to_string(kMaxWaitingConnections) +
+                       " connections waiting to send their first message");
       continue;
     }
     ++waiting_connections_;
@@ -206,45 +225,47 @@ void TraciProxy::accept_clients() {
     ::setsockopt(client, IPPROTO_TCP, TCP_KEEPINTVL, &interval_s, sizeof interval_s);
     ::setsockopt(client, IPPROTO_TCP, TCP_KEEPCNT, &probes, sizeof probes);
     std::lock_guard lock(threads_mutex_);
-    relays_.emplace_back([this, client] { serve(client); });
+    relays_.emplace_back([this, client, name] { serve(client, name); });
   }
 }
 
-bool TraciProxy::receive_first_message(int client_fd, std::string& pending) {
+bool TraciProxy::receive_first_message(int client_fd, const std::string& client,
+                                       std::string& pending) {
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(kFirstMessageTimeoutS);
   char buffer[65536];
   while (!stop_) {
     const FramedMessage m = frame_client_message(pending);
     if (m.verdict == FramedMessage::Verdict::not_traci) {
-      refuse("not TraCI: " + m.reason);
+      refuse(client, "not TraCI: " + m.reason);
       return false;
     }
     if (m.verdict == FramedMessage::Verdict::whole) {
       if (const auto problem =
               check_client_commands(std::string_view(pending).substr(0, m.length))) {
-        refuse("malformed first message: " + problem->reason);
+        refuse(client, "malformed first message: " + problem->reason);
         return false;
       }
       for (const int id : m.command_ids) {
         if (is_first_message_command(id)) continue;
-        refuse("the first message must be getVersion or setOrder, not command " +
-               std::to_string(id));
+        refuse(client, "the first message must be getVersion or setOrder, not command " +
+                           std::to_string(id));
         return false;
       }
       return true;
     }
     if (std::chrono::steady_clock::now() >= deadline) {
-      refuse("no whole TraCI message within " + std::to_string(int(kFirstMessageTimeoutS)) + " s");
+      refuse(client,
+             "no whole TraCI message within " + std::to_string(int(kFirstMessageTimeoutS)) + " s");
       return false;
     }
     pollfd p{client_fd, POLLIN, 0};
     if (::poll(&p, 1, 100) <= 0) continue;
     const ssize_t n = ::recv(client_fd, buffer, sizeof buffer, 0);
     if (n <= 0) {
-      refuse(pending.empty() ? "closed without sending anything"
-                             : "closed after " + std::to_string(pending.size()) +
-                                   " bytes, before a whole TraCI message");
+      refuse(client, pending.empty() ? "closed without sending anything"
+                                     : "closed after " + std::to_string(pending.size()) +
+                                           " bytes, before a whole TraCI message");
       return false;
     }
     pending.append(buffer, static_cast<std::size_t>(n));
@@ -263,9 +284,9 @@ int TraciProxy::connect_to_sumo() {
   return -1;
 }
 
-void TraciProxy::serve(int client_fd) {
+void TraciProxy::serve(int client_fd, const std::string& client) {
   std::string pending;
-  const bool traci = receive_first_message(client_fd, pending);
+  const bool traci = receive_first_message(client_fd, client, pending);
   --waiting_connections_;
   if (!traci) {
     ::close(client_fd);
@@ -278,7 +299,7 @@ void TraciProxy::serve(int client_fd) {
                              " TraCI client(s) and all have connected (--traci-clients)";
     const std::string reply = error_status_message(first.command_ids.front(), text);
     send_all(client_fd, reply.data(), reply.size());
-    refuse(text);
+    refuse(client, text);
     ::close(client_fd);
     return;
   }
@@ -287,7 +308,7 @@ void TraciProxy::serve(int client_fd) {
     ::close(client_fd);
     return;
   }
-  relay(client_fd, sumo_fd, std::move(pending));
+  relay(client_fd, sumo_fd, client, std::move(pending));
   ::close(client_fd);
   ::close(sumo_fd);
 }
@@ -310,7 +331,7 @@ bool send_some(int fd, std::string& out, bool& progressed) {
 
 }  // namespace
 
-void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
+void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, std::string pending) {
   using Clock = std::chrono::steady_clock;
   enum class Ending { none, client_gone, client_faulty, silent, not_reading, sumo_gone };
   Ending ending = Ending::none;
@@ -332,7 +353,7 @@ void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
       const FramedMessage m = frame_client_message(pending);
       if (m.verdict == FramedMessage::Verdict::incomplete) break;
       if (m.verdict == FramedMessage::Verdict::not_traci) {
-        refuse("not TraCI: " + m.reason);
+        refuse(client, "not TraCI: " + m.reason);
         ending = Ending::client_faulty;
         break;
       }
@@ -341,8 +362,8 @@ void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
       if (const auto problem = check_client_commands(message)) {
         // The framing holds, so the client stays in step: it gets a TraCI error instead.
         ++malformed_;
-        std::fprintf(stderr, "vwsim: TraCI port: malformed %s; answered with a TraCI error\n",
-                     problem->reason.c_str());
+        std::fprintf(stderr, "vwsim: TraCI port: %s: malformed %s; answered with a TraCI error\n",
+                     client.c_str(), problem->reason.c_str());
         if (to_client.empty()) stalled_since = Clock::now();
         to_client += malformed_message_reply(message, *problem);
         waited_for_since = Clock::now();
@@ -459,19 +480,21 @@ void TraciProxy::relay(int client_fd, int sumo_fd, std::string pending) {
       "; the run goes on (its vessels return to their pilots when their lease runs out)";
   if (ending == Ending::client_gone) {
     ++lost_;
-    std::fprintf(stderr, "vwsim: TraCI port: a client went away without close()%s\n", goes_on);
+    std::fprintf(stderr, "vwsim: TraCI port: %s went away without close()%s\n", client.c_str(),
+                 goes_on);
   } else if (ending == Ending::silent) {
     ++timed_out_;
     std::fprintf(stderr,
-                 "vwsim: TraCI port: a client sent nothing for %s s while the run waited for it "
+                 "vwsim: TraCI port: %s sent nothing for %s s while the run waited for it "
                  "(hung or stopped?); it is dropped (traci.client_timeout_s)%s\n",
-                 seconds_text(client_timeout_s_).c_str(), goes_on);
+                 client.c_str(), seconds_text(client_timeout_s_).c_str(), goes_on);
   } else if (ending == Ending::not_reading) {
     ++timed_out_;
     std::fprintf(stderr,
-                 "vwsim: TraCI port: a client stopped reading its answers (%zu bytes waiting for "
+                 "vwsim: TraCI port: %s stopped reading its answers (%zu bytes waiting for "
                  "it, none taken for %s s); it is dropped (traci.client_timeout_s)%s\n",
-                 to_client.size(), seconds_text(client_timeout_s_).c_str(), goes_on);
+                 client.c_str(), to_client.size(), seconds_text(client_timeout_s_).c_str(),
+                 goes_on);
   }
   ::shutdown(client_fd, SHUT_RDWR);  // a dropped client learns it at once
   // Leave SUMO the way a client does. Before the first step SUMO takes nothing but getVersion

@@ -64,16 +64,18 @@ class TraciProxy {
 
  private:
   void accept_clients();
-  void serve(int client_fd);
+  // `client` names the connection in every message about it ("client 3 (127.0.0.1:40512)"),
+  // so that a user running several clients knows which one was refused or dropped.
+  void serve(int client_fd, const std::string& client);
   // Reads until the client's first whole message is at the front of `pending` (true), or
   // refuses the connection (false).
-  bool receive_first_message(int client_fd, std::string& pending);
+  bool receive_first_message(int client_fd, const std::string& client, std::string& pending);
   int connect_to_sumo();
-  void relay(int client_fd, int sumo_fd, std::string pending);
+  void relay(int client_fd, int sumo_fd, const std::string& client, std::string pending);
   // Sends `rest` (whole messages) to SUMO while reading (and dropping) its answers to a client
   // that is gone, until SUMO closes that connection.
   void leave_sumo(int sumo_fd, std::string rest);
-  void refuse(const std::string& why);
+  void refuse(const std::string& client, const std::string& why);
 
   int listen_fd_ = -1;
   int sumo_port_;
@@ -91,6 +93,7 @@ class TraciProxy {
   // setOrder values for clients gone before their own: far above the orders clients choose.
   static constexpr int kFirstOrderOfReleasedPlaces = 1000000;
   std::atomic<int> released_places_{0};
+  long connections_accepted_ = 0;  // the acceptor thread's own count, for the clients' names
   std::mutex threads_mutex_;
   std::vector<std::thread> relays_;
   std::thread acceptor_;

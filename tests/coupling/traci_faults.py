@@ -26,6 +26,7 @@ usage: traci_faults.py VWSIM OUT_DIR [CASE...]
 import json
 import os
 import random
+import re
 import select
 import shutil
 import signal
@@ -165,7 +166,8 @@ def lost_client(vwsim, out_dir):
     check(t["connections_refused"] == 0, f"lost: connections_refused {t['connections_refused']}")
     check(t["take_overs"] == 1 and t["timeouts"] == 1,
           f"lost: the vessel did not return to its pilot after its lease: {t}")
-    check("went away without close()" in err, f"lost: no word of the lost client: {err}")
+    check(re.search(r"client \d+ \(127\.0\.0\.1:\d+\) went away without close\(\)", err),
+          f"lost: no word of the lost client, named by number and address: {err}")
 
 
 def expect_closed(sock, what):
@@ -244,8 +246,9 @@ def garbage(vwsim, out_dir):
     check(t["connections_refused"] == len(faults) + 1,
           f"garbage: connections_refused {t['connections_refused']}, not {len(faults) + 1}")
     check(t["clients_lost"] == 0, f"garbage: clients_lost {t['clients_lost']}")
-    check(err.count("connection refused") == len(faults) + 1,
-          f"garbage: stderr does not name every refusal: {err}")
+    refusals = re.findall(r"connection refused, client (\d+) \(127\.0\.0\.1:\d+\)", err)
+    check(len(refusals) == len(faults) + 1 and len(set(refusals)) == len(refusals),
+          f"garbage: stderr does not name every refusal by its own client: {err}")
 
 
 def no_client(vwsim, out_dir):
