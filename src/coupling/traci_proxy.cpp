@@ -340,6 +340,10 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
   int unanswered = 0;       // the client's messages SUMO has not answered yet
   MessageCounter answers;
   std::string to_client, to_sumo;  // bytes on their way, whole messages
+  // The port's own answer to a message (a TraCI error) goes to the client after SUMO's answers
+  // to the messages it sent before: a client that sends several before reading (pipelining)
+  // reads its answers in the order of its messages. Until then the client's next messages wait.
+  std::string local_answer_held;
   const auto timeout = std::chrono::duration<double>(client_timeout_s_);
   // Since when SUMO (and so the run) waits for the client's next message, and since when the
   // client has taken none of the bytes waiting for it.
@@ -349,7 +353,15 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
   while (!stop_ && ending == Ending::none) {
     // Whole messages only, and one batch at a time: while SUMO has not taken the last ones, the
     // client's further bytes wait in its socket (TraCI clients wait for each answer anyway).
-    while (to_sumo.empty()) {
+    const auto answer_locally = [&](std::string answer) {
+      if (unanswered > 0) {
+        local_answer_held = std::move(answer);
+        return;
+      }
+      if (to_client.empty()) stalled_since = Clock::now();
+      to_client += answer;
+    };
+    while (to_sumo.empty() && local_answer_held.empty()) {
       const FramedMessage m = frame_client_message(pending);
       if (m.verdict == FramedMessage::Verdict::incomplete) break;
       if (m.verdict == FramedMessage::Verdict::not_traci) {
@@ -364,8 +376,7 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
         ++malformed_;
         std::fprintf(stderr, "vwsim: TraCI port: %s: malformed %s; answered with a TraCI error\n",
                      client.c_str(), problem->reason.c_str());
-        if (to_client.empty()) stalled_since = Clock::now();
-        to_client += malformed_message_reply(message, *problem);
+        answer_locally(malformed_message_reply(message, *problem));
         waited_for_since = Clock::now();
         continue;
       }
@@ -375,8 +386,7 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
         error = check_(set->object_id, set->key, set->value);
       if (error) {
         ++rejected_;
-        if (to_client.empty()) stalled_since = Clock::now();
-        to_client += error_status_message(kCmdSetVehicleVariable, *error);
+        answer_locally(error_status_message(kCmdSetVehicleVariable, *error));
         waited_for_since = Clock::now();
         continue;
       }
@@ -410,7 +420,8 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
       ending = Ending::silent;
       break;
     }
-    const bool take_more = to_sumo.empty() && pending.size() <= kMaxClientMessageBytes;
+    const bool take_more =
+        to_sumo.empty() && local_answer_held.empty() && pending.size() <= kMaxClientMessageBytes;
     const short client_events =
         static_cast<short>((take_more ? POLLIN : 0) | (to_client.empty() ? 0 : POLLOUT));
     const short sumo_events = static_cast<short>(POLLIN | (to_sumo.empty() ? 0 : POLLOUT));
@@ -428,6 +439,10 @@ void TraciProxy::relay(int client_fd, int sumo_fd, const std::string& client, st
         if (unanswered == 0) waited_for_since = Clock::now();
         if (to_client.empty()) stalled_since = Clock::now();
         to_client.append(got);
+        if (unanswered == 0 && !local_answer_held.empty()) {
+          to_client += local_answer_held;
+          local_answer_held.clear();
+        }
         if (to_client.size() > kMaxClientBacklogBytes) {
           ending = Ending::not_reading;
           break;

@@ -57,6 +57,8 @@ std::string one_command_message(int id, const std::string& content = "") {
   return message + content;
 }
 const std::string kGetVersion = one_command_message(0x00);
+// SUMO's answer to one message (any whole message will do for the port's count).
+const std::string kAnswer = one_command_message(0x00, std::string(4, '\0'));
 
 int listen_local(std::uint16_t& port) {
   const int fd = vw::test::bound_loopback_socket(SOCK_STREAM, port);
@@ -247,12 +249,14 @@ TEST(TraciProxy, PassesCommandsThroughAndRefusesRejectedOnes) {
   const int sumo = accept_within(bench.sumo_listen, 5000);
   ASSERT_GE(sumo, 0);
   EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
 
   const std::string good = set_parameter_message("v1", "vw.rudder_deg", "5");
   ::send(client, good.data(), good.size(), 0);
   EXPECT_EQ(receive(sumo, good.size()), good);  // SUMO got it unchanged
-  ::send(sumo, "answer", 6, 0);
-  EXPECT_EQ(receive(client, 6), "answer");  // and its answer came back
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);  // and its answer came back
 
   const std::string bad = set_parameter_message("v1", "vw.bad", "1");
   ::send(client, bad.data(), bad.size(), 0);
@@ -376,9 +380,6 @@ TEST(TraciProxy, WaitsForItsClientsUntilTheDeadline) {
   EXPECT_EQ(bench.proxy->wait_for_clients(start + std::chrono::hours(1), [] { return false; }), 0);
 }
 
-// SUMO's answer to one message (any whole message will do for the port's count).
-const std::string kAnswer = one_command_message(0x00, std::string(4, '\0'));
-
 TEST(TraciProxy, DropsAClientThatIsSilentWhileTheRunWaitsForIt) {
   ProxyBench bench(1, {}, 0.5);
   const int client = connect_local(bench.client_port);
@@ -458,6 +459,37 @@ TEST(TraciProxy, AnswersAMalformedCommandWithAnErrorAndKeepsTheClient) {
   const std::string step = one_command_message(0x02, std::string(8, '\0'));
   ::send(client, step.data(), step.size(), 0);
   EXPECT_EQ(receive(sumo, step.size()), step);
+  ::close(client);
+  ::close(sumo);
+}
+
+TEST(TraciProxy, APipeliningClientReadsThePortsOwnAnswerAfterSumosAnswersToEarlierMessages) {
+  ProxyBench bench(1, [](const std::string&, const std::string& key, const std::string&) {
+    return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
+  });
+  const int client = connect_local(bench.client_port);
+  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
+  const int sumo = accept_within(bench.sumo_listen, 5000);
+  ASSERT_GE(sumo, 0);
+  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
+  // Three messages before reading any answer: SUMO's, the port's refusal, SUMO's again.
+  const std::string good = set_parameter_message("v1", "vw.rudder_deg", "5");
+  const std::string bad = set_parameter_message("v1", "vw.bad", "1");
+  const std::string later = set_parameter_message("v1", "vw.rudder_deg", "6");
+  const std::string three = good + bad + later;
+  ::send(client, three.data(), three.size(), 0);
+  EXPECT_EQ(receive(sumo, good.size()), good);
+  pollfd p{client, POLLIN, 0};
+  EXPECT_EQ(::poll(&p, 1, 200), 0) << "the refusal overtook SUMO's answer to the message before";
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  const std::string refusal = error_status_message(0xc4, "vw.bad is refused");
+  EXPECT_EQ(receive(client, kAnswer.size() + refusal.size()), kAnswer + refusal);
+  EXPECT_EQ(receive(sumo, later.size()), later);  // the message after the refused one goes on
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
+  EXPECT_EQ(bench.proxy->rejected_commands(), 1);
   ::close(client);
   ::close(sumo);
 }
