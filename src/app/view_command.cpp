@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/stop_signals.h"
+#include "app/view_sensors.h"
 #include "app/web_run.h"
 #include "core/strict_number.h"
 #include "io/output_file.h"
@@ -115,6 +116,7 @@ int view_command(const std::vector<std::string>& args) {
   add_chart_layers(scenario, settings);
   settings.scenario_name = scenario.name + " (replay of " + run_dir + ")";
   settings.replay = replay;
+  settings.sensor_replay = sensor_replay_of(run_dir, scenario, *replay, start_utc_s);
   web::WebStation station(std::move(settings));
   const std::string url = station.url().substr(0, station.url().find('?'));
   std::fprintf(stderr,

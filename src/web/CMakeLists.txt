@@ -10,7 +10,8 @@ set(VW_WEB_NPM_DIR ${CMAKE_BINARY_DIR}/web/npm CACHE INTERNAL "node_modules of t
 
 add_library(vw_web run_token.cpp state_json.cpp helm_request.cpp helm_order_queue.cpp
   chart_layers.cpp http_server.cpp http_answer.cpp web_station.cpp instructor_desk.cpp run_replay.cpp
-  ais_report_decoder.cpp ais_picture.cpp radar_picture.cpp sensor_pictures.cpp)
+  ais_report_decoder.cpp ais_picture.cpp radar_picture.cpp sensor_pictures.cpp
+  ais_log_reader.cpp ais_replay.cpp cat240_reader.cpp cat240_pcap_index.cpp sensor_replay.cpp)
 add_library(vw::web ALIAS vw_web)
 target_include_directories(vw_web PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vw_web PUBLIC vw::vessel vw::core vw::options nlohmann_json::nlohmann_json

@@ -12,9 +12,17 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+const char* kind_of(const AisTarget& target) {
+  if (target.message_type == 4) return "base_station";
+  if (target.message_type == 21) return "aid";
+  return "vessel";
+}
+
 }  // namespace
 
 double nominal_report_interval_s(const AisTarget& target) {
+  if (target.message_type == 4) return 10.0;
+  if (target.message_type == 21) return 180.0;
   const double sog_kn = target.sog_kn.value_or(0.0);
   if (target.transponder_class == 'B') return sog_kn > 2.0 ? 30.0 : 180.0;
   const bool at_rest = target.nav_status == 1 || target.nav_status == 5;
@@ -44,6 +52,8 @@ void AisPicture::receive(const std::string& station, double rx_utc_s,
   if (!report->lat_deg) return;  // static data, or a position "not available"
   t.message_type = report->message_type;
   t.nav_status = report->nav_status;
+  t.aid_type = report->aid_type;
+  t.virtual_aid = report->virtual_aid;
   t.lat_deg = *report->lat_deg;
   t.lon_deg = *report->lon_deg;
   t.sog_kn = report->sog_kn;
@@ -83,7 +93,10 @@ std::optional<std::string> AisPicture::json(const std::optional<std::string>& st
                        {"vessel_id", t.vessel_id},
                        {"name", t.name},
                        {"class", std::string(1, t.transponder_class)},
+                       {"kind", kind_of(t)},
                        {"message_type", t.message_type},
+                       {"aid_type", t.aid_type},
+                       {"virtual", t.virtual_aid},
                        {"lat_deg", t.lat_deg},
                        {"lon_deg", t.lon_deg},
                        {"sog_mps", t.sog_kn ? nlohmann::json(core::kn_to_mps(*t.sog_kn))

@@ -27,6 +27,8 @@ struct AisTarget {
   char transponder_class = 'A';
   int message_type = 0;  // of the last position report
   int nav_status = 15;
+  int aid_type = 0;  // aids to navigation (type 21)
+  bool virtual_aid = false;
   double lat_deg = 0.0, lon_deg = 0.0;
   std::optional<double> sog_kn, cog_deg, heading_deg;
   double report_utc_s = 0.0;  // reception of the last position report
@@ -35,7 +37,8 @@ struct AisTarget {
 
 // When a target counts as lost: its last report is older than this many of the reporting
 // intervals its class and speed call for (M.1371-5 Annex 1 Table 1; a class A moored or at
-// anchor below 3 kn reports every 3 min, class B CS every 30 s above 2 kn, else 3 min).
+// anchor below 3 kn reports every 3 min, class B CS every 30 s above 2 kn, else 3 min; a base
+// station every 10 s, an aid to navigation every 3 min, as the run's send them).
 constexpr double kLostAfterIntervals = 3.5;
 double nominal_report_interval_s(const AisTarget& target);
 
@@ -47,8 +50,9 @@ class AisPicture {
                const std::string& vessel_id);
   // {"stations": [...]} without a station; else that station's targets at now_utc_s (the
   // latest step): {"station", "utc_s", "targets": [{"mmsi", "vessel_id", "name", "class",
-  // "lat_deg", "lon_deg", "sog_mps", "cog_deg", "heading_deg", "report_utc_s", "age_s",
-  // "lost", "reports"}]}. nullopt: no such station.
+  // "kind" (vessel, base_station, aid), "message_type", "aid_type", "virtual", "lat_deg",
+  // "lon_deg", "sog_mps", "cog_deg", "heading_deg", "report_utc_s", "age_s", "lost",
+  // "reports"}]}. nullopt: no such station.
   std::optional<std::string> json(const std::optional<std::string>& station,
                                   double now_utc_s) const;
   long messages() const;

@@ -70,6 +70,22 @@ std::optional<AisReport> decode_ais_report(const std::vector<std::uint8_t>& bits
       read_position(r, 61, out);
       read_motion(r, 50, 116, 128, out);
       return out;
+    case 4:
+      if (!r.has(0, 168)) return std::nullopt;
+      read_position(r, 79, out);
+      return out;
+    case 21: {
+      if (!r.has(0, 272)) return std::nullopt;
+      out.aid_type = static_cast<int>(r.unsigned_at(38, 5));
+      std::string name = r.text_at(43, 20);
+      // The name extension: whole characters after bit 272 (the rest is padding).
+      const std::size_t extension_chars = (bits.size() - 272) / 6;
+      if (extension_chars > 0 && name.size() == 20) name += r.text_at(272, extension_chars);
+      out.name = name;
+      read_position(r, 164, out);
+      out.virtual_aid = r.unsigned_at(269, 1) != 0;
+      return out;
+    }
     case 5:
       if (!r.has(0, 424)) return std::nullopt;
       out.name = r.text_at(112, 20);

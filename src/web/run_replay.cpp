@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,6 +43,7 @@ RunReplay::RunReplay(const std::string& truth_csv, const VesselTypeLookup& type_
   }
   std::map<std::string, std::shared_ptr<const vessel::VesselType>> types;
   std::size_t line_number = 1;
+  std::set<std::string> seen;
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
@@ -83,6 +85,7 @@ RunReplay::RunReplay(const std::string& truth_csv, const VesselTypeLookup& type_
       v.rudder_deg = number("rudder_deg");
       v.rpm = number("rpm");
       v.control = "replay";  // truth.csv does not say who had the helm
+      if (seen.insert(v.id).second) first_appearances_.push_back(v);
       pictures_.back().push_back(std::move(v));
       ++rows_;
     } catch (const std::exception& e) {
@@ -90,6 +93,18 @@ RunReplay::RunReplay(const std::string& truth_csv, const VesselTypeLookup& type_
                                e.what());
     }
   }
+}
+
+std::optional<LiveVessel> RunReplay::vessel_at(const std::string& vessel_id, double t_s) const {
+  if (times_s_.empty()) return std::nullopt;
+  auto it = std::upper_bound(times_s_.begin(), times_s_.end(), t_s + 1e-9);
+  const std::size_t k =
+      it == times_s_.begin() ? 0 : static_cast<std::size_t>(it - times_s_.begin()) - 1;
+  const auto& vessels = pictures_[k];
+  const auto found = std::find_if(vessels.begin(), vessels.end(),
+                                  [&](const LiveVessel& v) { return v.id == vessel_id; });
+  if (found == vessels.end()) return std::nullopt;
+  return *found;
 }
 
 LivePicture RunReplay::at(double t_s) const {

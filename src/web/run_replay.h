@@ -4,6 +4,7 @@
 // the live run's, so the page and GET /api/state?t_s= are shared with `vwsim run --web`.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,15 @@ class RunReplay {
   LivePicture at(double t_s) const;
   const std::vector<double>& times_s() const { return times_s_; }
   std::size_t rows() const { return rows_; }
+  // Every vessel of the log once, in the order they first appear (as the run met them).
+  const std::vector<LiveVessel>& first_appearances() const { return first_appearances_; }
+  // Where a vessel was at the latest logged time at or before t_s; nullopt when not under way.
+  std::optional<LiveVessel> vessel_at(const std::string& vessel_id, double t_s) const;
 
  private:
   std::vector<double> times_s_;
   std::vector<std::vector<LiveVessel>> pictures_;
+  std::vector<LiveVessel> first_appearances_;
   double start_utc_s_ = 0.0;
   std::size_t rows_ = 0;
 };

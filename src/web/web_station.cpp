@@ -17,6 +17,7 @@
 #include "web/http_server.h"
 #include "web/run_token.h"
 #include "web/sensor_pictures.h"
+#include "web/sensor_replay.h"
 #include "web/state_json.h"
 
 namespace vw::web {
@@ -250,6 +251,9 @@ HttpResponse WebStation::Impl::handle(const HttpRequest& request) {
                           {"token_valid", token_given(request)}};
       if (settings.replay) info["replay"] = {{"times_s", settings.replay->times_s()}};
       return answer(http::status::ok, info.dump());
+    }
+    if (settings.sensor_replay) {
+      if (auto r = settings.sensor_replay->handle(path, query)) return std::move(*r);
     }
     if (auto r = sensors.handle(path, query, picture.utc_s)) return std::move(*r);
     return serve_file(path);

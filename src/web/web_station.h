@@ -19,6 +19,7 @@
 namespace vw::web {
 
 class SensorPictures;  // web/sensor_pictures.h
+class SensorReplay;    // web/sensor_replay.h
 
 // Where the build put the page (build/web/root): its own files and OpenLayers from npm.
 std::string default_web_root();
@@ -35,6 +36,8 @@ struct WebStationSettings {
   InstructorChecks instructor;  // events and new vessels (POST /api/events, /api/vessels)
   // `vwsim view`: the finished run's pictures, served read-only (null: a live run).
   std::shared_ptr<const RunReplay> replay;
+  // `vwsim view`: the finished run's AIS logs and radar pcaps (null: none, or a live run).
+  std::shared_ptr<SensorReplay> sensor_replay;
 };
 
 class WebStation {

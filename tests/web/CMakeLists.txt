@@ -3,7 +3,8 @@
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
   instructor_desk_test.cpp ais_report_decoder_test.cpp radar_picture_test.cpp
-  LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols Boost::headers)
+  cat240_pcap_index_test.cpp ais_log_replay_test.cpp
+  LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols vw::io Boost::headers)
 
 add_test(NAME vwsim_web_api
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_web_api.py
@@ -45,4 +46,12 @@ if(VW_NODE)
   set_tests_properties(vwsim_web_browser_sensors PROPERTIES
     ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
     LABELS "e2e;slow")
+endif()
+if(VW_NODE)
+  # vwsim view of a run with AIS (two stations, a base station, an aid) and a video radar.
+  add_test(NAME vwsim_web_view_sensors
+    COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_view_sensors.js
+            $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/view_sensors ${PROJECT_SOURCE_DIR})
+  set_tests_properties(vwsim_web_view_sensors PROPERTIES
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400)
 endif()

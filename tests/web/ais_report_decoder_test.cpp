@@ -64,6 +64,43 @@ TEST(AisReportDecoder, ReadsClassBAndNames) {
   EXPECT_FALSE(rs->lat_deg);
 }
 
+TEST(AisReportDecoder, ReadsBaseStationsAndAidsToNavigation) {
+  pa::BaseStationReport base;
+  base.mmsi = 2111001;
+  base.utc = pa::ais_utc_from_unix(1781078405.0);
+  base.position = core::GeoPoint{38.98752, -76.42587};
+  const auto rb = decode_ais_report(pa::encode_base_station_report(base));
+  ASSERT_TRUE(rb);
+  EXPECT_EQ(rb->message_type, 4);
+  EXPECT_TRUE(is_fixed_station_report(rb->message_type));
+  EXPECT_EQ(rb->mmsi, 2111001u);
+  EXPECT_NEAR(*rb->lat_deg, 38.98752, 1.0 / 600000.0);
+  EXPECT_NEAR(*rb->lon_deg, -76.42587, 1.0 / 600000.0);
+  EXPECT_FALSE(rb->sog_kn);
+
+  pa::AidToNavigationReport aid;
+  aid.mmsi = 992111001;
+  aid.aid_type = 24;
+  aid.name = "CHESAPEAKE CHANNEL LIGHTED BUOY 7";  // 33 characters: 13 in the extension
+  aid.position = core::GeoPoint{38.95, -76.40};
+  aid.virtual_aid = true;
+  const auto ra = decode_ais_report(pa::encode_aid_to_navigation_report(aid));
+  ASSERT_TRUE(ra);
+  EXPECT_EQ(ra->message_type, 21);
+  EXPECT_EQ(ra->aid_type, 24);
+  EXPECT_TRUE(ra->virtual_aid);
+  EXPECT_EQ(ra->name, "CHESAPEAKE CHANNEL LIGHTED BUOY 7");
+  EXPECT_NEAR(*ra->lat_deg, 38.95, 1.0 / 600000.0);
+  EXPECT_NEAR(*ra->lon_deg, -76.40, 1.0 / 600000.0);
+
+  aid.name = "RED 2";
+  aid.virtual_aid = false;
+  const auto short_name = decode_ais_report(pa::encode_aid_to_navigation_report(aid));
+  ASSERT_TRUE(short_name);
+  EXPECT_EQ(short_name->name, "RED 2");
+  EXPECT_FALSE(short_name->virtual_aid);
+}
+
 TEST(AisReportDecoder, ShortOrOtherPayloadsGiveNothing) {
   EXPECT_FALSE(decode_ais_report(std::vector<std::uint8_t>(20, 0)));
   pa::PositionReportA m;

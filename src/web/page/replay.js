@@ -1,6 +1,8 @@
 // `vwsim view RUN_DIR`: the finished run with a time slider. The same page as the live station
 // (station.js draws every state); here the states come from GET /api/state?t_s= instead of the
-// WebSocket, and nothing can be ordered (the server refuses every POST of a replay).
+// WebSocket, and nothing can be ordered (the server refuses every POST of a replay). The sensors
+// (sensor_layers.js) ask the same API as live with the slider's time (timeS()): the AIS picture
+// from the stations' logs, the radar revolution complete at that time from the pcaps.
 'use strict';
 
 window.vwReplay = (() => {
@@ -17,6 +19,7 @@ window.vwReplay = (() => {
     shown = index;
     showState(state);
     document.getElementById('replay-time').textContent = `${state.t_s.toFixed(1)} s`;
+    if (window.vwSensors && window.vwSensors.refresh) window.vwSensors.refresh();  // sensor_layers.js
     return state;
   }
 
@@ -62,5 +65,8 @@ window.vwReplay = (() => {
     return seek(k);
   }
 
-  return { start, seek, seekTime, times: () => times };
+  // The time on the screen (null before the first state): the sensors are asked for it.
+  const timeS = () => (shown >= 0 ? times[shown] : null);
+
+  return { start, seek, seekTime, timeS, times: () => times };
 })();

@@ -19,23 +19,57 @@
   let aisStation = '';
   let aisTargets = [];
 
+  // The symbol of a target by what sent it: a square for a vessel, a circle with a cross for a
+  // base station (type 4), a diamond with a dot for an aid to navigation (type 21; dashed when
+  // virtual). Made once per kind and state.
+  const symbols = new Map();
+  function aisSymbol(t) {
+    const kind = t.kind || 'vessel';
+    const key = `${kind}:${t.lost}:${t.virtual}`;
+    if (symbols.has(key)) return symbols.get(key);
+    const lostGrey = '#9e9e9e';
+    let images;
+    if (kind === 'base_station') {
+      const color = t.lost ? lostGrey : '#00695c';
+      images = [
+        new ol.style.Circle({ radius: 6, fill: fill('rgba(255,255,255,0.6)'), stroke: stroke(color, 2) }),
+        new ol.style.RegularShape({ points: 4, radius: 6, radius2: 0, angle: 0, stroke: stroke(color, 1.5) }),
+      ];
+    } else if (kind === 'aid') {
+      const color = t.lost ? lostGrey : '#a0208a';
+      images = [
+        new ol.style.RegularShape({
+          points: 4, radius: 8, angle: 0, fill: fill('rgba(255,255,255,0.6)'),
+          stroke: stroke(color, 2, t.virtual ? [3, 2] : undefined),
+        }),
+        new ol.style.Circle({ radius: 2, fill: fill(color) }),
+      ];
+    } else {
+      const color = t.lost ? lostGrey : '#1565c0';
+      images = [new ol.style.RegularShape({
+        points: 4, radius: 7, angle: Math.PI / 4, fill: fill('rgba(255,255,255,0.1)'),
+        stroke: stroke(color, t.lost ? 1 : 2),
+      })];
+    }
+    const symbol = { kind, color: t.lost ? lostGrey : images[0].getStroke().getColor(), images };
+    symbols.set(key, symbol);
+    return symbol;
+  }
+
   function aisStyle(feature) {
     if (feature.get('kind') === 'offset') {
       return new ol.style.Style({ stroke: stroke('rgba(25,90,200,0.8)', 1, [2, 2]) });
     }
     const t = feature.get('target');
-    const color = t.lost ? '#9e9e9e' : '#1565c0';
-    return new ol.style.Style({
-      image: new ol.style.RegularShape({
-        points: 4, radius: 7, angle: Math.PI / 4, fill: fill('rgba(255,255,255,0.1)'),
-        stroke: stroke(color, t.lost ? 1 : 2),
-      }),
-      text: new ol.style.Text({
+    const symbol = aisSymbol(t);
+    return symbol.images.map((image, i) => new ol.style.Style({
+      image,
+      text: i > 0 ? undefined : new ol.style.Text({
         text: `${t.name || t.mmsi} ${t.age_s.toFixed(0)} s${t.lost ? ' lost' : ''}`,
         font: '10px sans-serif', offsetX: 10, offsetY: 10, textAlign: 'left',
-        fill: fill(color), stroke: stroke('rgba(255,255,255,0.85)', 3),
+        fill: fill(symbol.color), stroke: stroke('rgba(255,255,255,0.85)', 3),
       }),
-    });
+    }));
   }
 
   function truthOf(vesselId) {
@@ -44,8 +78,16 @@
       ? lastState.vessels.find((v) => v.id === vesselId) : null;
   }
 
+  // A replay (vwsim view, replay.js) asks for the sensors at the slider's time.
+  function replayQuery(separator) {
+    const t = window.vwReplay && window.vwReplay.timeS();
+    return t === null || t === undefined ? '' : `${separator}t_s=${t}`;
+  }
+
+  let aisUtc = null;
   function showAis(answer) {
     aisTargets = answer.targets;
+    aisUtc = answer.utc_s;
     const features = [];
     for (const t of answer.targets) {
       const p = ol.proj.fromLonLat([t.lon_deg, t.lat_deg]);
@@ -64,13 +106,21 @@
     aisSource.addFeatures(features);
   }
 
+  let aisAsked = 0;  // answers to an older question are dropped (a replay's slider moves on)
+  async function fetchAis() {
+    if (!aisStation) return;
+    const asked = ++aisAsked;
+    try {
+      const r = await fetch('/api/ais?station=' + encodeURIComponent(aisStation) + replayQuery('&'));
+      if (r.ok) {
+        const answer = await r.json();
+        if (asked === aisAsked) showAis(answer);
+      }
+    } catch (e) { /* the run is over: keep the last picture */ }
+  }
+
   async function pollAis() {
-    if (aisStation) {
-      try {
-        const r = await fetch('/api/ais?station=' + encodeURIComponent(aisStation));
-        if (r.ok) showAis(await r.json());
-      } catch (e) { /* the run is over: keep the last picture */ }
-    }
+    await fetchAis();
     setTimeout(pollAis, AIS_POLL_MS);
   }
 
@@ -184,13 +234,17 @@
   async function pollRadar() {
     if (radarId) {
       try {
-        const r = await fetch('/api/radar/' + encodeURIComponent(radarId));
+        const r = await fetch('/api/radar/' + encodeURIComponent(radarId) + replayQuery('?'));
         if (r.ok) {
           const radar = await r.json();
           drawRings(radar);
           showProcessing(radar);
           if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
             showRevolution(radar);
+          } else if (radar.revolution < 0 && requestedRevolution >= 0) {
+            // A replay moved back before the first revolution.
+            requestedRevolution = shownRevolution = -1;
+            radarLayer.setSource(null);
           }
         }
       } catch (e) { /* the run is over */ }
@@ -279,7 +333,8 @@
     }
     const legend = document.createElement('p');
     legend.textContent = 'AIS: squares at the last report, age in s, grey when lost, dotted to ' +
-      'the truth. Radar: amber video of the last revolution, rings every ¼ of the range, ' +
+      'the truth; circled crosses: base stations, diamonds: aids to navigation (dashed: ' +
+      'virtual). Radar: amber video of the last revolution, rings every ¼ of the range, ' +
       'crosses: plots, circles: tracks.';
     section.append(legend);
     const aside = document.querySelector('aside');
@@ -301,12 +356,22 @@
     ready: false,
     aisStation: () => aisStation,
     aisTargets: () => aisTargets,
+    aisUtc: () => aisUtc,
+    // The symbol a target is drawn with: its kind and colour (null: not drawn).
+    aisSymbolOf: (mmsi) => {
+      const f = aisSource.getFeatureById('ais:' + mmsi);
+      if (!f) return null;
+      const s = aisSymbol(f.get('target'));
+      return { kind: s.kind, color: s.color, shapes: s.images.length };
+    },
     aisFeatureCount: () => aisSource.getFeatures().filter((f) => f.get('kind') === 'target').length,
     aisPositionOf: (mmsi) => {
       const f = aisSource.getFeatureById('ais:' + mmsi);
       return f ? ol.proj.toLonLat(f.getGeometry().getCoordinates()) : null;
     },
     chooseAisStation: (name) => { chooseAisStation(name); document.getElementById('ais-station').value = name; },
+    // A replay's slider moved: the AIS picture of the new time at once (the radar's poll is fast).
+    refresh: () => fetchAis(),
     radarIds: () => [...document.getElementById('radar-id').options].map((o) => o.value).filter((v) => v),
     radarId: () => radarId,
     chooseRadar: (id) => { chooseRadar(id); document.getElementById('radar-id').value = id; },
