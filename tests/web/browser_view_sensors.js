@@ -22,7 +22,8 @@ const [vwsim, out, source] = process.argv.slice(2);
 const { check, finish } = makeChecks('browser view sensors');
 
 const KENT_BASE_MMSI = 3669001;
-const AID_MMSI = 993669001;
+// Its fixed slots (from a hash of the MMSI) put its first type 21 at 9 s: within the short run.
+const AID_MMSI = 993669018;
 const AID = { lat_deg: 38.975, lon_deg: -76.41 };
 const DURATION_S = 40;
 
@@ -35,6 +36,8 @@ function writeScenario(file) {
     ais: { base_station_mmsi: KENT_BASE_MMSI, output: { udp: false, log_file: 'ais_kent.log' } },
   };
   s.ais = { aids_to_navigation: [{ mmsi: AID_MMSI, name: 'REPLAY TEST BUOY', aid_type: 24, position: AID }] };
+  const site = s.radar.sites.find((r) => r.id === 'western_shore');
+  site.pcap = 'radar_western_shore.pcap';
   fs.writeFileSync(file, JSON.stringify(s, null, 1));
 }
 
@@ -62,8 +65,9 @@ function pcapPackets(file) {
     const t = b.readUInt32LE(at) + b.readUInt32LE(at + 4) * 1e-6;
     const len = b.readUInt32LE(at + 8);
     const udp = at + 16 + 14 + 20 + 8;
-    // CAT 240, LEN, FSPEC, I240/010 (2 octets), I240/000: 1 summary, 2 video.
-    const summary = b[udp] === 240 && b[udp + 6] === 1;
+    // CAT 240, LEN, FSPEC (1 or 2 octets: FX), I240/010 (2 octets), I240/000: 1 summary.
+    const fspec = b[udp + 3] & 1 ? 2 : 1;
+    const summary = b[udp] === 240 && (b[udp + 3] & 0xc0) === 0xc0 && b[udp + 3 + fspec + 2] === 1;
     packets.push({ t, summary });
     at += 16 + len;
   }
