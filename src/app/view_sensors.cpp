@@ -97,8 +97,8 @@ std::unique_ptr<web::AisReplay> ais_replay_of(const fs::path& run_dir,
 // The number of a tracks file's track id ("17", or "cat10:1/1:17" from a CAT010 pcap).
 int track_number(const std::string& track_id) {
   const std::size_t colon = track_id.rfind(':');
-  const auto n = core::parse_strict_number(
-      colon == std::string::npos ? track_id : track_id.substr(colon + 1));
+  const auto n =
+      core::parse_strict_number(colon == std::string::npos ? track_id : track_id.substr(colon + 1));
   return n ? static_cast<int>(*n) : 0;
 }
 
@@ -112,8 +112,7 @@ std::string for_vessel(const std::string& file, const std::string& vessel_id) {
 
 std::vector<web::ReplayTrackReport> tracks_of(const fs::path& run_dir,
                                               const radar::RadarSiteConfig& site,
-                                              const std::string& vessel_id,
-                                              double start_utc_s) {
+                                              const std::string& vessel_id, double start_utc_s) {
   const auto& o = site.processing.output;
   for (const std::string& name : {o.tracks_csv, o.pcap_file}) {
     if (name.empty()) continue;
@@ -188,9 +187,9 @@ std::vector<web::RadarReplaySource> radars_of(const fs::path& run_dir,
     for (const auto& site : section->sites) add(site, site.id, "");
     for (const auto& site : section->vessel_radars) {
       for (const web::LiveVessel& v : truth.first_appearances()) {
-        const bool radar_of_vessel =
-            site.vessel_id.empty() ? v.type && v.type->name == site.vessel_type
-                                   : v.id == site.vessel_id;
+        const bool radar_of_vessel = site.vessel_id.empty()
+                                         ? v.type && v.type->name == site.vessel_type
+                                         : v.id == site.vessel_id;
         if (radar_of_vessel) add(site, site.id + "." + v.id, v.id);
       }
     }

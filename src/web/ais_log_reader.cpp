@@ -57,8 +57,8 @@ TaggedSentence parse_line(const std::string& line) {
   if (tag_end == std::string::npos) throw std::runtime_error("the tag block is not closed by \\");
   const std::string tag = line.substr(1, tag_end - 1);
   const std::size_t tag_star = tag.rfind('*');
-  if (tag_star == std::string::npos || !checksum_matches(tag.substr(0, tag_star),
-                                                         tag.substr(tag_star + 1)))
+  if (tag_star == std::string::npos ||
+      !checksum_matches(tag.substr(0, tag_star), tag.substr(tag_star + 1)))
     throw std::runtime_error("the tag block's checksum does not match");
   TaggedSentence out;
   bool have_time = false;

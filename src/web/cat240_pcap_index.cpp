@@ -77,8 +77,8 @@ class PcapReader {
   }
   bool data(std::size_t captured, std::vector<std::uint8_t>& out) {
     out.resize(captured);
-    return static_cast<bool>(in_.read(reinterpret_cast<char*>(out.data()),
-                                      static_cast<std::streamsize>(captured)));
+    return static_cast<bool>(
+        in_.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(captured)));
   }
   std::uint32_t word(const std::uint8_t* p) const { return file_word(p, swapped_); }
   static std::uint32_t file_word(const std::uint8_t* p, bool swapped) {
@@ -201,29 +201,28 @@ Cat240PcapIndex::Cat240PcapIndex(std::string path) : path_(std::move(path)) {
     throw std::runtime_error(path_ + ": no CAT240 video message in " + std::to_string(packet) +
                              " packets (not a radar video pcap)");
   }
-  if (geometry_.radar_id.empty())
-    geometry_.radar_id = std::filesystem::path(path_).stem().string();
+  if (geometry_.radar_id.empty()) geometry_.radar_id = std::filesystem::path(path_).stem().string();
   if (geometry_.range_cells <= 0) geometry_.range_cells = static_cast<int>(cells_seen);
   geometry_.max_range_m = geometry_.range_cells * geometry_.cell_size_m;
   if (revolutions_.size() >= 2) {
-    geometry_.rotation_period_s = (revolutions_.back().first_utc_s -
-                                   revolutions_.front().first_utc_s) /
-                                  static_cast<double>(revolutions_.size() - 1);
+    geometry_.rotation_period_s =
+        (revolutions_.back().first_utc_s - revolutions_.front().first_utc_s) /
+        static_cast<double>(revolutions_.size() - 1);
   } else if (revolutions_.size() == 1 && geometry_.azimuths > 1) {
     const Cat240Revolution& r = revolutions_.front();
     geometry_.rotation_period_s =
         (r.last_utc_s - r.first_utc_s) * geometry_.azimuths / (geometry_.azimuths - 1);
   }
   if (warning_) {
-    *warning_ += ": " + std::to_string(revolutions_.size()) +
-                 " complete revolutions before it are replayed";
+    *warning_ +=
+        ": " + std::to_string(revolutions_.size()) + " complete revolutions before it are replayed";
   }
 }
 
 std::optional<std::size_t> Cat240PcapIndex::complete_at(double utc_s) const {
-  const auto it = std::upper_bound(
-      revolutions_.begin(), revolutions_.end(), utc_s + 1e-6,
-      [](double t, const Cat240Revolution& r) { return t < r.last_utc_s; });
+  const auto it =
+      std::upper_bound(revolutions_.begin(), revolutions_.end(), utc_s + 1e-6,
+                       [](double t, const Cat240Revolution& r) { return t < r.last_utc_s; });
   if (it == revolutions_.begin()) return std::nullopt;
   return static_cast<std::size_t>(it - revolutions_.begin()) - 1;
 }

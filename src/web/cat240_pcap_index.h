@@ -13,8 +13,8 @@
 namespace vw::web {
 
 struct Cat240Revolution {
-  std::uint64_t first_byte = 0;  // its first packet record
-  std::uint64_t end_byte = 0;    // one past its last
+  std::uint64_t first_byte = 0;                // its first packet record
+  std::uint64_t end_byte = 0;                  // one past its last
   double first_utc_s = 0.0, last_utc_s = 0.0;  // pcap time stamps of its first and last packet
   std::uint32_t spokes = 0;                    // video messages starting at range cell 0
 };
@@ -53,8 +53,8 @@ class Cat240PcapIndex {
   Cat240Geometry geometry_;
   std::vector<Cat240Revolution> revolutions_;
   std::optional<std::string> warning_;
-  bool swapped_ = false;       // the file's byte order is not this reader's (big-endian file)
-  bool nanoseconds_ = false;   // time stamps in ns
+  bool swapped_ = false;      // the file's byte order is not this reader's (big-endian file)
+  bool nanoseconds_ = false;  // time stamps in ns
   std::uint32_t link_type_ = 1;
 };
 

@@ -111,7 +111,8 @@ std::optional<Cat240Message> read_cat240(const std::uint8_t* data, std::size_t s
 std::uint8_t cat240_cell(const Cat240Message& message, std::uint32_t k) {
   if (k >= message.cell_count || message.video == nullptr) return 0;
   const int bits = message.bits_per_cell;
-  if (bits >= 8) return message.video[static_cast<std::size_t>(k) * static_cast<std::size_t>(bits / 8)];
+  if (bits >= 8)
+    return message.video[static_cast<std::size_t>(k) * static_cast<std::size_t>(bits / 8)];
   const std::size_t bit = static_cast<std::size_t>(k) * static_cast<std::size_t>(bits);
   const int shift = 8 - bits - static_cast<int>(bit % 8);
   return static_cast<std::uint8_t>((message.video[bit / 8] >> shift) & ((1 << bits) - 1));

@@ -14,12 +14,12 @@ namespace vw::web {
 struct Cat240Message {
   int message_type = 0;  // 1 video summary, 2 video message
   std::uint8_t sac = 0, sic = 0;
-  std::string summary_text;  // I240/030
+  std::string summary_text;                          // I240/030
   std::uint16_t start_azimuth = 0, end_azimuth = 0;  // 360°/2^16
   std::uint32_t start_range_cell = 0;
-  double cell_duration_s = 0.0;  // from I240/040 (ns) or 041 (fs)
-  int bits_per_cell = 8;         // I240/048
-  std::uint32_t cell_count = 0;  // I240/049 NB_CELLS
+  double cell_duration_s = 0.0;         // from I240/040 (ns) or 041 (fs)
+  int bits_per_cell = 8;                // I240/048
+  std::uint32_t cell_count = 0;         // I240/049 NB_CELLS
   const std::uint8_t* video = nullptr;  // the video block's octets (into the datagram)
   std::size_t video_octets = 0;
 };

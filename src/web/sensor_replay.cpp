@@ -49,8 +49,7 @@ std::string SensorReplay::radar_json(Radar& radar, double t_s) const {
     if (k) completed_t_s = s.video->revolutions()[*k].last_utc_s - start_utc_s_;
   }
   const AntennaPlace place = antenna(radar, completed_t_s).value_or(AntennaPlace{});
-  const int range_bins =
-      s.video ? std::min(s.video->geometry().range_cells, kMaxRangeBins) : 0;
+  const int range_bins = s.video ? std::min(s.video->geometry().range_cells, kMaxRangeBins) : 0;
   nlohmann::json answer{{"id", s.id},
                         {"video", s.video != nullptr},
                         {"revolution", k ? static_cast<long>(*k) : -1L},
@@ -68,9 +67,8 @@ std::string SensorReplay::radar_json(Radar& radar, double t_s) const {
   std::map<int, const ReplayTrackReport*> latest;
   const auto end = std::upper_bound(s.tracks.begin(), s.tracks.end(), t_s + 1e-9,
                                     [](double t, const ReplayTrackReport& r) { return t < r.t_s; });
-  for (auto it = std::lower_bound(
-           s.tracks.begin(), end, oldest_t_s,
-           [](const ReplayTrackReport& r, double t) { return r.t_s < t; });
+  for (auto it = std::lower_bound(s.tracks.begin(), end, oldest_t_s,
+                                  [](const ReplayTrackReport&r, double t) { return r.t_s < t; });
        it != end; ++it) {
     latest[it->number] = &*it;
   }
@@ -113,7 +111,7 @@ std::optional<HttpResponse> SensorReplay::video_png(Radar& radar, const std::str
     const double completed_t_s = s.video->revolutions()[*k].last_utc_s - start_utc_s_;
     const AntennaPlace place = antenna(radar, completed_t_s).value_or(AntennaPlace{});
     const std::vector<std::uint8_t> cells = s.video->cells_of(*k);
-    const RadarGeometry geometry{g.azimuths,   g.range_cells, g.video_bits,
+    const RadarGeometry geometry{g.azimuths,    g.range_cells, g.video_bits,
                                  g.cell_size_m, g.max_range_m, g.rotation_period_s};
     const auto azimuths = static_cast<std::uint64_t>(g.azimuths);
     radar.picture.add_spokes(s.id, geometry, place.lat_deg, place.lon_deg, completed_t_s,
@@ -137,8 +135,7 @@ std::optional<HttpResponse> SensorReplay::handle(const std::string& path,
     const auto parsed = core::parse_strict_number(*t);
     if (!parsed) {
       return error_answer(http::status::bad_request,
-                          "t_s=" + *t + " is not a number of seconds (e.g. " + path +
-                              "?t_s=120)");
+                          "t_s=" + *t + " is not a number of seconds (e.g. " + path + "?t_s=120)");
     }
     t_s = *parsed;
   }
@@ -168,8 +165,8 @@ std::optional<HttpResponse> SensorReplay::handle(const std::string& path,
   }
   std::string id = path.substr(radar_prefix.size() + 1);
   const std::string video = "/video.png";
-  const bool png = id.size() > video.size() &&
-                   id.compare(id.size() - video.size(), video.size(), video) == 0;
+  const bool png =
+      id.size() > video.size() && id.compare(id.size() - video.size(), video.size(), video) == 0;
   if (png) id.resize(id.size() - video.size());
   const auto it = radars_.find(id);
   if (it == radars_.end())

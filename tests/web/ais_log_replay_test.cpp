@@ -64,9 +64,10 @@ TEST(AisLogReader, GivesBackThePayloadsAsLogged) {
   base.mmsi = 2111001;
   base.position = core::GeoPoint{38.99, -76.43};
   const auto own = pa::encode_base_station_report(base);
-  const std::string path = write_file(
-      "vw_ais_log_reader.log", log_lines(report, kUtcS + 1.4) + log_lines(two_fragments, kUtcS + 2) +
-                                   log_lines(own, kUtcS + 3, true));
+  const std::string path =
+      write_file("vw_ais_log_reader.log", log_lines(report, kUtcS + 1.4) +
+                                              log_lines(two_fragments, kUtcS + 2) +
+                                              log_lines(own, kUtcS + 3, true));
   EXPECT_TRUE(looks_like_ais_log(path));
   const AisLog log = read_ais_log(path);
   EXPECT_EQ(log.station, "annapolis");

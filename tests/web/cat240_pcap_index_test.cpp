@@ -57,8 +57,8 @@ std::string write_pcap(const std::string& name, int spokes) {
     spoke.source = {1, 1};
     spoke.start_azimuth = cat::azimuth_from_acp(static_cast<std::uint32_t>(s), kAzimuths);
     spoke.end_azimuth = cat::azimuth_from_acp(static_cast<std::uint32_t>(s + 1), kAzimuths);
-    spoke.cell_duration = cat::cell_duration_from_s(2.0 * 25.0 / 299792458.0,
-                                                    cat::CellDurationUnit::kFemtoseconds);
+    spoke.cell_duration =
+        cat::cell_duration_from_s(2.0 * 25.0 / 299792458.0, cat::CellDurationUnit::kFemtoseconds);
     spoke.cell_duration_unit = cat::CellDurationUnit::kFemtoseconds;
     std::vector<std::uint8_t> cells(kCells);
     for (int k = 0; k < kCells; ++k) cells[static_cast<std::size_t>(k)] = cell_value(rev, s, k);
