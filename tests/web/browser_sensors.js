@@ -133,6 +133,14 @@ async function main() {
       }
     });
     check(compared >= 1, `${compared} targets compared with the API`);
+    // The base station (type 4) with its own symbol, and the aid (type 21) when the run heard it
+    // (every 3 min in fixed slots of the UTC frame: a real-time run hears it only sometimes).
+    const kinds = await page.evaluate(() => window.vwSensors.aisTargets().map((t) => [t.kind,
+      (window.vwSensors.aisSymbolOf(t.mmsi) || {}).kind]));
+    for (const [k, drawn] of kinds) check(k === drawn, `a target of kind ${k} drawn as ${drawn}`);
+    for (const kind of ['base_station', 'vessel']) {
+      check(kinds.some(([k]) => k === kind), `a target of kind ${kind} on the page`);
+    }
     await page.screenshot({ path: path.join(out, 'web-station-sensors.png') });
 
     const latencies = await page.evaluate(() => window.vwSensors.latenciesMs());

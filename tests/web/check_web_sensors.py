@@ -3,7 +3,7 @@
 the Chesapeake radar scenario with an AIS shore station (web_sensors_run.py), paced 4x.
 - GET /api/ais lists the station; /api/ais?station=NAME answers without a token, and with a
   wrong one (read-only, as /api/state); an unknown station is HTTP 404;
-- every target's last report is one the station's log holds (decoded here by libais,
+- every target's last report is one the station's log holds (vessels, a base station, an aid) (decoded here by libais,
   python3-ais: same MMSI, same position, same second), and the truth at the report's time has
   the vessel within the AIS quantisation and one step's run of it; age_s is the state's UTC
   minus the report's, it grows between reports; nothing is lost while the vessels report;
@@ -31,7 +31,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from check_list import check, failures  # noqa: E402
 from web_run import WebRun, truth_rows  # noqa: E402
 from ground_track import moved_along_ground_track  # noqa: E402
-from web_sensors_run import AIS_STATION, write_sensor_scenario  # noqa: E402
+from web_sensors_run import AID_MMSI, AIS_STATION, BASE_STATION_MMSI, write_sensor_scenario  # noqa: E402
 
 vwsim, out, source = sys.argv[1:4]
 source = os.path.abspath(source)
@@ -120,7 +120,7 @@ check(p.returncode == 0, f"libais decodes the station's log: {p.stderr}")
 logged = {}
 for line in p.stdout.splitlines():
     m = json.loads(line)
-    if m.get("id") in (1, 2, 3, 18, 19):
+    if m.get("id") in (1, 2, 3, 4, 18, 19, 21):
         logged.setdefault(m["mmsi"], []).append(m)
 
 truth = truth_rows(os.path.join(run_out, "truth.csv"))
@@ -136,8 +136,23 @@ for sample in samples:
                 if m["c"] == math.floor(t["report_utc_s"]) and abs(m["y"] - t["lat_deg"]) < 1e-6
                 and abs(m["x"] - t["lon_deg"]) < 1e-6]
         check(same, f"{t['mmsi']} at {t['report_utc_s']}: the report is in the station's log")
-        check(t["vessel_id"] != "" and not t["lost"], f"{t['mmsi']}: a vessel's, not lost: {t}")
+        kind = {4: "base_station", 21: "aid"}.get(same[0]["id"], "vessel") if same else None
+        check(t["kind"] == kind, f"{t['mmsi']}: kind {t['kind']}, its message says {kind}")
+        if t["kind"] == "vessel":
+            check(t["vessel_id"] != "" and not t["lost"], f"{t['mmsi']}: a vessel's, not lost: {t}")
         compared += 1
+# The base station reports every 10 s; the aid every 3 min in fixed slots of the UTC frame, so
+# a real-time run (its start is the wall clock's) hears it in this minute only sometimes.
+fixed = {t["mmsi"]: t for t in samples[-1]["targets"] if t["kind"] != "vessel"}
+check(fixed.get(BASE_STATION_MMSI, {}).get("kind") == "base_station",
+      f"the base station (type 4) is in the picture: {fixed}")
+aid_heard = any(m["c"] <= samples[-1]["utc_s"] for m in logged.get(AID_MMSI, []))
+if aid_heard:
+    check(fixed.get(AID_MMSI, {}).get("kind") == "aid" and
+          fixed.get(AID_MMSI, {}).get("name") == "WEB TEST BUOY" and
+          fixed.get(AID_MMSI, {}).get("aid_type") == 24,
+          f"the aid (type 21) the log has is in the picture: {fixed}")
+print(f"check_web_sensors: the aid {'was' if aid_heard else 'was not'} heard in the run")
 check(compared >= 20, f"{compared} targets compared with the log")
 
 # Positions against the truth: a report received at report_utc_s (its slot) carries the fix of
@@ -147,6 +162,8 @@ check(compared >= 20, f"{compared} targets compared with the log")
 near = 0
 for sample in samples[-4:]:
     for t in sample["targets"]:
+        if t["kind"] != "vessel":
+            continue
         errors = []
         for fix_utc in (math.floor(t["report_utc_s"]), math.floor(t["report_utc_s"]) - 1):
             fix_t = fix_utc - start_utc

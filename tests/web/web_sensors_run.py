@@ -1,13 +1,15 @@
 """The scenario of the web station's sensor tests: scenarios/radar_chesapeake_processing.json
 (a shore radar with video processing, one in model mode, five vessels on the Chesapeake chart)
 with its paths made absolute and an AIS shore station beside the video radar that logs what it
-receives. Run as a script it writes the scenario: web_sensors_run.py SOURCE_DIR OUT.json DURATION_S
+receives, a base station and an aid to navigation it hears. Run as a script it writes the scenario: web_sensors_run.py SOURCE_DIR OUT.json DURATION_S
 """
 import json
 import os
 import sys
 
 AIS_STATION = "annapolis"
+BASE_STATION_MMSI = 3669001
+AID_MMSI = 993669018
 
 
 def write_sensor_scenario(source, path, duration_s):
@@ -22,8 +24,18 @@ def write_sensor_scenario(source, path, duration_s):
             "position": {"lat_deg": 38.98752, "lon_deg": -76.42587},
             "antenna_height_m": 30,
             "ais": {"output": {"udp": False, "log_file": "ais_annapolis.log"}},
-        }
+        },
+        # A base station (type 4) the receiver hears; not a receiver itself.
+        "kent": {
+            "position": {"lat_deg": 38.9823, "lon_deg": -76.3334},
+            "antenna_height_m": 25,
+            "ais": {"receiver": False, "base_station_mmsi": BASE_STATION_MMSI,
+                    "output": {"udp": False, "log_file": False}},
+        },
     }
+    # An aid to navigation (type 21) whose fixed slots put its first report at 9 s.
+    s["ais"] = {"aids_to_navigation": [{"mmsi": AID_MMSI, "name": "WEB TEST BUOY", "aid_type": 24,
+                                        "position": {"lat_deg": 38.975, "lon_deg": -76.41}}]}
     with open(path, "w") as f:
         json.dump(s, f, indent=1)
     return path
