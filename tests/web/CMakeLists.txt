@@ -3,7 +3,7 @@
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
   instructor_desk_test.cpp ais_report_decoder_test.cpp radar_picture_test.cpp
-  cat240_pcap_index_test.cpp ais_log_replay_test.cpp
+  cat240_pcap_index_test.cpp ais_log_replay_test.cpp sensor_replay_test.cpp
   LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols vw::io Boost::headers)
 
 add_test(NAME vwsim_web_api
