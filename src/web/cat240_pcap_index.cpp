@@ -131,12 +131,15 @@ Cat240PcapIndex::Cat240PcapIndex(std::string path) : path_(std::move(path)) {
   long packet = 0;
   std::vector<std::uint8_t> frame;
   std::optional<Cat240Revolution> open;
+  bool open_broken = false;  // the radar stopped within it (a failure): it is not complete
   int last_spoke = -1;
+  double last_video_utc_s = -1.0, spoke_interval_s = 0.0;
   bool video_seen = false;
   std::uint32_t cells_seen = 0;
   auto close_open = [&] {
-    if (open && open->spokes > 0) revolutions_.push_back(*open);
+    if (open && open->spokes > 0 && !open_broken) revolutions_.push_back(*open);
     open.reset();
+    open_broken = false;
   };
   while (at < file_bytes) {
     double utc_s = 0.0;
@@ -157,6 +160,18 @@ Cat240PcapIndex::Cat240PcapIndex(std::string path) : path_(std::move(path)) {
     const auto [payload, payload_bytes] = udp_payload(frame.data(), frame.size(), link_type_);
     const auto m = payload ? read_cat240(payload, payload_bytes) : std::nullopt;
     if (!m) continue;
+    // A pause of many spoke intervals: the radar failed and sent nothing (docs/radar.md); the
+    // revolution it began in is not whole.
+    if ((m->message_type == 1 || m->start_range_cell == 0) && last_video_utc_s >= 0.0) {
+      const double gap_s = utc_s - last_video_utc_s;
+      if (spoke_interval_s > 0.0 && gap_s > 8.0 * spoke_interval_s) {
+        open_broken = true;
+        last_video_utc_s = -1.0;  // the gap counted once: not again for the spoke after a summary
+      } else if (m->message_type == 2 && gap_s > 0.0 &&
+                 (spoke_interval_s == 0.0 || gap_s < spoke_interval_s)) {
+        spoke_interval_s = gap_s;
+      }
+    }
     if (m->message_type == 1) {
       close_open();
       if (geometry_.radar_id.empty()) {
@@ -184,11 +199,14 @@ Cat240PcapIndex::Cat240PcapIndex(std::string path) : path_(std::move(path)) {
     }
     cells_seen = std::max(cells_seen, m->start_range_cell + m->cell_count);
     const int spoke = spoke_of(m->start_azimuth, geometry_.azimuths);
+    if (m->start_range_cell == 0) last_video_utc_s = utc_s;
     // A revolution without its summary (the radar failed over spoke 0) ends where the azimuth
     // turns back.
     if (!open || (m->start_range_cell == 0 && spoke < last_spoke)) {
+      const bool starts_within = spoke != 0;  // no summary, and not from its first spoke
       close_open();
       open = Cat240Revolution{record, at, utc_s, utc_s, 0};
+      open_broken = starts_within;
     }
     if (m->start_range_cell == 0) ++open->spokes;
     last_spoke = spoke;

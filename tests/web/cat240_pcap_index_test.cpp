@@ -110,6 +110,23 @@ TEST(Cat240PcapIndex, ATruncatedFileReplaysUpToTheBreak) {
   fs::remove(path);
 }
 
+TEST(Cat240PcapIndex, LeavesOutTheRevolutionsARadarFailureCutInto) {
+  // Spoke 5 of revolution 1 to spoke 9 of revolution 2 lost (its summary with them).
+  const std::string path =
+      write_pcap("vw_cat240_index_failure.pcap", 4 * kAzimuths, kAzimuths + 5, 2 * kAzimuths + 9);
+  const Cat240PcapIndex index(path);
+  EXPECT_FALSE(index.warning());
+  ASSERT_EQ(index.revolutions().size(), 2u);
+  EXPECT_NEAR(index.revolutions()[0].first_utc_s, spoke_utc_s(0, 0), 1e-6);
+  EXPECT_NEAR(index.revolutions()[1].first_utc_s, spoke_utc_s(3, 0), 1e-6);
+  EXPECT_EQ(index.revolutions()[1].spokes, static_cast<std::uint32_t>(kAzimuths));
+  const auto cells = index.cells_of(1);
+  EXPECT_EQ(cells[static_cast<std::size_t>(7 * kCells + 3)], cell_value(3, 7, 3));
+  // Until revolution 3 is complete, the one shown is revolution 0.
+  EXPECT_EQ(index.complete_at(spoke_utc_s(3, 2)), 0u);
+  fs::remove(path);
+}
+
 TEST(Cat240PcapIndex, RefusesWhatIsNotAVideoPcap) {
   const std::string path = (fs::temp_directory_path() / "vw_cat240_index_bad.pcap").string();
   std::ofstream(path, std::ios::binary) << "not a pcap at all, but long enough";

@@ -29,7 +29,9 @@ inline double spoke_utc_s(int revolution, int spoke) {
 }
 
 // `spokes` spokes from the start of revolution 0, as radar_system.cpp writes them.
-inline std::string write_pcap(const std::string& name, int spokes) {
+// Spokes [lost_from, lost_to) are not sent (a radar failure: docs/radar.md, no datagram then).
+inline std::string write_pcap(const std::string& name, int spokes, int lost_from = -1,
+                              int lost_to = -1) {
   const std::string path = (std::filesystem::temp_directory_path() / name).string();
   io::PcapWriter pcap(path);
   std::uint32_t sequence = 0;
@@ -40,6 +42,7 @@ inline std::string write_pcap(const std::string& name, int spokes) {
                    {0x7F000001, 40000}, {0x7F000001, 8600}, d);
   };
   for (int n = 0; n < spokes; ++n) {
+    if (n >= lost_from && n < lost_to) continue;
     const int rev = n / kAzimuths, s = n % kAzimuths;
     const double utc = spoke_utc_s(rev, s);
     if (s == 0) {
