@@ -53,5 +53,6 @@ if(VW_NODE)
     COMMAND ${VW_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_view_sensors.js
             $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/view_sensors ${PROJECT_SOURCE_DIR})
   set_tests_properties(vwsim_web_view_sensors PROPERTIES
-    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400)
+    ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
+    LABELS "e2e;slow")  # 45 s alone, 70 s beside another browser test
 endif()
