@@ -147,6 +147,8 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
     ps.sea_state = u->video.effects().sea_state;
     u->processor = std::make_unique<RadarProcessor>(c.processing, c.parameters, world_, ps);
   }
+  // A shore site's static echoes before the run starts, not in its first (paced) step.
+  if (!on_vessel && c.processing.mode != ProcessingMode::kModel) u->video.prepare_static_cache();
   units_.push_back(std::move(u));
 }
 

@@ -31,9 +31,10 @@ inline float fast_log2(float x) {
   return e + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;
 }
 
-// Where the compiler supports it, an AVX2 clone of the per-cell kernel is picked at load time.
+// Where the compiler supports it, AVX-512 and AVX2 clones of the per-cell kernels are picked at
+// load time. Without FMA contraction (ISO C++ mode) every clone gives the same bits.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define VW_CELL_KERNEL __attribute__((target_clones("avx2", "default")))
+#define VW_CELL_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define VW_CELL_KERNEL
 #endif
@@ -311,7 +312,9 @@ struct RadarVideo::Impl {
   std::vector<std::uint32_t> occluder_begin;
   std::vector<SideEcho> strong;
   std::vector<float> side_a, side_b;
+  std::vector<std::uint64_t> side_a_blocks, side_b_blocks;
   std::vector<std::uint32_t> echo_begin;
+  std::vector<std::uint32_t> echo_reach;  // per window spoke: 1 + the largest reach of its echoes
   std::vector<double> heading_cos, heading_sin;  // per vessel
   std::vector<float> pattern_envelope;  // max of the pattern at this spoke offset or beyond
   std::shared_ptr<const SpokeDirections> directions;
@@ -321,12 +324,40 @@ struct RadarVideo::Impl {
   std::vector<float> rain_eta, rain_att_db_per_cell;  // per rain cell
   std::vector<InterfererView> interferer_views;       // per interferer, for the antenna position
 
+  // A ship radar that moved less than the reuse distance since its static cache was traced
+  // keeps the cache: spoke s's static echoes, sea runs, obstacles and mirror move in range by
+  // the part of the displacement along the spoke, rounded to whole cells (shift_cells[s], the
+  // same in metres in shift_m[s]); `shifted` is false while the antenna is where it was traced.
+  bool shifted = false;
+  std::vector<std::int32_t> shift_cells;
+  std::vector<float> shift_m;
+
   float static_max_e(std::uint32_t s, float d) const {
     const Obstacle* b = obstacles.data() + obst_begin[s];
     const Obstacle* e = obstacles.data() + obst_begin[s + 1];
     const Obstacle* it =
         std::lower_bound(b, e, d, [](const Obstacle& o, float v) { return o.range_m < v; });
     return it == b ? kNegInf : (it - 1)->max_e;
+  }
+  // The same seen from where the antenna is now.
+  float seen_max_e(std::uint32_t s, float d) const {
+    return static_max_e(s, shifted ? d - shift_m[s] : d);
+  }
+  // Range of spoke s's first smooth wall from where the antenna is now; ≤ 0: none.
+  float mirror_range_m(std::uint32_t s) const {
+    const float r = mirrors[s].range_m;
+    return shifted && r > 0 ? r + shift_m[s] : r;
+  }
+  // Sea run k of spoke s from where the antenna is now (cells clipped to the spoke; a run from
+  // the antenna or to the end of the spoke keeps that end).
+  Run sea_run(std::uint32_t s, std::uint32_t k, std::uint32_t cell_count) const {
+    const Run r = sea_runs[k];
+    if (!shifted) return r;
+    const auto move = [&](std::uint32_t c) {
+      return static_cast<std::uint32_t>(std::clamp<std::int64_t>(
+          static_cast<std::int64_t>(c) + shift_cells[s], 0, static_cast<std::int64_t>(cell_count)));
+    };
+    return {r.c0 == 0 ? 0 : move(r.c0), r.c1 == cell_count ? cell_count : move(r.c1)};
   }
 };
 
@@ -933,10 +964,13 @@ inline std::uint32_t reach_of(const std::vector<float>& pattern_envelope, float 
 }  // namespace
 
 // A sample row of the side lobes of strong echoes (add_side_lobes interpolates between two).
+// The blocks of kSideBlock cells it wrote are marked: strong echoes are a few pulses per row,
+// and cells that are zero in both rows need not be visited.
+constexpr std::uint32_t kSideBlock = 16;
 struct RadarVideo::SideRow {
   std::int64_t spoke = std::numeric_limits<std::int64_t>::min();
-  std::uint32_t c0 = 0, c1 = 0;  // cells written
   std::vector<float>* cells = nullptr;
+  std::vector<std::uint64_t>* blocks = nullptr;  // bit b of word b / 64: block b written
 };
 
 // What the stages of one render call share.
@@ -987,9 +1021,16 @@ void RadarVideo::render(std::uint32_t first_spoke, std::uint32_t count, std::uin
   }
 }
 
-// The static cache is rebuilt when the antenna moved more than half a range cell, or when true
-// north turned by a 64th of a spoke (γ along a vessel radar's track: some 200 m).
+double RadarVideo::static_reuse_m() const {
+  return std::max(0.5 * p_.cell_size_m(), kStaticReuseResolutions * p_.range_resolution_m());
+}
+
+// The static cache is rebuilt when the antenna moved more than static_reuse_m() from where it
+// was traced, or when true north turned by a 64th of a spoke (γ along a vessel radar's track:
+// some 200 m); until then each spoke's static part is moved in range by the displacement along
+// it (docs/radar.md §1, "A ship radar's static cache").
 void RadarVideo::refresh_static_cache() {
+  Impl& m = *impl_;
   const bool north_turned =
       std::fabs(north_rad_ - north_built_rad_) > 2.0 * kPi / p_.azimuths / 64.0;
   if (north_turned) {
@@ -997,10 +1038,25 @@ void RadarVideo::refresh_static_cache() {
     build_directions();
     build_weather_tables();
   }
-  const bool moved = std::hypot(x_m_ - cache_x_m_, y_m_ - cache_y_m_) > 0.5 * p_.cell_size_m();
-  if (north_turned || moved || impl_->static_spans.empty()) {
-    impl_->over_land = -1;
+  const double mx = x_m_ - cache_x_m_, my = y_m_ - cache_y_m_;
+  const bool moved = std::hypot(mx, my) > static_reuse_m();
+  if (north_turned || moved || m.static_spans.empty()) {
+    m.over_land = -1;
     build_static_cache();
+    m.shifted = false;
+    return;
+  }
+  m.shifted = mx != 0.0 || my != 0.0;
+  if (!m.shifted) return;
+  // A static point r along spoke s from where the cache was traced is r − m·u_s from here.
+  const auto azimuth_count = static_cast<std::size_t>(p_.azimuths);
+  const double cell = p_.cell_size_m();
+  m.shift_cells.resize(azimuth_count);
+  m.shift_m.resize(azimuth_count);
+  for (std::size_t s = 0; s < azimuth_count; ++s) {
+    const double along = mx * m.directions->spoke_dx[s] + my * m.directions->spoke_dy[s];
+    m.shift_cells[s] = static_cast<std::int32_t>(std::lround(-along / cell));
+    m.shift_m[s] = static_cast<float>(m.shift_cells[s] * cell);
   }
 }
 
@@ -1025,6 +1081,9 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
   m.occluder_begin.assign(static_cast<std::size_t>(window) * n_sub + 1, 0);
   m.side_a.assign(cell_count, 0.0f);
   m.side_b.assign(cell_count, 0.0f);
+  const std::size_t block_words = (cell_count + 64 * kSideBlock - 1) / (64 * kSideBlock);
+  m.side_a_blocks.assign(block_words, 0);
+  m.side_b_blocks.assign(block_words, 0);
   // Members in declaration order (RenderFrame).
   return RenderFrame{azimuth_count,
                      cell_count,
@@ -1045,8 +1104,8 @@ RadarVideo::RenderFrame RadarVideo::open_render_frame(std::uint32_t first_spoke,
                      m.pattern[static_cast<std::size_t>(std::min(m.k_main + 1, m.k_side))],
                      static_cast<std::int64_t>(window_first) % kGroup,
                      static_cast<std::int64_t>(window_first) % kSideStep,
-                     SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_a},
-                     SideRow{std::numeric_limits<std::int64_t>::min(), 0, 0, &m.side_b},
+                     SideRow{std::numeric_limits<std::int64_t>::min(), &m.side_a, &m.side_a_blocks},
+                     SideRow{std::numeric_limits<std::int64_t>::min(), &m.side_b, &m.side_b_blocks},
                      (1 << p_.video_bits) - 1,
                      ftc_cells,
                      static_cast<float>(p_.counts_per_db()),
@@ -1116,7 +1175,7 @@ inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
   Impl& m = *impl_;
   const std::uint32_t s = (f.window_first + w) % f.azimuth_count;
   const bool traced = f.vessel_spoke[s] != 0;
-  const bool mirrored = effects_.multipath && m.mirrors[s].range_m > 0;
+  const bool mirrored = effects_.multipath && m.mirror_range_m(s) > 0;
   if (!traced && !mirrored) return;
   const int n_sub = f.n_sub;
   for (int j = 0; j < n_sub; ++j) {
@@ -1149,7 +1208,7 @@ inline void RadarVideo::visible_vessel_parts(RenderFrame& f, std::uint32_t s, st
     const double e_t = elevation_rad(height, ha, d, m.earth_m);
     const double e_b = elevation_rad(0.0, ha, d, m.earth_m);
     const double low =
-        std::max<double>({static_cast<double>(m.static_max_e(s, h.range_m)),
+        std::max<double>({static_cast<double>(m.seen_max_e(s, h.range_m)),
                           static_cast<double>(vmax), d > m.horizon_m ? m.horizon_e : e_b});
     const double frac = std::clamp((e_t - low) / (e_t - e_b), 0.0, 1.0);
     ++f.part_hits[vp];
@@ -1175,16 +1234,17 @@ inline void RadarVideo::add_ghost(RenderFrame& f, std::uint32_t s, std::uint32_t
                                   double dy) {
   Impl& m = *impl_;
   const Mirror& mirror = m.mirrors[s];
+  const float mirror_m = m.mirror_range_m(s);
   const Wall& wall = world_->world().walls[mirror.wall];
   const double wx = wall.x1_m - wall.x0_m, wy = wall.y1_m - wall.y0_m, wl = std::hypot(wx, wy);
   const double nx = -wy / wl, ny = wx / wl, dot = dx * nx + dy * ny;
   const double rx = dx - 2 * dot * nx, ry = dy - 2 * dot * ny;
-  const double px = x_m_ + mirror.range_m * dx, py = y_m_ + mirror.range_m * dy;
-  vessels_->hits_along(px, py, rx, ry, f.max_range - mirror.range_m, own_vessel_, f.ghost_hits);
+  const double px = x_m_ + mirror_m * dx, py = y_m_ + mirror_m * dy;
+  vessels_->hits_along(px, py, rx, ry, f.max_range - mirror_m, own_vessel_, f.ghost_hits);
   ++counters_.vessel_rays;
   if (!f.ghost_hits.empty()) {
     const RayHit& g = f.ghost_hits.front();
-    const double total = mirror.range_m + g.range_m;
+    const double total = mirror_m + g.range_m;
     m.raw.push_back(
         {w, g.primitive / 4, static_cast<float>(total), 1.0f, 1.0f,
          static_cast<float>(effects_.mirror_reflectivity * effects_.mirror_reflectivity)});
@@ -1238,9 +1298,14 @@ void RadarVideo::merge_cell_echoes(RenderFrame& f) {
   }
   echo_begin[f.window] = static_cast<std::uint32_t>(out_k);
   echoes.resize(out_k);
-  for (VesselEcho& e : echoes) {
-    e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr),
-                                      static_cast<std::uint32_t>(m.k_main));
+  m.echo_reach.assign(f.window, 0);
+  for (std::uint32_t w = 0; w < f.window; ++w) {
+    for (std::uint32_t k = echo_begin[w]; k < echo_begin[w + 1]; ++k) {
+      VesselEcho& e = echoes[k];
+      e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr),
+                                        static_cast<std::uint32_t>(m.k_main));
+      m.echo_reach[w] = std::max(m.echo_reach[w], e.reach + 1);
+    }
   }
 }
 
@@ -1309,13 +1374,22 @@ inline void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s, std::uint6
 inline void RadarVideo::lay_static_echoes(const RenderFrame& f, std::uint32_t s) {
   Impl& m = *impl_;
   float* buf = m.buf.data();
-  std::fill(buf, buf + f.cell_count, 0.0f);
+  const std::int64_t shift = m.shifted ? m.shift_cells[s] : 0;
+  const auto n = static_cast<std::int64_t>(f.cell_count);
+  std::uint32_t zero_from = 0;  // cells before the next run are zero
   for (std::uint32_t k = m.static_spans[s].begin; k < m.static_spans[s].end; ++k) {
     const StaticRun& run = m.static_runs[k];
-    const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0;
-    for (std::uint32_t c = run.c0; c < run.c1; ++c)
+    // Cells [c0, c1) of the cache land at [c0 + shift, c1 + shift) of the spoke.
+    const auto c0 = static_cast<std::uint32_t>(std::clamp<std::int64_t>(run.c0 + shift, 0, n));
+    const auto c1 = static_cast<std::uint32_t>(std::clamp<std::int64_t>(run.c1 + shift, 0, n));
+    if (c0 >= c1) continue;
+    std::fill(buf + zero_from, buf + c0, 0.0f);
+    const std::uint16_t* v = m.static_values.data() + run.value0 - run.c0 - shift;
+    for (std::uint32_t c = c0; c < c1; ++c)
       buf[c] = std::bit_cast<float>(static_cast<std::uint32_t>(v[c]) << 16);
+    zero_from = c1;
   }
+  std::fill(buf + zero_from, buf + f.cell_count, 0.0f);
 }
 
 // Static echoes minus what vessels in window spoke w hide behind them (a cell counts as hidden
@@ -1374,6 +1448,7 @@ inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w)
     const std::int64_t t = static_cast<std::int64_t>(w) + o;
     if (t < 0 || t >= static_cast<std::int64_t>(f.window)) continue;
     const auto ao = static_cast<std::uint32_t>(std::abs(o));
+    if (ao >= m.echo_reach[static_cast<std::size_t>(t)]) continue;  // none reaches spoke w
     for (std::uint32_t k = echo_begin[static_cast<std::size_t>(t)];
          k < echo_begin[static_cast<std::size_t>(t) + 1]; ++k) {
       if (ao <= echoes[k].reach) splat(echoes[k], ao);
@@ -1400,9 +1475,15 @@ inline void RadarVideo::add_side_lobes(RenderFrame& f, std::uint32_t w) {
       static_cast<float>(static_cast<std::int64_t>(w) - g0) / static_cast<float>(kSideStep);
   const float* ra = f.side_a.cells->data();
   const float* rb = f.side_b.cells->data();
-  const std::uint32_t c0 = std::min(f.side_a.c0, f.side_b.c0),
-                      c1 = std::max(f.side_a.c1, f.side_b.c1);
-  for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - fr) * ra[c] + fr * rb[c];
+  const std::vector<std::uint64_t>& ba = *f.side_a.blocks;
+  const std::vector<std::uint64_t>& bb = *f.side_b.blocks;
+  for (std::size_t word = 0; word < ba.size(); ++word) {
+    for (std::uint64_t bits = ba[word] | bb[word]; bits != 0; bits &= bits - 1) {
+      const auto c0 = static_cast<std::uint32_t>((word * 64 + std::countr_zero(bits)) * kSideBlock);
+      const std::uint32_t c1 = std::min(f.cell_count, c0 + kSideBlock);
+      for (std::uint32_t c = c0; c < c1; ++c) buf[c] += (1.0f - fr) * ra[c] + fr * rb[c];
+    }
+  }
 }
 
 // The side lobes of the strong echoes at window spoke g into a sample row.
@@ -1411,10 +1492,15 @@ inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::i
   const std::uint32_t cell_count = f.cell_count;
   const std::vector<SideEcho>& strong = m.strong;
   float* cells = row.cells->data();
-  if (row.c0 < row.c1) std::fill(cells + row.c0, cells + row.c1, 0.0f);
+  std::vector<std::uint64_t>& blocks = *row.blocks;
+  for (std::size_t word = 0; word < blocks.size(); ++word) {
+    for (std::uint64_t bits = blocks[word]; bits != 0; bits &= bits - 1) {
+      const auto c0 = static_cast<std::uint32_t>((word * 64 + std::countr_zero(bits)) * kSideBlock);
+      std::fill(cells + c0, cells + std::min(cell_count, c0 + kSideBlock), 0.0f);
+    }
+    blocks[word] = 0;
+  }
   row.spoke = g;
-  row.c0 = cell_count;
-  row.c1 = 0;
   const auto lo = std::lower_bound(strong.begin(), strong.end(), g - m.k_side,
                                    [](const SideEcho& e, std::int64_t v) { return e.spoke < v; });
   for (auto it = lo; it != strong.end() && it->spoke <= g + m.k_side; ++it) {
@@ -1426,8 +1512,8 @@ inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::i
     const std::uint32_t c1 =
         std::min(cell_count, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
     for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
-    row.c0 = std::min(row.c0, it->cell);
-    row.c1 = std::max(row.c1, c1);
+    for (std::uint32_t b = it->cell / kSideBlock; b <= (c1 - 1) / kSideBlock; ++b)
+      blocks[b / 64] |= std::uint64_t{1} << (b % 64);
   }
 }
 
@@ -1496,8 +1582,8 @@ inline void RadarVideo::fill_sea_clutter(const RenderFrame& f, std::uint32_t s) 
   if (effects_.sea_clutter) {
     const float wind = m.wind_factor[s];
     for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
-      for (std::uint32_t c = m.sea_runs[k].c0; c < m.sea_runs[k].c1; ++c)
-        sea[c] = m.sea_mean[c] * wind;
+      const Run run = m.sea_run(s, k, f.cell_count);
+      for (std::uint32_t c = run.c0; c < run.c1; ++c) sea[c] = m.sea_mean[c] * wind;
     }
   }
 }
@@ -1566,7 +1652,8 @@ inline void RadarVideo::receive(RenderFrame& f, std::uint32_t s, bool sea_by_run
     std::uint32_t c = 0;
     if (effects_.sea_clutter) {
       for (std::uint32_t k = m.sea_begin[s]; k < m.sea_begin[s + 1]; ++k) {
-        const std::uint32_t c0 = std::max(c, m.sea_runs[k].c0), c1 = std::max(c0, m.sea_runs[k].c1);
+        const Run run = m.sea_run(s, k, cell_count);
+        const std::uint32_t c0 = std::max(c, run.c0), c1 = std::max(c0, run.c1);
         cells_to_counts_dry(c0 - c, buf + c, noise + c, stc + c, gain_db, cpdb, top, o + c);
         cells_to_counts_sea(c1 - c0, buf + c0, m.sea_mean.data() + c0, m.wind_factor[s],
                             speckle + c0, noise + c0, stc + c0, gain_db, cpdb, top, o + c0);

@@ -2,7 +2,8 @@
 // One radar's video: for each spoke (azimuth) the echo power per range cell from the static
 // world and the vessels, with shadows, earth curvature, beam pattern and the artefacts, turned
 // into log video counts as a real receiver would (STC, gain, FTC). Static echoes are cached per
-// antenna position (a shore site computes them once); vessels are traced each call.
+// antenna position (a shore site computes them once, a ship radar when it moved more than
+// static_reuse_m()); vessels are traced each call.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -59,16 +60,27 @@ class RadarVideo {
   // rain tables follow; the static cache does not depend on them.
   void set_weather(double sea_state, double upwind_deg, std::vector<RainCell> rain);
   const RadarEffects& effects() const { return effects_; }
-  // Moves the antenna (net frame). The static cache is rebuilt when it moved more than half a
-  // range cell. `own_vessel` is the index in the vessel scene of the ship carrying it, or −1.
+  // Moves the antenna (net frame). The static cache is rebuilt when it moved more than
+  // static_reuse_m() from where it was traced; closer, the cached static echoes of each spoke
+  // are moved in range by the displacement along the spoke (whole cells). `own_vessel` is the
+  // index in the vessel scene of the ship carrying it, or −1.
   // `true_north_grid_rad` is the grid convergence γ at the antenna (core/geodesy.h): spoke 0
   // starts at true north, so spoke s points at grid azimuth (s + ½)·Δφ + γ.
   void set_antenna(double x_m, double y_m, int own_vessel = -1, double true_north_grid_rad = 0.0);
+  // Traces the static cache for the antenna as placed now, if it is due, instead of in the next
+  // render: a shore site does it before the run's paced start (same cache, same video).
+  void prepare_static_cache() { refresh_static_cache(); }
   // Spokes [first, first + count) (count ≤ azimuths, wrapping) of revolution `revolution` at
   // simulation times spread over the revolution; writes count × range_cells counts (one byte per
   // cell, values < 2^video_bits). Deterministic in (seed, revolution, spoke).
   void render(std::uint32_t first_spoke, std::uint32_t count, std::uint64_t revolution,
               std::uint8_t* out);
+
+  // How far the antenna may move before the static cache is traced again: one range
+  // resolution c·τ/2 (at least half a cell). Within it a static echo is off sideways by less
+  // than the radar resolves in range, and by less than a beam width beyond c·τ/(2·Θ).
+  double static_reuse_m() const;
+  static constexpr double kStaticReuseResolutions = 1.0;
 
   const RadarParameters& parameters() const { return p_; }
   const RadarVideoCounters& counters() const { return counters_; }

@@ -3,7 +3,9 @@
 // or, when that file is missing, a synthetic coast of 20,000 segments; 300 vessels; every
 // artefact on (noise, sea clutter, side lobes, multipath, a rain cell, an interferer).
 // Figures: static cache build (once per shore site), one revolution of video, CAT240 encoding,
-// a ship radar (static cache rebuilt every revolution), the vessel scene update, and how many
+// a ship radar (sailing 20 m a revolution: its static cache traced again whenever it moved more
+// than RadarVideo::static_reuse_m(), and shifted in range in between), the vessel scene update,
+// and how many
 // radars turning at 2 s per revolution one core keeps up with, estimated from those. Times are
 // thread CPU times. With --fleet, N shore radars really run in real time on `threads` threads
 // (radar_fleet.h) for `simulated_s` and the largest N that keeps up is searched and printed.
@@ -191,7 +193,8 @@ int main(int argc, char** argv) {
   }
   const double encode_ms = ms_since(t0);
 
-  // A ship radar: the antenna moves, the static part is traced again every revolution.
+  // A ship radar: the antenna moves 20 m a revolution (10 m/s); the static part is traced again
+  // once it moved more than static_reuse_m().
   RadarVideo ship(p, scene, vessels, fx, 2);
   double ship_ms = 0;
   for (int r = 0; r < revolutions; ++r) {
@@ -215,7 +218,11 @@ int main(int argc, char** argv) {
       cache_ms, p.azimuths, p.range_cells, best, mean);
   std::printf("CAT240 encoding of a revolution: %.2f ms (%zu datagrams, %.1f MB)\n", encode_ms,
               datagrams, static_cast<double>(octets) / 1e6);
-  std::printf("ship radar (static traced every revolution): %.1f ms per revolution\n", ship_ms);
+  std::printf(
+      "ship radar (20 m a revolution; static cache traced again beyond %.1f m: %llu times in %d "
+      "revolutions): %.1f ms per revolution\n",
+      ship.static_reuse_m(), static_cast<unsigned long long>(ship.counters().static_cache_builds),
+      revolutions, ship_ms);
   const double per_rev = mean + encode_ms + update_ms, per_rev_best = best + encode_ms + update_ms;
   std::printf(
       "shore radars at 2 s/rev in real time on one core: %.0f from the mean (%.2f ms), %.0f from "

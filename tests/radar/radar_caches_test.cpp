@@ -65,6 +65,58 @@ TEST(RadarCaches, RadarThatMovedRendersWhatOneBuiltThereRenders) {
       0);
 }
 
+namespace {
+
+// Mean over spokes [s0, s1] of the first cell from c0 on whose count reaches `level`.
+double mean_leading_edge(const Picture& pic, int s0, int s1, int c0, int level) {
+  double sum = 0;
+  int n = 0;
+  for (int s = s0; s <= s1; ++s) {
+    for (int c = c0; c < pic.cells; ++c) {
+      if (pic.at(s, c) >= level) {
+        sum += c;
+        ++n;
+        break;
+      }
+    }
+  }
+  return n > 0 ? sum / n : -1.0;
+}
+
+}  // namespace
+
+// A ship radar that moved less than static_reuse_m() keeps its static cache, moved in range by
+// the displacement along each spoke: the coast stands where a cache traced there puts it.
+TEST(RadarCaches, SmallMoveShiftsTheStaticCacheInRange) {
+  RadarParameters p = quiet_parameters();
+  p.max_range_m = 6000;
+  p.range_cells = 512;  // 11.7 m cells; c·τ/2 = 37.5 m
+  p.antenna_height_m = 20;
+  const RadarEffects fx = no_effects();
+  const auto world = std::make_shared<StaticScene>(two_islands());
+  const auto vessels = std::make_shared<VesselScene>();
+  RadarVideo moved(p, world, vessels, fx, 3), built(p, world, vessels, fx, 3);
+  ASSERT_GT(moved.static_reuse_m(), 30.0);
+  moved.set_antenna(0, 0);
+  const Picture before = revolution(moved);
+  moved.set_antenna(0, 30);  // 30 m north: the island to the south-east 26 m farther
+  built.set_antenna(0, 30);
+  const Picture a = revolution(moved), b = revolution(built);
+  EXPECT_EQ(moved.counters().static_cache_builds, 1u) << "the cache is kept";
+  const int s0 = spoke_of_bearing(150, p.azimuths), s1 = spoke_of_bearing(160, p.azimuths);
+  const int level = 40;
+  const double edge_before = mean_leading_edge(before, s0, s1, 100, level);
+  const double edge_moved = mean_leading_edge(a, s0, s1, 100, level);
+  const double edge_built = mean_leading_edge(b, s0, s1, 100, level);
+  ASSERT_GT(edge_before, 0.0);
+  EXPECT_GT(edge_built - edge_before, 1.5) << "the move must show";
+  EXPECT_NEAR(edge_moved, edge_built, 1.0);
+  // Moving back is no move at all: the picture of the traced cache again, bit for bit.
+  moved.set_antenna(0, 0);
+  EXPECT_EQ(revolution(moved).counts, before.counts);
+  EXPECT_EQ(moved.counters().static_cache_builds, 1u);
+}
+
 TEST(RadarCaches, RadarsWithOtherSeedsGetOtherNoise) {
   const RadarParameters p = quiet_parameters();
   RadarEffects fx = no_effects();
