@@ -31,10 +31,11 @@ inline float fast_log2(float x) {
   return e + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;
 }
 
-// Where the compiler supports it, AVX-512 and AVX2 clones of the per-cell kernels are picked at
-// load time. Without FMA contraction (ISO C++ mode) every clone gives the same bits.
+// Where the compiler supports it, an AVX2 clone of the per-cell kernel is picked at load time.
+// No AVX-512 clone: AVX-512F brings FMA, and a contracted a·b + c rounds differently (a count
+// of one cell in millions moved by one).
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define VW_CELL_KERNEL __attribute__((target_clones("avx512f", "avx2", "default")))
+#define VW_CELL_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define VW_CELL_KERNEL
 #endif

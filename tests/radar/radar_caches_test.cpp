@@ -99,8 +99,10 @@ TEST(RadarCaches, SmallMoveShiftsTheStaticCacheInRange) {
   ASSERT_GT(moved.static_reuse_m(), 30.0);
   moved.set_antenna(0, 0);
   const Picture before = revolution(moved);
-  moved.set_antenna(0, 30);  // 30 m north: the island to the south-east 26 m farther
-  built.set_antenna(0, 30);
+  // 36 m away from the island to the south-east, along the bearings looked at (150°–160°):
+  // there the move is along the spokes (sideways by 3 m at most), 3 cells farther.
+  moved.set_antenna(-18, 31.2);
+  built.set_antenna(-18, 31.2);
   const Picture a = revolution(moved), b = revolution(built);
   EXPECT_EQ(moved.counters().static_cache_builds, 1u) << "the cache is kept";
   const int s0 = spoke_of_bearing(150, p.azimuths), s1 = spoke_of_bearing(160, p.azimuths);
@@ -109,8 +111,9 @@ TEST(RadarCaches, SmallMoveShiftsTheStaticCacheInRange) {
   const double edge_moved = mean_leading_edge(a, s0, s1, 100, level);
   const double edge_built = mean_leading_edge(b, s0, s1, 100, level);
   ASSERT_GT(edge_before, 0.0);
-  EXPECT_GT(edge_built - edge_before, 1.5) << "the move must show";
-  EXPECT_NEAR(edge_moved, edge_built, 1.0);
+  EXPECT_GT(edge_built - edge_before, 2.0) << "the move must show";
+  EXPECT_NEAR(edge_moved, edge_built, 0.5 * (edge_built - edge_before))
+      << "before " << edge_before << ", built there " << edge_built;
   // Moving back is no move at all: the picture of the traced cache again, bit for bit.
   moved.set_antenna(0, 0);
   EXPECT_EQ(revolution(moved).counts, before.counts);
