@@ -17,8 +17,10 @@ using Tcp = asio::ip::tcp;
 
 class WebSocketClient : public std::enable_shared_from_this<WebSocketClient> {
  public:
-  WebSocketClient(Tcp::socket socket, HttpServer& server)
-      : ws_(std::move(socket)), server_(server) {}
+  WebSocketClient(Tcp::socket socket, HttpServer& server, std::string channel)
+      : ws_(std::move(socket)), server_(server), channel_(std::move(channel)) {}
+
+  const std::string& channel() const { return channel_; }
 
   void start(HttpRequest request) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
@@ -27,28 +29,28 @@ class WebSocketClient : public std::enable_shared_from_this<WebSocketClient> {
       self->server_.clients_.insert(self);
       auto& c = self->server_.counters_;
       c.clients_max = std::max(c.clients_max.load(), ++c.clients_connected);
-      self->send(self->server_.greeting_());
+      self->send(self->server_.greeting_(self->channel_));
       self->read();
     });
   }
 
   // The newest message goes out once the one on the wire is written; a message still waiting
   // is replaced (counted as dropped).
-  void send(std::shared_ptr<const std::string> message) {
-    if (!message) return;
-    if (writing_) {
-      if (waiting_) ++server_.counters_.messages_dropped;
+  void send(HttpServer::Message message) {
+    if (!message.bytes) return;
+    if (writing_.bytes) {
+      if (waiting_.bytes) ++server_.counters_.messages_dropped;
       waiting_ = std::move(message);
       return;
     }
     writing_ = std::move(message);
-    ws_.text(true);
-    ws_.async_write(asio::buffer(*writing_),
+    ws_.binary(writing_.binary);
+    ws_.async_write(asio::buffer(*writing_.bytes),
                     [self = shared_from_this()](beast::error_code ec, std::size_t) {
-                      self->writing_.reset();
+                      self->writing_ = {};
                       if (ec) return self->leave();
                       ++self->server_.counters_.messages_sent;
-                      if (self->waiting_) self->send(std::exchange(self->waiting_, nullptr));
+                      if (self->waiting_.bytes) self->send(std::exchange(self->waiting_, {}));
                     });
   }
 
@@ -73,9 +75,10 @@ class WebSocketClient : public std::enable_shared_from_this<WebSocketClient> {
 
   websocket::stream<beast::tcp_stream> ws_;
   HttpServer& server_;
+  std::string channel_;
   beast::flat_buffer buffer_;
-  std::shared_ptr<const std::string> writing_;
-  std::shared_ptr<const std::string> waiting_;
+  HttpServer::Message writing_;
+  HttpServer::Message waiting_;
 };
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
@@ -96,11 +99,15 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
  private:
   void answer() {
     ++server_.counters_.requests;
-    if (websocket::is_upgrade(request_) && request_.target() == "/ws") {
-      stream_.expires_never();
-      std::make_shared<WebSocketClient>(stream_.release_socket(), server_)
-          ->start(std::move(request_));
-      return;
+    if (websocket::is_upgrade(request_)) {
+      const std::string target(request_.target());
+      const std::string channel = target.substr(0, target.find('?'));
+      if (channel == "/ws" || channel.rfind("/ws/", 0) == 0) {
+        stream_.expires_never();
+        std::make_shared<WebSocketClient>(stream_.release_socket(), server_, channel)
+            ->start(std::move(request_));
+        return;
+      }
     }
     auto response = std::make_shared<HttpResponse>(server_.handler_(request_));
     response->version(request_.version());
@@ -166,9 +173,21 @@ void HttpServer::accept() {
 }
 
 void HttpServer::broadcast(std::shared_ptr<const std::string> message) {
-  asio::post(io_, [this, message = std::move(message)] {
-    for (const auto& c : clients_) c->send(message);
+  broadcast("/ws", Message{std::move(message), false});
+}
+
+void HttpServer::broadcast(const std::string& channel, Message message) {
+  asio::post(io_, [this, channel, message = std::move(message)] {
+    for (const auto& c : clients_) {
+      if (c->channel() == channel) c->send(message);
+    }
   });
+}
+
+std::size_t HttpServer::clients_on(const std::string& channel) const {
+  std::size_t n = 0;
+  for (const auto& c : clients_) n += c->channel() == channel ? 1 : 0;
+  return n;
 }
 
 void HttpServer::post(std::function<void()> f) { asio::post(io_, std::move(f)); }

@@ -1,8 +1,9 @@
 #pragma once
 // HTTP and WebSocket on one thread of its own (Boost.Beast over Asio): requests are answered by
-// the handler given; WebSocket clients on /ws get every message broadcast, the newest only when
-// they fall behind (one message waiting per client at most, the ones replaced are counted), so a
-// slow or gone browser costs the run nothing.
+// the handler given; a WebSocket client on /ws, or on a channel below it (/ws/radar/ID), gets
+// every message broadcast to its channel, the newest only when it falls behind (one message
+// waiting per client at most, the ones replaced are counted), so a slow or gone browser costs the
+// run nothing.
 #include <atomic>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
@@ -32,8 +33,13 @@ struct HttpServerCounters {
 class HttpServer {
  public:
   using Handler = std::function<HttpResponse(const HttpRequest&)>;
-  // The first message a new WebSocket client gets (the latest state), may be null.
-  using Greeting = std::function<std::shared_ptr<const std::string>()>;
+  // The first message a new WebSocket client of a channel (the path it asked for: "/ws",
+  // "/ws/radar/ID") gets, may be null; binary: sent as a binary message.
+  struct Message {
+    std::shared_ptr<const std::string> bytes;
+    bool binary = false;
+  };
+  using Greeting = std::function<Message(const std::string& channel)>;
 
   // Binds address:port (port 0: one the system picks) and starts the thread. Throws
   // std::runtime_error saying what failed (address in use, not an address).
@@ -43,8 +49,11 @@ class HttpServer {
   HttpServer& operator=(const HttpServer&) = delete;
 
   int port() const { return port_; }
-  // Thread-safe: queued onto the server's thread.
+  // Thread-safe: queued onto the server's thread. To the clients of /ws, or of a channel.
   void broadcast(std::shared_ptr<const std::string> message);
+  void broadcast(const std::string& channel, Message message);
+  // The clients of a channel now (on the server's thread only, e.g. from post()).
+  std::size_t clients_on(const std::string& channel) const;
   // Runs f on the server's thread (thread-safe).
   void post(std::function<void()> f);
   const HttpServerCounters& counters() const { return counters_; }

@@ -74,6 +74,9 @@ struct RadarPicture::Radar {
   double completed_lat_deg = 0.0, completed_lon_deg = 0.0;
   bool asked_for = false;  // a browser took the completed one
   // Drawn on request (web thread only).
+  long drawn_revolution = -1;
+  std::shared_ptr<const std::vector<std::uint8_t>> opacity;  // image_px², rows from north
+  std::string drawn_header;                                  // its revolution_message JSON
   long png_revolution = -1;
   std::shared_ptr<const std::string> png;
   std::vector<int> bin_of_pixel;  // image pixel → polar bin, or -1 beyond the range
@@ -104,6 +107,17 @@ void RadarPicture::add_spokes(const std::string& radar_id, const RadarGeometry& 
                               double antenna_lat_deg, double antenna_lon_deg, double t_s,
                               std::uint64_t first_spoke, std::uint32_t count,
                               const std::uint8_t* cells) {
+  if (add_spokes_locked(radar_id, geometry, antenna_lat_deg, antenna_lon_deg, t_s, first_spoke,
+                        count, cells) &&
+      completion_listener_) {
+    completion_listener_(radar_id);
+  }
+}
+
+bool RadarPicture::add_spokes_locked(const std::string& radar_id, const RadarGeometry& geometry,
+                                     double antenna_lat_deg, double antenna_lon_deg, double t_s,
+                                     std::uint64_t first_spoke, std::uint32_t count,
+                                     const std::uint8_t* cells) {
   std::lock_guard lock(mutex_);
   Radar& r = radar_of(radar_id, geometry);
   r.video = true;
@@ -126,7 +140,7 @@ void RadarPicture::add_spokes(const std::string& radar_id, const RadarGeometry& 
     }
   }
   const std::uint64_t end = first_spoke + count;
-  if (count == 0 || end % azimuths != 0) return;
+  if (count == 0 || end % azimuths != 0) return false;
   // A revolution is complete: it replaces the one kept, the next starts from nothing.
   ++counters_.revolutions;
   if (r.completed && !r.asked_for) ++counters_.unseen;
@@ -138,6 +152,11 @@ void RadarPicture::add_spokes(const std::string& radar_id, const RadarGeometry& 
   r.completed_lat_deg = antenna_lat_deg;
   r.completed_lon_deg = antenna_lon_deg;
   r.asked_for = false;
+  return true;
+}
+
+void RadarPicture::set_completion_listener(std::function<void(const std::string&)> listener) {
+  completion_listener_ = std::move(listener);
 }
 
 void RadarPicture::processed(const std::string& radar_id, const RadarGeometry& geometry,
@@ -204,22 +223,40 @@ std::optional<std::string> RadarPicture::radar_json(const std::string& radar_id)
   return answer.dump();
 }
 
-std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture::png(
-    const std::string& radar_id) {
+// The latest complete revolution drawn north up (once per revolution: on the web thread only,
+// which alone touches the drawn fields and bin_of_pixel).
+struct RadarPicture::Drawing {
+  std::shared_ptr<Radar> radar;
+  long revolution = -1;
+  std::shared_ptr<const std::vector<std::uint8_t>> opacity;
+  int size_px = 0;
+};
+
+std::optional<RadarPicture::Drawing> RadarPicture::draw(const std::string& radar_id) {
   std::shared_ptr<Radar> r;
   std::shared_ptr<const std::vector<std::uint8_t>> polar;
   long revolution = -1;
+  nlohmann::json header;
   {
     std::lock_guard lock(mutex_);
     const auto it = radars_.find(radar_id);
     if (it == radars_.end() || !it->second->completed) return std::nullopt;
     r = it->second;
-    if (r->png_revolution == r->revolution) return std::make_pair(r->revolution, r->png);
+    if (r->drawn_revolution == r->revolution)
+      return Drawing{r, r->revolution, r->opacity, 2 * r->range_bins};
     polar = r->completed;
     revolution = r->revolution;
     r->asked_for = true;
+    header = {{"id", r->id},
+              {"revolution", r->revolution},
+              {"t_s", r->completed_t_s},
+              {"completed_unix_ms", r->completed_unix_ms},
+              {"lat_deg", r->completed_lat_deg},
+              {"lon_deg", r->completed_lon_deg},
+              {"max_range_m", r->geometry.max_range_m},
+              {"image_px", 2 * r->range_bins}};
   }
-  // Drawn outside the lock (only the web thread draws, and only it touches png and bin_of_pixel).
+  // Drawn outside the lock.
   const int size = 2 * r->range_bins;
   if (r->bin_of_pixel.empty()) {
     // North up, the antenna in the centre; a pixel's bin: its range and its azimuth from north.
@@ -242,20 +279,56 @@ std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture:
     }
   }
   // Weak video fades out: opacity 1.6 times the strength, as ppi_image.cpp brightens it.
-  std::vector<std::uint8_t> opacity(static_cast<std::size_t>(size) * size, 0);
+  auto opacity =
+      std::make_shared<std::vector<std::uint8_t>>(static_cast<std::size_t>(size) * size, 0);
   for (std::size_t i = 0; i < r->bin_of_pixel.size(); ++i) {
     const int b = r->bin_of_pixel[i];
     if (b >= 0) {
-      opacity[i] =
+      (*opacity)[i] =
           static_cast<std::uint8_t>(std::min(255, (*polar)[static_cast<std::size_t>(b)] * 8 / 5));
     }
   }
-  auto encoded = std::make_shared<const std::string>(encode_png(opacity, size));
+  std::string header_text = header.dump();
   std::lock_guard lock(mutex_);
-  r->png = encoded;
-  r->png_revolution = revolution;
+  r->opacity = opacity;
+  r->drawn_revolution = revolution;
+  r->drawn_header = std::move(header_text);
   ++counters_.drawn;
-  return std::make_pair(revolution, encoded);
+  return Drawing{r, revolution, std::move(opacity), size};
+}
+
+std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture::png(
+    const std::string& radar_id) {
+  const auto d = draw(radar_id);
+  if (!d) return std::nullopt;
+  {
+    std::lock_guard lock(mutex_);
+    if (d->radar->png_revolution == d->revolution)
+      return std::make_pair(d->revolution, d->radar->png);
+  }
+  auto encoded = std::make_shared<const std::string>(encode_png(*d->opacity, d->size_px));
+  std::lock_guard lock(mutex_);
+  d->radar->png = encoded;
+  d->radar->png_revolution = d->revolution;
+  return std::make_pair(d->revolution, encoded);
+}
+
+std::optional<std::shared_ptr<const std::string>> RadarPicture::revolution_message(
+    const std::string& radar_id) {
+  const auto d = draw(radar_id);
+  if (!d) return std::nullopt;
+  std::string header;
+  {
+    std::lock_guard lock(mutex_);
+    header = d->radar->drawn_header;
+  }
+  auto message = std::make_shared<std::string>();
+  message->reserve(4 + header.size() + d->opacity->size());
+  const auto n = static_cast<std::uint32_t>(header.size());
+  for (int k = 0; k < 4; ++k) message->push_back(static_cast<char>((n >> (8 * k)) & 0xffU));
+  message->append(header);
+  message->append(reinterpret_cast<const char*>(d->opacity->data()), d->opacity->size());
+  return message;
 }
 
 RadarPicture::Counters RadarPicture::counters() const {

@@ -1,13 +1,15 @@
 #pragma once
 // The live PPI of each radar for the web station (docs/web-station.md): the cells CAT240 carries,
 // reduced as they come (the strongest cell of each bin: at most kMaxAzimuthBins ×
-// kMaxRangeBins), one revolution kept once it is complete; the page gets it as a PNG, north up,
-// centred on the antenna, drawn once per revolution on the first request (no browser watching:
-// no drawing). Plots and tracks of the radar's processing with it.
+// kMaxRangeBins), one revolution kept once it is complete; drawn north up, centred on the
+// antenna, once per revolution when a browser asks for it (no browser watching: no drawing):
+// pushed to the page over its radar WebSocket as the image's opacities when it completes
+// (revolution_message), or fetched as a PNG. Plots and tracks of the radar's processing with it.
 // The run's side (add_spokes, processed) copies under a lock held for one spoke block; nothing
 // waits for the web thread.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -63,6 +65,14 @@ class RadarPicture {
   // its revolution number; nullopt without one.
   std::optional<std::pair<long, std::shared_ptr<const std::string>>> png(
       const std::string& radar_id);
+  // The latest complete revolution as one binary WebSocket message: a 4-byte little-endian
+  // length N, N bytes of JSON {"id", "revolution", "t_s", "completed_unix_ms", "lat_deg",
+  // "lon_deg", "max_range_m", "image_px"}, then image_px × image_px opacities (0 … 255, rows
+  // from north, the PNG's pixels without its encoding); nullopt without one.
+  std::optional<std::shared_ptr<const std::string>> revolution_message(const std::string& radar_id);
+  // Called on the run's side, outside the lock, with a radar's id each time one of its
+  // revolutions completes (the web station pushes it to the browsers watching that radar).
+  void set_completion_listener(std::function<void(const std::string& radar_id)> listener);
 
   struct Counters {
     long revolutions = 0;  // completed
@@ -73,8 +83,15 @@ class RadarPicture {
 
  private:
   struct Radar;
+  struct Drawing;
   Radar& radar_of(const std::string& radar_id, const RadarGeometry& geometry);
+  // add_spokes under the lock: whether the block completed a revolution.
+  bool add_spokes_locked(const std::string& radar_id, const RadarGeometry& geometry,
+                         double antenna_lat_deg, double antenna_lon_deg, double t_s,
+                         std::uint64_t first_spoke, std::uint32_t count, const std::uint8_t* cells);
+  std::optional<Drawing> draw(const std::string& radar_id);
   mutable std::mutex mutex_;
+  std::function<void(const std::string&)> completion_listener_;  // set before the run
   std::map<std::string, std::shared_ptr<Radar>> radars_;
   Counters counters_;
 };

@@ -30,6 +30,8 @@ constexpr std::size_t kOrderQueueCapacity = 256;
 // The real-time factors the page may ask for.
 constexpr double kMinFactor = 0.1;
 constexpr double kMaxFactor = 1000.0;
+// The WebSocket of one radar's revolutions: /ws/radar/ID.
+const std::string kRadarChannel = "/ws/radar/";
 
 // The page's files, by the path they are served at: nothing else on disk is reachable.
 const std::map<std::string, std::pair<std::string, std::string>> kPageFiles = {
@@ -60,6 +62,8 @@ struct WebStation::Impl {
   bool host_allowed(const HttpRequest& request) const;
   bool token_given(const HttpRequest& request) const;
   void take_picture();
+  HttpServer::Message greet(const std::string& channel);
+  void push_revolution(const std::string& radar_id);
 
   WebStationSettings settings;
   HelmOrderQueue orders;
@@ -102,10 +106,11 @@ WebStation::WebStation(WebStationSettings settings)
   impl.server = std::make_unique<HttpServer>(
       impl.settings.address, impl.settings.port,
       [&impl](const HttpRequest& r) { return impl.handle(r); },
-      [&impl] {
-        std::lock_guard lock(impl.state_mutex);
-        return impl.state;
-      });
+      [&impl](const std::string& channel) { return impl.greet(channel); });
+  // A radar's revolution goes to the browsers watching it as soon as it is complete.
+  impl.sensors.radar().set_completion_listener([&impl](const std::string& radar_id) {
+    impl.server->post([&impl, radar_id] { impl.push_revolution(radar_id); });
+  });
 }
 
 WebStation::~WebStation() { stop(); }
@@ -202,6 +207,24 @@ void WebStation::Impl::take_picture() {
     state = encoded;
   }
   server->broadcast(std::move(encoded));
+}
+
+// A new WebSocket client's first message: the latest state, or its radar's latest revolution.
+HttpServer::Message WebStation::Impl::greet(const std::string& channel) {
+  if (channel.rfind(kRadarChannel, 0) == 0) {
+    const auto message = sensors.radar().revolution_message(channel.substr(kRadarChannel.size()));
+    return {message ? *message : nullptr, true};
+  }
+  std::lock_guard lock(state_mutex);
+  return {state, false};
+}
+
+// On the web thread: a revolution just completed, drawn only when a browser watches that radar.
+void WebStation::Impl::push_revolution(const std::string& radar_id) {
+  const std::string channel = kRadarChannel + radar_id;
+  if (server->clients_on(channel) == 0) return;
+  if (const auto message = sensors.radar().revolution_message(radar_id))
+    server->broadcast(channel, {*message, true});
 }
 
 // A page served on loopback answers only to loopback names: another site's page in the same

@@ -1,7 +1,9 @@
 // The web station's server cost (docs/web-station.md, "Benchmark"): 5,000 vessels published at
 // 1 Hz to 0, 1 and 3 WebSocket clients on loopback (Beast clients in a child process, so their
 // reading costs the server's process nothing); the server's CPU (the process's, minus the
-// publishing thread's own, getrusage) as % of one core over the wall time, side by side.
+// publishing thread's own, getrusage) as % of one core over the wall time, side by side; and
+// the state's encoding alone (web/state_json.h, text written directly) beside the same state
+// built as a nlohmann document and dumped (the encoder it replaced), CPU time per picture.
 //   vw_web_bench [VESSELS] [SECONDS]
 // Also: `vw_web_bench serve VESSELS HZ SECONDS` serves the page with a synthetic fleet that
 // moves (for tests/bench/web_page_bench.js: frames per second in headless chromium).
@@ -17,11 +19,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "vessel/vessel_library.h"
+#include "web/state_json.h"
 #include "web/web_station.h"
 
 namespace {
@@ -130,6 +134,56 @@ Figures measure(int vessels, int clients, double seconds,
   return f;
 }
 
+// The baseline: the state as a document of nlohmann objects, then dumped.
+std::string state_as_document(const vw::web::LivePicture& picture) {
+  nlohmann::json vessels = nlohmann::json::array();
+  for (const vw::web::LiveVessel& v : picture.vessels) {
+    vessels.push_back({{"id", v.id},
+                       {"type", v.type ? v.type->name : ""},
+                       {"lat_deg", v.lat_deg},
+                       {"lon_deg", v.lon_deg},
+                       {"heading_deg", v.heading_deg},
+                       {"speed_mps", v.speed_mps},
+                       {"sog_mps", v.sog_mps},
+                       {"cog_deg", v.cog_deg},
+                       {"rot_degps", v.rot_degps},
+                       {"rudder_deg", v.rudder_deg},
+                       {"rpm", v.rpm},
+                       {"length_m", v.type ? v.type->length_m : 0.0},
+                       {"beam_m", v.type ? v.type->beam_m : 0.0},
+                       {"control", v.control}});
+  }
+  return nlohmann::json{{"t_s", picture.t_s},
+                        {"utc_s", picture.utc_s},
+                        {"paused", picture.paused},
+                        {"factor", picture.factor},
+                        {"vessels", vessels}}
+      .dump();
+}
+
+// CPU ms per encoding of one picture, the two encoders alternating (the same load for both).
+void compare_encoders(int vessels, const vw::vessel::VesselLibrary& library) {
+  const vw::web::LivePicture picture = fleet_at(vessels, 3.0, library);
+  const int rounds = 20;
+  double direct_s = 0.0, document_s = 0.0;
+  std::size_t bytes = 0;
+  for (int k = 0; k < rounds; ++k) {
+    double t0 = cpu_s(RUSAGE_THREAD);
+    bytes += vw::web::state_json(picture).size();
+    direct_s += cpu_s(RUSAGE_THREAD) - t0;
+    t0 = cpu_s(RUSAGE_THREAD);
+    bytes += state_as_document(picture).size();
+    document_s += cpu_s(RUSAGE_THREAD) - t0;
+  }
+  const bool same = nlohmann::json::parse(vw::web::state_json(picture)) ==
+                    nlohmann::json::parse(state_as_document(picture));
+  std::printf(
+      "state encoding, %d vessels: %.2f ms a picture written directly, %.2f ms as a nlohmann "
+      "document (baseline): %.1f times faster; %zu bytes; the same document: %s\n",
+      vessels, 1000.0 * direct_s / rounds, 1000.0 * document_s / rounds, document_s / direct_s,
+      bytes / (2 * rounds), same ? "yes" : "NO");
+}
+
 int serve(int vessels, double hz, double seconds, const vw::vessel::VesselLibrary& library) {
   vw::web::WebStationSettings settings;
   settings.chart_geojson = settings.net_geojson = R"({"type":"FeatureCollection","features":[]})";
@@ -157,6 +211,7 @@ int main(int argc, char** argv) {
   }
   const int vessels = argc > 1 ? std::atoi(argv[1]) : 5000;
   const double seconds = argc > 2 ? std::atof(argv[2]) : 20.0;
+  compare_encoders(vessels, library);
   std::printf("web station server cost: %d vessels, 1 Hz, %.0f s per case\n", vessels, seconds);
   std::printf("%8s %22s %18s %10s %10s\n", "clients", "server CPU (% core)", "publish (ms)", "sent",
               "dropped");

@@ -4,14 +4,19 @@
 //    side with 10 vessels as the baseline; the fleet comes from `vw_web_bench serve`;
 // 2. the time from a radar revolution's end (the server's clock) to its drawing on the screen,
 //    on `vwsim run` of the Chesapeake radar scenario at real time (tests/web/web_sensors_run.py).
-// usage: NODE_PATH=build/web/npm/node_modules node web_page_bench.js VW_WEB_BENCH VWSIM SOURCE_DIR
+// With a second build's vw_web_bench and vwsim (e.g. of the commit before a change), each case
+// runs for both, one after the other (the same load for both), and the ratios are printed.
+// usage: NODE_PATH=build/web/npm/node_modules node web_page_bench.js VW_WEB_BENCH VWSIM SOURCE_DIR \
+//            [BASE_VW_WEB_BENCH BASE_VWSIM]
 'use strict';
 const { spawnSync } = require('child_process');
 const os = require('os');
 const path = require('path');
 const { serve, launchChromium } = require('../web/browser_session.js');
 
-const [webBench, vwsim, source] = process.argv.slice(2);
+const [webBench, vwsim, source, baseWebBench, baseVwsim] = process.argv.slice(2);
+const builds = [{ name: 'this build', webBench, vwsim }];
+if (baseWebBench && baseVwsim) builds.push({ name: 'baseline', webBench: baseWebBench, vwsim: baseVwsim });
 
 async function framesIn(page, ms, pan) {
   return page.evaluate((duration, panning) => new Promise((done) => {
@@ -29,8 +34,8 @@ async function framesIn(page, ms, pan) {
   }), ms, pan);
 }
 
-async function fleetFps(vessels) {
-  const s = serve(webBench, ['serve', String(vessels), '1', '60'], /web station at (\S+)/);
+async function fleetFps(bench, vessels) {
+  const s = serve(bench, ['serve', String(vessels), '1', '60'], /web station at (\S+)/);
   const url = await s.url;
   const browser = await launchChromium();
   try {
@@ -48,11 +53,11 @@ async function fleetFps(vessels) {
   }
 }
 
-async function radarLatency() {
+async function radarLatency(program) {
   const scenario = path.join(os.tmpdir(), `vw_web_page_bench_${process.pid}.json`);
   spawnSync('/usr/bin/python3', [path.join(source, 'tests/web/web_sensors_run.py'), source, scenario, '90']);
   const out = path.join(os.tmpdir(), `vw_web_page_bench_${process.pid}`);
-  const s = serve(vwsim, ['run', scenario, '--web', '0', '--real-time', '1', '--out', out, '--quiet'],
+  const s = serve(program, ['run', scenario, '--web', '0', '--real-time', '1', '--out', out, '--quiet'],
     /web station at (\S+)/);
   const url = await s.url;
   const browser = await launchChromium();
@@ -62,12 +67,9 @@ async function radarLatency() {
     await page.waitForFunction(() => window.vwSensors && window.vwSensors.ready, { timeout: 60000 });
     await new Promise((r) => setTimeout(r, 40000));
     const stages = await page.evaluate(() => window.vwSensors.latencyStagesMs());
+    const latencies = await page.evaluate(() => window.vwSensors.latenciesMs());
     const median = (k) => percentile(stages.map((x) => x[k]), 0.5);
-    if (stages.length) {
-      console.log(`  by stage (median ms after the revolution's end): seen by the poll ${median('seen')}, ` +
-        `PNG loaded ${median('loaded')}, drawn ${median('shown')}`);
-    }
-    return await page.evaluate(() => window.vwSensors.latenciesMs());
+    return { latencies, seen: median('seen'), loaded: median('loaded') };
   } finally {
     await browser.close();
     s.run.kill();
@@ -80,19 +82,42 @@ const percentile = (xs, q) => {
 };
 
 async function main() {
+  console.log(`load average at the start: ${os.loadavg().map((x) => x.toFixed(1)).join(' ')} (${os.cpus().length} cores)`);
   console.log('page frames per second (requestAnimationFrame, headless chromium, no GPU)');
-  console.log('vessels   still   panning');
+  console.log('build        vessels   still   panning');
+  const fps = {};
   for (const n of [10, 1000]) {
-    const f = await fleetFps(n);
-    console.log(`${String(n).padStart(7)} ${f.still.toFixed(1).padStart(7)} ${f.panning.toFixed(1).padStart(9)}`);
+    for (const b of builds) {
+      const f = await fleetFps(b.webBench, n);
+      fps[`${b.name} ${n}`] = f;
+      console.log(`${b.name.padEnd(12)} ${String(n).padStart(7)} ${f.still.toFixed(1).padStart(7)} ${f.panning.toFixed(1).padStart(9)}`);
+    }
   }
-  const lat = await radarLatency();
-  if (lat.length) {
-    console.log(`radar revolution end -> on screen: ${lat.length} revolutions, median ${percentile(lat, 0.5)} ms, ` +
-      `95 % ${percentile(lat, 0.95)} ms, max ${Math.max(...lat)} ms`);
-  } else {
-    console.log('radar revolution end -> on screen: no revolution shown');
+  const mine = fps['this build 1000'];
+  console.log(`1,000 vessels / 10 vessels, this build: still ${(mine.still / fps['this build 10'].still).toFixed(2)}, ` +
+    `panning ${(mine.panning / fps['this build 10'].panning).toFixed(2)}`);
+  if (builds.length > 1) {
+    const base = fps['baseline 1000'];
+    console.log(`1,000 vessels, this build / baseline: still ${(mine.still / base.still).toFixed(1)}x, ` +
+      `panning ${(mine.panning / base.panning).toFixed(1)}x`);
   }
+  const medians = {};
+  for (const b of builds) {
+    const r = await radarLatency(b.vwsim);
+    const lat = r.latencies;
+    if (!lat.length) {
+      console.log(`${b.name}: radar revolution end -> on screen: no revolution shown`);
+      continue;
+    }
+    medians[b.name] = percentile(lat, 0.5);
+    console.log(`${b.name}: radar revolution end -> on screen: ${lat.length} revolutions, median ` +
+      `${percentile(lat, 0.5)} ms, 95 % ${percentile(lat, 0.95)} ms, max ${Math.max(...lat)} ms ` +
+      `(medians by stage: at the page ${r.seen} ms, image ready ${r.loaded} ms)`);
+  }
+  if (medians.baseline && medians['this build']) {
+    console.log(`radar latency, this build / baseline: ${(medians['this build'] / medians.baseline).toFixed(2)}`);
+  }
+  console.log(`load average at the end: ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}`);
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

@@ -3,6 +3,7 @@
 find_package(Boost 1.74 REQUIRED CONFIG)
 vw_add_test(web_test SOURCES run_token_test.cpp helm_request_test.cpp web_station_test.cpp
   instructor_desk_test.cpp ais_report_decoder_test.cpp radar_picture_test.cpp
+  state_json_test.cpp
   LIBS vw::web vw::vessel vw::pilot vw::core vw::protocols Boost::headers)
 
 add_test(NAME vwsim_web_api

@@ -1,13 +1,15 @@
 // The sensors on the live station page (docs/web-station.md): the AIS picture of a chosen shore
 // station beside the truth (each target where its last report put it, its age, lost ones grey,
 // a line to where the truth has the vessel now), and the radar video of a chosen radar as a PPI
-// overlay at its place (the latest complete revolution, drawn by vwsim as a PNG, north up), with
-// range rings, plots and tracks. Loaded after station.js: it uses its `map` and `lastState`.
+// overlay at its place (the latest complete revolution, drawn by vwsim north up and pushed over
+// the radar's WebSocket /ws/radar/ID as soon as it is complete), with range rings, plots and
+// tracks. Loaded after station.js: it uses its `map`, `lastState` and `vesselLayer`.
 'use strict';
 
 (() => {
   const AIS_POLL_MS = 1000;
-  const RADAR_POLL_MS = 100;  // a revolution shows within this (and the drawing) of its end
+  const RADAR_POLL_MS = 250;  // plots, tracks and the rings (revolutions come over the socket)
+  const RECONNECT_MS = 2000;
   const RING_COUNT = 4;
 
   const stroke = (color, width, lineDash) => new ol.style.Stroke({ color, width, lineDash });
@@ -80,11 +82,31 @@
   const ringSource = new ol.source.Vector();
   const processingSource = new ol.source.Vector();
   let radarId = '';
+  let radarSocket = null;
   let shownRevolution = -1;
   let requestedRevolution = -1;
   let ringsFor = '';
+  let ppi = null;          // the latest revolution: {canvas, extent}, north up
   const latenciesMs = [];  // revolution complete (server clock) → drawn on the page
-  const stagesMs = [];     // the same, by stage: seen by the poll, image loaded, drawn
+  const stagesMs = [];     // the same, by stage: received, image made, drawn
+
+  // The revolution's image over the map's extent (drawn again when the view leaves it).
+  const ppiSource = new ol.source.ImageCanvas({
+    projection: 'EPSG:3857', interpolate: false, ratio: 1.2,
+    canvasFunction: (extent, resolution, pixelRatio, size) => {
+      const canvas = document.createElement('canvas');
+      canvas.width = Math.round(size[0]);
+      canvas.height = Math.round(size[1]);
+      if (ppi) {
+        const g = canvas.getContext('2d');
+        g.imageSmoothingEnabled = false;
+        const sx = size[0] / (extent[2] - extent[0]), sy = size[1] / (extent[3] - extent[1]);
+        g.drawImage(ppi.canvas, (ppi.extent[0] - extent[0]) * sx, (extent[3] - ppi.extent[3]) * sy,
+          (ppi.extent[2] - ppi.extent[0]) * sx, (ppi.extent[3] - ppi.extent[1]) * sy);
+      }
+      return canvas;
+    },
+  });
 
   function ringStyle(feature) {
     return new ol.style.Style({
@@ -160,25 +182,49 @@
     processingSource.addFeatures(features);
   }
 
-  function showRevolution(radar) {
+  // One message of /ws/radar/ID: a 4-byte length, that many bytes of JSON, then the image's
+  // opacities, rows from north (radar_picture.h); amber where there is an echo.
+  function showRevolution(buffer) {
+    const headerBytes = new DataView(buffer).getUint32(0, true);
+    const radar = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerBytes)));
+    if (radar.id !== radarId || radar.revolution === requestedRevolution) return;
     requestedRevolution = radar.revolution;
     const seenMs = Date.now() - radar.completed_unix_ms;
-    let loadedMs = 0;
-    const source = new ol.source.ImageStatic({
-      url: `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`,
-      imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
+    const size = radar.image_px;
+    const opacity = new Uint8Array(buffer, 4 + headerBytes, size * size);
+    const canvas = document.createElement('canvas');
+    canvas.width = canvas.height = size;
+    const g = canvas.getContext('2d');
+    const image = g.createImageData(size, size);
+    const rgba = new Uint32Array(image.data.buffer);
+    const amber = new Uint8Array(4);
+    amber.set([255, 200, 40, 0]);
+    const base = new Uint32Array(amber.buffer)[0];  // the byte order of the machine
+    const alphaShift = new Uint32Array(new Uint8Array([0, 0, 0, 1]).buffer)[0] === 1 ? 0 : 24;
+    for (let i = 0; i < opacity.length; ++i) rgba[i] = base | (opacity[i] << alphaShift);
+    g.putImageData(image, 0, 0);
+    ppi = { canvas, extent: extentOf(radar) };
+    const loadedMs = Date.now() - radar.completed_unix_ms;
+    map.once('rendercomplete', () => {
+      shownRevolution = radar.revolution;
+      latenciesMs.push(Date.now() - radar.completed_unix_ms);
+      stagesMs.push({ seen: seenMs, loaded: loadedMs, shown: latenciesMs[latenciesMs.length - 1] });
+      if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
     });
-    source.once('imageloadend', () => {
-      loadedMs = Date.now() - radar.completed_unix_ms;
-      map.once('rendercomplete', () => {
-        shownRevolution = radar.revolution;
-        latenciesMs.push(Date.now() - radar.completed_unix_ms);
-        stagesMs.push({ seen: seenMs, loaded: loadedMs, shown: latenciesMs[latenciesMs.length - 1] });
-        if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
-      });
-      map.render();
-    });
-    radarLayer.setSource(source);
+    if (radarLayer.getSource() !== ppiSource) radarLayer.setSource(ppiSource);
+    ppiSource.changed();
+    map.render();
+  }
+
+  function watchRadar(id) {
+    const socket = new WebSocket(`ws://${location.host}/ws/radar/${encodeURIComponent(id)}`);
+    socket.binaryType = 'arraybuffer';
+    socket.onmessage = (m) => { if (socket === radarSocket) showRevolution(m.data); };
+    socket.onclose = () => {
+      // The run may be over; if not, watch again.
+      if (socket === radarSocket) setTimeout(() => { if (socket === radarSocket) radarSocket = watchRadar(id); }, RECONNECT_MS);
+    };
+    return socket;
   }
 
   async function pollRadar() {
@@ -189,9 +235,6 @@
           const radar = await r.json();
           drawRings(radar);
           showProcessing(radar);
-          if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
-            showRevolution(radar);
-          }
         }
       } catch (e) { /* the run is over */ }
     }
@@ -199,12 +242,17 @@
   }
 
   function chooseRadar(id) {
+    const old = radarSocket;
+    radarSocket = null;
+    if (old) old.close();
     radarId = id;
     shownRevolution = requestedRevolution = -1;
     ringsFor = processingShown = '';
+    ppi = null;
     ringSource.clear(true);
     processingSource.clear(true);
     radarLayer.setSource(null);
+    if (id) radarSocket = watchRadar(id);
   }
 
   function chooseAisStation(name) {
@@ -286,7 +334,7 @@
     aside.insertBefore(section, document.getElementById('legend'));
     // The video above the chart and below the vessels of the truth; the rest on top.
     const layers = map.getLayers();
-    layers.insertAt(Math.max(0, layers.getLength() - 2), radarLayer);
+    layers.insertAt(layers.getArray().indexOf(vesselLayer), radarLayer);
     layers.push(new ol.layer.Vector({ source: ringSource, style: ringStyle }));
     layers.push(new ol.layer.Vector({ source: processingSource, style: processingStyle }));
     layers.push(new ol.layer.Vector({ source: aisSource, style: aisStyle }));

@@ -65,15 +65,16 @@ const laneStyle = new ol.style.Style({ stroke: stroke('rgba(30,100,170,0.55)', 1
 
 const chartSource = new ol.source.Vector();
 const netSource = new ol.source.Vector();
-const trailSource = new ol.source.Vector();
-const vesselSource = new ol.source.Vector();
+// The vessels of the latest state, one feature each (its geometry is where it is drawn), kept
+// from state to state; the vessel layer below draws them. No spatial index: every one moves.
+const vesselSource = new ol.source.Vector({ useSpatialIndex: false });
 const geojson = new ol.format.GeoJSON({ featureProjection: 'EPSG:3857' });
 
 // ---- vessels -----------------------------------------------------------------------------
 
 let selectedId = null;
 let lastState = null;
-const trails = new Map();  // id → [coordinates]
+const trails = new Map();  // id → [coordinates], with .box: their extent
 
 // Metres on the ground to Web Mercator units at a latitude.
 const mercator = (metres, latDeg) => metres / Math.cos(latDeg * Math.PI / 180);
@@ -96,76 +97,200 @@ function hullOutline(v, p) {
   ]);
 }
 
-// A RegularShape draws its own canvas when made: one per colour, size and whole degree of
-// rotation, made once, keeps 1,000 vessels' frames cheap.
-const shapes = new Map();
-function shape(options) {
-  const key = JSON.stringify([options.points, options.radius, Math.round(options.rotation * 180 / Math.PI),
-    options.fill && options.fill.getColor(), options.stroke && [options.stroke.getColor(), options.stroke.getWidth()]]);
-  let s = shapes.get(key);
-  if (!s) {
-    s = new ol.style.RegularShape({ ...options, rotation: Math.round(options.rotation * 180 / Math.PI) * Math.PI / 180 });
-    shapes.set(key, s);
+// All vessels are drawn by one layer on a canvas of its own, in batches: one path per colour
+// for the trails, the heading lines, the speed vectors and the symbols, each filled or stroked
+// once, only those on the screen, and drawn again only when the state, the selection or the
+// view changed. A style object per vessel and frame (OpenLayers' vector layer) cost 200 ms a
+// frame for 1,000 vessels in a software-rendered browser (docs/performance.md).
+const vesselCanvas = document.createElement('canvas');
+vesselCanvas.className = 'vw-vessels';
+vesselCanvas.style.cssText = 'position:absolute;left:0;top:0;width:100%;height:100%';
+const vesselContext = vesselCanvas.getContext('2d');
+let vesselsVersion = 0;  // counts the changes of what the layer shows
+let vesselsDrawnKey = '';
+let vesselsOnScreen = [];  // [{id, x, y, reach}] as last drawn, for clicks
+
+const SYMBOL_RADIUS_PX = 7, SELECTED_RADIUS_PX = 9, ARROW_RADIUS_PX = 4, HEADING_PX = 40;
+const MARGIN_PX = 60;  // a vessel this far off the screen still shows its heading line
+
+// The corners of a RegularShape-like triangle of radius r pointing along angle a (from up,
+// clockwise on the screen).
+function triangle(ctx, x, y, r, a) {
+  for (let k = 0; k < 3; ++k) {
+    const t = a + k * 2 * Math.PI / 3;
+    const px = x + r * Math.sin(t), py = y - r * Math.cos(t);
+    if (k === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
   }
-  return s;
+  ctx.closePath();
 }
 
-function vesselStyle(feature, resolution) {
-  const v = feature.get('vessel');
-  const color = colours[v.control] || '#333';
-  const selected = v.id === selectedId;
-  const p = feature.getGeometry().getCoordinates();
-  const styles = [];
-  if (resolution < HULL_MAX_RESOLUTION) {
-    styles.push(new ol.style.Style({
-      geometry: new ol.geom.Polygon([hullOutline(v, p)]),
-      fill: fill(color + '99'),
-      stroke: stroke(selected ? '#000' : color, selected ? 2 : 1),
-    }));
-  } else {
-    // A triangle pointing along the heading (true north up: the map's rotation is 0).
-    styles.push(new ol.style.Style({
-      image: shape({
-        points: 3, radius: selected ? 9 : 7, rotation: v.heading_deg * Math.PI / 180,
-        fill: fill(color), stroke: stroke(selected ? '#000' : '#fff', selected ? 2 : 1.2),
-      }),
-    }));
+function batch(map, key) {
+  let b = map.get(key);
+  if (!b) { b = []; map.set(key, b); }
+  return b;
+}
+
+function renderVessels(frameState) {
+  const ratio = frameState.pixelRatio;
+  const [w, h] = frameState.size;
+  const vs = frameState.viewState;
+  const key = `${vesselsVersion} ${vs.center[0]} ${vs.center[1]} ${vs.resolution} ${vs.rotation} ${w} ${h} ${ratio}`;
+  if (key === vesselsDrawnKey) return vesselCanvas;
+  vesselsDrawnKey = key;
+  if (vesselCanvas.width !== Math.round(w * ratio) || vesselCanvas.height !== Math.round(h * ratio)) {
+    vesselCanvas.width = Math.round(w * ratio);
+    vesselCanvas.height = Math.round(h * ratio);
   }
-  // Heading line: a fixed length on screen (40 px), from true north as truth.csv.
-  const headingM = 40 * resolution * Math.cos(v.lat_deg * Math.PI / 180);
-  styles.push(new ol.style.Style({
-    geometry: new ol.geom.LineString([p, offset(p, v.heading_deg, headingM, v.lat_deg)]),
-    stroke: stroke(color, 1.5),
-  }));
-  // Speed vector over ground: where the vessel is in SPEED_VECTOR_S.
-  if (v.sog_mps > 0.05) {
-    const end = offset(p, v.cog_deg, v.sog_mps * SPEED_VECTOR_S, v.lat_deg);
-    styles.push(new ol.style.Style({ geometry: new ol.geom.LineString([p, end]), stroke: stroke(color, 1, [3, 3]) }));
-    styles.push(new ol.style.Style({
-      geometry: new ol.geom.Point(end),
-      image: shape({ points: 3, radius: 4, rotation: v.cog_deg * Math.PI / 180, fill: fill(color) }),
-    }));
+  const ctx = vesselContext;
+  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
+  ctx.clearRect(0, 0, w, h);
+  const m = frameState.coordinateToPixelTransform;
+  const px = (c) => [m[0] * c[0] + m[2] * c[1] + m[4], m[1] * c[0] + m[3] * c[1] + m[5]];
+  const resolution = vs.resolution;
+  const extent = frameState.extent, pad = MARGIN_PX * resolution;
+  const inView = (c) => c[0] > extent[0] - pad && c[0] < extent[2] + pad &&
+    c[1] > extent[1] - pad && c[1] < extent[3] + pad;
+  const hulls = resolution < HULL_MAX_RESOLUTION;
+  const labelled = !lastState || lastState.vessels.length <= LABEL_MAX_VESSELS ||
+    resolution <= LABEL_MAX_RESOLUTION;
+
+  // Trails: one dotted path per colour, a point only where it moved a pixel and a half on the
+  // screen since the last one drawn.
+  const trailPaths = new Map();
+  const features = vesselSource.getFeatures();
+  for (const f of features) {
+    const v = f.get('vessel');
+    const trail = trails.get(v.id);
+    if (!trail || trail.length < 2) continue;
+    const b = trail.box;
+    if (b[2] < extent[0] - pad || b[0] > extent[2] + pad || b[3] < extent[1] - pad || b[1] > extent[3] + pad) continue;
+    batch(trailPaths, colours[v.control] || '#333').push(trail);
   }
+  ctx.lineWidth = 1.5;
+  ctx.setLineDash([1, 4]);
+  for (const [colour, list] of trailPaths) {
+    ctx.beginPath();
+    for (const trail of list) {
+      let [lx, ly] = px(trail[0]);
+      ctx.moveTo(lx, ly);
+      for (let i = 1; i < trail.length; ++i) {
+        const [x, y] = px(trail[i]);
+        if (Math.abs(x - lx) + Math.abs(y - ly) < 1.5 && i < trail.length - 1) continue;
+        ctx.lineTo(x, y);
+        lx = x; ly = y;
+      }
+    }
+    ctx.strokeStyle = colour + '80';
+    ctx.stroke();
+  }
+
+  // Heading lines, speed vectors and symbols of the vessels on the screen, by colour.
+  const drawn = [];
+  const byColour = new Map();
+  let selectedOne = null;
+  for (const f of features) {
+    const v = f.get('vessel');
+    const p = f.getGeometry().getCoordinates();
+    if (!inView(p)) continue;
+    const colour = colours[v.control] || '#333';
+    const [x, y] = px(p);
+    // Heading line: a fixed length on screen, from true north as truth.csv.
+    const [hx, hy] = px(offset(p, v.heading_deg, HEADING_PX * resolution * Math.cos(v.lat_deg * Math.PI / 180), v.lat_deg));
+    const item = { v, p, x, y, hx, hy, colour };
+    if (v.sog_mps > 0.05) {
+      // Speed vector over ground: where the vessel is in SPEED_VECTOR_S.
+      [item.sx, item.sy] = px(offset(p, v.cog_deg, v.sog_mps * SPEED_VECTOR_S, v.lat_deg));
+    }
+    if (v.id === selectedId) selectedOne = item; else batch(byColour, colour).push(item);
+    let reach = SYMBOL_RADIUS_PX + 6;
+    if (hulls) reach = Math.max(reach, 0.5 * (v.length_m || 20) / (resolution / Math.cos(v.lat_deg * Math.PI / 180)) + 6);
+    drawn.push({ id: v.id, x, y, reach });
+  }
+  if (selectedOne) batch(byColour, selectedOne.colour);  // its colour's lines are drawn with it
+
+  const drawLines = (colour, list) => {
+    ctx.setLineDash([]);
+    ctx.lineWidth = 1.5;
+    ctx.strokeStyle = colour;
+    ctx.beginPath();
+    for (const it of list) { ctx.moveTo(it.x, it.y); ctx.lineTo(it.hx, it.hy); }
+    ctx.stroke();
+    const moving = list.filter((it) => it.sx !== undefined);
+    if (!moving.length) return;
+    ctx.lineWidth = 1;
+    ctx.setLineDash([3, 3]);
+    ctx.beginPath();
+    for (const it of moving) { ctx.moveTo(it.x, it.y); ctx.lineTo(it.sx, it.sy); }
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.fillStyle = colour;
+    ctx.beginPath();
+    for (const it of moving) triangle(ctx, it.sx, it.sy, ARROW_RADIUS_PX, Math.atan2(it.sx - it.x, it.y - it.sy));
+    ctx.fill();
+  };
+  const drawSymbols = (colour, list, selected) => {
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    for (const it of list) {
+      if (hulls) {
+        hullOutline(it.v, it.p).forEach((c, i) => {
+          const [x, y] = px(c);
+          if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+        });
+        ctx.closePath();
+      } else {
+        triangle(ctx, it.x, it.y, selected ? SELECTED_RADIUS_PX : SYMBOL_RADIUS_PX, Math.atan2(it.hx - it.x, it.y - it.hy));
+      }
+    }
+    ctx.fillStyle = hulls ? colour + '99' : colour;
+    ctx.fill();
+    ctx.lineWidth = selected ? 2 : hulls ? 1 : 1.2;
+    ctx.strokeStyle = selected ? '#000' : hulls ? colour : '#fff';
+    ctx.stroke();
+  };
+  for (const [colour, list] of byColour) {
+    drawLines(colour, selectedOne && selectedOne.colour === colour ? [...list, selectedOne] : list);
+  }
+  for (const [colour, list] of byColour) drawSymbols(colour, list, false);
+  if (selectedOne) drawSymbols(selectedOne.colour, [selectedOne], true);
+
   // Labels of a crowded picture would cover each other (and cost most of a frame): the
   // selected vessel's always, the others' when few are shown or when zoomed in.
-  if (!selected && lastState && lastState.vessels.length > LABEL_MAX_VESSELS &&
-      resolution > LABEL_MAX_RESOLUTION) {
-    return styles;
+  const labels = [];
+  if (labelled) for (const list of byColour.values()) labels.push(...list);
+  if (selectedOne) labels.push(selectedOne);
+  ctx.textAlign = 'left';
+  ctx.textBaseline = 'middle';
+  ctx.lineJoin = 'round';
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = 'rgba(255,255,255,0.85)';
+  ctx.fillStyle = '#102030';
+  for (const it of labels) {
+    ctx.font = it === selectedOne ? 'bold 11px sans-serif' : '10px sans-serif';
+    const lines = [`${it.v.id} ${it.v.type}`, `${it.v.speed_mps.toFixed(1)} m/s`];
+    lines.forEach((text, i) => {
+      const ty = it.y - 10 + (i - 0.5) * 12;
+      ctx.strokeText(text, it.x + 10, ty);
+      ctx.fillText(text, it.x + 10, ty);
+    });
   }
-  styles.push(new ol.style.Style({
-    text: new ol.style.Text({
-      text: `${v.id} ${v.type}\n${v.speed_mps.toFixed(1)} m/s`,
-      font: selected ? 'bold 11px sans-serif' : '10px sans-serif',
-      offsetX: 10, offsetY: -10, textAlign: 'left',
-      fill: fill('#102030'), stroke: stroke('rgba(255,255,255,0.85)', 3),
-    }),
-  }));
-  return styles;
+  ctx.lineJoin = 'miter';
+  vesselsOnScreen = drawn;
+  return vesselCanvas;
 }
 
-const trailStyle = (feature) => new ol.style.Style({
-  stroke: stroke((colours[feature.get('control')] || '#333') + '80', 1.5, [1, 4]),
-});
+const vesselLayer = new ol.layer.Layer({ render: renderVessels });
+const vesselsChanged = () => { vesselsVersion += 1; vesselLayer.changed(); };
+
+// The vessel drawn nearest to a pixel, within its symbol (or hull) and a few pixels more.
+function vesselAt(pixel) {
+  let best = null, bestD = Infinity;
+  for (const d of vesselsOnScreen) {
+    const dist = Math.hypot(d.x - pixel[0], d.y - pixel[1]);
+    if (dist <= d.reach && dist < bestD) { best = d.id; bestD = dist; }
+  }
+  return best;
+}
 
 function showState(state) {
   document.getElementById('sim-time').textContent = state.t_s.toFixed(0);
@@ -189,29 +314,20 @@ function showState(state) {
       f.getGeometry().setCoordinates(p);
     }
     f.set('vessel', v);
-    const trail = trails.get(v.id) || [];
+    let trail = trails.get(v.id);
+    if (!trail) { trail = []; trails.set(v.id, trail); }
     trail.push(p);
     if (trail.length > TRAIL_POINTS) trail.shift();
-    trails.set(v.id, trail);
-    let t = trailSource.getFeatureById(v.id);
-    if (!t) {
-      t = new ol.Feature({ geometry: new ol.geom.LineString(trail) });
-      t.setId(v.id);
-      trailSource.addFeature(t);
-    } else {
-      t.getGeometry().setCoordinates(trail);
-    }
-    t.set('control', v.control);
+    trail.box = ol.extent.boundingExtent(trail);
   }
   for (const f of vesselSource.getFeatures()) {
     if (!seen.has(f.getId())) {
       vesselSource.removeFeature(f);
-      const t = trailSource.getFeatureById(f.getId());
-      if (t) trailSource.removeFeature(t);
       trails.delete(f.getId());
     }
   }
   lastState = state;
+  vesselsChanged();
   showSelected();
 }
 
@@ -248,7 +364,7 @@ function showSelected() {
 
 function select(id) {
   selectedId = id;
-  vesselSource.changed();
+  vesselsChanged();
   showSelected();
 }
 
@@ -299,18 +415,12 @@ const map = new ol.Map({
     // Drawn as an image, again only when the view changes: not at every step's picture.
     new ol.layer.VectorImage({ source: chartSource, style: chartStyle }),
     new ol.layer.Vector({ source: netSource, style: laneStyle }),
-    new ol.layer.Vector({ source: trailSource, style: trailStyle }),
-    new ol.layer.Vector({ source: vesselSource, style: vesselStyle }),
+    vesselLayer,
   ],
   view: new ol.View({ center: [0, 0], zoom: 2 }),
 });
 
-map.on('singleclick', (e) => {
-  const hit = map.forEachFeatureAtPixel(e.pixel, (f) => f, {
-    layerFilter: (l) => l.getSource() === vesselSource, hitTolerance: 6,
-  });
-  select(hit ? hit.getId() : null);
-});
+map.on('singleclick', (e) => select(vesselAt(e.pixel)));
 
 function connect() {
   const status = document.getElementById('connection');
