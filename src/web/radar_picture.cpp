@@ -1,6 +1,7 @@
 #include "web/radar_picture.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +25,10 @@ void append_png_bytes(png_structp png, png_bytep data, png_size_t length) {
 void flush_nothing(png_structp) {}
 
 // Echo strength rows (0: none … 255: full) to a PNG in memory: an indexed image whose palette is
-// amber at every opacity (one byte a pixel: a quarter of RGBA to compress), fast compression: it
-// is drawn once per revolution.
+// amber at every opacity (one byte a pixel: a quarter of RGBA to compress), fast compression of
+// runs (most of a PPI is nothing): it is drawn once per revolution, a tenth of the raw bytes to
+// send (under load, a large WebSocket message took the browser longer to take in than the PNG
+// to decode).
 std::string encode_png(const std::vector<std::uint8_t>& strength, int size_px) {
   std::string out;
   // Amber echoes, as the PPI pictures (ppi_image.cpp); the index is the opacity. Made before the
@@ -42,6 +45,7 @@ std::string encode_png(const std::vector<std::uint8_t>& strength, int size_px) {
   }
   png_set_write_fn(png, &out, append_png_bytes, flush_nothing);
   png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, Z_RLE);  // mostly runs of nothing: runs are what to find
   png_set_IHDR(png, info, static_cast<png_uint_32>(size_px), static_cast<png_uint_32>(size_px), 8,
                PNG_COLOR_TYPE_PALETTE, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -315,19 +319,19 @@ std::optional<std::pair<long, std::shared_ptr<const std::string>>> RadarPicture:
 
 std::optional<std::shared_ptr<const std::string>> RadarPicture::revolution_message(
     const std::string& radar_id) {
-  const auto d = draw(radar_id);
-  if (!d) return std::nullopt;
+  const auto image = png(radar_id);  // drawn once, for the PNG request too
+  if (!image) return std::nullopt;
   std::string header;
   {
     std::lock_guard lock(mutex_);
-    header = d->radar->drawn_header;
+    header = radars_.at(radar_id)->drawn_header;
   }
   auto message = std::make_shared<std::string>();
-  message->reserve(4 + header.size() + d->opacity->size());
+  message->reserve(4 + header.size() + image->second->size());
   const auto n = static_cast<std::uint32_t>(header.size());
   for (int k = 0; k < 4; ++k) message->push_back(static_cast<char>((n >> (8 * k)) & 0xffU));
   message->append(header);
-  message->append(reinterpret_cast<const char*>(d->opacity->data()), d->opacity->size());
+  message->append(*image->second);
   return message;
 }
 

@@ -67,8 +67,8 @@ class RadarPicture {
       const std::string& radar_id);
   // The latest complete revolution as one binary WebSocket message: a 4-byte little-endian
   // length N, N bytes of JSON {"id", "revolution", "t_s", "completed_unix_ms", "lat_deg",
-  // "lon_deg", "max_range_m", "image_px"}, then image_px × image_px opacities (0 … 255, rows
-  // from north, the PNG's pixels without its encoding); nullopt without one.
+  // "lon_deg", "max_range_m", "image_px"}, then its PNG (as png() gives it); nullopt without
+  // one.
   std::optional<std::shared_ptr<const std::string>> revolution_message(const std::string& radar_id);
   // Called on the run's side, outside the lock, with a radar's id each time one of its
   // revolutions completes (the web station pushes it to the browsers watching that radar).

@@ -69,7 +69,11 @@ async function radarLatency(program) {
     const stages = await page.evaluate(() => window.vwSensors.latencyStagesMs());
     const latencies = await page.evaluate(() => window.vwSensors.latenciesMs());
     const median = (k) => percentile(stages.map((x) => x[k]), 0.5);
-    return { latencies, seen: median('seen'), loaded: median('loaded') };
+    const drawn = stages.filter((x) => x.drawn !== undefined && x.drawn !== null);
+    return {
+      latencies, seen: median('seen'), loaded: median('loaded'),
+      drawn: drawn.length ? percentile(drawn.map((x) => x.drawn), 0.5) : null,
+    };
   } finally {
     await browser.close();
     s.run.kill();
@@ -112,7 +116,8 @@ async function main() {
     medians[b.name] = percentile(lat, 0.5);
     console.log(`${b.name}: radar revolution end -> on screen: ${lat.length} revolutions, median ` +
       `${percentile(lat, 0.5)} ms, 95 % ${percentile(lat, 0.95)} ms, max ${Math.max(...lat)} ms ` +
-      `(medians by stage: at the page ${r.seen} ms, image ready ${r.loaded} ms)`);
+      `(medians by stage: at the page ${r.seen} ms, image ready ${r.loaded} ms` +
+      `${r.drawn !== null ? `, radar layer drawn ${r.drawn} ms` : ''})`);
   }
   if (medians.baseline && medians['this build']) {
     console.log(`radar latency, this build / baseline: ${(medians['this build'] / medians.baseline).toFixed(2)}`);

@@ -50,5 +50,33 @@ TEST(RadarPicture, DrawsOncePerRevolutionAndCountsTheUnseen) {
   EXPECT_FALSE(p.radar_json("other"));
 }
 
+TEST(RadarPicture, PushesEachCompleteRevolutionAsItsHeaderAndPng) {
+  RadarPicture p;
+  std::vector<std::string> completed;
+  p.set_completion_listener([&](const std::string& id) { completed.push_back(id); });
+  EXPECT_FALSE(p.revolution_message("r1"));
+  feed(p, 0, 40, 1.0);
+  EXPECT_TRUE(completed.empty());
+  feed(p, 40, 24, 2.5);
+  ASSERT_EQ(completed, std::vector<std::string>{"r1"});
+  const auto message = p.revolution_message("r1");
+  ASSERT_TRUE(message);
+  const std::string& m = **message;
+  ASSERT_GT(m.size(), 4u);
+  const std::uint32_t n = static_cast<std::uint8_t>(m[0]) | static_cast<std::uint8_t>(m[1]) << 8 |
+                          static_cast<std::uint8_t>(m[2]) << 16 |
+                          static_cast<std::uint32_t>(static_cast<std::uint8_t>(m[3])) << 24;
+  ASSERT_LT(4 + n, m.size());
+  const auto header = nlohmann::json::parse(m.substr(4, n));
+  EXPECT_EQ(header["id"], "r1");
+  EXPECT_EQ(header["revolution"], 0);
+  EXPECT_EQ(header["image_px"], 200);
+  EXPECT_DOUBLE_EQ(header["t_s"].get<double>(), 2.5);
+  // The same PNG as GET …/video.png gets, drawn once.
+  EXPECT_EQ(m.substr(4 + n), *p.png("r1")->second);
+  EXPECT_EQ(p.counters().drawn, 1);
+  EXPECT_EQ(p.counters().unseen, 0);
+}
+
 }  // namespace
 }  // namespace vw::web

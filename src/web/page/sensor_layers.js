@@ -182,33 +182,27 @@
     processingSource.addFeatures(features);
   }
 
-  // One message of /ws/radar/ID: a 4-byte length, that many bytes of JSON, then the image's
-  // opacities, rows from north (radar_picture.h); amber where there is an echo.
-  function showRevolution(buffer) {
+  // One message of /ws/radar/ID: a 4-byte length, that many bytes of JSON, then the
+  // revolution's PNG (radar_picture.h), decoded off the page's thread.
+  async function showRevolution(buffer) {
     const headerBytes = new DataView(buffer).getUint32(0, true);
     const radar = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerBytes)));
     if (radar.id !== radarId || radar.revolution === requestedRevolution) return;
     requestedRevolution = radar.revolution;
     const seenMs = Date.now() - radar.completed_unix_ms;
-    const size = radar.image_px;
-    const opacity = new Uint8Array(buffer, 4 + headerBytes, size * size);
-    const canvas = document.createElement('canvas');
-    canvas.width = canvas.height = size;
-    const g = canvas.getContext('2d');
-    const image = g.createImageData(size, size);
-    const rgba = new Uint32Array(image.data.buffer);
-    const amber = new Uint8Array(4);
-    amber.set([255, 200, 40, 0]);
-    const base = new Uint32Array(amber.buffer)[0];  // the byte order of the machine
-    const alphaShift = new Uint32Array(new Uint8Array([0, 0, 0, 1]).buffer)[0] === 1 ? 0 : 24;
-    for (let i = 0; i < opacity.length; ++i) rgba[i] = base | (opacity[i] << alphaShift);
-    g.putImageData(image, 0, 0);
+    const canvas = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + headerBytes)], { type: 'image/png' }));
+    if (radar.id !== radarId || radar.revolution !== requestedRevolution) return;  // a newer one came
+    if (ppi) ppi.canvas.close();
     ppi = { canvas, extent: extentOf(radar) };
     const loadedMs = Date.now() - radar.completed_unix_ms;
+    let drawnMs = null;
+    // Drawn: the layer's first frame with it (on the screen at the next paint); shown: the whole
+    // map's frame complete with it (as measured before the push).
+    radarLayer.once('postrender', () => { drawnMs = Date.now() - radar.completed_unix_ms; });
     map.once('rendercomplete', () => {
       shownRevolution = radar.revolution;
       latenciesMs.push(Date.now() - radar.completed_unix_ms);
-      stagesMs.push({ seen: seenMs, loaded: loadedMs, shown: latenciesMs[latenciesMs.length - 1] });
+      stagesMs.push({ seen: seenMs, loaded: loadedMs, drawn: drawnMs, shown: latenciesMs[latenciesMs.length - 1] });
       if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
     });
     if (radarLayer.getSource() !== ppiSource) radarLayer.setSource(ppiSource);
@@ -248,6 +242,7 @@
     radarId = id;
     shownRevolution = requestedRevolution = -1;
     ringsFor = processingShown = '';
+    if (ppi) ppi.canvas.close();
     ppi = null;
     ringSource.clear(true);
     processingSource.clear(true);

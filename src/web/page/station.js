@@ -99,19 +99,25 @@ function hullOutline(v, p) {
 
 // All vessels are drawn by one layer on a canvas of its own, in batches: one path per colour
 // for the trails, the heading lines, the speed vectors and the symbols, each filled or stroked
-// once, only those on the screen, and drawn again only when the state, the selection or the
-// view changed. A style object per vessel and frame (OpenLayers' vector layer) cost 200 ms a
-// frame for 1,000 vessels in a software-rendered browser (docs/performance.md).
+// once, only those on the screen. The canvas is larger than the screen by CACHE_MARGIN on each
+// side and drawn again only when the state, the selection, the zoom, the rotation or the size
+// changed, or when the view left it: a pan only moves it. A style object per vessel and frame
+// (OpenLayers' vector layer) cost 200 ms a frame for 1,000 vessels in a software-rendered
+// browser (docs/performance.md).
+const vesselElement = document.createElement('div');
+vesselElement.className = 'vw-vessels';
+vesselElement.style.cssText = 'position:absolute;left:0;top:0;width:100%;height:100%;overflow:hidden;pointer-events:none';
 const vesselCanvas = document.createElement('canvas');
-vesselCanvas.className = 'vw-vessels';
-vesselCanvas.style.cssText = 'position:absolute;left:0;top:0;width:100%;height:100%';
+vesselCanvas.style.cssText = 'position:absolute;left:0;top:0;transform-origin:0 0';
+vesselElement.append(vesselCanvas);
 const vesselContext = vesselCanvas.getContext('2d');
+const CACHE_MARGIN = 0.25;  // of the screen's width and height, each side
 let vesselsVersion = 0;  // counts the changes of what the layer shows
-let vesselsDrawnKey = '';
-let vesselsOnScreen = [];  // [{id, x, y, reach}] as last drawn, for clicks
+let vesselCache = null;  // what the canvas holds: {version, resolution, rotation, w, h, ratio, origin}
+let vesselsOnScreen = [];  // [{id, p, reach}] as last drawn, for clicks
 
 const SYMBOL_RADIUS_PX = 7, SELECTED_RADIUS_PX = 9, ARROW_RADIUS_PX = 4, HEADING_PX = 40;
-const MARGIN_PX = 60;  // a vessel this far off the screen still shows its heading line
+const TRAIL_DOT_PX = 5;  // a trail's dots at least this far apart on the screen
 
 // The corners of a RegularShape-like triangle of radius r pointing along angle a (from up,
 // clockwise on the screen).
@@ -130,32 +136,64 @@ function batch(map, key) {
   return b;
 }
 
+const applyTransform = (m, c) => [m[0] * c[0] + m[2] * c[1] + m[4], m[1] * c[0] + m[3] * c[1] + m[5]];
+
 function renderVessels(frameState) {
   const ratio = frameState.pixelRatio;
   const [w, h] = frameState.size;
   const vs = frameState.viewState;
-  const key = `${vesselsVersion} ${vs.center[0]} ${vs.center[1]} ${vs.resolution} ${vs.rotation} ${w} ${h} ${ratio}`;
-  if (key === vesselsDrawnKey) return vesselCanvas;
-  vesselsDrawnKey = key;
-  if (vesselCanvas.width !== Math.round(w * ratio) || vesselCanvas.height !== Math.round(h * ratio)) {
-    vesselCanvas.width = Math.round(w * ratio);
-    vesselCanvas.height = Math.round(h * ratio);
+  const m = frameState.coordinateToPixelTransform;
+  const c = vesselCache;
+  if (c && c.version === vesselsVersion && c.resolution === vs.resolution && c.rotation === vs.rotation &&
+      c.w === w && c.h === h && c.ratio === ratio) {
+    const [ox, oy] = applyTransform(m, c.origin);
+    if (ox <= 0.5 && oy <= 0.5 && ox + c.cw >= w - 0.5 && oy + c.ch >= h - 0.5) {
+      vesselCanvas.style.transform = `translate(${ox}px,${oy}px)`;
+      return vesselElement;
+    }
+  }
+  drawVessels(frameState);
+  return vesselElement;
+}
+
+function drawVessels(frameState) {
+  const ratio = frameState.pixelRatio;
+  const [w, h] = frameState.size;
+  const vs = frameState.viewState;
+  const mw = Math.round(CACHE_MARGIN * w), mh = Math.round(CACHE_MARGIN * h);
+  const cw = w + 2 * mw, ch = h + 2 * mh;
+  if (vesselCanvas.width !== Math.round(cw * ratio) || vesselCanvas.height !== Math.round(ch * ratio)) {
+    vesselCanvas.width = Math.round(cw * ratio);
+    vesselCanvas.height = Math.round(ch * ratio);
+    vesselCanvas.style.width = `${cw}px`;
+    vesselCanvas.style.height = `${ch}px`;
   }
   const ctx = vesselContext;
-  ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  ctx.clearRect(0, 0, w, h);
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, vesselCanvas.width, vesselCanvas.height);
+  // Drawn in the screen's pixels, the canvas's origin mw, mh up and left of the screen's.
+  ctx.setTransform(ratio, 0, 0, ratio, ratio * mw, ratio * mh);
   const m = frameState.coordinateToPixelTransform;
-  const px = (c) => [m[0] * c[0] + m[2] * c[1] + m[4], m[1] * c[0] + m[3] * c[1] + m[5]];
+  const px = (c) => applyTransform(m, c);
+  const toMap = frameState.pixelToCoordinateTransform;
+  const extent = ol.extent.boundingExtent([[-mw, -mh], [w + mw, -mh], [w + mw, h + mh], [-mw, h + mh]]
+    .map((q) => applyTransform(toMap, q)));
+  vesselCache = {
+    version: vesselsVersion, resolution: vs.resolution, rotation: vs.rotation, w, h, ratio, cw, ch,
+    origin: applyTransform(toMap, [-mw, -mh]),
+  };
+  vesselCanvas.style.transform = `translate(${-mw}px,${-mh}px)`;
   const resolution = vs.resolution;
-  const extent = frameState.extent, pad = MARGIN_PX * resolution;
-  const inView = (c) => c[0] > extent[0] - pad && c[0] < extent[2] + pad &&
-    c[1] > extent[1] - pad && c[1] < extent[3] + pad;
+  // A vessel a heading line's length beyond the canvas still reaches into it.
+  const pad = HEADING_PX * vs.resolution;
+  const inView = (c) => c[0] > extent[0] - pad && c[0] < extent[2] + pad && c[1] > extent[1] - pad &&
+    c[1] < extent[3] + pad;
   const hulls = resolution < HULL_MAX_RESOLUTION;
   const labelled = !lastState || lastState.vessels.length <= LABEL_MAX_VESSELS ||
     resolution <= LABEL_MAX_RESOLUTION;
 
-  // Trails: one dotted path per colour, a point only where it moved a pixel and a half on the
-  // screen since the last one drawn.
+  // Trails: dots (squares on whole pixels: no smoothing to compute), one path per colour, a dot
+  // only where the trail moved TRAIL_DOT_PX on the screen since the last one.
   const trailPaths = new Map();
   const features = vesselSource.getFeatures();
   for (const f of features) {
@@ -163,25 +201,22 @@ function renderVessels(frameState) {
     const trail = trails.get(v.id);
     if (!trail || trail.length < 2) continue;
     const b = trail.box;
-    if (b[2] < extent[0] - pad || b[0] > extent[2] + pad || b[3] < extent[1] - pad || b[1] > extent[3] + pad) continue;
+    if (b[2] < extent[0] || b[0] > extent[2] || b[3] < extent[1] || b[1] > extent[3]) continue;
     batch(trailPaths, colours[v.control] || '#333').push(trail);
   }
-  ctx.lineWidth = 1.5;
-  ctx.setLineDash([1, 4]);
   for (const [colour, list] of trailPaths) {
     ctx.beginPath();
     for (const trail of list) {
-      let [lx, ly] = px(trail[0]);
-      ctx.moveTo(lx, ly);
-      for (let i = 1; i < trail.length; ++i) {
+      let lx = Infinity, ly = Infinity;
+      for (let i = trail.length - 1; i >= 0; --i) {
         const [x, y] = px(trail[i]);
-        if (Math.abs(x - lx) + Math.abs(y - ly) < 1.5 && i < trail.length - 1) continue;
-        ctx.lineTo(x, y);
+        if (Math.abs(x - lx) + Math.abs(y - ly) < TRAIL_DOT_PX) continue;
+        ctx.rect(Math.round(x) - 1, Math.round(y) - 1, 2, 2);
         lx = x; ly = y;
       }
     }
-    ctx.strokeStyle = colour + '80';
-    ctx.stroke();
+    ctx.fillStyle = colour + '80';
+    ctx.fill();
   }
 
   // Heading lines, speed vectors and symbols of the vessels on the screen, by colour.
@@ -204,7 +239,7 @@ function renderVessels(frameState) {
     if (v.id === selectedId) selectedOne = item; else batch(byColour, colour).push(item);
     let reach = SYMBOL_RADIUS_PX + 6;
     if (hulls) reach = Math.max(reach, 0.5 * (v.length_m || 20) / (resolution / Math.cos(v.lat_deg * Math.PI / 180)) + 6);
-    drawn.push({ id: v.id, x, y, reach });
+    drawn.push({ id: v.id, p, reach });
   }
   if (selectedOne) batch(byColour, selectedOne.colour);  // its colour's lines are drawn with it
 
@@ -286,7 +321,8 @@ const vesselsChanged = () => { vesselsVersion += 1; vesselLayer.changed(); };
 function vesselAt(pixel) {
   let best = null, bestD = Infinity;
   for (const d of vesselsOnScreen) {
-    const dist = Math.hypot(d.x - pixel[0], d.y - pixel[1]);
+    const q = map.getPixelFromCoordinate(d.p);
+    const dist = Math.hypot(q[0] - pixel[0], q[1] - pixel[1]);
     if (dist <= d.reach && dist < bestD) { best = d.id; bestD = dist; }
   }
   return best;
