@@ -86,27 +86,9 @@
   let shownRevolution = -1;
   let requestedRevolution = -1;
   let ringsFor = '';
-  let ppi = null;          // the latest revolution: {canvas, extent}, north up
+  let ppiUrl = '';         // the latest revolution's PNG, as a blob: URL
   const latenciesMs = [];  // revolution complete (server clock) → drawn on the page
   const stagesMs = [];     // the same, by stage: received, image made, drawn
-
-  // The revolution's image over the map's extent (drawn again when the view leaves it).
-  const ppiSource = new ol.source.ImageCanvas({
-    projection: 'EPSG:3857', interpolate: false, ratio: 1.2,
-    canvasFunction: (extent, resolution, pixelRatio, size) => {
-      const canvas = document.createElement('canvas');
-      canvas.width = Math.round(size[0]);
-      canvas.height = Math.round(size[1]);
-      if (ppi) {
-        const g = canvas.getContext('2d');
-        g.imageSmoothingEnabled = false;
-        const sx = size[0] / (extent[2] - extent[0]), sy = size[1] / (extent[3] - extent[1]);
-        g.drawImage(ppi.canvas, (ppi.extent[0] - extent[0]) * sx, (extent[3] - ppi.extent[3]) * sy,
-          (ppi.extent[2] - ppi.extent[0]) * sx, (ppi.extent[3] - ppi.extent[1]) * sy);
-      }
-      return canvas;
-    },
-  });
 
   function ringStyle(feature) {
     return new ol.style.Style({
@@ -183,31 +165,35 @@
   }
 
   // One message of /ws/radar/ID: a 4-byte length, that many bytes of JSON, then the
-  // revolution's PNG (radar_picture.h), decoded off the page's thread.
-  async function showRevolution(buffer) {
+  // revolution's PNG (radar_picture.h), shown as a static image at its place (the layer draws
+  // it as it did the PNG it fetched; no request to make).
+  function showRevolution(buffer) {
     const headerBytes = new DataView(buffer).getUint32(0, true);
     const radar = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerBytes)));
     if (radar.id !== radarId || radar.revolution === requestedRevolution) return;
     requestedRevolution = radar.revolution;
     const seenMs = Date.now() - radar.completed_unix_ms;
-    const canvas = await createImageBitmap(new Blob([new Uint8Array(buffer, 4 + headerBytes)], { type: 'image/png' }));
-    if (radar.id !== radarId || radar.revolution !== requestedRevolution) return;  // a newer one came
-    if (ppi) ppi.canvas.close();
-    ppi = { canvas, extent: extentOf(radar) };
-    const loadedMs = Date.now() - radar.completed_unix_ms;
-    let drawnMs = null;
-    // Drawn: the layer's first frame with it (on the screen at the next paint); shown: the whole
-    // map's frame complete with it (as measured before the push).
-    radarLayer.once('postrender', () => { drawnMs = Date.now() - radar.completed_unix_ms; });
-    map.once('rendercomplete', () => {
-      shownRevolution = radar.revolution;
-      latenciesMs.push(Date.now() - radar.completed_unix_ms);
-      stagesMs.push({ seen: seenMs, loaded: loadedMs, drawn: drawnMs, shown: latenciesMs[latenciesMs.length - 1] });
-      if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
+    const url = URL.createObjectURL(new Blob([new Uint8Array(buffer, 4 + headerBytes)], { type: 'image/png' }));
+    const source = new ol.source.ImageStatic({
+      url, imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
     });
-    if (radarLayer.getSource() !== ppiSource) radarLayer.setSource(ppiSource);
-    ppiSource.changed();
-    map.render();
+    source.once('imageloadend', () => {
+      const loadedMs = Date.now() - radar.completed_unix_ms;
+      let drawnMs = null;
+      // Drawn: the layer's first frame with it (on the screen at the next paint); shown: the
+      // whole map's frame complete with it (as measured before the push).
+      radarLayer.once('postrender', () => { drawnMs = Date.now() - radar.completed_unix_ms; });
+      map.once('rendercomplete', () => {
+        shownRevolution = radar.revolution;
+        latenciesMs.push(Date.now() - radar.completed_unix_ms);
+        stagesMs.push({ seen: seenMs, loaded: loadedMs, drawn: drawnMs, shown: latenciesMs[latenciesMs.length - 1] });
+        if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
+      });
+      map.render();
+    });
+    if (ppiUrl) URL.revokeObjectURL(ppiUrl);
+    ppiUrl = url;
+    radarLayer.setSource(source);
   }
 
   function watchRadar(id) {
@@ -242,8 +228,6 @@
     radarId = id;
     shownRevolution = requestedRevolution = -1;
     ringsFor = processingShown = '';
-    if (ppi) ppi.canvas.close();
-    ppi = null;
     ringSource.clear(true);
     processingSource.clear(true);
     radarLayer.setSource(null);
