@@ -1,13 +1,15 @@
 // The sensors on the live station page (docs/web-station.md): the AIS picture of a chosen shore
 // station beside the truth (each target where its last report put it, its age, lost ones grey,
 // a line to where the truth has the vessel now), and the radar video of a chosen radar as a PPI
-// overlay at its place (the latest complete revolution, drawn by vwsim as a PNG, north up), with
-// range rings, plots and tracks. Loaded after station.js: it uses its `map` and `lastState`.
+// overlay at its place (the latest complete revolution, drawn by vwsim north up and pushed over
+// the radar's WebSocket /ws/radar/ID as soon as it is complete), with range rings, plots and
+// tracks. Loaded after station.js: it uses its `map`, `lastState` and `vesselLayer`.
 'use strict';
 
 (() => {
   const AIS_POLL_MS = 1000;
-  const RADAR_POLL_MS = 100;  // a revolution shows within this (and the drawing) of its end
+  const RADAR_POLL_MS = 250;  // plots, tracks and the rings (revolutions come over the socket)
+  const RECONNECT_MS = 2000;
   const RING_COUNT = 4;
 
   const stroke = (color, width, lineDash) => new ol.style.Stroke({ color, width, lineDash });
@@ -130,11 +132,13 @@
   const ringSource = new ol.source.Vector();
   const processingSource = new ol.source.Vector();
   let radarId = '';
+  let radarSocket = null;
   let shownRevolution = -1;
   let requestedRevolution = -1;
   let ringsFor = '';
+  let ppiUrl = '';         // the latest revolution's PNG, as a blob: URL
   const latenciesMs = [];  // revolution complete (server clock) → drawn on the page
-  const stagesMs = [];     // the same, by stage: seen by the poll, image loaded, drawn
+  const stagesMs = [];     // the same, by stage: received, image made, drawn
 
   function ringStyle(feature) {
     return new ol.style.Style({
@@ -210,25 +214,53 @@
     processingSource.addFeatures(features);
   }
 
-  function showRevolution(radar) {
+  // One message of /ws/radar/ID: a 4-byte length, that many bytes of JSON, then the
+  // revolution's PNG (radar_picture.h), shown as a static image at its place (the layer draws
+  // it as it did the PNG it fetched; no request to make).
+  function showRevolution(buffer) {
+    const headerBytes = new DataView(buffer).getUint32(0, true);
+    const radar = JSON.parse(new TextDecoder().decode(new Uint8Array(buffer, 4, headerBytes)));
+    if (radar.id !== radarId || radar.revolution === requestedRevolution) return;
+    const url = URL.createObjectURL(new Blob([new Uint8Array(buffer, 4 + headerBytes)], { type: 'image/png' }));
+    showRevolutionImage(radar, url, true);
+  }
+
+  // The revolution's PNG at `url` (a blob: URL of a pushed one, which is let go when the next
+  // replaces it, or the server's video.png of a replay).
+  function showRevolutionImage(radar, url, ownsUrl) {
     requestedRevolution = radar.revolution;
     const seenMs = Date.now() - radar.completed_unix_ms;
-    let loadedMs = 0;
     const source = new ol.source.ImageStatic({
-      url: `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`,
-      imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
+      url, imageExtent: extentOf(radar), projection: 'EPSG:3857', interpolate: false,
     });
     source.once('imageloadend', () => {
-      loadedMs = Date.now() - radar.completed_unix_ms;
+      const loadedMs = Date.now() - radar.completed_unix_ms;
+      let drawnMs = null;
+      // Drawn: the layer's first frame with it (on the screen at the next paint); shown: the
+      // whole map's frame complete with it (as measured before the push).
+      radarLayer.once('postrender', () => { drawnMs = Date.now() - radar.completed_unix_ms; });
       map.once('rendercomplete', () => {
         shownRevolution = radar.revolution;
         latenciesMs.push(Date.now() - radar.completed_unix_ms);
-        stagesMs.push({ seen: seenMs, loaded: loadedMs, shown: latenciesMs[latenciesMs.length - 1] });
+        stagesMs.push({ seen: seenMs, loaded: loadedMs, drawn: drawnMs, shown: latenciesMs[latenciesMs.length - 1] });
         if (latenciesMs.length > 1000) { latenciesMs.shift(); stagesMs.shift(); }
       });
       map.render();
     });
+    if (ppiUrl) URL.revokeObjectURL(ppiUrl);
+    ppiUrl = ownsUrl ? url : '';
     radarLayer.setSource(source);
+  }
+
+  function watchRadar(id) {
+    const socket = new WebSocket(`ws://${location.host}/ws/radar/${encodeURIComponent(id)}`);
+    socket.binaryType = 'arraybuffer';
+    socket.onmessage = (m) => { if (socket === radarSocket) showRevolution(m.data); };
+    socket.onclose = () => {
+      // The run may be over; if not, watch again.
+      if (socket === radarSocket) setTimeout(() => { if (socket === radarSocket) radarSocket = watchRadar(id); }, RECONNECT_MS);
+    };
+    return socket;
   }
 
   async function pollRadar() {
@@ -239,12 +271,15 @@
           const radar = await r.json();
           drawRings(radar);
           showProcessing(radar);
-          if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
-            showRevolution(radar);
-          } else if (radar.revolution < 0 && requestedRevolution >= 0) {
-            // A replay moved back before the first revolution.
-            requestedRevolution = shownRevolution = -1;
-            radarLayer.setSource(null);
+          if (window.vwReplay) {
+            // A replay has no push: the revolution complete at the slider's time, by its URL.
+            if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
+              showRevolutionImage(radar, `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`, false);
+            } else if (radar.revolution < 0 && requestedRevolution >= 0) {
+              // The slider moved back before the first revolution.
+              requestedRevolution = shownRevolution = -1;
+              radarLayer.setSource(null);
+            }
           }
         }
       } catch (e) { /* the run is over */ }
@@ -253,12 +288,16 @@
   }
 
   function chooseRadar(id) {
+    const old = radarSocket;
+    radarSocket = null;
+    if (old) old.close();
     radarId = id;
     shownRevolution = requestedRevolution = -1;
     ringsFor = processingShown = '';
     ringSource.clear(true);
     processingSource.clear(true);
     radarLayer.setSource(null);
+    if (id && !window.vwReplay) radarSocket = watchRadar(id);  // a replay asks by the slider's time
   }
 
   function chooseAisStation(name) {
@@ -341,7 +380,7 @@
     aside.insertBefore(section, document.getElementById('legend'));
     // The video above the chart and below the vessels of the truth; the rest on top.
     const layers = map.getLayers();
-    layers.insertAt(Math.max(0, layers.getLength() - 2), radarLayer);
+    layers.insertAt(layers.getArray().indexOf(vesselLayer), radarLayer);
     layers.push(new ol.layer.Vector({ source: ringSource, style: ringStyle }));
     layers.push(new ol.layer.Vector({ source: processingSource, style: processingStyle }));
     layers.push(new ol.layer.Vector({ source: aisSource, style: aisStyle }));
