@@ -5,8 +5,10 @@ find_package(PNG REQUIRED)
 add_library(vw_converters
   enc2sumo/chart.cpp
   enc2sumo/s57_cell_files.cpp
+  enc2sumo/corner_arcs.cpp
   enc2sumo/network.cpp
   enc2sumo/output.cpp
+  enc2sumo/starboard_offset.cpp
   enc2sumo/render.cpp
   enc2sumo/convert.cpp)
 add_library(vw::converters ALIAS vw_converters)

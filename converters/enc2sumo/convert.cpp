@@ -65,7 +65,7 @@ ConvertResult convert(const ConvertOptions& options) {
   r.links = net.links.size();
   r.terminals = net.terminals;
   r.grid_spacing_m = net.grid_spacing_m;
-  for (const auto& l : net.links) r.total_length_m += l.length_m();
+  for (const auto& l : net.links) r.total_length_m += l.length_m(), r.one_way_links += l.one_way;
   r.warnings = charts.warnings();
   r.warnings.insert(r.warnings.end(), net.warnings.begin(), net.warnings.end());
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -20,7 +20,7 @@ struct ConvertOptions {
 struct ConvertResult {
   std::string net_file, nod_file, edg_file, world_file, png_file;
   Structure structure = Structure::kOpenWater;
-  size_t nodes = 0, links = 0, terminals = 0;
+  size_t nodes = 0, links = 0, one_way_links = 0, terminals = 0;
   double total_length_m = 0.0;
   double grid_spacing_m = 0.0;
   std::vector<std::string> warnings;

@@ -11,11 +11,15 @@ namespace {
 void usage(std::ostream& out) {
   out << "usage: enc2sumo CHART... --out DIR [--name NAME] [--draft-m D] [--deep-draft-m D,...]\n"
          "                [--render PNG] [--grid-m M] [--speed-mps V] [--max-lane-width-m W]\n"
+         "                [--corner-radius-m R] [--junction-radius-m R] [--lane-gap F]\n"
          "  CHART: S-57 cell (.000, updates .001... beside it are applied), or an OGR source\n"
          "         (GeoJSON, GeoPackage, Shapefile, or a folder of them) whose layer names are\n"
          "         S-57 object classes (DEPARE, LNDARE, WTWAXS, DISMAR, BRIDGE, LOKBSN, ...).\n"
          "  --deep-draft-m: draughts of deep-draught classes, each with a connected network of\n"
          "         its own in water of draught + under-keel clearance (docs/enc2sumo.md).\n"
+         "  --corner-radius-m: corners of the waterway become arcs of R (default 400 m, 0: none).\n"
+         "  --junction-radius-m: turns through junctions drawn that wide (default 300 m).\n"
+         "  --lane-gap: gap between the two directions' lanes, a fraction of a lane (0.5).\n"
          "  Writes DIR/NAME.nod.xml, .edg.xml, .net.xml (netconvert), .world.json.\n";
 }
 }  // namespace
@@ -50,7 +54,14 @@ int main(int argc, char** argv) {
         o.network.speed_mps = vw::core::parse_cli_number(a, value());
       else if (a == "--max-lane-width-m")
         o.network.max_lane_width_m = vw::core::parse_cli_number(a, value());
-      else if (a == "-h" || a == "--help") {
+      else if (a == "--corner-radius-m" || a == "--lane-gap" || a == "--junction-radius-m") {
+        const std::string text = value();
+        const double v = vw::core::parse_cli_number(a, text);
+        if (!(v >= 0.0)) throw std::invalid_argument(a + " wants a value >= 0, got " + text);
+        (a == "--lane-gap"            ? o.network.lane_gap_fraction
+         : a == "--junction-radius-m" ? o.network.junction_radius_m
+                                      : o.network.corner_radius_m) = v;
+      } else if (a == "-h" || a == "--help") {
         usage(std::cout);
         return 0;
       } else if (a.rfind("--", 0) == 0)
@@ -65,10 +76,10 @@ int main(int argc, char** argv) {
     auto r = vw::converters::convert(o);
     for (const auto& w : r.warnings) std::cerr << "enc2sumo: warning: " << w << "\n";
     std::printf(
-        "enc2sumo: %s: structure %s, %zu nodes, %zu two-way links (%zu edges), %.1f km of "
-        "waterway, "
-        "%zu terminals%s, %.2f s\n",
-        r.net_file.c_str(), vw::converters::to_string(r.structure), r.nodes, r.links, 2 * r.links,
+        "enc2sumo: %s: structure %s, %zu nodes, %zu two-way links, %zu one-way (%zu edges), "
+        "%.1f km of waterway, %zu terminals%s, %.2f s\n",
+        r.net_file.c_str(), vw::converters::to_string(r.structure), r.nodes,
+        r.links - r.one_way_links, r.one_way_links, 2 * r.links - r.one_way_links,
         r.total_length_m / 1000.0, r.terminals,
         r.grid_spacing_m > 0
             ? (", grid " + std::to_string(static_cast<int>(r.grid_spacing_m)) + " m").c_str()

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "core/route_clearance.h"
+#include "enc2sumo/corner_arcs.h"
 
 namespace vw::converters {
 
@@ -140,10 +141,10 @@ class LinkAttributor {
   }
 
   // Needs the link's lane width (set_width first): the strip both lanes cover is the link line
-  // widened by one lane width on either side.
+  // widened by half the gap and one lane width on either side.
   void apply(NetLink& link) const {
     OGRLineString line = make_line(link.shape);
-    GeometryPtr strip(line.Buffer(link.lane_width_m, 4));
+    GeometryPtr strip(line.Buffer(link.half_gap_m + link.lane_width_m, 4));
     OGREnvelope env;
     strip->getEnvelope(&env);
     for (const auto& a : depth_) {
@@ -210,13 +211,16 @@ class LinkAttributor {
 };
 
 // Width from the water around the link: its least distance to the edge of navigable water.
-// netconvert lays each direction of a two-way edge beside the link line (offset by half the lane
-// width), so a lane of half that distance stays inside the water with room to spare.
+// Each direction of a two-way edge lies beside the link line, half the gap to its starboard
+// side and then the lane, so a lane of half that distance plus the gap stays inside the water
+// with room to spare (the gap shrinks where the water leaves less than a quarter of it).
 void set_width(NetLink& link, const OGRGeometry& water_boundary, const NetworkOptions& o) {
   OGRLineString line = make_line(link.shape);
   double clearance = water_boundary.Distance(&line);
   link.water_width_m = 2.0 * clearance;
   link.lane_width_m = std::clamp(0.5 * clearance, 2.0, o.max_lane_width_m);
+  link.half_gap_m = std::clamp(0.75 * clearance - link.lane_width_m, 0.0,
+                               0.5 * o.lane_gap_fraction * link.lane_width_m);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -948,6 +952,18 @@ void add_chain_link(GridBuild& b, const std::vector<int>& chain, LinkAttributor&
     shape.push_back(g.at(chain[j]));
     i = j;
   }
+  if (b.o.corner_radius_m > 0.0) {
+    // Corners become arcs a hull can sail, no closer to the shore than the link already runs
+    // (its lane width, set from that distance, stays).
+    const OGRLineString pulled = make_line(shape);
+    const double clearance_m = water_class.boundary->Distance(&pulled);
+    CornerArcOptions arcs;
+    arcs.radius_m = b.o.corner_radius_m;
+    shape = round_corners(shape, arcs, [&](const std::vector<XY>& arc) {
+      const OGRLineString arc_line = make_line(arc);
+      return water_class.boundary->Distance(&arc_line) >= clearance_m - 0.01;
+    });
+  }
   NetLink link;
   link.id = "e" + std::to_string(net.links.size());
   link.from = node_for(b, chain.front());
@@ -1131,8 +1147,11 @@ std::vector<DepthClass> depth_classes(const ChartSet& charts, const NetworkOptio
   return classes;
 }
 
-Network build_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
-                      const NetworkOptions& options) {
+namespace {
+
+// The network of the structure the chart has (Structure).
+Network build_any_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
+                          const NetworkOptions& options) {
   if (charts.has_class("WTWAXS")) {
     Network net = build_axis_network(charts, *classes[0].water, options);
     if (!net.links.empty()) {
@@ -1150,6 +1169,93 @@ Network build_network(const ChartSet& charts, const std::vector<DepthClass>& cla
     return grid;
   }
   return build_grid_network(charts, classes, options);
+}
+
+// Whether every node reaches every other over the links, one-way links in their direction only.
+bool strongly_connected(const Network& net) {
+  const size_t n = net.nodes.size();
+  std::vector<std::vector<size_t>> out(n), in(n);
+  std::vector<char> used(n, 0);
+  for (const auto& l : net.links) {
+    const bool forward = !l.one_way || follows_tss(l.shape, *l.tss_orient_deg);
+    const bool backward = !l.one_way || !forward;
+    if (forward) out[l.from].push_back(l.to), in[l.to].push_back(l.from);
+    if (backward) out[l.to].push_back(l.from), in[l.from].push_back(l.to);
+    used[l.from] = used[l.to] = 1;
+  }
+  auto reaches_all = [&](const std::vector<std::vector<size_t>>& adj, size_t start) {
+    std::vector<char> seen(n, 0);
+    std::vector<size_t> todo{start};
+    seen[start] = 1;
+    while (!todo.empty()) {
+      const size_t k = todo.back();
+      todo.pop_back();
+      for (size_t m : adj[k])
+        if (!seen[m]) seen[m] = 1, todo.push_back(m);
+    }
+    for (size_t k = 0; k < n; ++k)
+      if (used[k] && !seen[k]) return false;
+    return true;
+  };
+  const size_t start = std::find(used.begin(), used.end(), 1) - used.begin();
+  return start == n || (reaches_all(out, start) && reaches_all(in, start));
+}
+
+// A link runs along a traffic separation lane when its bearing is within this of the lane's.
+constexpr double kAlongTssDeg = 30.0;
+
+// Links along a traffic separation lane become one-way in its direction, each as long as every
+// node still reaches every other (a lane that is the only way somewhere stays two-way).
+void make_separation_lanes_one_way(Network& net) {
+  for (auto& l : net.links) {
+    if (!l.tss_orient_deg) continue;
+    // Along the lane, one way or the other; a link across it stays two-way.
+    const double angle_deg = angle_to_tss_deg(l.shape, *l.tss_orient_deg);
+    if (angle_deg > kAlongTssDeg && angle_deg < 180.0 - kAlongTssDeg) continue;
+    l.one_way = true;
+    if (strongly_connected(net)) continue;
+    l.one_way = false;
+    net.warnings.push_back("link " + l.id +
+                           " runs along a traffic separation lane but is the only way between "
+                           "parts of the network: left two-way");
+  }
+}
+
+// A junction's turning radius: the option's, but no wider than half the node's distance to the
+// edge of the (shallow class's) water, so that the curves through it cut across no shore, and
+// than a third of its shortest link, so that junctions leave every link a length of its own.
+void set_junction_radii(Network& net, const OGRGeometry& water, const NetworkOptions& o) {
+  if (o.junction_radius_m <= 0.0) return;
+  const GeometryPtr boundary(water.Boundary());
+  for (auto& n : net.nodes) {
+    const OGRPoint p(n.p.x, n.p.y);
+    n.junction_radius_m = std::min(o.junction_radius_m, 0.5 * boundary->Distance(&p));
+  }
+  for (const auto& l : net.links) {
+    for (size_t k : {l.from, l.to})
+      net.nodes[k].junction_radius_m = std::min(net.nodes[k].junction_radius_m, l.length_m() / 3.0);
+  }
+}
+
+}  // namespace
+
+double angle_to_tss_deg(const std::vector<XY>& shape, double orient_deg) {
+  const double bearing_deg =
+      std::atan2(shape.back().x - shape.front().x, shape.back().y - shape.front().y) * 180.0 / M_PI;
+  const double diff = std::fmod(std::abs(bearing_deg - orient_deg) + 360.0, 360.0);
+  return std::min(diff, 360.0 - diff);
+}
+
+bool follows_tss(const std::vector<XY>& shape, double orient_deg) {
+  return angle_to_tss_deg(shape, orient_deg) <= 90.0;
+}
+
+Network build_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
+                      const NetworkOptions& options) {
+  Network net = build_any_network(charts, classes, options);
+  make_separation_lanes_one_way(net);
+  set_junction_radii(net, *classes[0].water, options);
+  return net;
 }
 
 }  // namespace vw::converters

@@ -28,6 +28,15 @@ struct NetworkOptions {
   double safety_margin_m = 10.0;     // links stay this far inside navigable water
   int coverage_terminals = 8;        // extra far-apart terminals to cover open water
   double max_detour = 1.5;           // add a second way where the network's is this much longer
+  // Corners of a link's shape become arcs of this radius where the water leaves room (0: kept):
+  // the largest sailable radius of the library's hulls with a margin (docs/enc2sumo.md).
+  double corner_radius_m = 400.0;
+  // The two directions of a link are laid side by side with this gap between their lanes, as a
+  // fraction of the lane width (less where the water is narrow).
+  double lane_gap_fraction = 0.5;
+  // Junctions are drawn with turns of this radius, less where their links' water is narrower
+  // (0: netconvert's default).
+  double junction_radius_m = 300.0;
 };
 
 // The water one vessel class is laid in: DRVAL1 >= depth_m, land and hazards removed.
@@ -44,6 +53,9 @@ struct NetNode {
   std::string id;
   XY p;
   std::string kind;  // "axis", "terminal:<class>", "junction"
+  // netconvert's turning radius for the junction (its node `radius`): turns through it are
+  // drawn as curves that wide, where the water around its links leaves room.
+  double junction_radius_m = 0.0;
 };
 
 // One two-way link; the writer emits it as edge `id` (from->to) and `-id` (to->from).
@@ -55,7 +67,12 @@ struct NetLink {
   std::string structure;       // "wtwaxs", "fairway", "track", "open_water"
   double water_width_m = 0.0;  // width of navigable water around the link (2 x clearance)
   double lane_width_m = 0.0;   // SUMO lane width
-  double laid_depth_m = 0.0;   // depth of the class water the link was laid in
+  // Each direction's shape lies this far to its starboard side of the link line (half the gap
+  // between the two lanes); netconvert lays the lane to the right of that shape.
+  double half_gap_m = 0.0;
+  // A traffic separation lane: only the direction with its traffic is written (one way).
+  bool one_way = false;
+  double laid_depth_m = 0.0;  // depth of the class water the link was laid in
   // Least charted depth under the strip both lanes cover: DRVAL1 of the depth areas, VALSOU of
   // the obstructions, wrecks and rocks in it.
   std::optional<double> least_depth_m;
@@ -78,6 +95,11 @@ struct Network {
   size_t terminals = 0;
   std::vector<std::string> warnings;
 };
+
+// The angle between a direction (its shape, first to last point) and a traffic separation
+// lane's ORIENT, 0..180 degrees; it runs with the traffic when that is at most 90.
+double angle_to_tss_deg(const std::vector<XY>& shape, double orient_deg);
+bool follows_tss(const std::vector<XY>& shape, double orient_deg);
 
 // Navigable water at the draft: union of DEPARE/DRGARE with DRVAL1 >= draft minus land,
 // shoreline constructions and dangerous obstructions. Throws ChartError naming the charts when

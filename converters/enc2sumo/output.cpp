@@ -16,6 +16,7 @@
 
 #include "core/geodesy.h"
 #include "core/sumo_home.h"
+#include "enc2sumo/starboard_offset.h"
 
 extern char** environ;
 
@@ -80,8 +81,9 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
     double x = n.p.x, y = n.p.y;
     charts.to_geo(x, y);
     nod << "    <node id=\"" << n.id << "\" x=\"" << fixed(x, 9) << "\" y=\"" << fixed(y, 9)
-        << "\" type=\"unregulated\">\n        <param key=\"kind\" value=\"" << xml_escape(n.kind)
-        << "\"/>\n    </node>\n";
+        << "\" type=\"unregulated\"";
+    if (n.junction_radius_m > 0.0) nod << " radius=\"" << fixed(n.junction_radius_m, 1) << "\"";
+    nod << ">\n        <param key=\"kind\" value=\"" << xml_escape(n.kind) << "\"/>\n    </node>\n";
   }
   nod << "</nodes>\n";
 
@@ -95,15 +97,20 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
       const bool fwd = dir == 0;
       std::vector<XY> shape = l.shape;
       if (!fwd) std::reverse(shape.begin(), shape.end());
+      if (l.one_way && !follows_tss(shape, *l.tss_orient_deg)) continue;
+      // The two directions side by side: each shape half the gap to its starboard side, the
+      // lane to the right of it (spreadType right); a one-way lane keeps to the link line.
+      const std::vector<XY> laid = l.one_way ? shape : offset_to_starboard(shape, l.half_gap_m);
       std::string shape_text;
-      for (const auto& p : shape) {
+      for (const auto& p : laid) {
         if (!shape_text.empty()) shape_text += ' ';
         shape_text += lonlat(charts, p);
       }
       edg << "    <edge id=\"" << (fwd ? "" : "-") << l.id << "\" from=\""
           << net.nodes[fwd ? l.from : l.to].id << "\" to=\"" << net.nodes[fwd ? l.to : l.from].id
           << "\" priority=\"1\" numLanes=\"1\" speed=\"" << fixed(options.speed_mps, 2)
-          << "\" allow=\"ship\" width=\"" << fixed(l.lane_width_m, 2) << "\" spreadType=\"center\"";
+          << "\" allow=\"ship\" width=\"" << fixed(l.lane_width_m, 2) << "\" spreadType=\""
+          << (l.one_way ? "center" : "right") << "\"";
       if (!l.name.empty()) edg << " name=\"" << xml_escape(l.name) << "\"";
       edg << " shape=\"" << shape_text << "\">\n";
       auto param = [&](const std::string& k, const std::string& v) {
@@ -123,13 +130,8 @@ void write_plain_xml(const ChartSet& charts, const Network& net, const NetworkOp
       if (km_b) param("km_to", fixed(*km_b, 3));
       if (!l.lock.empty()) param("lock", l.lock);
       if (l.tss_orient_deg) {
-        // Bearing of this direction (first to last point) against the lane's ORIENT.
-        double b = std::atan2(shape.back().x - shape.front().x, shape.back().y - shape.front().y) *
-                   180.0 / M_PI;
-        double diff = std::fmod(std::abs(b - *l.tss_orient_deg) + 360.0, 360.0);
-        diff = std::min(diff, 360.0 - diff);
         param("tss_orient_deg", fixed(*l.tss_orient_deg, 1));
-        param("tss_with_traffic", diff <= 90.0 ? "true" : "false");
+        param("tss_with_traffic", follows_tss(shape, *l.tss_orient_deg) ? "true" : "false");
       }
       edg << "    </edge>\n";
     }

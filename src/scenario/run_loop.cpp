@@ -12,6 +12,7 @@
 #include "core/angles.h"
 #include "core/config_error.h"
 #include "coupling/hand_over_rule.h"
+#include "pilot/route_turn_check.h"
 #include "scenario/added_events.h"
 #include "scenario/run_summary_json.h"
 #include "scenario/scheduled_weather.h"
@@ -720,6 +721,23 @@ void RunLoop::admit(const std::string& id) {
     } else {
       v->path.append_lane(lane.edge_id, lane.lane_index, lane.speed_limit_mps, lane.shape,
                           lane.width_m);
+    }
+  }
+  // A route with a turn tighter than the hull can make is refused, not left to sweep across
+  // the other lanes (docs/traffic-behaviours.md, "Turns a hull cannot make").
+  if (scenario_.departure_check) {
+    if (const auto turn = pilot::tightest_unsailable_turn(v->path, *type)) {
+      backend_.remove(id);
+      char text[400];
+      std::snprintf(text, sizeof text,
+                    "vessel %s (%s) refused at departure: its route turns at a radius of %.0f m "
+                    "on %s (%.0f m along it, over one hull length), tighter than the %.0f m the "
+                    "type can turn; give it a route without that turn or a net with wider turns",
+                    id.c_str(), type->name.c_str(), turn->radius_m, turn->edge_id.c_str(),
+                    turn->along_m, turn->hull_radius_m);
+      warnings_.add(text);
+      ++summary_.refused;
+      return;
     }
   }
   const coupling::Placement p = backend_.placement(id);

@@ -8,3 +8,4 @@ target_compile_definitions(converters_test PRIVATE
   VW_ENC2SUMO="$<TARGET_FILE:enc2sumo>"
   VW_CONVERTERS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VW_CONVERTERS_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/nets")
+vw_add_test(converters_lane_geometry_test SOURCES lane_geometry_test.cpp LIBS vw::converters)

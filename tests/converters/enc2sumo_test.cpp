@@ -335,6 +335,11 @@ TEST_P(Enc2sumo, EveryEdgeIsTwoWayShipOnlyWithUnregulatedJunctions) {
     if (e.internal) continue;
     EXPECT_EQ(e.allow, "ship") << id;
     std::string opposite = id[0] == '-' ? id.substr(1) : "-" + id;
+    // Only an edge along a traffic separation lane is one way (with its traffic).
+    if (!c.net.edges.count(opposite) && e.params.count("tss_with_traffic")) {
+      EXPECT_EQ(e.params.at("tss_with_traffic"), "true") << id;
+      continue;
+    }
     ASSERT_TRUE(c.net.edges.count(opposite)) << id << " has no opposite edge";
     EXPECT_EQ(c.net.edges.at(opposite).from, e.to);
     EXPECT_TRUE(e.params.count("water_width_m")) << id;
@@ -604,9 +609,12 @@ TEST(Enc2sumoUS4MD81M, PassesUnderTheBayBridgeWithItsClearances) {
   EXPECT_GE(under, 2);
 }
 
-TEST(Enc2sumoCoastal, TrafficSeparationLanesCarryTheirDirection) {
+// The fixture's scheme has two lanes, ORIENT 90 and 270: the edges along them are one way, in
+// their lane's direction, and both lanes are used (the net stays strongly connected, above).
+TEST(Enc2sumoCoastal, TrafficSeparationLanesAreOneWayInTheirDirection) {
   const auto& c = converted("coastal");
-  int with = 0, against = 0;
+  std::set<std::string> orients_used;
+  int one_way = 0;
   for (const auto& [id, e] : c.net.edges) {
     if (e.internal || !e.params.count("tss_orient_deg")) continue;
     double orient = std::stod(e.params.at("tss_orient_deg"));
@@ -617,10 +625,15 @@ TEST(Enc2sumoCoastal, TrafficSeparationLanesCarryTheirDirection) {
     diff = std::min(diff, 360.0 - diff);
     bool conform = e.params.at("tss_with_traffic") == "true";
     EXPECT_EQ(conform, diff <= 90.0) << id << " bearing " << bearing << " orient " << orient;
-    (conform ? with : against)++;
+    const std::string opposite = id[0] == '-' ? id.substr(1) : "-" + id;
+    if (diff > 30.0 && diff < 150.0) continue;  // across the lane: two-way
+    EXPECT_TRUE(conform) << id << " runs against its lane (bearing " << bearing << ")";
+    EXPECT_FALSE(c.net.edges.count(opposite)) << id << " along a separation lane is two-way";
+    orients_used.insert(e.params.at("tss_orient_deg"));
+    ++one_way;
   }
-  EXPECT_GE(with, 2);  // both lanes are used, each edge pair has one way with the traffic
-  EXPECT_EQ(with, against);
+  EXPECT_GE(one_way, 2);
+  EXPECT_EQ(orients_used.size(), 2u) << "both lanes of the scheme carry traffic";
 }
 
 TEST(Enc2sumoCoastal, ReachesTheHarbourAndFollowsTheTrackAvoidingHazards) {
