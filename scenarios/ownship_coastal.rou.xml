@@ -30,106 +30,91 @@
     <vehicle id="coastal_e3.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e3 e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e3.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="e3 e6 e14 e15 e21 e24 e30 e32"/>
-    </vehicle>
-    <vehicle id="coastal_e6.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e6.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e6.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e6.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e6.6400" type="inland_motor_cargo" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e6.6400" type="push_convoy" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e6.9400" type="tug" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_e6.9400" type="inland_motor_cargo" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e6.12400" type="recreational" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_e6.12400" type="tug" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e6.15400" type="passenger_rhine" depart="0" departLane="best" departPos="15400" departSpeed="3.0">
+    <vehicle id="coastal_e6.15400" type="recreational" depart="0" departLane="best" departPos="15400" departSpeed="3.0">
         <route edges="e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e14.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e14.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e14 e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e15.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e15.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e15 e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e15.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="e15 e21 e24 e30 e32"/>
-    </vehicle>
-    <vehicle id="coastal_e21.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e21.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e21.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e21.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e21 e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e24.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e24.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e24.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e24.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e24.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e24.6400" type="push_convoy" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e24 e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e24.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
-        <route edges="e24 e30 e32"/>
-    </vehicle>
-    <vehicle id="coastal_e30.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e30.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e30 e32"/>
     </vehicle>
-    <vehicle id="coastal_e32.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e32.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e32"/>
     </vehicle>
-    <vehicle id="coastal_e32.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e32.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e32"/>
     </vehicle>
-    <vehicle id="coastal_e32.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e32.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e32"/>
     </vehicle>
-    <vehicle id="coastal_e32.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_e32.9400" type="push_convoy" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="e32"/>
     </vehicle>
-    <vehicle id="coastal_-e32.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e32.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e32 -e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e32.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e32.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e32 -e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e32.6400" type="inland_motor_cargo" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e32.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e32 -e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e32.9400" type="tug" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e32.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e32 -e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e30.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e30.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e24.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e24.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e24.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e24.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e24.6400" type="inland_motor_cargo" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e24.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e24.9400" type="tug" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
-        <route edges="-e24 -e21 -e15 -e14 -e6 -e3 -e0"/>
-    </vehicle>
-    <vehicle id="coastal_-e21.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e21.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e21.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e21.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e21 -e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e15.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
-        <route edges="-e15 -e14 -e6 -e3 -e0"/>
-    </vehicle>
-    <vehicle id="coastal_-e15.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e15.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e15 -e14 -e6 -e3 -e0"/>
     </vehicle>
     <vehicle id="coastal_-e14.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
@@ -156,154 +141,145 @@
     <vehicle id="coastal_-e3.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e3 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e3.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="-e3 -e0"/>
-    </vehicle>
-    <vehicle id="coastal_-e0.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.12400" type="push_convoy" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.12400" type="passenger_rhine" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.15400" type="inland_motor_cargo" depart="0" departLane="best" departPos="15400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.15400" type="push_convoy" depart="0" departLane="best" departPos="15400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_-e0.18400" type="tug" depart="0" departLane="best" departPos="18400" departSpeed="3.0">
+    <vehicle id="coastal_-e0.18400" type="inland_motor_cargo" depart="0" departLane="best" departPos="18400" departSpeed="3.0">
         <route edges="-e0"/>
     </vehicle>
-    <vehicle id="coastal_e31.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e31.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e31 -e30 -e24 e23 e25 e27"/>
     </vehicle>
-    <vehicle id="coastal_e23.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e23.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e23 e25 e27"/>
     </vehicle>
-    <vehicle id="coastal_e27.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e27.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e27"/>
     </vehicle>
-    <vehicle id="coastal_e27.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e27.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e27"/>
     </vehicle>
-    <vehicle id="coastal_e27.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e27.6400" type="inland_motor_cargo" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e27"/>
     </vehicle>
-    <vehicle id="coastal_e27.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_e27.9400" type="tug" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="e27"/>
     </vehicle>
-    <vehicle id="coastal_e27.12400" type="passenger_rhine" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_e27.12400" type="recreational" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="e27"/>
     </vehicle>
-    <vehicle id="coastal_-e27.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e27.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e27 -e25 -e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e27.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e27.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e27 -e25 -e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e27.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e27.6400" type="inland_motor_cargo" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e27 -e25 -e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e27.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e27.9400" type="tug" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e27 -e25 -e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e27.12400" type="passenger_rhine" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_-e27.12400" type="recreational" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="-e27 -e25 -e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e23.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e23.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e23 e24 e30 -e31"/>
     </vehicle>
-    <vehicle id="coastal_-e31.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e31.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e31"/>
     </vehicle>
-    <vehicle id="coastal_e7.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e7.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e7 -e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e7.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e7.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e7 -e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e7.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e7.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e7 -e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e7.9400" type="push_convoy" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_e7.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="e7 -e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e7.12400" type="inland_motor_cargo" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_e7.12400" type="push_convoy" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="e7 -e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e9.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e9.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e9.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e9.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e9 -e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e9.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
-        <route edges="-e9 -e5 -e4 -e0"/>
-    </vehicle>
-    <vehicle id="coastal_-e5.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e5.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e5.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e5.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e5.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e5.6400" type="push_convoy" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e5.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e5.9400" type="inland_motor_cargo" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e4.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e4.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e4.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e4.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e4.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e4.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e4 e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e4.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e4.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e4 e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e5.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e5.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.6400" type="push_convoy" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e5.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.9400" type="inland_motor_cargo" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_e5.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e9.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e9.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e9.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e9.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e9.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
-        <route edges="e9 -e7"/>
-    </vehicle>
-    <vehicle id="coastal_-e7.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.9400" type="push_convoy" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.12400" type="passenger_rhine" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.12400" type="inland_motor_cargo" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
 </routes>
