@@ -41,7 +41,7 @@ set_tests_properties(vwsim_threads_identical_default vwsim_threads_identical_ais
   PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 
 # End to end (issue 6, "done when"): scenarios/ownship_coastal.json on the Chesapeake chart net,
-# 100 AIS vessels, two AIS shore stations and a fully equipped own ship stream NMEA, !AIVDO and
+# about 90 AIS vessels, two AIS shore stations and a fully equipped own ship stream NMEA, !AIVDO and
 # !AIVDM to one UDP port; a real gpsd reads it (10x real time, 18 s); own-ship fixes, the AIS
 # reports of >= 50 MMSIs and the sounder's depth against truth.csv and the chart. Free ports.
 add_test(NAME ownship_coastal_gpsd_end_to_end

@@ -84,6 +84,8 @@ check(summary["vessels_departed"] == len(vehicles), f"{summary['vessels_departed
 check(summary["warnings"] == 0, f"warnings {summary['warning_messages']}")
 check(summary["groundings"] == 0 and summary["vessels_refused"] == 0,
       f"{summary['groundings']} groundings, {summary['vessels_refused']} refused")
+check(summary["collisions"] == 0,
+      f"{summary['collisions']} collisions: {[e for e in summary['encounters'] if e['kind'] == 'collision'][:5]}")
 tracks = collections.defaultdict(list)
 for r in csv.DictReader(open(os.path.join(out, "truth.csv"))):
     tracks[r["id"]].append((float(r["x_m"]), float(r["y_m"]), float(r["cross_track_m"])))

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """End to end (issue 6, "done when"): scenarios/ownship_coastal.json on the Chesapeake chart net,
-100 vessels under way with AIS, two AIS shore stations and a fully equipped own ship, streams
+about 90 vessels under way with AIS, two AIS shore stations and a fully equipped own ship, streams
 NMEA (own ship's sensors), !AIVDO (own ship's transponder) and !AIVDM (what the shore stations
 and the own ship receive) to ONE UDP port; a real gpsd reads that port and gpspipe -w records
 gpsd's JSON while the run goes at 10x real time.
@@ -116,6 +116,7 @@ for line in open(pipe_file, errors="replace"):
 summary = json.load(open(os.path.join(run_dir, "summary.json")))
 start_utc = summary["real_time"]["start_utc_s"]
 check(summary["warnings"] == 0, f"warnings: {summary.get('warning_messages')}")
+check(summary["collisions"] == 0, f"collisions: {[e for e in summary['encounters'] if e['kind'] == 'collision'][:5]}")
 ais_summary = summary["observers"]["ais"]
 check(ais_summary["transponders"]["base_stations"] == 2, f"base stations: {ais_summary['transponders']}")
 
