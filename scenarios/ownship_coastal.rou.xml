@@ -6,7 +6,7 @@
     <vType id="recreational" length="12.00" minGap="6.00" maxSpeed="6.00" vClass="ship" width="4.00" sigma="0"/>
     <vType id="passenger_rhine" length="110.00" minGap="55.00" maxSpeed="5.00" vClass="ship" width="11.40" sigma="0"/>
     <vType id="push_convoy" length="185.00" minGap="92.50" maxSpeed="3.50" vClass="ship" width="22.80" sigma="0"/>
-    <vehicle id="ownship" type="tug" depart="0" departLane="best" departPos="9000" departSpeed="3.0">
+    <vehicle id="ownship" type="tug" depart="0" departLane="best" departPos="9500" departSpeed="3.0">
         <route edges="e0 e3 e6 e14 e15 e21 e24 e30 e32"/>
     </vehicle>
     <vehicle id="coastal_e0.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">

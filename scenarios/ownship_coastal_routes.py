@@ -24,7 +24,7 @@ ROUTES = [
 # Drafts of at most 3.5 m: the shallowest charted depth (DRVAL1) along these routes is 3.6 m
 # (the net was converted for a 2.5 m draft), so nobody runs aground.
 TYPES = ["inland_motor_cargo", "tug", "recreational", "passenger_rhine", "push_convoy"]
-OWN_SHIP = ("ownship", "tug", "e0", 9000.0)  # id, type, edge of the main channel (9.1/10.9 m areas), position
+OWN_SHIP = ("ownship", "tug", "e0", 9500.0)  # id, type, edge of the main channel (9.1/10.9 m areas), position
 
 
 def vtype(name):
