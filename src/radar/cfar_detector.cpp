@@ -1,6 +1,7 @@
 #include "radar/cfar_detector.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -18,16 +19,43 @@ constexpr double kUnit = 0x1p-23;  // 2^-kFixedBits: scaling by it is exact
 
 }  // namespace
 
-CfarDetector::CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits)
-    : s_(settings), alpha_(std::pow(10.0, settings.threshold_db / 10.0)) {
+namespace {
+
+// The screen's threshold in counts: that of the CFAR less a slack of a hundredth of a count (the
+// power table's rounding is 10⁻⁶ of a dB). Without a usable log law no cell is screened (−∞).
+double screen_counts(const CfarSettings& settings, double counts_per_db) {
+  const double in_counts = settings.threshold_db * counts_per_db;
+  return counts_per_db > 0 && std::isfinite(in_counts) ? in_counts - 0.01
+                                                       : -std::numeric_limits<double>::infinity();
+}
+
+// The lowest count whose power exceeds α × the power of count 0 (levels when none does).
+int lowest_detectable_count(const std::vector<float>& power_of_count, double alpha) {
+  int min_count = static_cast<int>(power_of_count.size());
+  for (int c = min_count - 1; c >= 0; --c)
+    if (power_of_count[static_cast<std::size_t>(c)] > alpha * power_of_count[0]) min_count = c;
+  return min_count;
+}
+
+std::vector<float> powers_of_counts(double counts_per_db, int video_bits) {
+  std::vector<float> power(static_cast<std::size_t>(1) << video_bits);
+  for (std::size_t c = 0; c < power.size(); ++c)
+    power[c] = static_cast<float>(std::pow(10.0, static_cast<double>(c) / counts_per_db / 10.0));
+  return power;
+}
+
+}  // namespace
+
+CfarDetector::CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits,
+                           SimdLevel level)
+    : s_(settings),
+      alpha_(std::pow(10.0, settings.threshold_db / 10.0)),
+      power_of_count_(powers_of_counts(counts_per_db, video_bits)),
+      screen_(settings.guard_cells, settings.training_cells,
+              lowest_detectable_count(power_of_count_, alpha_),
+              screen_counts(settings, counts_per_db), power_of_count_, alpha_, level) {
   const int levels = 1 << video_bits;
-  power_of_count_.resize(static_cast<std::size_t>(levels));
-  for (int c = 0; c < levels; ++c)
-    power_of_count_[static_cast<std::size_t>(c)] =
-        static_cast<float>(std::pow(10.0, c / counts_per_db / 10.0));
-  min_count_ = levels;
-  for (int c = levels - 1; c >= 0; --c)
-    if (power_of_count_[static_cast<std::size_t>(c)] > alpha_ * power_of_count_[0]) min_count_ = c;
+  min_count_ = lowest_detectable_count(power_of_count_, alpha_);
   fixed_of_count_.resize(static_cast<std::size_t>(levels));
   exact_sums_ = true;
   for (int c = 0; c < levels; ++c) {
@@ -39,39 +67,15 @@ CfarDetector::CfarDetector(const CfarSettings& settings, double counts_per_db, i
         exact_sums_ ? static_cast<std::int64_t>(scaled) : 0;
   }
   max_fixed_ = exact_sums_ ? fixed_of_count_.back() : 0;
-  // The screen of detect(): the threshold in counts, less a slack of a hundredth of a count
-  // (the power table's rounding is 10⁻⁶ of a dB). Without a usable log law no cell is screened.
-  const double in_counts = settings.threshold_db * counts_per_db;
-  screen_counts_ = counts_per_db > 0 && std::isfinite(in_counts)
-                       ? in_counts - 0.01
-                       : -std::numeric_limits<double>::infinity();
 }
 
-void CfarDetector::detect(const std::uint8_t* counts, int cells, std::vector<CellDetection>& out) {
+void CfarDetector::detect(const std::uint8_t* spoke, int cells, std::vector<CellDetection>& out) {
   // Only cells at least α above the weakest possible mean (count 0) can be detected: the first
-  // and last of them bound the span whose powers matter (a byte scan by blocks).
+  // and last of them bound the span whose powers matter.
   if (min_count_ >= static_cast<int>(power_of_count_.size()) || cells <= 0) return;
-  const auto threshold = static_cast<std::uint8_t>(min_count_);
-  constexpr int kBlock = 32;
-  auto block_has_candidate = [&](int b0, int b1) {
-    std::uint8_t largest = 0;
-    for (int k = b0; k < b1; ++k) largest = std::max(largest, counts[k]);  // vectorises
-    return largest >= threshold;
-  };
-  int first = -1, last = -1;
-  for (int b0 = 0; b0 < cells && first < 0; b0 += kBlock) {
-    const int b1 = std::min(cells, b0 + kBlock);
-    if (!block_has_candidate(b0, b1)) continue;
-    for (int k = b0; k < b1 && first < 0; ++k)
-      if (counts[k] >= threshold) first = k;
-  }
-  if (first < 0) return;
-  for (int b1 = cells; b1 > first && last < 0; b1 -= kBlock) {
-    const int b0 = std::max(first, b1 - kBlock);
-    if (!block_has_candidate(b0, b1)) continue;
-    for (int k = b1 - 1; k >= b0 && last < 0; --k)
-      if (counts[k] >= threshold) last = k;
-  }
+  if (!screen_.load(spoke, cells)) return;
+  const std::uint8_t* counts = screen_.counts();  // the same counts, zero padded
+  const int first = screen_.first(), last = screen_.last();
   const int g = s_.guard_cells, t = s_.training_cells;
   const int span0 = std::max(0, first - g - t), span1 = std::min(cells, last + g + t + 1);
   // Exact integer sums whenever the double running sum over [span0, span1) cannot have rounded
@@ -86,71 +90,20 @@ void CfarDetector::detect(const std::uint8_t* counts, int cells, std::vector<Cel
     detect_summing_doubles(counts, cells, first, last, span0, span1, out);
     return;
   }
-  // A cheap necessary condition first, on the counts themselves (the log of the powers): the
-  // mean of the training powers is at least their geometric mean, so a detected cell's count
-  // exceeds the mean count of its training cells by the threshold in counts (less a slack far
-  // above the rounding of the power table). Integer sums of bytes: exact, and the loop over
-  // the cells away from the spoke's ends vectorises.
-  count_prefix_.resize(static_cast<std::size_t>(cells) + 1);
-  std::int32_t* cp = count_prefix_.data();
-  cp[span0] = 0;
-  for (int k = span0; k < span1; ++k) cp[k + 1] = cp[k] + counts[k];
-  flags_.assign(static_cast<std::size_t>(cells), 0);
-  std::uint8_t* flag = flags_.data();
-  const double need_per_cell = screen_counts_;  // −∞: no screen, every cell is tested
-  auto windows = [&](int i, int& lead0, int& lead1, int& lag0, int& lag1) {
-    lead0 = std::max(0, i - g - t);
-    lead1 = std::max(0, i - g);
-    lag0 = std::min(cells, i + g + 1);
-    lag1 = std::min(cells, i + g + 1 + t);
-    return (lead1 - lead0) + (lag1 - lag0);
-  };
-  auto screen_one = [&](int i) {
-    int lead0 = 0, lead1 = 0, lag0 = 0, lag1 = 0;
-    const int n = windows(i, lead0, lead1, lag0, lag1);
-    if (n == 0) return;
-    const std::int32_t rest = (cp[lead1] - cp[lead0]) + (cp[lag1] - cp[lag0]);
-    flag[i] = static_cast<double>(counts[i] * n - rest) > need_per_cell * n;
-  };
-  const int inner0 = std::max(first, g + t), inner1 = std::min(last + 1, cells - g - t);
-  for (int i = first; i < std::min(inner0, last + 1); ++i) screen_one(i);
-  if (inner0 < inner1) {
-    const int n = 2 * t;
-    // lhs > need·n ⟺ lhs > ⌊need·n⌋ for an integer lhs (need is finite here, or −∞: all pass).
-    const double bound = std::floor(need_per_cell * n);
-    const std::int32_t k_bound =
-        bound < -1e9 ? std::numeric_limits<std::int32_t>::min() : static_cast<std::int32_t>(bound);
-    const std::int32_t* lead_hi = cp - g;
-    const std::int32_t* lead_lo = cp - g - t;
-    const std::int32_t* lag_lo = cp + g + 1;
-    const std::int32_t* lag_hi = cp + g + 1 + t;
-    for (int i = inner0; i < inner1; ++i) {
-      const std::int32_t rest = (lead_hi[i] - lead_lo[i]) + (lag_hi[i] - lag_lo[i]);
-      flag[i] =
-          static_cast<std::uint8_t>(static_cast<std::int32_t>(counts[i]) * n - rest > k_bound);
-    }
-  }
-  for (int i = std::max(inner1, std::max(first, inner0)); i <= last; ++i) screen_one(i);
-  // The cells that pass: their training sums exactly, as integers in units of 2⁻²³, from prefix
-  // sums over the union of their windows only (a difference is taken within one stretch,
-  // whose base is arbitrary).
+  // The count screen (radar/cfar_screen.h) first; the cells that pass get their training sums
+  // exactly, as integers in units of 2⁻²³, from prefix sums over the union of their windows only
+  // (a difference is taken within one stretch, whose base is arbitrary).
+  screen_.mark();
+  const std::vector<std::uint32_t>& bits = screen_.block_bits();
   fixed_prefix_.resize(static_cast<std::size_t>(cells) + 1);
   std::int64_t* prefix = fixed_prefix_.data();
   int covered = -1;  // prefix[] is valid from the current stretch's start up to here
-  for (int b0 = first; b0 <= last; b0 += 8) {
-    const int b1 = std::min(last + 1, b0 + 8);
-    std::uint64_t word = 0;
-    if (b1 - b0 == 8) {
-      std::memcpy(&word, flag + b0, sizeof word);
-    } else {
-      for (int k = b0; k < b1; ++k) word |= flag[k];
-    }
-    if (word == 0) continue;
-    for (int i = b0; i < b1; ++i) {
-      if (!flag[i] || counts[i] < threshold) continue;
-      int lead0 = 0, lead1 = 0, lag0 = 0, lag1 = 0;
-      const int n = windows(i, lead0, lead1, lag0, lag1);
-      if (n == 0) continue;
+  for (std::size_t m = 0; m < bits.size(); ++m) {
+    for (std::uint32_t word = bits[m]; word != 0; word &= word - 1) {
+      const int i = first + 32 * static_cast<int>(m) + std::countr_zero(word);
+      const int lead0 = std::max(0, i - g - t), lead1 = std::max(0, i - g);
+      const int lag0 = std::min(cells, i + g + 1), lag1 = std::min(cells, i + g + 1 + t);
+      const int n = (lead1 - lead0) + (lag1 - lag0);
       int k = covered;
       if (lead0 > covered) {  // a new stretch
         prefix[lead0] = 0;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "radar/cfar_screen.h"
 #include "radar/radar_processing_config.h"
 
 namespace vw::radar {
@@ -20,7 +21,10 @@ struct CellDetection {
 class CfarDetector {
  public:
   // counts_per_db: the receiver's log law (RadarParameters::counts_per_db), video_bits its depth.
-  CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits);
+  // `level`: the vector instructions of the count screen (a test chooses; the detections do not
+  // depend on it).
+  CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits,
+               SimdLevel level = best_simd_level());
   // Appends the detected cells of one spoke (ascending cell) to `out` (not cleared).
   void detect(const std::uint8_t* counts, int cells, std::vector<CellDetection>& out);
   const CfarSettings& settings() const { return s_; }
@@ -38,11 +42,9 @@ class CfarDetector {
   std::vector<float> power_;
   std::vector<std::int64_t> fixed_of_count_;  // power in units of 2⁻²³ (exact)
   std::int64_t max_fixed_ = 0;
-  bool exact_sums_ = false;   // every power is a whole number of units
-  double screen_counts_ = 0;  // a detected cell is this many counts above its training mean
-  std::vector<std::int32_t> count_prefix_;
+  bool exact_sums_ = false;  // every power is a whole number of units
+  CfarScreen screen_;
   std::vector<std::int64_t> fixed_prefix_;
-  std::vector<std::uint8_t> flags_;  // cells that pass the screen
 };
 
 }  // namespace vw::radar

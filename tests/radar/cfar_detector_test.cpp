@@ -112,10 +112,13 @@ std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts
 // a running sum in doubles where that could have rounded): the detections must be those of the
 // plain definition bit for bit, on spokes of noise, clutter patches and targets, for the
 // default 60 dB log law, for a 90 dB one (exact or not spoke by spoke) and for a 200 dB one
-// whose large powers make the running sum round.
+// whose large powers make the running sum round; with each vector screen the CPU has.
 TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
   vw::core::RandomStream random(11, "cfar.reference");
   std::size_t compared = 0;
+  std::vector<SimdLevel> levels{SimdLevel::kScalar};
+  if (best_simd_level() != SimdLevel::kScalar) levels.push_back(SimdLevel::kSse2);
+  if (best_simd_level() == SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
   for (const double dynamic_range_db : {60.0, 90.0, 200.0}) {
     const double counts_per_db = 255.0 / dynamic_range_db;
     for (int k = 0; k < 200; ++k) {
@@ -123,7 +126,6 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
       s.guard_cells = static_cast<int>(random.uniform(0, 4));
       s.training_cells = static_cast<int>(random.uniform(1, 24));
       s.threshold_db = random.uniform(3, 20);
-      CfarDetector cfar(s, counts_per_db, 8);
       std::vector<std::uint8_t> spoke(static_cast<std::size_t>(random.uniform(40, 1500)));
       const double floor_db = random.uniform(-5, 30);
       for (auto& c : spoke) {
@@ -139,15 +141,20 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
         for (std::size_t c = c0; c < std::min(spoke.size(), c0 + len); ++c) spoke[c] = level;
       }
       const std::vector<CellDetection> expected = reference_detect(s, counts_per_db, spoke);
-      std::vector<CellDetection> found;
-      cfar.detect(spoke.data(), static_cast<int>(spoke.size()), found);
-      ASSERT_EQ(found.size(), expected.size()) << dynamic_range_db << " dB, spoke " << k;
-      for (std::size_t i = 0; i < found.size(); ++i) {
-        EXPECT_EQ(found[i].cell, expected[i].cell);
-        EXPECT_EQ(found[i].power, expected[i].power);
-        EXPECT_EQ(found[i].ratio_db, expected[i].ratio_db);
+      // Every screen this CPU runs (radar/cfar_screen.h): plain, SSE2, AVX2.
+      for (const SimdLevel level : levels) {
+        CfarDetector cfar(s, counts_per_db, 8, level);
+        std::vector<CellDetection> found;
+        cfar.detect(spoke.data(), static_cast<int>(spoke.size()), found);
+        ASSERT_EQ(found.size(), expected.size())
+            << dynamic_range_db << " dB, spoke " << k << ", level " << static_cast<int>(level);
+        for (std::size_t i = 0; i < found.size(); ++i) {
+          EXPECT_EQ(found[i].cell, expected[i].cell);
+          EXPECT_EQ(found[i].power, expected[i].power);
+          EXPECT_EQ(found[i].ratio_db, expected[i].ratio_db);
+        }
+        compared += found.size();
       }
-      compared += found.size();
     }
   }
   EXPECT_GT(compared, 2000u);  // the spokes had detections to compare
