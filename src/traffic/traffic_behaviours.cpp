@@ -44,7 +44,7 @@ SeenHull seen_hull(const EncounterVessel& v) {
 }
 
 TrafficBehaviours::TrafficBehaviours(std::vector<StructureSpec> structures, BehaviourSettings s)
-    : settings_(s), structures_(std::move(structures)) {}
+    : settings_(s), structures_(std::move(structures)), manoeuvres_(s.alteration, s.stand_on) {}
 
 nlohmann::ordered_json TrafficBehaviours::counters_json() const {
   nlohmann::ordered_json j;
@@ -55,6 +55,7 @@ nlohmann::ordered_json TrafficBehaviours::counters_json() const {
   j["give_way_vessel_steps"] = counters_.give_way_steps;
   j["colreg_encounters"] = counters_.colreg_encounters;
   j["colreg_give_way_vessel_steps"] = counters_.colreg_give_way_steps;
+  j["colreg_course_alteration_vessel_steps"] = counters_.colreg_course_alteration_steps;
   j["colreg_stand_on_acted"] = counters_.colreg_stand_on_acted;
   return j;
 }
@@ -74,7 +75,7 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   }
   if (settings_.head_on) keep_to_starboard(vessels, index, orders);
   if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
-  if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, orders);
+  if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, dt_s, orders);
   if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
   keep_distance(vessels, leaders, in_chamber, orders);
   following_.clear();
@@ -166,9 +167,10 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     busy.insert(index.at(a));
     busy.insert(index.at(b));
   }
-  // Nobody jumps the queue before a lock or bridge.
+  // Nobody jumps the queue before a lock or bridge, nor begins a pass while keeping out of the
+  // way of a vessel in open water (off its track for it).
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    if (orders[i].speed_cap_mps < 1e8) busy.insert(i);
+    if (orders[i].speed_cap_mps < 1e8 || manoeuvres_.altering(*vessels[i].id)) busy.insert(i);
   }
   for (auto it = overtaking_.begin(); it != overtaking_.end();) {
     const auto o = index.find(it->first), l = index.find(it->second.leader);
@@ -369,19 +371,21 @@ double straight_ahead_m(const EncounterVessel& v, double reach_m, double within_
 
 void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
                                                  const std::vector<std::optional<Leader>>& leaders,
-                                                 std::vector<TrafficOrder>& orders) {
+                                                 double dt_s, std::vector<TrafficOrder>& orders) {
   // COLREG 13-17 where both vessels sail straight courses over the time to their closest
   // approach (open water; in bends and junctions the along-route rules above decide). Judged
-  // every kGiveWayEvery steps; the orders hold in between.
+  // every kGiveWayEvery steps; the orders hold in between, the course alterations (the offsets
+  // of open_water_manoeuvres.h) move on every step.
   const auto& s = settings_.colreg;
   auto apply = [&] {
     for (std::size_t i = 0; i < vessels.size(); ++i) {
       const auto it = colreg_orders_.find(*vessels[i].id);
       if (it == colreg_orders_.end()) continue;
-      orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, it->second.speed_cap_mps);
       orders[i].track_offset_m = std::max(orders[i].track_offset_m, it->second.track_offset_m);
-      if (it->second.speed_cap_mps < 1e8) ++counters_.colreg_give_way_steps;
     }
+    const auto [slowed, altering] = manoeuvres_.apply(vessels, dt_s, orders);
+    counters_.colreg_give_way_steps += slowed;
+    counters_.colreg_course_alteration_steps += altering;
   };
   if (step_ % kGiveWayEvery != 0) return apply();
   colreg_orders_.clear();
@@ -393,6 +397,8 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
         vessels[i], std::max(free_speed_mps(vessels[i]), 0.5) * s.look_ahead_s, within_rad);
   }
   std::set<std::pair<std::string, std::string>> on_now;
+  std::vector<std::vector<std::size_t>> neighbours(vessels.size());
+  std::vector<KeepOutOfWay> duties;
   for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
@@ -405,6 +411,8 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
         b.path->edges()[b.edge_index].width_m < s.min_lane_width_m) {
       return;
     }
+    neighbours[i].push_back(j);
+    neighbours[j].push_back(i);
     const SeenHull ha = seen_hull(a), hb = seen_hull(b);
     ColregEncounter e;
     const auto engaged = colreg_engaged_.find(pair);
@@ -430,7 +438,7 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
     colreg_pairs_[pair] = e.situation;
     on_now.insert(pair);
     if (e.situation == Situation::head_on) {
-      // Both alter to starboard, as far as the lane allows.
+      // Both alter to starboard: at once as far as the lane allows, and as the manoeuvres find.
       for (const auto& [own, other] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
         const double offset = starboard_offset_m(own->type->beam_m, other->type->beam_m,
                                                  own->path->edges()[own->edge_index].width_m,
@@ -438,31 +446,35 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
         auto& o = colreg_orders_[*own->id];
         o.track_offset_m = std::max(o.track_offset_m, offset);
       }
+      duties.push_back({i, j, pair, e.cpa.time_s});
+      duties.push_back({j, i, pair, e.cpa.time_s});
       return;
     }
-    const double safe_m = safe_passing_distance_m(ha, hb, s);
-    const bool a_gives_way = e.a_gives_way;
-    const EncounterVessel& yielder = a_gives_way ? a : b;
-    const EncounterVessel& stand_on = a_gives_way ? b : a;
-    const SeenHull& hy = a_gives_way ? ha : hb;
-    const SeenHull& hs = a_gives_way ? hb : ha;
-    const double cap_mps =
-        give_way_speed_mps(hy, hs, free_speed_mps(yielder), safe_m, s.look_ahead_s);
-    if (cap_mps >= 0.0) {
-      auto& o = colreg_orders_[*yielder.id];
-      o.speed_cap_mps = std::min(o.speed_cap_mps, cap_mps);
-      return;
+    // Crossing and overtaking: the give-way vessel keeps out of the way (the stand-on vessel
+    // acts only when that fails, open_water_manoeuvres.h).
+    if (e.a_gives_way) {
+      duties.push_back({i, j, pair, e.cpa.time_s});
+    } else {
+      duties.push_back({j, i, pair, e.cpa.time_s});
     }
-    // Slowing down does not keep the give-way vessel clear (the other would run into it where
-    // it stops): the stand-on vessel acts (rule 17 b) and slows down instead.
-    const double stand_on_cap_mps =
-        give_way_speed_mps(hs, hy, free_speed_mps(stand_on), safe_m, s.look_ahead_s);
-    auto& o = colreg_orders_[*stand_on.id];
-    o.speed_cap_mps = std::min(o.speed_cap_mps, std::max(stand_on_cap_mps, 0.0));
-    ++counters_.colreg_stand_on_acted;
   });
   for (auto it = colreg_engaged_.begin(); it != colreg_engaged_.end();)
     it = on_now.count(it->first) ? std::next(it) : colreg_engaged_.erase(it);
+  std::vector<double> sea_room_m(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto& v = vessels[i];
+    // In a pass the two keep its offsets (to port, to starboard): speed alone.
+    const bool passing = std::any_of(overtaking_.begin(), overtaking_.end(), [&](const auto& o) {
+      return o.first == *v.id || o.second.leader == *v.id;
+    });
+    sea_room_m[i] =
+        passing ? 0.0
+                : max_offset_m(v.path->edges()[v.edge_index].width_m, v.type->beam_m,
+                               settings_.overtaking_settings.bank_margin_m, settings_.alteration);
+  }
+  counters_.colreg_stand_on_acted +=
+      manoeuvres_.judge(vessels, neighbours, duties, sea_room_m, on_now, s, s.look_ahead_s)
+          .stand_on_acted;
   apply();
 }
 

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "traffic/colreg.h"
+#include "traffic/course_alteration.h"
 #include "traffic/head_on.h"
+#include "traffic/open_water_manoeuvres.h"
 #include "traffic/overtaking.h"
 #include "traffic/traffic_encounters.h"
 #include "traffic/vessel_spacing.h"
@@ -30,6 +32,8 @@ struct BehaviourSettings {
   OvertakingSettings overtaking_settings;
   HeadOnSettings head_on_settings;
   ColregSettings colreg;
+  AlterationSettings alteration;  // how the open-water give-way vessels alter course
+  StandOnSettings stand_on;
   double straight_within_deg = 15.0;  // a route this close to its heading counts as straight
 };
 
@@ -40,7 +44,8 @@ struct BehaviourCounters {
   long head_on_encounters = 0;
   long give_way_steps = 0;     // vessel-steps slowed down to let a crossing or merging vessel pass
   long colreg_encounters = 0;  // open-water pairs acted on (a pair counted once)
-  long colreg_give_way_steps = 0;  // vessel-steps slowed down by a COLREG encounter
+  long colreg_give_way_steps = 0;           // vessel-steps slowed down by a COLREG encounter
+  long colreg_course_alteration_steps = 0;  // vessel-steps off the track for one (or returning)
   long colreg_stand_on_acted = 0;  // encounters where the stand-on vessel had to act (rule 17)
 };
 
@@ -84,7 +89,7 @@ class TrafficBehaviours {
                 std::vector<TrafficOrder>& orders);
   bool in_a_pass_together(const std::string& a, const std::string& b) const;
   void keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
-                                const std::vector<std::optional<Leader>>& leaders,
+                                const std::vector<std::optional<Leader>>& leaders, double dt_s,
                                 std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
                      const std::vector<std::optional<Leader>>& leaders,
@@ -98,8 +103,7 @@ class TrafficBehaviours {
   std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
   std::set<std::pair<std::string, std::string>> give_way_pairs_;  // from the last judgement
   struct ColregOrder {
-    double speed_cap_mps = 1e9;
-    double track_offset_m = 0.0;
+    double track_offset_m = 0.0;  // head-on: to starboard on the lane at once
   };
   std::map<std::string, ColregOrder> colreg_orders_;  // by vessel, from the last judgement
   std::map<std::pair<std::string, std::string>, Situation> colreg_pairs_;  // the last judgement
@@ -109,6 +113,7 @@ class TrafficBehaviours {
   };
   // Pairs in an open-water encounter, kept with their roles until they draw apart.
   std::map<std::pair<std::string, std::string>, ColregEngagement> colreg_engaged_;
+  OpenWaterManoeuvres manoeuvres_;  // course alterations and speeds, held between judgements
   std::set<std::pair<std::string, std::string>> following_;  // (follower, leader), last step
   std::set<std::string> held_;                               // by a structure, last step
   std::map<std::string, double> situations_;  // each vessel's route course, last step

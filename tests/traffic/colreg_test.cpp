@@ -89,6 +89,9 @@ struct Crossing {
   double min_hull_clearance_m = 1e9;
   double a_at_crossing_s = -1.0, b_at_crossing_s = -1.0;
   long colreg_encounters = 0;
+  double a_max_offset_m = 0.0, a_max_alteration_deg = 0.0, a_min_speed_mps = 1e9;
+  double a_final_offset_m = 0.0;
+  double b_max_offset_m = 0.0, b_min_speed_mps = 1e9;
 };
 
 // Two coastal feeders on straight tracks in open water, a northwards, b westwards from a's
@@ -112,6 +115,13 @@ Crossing feeders_crossing(bool colreg) {
     c.min_hull_clearance_m = std::min(c.min_hull_clearance_m,
                                       vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
     if (c.a_at_crossing_s < 0 && a.state.y_m >= 3000.0) c.a_at_crossing_s = t;
+    c.a_max_offset_m = std::max(c.a_max_offset_m, a.last.cross_track_m);
+    c.a_max_alteration_deg = std::max(
+        c.a_max_alteration_deg, std::remainder(a.state.heading_rad, 2.0 * M_PI) * 180.0 / M_PI);
+    c.a_min_speed_mps = std::min(c.a_min_speed_mps, a.state.speed_mps);
+    c.a_final_offset_m = a.last.cross_track_m;
+    c.b_max_offset_m = std::max(c.b_max_offset_m, std::abs(b.last.cross_track_m));
+    c.b_min_speed_mps = std::min(c.b_min_speed_mps, b.state.speed_mps);
     if (c.b_at_crossing_s < 0 && b.state.x_m <= 0.0) c.b_at_crossing_s = t;
   }
   c.colreg_encounters = behaviours.counters().colreg_encounters;
@@ -128,4 +138,13 @@ TEST(OpenWaterCrossing, GiveWayVesselPassesAsternOfTheStandOnVessel) {
   EXPECT_GT(with.min_hull_clearance_m, 23.25);  // not even a near miss (the larger beam)
   EXPECT_GT(with.b_at_crossing_s, 0.0);         // the stand-on vessel crosses first
   EXPECT_GT(with.a_at_crossing_s, with.b_at_crossing_s);
+  // Rules 8 and 16: a alters course to starboard, substantially, without slowing down much,
+  // and is back on its track once past and clear; b (rule 17) keeps its course and speed.
+  EXPECT_GT(with.a_max_offset_m, 150.0);
+  EXPECT_GT(with.a_max_alteration_deg, 20.0);
+  EXPECT_LT(with.a_max_alteration_deg, 60.0);
+  EXPECT_GT(with.a_min_speed_mps, 8.0);
+  EXPECT_LT(std::abs(with.a_final_offset_m), 20.0);
+  EXPECT_LT(with.b_max_offset_m, 10.0);
+  EXPECT_NEAR(with.b_min_speed_mps, without.b_min_speed_mps, 0.05);
 }

@@ -25,6 +25,7 @@ struct Meeting {
   double b_east_of_a_m = 0.0;       // when abeam (a heads north: negative is a's port side)
   double min_hull_clearance_m = 1e9;
   long head_on_encounters = 0;
+  long colreg_encounters = 0;
 };
 
 // Two inland motor cargo ships on the same 100 m wide fairway, one northbound, one southbound.
@@ -54,6 +55,7 @@ Meeting meet(bool keep_to_starboard) {
     }
   }
   m.head_on_encounters = behaviours.counters().head_on_encounters;
+  m.colreg_encounters = behaviours.counters().colreg_encounters;
   return m;
 }
 
@@ -103,8 +105,11 @@ TEST(HeadOnEncounter, BothKeepToStarboardAndPassPortToPort) {
   EXPECT_LT(without.passing_distance_m, 5.0);
   EXPECT_LE(without.min_hull_clearance_m, 0.0);
   EXPECT_EQ(without.head_on_encounters, 0);
-  // With it the passing distance grows beyond both beams plus the passing clearance ...
-  EXPECT_EQ(with.head_on_encounters, 1);
+  // With it the passing distance grows beyond both beams plus the passing clearance (on a lane
+  // this wide the open-water rule sees them first, 4 km apart; they are then apart when the
+  // fairway's rule would look, 1.5 km) ...
+  EXPECT_EQ(without.colreg_encounters, 0);
+  EXPECT_EQ(with.head_on_encounters + with.colreg_encounters, 1);
   EXPECT_GT(with.passing_distance_m, without.passing_distance_m + 40.0);
   EXPECT_GT(with.min_hull_clearance_m, 11.4);  // no near miss
   // ... and the southbound ship is on the northbound ship's port (west) side: port to port.

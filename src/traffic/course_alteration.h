@@ -1,0 +1,75 @@
+#pragma once
+// How a vessel keeps out of the way in open water (COLREG 8, 16, 17 b): an early, substantial
+// alteration of course to starboard (the pilot's track offset, moved at a set angle to the
+// track), with a reduction of speed only where the alteration alone does not give the passing
+// distance. The manoeuvre is chosen from a fixed list of offsets and speeds by predicting the
+// own track (straight route, offset reached at the alteration angle after the turn delay) against
+// every vessel around on its present velocity over ground.
+#include <vector>
+
+#include "traffic/colreg.h"
+
+namespace vw::traffic {
+
+struct AlterationSettings {
+  double alteration_deg = 30.0;  // course change while moving off and back onto the track:
+                                 // readily apparent on radar and by sight (rule 8 b)
+  double turn_delay_s = 20.0;    // the hull starts moving sideways this long after the order
+  double max_offset_m = 1000.0;  // the farthest off its track a vessel goes with sea room
+  double sea_room_lane_width_m = 250.0;  // lanes at least this wide lie in open water: the
+                                         // offset may leave them (narrower: stay on the lane)
+  double offset_step_m = 50.0;           // offsets tried: 0, 50, ... up to the farthest
+  int speed_steps = 10;                  // speeds tried: the free speed in tenths, down to 0
+  double planning_margin = 1.2;  // the manoeuvre is planned for this times the safe distance (the
+                                 // prediction is simpler than the hull and its pilot)
+};
+
+// The own vessel as its manoeuvre starts from it: on a straight route.
+struct OwnTrack {
+  double x_m = 0.0, y_m = 0.0;
+  double track_heading_rad = 0.0;  // the route's course
+  double lateral_m = 0.0;          // off the route's centre line now, positive to starboard
+  double free_speed_mps = 0.0;
+  double speed_mps = 0.0;    // through the water now
+  double speed_lag_s = 0.0;  // a new speed is reached after about this (its time constant)
+};
+
+// One vessel the manoeuvre is judged against.
+struct OtherVessel {
+  SeenHull hull;
+  double safe_m = 0.0;      // midships distance to keep at the closest approach
+  bool must_clear = false;  // own keeps out of its way (else: own must not make it worse)
+};
+
+struct Manoeuvre {
+  double track_offset_m = 0.0;  // positive to starboard
+  double speed_mps = 0.0;
+  bool clears = false;       // every must-clear vessel passes at its safe distance or more
+  double worst_ratio = 0.0;  // least closest approach over its safe distance (must-clear)
+};
+
+// The closest approach within `look_ahead_s` when own steers for `track_offset_m` at `speed_mps`
+// and the other keeps its velocity over ground.
+ClosestApproach manoeuvre_approach(const OwnTrack& own, double track_offset_m, double speed_mps,
+                                   const SeenHull& other, double look_ahead_s,
+                                   const AlterationSettings& s = {});
+
+// The first manoeuvre, in the order offsets (from `min_offset_m` outwards to `max_offset_m`)
+// within speeds (free speed down to a stop), that keeps every must-clear vessel at its safe
+// distance and no other vessel closer than it would pass with `min_offset_m` at free speed (or
+// its safe distance). With none: the one with the largest worst ratio, `clears` false.
+Manoeuvre choose_manoeuvre(const OwnTrack& own, double min_offset_m, double max_offset_m,
+                           const std::vector<OtherVessel>& others, double look_ahead_s,
+                           const AlterationSettings& s = {});
+
+// The offset ordered now, moved from `ordered_m` towards `target_m` at the alteration angle over
+// one step at `speed_mps`: the pilot then sails about that angle off its track.
+double ramped_offset_m(double ordered_m, double target_m, double speed_mps, double dt_s,
+                       const AlterationSettings& s = {});
+
+// How far off its track a vessel may go on a lane this wide: the farthest offset in open water,
+// else within the lane (its beam and the bank margin kept).
+double max_offset_m(double lane_width_m, double own_beam_m, double bank_margin_m,
+                    const AlterationSettings& s = {});
+
+}  // namespace vw::traffic

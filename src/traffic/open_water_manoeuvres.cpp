@@ -1,0 +1,121 @@
+#include "traffic/open_water_manoeuvres.h"
+
+#include <algorithm>
+
+#include "traffic/traffic_behaviours.h"
+
+namespace vw::traffic {
+
+OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& vessels,
+                                           const std::vector<std::vector<std::size_t>>& neighbours,
+                                           const std::vector<KeepOutOfWay>& duties,
+                                           const std::vector<double>& max_offset_m,
+                                           const std::set<VesselPair>& engaged,
+                                           const ColregSettings& colreg, double look_ahead_s) {
+  OpenWaterCounts counts;
+  const std::size_t n = vessels.size();
+  // Encounters that are over no longer hold a manoeuvre: back to the track at full speed.
+  for (auto& [id, held] : manoeuvres_) {
+    std::erase_if(held.pairs, [&](const VesselPair& p) { return !engaged.count(p); });
+    if (held.pairs.empty()) {
+      held.target_m = 0.0;
+      held.speed_cap_mps = 1e9;
+    }
+  }
+  std::vector<std::vector<std::size_t>> keep_clear_of(n);
+  std::vector<std::vector<VesselPair>> acts_for(n);
+  std::vector<std::vector<const KeepOutOfWay*>> duties_of(n);
+  for (const KeepOutOfWay& d : duties) {
+    keep_clear_of[d.own].push_back(d.other);
+    acts_for[d.own].push_back(d.pair);
+    duties_of[d.own].push_back(&d);
+  }
+  auto own_track = [&](std::size_t i) {
+    const EncounterVessel& v = vessels[i];
+    const double speed_mps = std::max(v.state->speed_mps, 0.0);
+    return OwnTrack{v.state->x_m,
+                    v.state->y_m,
+                    v.path->heading_at_rad(v.along_m),
+                    v.cross_track_m,
+                    free_speed_mps(v),
+                    speed_mps,
+                    v.type->speed_time_constant_s_by_speed(speed_mps)};
+  };
+  auto others_of = [&](std::size_t i, const std::vector<std::size_t>& clear_of) {
+    std::vector<OtherVessel> others;
+    const SeenHull own = seen_hull(vessels[i]);
+    for (std::size_t j : neighbours[i]) {
+      const SeenHull other = seen_hull(vessels[j]);
+      const bool must = std::find(clear_of.begin(), clear_of.end(), j) != clear_of.end();
+      others.push_back({other, safe_passing_distance_m(own, other, colreg), must});
+    }
+    return others;
+  };
+  auto decide = [&](std::size_t i, const std::vector<std::size_t>& clear_of,
+                    const std::vector<VesselPair>& pairs) {
+    const OwnTrack own = own_track(i);
+    Held& held = manoeuvres_[*vessels[i].id];
+    // While its encounters last the vessel alters further if need be, never back.
+    const double min_offset_m = std::min(held.target_m, max_offset_m[i]);
+    const Manoeuvre m = choose_manoeuvre(own, min_offset_m, max_offset_m[i], others_of(i, clear_of),
+                                         look_ahead_s, alteration_);
+    held.target_m = m.track_offset_m;
+    held.speed_cap_mps = m.speed_mps < own.free_speed_mps - 1e-9 ? m.speed_mps : 1e9;
+    held.pairs.insert(pairs.begin(), pairs.end());
+    return std::pair{own, m};
+  };
+  // The give-way vessels, in the vessels' order; then the stand-on vessels that must act.
+  std::vector<std::vector<std::size_t>> stand_on_for(n);
+  std::vector<std::vector<VesselPair>> stand_on_pairs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (keep_clear_of[i].empty()) continue;
+    const auto [own, m] = decide(i, keep_clear_of[i], acts_for[i]);
+    if (m.clears) continue;
+    const SeenHull own_hull = seen_hull(vessels[i]);
+    for (const KeepOutOfWay* d : duties_of[i]) {
+      const SeenHull other = seen_hull(vessels[d->other]);
+      const double passes_m =
+          manoeuvre_approach(own, m.track_offset_m, m.speed_mps, other, look_ahead_s, alteration_)
+              .distance_m;
+      if (passes_m >= safe_passing_distance_m(own_hull, other, colreg)) continue;
+      if (d->time_to_cpa_s > stand_on_.acts_within_s) continue;  // the give-way may still act
+      stand_on_for[d->other].push_back(i);
+      stand_on_pairs[d->other].push_back(d->pair);
+      ++counts.stand_on_acted;
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    if (stand_on_for[j].empty()) continue;
+    std::vector<std::size_t> clear_of = keep_clear_of[j];
+    clear_of.insert(clear_of.end(), stand_on_for[j].begin(), stand_on_for[j].end());
+    decide(j, clear_of, stand_on_pairs[j]);
+  }
+  return counts;
+}
+
+std::pair<long, long> OpenWaterManoeuvres::apply(const std::vector<EncounterVessel>& vessels,
+                                                 double dt_s, std::vector<TrafficOrder>& orders) {
+  long slowed = 0, altering = 0;
+  std::set<std::string> present;
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto it = manoeuvres_.find(*vessels[i].id);
+    if (it == manoeuvres_.end()) continue;
+    present.insert(it->first);
+    Held& h = it->second;
+    h.ordered_m =
+        ramped_offset_m(h.ordered_m, h.target_m, vessels[i].state->speed_mps, dt_s, alteration_);
+    orders[i].track_offset_m = std::max(orders[i].track_offset_m, h.ordered_m);
+    orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, h.speed_cap_mps);
+    if (h.speed_cap_mps < 1e8) ++slowed;
+    if (h.ordered_m > 0.0) ++altering;
+  }
+  // Back on the track with nothing in hand, or gone: forgotten.
+  std::erase_if(manoeuvres_, [&](const auto& entry) {
+    const Held& h = entry.second;
+    return !present.count(entry.first) ||
+           (h.pairs.empty() && h.ordered_m <= 0.0 && h.target_m <= 0.0);
+  });
+  return {slowed, altering};
+}
+
+}  // namespace vw::traffic

@@ -1,0 +1,111 @@
+// The give-way manoeuvre in open water: the predicted track of a course alteration to
+// starboard, the choice of offset and speed against the vessels around, the ramped offset.
+#include "traffic/course_alteration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace vw;
+
+namespace {
+
+traffic::SeenHull hull(double x_m, double y_m, double heading_deg, double speed_mps,
+                       double length_m = 150.0, double beam_m = 23.0) {
+  const double h = heading_deg * M_PI / 180.0;
+  return {x_m, y_m, h, speed_mps * std::sin(h), speed_mps * std::cos(h), length_m, beam_m};
+}
+
+// Northwards from (0, 0) on its route's centre line.
+traffic::OwnTrack northwards(double speed_mps) {
+  return {0.0, 0.0, 0.0, 0.0, speed_mps, speed_mps, 0.0};
+}
+
+}  // namespace
+
+TEST(ManoeuvreApproach, OnTheTrackItIsTheStraightClosestApproach) {
+  const auto other = hull(1000, 1200, 270, 5);
+  const auto straight = traffic::closest_approach(hull(0, 0, 0, 5), other);
+  const auto kept = traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, other, 480.0);
+  EXPECT_NEAR(kept.distance_m, straight.distance_m, 1e-6);
+  EXPECT_NEAR(kept.time_s, straight.time_s, 1e-6);
+  // Only within the look-ahead: the approach at 240 s lies beyond 100 s.
+  EXPECT_GT(traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, other, 100.0).distance_m,
+            straight.distance_m + 100.0);
+}
+
+TEST(ManoeuvreApproach, AnOffsetToStarboardPassesAsternOfAVesselFromStarboard) {
+  // b from the east, westwards: both at (0, 1000) after 200 s.
+  const auto b = hull(1000, 1000, 270, 5);
+  EXPECT_LT(traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, b, 480.0).distance_m, 1.0);
+  const auto altered = traffic::manoeuvre_approach(northwards(5), 400.0, 5.0, b, 480.0);
+  // Shifting the track 400 m east at equal speeds opens the pass to about 400/sqrt(2) m (the
+  // delay and the slower progress while moving across change it a little); more offset, more.
+  EXPECT_GT(altered.distance_m, 200.0);
+  EXPECT_LT(traffic::manoeuvre_approach(northwards(5), 200.0, 5.0, b, 480.0).distance_m,
+            altered.distance_m);
+}
+
+TEST(ChooseManoeuvre, AltersCourseAtFullSpeedWhenThereIsSeaRoom) {
+  const auto b = hull(1500, 1500, 270, 5);
+  const double safe_m = 250.0, planned_m = traffic::AlterationSettings{}.planning_margin * safe_m;
+  const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0, {{b, safe_m, true}}, 480.0);
+  ASSERT_TRUE(m.clears);
+  EXPECT_EQ(m.speed_mps, 5.0);
+  EXPECT_GT(m.track_offset_m, 0.0);
+  EXPECT_GE(traffic::manoeuvre_approach(northwards(5), m.track_offset_m, 5.0, b, 480.0).distance_m,
+            planned_m);
+  // The smallest offset of the list that clears: 50 m less does not.
+  EXPECT_LT(
+      traffic::manoeuvre_approach(northwards(5), m.track_offset_m - 50.0, 5.0, b, 480.0).distance_m,
+      planned_m);
+}
+
+TEST(ChooseManoeuvre, SlowsDownWhereTheLaneLeavesNoRoom) {
+  const auto b = hull(1500, 1500, 270, 5);
+  const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 20.0, {{b, 250.0, true}}, 480.0);
+  ASSERT_TRUE(m.clears);
+  EXPECT_LT(m.speed_mps, 5.0);
+}
+
+TEST(ChooseManoeuvre, DoesNotRunIntoAnotherVesselToClearTheFirst) {
+  const auto b = hull(1500, 1500, 270, 5);
+  const auto alone =
+      traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0, {{b, 250.0, true}}, 480.0);
+  ASSERT_TRUE(alone.clears);
+  // c lies stopped on the track that clears b (and well clear of the own track).
+  const auto c = hull(alone.track_offset_m, 1500, 270, 0.0);
+  ASSERT_GT(traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, c, 480.0).distance_m, 250.0);
+  const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0,
+                                           {{b, 250.0, true}, {c, 250.0, false}}, 480.0);
+  ASSERT_TRUE(m.clears);
+  EXPECT_NE(m.track_offset_m, alone.track_offset_m);
+  EXPECT_GE(traffic::manoeuvre_approach(northwards(5), m.track_offset_m, m.speed_mps, c, 480.0)
+                .distance_m,
+            250.0);
+}
+
+TEST(ManoeuvreApproach, ASpeedReductionTakesEffectAfterTheSpeedLag) {
+  // b from the east: slowing to 2.5 m/s at once keeps 1000 m north of the crossing point ...
+  const auto b = hull(1000, 1000, 270, 5);
+  traffic::OwnTrack own = northwards(5);
+  const double at_once_m = traffic::manoeuvre_approach(own, 0.0, 2.5, b, 480.0).distance_m;
+  // ... with a lag of 60 s the hull covers 150 m more at first: it passes closer.
+  own.speed_lag_s = 60.0;
+  const double lagged_m = traffic::manoeuvre_approach(own, 0.0, 2.5, b, 480.0).distance_m;
+  EXPECT_LT(lagged_m, at_once_m - 50.0);
+}
+
+TEST(RampedOffset, MovesAtTheAlterationAngleWithoutOvershooting) {
+  const double step_m = 10.0 * std::sin(30.0 * M_PI / 180.0);
+  EXPECT_NEAR(traffic::ramped_offset_m(0.0, 300.0, 10.0, 1.0), step_m, 1e-9);
+  EXPECT_NEAR(traffic::ramped_offset_m(300.0, 0.0, 10.0, 1.0), 300.0 - step_m, 1e-9);
+  EXPECT_EQ(traffic::ramped_offset_m(298.0, 300.0, 10.0, 1.0), 300.0);
+  EXPECT_EQ(traffic::ramped_offset_m(0.0, 300.0, 0.0, 1.0), 0.0);  // stopped: stays
+}
+
+TEST(MaxOffset, OpenWaterBeyondTheLaneElseWithinIt) {
+  EXPECT_EQ(traffic::max_offset_m(300.0, 23.0, 5.0), 1000.0);
+  EXPECT_NEAR(traffic::max_offset_m(120.0, 20.0, 5.0), 60.0 - 5.0 - 10.0, 1e-9);
+  EXPECT_EQ(traffic::max_offset_m(20.0, 20.0, 5.0), 0.0);
+}
