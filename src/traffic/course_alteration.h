@@ -56,8 +56,9 @@ ClosestApproach manoeuvre_approach(const OwnTrack& own, double track_offset_m, d
 
 // The first manoeuvre, in the order offsets (from `min_offset_m` outwards to `max_offset_m`)
 // within speeds (free speed down to a stop), that keeps every must-clear vessel at its safe
-// distance and no other vessel closer than it would pass with `min_offset_m` at free speed (or
-// its safe distance). With none: the one with the largest worst ratio, `clears` false.
+// distance (times the planning margin) and no other vessel closer than its safe distance or, if
+// less, than it would pass with `min_offset_m` at free speed. With none: the one with the largest
+// worst ratio, `clears` false.
 Manoeuvre choose_manoeuvre(const OwnTrack& own, double min_offset_m, double max_offset_m,
                            const std::vector<OtherVessel>& others, double look_ahead_s,
                            const AlterationSettings& s = {});

@@ -60,7 +60,7 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
     const Manoeuvre m = choose_manoeuvre(own, min_offset_m, max_offset_m[i], others_of(i, clear_of),
                                          look_ahead_s, alteration_);
     held.target_m = m.track_offset_m;
-    held.speed_cap_mps = m.speed_mps < own.free_speed_mps - 1e-9 ? m.speed_mps : 1e9;
+    held.speed_cap_mps = m.speed_mps < free_speed_mps(vessels[i]) - 1e-9 ? m.speed_mps : 1e9;
     held.pairs.insert(pairs.begin(), pairs.end());
     return std::pair{own, m};
   };
@@ -88,6 +88,7 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
     if (stand_on_for[j].empty()) continue;
     std::vector<std::size_t> clear_of = keep_clear_of[j];
     clear_of.insert(clear_of.end(), stand_on_for[j].begin(), stand_on_for[j].end());
+    // To starboard and by its speed (never to port: rule 17 c).
     decide(j, clear_of, stand_on_pairs[j]);
   }
   return counts;
