@@ -50,11 +50,11 @@ class OpenWaterManoeuvres {
                         double look_ahead_s);
 
   // Every step: the offsets ordered move towards their targets; the orders get them and the
-  // speed caps. Returns the vessels (slowed down, altering course or back on the way to the track).
+  // speed caps. Returns how many vessels are slowed down and how many are off their tracks.
   std::pair<long, long> apply(const std::vector<EncounterVessel>& vessels, double dt_s,
                               std::vector<TrafficOrder>& orders);
 
-  // True when the vessel is off its track for an encounter (or on its way back).
+  // True while the vessel has a manoeuvre in hand: off its track, on its way back, or slowed.
   bool altering(const std::string& id) const { return manoeuvres_.count(id) > 0; }
 
  private:
