@@ -10,3 +10,12 @@ add_test(NAME direction_finders_end_to_end
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/e2e ${PROJECT_SOURCE_DIR})
 set_tests_properties(direction_finders_end_to_end PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
   TIMEOUT 300)
+
+# End to end: the multipath near land on the Chesapeake chart (scenarios/df_chesapeake.json):
+# bearing errors against the truth, binned by the sender's distance to the shore computed from
+# the world file, against the documented σ model, and summary.json's multipath counters.
+add_test(NAME direction_finders_multipath_end_to_end
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_df_multipath.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/e2e_multipath ${PROJECT_SOURCE_DIR})
+set_tests_properties(direction_finders_multipath_end_to_end PROPERTIES
+  ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
