@@ -68,6 +68,20 @@ ProcessingConfig read_processing_config(const nlohmann::json& j, const std::stri
       lr.reject_unknown_keys();
     }
   }
+  if (const auto* fj = r.optional("fixed_targets")) {
+    if (fj->is_boolean()) {
+      c.fixed_targets.enabled = fj->get<bool>();
+    } else {
+      ObjectReader fr(*fj, file, r.at("fixed_targets"));
+      c.fixed_targets.enabled = fr.boolean("enabled", c.fixed_targets.enabled);
+      c.fixed_targets.margin_m = fr.in_range("margin_m", c.fixed_targets.margin_m, 0.0, 5000.0,
+                                             "metres each side of the echo in range");
+      c.fixed_targets.azimuth_margin_beams =
+          fr.in_range("azimuth_margin_beams", c.fixed_targets.azimuth_margin_beams, 0.0, 20.0,
+                      "horizontal beam widths each side");
+      fr.reject_unknown_keys();
+    }
+  }
   if (const auto* mj = r.optional("model")) {
     ObjectReader mr(*mj, file, r.at("model"));
     c.model.false_alarm_probability = mr.in_range(

@@ -37,6 +37,15 @@ struct LandMaskSettings {
   bool structures = true;             // also shore constructions (piers, quays) and bridges
 };
 
+// Plots at charted point objects (buoys, beacons, lights, piles, platforms of the world file)
+// dropped before tracking (fixed_target_mask.h): a window from margin_m before the object to
+// c·τ/2 + margin_m behind it in range, ± azimuth_margin_beams × Θ in azimuth.
+struct FixedTargetSettings {
+  bool enabled = true;
+  double margin_m = 50;             // in range, each side of the echo (before it, behind its pulse)
+  double azimuth_margin_beams = 1;  // each side in azimuth, in horizontal beam widths Θ
+};
+
 // Plots drawn from the truth (no video).
 struct ModelSettings {
   double false_alarm_probability = 1e-6;          // per resolution cell and scan, in noise
@@ -72,6 +81,7 @@ struct ProcessingConfig {
   CfarSettings cfar;
   ClusterSettings cluster;
   LandMaskSettings land_mask;
+  FixedTargetSettings fixed_targets;
   ModelSettings model;
   TrackerSettings tracker;
   ProcessingOutputConfig output;

@@ -16,6 +16,7 @@
 #include "protocols/asterix_cat010.h"
 #include "protocols/nmea_arpa.h"
 #include "radar/arpa_target_numbers.h"
+#include "radar/fixed_target_mask.h"
 #include "radar/land_mask.h"
 #include "radar/plot_extractor.h"
 #include "radar/radar_tracker.h"
@@ -70,6 +71,7 @@ struct RadarProcessor::Impl {
   std::optional<PlotExtractor> extractor;
   std::optional<PlotModel> model;
   std::optional<LandMask> land_mask;
+  std::optional<FixedTargetMask> fixed_targets;
   RadarTracker tracker;
   std::vector<RadarPlot> plots;       // of the current step
   std::vector<RadarPlot> last_plots;  // of the step end_step finished
@@ -85,6 +87,7 @@ struct RadarProcessor::Impl {
   std::uint64_t last_revolution = ~std::uint64_t{0};
   std::vector<double> cycle_starts_t_s;  // revolutions begun during the step
   std::uint64_t masked_plots = 0;        // model mode: plots inside the land mask, dropped
+  std::uint64_t fixed_target_plots = 0;  // plots at charted point objects, dropped
   std::uint64_t plot_count = 0, false_plots = 0, reports = 0, datagrams = 0, sentences = 0;
   int clamped = 0;
   std::vector<PositionMeasurement> measurements;
@@ -101,6 +104,7 @@ struct RadarProcessor::Impl {
         tracker(c.tracker, params.rotation_period_s),
         world(std::move(w)) {
     if (c.land_mask.enabled && world) land_mask.emplace(c.land_mask, params);
+    if (c.fixed_targets.enabled && world) fixed_targets.emplace(c.fixed_targets, params);
     start(s.start_t_s);
   }
 
@@ -232,6 +236,7 @@ void RadarProcessor::set_antenna(double x_m, double y_m, double true_north_grid_
   if (m.extractor) m.extractor->set_antenna(x_m, y_m, true_north_grid_rad);
   if (m.model) m.model->set_antenna(x_m, y_m, true_north_grid_rad, own_vessel);
   if (m.land_mask) m.land_mask->place(*m.world, x_m, y_m, true_north_grid_rad);
+  if (m.fixed_targets) m.fixed_targets->place(m.world->world(), x_m, y_m, true_north_grid_rad);
 }
 
 void RadarProcessor::set_sea_state(double sea_state) {
@@ -279,6 +284,13 @@ void RadarProcessor::end_step(double t_s, double utc_s) {
   }
   m.cycle_starts_t_s.clear();
 
+  if (m.fixed_targets) {
+    const auto fixed = std::remove_if(m.plots.begin(), m.plots.end(), [&](const RadarPlot& q) {
+      return m.fixed_targets->masked(q.range_m, q.azimuth_true_rad);
+    });
+    m.fixed_target_plots += static_cast<std::uint64_t>(m.plots.end() - fixed);
+    m.plots.erase(fixed, m.plots.end());
+  }
   // Plots: tracked in time order, reported as measured.
   std::stable_sort(m.plots.begin(), m.plots.end(),
                    [](const RadarPlot& a, const RadarPlot& b) { return a.t_s < b.t_s; });
@@ -416,6 +428,10 @@ nlohmann::json RadarProcessor::metrics() const {
     j["land_mask_cells"] = m.land_mask->masked_cells_per_revolution();
     j["land_mask_builds"] = m.land_mask->builds();
     if (m.model) j["land_masked_plots"] = m.masked_plots;
+  }
+  if (m.fixed_targets) {
+    j["fixed_targets"] = m.fixed_targets->objects();
+    j["fixed_target_plots"] = m.fixed_target_plots;
   }
   if (m.nmea_log || m.nmea_udp) {
     j["nmea_sentences"] = m.sentences;

@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""End to end: the score of the radar processing falls as the clutter rises. Runs the two
+corners of the clutter sweep (tests/radar/data/clutter_corners_sweep.json: sea state 1 without
+rain, and sea state 6 with 64 mm/h over the runabouts east of the western shore radar; 90 s
+each, real SUMO) through tests/bench/radar_clutter_score_sweep.py, which scores each radar's
+CAT010 pcap with `vwsim score`, and checks that in video mode the completeness, that of the
+runabouts (about 2 m² of RCS, inside the sea clutter and the rain) and GOSPA are worse in the
+rough corner, that the fixed-target map dropped plots of the charted aids in both, and that
+model mode (no rain there) loses completeness with the sea state too.
+usage: check_clutter_trend.py VWSIM SOURCE_DIR OUT_DIR"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from check_list import check, failures  # noqa: E402
+
+vwsim, source, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)
+os.makedirs(out)
+p = subprocess.run(["/usr/bin/python3", os.path.join(source, "tests/bench/radar_clutter_score_sweep.py"),
+                    vwsim, source, out, "--no-plot",
+                    "--sweep", os.path.join(source, "tests/radar/data/clutter_corners_sweep.json")],
+                   capture_output=True, text=True)
+check(p.returncode == 0, f"sweep: exit {p.returncode}\n{p.stdout}\n{p.stderr}")
+if p.returncode != 0:
+    sys.exit(1)
+with open(os.path.join(out, "clutter_scores.csv")) as f:
+    rows = list(csv.DictReader(f))
+by = {(r["radar"], float(r["sea_state"])): r for r in rows}
+check(len(rows) == 4, f"{len(rows)} rows, expected 2 corners x 2 radars")
+calm, rough = by[("western_shore", 1.0)], by[("western_shore", 6.0)]
+for r in rows:
+    print({k: r[k] for k in ("radar", "sea_state", "rain_mm_h", "completeness", "runabout_completeness",
+                             "spuriousness", "gospa_mean_m", "detected_cells", "fixed_target_plots")})
+
+
+def value(r, key):
+    return float(r[key])
+
+
+check(value(rough, "detected_cells") > value(calm, "detected_cells"),
+      "video: more cells detected in the rough corner (sea clutter and rain)")
+check(value(calm, "runabout_completeness") > value(rough, "runabout_completeness") + 0.2,
+      f"video: the runabouts' completeness {calm['runabout_completeness']} (calm) against "
+      f"{rough['runabout_completeness']} (rough) does not fall by 0.2")
+check(value(calm, "completeness") > value(rough, "completeness") + 0.05,
+      f"video: completeness {calm['completeness']} (calm) against {rough['completeness']} (rough)")
+check(value(calm, "gospa_mean_m") < value(rough, "gospa_mean_m"),
+      f"video: GOSPA {calm['gospa_mean_m']} m (calm) against {rough['gospa_mean_m']} m (rough)")
+for r in (calm, rough):
+    check(value(r, "fixed_target_plots") > 0, f"video, sea state {r['sea_state']}: no plot at a charted aid dropped")
+model_calm, model_rough = by[("kent_island", 1.0)], by[("kent_island", 6.0)]
+check(value(model_calm, "completeness") >= value(model_rough, "completeness"),
+      f"model: completeness {model_calm['completeness']} (calm) against {model_rough['completeness']} (rough)")
+if failures:
+    print(f"{len(failures)} failures")
+    sys.exit(1)
+print("clutter trend end to end: ok")
