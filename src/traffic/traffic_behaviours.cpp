@@ -365,6 +365,16 @@ double straight_ahead_m(const EncounterVessel& v, double reach_m, double within_
   return d;
 }
 
+// The vessels on lanes at least `min_lane_width_m` wide: the open-water rules pair only these,
+// so the pair search leaves the others out (it is the costliest search: the widest range).
+std::vector<char> on_open_water_lanes(const std::vector<EncounterVessel>& vessels,
+                                      double min_lane_width_m) {
+  std::vector<char> open(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i)
+    open[i] = !(vessels[i].path->edges()[vessels[i].edge_index].width_m < min_lane_width_m);
+  return open;
+}
+
 }  // namespace
 
 void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
@@ -393,7 +403,8 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
         vessels[i], std::max(free_speed_mps(vessels[i]), 0.5) * s.look_ahead_s, within_rad);
   }
   std::set<std::pair<std::string, std::string>> on_now;
-  for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
+  const auto open_water = on_open_water_lanes(vessels, s.min_lane_width_m);
+  for_each_pair_within_among(vessels, open_water, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
     if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 #include <optional>
-#include <unordered_map>
 
 #include "vessel/hull_clearance.h"
 
@@ -44,30 +43,16 @@ std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVesse
   return leaders;
 }
 
-void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
-                          const std::function<void(std::size_t, std::size_t)>& f) {
-  // A grid of cells `range_m` wide: pairs closer than that lie in neighbouring cells.
-  std::unordered_map<long long, std::vector<std::size_t>> grid;
-  auto cell_of = [&](double v) { return static_cast<long long>(std::floor(v / range_m)); };
-  auto key = [](long long cx, long long cy) { return cx * 73856093LL ^ cy * 19349663LL; };
-  for (std::size_t i = 0; i < vessels.size(); ++i) {
-    grid[key(cell_of(vessels[i].state->x_m), cell_of(vessels[i].state->y_m))].push_back(i);
-  }
-  for (std::size_t i = 0; i < vessels.size(); ++i) {
-    const auto& a = *vessels[i].state;
-    const long long cx = cell_of(a.x_m), cy = cell_of(a.y_m);
-    for (long long dx = -1; dx <= 1; ++dx) {
-      for (long long dy = -1; dy <= 1; ++dy) {
-        const auto it = grid.find(key(cx + dx, cy + dy));
-        if (it == grid.end()) continue;
-        for (std::size_t j : it->second) {
-          if (j <= i) continue;
-          const auto& b = *vessels[j].state;
-          if (std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) < range_m) f(i, j);
-        }
-      }
-    }
-  }
+std::vector<double> midships_x_m(const std::vector<EncounterVessel>& vessels) {
+  std::vector<double> x(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) x[i] = vessels[i].state->x_m;
+  return x;
+}
+
+std::vector<double> midships_y_m(const std::vector<EncounterVessel>& vessels) {
+  std::vector<double> y(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) y[i] = vessels[i].state->y_m;
+  return y;
 }
 
 std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVessel& b,

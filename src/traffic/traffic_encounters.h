@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "pilot/route_path.h"
+#include "traffic/pair_grid.h"
 #include "vessel/vessel_state.h"
 #include "vessel/vessel_type.h"
 
@@ -49,10 +50,27 @@ std::optional<double> along_offset_m(const EncounterVessel& a, const EncounterVe
 // How far ahead of a (along a's route) b keeps to the same lanes as a; 0 when b is on none of them.
 double shared_route_ahead_m(const EncounterVessel& a, const EncounterVessel& b);
 
+// The vessels' midships positions (x, y), for the pair search.
+std::vector<double> midships_x_m(const std::vector<EncounterVessel>& vessels);
+std::vector<double> midships_y_m(const std::vector<EncounterVessel>& vessels);
+
 // Calls f(i, j) once for every pair (i < j) of vessels whose midships are less than `range_m`
-// apart.
-void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m,
-                          const std::function<void(std::size_t, std::size_t)>& f);
+// apart (traffic/pair_grid.h).
+template <class F>
+void for_each_pair_within(const std::vector<EncounterVessel>& vessels, double range_m, F&& f) {
+  PairGrid grid;
+  grid.build(midships_x_m(vessels), midships_y_m(vessels), range_m);
+  grid.for_each_pair(f);
+}
+
+// The same among the vessels flagged in `among` (one flag per vessel) only.
+template <class F>
+void for_each_pair_within_among(const std::vector<EncounterVessel>& vessels,
+                                const std::vector<char>& among, double range_m, F&& f) {
+  PairGrid grid;
+  grid.build(midships_x_m(vessels), midships_y_m(vessels), range_m, &among);
+  grid.for_each_pair(f);
+}
 
 struct Leader {
   std::size_t index = 0;     // into the vessels given

@@ -1,4 +1,5 @@
 vw_add_test(traffic_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp overtaking_test.cpp
+  pair_grid_test.cpp
   colreg_test.cpp
   LIBS vw::traffic vw::pilot vw::vessel vw::core)
 
