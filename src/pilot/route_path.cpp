@@ -34,6 +34,8 @@ void RoutePath::append_lane(const std::string& edge_id, int lane_index, double s
       }
     }
   }
+  if (edges_.size() > 1 && edges_.back().start_m < edges_[edges_.size() - 2].start_m)
+    starts_in_order_ = false;
 }
 
 void RoutePath::append_connector(const std::vector<std::pair<double, double>>& shape_xy_m) {
@@ -102,9 +104,17 @@ double RoutePath::heading_at_rad(double along_m) const {
 
 std::size_t RoutePath::edge_index_at(double along_m) const {
   if (edges_.empty()) throw std::logic_error("RoutePath::edge_at on a path without edges");
-  std::size_t i = 0;
-  while (i + 1 < edges_.size() && edges_[i + 1].start_m <= along_m) ++i;
-  return i;
+  // The last edge that starts at or before along_m (the edges start in path order); before the
+  // second edge, and for NaN, the first.
+  if (!starts_in_order_) {
+    std::size_t i = 0;
+    while (i + 1 < edges_.size() && edges_[i + 1].start_m <= along_m) ++i;
+    return i;
+  }
+  if (edges_.size() == 1 || !(edges_[1].start_m <= along_m)) return 0;
+  const auto after = std::upper_bound(edges_.begin() + 1, edges_.end(), along_m,
+                                      [](double a, const RouteEdge& e) { return a < e.start_m; });
+  return static_cast<std::size_t>(after - edges_.begin()) - 1;
 }
 
 const RouteEdge& RoutePath::edge_at(double along_m) const { return edges_[edge_index_at(along_m)]; }

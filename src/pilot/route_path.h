@@ -59,6 +59,7 @@ class RoutePath {
   std::vector<double> y_;
   std::vector<double> along_;
   std::vector<RouteEdge> edges_;
+  bool starts_in_order_ = true;  // edge_index_at searches by halves (else edge by edge)
 };
 
 }  // namespace vw::pilot

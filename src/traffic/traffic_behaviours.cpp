@@ -64,7 +64,8 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   ++step_;
   std::vector<TrafficOrder> orders(vessels.size());
   std::vector<bool> in_chamber(vessels.size(), false);
-  std::map<std::string, std::size_t> index;
+  VesselIndex index;
+  index.reserve(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i) index.emplace(*vessels[i].id, i);
   const auto leaders = find_leaders(vessels);
   if (!structures_.empty()) structures_.update(vessels, t_s, dt_s, orders, in_chamber);
@@ -77,14 +78,39 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, orders);
   if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
   keep_distance(vessels, leaders, in_chamber, orders);
-  following_.clear();
-  situations_.clear();
+  remember_followers_and_courses(vessels, leaders);
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    situations_.emplace(*vessels[i].id, vessels[i].path->heading_at_rad(vessels[i].along_m));
-    if (leaders[i]) following_.emplace(*vessels[i].id, *vessels[leaders[i]->index].id);
     if (vessels[i].external) orders[i] = TrafficOrder{};
   }
   return orders;
+}
+
+void TrafficBehaviours::remember_followers_and_courses(
+    const std::vector<EncounterVessel>& vessels,
+    const std::vector<std::optional<Leader>>& leaders) {
+  following_.clear();
+  situations_.clear();
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    situations_.emplace_back(*vessels[i].id, vessels[i].path->heading_at_rad(vessels[i].along_m));
+    if (leaders[i]) following_.emplace_back(*vessels[i].id, *vessels[leaders[i]->index].id);
+  }
+  // The run loop gives the vessels in id order: sorting is then a check.
+  if (!std::is_sorted(following_.begin(), following_.end()))
+    std::sort(following_.begin(), following_.end());
+  if (!std::is_sorted(situations_.begin(), situations_.end()))
+    std::sort(situations_.begin(), situations_.end());
+}
+
+bool TrafficBehaviours::is_following(const std::string& follower, const std::string& leader) const {
+  return std::binary_search(following_.begin(), following_.end(), std::pair{follower, leader});
+}
+
+std::optional<double> TrafficBehaviours::course_last_step(const std::string& id) const {
+  const auto it =
+      std::lower_bound(situations_.begin(), situations_.end(), id,
+                       [](const auto& e, const std::string& key) { return e.first < key; });
+  if (it == situations_.end() || it->first != id) return std::nullopt;
+  return it->second;
 }
 
 bool TrafficBehaviours::in_a_pass_together(const std::string& a, const std::string& b) const {
@@ -100,20 +126,20 @@ std::string TrafficBehaviours::explain(const std::string& a, const std::string& 
   if (give_way_pairs_.count(pair)) return "crossing_give_way";
   const auto colreg = colreg_pairs_.find(pair);
   if (colreg != colreg_pairs_.end()) return std::string("colreg_") + situation_name(colreg->second);
-  if (following_.count({a, b}) || following_.count({b, a})) return "following";
+  if (is_following(a, b) || is_following(b, a)) return "following";
   if (held_.count(a) || held_.count(b)) return "held_at_structure";
   // No behaviour had them in hand: say how they met (on separate lanes, where each should
   // have kept to its own).
-  const auto sa = situations_.find(a), sb = situations_.find(b);
-  if (sa == situations_.end() || sb == situations_.end()) return "none";
-  const double difference = std::abs(core::wrap_pi(sa->second - sb->second));
+  const auto sa = course_last_step(a), sb = course_last_step(b);
+  if (!sa || !sb) return "none";
+  const double difference = std::abs(core::wrap_pi(*sa - *sb));
   if (difference > M_PI - core::deg_to_rad(30.0)) return "none_opposite_lanes";
   if (difference < core::deg_to_rad(30.0)) return "none_same_direction";
   return "none_crossing";
 }
 
 void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& vessels,
-                                          const std::map<std::string, std::size_t>& index,
+                                          const VesselIndex& index,
                                           std::vector<TrafficOrder>& orders) {
   const auto& s = settings_.head_on_settings;
   // Encounters end once the two have passed each other (or one left the run).
@@ -126,9 +152,10 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   // New encounters are looked for every kHeadOnEvery steps: they are seen minutes ahead, and
   // going through all pairs costs more than the rest of the behaviours in dense traffic.
   if (step_ % kHeadOnEvery != 0) return apply_starboard_offsets(vessels, index, orders);
+  const std::vector<char> met = in_head_on_encounters(vessels, index);
   for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
-    if (head_on_.count(pair)) return;
+    if (met[i] && met[j] && head_on_.count(pair)) return;
     const auto& a = vessels[i];
     const auto& b = vessels[j];
     if (!is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
@@ -141,8 +168,16 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   apply_starboard_offsets(vessels, index, orders);
 }
 
+// One flag per vessel: in one of the head-on encounters (a quick test before the pairs' set).
+std::vector<char> TrafficBehaviours::in_head_on_encounters(
+    const std::vector<EncounterVessel>& vessels, const VesselIndex& index) const {
+  std::vector<char> met(vessels.size(), 0);
+  for (const auto& [a, b] : head_on_) met[index.at(a)] = met[index.at(b)] = 1;
+  return met;
+}
+
 void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
-                                                const std::map<std::string, std::size_t>& index,
+                                                const VesselIndex& index,
                                                 std::vector<TrafficOrder>& orders) const {
   const auto& s = settings_.head_on_settings;
   for (const auto& [a_id, b_id] : head_on_) {
@@ -158,17 +193,18 @@ void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVesse
 
 void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
                                  const std::vector<std::optional<Leader>>& leaders,
-                                 const std::map<std::string, std::size_t>& index, double t_s,
+                                 const VesselIndex& index, double t_s,
                                  std::vector<TrafficOrder>& orders) {
   const auto& s = settings_.overtaking_settings;
-  std::set<std::size_t> busy;  // in a head-on encounter, held by a structure, or in a pass
+  // In a head-on encounter, held by a structure, or in a pass: one flag per vessel.
+  std::vector<char> busy(vessels.size(), 0);
   for (const auto& [a, b] : head_on_) {
-    busy.insert(index.at(a));
-    busy.insert(index.at(b));
+    busy[index.at(a)] = 1;
+    busy[index.at(b)] = 1;
   }
   // Nobody jumps the queue before a lock or bridge.
   for (std::size_t i = 0; i < vessels.size(); ++i) {
-    if (orders[i].speed_cap_mps < 1e8) busy.insert(i);
+    if (orders[i].speed_cap_mps < 1e8) busy[i] = 1;
   }
   for (auto it = overtaking_.begin(); it != overtaking_.end();) {
     const auto o = index.find(it->first), l = index.find(it->second.leader);
@@ -178,16 +214,16 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
       const auto& leader = vessels[l->second];
       const auto ahead_m = along_offset_m(own, leader);  // the leader's midships ahead of own
       const double hulls_m = 0.5 * (own.type->length_m + leader.type->length_m);
-      aborted = !ahead_m || busy.count(o->second) || busy.count(l->second) || own.external ||
-                leader.external || t_s > it->second.until_s ||
+      aborted = !ahead_m || busy[o->second] || busy[l->second] || own.external || leader.external ||
+                t_s > it->second.until_s ||
                 *ahead_m - hulls_m > 1.5 * s.start_time_gap_s * free_speed_mps(own);
       done = !aborted && -*ahead_m - hulls_m >= s.gap_ahead_lengths * own.type->length_m;
       if (!aborted && !done) {
         orders[o->second].track_offset_m = it->second.offsets.overtaker_m;
         orders[l->second].track_offset_m =
             std::max(orders[l->second].track_offset_m, it->second.offsets.overtaken_m);
-        busy.insert(o->second);
-        busy.insert(l->second);
+        busy[o->second] = 1;
+        busy[l->second] = 1;
       }
     }
     if (aborted) ++counters_.overtakings_aborted;
@@ -199,7 +235,7 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     const std::size_t j = leaders[i]->index;
     const auto& own = vessels[i];
     const auto& leader = vessels[j];
-    if (busy.count(i) || busy.count(j) || own.external || leader.external) continue;
+    if (busy[i] || busy[j] || own.external || leader.external) continue;
     if (leader.state->speed_mps < s.min_leader_speed_mps) continue;  // a queue, not a slow vessel
     OvertakingCase c;
     c.clearance_m = leaders[i]->clearance_m;
@@ -227,8 +263,8 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     ++counters_.overtakings_started;
     orders[i].track_offset_m = offsets->overtaker_m;
     orders[j].track_offset_m = std::max(orders[j].track_offset_m, offsets->overtaken_m);
-    busy.insert(i);
-    busy.insert(j);
+    busy[i] = 1;
+    busy[j] = 1;
   }
 }
 

@@ -6,8 +6,11 @@
 // per-vessel pilots apply, wherever they run.
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -44,6 +47,9 @@ struct BehaviourCounters {
   long colreg_stand_on_acted = 0;  // encounters where the stand-on vessel had to act (rule 17)
 };
 
+// Each vessel's place in the vessels of a step, by id (views of the vessels' ids).
+using VesselIndex = std::unordered_map<std::string_view, std::size_t>;
+
 class TrafficBehaviours {
  public:
   explicit TrafficBehaviours(std::vector<StructureSpec> structures = {}, BehaviourSettings s = {});
@@ -69,20 +75,24 @@ class TrafficBehaviours {
     PassingOffsets offsets;
     double until_s = 0.0;  // given up if not done by then
   };
-  void keep_to_starboard(const std::vector<EncounterVessel>& vessels,
-                         const std::map<std::string, std::size_t>& index,
+  void keep_to_starboard(const std::vector<EncounterVessel>& vessels, const VesselIndex& index,
                          std::vector<TrafficOrder>& orders);
+  std::vector<char> in_head_on_encounters(const std::vector<EncounterVessel>& vessels,
+                                          const VesselIndex& index) const;
   void apply_starboard_offsets(const std::vector<EncounterVessel>& vessels,
-                               const std::map<std::string, std::size_t>& index,
-                               std::vector<TrafficOrder>& orders) const;
+                               const VesselIndex& index, std::vector<TrafficOrder>& orders) const;
   void overtake(const std::vector<EncounterVessel>& vessels,
-                const std::vector<std::optional<Leader>>& leaders,
-                const std::map<std::string, std::size_t>& index, double t_s,
-                std::vector<TrafficOrder>& orders);
+                const std::vector<std::optional<Leader>>& leaders, const VesselIndex& index,
+                double t_s, std::vector<TrafficOrder>& orders);
   void give_way(const std::vector<EncounterVessel>& vessels,
                 const std::vector<std::optional<Leader>>& leaders,
                 std::vector<TrafficOrder>& orders);
   bool in_a_pass_together(const std::string& a, const std::string& b) const;
+  // following_ and situations_ for explain().
+  void remember_followers_and_courses(const std::vector<EncounterVessel>& vessels,
+                                      const std::vector<std::optional<Leader>>& leaders);
+  bool is_following(const std::string& follower, const std::string& leader) const;
+  std::optional<double> course_last_step(const std::string& id) const;
   void keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
                                 const std::vector<std::optional<Leader>>& leaders,
                                 std::vector<TrafficOrder>& orders);
@@ -109,9 +119,10 @@ class TrafficBehaviours {
   };
   // Pairs in an open-water encounter, kept with their roles until they draw apart.
   std::map<std::pair<std::string, std::string>, ColregEngagement> colreg_engaged_;
-  std::set<std::pair<std::string, std::string>> following_;  // (follower, leader), last step
-  std::set<std::string> held_;                               // by a structure, last step
-  std::map<std::string, double> situations_;  // each vessel's route course, last step
+  // Rebuilt at every step for every vessel: flat vectors sorted by id, not trees of nodes.
+  std::vector<std::pair<std::string, std::string>> following_;  // (follower, leader), last step
+  std::set<std::string> held_;                                  // by a structure, last step
+  std::vector<std::pair<std::string, double>> situations_;      // each route's course, last step
   long step_ = -1;
 };
 

@@ -2,20 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <functional>
 #include <optional>
+#include <string_view>
+#include <unordered_map>
 
 #include "vessel/hull_clearance.h"
 
 namespace vw::traffic {
 
+namespace {
+
+// A lane of the net as the routes name it, a view of one vessel's route entry: for the per-step
+// lane lists, without copying or comparing strings in order.
+struct LaneKey {
+  std::string_view edge;
+  int lane = 0;
+  bool operator==(const LaneKey&) const = default;
+};
+
+struct LaneKeyHash {
+  std::size_t operator()(const LaneKey& k) const {
+    return std::hash<std::string_view>{}(k.edge) * 31u + static_cast<std::size_t>(k.lane);
+  }
+};
+
+LaneKey key_of(const std::pair<std::string, int>& route_edge) {
+  return {route_edge.first, route_edge.second};
+}
+
+}  // namespace
+
 std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVessel>& vessels,
                                                 std::size_t edges_ahead) {
-  // Vessels on each (edge, lane), by distance along the edge.
-  std::map<std::pair<std::string, int>, std::vector<std::pair<double, std::size_t>>> on_lane;
+  // Vessels on each (edge, lane), by distance along the edge (then index).
+  using OnLane = std::vector<std::pair<double, std::size_t>>;
+  std::unordered_map<LaneKey, OnLane, LaneKeyHash> on_lane;
+  on_lane.reserve(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     const auto& v = vessels[i];
-    on_lane[(*v.route_edges)[v.edge_index]].emplace_back(v.along_edge_m, i);
+    on_lane[key_of((*v.route_edges)[v.edge_index])].emplace_back(v.along_edge_m, i);
   }
   for (auto& [lane, list] : on_lane) std::sort(list.begin(), list.end());
 
@@ -25,15 +51,19 @@ std::vector<std::optional<Leader>> find_leaders(const std::vector<EncounterVesse
     double offset = -v.along_edge_m;  // distance from own position to the start of the edge
     for (std::size_t k = v.edge_index; k < v.route_edges->size() && k <= v.edge_index + edges_ahead;
          ++k) {
-      const auto it = on_lane.find((*v.route_edges)[k]);
+      const auto it = on_lane.find(key_of((*v.route_edges)[k]));
       if (it != on_lane.end()) {
+        // The first vessel past own position (on a later edge: past -1 m), other than own.
         const double own = k == v.edge_index ? v.along_edge_m : -1.0;
-        for (const auto& [along, j] : it->second) {
-          if (j == i || along <= own) continue;
+        const OnLane& list = it->second;
+        auto ahead = std::upper_bound(list.begin(), list.end(), own,
+                                      [](double a, const auto& e) { return a < e.first; });
+        while (ahead != list.end() && ahead->second == i) ++ahead;
+        if (ahead != list.end()) {
+          const auto [along, j] = *ahead;
           const double centre_gap = offset + along;
           const double half_lengths = 0.5 * (v.type->length_m + vessels[j].type->length_m);
           leaders[i] = Leader{j, centre_gap - half_lengths};
-          break;
         }
       }
       if (leaders[i]) break;
