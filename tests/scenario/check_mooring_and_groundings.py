@@ -86,7 +86,11 @@ chesapeake = {"name": "blind", "sumo": {"net": blind_net, "routes": [blind_route
 _, out = run(chesapeake, "chesapeake")
 summary = json.load(open(os.path.join(out, "summary.json")))
 check(os.path.samefile(summary["grounding_chart"], world), f"chart checked: {summary['grounding_chart']}")
-check(summary["vessels_refused"] == 0, "a net without recorded depths refused a vessel")
+# Without recorded depths nothing is refused for its draught; the departure turn check may still
+# refuse a route through a polyline corner of this net (a hull's turning circle, not a depth).
+depth_refusals = [w for w in summary["warning_messages"]
+                  if "refused at departure" in w and "turns at a radius" not in w]
+check(not depth_refusals, f"a net without recorded depths refused a vessel: {depth_refusals}")
 events = summary["grounding_events"]
 check(summary["groundings"] >= 1 and len(events) == min(100, summary["groundings"]),
       f"groundings {summary['groundings']}, events {len(events)}")
