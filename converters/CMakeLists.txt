@@ -6,6 +6,7 @@ add_library(vw_converters
   enc2sumo/chart.cpp
   enc2sumo/s57_cell_files.cpp
   enc2sumo/corner_arcs.cpp
+  enc2sumo/shared_starts.cpp
   enc2sumo/network.cpp
   enc2sumo/output.cpp
   enc2sumo/starboard_offset.cpp

@@ -234,52 +234,46 @@
     <vehicle id="coastal_-e5.6400" type="push_convoy" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e5.9400" type="inland_motor_cargo" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
-        <route edges="-e5 -e4 -e0"/>
-    </vehicle>
-    <vehicle id="coastal_-e4.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e4.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_-e4.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e4.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e4 -e0"/>
     </vehicle>
-    <vehicle id="coastal_e4.400" type="passenger_rhine" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e4.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e4 e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e4.3400" type="push_convoy" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e4.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e4 e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e5.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e5.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_e5.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="e5 e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e5.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
-        <route edges="e5 e9 -e7"/>
-    </vehicle>
-    <vehicle id="coastal_e9.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_e9.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_e9.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_e9.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="e9 -e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.400" type="tug" depart="0" departLane="best" departPos="400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.3400" type="recreational" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.6400" type="passenger_rhine" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.9400" type="push_convoy" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.9400" type="recreational" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
-    <vehicle id="coastal_-e7.12400" type="inland_motor_cargo" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
+    <vehicle id="coastal_-e7.12400" type="passenger_rhine" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
         <route edges="-e7"/>
     </vehicle>
 </routes>

@@ -15,6 +15,7 @@
 
 #include "core/route_clearance.h"
 #include "enc2sumo/corner_arcs.h"
+#include "enc2sumo/shared_starts.h"
 
 namespace vw::converters {
 
@@ -1253,6 +1254,7 @@ bool follows_tss(const std::vector<XY>& shape, double orient_deg) {
 Network build_network(const ChartSet& charts, const std::vector<DepthClass>& classes,
                       const NetworkOptions& options) {
   Network net = build_any_network(charts, classes, options);
+  join_shared_starts(net, SharedStartOptions{});
   make_separation_lanes_one_way(net);
   set_junction_radii(net, *classes[0].water, options);
   return net;

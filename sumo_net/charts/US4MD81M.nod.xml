@@ -19,7 +19,7 @@
     <node id="n5" x="-76.345351048" y="38.562597761" type="unregulated" radius="300.0">
         <param key="kind" value="junction"/>
     </node>
-    <node id="n6" x="-76.297431250" y="38.651706287" type="unregulated" radius="300.0">
+    <node id="n6" x="-76.297431250" y="38.651706287" type="unregulated" radius="228.3">
         <param key="kind" value="junction"/>
     </node>
     <node id="n7" x="-76.381466169" y="38.724188645" type="unregulated" radius="300.0">
@@ -99,5 +99,11 @@
     </node>
     <node id="n32" x="-76.345230891" y="38.996782029" type="unregulated" radius="175.6">
         <param key="kind" value="terminal:open_water"/>
+    </node>
+    <node id="n33" x="-76.303333972" y="38.647623459" type="unregulated" radius="228.3">
+        <param key="kind" value="junction"/>
+    </node>
+    <node id="n34" x="-76.365603527" y="38.712360390" type="unregulated" radius="88.8">
+        <param key="kind" value="junction"/>
     </node>
 </nodes>

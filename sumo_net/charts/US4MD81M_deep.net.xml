@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17 15:06:40 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 16:01:55 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -86,7 +86,7 @@
         <lane id=":n10_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="4722.62,13542.58 4729.25,13575.73 4722.62,13595.62 4702.73,13602.25 4669.58,13595.62"/>
     </edge>
     <edge id=":n11_0" function="internal">
-        <lane id=":n11_0_0" index="0" allow="ship" speed="8.00" length="540.48" width="50.00" shape="7308.36,20338.51 6957.21,20749.38"/>
+        <lane id=":n11_0_0" index="0" allow="ship" speed="8.00" length="546.93" width="50.00" shape="7308.36,20338.51 6949.09,20750.89"/>
     </edge>
     <edge id=":n11_1" function="internal">
         <lane id=":n11_1_0" index="0" allow="ship" speed="8.00" length="746.48" width="50.00" shape="7308.36,20338.51 7191.01,20351.21 6937.23,20378.08 6683.43,20404.76 6566.01,20416.84"/>
@@ -101,7 +101,7 @@
         <lane id=":n11_4_0" index="0" allow="ship" speed="8.00" length="498.71" width="50.00" shape="6869.41,20000.63 7292.09,20265.30"/>
     </edge>
     <edge id=":n11_5" function="internal">
-        <lane id=":n11_5_0" index="0" allow="ship" speed="8.00" length="753.88" width="50.00" shape="6869.41,20000.63 6883.84,20118.93 6914.05,20374.92 6943.89,20630.95 6957.21,20749.38"/>
+        <lane id=":n11_5_0" index="0" allow="ship" speed="8.00" length="754.48" width="50.00" shape="6869.41,20000.63 6882.58,20119.17 6910.03,20375.68 6937.09,20632.24 6949.09,20750.89"/>
     </edge>
     <edge id=":n11_6" function="internal">
         <lane id=":n11_6_0" index="0" allow="ship" speed="8.00" length="515.06" width="50.00" shape="6869.41,20000.63 6566.01,20416.84"/>
@@ -116,22 +116,22 @@
         <lane id=":n11_9_0" index="0" allow="ship" speed="8.00" length="730.11" width="50.00" shape="6566.01,20341.84 6680.88,20330.04 6929.10,20303.98 7177.29,20277.71 7292.09,20265.30"/>
     </edge>
     <edge id=":n11_10" function="internal">
-        <lane id=":n11_10_0" index="0" allow="ship" speed="8.00" length="564.91" width="50.00" shape="6566.01,20341.84 6957.21,20749.38"/>
+        <lane id=":n11_10_0" index="0" allow="ship" speed="8.00" length="560.42" width="50.00" shape="6566.01,20341.84 6949.09,20750.89"/>
     </edge>
     <edge id=":n11_11" function="internal">
         <lane id=":n11_11_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6566.01,20341.84 6594.14,20360.59 6603.51,20379.34 6594.14,20398.09 6566.01,20416.84"/>
     </edge>
     <edge id=":n11_12" function="internal">
-        <lane id=":n11_12_0" index="0" allow="ship" speed="8.00" length="454.38" width="50.00" shape="6882.50,20742.88 6566.01,20416.84"/>
+        <lane id=":n11_12_0" index="0" allow="ship" speed="8.00" length="448.81" width="50.00" shape="6874.53,20742.79 6566.01,20416.84"/>
     </edge>
     <edge id=":n11_13" function="internal">
-        <lane id=":n11_13_0" index="0" allow="ship" speed="8.00" length="724.24" width="50.00" shape="6882.50,20742.88 6869.69,20629.06 6840.99,20383.15 6811.92,20137.28 6798.01,20023.58"/>
+        <lane id=":n11_13_0" index="0" allow="ship" speed="8.00" length="723.27" width="50.00" shape="6874.53,20742.79 6863.02,20628.98 6837.05,20383.11 6810.69,20137.27 6798.01,20023.58"/>
     </edge>
     <edge id=":n11_14" function="internal">
-        <lane id=":n11_14_0" index="0" allow="ship" speed="8.00" length="629.17" width="50.00" shape="6882.50,20742.88 7292.09,20265.30"/>
+        <lane id=":n11_14_0" index="0" allow="ship" speed="8.00" length="634.32" width="50.00" shape="6874.53,20742.79 7292.09,20265.30"/>
     </edge>
     <edge id=":n11_15" function="internal">
-        <lane id=":n11_15_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6882.50,20742.88 6903.61,20716.49 6923.10,20708.77 6940.97,20719.73 6957.21,20749.38"/>
+        <lane id=":n11_15_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6874.53,20742.79 6896.21,20716.85 6915.86,20709.56 6933.49,20720.90 6949.09,20750.89"/>
     </edge>
     <edge id=":n12_0" function="internal">
         <lane id=":n12_0_0" index="0" allow="ship" speed="8.00" length="278.86" width="50.00" shape="9983.13,14295.01 9705.63,14322.48"/>
@@ -227,58 +227,43 @@
         <lane id=":n15_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="8748.47,19941.66 8779.99,19953.86 8793.21,19970.13 8788.13,19990.47 8764.74,20014.87"/>
     </edge>
     <edge id=":n16_0" function="internal">
-        <lane id=":n16_0_0" index="0" allow="ship" speed="8.00" length="366.26" width="50.00" shape="17235.73,17182.00 16920.90,16994.85"/>
+        <lane id=":n16_0_0" index="0" allow="ship" speed="8.00" length="363.24" width="50.00" shape="17230.74,17183.03 16919.68,16995.46"/>
     </edge>
     <edge id=":n16_1" function="internal">
-        <lane id=":n16_1_0" index="0" allow="ship" speed="8.00" length="694.92" width="50.00" shape="17235.73,17182.00 17464.33,16525.76"/>
+        <lane id=":n16_1_0" index="0" allow="ship" speed="8.00" length="697.13" width="50.00" shape="17230.74,17183.03 17464.00,16526.09"/>
     </edge>
     <edge id=":n16_2" function="internal">
-        <lane id=":n16_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17235.73,17182.00 17253.50,17153.25 17271.92,17143.23 17290.98,17151.96 17310.69,17179.42"/>
+        <lane id=":n16_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17230.74,17183.03 17248.87,17154.51 17267.41,17144.72 17286.36,17153.69 17305.72,17181.40"/>
     </edge>
     <edge id=":n16_3" function="internal">
-        <lane id=":n16_3_0" index="0" allow="ship" speed="8.00" length="635.19" width="50.00" shape="17517.37,16578.79 17310.69,17179.42"/>
+        <lane id=":n16_3_0" index="0" allow="ship" speed="8.00" length="638.27" width="50.00" shape="17517.04,16579.12 17305.72,17181.40"/>
     </edge>
     <edge id=":n16_4" function="internal">
-        <lane id=":n16_4_0" index="0" allow="ship" speed="8.00" length="727.24" width="50.00" shape="17517.37,16578.79 17423.31,16644.98 17219.48,16787.31 17015.49,16929.39 16920.90,16994.85"/>
+        <lane id=":n16_4_0" index="0" allow="ship" speed="8.00" length="728.13" width="50.00" shape="17517.04,16579.12 17422.84,16645.35 17218.71,16787.78 17014.40,16929.96 16919.68,16995.46"/>
     </edge>
     <edge id=":n16_5" function="internal">
-        <lane id=":n16_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17517.37,16578.79 17484.22,16585.42 17464.33,16578.79 17457.71,16558.90 17464.33,16525.76"/>
+        <lane id=":n16_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17517.04,16579.12 17483.89,16585.75 17464.00,16579.12 17457.38,16559.23 17464.00,16526.09"/>
     </edge>
     <edge id=":n16_6" function="internal">
-        <lane id=":n16_6_0" index="0" allow="ship" speed="8.00" length="703.22" width="50.00" shape="16887.36,16927.76 16978.90,16864.50 17176.20,16727.25 17373.32,16589.75 17464.33,16525.76"/>
+        <lane id=":n16_6_0" index="0" allow="ship" speed="8.00" length="704.11" width="50.00" shape="16886.14,16928.37 16977.82,16865.07 17175.42,16727.72 17372.85,16590.12 17464.00,16526.09"/>
     </edge>
     <edge id=":n16_7" function="internal">
-        <lane id=":n16_7_0" index="0" allow="ship" speed="8.00" length="492.48" width="50.00" shape="16887.36,16927.76 17310.69,17179.42"/>
+        <lane id=":n16_7_0" index="0" allow="ship" speed="8.00" length="489.97" width="50.00" shape="16886.14,16928.37 17305.72,17181.40"/>
     </edge>
     <edge id=":n16_8" function="internal">
-        <lane id=":n16_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="16887.36,16927.76 16920.90,16931.96 16937.67,16944.53 16937.67,16965.50 16920.90,16994.85"/>
+        <lane id=":n16_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="16886.14,16928.37 16919.68,16932.57 16936.45,16945.14 16936.45,16966.11 16919.68,16995.46"/>
     </edge>
     <edge id=":n17_0" function="internal">
-        <lane id=":n17_0_0" index="0" allow="ship" speed="8.00" length="326.74" width="12.85" shape="17461.73,23896.23 17456.00,23844.08 17443.27,23733.86 17430.18,23623.71 17423.41,23571.76"/>
+        <lane id=":n17_0_0" index="0" allow="ship" speed="8.00" length="150.53" width="12.85" shape="17461.73,23815.26 17461.82,23790.29 17461.86,23739.87 17461.57,23689.53 17460.61,23664.75"/>
     </edge>
     <edge id=":n17_1" function="internal">
-        <lane id=":n17_1_0" index="0" allow="ship" speed="8.00" length="336.23" width="50.00" shape="17461.73,23896.23 17455.66,23560.06"/>
+        <lane id=":n17_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17461.73,23815.26 17480.48,23787.13 17499.23,23777.76 17517.98,23787.13 17536.73,23815.26"/>
     </edge>
     <edge id=":n17_2" function="internal">
-        <lane id=":n17_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17461.73,23896.23 17480.48,23868.11 17499.23,23858.73 17517.98,23868.11 17536.73,23896.23"/>
+        <lane id=":n17_2_0" index="0" allow="ship" speed="8.00" length="168.09" width="50.00" shape="17478.51,23657.59 17488.39,23683.49 17508.31,23736.29 17527.89,23789.17 17536.73,23815.26"/>
     </edge>
     <edge id=":n17_3" function="internal">
-        <lane id=":n17_3_0" index="0" allow="ship" speed="8.00" length="363.13" width="50.00" shape="17529.78,23533.17 17536.73,23896.23"/>
-    </edge>
-    <edge id=":n17_4" function="internal">
-        <lane id=":n17_4_0" index="0" allow="ship" speed="8.00" length="113.16" width="12.85" shape="17529.78,23533.17 17423.41,23571.76"/>
-    </edge>
-    <edge id=":n17_5" function="internal">
-        <lane id=":n17_5_0" index="0" allow="ship" speed="8.00" length="115.14" width="50.00" shape="17529.78,23533.17 17521.33,23567.68 17506.17,23583.67 17484.28,23581.13 17455.66,23560.06"/>
-    </edge>
-    <edge id=":n17_6" function="internal">
-        <lane id=":n17_6_0" index="0" allow="ship" speed="8.00" length="45.77" width="50.00" shape="17441.54,23565.18 17448.29,23579.53 17452.89,23583.46 17455.35,23576.97 17455.66,23560.06"/>
-    </edge>
-    <edge id=":n17_7" function="internal">
-        <lane id=":n17_7_0" index="0" allow="ship" speed="8.00" length="344.47" width="50.00" shape="17441.54,23565.18 17457.20,23618.16 17489.83,23730.57 17522.12,23843.05 17536.73,23896.23"/>
-    </edge>
-    <edge id=":n17_8" function="internal">
-        <lane id=":n17_8_0" index="0" allow="ship" speed="8.00" length="28.17" width="12.85" shape="17441.54,23565.18 17439.47,23573.62 17435.76,23577.53 17430.41,23576.91 17423.41,23571.76"/>
+        <lane id=":n17_3_0" index="0" allow="ship" speed="8.00" length="28.15" width="12.85" shape="17478.51,23657.59 17476.72,23666.10 17473.14,23670.12 17467.77,23669.68 17460.61,23664.75"/>
     </edge>
     <edge id=":n18_0" function="internal">
         <lane id=":n18_0_0" index="0" allow="ship" speed="8.00" length="601.48" width="50.00" shape="14301.57,19435.68 13956.74,18942.86"/>
@@ -329,31 +314,16 @@
         <lane id=":n20_3_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="5587.76,20416.84 5559.64,20398.09 5550.26,20379.34 5559.64,20360.59 5587.76,20341.84"/>
     </edge>
     <edge id=":n21_0" function="internal">
-        <lane id=":n21_0_0" index="0" allow="ship" speed="8.00" length="661.05" width="50.00" shape="6539.46,25553.59 6496.69,25649.07 6402.77,25854.53 6308.27,26059.72 6263.76,26154.39"/>
+        <lane id=":n21_0_0" index="0" allow="ship" speed="8.00" length="95.90" width="50.00" shape="6503.70,25854.41 6505.30,25879.08 6501.20,25901.94 6491.40,25923.00 6475.89,25942.26"/>
     </edge>
     <edge id=":n21_1" function="internal">
-        <lane id=":n21_1_0" index="0" allow="ship" speed="8.00" length="161.99" width="50.00" shape="6539.46,25553.59 6378.64,25572.98"/>
+        <lane id=":n21_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6503.70,25854.41 6490.05,25885.33 6473.18,25897.78 6453.11,25891.76 6429.81,25867.26"/>
     </edge>
     <edge id=":n21_2" function="internal">
-        <lane id=":n21_2_0" index="0" allow="ship" speed="8.00" length="111.91" width="50.00" shape="6539.46,25553.59 6523.88,25584.41 6506.00,25596.22 6485.84,25589.00 6463.38,25562.76"/>
+        <lane id=":n21_2_0" index="0" allow="ship" speed="8.00" length="23.97" width="50.00" shape="6422.86,25889.22 6426.74,25884.41 6429.19,25879.14 6430.21,25873.43 6429.81,25867.26"/>
     </edge>
     <edge id=":n21_3" function="internal">
-        <lane id=":n21_3_0" index="0" allow="ship" speed="8.00" length="40.95" width="50.00" shape="6453.20,25563.99 6456.35,25578.39 6459.10,25582.99 6461.44,25577.78 6463.38,25562.76"/>
-    </edge>
-    <edge id=":n21_4" function="internal">
-        <lane id=":n21_4_0" index="0" allow="ship" speed="8.00" length="620.04" width="50.00" shape="6453.20,25563.99 6263.76,26154.39"/>
-    </edge>
-    <edge id=":n21_5" function="internal">
-        <lane id=":n21_5_0" index="0" allow="ship" speed="8.00" length="109.68" width="50.00" shape="6453.20,25563.99 6437.93,25594.20 6420.41,25605.77 6400.65,25598.70 6378.64,25572.98"/>
-    </edge>
-    <edge id=":n21_6" function="internal">
-        <lane id=":n21_6_0" index="0" allow="ship" speed="8.00" length="554.41" width="50.00" shape="6210.73,26101.35 6378.64,25572.98"/>
-    </edge>
-    <edge id=":n21_7" function="internal">
-        <lane id=":n21_7_0" index="0" allow="ship" speed="8.00" length="594.91" width="50.00" shape="6210.73,26101.35 6251.64,26016.41 6338.22,25832.60 6424.21,25648.52 6463.38,25562.76"/>
-    </edge>
-    <edge id=":n21_8" function="internal">
-        <lane id=":n21_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6210.73,26101.35 6243.87,26094.73 6263.76,26101.35 6270.39,26121.24 6263.76,26154.39"/>
+        <lane id=":n21_3_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6422.86,25889.22 6456.01,25882.59 6475.89,25889.22 6482.52,25909.11 6475.89,25942.26"/>
     </edge>
     <edge id=":n22_0" function="internal">
         <lane id=":n22_0_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="38354.48,20821.27 38382.60,20840.02 38391.98,20858.77 38382.60,20877.52 38354.48,20896.27"/>
@@ -440,31 +410,16 @@
         <lane id=":n25_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="10485.00,27773.02 10513.12,27791.77 10522.50,27810.52 10513.12,27829.27 10485.00,27848.02"/>
     </edge>
     <edge id=":n26_0" function="internal">
-        <lane id=":n26_0_0" index="0" allow="ship" speed="8.00" length="227.01" width="20.44" shape="15874.54,34628.90 15851.03,34600.50 15802.50,34541.19 15753.96,34481.88 15730.46,34453.47"/>
+        <lane id=":n26_0_0" index="0" allow="ship" speed="8.00" length="228.72" width="23.47" shape="15874.46,34628.83 15851.71,34599.50 15804.85,34538.12 15758.06,34476.68 15735.49,34447.17"/>
     </edge>
     <edge id=":n26_1" function="internal">
-        <lane id=":n26_1_0" index="0" allow="ship" speed="8.00" length="227.87" width="23.47" shape="15874.54,34628.90 15851.86,34599.67 15805.19,34538.52 15758.58,34477.31 15736.10,34447.91"/>
+        <lane id=":n26_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="15874.46,34628.83 15867.83,34595.69 15874.46,34575.80 15894.35,34569.17 15927.50,34575.80"/>
     </edge>
     <edge id=":n26_2" function="internal">
-        <lane id=":n26_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="15874.54,34628.90 15867.91,34595.76 15874.54,34575.87 15894.42,34569.24 15927.57,34575.87"/>
+        <lane id=":n26_2_0" index="0" allow="ship" speed="8.00" length="223.75" width="50.00" shape="15762.54,34424.64 15789.16,34449.38 15844.89,34500.33 15900.68,34551.23 15927.50,34575.80"/>
     </edge>
     <edge id=":n26_3" function="internal">
-        <lane id=":n26_3_0" index="0" allow="ship" speed="8.00" length="225.82" width="50.00" shape="15761.26,34423.10 15788.10,34448.10 15844.29,34499.60 15900.54,34551.05 15927.57,34575.87"/>
-    </edge>
-    <edge id=":n26_4" function="internal">
-        <lane id=":n26_4_0" index="0" allow="ship" speed="8.00" length="43.26" width="20.44" shape="15761.26,34423.10 15730.46,34453.47"/>
-    </edge>
-    <edge id=":n26_5" function="internal">
-        <lane id=":n26_5_0" index="0" allow="ship" speed="8.00" length="51.60" width="23.47" shape="15761.26,34423.10 15764.27,34438.74 15761.08,34448.09 15751.69,34451.14 15736.10,34447.91"/>
-    </edge>
-    <edge id=":n26_6" function="internal">
-        <lane id=":n26_6_0" index="0" allow="ship" speed="8.00" length="226.80" width="50.00" shape="15752.29,34431.95 15780.67,34455.43 15839.93,34503.91 15899.19,34552.39 15927.57,34575.87"/>
-    </edge>
-    <edge id=":n26_7" function="internal">
-        <lane id=":n26_7_0" index="0" allow="ship" speed="8.00" length="251.81" width="23.47" shape="15752.29,34431.95 15684.92,34366.58 15659.76,34347.45 15676.82,34374.56 15736.10,34447.91"/>
-    </edge>
-    <edge id=":n26_8" function="internal">
-        <lane id=":n26_8_0" index="0" allow="ship" speed="8.00" length="44.78" width="20.44" shape="15752.29,34431.95 15754.91,34445.52 15752.14,34453.63 15743.99,34456.28 15730.46,34453.47"/>
+        <lane id=":n26_3_0" index="0" allow="ship" speed="8.00" length="51.42" width="23.47" shape="15762.54,34424.64 15764.23,34440.41 15760.28,34449.43 15750.70,34451.68 15735.49,34447.17"/>
     </edge>
     <edge id=":n27_0" function="internal">
         <lane id=":n27_0_0" index="0" allow="ship" speed="8.00" length="536.50" width="50.00" shape="22141.35,28063.29 21625.76,27914.93"/>
@@ -1103,70 +1058,46 @@
         <lane id=":n64_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="12335.09,53422.58 12363.22,53441.33 12372.59,53460.08 12363.22,53478.83 12335.09,53497.58"/>
     </edge>
     <edge id=":n65_0" function="internal">
-        <lane id=":n65_0_0" index="0" allow="ship" speed="8.00" length="566.17" width="19.34" shape="7205.54,53780.11 7118.12,53800.40 6930.28,53846.04 6742.59,53892.35 6655.60,53914.66"/>
+        <lane id=":n65_0_0" index="0" allow="ship" speed="8.00" length="331.68" width="19.34" shape="7059.02,53729.15 7009.32,53748.01 6904.53,53789.32 6799.89,53831.09 6750.66,53851.29"/>
     </edge>
     <edge id=":n65_1" function="internal">
-        <lane id=":n65_1_0" index="0" allow="ship" speed="8.00" length="137.15" width="50.00" shape="7205.54,53780.11 7200.41,53643.06"/>
+        <lane id=":n65_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="7059.02,53729.15 7029.54,53712.62 7018.75,53694.64 7026.66,53675.23 7053.27,53654.37"/>
     </edge>
     <edge id=":n65_2" function="internal">
-        <lane id=":n65_2_0" index="0" allow="ship" speed="8.00" length="111.82" width="50.00" shape="7205.54,53780.11 7176.13,53762.06 7165.85,53743.29 7174.70,53723.80 7202.68,53703.60"/>
+        <lane id=":n65_2_0" index="0" allow="ship" speed="8.00" length="362.53" width="50.00" shape="6734.57,53827.15 6785.42,53799.04 6893.61,53739.87 7001.95,53681.14 7053.27,53654.37"/>
     </edge>
     <edge id=":n65_3" function="internal">
-        <lane id=":n65_3_0" index="0" allow="ship" speed="8.00" length="581.84" width="19.34" shape="7203.22,53718.06 7116.13,53748.55 6929.10,53815.46 6742.22,53882.83 6655.60,53914.66"/>
-    </edge>
-    <edge id=":n65_4" function="internal">
-        <lane id=":n65_4_0" index="0" allow="ship" speed="8.00" length="61.58" width="50.00" shape="7203.22,53718.06 7225.31,53715.46 7232.58,53712.18 7225.04,53708.22 7202.68,53703.60"/>
-    </edge>
-    <edge id=":n65_5" function="internal">
-        <lane id=":n65_5_0" index="0" allow="ship" speed="8.00" length="109.61" width="50.00" shape="7203.22,53718.06 7174.39,53700.36 7164.31,53681.96 7172.98,53662.86 7200.41,53643.06"/>
-    </edge>
-    <edge id=":n65_6" function="internal">
-        <lane id=":n65_6_0" index="0" allow="ship" speed="8.00" length="613.07" width="50.00" shape="6639.51,53890.52 6728.20,53850.74 6919.65,53765.89 7111.25,53681.49 7200.41,53643.06"/>
-    </edge>
-    <edge id=":n65_7" function="internal">
-        <lane id=":n65_7_0" index="0" allow="ship" speed="8.00" length="593.39" width="50.00" shape="6639.51,53890.52 6728.57,53860.03 6920.80,53795.71 7113.19,53732.07 7202.68,53703.60"/>
-    </edge>
-    <edge id=":n65_8" function="internal">
-        <lane id=":n65_8_0" index="0" allow="ship" speed="8.00" length="42.37" width="19.34" shape="6639.51,53890.52 6652.59,53890.52 6659.63,53894.54 6660.63,53902.59 6655.60,53914.66"/>
+        <lane id=":n65_3_0" index="0" allow="ship" speed="8.00" length="42.37" width="19.34" shape="6734.57,53827.15 6747.64,53827.15 6754.68,53831.17 6755.69,53839.22 6750.66,53851.29"/>
     </edge>
     <edge id=":n66_0" function="internal">
-        <lane id=":n66_0_0" index="0" allow="ship" speed="8.00" length="560.40" width="50.00" shape="13223.99,57873.76 12818.70,57486.73"/>
+        <lane id=":n66_0_0" index="0" allow="ship" speed="8.00" length="566.88" width="50.00" shape="13223.72,57872.62 12818.37,57476.34"/>
     </edge>
     <edge id=":n66_1" function="internal">
-        <lane id=":n66_1_0" index="0" allow="ship" speed="8.00" length="706.82" width="50.00" shape="13223.99,57873.76 13220.85,57761.99 13215.11,57520.47 13209.73,57278.94 13207.69,57167.13"/>
+        <lane id=":n66_1_0" index="0" allow="ship" speed="8.00" length="707.50" width="50.00" shape="13223.72,57872.62 13220.68,57760.74 13215.13,57518.99 13209.94,57277.22 13207.99,57165.30"/>
     </edge>
     <edge id=":n66_2" function="internal">
-        <lane id=":n66_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="13223.99,57873.76 13235.93,57842.14 13252.09,57828.79 13272.47,57833.71 13297.06,57856.90"/>
+        <lane id=":n66_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="13223.72,57872.62 13235.67,57841.00 13251.83,57827.65 13272.21,57832.57 13296.80,57855.76"/>
     </edge>
     <edge id=":n66_3" function="internal">
-        <lane id=":n66_3_0" index="0" allow="ship" speed="8.00" length="677.62" width="50.00" shape="13281.67,57179.46 13283.57,57286.70 13288.64,57518.20 13294.07,57749.68 13297.06,57856.90"/>
+        <lane id=":n66_3_0" index="0" allow="ship" speed="8.00" length="678.29" width="50.00" shape="13281.97,57177.63 13283.78,57284.99 13288.66,57516.72 13293.90,57748.44 13296.80,57855.76"/>
     </edge>
     <edge id=":n66_4" function="internal">
-        <lane id=":n66_4_0" index="0" allow="ship" speed="8.00" length="555.65" width="50.00" shape="13281.67,57179.46 12818.70,57486.73"/>
+        <lane id=":n66_4_0" index="0" allow="ship" speed="8.00" length="551.50" width="50.00" shape="13281.97,57177.63 12818.37,57476.34"/>
     </edge>
     <edge id=":n66_5" function="internal">
-        <lane id=":n66_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="13281.67,57179.46 13258.55,57204.12 13238.51,57210.28 13221.56,57197.95 13207.69,57167.13"/>
+        <lane id=":n66_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="13281.97,57177.63 13258.85,57202.29 13238.82,57208.46 13221.86,57196.13 13207.99,57165.30"/>
     </edge>
     <edge id=":n66_6" function="internal">
-        <lane id=":n66_6_0" index="0" allow="ship" speed="8.00" length="446.01" width="50.00" shape="12836.07,57413.77 13207.69,57167.13"/>
+        <lane id=":n66_6_0" index="0" allow="ship" speed="8.00" length="440.48" width="50.00" shape="12837.72,57403.88 13207.99,57165.30"/>
     </edge>
     <edge id=":n66_7" function="internal">
-        <lane id=":n66_7_0" index="0" allow="ship" speed="8.00" length="639.43" width="50.00" shape="12836.07,57413.77 13297.06,57856.90"/>
+        <lane id=":n66_7_0" index="0" allow="ship" speed="8.00" length="644.17" width="50.00" shape="12837.72,57403.88 13296.80,57855.76"/>
     </edge>
     <edge id=":n66_8" function="internal">
-        <lane id=":n66_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="12836.07,57413.77 12859.09,57438.53 12863.87,57458.94 12850.41,57475.01 12818.70,57486.73"/>
+        <lane id=":n66_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="12837.72,57403.88 12860.05,57429.25 12864.27,57449.78 12850.38,57465.48 12818.37,57476.34"/>
     </edge>
     <edge id=":n67_0" function="internal">
-        <lane id=":n67_0_0" index="0" allow="ship" speed="8.00" length="77.23" width="50.00" shape="8153.06,56375.86 8162.07,56299.17"/>
-    </edge>
-    <edge id=":n67_1" function="internal">
-        <lane id=":n67_1_0" index="0" allow="ship" speed="8.00" length="110.28" width="50.00" shape="8153.06,56375.86 8127.14,56353.81 8119.96,56333.96 8131.54,56316.31 8161.87,56300.86"/>
-    </edge>
-    <edge id=":n67_2" function="internal">
-        <lane id=":n67_2_0" index="0" allow="ship" speed="8.00" length="325.41" width="50.00" shape="8153.26,56374.17 8272.47,56369.58 8313.65,56355.84 8276.78,56332.93 8161.87,56300.86"/>
-    </edge>
-    <edge id=":n67_3" function="internal">
-        <lane id=":n67_3_0" index="0" allow="ship" speed="8.00" length="110.28" width="50.00" shape="8153.26,56374.17 8127.34,56352.11 8120.16,56332.26 8131.74,56314.61 8162.07,56299.17"/>
+        <lane id=":n67_0_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="8150.33,56374.17 8122.20,56355.42 8112.83,56336.67 8122.20,56317.92 8150.33,56299.17"/>
     </edge>
     <edge id=":n68_0" function="internal">
         <lane id=":n68_0_0" index="0" allow="ship" speed="8.00" length="42.37" width="19.34" shape="5284.00,55867.49 5271.18,55870.06 5263.48,55867.49 5260.92,55859.80 5263.48,55846.98"/>
@@ -1206,6 +1137,141 @@
     </edge>
     <edge id=":n71_0" function="internal">
         <lane id=":n71_0_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="16097.32,65436.76 16085.95,65468.59 16070.03,65482.23 16049.57,65477.69 16024.56,65454.95"/>
+    </edge>
+    <edge id=":n72_0" function="internal">
+        <lane id=":n72_0_0" index="0" allow="ship" speed="8.00" length="387.51" width="12.85" shape="17428.37,23584.16 17284.45,23224.37"/>
+    </edge>
+    <edge id=":n72_1" function="internal">
+        <lane id=":n72_1_0" index="0" allow="ship" speed="8.00" length="381.57" width="50.00" shape="17428.37,23584.16 17417.30,23524.18 17394.74,23396.39 17372.52,23268.52 17362.43,23208.34"/>
+    </edge>
+    <edge id=":n72_2" function="internal">
+        <lane id=":n72_2_0" index="0" allow="ship" speed="8.00" length="28.15" width="12.85" shape="17428.37,23584.16 17430.16,23575.66 17433.74,23571.63 17439.11,23572.08 17446.27,23577.00"/>
+    </edge>
+    <edge id=":n72_3" function="internal">
+        <lane id=":n72_3_0" index="0" allow="ship" speed="8.00" length="370.41" width="12.85" shape="17437.41,23206.70 17438.58,23266.02 17441.18,23391.99 17444.12,23517.89 17446.27,23577.00"/>
+    </edge>
+    <edge id=":n72_4" function="internal">
+        <lane id=":n72_4_0" index="0" allow="ship" speed="8.00" length="153.97" width="12.85" shape="17437.41,23206.70 17284.45,23224.37"/>
+    </edge>
+    <edge id=":n72_5" function="internal">
+        <lane id=":n72_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="17437.41,23206.70 17419.28,23235.23 17400.74,23245.01 17381.79,23236.05 17362.43,23208.34"/>
+    </edge>
+    <edge id=":n72_6" function="internal">
+        <lane id=":n72_6_0" index="0" allow="ship" speed="8.00" length="60.73" width="50.00" shape="17302.35,23217.21 17362.43,23208.34"/>
+    </edge>
+    <edge id=":n72_7" function="internal">
+        <lane id=":n72_7_0" index="0" allow="ship" speed="8.00" length="387.51" width="12.85" shape="17302.35,23217.21 17446.27,23577.00"/>
+    </edge>
+    <edge id=":n72_8" function="internal">
+        <lane id=":n72_8_0" index="0" allow="ship" speed="8.00" length="28.15" width="12.85" shape="17302.35,23217.21 17300.56,23225.71 17296.98,23229.74 17291.61,23229.29 17284.45,23224.37"/>
+    </edge>
+    <edge id=":n73_0" function="internal">
+        <lane id=":n73_0_0" index="0" allow="ship" speed="8.00" length="285.76" width="50.00" shape="6386.08,25615.80 6337.12,25334.27"/>
+    </edge>
+    <edge id=":n73_1" function="internal">
+        <lane id=":n73_1_0" index="0" allow="ship" speed="8.00" length="287.15" width="50.00" shape="6386.08,25615.80 6384.10,25569.58 6380.60,25472.33 6377.37,25375.07 6376.17,25328.82"/>
+    </edge>
+    <edge id=":n73_2" function="internal">
+        <lane id=":n73_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="6386.08,25615.80 6399.74,25584.88 6416.60,25572.43 6436.68,25578.45 6459.97,25602.95"/>
+    </edge>
+    <edge id=":n73_3" function="internal">
+        <lane id=":n73_3_0" index="0" allow="ship" speed="8.00" length="284.90" width="50.00" shape="6452.77,25318.14 6453.55,25364.05 6455.85,25460.56 6458.41,25557.07 6459.97,25602.95"/>
+    </edge>
+    <edge id=":n73_4" function="internal">
+        <lane id=":n73_4_0" index="0" allow="ship" speed="8.00" length="116.77" width="50.00" shape="6452.77,25318.14 6337.12,25334.27"/>
+    </edge>
+    <edge id=":n73_5" function="internal">
+        <lane id=":n73_5_0" index="0" allow="ship" speed="8.00" length="112.95" width="50.00" shape="6452.77,25318.14 6437.63,25349.54 6419.81,25361.78 6399.33,25354.88 6376.17,25328.82"/>
+    </edge>
+    <edge id=":n73_6" function="internal">
+        <lane id=":n73_6_0" index="0" allow="ship" speed="8.00" length="283.23" width="50.00" shape="6411.44,25323.91 6459.97,25602.95"/>
+    </edge>
+    <edge id=":n73_7" function="internal">
+        <lane id=":n73_7_0" index="0" allow="ship" speed="8.00" length="131.76" width="50.00" shape="6411.44,25323.91 6401.22,25278.11 6391.94,25263.67 6383.59,25280.57 6376.17,25328.82"/>
+    </edge>
+    <edge id=":n73_8" function="internal">
+        <lane id=":n73_8_0" index="0" allow="ship" speed="8.00" length="109.59" width="50.00" shape="6411.44,25323.91 6396.75,25354.37 6379.46,25366.25 6359.59,25359.55 6337.12,25334.27"/>
+    </edge>
+    <edge id=":n74_0" function="internal">
+        <lane id=":n74_0_0" index="0" allow="ship" speed="8.00" length="121.91" width="20.44" shape="15374.91,34014.48 15253.28,34022.80"/>
+    </edge>
+    <edge id=":n74_1" function="internal">
+        <lane id=":n74_1_0" index="0" allow="ship" speed="8.00" length="229.55" width="23.47" shape="15374.91,34014.48 15227.95,33838.13"/>
+    </edge>
+    <edge id=":n74_2" function="internal">
+        <lane id=":n74_2_0" index="0" allow="ship" speed="8.00" length="51.42" width="23.47" shape="15374.91,34014.48 15373.22,33998.70 15377.16,33989.68 15386.74,33987.43 15401.95,33991.94"/>
+    </edge>
+    <edge id=":n74_3" function="internal">
+        <lane id=":n74_3_0" index="0" allow="ship" speed="8.00" length="229.55" width="23.47" shape="15255.00,33815.59 15401.95,33991.94"/>
+    </edge>
+    <edge id=":n74_4" function="internal">
+        <lane id=":n74_4_0" index="0" allow="ship" speed="8.00" length="207.22" width="20.44" shape="15255.00,33815.59 15253.28,34022.80"/>
+    </edge>
+    <edge id=":n74_5" function="internal">
+        <lane id=":n74_5_0" index="0" allow="ship" speed="8.00" length="51.42" width="23.47" shape="15255.00,33815.59 15256.69,33831.37 15252.75,33840.39 15243.17,33842.64 15227.95,33838.13"/>
+    </edge>
+    <edge id=":n74_6" function="internal">
+        <lane id=":n74_6_0" index="0" allow="ship" speed="8.00" length="168.06" width="23.47" shape="15227.51,34006.19 15227.95,33838.13"/>
+    </edge>
+    <edge id=":n74_7" function="internal">
+        <lane id=":n74_7_0" index="0" allow="ship" speed="8.00" length="175.03" width="23.47" shape="15227.51,34006.19 15401.95,33991.94"/>
+    </edge>
+    <edge id=":n74_8" function="internal">
+        <lane id=":n74_8_0" index="0" allow="ship" speed="8.00" length="44.78" width="20.44" shape="15227.51,34006.19 15240.18,34000.68 15248.70,34001.61 15253.07,34008.99 15253.28,34022.80"/>
+    </edge>
+    <edge id=":n75_0" function="internal">
+        <lane id=":n75_0_0" index="0" allow="ship" speed="8.00" length="331.15" width="50.00" shape="7618.19,53736.89 7565.24,53732.42 7453.14,53723.67 7341.02,53715.19 7288.01,53711.54"/>
+    </edge>
+    <edge id=":n75_1" function="internal">
+        <lane id=":n75_1_0" index="0" allow="ship" speed="8.00" length="125.70" width="50.00" shape="7618.19,53736.89 7613.66,53611.27"/>
+    </edge>
+    <edge id=":n75_2" function="internal">
+        <lane id=":n75_2_0" index="0" allow="ship" speed="8.00" length="113.14" width="50.00" shape="7618.19,53736.89 7588.46,53718.58 7578.08,53699.57 7587.06,53679.87 7615.40,53659.47"/>
+    </edge>
+    <edge id=":n75_3" function="internal">
+        <lane id=":n75_3_0" index="0" allow="ship" speed="8.00" length="329.32" width="50.00" shape="7616.36,53686.28 7288.01,53711.54"/>
+    </edge>
+    <edge id=":n75_4" function="internal">
+        <lane id=":n75_4_0" index="0" allow="ship" speed="8.00" length="95.08" width="50.00" shape="7616.36,53686.28 7649.83,53682.03 7660.82,53676.14 7649.34,53668.62 7615.40,53659.47"/>
+    </edge>
+    <edge id=":n75_5" function="internal">
+        <lane id=":n75_5_0" index="0" allow="ship" speed="8.00" length="109.62" width="50.00" shape="7616.36,53686.28 7587.56,53668.54 7577.51,53650.13 7586.21,53631.03 7613.66,53611.27"/>
+    </edge>
+    <edge id=":n75_6" function="internal">
+        <lane id=":n75_6_0" index="0" allow="ship" speed="8.00" length="332.38" width="50.00" shape="7282.26,53636.76 7613.66,53611.27"/>
+    </edge>
+    <edge id=":n75_7" function="internal">
+        <lane id=":n75_7_0" index="0" allow="ship" speed="8.00" length="333.91" width="50.00" shape="7282.26,53636.76 7335.73,53640.00 7448.87,53647.57 7561.99,53655.41 7615.40,53659.47"/>
+    </edge>
+    <edge id=":n75_8" function="internal">
+        <lane id=":n75_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="7282.26,53636.76 7311.74,53653.30 7322.53,53671.27 7314.62,53690.69 7288.01,53711.54"/>
+    </edge>
+    <edge id=":n76_0" function="internal">
+        <lane id=":n76_0_0" index="0" allow="ship" speed="8.00" length="361.42" width="50.00" shape="8872.60,56422.81 8815.31,56414.67 8693.60,56398.00 8571.86,56381.58 8514.47,56374.17"/>
+    </edge>
+    <edge id=":n76_1" function="internal">
+        <lane id=":n76_1_0" index="0" allow="ship" speed="8.00" length="123.72" width="50.00" shape="8872.60,56422.81 8876.99,56299.17"/>
+    </edge>
+    <edge id=":n76_2" function="internal">
+        <lane id=":n76_2_0" index="0" allow="ship" speed="8.00" length="112.38" width="50.00" shape="8872.60,56422.81 8844.45,56402.56 8835.52,56383.00 8845.81,56364.11 8875.33,56345.91"/>
+    </edge>
+    <edge id=":n76_3" function="internal">
+        <lane id=":n76_3_0" index="0" allow="ship" speed="8.00" length="359.85" width="50.00" shape="8874.33,56374.17 8514.47,56374.17"/>
+    </edge>
+    <edge id=":n76_4" function="internal">
+        <lane id=":n76_4_0" index="0" allow="ship" speed="8.00" length="28.27" width="50.00" shape="8874.33,56374.17 8875.33,56345.91"/>
+    </edge>
+    <edge id=":n76_5" function="internal">
+        <lane id=":n76_5_0" index="0" allow="ship" speed="8.00" length="109.60" width="50.00" shape="8874.33,56374.17 8846.87,56354.42 8838.16,56335.34 8848.20,56316.92 8876.99,56299.17"/>
+    </edge>
+    <edge id=":n76_6" function="internal">
+        <lane id=":n76_6_0" index="0" allow="ship" speed="8.00" length="362.51" width="50.00" shape="8514.47,56299.17 8876.99,56299.17"/>
+    </edge>
+    <edge id=":n76_7" function="internal">
+        <lane id=":n76_7_0" index="0" allow="ship" speed="8.00" length="363.87" width="50.00" shape="8514.47,56299.17 8572.29,56306.29 8694.96,56322.06 8817.61,56338.06 8875.33,56345.91"/>
+    </edge>
+    <edge id=":n76_8" function="internal">
+        <lane id=":n76_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="8514.47,56299.17 8542.60,56317.92 8551.97,56336.67 8542.60,56355.42 8514.47,56374.17"/>
     </edge>
     <edge id=":n8_0" function="internal">
         <lane id=":n8_0_0" index="0" allow="ship" speed="8.00" length="599.72" width="50.00" shape="18994.73,15539.95 18902.35,15562.82 18703.59,15612.41 18505.02,15662.39 18413.18,15686.45"/>
@@ -1266,19 +1332,19 @@
         <param key="water_width_m" value="568.7"/>
     </edge>
     <edge id="-e15" from="n16" to="n8" priority="1" shape="17250.68,16774.77 18350.63,15674.81 18370.62,15656.34 18392.19,15639.33 18415.03,15624.07 18439.00,15610.65 18463.94,15599.15 18489.71,15589.64 18516.15,15582.19 18543.08,15576.83 18570.36,15573.60 18597.56,15572.53 18697.81,15572.53">
-        <lane id="-e15_0" index="0" allow="ship" speed="8.00" length="1323.20" width="50.00" shape="17464.33,16525.76 18333.30,15656.79 18354.37,15637.31 18377.49,15619.09 18401.96,15602.74 18407.84,15599.45"/>
+        <lane id="-e15_0" index="0" allow="ship" speed="8.00" length="1323.67" width="50.00" shape="17464.00,16526.09 18333.30,15656.79 18354.37,15637.31 18377.49,15619.09 18401.96,15602.74 18407.84,15599.45"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1299.0"/>
     </edge>
     <edge id="-e16" from="n13" to="n16" priority="1" shape="13184.35,17250.54 16205.98,17250.54 16236.14,17249.38 16265.87,17245.91 16295.25,17240.17 16324.10,17232.17 16352.24,17221.97 16379.74,17209.52 17253.92,16772.43">
-        <lane id="-e16_0" index="0" allow="ship" speed="8.00" length="3407.67" width="50.00" shape="13546.85,17225.54 16205.50,17225.54 16234.21,17224.43 16262.02,17221.19 16289.50,17215.82 16316.49,17208.34 16342.82,17198.79 16368.99,17186.95 16887.36,16927.76"/>
+        <lane id="-e16_0" index="0" allow="ship" speed="8.00" length="3406.31" width="50.00" shape="13546.85,17225.54 16205.50,17225.54 16234.21,17224.43 16262.02,17221.19 16289.50,17215.82 16316.49,17208.34 16342.82,17198.79 16368.99,17186.95 16886.14,16928.37"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1241.8"/>
     </edge>
-    <edge id="-e17" from="n17" to="n16" priority="1" shape="17486.74,23735.79 17247.02,16784.04">
-        <lane id="-e17_0" index="0" allow="ship" speed="8.00" length="6381.84" width="50.00" shape="17455.66,23560.06 17235.73,17182.00"/>
+    <edge id="-e17" from="n72" to="n16" priority="1" shape="17393.89,23503.51 17247.02,16783.88">
+        <lane id="-e17_0" index="0" allow="ship" speed="8.00" length="6026.75" width="50.00" shape="17362.43,23208.34 17230.74,17183.03"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1778.2"/>
@@ -1289,8 +1355,8 @@
         <param key="vw.least_depth_m" value="10.90"/>
         <param key="water_width_m" value="882.6"/>
     </edge>
-    <edge id="-e19" from="n17" to="n18" priority="1" shape="17496.25,23736.55 17061.35,22649.32 17055.26,22635.79 17048.08,22622.88 17039.82,22610.63 17030.55,22599.13 17020.34,22588.45 17009.26,22578.68 16997.39,22569.88 16984.81,22562.13 16971.63,22555.47 16957.92,22549.95 16943.80,22545.62 16929.36,22542.51 16914.70,22540.63 16899.81,22539.99 16876.99,22539.10 16854.17,22536.40 16831.64,22531.91 16809.53,22525.68 16787.98,22517.73 16767.11,22508.11 16747.07,22496.88 16727.97,22484.12 16709.93,22469.90 16693.10,22454.35 16548.91,22310.16 16527.97,22287.54 15115.32,20639.45 15100.09,20620.56 15086.03,20600.78 14619.97,19901.69 14140.54,19182.55">
-        <lane id="-e19_0" index="0" allow="ship" speed="8.00" length="5284.65" width="12.85" shape="17423.41,23571.76 17055.44,22651.84 17049.52,22638.68 17042.59,22626.25 17034.64,22614.45 17025.72,22603.37 17015.89,22593.09 17005.21,22583.68 16993.78,22575.21 16981.67,22567.74 16968.97,22561.33 16955.78,22556.02 16942.17,22551.84 16928.27,22548.84 16914.16,22547.03 16899.55,22546.41 16876.48,22545.51 16853.17,22542.75 16830.14,22538.17 16807.54,22531.79 16785.52,22523.67 16764.19,22513.84 16743.71,22502.37 16724.19,22489.32 16705.75,22474.79 16688.65,22458.98 16544.28,22314.61 16523.17,22291.82 15110.38,20643.56 15094.97,20624.44 15080.74,20604.43 14614.62,19905.26 14301.57,19435.68"/>
+    <edge id="-e19" from="n72" to="n18" priority="1" shape="17403.40,23504.43 17061.35,22649.32 17055.26,22635.79 17048.08,22622.88 17039.82,22610.63 17030.55,22599.13 17020.34,22588.45 17009.26,22578.68 16997.39,22569.88 16984.81,22562.13 16971.63,22555.47 16957.92,22549.95 16943.80,22545.62 16929.36,22542.51 16914.70,22540.63 16899.81,22539.99 16876.99,22539.10 16854.17,22536.40 16831.64,22531.91 16809.53,22525.68 16787.98,22517.73 16767.11,22508.11 16747.07,22496.88 16727.97,22484.12 16709.93,22469.90 16693.10,22454.35 16548.91,22310.16 16527.97,22287.54 15115.32,20639.45 15100.09,20620.56 15086.03,20600.78 14619.97,19901.69 14140.54,19182.55">
+        <lane id="-e19_0" index="0" allow="ship" speed="8.00" length="4910.50" width="12.85" shape="17284.45,23224.37 17055.44,22651.84 17049.52,22638.68 17042.59,22626.25 17034.64,22614.45 17025.72,22603.37 17015.89,22593.09 17005.21,22583.68 16993.78,22575.21 16981.67,22567.74 16968.97,22561.33 16955.78,22556.02 16942.17,22551.84 16928.27,22548.84 16914.16,22547.03 16899.55,22546.41 16876.48,22545.51 16853.17,22542.75 16830.14,22538.17 16807.54,22531.79 16785.52,22523.67 16764.19,22513.84 16743.71,22502.37 16724.19,22489.32 16705.75,22474.79 16688.65,22458.98 16544.28,22314.61 16523.17,22291.82 15110.38,20643.56 15094.97,20624.44 15080.74,20604.43 14614.62,19905.26 14301.57,19435.68"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="51.4"/>
@@ -1319,14 +1385,14 @@
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="705.8"/>
     </edge>
-    <edge id="-e23" from="n21" to="n20" priority="1" shape="6460.00,25894.94 5501.14,20381.48">
-        <lane id="-e23_0" index="0" allow="ship" speed="8.00" length="5190.77" width="50.00" shape="6378.64,25572.98 5489.24,20458.98"/>
+    <edge id="-e23" from="n73" to="n20" priority="1" shape="6386.33,25471.30 5501.14,20381.48">
+        <lane id="-e23_0" index="0" allow="ship" speed="8.00" length="4948.47" width="50.00" shape="6337.12,25334.27 5489.24,20458.98"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="705.8"/>
     </edge>
-    <edge id="-e24" from="n21" to="n11" priority="1" shape="6459.86,25891.72 6939.30,20378.26">
-        <lane id="-e24_0" index="0" allow="ship" speed="8.00" length="4838.07" width="50.00" shape="6463.38,25562.76 6882.50,20742.88"/>
+    <edge id="-e24" from="n73" to="n11" priority="1" shape="6386.21,25467.81 6939.32,20377.99">
+        <lane id="-e24_0" index="0" allow="ship" speed="8.00" length="4613.03" width="50.00" shape="6376.17,25328.82 6874.53,20742.79"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="2814.6"/>
@@ -1338,7 +1404,7 @@
         <param key="water_width_m" value="262.8"/>
     </edge>
     <edge id="-e26" from="n24" to="n17" priority="1" shape="17486.73,23975.08 17486.73,23735.36">
-        <lane id="-e26_0" index="0" allow="ship" speed="8.00" length="58.34" width="50.00" shape="17461.73,23954.57 17461.73,23896.23"/>
+        <lane id="-e26_0" index="0" allow="ship" speed="8.00" length="139.31" width="50.00" shape="17461.73,23954.57 17461.73,23815.26"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="10.90"/>
         <param key="water_width_m" value="810.4"/>
@@ -1349,8 +1415,8 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="682.2"/>
     </edge>
-    <edge id="-e28" from="n26" to="n24" priority="1" shape="15816.71,34526.31 14674.98,33156.24 14656.95,33132.92 14640.61,33108.26 14626.10,33082.48 14613.51,33055.71 14602.91,33028.10 14594.37,32999.88 13476.83,28753.22 13469.37,28718.89 13464.91,28683.92 13463.49,28648.69 13465.14,28613.48 13469.84,28578.53 13477.56,28544.13 13488.23,28510.53 13501.78,28477.98 13518.10,28446.73 13537.07,28417.01 13558.55,28389.05 13582.28,28363.15 16969.67,24975.77 16991.24,24952.39 17010.79,24927.44 17028.27,24901.01 17043.63,24873.15 17493.98,23972.45">
-        <lane id="-e28_0" index="0" allow="ship" speed="8.00" length="12403.43" width="23.47" shape="15736.10,34447.91 14665.83,33163.59 14647.41,33139.76 14630.59,33114.39 14615.66,33087.86 14602.71,33060.32 14591.80,33031.90 14583.08,33003.08 13465.41,28755.96 13457.80,28720.89 13453.20,28684.90 13451.75,28648.65 13453.45,28612.42 13458.28,28576.46 13466.22,28541.07 13477.20,28506.49 13491.14,28473.00 13507.93,28440.84 13527.45,28410.26 13549.55,28381.50 13573.81,28355.04 16961.20,24967.64 16982.29,24944.78 17001.26,24920.58 17018.22,24894.93 17033.24,24867.69 17395.10,24143.97"/>
+    <edge id="-e28" from="n74" to="n24" priority="1" shape="15304.57,33911.74 14674.98,33156.24 14656.95,33132.92 14640.61,33108.26 14626.10,33082.48 14613.51,33055.71 14602.91,33028.10 14594.37,32999.88 13476.83,28753.22 13469.37,28718.89 13464.91,28683.92 13463.49,28648.69 13465.14,28613.48 13469.84,28578.53 13477.56,28544.13 13488.23,28510.53 13501.78,28477.98 13518.10,28446.73 13537.07,28417.01 13558.55,28389.05 13582.28,28363.15 16969.67,24975.77 16991.24,24952.39 17010.79,24927.44 17028.27,24901.01 17043.63,24873.15 17493.98,23972.45">
+        <lane id="-e28_0" index="0" allow="ship" speed="8.00" length="11609.68" width="23.47" shape="15227.95,33838.13 14665.83,33163.59 14647.41,33139.76 14630.59,33114.39 14615.66,33087.86 14602.71,33060.32 14591.80,33031.90 14583.08,33003.08 13465.41,28755.96 13457.80,28720.89 13453.20,28684.90 13451.75,28648.65 13453.45,28612.42 13458.28,28576.46 13466.22,28541.07 13477.20,28506.49 13491.14,28473.00 13507.93,28440.84 13527.45,28410.26 13549.55,28381.50 13573.81,28355.04 16961.20,24967.64 16982.29,24944.78 17001.26,24920.58 17018.22,24894.93 17033.24,24867.69 17395.10,24143.97"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="93.9"/>
@@ -1374,7 +1440,7 @@
         <param key="water_width_m" value="648.5"/>
     </edge>
     <edge id="-e31" from="n30" to="n21" priority="1" shape="4545.76,27801.68 6463.48,25883.96">
-        <lane id="-e31_0" index="0" allow="ship" speed="8.00" length="2068.94" width="50.00" shape="4747.77,27564.32 6210.73,26101.35"/>
+        <lane id="-e31_0" index="0" allow="ship" speed="8.00" length="2368.94" width="50.00" shape="4747.77,27564.32 6422.86,25889.22"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="1048.3"/>
@@ -1451,14 +1517,14 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="1053.4"/>
     </edge>
-    <edge id="-e43" from="n39" to="n26" priority="1" shape="13419.88,36437.35 15029.21,34138.30 15040.55,34123.41 15053.11,34109.39 15066.76,34096.42 15081.39,34084.59 15096.93,34073.96 15113.26,34064.61 15130.29,34056.59 15147.90,34049.96 15165.99,34044.76 15184.44,34041.02 15203.13,34038.76 15221.83,34038.01 15311.93,34038.01 15317.90,34038.25 15323.94,34038.96 15329.91,34040.15 15335.76,34041.80 15341.47,34043.91 15346.99,34046.45 15352.30,34049.42 15357.35,34052.80 15362.13,34056.57 15366.52,34060.63 15824.84,34518.94">
-        <lane id="-e43_0" index="0" allow="ship" speed="8.00" length="3563.95" width="20.44" shape="13510.12,36290.62 15020.96,34132.27 15032.67,34116.89 15045.78,34102.27 15060.01,34088.73 15075.28,34076.38 15091.49,34065.29 15108.54,34055.53 15126.31,34047.17 15144.69,34040.25 15163.56,34034.82 15182.81,34030.92 15202.31,34028.57 15221.63,34027.79 15312.13,34027.79 15318.71,34028.05 15325.54,34028.86 15332.30,34030.21 15338.92,34032.07 15345.38,34034.46 15351.63,34037.34 15357.64,34040.70 15363.37,34044.53 15368.77,34048.79 15373.61,34053.26 15752.29,34431.95"/>
+    <edge id="-e43" from="n39" to="n74" priority="1" shape="13419.88,36437.35 15029.21,34138.30 15040.55,34123.41 15053.11,34109.39 15066.76,34096.42 15081.39,34084.59 15096.93,34073.96 15113.26,34064.61 15130.29,34056.59 15147.90,34049.96 15165.99,34044.76 15184.44,34041.02 15203.13,34038.76 15219.08,34038.12 15304.78,33905.21">
+        <lane id="-e43_0" index="0" allow="ship" speed="8.00" length="2887.49" width="20.44" shape="13510.12,36290.62 15020.96,34132.27 15032.67,34116.89 15045.78,34102.27 15060.01,34088.73 15075.28,34076.38 15091.49,34065.29 15108.54,34055.53 15126.31,34047.17 15144.69,34040.25 15163.56,34034.82 15182.81,34030.92 15202.31,34028.57 15213.36,34028.12 15227.51,34006.19"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="81.8"/>
     </edge>
     <edge id="-e44" from="n40" to="n26" priority="1" shape="16052.10,34771.11 15812.38,34531.40">
-        <lane id="-e44_0" index="0" allow="ship" speed="8.00" length="162.48" width="50.00" shape="15989.42,34743.79 15874.54,34628.90"/>
+        <lane id="-e44_0" index="0" allow="ship" speed="8.00" length="162.58" width="50.00" shape="15989.42,34743.79 15874.46,34628.83"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="534.4"/>
@@ -1631,8 +1697,8 @@
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="74.8"/>
     </edge>
-    <edge id="-e70" from="n65" to="n60" priority="1" shape="6950.79,53687.33 10067.09,53447.62">
-        <lane id="-e70_0" index="0" allow="ship" speed="8.00" length="2550.11" width="50.00" shape="7200.41,53643.06 9743.01,53447.47"/>
+    <edge id="-e70" from="n75" to="n60" priority="1" shape="7449.32,53648.98 10067.09,53447.62">
+        <lane id="-e70_0" index="0" allow="ship" speed="8.00" length="2135.63" width="50.00" shape="7613.66,53611.27 9743.01,53447.47"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1680.9"/>
@@ -1644,31 +1710,31 @@
         <param key="water_width_m" value="817.9"/>
     </edge>
     <edge id="-e72" from="n66" to="n64" priority="1" shape="13172.02,57533.19 13399.65,56167.43 13403.29,56139.35 13404.87,56111.31 13404.42,56083.22 13401.93,56055.24 13397.39,56027.29 12956.18,53821.26 12948.40,53789.40 12938.06,53758.54 12925.17,53728.67 12909.82,53699.98 12892.11,53672.68 12872.17,53646.96 12849.97,53622.81 12696.08,53468.92">
-        <lane id="-e72_0" index="0" allow="ship" speed="8.00" length="3504.58" width="50.00" shape="13207.69,57167.13 13374.91,56163.77 13378.38,56137.04 13379.86,56110.80 13379.43,56084.53 13377.11,56058.36 13372.78,56031.75 12931.77,53826.68 12924.37,53796.34 12914.69,53767.48 12902.63,53739.54 12896.12,53727.37"/>
+        <lane id="-e72_0" index="0" allow="ship" speed="8.00" length="3502.73" width="50.00" shape="13207.99,57165.30 13374.91,56163.77 13378.38,56137.04 13379.86,56110.80 13379.43,56084.53 13377.11,56058.36 13372.78,56031.75 12931.77,53826.68 12924.37,53796.34 12914.69,53767.48 12902.63,53739.54 12896.12,53727.37"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="610.4"/>
     </edge>
-    <edge id="-e73" from="n67" to="n65" priority="1" shape="8150.33,56324.17 8943.26,56324.17 8973.90,56322.96 9004.12,56319.38 9033.96,56313.45 9063.24,56305.19 9091.79,56294.66 9119.42,56281.92 9145.97,56267.05 9171.26,56250.15 9195.16,56231.32 9217.68,56210.50 9941.88,55486.30 9962.70,55463.77 9981.54,55439.88 9998.44,55414.58 10013.31,55388.03 10026.04,55360.40 10036.58,55331.86 10044.83,55302.58 10050.77,55272.73 10054.35,55242.52 10055.55,55211.87 10055.55,54584.87 10054.35,54554.22 10050.77,54524.01 10044.83,54494.17 10036.58,54464.89 10026.04,54436.34 10013.31,54408.71 9998.44,54382.16 9981.54,54356.87 9962.70,54332.97 9941.88,54310.45 9910.31,54278.88 9888.09,54258.31 9864.53,54239.68 9839.60,54222.93 9813.44,54208.17 9786.22,54195.47 9758.10,54184.92 9729.25,54176.57 9699.60,54170.44 6949.69,53712.12">
-        <lane id="-e73_0" index="0" allow="ship" speed="8.00" length="6081.87" width="50.00" shape="8162.07,56299.17 8942.77,56299.17 8971.94,56298.02 9000.21,56294.67 9028.12,56289.12 9055.51,56281.40 9082.21,56271.54 9108.06,56259.63 9132.89,56245.72 9156.56,56229.91 9178.91,56212.29 9200.35,56192.47 9923.86,55468.96 9943.68,55447.52 9961.30,55425.17 9977.11,55401.51 9991.01,55376.68 10002.93,55350.83 10012.78,55324.13 10020.51,55296.73 10026.06,55268.82 10029.40,55240.56 10030.55,55211.38 10030.55,54585.36 10029.40,54556.19 10026.06,54527.92 10020.51,54500.01 10012.78,54472.62 10002.93,54445.91 9991.01,54420.07 9977.11,54395.24 9961.30,54371.57 9943.68,54349.22 9923.86,54327.78 9892.97,54296.90 9871.82,54277.32 9849.78,54259.89 9826.46,54244.23 9801.99,54230.41 9776.53,54218.53 9750.23,54208.66 9723.24,54200.86 9695.01,54195.02 7205.54,53780.11"/>
+    <edge id="-e73" from="n76" to="n75" priority="1" shape="8695.33,56324.17 8943.26,56324.17 8973.90,56322.96 9004.12,56319.38 9033.96,56313.45 9063.24,56305.19 9091.79,56294.66 9119.42,56281.92 9145.97,56267.05 9171.26,56250.15 9195.16,56231.32 9217.68,56210.50 9941.88,55486.30 9962.70,55463.77 9981.54,55439.88 9998.44,55414.58 10013.31,55388.03 10026.04,55360.40 10036.58,55331.86 10044.83,55302.58 10050.77,55272.73 10054.35,55242.52 10055.55,55211.87 10055.55,54584.87 10054.35,54554.22 10050.77,54524.01 10044.83,54494.17 10036.58,54464.89 10026.04,54436.34 10013.31,54408.71 9998.44,54382.16 9981.54,54356.87 9962.70,54332.97 9941.88,54310.45 9910.31,54278.88 9888.09,54258.31 9864.53,54239.68 9839.60,54222.93 9813.44,54208.17 9786.22,54195.47 9758.10,54184.92 9729.25,54176.57 9699.28,54170.38 7447.58,53673.65">
+        <lane id="-e73_0" index="0" allow="ship" speed="8.00" length="4969.89" width="50.00" shape="8876.99,56299.17 8942.77,56299.17 8971.94,56298.02 9000.21,56294.67 9028.12,56289.12 9055.51,56281.40 9082.21,56271.54 9108.06,56259.63 9132.89,56245.72 9156.56,56229.91 9178.91,56212.29 9200.35,56192.47 9923.86,55468.96 9943.68,55447.52 9961.30,55425.17 9977.11,55401.51 9991.01,55376.68 10002.93,55350.83 10012.78,55324.13 10020.51,55296.73 10026.06,55268.82 10029.40,55240.56 10030.55,55211.38 10030.55,54585.36 10029.40,54556.19 10026.06,54527.92 10020.51,54500.01 10012.78,54472.62 10002.93,54445.91 9991.01,54420.07 9977.11,54395.24 9961.30,54371.57 9943.68,54349.22 9923.86,54327.78 9892.97,54296.90 9871.82,54277.32 9849.78,54259.89 9826.46,54244.23 9801.99,54230.41 9776.53,54218.53 9750.23,54208.66 9723.24,54200.86 9694.06,54194.82 7618.19,53736.89"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="-e74" from="n68" to="n65" priority="1" shape="5270.32,55853.81 5632.53,55491.61 5653.65,55468.75 5672.86,55444.39 5690.10,55418.59 5705.26,55391.52 5718.25,55363.34 5728.99,55334.23 5737.41,55304.37 5743.47,55273.93 5747.11,55243.12 5748.34,55212.02 5748.34,54824.25 5749.58,54792.58 5753.32,54761.01 5759.52,54729.83 5768.15,54699.24 5779.15,54669.42 5792.46,54640.55 5807.99,54612.81 5825.65,54586.38 5845.33,54561.42 5866.84,54538.15 6201.23,54203.76 6220.62,54185.61 6241.21,54168.72 6262.81,54153.28 6949.07,53695.77">
-        <lane id="-e74_0" index="0" allow="ship" speed="8.00" length="2541.90" width="19.34" shape="5263.48,55846.98 5625.56,55484.90 5646.29,55462.47 5665.03,55438.70 5681.85,55413.53 5696.64,55387.12 5709.31,55359.64 5719.79,55331.24 5728.00,55302.11 5733.91,55272.42 5737.47,55242.36 5738.67,55211.83 5738.67,54824.06 5739.93,54791.82 5743.76,54759.50 5750.11,54727.57 5758.94,54696.25 5770.21,54665.71 5783.83,54636.16 5799.74,54607.76 5817.82,54580.70 5837.97,54555.13 5859.87,54531.44 6194.51,54196.81 6214.24,54178.33 6235.33,54161.04 6257.31,54145.32 6639.51,53890.52"/>
+        <lane id="-e74_0" index="0" allow="ship" speed="8.00" length="2656.15" width="19.34" shape="5263.48,55846.98 5625.56,55484.90 5646.29,55462.47 5665.03,55438.70 5681.85,55413.53 5696.64,55387.12 5709.31,55359.64 5719.79,55331.24 5728.00,55302.11 5733.91,55272.42 5737.47,55242.36 5738.67,55211.83 5738.67,54824.06 5739.93,54791.82 5743.76,54759.50 5750.11,54727.57 5758.94,54696.25 5770.21,54665.71 5783.83,54636.16 5799.74,54607.76 5817.82,54580.70 5837.97,54555.13 5859.87,54531.44 6194.51,54196.81 6214.24,54178.33 6235.33,54161.04 6257.31,54145.32 6734.57,53827.15"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="77.4"/>
     </edge>
-    <edge id="-e75" from="n66" to="n67" priority="1" shape="13181.46,57547.40 8147.43,56348.83">
-        <lane id="-e75_0" index="0" allow="ship" speed="8.00" length="4796.06" width="50.00" shape="12818.70,57486.73 8153.06,56375.86"/>
+    <edge id="-e75" from="n66" to="n76" priority="1" shape="13181.13,57547.32 8692.10,56348.74">
+        <lane id="-e75_0" index="0" allow="ship" speed="8.00" length="4083.99" width="50.00" shape="12818.37,57476.34 8872.60,56422.81"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="-e76" from="n69" to="n66" priority="1" shape="13891.32,60654.35 13172.17,57538.05">
-        <lane id="-e76_0" index="0" allow="ship" speed="8.00" length="2524.80" width="50.00" shape="13791.71,60333.91 13223.99,57873.76"/>
+        <lane id="-e76_0" index="0" allow="ship" speed="8.00" length="2525.97" width="50.00" shape="13791.71,60333.91 13223.72,57872.62"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="610.4"/>
@@ -1686,11 +1752,41 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="484.6"/>
     </edge>
+    <edge id="-e79" from="n72" to="n17" priority="1" shape="17409.37,23502.05 17502.21,23734.17">
+        <lane id="-e79_0" index="0" allow="ship" speed="8.00" length="86.80" width="12.85" shape="17446.27,23577.00 17478.51,23657.59"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="9.10"/>
+        <param key="water_width_m" value="51.4"/>
+    </edge>
     <edge id="-e8" from="n10" to="n9" priority="1" shape="4785.47,13676.15 4545.76,13436.43">
         <lane id="-e8_0" index="0" allow="ship" speed="8.00" length="200.12" width="50.00" shape="4669.58,13595.62 4528.08,13454.11"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="665.3"/>
+    </edge>
+    <edge id="-e80" from="n73" to="n21" priority="1" shape="6410.96,25467.02 6484.63,25890.66">
+        <lane id="-e80_0" index="0" allow="ship" speed="8.00" length="255.23" width="50.00" shape="6459.97,25602.95 6503.70,25854.41"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="9.10"/>
+        <param key="water_width_m" value="705.8"/>
+    </edge>
+    <edge id="-e81" from="n74" to="n26" priority="1" shape="15313.58,33904.22 15825.73,34518.80">
+        <lane id="-e81_0" index="0" allow="ship" speed="8.00" length="563.25" width="23.47" shape="15401.95,33991.94 15762.54,34424.64"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
+        <param key="water_width_m" value="93.9"/>
+    </edge>
+    <edge id="-e82" from="n75" to="n65" priority="1" shape="7451.23,53673.91 6952.71,53712.26">
+        <lane id="-e82_0" index="0" allow="ship" speed="8.00" length="229.67" width="50.00" shape="7288.01,53711.54 7059.02,53729.15"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
+        <param key="water_width_m" value="1680.9"/>
+    </edge>
+    <edge id="-e83" from="n76" to="n67" priority="1" shape="8695.33,56349.17 8150.33,56349.17">
+        <lane id="-e83_0" index="0" allow="ship" speed="8.00" length="364.15" width="50.00" shape="8514.47,56374.17 8150.33,56374.17"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
+        <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="-e9" from="n6" to="n10" priority="1" shape="9828.33,13679.81 4794.31,13679.81">
         <lane id="-e9_0" index="0" allow="ship" speed="8.00" length="4612.99" width="50.00" shape="9606.03,13704.81 4993.05,13704.81"/>
@@ -1741,19 +1837,19 @@
         <param key="water_width_m" value="568.7"/>
     </edge>
     <edge id="e15" from="n8" to="n16" priority="1" shape="18697.81,15597.53 18598.05,15597.53 18572.32,15598.54 18547.00,15601.54 18521.99,15606.52 18497.44,15613.44 18473.51,15622.27 18450.35,15632.94 18428.10,15645.40 18406.90,15659.57 18386.87,15675.36 18367.96,15692.84 17268.35,16792.45">
-        <lane id="e15_0" index="0" allow="ship" speed="8.00" length="1264.52" width="50.00" shape="18413.18,15686.45 18403.12,15694.39 18385.29,15710.86 17517.37,16578.79"/>
+        <lane id="e15_0" index="0" allow="ship" speed="8.00" length="1264.99" width="50.00" shape="18413.18,15686.45 18403.12,15694.39 18385.29,15710.86 17517.04,16579.12"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1299.0"/>
     </edge>
     <edge id="e16" from="n16" to="n13" priority="1" shape="17265.10,16794.79 16390.49,17232.10 16361.67,17245.14 16331.71,17256.00 16301.00,17264.52 16269.73,17270.63 16238.07,17274.32 16206.47,17275.54 13184.35,17275.54">
-        <lane id="e16_0" index="0" allow="ship" speed="8.00" length="3442.46" width="50.00" shape="16920.90,16994.85 16401.23,17254.68 16371.10,17268.32 16339.32,17279.83 16306.75,17288.87 16273.58,17295.35 16240.00,17299.26 16206.95,17300.54 13546.85,17300.54"/>
+        <lane id="e16_0" index="0" allow="ship" speed="8.00" length="3441.10" width="50.00" shape="16919.68,16995.46 16401.23,17254.68 16371.10,17268.32 16339.32,17279.83 16306.75,17288.87 16273.58,17295.35 16240.00,17299.26 16206.95,17300.54 13546.85,17300.54"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1241.8"/>
     </edge>
-    <edge id="e17" from="n16" to="n17" priority="1" shape="17272.01,16783.18 17511.72,23734.93">
-        <lane id="e17_0" index="0" allow="ship" speed="8.00" length="6357.53" width="50.00" shape="17310.69,17179.42 17529.78,23533.17"/>
+    <edge id="e17" from="n16" to="n72" priority="1" shape="17272.01,16783.34 17418.88,23502.97">
+        <lane id="e17_0" index="0" allow="ship" speed="8.00" length="6026.75" width="50.00" shape="17305.72,17181.40 17437.41,23206.70"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="1778.2"/>
@@ -1764,8 +1860,8 @@
         <param key="vw.least_depth_m" value="10.90"/>
         <param key="water_width_m" value="882.6"/>
     </edge>
-    <edge id="e19" from="n18" to="n17" priority="1" shape="14145.89,19178.98 14625.32,19898.13 15091.32,20597.14 15105.22,20616.68 15120.27,20635.34 16532.77,22283.26 16553.55,22305.70 16697.56,22449.71 16714.10,22465.01 16731.75,22478.92 16750.43,22491.40 16770.03,22502.38 16790.44,22511.78 16811.52,22519.56 16833.14,22525.66 16855.18,22530.04 16877.49,22532.68 16900.07,22533.57 16915.25,22534.22 16930.44,22536.17 16945.42,22539.40 16960.07,22543.89 16974.28,22549.61 16987.96,22556.51 17000.99,22564.56 17013.30,22573.68 17024.80,22583.81 17035.38,22594.88 17045.00,22606.81 17053.56,22619.52 17061.01,22632.90 17067.27,22646.81 17502.21,23734.17">
-        <lane id="e19_0" index="0" allow="ship" speed="8.00" length="5289.28" width="12.85" shape="14317.61,19424.99 14630.66,19894.57 15096.62,20593.49 15110.34,20612.80 15125.21,20631.24 16537.57,22278.99 16558.18,22301.24 16702.01,22445.08 16718.28,22460.12 16735.53,22473.72 16753.79,22485.92 16772.95,22496.65 16792.90,22505.84 16813.50,22513.45 16834.64,22519.41 16856.18,22523.69 16878.00,22526.27 16900.33,22527.15 16915.79,22527.81 16931.53,22529.83 16947.04,22533.17 16962.21,22537.83 16976.93,22543.75 16991.10,22550.90 17004.60,22559.23 17017.35,22568.68 17029.25,22579.17 17040.22,22590.64 17050.17,22603.00 17059.04,22616.15 17066.76,22630.02 17073.19,22644.30 17441.54,23565.18"/>
+    <edge id="e19" from="n18" to="n72" priority="1" shape="14145.89,19178.98 14625.32,19898.13 15091.32,20597.14 15105.22,20616.68 15120.27,20635.34 16532.77,22283.26 16553.55,22305.70 16697.56,22449.71 16714.10,22465.01 16731.75,22478.92 16750.43,22491.40 16770.03,22502.38 16790.44,22511.78 16811.52,22519.56 16833.14,22525.66 16855.18,22530.04 16877.49,22532.68 16900.07,22533.57 16915.25,22534.22 16930.44,22536.17 16945.42,22539.40 16960.07,22543.89 16974.28,22549.61 16987.96,22556.51 17000.99,22564.56 17013.30,22573.68 17024.80,22583.81 17035.38,22594.88 17045.00,22606.81 17053.56,22619.52 17061.01,22632.90 17067.27,22646.81 17409.37,23502.05">
+        <lane id="e19_0" index="0" allow="ship" speed="8.00" length="4914.51" width="12.85" shape="14317.61,19424.99 14630.66,19894.57 15096.62,20593.49 15110.34,20612.80 15125.21,20631.24 16537.57,22278.99 16558.18,22301.24 16702.01,22445.08 16718.28,22460.12 16735.53,22473.72 16753.79,22485.92 16772.95,22496.65 16792.90,22505.84 16813.50,22513.45 16834.64,22519.41 16856.18,22523.69 16878.00,22526.27 16900.33,22527.15 16915.79,22527.81 16931.53,22529.83 16947.04,22533.17 16962.21,22537.83 16976.93,22543.75 16991.10,22550.90 17004.60,22559.23 17017.35,22568.68 17029.25,22579.17 17040.22,22590.64 17050.17,22603.00 17059.04,22616.15 17066.76,22630.02 17073.19,22644.30 17302.35,23217.21"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="51.4"/>
@@ -1794,14 +1890,14 @@
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="705.8"/>
     </edge>
-    <edge id="e23" from="n20" to="n21" priority="1" shape="5525.77,20377.20 6484.63,25890.66">
-        <lane id="e23_0" index="0" allow="ship" speed="8.00" length="5194.68" width="50.00" shape="5563.13,20446.13 6453.20,25563.99"/>
+    <edge id="e23" from="n20" to="n73" priority="1" shape="5525.77,20377.20 6410.96,25467.02">
+        <lane id="e23_0" index="0" allow="ship" speed="8.00" length="4951.00" width="50.00" shape="5563.13,20446.13 6411.44,25323.91"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="705.8"/>
     </edge>
-    <edge id="e24" from="n11" to="n21" priority="1" shape="6964.20,20380.43 6484.77,25893.88">
-        <lane id="e24_0" index="0" allow="ship" speed="8.00" length="4822.34" width="50.00" shape="6957.21,20749.38 6539.46,25553.59"/>
+    <edge id="e24" from="n11" to="n73" priority="1" shape="6964.18,20380.69 6411.07,25470.51">
+        <lane id="e24_0" index="0" allow="ship" speed="8.00" length="4594.14" width="50.00" shape="6949.09,20750.89 6452.77,25318.14"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="2814.6"/>
@@ -1813,7 +1909,7 @@
         <param key="water_width_m" value="262.8"/>
     </edge>
     <edge id="e26" from="n17" to="n24" priority="1" shape="17511.73,23735.36 17511.73,23975.08">
-        <lane id="e26_0" index="0" allow="ship" speed="8.00" length="58.34" width="50.00" shape="17536.73,23896.23 17536.73,23954.57"/>
+        <lane id="e26_0" index="0" allow="ship" speed="8.00" length="139.31" width="50.00" shape="17536.73,23815.26 17536.73,23954.57"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="10.90"/>
         <param key="water_width_m" value="810.4"/>
@@ -1824,8 +1920,8 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="682.2"/>
     </edge>
-    <edge id="e28" from="n24" to="n26" priority="1" shape="17504.48,23977.70 17054.02,24878.61 17038.32,24907.09 17020.32,24934.31 17000.19,24960.00 16978.13,24983.90 13590.76,28371.27 13567.54,28396.60 13546.69,28423.75 13528.26,28452.61 13512.42,28482.96 13499.26,28514.57 13488.90,28547.20 13481.41,28580.60 13476.84,28614.53 13475.24,28648.73 13476.61,28682.94 13480.95,28716.90 13488.24,28750.48 14605.67,32996.69 14614.02,33024.29 14624.31,33051.10 14636.54,33077.10 14650.63,33102.14 14666.50,33126.08 14684.14,33148.89 15825.73,34518.80">
-        <lane id="e28_0" index="0" allow="ship" speed="8.00" length="12359.68" width="23.47" shape="17426.59,24159.71 17064.42,24884.07 17048.37,24913.17 17029.85,24941.18 17009.13,24967.61 16986.60,24992.03 13599.24,28379.39 13576.54,28404.16 13556.30,28430.50 13538.43,28458.50 13523.05,28487.94 13510.29,28518.60 13500.24,28550.26 13492.97,28582.67 13488.54,28615.59 13486.99,28648.77 13488.32,28681.96 13492.53,28714.91 13499.66,28747.74 14616.96,32993.50 14625.12,33020.48 14635.12,33046.50 14646.98,33071.72 14660.64,33096.01 14676.04,33119.24 14693.29,33141.54 15761.26,34423.10"/>
+    <edge id="e28" from="n24" to="n74" priority="1" shape="17504.48,23977.70 17054.02,24878.61 17038.32,24907.09 17020.32,24934.31 17000.19,24960.00 16978.13,24983.90 13590.76,28371.27 13567.54,28396.60 13546.69,28423.75 13528.26,28452.61 13512.42,28482.96 13499.26,28514.57 13488.90,28547.20 13481.41,28580.60 13476.84,28614.53 13475.24,28648.73 13476.61,28682.94 13480.95,28716.90 13488.24,28750.48 14605.67,32996.69 14614.02,33024.29 14624.31,33051.10 14636.54,33077.10 14650.63,33102.14 14666.50,33126.08 14684.14,33148.89 15313.58,33904.22">
+        <lane id="e28_0" index="0" allow="ship" speed="8.00" length="11568.87" width="23.47" shape="17426.59,24159.71 17064.42,24884.07 17048.37,24913.17 17029.85,24941.18 17009.13,24967.61 16986.60,24992.03 13599.24,28379.39 13576.54,28404.16 13556.30,28430.50 13538.43,28458.50 13523.05,28487.94 13510.29,28518.60 13500.24,28550.26 13492.97,28582.67 13488.54,28615.59 13486.99,28648.77 13488.32,28681.96 13492.53,28714.91 13499.66,28747.74 14616.96,32993.50 14625.12,33020.48 14635.12,33046.50 14646.98,33071.72 14660.64,33096.01 14676.04,33119.24 14693.29,33141.54 15255.00,33815.59"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="93.9"/>
@@ -1849,7 +1945,7 @@
         <param key="water_width_m" value="648.5"/>
     </edge>
     <edge id="e31" from="n21" to="n30" priority="1" shape="6481.16,25901.64 4563.43,27819.36">
-        <lane id="e31_0" index="0" allow="ship" speed="8.00" length="2068.94" width="50.00" shape="6263.76,26154.39 4800.80,27617.35"/>
+        <lane id="e31_0" index="0" allow="ship" speed="8.00" length="2368.94" width="50.00" shape="6475.89,25942.26 4800.80,27617.35"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="1048.3"/>
@@ -1926,14 +2022,14 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="1053.4"/>
     </edge>
-    <edge id="e43" from="n26" to="n39" priority="1" shape="15817.61,34526.17 15359.44,34068.00 15355.49,34064.35 15351.34,34061.08 15346.95,34058.15 15342.35,34055.57 15337.55,34053.36 15332.60,34051.53 15327.52,34050.10 15322.34,34049.07 15317.10,34048.45 15311.73,34048.24 15222.04,34048.24 15203.94,34048.96 15186.07,34051.12 15168.42,34054.69 15151.12,34059.67 15134.27,34066.01 15117.98,34073.68 15102.36,34082.63 15087.50,34092.79 15073.50,34104.11 15060.45,34116.52 15048.44,34129.93 15037.47,34144.33 13428.25,36443.21">
-        <lane id="e43_0" index="0" allow="ship" speed="8.00" length="3510.19" width="20.44" shape="15730.46,34453.47 15352.35,34075.37 15348.84,34072.12 15345.33,34069.35 15341.61,34066.87 15337.70,34064.68 15333.64,34062.81 15329.44,34061.26 15325.13,34060.04 15320.74,34059.17 15316.30,34058.64 15311.53,34058.46 15222.24,34058.46 15204.76,34059.16 15187.70,34061.21 15170.86,34064.63 15154.34,34069.38 15138.26,34075.43 15122.71,34082.75 15107.79,34091.29 15093.61,34101.00 15080.25,34111.80 15067.79,34123.64 15056.32,34136.44 15045.73,34150.36 13535.24,36308.20"/>
+    <edge id="e43" from="n74" to="n39" priority="1" shape="15313.37,33910.75 15224.79,34048.13 15203.94,34048.96 15186.07,34051.12 15168.42,34054.69 15151.12,34059.67 15134.27,34066.01 15117.98,34073.68 15102.36,34082.63 15087.50,34092.79 15073.50,34104.11 15060.45,34116.52 15048.44,34129.93 15037.47,34144.33 13428.25,36443.21">
+        <lane id="e43_0" index="0" allow="ship" speed="8.00" length="2891.12" width="20.44" shape="15253.28,34022.80 15230.50,34058.13 15204.76,34059.16 15187.70,34061.21 15170.86,34064.63 15154.34,34069.38 15138.26,34075.43 15122.71,34082.75 15107.79,34091.29 15093.61,34101.00 15080.25,34111.80 15067.79,34123.64 15056.32,34136.44 15045.73,34150.36 13535.24,36308.20"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="81.8"/>
     </edge>
     <edge id="e44" from="n26" to="n40" priority="1" shape="15830.06,34513.72 16069.78,34753.43">
-        <lane id="e44_0" index="0" allow="ship" speed="8.00" length="162.48" width="50.00" shape="15927.57,34575.87 16042.46,34690.76"/>
+        <lane id="e44_0" index="0" allow="ship" speed="8.00" length="162.58" width="50.00" shape="15927.50,34575.80 16042.46,34690.76"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="534.4"/>
@@ -2106,8 +2202,8 @@
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="74.8"/>
     </edge>
-    <edge id="e70" from="n60" to="n65" priority="1" shape="10069.01,53472.54 6952.71,53712.26">
-        <lane id="e70_0" index="0" allow="ship" speed="8.00" length="2553.06" width="50.00" shape="9748.76,53522.25 7203.22,53718.06"/>
+    <edge id="e70" from="n60" to="n75" priority="1" shape="10069.01,53472.54 7451.23,53673.91">
+        <lane id="e70_0" index="0" allow="ship" speed="8.00" length="2138.69" width="50.00" shape="9748.76,53522.25 7616.36,53686.28"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="5.40"/>
         <param key="water_width_m" value="1680.9"/>
@@ -2119,31 +2215,31 @@
         <param key="water_width_m" value="817.9"/>
     </edge>
     <edge id="e72" from="n64" to="n66" priority="1" shape="12713.76,53451.24 12868.02,53605.50 12891.29,53630.81 12912.51,53658.19 12931.36,53687.25 12947.71,53717.80 12961.43,53749.60 12972.44,53782.45 12980.59,53815.84 13421.99,56022.83 13426.75,56052.12 13429.40,56081.91 13429.88,56111.81 13428.20,56141.67 13424.38,56171.10 13196.68,57537.30">
-        <lane id="e72_0" index="0" allow="ship" speed="8.00" length="3575.97" width="50.00" shape="12951.64,53672.57 12952.91,53674.53 12970.25,53706.93 12984.80,53740.66 12996.48,53775.50 13005.00,53810.43 13446.59,56018.37 13451.57,56049.01 13454.38,56080.60 13454.89,56112.31 13453.11,56143.98 13449.12,56174.76 13281.67,57179.46"/>
+        <lane id="e72_0" index="0" allow="ship" speed="8.00" length="3574.12" width="50.00" shape="12951.64,53672.57 12952.91,53674.53 12970.25,53706.93 12984.80,53740.66 12996.48,53775.50 13005.00,53810.43 13446.59,56018.37 13451.57,56049.01 13454.38,56080.60 13454.89,56112.31 13453.11,56143.98 13449.12,56174.76 13281.97,57177.63"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="610.4"/>
     </edge>
-    <edge id="e73" from="n65" to="n67" priority="1" shape="6953.80,53687.46 9704.19,54145.86 9735.26,54152.29 9765.98,54161.17 9795.91,54172.40 9824.89,54185.92 9852.73,54201.64 9879.27,54219.47 9904.35,54239.31 9927.64,54260.86 9959.91,54293.12 9981.72,54316.72 10001.78,54342.16 10019.77,54369.09 10035.60,54397.35 10049.16,54426.77 10060.37,54457.15 10069.16,54488.33 10075.48,54520.10 10079.29,54552.26 10080.55,54584.38 10080.55,55212.36 10079.29,55244.48 10075.48,55276.65 10069.16,55308.42 10060.37,55339.59 10049.16,55369.98 10035.60,55399.39 10019.77,55427.65 10001.78,55454.58 9981.72,55480.02 9959.91,55503.63 9235.01,56228.52 9211.41,56250.34 9185.97,56270.39 9159.04,56288.39 9130.78,56304.21 9101.36,56317.77 9070.98,56328.99 9039.80,56337.78 9008.03,56344.10 8975.87,56347.90 8943.75,56349.17 8150.33,56349.17">
-        <lane id="e73_0" index="0" allow="ship" speed="8.00" length="6329.42" width="50.00" shape="7202.68,53703.60 9708.77,54121.28 9741.27,54128.00 9773.85,54137.42 9805.60,54149.34 9836.34,54163.67 9865.87,54180.35 9894.02,54199.26 9920.62,54220.30 9944.98,54242.84 9977.93,54275.79 10000.75,54300.47 10022.02,54327.45 10041.10,54356.02 10057.89,54385.99 10072.27,54417.19 10084.17,54449.42 10093.49,54482.49 10100.19,54516.18 10104.23,54550.30 10105.55,54583.89 10105.55,55212.85 10104.23,55246.45 10100.19,55280.56 10093.49,55314.26 10084.16,55347.32 10072.27,55379.55 10057.89,55410.75 10041.10,55440.73 10022.02,55469.29 10000.75,55496.27 9977.93,55520.96 9252.34,56246.54 9227.66,56269.36 9200.68,56290.63 9172.11,56309.72 9142.14,56326.51 9110.94,56340.89 9078.71,56352.78 9045.64,56362.11 9011.95,56368.81 8977.83,56372.85 8944.24,56374.17 8153.26,56374.17"/>
+    <edge id="e73" from="n75" to="n76" priority="1" shape="7452.97,53649.24 9704.50,54145.93 9735.26,54152.29 9765.98,54161.17 9795.91,54172.40 9824.89,54185.92 9852.73,54201.64 9879.27,54219.47 9904.35,54239.31 9927.64,54260.86 9959.91,54293.12 9981.72,54316.72 10001.78,54342.16 10019.77,54369.09 10035.60,54397.35 10049.16,54426.77 10060.37,54457.15 10069.16,54488.33 10075.48,54520.10 10079.29,54552.26 10080.55,54584.38 10080.55,55212.36 10079.29,55244.48 10075.48,55276.65 10069.16,55308.42 10060.37,55339.59 10049.16,55369.98 10035.60,55399.39 10019.77,55427.65 10001.78,55454.58 9981.72,55480.02 9959.91,55503.63 9235.01,56228.52 9211.41,56250.34 9185.97,56270.39 9159.04,56288.39 9130.78,56304.21 9101.36,56317.77 9070.98,56328.99 9039.80,56337.78 9008.03,56344.10 8975.87,56347.90 8943.75,56349.17 8695.33,56349.17">
+        <lane id="e73_0" index="0" allow="ship" speed="8.00" length="5211.39" width="50.00" shape="7615.40,53659.47 9709.73,54121.48 9741.27,54128.00 9773.85,54137.42 9805.60,54149.34 9836.34,54163.67 9865.87,54180.35 9894.02,54199.26 9920.62,54220.30 9944.98,54242.84 9977.93,54275.79 10000.75,54300.47 10022.02,54327.45 10041.10,54356.02 10057.89,54385.99 10072.27,54417.19 10084.17,54449.42 10093.49,54482.49 10100.19,54516.18 10104.23,54550.30 10105.55,54583.89 10105.55,55212.85 10104.23,55246.45 10100.19,55280.56 10093.49,55314.26 10084.16,55347.32 10072.27,55379.55 10057.89,55410.75 10041.10,55440.73 10022.02,55469.29 10000.75,55496.27 9977.93,55520.96 9252.34,56246.54 9227.66,56269.36 9200.68,56290.63 9172.11,56309.72 9142.14,56326.51 9110.94,56340.89 9078.71,56352.78 9045.64,56362.11 9011.95,56368.81 8977.83,56372.85 8944.24,56374.17 8874.33,56374.17"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="e74" from="n65" to="n68" priority="1" shape="6954.43,53703.82 6268.31,54161.23 6247.10,54176.41 6226.99,54192.89 6207.96,54210.71 5873.82,54544.85 5852.69,54567.71 5833.48,54592.07 5816.24,54617.87 5801.08,54644.94 5788.09,54673.12 5777.35,54702.23 5768.93,54732.09 5762.88,54762.53 5759.23,54793.34 5758.01,54824.44 5758.01,55212.21 5756.76,55243.88 5753.03,55275.45 5746.83,55306.63 5738.20,55337.22 5727.19,55367.04 5713.89,55395.91 5698.35,55423.65 5680.69,55450.08 5661.01,55475.04 5639.50,55498.31 5277.16,55860.65">
-        <lane id="e74_0" index="0" allow="ship" speed="8.00" length="2536.17" width="19.34" shape="6655.60,53914.66 6273.80,54169.19 6252.98,54184.09 6233.37,54200.16 6214.68,54217.66 5880.79,54551.56 5860.05,54573.99 5841.31,54597.76 5824.49,54622.93 5809.70,54649.34 5797.03,54676.82 5786.56,54705.22 5778.34,54734.35 5772.43,54764.04 5768.88,54794.10 5767.68,54824.63 5767.68,55212.40 5766.41,55244.64 5762.59,55276.96 5756.24,55308.88 5747.40,55340.21 5736.14,55370.75 5722.51,55400.30 5706.61,55428.70 5688.52,55455.76 5668.37,55481.33 5646.47,55505.02 5284.00,55867.49"/>
+        <lane id="e74_0" index="0" allow="ship" speed="8.00" length="2650.42" width="19.34" shape="6750.66,53851.29 6273.80,54169.19 6252.98,54184.09 6233.37,54200.16 6214.68,54217.66 5880.79,54551.56 5860.05,54573.99 5841.31,54597.76 5824.49,54622.93 5809.70,54649.34 5797.03,54676.82 5786.56,54705.22 5778.34,54734.35 5772.43,54764.04 5768.88,54794.10 5767.68,54824.63 5767.68,55212.40 5766.41,55244.64 5762.59,55276.96 5756.24,55308.88 5747.40,55340.21 5736.14,55370.75 5722.51,55400.30 5706.61,55428.70 5688.52,55455.76 5668.37,55481.33 5646.47,55505.02 5284.00,55867.49"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="77.4"/>
     </edge>
-    <edge id="e75" from="n67" to="n66" priority="1" shape="8153.22,56324.50 13187.25,57523.08">
-        <lane id="e75_0" index="0" allow="ship" speed="8.00" length="4804.87" width="50.00" shape="8161.87,56300.86 12836.07,57413.77"/>
+    <edge id="e75" from="n76" to="n66" priority="1" shape="8698.55,56324.59 13187.58,57523.17">
+        <lane id="e75_0" index="0" allow="ship" speed="8.00" length="4101.19" width="50.00" shape="8875.33,56345.91 12837.72,57403.88"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="3.60"/>
         <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="e76" from="n66" to="n69" priority="1" shape="13196.53,57532.43 13915.68,60648.73">
-        <lane id="e76_0" index="0" allow="ship" speed="8.00" length="2524.80" width="50.00" shape="13297.06,57856.90 13864.79,60317.04"/>
+        <lane id="e76_0" index="0" allow="ship" speed="8.00" length="2525.97" width="50.00" shape="13296.80,57855.76 13864.79,60317.04"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="610.4"/>
@@ -2161,11 +2257,41 @@
         <param key="vw.least_depth_m" value="18.20"/>
         <param key="water_width_m" value="484.6"/>
     </edge>
+    <edge id="e79" from="n17" to="n72" priority="1" shape="17496.25,23736.55 17403.40,23504.43">
+        <lane id="e79_0" index="0" allow="ship" speed="8.00" length="86.80" width="12.85" shape="17460.61,23664.75 17428.37,23584.16"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="9.10"/>
+        <param key="water_width_m" value="51.4"/>
+    </edge>
     <edge id="e8" from="n9" to="n10" priority="1" shape="4563.43,13418.76 4803.15,13658.47">
         <lane id="e8_0" index="0" allow="ship" speed="8.00" length="200.12" width="50.00" shape="4581.11,13401.08 4722.62,13542.58"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="9.10"/>
         <param key="water_width_m" value="665.3"/>
+    </edge>
+    <edge id="e80" from="n21" to="n73" priority="1" shape="6460.00,25894.94 6386.33,25471.30">
+        <lane id="e80_0" index="0" allow="ship" speed="8.00" length="255.23" width="50.00" shape="6429.81,25867.26 6386.08,25615.80"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="9.10"/>
+        <param key="water_width_m" value="705.8"/>
+    </edge>
+    <edge id="e81" from="n26" to="n74" priority="1" shape="15816.71,34526.31 15304.57,33911.74">
+        <lane id="e81_0" index="0" allow="ship" speed="8.00" length="563.25" width="23.47" shape="15735.49,34447.17 15374.91,34014.48"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
+        <param key="water_width_m" value="93.9"/>
+    </edge>
+    <edge id="e82" from="n65" to="n75" priority="1" shape="6950.79,53687.33 7449.32,53648.98">
+        <lane id="e82_0" index="0" allow="ship" speed="8.00" length="229.67" width="50.00" shape="7053.27,53654.37 7282.26,53636.76"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="5.40"/>
+        <param key="water_width_m" value="1680.9"/>
+    </edge>
+    <edge id="e83" from="n67" to="n76" priority="1" shape="8150.33,56324.17 8695.33,56324.17">
+        <lane id="e83_0" index="0" allow="ship" speed="8.00" length="364.15" width="50.00" shape="8150.33,56299.17 8514.47,56299.17"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="3.60"/>
+        <param key="water_width_m" value="292.3"/>
     </edge>
     <edge id="e9" from="n10" to="n6" priority="1" shape="4794.31,13654.81 9828.33,13654.81">
         <lane id="e9_0" index="0" allow="ship" speed="8.00" length="4612.99" width="50.00" shape="4993.05,13629.81 9606.03,13629.81"/>
@@ -2183,7 +2309,7 @@
     <junction id="n10" type="unregulated" x="4794.31" y="13667.31" incLanes="-e10_0 -e9_0 e8_0" intLanes=":n10_0_0 :n10_1_0 :n10_2_0 :n10_3_0 :n10_4_0 :n10_5_0 :n10_6_0 :n10_7_0 :n10_8_0" shape="4795.62,13875.64 4914.63,13837.39 4993.05,13729.81 4993.05,13604.81 4740.29,13524.91 4651.91,13613.29 4680.74,13658.40 4727.53,13742.17 4772.43,13827.09" radius="113.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n11" type="unregulated" x="6951.75" y="20379.34" incLanes="e20_0 e10_0 e22_0 -e24_0" intLanes=":n11_0_0 :n11_1_0 :n11_2_0 :n11_3_0 :n11_4_0 :n11_5_0 :n11_6_0 :n11_7_0 :n11_8_0 :n11_9_0 :n11_10_0 :n11_11_0 :n11_12_0 :n11_13_0 :n11_14_0 :n11_15_0" shape="7313.79,20362.91 7286.67,20240.89 6893.21,19992.98 6774.21,20031.23 6566.01,20316.84 6566.01,20441.84 6857.59,20740.72 6982.12,20751.54" radius="300.00">
+    <junction id="n11" type="unregulated" x="6951.75" y="20379.34" incLanes="e20_0 e10_0 e22_0 -e24_0" intLanes=":n11_0_0 :n11_1_0 :n11_2_0 :n11_3_0 :n11_4_0 :n11_5_0 :n11_6_0 :n11_7_0 :n11_8_0 :n11_9_0 :n11_10_0 :n11_11_0 :n11_12_0 :n11_13_0 :n11_14_0 :n11_15_0" shape="7313.79,20362.91 7286.67,20240.89 6893.21,19992.98 6774.21,20031.23 6566.01,20316.84 6566.01,20441.84 6849.68,20740.09 6973.95,20753.59" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n12" type="unregulated" x="9828.33" y="14146.74" incLanes="-e12_0 e11_0 -e13_0" intLanes=":n12_0_0 :n12_1_0 :n12_2_0 :n12_3_0 :n12_4_0 :n12_5_0 :n12_6_0 :n12_7_0 :n12_8_0" shape="9969.26,14315.81 10038.60,14211.80 9890.83,13953.49 9765.83,13953.49 9634.91,14251.77 9723.30,14340.16" radius="159.80">
@@ -2198,10 +2324,10 @@
     <junction id="n15" type="unregulated" x="9109.19" y="19899.91" incLanes="-e21_0 e14_0 -e20_0" intLanes=":n15_0_0 :n15_1_0 :n15_2_0 :n15_3_0 :n15_4_0 :n15_5_0 :n15_6_0 :n15_7_0 :n15_8_0" shape="9181.37,20253.58 9263.64,20226.16 9235.37,20111.37 9180.52,19880.12 9126.22,19648.72 9099.64,19533.48 8977.07,19558.00 8743.05,19917.25 8770.16,20039.28" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n16" type="unregulated" x="17259.51" y="16783.61" incLanes="-e17_0 e15_0 -e16_0" intLanes=":n16_0_0 :n16_1_0 :n16_2_0 :n16_3_0 :n16_4_0 :n16_5_0 :n16_6_0 :n16_7_0 :n16_8_0" shape="17210.74,17182.86 17335.67,17178.56 17535.05,16596.47 17446.66,16508.08 17353.21,16576.05 17163.17,16709.18 16972.26,16841.09 16876.18,16905.40 16932.08,17017.21" radius="300.00">
+    <junction id="n16" type="unregulated" x="17259.51" y="16783.61" incLanes="-e17_0 e15_0 -e16_0" intLanes=":n16_0_0 :n16_1_0 :n16_2_0 :n16_3_0 :n16_4_0 :n16_5_0 :n16_6_0 :n16_7_0 :n16_8_0" shape="17205.74,17183.58 17330.71,17180.85 17534.71,16596.80 17446.33,16508.41 17352.74,16576.42 17162.40,16709.65 16971.18,16841.66 16874.96,16906.01 16930.86,17017.82" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n17" type="unregulated" x="17499.23" y="23735.36" incLanes="-e26_0 e17_0 e19_0" intLanes=":n17_0_0 :n17_1_0 :n17_2_0 :n17_3_0 :n17_4_0 :n17_5_0 :n17_6_0 :n17_7_0 :n17_8_0" shape="17436.73,23896.23 17561.73,23896.23 17554.49,23524.20 17417.37,23573.95 17424.31,23630.58 17430.53,23734.42 17435.01,23838.60" radius="79.90">
+    <junction id="n17" type="unregulated" x="17499.23" y="23735.36" incLanes="-e26_0 -e79_0" intLanes=":n17_0_0 :n17_1_0 :n17_2_0 :n17_3_0" shape="17436.73,23815.26 17561.73,23815.26 17550.96,23782.97 17526.58,23734.56 17500.46,23686.49 17484.47,23655.21 17454.64,23667.14 17455.76,23696.56 17449.17,23740.53 17440.83,23784.83" radius="79.90">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n18" type="unregulated" x="14143.21" y="19180.77" incLanes="-e19_0 e18_0" intLanes=":n18_0_0 :n18_1_0 :n18_2_0 :n18_3_0" shape="14296.23,19439.24 14322.96,19421.42 14275.09,19332.85 14182.35,19156.66 14089.79,18980.34 14042.49,18891.41 13935.30,18955.72 13995.17,19037.39 14115.39,19197.72 14235.79,19357.93" radius="300.00">
@@ -2216,7 +2342,7 @@
     <junction id="n20" type="unregulated" x="5513.46" y="20379.34" incLanes="-e23_0 -e22_0" intLanes=":n20_0_0 :n20_1_0 :n20_2_0 :n20_3_0" shape="5464.61,20463.26 5587.76,20441.84 5587.76,20316.84" radius="300.00">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n21" type="unregulated" x="6472.32" y="25892.80" incLanes="e24_0 e23_0 -e31_0" intLanes=":n21_0_0 :n21_1_0 :n21_2_0 :n21_3_0 :n21_4_0 :n21_5_0 :n21_6_0 :n21_7_0 :n21_8_0" shape="6564.82,25550.53 6353.78,25575.98 6193.05,26083.68 6281.44,26172.07 6332.87,26070.99 6428.95,25864.01 6522.11,25655.66" radius="300.00">
+    <junction id="n21" type="unregulated" x="6472.32" y="25892.80" incLanes="-e80_0 -e31_0" intLanes=":n21_0_0 :n21_1_0 :n21_2_0 :n21_3_0" shape="6528.34,25850.13 6405.18,25871.55 6493.57,25959.93 6512.95,25935.87 6525.20,25909.54 6530.33,25880.96" radius="143.30">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n22" type="unregulated" x="38354.48" y="20858.77" incLanes="-e25_0" intLanes=":n22_0_0" shape="38354.48,20871.27 38354.48,20796.27 38354.48,20846.27" radius="145.00">
@@ -2231,7 +2357,7 @@
     <junction id="n25" type="unregulated" x="10787.20" y="27810.52" incLanes="-e37_0 e27_0 e36_0" intLanes=":n25_0_0 :n25_1_0 :n25_2_0 :n25_3_0 :n25_4_0 :n25_5_0 :n25_6_0 :n25_7_0 :n25_8_0" shape="10724.70,28112.72 10849.70,28112.72 10849.70,27508.32 10724.70,27508.32 10485.00,27748.02 10485.00,27873.02" radius="239.70">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n26" type="unregulated" x="15821.22" y="34522.56" incLanes="-e44_0 e28_0 -e43_0" intLanes=":n26_0_0 :n26_1_0 :n26_2_0 :n26_3_0 :n26_4_0 :n26_5_0 :n26_6_0 :n26_7_0 :n26_8_0" shape="15856.86,34646.58 15945.25,34558.19 15912.60,34531.04 15856.82,34487.09 15801.35,34442.85 15769.65,34414.84 15723.18,34460.65 15749.04,34494.67 15831.00,34612.56" radius="113.00">
+    <junction id="n26" type="unregulated" x="15821.22" y="34522.56" incLanes="-e44_0 -e81_0" intLanes=":n26_0_0 :n26_1_0 :n26_2_0 :n26_3_0" shape="15856.79,34646.51 15945.17,34558.12 15912.84,34531.33 15857.73,34488.19 15802.95,34444.77 15771.55,34417.12 15726.47,34454.69 15751.10,34490.28 15791.00,34551.17 15831.22,34611.78" radius="113.00">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n27" type="unregulated" x="21814.11" y="28050.24" incLanes="-e38_0 e29_0" intLanes=":n27_0_0 :n27_1_0 :n27_2_0 :n27_3_0" shape="22141.35,28071.99 22141.35,28028.49 21696.47,27844.22 21608.09,27932.60" radius="260.60">
@@ -2360,13 +2486,13 @@
     <junction id="n64" type="unregulated" x="12704.92" y="53460.08" incLanes="-e72_0 e69_0 e71_0" intLanes=":n64_0_0 :n64_1_0 :n64_2_0 :n64_3_0 :n64_4_0 :n64_5_0 :n64_6_0 :n64_7_0 :n64_8_0" shape="12877.57,53745.68 12969.81,53654.64 12926.39,53560.38 12843.94,53371.58 12763.51,53182.05 12726.20,53085.61 12601.96,53099.41 12335.09,53397.58 12335.09,53522.58" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n65" type="unregulated" x="6951.75" y="53699.79" incLanes="-e73_0 e70_0 -e74_0" intLanes=":n65_0_0 :n65_1_0 :n65_2_0 :n65_3_0 :n65_4_0 :n65_5_0 :n65_6_0 :n65_7_0 :n65_8_0" shape="7206.50,53805.62 7199.47,53618.05 7103.55,53658.23 6915.26,53745.78 6727.75,53835.58 6634.15,53882.47 6660.97,53922.71 6751.51,53897.98 6932.29,53857.42 7113.78,53820.23" radius="300.00">
+    <junction id="n65" type="unregulated" x="6951.75" y="53699.79" incLanes="-e82_0 -e74_0" intLanes=":n65_0_0 :n65_1_0 :n65_2_0 :n65_3_0" shape="7060.94,53754.08 7051.35,53629.45 6993.42,53657.94 6888.73,53719.79 6784.81,53783.89 6729.20,53819.10 6756.02,53859.33 6808.94,53837.31 6906.93,53802.23 7005.70,53769.39" radius="166.70">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n66" type="unregulated" x="13184.35" y="57535.24" incLanes="-e76_0 e72_0 e75_0" intLanes=":n66_0_0 :n66_1_0 :n66_2_0 :n66_3_0 :n66_4_0 :n66_5_0 :n66_6_0 :n66_7_0 :n66_8_0" shape="13199.63,57879.38 13321.42,57851.27 13316.12,57740.14 13310.23,57517.53 13306.16,57294.88 13306.33,57183.57 13183.03,57163.02 12841.87,57389.45 12812.91,57511.05" radius="300.00">
+    <junction id="n66" type="unregulated" x="13184.35" y="57535.24" incLanes="-e76_0 e72_0 e75_0" intLanes=":n66_0_0 :n66_1_0 :n66_2_0 :n66_3_0 :n66_4_0 :n66_5_0 :n66_6_0 :n66_7_0 :n66_8_0" shape="13199.36,57878.25 13321.16,57850.14 13315.94,57738.89 13310.25,57516.05 13306.38,57293.16 13306.63,57181.74 13183.33,57161.19 12844.16,57379.72 12811.92,57500.49" radius="300.00">
         <param key="kind" value="terminal:deep_water"/>
     </junction>
-    <junction id="n67" type="unregulated" x="8150.33" y="56336.67" incLanes="-e75_0 e73_0" intLanes=":n67_0_0 :n67_1_0 :n67_2_0 :n67_3_0" shape="8135.85,56397.47 8164.80,56275.86 8150.33,56399.17 8150.33,56274.17" radius="73.10">
+    <junction id="n67" type="unregulated" x="8150.33" y="56336.67" incLanes="-e83_0" intLanes=":n67_0_0" shape="8150.33,56324.17 8150.33,56399.17 8150.33,56349.17" radius="73.10">
         <param key="kind" value="terminal:FAIRWY"/>
     </junction>
     <junction id="n68" type="unregulated" x="5273.74" y="55857.23" incLanes="e74_0" intLanes=":n68_0_0" shape="5270.32,55853.81 5290.84,55874.33 5277.16,55860.65" radius="133.80">
@@ -2383,6 +2509,21 @@
     </junction>
     <junction id="n71" type="unregulated" x="16060.94" y="65445.85" incLanes="e78_0" intLanes=":n71_0_0" shape="16048.81,65448.89 16121.57,65430.69 16073.06,65442.82" radius="189.30">
         <param key="kind" value="terminal:deep_water"/>
+    </junction>
+    <junction id="n72" type="unregulated" x="17406.38" y="23503.24" incLanes="e79_0 e17_0 e19_0" intLanes=":n72_0_0 :n72_1_0 :n72_2_0 :n72_3_0 :n72_4_0 :n72_5_0 :n72_6_0 :n72_7_0 :n72_8_0" shape="17422.40,23586.55 17452.23,23574.62 17449.98,23510.77 17454.04,23391.05 17459.74,23271.01 17462.40,23206.16 17337.43,23208.89 17333.90,23218.93 17325.31,23223.79 17315.50,23222.68 17308.32,23214.83 17278.49,23226.76" radius="83.30">
+        <param key="kind" value="junction"/>
+    </junction>
+    <junction id="n73" type="unregulated" x="6398.64" y="25469.16" incLanes="e80_0 e24_0 e23_0" intLanes=":n73_0_0 :n73_1_0 :n73_2_0 :n73_3_0 :n73_4_0 :n73_5_0 :n73_6_0 :n73_7_0 :n73_8_0" shape="6361.45,25620.09 6484.60,25598.67 6481.43,25547.38 6478.84,25456.71 6477.55,25365.99 6478.31,25314.58 6312.35,25337.72" radius="143.30">
+        <param key="kind" value="junction"/>
+    </junction>
+    <junction id="n74" type="unregulated" x="15309.07" y="33907.98" incLanes="e81_0 e28_0 -e43_0" intLanes=":n74_0_0 :n74_1_0 :n74_2_0 :n74_3_0 :n74_4_0 :n74_5_0 :n74_6_0 :n74_7_0 :n74_8_0" shape="15365.89,34021.99 15410.97,33984.42 15264.02,33808.08 15218.94,33845.64 15218.92,34000.65 15261.87,34028.34 15286.14,34000.57 15311.75,33990.24 15338.41,33997.37" radius="88.00">
+        <param key="kind" value="junction"/>
+    </junction>
+    <junction id="n75" type="unregulated" x="7450.28" y="53661.45" incLanes="-e73_0 e70_0 e82_0" intLanes=":n75_0_0 :n75_1_0 :n75_2_0 :n75_3_0 :n75_4_0 :n75_5_0 :n75_6_0 :n75_7_0 :n75_8_0" shape="7619.12,53762.70 7612.76,53586.26 7280.34,53611.83 7289.93,53736.47 7348.45,53739.00 7454.72,53746.84 7560.89,53756.06" radius="166.70">
+        <param key="kind" value="junction"/>
+    </junction>
+    <junction id="n76" type="unregulated" x="8695.33" y="56336.67" incLanes="-e75_0 e73_0 e83_0" intLanes=":n76_0_0 :n76_1_0 :n76_2_0 :n76_3_0 :n76_4_0 :n76_5_0 :n76_6_0 :n76_7_0 :n76_8_0" shape="8871.69,56448.45 8877.87,56274.17 8514.47,56274.17 8514.47,56399.17 8577.44,56405.96 8693.40,56421.39 8809.20,56438.02" radius="181.70">
+        <param key="kind" value="junction"/>
     </junction>
     <junction id="n8" type="unregulated" x="18697.81" y="15585.03" incLanes="e7_0 -e15_0" intLanes=":n8_0_0 :n8_1_0 :n8_2_0 :n8_3_0" shape="18996.57,15549.12 18987.40,15503.28 18889.30,15514.33 18695.75,15534.77 18502.71,15556.58 18406.14,15571.75 18415.08,15717.37 18510.24,15684.61 18703.52,15628.72 18897.95,15575.09" radius="300.00">
         <param key="kind" value="terminal:open_water"/>
@@ -2438,9 +2579,8 @@
     <connection from="-e24" to="-e20" fromLane="0" toLane="0" via=":n11_14_0" dir="l" state="M"/>
     <connection from="-e24" to="e24" fromLane="0" toLane="0" via=":n11_15_0" dir="t" state="M"/>
     <connection from="-e25" to="e25" fromLane="0" toLane="0" via=":n22_0_0" dir="t" state="M"/>
-    <connection from="-e26" to="-e19" fromLane="0" toLane="0" via=":n17_0_0" dir="R" state="M"/>
-    <connection from="-e26" to="-e17" fromLane="0" toLane="0" via=":n17_1_0" dir="s" state="M"/>
-    <connection from="-e26" to="e26" fromLane="0" toLane="0" via=":n17_2_0" dir="t" state="M"/>
+    <connection from="-e26" to="e79" fromLane="0" toLane="0" via=":n17_0_0" dir="s" state="M"/>
+    <connection from="-e26" to="e26" fromLane="0" toLane="0" via=":n17_1_0" dir="t" state="M"/>
     <connection from="-e27" to="-e21" fromLane="0" toLane="0" via=":n19_0_0" dir="s" state="M"/>
     <connection from="-e27" to="e27" fromLane="0" toLane="0" via=":n19_1_0" dir="t" state="M"/>
     <connection from="-e28" to="-e26" fromLane="0" toLane="0" via=":n24_6_0" dir="s" state="M"/>
@@ -2453,9 +2593,8 @@
     <connection from="-e3" to="-e0" fromLane="0" toLane="0" via=":n1_7_0" dir="s" state="M"/>
     <connection from="-e3" to="e3" fromLane="0" toLane="0" via=":n1_8_0" dir="t" state="M"/>
     <connection from="-e30" to="e30" fromLane="0" toLane="0" via=":n28_0_0" dir="t" state="M"/>
-    <connection from="-e31" to="-e23" fromLane="0" toLane="0" via=":n21_6_0" dir="r" state="M"/>
-    <connection from="-e31" to="-e24" fromLane="0" toLane="0" via=":n21_7_0" dir="s" state="M"/>
-    <connection from="-e31" to="e31" fromLane="0" toLane="0" via=":n21_8_0" dir="t" state="M"/>
+    <connection from="-e31" to="e80" fromLane="0" toLane="0" via=":n21_2_0" dir="r" state="M"/>
+    <connection from="-e31" to="e31" fromLane="0" toLane="0" via=":n21_3_0" dir="t" state="M"/>
     <connection from="-e32" to="-e30" fromLane="0" toLane="0" via=":n29_6_0" dir="s" state="M"/>
     <connection from="-e32" to="e33" fromLane="0" toLane="0" via=":n29_7_0" dir="l" state="M"/>
     <connection from="-e32" to="e32" fromLane="0" toLane="0" via=":n29_8_0" dir="t" state="M"/>
@@ -2487,12 +2626,11 @@
     <connection from="-e41" to="e41" fromLane="0" toLane="0" via=":n34_8_0" dir="t" state="M"/>
     <connection from="-e42" to="-e41" fromLane="0" toLane="0" via=":n37_2_0" dir="s" state="M"/>
     <connection from="-e42" to="e42" fromLane="0" toLane="0" via=":n37_3_0" dir="t" state="M"/>
-    <connection from="-e43" to="e44" fromLane="0" toLane="0" via=":n26_6_0" dir="s" state="M"/>
-    <connection from="-e43" to="-e28" fromLane="0" toLane="0" via=":n26_7_0" dir="r" state="M"/>
-    <connection from="-e43" to="e43" fromLane="0" toLane="0" via=":n26_8_0" dir="t" state="M"/>
-    <connection from="-e44" to="e43" fromLane="0" toLane="0" via=":n26_0_0" dir="s" state="M"/>
-    <connection from="-e44" to="-e28" fromLane="0" toLane="0" via=":n26_1_0" dir="s" state="M"/>
-    <connection from="-e44" to="e44" fromLane="0" toLane="0" via=":n26_2_0" dir="t" state="M"/>
+    <connection from="-e43" to="-e28" fromLane="0" toLane="0" via=":n74_6_0" dir="r" state="M"/>
+    <connection from="-e43" to="-e81" fromLane="0" toLane="0" via=":n74_7_0" dir="l" state="M"/>
+    <connection from="-e43" to="e43" fromLane="0" toLane="0" via=":n74_8_0" dir="t" state="M"/>
+    <connection from="-e44" to="e81" fromLane="0" toLane="0" via=":n26_0_0" dir="s" state="M"/>
+    <connection from="-e44" to="e44" fromLane="0" toLane="0" via=":n26_1_0" dir="t" state="M"/>
     <connection from="-e45" to="-e44" fromLane="0" toLane="0" via=":n40_0_0" dir="l" state="M"/>
     <connection from="-e45" to="e45" fromLane="0" toLane="0" via=":n40_1_0" dir="t" state="M"/>
     <connection from="-e46" to="e47" fromLane="0" toLane="0" via=":n38_3_0" dir="r" state="M"/>
@@ -2566,14 +2704,14 @@
     <connection from="-e72" to="-e71" fromLane="0" toLane="0" via=":n64_0_0" dir="r" state="M"/>
     <connection from="-e72" to="-e69" fromLane="0" toLane="0" via=":n64_1_0" dir="s" state="M"/>
     <connection from="-e72" to="e72" fromLane="0" toLane="0" via=":n64_2_0" dir="t" state="M"/>
-    <connection from="-e73" to="e74" fromLane="0" toLane="0" via=":n65_0_0" dir="s" state="M"/>
-    <connection from="-e73" to="-e70" fromLane="0" toLane="0" via=":n65_1_0" dir="l" state="M"/>
-    <connection from="-e73" to="e73" fromLane="0" toLane="0" via=":n65_2_0" dir="t" state="M"/>
-    <connection from="-e74" to="-e70" fromLane="0" toLane="0" via=":n65_6_0" dir="s" state="M"/>
-    <connection from="-e74" to="e73" fromLane="0" toLane="0" via=":n65_7_0" dir="L" state="M"/>
-    <connection from="-e74" to="e74" fromLane="0" toLane="0" via=":n65_8_0" dir="t" state="M"/>
-    <connection from="-e75" to="-e73" fromLane="0" toLane="0" via=":n67_0_0" dir="l" state="M"/>
-    <connection from="-e75" to="e75" fromLane="0" toLane="0" via=":n67_1_0" dir="t" state="M"/>
+    <connection from="-e73" to="-e82" fromLane="0" toLane="0" via=":n75_0_0" dir="s" state="M"/>
+    <connection from="-e73" to="-e70" fromLane="0" toLane="0" via=":n75_1_0" dir="l" state="M"/>
+    <connection from="-e73" to="e73" fromLane="0" toLane="0" via=":n75_2_0" dir="t" state="M"/>
+    <connection from="-e74" to="e82" fromLane="0" toLane="0" via=":n65_2_0" dir="s" state="M"/>
+    <connection from="-e74" to="e74" fromLane="0" toLane="0" via=":n65_3_0" dir="t" state="M"/>
+    <connection from="-e75" to="-e83" fromLane="0" toLane="0" via=":n76_0_0" dir="s" state="M"/>
+    <connection from="-e75" to="-e73" fromLane="0" toLane="0" via=":n76_1_0" dir="l" state="M"/>
+    <connection from="-e75" to="e75" fromLane="0" toLane="0" via=":n76_2_0" dir="t" state="M"/>
     <connection from="-e76" to="-e75" fromLane="0" toLane="0" via=":n66_0_0" dir="r" state="M"/>
     <connection from="-e76" to="-e72" fromLane="0" toLane="0" via=":n66_1_0" dir="s" state="M"/>
     <connection from="-e76" to="e76" fromLane="0" toLane="0" via=":n66_2_0" dir="t" state="M"/>
@@ -2583,7 +2721,16 @@
     <connection from="-e78" to="e77" fromLane="0" toLane="0" via=":n69_0_0" dir="r" state="M"/>
     <connection from="-e78" to="-e76" fromLane="0" toLane="0" via=":n69_1_0" dir="s" state="M"/>
     <connection from="-e78" to="e78" fromLane="0" toLane="0" via=":n69_2_0" dir="t" state="M"/>
+    <connection from="-e79" to="e26" fromLane="0" toLane="0" via=":n17_2_0" dir="s" state="M"/>
+    <connection from="-e79" to="e79" fromLane="0" toLane="0" via=":n17_3_0" dir="t" state="M"/>
     <connection from="-e8" to="e8" fromLane="0" toLane="0" via=":n9_0_0" dir="t" state="M"/>
+    <connection from="-e80" to="e31" fromLane="0" toLane="0" via=":n21_0_0" dir="l" state="M"/>
+    <connection from="-e80" to="e80" fromLane="0" toLane="0" via=":n21_1_0" dir="t" state="M"/>
+    <connection from="-e81" to="e44" fromLane="0" toLane="0" via=":n26_2_0" dir="s" state="M"/>
+    <connection from="-e81" to="e81" fromLane="0" toLane="0" via=":n26_3_0" dir="t" state="M"/>
+    <connection from="-e82" to="e74" fromLane="0" toLane="0" via=":n65_0_0" dir="s" state="M"/>
+    <connection from="-e82" to="e82" fromLane="0" toLane="0" via=":n65_1_0" dir="t" state="M"/>
+    <connection from="-e83" to="e83" fromLane="0" toLane="0" via=":n67_0_0" dir="t" state="M"/>
     <connection from="-e9" to="e10" fromLane="0" toLane="0" via=":n10_3_0" dir="r" state="M"/>
     <connection from="-e9" to="-e8" fromLane="0" toLane="0" via=":n10_4_0" dir="l" state="M"/>
     <connection from="-e9" to="e9" fromLane="0" toLane="0" via=":n10_5_0" dir="t" state="M"/>
@@ -2613,14 +2760,14 @@
     <connection from="e16" to="e18" fromLane="0" toLane="0" via=":n13_3_0" dir="r" state="M"/>
     <connection from="e16" to="-e12" fromLane="0" toLane="0" via=":n13_4_0" dir="l" state="M"/>
     <connection from="e16" to="-e16" fromLane="0" toLane="0" via=":n13_5_0" dir="t" state="M"/>
-    <connection from="e17" to="e26" fromLane="0" toLane="0" via=":n17_3_0" dir="s" state="M"/>
-    <connection from="e17" to="-e19" fromLane="0" toLane="0" via=":n17_4_0" dir="l" state="M"/>
-    <connection from="e17" to="-e17" fromLane="0" toLane="0" via=":n17_5_0" dir="t" state="M"/>
+    <connection from="e17" to="-e79" fromLane="0" toLane="0" via=":n72_3_0" dir="s" state="M"/>
+    <connection from="e17" to="-e19" fromLane="0" toLane="0" via=":n72_4_0" dir="l" state="M"/>
+    <connection from="e17" to="-e17" fromLane="0" toLane="0" via=":n72_5_0" dir="t" state="M"/>
     <connection from="e18" to="e19" fromLane="0" toLane="0" via=":n18_2_0" dir="s" state="M"/>
     <connection from="e18" to="-e18" fromLane="0" toLane="0" via=":n18_3_0" dir="t" state="M"/>
-    <connection from="e19" to="-e17" fromLane="0" toLane="0" via=":n17_6_0" dir="r" state="M"/>
-    <connection from="e19" to="e26" fromLane="0" toLane="0" via=":n17_7_0" dir="s" state="M"/>
-    <connection from="e19" to="-e19" fromLane="0" toLane="0" via=":n17_8_0" dir="t" state="M"/>
+    <connection from="e19" to="-e17" fromLane="0" toLane="0" via=":n72_6_0" dir="r" state="M"/>
+    <connection from="e19" to="-e79" fromLane="0" toLane="0" via=":n72_7_0" dir="s" state="M"/>
+    <connection from="e19" to="-e19" fromLane="0" toLane="0" via=":n72_8_0" dir="t" state="M"/>
     <connection from="e2" to="-e0" fromLane="0" toLane="0" via=":n1_3_0" dir="r" state="M"/>
     <connection from="e2" to="e3" fromLane="0" toLane="0" via=":n1_4_0" dir="l" state="M"/>
     <connection from="e2" to="-e2" fromLane="0" toLane="0" via=":n1_5_0" dir="t" state="M"/>
@@ -2634,12 +2781,12 @@
     <connection from="e22" to="-e20" fromLane="0" toLane="0" via=":n11_9_0" dir="s" state="M"/>
     <connection from="e22" to="e24" fromLane="0" toLane="0" via=":n11_10_0" dir="l" state="M"/>
     <connection from="e22" to="-e22" fromLane="0" toLane="0" via=":n11_11_0" dir="t" state="M"/>
-    <connection from="e23" to="-e24" fromLane="0" toLane="0" via=":n21_3_0" dir="r" state="M"/>
-    <connection from="e23" to="e31" fromLane="0" toLane="0" via=":n21_4_0" dir="l" state="M"/>
-    <connection from="e23" to="-e23" fromLane="0" toLane="0" via=":n21_5_0" dir="t" state="M"/>
-    <connection from="e24" to="e31" fromLane="0" toLane="0" via=":n21_0_0" dir="s" state="M"/>
-    <connection from="e24" to="-e23" fromLane="0" toLane="0" via=":n21_1_0" dir="l" state="M"/>
-    <connection from="e24" to="-e24" fromLane="0" toLane="0" via=":n21_2_0" dir="t" state="M"/>
+    <connection from="e23" to="-e80" fromLane="0" toLane="0" via=":n73_6_0" dir="s" state="M"/>
+    <connection from="e23" to="-e24" fromLane="0" toLane="0" via=":n73_7_0" dir="r" state="M"/>
+    <connection from="e23" to="-e23" fromLane="0" toLane="0" via=":n73_8_0" dir="t" state="M"/>
+    <connection from="e24" to="-e80" fromLane="0" toLane="0" via=":n73_3_0" dir="s" state="M"/>
+    <connection from="e24" to="-e23" fromLane="0" toLane="0" via=":n73_4_0" dir="l" state="M"/>
+    <connection from="e24" to="-e24" fromLane="0" toLane="0" via=":n73_5_0" dir="t" state="M"/>
     <connection from="e25" to="e34" fromLane="0" toLane="0" via=":n23_3_0" dir="r" state="M"/>
     <connection from="e25" to="-e33" fromLane="0" toLane="0" via=":n23_4_0" dir="l" state="M"/>
     <connection from="e25" to="-e25" fromLane="0" toLane="0" via=":n23_5_0" dir="t" state="M"/>
@@ -2649,9 +2796,9 @@
     <connection from="e27" to="e37" fromLane="0" toLane="0" via=":n25_3_0" dir="s" state="M"/>
     <connection from="e27" to="-e36" fromLane="0" toLane="0" via=":n25_4_0" dir="l" state="M"/>
     <connection from="e27" to="-e27" fromLane="0" toLane="0" via=":n25_5_0" dir="t" state="M"/>
-    <connection from="e28" to="e44" fromLane="0" toLane="0" via=":n26_3_0" dir="s" state="M"/>
-    <connection from="e28" to="e43" fromLane="0" toLane="0" via=":n26_4_0" dir="l" state="M"/>
-    <connection from="e28" to="-e28" fromLane="0" toLane="0" via=":n26_5_0" dir="t" state="M"/>
+    <connection from="e28" to="-e81" fromLane="0" toLane="0" via=":n74_3_0" dir="s" state="M"/>
+    <connection from="e28" to="e43" fromLane="0" toLane="0" via=":n74_4_0" dir="l" state="M"/>
+    <connection from="e28" to="-e28" fromLane="0" toLane="0" via=":n74_5_0" dir="t" state="M"/>
     <connection from="e29" to="e38" fromLane="0" toLane="0" via=":n27_2_0" dir="r" state="M"/>
     <connection from="e29" to="-e29" fromLane="0" toLane="0" via=":n27_3_0" dir="t" state="M"/>
     <connection from="e3" to="e5" fromLane="0" toLane="0" via=":n4_0_0" dir="s" state="M"/>
@@ -2763,17 +2910,18 @@
     <connection from="e69" to="-e69" fromLane="0" toLane="0" via=":n64_5_0" dir="t" state="M"/>
     <connection from="e7" to="e15" fromLane="0" toLane="0" via=":n8_0_0" dir="s" state="M"/>
     <connection from="e7" to="-e7" fromLane="0" toLane="0" via=":n8_1_0" dir="t" state="M"/>
-    <connection from="e70" to="e74" fromLane="0" toLane="0" via=":n65_3_0" dir="s" state="M"/>
-    <connection from="e70" to="e73" fromLane="0" toLane="0" via=":n65_4_0" dir="r" state="M"/>
-    <connection from="e70" to="-e70" fromLane="0" toLane="0" via=":n65_5_0" dir="t" state="M"/>
+    <connection from="e70" to="-e82" fromLane="0" toLane="0" via=":n75_3_0" dir="s" state="M"/>
+    <connection from="e70" to="e73" fromLane="0" toLane="0" via=":n75_4_0" dir="r" state="M"/>
+    <connection from="e70" to="-e70" fromLane="0" toLane="0" via=":n75_5_0" dir="t" state="M"/>
     <connection from="e71" to="-e69" fromLane="0" toLane="0" via=":n64_6_0" dir="r" state="M"/>
     <connection from="e71" to="e72" fromLane="0" toLane="0" via=":n64_7_0" dir="l" state="M"/>
     <connection from="e71" to="-e71" fromLane="0" toLane="0" via=":n64_8_0" dir="t" state="M"/>
     <connection from="e72" to="e76" fromLane="0" toLane="0" via=":n66_3_0" dir="s" state="M"/>
     <connection from="e72" to="-e75" fromLane="0" toLane="0" via=":n66_4_0" dir="l" state="M"/>
     <connection from="e72" to="-e72" fromLane="0" toLane="0" via=":n66_5_0" dir="t" state="M"/>
-    <connection from="e73" to="e75" fromLane="0" toLane="0" via=":n67_2_0" dir="r" state="M"/>
-    <connection from="e73" to="-e73" fromLane="0" toLane="0" via=":n67_3_0" dir="t" state="M"/>
+    <connection from="e73" to="-e83" fromLane="0" toLane="0" via=":n76_3_0" dir="s" state="M"/>
+    <connection from="e73" to="e75" fromLane="0" toLane="0" via=":n76_4_0" dir="r" state="M"/>
+    <connection from="e73" to="-e73" fromLane="0" toLane="0" via=":n76_5_0" dir="t" state="M"/>
     <connection from="e74" to="-e74" fromLane="0" toLane="0" via=":n68_0_0" dir="t" state="M"/>
     <connection from="e75" to="-e72" fromLane="0" toLane="0" via=":n66_6_0" dir="r" state="M"/>
     <connection from="e75" to="e76" fromLane="0" toLane="0" via=":n66_7_0" dir="l" state="M"/>
@@ -2783,9 +2931,24 @@
     <connection from="e76" to="-e76" fromLane="0" toLane="0" via=":n69_5_0" dir="t" state="M"/>
     <connection from="e77" to="-e77" fromLane="0" toLane="0" via=":n70_0_0" dir="t" state="M"/>
     <connection from="e78" to="-e78" fromLane="0" toLane="0" via=":n71_0_0" dir="t" state="M"/>
+    <connection from="e79" to="-e19" fromLane="0" toLane="0" via=":n72_0_0" dir="s" state="M"/>
+    <connection from="e79" to="-e17" fromLane="0" toLane="0" via=":n72_1_0" dir="L" state="M"/>
+    <connection from="e79" to="-e79" fromLane="0" toLane="0" via=":n72_2_0" dir="t" state="M"/>
     <connection from="e8" to="e9" fromLane="0" toLane="0" via=":n10_6_0" dir="r" state="M"/>
     <connection from="e8" to="e10" fromLane="0" toLane="0" via=":n10_7_0" dir="s" state="M"/>
     <connection from="e8" to="-e8" fromLane="0" toLane="0" via=":n10_8_0" dir="t" state="M"/>
+    <connection from="e80" to="-e23" fromLane="0" toLane="0" via=":n73_0_0" dir="s" state="M"/>
+    <connection from="e80" to="-e24" fromLane="0" toLane="0" via=":n73_1_0" dir="L" state="M"/>
+    <connection from="e80" to="-e80" fromLane="0" toLane="0" via=":n73_2_0" dir="t" state="M"/>
+    <connection from="e81" to="e43" fromLane="0" toLane="0" via=":n74_0_0" dir="r" state="M"/>
+    <connection from="e81" to="-e28" fromLane="0" toLane="0" via=":n74_1_0" dir="s" state="M"/>
+    <connection from="e81" to="-e81" fromLane="0" toLane="0" via=":n74_2_0" dir="t" state="M"/>
+    <connection from="e82" to="-e70" fromLane="0" toLane="0" via=":n75_6_0" dir="s" state="M"/>
+    <connection from="e82" to="e73" fromLane="0" toLane="0" via=":n75_7_0" dir="L" state="M"/>
+    <connection from="e82" to="-e82" fromLane="0" toLane="0" via=":n75_8_0" dir="t" state="M"/>
+    <connection from="e83" to="-e73" fromLane="0" toLane="0" via=":n76_6_0" dir="s" state="M"/>
+    <connection from="e83" to="e75" fromLane="0" toLane="0" via=":n76_7_0" dir="L" state="M"/>
+    <connection from="e83" to="-e83" fromLane="0" toLane="0" via=":n76_8_0" dir="t" state="M"/>
     <connection from="e9" to="-e6" fromLane="0" toLane="0" via=":n6_6_0" dir="r" state="M"/>
     <connection from="e9" to="e11" fromLane="0" toLane="0" via=":n6_7_0" dir="l" state="M"/>
     <connection from="e9" to="-e9" fromLane="0" toLane="0" via=":n6_8_0" dir="t" state="M"/>
@@ -2865,15 +3028,10 @@
     <connection from=":n16_6" to="-e15" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n16_7" to="e17" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n16_8" to="e16" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n17_0" to="-e19" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":n17_1" to="-e17" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n17_2" to="e26" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n17_3" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n17_4" to="-e19" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n17_5" to="-e17" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n17_6" to="-e17" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n17_7" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n17_8" to="-e19" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n17_0" to="e79" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n17_1" to="e26" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n17_2" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n17_3" to="e79" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n18_0" to="-e18" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n18_1" to="e19" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n18_2" to="e19" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -2890,15 +3048,10 @@
     <connection from=":n20_1" to="e23" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n20_2" to="e23" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n20_3" to="e22" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n21_0" to="e31" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n21_1" to="-e23" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n21_2" to="-e24" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n21_3" to="-e24" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n21_4" to="e31" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n21_5" to="-e23" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n21_6" to="-e23" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n21_7" to="-e24" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n21_8" to="e31" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n21_0" to="e31" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n21_1" to="e80" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n21_2" to="e80" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n21_3" to="e31" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n22_0" to="e25" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n23_0" to="-e33" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n23_1" to="-e25" fromLane="0" toLane="0" dir="l" state="M"/>
@@ -2927,15 +3080,10 @@
     <connection from=":n25_6" to="-e27" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n25_7" to="e37" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n25_8" to="-e36" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n26_0" to="e43" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n26_1" to="-e28" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n26_2" to="e44" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n26_3" to="e44" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n26_4" to="e43" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n26_5" to="-e28" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n26_6" to="e44" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n26_7" to="-e28" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n26_8" to="e43" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n26_0" to="e81" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n26_1" to="e44" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n26_2" to="e44" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n26_3" to="e81" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n27_0" to="-e29" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n27_1" to="e38" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n27_2" to="e38" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -3149,14 +3297,9 @@
     <connection from=":n64_7" to="e72" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n64_8" to="-e71" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n65_0" to="e74" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n65_1" to="-e70" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n65_2" to="e73" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n65_3" to="e74" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n65_4" to="e73" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n65_5" to="-e70" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n65_6" to="-e70" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n65_7" to="e73" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":n65_8" to="e74" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n65_1" to="e82" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n65_2" to="e82" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n65_3" to="e74" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n66_0" to="-e75" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n66_1" to="-e72" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n66_2" to="e76" fromLane="0" toLane="0" dir="t" state="M"/>
@@ -3166,10 +3309,7 @@
     <connection from=":n66_6" to="-e72" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n66_7" to="e76" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n66_8" to="-e75" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n67_0" to="-e73" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n67_1" to="e75" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n67_2" to="e75" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n67_3" to="-e73" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n67_0" to="e83" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n68_0" to="-e74" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n69_0" to="e77" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n69_1" to="-e76" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -3183,6 +3323,51 @@
     <connection from=":n7_0" to="e7" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n70_0" to="-e77" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n71_0" to="-e78" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n72_0" to="-e19" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n72_1" to="-e17" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":n72_2" to="-e79" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n72_3" to="-e79" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n72_4" to="-e19" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n72_5" to="-e17" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n72_6" to="-e17" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n72_7" to="-e79" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n72_8" to="-e19" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n73_0" to="-e23" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n73_1" to="-e24" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":n73_2" to="-e80" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n73_3" to="-e80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n73_4" to="-e23" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n73_5" to="-e24" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n73_6" to="-e80" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n73_7" to="-e24" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n73_8" to="-e23" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n74_0" to="e43" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n74_1" to="-e28" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n74_2" to="-e81" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n74_3" to="-e81" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n74_4" to="e43" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n74_5" to="-e28" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n74_6" to="-e28" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n74_7" to="-e81" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n74_8" to="e43" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n75_0" to="-e82" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n75_1" to="-e70" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n75_2" to="e73" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n75_3" to="-e82" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n75_4" to="e73" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n75_5" to="-e70" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n75_6" to="-e70" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n75_7" to="e73" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":n75_8" to="-e82" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n76_0" to="-e83" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n76_1" to="-e73" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n76_2" to="e75" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n76_3" to="-e83" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n76_4" to="e75" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n76_5" to="-e73" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n76_6" to="-e73" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n76_7" to="e75" fromLane="0" toLane="0" dir="L" state="M"/>
+    <connection from=":n76_8" to="-e83" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n8_0" to="e15" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n8_1" to="-e7" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n8_2" to="-e7" fromLane="0" toLane="0" dir="s" state="M"/>

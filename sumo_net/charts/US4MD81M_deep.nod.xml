@@ -64,7 +64,7 @@
     <node id="n20" x="-76.475204166" y="38.589115167" type="unregulated" radius="300.0">
         <param key="kind" value="terminal:deep_water"/>
     </node>
-    <node id="n21" x="-76.465208044" y="38.638924145" type="unregulated" radius="300.0">
+    <node id="n21" x="-76.465208044" y="38.638924145" type="unregulated" radius="143.3">
         <param key="kind" value="junction"/>
     </node>
     <node id="n22" x="-76.098263161" y="38.597580472" type="unregulated" radius="145.0">
@@ -196,7 +196,7 @@
     <node id="n64" x="-76.398455871" y="38.888153786" type="unregulated" radius="300.0">
         <param key="kind" value="junction"/>
     </node>
-    <node id="n65" x="-76.464814962" y="38.889500108" type="unregulated" radius="300.0">
+    <node id="n65" x="-76.464814962" y="38.889500108" type="unregulated" radius="166.7">
         <param key="kind" value="junction"/>
     </node>
     <node id="n66" x="-76.393647269" y="38.924932308" type="unregulated" radius="300.0">
@@ -216,5 +216,20 @@
     </node>
     <node id="n71" x="-76.361835515" y="38.996589372" type="unregulated" radius="189.3">
         <param key="kind" value="terminal:deep_water"/>
+    </node>
+    <node id="n72" x="-76.339208458" y="38.618901371" type="unregulated" radius="83.3">
+        <param key="kind" value="junction"/>
+    </node>
+    <node id="n73" x="-76.465976575" y="38.635096975" type="unregulated" radius="143.3">
+        <param key="kind" value="junction"/>
+    </node>
+    <node id="n74" x="-76.365072546" y="38.712362745" type="unregulated" radius="88.0">
+        <param key="kind" value="junction"/>
+    </node>
+    <node id="n75" x="-76.459061482" y="38.889226603" type="unregulated" radius="166.7">
+        <param key="kind" value="junction"/>
+    </node>
+    <node id="n76" x="-76.445198607" y="38.913505153" type="unregulated" radius="181.7">
+        <param key="kind" value="junction"/>
     </node>
 </nodes>

@@ -121,22 +121,22 @@
         <param key="water_width_m" value="317.3"/>
         <param key="vw.least_depth_m" value="2.00"/>
     </edge>
-    <edge id="e12" from="n12" to="n13" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168834255,51.557778656 3.167947301,51.585526691">
+    <edge id="e12" from="n26" to="n13" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168773943,51.559666523 3.167947301,51.585526691">
         <param key="structure" value="open_water"/>
         <param key="water_width_m" value="483.9"/>
         <param key="vw.least_depth_m" value="2.00"/>
     </edge>
-    <edge id="-e12" from="n13" to="n12" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.167586533,51.585522213 3.168473707,51.557774180">
+    <edge id="-e12" from="n13" to="n26" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.167586533,51.585522213 3.168413380,51.559662046">
         <param key="structure" value="open_water"/>
         <param key="water_width_m" value="483.9"/>
         <param key="vw.least_depth_m" value="2.00"/>
     </edge>
-    <edge id="e13" from="n12" to="n14" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168822508,51.557736455 3.185751392,51.585457650">
+    <edge id="e13" from="n26" to="n14" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168760520,51.559621677 3.185749714,51.585455005">
         <param key="structure" value="open_water"/>
         <param key="water_width_m" value="483.9"/>
         <param key="vw.least_depth_m" value="2.00"/>
     </edge>
-    <edge id="-e13" from="n14" to="n12" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.185414161,51.585537624 3.168485453,51.557816381">
+    <edge id="-e13" from="n14" to="n26" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.185415839,51.585540269 3.168426803,51.559706892">
         <param key="structure" value="open_water"/>
         <param key="water_width_m" value="483.9"/>
         <param key="vw.least_depth_m" value="2.00"/>
@@ -299,5 +299,15 @@
         <param key="structure" value="open_water"/>
         <param key="water_width_m" value="204.7"/>
         <param key="vw.least_depth_m" value="15.00"/>
+    </edge>
+    <edge id="e32" from="n12" to="n26" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168834255,51.557778656 3.168773943,51.559666523">
+        <param key="structure" value="open_water"/>
+        <param key="water_width_m" value="483.9"/>
+        <param key="vw.least_depth_m" value="2.00"/>
+    </edge>
+    <edge id="-e32" from="n26" to="n12" priority="1" numLanes="1" speed="8.00" allow="ship" width="50.00" spreadType="right" shape="3.168413380,51.559662046 3.168473707,51.557774180">
+        <param key="structure" value="open_water"/>
+        <param key="water_width_m" value="483.9"/>
+        <param key="vw.least_depth_m" value="2.00"/>
     </edge>
 </edges>

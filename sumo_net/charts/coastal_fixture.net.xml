@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17 15:09:39 by Eclipse SUMO netconvert Version 1.15.0
+<!-- generated on 2026-12-17 16:02:01 by Eclipse SUMO netconvert Version 1.15.0
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -112,31 +112,10 @@
         <lane id=":n11_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="18509.94,6526.91 18539.45,6510.43 18560.41,6510.63 18572.82,6527.52 18576.69,6561.10"/>
     </edge>
     <edge id=":n12_0" function="internal">
-        <lane id=":n12_0_0" index="0" allow="ship" speed="8.00" length="61.39" width="50.00" shape="11688.03,6048.19 11627.52,6058.54"/>
+        <lane id=":n12_0_0" index="0" allow="ship" speed="8.00" length="80.78" width="50.00" shape="11605.53,5658.09 11618.69,5673.98 11627.96,5691.43 11633.32,5710.45 11634.80,5731.02"/>
     </edge>
     <edge id=":n12_1" function="internal">
-        <lane id=":n12_1_0" index="0" allow="ship" speed="8.00" length="380.76" width="50.00" shape="11688.03,6048.19 11664.52,5991.96 11614.25,5872.54 11563.64,5753.34 11539.13,5697.76"/>
-    </edge>
-    <edge id=":n12_2" function="internal">
-        <lane id=":n12_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11688.03,6048.19 11695.63,6015.25 11709.86,5999.86 11730.71,6002.00 11758.19,6021.68"/>
-    </edge>
-    <edge id=":n12_3" function="internal">
-        <lane id=":n12_3_0" index="0" allow="ship" speed="8.00" length="411.91" width="50.00" shape="11592.16,5644.72 11619.35,5704.46 11675.84,5832.77 11732.00,5961.31 11758.19,6021.68"/>
-    </edge>
-    <edge id=":n12_4" function="internal">
-        <lane id=":n12_4_0" index="0" allow="ship" speed="8.00" length="415.33" width="50.00" shape="11592.16,5644.72 11627.52,6058.54"/>
-    </edge>
-    <edge id=":n12_5" function="internal">
-        <lane id=":n12_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11592.16,5644.72 11598.79,5677.87 11592.16,5697.76 11572.28,5704.38 11539.13,5697.76"/>
-    </edge>
-    <edge id=":n12_6" function="internal">
-        <lane id=":n12_6_0" index="0" allow="ship" speed="8.00" length="359.37" width="50.00" shape="11552.54,6056.88 11539.13,5697.76"/>
-    </edge>
-    <edge id=":n12_7" function="internal">
-        <lane id=":n12_7_0" index="0" allow="ship" speed="8.00" length="208.64" width="50.00" shape="11552.54,6056.88 11758.19,6021.68"/>
-    </edge>
-    <edge id=":n12_8" function="internal">
-        <lane id=":n12_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11552.54,6056.88 11571.91,6029.18 11590.86,6020.22 11609.40,6030.01 11627.52,6058.54"/>
+        <lane id=":n12_1_0" index="0" allow="ship" speed="8.00" length="20.19" width="50.00" shape="11559.82,5729.36 11559.45,5724.21 11558.11,5719.46 11555.79,5715.10 11552.50,5711.12"/>
     </edge>
     <edge id=":n13_0" function="internal">
         <lane id=":n13_0_0" index="0" allow="ship" speed="8.00" length="455.27" width="50.00" shape="11574.07,8463.85 11892.40,8789.34"/>
@@ -151,16 +130,16 @@
         <lane id=":n13_3_0" index="0" allow="ship" speed="8.00" length="725.03" width="50.00" shape="11167.37,8789.34 11892.40,8789.34"/>
     </edge>
     <edge id=":n14_0" function="internal">
-        <lane id=":n14_0_0" index="0" allow="ship" speed="8.00" length="564.68" width="50.00" shape="12674.94,8448.35 13120.95,8794.67"/>
+        <lane id=":n14_0_0" index="0" allow="ship" speed="8.00" length="571.84" width="50.00" shape="12665.55,8448.77 13120.91,8794.67"/>
     </edge>
     <edge id=":n14_1" function="internal">
-        <lane id=":n14_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="12674.94,8448.35 12667.33,8481.29 12653.11,8496.69 12632.25,8494.54 12604.77,8474.86"/>
+        <lane id=":n14_1_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="12665.55,8448.77 12658.78,8481.89 12644.95,8497.64 12624.05,8496.03 12596.08,8477.04"/>
     </edge>
     <edge id=":n14_2" function="internal">
-        <lane id=":n14_2_0" index="0" allow="ship" speed="8.00" length="382.29" width="50.00" shape="12387.41,8789.34 12604.77,8474.86"/>
+        <lane id=":n14_2_0" index="0" allow="ship" speed="8.00" length="376.37" width="50.00" shape="12386.01,8789.34 12596.08,8477.04"/>
     </edge>
     <edge id=":n14_3" function="internal">
-        <lane id=":n14_3_0" index="0" allow="ship" speed="8.00" length="733.56" width="50.00" shape="12387.41,8789.34 13120.95,8794.67"/>
+        <lane id=":n14_3_0" index="0" allow="ship" speed="8.00" length="734.92" width="50.00" shape="12386.01,8789.34 13120.91,8794.67"/>
     </edge>
     <edge id=":n15_0" function="internal">
         <lane id=":n15_0_0" index="0" allow="ship" speed="8.00" length="1013.89" width="50.00" shape="17778.44,9250.25 17628.67,8247.48"/>
@@ -280,10 +259,10 @@
         <lane id=":n19_3_0" index="0" allow="ship" speed="8.00" length="286.31" width="50.00" shape="4191.97,8789.34 4478.28,8789.34"/>
     </edge>
     <edge id=":n2_0" function="internal">
-        <lane id=":n2_0_0" index="0" allow="ship" speed="8.00" length="146.87" width="48.36" shape="11538.99,5697.61 11518.44,5670.33 11506.66,5638.34 11503.64,5601.64 11509.40,5560.24"/>
+        <lane id=":n2_0_0" index="0" allow="ship" speed="8.00" length="158.98" width="48.36" shape="11548.46,5707.09 11523.77,5675.66 11509.03,5640.70 11504.24,5602.23 11509.40,5560.24"/>
     </edge>
     <edge id=":n2_1" function="internal">
-        <lane id=":n2_1_0" index="0" allow="ship" speed="8.00" length="72.01" width="50.00" shape="11580.07,5576.61 11576.86,5597.91 11577.79,5616.34 11582.84,5631.90 11592.02,5644.58"/>
+        <lane id=":n2_1_0" index="0" allow="ship" speed="8.00" length="84.07" width="50.00" shape="11580.07,5576.61 11577.46,5598.50 11580.16,5618.71 11588.17,5637.23 11601.49,5654.05"/>
     </edge>
     <edge id=":n20_0" function="internal">
         <lane id=":n20_0_0" index="0" allow="ship" speed="8.00" length="406.44" width="50.00" shape="1610.06,9979.12 1203.62,9979.12"/>
@@ -338,6 +317,33 @@
     </edge>
     <edge id=":n25_0" function="internal">
         <lane id=":n25_0_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="13006.38,11183.27 12992.51,11214.10 12975.55,11226.43 12955.52,11220.26 12932.40,11195.60"/>
+    </edge>
+    <edge id=":n26_0" function="internal">
+        <lane id=":n26_0_0" index="0" allow="ship" speed="8.00" length="77.37" width="50.00" shape="11698.56,6271.72 11622.47,6285.74"/>
+    </edge>
+    <edge id=":n26_1" function="internal">
+        <lane id=":n26_1_0" index="0" allow="ship" speed="8.00" length="463.99" width="50.00" shape="11698.56,6271.72 11675.72,6201.40 11627.33,6050.84 11579.30,5900.20 11557.59,5829.67"/>
+    </edge>
+    <edge id=":n26_2" function="internal">
+        <lane id=":n26_2_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11698.56,6271.72 11705.33,6238.61 11719.16,6222.85 11740.06,6224.47 11768.03,6243.45"/>
+    </edge>
+    <edge id=":n26_3" function="internal">
+        <lane id=":n26_3_0" index="0" allow="ship" speed="8.00" length="433.81" width="50.00" shape="11632.57,5831.34 11653.42,5897.19 11699.55,6037.53 11746.05,6177.81 11768.03,6243.45"/>
+    </edge>
+    <edge id=":n26_4" function="internal">
+        <lane id=":n26_4_0" index="0" allow="ship" speed="8.00" length="454.51" width="50.00" shape="11632.57,5831.34 11622.47,6285.74"/>
+    </edge>
+    <edge id=":n26_5" function="internal">
+        <lane id=":n26_5_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11632.57,5831.34 11613.20,5859.04 11594.24,5868.00 11575.71,5858.21 11557.59,5829.67"/>
+    </edge>
+    <edge id=":n26_6" function="internal">
+        <lane id=":n26_6_0" index="0" allow="ship" speed="8.00" length="454.51" width="50.00" shape="11547.49,6284.07 11557.59,5829.67"/>
+    </edge>
+    <edge id=":n26_7" function="internal">
+        <lane id=":n26_7_0" index="0" allow="ship" speed="8.00" length="224.25" width="50.00" shape="11547.49,6284.07 11768.03,6243.45"/>
+    </edge>
+    <edge id=":n26_8" function="internal">
+        <lane id=":n26_8_0" index="0" allow="ship" speed="8.00" length="109.53" width="50.00" shape="11547.49,6284.07 11566.86,6256.37 11585.81,6247.42 11604.35,6257.20 11622.47,6285.74"/>
     </edge>
     <edge id=":n3_0" function="internal">
         <lane id=":n3_0_0" index="0" allow="ship" speed="8.00" length="550.39" width="48.36" shape="17994.86,1401.98 17555.69,1070.22"/>
@@ -455,19 +461,19 @@
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="-e11" from="n12" to="n2" priority="1" shape="11589.06,5712.33 11520.49,5643.76">
-        <lane id="-e11_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="11539.13,5697.76 11538.99,5697.61"/>
+        <lane id="-e11_0" index="0" allow="ship" speed="8.00" length="5.71" width="50.00" shape="11552.50,5711.12 11548.46,5707.09"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="317.3"/>
     </edge>
-    <edge id="-e12" from="n13" to="n12" priority="1" shape="11516.83,8789.06 11585.40,5703.21">
-        <lane id="-e12_0" index="0" allow="ship" speed="8.00" length="2405.90" width="50.00" shape="11499.09,8462.19 11552.54,6056.88"/>
+    <edge id="-e12" from="n13" to="n26" priority="1" shape="11516.83,8789.06 11580.74,5913.16">
+        <lane id="-e12_0" index="0" allow="ship" speed="8.00" length="2178.65" width="50.00" shape="11499.09,8462.19 11547.49,6284.07"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
-    <edge id="-e13" from="n14" to="n12" priority="1" shape="12751.97,8793.75 11586.21,5707.91">
-        <lane id="-e13_0" index="0" allow="ship" speed="8.00" length="2594.06" width="50.00" shape="12604.77,8474.86 11688.03,6048.19"/>
+    <edge id="-e13" from="n14" to="n26" priority="1" shape="12752.09,8794.05 11581.66,5918.15">
+        <lane id="-e13_0" index="0" allow="ship" speed="8.00" length="2380.96" width="50.00" shape="12596.08,8477.04 11698.56,6271.72"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
@@ -566,6 +572,12 @@
         <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="204.7"/>
     </edge>
+    <edge id="-e32" from="n26" to="n12" priority="1" shape="11580.74,5913.16 11585.40,5703.21">
+        <lane id="-e32_0" index="0" allow="ship" speed="8.00" length="100.34" width="50.00" shape="11557.59,5829.67 11559.82,5729.36"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
+        <param key="water_width_m" value="483.9"/>
+    </edge>
     <edge id="-e4" from="n3" to="n5" priority="1" shape="17894.24,1109.01 17894.24,286.12">
         <lane id="-e4_0" index="0" allow="ship" speed="8.00" length="473.23" width="50.00" shape="17869.24,759.35 17869.24,286.12"/>
         <param key="structure" value="open_water"/>
@@ -621,19 +633,19 @@
         <param key="water_width_m" value="452.5"/>
     </edge>
     <edge id="e11" from="n2" to="n12" priority="1" shape="11538.16,5626.08 11606.74,5694.65">
-        <lane id="e11_0" index="0" allow="ship" speed="8.00" length="0.20" width="50.00" shape="11592.02,5644.58 11592.16,5644.72"/>
+        <lane id="e11_0" index="0" allow="ship" speed="8.00" length="5.71" width="50.00" shape="11601.49,5654.05 11605.53,5658.09"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="317.3"/>
     </edge>
-    <edge id="e12" from="n12" to="n13" priority="1" shape="11610.40,5703.77 11541.82,8789.61">
-        <lane id="e12_0" index="0" allow="ship" speed="8.00" length="2405.90" width="50.00" shape="11627.52,6058.54 11574.07,8463.85"/>
+    <edge id="e12" from="n26" to="n13" priority="1" shape="11605.73,5913.72 11541.82,8789.61">
+        <lane id="e12_0" index="0" allow="ship" speed="8.00" length="2178.65" width="50.00" shape="11622.47,6285.74 11574.07,8463.85"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
     </edge>
-    <edge id="e13" from="n12" to="n14" priority="1" shape="11609.59,5699.07 12775.36,8784.92">
-        <lane id="e13_0" index="0" allow="ship" speed="8.00" length="2594.06" width="50.00" shape="11758.19,6021.68 12674.94,8448.35"/>
+    <edge id="e13" from="n26" to="n14" priority="1" shape="11604.81,5908.73 12775.24,8784.62">
+        <lane id="e13_0" index="0" allow="ship" speed="8.00" length="2380.96" width="50.00" shape="11768.03,6243.45 12665.55,8448.77"/>
         <param key="structure" value="open_water"/>
         <param key="vw.least_depth_m" value="2.00"/>
         <param key="water_width_m" value="483.9"/>
@@ -691,7 +703,7 @@
         <param key="water_width_m" value="1563.3"/>
     </edge>
     <edge id="e22" from="n13" to="n14" priority="1" spreadType="center">
-        <lane id="e22_0" index="0" allow="ship" speed="8.00" length="495.01" width="50.00" shape="11892.40,8789.34 12387.41,8789.34"/>
+        <lane id="e22_0" index="0" allow="ship" speed="8.00" length="493.61" width="50.00" shape="11892.40,8789.34 12386.01,8789.34"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
@@ -699,7 +711,7 @@
         <param key="water_width_m" value="1591.7"/>
     </edge>
     <edge id="e23" from="n14" to="n15" priority="1" spreadType="center">
-        <lane id="e23_0" index="0" allow="ship" speed="8.00" length="3580.31" width="50.00" shape="13120.95,8794.67 16700.86,8848.10"/>
+        <lane id="e23_0" index="0" allow="ship" speed="8.00" length="3580.35" width="50.00" shape="13120.91,8794.67 16700.86,8848.10"/>
         <param key="structure" value="fairway_or_track"/>
         <param key="tss_orient_deg" value="90.0"/>
         <param key="tss_with_traffic" value="true"/>
@@ -756,6 +768,12 @@
         <param key="vw.least_depth_m" value="15.00"/>
         <param key="water_width_m" value="204.7"/>
     </edge>
+    <edge id="e32" from="n12" to="n26" priority="1" shape="11610.40,5703.77 11605.73,5913.72">
+        <lane id="e32_0" index="0" allow="ship" speed="8.00" length="100.34" width="50.00" shape="11634.80,5731.02 11632.57,5831.34"/>
+        <param key="structure" value="open_water"/>
+        <param key="vw.least_depth_m" value="2.00"/>
+        <param key="water_width_m" value="483.9"/>
+    </edge>
     <edge id="e4" from="n5" to="n3" priority="1" shape="17919.24,286.12 17919.24,1109.01">
         <lane id="e4_0" index="0" allow="ship" speed="8.00" length="473.23" width="50.00" shape="17944.24,286.12 17944.24,759.35"/>
         <param key="structure" value="open_water"/>
@@ -805,13 +823,13 @@
     <junction id="n11" type="unregulated" x="18798.20" y="6046.36" incLanes="-e15_0 e10_0 -e14_0" intLanes=":n11_0_0 :n11_1_0 :n11_2_0 :n11_3_0 :n11_4_0 :n11_5_0 :n11_6_0 :n11_7_0 :n11_8_0" shape="18735.70,6605.49 18860.70,6605.49 18891.36,6480.96 18960.14,6230.06 19032.23,5980.52 19072.84,5860.12 18984.45,5771.73 18900.97,5892.28 18733.71,6141.91 18567.63,6392.40 18487.69,6515.51 18598.94,6572.50" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n12" type="unregulated" x="11597.90" y="5703.49" incLanes="-e13_0 e11_0 -e12_0" intLanes=":n12_0_0 :n12_1_0 :n12_2_0 :n12_3_0 :n12_4_0 :n12_5_0 :n12_6_0 :n12_7_0 :n12_8_0" shape="11664.65,6057.02 11781.58,6012.85 11752.02,5943.71 11694.29,5813.07 11634.90,5683.50 11600.37,5617.57 11511.98,5705.96 11527.54,6056.32 11652.51,6059.10 11654.13,6054.99 11657.73,6053.10 11661.75,6053.69" radius="32.30">
+    <junction id="n12" type="unregulated" x="11597.90" y="5703.49" incLanes="e11_0 -e32_0" intLanes=":n12_0_0 :n12_1_0" shape="11623.21,5640.41 11534.82,5728.80 11659.79,5731.58 11657.95,5705.86 11651.24,5682.09 11639.66,5660.27" radius="32.30">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n13" type="unregulated" x="11529.33" y="8789.34" incLanes="e12_0 e21_0" intLanes=":n13_0_0 :n13_1_0 :n13_2_0 :n13_3_0" shape="11892.40,8814.34 11892.40,8764.34 11599.06,8464.41 11474.09,8461.63 11167.37,8764.34 11167.37,8814.34" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
-    <junction id="n14" type="unregulated" x="12763.66" y="8789.34" incLanes="e13_0 e22_0" intLanes=":n14_0_0 :n14_1_0 :n14_2_0 :n14_3_0" shape="13120.58,8819.67 13121.32,8769.67 12698.32,8439.52 12581.39,8483.69 12387.41,8764.34 12387.41,8814.34" radius="300.00">
+    <junction id="n14" type="unregulated" x="12763.66" y="8789.34" incLanes="e13_0 e22_0" intLanes=":n14_0_0 :n14_1_0 :n14_2_0 :n14_3_0" shape="13120.54,8819.67 13121.28,8769.67 12688.70,8439.35 12572.92,8486.47 12386.01,8764.34 12386.01,8814.34" radius="300.00">
         <param key="kind" value="junction"/>
     </junction>
     <junction id="n15" type="unregulated" x="17358.14" y="8857.91" incLanes="-e24_0 e14_0 e23_0" intLanes=":n15_0_0 :n15_1_0 :n15_2_0 :n15_3_0 :n15_4_0 :n15_5_0" shape="17762.61,9269.59 17841.77,9172.85 17717.67,8293.07 17606.42,8236.09 16701.23,8823.10 16700.49,8873.10 16874.27,8932.98 17233.67,9065.55 17592.01,9201.02" radius="300.00">
@@ -850,6 +868,9 @@
     <junction id="n25" type="unregulated" x="12969.39" y="11189.44" incLanes="e31_0" intLanes=":n25_0_0" shape="12957.06,11191.49 13031.04,11179.16 12981.72,11187.38" radius="51.20">
         <param key="kind" value="terminal:open_water"/>
     </junction>
+    <junction id="n26" type="unregulated" x="11593.23" y="5913.44" incLanes="-e13_0 e32_0 -e12_0" intLanes=":n26_0_0 :n26_1_0 :n26_2_0 :n26_3_0 :n26_4_0 :n26_5_0 :n26_6_0 :n26_7_0 :n26_8_0" shape="11675.41,6281.15 11791.19,6234.03 11766.25,6164.94 11720.63,6033.65 11676.88,5902.02 11657.56,5831.90 11532.59,5829.12 11522.50,6283.52 11647.46,6286.29 11651.14,6276.78 11659.34,6272.32 11668.58,6273.57" radius="70.00">
+        <param key="kind" value="junction"/>
+    </junction>
     <junction id="n3" type="unregulated" x="17906.74" y="1109.01" incLanes="-e5_0 e4_0 e2_0" intLanes=":n3_0_0 :n3_1_0 :n3_2_0 :n3_3_0 :n3_4_0 :n3_5_0 :n3_6_0 :n3_7_0 :n3_8_0" shape="17971.98,1412.06 18086.37,1361.65 18063.82,1261.41 18024.02,1061.30 17986.12,860.79 17969.24,759.35 17844.24,759.35 17576.13,975.68 17550.58,1093.85" radius="274.30">
         <param key="kind" value="junction"/>
     </junction>
@@ -882,12 +903,12 @@
     <connection from="-e10" to="-e9" fromLane="0" toLane="0" via=":n6_7_0" dir="s" state="M"/>
     <connection from="-e10" to="e10" fromLane="0" toLane="0" via=":n6_8_0" dir="t" state="M"/>
     <connection from="-e11" to="-e1" fromLane="0" toLane="0" via=":n2_0_0" dir="l" state="M"/>
-    <connection from="-e12" to="-e11" fromLane="0" toLane="0" via=":n12_6_0" dir="r" state="M"/>
-    <connection from="-e12" to="e13" fromLane="0" toLane="0" via=":n12_7_0" dir="l" state="M"/>
-    <connection from="-e12" to="e12" fromLane="0" toLane="0" via=":n12_8_0" dir="t" state="M"/>
-    <connection from="-e13" to="e12" fromLane="0" toLane="0" via=":n12_0_0" dir="r" state="M"/>
-    <connection from="-e13" to="-e11" fromLane="0" toLane="0" via=":n12_1_0" dir="s" state="M"/>
-    <connection from="-e13" to="e13" fromLane="0" toLane="0" via=":n12_2_0" dir="t" state="M"/>
+    <connection from="-e12" to="-e32" fromLane="0" toLane="0" via=":n26_6_0" dir="s" state="M"/>
+    <connection from="-e12" to="e13" fromLane="0" toLane="0" via=":n26_7_0" dir="l" state="M"/>
+    <connection from="-e12" to="e12" fromLane="0" toLane="0" via=":n26_8_0" dir="t" state="M"/>
+    <connection from="-e13" to="e12" fromLane="0" toLane="0" via=":n26_0_0" dir="r" state="M"/>
+    <connection from="-e13" to="-e32" fromLane="0" toLane="0" via=":n26_1_0" dir="s" state="M"/>
+    <connection from="-e13" to="e13" fromLane="0" toLane="0" via=":n26_2_0" dir="t" state="M"/>
     <connection from="-e14" to="-e10" fromLane="0" toLane="0" via=":n11_6_0" dir="s" state="M"/>
     <connection from="-e14" to="e15" fromLane="0" toLane="0" via=":n11_7_0" dir="l" state="M"/>
     <connection from="-e14" to="e14" fromLane="0" toLane="0" via=":n11_8_0" dir="t" state="M"/>
@@ -926,6 +947,7 @@
     <connection from="-e30" to="e30" fromLane="0" toLane="0" via=":n23_2_0" dir="t" state="M"/>
     <connection from="-e31" to="-e26" fromLane="0" toLane="0" via=":n22_0_0" dir="r" state="M"/>
     <connection from="-e31" to="e31" fromLane="0" toLane="0" via=":n22_1_0" dir="t" state="M"/>
+    <connection from="-e32" to="-e11" fromLane="0" toLane="0" via=":n12_1_0" dir="r" state="M"/>
     <connection from="-e4" to="e4" fromLane="0" toLane="0" via=":n5_0_0" dir="t" state="M"/>
     <connection from="-e5" to="-e2" fromLane="0" toLane="0" via=":n3_0_0" dir="r" state="M"/>
     <connection from="-e5" to="-e4" fromLane="0" toLane="0" via=":n3_1_0" dir="s" state="M"/>
@@ -945,9 +967,7 @@
     <connection from="e10" to="e15" fromLane="0" toLane="0" via=":n11_3_0" dir="r" state="M"/>
     <connection from="e10" to="e14" fromLane="0" toLane="0" via=":n11_4_0" dir="s" state="M"/>
     <connection from="e10" to="-e10" fromLane="0" toLane="0" via=":n11_5_0" dir="t" state="M"/>
-    <connection from="e11" to="e13" fromLane="0" toLane="0" via=":n12_3_0" dir="s" state="M"/>
-    <connection from="e11" to="e12" fromLane="0" toLane="0" via=":n12_4_0" dir="l" state="M"/>
-    <connection from="e11" to="-e11" fromLane="0" toLane="0" via=":n12_5_0" dir="t" state="M"/>
+    <connection from="e11" to="e32" fromLane="0" toLane="0" via=":n12_0_0" dir="l" state="M"/>
     <connection from="e12" to="e22" fromLane="0" toLane="0" via=":n13_0_0" dir="r" state="M"/>
     <connection from="e12" to="-e12" fromLane="0" toLane="0" via=":n13_1_0" dir="t" state="M"/>
     <connection from="e13" to="e23" fromLane="0" toLane="0" via=":n14_0_0" dir="r" state="M"/>
@@ -992,6 +1012,9 @@
     <connection from="e3" to="-e3" fromLane="0" toLane="0" via=":n1_8_0" dir="t" state="M"/>
     <connection from="e30" to="-e28" fromLane="0" toLane="0" via=":n24_1_0" dir="r" state="M"/>
     <connection from="e31" to="-e31" fromLane="0" toLane="0" via=":n25_0_0" dir="t" state="M"/>
+    <connection from="e32" to="e13" fromLane="0" toLane="0" via=":n26_3_0" dir="R" state="M"/>
+    <connection from="e32" to="e12" fromLane="0" toLane="0" via=":n26_4_0" dir="s" state="M"/>
+    <connection from="e32" to="-e32" fromLane="0" toLane="0" via=":n26_5_0" dir="t" state="M"/>
     <connection from="e4" to="e5" fromLane="0" toLane="0" via=":n3_3_0" dir="s" state="M"/>
     <connection from="e4" to="-e2" fromLane="0" toLane="0" via=":n3_4_0" dir="l" state="M"/>
     <connection from="e4" to="-e4" fromLane="0" toLane="0" via=":n3_5_0" dir="t" state="M"/>
@@ -1037,15 +1060,8 @@
     <connection from=":n11_6" to="-e10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n11_7" to="e15" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n11_8" to="e14" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n12_0" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n12_1" to="-e11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n12_2" to="e13" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n12_3" to="e13" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":n12_4" to="e12" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n12_5" to="-e11" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":n12_6" to="-e11" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":n12_7" to="e13" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":n12_8" to="e12" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n12_0" to="e32" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n12_1" to="-e11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n13_0" to="e22" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n13_1" to="-e12" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n13_2" to="-e12" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -1113,6 +1129,15 @@
     <connection from=":n24_0" to="-e30" fromLane="0" toLane="0" dir="l" state="M"/>
     <connection from=":n24_1" to="-e28" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n25_0" to="-e31" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n26_0" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":n26_1" to="-e32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n26_2" to="e13" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n26_3" to="e13" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":n26_4" to="e12" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n26_5" to="-e32" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":n26_6" to="-e32" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":n26_7" to="e13" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":n26_8" to="e12" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":n3_0" to="-e2" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":n3_1" to="-e4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":n3_2" to="e5" fromLane="0" toLane="0" dir="t" state="M"/>

@@ -79,4 +79,7 @@
     <node id="n25" x="3.188641464" y="51.607073491" type="unregulated" radius="51.2">
         <param key="kind" value="terminal:open_water"/>
     </node>
+    <node id="n26" x="3.168593662" y="51.559664285" type="unregulated" radius="70.0">
+        <param key="kind" value="junction"/>
+    </node>
 </nodes>

@@ -159,17 +159,13 @@ check(r.returncode == 0, f"vwsim run failed: {r.stderr}")
 summary = json.load(open(os.path.join(out, "summary.json")))
 check(os.path.samefile(summary["grounding_chart"], world_file), f"chart checked: {summary['grounding_chart']}")
 check(summary["groundings"] == 0, f"{summary['groundings']} groundings: {summary['grounding_events'][:5]}")
-# Routing by depth leaves no vessel to the depth check; the turn check may refuse a route through
-# the deep network's one hairpin junction (docs/traffic-behaviours.md, "Chart scenarios"), and
-# says so, naming the edge.
-depth_refusals = [w for w in summary["warning_messages"] if "refused" in w and "turns at a radius" not in w]
-turn_refusals = [w for w in summary["warning_messages"] if "turns at a radius" in w]
-check(not depth_refusals, f"refused for depth or clearance: {depth_refusals[:3]}")
-check(summary["vessels_refused"] == len(turn_refusals), f"{summary['vessels_refused']} refused, {len(turn_refusals)} turn warnings")
-check(summary["vessels_departed"] + summary["vessels_refused"] == 50,
-      f"{summary['vessels_departed']} departed, {summary['vessels_refused']} refused")
+# Routing by depth leaves no vessel to the depth check, and the network has no hairpin junction
+# left (links leaving a node together are joined, docs/enc2sumo.md), so nobody is refused.
+check(summary["vessels_refused"] == 0,
+      f"{summary['vessels_refused']} refused: {[w for w in summary['warning_messages'] if 'refused' in w][:3]}")
+check(summary["vessels_departed"] == 50, f"{summary['vessels_departed']} departed")
 check(summary["collisions"] == 0, f"{summary['collisions']} collisions: {[e for e in summary['encounters'] if e['kind'] == 'collision'][:5]}")
-print(f"hour: {summary['vessels_departed']} departed, {len(turn_refusals)} refused at a turn, "
+print(f"hour: {summary['vessels_departed']} departed, 0 refused, "
       f"{summary['collisions']} collisions, {summary['near_misses']} near misses")
 
 # Positions of the deep-draught vessels against the world file's depth areas.

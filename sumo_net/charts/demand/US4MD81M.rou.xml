@@ -55,7 +55,7 @@
         <param key="vw.od_row" value="1"/>
     </vehicle>
     <vehicle id="od4_choptank_bay_south_recreational.0" type="recreational" depart="360.00" departLane="best" departPos="base" departSpeed="2.00">
-        <route edges="e25 -e33 e32 -e38 -e29 -e26 -e19 -e18 -e12 -e11 -e6 -e5 -e3 -e0"/>
+        <route edges="e25 -e33 e32 -e38 -e29 -e26 e79 -e19 -e18 -e12 -e11 -e6 -e5 -e3 -e0"/>
         <param key="vw.od_row" value="4"/>
     </vehicle>
     <vType id="tug" length="25.00" minGap="12.50" maxSpeed="5.50" vClass="ship" width="8.00" sigma="0">
@@ -116,7 +116,7 @@
         <param key="vw.od_row" value="3"/>
     </vehicle>
     <vehicle id="od5_bay_south_choptank_recreational.0" type="recreational" depart="2160.00" departLane="best" departPos="base" departSpeed="2.00">
-        <route edges="e0 e3 e5 e6 e11 e12 e18 e19 e26 e29 e38 -e32 e33 -e25"/>
+        <route edges="e0 e3 e5 e6 e11 e12 e18 e19 -e79 e26 e29 e38 -e32 e33 -e25"/>
         <param key="vw.od_row" value="5"/>
     </vehicle>
 </routes>

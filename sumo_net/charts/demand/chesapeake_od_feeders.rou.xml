@@ -38,7 +38,7 @@
         <param key="vw.od_row" value="1"/>
     </vehicle>
     <vehicle id="od2_annapolis_choptank_ferry.0" type="ferry" depart="90.00" departLane="best" departPos="base" departSpeed="2.00">
-        <route edges="-e77 -e76 -e72 -e69 -e67 -e63 -e55 -e54 -e47 -e42 -e41 -e37 -e27 -e21 -e14 -e13 e12 e18 e19 e26 e29"/>
+        <route edges="-e77 -e76 -e72 -e69 -e67 -e63 -e55 -e54 -e47 -e42 -e41 -e37 -e27 -e21 -e14 -e13 e12 e18 e19 -e79 e26 e29"/>
         <param key="vw.od_row" value="2"/>
     </vehicle>
     <vehicle id="od3_eastern_bay_annapolis_ferry.0" type="ferry" depart="90.00" departLane="best" departPos="base" departSpeed="2.00">
