@@ -205,25 +205,25 @@
         <route edges="-e31"/>
     </vehicle>
     <vehicle id="coastal_e7.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
-        <route edges="e7 -e9 -e5 -e4 -e0"/>
+        <route edges="e7 -e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_e7.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="e7 -e9 -e5 -e4 -e0"/>
+        <route edges="e7 -e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_e7.6400" type="recreational" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
-        <route edges="e7 -e9 -e5 -e4 -e0"/>
+        <route edges="e7 -e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_e7.9400" type="passenger_rhine" depart="0" departLane="best" departPos="9400" departSpeed="3.0">
-        <route edges="e7 -e9 -e5 -e4 -e0"/>
+        <route edges="e7 -e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_e7.12400" type="push_convoy" depart="0" departLane="best" departPos="12400" departSpeed="3.0">
-        <route edges="e7 -e9 -e5 -e4 -e0"/>
+        <route edges="e7 -e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_-e9.400" type="inland_motor_cargo" depart="0" departLane="best" departPos="400" departSpeed="3.0">
-        <route edges="-e9 -e5 -e4 -e0"/>
+        <route edges="-e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_-e9.3400" type="tug" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="-e9 -e5 -e4 -e0"/>
+        <route edges="-e9 e33 -e5 -e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_-e5.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="-e5 -e4 -e0"/>
@@ -241,19 +241,19 @@
         <route edges="-e4 -e0"/>
     </vehicle>
     <vehicle id="coastal_e4.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
-        <route edges="e4 e5 e9 -e7"/>
+        <route edges="e4 e5 -e33 e9 -e7"/>
     </vehicle>
     <vehicle id="coastal_e4.3400" type="passenger_rhine" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="e4 e5 e9 -e7"/>
+        <route edges="e4 e5 -e33 e9 -e7"/>
     </vehicle>
     <vehicle id="coastal_e5.400" type="push_convoy" depart="0" departLane="best" departPos="400" departSpeed="3.0">
-        <route edges="e5 e9 -e7"/>
+        <route edges="e5 -e33 e9 -e7"/>
     </vehicle>
     <vehicle id="coastal_e5.3400" type="inland_motor_cargo" depart="0" departLane="best" departPos="3400" departSpeed="3.0">
-        <route edges="e5 e9 -e7"/>
+        <route edges="e5 -e33 e9 -e7"/>
     </vehicle>
     <vehicle id="coastal_e5.6400" type="tug" depart="0" departLane="best" departPos="6400" departSpeed="3.0">
-        <route edges="e5 e9 -e7"/>
+        <route edges="e5 -e33 e9 -e7"/>
     </vehicle>
     <vehicle id="coastal_e9.400" type="recreational" depart="0" departLane="best" departPos="400" departSpeed="3.0">
         <route edges="e9 -e7"/>

@@ -18,8 +18,8 @@ ROUTES = [
     "-e32 -e30 -e24 -e21 -e15 -e14 -e6 -e3 -e0",
     "e31 -e30 -e24 e23 e25 e27",
     "-e27 -e25 -e23 e24 e30 -e31",
-    "e7 -e9 -e5 -e4 -e0",
-    "e0 e4 e5 e9 -e7",
+    "e7 -e9 e33 -e5 -e4 -e0",
+    "e0 e4 e5 -e33 e9 -e7",
 ]
 # Drafts of at most 3.5 m: the shallowest charted depth (DRVAL1) along these routes is 3.6 m
 # (the net was converted for a 2.5 m draft), so nobody runs aground.

@@ -123,10 +123,6 @@ bool join_one_at(Network& net, size_t k, const SharedStartOptions& o) {
       const double other_s = nearest_on(other, point_at(lead, shared_m)).second;
       if (polyline_length_m(lead) - shared_m < o.min_rest_m ||
           polyline_length_m(other) - other_s < o.min_rest_m) {
-        net.warnings.push_back("links " + li.id + " and " + lj.id + " leave node " +
-                               net.nodes[k].id + " together for " +
-                               std::to_string(static_cast<int>(shared_m)) +
-                               " m but end too soon after: not joined");
         continue;
       }
       const size_t split = net.nodes.size();
@@ -143,10 +139,6 @@ bool join_one_at(Network& net, size_t k, const SharedStartOptions& o) {
       NetLink& other_link = net.links[a_leads ? j : i];
       start_from(lead_link, k, split, cut_at(lead, shared_m, false));
       start_from(other_link, k, split, std::move(other_rest));
-      net.warnings.push_back("links " + lead_link.id + " and " + other_link.id + " leave node " +
-                             net.nodes[k].id + " together for " +
-                             std::to_string(static_cast<int>(shared_m)) + " m: joined into " +
-                             shared.id + " up to the new node " + net.nodes[split].id);
       net.links.push_back(std::move(shared));
       return true;
     }

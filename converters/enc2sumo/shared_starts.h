@@ -22,7 +22,7 @@ struct SharedStartOptions {
 // Joins every such pair of `net` (grid networks; the waterway axis has no parallel links). The
 // shared link is a new link (the next free id) along the start of the one laid in deeper water,
 // whose attributes it keeps; the two links keep their ids and run from the new node on. Pairs
-// too short to leave both a rest are left as they are, with a warning.
+// too short to leave both a rest are left as they are.
 void join_shared_starts(Network& net, const SharedStartOptions& options);
 
 }  // namespace vw::converters
