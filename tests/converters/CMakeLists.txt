@@ -9,3 +9,4 @@ target_compile_definitions(converters_test PRIVATE
   VW_CONVERTERS_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VW_CONVERTERS_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/nets")
 vw_add_test(converters_lane_geometry_test SOURCES lane_geometry_test.cpp LIBS vw::converters)
+vw_add_test(converters_shared_starts_test SOURCES shared_starts_test.cpp LIBS vw::converters)
