@@ -121,6 +121,10 @@ void RunLoop::prepare() {
 
   // Gusts draw from their own stream of the run's seed.
   base_environment_ = world::build_environment(scenario_.current, scenario_.wind, summary_.seed);
+  if (scenario_.visibility_m) {
+    base_environment_.visibility =
+        std::make_shared<world::VisibilitySchedule>(*scenario_.visibility_m);
+  }
   environment_ = environment_with_weather(base_environment_, scenario_.events, summary_.seed);
   load_grounding_chart();
   load_departure_check();
@@ -457,6 +461,8 @@ void RunLoop::decide_traffic(double t_s) {
   encounters_.update(seen, t_s, [this](const std::string& a, const std::string& b) {
     return behaviours_.explain(a, b);
   });
+  behaviours_.set_visibility_m(environment_.visibility ? environment_.visibility->at(t_s)
+                                                       : world::kUnlimitedVisibility_m);
   const auto traffic = behaviours_.decide(seen, t_s, dt_s_);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);

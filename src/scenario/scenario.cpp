@@ -302,6 +302,10 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
     ObjectReader e(*env, file, "/environment");
     s.current = read_flow(e, "current", base, world::FlowKind::current);
     s.wind = read_flow(e, "wind", base, world::FlowKind::wind);
+    if (e.optional("visibility_m")) {
+      s.visibility_m = e.in_range("visibility_m", world::kMinVisibility_m, world::kMaxVisibility_m,
+                                  world::kVisibilityRange);
+    }
     e.reject_unknown_keys();
   }
   if (const nlohmann::json* out = root.optional("outputs")) {

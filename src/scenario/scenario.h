@@ -67,6 +67,7 @@ struct Scenario {
   // Water current and wind: uniform, a river profile (current), a grid file, gusts (wind).
   world::FlowSpec current;
   world::FlowSpec wind;
+  std::optional<double> visibility_m;  // none: unlimited (COLREG rule 19 in traffic behaviours)
   double truth_interval_s = 1.0;
   // UTC of simulation time 0, seconds since the Unix epoch: outputs carry real time stamps.
   double start_utc_s = 1781078400.0;  // 2026-06-10T08:00:00Z

@@ -215,11 +215,17 @@ WeatherEvent read_weather(ObjectReader& r, const std::string& file, const std::s
     }
     e.sea_and_rain.rain_cells = std::move(cells);
   }
+  if (r.optional("visibility_m")) {
+    e.visibility_m = r.in_range("visibility_m", world::kMinVisibility_m, world::kMaxVisibility_m,
+                                world::kVisibilityRange);
+  }
   e.ramp_s = r.in_range("ramp_s", 0.0, 0.0, 86400.0, "seconds of the change, up to a day");
   r.reject_unknown_keys();
-  if (!e.wind && !e.current && !e.sea_and_rain.sea_state && !e.sea_and_rain.rain_cells) {
+  if (!e.wind && !e.current && !e.sea_and_rain.sea_state && !e.sea_and_rain.rain_cells &&
+      !e.visibility_m) {
     r.fail(r.at("wind"), "is missing",
-           "a weather event changes \"wind\", \"current\", \"sea_state\" or \"rain_cells\"");
+           "a weather event changes \"wind\", \"current\", \"sea_state\", \"rain_cells\" or "
+           "\"visibility_m\"");
   }
   return e;
 }

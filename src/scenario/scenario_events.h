@@ -2,7 +2,8 @@
 // The scenario's scheduled events (docs/scenario.md §"Scheduled events"): the top-level
 // "events" array, each event a time t_s and exactly one of
 //   "sensor_failure"  a failure of one named sensor of a vessel, vessel type or shore station
-//   "weather"         new wind and/or current, optionally ramped over ramp_s
+//   "weather"         new wind and/or current, optionally ramped over ramp_s; sea state,
+//                     rain cells, visibility
 //   "take_over"       a vessel steered by given orders instead of its pilot
 //   "hand_back"       the vessel returned to its pilot
 //   "radar_failure"   a radar sends nothing for a while
@@ -34,8 +35,9 @@ struct SensorFailureEvent {
 struct WeatherEvent {
   std::optional<world::FlowSpec> wind;
   std::optional<world::FlowSpec> current;
-  world::SeaAndRain sea_and_rain;  // for the radar: sea state, rain cells (at once, no ramp)
-  double ramp_s = 0.0;             // linear change from the old to the new flow; 0: at once
+  world::SeaAndRain sea_and_rain;      // for the radar: sea state, rain cells (at once, no ramp)
+  double ramp_s = 0.0;                 // linear change from the old to the new flow; 0: at once
+  std::optional<double> visibility_m;  // for the traffic (COLREG rule 19), at once
 };
 
 // A take-over (orders, none of them required) or a hand-back.

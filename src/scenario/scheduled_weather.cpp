@@ -31,6 +31,7 @@ world::Environment environment_with_weather(world::Environment initial,
   std::vector<ScheduledFlowField::Change> wind, current;
   auto sea_and_rain = std::make_shared<world::SeaAndRainSchedule>();
   bool sea_or_rain = false;
+  std::shared_ptr<world::VisibilitySchedule> visibility;
   for (const auto& [event, weather] : events_of_kind<WeatherEvent>(events)) {
     world::SeaAndRain for_radar = weather->sea_and_rain;
     if (weather->wind) {
@@ -43,6 +44,13 @@ world::Environment environment_with_weather(world::Environment initial,
       sea_and_rain->add(event->t_s, std::move(for_radar));
       sea_or_rain = true;
     }
+    if (weather->visibility_m) {
+      if (!visibility) {
+        visibility = std::make_shared<world::VisibilitySchedule>(
+            initial.visibility ? initial.visibility->at(0.0) : world::kUnlimitedVisibility_m);
+      }
+      visibility->add(event->t_s, *weather->visibility_m);
+    }
     if (weather->current) {
       current.push_back(
           {event->t_s, weather->ramp_s,
@@ -50,6 +58,7 @@ world::Environment environment_with_weather(world::Environment initial,
     }
   }
   if (sea_or_rain) initial.sea_and_rain = std::move(sea_and_rain);
+  if (visibility) initial.visibility = std::move(visibility);
   if (!wind.empty())
     initial.wind = std::make_shared<ScheduledFlowField>(initial.wind, std::move(wind));
   if (!current.empty()) {

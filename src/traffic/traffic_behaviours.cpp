@@ -57,12 +57,14 @@ nlohmann::ordered_json TrafficBehaviours::counters_json() const {
   j["colreg_give_way_vessel_steps"] = counters_.colreg_give_way_steps;
   j["colreg_course_alteration_vessel_steps"] = counters_.colreg_course_alteration_steps;
   j["colreg_stand_on_acted"] = counters_.colreg_stand_on_acted;
+  j["restricted_visibility_vessel_steps"] = counters_.restricted_visibility_steps;
   return j;
 }
 
 std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterVessel>& vessels,
                                                     double t_s, double dt_s) {
   ++step_;
+  restricted_ = visibility_restricted(visibility_m_, settings_.restricted_visibility);
   std::vector<TrafficOrder> orders(vessels.size());
   std::vector<bool> in_chamber(vessels.size(), false);
   std::map<std::string, std::size_t> index;
@@ -78,6 +80,7 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, dt_s, orders);
   if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
   keep_distance(vessels, leaders, in_chamber, orders);
+  if (restricted_) proceed_at_safe_speed(vessels, orders);
   following_.clear();
   situations_.clear();
   for (std::size_t i = 0; i < vessels.size(); ++i) {
@@ -86,6 +89,18 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
     if (vessels[i].external) orders[i] = TrafficOrder{};
   }
   return orders;
+}
+
+void TrafficBehaviours::proceed_at_safe_speed(const std::vector<EncounterVessel>& vessels,
+                                              std::vector<TrafficOrder>& orders) {
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (vessels[i].external) continue;
+    const double safe_mps =
+        safe_speed_mps(*vessels[i].type, visibility_m_, free_speed_mps(vessels[i]),
+                       settings_.restricted_visibility);
+    orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, safe_mps);
+    ++counters_.restricted_visibility_steps;
+  }
 }
 
 bool TrafficBehaviours::in_a_pass_together(const std::string& a, const std::string& b) const {
@@ -100,9 +115,13 @@ std::string TrafficBehaviours::explain(const std::string& a, const std::string& 
   if (in_a_pass_together(a, b)) return "overtaking";
   if (give_way_pairs_.count(pair)) return "crossing_give_way";
   const auto colreg = colreg_pairs_.find(pair);
-  if (colreg != colreg_pairs_.end()) return std::string("colreg_") + situation_name(colreg->second);
+  if (colreg != colreg_pairs_.end()) {
+    return std::string(restricted_ ? "restricted_visibility_" : "colreg_") +
+           situation_name(colreg->second);
+  }
   if (following_.count({a, b}) || following_.count({b, a})) return "following";
   if (held_.count(a) || held_.count(b)) return "held_at_structure";
+  if (restricted_) return "restricted_visibility_safe_speed";
   // No behaviour had them in hand: say how they met (on separate lanes, where each should
   // have kept to its own).
   const auto sa = situations_.find(a), sb = situations_.find(b);
@@ -451,8 +470,14 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
       return;
     }
     // Crossing and overtaking: the give-way vessel keeps out of the way (the stand-on vessel
-    // acts only when that fails, open_water_manoeuvres.h).
-    if (e.a_gives_way) {
+    // acts only when that fails, open_water_manoeuvres.h). In restricted visibility nobody
+    // stands on in a crossing, where each has the other forward of its beam: both act (rule
+    // 19 d). The overtaken vessel has the overtaker abaft its beam: it keeps its course (rule
+    // 19 d ii: no alteration towards it) and slows to the safe speed with everyone.
+    if (restricted_ && e.situation == Situation::crossing) {
+      duties.push_back({i, j, pair, e.cpa.time_s});
+      duties.push_back({j, i, pair, e.cpa.time_s});
+    } else if (e.a_gives_way) {
       duties.push_back({i, j, pair, e.cpa.time_s});
     } else {
       duties.push_back({j, i, pair, e.cpa.time_s});

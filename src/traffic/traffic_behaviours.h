@@ -16,6 +16,7 @@
 #include "traffic/head_on.h"
 #include "traffic/open_water_manoeuvres.h"
 #include "traffic/overtaking.h"
+#include "traffic/restricted_visibility.h"
 #include "traffic/traffic_encounters.h"
 #include "traffic/vessel_spacing.h"
 #include "traffic/waterway_structures.h"
@@ -34,6 +35,7 @@ struct BehaviourSettings {
   ColregSettings colreg;
   AlterationSettings alteration;  // how the open-water give-way vessels alter course
   StandOnSettings stand_on;
+  RestrictedVisibilitySettings restricted_visibility;  // COLREG rule 19
   double straight_within_deg = 15.0;  // a route this close to its heading counts as straight
 };
 
@@ -47,6 +49,7 @@ struct BehaviourCounters {
   long colreg_give_way_steps = 0;           // vessel-steps slowed down by a COLREG encounter
   long colreg_course_alteration_steps = 0;  // vessel-steps off the track for one (or returning)
   long colreg_stand_on_acted = 0;  // encounters where the stand-on vessel had to act (rule 17)
+  long restricted_visibility_steps = 0;  // vessel-steps at the safe speed of rule 19
 };
 
 class TrafficBehaviours {
@@ -57,12 +60,17 @@ class TrafficBehaviours {
   std::vector<TrafficOrder> decide(const std::vector<EncounterVessel>& vessels, double t_s,
                                    double dt_s);
 
+  // The visibility for the next decisions (world/visibility.h; infinite: unlimited).
+  void set_visibility_m(double visibility_m) { visibility_m_ = visibility_m; }
+
   const BehaviourCounters& counters() const { return counters_; }
   // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
   nlohmann::ordered_json counters_json() const;
   // Which behaviour had the pair in hand at the last decision (for the encounter log):
   // "head_on", "overtaking", "crossing_give_way", "colreg_crossing", "colreg_head_on",
-  // "colreg_overtaking", "following", "held_at_structure"; with none of them "none_crossing",
+  // "colreg_overtaking", "following", "held_at_structure"; in restricted visibility the COLREG
+  // ones are "restricted_visibility_crossing", ..._head_on, ..._overtaking and, with no other,
+  // "restricted_visibility_safe_speed"; with none of them "none_crossing",
   // "none_opposite_lanes" (meeting on the two lanes of a waterway), "none_same_direction".
   std::string explain(const std::string& a, const std::string& b) const;
   // Per structure (summary.json "structures").
@@ -91,6 +99,9 @@ class TrafficBehaviours {
   void keep_clear_in_open_water(const std::vector<EncounterVessel>& vessels,
                                 const std::vector<std::optional<Leader>>& leaders, double dt_s,
                                 std::vector<TrafficOrder>& orders);
+  // Rule 19: every vessel's speed capped at its safe speed for the visibility.
+  void proceed_at_safe_speed(const std::vector<EncounterVessel>& vessels,
+                             std::vector<TrafficOrder>& orders);
   void keep_distance(const std::vector<EncounterVessel>& vessels,
                      const std::vector<std::optional<Leader>>& leaders,
                      const std::vector<bool>& in_chamber, std::vector<TrafficOrder>& orders) const;
@@ -118,6 +129,8 @@ class TrafficBehaviours {
   std::set<std::string> held_;                               // by a structure, last step
   std::map<std::string, double> situations_;  // each vessel's route course, last step
   long step_ = -1;
+  double visibility_m_ = 1e300;  // unlimited until told
+  bool restricted_ = false;      // at the last decision
 };
 
 // The speed a vessel would sail free of others: its service speed within the limit of its lane.

@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "world/visibility.h"
+
 namespace vw::world {
 
 struct FlowVector {
@@ -62,6 +64,7 @@ struct Environment {
   std::shared_ptr<const FlowField> current = std::make_shared<UniformFlowField>(FlowVector{});
   std::shared_ptr<const FlowField> wind = std::make_shared<UniformFlowField>(FlowVector{});
   std::shared_ptr<const SeaAndRainSchedule> sea_and_rain;  // null: no weather event sets them
+  std::shared_ptr<const VisibilitySchedule> visibility;    // null: unlimited all the run
 };
 
 }  // namespace vw::world

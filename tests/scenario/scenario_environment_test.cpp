@@ -54,3 +54,19 @@ TEST(ScenarioEnvironment, UnknownKeysAreErrorsWithTheirPath) {
   e = error_for(R"({"wind": {"speed_mps": 3, "gusts": {"sigma": 1}}})");
   EXPECT_NE(e.find("s.json: /environment/wind/gusts/sigma: unknown field"), std::string::npos) << e;
 }
+
+TEST(ScenarioEnvironment, VisibilityIsOptionalAndRangeChecked) {
+  const auto clear = scenario::parse_scenario(with_environment("{}"), "s.json", kBase);
+  EXPECT_FALSE(clear.visibility_m.has_value());  // unlimited
+  const auto fog =
+      scenario::parse_scenario(with_environment(R"({"visibility_m": 800})"), "s.json", kBase);
+  ASSERT_TRUE(fog.visibility_m.has_value());
+  EXPECT_EQ(*fog.visibility_m, 800.0);
+  for (const char* bad :
+       {R"({"visibility_m": 0})", R"({"visibility_m": 2e5})", R"({"visibility_m": "fog"})"}) {
+    const std::string e = error_for(bad);
+    EXPECT_NE(e.find("s.json: /environment/visibility_m"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_for(R"({"visibility_m": 0})").find("leave it out for unlimited"),
+            std::string::npos);
+}

@@ -185,6 +185,27 @@ TEST(ScheduledWeather, SeaStateAndRainForTheRadarsInForceFromTheirTime) {
       std::string::npos);
 }
 
+TEST(ScheduledWeather, VisibilityChangesFromTheScenariosAtTheEventsTimes) {
+  const auto s = parse_in_grid_frame(R"([
+    {"t_s": 100, "weather": {"visibility_m": 500}},
+    {"t_s": 300, "weather": {"visibility_m": 20000}}])");
+  world::Environment initial;
+  initial.visibility = std::make_shared<world::VisibilitySchedule>(3000.0);
+  const world::Environment e = scenario::environment_with_weather(initial, s.events, 1);
+  ASSERT_TRUE(e.visibility);
+  EXPECT_EQ(e.visibility->at(99.0), 3000.0);
+  EXPECT_EQ(e.visibility->at(100.0), 500.0);
+  EXPECT_EQ(e.visibility->at(299.0), 500.0);
+  EXPECT_EQ(e.visibility->at(300.0), 20000.0);
+  EXPECT_FALSE(e.sea_and_rain);  // visibility alone is no change for the radars
+  // Without a scenario visibility it is unlimited before the first event.
+  const world::Environment from_clear =
+      scenario::environment_with_weather(world::Environment{}, s.events, 1);
+  EXPECT_EQ(from_clear.visibility->at(50.0), world::kUnlimitedVisibility_m);
+  const std::string bad = error_for(R"([{"t_s": 5, "weather": {"visibility_m": -3}}])");
+  EXPECT_NE(bad.find("/events/0/weather/visibility_m"), std::string::npos) << bad;
+}
+
 TEST(ScheduledWeather, NoWeatherEventsLeaveTheFieldsAlone) {
   world::Environment initial;
   const world::Environment e = scenario::environment_with_weather(initial, {}, 1);
