@@ -8,79 +8,86 @@
 #include <cmath>
 
 #include "fleet_on_lanes.h"
+#include "seen_hull_at.h"
 #include "vessel/hull_clearance.h"
 
 using namespace vw;
 
 namespace {
 
-traffic::SeenHull hull(double x_m, double y_m, double heading_deg, double speed_mps,
-                       double length_m = 150.0, double beam_m = 23.0) {
-  const double h = heading_deg * M_PI / 180.0;
-  return {x_m, y_m, h, speed_mps * std::sin(h), speed_mps * std::cos(h), length_m, beam_m};
-}
+using fleet_test::seen_hull_at;
 
 }  // namespace
 
 TEST(ClosestApproach, TwoCoursesMeetingAtOnePoint) {
   // a northwards through (0, 1000), b westwards through it: both there after 200 s.
-  const auto c = traffic::closest_approach(hull(0, 0, 0, 5), hull(1000, 1000, 270, 5));
+  const auto c =
+      traffic::closest_approach(seen_hull_at(0, 0, 0, 5), seen_hull_at(1000, 1000, 270, 5));
   EXPECT_NEAR(c.distance_m, 0.0, 1e-6);
   EXPECT_NEAR(c.time_s, 200.0, 1e-6);
   // Drawing apart: the closest approach lies in the past.
-  EXPECT_LT(traffic::closest_approach(hull(0, 0, 180, 5), hull(0, 500, 0, 5)).time_s, 0.0);
+  EXPECT_LT(
+      traffic::closest_approach(seen_hull_at(0, 0, 180, 5), seen_hull_at(0, 500, 0, 5)).time_s,
+      0.0);
 }
 
 TEST(JudgeEncounter, CrossingTheVesselWithTheOtherToStarboardGivesWay) {
-  const auto a = hull(0, 0, 0, 5);
-  const auto from_starboard = traffic::judge_encounter(a, hull(1000, 1000, 270, 5));
+  const auto a = seen_hull_at(0, 0, 0, 5);
+  const auto from_starboard = traffic::judge_encounter(a, seen_hull_at(1000, 1000, 270, 5));
   EXPECT_EQ(from_starboard.situation, traffic::Situation::crossing);
   EXPECT_TRUE(from_starboard.a_gives_way);
   EXPECT_FALSE(from_starboard.b_gives_way);
-  const auto from_port = traffic::judge_encounter(a, hull(-1000, 1000, 90, 5));
+  const auto from_port = traffic::judge_encounter(a, seen_hull_at(-1000, 1000, 90, 5));
   EXPECT_EQ(from_port.situation, traffic::Situation::crossing);
   EXPECT_FALSE(from_port.a_gives_way);
   EXPECT_TRUE(from_port.b_gives_way);
 }
 
 TEST(JudgeEncounter, HeadOnBothGiveWayOvertakerKeepsClear) {
-  const auto head_on = traffic::judge_encounter(hull(0, 0, 0, 5), hull(20, 2000, 180, 5));
+  const auto head_on =
+      traffic::judge_encounter(seen_hull_at(0, 0, 0, 5), seen_hull_at(20, 2000, 180, 5));
   EXPECT_EQ(head_on.situation, traffic::Situation::head_on);
   EXPECT_TRUE(head_on.a_gives_way && head_on.b_gives_way);
   // a comes up from right astern of the slower b.
-  const auto overtaking = traffic::judge_encounter(hull(0, 0, 0, 8), hull(10, 800, 0, 4));
+  const auto overtaking =
+      traffic::judge_encounter(seen_hull_at(0, 0, 0, 8), seen_hull_at(10, 800, 0, 4));
   EXPECT_EQ(overtaking.situation, traffic::Situation::overtaking);
   EXPECT_TRUE(overtaking.a_gives_way);
   EXPECT_FALSE(overtaking.b_gives_way);
   // The same, seen from b.
-  const auto overtaken = traffic::judge_encounter(hull(10, 800, 0, 4), hull(0, 0, 0, 8));
+  const auto overtaken =
+      traffic::judge_encounter(seen_hull_at(10, 800, 0, 4), seen_hull_at(0, 0, 0, 8));
   EXPECT_TRUE(overtaken.b_gives_way);
   EXPECT_FALSE(overtaken.a_gives_way);
 }
 
 TEST(JudgeEncounter, NoSituationWhenTheyPassClearOrFarAhead) {
   // Reciprocal courses on tracks 300 m apart: they pass abeam, clear.
-  EXPECT_EQ(traffic::judge_encounter(hull(0, 0, 0, 5), hull(300, 2000, 180, 5)).situation,
-            traffic::Situation::none);
+  EXPECT_EQ(
+      traffic::judge_encounter(seen_hull_at(0, 0, 0, 5), seen_hull_at(300, 2000, 180, 5)).situation,
+      traffic::Situation::none);
   // Crossing, but the closest approach is 20 min away (beyond the look-ahead).
-  EXPECT_EQ(traffic::judge_encounter(hull(0, 0, 0, 5), hull(3000, 3000, 270, 2.5)).situation,
+  EXPECT_EQ(traffic::judge_encounter(seen_hull_at(0, 0, 0, 5), seen_hull_at(3000, 3000, 270, 2.5))
+                .situation,
             traffic::Situation::none);
 }
 
 TEST(GiveWaySpeed, SlowsDownJustEnoughToPassAstern) {
-  const auto own = hull(0, 0, 0, 5), other = hull(1000, 1000, 270, 5);
+  const auto own = seen_hull_at(0, 0, 0, 5), other = seen_hull_at(1000, 1000, 270, 5);
   const double safe_m = traffic::safe_passing_distance_m(own, other);
   const double v = traffic::give_way_speed_mps(own, other, 5.0, safe_m, 480.0);
   ASSERT_GE(v, 0.0);
   EXPECT_LT(v, 5.0);
-  const auto slowed = traffic::closest_approach(hull(0, 0, 0, v), other);
+  const auto slowed = traffic::closest_approach(seen_hull_at(0, 0, 0, v), other);
   EXPECT_GE(slowed.distance_m, safe_m);
   // A tenth faster would not keep clear.
-  EXPECT_LT(traffic::closest_approach(hull(0, 0, 0, v + 0.5), other).distance_m, safe_m);
+  EXPECT_LT(traffic::closest_approach(seen_hull_at(0, 0, 0, v + 0.5), other).distance_m, safe_m);
   // Slow, in the other's way: no speed up to 0.5 m/s keeps clear, stopping neither; the other
   // must act. At 5 m/s it would get out of the way.
-  EXPECT_LT(traffic::give_way_speed_mps(hull(0, 1000, 0, 0.0), other, 0.5, safe_m, 480.0), 0.0);
-  EXPECT_EQ(traffic::give_way_speed_mps(hull(0, 1000, 0, 0.0), other, 5.0, safe_m, 480.0), 5.0);
+  EXPECT_LT(traffic::give_way_speed_mps(seen_hull_at(0, 1000, 0, 0.0), other, 0.5, safe_m, 480.0),
+            0.0);
+  EXPECT_EQ(traffic::give_way_speed_mps(seen_hull_at(0, 1000, 0, 0.0), other, 5.0, safe_m, 480.0),
+            5.0);
 }
 
 namespace {
@@ -102,11 +109,7 @@ Crossing feeders_crossing(bool colreg) {
   settings.colreg_in_open_water = colreg;
   traffic::TrafficBehaviours behaviours({}, settings);
   fleet_test::Fleet fleet;
-  fleet.add("a", "coastal_feeder", fleet_test::straight_north("north", 0.0, 8000.0, 300.0), 300.0,
-            9.5);
-  pilot::RoutePath west;
-  west.append_lane("west", 0, 10.0, {{3000.0, 3000.0}, {-5000.0, 3000.0}}, 300.0);
-  fleet.add("b", "coastal_feeder", west, 300.0, 9.5);
+  fleet_test::add_feeders_crossing(fleet);
   Crossing c;
   for (double t = 0; t < 700; t += 1.0) {
     fleet.step(behaviours, t, 1.0);

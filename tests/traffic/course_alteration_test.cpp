@@ -6,15 +6,13 @@
 
 #include <cmath>
 
+#include "seen_hull_at.h"
+
 using namespace vw;
 
 namespace {
 
-traffic::SeenHull hull(double x_m, double y_m, double heading_deg, double speed_mps,
-                       double length_m = 150.0, double beam_m = 23.0) {
-  const double h = heading_deg * M_PI / 180.0;
-  return {x_m, y_m, h, speed_mps * std::sin(h), speed_mps * std::cos(h), length_m, beam_m};
-}
+using fleet_test::seen_hull_at;
 
 // Northwards from (0, 0) on its route's centre line.
 traffic::OwnTrack northwards(double speed_mps) {
@@ -24,8 +22,8 @@ traffic::OwnTrack northwards(double speed_mps) {
 }  // namespace
 
 TEST(ManoeuvreApproach, OnTheTrackItIsTheStraightClosestApproach) {
-  const auto other = hull(1000, 1200, 270, 5);
-  const auto straight = traffic::closest_approach(hull(0, 0, 0, 5), other);
+  const auto other = seen_hull_at(1000, 1200, 270, 5);
+  const auto straight = traffic::closest_approach(seen_hull_at(0, 0, 0, 5), other);
   const auto kept = traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, other, 480.0);
   EXPECT_NEAR(kept.distance_m, straight.distance_m, 1e-6);
   EXPECT_NEAR(kept.time_s, straight.time_s, 1e-6);
@@ -36,7 +34,7 @@ TEST(ManoeuvreApproach, OnTheTrackItIsTheStraightClosestApproach) {
 
 TEST(ManoeuvreApproach, AnOffsetToStarboardPassesAsternOfAVesselFromStarboard) {
   // b from the east, westwards: both at (0, 1000) after 200 s.
-  const auto b = hull(1000, 1000, 270, 5);
+  const auto b = seen_hull_at(1000, 1000, 270, 5);
   EXPECT_LT(traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, b, 480.0).distance_m, 1.0);
   const auto altered = traffic::manoeuvre_approach(northwards(5), 400.0, 5.0, b, 480.0);
   // Shifting the track 400 m east at equal speeds opens the pass to about 400/sqrt(2) m (the
@@ -47,7 +45,7 @@ TEST(ManoeuvreApproach, AnOffsetToStarboardPassesAsternOfAVesselFromStarboard) {
 }
 
 TEST(ChooseManoeuvre, AltersCourseAtFullSpeedWhenThereIsSeaRoom) {
-  const auto b = hull(1500, 1500, 270, 5);
+  const auto b = seen_hull_at(1500, 1500, 270, 5);
   const double safe_m = 250.0, planned_m = traffic::AlterationSettings{}.planning_margin * safe_m;
   const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0, {{b, safe_m, true}}, 480.0);
   ASSERT_TRUE(m.clears);
@@ -62,19 +60,19 @@ TEST(ChooseManoeuvre, AltersCourseAtFullSpeedWhenThereIsSeaRoom) {
 }
 
 TEST(ChooseManoeuvre, SlowsDownWhereTheLaneLeavesNoRoom) {
-  const auto b = hull(1500, 1500, 270, 5);
+  const auto b = seen_hull_at(1500, 1500, 270, 5);
   const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 20.0, {{b, 250.0, true}}, 480.0);
   ASSERT_TRUE(m.clears);
   EXPECT_LT(m.speed_mps, 5.0);
 }
 
 TEST(ChooseManoeuvre, DoesNotRunIntoAnotherVesselToClearTheFirst) {
-  const auto b = hull(1500, 1500, 270, 5);
+  const auto b = seen_hull_at(1500, 1500, 270, 5);
   const auto alone =
       traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0, {{b, 250.0, true}}, 480.0);
   ASSERT_TRUE(alone.clears);
   // c lies stopped on the track that clears b (and well clear of the own track).
-  const auto c = hull(alone.track_offset_m, 1500, 270, 0.0);
+  const auto c = seen_hull_at(alone.track_offset_m, 1500, 270, 0.0);
   ASSERT_GT(traffic::manoeuvre_approach(northwards(5), 0.0, 5.0, c, 480.0).distance_m, 250.0);
   const auto m = traffic::choose_manoeuvre(northwards(5), 0.0, 1000.0,
                                            {{b, 250.0, true}, {c, 250.0, false}}, 480.0);
@@ -87,7 +85,7 @@ TEST(ChooseManoeuvre, DoesNotRunIntoAnotherVesselToClearTheFirst) {
 
 TEST(ManoeuvreApproach, ASpeedReductionTakesEffectAfterTheSpeedLag) {
   // b from the east: slowing to 2.5 m/s at once keeps 1000 m north of the crossing point ...
-  const auto b = hull(1000, 1000, 270, 5);
+  const auto b = seen_hull_at(1000, 1000, 270, 5);
   traffic::OwnTrack own = northwards(5);
   const double at_once_m = traffic::manoeuvre_approach(own, 0.0, 2.5, b, 480.0).distance_m;
   // ... with a lag of 60 s the hull covers 150 m more at first: it passes closer.

@@ -109,4 +109,13 @@ inline pilot::RoutePath straight_north(const std::string& edge, double x_m, doub
   return p;
 }
 
+// Two coastal feeders at 9.5 m/s on 300 m lanes crossing at right angles: "a" northwards from
+// the origin, "b" westwards along y = 3000 m from x = 3000 m ("a" has "b" on its starboard side).
+inline void add_feeders_crossing(Fleet& fleet) {
+  fleet.add("a", "coastal_feeder", straight_north("north", 0.0, 8000.0, 300.0), 300.0, 9.5);
+  pilot::RoutePath west;
+  west.append_lane("west", 0, 10.0, {{3000.0, 3000.0}, {-5000.0, 3000.0}}, 300.0);
+  fleet.add("b", "coastal_feeder", west, 300.0, 9.5);
+}
+
 }  // namespace vw::fleet_test

@@ -63,11 +63,7 @@ FogCrossing feeders_crossing(double visibility_m, double safe_mps = 0.0) {
   traffic::TrafficBehaviours behaviours({}, settings);
   behaviours.set_visibility_m(visibility_m);
   fleet_test::Fleet fleet;
-  fleet.add("a", "coastal_feeder", fleet_test::straight_north("north", 0.0, 8000.0, 300.0), 300.0,
-            9.5);
-  pilot::RoutePath west;
-  west.append_lane("west", 0, 10.0, {{3000.0, 3000.0}, {-5000.0, 3000.0}}, 300.0);
-  fleet.add("b", "coastal_feeder", west, 300.0, 9.5);
+  fleet_test::add_feeders_crossing(fleet);
   FogCrossing c;
   for (double t = 0; t < 1500; t += 1.0) {
     fleet.step(behaviours, t, 1.0);
