@@ -138,6 +138,24 @@ struct ProxyBench {
   std::unique_ptr<TraciProxy> proxy;
 };
 
+// The run's check of vw. orders, as the tests need it: vw.bad is refused, everything else taken.
+std::optional<std::string> refuses_vw_bad(const std::string&, const std::string& key,
+                                          const std::string&) {
+  return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
+}
+
+// The client's getVersion through the port to the stand-in SUMO and its answer back; the SUMO
+// side's socket, or -1.
+int accept_after_get_version(const ProxyBench& bench, int client) {
+  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
+  const int sumo = accept_within(bench.sumo_listen, 5000);
+  if (sumo < 0) return -1;
+  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
+  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
+  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
+  return sumo;
+}
+
 }  // namespace
 
 TEST(TraciMessages, ParsesTheOneSetParameterCommandOfAMessage) {
@@ -240,17 +258,11 @@ TEST(TraciFraming, OnlyGetVersionAndSetOrderComeFirst) {
 }
 
 TEST(TraciProxy, PassesCommandsThroughAndRefusesRejectedOnes) {
-  ProxyBench bench(1, [](const std::string&, const std::string& key, const std::string&) {
-    return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
-  });
+  ProxyBench bench(1, refuses_vw_bad);
   const int client = connect_local(bench.client_port);
   ASSERT_GE(client, 0);
-  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
-  const int sumo = accept_within(bench.sumo_listen, 5000);
+  const int sumo = accept_after_get_version(bench, client);
   ASSERT_GE(sumo, 0);
-  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
-  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
-  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
 
   const std::string good = set_parameter_message("v1", "vw.rudder_deg", "5");
   ::send(client, good.data(), good.size(), 0);
@@ -439,12 +451,8 @@ TEST(TraciProxy, DropsAClientThatStopsReadingWithoutBlockingSumo) {
 TEST(TraciProxy, AnswersAMalformedCommandWithAnErrorAndKeepsTheClient) {
   ProxyBench bench(1, {}, 60.0);
   const int client = connect_local(bench.client_port);
-  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
-  const int sumo = accept_within(bench.sumo_listen, 5000);
+  const int sumo = accept_after_get_version(bench, client);
   ASSERT_GE(sumo, 0);
-  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
-  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
-  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
   // simulationStep with 4 bytes instead of a double: SUMO would quit reading past the message.
   const std::string short_step = one_command_message(0x02, std::string(4, '\0'));
   ::send(client, short_step.data(), short_step.size(), 0);
@@ -464,16 +472,10 @@ TEST(TraciProxy, AnswersAMalformedCommandWithAnErrorAndKeepsTheClient) {
 }
 
 TEST(TraciProxy, APipeliningClientReadsThePortsOwnAnswerAfterSumosAnswersToEarlierMessages) {
-  ProxyBench bench(1, [](const std::string&, const std::string& key, const std::string&) {
-    return key == "vw.bad" ? std::optional<std::string>("vw.bad is refused") : std::nullopt;
-  });
+  ProxyBench bench(1, refuses_vw_bad);
   const int client = connect_local(bench.client_port);
-  ::send(client, kGetVersion.data(), kGetVersion.size(), 0);
-  const int sumo = accept_within(bench.sumo_listen, 5000);
+  const int sumo = accept_after_get_version(bench, client);
   ASSERT_GE(sumo, 0);
-  EXPECT_EQ(receive(sumo, kGetVersion.size()), kGetVersion);
-  ::send(sumo, kAnswer.data(), kAnswer.size(), 0);
-  EXPECT_EQ(receive(client, kAnswer.size()), kAnswer);
   // Three messages before reading any answer: SUMO's, the port's refusal, SUMO's again.
   const std::string good = set_parameter_message("v1", "vw.rudder_deg", "5");
   const std::string bad = set_parameter_message("v1", "vw.bad", "1");
