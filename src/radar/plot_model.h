@@ -1,25 +1,31 @@
 #pragma once
 // Plots drawn from the truth without rendering video (`model` mode, docs/radar-processing.md
 // §3). As the antenna sweeps past a vessel it is detected with the probability of a Swerling I
-// target behind a CFAR, P_d = P_fa^(1/(1 + SCNR)), its signal from the radar equation and its
-// clutter the mean sea clutter of its range cell, the same σ0 and patch as the video's
-// (radar_physics.h); hidden below the radar horizon or behind the
-// static world (the viewshed of docs/radar.md §3) it is not. The plot lies off the truth by
-// normal errors of the plot σ (plot_extractor.h). False plots come as a Poisson number per
-// swept sector: P_fa per resolution cell over the coverage, plus the clutter false-alarm
-// probability per cell where sea clutter stands above the noise, scaled by how far the K tail
-// of the clutter's shape ν (Ward's formula) lies above that of ν = ½. The sea spikes of the
-// video (sea_spikes.h) are drawn too: a spike the beam sweeps is a false plot with the P_d of
-// its strength, and it raises the CFAR threshold of a vessel in its training window.
+// target behind a CA-CFAR in K-distributed clutter plus noise (k_clutter_detection.h), its
+// signal from the radar equation, its clutter the mean sea clutter of its range cell (the same
+// σ0 and patch as the video's, radar_physics.h) of Ward's shape ν, plus the rain's volume
+// clutter where it lies in a rain cell; the two-way attenuation through the rain cells on its
+// line of sight lowers signal and sea clutter. The CFAR's threshold is set for K clutter of
+// shape ½ to hold a false-alarm probability that goes from P_fa in noise to the clutter's
+// P_fa,c as the clutter takes over. Hidden below the radar horizon or behind the static world
+// (the viewshed of docs/radar.md §3) it is not. The plot lies off the truth by normal errors
+// of the plot σ (plot_extractor.h). False plots come as a Poisson number per swept sector: P_fa
+// per resolution cell over the coverage, plus, per cell of sea clutter and of rain, what that
+// threshold lets through of the clutter's true ν beyond P_fa. The sea spikes of the video
+// (sea_spikes.h) are drawn too: a spike the beam sweeps is a false plot with the P_d of its
+// strength, and it raises the CFAR threshold of a vessel in its training window.
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "core/random_stream.h"
 #include "radar/radar_parameters.h"
+#include "radar/radar_physics.h"
+#include "radar/k_clutter_detection.h"
 #include "radar/radar_plot.h"
 #include "radar/radar_processing_config.h"
 #include "radar/radar_scene.h"
+#include "radar/radar_video.h"
 #include "radar/sea_spikes.h"
 
 namespace vw::radar {
@@ -33,17 +39,27 @@ struct ModelTarget {
 
 class PlotModel {
  public:
+  // The K shape the CFAR's threshold is set for (spiky low-grazing sea clutter; the rain's).
+  static constexpr double kCfarDesignShape = 0.5;
   PlotModel(const ProcessingConfig& config, const RadarParameters& p,
             std::shared_ptr<const StaticScene> world, double sea_state, std::uint64_t seed,
             double start_t_s);
   void set_antenna(double x_m, double y_m, double true_north_grid_rad, int own_target = -1);
   void set_sea_state(double sea_state);
+  // The rain cells of the weather (net frame), as the video's.
+  void set_rain(std::vector<RainCell> rain);
   // Spokes [first_spoke, first_spoke + count) (counted from the start) were swept; targets as
   // at `t_s`. Appends the plots of the sector in order of their spoke.
   void sweep(std::uint64_t first_spoke, std::uint64_t count,
              const std::vector<ModelTarget>& targets, double t_s, std::vector<RadarPlot>& out);
-  // Probability of detection of σ at a range, clutter included (no viewshed).
+  // Probability of detection of σ at a range, sea clutter included (no viewshed, no rain).
   double detection_probability(double rcs_m2, double range_m) const;
+  // … of σ at (x, y) of the net frame: sea clutter, rain attenuation and rain clutter.
+  double detection_probability_at(double rcs_m2, double x_m, double y_m) const;
+  // The CFAR's threshold over its training mean where the clutter stands `cnr` over the noise,
+  // and the false-alarm probability it holds there (for K clutter of shape ½).
+  double cfar_alpha(double cnr) const;
+  double held_false_alarm_probability(double cnr) const;
   double sea_state() const { return sea_state_; }
   double clutter_range_m() const { return clutter_range_m_; }
   double false_plots_per_scan() const;
@@ -51,12 +67,39 @@ class PlotModel {
   // threshold: the factor on clutter_false_alarm_probability.
   double clutter_shape_factor() const { return shape_factor_; }
   std::uint64_t spike_plots() const { return spike_plots_; }
+  std::uint64_t rain_plots() const { return rain_plots_; }
+  // Mean false plots per scan inside the rain cells (beyond the sea clutter), for the antenna
+  // as placed.
+  double rain_false_plots_per_scan() const;
   std::uint64_t hidden() const { return hidden_; }
 
  private:
   bool visible(double range_m, double grid_azimuth_rad, double height_m);
   double clutter_to_noise(double range_m) const;
-  int poisson(double mean);
+  double sea_shape(double range_m) const;
+  // What a target at range and grid azimuth sees: two-way rain attenuation of its echo and of
+  // the sea clutter, clutter (sea and rain) over noise and its shape.
+  struct Interference {
+    double attenuation = 1, cnr = 0, shape = kSeaClutterShapeMax;
+  };
+  Interference interference(double range_m, double grid_azimuth_rad) const;
+  double detection(double snr, const Interference& at) const;
+  // Rain: false plots of the sector [first_spoke, first_spoke + count).
+  void add_rain_plots(std::uint64_t first_spoke, std::uint64_t count);
+  struct RainView {
+    double x_m, y_m, radius_m;
+    double eta_per_m, two_way_db_per_m;
+  };
+  // Where the spokes of a sector cross the rain beyond the sea clutter, with the mean number
+  // of false plots there (each spoke stands for Δφ/Θ of a beam).
+  struct RainChord {
+    std::uint64_t spoke;
+    double t0_m, t1_m, mean;
+  };
+  void rain_chords(std::uint64_t first_spoke, std::uint64_t count,
+                   std::vector<RainChord>& out) const;
+  std::vector<RainChord> chords_;
+  static int poisson(double mean, core::RandomStream& random);
   ProcessingConfig config_;
   RadarParameters p_;
   std::shared_ptr<const StaticScene> world_;
@@ -78,7 +121,15 @@ class PlotModel {
   };
   std::vector<SpikeSeen> seen_;  // alive_ seen from the antenna, by range
   double shape_factor_ = 1;
-  std::uint64_t spike_plots_ = 0;
+  KClutterDetection detection_;
+  static constexpr double kCnrTableMinDb = -40, kCnrTableMaxDb = 80;  // 1 dB apart
+  std::vector<double> log_alpha_;  // ln α per dB of CNR
+  double rain_volume_ = 0;         // rain clutter over noise per unit η, × R²
+  std::vector<RainView> rain_;
+  core::RandomStream rain_random_;
+  std::vector<double> clutter_false_cum_;  // cumulative excess P_fa per resolution cell
+  double clutter_false_per_scan_ = 0;
+  std::uint64_t spike_plots_ = 0, rain_plots_ = 0;
   std::vector<RayHit> hits_;
   std::vector<RadarPlot> sector_;
   std::uint64_t hidden_ = 0;

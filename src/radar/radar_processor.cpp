@@ -115,6 +115,7 @@ struct RadarProcessor::Impl {
       const double sea_state = model ? model->sea_state() : setup.sea_state;
       model.emplace(config, p, world, sea_state,
                     setup.seed ^ core::hash_name("radar.model." + setup.radar_id), t_s);
+      model->set_rain(setup.rain);
     }
   }
 
@@ -239,8 +240,12 @@ void RadarProcessor::set_antenna(double x_m, double y_m, double true_north_grid_
   if (m.fixed_targets) m.fixed_targets->place(m.world->world(), x_m, y_m, true_north_grid_rad);
 }
 
-void RadarProcessor::set_sea_state(double sea_state) {
-  if (impl_->model) impl_->model->set_sea_state(sea_state);
+void RadarProcessor::set_weather(double sea_state, const std::vector<RainCell>& rain) {
+  impl_->setup.rain = rain;
+  if (impl_->model) {
+    impl_->model->set_sea_state(sea_state);
+    impl_->model->set_rain(rain);
+  }
 }
 
 void RadarProcessor::add_spokes(std::uint64_t first_spoke, std::uint32_t count,
@@ -420,6 +425,7 @@ nlohmann::json RadarProcessor::metrics() const {
   if (m.model) {
     j["false_plots"] = m.false_plots;
     j["hidden_targets"] = m.model->hidden();
+    j["rain_plots"] = m.model->rain_plots();
   }
   if (m.extractor) {
     j["detected_cells"] = m.extractor->detected_cells();

@@ -31,6 +31,7 @@ struct RadarProcessorSetup {
   std::uint8_t sac = 0, sic = 1;
   bool ship_radar = false;
   double sea_state = 2;
+  std::vector<RainCell> rain;  // the weather's rain cells (model mode)
   double start_t_s = 0;
 };
 
@@ -46,7 +47,8 @@ class RadarProcessor {
   void start(double t_s);
   void set_antenna(double x_m, double y_m, double true_north_grid_rad, int own_vessel,
                    double own_east_mps, double own_north_mps);
-  void set_sea_state(double sea_state);
+  // A new sea state and rain cells (weather events): the model's clutter follows them.
+  void set_weather(double sea_state, const std::vector<RainCell>& rain);
   // video: `count` spokes starting at spoke number `first_spoke` (from the start), cells
   // row by row.
   void add_spokes(std::uint64_t first_spoke, std::uint32_t count, const std::uint8_t* cells);

@@ -145,6 +145,7 @@ void RadarSystem::add_unit(const RadarSiteConfig& c, bool on_vessel, const std::
     ps.sic = c.output.sic;
     ps.ship_radar = on_vessel;
     ps.sea_state = u->video.effects().sea_state;
+    ps.rain = u->video.effects().rain;
     u->processor = std::make_unique<RadarProcessor>(c.processing, c.parameters, world_, ps);
   }
   // A shore site's static echoes before the run starts, not in its first (paced) step.
@@ -182,7 +183,7 @@ void RadarSystem::follow_weather(const vessel::TrafficView& view) {
         upwind_deg = core::rad_to_deg(core::heading_of_rad(-w.east_mps, -w.north_mps));
     }
     u->video.set_weather(sea_state, upwind_deg, config_.effects.rain);
-    if (u->processor) u->processor->set_sea_state(sea_state);
+    if (u->processor) u->processor->set_weather(sea_state, config_.effects.rain);
   }
   if (now.wind && !units_.empty()) {
     config_.effects.sea_state = units_.front()->video.effects().sea_state;

@@ -122,3 +122,80 @@ TEST(PlotModel, FalsePlotsArePoissonWithTheExpectedMean) {
     EXPECT_LE(pl.range_m, p.max_range_m);
   }
 }
+
+TEST(PlotModel, SeaClutterMasksSmallCraftNotShips) {
+  // A runabout's 3 m² at 3 km: lost in the clutter as the sea rises (the K clutter's mean and
+  // spiky tail raise the CFAR's threshold); a ship of 5,000 m² is seen through it.
+  RadarParameters p;
+  std::vector<double> pd;
+  for (const double sea_state : {1.0, 2.0, 3.0, 4.0}) {
+    PlotModel m(model_config(), p, nullptr, sea_state, 1, 0.0);
+    pd.push_back(m.detection_probability(3, 3000));
+    EXPECT_GT(m.detection_probability(5000, 3000), 0.95) << sea_state;
+  }
+  for (std::size_t i = 1; i < pd.size(); ++i) EXPECT_LT(pd[i], pd[i - 1]) << i;
+  EXPECT_GT(pd.front(), 0.8);
+  EXPECT_LT(pd.back(), 0.5);
+}
+
+TEST(PlotModel, RainAttenuationHalvesDetectionBehindIt) {
+  // A 16 mm/h cell of 1.5 km radius between the radar and a target 8 km north, calm sea: the
+  // two-way attenuation 2·k·R^b·3 km (ITU-R P.838 coefficients) lowers the SNR; the RCS is
+  // chosen (here, from the CA-CFAR law in noise) so that it halves P_d.
+  RadarParameters p;
+  ProcessingConfig c = model_config();
+  PlotModel m(c, p, nullptr, 0.0, 1, 0.0);
+  m.set_antenna(0, 0, 0);
+  const int cells = 2 * c.cfar.training_cells;
+  const double pfa = c.model.false_alarm_probability;
+  const double alpha = cells * (std::pow(pfa, -1.0 / cells) - 1.0);
+  auto pd = [&](double snr) { return std::pow(1.0 + alpha / (cells * (1.0 + snr)), -cells); };
+  const double att_db = 2.0 * 0.0101 * std::pow(16.0, 1.276) * 3.0;
+  const double att = std::pow(10.0, -att_db / 10.0);
+  // SNR of 1 m² at 8 km from the model's own clear-air P_d (inverting the law).
+  const double pd1 = m.detection_probability_at(1, 0, 8000);
+  const double snr1 = alpha / (cells * (std::pow(pd1, -1.0 / cells) - 1.0)) - 1.0;
+  double lo = 1e-3, hi = 1e6;  // RCS with pd(with rain) = ½ pd(without)
+  for (int k = 0; k < 100; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    (pd(snr1 * mid * att) < 0.5 * pd(snr1 * mid) ? lo : hi) = mid;
+  }
+  const double rcs = std::sqrt(lo * hi);
+  const double clear = m.detection_probability_at(rcs, 0, 8000);
+  m.set_rain({{0, 4000, 1500, 16}});
+  const double rain = m.detection_probability_at(rcs, 0, 8000);
+  EXPECT_NEAR(rain / clear, 0.5, 0.01) << clear << " " << rain;
+  // Off the rain's line of sight nothing changes.
+  EXPECT_DOUBLE_EQ(m.detection_probability_at(rcs, 8000, 0), clear);
+}
+
+TEST(PlotModel, RainCellsMakeFalsePlotsInside) {
+  RadarParameters p;
+  PlotModel m(model_config(), p, nullptr, 0.0, 3, 0.0);
+  m.set_antenna(0, 0, 0);
+  const double cx = 0, cy = 6000, radius = 2000;
+  m.set_rain({{cx, cy, radius, 16}});
+  const double expected = m.rain_false_plots_per_scan();
+  EXPECT_GT(expected, 0.1);
+  const int n = 200;
+  std::vector<RadarPlot> plots;
+  for (int k = 0; k < n; ++k) {
+    for (int q = 0; q < 4; ++q)
+      m.sweep(static_cast<std::uint64_t>(k) * p.azimuths + q * p.azimuths / 4, p.azimuths / 4, {},
+              0.0, plots);
+  }
+  // Outside: beyond the sea clutter near the radar (its own false plots).
+  const double near = m.clutter_range_m();
+  int inside = 0, outside = 0;
+  for (const RadarPlot& pl : plots) {
+    if (std::hypot(pl.x_m - cx, pl.y_m - cy) < radius + 50)
+      ++inside;
+    else if (pl.range_m > near)
+      ++outside;
+  }
+  const double area_in = kPi * radius * radius;
+  const double area_out = kPi * (p.max_range_m * p.max_range_m - near * near) - area_in;
+  EXPECT_GT(inside / area_in, 20 * (outside + 1) / area_out) << inside << " " << outside;
+  EXPECT_GE(static_cast<std::uint64_t>(inside), m.rain_plots());  // (and a few noise plots)
+  EXPECT_NEAR(static_cast<double>(m.rain_plots()) / n, expected, 4 * std::sqrt(expected / n));
+}
