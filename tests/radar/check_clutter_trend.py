@@ -6,8 +6,9 @@ radar; 90 s each, real SUMO) through tests/bench/radar_clutter_score_sweep.py, w
 radar's CAT010 pcap with `vwsim score`, and checks that in video mode the sea state alone and
 the rain alone each lower the completeness of the runabouts (about 2 m² of RCS, 1-4 km out,
 inside the sea clutter and the rain) and the completeness and raise GOSPA, that the
-fixed-target map dropped plots of the charted aids in all corners, and that model mode (no rain
-there) loses completeness with the sea state too.
+fixed-target map dropped plots of the charted aids in all corners, and that model mode loses
+completeness with the sea state and with the rain too (its rain: attenuation, rain clutter and
+its false plots, docs/radar-processing.md §3).
 usage: check_clutter_trend.py VWSIM SOURCE_DIR OUT_DIR"""
 import csv
 import os
@@ -57,8 +58,14 @@ for r, what in ((sea, "sea state 6"), (rain, "64 mm/h of rain")):
 for r in (calm, sea, rain):
     check(value(r, "fixed_target_plots") > 0, f"video, sea state {r['sea_state']}: no plot at a charted aid dropped")
 model_calm, model_rough = by[("kent_island", 1.0, 0.0)], by[("kent_island", 6.0, 0.0)]
+model_rain = by[("kent_island", 1.0, 64.0)]
 check(value(model_calm, "completeness") > value(model_rough, "completeness") + 0.05,
       f"model: completeness {model_calm['completeness']} (calm) against {model_rough['completeness']} (rough)")
+check(value(model_calm, "completeness") > value(model_rain, "completeness") + 0.05,
+      f"model: completeness {model_calm['completeness']} (calm) against {model_rain['completeness']} (64 mm/h)")
+check(value(model_calm, "runabout_completeness") > value(model_rain, "runabout_completeness") + 0.2,
+      f"model: the runabouts' completeness {model_calm['runabout_completeness']} (calm) against "
+      f"{model_rain['runabout_completeness']} (64 mm/h) does not fall by 0.2")
 if failures:
     print(f"{len(failures)} failures")
     sys.exit(1)
