@@ -83,9 +83,9 @@ double KClutterDetection::exceedance(double alpha, double snr, double cnr, doubl
   if (cnr < 1e-3) {  // clutter far below the noise: its texture does not matter
     return std::exp(-m_ * std::log1p(alpha * (1.0 + cnr) / (m_ * (1.0 + snr + cnr))));
   }
-  const double u = std::log(std::clamp(shape, kSeaClutterShapeMin, kSeaClutterShapeMax) /
-                            kSeaClutterShapeMin) /
-                   std::log(kSeaClutterShapeMax / kSeaClutterShapeMin) * kShapeSteps;
+  const double u =
+      std::log(std::clamp(shape, kSeaClutterShapeMin, kSeaClutterShapeMax) / kSeaClutterShapeMin) /
+      std::log(kSeaClutterShapeMax / kSeaClutterShapeMin) * kShapeSteps;
   const int i = std::clamp(static_cast<int>(u), 0, kShapeSteps - 1);
   const double f = u - i;
   const auto& table = shape_table();

@@ -103,8 +103,8 @@ PlotModel::Interference PlotModel::interference(double range_m, double grid_azim
   // Two independent textures: the sum's shape from its second moment, (C_s + C_r)² /
   // (C_s²/ν_s + C_r²/ν_r).
   const double nu_sea = sea_cnr > 0 ? sea_shape(range_m) : kSeaClutterShapeMax;
-  at.shape = at.cnr * at.cnr /
-             (sea_cnr * sea_cnr / nu_sea + rain_cnr * rain_cnr / kRainClutterShape);
+  at.shape =
+      at.cnr * at.cnr / (sea_cnr * sea_cnr / nu_sea + rain_cnr * rain_cnr / kRainClutterShape);
   return at;
 }
 
@@ -259,8 +259,8 @@ void PlotModel::rain_chords(std::uint64_t first_spoke, std::uint64_t count,
     const double half = d > r.radius_m ? std::asin(r.radius_m / d) : kPi;
     for (std::uint64_t k = 0; k < count; ++k) {
       const std::uint64_t spoke = first_spoke + k;
-      const double az = (static_cast<double>(spoke % static_cast<std::uint64_t>(p_.azimuths)) +
-                         0.5) * spoke_rad;
+      const double az =
+          (static_cast<double>(spoke % static_cast<std::uint64_t>(p_.azimuths)) + 0.5) * spoke_rad;
       if (std::fabs(core::wrap_pi(az - centre)) > half) continue;
       const double grid = az + gamma_rad_, dx = std::sin(grid), dy = std::cos(grid);
       const double along = cx * dx + cy * dy, across2 = d * d - along * along;
@@ -421,8 +421,7 @@ void PlotModel::sweep(std::uint64_t first_spoke, std::uint64_t count,
             clutter_false_cum_.begin());
         plot.range_m = (c + random_.uniform()) * resolution_m_ + 0.5 * resolution_m_;
       } else {
-        plot.range_m =
-            random_.uniform(resolution_m_, std::max(resolution_m_, p_.max_range_m));
+        plot.range_m = random_.uniform(resolution_m_, std::max(resolution_m_, p_.max_range_m));
       }
       plot.range_extent_m = resolution_m_;
       plot.azimuth_extent_rad = p_.horizontal_beam_rad();

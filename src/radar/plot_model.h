@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "core/random_stream.h"
+#include "radar/k_clutter_detection.h"
 #include "radar/radar_parameters.h"
 #include "radar/radar_physics.h"
-#include "radar/k_clutter_detection.h"
 #include "radar/radar_plot.h"
 #include "radar/radar_processing_config.h"
 #include "radar/radar_scene.h"
@@ -123,8 +123,8 @@ class PlotModel {
   double shape_factor_ = 1;
   KClutterDetection detection_;
   static constexpr double kCnrTableMinDb = -40, kCnrTableMaxDb = 80;  // 1 dB apart
-  std::vector<double> log_alpha_;  // ln α per dB of CNR
-  double rain_volume_ = 0;         // rain clutter over noise per unit η, × R²
+  std::vector<double> log_alpha_;                                     // ln α per dB of CNR
+  double rain_volume_ = 0;  // rain clutter over noise per unit η, × R²
   std::vector<RainView> rain_;
   core::RandomStream rain_random_;
   std::vector<double> clutter_false_cum_;  // cumulative excess P_fa per resolution cell
