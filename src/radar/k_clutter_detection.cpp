@@ -83,6 +83,10 @@ double KClutterDetection::exceedance(double alpha, double snr, double cnr, doubl
   if (cnr < 1e-3) {  // clutter far below the noise: its texture does not matter
     return std::exp(-m_ * std::log1p(alpha * (1.0 + cnr) / (m_ * (1.0 + snr + cnr))));
   }
+  // The law rises with τ: its value at τ = 0 bounds it from below. A target that strong is
+  // detected (to 10⁻⁶) whatever the texture.
+  const double floor = std::exp(-m_ * std::log1p(alpha * (1.0 + cnr) / (m_ * (1.0 + snr))));
+  if (floor >= 1.0 - 1e-6) return floor;
   const double u =
       std::log(std::clamp(shape, kSeaClutterShapeMin, kSeaClutterShapeMax) / kSeaClutterShapeMin) /
       std::log(kSeaClutterShapeMax / kSeaClutterShapeMin) * kShapeSteps;
