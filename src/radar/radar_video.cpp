@@ -103,22 +103,18 @@ class StaticRows {
       seg(b0 * kDirtyBlock, std::min(n_, b * kDirtyBlock));
     }
   }
-  // Before ray s: row s starts empty (a ring row held row s − (2k + 1) before). Nothing is
-  // written into a row before its own ray begins: the rays before add to it then (gathered).
+  // Before ray s: the row it is the first to reach starts empty.
   void begin_ray(std::uint32_t s) {
-    if (!ring(s)) return;
-    float* r = row(s);
-    written(s, [r](std::uint32_t c0, std::uint32_t c1) { std::fill(r + c0, r + c1, 0.0f); });
-    std::fill_n(dirty_.data() + slot_[s] * words_, words_, 0);
+    if (!ring(s + k_)) return;
+    float* r = row(s + k_);
+    written(s + k_, [r](std::uint32_t c0, std::uint32_t c1) { std::fill(r + c0, r + c1, 0.0f); });
+    std::fill_n(dirty_.data() + slot_[s + k_] * words_, words_, 0);
   }
   // After ray s: the row it was the last to reach is done: done(t, row).
   template <class Done>
   void end_ray(std::uint32_t s, Done&& done) {
     if (s >= k_ && ring(s - k_)) done(s - k_, row(s - k_));
   }
-  // Rows are gathered (each row adds the echoes of the rays that reach it, in the rays' order)
-  // unless the revolution has fewer than 2k + 1 spokes: then a ray can reach a row twice.
-  bool gathers() const { return a_ >= 2 * k_ + 1; }
   // After the last ray: the rows across north.
   template <class Done>
   void finish(Done&& done) {
@@ -642,24 +638,6 @@ struct StaticAid {
 
 }  // namespace
 
-// A point echo of one spoke, to be added to the rows of the spokes it reaches (offsets up to
-// reach, where the pattern keeps it at 2 % of the noise): cells [c0, c1).
-struct RadarVideo::StaticEcho {
-  std::uint32_t c0, c1;
-  float snr;
-  std::int32_t reach;
-};
-
-// The point echoes that reach beyond offset `above`, spoke by spoke in the order spread: the
-// spokes that have any (ascending), and where each one's echoes begin (begin.back() = end).
-// Level j serves the offsets (above_j, above_j+1]; the echoes of a spoke reaching an offset are
-// all in its level, in their order.
-struct RadarVideo::EchoLevel {
-  std::int32_t above;
-  std::vector<std::uint32_t> spokes, begin{0};
-  std::vector<StaticEcho> echoes;
-};
-
 // What the stages of one static cache build share.
 struct RadarVideo::StaticBuild {
   const RadarWorld& world;
@@ -677,12 +655,6 @@ struct RadarVideo::StaticBuild {
   std::vector<StaticAid> aids;  // by spoke
   std::size_t next_aid;
   std::vector<Surface> ray_surface;  // where each spoke's first ray ends
-  // Point echoes of the rays traced so far, in levels by how far they reach: a row gathers
-  // them from the spokes around it (gather_echoes).
-  std::vector<EchoLevel> echo_levels;
-  // Each spoke's own echoes in level 0: [own_begin, aid_begin) its walls', then its aids'.
-  std::vector<std::uint32_t> own_begin, aid_begin, own_end;
-  std::vector<float> compose;  // the row being finished (zero outside its written blocks)
 };
 
 // One spoke's ray through the static world: where it points and what it has passed so far.
@@ -702,12 +674,7 @@ void RadarVideo::build_static_cache() {
   locate_interferers(b);
   trace_first_rays(b);
   for (std::uint32_t s = 0; s < b.azimuth_count; ++s) trace_static_spoke(b, s);
-  b.rows.finish([&](std::uint32_t t, float* row) {
-    if (b.rows.gathers())
-      compose_static_row(b, t, row);
-    else
-      finish_static_row(b, t, row);
-  });
+  b.rows.finish([&](std::uint32_t t, const float* row) { finish_static_row(b, t, row); });
 
   cache_x_m_ = x_m_;
   cache_y_m_ = y_m_;
@@ -750,16 +717,7 @@ RadarVideo::StaticBuild RadarVideo::start_static_build() {
                 0.0f,
                 {},
                 0,
-                {},
-                {},
-                std::vector<std::uint32_t>(azimuth_count, 0),
-                std::vector<std::uint32_t>(azimuth_count, 0),
-                std::vector<std::uint32_t>(azimuth_count, 0),
-                std::vector<float>(cell_count, 0.0f)};
-  // Levels above 0, k_main, 2·k_main, 4·k_main … below k_side.
-  for (std::int32_t above = 0; above < std::max(1, m.k_side);
-       above = above == 0 ? std::max(1, m.k_main) : 2 * above)
-    b.echo_levels.push_back({above, {}, {0}, {}});
+                {}};
   // Each finished row, rounded to bfloat16, goes into the cache as its runs (finish_static_row).
   const std::size_t values_before = m.static_values.size();
   m.static_runs.clear();
@@ -867,10 +825,6 @@ void RadarVideo::trace_static_spoke(StaticBuild& b, std::uint32_t s) {
   StaticRay ray{std::sin(az), std::cos(az), b.start_on_land, kNegInf, 0.0, UINT32_MAX, nullptr, s};
   b.rows.begin_ray(s);
   ray.row = b.rows.row(s);
-  const auto own_echoes = [&b] {
-    return static_cast<std::uint32_t>(b.echo_levels.front().echoes.size());
-  };
-  b.own_begin[s] = own_echoes();
   for (const RayHit& h : m.hits) {
     if (!static_wall_hit(b, ray, s, h)) break;
   }
@@ -878,10 +832,8 @@ void RadarVideo::trace_static_spoke(StaticBuild& b, std::uint32_t s) {
   if (ray.sea_start != UINT32_MAX) m.sea_runs.push_back({ray.sea_start, b.cell_count});
   m.obst_begin.push_back(static_cast<std::uint32_t>(m.obstacles.size()));
   m.sea_begin.push_back(static_cast<std::uint32_t>(m.sea_runs.size()));
-  b.aid_begin[s] = own_echoes();
   add_point_targets(b, s);
-  b.own_end[s] = own_echoes();
-  b.rows.end_ray(s, [&](std::uint32_t t, float* row) { compose_static_row(b, t, row); });
+  b.rows.end_ray(s, [&](std::uint32_t t, const float* row) { finish_static_row(b, t, row); });
 }
 
 // The hits of spoke s's ray into m.hits (the first try, else nudged tries); its azimuth.
@@ -1009,9 +961,7 @@ inline void RadarVideo::static_interval(StaticBuild& b, StaticRay& ray, double d
 }
 
 // A point echo through the beam pattern (main lobe; side lobes when strong) and the pulse
-// length, as far as the pattern keeps it above 2 % of the noise: listed, for the rows it
-// reaches to gather (compose_static_row), or spread over them at once when a revolution has
-// fewer than 2k + 1 spokes.
+// length, as far as the pattern keeps it above 2 % of the noise.
 inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m,
                                           float snr) {
   Impl& m = *impl_;
@@ -1026,110 +976,16 @@ inline void RadarVideo::spread_point_echo(StaticBuild& b, std::uint32_t spoke, d
                        m.pattern_envelope.begin()) -
       1;
   const int k = std::min(reach, snr * b.side_peak > 0.3f ? m.k_side : m.k_main);
-  if (b.rows.gathers()) {
-    if (k < 0) return;
-    for (EchoLevel& level : b.echo_levels) {
-      if (k <= level.above && level.above > 0) break;
-      if (level.spokes.empty() || level.spokes.back() != spoke) {
-        level.spokes.push_back(spoke);
-        level.begin.push_back(level.begin.back());
-      }
-      level.echoes.push_back({c0, c1, snr, k});
-      ++level.begin.back();
-    }
-    return;
-  }
   for (int o = -k; o <= k; ++o) {
+    const float v = snr * m.pattern[static_cast<std::size_t>(std::abs(o))];
+    if (v < 0.02f) continue;
     // (spoke + o) mod azimuths without a division (|o| is below azimuths: one step at most).
     std::int64_t t = static_cast<std::int64_t>(spoke) + o;
     while (t < 0) t += azimuth_count;
     while (t >= static_cast<std::int64_t>(azimuth_count)) t -= azimuth_count;
-    add_echo_to_row(b, static_cast<std::uint32_t>(t), {c0, c1, snr, k}, std::abs(o));
-  }
-}
-
-// Echo e at spoke offset o (|o| ≤ its reach) into row t (the row being composed, when rows are
-// gathered), if the pattern keeps it at 2 %.
-inline void RadarVideo::add_echo_to_row(StaticBuild& b, std::uint32_t t, const StaticEcho& e,
-                                        int o) {
-  const float v = e.snr * impl_->pattern[static_cast<std::size_t>(o)];
-  if (v < 0.02f) return;
-  b.rows.mark(t, e.c0, e.c1);
-  float* row = b.rows.gathers() ? b.compose.data() : b.rows.row(t);
-  for (std::uint32_t c = e.c0; c < e.c1; ++c) row[c] += v;
-}
-
-// Row t once every ray reaching it is traced, added up in the order the echoes were spread (the
-// same sums, bit for bit, as spreading each echo over its rows at once): the rays before t,
-// t's own walls, its land clutter (`land`, the row its ray wrote: a wall's echo lies beyond the
-// land before it), t's aids, the rays after t. It is summed in one row that stays in the cache,
-// which the rows a strong echo reaches, 4 KB apart, did not.
-inline void RadarVideo::compose_static_row(StaticBuild& b, std::uint32_t t, const float* land) {
-  float* row = b.compose.data();
-  gather_echoes_before(b, t, row);
-  const std::vector<StaticEcho>& own = b.echo_levels.front().echoes;
-  for (std::uint32_t e = b.own_begin[t]; e < b.aid_begin[t]; ++e) add_echo_to_row(b, t, own[e], 0);
-  b.rows.written(t, [&](std::uint32_t c0, std::uint32_t c1) {
-    for (std::uint32_t c = c0; c < c1; ++c) row[c] += land[c];
-  });
-  for (std::uint32_t e = b.aid_begin[t]; e < b.own_end[t]; ++e) add_echo_to_row(b, t, own[e], 0);
-  gather_echoes_after(b, t, row);
-  finish_static_row(b, t, row);
-  b.rows.written(
-      t, [row](std::uint32_t c0, std::uint32_t c1) { std::fill(row + c0, row + c1, 0.0f); });
-}
-
-// Into row t, in the order they were spread: the echoes of the rays traced before it that reach
-// it, the ones across north (below t + k − A) first.
-inline void RadarVideo::gather_echoes_before(StaticBuild& b, std::uint32_t t, float* row) {
-  const auto a = static_cast<std::int64_t>(b.azimuth_count);
-  const std::int64_t k = impl_->k_side, tt = t;
-  gather_echoes(b, t, 0, std::max<std::int64_t>(0, tt + k - a + 1), a - tt, 1, row);
-  gather_echoes(b, t, std::max<std::int64_t>(0, tt - k), tt, tt, -1, row);
-}
-
-// Into row t, in the order they were spread: the echoes of the rays traced after it that reach
-// it, the ones across north (from A + t − k) last.
-inline void RadarVideo::gather_echoes_after(StaticBuild& b, std::uint32_t t, float* row) {
-  const auto a = static_cast<std::int64_t>(b.azimuth_count);
-  const std::int64_t k = impl_->k_side, tt = t, near_end = std::min(a, tt + k + 1);
-  gather_echoes(b, t, tt + 1, near_end, -tt, 1, row);
-  gather_echoes(b, t, std::max(near_end, a + tt - k), a, a + tt, -1, row);
-}
-
-// The echoes of spokes [s0, s1) that reach row t, spoke by spoke in the order spread. Over the
-// range the offset is o(s) = base + dir·s (dir ±1), so each level's offsets are one stretch of
-// spokes, and the stretches follow each other in the levels' order (dir > 0) or reversed.
-inline void RadarVideo::gather_echoes(StaticBuild& b, std::uint32_t t, std::int64_t s0,
-                                      std::int64_t s1, std::int64_t base, int dir, float* row) {
-  if (s0 >= s1) return;
-  const Impl& m = *impl_;
-  const auto levels = static_cast<std::int64_t>(b.echo_levels.size());
-  for (std::int64_t n = 0; n < levels; ++n) {
-    const EchoLevel& level = b.echo_levels[static_cast<std::size_t>(dir > 0 ? n : levels - 1 - n)];
-    const std::size_t next = static_cast<std::size_t>(&level - b.echo_levels.data()) + 1;
-    const std::int64_t lo_o = level.above + 1, hi_o = next < b.echo_levels.size()
-                                                          ? b.echo_levels[next].above
-                                                          : std::int64_t{m.k_side};
-    // Spokes whose offset is in [lo_o, hi_o].
-    const std::int64_t from = std::max(s0, dir > 0 ? lo_o - base : base - hi_o);
-    const std::int64_t to = std::min(s1, dir > 0 ? hi_o - base + 1 : base - lo_o + 1);
-    if (from >= to) continue;
-    const auto first = std::lower_bound(level.spokes.begin(), level.spokes.end(),
-                                        static_cast<std::uint32_t>(from));
-    for (auto it = first; it != level.spokes.end() && *it < to; ++it) {
-      const auto o = static_cast<std::int32_t>(base + dir * static_cast<std::int64_t>(*it));
-      const float gain = m.pattern[static_cast<std::size_t>(o)];
-      const auto i = static_cast<std::size_t>(it - level.spokes.begin());
-      for (std::uint32_t e = level.begin[i]; e < level.begin[i + 1]; ++e) {
-        const StaticEcho& echo = level.echoes[e];
-        if (o > echo.reach) continue;
-        const float v = echo.snr * gain;
-        if (v < 0.02f) continue;
-        b.rows.mark(t, echo.c0, echo.c1);
-        for (std::uint32_t c = echo.c0; c < echo.c1; ++c) row[c] += v;
-      }
-    }
+    b.rows.mark(static_cast<std::uint32_t>(t), c0, c1);
+    float* row = b.rows.row(static_cast<std::uint32_t>(t));
+    for (std::uint32_t c = c0; c < c1; ++c) row[c] += v;
   }
 }
 

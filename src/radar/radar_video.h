@@ -101,8 +101,6 @@ class RadarVideo {
   // The stages of build_static_cache and of render (radar_video.cpp) and the state they share.
   struct StaticBuild;
   struct StaticRay;
-  struct StaticEcho;
-  struct EchoLevel;
   struct RenderFrame;
   struct SideRow;
   struct SpokeRain;
@@ -118,12 +116,6 @@ class RadarVideo {
   bool static_wall_hit(StaticBuild& b, StaticRay& ray, std::uint32_t s, const RayHit& h);
   void static_interval(StaticBuild& b, StaticRay& ray, double d0, double d1);
   void spread_point_echo(StaticBuild& b, std::uint32_t spoke, double range_m, float snr);
-  void add_echo_to_row(StaticBuild& b, std::uint32_t t, const StaticEcho& e, int o);
-  void compose_static_row(StaticBuild& b, std::uint32_t t, const float* land);
-  void gather_echoes_before(StaticBuild& b, std::uint32_t t, float* row);
-  void gather_echoes_after(StaticBuild& b, std::uint32_t t, float* row);
-  void gather_echoes(StaticBuild& b, std::uint32_t t, std::int64_t s0, std::int64_t s1,
-                     std::int64_t base, int dir, float* row);
   void add_point_targets(StaticBuild& b, std::uint32_t s);
   void finish_static_row(StaticBuild& b, std::uint32_t t, const float* row);
   void refresh_static_cache();
