@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "coupling/lane_position.h"
 #include "coupling/traffic_backend.h"
@@ -123,6 +124,7 @@ class SumoBackend final : public TrafficBackend {
   void move(const std::string& id, const std::string& edge, int lane_index, double x, double y,
             double angle_deg) override {
     try {
+      restore_speed_checks(id);
       SUMO_API::Vehicle::moveToXY(id, edge, lane_index, x, y, angle_deg, 3);
     } catch (const libsumo::TraCIException& e) {
       throw BackendError("vessel " + id + ": moveToXY failed: " + e.what());
@@ -141,6 +143,7 @@ class SumoBackend final : public TrafficBackend {
     double sumo_left_m = 0.0;
     double hull_m = 0.0;
     try {
+      restore_speed_checks(id);
       if (SUMO_API::Vehicle::getLaneID(id) == lane.lane_id) {
         hull_m = SUMO_API::Vehicle::getLength(id);
         if (SUMO_API::Vehicle::getLanePosition(id) < hull_m) return false;
@@ -165,8 +168,42 @@ class SumoBackend final : public TrafficBackend {
     return true;
   }
 
+  bool move_along_lane_as_move(const std::string& id, const std::string& edge, int lane_index,
+                               double x, double y, double max_offset_m) override {
+    const LaneGeometry& lane = geometry_of(edge, lane_index);
+    const auto foot = offset_along_lane(lane.shape, x, y);
+    if (!foot) return false;
+    try {
+      if (SUMO_API::Vehicle::getLaneID(id) != lane.lane_id) return false;
+      const double hull_m = SUMO_API::Vehicle::getLength(id);
+      const double pos_m = SUMO_API::Vehicle::getLanePosition(id);
+      if (pos_m < hull_m) return false;
+      if (std::abs(foot->left_m - SUMO_API::Vehicle::getLateralLanePosition(id)) > max_offset_m)
+        return false;
+      const double bow_pos_m = foot->along_m * lane.length_per_shape_m;
+      const double dt_s = step_length_s_;
+      // moveToXY's implied speed: the distance along the lane over the step, at most the lane's
+      // speed for the vessel, at least what SUMO's emergency braking leaves of its speed now.
+      const double implied_mps = (bow_pos_m - pos_m) / dt_s;
+      const double least_mps =
+          SUMO_API::Vehicle::getSpeed(id) - SUMO_API::Vehicle::getEmergencyDecel(id) * dt_s;
+      if (implied_mps < 0.0 || implied_mps < least_mps) return false;
+      const double speed = std::min(implied_mps, SUMO_API::Vehicle::getAllowedSpeed(id));
+      const double start_pos_m = bow_pos_m - speed * dt_s;
+      if (start_pos_m < hull_m || bow_pos_m > lane.length_m) return false;
+      free_speed_.try_emplace(id, SUMO_API::Vehicle::getSpeedMode(id));
+      SUMO_API::Vehicle::setSpeedMode(id, 0);  // the step carries it exactly speed × step
+      SUMO_API::Vehicle::moveTo(id, lane.lane_id, start_pos_m);
+      SUMO_API::Vehicle::setSpeed(id, speed);
+    } catch (const libsumo::TraCIException& e) {
+      throw BackendError("vessel " + id + ": moveTo failed: " + e.what());
+    }
+    return true;
+  }
+
   void hold_speed(const std::string& id, double speed_mps) override {
     try {
+      restore_speed_checks(id);
       // A negative speed would hand the vessel back to SUMO's own speed choice.
       SUMO_API::Vehicle::setSpeed(id, std::max(speed_mps, 0.0));
     } catch (const libsumo::TraCIException& e) {
@@ -176,6 +213,7 @@ class SumoBackend final : public TrafficBackend {
 
   void remove(const std::string& id) override {
     try {
+      free_speed_.erase(id);
       SUMO_API::Vehicle::remove(id, libsumo::REMOVE_ARRIVED);
     } catch (const libsumo::TraCIException& e) {
       throw BackendError("vessel " + id + ": remove failed: " + e.what());
@@ -264,6 +302,17 @@ class SumoBackend final : public TrafficBackend {
   }
 
  private:
+  // A vessel move_along_lane_as_move left without SUMO's speed checks gets them back (and its
+  // speed back to SUMO's choice) at its next other hand-over.
+  void restore_speed_checks(const std::string& id) {
+    if (free_speed_.empty()) return;
+    const auto it = free_speed_.find(id);
+    if (it == free_speed_.end()) return;
+    SUMO_API::Vehicle::setSpeedMode(id, it->second);
+    SUMO_API::Vehicle::setSpeed(id, -1.0);
+    free_speed_.erase(it);
+  }
+
   std::string lane_on(const std::string& edge, int lane_index) {
     const int lanes = lane_count(edge);
     const int index = std::min(std::max(lane_index, 0), lanes - 1);
@@ -331,6 +380,8 @@ class SumoBackend final : public TrafficBackend {
   std::map<std::string, std::vector<libsumo::TraCIConnection>> links_;
   std::map<std::pair<std::string, int>, LaneGeometry> geometries_;
   std::set<std::string> known_types_;
+  // Vessels whose speed checks move_along_lane_as_move turned off: their speed mode before.
+  std::unordered_map<std::string, int> free_speed_;
   std::optional<std::set<std::string>> edge_ids_;
   std::shared_ptr<void> companion_;
   std::function<TraciPortCounters()> port_counters_;

@@ -96,6 +96,21 @@ class TrafficBackend {
         (void)max_offset_m;
     return false;
   }
+  // The same hand-over for a vessel that SUMO must see exactly where move() would put it (one
+  // near its departure point, which SUMO's insertions of the vessels departing behind it look
+  // at), on the lane SUMO has it on: after SUMO's step its bow is abreast of (x, y) and its speed
+  // is the one moveToXY leaves, the bow's distance along the lane over the step (at most the
+  // lane's speed for the vessel). SUMO's speed checks are off for that step, as they are for a
+  // vessel moveToXY places; any other hand-over of the vessel turns them back on. Returns false
+  // and does nothing when move() is needed: (x, y) further than `max_offset_m` from SUMO's
+  // lateral position, on another lane or off this one, behind SUMO's position, the hull off the
+  // lane, or a slowdown harder than SUMO's emergency braking (moveToXY's speed is then another).
+  virtual bool move_along_lane_as_move(const std::string& vessel_id, const std::string& edge_id,
+                                       int lane_index, double x_m, double y_m,
+                                       double max_offset_m) {
+    (void)vessel_id, (void)edge_id, (void)lane_index, (void)x_m, (void)y_m, (void)max_offset_m;
+    return false;
+  }
   // SUMO's own steps carry the vessel at this speed (setSpeed) until told otherwise: after a
   // hand-over it then sails on at the model's pace instead of gathering speed by SUMO's
   // kinematics, and stays within the hand-over tolerance for longer. A backend that cannot hold

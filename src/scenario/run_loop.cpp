@@ -695,6 +695,14 @@ void RunLoop::move_in_sumo(Vessel& v) {
       ++summary_.timing.hand_overs_along_lane;
       return;
     }
+    // Near its departure SUMO must have it where moveToXY would: exactly so along its lane.
+    if (hand_over_.tolerance_m > 0.0 && !off_lane_or_at_end && !v.helm_in_command &&
+        !v.moored_at_s && !v.handed_on_lane &&
+        backend_.move_along_lane_as_move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
+                                         0.5 * hand_over_.tolerance_m)) {
+      ++summary_.timing.hand_overs_along_lane;
+      return;
+    }
     backend_.move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
                   core::rad_to_deg(v.state.heading_rad));
     if (carried_next) backend_.hold_speed(v.id, lane_speed_mps);
