@@ -104,5 +104,55 @@ TEST(MoveAlongLane, APointTooFarFromTheCentreLineOrOffTheLaneIsRefused) {
   EXPECT_DOUBLE_EQ(after.y_m, before.y_m);
 }
 
+// Near its departure point a vessel is handed over as moveToXY would leave it: after SUMO's step
+// its bow is abreast of the point and its speed is the distance covered over the step, at most
+// the lane's speed for the vessel, as after moveToXY over the same distance.
+TEST(MoveAlongLane, AsMoveLeavesTheBowAndTheSpeedMoveToXYLeaves) {
+  OneVessel v = one_vessel_on_the_river("as_move");
+  const double angle_deg = first_segment_deg(v.lane);
+  const auto at = [&](double along_m) { return on_first_segment(v.lane, along_m, 0.0); };
+  const auto bow_is_at = [&](double along_m) {
+    const Placement p = v.sumo->placement("v0");
+    const auto [x_m, y_m] = at(along_m);
+    EXPECT_LT(std::hypot(p.x_m - x_m, p.y_m - y_m), 1e-6) << "at " << along_m << " m";
+    return p.speed_mps;
+  };
+  // Where SUMO has it now (departed at 2 m/s), then 2 m further by moveToXY: 2 m/s.
+  const Placement start = v.sumo->placement("v0");
+  const double dx = v.lane[1].first - v.lane[0].first, dy = v.lane[1].second - v.lane[0].second;
+  const double s0_m = ((start.x_m - v.lane[0].first) * dx + (start.y_m - v.lane[0].second) * dy) /
+                      std::hypot(dx, dy);
+  const auto [x0_m, y0_m] = at(s0_m + 2.0);
+  v.sumo->move("v0", "river_1_down", 0, x0_m, y0_m, angle_deg);
+  v.sumo->step();
+  EXPECT_NEAR(bow_is_at(s0_m + 2.0), 2.0, 1e-6);
+  // 2.5 m in the step, by moveTo and then by moveToXY: 2.5 m/s both times (to within the µm by
+  // which moveToXY's foot point on the lane differs from ours).
+  const auto [x1_m, y1_m] = at(s0_m + 4.5);
+  ASSERT_TRUE(v.sumo->move_along_lane_as_move("v0", "river_1_down", 0, x1_m, y1_m, 1.0));
+  v.sumo->step();
+  EXPECT_NEAR(bow_is_at(s0_m + 4.5), 2.5, 1e-5);
+  const auto [x2_m, y2_m] = at(s0_m + 7.0);
+  v.sumo->move("v0", "river_1_down", 0, x2_m, y2_m, angle_deg);
+  v.sumo->step();
+  EXPECT_NEAR(bow_is_at(s0_m + 7.0), 2.5, 1e-5);  // its own foot point: within µm
+  // 30 m in a step, faster than the vessel may sail: the same capped speed both ways.
+  const auto [x3_m, y3_m] = at(s0_m + 37.0);
+  ASSERT_TRUE(v.sumo->move_along_lane_as_move("v0", "river_1_down", 0, x3_m, y3_m, 1.0));
+  v.sumo->step();
+  const double capped_by_move_to_mps = bow_is_at(s0_m + 37.0);
+  const auto [x4_m, y4_m] = at(s0_m + 67.0);
+  v.sumo->move("v0", "river_1_down", 0, x4_m, y4_m, angle_deg);
+  v.sumo->step();
+  const double capped_by_move_to_xy_mps = bow_is_at(s0_m + 67.0);
+  EXPECT_LT(capped_by_move_to_xy_mps, 30.0);
+  EXPECT_NEAR(capped_by_move_to_mps, capped_by_move_to_xy_mps, 1e-9);
+  // A point behind SUMO's bow, or too far aside, is left to moveToXY.
+  const auto [back_x_m, back_y_m] = at(s0_m + 62.0);
+  EXPECT_FALSE(v.sumo->move_along_lane_as_move("v0", "river_1_down", 0, back_x_m, back_y_m, 1.0));
+  const auto [aside_x_m, aside_y_m] = on_first_segment(v.lane, s0_m + 72.0, 1.5);
+  EXPECT_FALSE(v.sumo->move_along_lane_as_move("v0", "river_1_down", 0, aside_x_m, aside_y_m, 1.0));
+}
+
 }  // namespace
 }  // namespace vw::coupling
