@@ -142,18 +142,21 @@ class SumoBackend final : public TrafficBackend {
     // SUMO's record of the lanes the stern still occupies would go stale.
     double sumo_left_m = 0.0;
     double hull_m = 0.0;
+    // SUMO's step carries it at most at the lane's speed for the vessel (its safe speed): above
+    // that the moveTo would leave the bow short of the model's.
+    double speed = std::max(speed_mps, 0.0);
     try {
       restore_speed_checks(id);
       if (SUMO_API::Vehicle::getLaneID(id) == lane.lane_id) {
         hull_m = SUMO_API::Vehicle::getLength(id);
         if (SUMO_API::Vehicle::getLanePosition(id) < hull_m) return false;
         sumo_left_m = SUMO_API::Vehicle::getLateralLanePosition(id);
+        speed = std::min(speed, SUMO_API::Vehicle::getAllowedSpeed(id));
       }
     } catch (const libsumo::TraCIException& e) {
       throw BackendError("vessel " + id + ": cannot read its lane: " + e.what());
     }
     if (std::abs(foot->left_m - sumo_left_m) > max_offset_m) return false;
-    const double speed = std::max(speed_mps, 0.0);
     const double bow_pos_m = foot->along_m * lane.length_per_shape_m;
     const double start_pos_m = bow_pos_m - speed * step_length_s_;
     if (start_pos_m < hull_m || bow_pos_m > lane.length_m) return false;

@@ -71,6 +71,18 @@ TEST(MoveAlongLane, AfterSumosStepTheBowIsOnTheCentreLineAbreastOfThePoint) {
   EXPECT_LT(std::hypot(q.x_m - next_x_m, q.y_m - next_y_m), 0.05);
 }
 
+// Faster than SUMO lets the vessel sail on its lane: SUMO's step carries it at that lane's speed
+// for it, and the bow still ends abreast of the point, not short of it.
+TEST(MoveAlongLane, AboveTheLanesSpeedForTheVesselTheBowStillEndsAbreast) {
+  OneVessel v = one_vessel_on_the_river("capped");
+  const auto [x_m, y_m] = on_first_segment(v.lane, 500.0, 0.0);
+  ASSERT_TRUE(v.sumo->move_along_lane("v0", "river_1_down", 0, x_m, y_m, 30.0, 1.0));
+  v.sumo->step();
+  const Placement p = v.sumo->placement("v0");
+  EXPECT_LT(std::hypot(p.x_m - x_m, p.y_m - y_m), 0.05);
+  EXPECT_LT(p.speed_mps, 30.0);
+}
+
 // On the lane SUMO has it on, SUMO keeps the vessel's lateral position (set by the last
 // moveToXY): a point within the offset of it is taken, one further from it refused.
 TEST(MoveAlongLane, OnItsLaneSumoKeepsTheVesselsLateralPosition) {
