@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include "traffic/traffic_behaviours.h"
@@ -41,9 +42,11 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
                                            const ColregSettings& colreg, double look_ahead_s) {
   OpenWaterCounts counts;
   const std::size_t n = vessels.size();
+  forget_last_resort_pairs_drawing_apart(vessels, colreg);
   // Encounters that are over no longer hold a manoeuvre: back to the track at full speed.
   for (auto& [id, held] : manoeuvres_) {
-    std::erase_if(held.pairs, [&](const VesselPair& p) { return !engaged.count(p); });
+    std::erase_if(held.pairs,
+                  [&](const VesselPair& p) { return !engaged.count(p) && !last_resort_.count(p); });
     if (held.pairs.empty()) {
       held.target_m = 0.0;
       held.speed_cap_mps = 1e9;
@@ -116,7 +119,60 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
     // To starboard and by its speed (never to port: rule 17 c).
     decide(j, clear_of, stand_on_pairs[j]);
   }
+  // Last resort (rules 8 e, 17 b): two vessels whose manoeuvres in hand (or courses) still bring
+  // them closer than their safe distance soon both act, whatever their roles. In the streams one
+  // vessel's manoeuvre makes the next pair's encounter, seen on the present velocities only once
+  // it is too late for the one that should give way.
+  const auto meeting = pairs_meeting_soon(vessels, neighbours, colreg);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (meeting[i].empty()) continue;
+    std::vector<std::size_t> clear_of = keep_clear_of[i];
+    clear_of.insert(clear_of.end(), stand_on_for[i].begin(), stand_on_for[i].end());
+    clear_of.insert(clear_of.end(), meeting[i].begin(), meeting[i].end());
+    std::vector<VesselPair> pairs;
+    for (std::size_t j : meeting[i]) {
+      pairs.push_back(std::minmax(*vessels[i].id, *vessels[j].id));
+      last_resort_.insert(pairs.back());
+    }
+    decide(i, clear_of, pairs);
+  }
   return counts;
+}
+
+std::vector<std::vector<std::size_t>> OpenWaterManoeuvres::pairs_meeting_soon(
+    const std::vector<EncounterVessel>& vessels,
+    const std::vector<std::vector<std::size_t>>& neighbours, const ColregSettings& colreg) const {
+  std::vector<std::vector<std::size_t>> meeting(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const OtherVessel self = as_seen(vessels, i);
+    const OwnTrack own = self.plan ? self.plan->track : track_of(vessels[i]);
+    const double offset_m = self.plan ? self.plan->track_offset_m : own.lateral_m;
+    const double speed_mps = self.plan ? self.plan->speed_mps : own.speed_mps;
+    for (std::size_t j : neighbours[i]) {
+      if (j < i) continue;
+      const OtherVessel other = as_seen(vessels, j);
+      const double passes_m = predicted_pass(own, offset_m, speed_mps, other,
+                                             stand_on_.last_resort_within_s, alteration_)
+                                  .cpa.distance_m;
+      if (passes_m >= safe_passing_distance_m(self.hull, other.hull, colreg)) continue;
+      meeting[i].push_back(j);
+      meeting[j].push_back(i);
+    }
+  }
+  return meeting;
+}
+
+void OpenWaterManoeuvres::forget_last_resort_pairs_drawing_apart(
+    const std::vector<EncounterVessel>& vessels, const ColregSettings& colreg) {
+  std::map<std::string_view, std::size_t> at;
+  for (std::size_t i = 0; i < vessels.size(); ++i) at[*vessels[i].id] = i;
+  std::erase_if(last_resort_, [&](const VesselPair& p) {
+    const auto a = at.find(p.first), b = at.find(p.second);
+    if (a == at.end() || b == at.end()) return true;
+    const ClosestApproach c =
+        closest_approach(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
+    return c.time_s <= 0.0 || c.time_s > colreg.look_ahead_s;
+  });
 }
 
 std::pair<long, long> OpenWaterManoeuvres::apply(const std::vector<EncounterVessel>& vessels,

@@ -23,6 +23,7 @@ using VesselPair = std::pair<std::string, std::string>;  // ids in order
 
 struct StandOnSettings {
   double acts_within_s = 300.0;  // the stand-on vessel acts no earlier before the closest approach
+  double last_resort_within_s = 300.0;  // any two vessels whose plans meet this soon both act
 };
 
 // One vessel keeping out of the way of another in an encounter the rules judged.
@@ -69,9 +70,19 @@ class OpenWaterManoeuvres {
   };
   // What the others predict of vessel i: its hull and its manoeuvre in hand, if any.
   OtherVessel as_seen(const std::vector<EncounterVessel>& vessels, std::size_t i) const;
+  // For every vessel, the neighbours that both on their manoeuvres in hand (or courses) would
+  // pass closer than the safe distance within the last-resort time.
+  std::vector<std::vector<std::size_t>> pairs_meeting_soon(
+      const std::vector<EncounterVessel>& vessels,
+      const std::vector<std::vector<std::size_t>>& neighbours, const ColregSettings& colreg) const;
+  // Last-resort pairs hold their manoeuvres until the two draw apart or their closest approach
+  // lies beyond the look-ahead.
+  void forget_last_resort_pairs_drawing_apart(const std::vector<EncounterVessel>& vessels,
+                                              const ColregSettings& colreg);
   AlterationSettings alteration_;
   StandOnSettings stand_on_;
   std::map<std::string, Held> manoeuvres_;  // by vessel
+  std::set<VesselPair> last_resort_;        // pairs acting by rules 8 e / 17 b, until apart
 };
 
 }  // namespace vw::traffic

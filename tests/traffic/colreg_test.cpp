@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fleet_on_lanes.h"
 #include "seen_hull_at.h"
+#include "traffic/open_water_manoeuvres.h"
 #include "vessel/hull_clearance.h"
 
 using namespace vw;
@@ -150,4 +152,34 @@ TEST(OpenWaterCrossing, GiveWayVesselPassesAsternOfTheStandOnVessel) {
   EXPECT_LT(std::abs(with.a_final_offset_m), 20.0);
   EXPECT_LT(with.b_max_offset_m, 10.0);
   EXPECT_NEAR(with.b_min_speed_mps, without.b_min_speed_mps, 0.05);
+}
+
+namespace {
+
+// The two feeders of add_feeders_crossing judged once by the manoeuvres alone, with no
+// encounter in hand (as if the encounter rules had not seen them): which of them act.
+std::pair<bool, bool> act_as_last_resort(double b_start_m) {
+  fleet_test::Fleet fleet;
+  fleet.add("a", "coastal_feeder", fleet_test::straight_north("north", 0.0, 8000.0, 300.0), 300.0,
+            9.5);
+  pilot::RoutePath west;
+  west.append_lane("west", 0, 10.0, {{3000.0, 3000.0}, {-5000.0, 3000.0}}, 300.0);
+  fleet.add("b", "coastal_feeder", west, b_start_m, 9.5);
+  traffic::OpenWaterManoeuvres manoeuvres;
+  const auto vessels = fleet.seen();
+  manoeuvres.judge(vessels, {{1}, {0}}, {}, {2000.0, 2000.0}, {}, traffic::ColregSettings{}, 480.0);
+  return {manoeuvres.altering("a"), manoeuvres.altering("b")};
+}
+
+}  // namespace
+
+TEST(OpenWaterLastResort, BothActWhenTheyWouldMeetSoonWithNoEncounterInHand) {
+  // Both at the crossing after 284 s: within the 300 s of rule 17 b, so both act, roles or not.
+  const auto [a_acts, b_acts] = act_as_last_resort(300.0);
+  EXPECT_TRUE(a_acts);
+  EXPECT_TRUE(b_acts);
+  // b 2 km farther along: it crosses a's track long before a gets there; nobody acts.
+  const auto [a_clear, b_clear] = act_as_last_resort(2300.0);
+  EXPECT_FALSE(a_clear);
+  EXPECT_FALSE(b_clear);
 }
