@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <tuple>
 
 #include "core/angles.h"
+#include "traffic/crossing_conflict.h"
 
 namespace vw::traffic {
 namespace {
@@ -79,7 +81,7 @@ std::vector<TrafficOrder> TrafficBehaviours::decide(const std::vector<EncounterV
   if (settings_.head_on) keep_to_starboard(vessels, index, orders);
   if (settings_.overtaking) overtake(vessels, leaders, index, t_s, orders);
   if (settings_.colreg_in_open_water) keep_clear_in_open_water(vessels, leaders, dt_s, orders);
-  if (settings_.give_way_at_crossings) give_way(vessels, leaders, orders);
+  if (settings_.give_way_at_crossings) give_way(vessels, leaders, index, orders);
   const auto kept = leaders_past_passes(vessels, leaders);
   keep_distance(vessels, kept, in_chamber, orders);
   if (restricted_) proceed_at_safe_speed(vessels, orders);
@@ -292,7 +294,7 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
 
 void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
                                  const std::vector<std::optional<Leader>>& leaders,
-                                 std::vector<TrafficOrder>& orders) {
+                                 const VesselIndex& index, std::vector<TrafficOrder>& orders) {
   // Crossings and merges (CEVNI 6.16): sail both routes ahead at free speed; where the two
   // would come within a hull length of each other, the vessel that reaches the conflict by
   // changing edges (out of a harbour or side arm, across the other lane) gives way to the one
@@ -303,13 +305,16 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   const double look_ahead_s = settings_.crossing_look_ahead_s;
   // The pairs are judged every kGiveWayEvery steps (the cost grows with the square of the
   // density); the caps found hold in between.
+  std::vector<bool> slowed(vessels.size(), false);
   if (step_ % kGiveWayEvery != 0) {
     for (std::size_t i = 0; i < vessels.size(); ++i) {
       const auto it = give_way_caps_.find(*vessels[i].id);
       if (it == give_way_caps_.end()) continue;
       orders[i].speed_cap_mps = std::min(orders[i].speed_cap_mps, it->second);
-      ++counters_.give_way_steps;
+      slowed[i] = true;
     }
+    hold_short_at_crossings(vessels, index, orders, slowed);
+    counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
     return;
   }
   give_way_caps_.clear();
@@ -331,7 +336,6 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     }
     return false;
   };
-  std::vector<bool> slowed(vessels.size(), false);
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
@@ -342,6 +346,9 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     if (head_on_.count(std::minmax(*a.id, *b.id))) return;
     if (in_a_pass_together(*a.id, *b.id)) return;
     if (colreg_pairs_.count(std::minmax(*a.id, *b.id))) return;  // the open-water rules have it
+    // Paths that cross: the yielder holds short of the crossing (judge_crossing); the sampled
+    // prediction below is left for merges and for paths that come close without crossing.
+    if (!merge && judge_crossing(a, b)) return;
     const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
     // Hulls converging at a shallow angle (a merge) touch end to end, crossing ones about
     // midships: at a merge the reach is both half lengths.
@@ -403,7 +410,142 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       return;
     }
   });
+  // Engagements of vessels that drew apart without either getting through end here.
+  for (auto it = crossings_.begin(); it != crossings_.end();)
+    it = crossings_judged_.count(it->first) ? std::next(it) : crossings_.erase(it);
+  crossings_judged_.clear();
+  hold_short_at_crossings(vessels, index, orders, slowed);
   counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
+}
+
+namespace {
+
+constexpr double kMinCrossingDeg = 30.0;
+constexpr double kOverlapSlack_s = 10.0;  // times in the zone closer than this count as overlap
+constexpr double kStoppingSafety = 1.2;   // the stopping distance times this fits before the zone
+
+HullAlong hull_along(const EncounterVessel& v) {
+  return {v.along_m, v.type->length_m, v.type->beam_m};
+}
+
+// Hull clearance wanted at the crossing: more than the near-miss limit (the larger beam), with
+// room for the pilots' cross-track error in the junction's turns.
+double crossing_margin_m(const EncounterVessel& a, const EncounterVessel& b) {
+  return std::max(a.type->beam_m, b.type->beam_m) + 5.0;
+}
+
+// When the vessel would be in the zone: entering as early as it could (at its free or present
+// speed, the faster) and leaving as late (the slower; a vessel held in a queue is slow).
+std::pair<double, double> time_in_zone_s(const EncounterVessel& v, const ConflictZone& z) {
+  const double now = std::max(v.state->speed_mps, 0.0), free = free_speed_mps(v);
+  const double fast = std::max({now, free, 0.5}), slow = std::max(std::min(now, free), 0.5);
+  return {std::max(z.bow_to_entry_m, 0.0) / fast, z.stern_to_exit_m / slow};
+}
+
+}  // namespace
+
+bool TrafficBehaviours::judge_crossing(const EncounterVessel& a, const EncounterVessel& b) {
+  const double look_ahead_s = settings_.crossing_look_ahead_s;
+  auto reach_m = [&](const EncounterVessel& v) {
+    return std::max(free_speed_mps(v), 0.5) * look_ahead_s + v.type->length_m;
+  };
+  const auto c = first_crossing(*a.path, a.along_m - a.type->length_m, a.along_m + reach_m(a),
+                                *b.path, b.along_m - b.type->length_m, b.along_m + reach_m(b),
+                                core::deg_to_rad(kMinCrossingDeg));
+  if (!c) return false;
+  const auto pair = std::minmax(*a.id, *b.id);
+  const double margin_m = crossing_margin_m(a, b);
+  const auto za =
+      conflict_zone(hull_along(a), c->a_along_m, b.type->beam_m, c->angle_rad, margin_m);
+  const auto zb =
+      conflict_zone(hull_along(b), c->b_along_m, a.type->beam_m, c->angle_rad, margin_m);
+  if (za.stern_to_exit_m <= 0.0 || zb.stern_to_exit_m <= 0.0) return true;  // one is through
+  const bool a_first = *a.id == pair.first;
+  auto engaged = crossings_.find(pair);
+  if (engaged == crossings_.end()) {
+    const auto [a_in_s, a_out_s] = time_in_zone_s(a, za);
+    const auto [b_in_s, b_out_s] = time_in_zone_s(b, zb);
+    if (std::min(a_in_s, b_in_s) > look_ahead_s || a_in_s > b_out_s + kOverlapSlack_s ||
+        b_in_s > a_out_s + kOverlapSlack_s) {
+      return true;  // one is through before the other comes
+    }
+    // Decided once for the encounter: a vessel that can still stop short gives way to one
+    // that cannot; then the one leaving its edge at the crossing (out of a side arm, across
+    // the lane) to the one that keeps to it; then the one that gets there later at its
+    // present speed (a vessel held in a column comes later).
+    auto can_stop = [](const EncounterVessel& v, const ConflictZone& z) {
+      return z.bow_to_entry_m > 0.0 &&
+             v.state->speed_mps <= stopping_speed_mps(*v.type, z.bow_to_entry_m, 1.0);
+    };
+    auto changes_edge = [](const EncounterVessel& v, double point_m) {
+      return v.path->edge_index_at(point_m + v.type->length_m) != v.edge_index;
+    };
+    auto arrival_s = [](const EncounterVessel& v, const ConflictZone& z) {
+      return std::max(z.bow_to_entry_m, 0.0) / std::max(v.state->speed_mps, 0.3);
+    };
+    const bool a_stops = can_stop(a, za), b_stops = can_stop(b, zb);
+    const bool a_changes = changes_edge(a, c->a_along_m), b_changes = changes_edge(b, c->b_along_m);
+    const double a_arrival_s = arrival_s(a, za), b_arrival_s = arrival_s(b, zb);
+    const bool a_gives_way = a_stops != b_stops           ? a_stops
+                             : a_changes != b_changes     ? a_changes
+                             : a_arrival_s != b_arrival_s ? a_arrival_s > b_arrival_s
+                                                          : *a.id > *b.id;
+    engaged = crossings_.emplace(pair, CrossingEngagement{a_gives_way == a_first}).first;
+  }
+  // The roles stay; the point is refreshed (the same crossing, found again from further on).
+  engaged->second.first_point_m = a_first ? c->a_along_m : c->b_along_m;
+  engaged->second.second_point_m = a_first ? c->b_along_m : c->a_along_m;
+  engaged->second.angle_rad = c->angle_rad;
+  crossings_judged_.insert(pair);
+  return true;
+}
+
+void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVessel>& vessels,
+                                                const VesselIndex& index,
+                                                std::vector<TrafficOrder>& orders,
+                                                std::vector<bool>& slowed) {
+  for (auto it = crossings_.begin(); it != crossings_.end();) {
+    const auto first = index.find(it->first.first), second = index.find(it->first.second);
+    if (first == index.end() || second == index.end()) {
+      it = crossings_.erase(it);
+      continue;
+    }
+    auto& e = it->second;
+    auto zones = [&] {
+      const auto& y = vessels[e.first_gives_way ? first->second : second->second];
+      const auto& o = vessels[e.first_gives_way ? second->second : first->second];
+      const double y_point_m = e.first_gives_way ? e.first_point_m : e.second_point_m;
+      const double o_point_m = e.first_gives_way ? e.second_point_m : e.first_point_m;
+      const double margin_m = crossing_margin_m(y, o);
+      return std::pair{
+          conflict_zone(hull_along(y), y_point_m, o.type->beam_m, e.angle_rad, margin_m),
+          conflict_zone(hull_along(o), o_point_m, y.type->beam_m, e.angle_rad, margin_m)};
+    };
+    auto [zy, zo] = zones();
+    if (zy.stern_to_exit_m <= 0.0 || zo.stern_to_exit_m <= 0.0) {
+      it = crossings_.erase(it);  // one is through: the encounter is over
+      continue;
+    }
+    if (zy.bow_to_entry_m < 0.0 && zo.bow_to_entry_m > 0.0) {
+      // The yielder got into the zone first after all (pushed on, or it could not stop): it
+      // goes through and the other holds short instead.
+      e.first_gives_way = !e.first_gives_way;
+      std::tie(zy, zo) = zones();
+    }
+    const std::size_t y = e.first_gives_way ? first->second : second->second;
+    const std::size_t o = e.first_gives_way ? second->second : first->second;
+    ++it;
+    if (zy.bow_to_entry_m < 0.0) continue;  // both in the zone: stopping there helps nobody
+    const auto& yielder = vessels[y];
+    // Stop short of the zone; no slower than what brings it there once the other is clear.
+    const double stop_mps =
+        std::max(0.0, stopping_speed_mps(*yielder.type, zy.bow_to_entry_m, kStoppingSafety));
+    const double clear_s = zo.stern_to_exit_m / std::max(vessels[o].state->speed_mps, 0.05);
+    const double cap_mps = std::max(stop_mps, zy.bow_to_entry_m / (clear_s + kOverlapSlack_s));
+    orders[y].speed_cap_mps = std::min(orders[y].speed_cap_mps, cap_mps);
+    slowed[y] = true;
+    give_way_pairs_.insert(std::minmax(*yielder.id, *vessels[o].id));
+  }
 }
 
 namespace {

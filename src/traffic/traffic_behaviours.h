@@ -98,8 +98,16 @@ class TrafficBehaviours {
                 const std::vector<std::optional<Leader>>& leaders, const VesselIndex& index,
                 double t_s, std::vector<TrafficOrder>& orders);
   void give_way(const std::vector<EncounterVessel>& vessels,
-                const std::vector<std::optional<Leader>>& leaders,
+                const std::vector<std::optional<Leader>>& leaders, const VesselIndex& index,
                 std::vector<TrafficOrder>& orders);
+  // A pair whose paths cross ahead: engaged (the yielder chosen once) when their times in the
+  // conflict zone overlap. False when the paths do not cross (the sampled rule judges them).
+  bool judge_crossing(const EncounterVessel& a, const EncounterVessel& b);
+  // Every step: each engaged yielder's speed cap to hold short of the crossing until the other
+  // is clear of it; engagements end when either is through.
+  void hold_short_at_crossings(const std::vector<EncounterVessel>& vessels,
+                               const VesselIndex& index, std::vector<TrafficOrder>& orders,
+                               std::vector<bool>& slowed);
   bool in_a_pass_together(const std::string& a, const std::string& b) const;
   // following_ and situations_ for explain().
   void remember_followers_and_courses(const std::vector<EncounterVessel>& vessels,
@@ -128,6 +136,15 @@ class TrafficBehaviours {
   BehaviourCounters counters_;
   std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
   std::set<std::pair<std::string, std::string>> give_way_pairs_;  // from the last judgement
+  struct CrossingEngagement {
+    bool first_gives_way = false;  // the pair's first id holds short
+    double first_point_m = 0.0;    // the crossing along the first's path
+    double second_point_m = 0.0;   // ... and along the second's
+    double angle_rad = 0.0;
+  };
+  // Pairs whose paths cross ahead, with the yielder decided once, until either is through.
+  std::map<std::pair<std::string, std::string>, CrossingEngagement> crossings_;
+  std::set<std::pair<std::string, std::string>> crossings_judged_;  // found at this judgement
   struct ColregOrder {
     double track_offset_m = 0.0;  // head-on: to starboard on the lane at once
   };

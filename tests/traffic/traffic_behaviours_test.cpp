@@ -231,3 +231,84 @@ TEST(Overtaking, BothKeepDistanceToTheVesselAheadWhileAbeam) {
   EXPECT_LT(r.overtaken_cap_mps, r.overtaken_speed_mps - 0.5);
   EXPECT_LT(r.overtaker_cap_mps, r.overtaker_speed_mps - 0.5);
 }
+
+namespace {
+
+// A lane through a junction at the origin, in from `length_m` before it on a course of
+// `course_deg` and out on the same course (the junction's connector crosses the origin).
+pilot::RoutePath through_junction(const std::string& name, double course_deg, double length_m) {
+  const double e = std::sin(course_deg * M_PI / 180.0), n = std::cos(course_deg * M_PI / 180.0);
+  pilot::RoutePath p;
+  p.append_lane(name + "_in", 0, 10.0, {{-length_m * e, -length_m * n}, {-20.0 * e, -20.0 * n}},
+                50.0);
+  p.append_lane(name + "_out", 0, 10.0, {{20.0 * e, 20.0 * n}, {length_m * e, length_m * n}}, 50.0);
+  return p;
+}
+
+struct JunctionCrossing {
+  double min_hull_clearance_m = 1e9;  // of every pair
+  double north_at_point_s = -1.0;     // when the midships is past the crossing
+  double south_east_at_point_s = -1.0;
+  // The south-eastbound craft's bow before the crossing (along its path) when the northbound
+  // one's stern passes it; its least speed.
+  double south_east_bow_short_m = -1e9;
+  double south_east_min_speed_mps = 1e9;
+  double follower_min_clearance_m = 1e9;  // the craft behind it, to it
+};
+
+// Two recreational craft (12 x 4 m, 6 m/s) whose lanes cross in a junction at 130° (the chart
+// net's junction turns where the columns met): "north" gets there 1 s before "south_east", too
+// close for both; a third craft follows "south_east" on its lane 100 m behind.
+JunctionCrossing cross_at_junction(bool give_way) {
+  traffic::BehaviourSettings settings;
+  settings.give_way_at_crossings = give_way;
+  settings.colreg_in_open_water = false;
+  traffic::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  constexpr double kLength_m = 3000.0;
+  fleet.add("north", "recreational", through_junction("north", 0.0, kLength_m), kLength_m - 600.0,
+            6.0);
+  fleet.add("south_east", "recreational", through_junction("south_east", 130.0, kLength_m),
+            kLength_m - 606.0, 6.0);
+  fleet.add("x_follower", "recreational", through_junction("south_east", 130.0, kLength_m),
+            kLength_m - 706.0, 6.0);
+  JunctionCrossing c;
+  for (double t = 0; t < 300; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    for (std::size_t i = 0; i < fleet.size(); ++i) {
+      for (std::size_t j = i + 1; j < fleet.size(); ++j) {
+        const auto& a = fleet.at(i);
+        const auto& b = fleet.at(j);
+        c.min_hull_clearance_m = std::min(
+            c.min_hull_clearance_m, vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
+      }
+    }
+    const auto& n = fleet.at(0);
+    const auto& se = fleet.at(1);
+    const auto& f = fleet.at(2);
+    c.follower_min_clearance_m = std::min(
+        c.follower_min_clearance_m, vessel::hull_clearance_m(*se.type, se.state, *f.type, f.state));
+    if (c.north_at_point_s < 0 && n.last.along_m >= kLength_m) c.north_at_point_s = t;
+    if (c.south_east_at_point_s < 0 && se.last.along_m >= kLength_m) c.south_east_at_point_s = t;
+    if (c.south_east_bow_short_m == -1e9 && n.last.along_m - 0.5 * n.type->length_m >= kLength_m)
+      c.south_east_bow_short_m = kLength_m - (se.last.along_m + 0.5 * se.type->length_m);
+    c.south_east_min_speed_mps = std::min(c.south_east_min_speed_mps, se.state.speed_mps);
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(GiveWay, YielderHoldsShortOfTheJunctionCrossingUntilTheOtherIsThrough) {
+  const JunctionCrossing without = cross_at_junction(false);
+  EXPECT_LE(without.min_hull_clearance_m, 0.0);  // the two touch in the junction
+  const JunctionCrossing with = cross_at_junction(true);
+  EXPECT_GT(with.min_hull_clearance_m, 4.0);  // not even a near miss (the larger beam)
+  ASSERT_GT(with.north_at_point_s, 0.0);
+  EXPECT_GT(with.south_east_at_point_s, with.north_at_point_s);  // the first there goes first
+  // Held short: when the other's stern is past the point, the yielder's bow is still more than
+  // the other's half beam off its path (2 m / sin 130° ≈ 2.6 m) before the point.
+  EXPECT_GT(with.south_east_bow_short_m, 2.6);
+  EXPECT_LT(with.south_east_min_speed_mps, 4.0);   // it slowed down for it
+  EXPECT_GT(with.follower_min_clearance_m, 12.0);  // the craft behind keeps its distance
+}
