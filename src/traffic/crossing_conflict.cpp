@@ -81,15 +81,29 @@ std::optional<PathCrossing> first_crossing(const pilot::RoutePath& a, double a_f
   return std::nullopt;
 }
 
+CrossingShift offset_crossing_shift(double a_heading_rad, double b_heading_rad, double a_offset_m,
+                                    double b_offset_m) {
+  // East, north: direction (sin h, cos h), starboard (cos h, −sin h). The offset lines meet
+  // where a_offset·n_a + s·u_a = b_offset·n_b + r·u_b.
+  const double ua_x = std::sin(a_heading_rad), ua_y = std::cos(a_heading_rad);
+  const double ub_x = std::sin(b_heading_rad), ub_y = std::cos(b_heading_rad);
+  const double w_x = b_offset_m * ub_y - a_offset_m * ua_y;
+  const double w_y = -b_offset_m * ub_x + a_offset_m * ua_x;
+  const double cross_ab = ua_x * ub_y - ua_y * ub_x;
+  if (std::abs(cross_ab) < 0.1) return {};  // (nearly) parallel: no single crossing
+  return {(w_x * ub_y - w_y * ub_x) / cross_ab, (w_x * ua_y - w_y * ua_x) / cross_ab};
+}
+
 ConflictZone conflict_zone(const HullAlong& own, double point_along_m, double other_beam_m,
-                           double angle_rad, double margin_m) {
+                           double angle_rad, double margin_m, double shift_m) {
   // Crossing at θ, the own hull reaches into a band of half width h around the other's path
   // while its centre line is within h / sin θ of the point; its own beam adds half a beam over
   // sin θ (an upper bound of the corner's reach).
   const double sin_angle = std::max(std::sin(angle_rad), 0.1);
   const double half_m = (0.5 * other_beam_m + 0.5 * own.beam_m + margin_m) / sin_angle;
-  return {point_along_m - half_m - (own.along_m + 0.5 * own.length_m),
-          point_along_m + half_m - (own.along_m - 0.5 * own.length_m)};
+  const double start_m = point_along_m + std::min(shift_m, 0.0) - half_m;
+  const double end_m = point_along_m + std::max(shift_m, 0.0) + half_m;
+  return {start_m - (own.along_m + 0.5 * own.length_m), end_m - (own.along_m - 0.5 * own.length_m)};
 }
 
 }  // namespace vw::traffic

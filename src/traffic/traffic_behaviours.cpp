@@ -429,9 +429,27 @@ HullAlong hull_along(const EncounterVessel& v) {
 }
 
 // Hull clearance wanted at the crossing: more than the near-miss limit (the larger beam), with
-// room for the pilots' cross-track error in the junction's turns.
+// room for the pilots' cross-track error in the junction's turns (a pilot cuts a polyline
+// corner by up to about 25 m; the offsets now move the crossing, conflict_zones).
 double crossing_margin_m(const EncounterVessel& a, const EncounterVessel& b) {
-  return std::max(a.type->beam_m, b.type->beam_m) + 5.0;
+  constexpr double kTrackAllowance_m = 15.0;
+  return std::max(a.type->beam_m, b.type->beam_m) + kTrackAllowance_m;
+}
+
+// Each vessel's conflict zone on its path, for the crossing at `a_point_m` along a's path and
+// `b_point_m` along b's, where the two sail now (their cross-track offsets move the crossing).
+std::pair<ConflictZone, ConflictZone> conflict_zones(const EncounterVessel& a, double a_point_m,
+                                                     const EncounterVessel& b, double b_point_m,
+                                                     double angle_rad) {
+  constexpr double kMaxShift_m = 100.0;
+  const double margin_m = crossing_margin_m(a, b);
+  const auto shift =
+      offset_crossing_shift(a.path->heading_at_rad(a_point_m), b.path->heading_at_rad(b_point_m),
+                            a.cross_track_m, b.cross_track_m);
+  return {conflict_zone(hull_along(a), a_point_m, b.type->beam_m, angle_rad, margin_m,
+                        std::clamp(shift.a_m, -kMaxShift_m, kMaxShift_m)),
+          conflict_zone(hull_along(b), b_point_m, a.type->beam_m, angle_rad, margin_m,
+                        std::clamp(shift.b_m, -kMaxShift_m, kMaxShift_m))};
 }
 
 // When the vessel would be in the zone: entering as early as it could (at its free or present
@@ -454,11 +472,7 @@ bool TrafficBehaviours::judge_crossing(const EncounterVessel& a, const Encounter
                                 core::deg_to_rad(kMinCrossingDeg));
   if (!c) return false;
   const auto pair = std::minmax(*a.id, *b.id);
-  const double margin_m = crossing_margin_m(a, b);
-  const auto za =
-      conflict_zone(hull_along(a), c->a_along_m, b.type->beam_m, c->angle_rad, margin_m);
-  const auto zb =
-      conflict_zone(hull_along(b), c->b_along_m, a.type->beam_m, c->angle_rad, margin_m);
+  const auto [za, zb] = conflict_zones(a, c->a_along_m, b, c->b_along_m, c->angle_rad);
   if (za.stern_to_exit_m <= 0.0 || zb.stern_to_exit_m <= 0.0) return true;  // one is through
   const bool a_first = *a.id == pair.first;
   auto engaged = crossings_.find(pair);
@@ -516,26 +530,23 @@ void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVesse
       const auto& o = vessels[e.first_gives_way ? second->second : first->second];
       const double y_point_m = e.first_gives_way ? e.first_point_m : e.second_point_m;
       const double o_point_m = e.first_gives_way ? e.second_point_m : e.first_point_m;
-      const double margin_m = crossing_margin_m(y, o);
-      return std::pair{
-          conflict_zone(hull_along(y), y_point_m, o.type->beam_m, e.angle_rad, margin_m),
-          conflict_zone(hull_along(o), o_point_m, y.type->beam_m, e.angle_rad, margin_m)};
+      return conflict_zones(y, y_point_m, o, o_point_m, e.angle_rad);
     };
     auto [zy, zo] = zones();
     if (zy.stern_to_exit_m <= 0.0 || zo.stern_to_exit_m <= 0.0) {
       it = crossings_.erase(it);  // one is through: the encounter is over
       continue;
     }
-    if (zy.bow_to_entry_m < 0.0 && zo.bow_to_entry_m > 0.0) {
-      // The yielder got into the zone first after all (pushed on, or it could not stop): it
-      // goes through and the other holds short instead.
+    if (zy.bow_to_entry_m < std::min(zo.bow_to_entry_m, 0.0)) {
+      // The yielder got into the zone first after all, or deeper (pushed on, the zone moved
+      // with its track in a turn, or it could not stop): it goes through and the other holds
+      // short instead.
       e.first_gives_way = !e.first_gives_way;
       std::tie(zy, zo) = zones();
     }
     const std::size_t y = e.first_gives_way ? first->second : second->second;
     const std::size_t o = e.first_gives_way ? second->second : first->second;
     ++it;
-    if (zy.bow_to_entry_m < 0.0) continue;  // both in the zone: stopping there helps nobody
     const auto& yielder = vessels[y];
     // Stop short of the zone; no slower than what brings it there once the other is clear.
     const double stop_mps =
