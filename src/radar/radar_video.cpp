@@ -1434,6 +1434,20 @@ void RadarVideo::group_strong_echoes(RenderFrame& f) {
   }
 }
 
+// The rows of the deviate tables spoke s of `revolution` reads: receiver noise, rain speckle,
+// sea clutter deviates.
+struct RadarVideo::SpokeDeviates {
+  const float *noise, *rain_speckle, *sea_speckle;
+};
+inline RadarVideo::SpokeDeviates RadarVideo::spoke_deviates(const RenderFrame& f, std::uint32_t s,
+                                                            std::uint64_t revolution) const {
+  const Impl& m = *impl_;
+  const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
+  const std::size_t span = m.deviates->noise.size() - f.cell_count;
+  return {effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data(),
+          m.deviates->speckle.data() + ((h >> 20) % span), m.sea_texture->spoke(s, h >> 40)};
+}
+
 // Spoke s into `o`: its echo power per cell in m.buf (and sea clutter in m.sea), then the
 // receiver.
 VW_CELL_KERNEL void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s,
@@ -1441,6 +1455,12 @@ VW_CELL_KERNEL void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s,
   Impl& m = *impl_;
   const std::uint32_t w =
       (s + f.azimuth_count - f.window_first) % f.azimuth_count;  // index in the traced window
+  // The next spoke's rows of the tables (megabytes in all, out of L2) are fetched meanwhile.
+  const SpokeDeviates next = spoke_deviates(f, (s + 1) % f.azimuth_count, revolution);
+  for (std::uint32_t c = 0; c < f.cell_count; c += 16) {
+    __builtin_prefetch(next.noise + c);
+    __builtin_prefetch(next.sea_speckle + c);
+  }
   lay_static_echoes(f, s);
   subtract_vessel_shadows(f, w);
   add_vessel_echoes(f, w);
@@ -1449,12 +1469,10 @@ VW_CELL_KERNEL void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s,
   if (rain.any) rain_to_linear(f, rain);
 
   // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
-  const std::uint64_t h = mix64(seed_ ^ mix64(revolution * 0x10001ull + s));
-  const std::size_t span = m.deviates->noise.size() - f.cell_count;
-  const float* noise =
-      effects_.receiver_noise ? m.deviates->noise.data() + (h % span) : m.zeros.data();
-  const float* speckle = m.deviates->speckle.data() + ((h >> 20) % span);  // rain's
-  const float* sea_speckle = m.sea_texture->spoke(s, h >> 40);
+  const SpokeDeviates dev = spoke_deviates(f, s, revolution);
+  const float* noise = dev.noise;
+  const float* speckle = dev.rain_speckle;
+  const float* sea_speckle = dev.sea_speckle;
   // Sea spikes on the sea the antenna sees (wind factor as the clutter's).
   const double t_spoke =
       (static_cast<double>(revolution) + (s + 0.5) / f.azimuth_count) * p_.rotation_period_s;

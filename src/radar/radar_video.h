@@ -104,6 +104,7 @@ class RadarVideo {
   struct RenderFrame;
   struct SideRow;
   struct SpokeRain;
+  struct SpokeDeviates;
   void build_static_cache();
   StaticBuild start_static_build();
   void list_point_targets(StaticBuild& b);
@@ -130,6 +131,8 @@ class RadarVideo {
   void merge_cell_echoes(RenderFrame& f);
   void group_strong_echoes(RenderFrame& f);
   void render_spoke(RenderFrame& f, std::uint32_t s, std::uint64_t revolution, std::uint8_t* o);
+  SpokeDeviates spoke_deviates(const RenderFrame& f, std::uint32_t s,
+                               std::uint64_t revolution) const;
   void lay_static_echoes(const RenderFrame& f, std::uint32_t s);
   void subtract_vessel_shadows(const RenderFrame& f, std::uint32_t w);
   void add_vessel_echoes(const RenderFrame& f, std::uint32_t w);
