@@ -37,6 +37,18 @@ constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 #define VW_CELL_KERNEL
 #endif
 
+// a + b one cell at a time: the empty asm keeps the compiler from vectorising the loop it is in.
+// Splats of a few cells into a row, each overlapping the one before by all but a cell or two,
+// are faster so: a vector load that overlaps an earlier, not yet written vector store only in
+// part waits for that store, where a scalar load takes the stored value as it is.
+inline float scalar_sum(float a, float b) {
+  float x = a + b;
+#if defined(__GNUC__) && defined(__x86_64__)
+  asm("" : "+x"(x));
+#endif
+  return x;
+}
+
 // Round to nearest (even) bfloat16: the upper half of the float.
 VW_CELL_KERNEL void to_bfloat16(std::size_t n, const float* in, std::uint16_t* out) {
   for (std::size_t k = 0; k < n; ++k) {
@@ -1580,7 +1592,7 @@ inline void RadarVideo::add_vessel_echoes(const RenderFrame& f, std::uint32_t w)
     if (v < 0.05f || e.cell >= cell_count)
       return;  // 5 % of the noise power: nothing a display shows
     const std::uint32_t c1 = std::min(cell_count, e.cell + pulse);
-    for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] += v;
+    for (std::uint32_t c = e.cell; c < c1; ++c) buf[c] = scalar_sum(buf[c], v);
   };
   for (int o = -m.k_main; o <= m.k_main; ++o) {
     const std::int64_t t = static_cast<std::int64_t>(w) + o;
