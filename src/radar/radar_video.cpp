@@ -1661,7 +1661,7 @@ inline void RadarVideo::fill_side_row(const RenderFrame& f, SideRow& row, std::i
     if (v < 0.05f) continue;
     const std::uint32_t c1 =
         std::min(cell_count, it->cell + static_cast<std::uint32_t>(m.pulse_cells));
-    for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] += v;
+    for (std::uint32_t c = it->cell; c < c1; ++c) cells[c] = scalar_sum(cells[c], v);
     for (std::uint32_t b = it->cell / kSideBlock; b <= (c1 - 1) / kSideBlock; ++b)
       blocks[b / 64] |= std::uint64_t{1} << (b % 64);
   }
