@@ -21,8 +21,8 @@ struct CellDetection {
 class CfarDetector {
  public:
   // counts_per_db: the receiver's log law (RadarParameters::counts_per_db), video_bits its depth.
-  // `level`: the vector instructions of the count screen, or with AVX-512 of the exact test of
-  // every cell (a test chooses; the detections do not depend on it).
+  // `level`: the vector instructions of the count screen (a test chooses; the detections do not
+  // depend on it).
   CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits,
                SimdLevel level = best_simd_level());
   // Appends the detected cells of one spoke (ascending cell) to `out` (not cleared); the
@@ -36,21 +36,10 @@ class CfarDetector {
   // when the exact integer sums could differ from it.
   void detect_summing_doubles(const std::uint8_t* counts, int cells, int first, int last, int span0,
                               int span1, std::vector<CellDetection>& out);
-  // The exact sums of the cells the screen passed, with AVX-512: a cell's 2t training powers as
-  // doubles, added in any order (every partial sum is a whole number of units below 2⁵³, so
-  // exact): the integer sum, and the test of the integer path.
-  void detect_exact_avx512(const std::uint8_t* counts, int cells, std::vector<CellDetection>& out);
   CfarSettings s_;
-  SimdLevel level_;
   double alpha_;
   int min_count_ = 0;  // lowest count whose power exceeds α × the power of count 0
   std::vector<float> power_of_count_;
-  std::vector<float> power_table_;  // power_of_count_ padded with zeros to 256 counts
-  struct KeptCell {
-    int cell;
-    double mean;
-  };
-  std::vector<KeptCell> kept_;  // detected cells before their logs
   std::vector<double> prefix_;  // running sum of the spoke's powers
   std::vector<float> power_;
   std::vector<std::int64_t> fixed_of_count_;  // power in units of 2⁻²³ (exact)

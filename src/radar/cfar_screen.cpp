@@ -7,17 +7,8 @@
 #include <limits>
 
 #if defined(__x86_64__)
-// GCC 12 takes the AVX-512 intrinsics' undefined pass-through operands for uninitialised reads.
-#if !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
 #include <immintrin.h>
-#if !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 #define VW_CFAR_X86 1
-#define VW_CFAR_AVX512 __attribute__((target("avx512f,avx512dq,avx512bw,avx512vl")))
 #endif
 
 namespace vw::radar {
@@ -25,9 +16,6 @@ namespace vw::radar {
 SimdLevel best_simd_level() {
 #if defined(VW_CFAR_X86)
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl"))
-    return SimdLevel::kAvx512;
   return __builtin_cpu_supports("avx2") ? SimdLevel::kAvx2 : SimdLevel::kSse2;
 #else
   return SimdLevel::kScalar;
@@ -93,8 +81,8 @@ CfarScreen::CfarScreen(int guard_cells, int training_cells, int min_count, doubl
   // The power screen: p = 2^(k·c) with k from the table's last count; p̃ must stay a finite
   // float with room for the sum of 2t of them.
   const double top = levels > 1 ? static_cast<double>(power_of_count.back()) : 0.0;
-  if ((level_ == SimdLevel::kAvx2 || level_ == SimdLevel::kAvx512) && levels == 256 &&
-      power_of_count[0] == 1.0f && top > 1.0 && top < 1e30 && alpha >= 1.0) {
+  if (level_ == SimdLevel::kAvx2 && levels == 256 && power_of_count[0] == 1.0f && top > 1.0 &&
+      top < 1e30 && alpha >= 1.0) {
     const double k = std::log2(top) / (levels - 1);
     k_bits_ = static_cast<std::int32_t>(std::lround(std::ldexp(k, 23)));
     double rho = std::numeric_limits<double>::infinity();  // the least p / p̃ over every count
@@ -154,7 +142,7 @@ void CfarScreen::mark() {
   bits_.assign(static_cast<std::size_t>((last_ - first_) / 32 + 1), 0);
   if (none_pass_ || first_ < 0) return;
 #if defined(VW_CFAR_X86)
-  if (level_ == SimdLevel::kAvx2 || level_ == SimdLevel::kAvx512) return mark_avx2();
+  if (level_ == SimdLevel::kAvx2) return mark_avx2();
   if (level_ == SimdLevel::kSse2) return mark_sse2();
 #endif
   mark_scalar();
@@ -326,7 +314,6 @@ __attribute__((target("avx2"))) void CfarScreen::mark_avx2() {
     bits_[static_cast<std::size_t>(m)] =
         candidates & static_cast<std::uint32_t>(_mm256_movemask_epi8(packed));
   }
-  if (power_screen_ && level_ == SimdLevel::kAvx512) return screen_powers_avx512();
   if (power_screen_) screen_powers_avx2();
 }
 
@@ -360,40 +347,6 @@ __attribute__((target("avx2"))) void CfarScreen::screen_powers_avx2() {
       s = _mm_add_ps(s, _mm_movehl_ps(s, s));
       s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
       if (power[c[i]] <= prune_factor_ * _mm_cvtss_f32(s)) word &= ~(std::uint32_t{1} << b);
-    }
-    bits_[m] = word;
-  }
-}
-
-// The same screen with AVX-512: 16 training cells a register, so one or two registers a window
-// (the last of each masked to its length).
-VW_CFAR_AVX512 void CfarScreen::screen_powers_avx512() {
-  const std::uint8_t* c = counts();
-  const float* power = power_of_count_.data();
-  const __m512i k_bits = _mm512_set1_epi32(k_bits_), one = _mm512_set1_epi32(kBitsOfOne);
-  const int groups = (t_ + 15) / 16, rest = t_ - 16 * (groups - 1);
-  const auto last_mask = static_cast<__mmask16>((1u << rest) - 1u);
-  const int inner0 = g_ + t_, inner1 = cells_ - g_ - t_;  // cells [inner0, inner1)
-  for (std::size_t m = 0; m < bits_.size(); ++m) {
-    std::uint32_t word = bits_[m];
-    for (std::uint32_t left = word; left != 0; left &= left - 1) {
-      const int b = std::countr_zero(left);
-      const int i = first_ + 32 * static_cast<int>(m) + b;
-      if (i < inner0 || i >= inner1) continue;
-      __m512 acc = _mm512_setzero_ps();
-      for (const std::uint8_t* w : {c + i - g_ - t_, c + i + g_ + 1}) {
-        for (int q = 0; q < groups; ++q) {
-          const __mmask16 lanes = q == groups - 1 ? last_mask : static_cast<__mmask16>(0xFFFF);
-          const __m512i cw =
-              _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(w + 16 * q)));
-          const __m512i bits = _mm512_maskz_add_epi32(  // masked lanes: +0.0f
-              lanes, _mm512_mullo_epi32(cw, k_bits), one);
-          acc = _mm512_add_ps(acc, _mm512_castsi512_ps(bits));
-        }
-      }
-      // Without a branch: the outcome is as good as random, and the next cells' sums can start.
-      const bool drop = power[c[i]] <= prune_factor_ * _mm512_reduce_add_ps(acc);
-      word &= ~(static_cast<std::uint32_t>(drop) << b);
     }
     bits_[m] = word;
   }

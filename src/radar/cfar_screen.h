@@ -11,15 +11,13 @@
 // mantissa: an integer multiply-add), whose ratio to the true power, ρ ≤ p/p̃, is measured over
 // every count when the screen is made; the float sum's rounding is far below the margin kept.
 // The screen only drops cells that cannot be detected; which level ran changes no detection.
-// With AVX-512 the byte screens are those of AVX2 and the power screen takes 16 training cells a
-// register.
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace vw::radar {
 
-enum class SimdLevel { kScalar, kSse2, kAvx2, kAvx512 };
+enum class SimdLevel { kScalar, kSse2, kAvx2 };
 
 // Cells [lo, hi) of a spoke (the land mask's blanked runs).
 struct CellRun {
@@ -54,7 +52,6 @@ class CfarScreen {
   void mark_sse2();
   void mark_avx2();
   void screen_powers_avx2();
-  void screen_powers_avx512();
   int g_, t_, min_count_;
   double need_counts_;
   SimdLevel level_;

@@ -106,13 +106,11 @@ std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts
   return out;
 }
 
-// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2, AVX2 and AVX-512 (the
-// detector's exact test of every cell) where it has them.
+// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2 and AVX2 where it has them.
 std::vector<SimdLevel> screens_this_cpu_runs() {
   std::vector<SimdLevel> levels{SimdLevel::kScalar};
   if (best_simd_level() != SimdLevel::kScalar) levels.push_back(SimdLevel::kSse2);
-  if (best_simd_level() >= SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
-  if (best_simd_level() == SimdLevel::kAvx512) levels.push_back(SimdLevel::kAvx512);
+  if (best_simd_level() == SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
   return levels;
 }
 
