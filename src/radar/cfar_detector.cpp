@@ -46,6 +46,28 @@ std::vector<float> powers_of_counts(double counts_per_db, int video_bits) {
 
 }  // namespace
 
+float ratio_db(double ratio) { return static_cast<float>(10.0 * std::log10(ratio)); }
+
+void PeakRatio::add(double ratio) {
+  constexpr double kNear = 1.0 - 1e-9;
+  if (ratio > ratio_) {
+    if (ratio_ >= ratio * kNear) near_db_ = std::max(near_db_, ratio_db(ratio_));
+    ratio_ = ratio;
+  } else if (ratio != ratio_ && ratio >= ratio_ * kNear) {
+    near_db_ = std::max(near_db_, ratio_db(ratio));
+  }
+}
+
+void PeakRatio::add(const PeakRatio& other) {
+  if (other.ratio_ > 0) add(other.ratio_);
+  near_db_ = std::max(near_db_, other.near_db_);
+}
+
+float PeakRatio::db(float floor_db) const {
+  if (ratio_ <= 0) return floor_db;
+  return std::max(floor_db, std::max(near_db_, ratio_db(ratio_)));
+}
+
 CfarDetector::CfarDetector(const CfarSettings& settings, double counts_per_db, int video_bits,
                            SimdLevel level)
     : s_(settings),
@@ -99,6 +121,9 @@ void CfarDetector::detect(const std::uint8_t* spoke, int cells, std::vector<Cell
   fixed_prefix_.resize(static_cast<std::size_t>(cells) + 1);
   std::int64_t* prefix = fixed_prefix_.data();
   int covered = -1;  // prefix[] is valid from the current stretch's start up to here
+  if (kept_.size() < 32 * bits.size()) kept_.resize(32 * bits.size());
+  CellDetection* kept = kept_.data();
+  std::size_t found = 0;
   for (std::size_t m = 0; m < bits.size(); ++m) {
     for (std::uint32_t word = bits[m]; word != 0; word &= word - 1) {
       const int i = first + 32 * static_cast<int>(m) + std::countr_zero(word);
@@ -115,9 +140,13 @@ void CfarDetector::detect(const std::uint8_t* spoke, int cells, std::vector<Cell
       const std::int64_t sum = (prefix[lead1] - prefix[lead0]) + (prefix[lag1] - prefix[lag0]);
       const double mean = static_cast<double>(sum) * kUnit / n;
       const float p = power_of_count_[counts[i]];
-      if (p > alpha_ * mean) out.push_back({i, p, static_cast<float>(10.0 * std::log10(p / mean))});
+      // Written every time and kept when detected, without a branch: about half the screened
+      // cells are detected, as if at random.
+      kept[found] = {i, p, p / mean};
+      found += static_cast<std::size_t>(p > alpha_ * mean);
     }
   }
+  out.insert(out.end(), kept, kept + found);
 }
 
 void CfarDetector::detect_summing_doubles(const std::uint8_t* counts, int cells, int first,
@@ -144,7 +173,7 @@ void CfarDetector::detect_summing_doubles(const std::uint8_t* counts, int cells,
     if (count == 0) continue;
     const double mean = (sum(lead0, lead1) + sum(lag0, lag1)) / count;
     const float p = power_[static_cast<std::size_t>(i - span0)];
-    if (p > alpha_ * mean) out.push_back({i, p, static_cast<float>(10.0 * std::log10(p / mean))});
+    if (p > alpha_ * mean) out.push_back({i, p, p / mean});
   }
 }
 

@@ -5,6 +5,7 @@
 // threshold factor α = 10^(threshold_db/10). At the ends of the spoke the side that exists is
 // used alone.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "radar/cfar_screen.h"
@@ -14,8 +15,28 @@ namespace vw::radar {
 
 struct CellDetection {
   int cell = 0;
-  float power = 0;     // linear, relative to the power of count 0
-  float ratio_db = 0;  // over the CFAR mean
+  float power = 0;   // linear, relative to the power of count 0
+  double ratio = 0;  // power / CFAR mean (its dB value: ratio_db)
+};
+
+// A detection's ratio in dB as the plots report it: float(10·log10(ratio)).
+float ratio_db(double ratio);
+
+// The largest ratio_db over a set of detections, with one log10 for the whole set instead of
+// one per detection: the largest ratio is kept, and a ratio within 10⁻⁹ of it (relative) that is
+// not equal to it has its dB value taken when it comes (log10 is accurate to a few units in the
+// last place, so a ratio further below the largest cannot give a larger dB value; the nearer
+// ones are looked at).
+class PeakRatio {
+ public:
+  void add(double ratio);
+  void add(const PeakRatio& other);
+  // The largest ratio_db added, and `floor_db` when larger (or nothing was added).
+  float db(float floor_db) const;
+
+ private:
+  double ratio_ = 0;                                         // the largest ratio added (0: none)
+  float near_db_ = -std::numeric_limits<float>::infinity();  // of the near ones looked at
 };
 
 class CfarDetector {
@@ -47,6 +68,7 @@ class CfarDetector {
   bool exact_sums_ = false;  // every power is a whole number of units
   CfarScreen screen_;
   std::vector<std::int64_t> fixed_prefix_;
+  std::vector<CellDetection> kept_;  // the screened cells' outcomes, detected ones first
 };
 
 }  // namespace vw::radar

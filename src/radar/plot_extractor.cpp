@@ -59,7 +59,7 @@ void PlotExtractor::absorb(Cluster& into, Cluster& from, std::uint64_t spoke) {
   into.cell_lo = std::min(into.cell_lo, from.cell_lo);
   into.cell_hi = std::max(into.cell_hi, from.cell_hi);
   into.first_spoke = std::min(into.first_spoke, from.first_spoke);
-  into.peak_db = std::max(into.peak_db, from.peak_db);
+  into.peak.add(from.peak);
   from.open = false;
 }
 
@@ -77,13 +77,13 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
   runs_.clear();
   for (const CellDetection& d : detections_) {
     if (runs_.empty() || runs_.back().hi + 1 != d.cell) {
-      runs_.push_back({d.cell, d.cell, 0, 0, d.ratio_db});
+      runs_.push_back({d.cell, d.cell, 0, 0, {}});
     }
     Run& r = runs_.back();
     r.hi = d.cell;
     r.weight += d.power;
     r.weighted_cell += static_cast<double>(d.power) * d.cell;
-    r.peak_db = std::max(r.peak_db, d.ratio_db);
+    r.peak.add(d.ratio);
   }
   const double spoke_centre = static_cast<double>(spoke) + 0.5;
   // Spokes in order (the usual case): every open cluster was extended by the previous spoke.
@@ -165,7 +165,7 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
     c.cells += r.hi - r.lo + 1;
     c.cell_lo = std::min(c.cell_lo, r.lo);
     c.cell_hi = std::max(c.cell_hi, r.hi);
-    c.peak_db = std::max(c.peak_db, r.peak_db);
+    c.peak.add(r.peak);
   }
   // A cluster going round a whole revolution (a ring of clutter) is closed before it wraps.
   for (Cluster& c : clusters_) {
@@ -194,7 +194,7 @@ void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
   plot.t_s = start_t_s_ + revolutions * p_.rotation_period_s;
   plot.range_extent_m = (c.cell_hi - c.cell_lo + 1) * cell_m;
   plot.azimuth_extent_rad = static_cast<double>(c.last_spoke - c.first_spoke + 1) * spoke_rad;
-  plot.peak_db = c.peak_db;
+  plot.peak_db = c.peak.db(0.0f);  // a cluster's peak was never below 0 dB
   const double across_m = plot.range_m * plot.azimuth_extent_rad;
   if (c.cells < config_.cluster.min_cells || c.cells > config_.cluster.max_cells ||
       plot.azimuth_extent_rad < config_.cluster.min_beam_fraction * p_.horizontal_beam_rad() ||

@@ -41,13 +41,13 @@ class PlotExtractor {
     std::uint64_t first_spoke = 0, last_spoke = 0;
     int last_lo = 0, last_hi = -1;  // its cells on last_spoke
     int prev_lo = 0, prev_hi = -1;  // its cells on last_spoke − 1 (empty when none)
-    float peak_db = 0;
+    PeakRatio peak;                 // its dB value taken once, when it closes as a plot
     bool open = true;
   };
   struct Run {
     int lo, hi;
     double weight, weighted_cell;
-    float peak_db;
+    PeakRatio peak;
   };
   void close(Cluster& c, std::vector<RadarPlot>& out);
   static void absorb(Cluster& into, Cluster& from, std::uint64_t spoke);

@@ -40,7 +40,7 @@ TEST(CfarDetector, TargetAboveTheThresholdOnlyAndClutterEdgesFollowed) {
   // mean is about half the clutter, so α·mean exceeds the clutter and they are not detected.
   EXPECT_EQ(cells, (std::vector<int>{200, 700}));
   ASSERT_EQ(found.size(), 2u);
-  EXPECT_NEAR(found[0].ratio_db, 16.0, 0.5);
+  EXPECT_NEAR(ratio_db(found[0].ratio), 16.0, 0.5);
   // 35 dB at an absolute 13 dB threshold would have given 200 detections.
 }
 
@@ -101,7 +101,7 @@ std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts
     const double mean =
         ((prefix[at(lead1)] - prefix[at(lead0)]) + (prefix[at(lag1)] - prefix[at(lag0)])) / n;
     const float p = power[at(i)];
-    if (p > alpha * mean) out.push_back({i, p, static_cast<float>(10.0 * std::log10(p / mean))});
+    if (p > alpha * mean) out.push_back({i, p, p / mean});
   }
   return out;
 }
@@ -169,7 +169,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
         for (std::size_t i = 0; i < found.size(); ++i) {
           EXPECT_EQ(found[i].cell, expected[i].cell);
           EXPECT_EQ(found[i].power, expected[i].power);
-          EXPECT_EQ(found[i].ratio_db, expected[i].ratio_db);
+          EXPECT_EQ(ratio_db(found[i].ratio), ratio_db(expected[i].ratio));
         }
         compared += found.size();
       }
@@ -220,7 +220,7 @@ TEST(CfarDetector, BlankedRunsDetectAsIfTheirCellsWereZero) {
       for (std::size_t i = 0; i < found.size(); ++i) {
         EXPECT_EQ(found[i].cell, expected[i].cell);
         EXPECT_EQ(found[i].power, expected[i].power);
-        EXPECT_EQ(found[i].ratio_db, expected[i].ratio_db);
+        EXPECT_EQ(ratio_db(found[i].ratio), ratio_db(expected[i].ratio));
       }
       compared += found.size();
     }
@@ -228,4 +228,38 @@ TEST(CfarDetector, BlankedRunsDetectAsIfTheirCellsWereZero) {
   }
   EXPECT_GT(compared, 1000u);
   EXPECT_GT(blanked_cells, 10000u);  // the runs blanked cells that were not already 0
+}
+
+// A plot's peak takes one log10 instead of one per detected cell: the dB value must be the
+// largest ratio_db of the cells added, bit for bit, also where ratios lie within a few units in
+// the last place of each other (where a log could round the smaller one up) and when sets
+// are joined, as clusters are.
+TEST(PeakRatio, IsTheLargestRatioDbOfTheCellsAddedBitForBit) {
+  vw::core::RandomStream random(17, "cfar.peak");
+  int near_sets = 0;
+  for (int k = 0; k < 2000; ++k) {
+    std::vector<double> ratios;
+    const double base = std::pow(10.0, random.uniform(0.3, 6.0));
+    const int n = static_cast<int>(random.uniform(1, 12));
+    for (int j = 0; j < n; ++j) {
+      // Half the sets: ratios a few ulps apart; else spread over a few dB.
+      ratios.push_back(k % 2 == 0 ? base * (1.0 + static_cast<int>(random.uniform(0, 8)) * 1e-16)
+                                  : base * std::pow(10.0, random.uniform(0.0, 0.3)));
+    }
+    near_sets += k % 2 == 0 && n > 1;
+    PeakRatio a, b;
+    float expected_a = 0, expected_b = 0;
+    const auto split = static_cast<std::size_t>(random.uniform(0, n + 1));
+    for (std::size_t j = 0; j < ratios.size(); ++j) {
+      (j < split ? a : b).add(ratios[j]);
+      float& e = j < split ? expected_a : expected_b;
+      e = std::max(e, ratio_db(ratios[j]));
+    }
+    EXPECT_EQ(a.db(0.0f), expected_a);
+    EXPECT_EQ(b.db(0.0f), expected_b);
+    a.add(b);
+    EXPECT_EQ(a.db(0.0f), std::max(expected_a, expected_b));
+  }
+  EXPECT_GT(near_sets, 500);
+  EXPECT_EQ(PeakRatio{}.db(3.0f), 3.0f);  // nothing added: the floor
 }
