@@ -346,7 +346,10 @@ __attribute__((target("avx2"))) void CfarScreen::screen_powers_avx2() {
       __m128 s = _mm_add_ps(_mm256_castps256_ps128(acc), _mm256_extractf128_ps(acc, 1));
       s = _mm_add_ps(s, _mm_movehl_ps(s, s));
       s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
-      if (power[c[i]] <= prune_factor_ * _mm_cvtss_f32(s)) word &= ~(std::uint32_t{1} << b);
+      // Without a branch: the outcome is as good as random (a third pass), and the next cells'
+      // sums need not wait for it.
+      const bool drop = power[c[i]] <= prune_factor_ * _mm_cvtss_f32(s);
+      word &= ~(static_cast<std::uint32_t>(drop) << b);
     }
     bits_[m] = word;
   }

@@ -194,7 +194,6 @@ void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
   plot.t_s = start_t_s_ + revolutions * p_.rotation_period_s;
   plot.range_extent_m = (c.cell_hi - c.cell_lo + 1) * cell_m;
   plot.azimuth_extent_rad = static_cast<double>(c.last_spoke - c.first_spoke + 1) * spoke_rad;
-  plot.peak_db = c.peak.db(0.0f);  // a cluster's peak was never below 0 dB
   const double across_m = plot.range_m * plot.azimuth_extent_rad;
   if (c.cells < config_.cluster.min_cells || c.cells > config_.cluster.max_cells ||
       plot.azimuth_extent_rad < config_.cluster.min_beam_fraction * p_.horizontal_beam_rad() ||
@@ -204,6 +203,7 @@ void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
     ++dropped_clusters_;
     return;
   }
+  plot.peak_db = c.peak.db(0.0f);  // for the plots kept only; a peak is never below 0 dB
   const double grid_rad = plot.azimuth_true_rad + gamma_rad_;
   plot.x_m = x_m_ + plot.range_m * std::sin(grid_rad);
   plot.y_m = y_m_ + plot.range_m * std::cos(grid_rad);
