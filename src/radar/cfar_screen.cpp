@@ -317,29 +317,39 @@ __attribute__((target("avx2"))) void CfarScreen::mark_avx2() {
   if (power_screen_) screen_powers_avx2();
 }
 
-// The second screen on the cells whose windows are whole: the float sum of p̃ over the training
-// cells, 8 at a time (the last group of a window masked to its length).
-__attribute__((target("avx2"))) void CfarScreen::screen_powers_avx2() {
-  const std::uint8_t* c = counts();
-  const float* power = power_of_count_.data();
-  const __m256i k_bits = _mm256_set1_epi32(k_bits_), one = _mm256_set1_epi32(kBitsOfOne);
-  const int groups = (t_ + 7) / 8, rest = t_ - 8 * (groups - 1);
+namespace {
+
+struct PowerScreen {
+  const std::uint8_t* counts;
+  const float* power;
+  std::int32_t k_bits;
+  float prune_factor;
+  int g, t, first, inner0, inner1;  // inner: the cells [inner0, inner1) with whole windows
+};
+
+// The power screen over the blocks' words; kGroups: the 8-cell groups of a window when known at
+// compile time (the loops unrolled for the usual windows), 0 when not.
+template <int kGroups>
+__attribute__((target("avx2"))) void drop_by_power_avx2(const PowerScreen& q,
+                                                        std::vector<std::uint32_t>& words) {
+  const std::uint8_t* c = q.counts;
+  const __m256i k_bits = _mm256_set1_epi32(q.k_bits), one = _mm256_set1_epi32(kBitsOfOne);
+  const int groups = kGroups > 0 ? kGroups : (q.t + 7) / 8, rest = q.t - 8 * (groups - 1);
   const __m256i last_mask =
       _mm256_cmpgt_epi32(_mm256_set1_epi32(rest), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-  const int inner0 = g_ + t_, inner1 = cells_ - g_ - t_;  // cells [inner0, inner1)
-  for (std::size_t m = 0; m < bits_.size(); ++m) {
-    std::uint32_t word = bits_[m];
+  for (std::size_t m = 0; m < words.size(); ++m) {
+    std::uint32_t word = words[m];
     for (std::uint32_t left = word; left != 0; left &= left - 1) {
       const int b = std::countr_zero(left);
-      const int i = first_ + 32 * static_cast<int>(m) + b;
-      if (i < inner0 || i >= inner1) continue;
+      const int i = q.first + 32 * static_cast<int>(m) + b;
+      if (i < q.inner0 || i >= q.inner1) continue;
       __m256 acc = _mm256_setzero_ps();
-      for (const std::uint8_t* w : {c + i - g_ - t_, c + i + g_ + 1}) {
-        for (int q = 0; q < groups; ++q) {
+      for (const std::uint8_t* w : {c + i - q.g - q.t, c + i + q.g + 1}) {
+        for (int k = 0; k < groups; ++k) {
           const __m256i cw =
-              _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(w + 8 * q)));
+              _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(w + 8 * k)));
           __m256i bits = _mm256_add_epi32(_mm256_mullo_epi32(cw, k_bits), one);
-          if (q == groups - 1) bits = _mm256_and_si256(bits, last_mask);  // masked: +0.0f
+          if (k == groups - 1) bits = _mm256_and_si256(bits, last_mask);  // masked: +0.0f
           acc = _mm256_add_ps(acc, _mm256_castsi256_ps(bits));
         }
       }
@@ -348,10 +358,31 @@ __attribute__((target("avx2"))) void CfarScreen::screen_powers_avx2() {
       s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
       // Without a branch: the outcome is as good as random (a third pass), and the next cells'
       // sums need not wait for it.
-      const bool drop = power[c[i]] <= prune_factor_ * _mm_cvtss_f32(s);
+      const bool drop = q.power[c[i]] <= q.prune_factor * _mm_cvtss_f32(s);
       word &= ~(static_cast<std::uint32_t>(drop) << b);
     }
-    bits_[m] = word;
+    words[m] = word;
+  }
+}
+
+}  // namespace
+
+// The second screen on the cells whose windows are whole: the float sum of p̃ over the training
+// cells, 8 at a time (the last group of a window masked to its length).
+void CfarScreen::screen_powers_avx2() {
+  const PowerScreen q{counts(), power_of_count_.data(), k_bits_, prune_factor_, g_, t_, first_,
+                      g_ + t_,  cells_ - g_ - t_};
+  switch ((t_ + 7) / 8) {
+    case 1:
+      return drop_by_power_avx2<1>(q, bits_);
+    case 2:
+      return drop_by_power_avx2<2>(q, bits_);
+    case 3:
+      return drop_by_power_avx2<3>(q, bits_);
+    case 4:
+      return drop_by_power_avx2<4>(q, bits_);
+    default:
+      return drop_by_power_avx2<0>(q, bits_);
   }
 }
 
