@@ -327,14 +327,14 @@ struct PowerScreen {
   int g, t, first, inner0, inner1;  // inner: the cells [inner0, inner1) with whole windows
 };
 
-// The power screen over the blocks' words; kGroups: the 8-cell groups of a window when known at
+// The power screen over the blocks' words; Groups: the 8-cell groups of a window when known at
 // compile time (the loops unrolled for the usual windows), 0 when not.
-template <int kGroups>
+template <int Groups>
 __attribute__((target("avx2"))) void drop_by_power_avx2(const PowerScreen& q,
                                                         std::vector<std::uint32_t>& words) {
   const std::uint8_t* c = q.counts;
   const __m256i k_bits = _mm256_set1_epi32(q.k_bits), one = _mm256_set1_epi32(kBitsOfOne);
-  const int groups = kGroups > 0 ? kGroups : (q.t + 7) / 8, rest = q.t - 8 * (groups - 1);
+  const int groups = Groups > 0 ? Groups : (q.t + 7) / 8, rest = q.t - 8 * (groups - 1);
   const __m256i last_mask =
       _mm256_cmpgt_epi32(_mm256_set1_epi32(rest), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
   for (std::size_t m = 0; m < words.size(); ++m) {
