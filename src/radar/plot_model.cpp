@@ -208,17 +208,11 @@ void PlotModel::add_spike_plots(std::uint64_t first_spoke, std::uint64_t count, 
     const auto c = static_cast<std::uint32_t>(range / p_.cell_size_m());
     const double spike = spikes_->peak_power(s, c) * SeaSpikes::envelope(s, t_s);
     if (draw >= detection(spike, interference(range, az + gamma_rad_))) continue;
-    RadarPlot plot;
-    plot.t_s = start_t_s_ + (static_cast<double>(spoke) + 0.5) / static_cast<double>(azimuths) *
-                                p_.rotation_period_s;
-    plot.range_m = std::max(0.0, range + sigma_r * error_r);
-    plot.azimuth_true_rad = core::wrap_two_pi(az + sigma_a * error_a);
-    plot.range_extent_m = resolution_m_ + s.depth_m;
-    plot.azimuth_extent_rad = p_.horizontal_beam_rad();
-    plot.sigma_range_m = sigma_r;
-    plot.sigma_azimuth_rad = sigma_a;
-    plot.false_alarm = true;
-    sector_.push_back(plot);
+    sector_.push_back(
+        false_plot(start_t_s_ + (static_cast<double>(spoke) + 0.5) / static_cast<double>(azimuths) *
+                                    p_.rotation_period_s,
+                   std::max(0.0, range + sigma_r * error_r),
+                   core::wrap_two_pi(az + sigma_a * error_a), resolution_m_ + s.depth_m));
     ++spike_plots_;
   }
 }
@@ -287,6 +281,20 @@ double PlotModel::rain_false_plots_per_scan() const {
   return sum;
 }
 
+RadarPlot PlotModel::false_plot(double t_s, double range_m, double azimuth_true_rad,
+                                double range_extent_m) const {
+  RadarPlot plot;
+  plot.t_s = t_s;
+  plot.range_m = range_m;
+  plot.azimuth_true_rad = azimuth_true_rad;
+  plot.range_extent_m = range_extent_m;
+  plot.azimuth_extent_rad = p_.horizontal_beam_rad();
+  plot.sigma_range_m = plot_range_sigma_m(p_);
+  plot.sigma_azimuth_rad = plot_azimuth_sigma_rad(p_);
+  plot.false_alarm = true;
+  return plot;
+}
+
 void PlotModel::add_rain_plots(std::uint64_t first_spoke, std::uint64_t count) {
   rain_chords(first_spoke, count, chords_);
   if (chords_.empty()) return;
@@ -295,24 +303,18 @@ void PlotModel::add_rain_plots(std::uint64_t first_spoke, std::uint64_t count) {
   const int k = poisson(total, rain_random_);
   const auto azimuths = static_cast<std::uint64_t>(p_.azimuths);
   const double spoke_rad = 2.0 * kPi / p_.azimuths;
-  const double sigma_r = plot_range_sigma_m(p_), sigma_a = plot_azimuth_sigma_rad(p_);
   for (int n = 0; n < k; ++n) {
     const double u = rain_random_.uniform() * total;
     const auto it = std::upper_bound(chords_.begin(), chords_.end(), u,
                                      [](double v, const RainChord& c) { return v < c.mean; });
     const RainChord& c = it == chords_.end() ? chords_.back() : *it;
-    RadarPlot plot;
-    plot.t_s = start_t_s_ + (static_cast<double>(c.spoke) + 0.5) / static_cast<double>(azimuths) *
-                                p_.rotation_period_s;
-    plot.range_m = rain_random_.uniform(c.t0_m, c.t1_m);
-    plot.azimuth_true_rad = core::wrap_two_pi(
+    const double range_m = rain_random_.uniform(c.t0_m, c.t1_m);  // drawn before the azimuth
+    const double azimuth_true_rad = core::wrap_two_pi(
         (static_cast<double>(c.spoke % azimuths) + rain_random_.uniform()) * spoke_rad);
-    plot.range_extent_m = resolution_m_;
-    plot.azimuth_extent_rad = p_.horizontal_beam_rad();
-    plot.sigma_range_m = sigma_r;
-    plot.sigma_azimuth_rad = sigma_a;
-    plot.false_alarm = true;
-    sector_.push_back(plot);
+    sector_.push_back(false_plot(start_t_s_ + (static_cast<double>(c.spoke) + 0.5) /
+                                                  static_cast<double>(azimuths) *
+                                                  p_.rotation_period_s,
+                                 range_m, azimuth_true_rad, resolution_m_));
     ++rain_plots_;
   }
 }
@@ -407,28 +409,23 @@ void PlotModel::sweep(std::uint64_t first_spoke, std::uint64_t count,
   for (const bool clutter : {false, true}) {
     const int k = poisson(clutter ? clutter_mean : noise_mean, random_);
     for (int n = 0; n < k; ++n) {
-      RadarPlot plot;
       const double spoke =
           static_cast<double>(first_spoke) + random_.uniform() * static_cast<double>(count);
-      plot.t_s = spoke_time(spoke);
       const double revolutions = spoke / static_cast<double>(azimuths);
-      plot.azimuth_true_rad = (revolutions - std::floor(revolutions)) * 2.0 * kPi;
+      double range_m = 0;
       if (clutter && !clutter_false_cum_.empty()) {
         // The cell from the clutter's own false-alarm profile (denser near the radar).
         const double u = random_.uniform() * clutter_false_cum_.back();
         const auto c = static_cast<double>(
             std::upper_bound(clutter_false_cum_.begin(), clutter_false_cum_.end(), u) -
             clutter_false_cum_.begin());
-        plot.range_m = (c + random_.uniform()) * resolution_m_ + 0.5 * resolution_m_;
+        range_m = (c + random_.uniform()) * resolution_m_ + 0.5 * resolution_m_;
       } else {
-        plot.range_m = random_.uniform(resolution_m_, std::max(resolution_m_, p_.max_range_m));
+        range_m = random_.uniform(resolution_m_, std::max(resolution_m_, p_.max_range_m));
       }
-      plot.range_extent_m = resolution_m_;
-      plot.azimuth_extent_rad = p_.horizontal_beam_rad();
-      plot.sigma_range_m = sigma_r;
-      plot.sigma_azimuth_rad = sigma_a;
-      plot.false_alarm = true;
-      sector_.push_back(plot);
+      sector_.push_back(false_plot(spoke_time(spoke), range_m,
+                                   (revolutions - std::floor(revolutions)) * 2.0 * kPi,
+                                   resolution_m_));
     }
   }
   add_spike_plots(first_spoke, count, t_mid);

@@ -84,6 +84,9 @@ class PlotModel {
   };
   Interference interference(double range_m, double grid_azimuth_rad) const;
   double detection(double snr, const Interference& at) const;
+  // A false plot (noise, clutter, spike or rain) with the plot errors' sigmas of a target's.
+  RadarPlot false_plot(double t_s, double range_m, double azimuth_true_rad,
+                       double range_extent_m) const;
   // Rain: false plots of the sector [first_spoke, first_spoke + count).
   void add_rain_plots(std::uint64_t first_spoke, std::uint64_t count);
   struct RainView {
