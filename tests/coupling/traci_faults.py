@@ -289,7 +289,9 @@ TIMEOUT_S = 2  # the client timeout of these cases: short in wall time, far abov
 
 def stopped_client(vwsim, out_dir):
     port = free_port()
-    duration = 60
+    # Long enough that the run is still going when the client is stopped: the two clients step
+    # a 60 s run within about 0.4 s on an idle machine, so it could end before the SIGSTOP.
+    duration = 300
     sim = start_vwsim(vwsim, out_dir, port, duration, "--traci-timeout", str(TIMEOUT_S),
                       clients=2)
     bad = start_helper("--client", port, 2)
@@ -300,7 +302,7 @@ def stopped_client(vwsim, out_dir):
             vid = line.split()[1]
             break
     check(vid != "", "stopped: the client did not take a vessel over")
-    time.sleep(0.3)
+    time.sleep(0.1)
     bad.send_signal(signal.SIGSTOP)
     steps = stepper_steps(good, "stopped")
     out, err = finish(sim, "stopped")
