@@ -336,6 +336,10 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     }
     return false;
   };
+  auto in_open_water = [&](const EncounterVessel& v) {
+    return settings_.colreg_in_open_water &&
+           !(v.path->edges()[v.edge_index].width_m < settings_.colreg.min_lane_width_m);
+  };
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
@@ -347,8 +351,9 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     if (in_a_pass_together(*a.id, *b.id)) return;
     if (colreg_pairs_.count(std::minmax(*a.id, *b.id))) return;  // the open-water rules have it
     // Paths that cross: the yielder holds short of the crossing (judge_crossing); the sampled
-    // prediction below is left for merges and for paths that come close without crossing.
-    if (!merge && judge_crossing(a, b)) return;
+    // prediction below is left for merges, for paths that come close without crossing, and for
+    // open water, where the COLREG rules say who gives way and the tracks are only a guide.
+    if (!merge && !(in_open_water(a) && in_open_water(b)) && judge_crossing(a, b)) return;
     const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
     // Hulls converging at a shallow angle (a merge) touch end to end, crossing ones about
     // midships: at a merge the reach is both half lengths.
