@@ -143,7 +143,8 @@ class SumoBackend final : public TrafficBackend {
     double sumo_left_m = 0.0;
     double hull_m = 0.0;
     // SUMO's step carries it at most at the lane's speed for the vessel (its safe speed): above
-    // that the moveTo would leave the bow short of the model's.
+    // that the moveTo would leave the bow short of the model's. Capped on the lane SUMO has it
+    // on only; onto another lane the bow may still end short by the excess.
     double speed = std::max(speed_mps, 0.0);
     try {
       restore_speed_checks(id);
@@ -194,7 +195,8 @@ class SumoBackend final : public TrafficBackend {
       const double speed = std::min(implied_mps, SUMO_API::Vehicle::getAllowedSpeed(id));
       const double start_pos_m = bow_pos_m - speed * dt_s;
       if (start_pos_m < hull_m || bow_pos_m > lane.length_m) return false;
-      free_speed_.try_emplace(id, SUMO_API::Vehicle::getSpeedMode(id));
+      if (free_speed_.find(id) == free_speed_.end())  // its own mode, read once
+        free_speed_.emplace(id, SUMO_API::Vehicle::getSpeedMode(id));
       SUMO_API::Vehicle::setSpeedMode(id, 0);  // the step carries it exactly speed × step
       SUMO_API::Vehicle::moveTo(id, lane.lane_id, start_pos_m);
       SUMO_API::Vehicle::setSpeed(id, speed);

@@ -56,8 +56,8 @@ TextureQuadrature texture_quadrature(double shape) {
     sum += wi;
   }
   // The rule starts where the density has not died out: its first correction (Euler–Maclaurin,
-  // −h²/12·f′ at the end, f′ ≈ ν·f there as the integrand is flat at so small a τ) goes to the
-  // first node. Then the rule's part is scaled to make the weights sum to 1 exactly.
+  // +h²/12·f′ at the lower end, f′ ≈ ν·f there as the integrand is flat at so small a τ) goes to
+  // the first node. Then the rule's part is scaled to make the weights sum to 1 exactly.
   const double step = (s1 - s0) / n;
   w.front() += step * step / 12.0 * nu * std::exp(nu * s0 - x_lo - log_gamma);
   sum += step * step / 12.0 * nu * std::exp(nu * s0 - x_lo - log_gamma);

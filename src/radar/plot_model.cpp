@@ -227,6 +227,8 @@ double PlotModel::detection_probability(double rcs_m2, double range_m) const {
 
 double PlotModel::detection_probability_at(double rcs_m2, double x_m, double y_m) const {
   const double dx = x_m - x_m_, dy = y_m - y_m_, range = std::hypot(dx, dy);
+  // No plot inside the first cells (as sweep): and no R⁻⁴ to take at the antenna.
+  if (range < std::max(resolution_m_, config_.cluster.min_range_m)) return 0.0;
   const double r2 = range * range;
   return detection(signal_per_rcs_ * rcs_m2 / (r2 * r2), interference(range, std::atan2(dx, dy)));
 }

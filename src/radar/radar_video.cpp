@@ -1468,7 +1468,8 @@ VW_CELL_KERNEL void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s,
   const std::uint32_t w =
       (s + f.azimuth_count - f.window_first) % f.azimuth_count;  // index in the traced window
   // The next spoke's rows of the tables (megabytes in all, out of L2) are fetched meanwhile.
-  const SpokeDeviates next = spoke_deviates(f, (s + 1) % f.azimuth_count, revolution);
+  const SpokeDeviates next =
+      spoke_deviates(f, (s + 1) % f.azimuth_count, revolution + (s + 1 == f.azimuth_count ? 1 : 0));
   for (std::uint32_t c = 0; c < f.cell_count; c += 16) {
     __builtin_prefetch(next.noise + c);
     __builtin_prefetch(next.sea_speckle + c);

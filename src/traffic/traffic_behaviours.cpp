@@ -295,11 +295,12 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
 void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
                                  const std::vector<std::optional<Leader>>& leaders,
                                  const VesselIndex& index, std::vector<TrafficOrder>& orders) {
-  // Crossings and merges (CEVNI 6.16): sail both routes ahead at free speed; where the two
-  // would come within a hull length of each other, the vessel that reaches the conflict by
-  // changing edges (out of a harbour or side arm, across the other lane) gives way to the one
-  // that stays on its edge; both changing: the one farther from it. It slows down so that it
-  // gets there only after the other has cleared it.
+  // Paths that cross (off open water) go to judge_crossing: the yielder holds short of the
+  // crossing. Merges, and paths that come close without crossing (CEVNI 6.16): sail both
+  // routes ahead at free speed; where the two would come within a hull length of each other,
+  // the vessel that reaches the conflict by changing edges (out of a harbour or side arm,
+  // across the other lane) gives way to the one that stays on its edge; both changing: the one
+  // farther from it. It slows down so that it gets there only after the other has cleared it.
   constexpr double kSample_s = 5.0;
   const double min_crossing_rad = core::deg_to_rad(30.0);
   const double look_ahead_s = settings_.crossing_look_ahead_s;
@@ -552,6 +553,9 @@ void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVesse
     const std::size_t y = e.first_gives_way ? first->second : second->second;
     const std::size_t o = e.first_gives_way ? second->second : first->second;
     ++it;
+    // Both bows in the zone, the yielder the less deep: it stops where it is (cap 0), and the
+    // zone's margin (beam + 15 m) leaves the deeper one room to pass. Letting both go on there
+    // gave 2 collisions at -e4 x e0 in the 20-site scenario's first 600 s.
     const auto& yielder = vessels[y];
     // Stop short of the zone; no slower than what brings it there once the other is clear.
     const double stop_mps =
