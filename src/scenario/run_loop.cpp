@@ -681,25 +681,24 @@ void RunLoop::move_in_sumo(Vessel& v) {
     // speed SUMO's kinematics would choose (coupling/hand_over_rule.h).
     const bool off_lane_or_at_end = near_route_end_or_lane_edge(v);
     v.handed_on_lane = !off_lane_or_at_end && !near_departure(v);
-    const bool carried_next =
-        hand_over_.tolerance_m > 0.0 && v.handed_on_lane && !v.helm_in_command && !v.moored_at_s;
+    // Runs with a tolerance (no TraCI client or GUI) may hand a vessel on its lane over by lane
+    // position instead of moveToXY's search of the route.
+    const bool may_go_along_lane =
+        hand_over_.tolerance_m > 0.0 && !off_lane_or_at_end && !v.helm_in_command && !v.moored_at_s;
+    const bool carried_next = may_go_along_lane && v.handed_on_lane;
     const double lane_rad = v.path.heading_at_rad(v.last.along_m);
     const double lane_speed_mps = v.state.ground_east_mps * std::sin(lane_rad) +
                                   v.state.ground_north_mps * std::cos(lane_rad);
     // Such a vessel within half the tolerance of where SUMO has it across the lane goes onto the
-    // lane the model names, without moveToXY's search of the route: SUMO's next step carries it
-    // to abreast of the model's bow (coupling/traffic_backend.h, move_along_lane).
-    if (carried_next &&
-        backend_.move_along_lane(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
-                                 lane_speed_mps, 0.5 * hand_over_.tolerance_m)) {
-      ++summary_.timing.hand_overs_along_lane;
-      return;
-    }
-    // Near its departure SUMO must have it where moveToXY would: exactly so along its lane.
-    if (hand_over_.tolerance_m > 0.0 && !off_lane_or_at_end && !v.helm_in_command &&
-        !v.moored_at_s && !v.handed_on_lane &&
-        backend_.move_along_lane_as_move(v.id, edge.edge_id, edge.lane_index, bow.x_m, bow.y_m,
-                                         0.5 * hand_over_.tolerance_m)) {
+    // lane the model names: SUMO's next step carries it to abreast of the model's bow; near its
+    // departure SUMO must have it where moveToXY would, exactly so along its lane
+    // (coupling/traffic_backend.h, move_along_lane and move_along_lane_as_move).
+    const double max_offset_m = 0.5 * hand_over_.tolerance_m;
+    if (may_go_along_lane &&
+        (v.handed_on_lane ? backend_.move_along_lane(v.id, edge.edge_id, edge.lane_index, bow.x_m,
+                                                     bow.y_m, lane_speed_mps, max_offset_m)
+                          : backend_.move_along_lane_as_move(v.id, edge.edge_id, edge.lane_index,
+                                                             bow.x_m, bow.y_m, max_offset_m))) {
       ++summary_.timing.hand_overs_along_lane;
       return;
     }
