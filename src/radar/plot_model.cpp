@@ -12,6 +12,24 @@ namespace vw::radar {
 
 using core::kPi;
 
+namespace {
+
+// Where a line of sight from the antenna along the unit (dx, dy) lies inside a rain cell centred
+// at (cx, cy) from the antenna: along ± half_m; false when it misses the cell.
+struct Chord {
+  double along_m = 0, half_m = 0;
+};
+bool chord_through(double cx, double cy, double dx, double dy, double radius_m, Chord& c) {
+  c.along_m = cx * dx + cy * dy;
+  const double across2 = cx * cx + cy * cy - c.along_m * c.along_m;
+  const double r2 = radius_m * radius_m;
+  if (across2 >= r2) return false;
+  c.half_m = std::sqrt(r2 - across2);
+  return true;
+}
+
+}  // namespace
+
 PlotModel::PlotModel(const ProcessingConfig& config, const RadarParameters& p,
                      std::shared_ptr<const StaticScene> world, double sea_state, std::uint64_t seed,
                      double start_t_s)
@@ -85,14 +103,13 @@ PlotModel::Interference PlotModel::interference(double range_m, double grid_azim
     const double tx = x_m_ + range_m * dx, ty = y_m_ + range_m * dy;
     for (const RainView& r : rain_) {
       // The chord of the line of sight through the cell, up to the target.
-      const double cx = r.x_m - x_m_, cy = r.y_m - y_m_;
-      const double along = cx * dx + cy * dy, across2 = cx * cx + cy * cy - along * along;
-      const double r2 = r.radius_m * r.radius_m;
-      if (across2 >= r2) continue;
-      const double half = std::sqrt(r2 - across2);
-      const double t0 = std::max(0.0, along - half), t1 = std::min(range_m, along + half);
+      Chord c;
+      if (!chord_through(r.x_m - x_m_, r.y_m - y_m_, dx, dy, r.radius_m, c)) continue;
+      const double t0 = std::max(0.0, c.along_m - c.half_m);
+      const double t1 = std::min(range_m, c.along_m + c.half_m);
       if (t1 > t0) att_db += r.two_way_db_per_m * (t1 - t0);
-      if ((tx - r.x_m) * (tx - r.x_m) + (ty - r.y_m) * (ty - r.y_m) < r2) eta += r.eta_per_m;
+      if ((tx - r.x_m) * (tx - r.x_m) + (ty - r.y_m) * (ty - r.y_m) < r.radius_m * r.radius_m)
+        eta += r.eta_per_m;
     }
   }
   at.attenuation = att_db > 0 ? std::pow(10.0, -att_db / 10.0) : 1.0;
@@ -258,12 +275,11 @@ void PlotModel::rain_chords(std::uint64_t first_spoke, std::uint64_t count,
       const double az =
           (static_cast<double>(spoke % static_cast<std::uint64_t>(p_.azimuths)) + 0.5) * spoke_rad;
       if (std::fabs(core::wrap_pi(az - centre)) > half) continue;
-      const double grid = az + gamma_rad_, dx = std::sin(grid), dy = std::cos(grid);
-      const double along = cx * dx + cy * dy, across2 = d * d - along * along;
-      const double r2 = r.radius_m * r.radius_m;
-      if (across2 >= r2) continue;
-      const double h = std::sqrt(r2 - across2);
-      const double t0 = std::max(near_m, along - h), t1 = std::min(p_.max_range_m, along + h);
+      const double grid = az + gamma_rad_;
+      Chord chord;
+      if (!chord_through(cx, cy, std::sin(grid), std::cos(grid), r.radius_m, chord)) continue;
+      const double t0 = std::max(near_m, chord.along_m - chord.half_m);
+      const double t1 = std::min(p_.max_range_m, chord.along_m + chord.half_m);
       if (t1 <= t0) continue;
       // The rain's clutter (shape ½, the CFAR's design) at the chord's middle: the threshold
       // holds its P_fa there; what it holds beyond the noise's P_fa is the rain's.
