@@ -31,6 +31,11 @@ bool about_to_merge(const EncounterVessel& a, const EncounterVessel& b, std::siz
   return false;
 }
 
+// On a lane at least `min_lane_width_m` wide: open water, where the open-water rules pair it.
+bool on_open_water_lane(const EncounterVessel& v, double min_lane_width_m) {
+  return !(v.path->edges()[v.edge_index].width_m < min_lane_width_m);
+}
+
 }  // namespace
 
 double free_speed_mps(const EncounterVessel& v) {
@@ -339,7 +344,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   };
   auto in_open_water = [&](const EncounterVessel& v) {
     return settings_.colreg_in_open_water &&
-           !(v.path->edges()[v.edge_index].width_m < settings_.colreg.min_lane_width_m);
+           on_open_water_lane(v, settings_.colreg.min_lane_width_m);
   };
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
@@ -591,7 +596,7 @@ std::vector<char> on_open_water_lanes(const std::vector<EncounterVessel>& vessel
                                       double min_lane_width_m) {
   std::vector<char> open(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i)
-    open[i] = !(vessels[i].path->edges()[vessels[i].edge_index].width_m < min_lane_width_m);
+    open[i] = on_open_water_lane(vessels[i], min_lane_width_m);
   return open;
 }
 
