@@ -15,6 +15,10 @@ import json
 import math
 import os
 import subprocess
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from cat010_records import cat010_records  # noqa: E402
 
 GATE_M = 150.0
 BANDS_KM = [(0.5, 1.5), (1.5, 2.5), (2.5, 3.5), (3.5, 5.0)]
@@ -38,33 +42,10 @@ def metres(lat0, lon0, lat, lon):
 
 def plots(path):
     """(time of day s, lat, lon) of every plot report (000 = 1 without a track number)."""
-    js = json.loads(subprocess.run(["tshark", "-r", path, "-d", "udp.port==8610,asterix", "-T", "json",
-                                    "--no-duplicate-keys"], capture_output=True, text=True, check=True).stdout)
-    out = []
-
-    def walk(node, found):
-        if isinstance(node, dict):
-            for k, v in node.items():
-                if k.startswith("asterix.010_"):
-                    found.setdefault(k, v if not isinstance(v, list) else v[0])
-                walk(v, found)
-        elif isinstance(node, list):
-            for v in node:
-                walk(v, found)
-    for pkt in js:
-        ast = pkt["_source"]["layers"].get("asterix")
-        for block in ast if isinstance(ast, list) else [ast]:
-            for k, m in block.items():
-                if not k.startswith("asterix.message"):
-                    continue
-                for rec_node in m if isinstance(m, list) else [m]:
-                    rec = {}
-                    walk(rec_node, rec)
-                    if rec.get("asterix.010_000_VALUE") == "1" and "asterix.010_161_TRK" not in rec \
-                            and "asterix.010_041_LAT" in rec:
-                        out.append((float(rec["asterix.010_140_VALUE"]), float(rec["asterix.010_041_LAT"]),
-                                    float(rec["asterix.010_041_LON"])))
-    return out
+    return [(float(rec["asterix.010_140_VALUE"]), float(rec["asterix.010_041_LAT"]), float(rec["asterix.010_041_LON"]))
+            for rec in cat010_records(path, 8610)
+            if rec.get("asterix.010_000_VALUE") == "1" and "asterix.010_161_TRK" not in rec
+            and "asterix.010_041_LAT" in rec]
 
 
 rows = []

@@ -31,6 +31,7 @@ shutil.rmtree(out_dir, ignore_errors=True)
 os.makedirs(out_dir)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from cat010_records import cat010_records  # noqa: E402
 
 DURATION_S = 60
 C = 299792458.0
@@ -181,12 +182,8 @@ def pcap_payloads(path):
 
 
 start_tod = 8 * 3600.0  # start_utc 2026-06-10T08:00:00Z (the scenario's default)
-FIELDS = ["asterix.010_010_SIC", "asterix.010_000_VALUE", "asterix.010_140_VALUE", "asterix.010_041_LAT",
-          "asterix.010_041_LON", "asterix.010_040_RHO", "asterix.010_161_TRK", "asterix.010_170_CNF", "asterix.010_170_TRE"]
-
-
 def records(path, udp_port):
-    """Per record: dict of the fields above (tshark, one occurrence per record)."""
+    """Per record: dict of its CAT010 fields (tshark); checks every frame decodes cleanly."""
     decode = ["-d", f"udp.port=={udp_port},asterix"]
     verbose = subprocess.run(["tshark", "-r", path] + decode + ["-V"], capture_output=True, text=True).stdout
     flagged = "Malformed" in verbose or any(
@@ -196,32 +193,7 @@ def records(path, udp_port):
                           capture_output=True, text=True).stdout.split()
     frames = pcap_payloads(path)
     check(len(cats) >= len(frames) and set(cats) == {"10"}, f"{path}: not every frame decodes as CAT010")
-    out = []
-    # One frame may carry several records: decode each frame's records separately via the JSON tree.
-    js = json.loads(subprocess.run(["tshark", "-r", path] + decode + ["-T", "json", "--no-duplicate-keys"],
-                                   capture_output=True, text=True).stdout)
-    def walk(node, found):
-        if isinstance(node, dict):
-            for k, v in node.items():
-                if k in FIELDS:
-                    found[k] = v if not isinstance(v, list) else v[0]
-                walk(v, found)
-        elif isinstance(node, list):
-            for v in node:
-                walk(v, found)
-    for pkt in js:
-        ast = pkt["_source"]["layers"].get("asterix")
-        blocks = ast if isinstance(ast, list) else [ast]
-        for block in blocks:
-            msgs = [v for k, v in block.items() if k.startswith("asterix.message")]
-            flat = []
-            for m in msgs:
-                flat.extend(m if isinstance(m, list) else [m])
-            for m in flat:
-                rec = {}
-                walk(m, rec)
-                out.append(rec)
-    return out, len(frames)
+    return cat010_records(path, udp_port), len(frames)
 
 
 radars = summary["observers"]["radar"]["radars"]
