@@ -129,7 +129,20 @@ void RunLoop::prepare() {
   load_grounding_chart();
   load_departure_check();
   vessel_types_.emplace(library_, scenario_.mooring_dwell_s, summary_.scenario);
-  dt_s_ = backend_.step_length_s();
+  sumo_step_multiple_ = sumo_step_multiple_of(scenario_);
+  if (sumo_step_multiple_ < scenario_.sumo_step_multiple) {
+    warnings_.add(
+        "time.sumo_step_s is set aside: with TraCI clients or sumo-gui SUMO steps with "
+        "the model, so that clients see every vessel where the model has it");
+  }
+  sumo_dt_s_ = backend_.step_length_s();
+  dt_s_ = sumo_step_multiple_ == 1 ? sumo_dt_s_ : scenario_.step_length_s;
+  if (std::abs(sumo_dt_s_ - sumo_step_multiple_ * dt_s_) > 1e-6) {
+    throw core::ConfigError(summary_.scenario, "/time/sumo_step_s",
+                            "SUMO steps " + std::to_string(sumo_dt_s_) + " s, not " +
+                                std::to_string(sumo_step_multiple_) + " × step_length_s",
+                            "leave SUMO's step to vwsim (no --step-length in /sumo)");
+  }
 
   try {
     open_outputs();
@@ -268,11 +281,20 @@ void RunLoop::run_steps() {
 }
 
 // 1. SUMO's step (with the moves queued last step); meanwhile the worker wrote last step's
-// outputs. Then the clock of a real-time run.
+// outputs. Then the clock of a real-time run. Between SUMO's steps (time.sumo_step_s) only the
+// model's clock advances, in SUMO's millisecond time.
 double RunLoop::step_sumo() {
-  const auto t0 = Clock::now();
-  const double t = backend_.step();
-  summary_.timing.sumo_step_s += seconds_since(t0);
+  sumo_stepped_ = sumo_steps_next();
+  double t = 0.0;
+  if (sumo_stepped_) {
+    const auto t0 = Clock::now();
+    t = sumo_time_s_ = backend_.step();
+    summary_.timing.sumo_step_s += seconds_since(t0);
+    ++summary_.timing.sumo_steps;
+  } else {
+    const long into_sumo_step = summary_.steps % sumo_step_multiple_;
+    t = std::round((sumo_time_s_ + static_cast<double>(into_sumo_step) * dt_s_) * 1000.0) / 1000.0;
+  }
   settle_step();
   if (pacer_ && summary_.steps == 0) pacer_->start(t);  // SUMO's start-up is no lag
   if (pacer_ && options_.web_station) follow_web_run_control(*options_.web_station, *pacer_, t);
@@ -283,7 +305,9 @@ double RunLoop::step_sumo() {
 }
 
 // 2. Vessels SUMO ended (it should not: we end them) are dropped; departures are admitted.
+// Both happen in SUMO's steps only.
 void RunLoop::admit_departures() {
+  if (!sumo_stepped_) return;
   for (const auto& id : backend_.arrived_ids()) {
     if (helm_gate_) helm_gate_->vessel_left(id);
     if (vessels_.erase(id)) warnings_.add("vessel " + id + " was ended by SUMO, not by its pilot");
@@ -318,6 +342,8 @@ void RunLoop::publish_to_web(double t_s) {
 bool RunLoop::run_is_over(double t_s) const {
   return t_s >= duration_s_ - 1e-9 || (vessels_.empty() && backend_.expected_count() == 0);
 }
+
+bool RunLoop::sumo_steps_next() const { return summary_.steps % sumo_step_multiple_ == 0; }
 
 bool RunLoop::stop_requested() {
   const int signal_number = options_.stop_signal ? options_.stop_signal->load() : 0;
@@ -588,15 +614,17 @@ void RunLoop::log_truth(double t_s) {
 
 // 6. Each vessel's new position into SUMO as soon as its model is done, unless SUMO's own step
 // carries it to within the tolerance (coupling/hand_over_rule.h); vessels at the end of their
-// trip leave SUMO.
+// trip leave SUMO. Positions go to SUMO only before its own step: SUMO has every vessel where
+// the model has it at SUMO's steps, the only times SUMO decides anything.
 void RunLoop::hand_over_to_sumo(double t_s) {
   const auto t0 = Clock::now();
+  const bool sumo_steps = sumo_steps_next();
   for (std::size_t i = 0; i < order_.size(); ++i) {
     while (stepped_.load(std::memory_order_acquire) <= i) std::this_thread::yield();
     if (!under_way_[i]) continue;
     Vessel& v = *order_[i];
     count_grounding(v, t_s);
-    if (needs_hand_over(v)) {
+    if (sumo_steps && needs_hand_over(v)) {
       move_in_sumo(v);
       ++summary_.timing.hand_overs;
     }
@@ -615,7 +643,7 @@ bool RunLoop::needs_hand_over(Vessel& v) {
   coupling::HandOverCase c;
   c.bow_x_m = bow.x_m;
   c.bow_y_m = bow.y_m;
-  c.step_s = dt_s_;
+  c.step_s = sumo_dt_s_;  // SUMO's next step carries it this long
   c.exact_required =
       v.helm_in_command || v.moored_at_s || !v.handed_on_lane || near_route_ends_or_lane_edge(v);
   if (!c.exact_required) {
@@ -646,7 +674,7 @@ bool RunLoop::near_route_end_or_lane_edge(const Vessel& v) const {
   const double half_m = 0.5 * v.type->length_m;
   const double bow_along_m = v.last.along_m + half_m;
   const double speed_mps = std::max(std::abs(v.state.speed_mps), 1.0);
-  if (path.length_m() - bow_along_m < 100.0 + v.type->length_m + 5.0 * speed_mps * dt_s_)
+  if (path.length_m() - bow_along_m < 100.0 + v.type->length_m + 5.0 * speed_mps * sumo_dt_s_)
     return true;
   const double width_m = path.edge_at(std::min(bow_along_m, path.length_m())).width_m;
   const double yaw_rad = v.state.heading_rad - path.heading_at_rad(v.last.along_m);

@@ -78,6 +78,8 @@ class RunLoop {
   void take_snapshot();     // 3. every vessel's state at t
   void publish_to_web(double t_s);
   bool run_is_over(double t_s) const;
+  // Whether the next step_sumo() steps SUMO (SUMO steps once every sumo_step_multiple_ steps).
+  bool sumo_steps_next() const;
   bool stop_requested();               // a signal asked the run to end after this step
   void decide_serially(double t_s);    // 4. events, client orders, helms, behaviours
   void take_web_requests(double t_s);  // the instructor's events and new vessels
@@ -122,7 +124,13 @@ class RunLoop {
   RunSummary summary_;
   RunWarnings warnings_;
   double duration_s_ = 0.0;
-  double dt_s_ = 0.0;
+  double dt_s_ = 0.0;  // the model's step
+  // SUMO's own step, a whole multiple of the model's (time.sumo_step_s): the hand-overs and
+  // SUMO's departures happen once per SUMO step (docs/scenario.md, "time").
+  int sumo_step_multiple_ = 1;
+  double sumo_dt_s_ = 0.0;
+  double sumo_time_s_ = 0.0;  // SUMO's time after its last step
+  bool sumo_stepped_ = true;  // at the start of this step
   std::string summary_path_;
 
   // Prepared before the first step.

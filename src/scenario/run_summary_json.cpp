@@ -109,7 +109,8 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
                  {"output_us_per_vessel_step", 1e6 * s.timing.output_s / n},
                  {"traci_us_per_vessel_step", 1e6 * s.timing.traci_s / n},
                  {"loop_wall_us_per_vessel_step", 1e6 * s.timing.loop_s / n},
-                 {"hand_overs_per_vessel_step", static_cast<double>(s.timing.hand_overs) / n}};
+                 {"hand_overs_per_vessel_step", static_cast<double>(s.timing.hand_overs) / n},
+                 {"sumo_steps", s.timing.sumo_steps}};
   j["traci"] = {{"take_overs", s.traci.take_overs},
                 {"hand_backs", s.traci.hand_backs},
                 {"timeouts", s.traci.timeouts},

@@ -266,7 +266,19 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
     // The Nomoto model's time constants are seconds: 1 ms resolves them many times over.
     s.model_substep_s =
         t.in_range("model_substep_s", 0.1, 0.001, 60.0, "RK4 sub-step of the vessel model");
+    // SUMO may step at a whole multiple of the model's step (docs/scenario.md, "time").
+    const double sumo_step_s = t.in_range("sumo_step_s", s.step_length_s, 0.001, 60.0,
+                                          "SUMO's own step: 1 ms to 60 s, as step_length_s");
     t.reject_unknown_keys();
+    const double multiple = std::round(sumo_step_s / s.step_length_s);
+    if (multiple < 1.0 || std::abs(sumo_step_s - multiple * s.step_length_s) > 1e-9 * sumo_step_s) {
+      t.fail("/time/sumo_step_s",
+             "must be a whole multiple of step_length_s (" +
+                 ObjectReader::format_number(s.step_length_s) + " s), got " +
+                 ObjectReader::format_number(sumo_step_s) + " s",
+             "give step_length_s times 1, 2, 3, ...");
+    }
+    s.sumo_step_multiple = static_cast<int>(multiple);
     if (s.duration_s < s.step_length_s) {
       t.fail("/time/duration_s",
              "is shorter than one step (step_length_s " +
@@ -406,6 +418,10 @@ void orient_event_flows(const Scenario& s, ScenarioEvent& e) {
     if (w->wind) w->wind->true_north = s.flows_true_north;
     if (w->current) w->current->true_north = s.flows_true_north;
   }
+}
+
+int sumo_step_multiple_of(const Scenario& s) {
+  return s.traci.enabled || s.traci.gui ? 1 : s.sumo_step_multiple;
 }
 
 std::string net_file_of(const Scenario& s) {

@@ -59,6 +59,10 @@ struct Scenario {
   std::string name;
   SumoSettings sumo;
   double step_length_s = 1.0;
+  // SUMO steps once every this many steps of the vessel model (time.sumo_step_s /
+  // step_length_s): its own step and the hand-overs cost per SUMO step, not per model step.
+  // Runs with TraCI clients or sumo-gui step SUMO at every step (sumo_step_multiple_of).
+  int sumo_step_multiple = 1;
   double duration_s = 3600.0;
   double model_substep_s = 0.1;
   std::uint64_t seed = 1;
@@ -88,6 +92,10 @@ struct Scenario {
   // (a vType's <param key="vw.dwell_s"> overrides it).
   double mooring_dwell_s = 0.0;
 };
+
+// How many model steps one SUMO step spans in a run of the scenario: its sumo_step_multiple,
+// but 1 with TraCI clients or sumo-gui, whose reads see SUMO at every model step.
+int sumo_step_multiple_of(const Scenario& scenario);
 
 // The network file of a scenario: its net, or the one its .sumocfg names; "" when unknown.
 std::string net_file_of(const Scenario& scenario);

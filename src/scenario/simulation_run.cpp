@@ -17,8 +17,11 @@ std::vector<std::string> sumo_arguments(const Scenario& s, std::uint64_t seed) {
     for (const auto& r : s.sumo.route_files) routes += (routes.empty() ? "" : ",") + r;
     args = {"--net-file", s.sumo.net_file, "--route-files", routes};
   }
+  // SUMO's own step: the model's, or a whole multiple of it (time.sumo_step_s).
+  const int multiple = sumo_step_multiple_of(s);
+  const double sumo_step_s = multiple == 1 ? s.step_length_s : multiple * s.step_length_s;
   const std::vector<std::string> fixed{
-      "--step-length", std::to_string(s.step_length_s), "--seed", std::to_string(seed),
+      "--step-length", std::to_string(sumo_step_s), "--seed", std::to_string(seed),
       // Ships must never be teleported: our model, not SUMO, moves them.
       "--time-to-teleport", "-1", "--no-step-log", "true", "--no-warnings", "true",
       "--collision.action", "none"};

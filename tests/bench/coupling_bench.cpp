@@ -2,7 +2,9 @@
 // demo waterway with N vessels placed at t = 0, side by side with plain `sumo` (its own
 // kinematics) on the same net and demand with the same options. Prints one line per N.
 // usage: vw_coupling_bench [--runs K] [--tolerance M] [--duration S] [--only every|tolerance]
-// [N ...] (default: 100 1000 5000; above 1000 on a synthetic net; S: simulated seconds, default
+// [--sumo-step P] [N ...] (default: 100 1000 5000; above 1000 on a synthetic net; P: vwsim's
+// SUMO step, time.sumo_step_s, a whole multiple of the model's 1 s step, default 1; plain sumo
+// always steps 1 s, the step of vwsim's outputs; S: simulated seconds, default
 // 300 on the demo waterway and 120 on the synthetic net; a short S, or one hand-over only, saves
 // the machine when profiling). With K runs, sumo and vwsim alternate K times; medians are
 // printed, the ratio is the median of the pairs' ratios (pairing keeps it meaningful on a busy
@@ -206,8 +208,9 @@ int main(int argc, char** argv) {
   std::vector<int> counts;
   int runs = 1;
   double tolerance_m = vw::scenario::RunOptions().hand_over_tolerance_m;
-  double duration_s = 0.0;  // 0: the defaults below
-  std::string only;         // "": both hand-overs
+  double duration_s = 0.0;   // 0: the defaults below
+  std::string only;          // "": both hand-overs
+  double sumo_step_s = 1.0;  // vwsim's SUMO step; the model and plain sumo step 1 s
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--runs" && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
@@ -215,6 +218,13 @@ int main(int argc, char** argv) {
       tolerance_m = std::atof(argv[++i]);
     } else if (std::string(argv[i]) == "--duration" && i + 1 < argc) {
       duration_s = std::atof(argv[++i]);
+    } else if (std::string(argv[i]) == "--sumo-step" && i + 1 < argc) {
+      sumo_step_s = std::atof(argv[++i]);
+      if (!(sumo_step_s >= 1.0) || sumo_step_s != std::floor(sumo_step_s)) {
+        std::fprintf(stderr, "vw_coupling_bench: --sumo-step takes whole seconds >= 1, not %s\n",
+                     argv[i]);
+        return 2;
+      }
     } else if (std::string(argv[i]) == "--only" && i + 1 < argc) {
       only = argv[++i];
       if (only != "every" && only != "tolerance") {
@@ -231,10 +241,14 @@ int main(int argc, char** argv) {
   const fs::path dir = fs::temp_directory_path() / "vw_coupling_bench";
   fs::create_directories(dir);
   std::printf(
-      "%8s %-9s %6s | %8s %11s %8s %9s %9s %7s | %8s %8s %6s | %8s %8s %8s %6s | %7s %7s %7s\n",
-      "vessels", "hand-over", "steps", "sumo_us", "pilot+model", "move_us", "output_us", "handed_%",
-      "lane_%", "work_us", "loop_us", "ours_%", "vwsim_s", "sumo_s", "sumo_sim", "ratio", "x_loop",
-      "x_vwsim", "x_sumo");
+      "vwsim's SUMO step (time.sumo_step_s): %g s; the model's step and plain sumo's: 1 s\n",
+      sumo_step_s);
+  std::printf(
+      "%8s %-9s %6s %6s | %8s %11s %8s %9s %9s %7s | %8s %8s %6s | %8s %8s %8s %6s | %7s %7s "
+      "%7s\n",
+      "vessels", "hand-over", "steps", "sumo_n", "sumo_us", "pilot+model", "move_us", "output_us",
+      "handed_%", "lane_%", "work_us", "loop_us", "ours_%", "vwsim_s", "sumo_s", "sumo_sim",
+      "ratio", "x_loop", "x_vwsim", "x_sumo");
   // Two hand-overs side by side: every vessel at every step (tolerance 0), and the default
   // (SUMO's own step carries a vessel while it stays within 1 m of the model).
   const double tolerances_m[] = {0.0, tolerance_m};
@@ -252,6 +266,8 @@ int main(int argc, char** argv) {
       s.duration_s = 120.0;
     }
     if (duration_s > 0.0) s.duration_s = duration_s;
+    const vw::scenario::Scenario plain_scenario = s;  // plain sumo: SUMO at the model's step
+    s.sumo_step_multiple = static_cast<int>(sumo_step_s / s.step_length_s);
     struct Figures {
       std::vector<double> vwsim_wall, ratios, loop;
       vw::scenario::RunSummary last;
@@ -259,7 +275,7 @@ int main(int argc, char** argv) {
     Figures figures[2];
     std::vector<double> sumo_wall, sumo_sim;
     for (int k = 0; k < runs; ++k) {
-      const PlainSumoRun plain = run_plain_sumo(s);
+      const PlainSumoRun plain = run_plain_sumo(plain_scenario);
       sumo_wall.push_back(plain.wall_s);
       sumo_sim.push_back(plain.duration_s);
       for (int h = 0; h < 2; ++h) {
@@ -287,16 +303,17 @@ int main(int argc, char** argv) {
       // share of all the work of a step. The worker thread runs it beside SUMO's calls, so the
       // step loop's wall time ("loop_us") is less than the sum. "ratio": vwsim's whole run
       // (SUMO's load included) over plain sumo's whole process; x_loop: real time over the step
-      // loop alone. "handed_%": vessel-steps handed to SUMO; "lane_%": of them
+      // loop alone. "sumo_n": SUMO's own steps (fewer than the model's "steps" with
+      // --sumo-step). "handed_%": vessel-steps handed to SUMO; "lane_%": of them
       // onto the lane the model names (moveTo, no route search; the rest by moveToXY).
       const double sim_s = r.sim_time_s;
       const double loop_s = median(figures[h].loop);
       std::printf(
-          "%8ld %-9s %6ld | %8.2f %11.2f %8.2f %9.2f %9.1f %7.1f | %8.2f %8.2f %6.1f | %8.2f %8.2f "
-          "%8.2f %6.2f | %7.1f %7.1f %7.1f\n",
-          r.max_under_way, h == 0 ? "every" : "tolerance", r.steps, us * r.timing.sumo_step_s,
-          us * r.timing.vessels_s, us * r.timing.move_s, us * r.timing.output_s,
-          100.0 * static_cast<double>(r.timing.hand_overs) / vs,
+          "%8ld %-9s %6ld %6ld | %8.2f %11.2f %8.2f %9.2f %9.1f %7.1f | %8.2f %8.2f %6.1f | %8.2f "
+          "%8.2f %8.2f %6.2f | %7.1f %7.1f %7.1f\n",
+          r.max_under_way, h == 0 ? "every" : "tolerance", r.steps, r.timing.sumo_steps,
+          us * r.timing.sumo_step_s, us * r.timing.vessels_s, us * r.timing.move_s,
+          us * r.timing.output_s, 100.0 * static_cast<double>(r.timing.hand_overs) / vs,
           100.0 * static_cast<double>(r.timing.hand_overs_along_lane) / vs, us * total, us * loop_s,
           100.0 * r.timing.vessels_s / total, median(figures[h].vwsim_wall), median(sumo_wall),
           median(sumo_sim), median(figures[h].ratios), sim_s / loop_s,

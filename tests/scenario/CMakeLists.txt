@@ -105,3 +105,10 @@ add_test(NAME vwsim_every_scenario_starts
 # Its scenarios send to the UDP ports that other tests listen on.
 set_tests_properties(vwsim_every_scenario_starts PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
   TIMEOUT 600 RESOURCE_LOCK example_scenario_ports)
+
+# SUMO at a coarser step than the model (time.sumo_step_s): the same departures within one SUMO
+# step, and with a TraCI client the fallback to SUMO every step, positions within 1 m and 1°.
+add_test(NAME vwsim_sumo_step
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sumo_step.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/sumo_step ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_sumo_step PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)

@@ -2,11 +2,13 @@
 // values that would hang the run (too many sub-steps or truth rows) are refused too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "core/config_error.h"
 #include "scenario/scenario.h"
+#include "scenario/simulation_run.h"
 
 using namespace vw;
 
@@ -62,6 +64,40 @@ TEST(ScenarioValues, TimingBoundsStepCounts) {
   EXPECT_NE(per_step.find("sub-steps per step"), std::string::npos) << per_step;
   EXPECT_TRUE(
       names(error_for(R"("outputs": {"truth_interval_s": 1e-9})"), "/outputs/truth_interval_s"));
+}
+
+TEST(ScenarioValues, SumoStepIsAWholeMultipleOfTheModelsStep) {
+  for (const std::string bad : {"1.5", "0.5", "0", "61"}) {
+    const std::string e = error_for(R"("time": {"sumo_step_s": )" + bad + "}");
+    EXPECT_TRUE(names(e, "/time/sumo_step_s")) << e;
+  }
+  EXPECT_NE(error_for(R"("time": {"sumo_step_s": 2.5})").find("whole multiple of step_length_s"),
+            std::string::npos);
+  auto multiple = [](const std::string& time) {
+    return scenario::parse_scenario("{" + kSumo + R"(, "time": )" + time + "}", "s.json", kBase)
+        .sumo_step_multiple;
+  };
+  EXPECT_EQ(multiple("{}"), 1);
+  EXPECT_EQ(multiple(R"({"sumo_step_s": 3})"), 3);
+  EXPECT_EQ(multiple(R"({"step_length_s": 0.1, "sumo_step_s": 0.3, "model_substep_s": 0.1})"), 3);
+}
+
+TEST(ScenarioValues, SumoStepIsSetAsideWithTraciClientsOrTheGui) {
+  scenario::Scenario s =
+      scenario::parse_scenario("{" + kSumo + R"(, "time": {"sumo_step_s": 2}})", "s.json", kBase);
+  auto step_length = [](const scenario::Scenario& sc) {
+    const auto args = scenario::sumo_arguments(sc, 1);
+    const auto at = std::find(args.begin(), args.end(), "--step-length");
+    return at == args.end() ? std::string("none") : *(at + 1);
+  };
+  EXPECT_EQ(scenario::sumo_step_multiple_of(s), 2);
+  EXPECT_EQ(step_length(s), "2.000000");
+  s.traci.enabled = true;
+  EXPECT_EQ(scenario::sumo_step_multiple_of(s), 1);
+  EXPECT_EQ(step_length(s), "1.000000");
+  s.traci.enabled = false;
+  s.traci.gui = true;
+  EXPECT_EQ(scenario::sumo_step_multiple_of(s), 1);
 }
 
 TEST(ScenarioValues, StartUtcMustBeARealTime) {

@@ -23,14 +23,16 @@ class FakeBackend final : public coupling::TrafficBackend {
   std::vector<std::pair<double, double>> moves;
   std::vector<std::string> removed;
   std::vector<std::pair<std::size_t, double>> held_speeds;  // (moves made so far, speed)
+  double step_s = 1.0;                                      // SUMO's step (--step-length)
+  std::vector<int> move_steps;                              // SUMO's steps so far at each move
 
   double step() override {
-    t_ += 1.0;
+    t_ += step_s;
     ++steps_;
     return t_;
   }
   double time_s() const override { return t_; }
-  double step_length_s() const override { return 1.0; }
+  double step_length_s() const override { return step_s; }
   std::vector<std::string> departed_ids() override {
     if (steps_ == 1) return {"v1"};
     return {};
@@ -48,6 +50,7 @@ class FakeBackend final : public coupling::TrafficBackend {
     if (steps_ == fail_move_at_step)
       throw coupling::BackendError("vessel v1: moveToXY failed: test");
     moves.emplace_back(x, y);
+    move_steps.push_back(steps_);
   }
   void hold_speed(const std::string&, double speed_mps) override {
     held_speeds.emplace_back(moves.size(), speed_mps);
@@ -187,4 +190,41 @@ TEST(SimulationRun, SameScenarioGivesIdenticalTruth) {
   const std::string a = run("repeat_a");
   EXPECT_GT(a.size(), 10000u);
   EXPECT_EQ(a, run("repeat_b"));
+}
+
+// SUMO at twice the model's step (time.sumo_step_s): the model and truth.csv keep 1 s, SUMO's
+// departures are taken once, and each SUMO step gets one hand-over of the vessel, its position
+// two model steps on.
+TEST(SimulationRun, SumoAtACoarserStepTakesPositionsOncePerSumoStep) {
+  FakeBackend backend;
+  backend.step_s = 2.0;
+  scenario::Scenario s = fake_scenario();
+  s.sumo_step_multiple = 2;
+  scenario::RunOptions options;
+  options.out_dir = out_dir("coarse_sumo_step");
+  options.quiet = true;
+  const auto summary = scenario::run_on_backend(s, options, backend);
+  EXPECT_TRUE(summary.complete);
+  EXPECT_EQ(summary.departed, 1);  // SUMO's departures are read after its steps only
+  EXPECT_EQ(summary.arrived, 1);
+  ASSERT_EQ(backend.removed.size(), 1u);
+  EXPECT_EQ(summary.timing.sumo_steps, (summary.steps + 1) / 2);
+  ASSERT_GT(backend.moves.size(), 250u);
+  for (std::size_t i = 1; i < backend.move_steps.size(); ++i) {
+    ASSERT_EQ(backend.move_steps[i], backend.move_steps[i - 1] + 1) << "move " << i;
+    const double d = std::hypot(backend.moves[i].first - backend.moves[i - 1].first,
+                                backend.moves[i].second - backend.moves[i - 1].second);
+    ASSERT_LT(d, 2 * 5.1) << "jump at move " << i;
+  }
+  std::ifstream in(options.out_dir + "/truth.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> times;
+  while (std::getline(in, line)) times.push_back(std::stod(line.substr(0, line.find(','))));
+  ASSERT_GT(times.size(), 500u);
+  EXPECT_EQ(times.front(), 2.0);  // admitted after SUMO's first (2 s) step
+  for (std::size_t i = 1; i < times.size(); ++i) ASSERT_EQ(times[i] - times[i - 1], 1.0);
+  // One hand-over per SUMO step the vessel is under way: half the model's steps.
+  EXPECT_NEAR(static_cast<double>(backend.moves.size()), 0.5 * static_cast<double>(times.size()),
+              1.5);
 }
