@@ -53,6 +53,15 @@ double safe_passing_distance_m(const SeenHull& a, const SeenHull& b, const Colre
   return 0.5 * (a.length_m + b.length_m) + clearance_m;
 }
 
+double safe_passing_distance_m(const SeenHull& a, double a_route_course_rad, const SeenHull& b,
+                               double b_route_course_rad, const ColregSettings& s) {
+  SeenHull a_on_route = a, b_on_route = b;
+  a_on_route.heading_rad = a_route_course_rad;
+  b_on_route.heading_rad = b_route_course_rad;
+  return std::max(safe_passing_distance_m(a, b, s),
+                  safe_passing_distance_m(a_on_route, b_on_route, s));
+}
+
 ColregEncounter judge_encounter(const SeenHull& a, const SeenHull& b, const ColregSettings& s) {
   ColregEncounter e;
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return e;

@@ -35,6 +35,13 @@ ClosestApproach closest_approach(const SeenHull& a, const SeenHull& b);
 // clearance: abeam on (nearly) parallel or reciprocal courses, whatever the headings otherwise.
 double safe_passing_distance_m(const SeenHull& a, const SeenHull& b, const ColregSettings& s = {});
 
+// The same for two vessels whose routes run at the courses given: the larger of the distances on
+// their headings and on their routes' courses. Two vessels on crossing routes keep the crossing
+// distance while their manoeuvres (an alteration to starboard, the way back to the track) happen
+// to make their headings nearly parallel: one more turn and a hull points at the other.
+double safe_passing_distance_m(const SeenHull& a, double a_route_course_rad, const SeenHull& b,
+                               double b_route_course_rad, const ColregSettings& s = {});
+
 struct ColregEncounter {
   Situation situation = Situation::none;  // none: the CPA is safe or too far ahead
   bool a_gives_way = false;

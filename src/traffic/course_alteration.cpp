@@ -15,23 +15,34 @@ struct Leg {
 };
 
 // Own motion: the speed ordered is reached after the speed lag (before it the present speed: a
-// first-order lag ends up the same distance along), the hull starts moving sideways after the
-// turn delay, at the alteration angle until the offset is reached, then parallel to the route.
-// Legs between those moments, each at one velocity.
+// first-order lag ends up the same distance along). The hull keeps its present heading for the
+// turn delay (none when it already moves across towards the offset: it is in the middle of the
+// manoeuvre, and predicting it on the route's course would put it up to U * delay * sin(angle)
+// off), then moves across at the alteration angle until the offset is reached, then parallel to
+// the route. Legs between those moments, each at one velocity.
 std::vector<Leg> legs_of(const OwnTrack& own, double track_offset_m, double speed_mps,
                          double look_ahead_s, const AlterationSettings& s) {
   const double fx = std::sin(own.track_heading_rad), fy = std::cos(own.track_heading_rad);
   const double nx = fy, ny = -fx;  // starboard
-  const double gap_m = track_offset_m - own.lateral_m;
   const double angle = core::deg_to_rad(s.alteration_deg);
   const double sin_a = std::sin(angle), cos_a = std::cos(angle);
+  const double sin_now = std::sin(own.heading_off_track_rad);
+  const double cos_now = std::cos(own.heading_off_track_rad);
   const double lag_s = std::abs(speed_mps - own.speed_mps) > 0.05 ? own.speed_lag_s : 0.0;
   auto speed_at = [&](double t) { return t < lag_s ? own.speed_mps : speed_mps; };
+  auto sailed_m = [&](double t) {  // distance through the water from now to t
+    return own.speed_mps * std::min(t, lag_s) + speed_mps * std::max(0.0, t - lag_s);
+  };
+  const double gap_now_m = track_offset_m - own.lateral_m;
+  const bool moving_towards =
+      std::abs(gap_now_m) >= 1.0 && sin_now * gap_now_m > 0.0 && std::abs(sin_now) >= 0.5 * sin_a;
+  const double delay_s = moving_towards ? 0.0 : s.turn_delay_s;
+  const double gap_m = gap_now_m - sin_now * sailed_m(delay_s);  // left after the delay
   // When the sideways move ends: at the present speed until the lag is over, then the new one.
-  double across_end_s = s.turn_delay_s;
+  double across_end_s = delay_s;
   if (std::abs(gap_m) >= 1.0) {
     double left_m = std::abs(gap_m);
-    const double before_lag_s = std::max(0.0, lag_s - s.turn_delay_s);
+    const double before_lag_s = std::max(0.0, lag_s - delay_s);
     const double first_m = own.speed_mps * sin_a * before_lag_s;
     if (first_m >= left_m && own.speed_mps > 1e-6) {
       across_end_s += left_m / (own.speed_mps * sin_a);
@@ -40,7 +51,7 @@ std::vector<Leg> legs_of(const OwnTrack& own, double track_offset_m, double spee
       across_end_s += before_lag_s + (speed_mps > 1e-6 ? left_m / (speed_mps * sin_a) : 1e9);
     }
   }
-  std::vector<double> cuts{0.0, s.turn_delay_s, lag_s, across_end_s, look_ahead_s};
+  std::vector<double> cuts{0.0, delay_s, lag_s, across_end_s, look_ahead_s};
   std::sort(cuts.begin(), cuts.end());
   const double side = gap_m > 0.0 ? 1.0 : -1.0;
   std::vector<Leg> legs;
@@ -48,8 +59,14 @@ std::vector<Leg> legs_of(const OwnTrack& own, double track_offset_m, double spee
     const double from = cuts[k], to = std::min(cuts[k + 1], look_ahead_s);
     if (to <= from) continue;
     const double mid = 0.5 * (from + to), v = speed_at(mid);
-    const bool across = std::abs(gap_m) >= 1.0 && mid > s.turn_delay_s && mid < across_end_s;
-    const double c = across ? v * cos_a : v, l = across ? side * v * sin_a : 0.0;
+    double c = v, l = 0.0;  // along and across the route
+    if (mid < delay_s) {
+      c = v * cos_now;
+      l = v * sin_now;
+    } else if (std::abs(gap_m) >= 1.0 && mid < across_end_s) {
+      c = v * cos_a;
+      l = side * v * sin_a;
+    }
     legs.push_back({to - from, c * fx + l * nx, c * fy + l * ny});
   }
   return legs;
@@ -151,6 +168,14 @@ Manoeuvre choose_manoeuvre(const OwnTrack& own, double min_offset_m, double max_
   for (double back = min_offset_m - s.offset_step_m; back > least_offset_m - 1e-9;
        back -= s.offset_step_m) {
     offsets.push_back(back);
+  }
+  // A vessel on its way across (out, or back towards its track) keeps that way while an offset
+  // on it clears: a reversal swings its heading by twice the alteration angle, and the others,
+  // who predict it on the manoeuvre in hand, mispredict it at every such swing.
+  const double moving_m = min_offset_m - own.lateral_m;
+  if (std::abs(moving_m) >= 0.5 * s.offset_step_m) {
+    std::stable_partition(offsets.begin(), offsets.end(),
+                          [&](double o) { return (o - own.lateral_m) * moving_m >= 0.0; });
   }
   const int steps = std::max(s.speed_steps, 1);
   for (int tenth = steps; tenth >= 0; --tenth) {

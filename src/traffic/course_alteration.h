@@ -16,7 +16,8 @@ namespace vw::traffic {
 struct AlterationSettings {
   double alteration_deg = 30.0;  // course change while moving off and back onto the track:
                                  // readily apparent on radar and by sight (rule 8 b)
-  double turn_delay_s = 20.0;    // the hull starts moving sideways this long after the order
+  double turn_delay_s = 20.0;    // the hull keeps its heading this long after the order (none
+                                 // when it already moves across towards the offset)
   double max_offset_m = 2000.0;  // the farthest off its track a vessel goes with sea room (it
                                  // comes back when farther out does not clear)
   double sea_room_lane_width_m = 250.0;  // lanes at least this wide lie in open water: the
@@ -30,7 +31,7 @@ struct AlterationSettings {
                                        // 15 asks it to avoid that; the error is largest there)
 };
 
-// The own vessel as its manoeuvre starts from it: on a straight route.
+// The own vessel as its manoeuvre starts from it: on a straight route, heading as it heads now.
 struct OwnTrack {
   double x_m = 0.0, y_m = 0.0;
   double track_heading_rad = 0.0;  // the route's course
@@ -38,6 +39,8 @@ struct OwnTrack {
   double free_speed_mps = 0.0;
   double speed_mps = 0.0;    // through the water now
   double speed_lag_s = 0.0;  // a new speed is reached after about this (its time constant)
+  double heading_off_track_rad = 0.0;  // its heading now less the route's course (positive: to
+                                       // starboard): a hull already moving across keeps doing so
 };
 
 // A manoeuvre a vessel has in hand: the track offset it steers for and the speed ordered.
@@ -81,8 +84,9 @@ PredictedPass predicted_pass(const OwnTrack& own, double track_offset_m, double 
                              const AlterationSettings& s = {});
 
 // The first manoeuvre, in the order offsets (from `min_offset_m` outwards to `max_offset_m`, then
-// from `min_offset_m` back towards `least_offset_m`, if lower) within speeds (free speed down to
-// a stop), that keeps every must-clear vessel at its safe
+// from `min_offset_m` back towards `least_offset_m`, if lower; those on the side of the present
+// lateral position that `min_offset_m` lies on first, so that a vessel moving across keeps its
+// way) within speeds (free speed down to a stop), that keeps every must-clear vessel at its safe
 // distance (times the planning margin, or the crossing-ahead margin) and no other vessel closer
 // than its safe distance or, if less, than it would pass with `min_offset_m` at free speed. With
 // none: the one with the largest worst ratio, `clears` false.

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/angles.h"
 #include "traffic/traffic_behaviours.h"
 
 namespace vw::traffic {
@@ -12,13 +13,22 @@ namespace {
 
 OwnTrack track_of(const EncounterVessel& v) {
   const double speed_mps = std::max(v.state->speed_mps, 0.0);
+  const double track_heading_rad = v.path->heading_at_rad(v.along_m);
   return OwnTrack{v.state->x_m,
                   v.state->y_m,
-                  v.path->heading_at_rad(v.along_m),
+                  track_heading_rad,
                   v.cross_track_m,
                   free_speed_mps(v),
                   speed_mps,
-                  v.type->speed_time_constant_s_by_speed(speed_mps)};
+                  v.type->speed_time_constant_s_by_speed(speed_mps),
+                  core::wrap_pi(v.state->heading_rad - track_heading_rad)};
+}
+
+// The distance two vessels keep at their closest approach, by their headings and their routes.
+double safe_between(const EncounterVessel& a, const EncounterVessel& b,
+                    const ColregSettings& colreg) {
+  return safe_passing_distance_m(seen_hull(a), a.path->heading_at_rad(a.along_m), seen_hull(b),
+                                 b.path->heading_at_rad(b.along_m), colreg);
 }
 
 }  // namespace
@@ -63,10 +73,9 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
   auto own_track = [&](std::size_t i) { return track_of(vessels[i]); };
   auto others_of = [&](std::size_t i, const std::vector<std::size_t>& clear_of) {
     std::vector<OtherVessel> others;
-    const SeenHull own = seen_hull(vessels[i]);
     for (std::size_t j : neighbours[i]) {
       OtherVessel other = as_seen(vessels, j);
-      other.safe_m = safe_passing_distance_m(own, other.hull, colreg);
+      other.safe_m = safe_between(vessels[i], vessels[j], colreg);
       other.must_clear = std::find(clear_of.begin(), clear_of.end(), j) != clear_of.end();
       other.stand_on_crossing =
           other.must_clear &&
@@ -99,13 +108,12 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
     if (keep_clear_of[i].empty()) continue;
     const auto [own, m] = decide(i, keep_clear_of[i], acts_for[i]);
     if (m.clears) continue;
-    const SeenHull own_hull = seen_hull(vessels[i]);
     for (const KeepOutOfWay* d : duties_of[i]) {
       const OtherVessel other = as_seen(vessels, d->other);
       const double passes_m =
           predicted_pass(own, m.track_offset_m, m.speed_mps, other, look_ahead_s, alteration_)
               .cpa.distance_m;
-      if (passes_m >= safe_passing_distance_m(own_hull, other.hull, colreg)) continue;
+      if (passes_m >= safe_between(vessels[i], vessels[d->other], colreg)) continue;
       if (d->time_to_cpa_s > stand_on_.acts_within_s) continue;  // the give-way may still act
       stand_on_for[d->other].push_back(i);
       stand_on_pairs[d->other].push_back(d->pair);
@@ -154,7 +162,7 @@ std::vector<std::vector<std::size_t>> OpenWaterManoeuvres::pairs_meeting_soon(
       const double passes_m = predicted_pass(own, offset_m, speed_mps, other,
                                              stand_on_.last_resort_within_s, alteration_)
                                   .cpa.distance_m;
-      if (passes_m >= safe_passing_distance_m(self.hull, other.hull, colreg)) continue;
+      if (passes_m >= safe_between(vessels[i], vessels[j], colreg)) continue;
       meeting[i].push_back(j);
       meeting[j].push_back(i);
     }

@@ -74,6 +74,22 @@ TEST(JudgeEncounter, NoSituationWhenTheyPassClearOrFarAhead) {
             traffic::Situation::none);
 }
 
+TEST(SafePassingDistance, VesselsOnCrossingRoutesKeepTheCrossingDistanceWhileHeadingAlike) {
+  // A ferry on a northward route, 28 degrees to starboard of it (altering), and a coastal feeder
+  // on a north-eastward route, 15 degrees (on its way back to its track): 13 degrees apart, by
+  // their headings they would pass abeam, beams and clearance (55 m) apart ...
+  const auto ferry = seen_hull_at(0, 0, 28, 10.8, 170.0, 27.0);
+  const auto feeder = seen_hull_at(-150, -100, 15, 9.5, 149.0, 23.25);
+  const double abeam_m = traffic::safe_passing_distance_m(ferry, feeder);
+  EXPECT_LT(abeam_m, 60.0);
+  // ... but their routes cross at 45 degrees: the crossing distance, both half lengths and half
+  // the longer hull (245 m).
+  const double kept_m = traffic::safe_passing_distance_m(ferry, 0.0, feeder, M_PI / 4.0);
+  EXPECT_NEAR(kept_m, 0.5 * (170.0 + 149.0) + 85.0, 1e-9);
+  // On parallel routes the headings decide, as before.
+  EXPECT_NEAR(traffic::safe_passing_distance_m(ferry, 0.0, feeder, 0.0), abeam_m, 1e-9);
+}
+
 TEST(GiveWaySpeed, SlowsDownJustEnoughToPassAstern) {
   const auto own = seen_hull_at(0, 0, 0, 5), other = seen_hull_at(1000, 1000, 270, 5);
   const double safe_m = traffic::safe_passing_distance_m(own, other);

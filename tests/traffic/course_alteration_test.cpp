@@ -106,6 +106,21 @@ TEST(ChooseManoeuvre, ComesBackTowardsItsTrackWhenNoOffsetFartherOutClears) {
             traffic::AlterationSettings{}.planning_margin * 250.0);
 }
 
+TEST(ChooseManoeuvre, AVesselOnItsWayBackKeepsGoingBackWhileThatClears) {
+  // Own 500 m to starboard of its track (centre line x = 0), on its way back to 400 m; c lies
+  // stopped 1000 m ahead at x = 450, to be kept 60 m off (50 m x the planning margin): the
+  // offsets 400-500 m do not clear it, 350 m (going on back) and 550 m (out again) do.
+  traffic::OwnTrack own = northwards(5);
+  own.x_m = 500.0;
+  own.lateral_m = 500.0;
+  const auto c = seen_hull_at(450, 1000, 270, 0.0);
+  const std::vector<traffic::OtherVessel> others{{c, 50.0, true, false, std::nullopt}};
+  const auto m = traffic::choose_manoeuvre(own, 400.0, 1000.0, others, 480.0, {}, 0.0);
+  ASSERT_TRUE(m.clears);
+  EXPECT_EQ(m.speed_mps, 5.0);
+  EXPECT_EQ(m.track_offset_m, 350.0);  // not a swing back out to 550 m
+}
+
 TEST(ManoeuvreApproach, ASpeedReductionTakesEffectAfterTheSpeedLag) {
   // b from the east: slowing to 2.5 m/s at once keeps 1000 m north of the crossing point ...
   const auto b = seen_hull_at(1000, 1000, 270, 5);
@@ -115,6 +130,22 @@ TEST(ManoeuvreApproach, ASpeedReductionTakesEffectAfterTheSpeedLag) {
   own.speed_lag_s = 60.0;
   const double lagged_m = traffic::manoeuvre_approach(own, 0.0, 2.5, b, 480.0).distance_m;
   EXPECT_LT(lagged_m, at_once_m - 50.0);
+}
+
+TEST(ManoeuvreApproach, AHullAlreadyMovingAcrossKeepsMovingAcross) {
+  // Heading 30 degrees to starboard of its northward track, on its way to a 500 m offset: after
+  // 20 s at 5 m/s it is 50 m east and 86.6 m north. Predicted on the route's course for the turn
+  // delay it would pass that point 50 m off.
+  traffic::OwnTrack own = northwards(5);
+  own.heading_off_track_rad = M_PI / 6.0;
+  const auto buoy = seen_hull_at(50.0, 86.6, 0, 0);
+  EXPECT_LT(traffic::manoeuvre_approach(own, 500.0, 5.0, buoy, 480.0).distance_m, 5.0);
+  // Turning away from its offset (heading to port, offset to starboard) it keeps that heading
+  // for the turn delay first: 50 m west of the track after 20 s.
+  own.heading_off_track_rad = -M_PI / 6.0;
+  EXPECT_LT(traffic::manoeuvre_approach(own, 500.0, 5.0, seen_hull_at(-50.0, 86.6, 0, 0), 480.0)
+                .distance_m,
+            5.0);
 }
 
 TEST(PredictedPass, TheOtherIsPredictedOnItsManoeuvreInHand) {
