@@ -202,6 +202,26 @@ Manoeuvre choose_manoeuvre(const OwnTrack& own, double min_offset_m, double max_
   return best;
 }
 
+double way_back_offset_m(const OwnTrack& own, const std::vector<OtherVessel>& others,
+                         double look_ahead_s, const AlterationSettings& s) {
+  const double hold_m = std::max(own.lateral_m, 0.0);
+  std::vector<double> required_m;
+  for (const OtherVessel& other : others) {
+    const double held_m =
+        predicted_pass(own, hold_m, own.free_speed_mps, other, look_ahead_s, s).cpa.distance_m;
+    required_m.push_back(std::min(other.safe_m, held_m - 1.0));
+  }
+  for (double offset_m = 0.0; offset_m < hold_m; offset_m += s.offset_step_m) {
+    bool kept = true;
+    for (std::size_t k = 0; k < others.size() && kept; ++k) {
+      kept = predicted_pass(own, offset_m, own.free_speed_mps, others[k], look_ahead_s, s)
+                 .cpa.distance_m >= required_m[k];
+    }
+    if (kept) return offset_m;
+  }
+  return hold_m;
+}
+
 double ramped_offset_m(double ordered_m, double target_m, double speed_mps, double dt_s,
                        const AlterationSettings& s) {
   const double step_m =

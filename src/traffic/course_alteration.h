@@ -94,6 +94,13 @@ Manoeuvre choose_manoeuvre(const OwnTrack& own, double min_offset_m, double max_
                            const std::vector<OtherVessel>& others, double look_ahead_s,
                            const AlterationSettings& s = {}, double least_offset_m = 1e300);
 
+// Where a vessel whose encounters are over steers on its way back to its track (rule 8: past and
+// clear, at full speed): the offset nearest the track, in steps from 0, from which every vessel
+// of `others` passes at its safe distance or no closer than if own held its present cross-track;
+// with none, that cross-track.
+double way_back_offset_m(const OwnTrack& own, const std::vector<OtherVessel>& others,
+                         double look_ahead_s, const AlterationSettings& s = {});
+
 // The offset ordered now, moved from `ordered_m` towards `target_m` at the alteration angle over
 // one step at `speed_mps`: the pilot then sails about that angle off its track.
 double ramped_offset_m(double ordered_m, double target_m, double speed_mps, double dt_s,

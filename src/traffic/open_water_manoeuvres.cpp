@@ -62,6 +62,21 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
       held.speed_cap_mps = 1e9;
     }
   }
+  // The way back (rule 8: past and clear) is judged too: onto the offset nearest the track from
+  // which every vessel around passes at its safe distance, or no closer than if the vessel held
+  // its present cross-track; with none, it holds that. A vessel swinging back across a stream it
+  // had just cleared made the next encounter itself, too late for the others to answer.
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = manoeuvres_.find(*vessels[i].id);
+    if (it == manoeuvres_.end() || !it->second.pairs.empty()) continue;
+    std::vector<OtherVessel> others;
+    for (std::size_t j : neighbours[i]) {
+      others.push_back(as_seen(vessels, j));
+      others.back().safe_m = safe_between(vessels[i], vessels[j], colreg);
+    }
+    it->second.target_m =
+        way_back_offset_m(track_of(vessels[i]), others, look_ahead_s, alteration_);
+  }
   std::vector<std::vector<std::size_t>> keep_clear_of(n);
   std::vector<std::vector<VesselPair>> acts_for(n);
   std::vector<std::vector<const KeepOutOfWay*>> duties_of(n);

@@ -184,6 +184,23 @@ TEST(ChooseManoeuvre, PassingAheadOfTheStandOnVesselNeedsTheLargerMargin) {
             (pass.own_ahead_m > 0.0 ? s.crossing_ahead_margin : s.planning_margin) * safe_m);
 }
 
+TEST(WayBack, OntoTheTrackOnlyWhereTheWayBackKeepsClear) {
+  // Own 600 m to starboard of its track (centre line x = 0), its encounters over; c lies stopped
+  // at x = 300, 600 m ahead, to be kept 240 m off: the way back to the track runs through it.
+  traffic::OwnTrack own = northwards(5);
+  own.x_m = 600.0;
+  own.lateral_m = 600.0;
+  const auto c = seen_hull_at(300, 600, 0, 0.0);
+  const std::vector<traffic::OtherVessel> others{{c, 240.0, false, false, std::nullopt}};
+  // The offset nearest the track that passes c far enough: 550 m (250 m off; 500 m: 200 m).
+  EXPECT_EQ(traffic::way_back_offset_m(own, others, 480.0), 550.0);
+  // Nobody around, or c beyond the look-ahead: straight back onto the track.
+  EXPECT_EQ(traffic::way_back_offset_m(own, {}, 480.0), 0.0);
+  const std::vector<traffic::OtherVessel> far{
+      {seen_hull_at(300, 5000, 0, 0.0), 250.0, false, false, std::nullopt}};
+  EXPECT_EQ(traffic::way_back_offset_m(own, far, 480.0), 0.0);
+}
+
 TEST(RampedOffset, MovesAtTheAlterationAngleWithoutOvershooting) {
   const double step_m = 10.0 * std::sin(30.0 * M_PI / 180.0);
   EXPECT_NEAR(traffic::ramped_offset_m(0.0, 300.0, 10.0, 1.0), step_m, 1e-9);
