@@ -1474,12 +1474,25 @@ VW_CELL_KERNEL void RadarVideo::render_spoke(RenderFrame& f, std::uint32_t s,
     __builtin_prefetch(next.noise + c);
     __builtin_prefetch(next.sea_speckle + c);
   }
+  // … and its static echoes (its runs' values follow one another in the cache).
+  const RunSpan next_span = m.static_spans[(s + 1) % f.azimuth_count];
+  if (next_span.begin < next_span.end) {
+    const StaticRun& last = m.static_runs[next_span.end - 1];
+    const std::uint16_t* v0 = m.static_values.data() + m.static_runs[next_span.begin].value0;
+    const std::uint16_t* v1 = m.static_values.data() + last.value0 + (last.c1 - last.c0);
+    for (const std::uint16_t* v = v0; v < v1; v += 32) __builtin_prefetch(v);
+  }
   lay_static_echoes(f, s);
   subtract_vessel_shadows(f, w);
   add_vessel_echoes(f, w);
   if (!m.strong.empty()) add_side_lobes(f, w);
   SpokeRain rain = rain_along_spoke(f, s);
-  if (rain.any) rain_to_linear(f, rain);
+  if (rain.any) {
+    // The next spoke most likely crosses the same rain: its speckle row (read backwards).
+    for (std::uint32_t c = f.cell_count - rain.c1; c < f.cell_count - rain.c0; c += 16)
+      __builtin_prefetch(next.rain_speckle + c);
+    rain_to_linear(f, rain);
+  }
 
   // Per-spoke random offsets into the deviate tables: same (seed, revolution, spoke), same video.
   const SpokeDeviates dev = spoke_deviates(f, s, revolution);

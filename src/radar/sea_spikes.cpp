@@ -53,6 +53,9 @@ SeaSpikes::SeaSpikes(const RadarParameters& p, std::vector<float> two_way_patter
 void SeaSpikes::set_weather(double sea_state, const std::vector<float>& sea_mean) {
   sea_state_ = sea_state;
   stats_ = sea_spike_statistics(sea_state);
+  // Poisson births per tile and slot: e^−λ, the same for every tile (drawn thousands of times a
+  // revolution).
+  births_limit_ = std::exp(-stats_.births_per_km2_s * (kTileM * kTileM / 1e6) * kSlotS);
   slots_.clear();
   const double cell = p_.cell_size_m();
   gain_.assign(sea_mean.size(), 0.0f);
@@ -74,10 +77,9 @@ void SeaSpikes::draw_tile(std::int64_t ix, std::int64_t iy, std::int64_t k,
                    static_cast<std::uint64_t>(iy) * 0x85EBCA77C2B2AE63ull ^
                    static_cast<std::uint64_t>(k) * 0xC2B2AE3D27D4EB4Full;
   core::RandomStream rs(mix(seed_ ^ mix(key)));
-  const double mean = stats_.births_per_km2_s * (kTileM * kTileM / 1e6) * kSlotS;
   // Poisson number of births (Knuth: multiply uniforms until below e^−λ).
   int n = 0;
-  const double limit = std::exp(-mean);
+  const double limit = births_limit_;
   for (double prod = rs.uniform(); prod > limit; prod *= rs.uniform()) ++n;
   for (int i = 0; i < n; ++i) {
     SeaSpike s;
