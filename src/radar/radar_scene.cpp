@@ -322,9 +322,8 @@ void VesselScene::hits_along(double x_m, double y_m, double dx, double dy, doubl
 }
 
 void VesselScene::hits_from(double x_m, double y_m, const float* dx, const float* dy, std::size_t n,
-                            double max_range_m, int skip, std::vector<RayHit>* out) const {
-  const auto range = static_cast<float>(max_range_m);
-  trace_packets(scene_.get(), x_m, y_m, dx, dy, &range, 0, n, skip, out);
+                            const float* max_range_m, int skip, std::vector<RayHit>* out) const {
+  trace_packets(scene_.get(), x_m, y_m, dx, dy, max_range_m, 1, n, skip, out);
 }
 
 }  // namespace vw::radar

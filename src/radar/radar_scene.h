@@ -68,9 +68,10 @@ class VesselScene {
   // Hits up to max_range, sorted, ignoring vessel `skip` (a ship's own hull), or -1.
   void hits_along(double x_m, double y_m, double dx, double dy, double max_range_m, int skip,
                   std::vector<RayHit>& out) const;
-  // n rays from one origin in packets of 16; out[k] gets the sorted hits of ray k.
+  // n rays from one origin in packets of 16, ray k up to max_range_m[k]; out[k] gets the sorted
+  // hits of ray k.
   void hits_from(double x_m, double y_m, const float* dx, const float* dy, std::size_t n,
-                 double max_range_m, int skip, std::vector<RayHit>* out) const;
+                 const float* max_range_m, int skip, std::vector<RayHit>* out) const;
 
  private:
   void allocate(std::size_t capacity);

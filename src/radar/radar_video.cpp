@@ -372,7 +372,10 @@ struct RadarVideo::Impl {
   std::vector<RayHit> hits;
   std::vector<std::vector<RayHit>> static_hits;  // per spoke, while the static cache is built
   std::vector<float> buf, sea, zeros;
-  std::vector<float> ray_dx, ray_dy;
+  std::vector<float> ray_dx, ray_dy, ray_m;
+  // Per spoke: how far the farthest vessel whose bounding circle reaches into it lies (its far
+  // edge); the vessel rays of the spoke need go no farther.
+  std::vector<double> vessel_far_m;
   std::vector<std::vector<RayHit>> ray_hits;
   std::vector<RawHit> raw;
   std::vector<VesselEcho> echoes;
@@ -1060,6 +1063,17 @@ inline std::uint32_t reach_of(const std::vector<float>& pattern_envelope, float 
                                        [need](float v) { return v >= need; });
   return static_cast<std::uint32_t>(it - pattern_envelope.begin()) - 1;  // pattern[0] = 1 ≥ need
 }
+// min(reach_of(…), limit), searching offsets 0…limit only (the envelope does not rise).
+inline std::uint32_t reach_within(const std::vector<float>& pattern_envelope, float snr,
+                                  std::uint32_t limit) {
+  const float need = 0.05f / snr;
+  if (limit + 1 >= pattern_envelope.size()) return std::min(reach_of(pattern_envelope, snr), limit);
+  if (pattern_envelope[limit] >= need) return limit;
+  const auto it =
+      std::partition_point(pattern_envelope.begin(), pattern_envelope.begin() + limit + 1,
+                           [need](float v) { return v >= need; });
+  return static_cast<std::uint32_t>(it - pattern_envelope.begin()) - 1;
+}
 
 }  // namespace
 
@@ -1227,23 +1241,30 @@ void RadarVideo::mark_vessel_spokes(RenderFrame& f) {
   const auto& boxes = vessels_->vessels();
   const std::uint32_t azimuth_count = f.azimuth_count;
   const double dphi = f.dphi;
+  std::vector<double>& far_m = m.vessel_far_m;
+  far_m.assign(azimuth_count, 0.0);
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     if (static_cast<int>(k) == own_vessel_) continue;
     const VesselBox& b = boxes[k];
     const double ex = b.x_m - x_m_, ey = b.y_m - y_m_, d = std::hypot(ex, ey);
     const double r = 0.5 * std::hypot(b.length_m, b.beam_m) + 1.0;
     if (d - r > f.max_range) continue;
+    const double far = d + r + 1.0;  // beyond every point of the hull (1 m for the rounding)
     if (d <= r) {
       std::fill(f.vessel_spoke.begin(), f.vessel_spoke.end(), 1);
+      for (double& v : far_m) v = std::max(v, far);
       continue;
     }
     const double az = core::wrap_two_pi(std::atan2(ex, ey) - north_built_rad_),
                  half = std::asin(r / d);
     const auto s0 = static_cast<std::int64_t>(std::floor((az - half) / dphi));
     const auto s1 = static_cast<std::int64_t>(std::floor((az + half) / dphi));
-    for (std::int64_t t = s0; t <= s1; ++t)
-      f.vessel_spoke[static_cast<std::size_t>((t % azimuth_count + azimuth_count) %
-                                              azimuth_count)] = 1;
+    for (std::int64_t t = s0; t <= s1; ++t) {
+      const auto spoke =
+          static_cast<std::size_t>((t % azimuth_count + azimuth_count) % azimuth_count);
+      f.vessel_spoke[spoke] = 1;
+      far_m[spoke] = std::max(far_m[spoke], far);
+    }
   }
   m.heading_cos.resize(boxes.size());
   m.heading_sin.resize(boxes.size());
@@ -1260,10 +1281,14 @@ void RadarVideo::trace_vessel_rays(RenderFrame& f) {
   const int n_sub = f.n_sub;
   m.ray_dx.clear();
   m.ray_dy.clear();
+  m.ray_m.clear();
   for (std::uint32_t w = 0; w < f.window; ++w) {
     const std::uint32_t s = (f.window_first + w) % azimuth_count;
     if (f.vessel_spoke[s] == 0) continue;
+    // The hits are the same as up to the full range: no vessel reaches beyond far_m.
+    const auto range_m = static_cast<float>(std::min(f.max_range, m.vessel_far_m[s]));
     for (int j = 0; j < n_sub; ++j) {
+      m.ray_m.push_back(range_m);
       m.ray_dx.push_back(
           static_cast<float>(m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j]));
       m.ray_dy.push_back(
@@ -1271,7 +1296,7 @@ void RadarVideo::trace_vessel_rays(RenderFrame& f) {
     }
   }
   if (m.ray_hits.size() < m.ray_dx.size()) m.ray_hits.resize(m.ray_dx.size());
-  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), f.max_range,
+  vessels_->hits_from(x_m_, y_m_, m.ray_dx.data(), m.ray_dy.data(), m.ray_dx.size(), m.ray_m.data(),
                       own_vessel_, m.ray_hits.data());
   counters_.vessel_rays += m.ray_dx.size();
 }
@@ -1408,8 +1433,7 @@ void RadarVideo::merge_cell_echoes(RenderFrame& f) {
   for (std::uint32_t w = 0; w < f.window; ++w) {
     for (std::uint32_t k = echo_begin[w]; k < echo_begin[w + 1]; ++k) {
       VesselEcho& e = echoes[k];
-      e.reach = std::min<std::uint32_t>(reach_of(m.pattern_envelope, e.snr),
-                                        static_cast<std::uint32_t>(m.k_main));
+      e.reach = reach_within(m.pattern_envelope, e.snr, static_cast<std::uint32_t>(m.k_main));
       m.echo_reach[w] = std::max(m.echo_reach[w], e.reach + 1);
     }
   }

@@ -91,8 +91,8 @@ class SeaSpikes {
   double sea_state_ = 0;
   SeaSpikeStatistics stats_;
   double births_limit_ = 1.0;  // e^−(mean births per tile and slot)
-  std::vector<float> gain_;  // per cell: spike power over noise per unit strength
-  double reach_m_ = 0;       // spikes farther than this do not show above the noise
+  std::vector<float> gain_;    // per cell: spike power over noise per unit strength
+  double reach_m_ = 0;         // spikes farther than this do not show above the noise
   std::map<std::int64_t, Slot> slots_;
   std::vector<SeaSpike> live_;
   std::vector<Placed> placed_;  // sorted by spoke
