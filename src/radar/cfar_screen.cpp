@@ -7,7 +7,15 @@
 #include <limits>
 
 #if defined(__x86_64__)
+// GCC 12 takes the AVX-512 intrinsics' undefined pass-through operands for uninitialised reads.
+#if !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
+#if !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #define VW_CFAR_X86 1
 #endif
 
@@ -16,21 +24,12 @@ namespace vw::radar {
 SimdLevel best_simd_level() {
 #if defined(VW_CFAR_X86)
   __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return SimdLevel::kAvx512;
   return __builtin_cpu_supports("avx2") ? SimdLevel::kAvx2 : SimdLevel::kSse2;
 #else
   return SimdLevel::kScalar;
 #endif
 }
-
-namespace {
-
-constexpr std::int32_t kBitsOfOne = 127 << 23;  // the float 1.0
-
-float approximate_power(int count, std::int32_t k_bits) {
-  return std::bit_cast<float>(count * k_bits + kBitsOfOne);
-}
-
-}  // namespace
 
 CfarScreen::CfarScreen(int guard_cells, int training_cells, int min_count, double need_counts,
                        const std::vector<float>& power_of_count, double alpha, SimdLevel level)
@@ -38,8 +37,7 @@ CfarScreen::CfarScreen(int guard_cells, int training_cells, int min_count, doubl
       t_(training_cells),
       min_count_(min_count),
       need_counts_(need_counts),
-      level_(level),
-      power_of_count_(power_of_count) {
+      level_(level) {
 #if !defined(VW_CFAR_X86)
   level_ = SimdLevel::kScalar;
 #endif
@@ -78,24 +76,54 @@ CfarScreen::CfarScreen(int guard_cells, int training_cells, int min_count, doubl
     }
     max_offset_ = std::clamp(offset, -255, 255);
   }
-  // The power screen: p = 2^(k·c) with k from the table's last count; p̃ must stay a finite
-  // float with room for the sum of 2t of them.
+  // The sum screen (radar/cfar_screen.h): the tables from the power table itself (p(0) = 1), so
+  // that p̂ is p within a few roundings for an exponential law (any law stays correct: ρ is
+  // measured).
   const double top = levels > 1 ? static_cast<double>(power_of_count.back()) : 0.0;
-  if (level_ == SimdLevel::kAvx2 && levels == 256 && power_of_count[0] == 1.0f && top > 1.0 &&
+  if (level_ >= SimdLevel::kAvx2 && levels == 256 && power_of_count[0] == 1.0f && top > 1.0 &&
       top < 1e30 && alpha >= 1.0) {
-    const double k = std::log2(top) / (levels - 1);
-    k_bits_ = static_cast<std::int32_t>(std::lround(std::ldexp(k, 23)));
-    double rho = std::numeric_limits<double>::infinity();  // the least p / p̃ over every count
-    for (int c = 0; c < levels; ++c)
-      rho = std::min(rho, static_cast<double>(power_of_count[static_cast<std::size_t>(c)]) /
-                              static_cast<double>(approximate_power(c, k_bits_)));
-    // Not detected when p ≤ α·Σp/n; Σp ≥ ρ·Σp̃ and the float sum of at most 128 positive terms
-    // is within 128·2⁻²⁴ < 10⁻⁵ of Σp̃: a margin of 10⁻⁴ covers it and every rounding after.
-    const double factor = alpha * rho / (2 * t_) * (1.0 - 1e-4);
-    prune_factor_ = std::nextafter(static_cast<float>(factor), 0.0f);
-    power_screen_ =
-        rho > 0.5 && std::isfinite(factor) && static_cast<double>(prune_factor_) <= factor;
+    const bool wide = level_ == SimdLevel::kAvx512;
+    auto entry = [&](int c) { return power_of_count[static_cast<std::size_t>(c)]; };
+    if (wide) {
+      for (int k = 0; k < 16; ++k) {
+        table_high_.push_back(entry(16 * k));
+        table_low_.push_back(entry(k));
+      }
+    } else {
+      for (int k = 0; k < 8; ++k) {
+        table_high_.push_back(entry(std::min(255, 64 * k)));
+        table_mid_.push_back(entry(8 * k));
+        table_low_.push_back(entry(k));
+      }
+    }
+    double rho_lo = std::numeric_limits<double>::infinity(), rho_hi = 0;  // of p / p̂
+    for (int c = 0; c < levels; ++c) {
+      // In float, in the kernels' order.
+      const float approximate = wide ? table_high_[static_cast<std::size_t>(c >> 4)] *
+                                           table_low_[static_cast<std::size_t>(c & 15)]
+                                     : (table_high_[static_cast<std::size_t>(c >> 6)] *
+                                        table_mid_[static_cast<std::size_t>((c >> 3) & 7)]) *
+                                           table_low_[static_cast<std::size_t>(c & 7)];
+      const double ratio = static_cast<double>(entry(c)) / static_cast<double>(approximate);
+      rho_lo = std::min(rho_lo, ratio);
+      rho_hi = std::max(rho_hi, ratio);
+    }
+    // Detected ⇒ p > α·Σp/n ⇒ p̂ > α·ρ_lo/(n·ρ_hi)·Σp̂; the float sums (at most 16 additions
+    // deep for t ≤ 64, each rounding up by at most 2⁻²⁴) and the product with the factor stay
+    // far inside the margin of 10⁻⁵.
+    factor_by_n_.assign(static_cast<std::size_t>(n + 1),
+                        std::numeric_limits<float>::infinity());  // n = 0: never detected
+    bool finite = true;
+    for (int cells = 1; cells <= n; ++cells) {
+      const double factor = alpha * rho_lo / (cells * rho_hi) * (1.0 - 1e-5);
+      const float rounded = std::nextafter(static_cast<float>(factor), 0.0f);
+      finite = finite && std::isfinite(factor) && std::isfinite(rounded) && rounded > 0 &&
+               static_cast<double>(rounded) <= factor;
+      factor_by_n_[static_cast<std::size_t>(cells)] = rounded;
+    }
+    sum_screen_ = finite && rho_lo > 0.5 && rho_hi < 2.0;
   }
+  if (level_ == SimdLevel::kAvx512 && !sum_screen_) level_ = SimdLevel::kAvx2;
 }
 
 bool CfarScreen::load(const std::uint8_t* counts, int cells, std::span<const CellRun> blanked) {
@@ -142,7 +170,9 @@ void CfarScreen::mark() {
   bits_.assign(static_cast<std::size_t>((last_ - first_) / 32 + 1), 0);
   if (none_pass_ || first_ < 0) return;
 #if defined(VW_CFAR_X86)
-  if (level_ == SimdLevel::kAvx2) return mark_avx2();
+  if (sum_screen_ && level_ == SimdLevel::kAvx512) return mark_sums_avx512();
+  if (sum_screen_) return mark_sums_avx2();
+  if (level_ >= SimdLevel::kAvx2) return mark_avx2();
   if (level_ == SimdLevel::kSse2) return mark_sse2();
 #endif
   mark_scalar();
@@ -232,7 +262,7 @@ __attribute__((target("avx2"))) void CfarScreen::mark_avx2() {
       _mm256_setr_epi8(14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14,
                        15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15, 14, 15);
   __m256i carry = _mm256_setzero_si256();
-  for (int k = k0; k < (power_screen_ ? k0 : k1); k += 16) {
+  for (int k = k0; k < k1; k += 16) {
     __m256i x = _mm256_cvtepu8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(c + k)));
     x = _mm256_add_epi16(x, _mm256_slli_si256(x, 2));
     x = _mm256_add_epi16(x, _mm256_slli_si256(x, 4));
@@ -286,10 +316,6 @@ __attribute__((target("avx2"))) void CfarScreen::mark_avx2() {
                                         _mm256_cmpeq_epi8(_mm256_max_epu8(reach, largest), reach));
     const auto candidates = static_cast<std::uint32_t>(_mm256_movemask_epi8(ok));
     if (candidates == 0) continue;
-    if (power_screen_) {  // the power screen decides; the count sums would add little
-      bits_[static_cast<std::size_t>(m)] = candidates;
-      continue;
-    }
     const bool edge = i < g_ + t_ || i + 31 + g_ + t_ >= cells_;
     __m256i pass[2];
     for (int h = 0; h < 2; ++h) {
@@ -314,75 +340,263 @@ __attribute__((target("avx2"))) void CfarScreen::mark_avx2() {
     bits_[static_cast<std::size_t>(m)] =
         candidates & static_cast<std::uint32_t>(_mm256_movemask_epi8(packed));
   }
-  if (power_screen_) screen_powers_avx2();
+}
+
+// The window sums of the sum screen, shared by both widths: p̂ of the span [first − g − t, …)
+// is at level 0 of sums_ (the caller fills it), level j holds the sums of 2^j cells from each
+// start; the sums of t cells are the levels of t's bits one after the other.
+__attribute__((target("avx2"))) const float* CfarScreen::window_sums(float* level0, int length,
+                                                                     int stride) {
+  int top = 1, levels = 0;
+  while (2 * top <= t_) {
+    top *= 2;
+    ++levels;
+  }
+  // Level j is right for the starts below stride − 2^j + 1 (each reads the level below 2^(j−1)
+  // further on); the reads up to length + t stay inside that.
+  const int computed = length + 64;
+  for (int j = 1, width = 1; j <= levels; ++j, width *= 2) {
+    const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
+    float* next = level0 + static_cast<std::size_t>(stride) * j;
+    for (int k = 0; k < computed; k += 8)
+      _mm256_storeu_ps(
+          next + k, _mm256_add_ps(_mm256_loadu_ps(below + k), _mm256_loadu_ps(below + k + width)));
+  }
+  const float* whole = level0 + static_cast<std::size_t>(stride) * levels;
+  if (top == t_) return whole;
+  float* out = level0 + static_cast<std::size_t>(stride) * (levels + 1);
+  for (int k = 0; k < length; k += 8) {
+    __m256 sum = _mm256_loadu_ps(whole + k);
+    int offset = top;
+    for (int j = levels - 1; j >= 0; --j) {
+      if (((t_ >> j) & 1) == 0) continue;
+      sum = _mm256_add_ps(
+          sum, _mm256_loadu_ps(level0 + static_cast<std::size_t>(stride) * j + k + offset));
+      offset += 1 << j;
+    }
+    _mm256_storeu_ps(out + k, sum);
+  }
+  return out;
 }
 
 namespace {
 
-struct PowerScreen {
-  const std::uint8_t* counts;
-  const float* power;
-  std::int32_t k_bits;
-  float prune_factor;
-  int g, t, first, inner0, inner1;  // inner: the cells [inner0, inner1) with whole windows
-};
+// The distance between two levels of sums_, at least `floats`: 4 KiB less 128 bytes modulo
+// 4 KiB, so that a level's load is never taken for one of the last stores to the next level
+// (the CPU matches a load to the stores in flight by the address's low 12 bits: 4K aliasing);
+// the store of the same low bits lies 31 vectors of 128 bytes back.
+int level_stride(int floats) {
+  constexpr int kPage = 1024, kBack = 32;  // in floats
+  return (floats + kBack + kPage - 1) / kPage * kPage - kBack;
+}
 
-// The power screen over the blocks' words; Groups: the 8-cell groups of a window when known at
-// compile time (the loops unrolled for the usual windows), 0 when not.
-template <int Groups>
-__attribute__((target("avx2"))) void drop_by_power_avx2(const PowerScreen& q,
-                                                        std::vector<std::uint32_t>& words) {
-  const std::uint8_t* c = q.counts;
-  const __m256i k_bits = _mm256_set1_epi32(q.k_bits), one = _mm256_set1_epi32(kBitsOfOne);
-  const int groups = Groups > 0 ? Groups : (q.t + 7) / 8, rest = q.t - 8 * (groups - 1);
-  const __m256i last_mask =
-      _mm256_cmpgt_epi32(_mm256_set1_epi32(rest), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-  for (std::size_t m = 0; m < words.size(); ++m) {
-    std::uint32_t word = words[m];
-    for (std::uint32_t left = word; left != 0; left &= left - 1) {
-      const int b = std::countr_zero(left);
-      const int i = q.first + 32 * static_cast<int>(m) + b;
-      if (i < q.inner0 || i >= q.inner1) continue;
-      __m256 acc = _mm256_setzero_ps();
-      for (const std::uint8_t* w : {c + i - q.g - q.t, c + i + q.g + 1}) {
-        for (int k = 0; k < groups; ++k) {
-          const __m256i cw =
-              _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(w + 8 * k)));
-          __m256i bits = _mm256_add_epi32(_mm256_mullo_epi32(cw, k_bits), one);
-          if (k == groups - 1) bits = _mm256_and_si256(bits, last_mask);  // masked: +0.0f
-          acc = _mm256_add_ps(acc, _mm256_castsi256_ps(bits));
-        }
-      }
-      __m128 s = _mm_add_ps(_mm256_castps256_ps128(acc), _mm256_extractf128_ps(acc, 1));
-      s = _mm_add_ps(s, _mm_movehl_ps(s, s));
-      s = _mm_add_ss(s, _mm_shuffle_ps(s, s, 1));
-      // Without a branch: the outcome is as good as random (a third pass), and the next cells'
-      // sums need not wait for it.
-      const bool drop = q.power[c[i]] <= q.prune_factor * _mm_cvtss_f32(s);
-      word &= ~(static_cast<std::uint32_t>(drop) << b);
+// The number of training cells of cell i of a spoke of `cells`.
+int training_count(int i, int g, int t, int cells) {
+  return std::clamp(i - g, 0, t) + std::clamp(cells - i - g - 1, 0, t);
+}
+
+}  // namespace
+
+float* CfarScreen::aligned_sums(std::size_t floats) {
+  sums_.resize(floats + 16);
+  const auto misaligned = reinterpret_cast<std::uintptr_t>(sums_.data()) % 64;
+  return sums_.data() + (misaligned == 0 ? 0 : (64 - misaligned) / sizeof(float));
+}
+
+const float* CfarScreen::cell_factors() {
+  if (factors_for_cells_ != cells_) {
+    factors_for_cells_ = cells_;
+    cell_factors_.resize(static_cast<std::size_t>(cells_) + 64);
+    for (int i = 0; i < cells_ + 64; ++i)
+      cell_factors_[static_cast<std::size_t>(i)] =
+          factor_by_n_[static_cast<std::size_t>(training_count(i, g_, t_, cells_))];
+  }
+  return cell_factors_.data();
+}
+
+// The sum screen with AVX2, 8 cells a vector.
+__attribute__((target("avx2"))) void CfarScreen::mark_sums_avx2() {
+  const std::uint8_t* c = counts();
+  const int blocks = static_cast<int>(bits_.size());
+  const int g = g_, t = t_, first = first_, k0 = first - g - t;  // k0: index 0 of the sums
+  const int length = (32 * blocks + 2 * g + 2 * t + 1 + 7) / 8 * 8;
+  const int stride = level_stride(length + 2 * 64 + 16);
+  float* level0 = aligned_sums(static_cast<std::size_t>(stride) * 9);
+  const __m256 high = _mm256_loadu_ps(table_high_.data()), mid = _mm256_loadu_ps(table_mid_.data()),
+               low = _mm256_loadu_ps(table_low_.data());
+  for (int k = 0; k < stride; k += 8) {
+    const __m256i cw =
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(c + k0 + k)));
+    const __m256 h = _mm256_permutevar8x32_ps(high, _mm256_srli_epi32(cw, 6));
+    const __m256 m = _mm256_permutevar8x32_ps(mid, _mm256_srli_epi32(cw, 3));
+    _mm256_storeu_ps(level0 + k,
+                     _mm256_mul_ps(_mm256_mul_ps(h, m), _mm256_permutevar8x32_ps(low, cw)));
+  }
+  // Beyond the spoke's ends there are no training cells: p̂ = 0 there.
+  for (int k = 0; k < std::min(stride, -k0); ++k) level0[k] = 0;
+  for (int k = std::max(0, cells_ - k0); k < stride; ++k) level0[k] = 0;
+  const float* lead = window_sums(level0, length, stride);  // cell i's at i − first
+  const float* lag = lead + 2 * g + t + 1;
+  const float* own = level0 + g + t;
+  const float* factors = cell_factors() + first;
+  const std::uint8_t* cells = c + first;
+  const __m256i below = _mm256_set1_epi32(min_count_ - 1);
+  std::uint32_t* words = bits_.data();
+  for (int m = 0; m < blocks; ++m) {
+    std::uint32_t word = 0;
+    for (int q = 0; q < 4; ++q) {
+      const int at = 32 * m + 8 * q;
+      const __m256 sum = _mm256_add_ps(_mm256_loadu_ps(lead + at), _mm256_loadu_ps(lag + at));
+      const __m256 above = _mm256_cmp_ps(
+          _mm256_loadu_ps(own + at), _mm256_mul_ps(_mm256_loadu_ps(factors + at), sum), _CMP_GT_OQ);
+      const __m256i cw =
+          _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(cells + at)));
+      const __m256 keep = _mm256_and_ps(above, _mm256_castsi256_ps(_mm256_cmpgt_epi32(cw, below)));
+      word |= static_cast<std::uint32_t>(_mm256_movemask_ps(keep)) << (8 * q);
     }
     words[m] = word;
   }
 }
 
+namespace {
+
+// Lanes [shift, 16) of a, then [0, shift) of b: the 16 floats `shift` on from a's first.
+template <int Shift>
+__attribute__((target("avx512f"))) inline __m512 floats_on(__m512 a, __m512 b) {
+  return _mm512_castsi512_ps(
+      _mm512_alignr_epi32(_mm512_castps_si512(b), _mm512_castps_si512(a), Shift));
+}
+
+// next[u] = below[u] + below[u + Width] for the `vectors` vectors of 16 from u = 0. Only whole
+// vectors where they were stored are loaded (a load across two recent stores waits for them).
+template <int Width>
+__attribute__((target("avx512f"))) void add_floats_on(const float* below, float* next,
+                                                      int vectors) {
+  for (int v = 0; v < vectors; ++v) {
+    const float* at = below + 16 * v;
+    const __m512 a = _mm512_loadu_ps(at);
+    __m512 on;
+    if constexpr (Width < 16)
+      on = floats_on<Width>(a, _mm512_loadu_ps(at + 16));
+    else
+      on = _mm512_loadu_ps(at + Width);
+    _mm512_storeu_ps(next + 16 * v, _mm512_add_ps(a, on));
+  }
+}
+
+// The 16 floats from base + offset (offset ≥ 0) from the two whole vectors they lie in; `lanes`
+// holds lane + offset % 16.
+struct FloatsAt {
+  int vector;
+  __m512i lanes;
+};
+
+__attribute__((target("avx512f"))) FloatsAt floats_at(int offset) {
+  return {offset / 16,
+          _mm512_add_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                           _mm512_set1_epi32(offset % 16))};
+}
+
+__attribute__((target("avx512f"))) inline __m512 load_at(const float* base, int v,
+                                                         const FloatsAt& at) {
+  const float* q = base + 16 * (v + at.vector);
+  return _mm512_permutex2var_ps(_mm512_loadu_ps(q), at.lanes, _mm512_loadu_ps(q + 16));
+}
+
 }  // namespace
 
-// The second screen on the cells whose windows are whole: the float sum of p̃ over the training
-// cells, 8 at a time (the last group of a window masked to its length).
-void CfarScreen::screen_powers_avx2() {
-  const PowerScreen q{counts(), power_of_count_.data(), k_bits_, prune_factor_, g_, t_, first_,
-                      g_ + t_,  cells_ - g_ - t_};
-  switch ((t_ + 7) / 8) {
-    case 1:
-      return drop_by_power_avx2<1>(q, bits_);
-    case 2:
-      return drop_by_power_avx2<2>(q, bits_);
-    case 3:
-      return drop_by_power_avx2<3>(q, bits_);
-    case 4:
-      return drop_by_power_avx2<4>(q, bits_);
-    default:
-      return drop_by_power_avx2<0>(q, bits_);
+// The sum screen with AVX-512, 16 cells a vector, p̂ from two 16-entry tables; the window sums
+// level by level as in window_sums, with whole-vector loads only.
+__attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512() {
+  const std::uint8_t* c = counts();
+  const int blocks = static_cast<int>(bits_.size());
+  const int g = g_, t = t_, first = first_, k0 = first - g - t;  // k0: index 0 of the sums
+  int top = 1, levels = 0;
+  while (2 * top <= t) {
+    top *= 2;
+    ++levels;
+  }
+  // Vectors of window sums the test reads (the last one through a permute's second vector),
+  // and of level 0, with room for every level's reach beyond (one vector each, two for 32
+  // cells) and the combination's for t's other bits (reading up to t − 1 cells on).
+  const int sum_vectors = (32 * blocks + 2 * g + t + 1 + 15) / 16 + 1;
+  const int vectors0 = sum_vectors + levels + (levels >= 6 ? 1 : 0) + (t - 1) / 16 + 1;
+  const int stride = level_stride(16 * vectors0 + 16);
+  float* level0 = aligned_sums(static_cast<std::size_t>(stride) * (levels + 2));
+  const __m512 high = _mm512_loadu_ps(table_high_.data()), low = _mm512_loadu_ps(table_low_.data());
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i spoke_cells = _mm512_set1_epi32(cells_);
+  for (int v = 0; v < vectors0; ++v) {
+    const __m512i cw =
+        _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(c + k0 + 16 * v)));
+    // Beyond the spoke's ends there are no training cells: p̂ = 0 there.
+    const __m512i cell = _mm512_add_epi32(_mm512_set1_epi32(k0 + 16 * v), lane);
+    const __mmask16 inside = _mm512_cmplt_epu32_mask(cell, spoke_cells);
+    _mm512_storeu_ps(
+        level0 + 16 * v,
+        _mm512_maskz_mul_ps(inside, _mm512_permutexvar_ps(_mm512_srli_epi32(cw, 4), high),
+                            _mm512_permutexvar_ps(cw, low)));
+  }
+  int vectors = vectors0;
+  for (int j = 1; j <= levels; ++j) {
+    const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
+    float* next = level0 + static_cast<std::size_t>(stride) * j;
+    vectors -= j == 6 ? 2 : 1;  // a level is right where the one below is, its width on
+    switch (j) {
+      case 1:
+        add_floats_on<1>(below, next, vectors);
+        break;
+      case 2:
+        add_floats_on<2>(below, next, vectors);
+        break;
+      case 3:
+        add_floats_on<4>(below, next, vectors);
+        break;
+      case 4:
+        add_floats_on<8>(below, next, vectors);
+        break;
+      case 5:
+        add_floats_on<16>(below, next, vectors);
+        break;
+      default:
+        add_floats_on<32>(below, next, vectors);
+        break;
+    }
+  }
+  const float* sums = level0 + static_cast<std::size_t>(stride) * levels;
+  if (top != t) {  // t's other bits, each level on from where the ones before end
+    float* out = level0 + static_cast<std::size_t>(stride) * (levels + 1);
+    for (int v = 0; v < sum_vectors; ++v) {
+      __m512 sum = _mm512_loadu_ps(sums + 16 * v);
+      for (int j = levels - 1, offset = top; j >= 0; --j) {
+        if (((t >> j) & 1) == 0) continue;
+        sum = _mm512_add_ps(
+            sum, load_at(level0 + static_cast<std::size_t>(stride) * j, v, floats_at(offset)));
+        offset += 1 << j;
+      }
+      _mm512_storeu_ps(out + 16 * v, sum);
+    }
+    sums = out;
+  }
+  const FloatsAt lag = floats_at(2 * g + t + 1), own = floats_at(g + t);
+  const float* factors = cell_factors() + first;
+  const std::uint8_t* cells = c + first;
+  const __m512i below = _mm512_set1_epi32(min_count_ - 1);
+  std::uint32_t* words = bits_.data();
+  for (int m = 0; m < blocks; ++m) {
+    std::uint32_t word = 0;
+    for (int q = 0; q < 2; ++q) {
+      const int v = 2 * m + q;
+      const __m512 sum = _mm512_add_ps(_mm512_loadu_ps(sums + 16 * v), load_at(sums, v, lag));
+      const __mmask16 above =
+          _mm512_cmp_ps_mask(load_at(level0, v, own),
+                             _mm512_mul_ps(_mm512_loadu_ps(factors + 16 * v), sum), _CMP_GT_OQ);
+      const __m512i cw =
+          _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + 16 * v)));
+      word |= static_cast<std::uint32_t>(_mm512_mask_cmpgt_epi32_mask(above, cw, below))
+              << (16 * q);
+    }
+    words[m] = word;
   }
 }
 

@@ -6,10 +6,14 @@
 // cells by the threshold in counts (`need_counts`). Vectorised, 32 cells at a time with AVX2
 // when the CPU has it, else with SSE2 (every x86-64 has it): box sums of the counts from a prefix
 // sum in 16-bit lanes, exact modulo 2¹⁶ for windows below 65,536 counts.
-// With AVX2, the cells that pass are screened once more on an approximate power sum: each
-// training power from its count's bits as a float (2^(k·c), the exponent and a linear
-// mantissa: an integer multiply-add), whose ratio to the true power, ρ ≤ p/p̃, is measured over
-// every count when the screen is made; the float sum's rounding is far below the margin kept.
+// With AVX2 (and AVX-512) the count screen is replaced by a power screen over the whole span:
+// every cell's power approximated in floats from small tables (p̂(c) a product of two or three
+// table entries, the tables' lanes indexed by the count's bits: one permute each), the training
+// sums of every cell from window sums of p̂ (sums of 2^j cells, level by level), and a cell
+// kept when p̂ > f·Σp̂, f the threshold over the training cells with the least and largest
+// p/p̂ over every count (measured when the screen is made) and a margin for the float sums'
+// rounding. The powers are within a few units in the last place of p̂, so almost only the
+// detected cells pass (the exact sums decide, radar/cfar_detector.h).
 // The screen only drops cells that cannot be detected; which level ran changes no detection.
 #include <cstdint>
 #include <span>
@@ -17,7 +21,7 @@
 
 namespace vw::radar {
 
-enum class SimdLevel { kScalar, kSse2, kAvx2 };
+enum class SimdLevel { kScalar, kSse2, kAvx2, kAvx512 };
 
 // Cells [lo, hi) of a spoke (the land mask's blanked runs).
 struct CellRun {
@@ -51,7 +55,14 @@ class CfarScreen {
   void mark_scalar();
   void mark_sse2();
   void mark_avx2();
-  void screen_powers_avx2();
+  void mark_sums_avx2();
+  void mark_sums_avx512();
+  // The window sums of p̂ over the span (sums_): p̂ at level 0, then sums of 2^j cells; returns
+  // the sums of t cells from each start (index 0: cell first − g − t).
+  const float* window_sums(float* level0, int length, int stride);
+  // sums_ with room for `floats` from a 64-byte boundary (a vector's loads and stores within
+  // one cache line); its first float.
+  float* aligned_sums(std::size_t floats);
   int g_, t_, min_count_;
   double need_counts_;
   SimdLevel level_;
@@ -60,12 +71,17 @@ class CfarScreen {
   std::int16_t inner_bound_ = 0;  // ⌊need·2t⌋, the bound of a cell whose windows are whole
   std::int16_t need_floor_ = 0;   // ⌊need⌋ ≥ −256: the bound per training cell at the ends
   bool none_pass_ = false;        // need above any count: nothing is detected
-  // The power screen: p̃(c) has the bits c·k_bits + bits of 1.0f; a cell is dropped when its
-  // power is at most `prune_factor` × the float sum of p̃ over its training cells.
-  bool power_screen_ = false;
-  std::int32_t k_bits_ = 0;
-  float prune_factor_ = 0;
-  std::vector<float> power_of_count_;
+  // The sum screen: p̂(c) = (high[c >> 6]·mid[(c >> 3) & 7])·low[c & 7] with AVX2,
+  // high[c >> 4]·low[c & 15] with AVX-512; a cell is kept when p̂ > factor_by_n[n]·Σp̂ over
+  // its n training cells.
+  bool sum_screen_ = false;
+  std::vector<float> table_high_, table_mid_, table_low_;
+  std::vector<float> factor_by_n_;
+  std::vector<float> sums_;
+  // factor_by_n of each cell of a spoke of cells_ (and beyond it), made when the length changes.
+  const float* cell_factors();
+  std::vector<float> cell_factors_;
+  int factors_for_cells_ = -1;
   int pad_ = 0;            // zero bytes before cell 0 of the copy (a multiple of 32)
   int tail_ = 0;           // and after the last cell
   int zeroed_from_ = 0;    // the copy is zero from this cell on

@@ -255,7 +255,12 @@ void RadarProcessor::add_spokes(std::uint64_t first_spoke, std::uint32_t count,
   m.note_revolutions(first_spoke, count);
   const auto n = static_cast<std::size_t>(m.p.range_cells);
   const auto azimuths = static_cast<std::uint64_t>(m.p.azimuths);
+  constexpr std::uint32_t kAhead = 2;  // spokes read ahead (the video is read once, from memory)
   for (std::uint32_t i = 0; i < count; ++i) {
+    if (i + kAhead < count) {
+      const std::uint8_t* next = cells + (i + kAhead) * n;
+      for (std::size_t at = 0; at < n; at += 64) __builtin_prefetch(next + at);
+    }
     // The land mask blanks its cells on the detector's own copy of the spoke.
     const std::span<const CellRun> blanked =
         m.land_mask ? m.land_mask->blanked(static_cast<std::uint32_t>((first_spoke + i) % azimuths))

@@ -11,7 +11,9 @@
 //     its swept sector, tracking them and encoding CAT010; CPU per simulated second against
 //     the real time it stands for.
 //   usage: vw_radar_processing_bench [world.json or "" for the default] [revolutions (8)]
-//                                    [model simulated seconds (60)]
+//                                    [model simulated seconds (60)] [extra passes (0)]
+//   Extra passes process the same revolutions again that many times, untimed, for a profiler
+//   (`perf record`) to sample the processing rather than the rendering.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -98,6 +100,7 @@ int main(int argc, char** argv) {
           : std::string(VW_SOURCE_DIR) + "/sumo_net/charts/US4MD81M.world.json";
   const int revolutions = argc > 2 ? std::stoi(argv[2]) : 8;
   const double model_s = argc > 3 ? std::stod(argv[3]) : 60;
+  const int extra_passes = argc > 4 ? std::stoi(argv[4]) : 0;
   RadarWorld world;
   double x0 = 0, y0 = 0;
   if (std::filesystem::exists(world_file)) {
@@ -166,6 +169,10 @@ int main(int argc, char** argv) {
   setup.radar_id = "bench";
   RadarProcessor processor(config, p, scene, setup);
   const std::vector<double> per_rev = process_all(processor);
+  for (int k = 0; k < extra_passes; ++k) {
+    RadarProcessor again(config, p, scene, setup);
+    process_all(again);
+  }
   // The same again with the outputs written, for their checksums.
   const std::filesystem::path out_dir =
       std::filesystem::temp_directory_path() / "vw_radar_processing_bench";

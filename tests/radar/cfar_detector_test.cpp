@@ -106,11 +106,12 @@ std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts
   return out;
 }
 
-// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2 and AVX2 where it has them.
+// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2, AVX2 and AVX-512 where it
+// has them.
 std::vector<SimdLevel> screens_this_cpu_runs() {
   std::vector<SimdLevel> levels{SimdLevel::kScalar};
-  if (best_simd_level() != SimdLevel::kScalar) levels.push_back(SimdLevel::kSse2);
-  if (best_simd_level() == SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
+  for (const SimdLevel level : {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512})
+    if (best_simd_level() >= level) levels.push_back(level);
   return levels;
 }
 
@@ -159,7 +160,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
         for (std::size_t c = c0; c < std::min(spoke.size(), c0 + len); ++c) spoke[c] = level;
       }
       const std::vector<CellDetection> expected = reference_detect(s, counts_per_db, spoke);
-      // Every screen this CPU runs (radar/cfar_screen.h): plain, SSE2, AVX2.
+      // Every screen this CPU runs (radar/cfar_screen.h): plain, SSE2, AVX2, AVX-512.
       for (const SimdLevel level : levels) {
         CfarDetector cfar(s, counts_per_db, 8, level);
         std::vector<CellDetection> found;
