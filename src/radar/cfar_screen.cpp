@@ -503,6 +503,28 @@ __attribute__((target("avx512f"))) inline __m512 load_at(const float* base, int 
   return _mm512_permutex2var_ps(_mm512_loadu_ps(q), at.lanes, _mm512_loadu_ps(q + 16));
 }
 
+// p̂ of vector v of the span (from the span's counts), stored at level 0 and returned; beyond the
+// spoke's ends 0 (there are no training cells there).
+struct PowerTables {
+  const std::uint8_t* counts;  // of the span's first cell
+  float* level0;
+  int first_cell;  // the span's first cell in the spoke
+  __m512 high, low;
+  __m512i lane, spoke_cells;
+};
+
+__attribute__((target("avx512f"))) inline __m512 powers_of_vector(const PowerTables& q, int v) {
+  const __m512i cw =
+      _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q.counts + 16 * v)));
+  const __m512i cell = _mm512_add_epi32(_mm512_set1_epi32(q.first_cell + 16 * v), q.lane);
+  const __mmask16 inside = _mm512_cmplt_epu32_mask(cell, q.spoke_cells);
+  const __m512 x =
+      _mm512_maskz_mul_ps(inside, _mm512_permutexvar_ps(_mm512_srli_epi32(cw, 4), q.high),
+                          _mm512_permutexvar_ps(cw, q.low));
+  _mm512_storeu_ps(q.level0 + 16 * v, x);
+  return x;
+}
+
 }  // namespace
 
 // The sum screen with AVX-512, 16 cells a vector, p̂ from two 16-entry tables; the window sums
@@ -526,41 +548,56 @@ __attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512() {
   const __m512 high = _mm512_loadu_ps(table_high_.data()), low = _mm512_loadu_ps(table_low_.data());
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512i spoke_cells = _mm512_set1_epi32(cells_);
-  for (int v = 0; v < vectors0; ++v) {
-    const __m512i cw =
-        _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(c + k0 + 16 * v)));
-    // Beyond the spoke's ends there are no training cells: p̂ = 0 there.
-    const __m512i cell = _mm512_add_epi32(_mm512_set1_epi32(k0 + 16 * v), lane);
-    const __mmask16 inside = _mm512_cmplt_epu32_mask(cell, spoke_cells);
-    _mm512_storeu_ps(
-        level0 + 16 * v,
-        _mm512_maskz_mul_ps(inside, _mm512_permutexvar_ps(_mm512_srli_epi32(cw, 4), high),
-                            _mm512_permutexvar_ps(cw, low)));
-  }
-  int vectors = vectors0;
-  for (int j = 1; j <= levels; ++j) {
-    const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
-    float* next = level0 + static_cast<std::size_t>(stride) * j;
-    vectors -= j == 6 ? 2 : 1;  // a level is right where the one below is, its width on
-    switch (j) {
-      case 1:
-        add_floats_on<1>(below, next, vectors);
-        break;
-      case 2:
-        add_floats_on<2>(below, next, vectors);
-        break;
-      case 3:
-        add_floats_on<4>(below, next, vectors);
-        break;
-      case 4:
-        add_floats_on<8>(below, next, vectors);
-        break;
-      case 5:
-        add_floats_on<16>(below, next, vectors);
-        break;
-      default:
-        add_floats_on<32>(below, next, vectors);
-        break;
+  const PowerTables tables{c + k0, level0, k0, high, low, lane, spoke_cells};
+  if (t == 16) {
+    // The usual window: the levels of 2, 4, 8 and 16 cells in registers as p̂ comes, vector u
+    // of each level from vectors u and u + 1 of the one below (the same sums as level by level,
+    // one vector later each).
+    float* whole = level0 + static_cast<std::size_t>(stride) * levels;
+    __m512 x = powers_of_vector(tables, 0), s2 = x, s4 = x, s8 = x;  // sums of 2, 4, 8 cells
+    for (int u = 1; u < vectors0; ++u) {
+      const __m512 x_next = powers_of_vector(tables, u);
+      const __m512 s2_next = _mm512_add_ps(x, floats_on<1>(x, x_next));  // vector u − 1
+      x = x_next;
+      if (u >= 2) {
+        const __m512 s4_next = _mm512_add_ps(s2, floats_on<2>(s2, s2_next));  // u − 2
+        if (u >= 3) {
+          const __m512 s8_next = _mm512_add_ps(s4, floats_on<4>(s4, s4_next));  // u − 3
+          if (u >= 4)  // the sums of 16 cells, vector u − 4
+            _mm512_storeu_ps(whole + 16 * (u - 4), _mm512_add_ps(s8, floats_on<8>(s8, s8_next)));
+          s8 = s8_next;
+        }
+        s4 = s4_next;
+      }
+      s2 = s2_next;
+    }
+  } else {
+    for (int v = 0; v < vectors0; ++v) powers_of_vector(tables, v);
+    int vectors = vectors0;
+    for (int j = 1; j <= levels; ++j) {
+      const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
+      float* next = level0 + static_cast<std::size_t>(stride) * j;
+      vectors -= j == 6 ? 2 : 1;  // a level is right where the one below is, its width on
+      switch (j) {
+        case 1:
+          add_floats_on<1>(below, next, vectors);
+          break;
+        case 2:
+          add_floats_on<2>(below, next, vectors);
+          break;
+        case 3:
+          add_floats_on<4>(below, next, vectors);
+          break;
+        case 4:
+          add_floats_on<8>(below, next, vectors);
+          break;
+        case 5:
+          add_floats_on<16>(below, next, vectors);
+          break;
+        default:
+          add_floats_on<32>(below, next, vectors);
+          break;
+      }
     }
   }
   const float* sums = level0 + static_cast<std::size_t>(stride) * levels;

@@ -152,6 +152,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
     const double counts_per_db = 255.0 / dynamic_range_db;
     for (int k = 0; k < 200; ++k) {
       auto [s, spoke] = random_noise_spoke(random, counts_per_db);
+      if (k % 4 == 0) s.training_cells = 16;     // the default window (a kernel of its own)
       for (int patch = 0; patch < 4; ++patch) {  // clutter patches and point targets
         const auto c0 =
             static_cast<std::size_t>(random.uniform(0, static_cast<double>(spoke.size())));
