@@ -106,11 +106,12 @@ std::vector<CellDetection> reference_detect(const CfarSettings& s, double counts
   return out;
 }
 
-// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2 and AVX2 where it has them.
+// Every screen this CPU runs (radar/cfar_screen.h): plain, then SSE2, AVX2 and AVX-512 where it
+// has them.
 std::vector<SimdLevel> screens_this_cpu_runs() {
   std::vector<SimdLevel> levels{SimdLevel::kScalar};
-  if (best_simd_level() != SimdLevel::kScalar) levels.push_back(SimdLevel::kSse2);
-  if (best_simd_level() == SimdLevel::kAvx2) levels.push_back(SimdLevel::kAvx2);
+  for (const SimdLevel level : {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512})
+    if (best_simd_level() >= level) levels.push_back(level);
   return levels;
 }
 
@@ -151,6 +152,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
     const double counts_per_db = 255.0 / dynamic_range_db;
     for (int k = 0; k < 200; ++k) {
       auto [s, spoke] = random_noise_spoke(random, counts_per_db);
+      if (k % 4 == 0) s.training_cells = 16;     // the default window (a kernel of its own)
       for (int patch = 0; patch < 4; ++patch) {  // clutter patches and point targets
         const auto c0 =
             static_cast<std::size_t>(random.uniform(0, static_cast<double>(spoke.size())));
@@ -159,7 +161,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
         for (std::size_t c = c0; c < std::min(spoke.size(), c0 + len); ++c) spoke[c] = level;
       }
       const std::vector<CellDetection> expected = reference_detect(s, counts_per_db, spoke);
-      // Every screen this CPU runs (radar/cfar_screen.h): plain, SSE2, AVX2.
+      // Every screen this CPU runs (radar/cfar_screen.h): plain, SSE2, AVX2, AVX-512.
       for (const SimdLevel level : levels) {
         CfarDetector cfar(s, counts_per_db, 8, level);
         std::vector<CellDetection> found;
