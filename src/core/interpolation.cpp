@@ -20,13 +20,21 @@ LinearTable::LinearTable(std::vector<double> x, std::vector<double> y, const std
   }
 }
 
-double LinearTable::operator()(double x) const {
-  if (x_.size() == 1 || x <= x_.front()) return y_.front();
-  if (x >= x_.back()) return y_.back();
-  const auto upper = std::upper_bound(x_.begin(), x_.end(), x);
-  const std::size_t i = static_cast<std::size_t>(upper - x_.begin());
-  const double f = (x - x_[i - 1]) / (x_[i] - x_[i - 1]);
-  return y_[i - 1] + f * (y_[i] - y_[i - 1]);
+LinearTable::Place LinearTable::place(double x) const {
+  Place p;
+  const std::size_t n = x_.size();
+  if (n == 1 || x <= x_.front()) return p;
+  if (x >= x_.back()) {
+    p.above_last = true;
+    return p;
+  }
+  // The first x above (as upper_bound finds it; x < back, so there is one): the curves have a
+  // handful of points, where a scan beats halving. NaN stops at once and gives NaN.
+  std::size_t i = 1;
+  while (x_[i] <= x) ++i;
+  p.upper = i;
+  p.fraction = (x - x_[i - 1]) / (x_[i] - x_[i - 1]);
+  return p;
 }
 
 bool LinearTable::y_strictly_increasing() const {

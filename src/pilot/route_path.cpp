@@ -13,17 +13,7 @@ void RoutePath::append_lane(const std::string& edge_id, int lane_index, double s
                             const std::vector<std::pair<double, double>>& shape_xy_m,
                             double width_m) {
   edges_.push_back(RouteEdge{edge_id, lane_index, speed_limit_mps, length_m(), width_m});
-  for (const auto& [x, y] : shape_xy_m) {
-    if (!x_.empty()) {
-      const double d = std::hypot(x - x_.back(), y - y_.back());
-      if (d < 1e-6) continue;
-      along_.push_back(along_.back() + d);
-    } else {
-      along_.push_back(0.0);
-    }
-    x_.push_back(x);
-    y_.push_back(y);
-  }
+  for (const auto& [x, y] : shape_xy_m) push_point(x, y);
   // The lane begins where its first point landed (after the junction's joining segment).
   if (!shape_xy_m.empty() && edges_.size() > 1) {
     const auto& first = shape_xy_m.front();
@@ -39,24 +29,45 @@ void RoutePath::append_lane(const std::string& edge_id, int lane_index, double s
 }
 
 void RoutePath::append_connector(const std::vector<std::pair<double, double>>& shape_xy_m) {
-  for (const auto& [x, y] : shape_xy_m) {
-    if (x_.empty()) {
-      along_.push_back(0.0);
-    } else {
-      const double d = std::hypot(x - x_.back(), y - y_.back());
-      if (d < 1e-6) continue;
-      along_.push_back(along_.back() + d);
-    }
-    x_.push_back(x);
-    y_.push_back(y);
-  }
+  for (const auto& [x, y] : shape_xy_m) push_point(x, y);
 }
 
+void RoutePath::push_point(double x_m, double y_m) {
+  if (x_.empty()) {
+    along_.push_back(0.0);
+    point_at_index_.push_back(0);
+  } else {
+    const double d = std::hypot(x_m - x_.back(), y_m - y_.back());
+    if (d < 1e-6) return;
+    heading_rad_.push_back(core::heading_of_rad(x_m - x_.back(), y_m - y_.back()));
+    along_.push_back(along_.back() + d);
+    // Index entries whose start the new point passes: the point before it is the last one at or
+    // before them (the new point itself for a start it lands on exactly).
+    const auto last = static_cast<std::uint32_t>(x_.size());
+    while (static_cast<double>(point_at_index_.size()) * kIndexStep_m <= along_.back()) {
+      const double start_m = static_cast<double>(point_at_index_.size()) * kIndexStep_m;
+      point_at_index_.push_back(start_m < along_.back() ? last - 1 : last);
+    }
+  }
+  x_.push_back(x_m);
+  y_.push_back(y_m);
+}
+
+// The segment whose start is the last point at or before along_m (what a search by halves of
+// along_ finds), clamped to the first and the last segment; NaN gives the last, as that search.
 std::size_t RoutePath::segment_at(double along_m) const {
   if (x_.size() < 2) return 0;
-  const auto it = std::upper_bound(along_.begin(), along_.end(), along_m);
-  const std::size_t i = static_cast<std::size_t>(it - along_.begin());
-  return std::clamp<std::size_t>(i == 0 ? 0 : i - 1, 0, x_.size() - 2);
+  const std::size_t last_segment = x_.size() - 2;
+  if (!(along_m < along_[last_segment])) return last_segment;
+  if (!(along_m > 0.0)) return 0;
+  // 0 < along_m < along_[last_segment]: start from the index entry and walk to the segment
+  // (backwards only if the division rounded up onto the next entry).
+  const std::size_t entry =
+      std::min(static_cast<std::size_t>(along_m / kIndexStep_m), point_at_index_.size() - 1);
+  std::size_t i = point_at_index_[entry];
+  while (along_[i] > along_m) --i;
+  while (along_[i + 1] <= along_m) ++i;
+  return i;
 }
 
 PathProjection RoutePath::project(double x_m, double y_m, std::size_t hint, double from_along_m,
@@ -98,8 +109,7 @@ std::pair<double, double> RoutePath::point_at(double along_m) const {
 
 double RoutePath::heading_at_rad(double along_m) const {
   if (x_.size() < 2) return 0.0;
-  const std::size_t i = segment_at(std::clamp(along_m, 0.0, length_m()));
-  return core::heading_of_rad(x_[i + 1] - x_[i], y_[i + 1] - y_[i]);
+  return heading_rad_[segment_at(std::clamp(along_m, 0.0, length_m()))];
 }
 
 std::size_t RoutePath::edge_index_at(double along_m) const {

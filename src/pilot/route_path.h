@@ -2,6 +2,7 @@
 // A vessel's route as one polyline in the network frame: the lane shapes of its route edges,
 // joined across the junctions, with the distance along it and the edge each piece belongs to.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -58,9 +59,18 @@ class RoutePath {
 
  private:
   std::size_t segment_at(double along_m) const;
+  // Adds a point (not a duplicate of the last one) with its segment's heading and index.
+  void push_point(double x_m, double y_m);
   std::vector<double> x_;
   std::vector<double> y_;
   std::vector<double> along_;
+  // The heading of the segment from each point to the next, computed once (the pilots and the
+  // traffic rules ask for it many times a step).
+  std::vector<double> heading_rad_;
+  // For each kIndexStep_m of the path, the last point at or before its start: segment_at
+  // starts its search there instead of halving the whole path.
+  static constexpr double kIndexStep_m = 100.0;
+  std::vector<std::uint32_t> point_at_index_;
   std::vector<RouteEdge> edges_;
   bool starts_in_order_ = true;  // edge_index_at searches by halves (else edge by edge)
 };

@@ -468,7 +468,9 @@ void RunLoop::decide_traffic(double t_s) {
     order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
     order_[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
   }
-  summary_.timing.vessels_s += seconds_since(t0);
+  const double traffic_s = seconds_since(t0);
+  summary_.timing.vessels_s += traffic_s;
+  summary_.timing.traffic_s += traffic_s;
   summary_.timing.vessel_steps += static_cast<long>(order_.size());
 }
 

@@ -42,6 +42,7 @@ struct EventCounters {
 struct StepTiming {
   double sumo_step_s = 0.0;  // SUMO's own step (with the queued moves)
   double vessels_s = 0.0;    // pilot + model
+  double traffic_s = 0.0;    // of it, the serial traffic decisions (decide_traffic)
   double move_s = 0.0;       // handing positions to SUMO (moveToXY, moveTo)
   double output_s = 0.0;     // truth log
   double traci_s = 0.0;      // external control exchange over TraCI
