@@ -424,7 +424,10 @@ __attribute__((target("avx2"))) void CfarScreen::mark_sums_avx2() {
   float* level0 = aligned_sums(static_cast<std::size_t>(stride) * 9);
   const __m256 high = _mm256_loadu_ps(table_high_.data()), mid = _mm256_loadu_ps(table_mid_.data()),
                low = _mm256_loadu_ps(table_low_.data());
-  for (int k = 0; k < stride; k += 8) {
+  // Counts are loaded only up to the spoke's end (the padded copy's tail covers the last 8);
+  // the level beyond it is zeroed below.
+  const int loaded = std::min(stride, (cells_ - k0 + 7) / 8 * 8);
+  for (int k = 0; k < loaded; k += 8) {
     const __m256i cw =
         _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(c + k0 + k)));
     const __m256 h = _mm256_permutevar8x32_ps(high, _mm256_srli_epi32(cw, 6));

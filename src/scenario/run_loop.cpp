@@ -143,6 +143,11 @@ void RunLoop::prepare() {
                                 std::to_string(sumo_step_multiple_) + " × step_length_s",
                             "leave SUMO's step to vwsim (no --step-length in /sumo)");
   }
+  if (sumo_step_multiple_ > 1 && duration_s_ < sumo_dt_s_ - 1e-9) {
+    throw core::ConfigError(summary_.scenario, "/time/sumo_step_s",
+                            "is longer than the run (" + std::to_string(duration_s_) + " s)",
+                            "make the run at least sumo_step_s long, or leave sumo_step_s out");
+  }
 
   try {
     open_outputs();

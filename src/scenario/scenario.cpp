@@ -279,6 +279,17 @@ Scenario parse_scenario_checked(const std::string& json_text, const std::string&
              "give step_length_s times 1, 2, 3, ...");
     }
     s.sumo_step_multiple = static_cast<int>(multiple);
+    const auto whole_ms = [](double step_s) {
+      return std::abs(step_s * 1000.0 - std::round(step_s * 1000.0)) < 1e-6;
+    };
+    if (s.sumo_step_multiple > 1 && !(whole_ms(s.step_length_s) && whole_ms(sumo_step_s))) {
+      t.fail("/time/sumo_step_s",
+             "needs step_length_s and sumo_step_s in whole milliseconds (SUMO's time "
+             "resolution), got " +
+                 ObjectReader::format_number(s.step_length_s) + " s and " +
+                 ObjectReader::format_number(sumo_step_s) + " s",
+             "round both to milliseconds, or leave sumo_step_s out");
+    }
     if (s.duration_s < s.step_length_s) {
       t.fail("/time/duration_s",
              "is shorter than one step (step_length_s " +

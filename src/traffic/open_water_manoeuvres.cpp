@@ -65,7 +65,10 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
   // The way back (rule 8: past and clear) is judged too: onto the offset nearest the track from
   // which every vessel around passes at its safe distance, or no closer than if the vessel held
   // its present cross-track; with none, it holds that. A vessel swinging back across a stream it
-  // had just cleared made the next encounter itself, too late for the others to answer.
+  // had just cleared made the next encounter itself, too late for the others to answer. All are
+  // judged on the others seen going straight back, then set, so that no vessel's
+  // way back depends on whether its neighbour came before it in the list.
+  std::vector<std::pair<Held*, double>> ways_back;
   for (std::size_t i = 0; i < n; ++i) {
     const auto it = manoeuvres_.find(*vessels[i].id);
     if (it == manoeuvres_.end() || !it->second.pairs.empty()) continue;
@@ -74,9 +77,10 @@ OpenWaterCounts OpenWaterManoeuvres::judge(const std::vector<EncounterVessel>& v
       others.push_back(as_seen(vessels, j));
       others.back().safe_m = safe_between(vessels[i], vessels[j], colreg);
     }
-    it->second.target_m =
-        way_back_offset_m(track_of(vessels[i]), others, look_ahead_s, alteration_);
+    ways_back.emplace_back(
+        &it->second, way_back_offset_m(track_of(vessels[i]), others, look_ahead_s, alteration_));
   }
+  for (auto& [held, target_m] : ways_back) held->target_m = target_m;
   std::vector<std::vector<std::size_t>> keep_clear_of(n);
   std::vector<std::vector<VesselPair>> acts_for(n);
   std::vector<std::vector<const KeepOutOfWay*>> duties_of(n);

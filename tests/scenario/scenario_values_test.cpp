@@ -80,6 +80,13 @@ TEST(ScenarioValues, SumoStepIsAWholeMultipleOfTheModelsStep) {
   EXPECT_EQ(multiple("{}"), 1);
   EXPECT_EQ(multiple(R"({"sumo_step_s": 3})"), 3);
   EXPECT_EQ(multiple(R"({"step_length_s": 0.1, "sumo_step_s": 0.3, "model_substep_s": 0.1})"), 3);
+  // SUMO counts time in milliseconds: a coarser SUMO step needs both steps in whole ones.
+  const std::string sub_ms = error_for(
+      R"("time": {"step_length_s": 0.0015, "sumo_step_s": 0.0045, "model_substep_s": 0.001})");
+  EXPECT_TRUE(names(sub_ms, "/time/sumo_step_s")) << sub_ms;
+  EXPECT_NE(sub_ms.find("whole milliseconds"), std::string::npos) << sub_ms;
+  EXPECT_EQ(error_for(R"("time": {"step_length_s": 0.0015, "model_substep_s": 0.001})"),
+            "no error");
 }
 
 TEST(ScenarioValues, SumoStepIsSetAsideWithTraciClientsOrTheGui) {

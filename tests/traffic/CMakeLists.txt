@@ -27,7 +27,7 @@ set_tests_properties(vwsim_default_no_collisions PROPERTIES ENVIRONMENT "SUMO_HO
 
 # Issue 19: the dense open-water bay (scenarios/bay_dense.json, > 200 vessels on crossing
 # tracks) for an hour: no hull ever overlaps another; prints the CPA histograms (about 100 s).
-# Disabled until it passes (docs/traffic-behaviours.md "Steady manoeuvres": 2 collisions left);
+# Disabled until it passes (docs/traffic-behaviours.md "Steady manoeuvres": 3 collisions left);
 # run it with `ctest -R bay_dense` after removing DISABLED, or check_bay_run.py by hand.
 add_test(NAME vwsim_bay_dense_no_collisions
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bay_run.py
