@@ -56,3 +56,11 @@ if(VW_NODE)
     ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME};NODE_PATH=${VW_WEB_NPM_DIR}/node_modules" TIMEOUT 400
     LABELS "e2e;slow")  # 45 s alone, 70 s beside another browser test
 endif()
+
+# The browser tests wait on a real chromium's page (its workers, its polls): beside another
+# test they have failed on this 2-core machine while passing alone in 8-20 s (the sensor replay's
+# overlay never drawn, a list not yet filled), so each gets the machine to itself.
+if(VW_NODE)
+  set_tests_properties(vwsim_web_browser vwsim_web_view_browser vwsim_web_browser_sensors
+    vwsim_web_view_sensors PROPERTIES RUN_SERIAL TRUE)
+endif()
