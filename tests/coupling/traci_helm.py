@@ -12,9 +12,7 @@ import subprocess
 import sys
 import time
 
-import sumolib
 import traci
-from osgeo import osr
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
@@ -28,6 +26,7 @@ sim = subprocess.Popen([vwsim, "run", "--traci-port", str(port), "--traci-client
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from grid_convergence import convergence_of_net  # noqa: E402
 
 
 def connect():
@@ -41,25 +40,9 @@ def connect():
     sys.exit("cannot connect to vwsim's TraCI port")
 
 
-def demo_net_convergence():
-    """γ(x, y) of the demo net: the grid bearing of true north, from a short step north."""
-    location = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))._location
-    offset = [float(v) for v in location["netOffset"].split(",")]
-    grid, geo = osr.SpatialReference(), osr.SpatialReference()
-    grid.ImportFromProj4(location["projParameter"])
-    geo.ImportFromEPSG(4326)
-    for ref in (grid, geo):
-        ref.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    to_geo, to_grid = osr.CoordinateTransformation(grid, geo), osr.CoordinateTransformation(geo, grid)
-
-    def gamma_deg(x, y):
-        lon, lat, _ = to_geo.TransformPoint(x - offset[0], y - offset[1])
-        nx, ny, _ = to_grid.TransformPoint(lon, lat + 1e-4)
-        return math.degrees(math.atan2(nx + offset[0] - x, ny + offset[1] - y))
-    return gamma_deg
 
 
-convergence_deg = demo_net_convergence()
+convergence_deg = convergence_of_net(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))
 
 
 def signed_deg(a):

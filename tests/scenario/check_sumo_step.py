@@ -24,6 +24,7 @@ shutil.rmtree(out_dir, ignore_errors=True)
 os.makedirs(out_dir)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from grid_convergence import convergence_of_net  # noqa: E402
 
 DURATION_S = 1200  # covers the flows' departures at 900 s
 
@@ -92,9 +93,7 @@ print(f"departures: {len(fine_departures)} vessels at both SUMO steps, "
       f"{fine['near_misses']} / {coarse['near_misses']}, collisions {fine['collisions']} / {coarse['collisions']}")
 
 # 2. A TraCI client with time.sumo_step_s 2: SUMO steps with the model, positions as the model's.
-import sumolib  # noqa: E402
 import traci  # noqa: E402
-from osgeo import osr  # noqa: E402
 
 with socket.socket() as s:
     s.bind(("127.0.0.1", 0))
@@ -130,21 +129,7 @@ summary = json.load(open(os.path.join(traci_out, "summary.json")))
 check(any("sumo_step_s" in w for w in summary["warning_messages"]),
       f"no warning that time.sumo_step_s is set aside with a TraCI client: {summary['warning_messages']}")
 
-location = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))._location
-offset = [float(v) for v in location["netOffset"].split(",")]
-grid, geo = osr.SpatialReference(), osr.SpatialReference()
-grid.ImportFromProj4(location["projParameter"])
-geo.ImportFromEPSG(4326)
-for ref in (grid, geo):
-    ref.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-to_geo, to_grid = osr.CoordinateTransformation(grid, geo), osr.CoordinateTransformation(geo, grid)
-
-
-def convergence_deg(x, y):
-    """The grid bearing of true north at (x, y): a short step north, seen in the grid."""
-    lon, lat, _ = to_geo.TransformPoint(x - offset[0], y - offset[1])
-    nx, ny, _ = to_grid.TransformPoint(lon, lat + 1e-4)
-    return math.degrees(math.atan2(nx + offset[0] - x, ny + offset[1] - y))
+convergence_deg = convergence_of_net(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))
 
 
 lengths_m = {}

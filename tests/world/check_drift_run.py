@@ -20,36 +20,16 @@ import subprocess
 import sys
 
 import sumolib
-from osgeo import osr
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
 shutil.rmtree(out_dir, ignore_errors=True)
 os.makedirs(out_dir)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from grid_convergence import convergence_of_net  # noqa: E402
 
 
-def demo_net_projection():
-    """(to lon/lat, to grid, net offset) of the demo net's <location>."""
-    location = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))._location
-    offset = [float(v) for v in location["netOffset"].split(",")]
-    grid = osr.SpatialReference()
-    grid.ImportFromProj4(location["projParameter"])
-    geo = osr.SpatialReference()
-    geo.ImportFromEPSG(4326)
-    for ref in (grid, geo):
-        ref.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
-    return osr.CoordinateTransformation(grid, geo), osr.CoordinateTransformation(geo, grid), offset
-
-
-to_geo, to_grid, net_offset = demo_net_projection()
-
-
-def convergence_deg(x, y):
-    """Grid bearing of true north at net point (x, y): a short step north, projected."""
-    lon, lat, _ = to_geo.TransformPoint(x - net_offset[0], y - net_offset[1])
-    nx, ny, _ = to_grid.TransformPoint(lon, lat + 1e-4)
-    return math.degrees(math.atan2(nx + net_offset[0] - x, ny + net_offset[1] - y))
+convergence_deg = convergence_of_net(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))
 
 
 def towards(speed, deg, x, y):
