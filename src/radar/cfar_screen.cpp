@@ -6,23 +6,12 @@
 #include <cstring>
 #include <limits>
 
-#if defined(__x86_64__)
-// GCC 12 takes the AVX-512 intrinsics' undefined pass-through operands for uninitialised reads.
-#if !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
-#if !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-#define VW_CFAR_X86 1
-#endif
+#include "radar/x86_intrinsics.h"
 
 namespace vw::radar {
 
 SimdLevel best_simd_level() {
-#if defined(VW_CFAR_X86)
+#if defined(VW_X86_INTRINSICS)
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx512f")) return SimdLevel::kAvx512;
   return __builtin_cpu_supports("avx2") ? SimdLevel::kAvx2 : SimdLevel::kSse2;
@@ -38,7 +27,7 @@ CfarScreen::CfarScreen(int guard_cells, int training_cells, int min_count, doubl
       min_count_(min_count),
       need_counts_(need_counts),
       level_(level) {
-#if !defined(VW_CFAR_X86)
+#if !defined(VW_X86_INTRINSICS)
   level_ = SimdLevel::kScalar;
 #endif
   pad_ = (g_ + t_ + 32 + 31) / 32 * 32;
@@ -169,7 +158,7 @@ bool CfarScreen::load(const std::uint8_t* counts, int cells, std::span<const Cel
 void CfarScreen::mark() {
   bits_.assign(static_cast<std::size_t>((last_ - first_) / 32 + 1), 0);
   if (none_pass_ || first_ < 0) return;
-#if defined(VW_CFAR_X86)
+#if defined(VW_X86_INTRINSICS)
   if (sum_screen_ && level_ == SimdLevel::kAvx512) return mark_sums_avx512();
   if (sum_screen_) return mark_sums_avx2();
   if (level_ >= SimdLevel::kAvx2) return mark_avx2();
@@ -225,7 +214,7 @@ void CfarScreen::mark_scalar() {
   for (int i = std::max(inner1, inner0); i <= last_; ++i) screen_one(i);
 }
 
-#if defined(VW_CFAR_X86)
+#if defined(VW_X86_INTRINSICS)
 
 namespace {
 

@@ -10,16 +10,13 @@
 #include <mutex>
 #include <tuple>
 
-#if defined(__GNUC__) && defined(__x86_64__)
-#include <immintrin.h>
-#endif
-
 #include "core/angles.h"
 #include "core/random_stream.h"
 #include "radar/radar_physics.h"
 #include "radar/sea_spikes.h"
 #include "radar/sea_texture.h"
 #include "radar/video_counts.h"
+#include "radar/x86_intrinsics.h"
 
 namespace vw::radar {
 
@@ -31,7 +28,7 @@ constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 
 // Where the compiler supports it, an AVX2 clone of the per-cell loops is picked at load time.
 // No AVX-512 clone: AVX-512F brings FMA, and a contracted a·b + c rounds differently.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#if defined(VW_X86_INTRINSICS) && !defined(__clang__)
 #define VW_CELL_KERNEL __attribute__((target_clones("avx2", "default")))
 #else
 #define VW_CELL_KERNEL
@@ -43,7 +40,7 @@ constexpr float kNegInf = -std::numeric_limits<float>::infinity();
 // part waits for that store, where a scalar load takes the stored value as it is.
 inline float scalar_sum(float a, float b) {
   float x = a + b;
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(VW_X86_INTRINSICS)
   asm("" : "+x"(x));
 #endif
   return x;
@@ -217,7 +214,7 @@ struct LandTexture {
 // gives the 64-bit truncation's low half: the AVX2 land loop below may take it.
 constexpr double kLandTexture32BitM = 5.0e10;
 
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(VW_X86_INTRINSICS)
 #define VW_LAND_AVX2 1
 // row[c] += gain[c] · texture(x0 + d·dx, y0 + d·dy) with d = range[c], for every c in [c0, c1):
 // LandTexture's operations on four cells at a time (the same double and float operations in

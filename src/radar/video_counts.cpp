@@ -2,18 +2,7 @@
 
 #include <atomic>
 
-#if defined(__GNUC__) && defined(__x86_64__)
-// GCC 12 takes the AVX-512 intrinsics' undefined pass-through operands for uninitialised reads.
-#if !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <immintrin.h>
-#if !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-#define VW_COUNTS_AVX2 1
-#endif
+#include "radar/x86_intrinsics.h"
 
 namespace vw::radar {
 
@@ -49,7 +38,7 @@ void plain_sea(std::uint32_t n, const float* echo, const float* sea_mean, float 
     out[c] = count_of((echo[c] + sea_mean[c] * wind * speckle[c] + noise[c]) * stc[c], s);
 }
 
-#ifdef VW_COUNTS_AVX2
+#ifdef VW_X86_INTRINSICS
 // Eight powers to eight 32-bit counts, operation by operation as count_of.
 struct Avx2Scale {
   __m256 floor_power, db_per_log2, gain_db, counts_per_db, zero, top, k2, k1, k0;
@@ -288,7 +277,7 @@ std::atomic<CountKernel> highest_allowed{CountKernel::kAvx512};
 
 bool count_kernel_supported(CountKernel k) {
   if (k == CountKernel::kPlain) return true;
-#ifdef VW_COUNTS_AVX2
+#ifdef VW_X86_INTRINSICS
   __builtin_cpu_init();
   if (k == CountKernel::kAvx2) return __builtin_cpu_supports("avx2");
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
@@ -315,7 +304,7 @@ CountKernel best_count_kernel() {
 void counts_general(CountKernel k, std::uint32_t n, const float* echo, const float* sea,
                     const float* speckle, const float* noise, const float* stc, const CountScale& s,
                     std::uint8_t* out) {
-#ifdef VW_COUNTS_AVX2
+#ifdef VW_X86_INTRINSICS
   if (vector_ok(k, s)) {
     if (k == CountKernel::kAvx512) return avx512_general(n, echo, sea, speckle, noise, stc, s, out);
     return avx2_general(n, echo, sea, speckle, noise, stc, s, out);
@@ -327,7 +316,7 @@ void counts_general(CountKernel k, std::uint32_t n, const float* echo, const flo
 
 void counts_dry(CountKernel k, std::uint32_t n, const float* echo, const float* noise,
                 const float* stc, const CountScale& s, std::uint8_t* out) {
-#ifdef VW_COUNTS_AVX2
+#ifdef VW_X86_INTRINSICS
   if (vector_ok(k, s)) {
     if (k == CountKernel::kAvx512) return avx512_dry(n, echo, noise, stc, s, out);
     return avx2_dry(n, echo, noise, stc, s, out);
@@ -340,7 +329,7 @@ void counts_dry(CountKernel k, std::uint32_t n, const float* echo, const float* 
 void counts_sea(CountKernel k, std::uint32_t n, const float* echo, const float* sea_mean,
                 float wind, const float* speckle, const float* noise, const float* stc,
                 const CountScale& s, std::uint8_t* out) {
-#ifdef VW_COUNTS_AVX2
+#ifdef VW_X86_INTRINSICS
   if (vector_ok(k, s)) {
     if (k == CountKernel::kAvx512)
       return avx512_sea(n, echo, sea_mean, wind, speckle, noise, stc, s, out);
