@@ -8,6 +8,7 @@
 #include <iterator>
 #include <random>
 
+#include "../temp_path.h"
 #include "enc2sumo/chart.h"
 
 namespace fs = std::filesystem;
@@ -22,8 +23,7 @@ const fs::path kInland = VW_CONVERTERS_TEST_DIR "/data/inland_fixture";
 struct TempFolder {
   fs::path path;
   explicit TempFolder(const std::string& name)
-      : path(fs::temp_directory_path() /
-             ("chart_damage_" + name + "_" + std::to_string(::getpid()))) {
+      : path(vw::test::process_temp_path("chart_damage_" + name)) {
     fs::remove_all(path);
     fs::create_directories(path);
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
 #include "enc2sumo/network.h"
 
 namespace fs = std::filesystem;
@@ -45,7 +46,7 @@ TEST(ChartSet, MergesSourcesGivenOneByOneOrAsAFolder) {
 }
 
 TEST(ChartSet, TakesTheClassFromTheLastTokenOfAFileName) {
-  fs::path dir = fs::temp_directory_path() / ("chart_test_" + std::to_string(::getpid()));
+  fs::path dir = vw::test::process_temp_path("chart_test");
   fs::create_directories(dir);
   fs::copy_file(kInland + "/LOKBSN.geojson", dir / "my_river-lokbsn.geojson",
                 fs::copy_options::overwrite_existing);

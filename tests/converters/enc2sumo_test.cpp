@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "../temp_path.h"
 #include "core/geodesy.h"
 
 namespace fs = std::filesystem;
@@ -67,8 +68,7 @@ struct CommandResult {
 
 CommandResult run(const std::string& cmd) {
   static int n = 0;
-  fs::path log = fs::temp_directory_path() / ("enc2sumo_test_" + std::to_string(::getpid()) + "_" +
-                                              std::to_string(n++) + ".log");
+  const fs::path log = vw::test::process_temp_path("enc2sumo_test_" + std::to_string(n++) + ".log");
   int status = std::system((cmd + " > " + log.string() + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream ss;

@@ -1,13 +1,14 @@
 #include "core/sumo_home.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
+
+#include "../temp_path.h"
 
 using namespace vw::core;
 namespace fs = std::filesystem;
@@ -18,8 +19,7 @@ namespace {
 // its name keeps test processes running in parallel apart.
 class FakeSumoHome {
  public:
-  explicit FakeSumoHome(const std::string& name)
-      : path_(fs::temp_directory_path() / (name + "_" + std::to_string(getpid()))) {
+  explicit FakeSumoHome(const std::string& name) : path_(vw::test::process_temp_path(name)) {
     fs::create_directories(path_ / "data" / "xsd");
   }
   ~FakeSumoHome() { fs::remove_all(path_); }
@@ -61,7 +61,7 @@ TEST(SumoHome, TheUsersOwnIsKept) {
 }
 
 TEST(SumoHome, AMissingFolderGivesAnErrorNamingSumoHomeAndThePath) {
-  const std::string missing = (fs::temp_directory_path() / "vw_no_sumo_here").string();
+  const std::string missing = vw::test::process_temp_path("no_sumo_here").string();
   for (const char* user : {static_cast<const char*>(nullptr), missing.c_str()}) {
     try {
       resolve_sumo_home(user, missing);

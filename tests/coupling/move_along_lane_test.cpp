@@ -9,6 +9,7 @@
 #include <fstream>
 #include <string>
 
+#include "../temp_path.h"
 #include "coupling/traffic_backend.h"
 
 namespace vw::coupling {
@@ -23,7 +24,7 @@ struct OneVessel {
 
 // One cargo vessel departing at t = 0 on the demo waterway's river, stepped until it is in.
 OneVessel one_vessel_on_the_river(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("vw_move_along_lane_" + name);
+  const fs::path dir = vw::test::process_temp_path("move_along_lane_" + name);
   fs::create_directories(dir);
   const fs::path routes = dir / "one.rou.xml";
   std::ofstream(routes) << R"(<routes>

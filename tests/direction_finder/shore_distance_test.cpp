@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
 #include "direction_finder/df_bearing_model.h"
 
 using vw::direction_finder::ShoreDistance;
@@ -16,7 +17,7 @@ using vw::direction_finder::ShoreDistance;
 namespace {
 
 std::string write_world() {
-  const auto path = std::filesystem::temp_directory_path() / "vw_shore_distance_test.world.json";
+  const auto path = vw::test::process_temp_path("shore_distance_test.world.json");
   std::ofstream(path) << R"({"type": "FeatureCollection",
     "vw_world": {"format": "vw-world-geojson"},
     "features": [

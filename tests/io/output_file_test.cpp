@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "../temp_path.h"
+
 namespace fs = std::filesystem;
 using vw::io::OutputError;
 using vw::io::OutputFile;
@@ -17,8 +19,7 @@ using vw::io::RunOutputs;
 namespace {
 
 fs::path fresh_folder(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vw_output_file_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = vw::test::process_temp_path("output_file_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

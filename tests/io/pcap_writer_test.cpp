@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "../temp_path.h"
+
 using namespace vw::io;
 
 namespace {
@@ -32,10 +34,7 @@ std::uint32_t be32(const std::vector<std::uint8_t>& b, std::size_t at) {
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("vw_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-           ".pcap"))
-      .string();
+  return vw::test::process_temp_path(name + ".pcap").string();
 }
 
 }  // namespace

@@ -16,6 +16,8 @@
 #include <string_view>
 #include <vector>
 
+#include "../temp_path.h"
+
 namespace fs = std::filesystem;
 using vw::io::TruthCsvWriter;
 using vw::io::TruthRow;
@@ -120,8 +122,7 @@ std::vector<TruthRow> rows_to_check() {
 }  // namespace
 
 TEST(TruthCsvWriter, RowsReadExactlyAsPrintfFixedFormats) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vw_truth_csv_writer_" + std::to_string(::getpid()));
+  const fs::path dir = vw::test::process_temp_path("truth_csv_writer");
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (bool georeferenced : {false, true}) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../temp_path.h"
 #include "ais_nmea_test_util.h"
 #include "io/pcap_writer.h"
 #include "protocols/asterix_cat240.h"
@@ -72,8 +73,7 @@ std::vector<std::uint32_t> widen(const std::vector<T>& v) {
 
 TEST(Cat240Tshark, DecodedItemsEqualWhatWasSent) {
   if (!have_tshark()) GTEST_SKIP() << "tshark not installed";
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "vw_cat240_tshark_test.pcap").string();
+  const std::string path = vw::test::process_temp_path("cat240_tshark_test.pcap").string();
 
   // One stream: a video summary, then spokes of every bit depth and block size, a femto header,
   // ACP azimuths, and a spoke split over three datagrams.

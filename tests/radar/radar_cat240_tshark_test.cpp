@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "../protocols/ais_nmea_test_util.h"
+#include "../temp_path.h"
 #include "protocols/asterix_cat240.h"
 #include "radar/radar_system.h"
 #include "radar_test_util.h"
@@ -49,8 +50,7 @@ std::vector<json> repetitions(const json& item, const std::string& name) {
 TEST(RadarCat240Tshark, EveryDatagramDecodesAndMatchesWhatWasSent) {
   if (std::system("command -v tshark > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "tshark not installed";
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vw_radar_tshark_" + std::to_string(::getpid()));
+  const auto dir = vw::test::process_temp_path("radar_tshark");
   std::filesystem::create_directories(dir);
 
   // A receiver on a free loopback port.

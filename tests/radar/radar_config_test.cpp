@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../temp_path.h"
 #include "core/config_error.h"
 #include "radar/radar_parameters.h"
 #include "radar/radar_section.h"
@@ -102,7 +103,7 @@ TEST(RadarConfig, SectionErrors) {
 }
 
 TEST(RadarConfig, SiteOnLandBelowTheTerrainAndUnreachableDestination) {
-  const auto dir = std::filesystem::temp_directory_path() / "vw_radar_config_test";
+  const auto dir = vw::test::process_temp_path("radar_config_test");
   std::filesystem::create_directories(dir);
   const std::string world_file = (dir / "island.world.json").string();
   {  // a square island of enc2sumo's world format

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
 #include "core/route_clearance.h"
 #include "scenario/waterway_net.h"
 
@@ -19,7 +20,7 @@ namespace fs = std::filesystem;
 // Two deep edges pairs n0-n1-n2, a shallow pair n2-n3, a low bridge pair n1-n4, and a deep pair
 // n5-n6 not joined to the others; one internal edge that must be ignored.
 std::string write_net() {
-  const fs::path file = fs::temp_directory_path() / "departure_check_test.net.xml";
+  const fs::path file = vw::test::process_temp_path("departure_check_test.net.xml");
   std::ofstream out(file);
   out << "<net>\n";
   auto edge = [&](const std::string& id, const std::string& from, const std::string& to,

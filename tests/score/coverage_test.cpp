@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
+
 namespace vw::score {
 namespace {
 
@@ -34,7 +36,7 @@ TEST(Coverage, AisReceiversGiveTheirRange) {
 }
 
 TEST(Coverage, GeoJsonPolygonsAndTheEvenOddRule) {
-  const auto path = std::filesystem::temp_directory_path() / "vw_score_areas.geojson";
+  const auto path = vw::test::process_temp_path("score_areas.geojson");
   std::ofstream(path) << R"({"type":"FeatureCollection","features":[
     {"type":"Feature","properties":{"name":"channel"},
      "geometry":{"type":"Polygon","coordinates":[[[0,0],[10,0],[10,10],[0,10],[0,0]]]}}]})";

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
 #include "score/scorer.h"
 
 namespace vw::score {
@@ -85,7 +86,7 @@ TEST(SensorCoverage, AisCoversAVesselForTheWindowAfterEachReceivedMessage) {
   const TruthTable truth = truth_of_three();
   // A log as the run writes it: v1's messages received at t = 2 s and 3 s (start 1,000,000 s),
   // a base station's (an MMSI not in the truth) at 4 s.
-  const auto log = std::filesystem::temp_directory_path() / "vw_sensor_coverage_ais.log";
+  const auto log = vw::test::process_temp_path("sensor_coverage_ais.log");
   auto mmsi_payload = [](std::uint32_t mmsi) {  // message 1: type, repeat, MMSI, 4 bits of 0
     std::uint64_t bits = (std::uint64_t{1} << 36) | (std::uint64_t{mmsi} << 4);
     std::string out;

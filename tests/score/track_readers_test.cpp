@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
@@ -10,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../temp_path.h"
 #include "score/track_file_reader.h"
 
 namespace vw::score {
@@ -18,8 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("vw_score_readers_" + std::to_string(::getpid()));
+  const fs::path dir = vw::test::process_temp_path("score_readers");
   fs::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;

@@ -1,12 +1,12 @@
 // "depth": {"chart": ...}: the depth sounder reads the chart's depth areas of a world file named
 // relative to the scenario file, and bad chart entries fail with the JSON path and the file.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "../temp_path.h"
 #include "core/config_error.h"
 #include "navigation_test_util.h"
 #include "sensors/depth_lookup.h"
@@ -82,8 +82,7 @@ TEST(ChartDepthLookup, BadChartEntriesNameThePathAndTheFile) {
   EXPECT_NE(error_of(nlohmann::json::object()).find("\"chart\""), std::string::npos);
 
   // A broken file: the JSON path, the file and what is wrong with it.
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vw_depth_chart_" + std::to_string(::getpid()));
+  const auto dir = vw::test::process_temp_path("depth_chart");
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "broken.world.json") << "{\"vw_world\": ";
   std::ofstream(dir / "net.world.json") << R"({"type": "FeatureCollection", "features": []})";

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../temp_path.h"
 #include "protocols/ais_bits.h"
 #include "protocols/ais_messages.h"
 #include "protocols/nmea0183.h"
@@ -48,7 +49,7 @@ std::string log_lines(const std::vector<std::uint8_t>& bits, double utc_s, bool 
 }
 
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = (fs::temp_directory_path() / name).string();
+  const std::string path = vw::test::process_temp_path(name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

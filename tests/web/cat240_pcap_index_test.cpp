@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "../temp_path.h"
 #include "io/pcap_writer.h"
 #include "test_cat240_pcap.h"
 
@@ -128,7 +129,7 @@ TEST(Cat240PcapIndex, LeavesOutTheRevolutionsARadarFailureCutInto) {
 }
 
 TEST(Cat240PcapIndex, RefusesWhatIsNotAVideoPcap) {
-  const std::string path = (fs::temp_directory_path() / "vw_cat240_index_bad.pcap").string();
+  const std::string path = vw::test::process_temp_path("cat240_index_bad.pcap").string();
   std::ofstream(path, std::ios::binary) << "not a pcap at all, but long enough";
   try {
     const Cat240PcapIndex index(path);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "../temp_path.h"
 #include "io/pcap_writer.h"
 #include "protocols/asterix_cat240.h"
 
@@ -32,7 +33,7 @@ inline double spoke_utc_s(int revolution, int spoke) {
 // Spokes [lost_from, lost_to) are not sent (a radar failure: docs/radar.md, no datagram then).
 inline std::string write_pcap(const std::string& name, int spokes, int lost_from = -1,
                               int lost_to = -1) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = vw::test::process_temp_path(name).string();
   io::PcapWriter pcap(path);
   std::uint32_t sequence = 0;
   auto send = [&](double utc, const std::vector<std::uint8_t>& d) {

@@ -4,13 +4,13 @@
 #include "world/chart_depth.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../temp_path.h"
 #include "core/random_stream.h"
 
 namespace vw::world {
@@ -19,8 +19,7 @@ namespace {
 using nlohmann::json;
 
 std::string temp_world(const std::string& name, const std::string& text) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("vw_chart_depth_" + std::to_string(::getpid()));
+  const auto dir = vw::test::process_temp_path("chart_depth");
   std::filesystem::create_directories(dir);
   const auto file = dir / name;
   std::ofstream(file) << text;
