@@ -61,15 +61,22 @@ function launchChromium() {
 // requests it refused, `errors` the page's errors and console errors that expectedError (a
 // RegExp, optional) does not match. Once serverEnding() is called (the run is let go to its end),
 // the refused connections of the page's polls after the server has gone are no errors.
-async function offlinePage(browser, expectedError) {
+// `refuseOnce`: the first request whose URL matches it is answered 503 (a server too busy), as
+// `refused` records; the page must ask again.
+async function offlinePage(browser, expectedError, refuseOnce) {
   const page = await browser.newPage();
   const blocked = [];
   const errors = [];
+  const refused = [];
   let ending = false;
   const serverEnding = () => { ending = true; };
   await page.setRequestInterception(true);
   page.on('request', (q) => {
     const u = new URL(q.url());
+    if (refuseOnce && refuseOnce.test(q.url()) && refused.length === 0) {
+      refused.push(q.url());
+      return q.respond({ status: 503, contentType: 'text/plain', body: 'busy' });
+    }
     if ((u.protocol === 'http:' || u.protocol === 'ws:') && u.hostname === '127.0.0.1') return q.continue();
     if (u.protocol === 'data:' || u.protocol === 'blob:') return q.continue();
     blocked.push(q.url());
@@ -81,7 +88,7 @@ async function offlinePage(browser, expectedError) {
     errors.push(m.text());
   });
   page.on('pageerror', (e) => errors.push(String(e)));
-  return { page, blocked, errors, serverEnding };
+  return { page, blocked, errors, refused, serverEnding };
 }
 
 const waitFor = (page, fn, arg, timeoutMs = 60000) =>

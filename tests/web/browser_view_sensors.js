@@ -128,7 +128,8 @@ async function main() {
   const base = await served.url;
   const browser = await launchChromium();
   try {
-    const { page, blocked, errors } = await offlinePage(browser);
+    // The first revolution's PNG is refused: the overlay must still come (asked again).
+    const { page, blocked, errors, refused } = await offlinePage(browser, /status of 503/, /video\.png/);
     await page.goto(base, { waitUntil: 'load' });
     await waitFor(page, () => window.vwStation && window.vwStation.ready && window.vwSensors &&
       window.vwSensors.ready).catch((e) => {
@@ -158,6 +159,7 @@ async function main() {
     await waitFor(page, (k) => window.vwSensors.shownRevolution() === k, expectedRevolution, 30000).catch(() => {});
     check(await page.evaluate(() => window.vwSensors.shownRevolution()) === expectedRevolution,
       `the overlay shows revolution ${expectedRevolution}`);
+    check(refused.length === 1, `a revolution's PNG was refused once (${refused.join(', ')})`);
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => resolve())));
     const seen = await page.evaluate(() => window.vwStation.lastState().vessels.map((v) => ({
       id: v.id, lat: v.lat_deg, lon: v.lon_deg, alpha: window.vwSensors.videoNear(v.lon_deg, v.lat_deg, 3),

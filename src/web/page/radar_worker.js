@@ -6,7 +6,8 @@
 // replay's revolution is a PNG fetched by its URL. After each drawing the main thread gets the header, the opacities (what the
 // overlay shows, for its queries) and the times by stage.
 //   from the page: {canvas} once; {watch: URL} (null: none); {png: URL, radar} (a replay's)
-//   to the page:   {header} as a revolution comes; {drawn: header, opacity, stages}; {closed}
+//   to the page:   {header} as a revolution comes; {drawn: header, opacity, stages}; {closed};
+//                  {pngFailed: {id, revolution}} when a replay's PNG could not be had
 'use strict';
 
 const RECONNECT_MS = 2000;
@@ -88,7 +89,8 @@ async function showPng(url, header) {
   const asked = ++pngAsked;
   const t0 = Date.now();
   const r = await fetch(url);
-  if (!r.ok || asked !== pngAsked) return;
+  if (asked !== pngAsked) return;
+  if (!r.ok) throw new Error(`${url}: HTTP ${r.status}`);
   const bitmap = await createImageBitmap(await r.blob());
   if (asked !== pngAsked) return;
   const size = bitmap.width;
@@ -120,5 +122,11 @@ self.onmessage = (m) => {
     if (canvas) canvas.width = canvas.width;  // cleared
     if (q.watch) socket = watch(q.watch);
   }
-  if (q.png) showPng(q.png, q.radar).catch(() => { /* the server has gone */ });
+  if (q.png) {
+    // Refused, cut short or not a PNG: the main thread asks again at its next poll (a server
+    // that has gone is asked in vain).
+    showPng(q.png, q.radar).catch(() => {
+      self.postMessage({ pngFailed: { id: q.radar.id, revolution: q.radar.revolution } });
+    });
+  }
 };

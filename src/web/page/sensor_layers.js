@@ -259,6 +259,9 @@
   videoWorker.onmessage = (m) => {
     const q = m.data;
     if (q.header && q.header.id === radarId) placeVideo(q.header);
+    if (q.pngFailed && q.pngFailed.id === radarId && q.pngFailed.revolution === requestedRevolution) {
+      requestedRevolution = -1;  // asked again at the next poll
+    }
     if (q.drawn && q.drawn.id === radarId) {
       shownVideo = { header: q.drawn, opacity: q.opacity };
       shownRevolution = q.drawn.revolution;
