@@ -105,6 +105,7 @@ void write_summary_json(const std::string& path, const RunSummary& s) {
   j["timing"] = {{"vessel_steps", s.timing.vessel_steps},
                  {"sumo_step_us_per_vessel_step", 1e6 * s.timing.sumo_step_s / n},
                  {"pilot_and_model_us_per_vessel_step", 1e6 * s.timing.vessels_s / n},
+                 {"traffic_us_per_vessel_step", 1e6 * s.timing.traffic_s / n},
                  {"move_us_per_vessel_step", 1e6 * s.timing.move_s / n},
                  {"output_us_per_vessel_step", 1e6 * s.timing.output_s / n},
                  {"traci_us_per_vessel_step", 1e6 * s.timing.traci_s / n},

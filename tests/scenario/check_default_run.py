@@ -33,6 +33,9 @@ summary = json.load(open(os.path.join(out_dir, "summary.json")))
 check(summary["complete"] is True, "summary not complete")
 check(summary["warnings"] == 0, f"warnings: {summary['warning_messages']}")
 check(summary["sim_time_s"] == 3600.0, f"sim_time_s {summary['sim_time_s']}")
+timing = summary["timing"]
+check(0 < timing["traffic_us_per_vessel_step"] <= timing["pilot_and_model_us_per_vessel_step"],
+      f"the traffic decisions are part of the pilots' and models' time: {timing}")
 check(not os.path.exists(os.path.join(out_dir, "truth.csv.partial")), "partial truth left")
 
 net = sumolib.net.readNet(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))
