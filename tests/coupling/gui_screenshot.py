@@ -9,11 +9,13 @@ import shutil
 import socket
 import subprocess
 import sys
-import time
 import zlib
 import struct
 
 import traci
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from traci_connect import connect_traci  # noqa: E402
 
 vwsim, out_dir = sys.argv[1:3]
 shutil.rmtree(out_dir, ignore_errors=True)
@@ -24,15 +26,7 @@ with socket.socket() as s:
 sim = subprocess.Popen(["xvfb-run", "-a", "-s", "-screen 0 1280x1024x24", vwsim, "run", "--gui",
                         "--traci-port", str(port), "--duration", "60", "--out",
                         os.path.join(out_dir, "run"), "--quiet"])
-for _ in range(150):
-    try:
-        traci.init(port)
-        break
-    except Exception:
-        time.sleep(0.2)
-else:
-    sim.kill()
-    sys.exit("cannot connect to sumo-gui")
+connect_traci(port, sim, "sumo-gui's TraCI port", wait_s=30.0)
 traci.setOrder(2)
 for _ in range(30):
     traci.simulationStep()

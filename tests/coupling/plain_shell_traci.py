@@ -10,13 +10,13 @@ import shutil
 import socket
 import subprocess
 import sys
-import time
 
 import traci
 
 vwsim, scenario, out_dir = sys.argv[1:4]
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
+from traci_connect import connect_traci  # noqa: E402
 
 shutil.rmtree(out_dir, ignore_errors=True)
 with socket.socket() as s:
@@ -29,21 +29,7 @@ sim = subprocess.Popen(["env", "-u", "SUMO_HOME", vwsim, "run", scenario, "--tra
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def connect():
-    for _ in range(100):
-        try:
-            traci.init(port)
-            return
-        except Exception:
-            if sim.poll() is not None:
-                break
-            time.sleep(0.2)
-    sim.kill()
-    out, err = sim.communicate()
-    sys.exit(f"cannot connect to vwsim's TraCI port (vwsim exit {sim.returncode}): {err}")
-
-
-connect()
+connect_traci(port, sim)
 traci.setOrder(2)
 start_s = traci.simulation.getTime()
 for _ in range(10):

@@ -10,7 +10,6 @@ import shutil
 import socket
 import subprocess
 import sys
-import time
 
 import traci
 
@@ -27,20 +26,7 @@ sim = subprocess.Popen([vwsim, "run", "--traci-port", str(port), "--traci-client
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
 from grid_convergence import convergence_of_net  # noqa: E402
-
-
-def connect():
-    for _ in range(100):
-        try:
-            traci.init(port)
-            return
-        except Exception:
-            time.sleep(0.2)
-    sim.kill()
-    sys.exit("cannot connect to vwsim's TraCI port")
-
-
-
+from traci_connect import connect_traci  # noqa: E402
 
 convergence_deg = convergence_of_net(os.path.join(source_dir, "sumo_net/demo/demo.net.xml"))
 
@@ -58,7 +44,7 @@ def steps(n):
         traci.simulationStep()
 
 
-connect()
+connect_traci(port, sim)
 traci.setOrder(2)
 steps(2)
 ids = sorted(traci.vehicle.getIDList())

@@ -16,7 +16,6 @@ import shutil
 import socket
 import subprocess
 import sys
-import time
 
 vwsim, out_dir, source_dir = sys.argv[1:4]
 source_dir = os.path.abspath(source_dir)
@@ -25,6 +24,7 @@ os.makedirs(out_dir)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
 from grid_convergence import convergence_of_net  # noqa: E402
+from traci_connect import connect_traci  # noqa: E402
 
 DURATION_S = 1200  # covers the flows' departures at 900 s
 
@@ -103,15 +103,7 @@ STEPS = 150
 sim = subprocess.Popen([vwsim, "run", scenario_with_sumo_step(2), "--traci-port", str(port),
                         "--traci-clients", "1", "--duration", str(STEPS + 5), "--out", traci_out,
                         "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-for _ in range(100):
-    try:
-        traci.init(port)
-        break
-    except Exception:
-        time.sleep(0.2)
-else:
-    sim.kill()
-    sys.exit("cannot connect to vwsim's TraCI port")
+connect_traci(port, sim)
 traci.setOrder(2)
 delta_t = traci.simulation.getDeltaT()
 seen = {}  # (t, id) -> (x, y, angle) as SUMO reports them: the bow, grid north
