@@ -15,6 +15,7 @@
 // rounding. The powers are within a few units in the last place of p̂, so almost only the
 // detected cells pass (the exact sums decide, radar/cfar_detector.h).
 // The screen only drops cells that cannot be detected; which level ran changes no detection.
+// The sum screen's set-up and kernels are in cfar_sum_screen.cpp, the rest in cfar_screen.cpp.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -55,6 +56,8 @@ class CfarScreen {
   void mark_scalar();
   void mark_sse2();
   void mark_avx2();
+  // The sum screen's tables and factors, when this level has the kernels and the law suits.
+  void set_up_sum_screen(const std::vector<float>& power_of_count, double alpha);
   void mark_sums_avx2();
   void mark_sums_avx512();
   // The window sums of p̂ over the span (sums_): p̂ at level 0, then sums of 2^j cells; returns
