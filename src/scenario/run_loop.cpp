@@ -136,8 +136,8 @@ void RunLoop::prepare() {
         "the model, so that clients see every vessel where the model has it");
   }
   sumo_dt_s_ = backend_.step_length_s();
-  dt_s_ = sumo_step_multiple_ == 1 ? sumo_dt_s_ : scenario_.step_length_s;
-  if (std::abs(sumo_dt_s_ - sumo_step_multiple_ * dt_s_) > 1e-6) {
+  model_dt_s_ = sumo_step_multiple_ == 1 ? sumo_dt_s_ : scenario_.step_length_s;
+  if (std::abs(sumo_dt_s_ - sumo_step_multiple_ * model_dt_s_) > 1e-6) {
     throw core::ConfigError(summary_.scenario, "/time/sumo_step_s",
                             "SUMO steps " + std::to_string(sumo_dt_s_) + " s, not " +
                                 std::to_string(sumo_step_multiple_) + " × step_length_s",
@@ -298,7 +298,8 @@ double RunLoop::step_sumo() {
     ++summary_.timing.sumo_steps;
   } else {
     const long into_sumo_step = summary_.steps % sumo_step_multiple_;
-    t = std::round((sumo_time_s_ + static_cast<double>(into_sumo_step) * dt_s_) * 1000.0) / 1000.0;
+    t = std::round((sumo_time_s_ + static_cast<double>(into_sumo_step) * model_dt_s_) * 1000.0) /
+        1000.0;
   }
   settle_step();
   if (pacer_ && summary_.steps == 0) pacer_->start(t);  // SUMO's start-up is no lag
@@ -380,7 +381,7 @@ void RunLoop::take_web_requests(double t_s) {
   for (auto& request : station.take_events()) {
     nlohmann::json entry{{"json_path", request.json_path}};
     try {
-      const double next_s = t_s + dt_s_;
+      const double next_s = t_s + model_dt_s_;
       if (!request.event.contains("t_s") || !request.event["t_s"].is_number() ||
           request.event["t_s"].get<double>() < next_s)
         request.event["t_s"] = next_s;
@@ -494,7 +495,7 @@ void RunLoop::decide_traffic(double t_s) {
   });
   behaviours_.set_visibility_m(environment_.visibility ? environment_.visibility->at(t_s)
                                                        : world::kUnlimitedVisibility_m);
-  const auto traffic = behaviours_.decide(seen, t_s, dt_s_);
+  const auto traffic = behaviours_.decide(seen, t_s, model_dt_s_);
   for (std::size_t i = 0; i < order_.size(); ++i) {
     order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
     order_[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
@@ -552,8 +553,9 @@ bool RunLoop::step_vessel(Vessel& v, double t_s) {
     make_fast(v.state);
     return true;
   }
-  if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2) v.waiting_s += dt_s_;
-  if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, dt_s_,
+  if (std::hypot(v.state.ground_east_mps, v.state.ground_north_mps) < 0.2)
+    v.waiting_s += model_dt_s_;
+  if (!vessel::advance_vessel(*v.type, v.last.orders, environment_, t_s, model_dt_s_,
                               scenario_.model_substep_s, v.state)) {
     model_warnings_.push_back("vessel " + v.id + ": the model step gave a non-finite state at t=" +
                               std::to_string(t_s) + " s; held in its last valid state");
@@ -572,7 +574,7 @@ void RunLoop::write_outputs(double t_s) {
   if (!observers_.empty()) {
     vessel::TrafficView view;
     view.t_s = t_s;
-    view.step_s = dt_s_;
+    view.step_s = model_dt_s_;
     view.utc_s = (pacer_ ? pacer_->start_utc_s() : scenario_.start_utc_s) + t_s;
     if (pacer_) {  // AIS sends each slot at its time within the step
       view.wall_time = pacer_->wall_time_of(t_s);
@@ -696,7 +698,7 @@ void RunLoop::count_grounding(Vessel& v, double t_s) {
   if (first_touch) {
     ++summary_.groundings;
     if (summary_.grounding_events.size() < 100) {
-      nlohmann::json e{{"t_s", t_s + dt_s_},
+      nlohmann::json e{{"t_s", t_s + model_dt_s_},
                        {"id", v.id},
                        {"x_m", v.aground->where.x_m},
                        {"y_m", v.aground->where.y_m},

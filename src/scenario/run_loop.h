@@ -124,7 +124,7 @@ class RunLoop {
   RunSummary summary_;
   RunWarnings warnings_;
   double duration_s_ = 0.0;
-  double dt_s_ = 0.0;  // the model's step
+  double model_dt_s_ = 0.0;
   // SUMO's own step, a whole multiple of the model's (time.sumo_step_s): the hand-overs and
   // SUMO's departures happen once per SUMO step (docs/scenario.md, "time").
   int sumo_step_multiple_ = 1;
