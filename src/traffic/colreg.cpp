@@ -62,6 +62,25 @@ double safe_passing_distance_m(const SeenHull& a, double a_route_course_rad, con
                   safe_passing_distance_m(a_on_route, b_on_route, s));
 }
 
+ComingUp coming_up_from_abaft(const SeenHull& a, const SeenHull& b, const ColregSettings& s) {
+  const double abaft = M_PI / 2.0 + core::deg_to_rad(s.abaft_beam_deg);
+  if (std::abs(relative_bearing_rad(b, a)) > abaft) return ComingUp::a;  // abaft b's beam
+  if (std::abs(relative_bearing_rad(a, b)) > abaft) return ComingUp::b;
+  return ComingUp::neither;
+}
+
+ColregEncounter rejudged_engagement(const ColregEncounter& engaged, const SeenHull& a,
+                                    const SeenHull& b, const ColregSettings& s) {
+  ColregEncounter e = engaged;
+  if (e.situation != Situation::crossing || e.cpa.time_s <= 0.0) return e;
+  const ComingUp coming_up = coming_up_from_abaft(a, b, s);
+  if (coming_up == ComingUp::neither) return e;
+  e.situation = Situation::overtaking;
+  e.a_gives_way = coming_up == ComingUp::a;
+  e.b_gives_way = !e.a_gives_way;
+  return e;
+}
+
 ColregEncounter judge_encounter(const SeenHull& a, const SeenHull& b, const ColregSettings& s) {
   ColregEncounter e;
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return e;
@@ -74,16 +93,14 @@ ColregEncounter judge_encounter(const SeenHull& a, const SeenHull& b, const Colr
   const double bearing_of_a = relative_bearing_rad(b, a);
   const double reciprocal = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad - M_PI));
   const double within = core::deg_to_rad(s.head_on_within_deg);
-  const double abaft = M_PI / 2.0 + core::deg_to_rad(s.abaft_beam_deg);
+  const ComingUp coming_up = coming_up_from_abaft(a, b, s);
   if (reciprocal < within && std::abs(bearing_of_b) < within && std::abs(bearing_of_a) < within) {
     e.situation = Situation::head_on;
     e.a_gives_way = e.b_gives_way = true;
-  } else if (std::abs(bearing_of_a) > abaft) {  // a comes up from abaft b's beam
+  } else if (coming_up != ComingUp::neither) {
     e.situation = Situation::overtaking;
-    e.a_gives_way = true;
-  } else if (std::abs(bearing_of_b) > abaft) {
-    e.situation = Situation::overtaking;
-    e.b_gives_way = true;
+    e.a_gives_way = coming_up == ComingUp::a;
+    e.b_gives_way = !e.a_gives_way;
   } else {
     e.situation = Situation::crossing;
     // The one with the other on its starboard side; b exactly ahead: a has it to starboard.

@@ -49,6 +49,18 @@ struct ColregEncounter {
   ClosestApproach cpa;
 };
 
+// Rule 13 b: which of the two, if either, comes up from more than `abaft_beam_deg` abaft the
+// other's beam (by the other's heading).
+enum class ComingUp { neither, a, b };
+ComingUp coming_up_from_abaft(const SeenHull& a, const SeenHull& b, const ColregSettings& s = {});
+
+// Rule 13 over an encounter in hand: a crossing in which one vessel now comes up from abaft the
+// other's beam, the two still closing, has turned into overtaking, and the overtaking vessel
+// keeps out of the way whatever the crossing's roles were. An overtaking stays overtaking (13 d),
+// and head-on stays head-on. Returns the encounter with its situation and roles judged again.
+ColregEncounter rejudged_engagement(const ColregEncounter& engaged, const SeenHull& a,
+                                    const SeenHull& b, const ColregSettings& s = {});
+
 // Head-on (14): nearly reciprocal courses with each ahead of the other: both alter to
 // starboard. Overtaking (13): the vessel coming up from abaft the other's beam keeps out of the
 // way. Crossing (15): the vessel that has the other on its own starboard side gives way.

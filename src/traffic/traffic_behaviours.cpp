@@ -651,13 +651,16 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
     ColregEncounter e;
     const auto engaged = colreg_engaged_.find(pair);
     if (engaged != colreg_engaged_.end()) {
-      // An encounter holds, with the roles it began with, until the two draw apart.
+      // An encounter holds, with the roles it began with, until the two draw apart; a crossing
+      // that has turned into overtaking is re-judged once (the overtaking vessel keeps clear).
       e.cpa = closest_approach(ha, hb);
       if (e.cpa.time_s <= 0.0) return;
       e.situation = engaged->second.situation;
       e.a_gives_way = engaged->second.first_gives_way == (*a.id == pair.first) ||
                       e.situation == Situation::head_on;
       e.b_gives_way = !e.a_gives_way || e.situation == Situation::head_on;
+      e = rejudged_engagement(e, ha, hb, s);
+      engaged->second = {e.situation, e.a_gives_way == (*a.id == pair.first)};
     } else {
       e = judge_encounter(ha, hb, s);
       if (e.situation == Situation::none) return;

@@ -154,7 +154,8 @@ class TrafficBehaviours {
     Situation situation = Situation::none;
     bool first_gives_way = false;  // the pair's first id (crossing, overtaking)
   };
-  // Pairs in an open-water encounter, kept with their roles until they draw apart.
+  // Pairs in an open-water encounter, kept with their roles until they draw apart (a crossing
+  // that turns into overtaking is re-judged: rejudged_engagement).
   std::map<std::pair<std::string, std::string>, ColregEngagement> colreg_engaged_;
   OpenWaterManoeuvres manoeuvres_;  // course alterations and speeds, held between judgements
   // Rebuilt at every step for every vessel: flat vectors sorted by id, not trees of nodes.

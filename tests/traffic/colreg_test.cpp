@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "fleet_on_lanes.h"
 #include "seen_hull_at.h"
@@ -198,4 +201,87 @@ TEST(OpenWaterLastResort, BothActWhenTheyWouldMeetSoonWithNoEncounterInHand) {
   const auto [a_clear, b_clear] = act_as_last_resort(2300.0);
   EXPECT_FALSE(a_clear);
   EXPECT_FALSE(b_clear);
+}
+
+TEST(RejudgedEngagement, ACrossingTurnedIntoOvertakingMakesTheOvertakingVesselGiveWay) {
+  // a northwards; b was on a's starboard bow when the crossing began (a gave way) and is now on
+  // its starboard quarter, 135 deg off a's heading, closing at 10 m/s: it overtakes a.
+  const auto a = seen_hull_at(0, 0, 0, 5);
+  const auto b = seen_hull_at(400, -400, 330, 10);
+  traffic::ColregEncounter crossing;
+  crossing.situation = traffic::Situation::crossing;
+  crossing.a_gives_way = true;
+  crossing.cpa = traffic::closest_approach(a, b);
+  ASSERT_GT(crossing.cpa.time_s, 0.0);
+  const auto now = traffic::rejudged_engagement(crossing, a, b);
+  EXPECT_EQ(now.situation, traffic::Situation::overtaking);
+  EXPECT_FALSE(now.a_gives_way);
+  EXPECT_TRUE(now.b_gives_way);
+  // b still forward of 22.5 deg abaft a's beam (abeam): the crossing and its roles stay.
+  const auto abeam = seen_hull_at(400, 0, 330, 10);
+  crossing.cpa = traffic::closest_approach(a, abeam);
+  const auto kept = traffic::rejudged_engagement(crossing, a, abeam);
+  EXPECT_EQ(kept.situation, traffic::Situation::crossing);
+  EXPECT_TRUE(kept.a_gives_way);
+  EXPECT_FALSE(kept.b_gives_way);
+  // An overtaking stays one, with its roles, whatever the bearing does after (rule 13 d).
+  traffic::ColregEncounter overtaking = crossing;
+  overtaking.situation = traffic::Situation::overtaking;
+  overtaking.cpa = traffic::closest_approach(a, b);
+  const auto still = traffic::rejudged_engagement(overtaking, a, b);
+  EXPECT_EQ(still.situation, traffic::Situation::overtaking);
+  EXPECT_TRUE(still.a_gives_way);
+}
+
+namespace {
+
+// One vessel of a hand-set step for TrafficBehaviours::decide, on a straight lane of its own.
+struct HandSet {
+  std::string id;
+  std::shared_ptr<const vessel::VesselType> type;
+  pilot::RoutePath path;
+  std::vector<std::pair<std::string, int>> route_edges;
+  std::vector<double> edge_lengths_m{40000.0};
+  vessel::VesselState state;
+
+  HandSet(std::string id_, const std::string& type_name, double x_m, double y_m, double heading_deg,
+          double speed_mps)
+      : id(std::move(id_)), type(fleet_test::library_type(type_name)) {
+    const double h = heading_deg * M_PI / 180.0;
+    const double ex = std::sin(h), ey = std::cos(h);
+    path.append_lane(
+        id + "_lane", 0, 12.0,
+        {{x_m - 20000.0 * ex, y_m - 20000.0 * ey}, {x_m + 20000.0 * ex, y_m + 20000.0 * ey}},
+        300.0);
+    route_edges.emplace_back(id + "_lane", 0);
+    state.x_m = x_m;
+    state.y_m = y_m;
+    state.heading_rad = h;
+    state.speed_mps = speed_mps;
+    state.ground_east_mps = speed_mps * ex;
+    state.ground_north_mps = speed_mps * ey;
+  }
+  traffic::EncounterVessel seen() const {
+    return {&id,   type.get(), &state, &route_edges, &edge_lengths_m, 0, 20000.0,
+            &path, 20000.0,    0.0,    false};
+  }
+};
+
+}  // namespace
+
+TEST(OpenWaterRoles, ACrossingThatTurnsIntoOvertakingIsJudgedAgain) {
+  traffic::BehaviourSettings settings;
+  settings.give_way_at_crossings = false;  // the rules of the open water only
+  traffic::TrafficBehaviours behaviours({}, settings);
+  // The judgement at step 0: b, a ferry, on the feeder a's starboard bow (66 deg), both at
+  // (0, 2000) after 210 s: a crossing, a gives way.
+  const HandSet a("a", "coastal_feeder", 0.0, 0.0, 0.0, 9.5);
+  const HandSet b_bow("b", "ferry", 1969.0, 863.0, 300.0, 10.8);
+  behaviours.decide({a.seen(), b_bow.seen()}, 0.0, 1.0);
+  ASSERT_EQ(behaviours.explain("a", "b"), "colreg_crossing");
+  // By the next judgement (every 5 steps) b has come round onto a's starboard quarter, 135 deg
+  // off a's heading, and closes from there at 10.8 m/s: it now overtakes a.
+  const HandSet b_quarter("b", "ferry", 600.0, -600.0, 345.0, 10.8);
+  for (int step = 1; step <= 5; ++step) behaviours.decide({a.seen(), b_quarter.seen()}, step, 1.0);
+  EXPECT_EQ(behaviours.explain("a", "b"), "colreg_overtaking");
 }
