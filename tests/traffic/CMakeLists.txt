@@ -27,13 +27,14 @@ set_tests_properties(vwsim_default_no_collisions PROPERTIES ENVIRONMENT "SUMO_HO
 
 # Issue 19: the dense open-water bay (scenarios/bay_dense.json, > 200 vessels on crossing
 # tracks) for an hour: no hull ever overlaps another; prints the CPA histograms (about 100 s).
-# Disabled until it passes (docs/traffic-behaviours.md "Steady manoeuvres": 3 collisions left);
-# run it with `ctest -R bay_dense` after removing DISABLED, or check_bay_run.py by hand.
+# Passes since a crossing that turns into overtaking is re-judged (docs/traffic-behaviours.md
+# "Roles re-judged"); the bay's demand does not depend on the seed, and copies of it with other
+# wind or current still give collisions: a guard of this one scenario, not of the rules at large.
 add_test(NAME vwsim_bay_dense_no_collisions
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bay_run.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/bay_dense ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_bay_dense_no_collisions PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}"
-  LABELS "e2e;slow" DISABLED TRUE)
+  LABELS "e2e;slow")
 
 # Issue 19: the traffic of scenarios/coastal_surveillance_20_sites.json (1,881 vessels in
 # columns 123 m apart) for its 600 s without radars: no collisions (about 70 s).
