@@ -5,7 +5,9 @@
 namespace vw::core {
 
 double wrap_two_pi(double angle_rad) {
-  double a = std::fmod(angle_rad, 2.0 * kPi);
+  // fmod returns its argument unchanged below the divisor: skip the call for the angles of one
+  // turn (most of them; the traffic rules wrap heading differences by the million a step).
+  double a = std::abs(angle_rad) < 2.0 * kPi ? angle_rad : std::fmod(angle_rad, 2.0 * kPi);
   if (a < 0.0) a += 2.0 * kPi;
   if (a >= 2.0 * kPi) a = 0.0;  // fmod rounding can land exactly on 2π
   return a;
