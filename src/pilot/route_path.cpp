@@ -73,11 +73,9 @@ std::size_t RoutePath::segment_at(double along_m) const {
 PathProjection RoutePath::project(double x_m, double y_m, std::size_t hint, double from_along_m,
                                   double window_m) const {
   PathProjection best;
-  if (x_.size() < 2) return best;
   double best_d2 = std::numeric_limits<double>::infinity();
-  const std::size_t first = std::min(hint, x_.size() - 2);
-  const double limit = std::max(from_along_m, along_[first]) + window_m;
-  for (std::size_t i = first; i + 1 < x_.size() && along_[i] <= limit; ++i) {
+  const auto [first, end] = projection_segments(hint, from_along_m, window_m);
+  for (std::size_t i = first; i < end; ++i) {
     const double sx = x_[i + 1] - x_[i];
     const double sy = y_[i + 1] - y_[i];
     const double len2 = sx * sx + sy * sy;
@@ -95,6 +93,17 @@ PathProjection RoutePath::project(double x_m, double y_m, std::size_t hint, doub
     }
   }
   return best;
+}
+
+std::pair<std::size_t, std::size_t> RoutePath::projection_segments(std::size_t hint,
+                                                                   double from_along_m,
+                                                                   double window_m) const {
+  if (x_.size() < 2) return {0, 0};
+  const std::size_t first = std::min(hint, x_.size() - 2);
+  const double limit = std::max(from_along_m, along_[first]) + window_m;
+  std::size_t end = first;
+  while (end + 1 < x_.size() && along_[end] <= limit) ++end;
+  return {first, end};
 }
 
 std::pair<double, double> RoutePath::point_at(double along_m) const {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vw::pilot {
@@ -41,6 +42,10 @@ class RoutePath {
   // global search could jump to a parallel lane or a later pass of a bend).
   PathProjection project(double x_m, double y_m, std::size_t hint, double from_along_m,
                          double window_m) const;
+  // The segments project() searches for these arguments: [first, end) by the index of each
+  // segment's first point (empty on a path of fewer than two points).
+  std::pair<std::size_t, std::size_t> projection_segments(std::size_t hint, double from_along_m,
+                                                          double window_m) const;
   // The point at a distance along the path (clamped to the ends).
   std::pair<double, double> point_at(double along_m) const;
   // Nautical heading of the path at a distance along it.

@@ -3,7 +3,7 @@
 # Public interface: traffic_behaviours.h, traffic_encounters.h, waterway_structures.h,
 # vessel_spacing.h. head_on.h, overtaking.h and colreg.h are the behaviours' geometry (internal).
 add_library(vw_traffic traffic_encounters.cpp traffic_behaviours.cpp waterway_structures.cpp
-  vessel_spacing.cpp overtaking.cpp head_on.cpp colreg.cpp course_alteration.cpp
+  vessel_spacing.cpp overtaking.cpp head_on.cpp head_on_windows.cpp colreg.cpp course_alteration.cpp
   open_water_manoeuvres.cpp pair_grid.cpp restricted_visibility.cpp crossing_conflict.cpp)
 add_library(vw::traffic ALIAS vw_traffic)
 target_include_directories(vw_traffic PUBLIC ${PROJECT_SOURCE_DIR}/src)

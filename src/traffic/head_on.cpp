@@ -18,6 +18,10 @@ std::pair<double, double> ahead_and_starboard_m(const SeenHull& a, const SeenHul
 
 }  // namespace
 
+double head_on_centres_m(double a_beam_m, double b_beam_m, const HeadOnSettings& s) {
+  return 0.5 * (a_beam_m + b_beam_m) + passing_clearance_m(a_beam_m, b_beam_m, s.margins);
+}
+
 bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a,
                 const SeenHull& b, const HeadOnSettings& s) {
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return false;
@@ -31,9 +35,7 @@ bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull
   const double against =
       std::abs(core::wrap_pi(b.heading_rad - a_path.heading_at_rad(p.along_m) - M_PI));
   if (against > core::deg_to_rad(s.reciprocal_within_deg)) return false;
-  const double centres_m =
-      0.5 * (a.beam_m + b.beam_m) + passing_clearance_m(a.beam_m, b.beam_m, s.margins);
-  if (std::abs(p.cross_track_m) >= centres_m) return false;
+  if (std::abs(p.cross_track_m) >= head_on_centres_m(a.beam_m, b.beam_m, s)) return false;
   const double closing_mps =
       std::hypot(a.east_mps, a.north_mps) + std::hypot(b.east_mps, b.north_mps);
   return ahead_m < s.warning_time_s * closing_mps;

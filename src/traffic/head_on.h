@@ -12,6 +12,10 @@ struct HeadOnSettings {
   OvertakingSettings margins;           // bank margin and passing clearance
 };
 
+// The distance between the two centre lines abeam that both hulls need in a head-on encounter:
+// half of both beams and the passing clearance.
+double head_on_centres_m(double a_beam_m, double b_beam_m, const HeadOnSettings& s = {});
+
 // What one vessel's encounter logic sees of another (or of itself).
 struct SeenHull {
   double x_m = 0.0, y_m = 0.0;

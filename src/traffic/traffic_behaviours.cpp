@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "traffic/crossing_conflict.h"
+#include "traffic/head_on_windows.h"
 
 namespace vw::traffic {
 namespace {
@@ -181,11 +182,19 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   // going through all pairs costs more than the rest of the behaviours in dense traffic.
   if (step_ % kHeadOnEvery != 0) return apply_starboard_offsets(vessels, index, orders);
   const std::vector<char> met = in_head_on_encounters(vessels, index);
+  HeadOnWindows windows;
+  windows.build(vessels, s.range_m);
   for_each_pair_within(vessels, s.range_m, [&](std::size_t i, std::size_t j) {
-    const auto pair = std::minmax(*vessels[i].id, *vessels[j].id);
-    if (met[i] && met[j] && head_on_.count(pair)) return;
     const auto& a = vessels[i];
     const auto& b = vessels[j];
+    // Off each other's paths by more than both hulls need abeam: is_head_on is false.
+    const double centres_m = head_on_centres_m(a.type->beam_m, b.type->beam_m, s);
+    if (windows.surely_off(i, b.state->x_m, b.state->y_m, centres_m) ||
+        windows.surely_off(j, a.state->x_m, a.state->y_m, centres_m)) {
+      return;
+    }
+    const auto pair = std::minmax(*a.id, *b.id);
+    if (met[i] && met[j] && head_on_.count(pair)) return;
     if (!is_head_on(*a.path, a.along_m, seen_hull(a), seen_hull(b), s) ||
         !is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
       return;
