@@ -633,15 +633,17 @@ void TrafficBehaviours::keep_clear_in_open_water(const std::vector<EncounterVess
   colreg_orders_.clear();
   colreg_pairs_.clear();
   const double within_rad = core::deg_to_rad(settings_.straight_within_deg);
+  const auto open_water = on_open_water_lanes(vessels, s.min_lane_width_m);
+  // Only the vessels the search pairs need it (on rivers and canals none does).
   std::vector<double> straight_m(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i) {
+    if (!open_water[i]) continue;
     straight_m[i] = straight_ahead_m(
         vessels[i], std::max(free_speed_mps(vessels[i]), 0.5) * s.look_ahead_s, within_rad);
   }
   std::set<std::pair<std::string, std::string>> on_now;
   std::vector<std::vector<std::size_t>> neighbours(vessels.size());
   std::vector<KeepOutOfWay> duties;
-  const auto open_water = on_open_water_lanes(vessels, s.min_lane_width_m);
   for_each_pair_within_among(vessels, open_water, s.range_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
