@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <string_view>
 #include <tuple>
 
 #include "core/angles.h"
 #include "traffic/crossing_conflict.h"
+#include "traffic/farther_than.h"
 #include "traffic/head_on_windows.h"
 
 namespace vw::traffic {
@@ -31,6 +34,13 @@ bool about_to_merge(const EncounterVessel& a, const EncounterVessel& b, std::siz
   }
   return false;
 }
+
+// A hash of a route's (edge, lane), for a quick test before comparing names: equal lanes, equal
+// hashes. kNoLane past a route's end (equal to it only makes about_to_merge look).
+std::size_t lane_hash(const std::pair<std::string, int>& lane) {
+  return std::hash<std::string_view>{}(lane.first) * 31u + static_cast<std::size_t>(lane.second);
+}
+constexpr std::size_t kNoLane = 0;
 
 // On a lane at least `min_lane_width_m` wide: open water, where the open-water rules pair it.
 bool on_open_water_lane(const EncounterVessel& v, double min_lane_width_m) {
@@ -355,10 +365,29 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     return settings_.colreg_in_open_water &&
            on_open_water_lane(v, settings_.colreg.min_lane_width_m);
   };
+  // The lanes each route runs onto next (for about_to_merge over 2 edges), hashed: pairs without
+  // a common hash cannot merge, and most pairs are told so without comparing edge names.
+  std::vector<std::array<std::size_t, 2>> next_lanes(vessels.size());
+  for (std::size_t i = 0; i < vessels.size(); ++i) {
+    const auto& route = *vessels[i].route_edges;
+    for (std::size_t k = 0; k < 2; ++k) {
+      const std::size_t e = vessels[i].edge_index + 1 + k;
+      next_lanes[i][k] = e < route.size() ? lane_hash(route[e]) : kNoLane;
+    }
+  }
+  auto may_merge = [&](std::size_t i, std::size_t j) {
+    for (const std::size_t ha : next_lanes[i]) {
+      for (const std::size_t hb : next_lanes[j]) {
+        if (ha == hb) return true;
+      }
+    }
+    return false;
+  };
+  tracks_.start(vessels.size(), kSample_s, look_ahead_s);
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    const bool merge = about_to_merge(a, b, 2);
+    const bool merge = may_merge(i, j) && about_to_merge(a, b, 2);
     if (a.external || b.external || (!merge && !may_cross(i, j))) return;
     if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
     if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
@@ -375,12 +404,16 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     const double reach_m = (merge ? 0.5 * (a.type->length_m + b.type->length_m)
                                   : 0.5 * std::max(a.type->length_m, b.type->length_m)) +
                            std::max(a.type->beam_m, b.type->beam_m);
-    for (double t = 0.0; t <= look_ahead_s; t += kSample_s) {
-      const double along_a = a.along_m + va * t, along_b = b.along_m + vb * t;
-      if (along_a > a.path->length_m() || along_b > b.path->length_m()) return;
-      const auto [ax, ay] = a.path->point_at(along_a);
-      const auto [bx, by] = b.path->point_at(along_b);
-      if (std::hypot(ax - bx, ay - by) > reach_m) continue;
+    // Each vessel's samples found once a judgement (track_samples.h).
+    const std::size_t a_count = tracks_.count(i, *a.path, a.along_m, va);
+    const std::size_t b_count = tracks_.count(j, *b.path, b.along_m, vb);
+    for (std::size_t n = 0; n < tracks_.times_s().size(); ++n) {
+      if (n >= a_count || n >= b_count) return;  // past a route's end
+      const double t = tracks_.times_s()[n];
+      const auto& sa = tracks_.sample(i, n);
+      const auto& sb = tracks_.sample(j, n);
+      const double along_a = sa.along_m, along_b = sb.along_m;
+      if (farther_than(sa.x_m - sb.x_m, sa.y_m - sb.y_m, reach_m)) continue;
       // Only crossing courses and merges: meeting (reciprocal) is the head-on logic's, the
       // same way spacing's; lanes of the two directions side by side are no conflict.
       const double crossing_rad = std::abs(

@@ -20,6 +20,7 @@
 #include "traffic/open_water_manoeuvres.h"
 #include "traffic/overtaking.h"
 #include "traffic/restricted_visibility.h"
+#include "traffic/track_samples.h"
 #include "traffic/traffic_encounters.h"
 #include "traffic/vessel_spacing.h"
 #include "traffic/waterway_structures.h"
@@ -157,6 +158,7 @@ class TrafficBehaviours {
   // Pairs in an open-water encounter, kept with their roles until they draw apart.
   std::map<std::pair<std::string, std::string>, ColregEngagement> colreg_engaged_;
   OpenWaterManoeuvres manoeuvres_;  // course alterations and speeds, held between judgements
+  TrackSamples tracks_;             // give_way's predictions, kept for their buffers
   // Rebuilt at every step for every vessel: flat vectors sorted by id, not trees of nodes.
   std::vector<std::pair<std::string, std::string>> following_;  // (follower, leader), last step
   std::set<std::string> held_;                                  // by a structure, last step

@@ -1,6 +1,7 @@
 vw_add_test(traffic_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp overtaking_test.cpp
   pair_grid_test.cpp colreg_test.cpp course_alteration_test.cpp restricted_visibility_test.cpp
-  crossing_conflict_test.cpp head_on_windows_test.cpp
+  crossing_conflict_test.cpp head_on_windows_test.cpp track_samples_test.cpp
+  farther_than_test.cpp
   LIBS vw::traffic vw::pilot vw::vessel vw::core)
 
 # Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
