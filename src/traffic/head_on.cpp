@@ -18,10 +18,6 @@ std::pair<double, double> ahead_and_starboard_m(const SeenHull& a, const SeenHul
 
 }  // namespace
 
-double head_on_centres_m(double a_beam_m, double b_beam_m, const HeadOnSettings& s) {
-  return 0.5 * (a_beam_m + b_beam_m) + passing_clearance_m(a_beam_m, b_beam_m, s.margins);
-}
-
 bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull& a,
                 const SeenHull& b, const HeadOnSettings& s) {
   if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) > s.range_m) return false;

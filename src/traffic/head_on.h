@@ -14,7 +14,9 @@ struct HeadOnSettings {
 
 // The distance between the two centre lines abeam that both hulls need in a head-on encounter:
 // half of both beams and the passing clearance.
-double head_on_centres_m(double a_beam_m, double b_beam_m, const HeadOnSettings& s = {});
+inline double head_on_centres_m(double a_beam_m, double b_beam_m, const HeadOnSettings& s = {}) {
+  return 0.5 * (a_beam_m + b_beam_m) + passing_clearance_m(a_beam_m, b_beam_m, s.margins);
+}
 
 // What one vessel's encounter logic sees of another (or of itself).
 struct SeenHull {

@@ -5,10 +5,6 @@
 
 namespace vw::traffic {
 
-double passing_clearance_m(double own_beam_m, double other_beam_m, const OvertakingSettings& s) {
-  return std::max(own_beam_m, other_beam_m) + s.passing_margin_m;
-}
-
 double required_passing_width_m(double own_beam_m, double other_beam_m,
                                 const OvertakingSettings& s) {
   return own_beam_m + other_beam_m + passing_clearance_m(own_beam_m, other_beam_m, s) +

@@ -3,6 +3,7 @@
 // it does: the overtaker passes on the leader's port side (CEVNI 6.10, COLREG 13), the overtaken
 // vessel makes room to starboard only as far as needed. Offsets are from the lane's centre line,
 // positive to starboard (RoutePilot::set_track_offset_m).
+#include <algorithm>
 #include <optional>
 
 #include "pilot/route_path.h"
@@ -22,8 +23,11 @@ struct OvertakingSettings {
 };
 
 // Hull clearance the two keep abeam: more than the larger beam, the near-miss limit.
-double passing_clearance_m(double own_beam_m, double other_beam_m,
-                           const OvertakingSettings& s = {});
+// (Inline: the head-on search asks for it at every pair in range.)
+inline double passing_clearance_m(double own_beam_m, double other_beam_m,
+                                  const OvertakingSettings& s = {}) {
+  return std::max(own_beam_m, other_beam_m) + s.passing_margin_m;
+}
 
 // Lane width both hulls need abeam: both beams, the passing clearance and a bank margin each side.
 double required_passing_width_m(double own_beam_m, double other_beam_m,

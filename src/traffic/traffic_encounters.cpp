@@ -7,6 +7,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "traffic/farther_than.h"
 #include "vessel/hull_clearance.h"
 
 namespace vw::traffic {
@@ -135,7 +136,7 @@ void EncounterCounter::update(const std::vector<EncounterVessel>& vessels, doubl
     const auto& b = vessels[j];
     const double reach =
         0.5 * (a.type->length_m + b.type->length_m) + std::max(a.type->beam_m, b.type->beam_m);
-    if (std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m) > reach) return;
+    if (farther_than(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m, reach)) return;
     const double c = vessel::hull_clearance_m(*a.type, *a.state, *b.type, *b.state);
     min_clearance_m_ = std::min(min_clearance_m_, c);
     const auto pair = std::minmax(*a.id, *b.id);
