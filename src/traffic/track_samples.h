@@ -5,6 +5,8 @@
 // that need it (a pair asks each of its two vessels), instead of once per pair.
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "pilot/route_path.h"
@@ -16,21 +18,26 @@ class TrackSamples {
   struct Sample {
     double along_m, x_m, y_m;
   };
-  // A new judgement of `vessels` vessels; the times as the loop t = 0; t <= look_ahead_s;
-  // t += sample_s counts them.
-  void start(std::size_t vessels, double sample_s, double look_ahead_s) {
+  // A new judgement of `vessel_count` vessels; the times as the loop t = 0; t <= look_ahead_s;
+  // t += sample_interval_s counts them (a look-ahead that could never end is refused).
+  void start(std::size_t vessel_count, double sample_interval_s, double look_ahead_s) {
+    if (!(sample_interval_s > 0.0) || !(look_ahead_s / sample_interval_s < 1e6))
+      throw std::invalid_argument("track samples: look-ahead " + std::to_string(look_ahead_s) +
+                                  " s in steps of " + std::to_string(sample_interval_s) + " s");
     times_s_.clear();
-    for (double t = 0.0; t <= look_ahead_s; t += sample_s) times_s_.push_back(t);
-    first_.assign(vessels, kNone);
-    count_.resize(vessels);
+    for (double t = 0.0; t <= look_ahead_s; t += sample_interval_s) times_s_.push_back(t);
+    first_.assign(vessel_count, kNone);
+    count_.resize(vessel_count);
     samples_.clear();
   }
   const std::vector<double>& times_s() const { return times_s_; }
 
   // How many samples vessel i has before its route's end (along_m past the path's length),
-  // found the first time it is asked: at along_m on `path` now, sailing at speed_mps (the same
-  // each time it is asked).
-  std::size_t count(std::size_t i, const pilot::RoutePath& path, double along_m, double speed_mps) {
+  // found the first time it is asked in a judgement: at along_m on `path` now, sailing at
+  // speed_mps. A vessel's own values, the same whichever pair asks (later calls return the
+  // samples the first one found).
+  std::size_t samples_of(std::size_t i, const pilot::RoutePath& path, double along_m,
+                         double speed_mps) {
     if (first_[i] == kNone) {
       first_[i] = static_cast<std::uint32_t>(samples_.size());
       std::size_t n = 0;
@@ -44,7 +51,7 @@ class TrackSamples {
     }
     return count_[i];
   }
-  // Sample n (below count(i, ...)) of vessel i.
+  // Sample n (below samples_of(i, ...)) of vessel i.
   const Sample& sample(std::size_t i, std::size_t n) const { return samples_[first_[i] + n]; }
 
  private:

@@ -20,7 +20,8 @@ namespace {
 const SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
 constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
-constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
+constexpr double kGiveWayRange_m = 900.0;    // two vessels 120 s from a crossing at up to 5.3 m/s
+constexpr std::size_t kMergeEdgesAhead = 2;  // the give-way rule's merges: within two edges
 
 // True when the two routes run onto the same lane within their next `edges_ahead` edges but the
 // vessels are not on it yet: they are about to merge.
@@ -365,12 +366,12 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     return settings_.colreg_in_open_water &&
            on_open_water_lane(v, settings_.colreg.min_lane_width_m);
   };
-  // The lanes each route runs onto next (for about_to_merge over 2 edges), hashed: pairs without
+  // The lanes each route runs onto next (those about_to_merge looks at), hashed: pairs without
   // a common hash cannot merge, and most pairs are told so without comparing edge names.
-  std::vector<std::array<std::size_t, 2>> next_lanes(vessels.size());
+  std::vector<std::array<std::size_t, kMergeEdgesAhead>> next_lanes(vessels.size());
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     const auto& route = *vessels[i].route_edges;
-    for (std::size_t k = 0; k < 2; ++k) {
+    for (std::size_t k = 0; k < kMergeEdgesAhead; ++k) {
       const std::size_t e = vessels[i].edge_index + 1 + k;
       next_lanes[i][k] = e < route.size() ? lane_hash(route[e]) : kNoLane;
     }
@@ -387,7 +388,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
   for_each_pair_within(vessels, kGiveWayRange_m, [&](std::size_t i, std::size_t j) {
     const auto& a = vessels[i];
     const auto& b = vessels[j];
-    const bool merge = may_merge(i, j) && about_to_merge(a, b, 2);
+    const bool merge = may_merge(i, j) && about_to_merge(a, b, kMergeEdgesAhead);
     if (a.external || b.external || (!merge && !may_cross(i, j))) return;
     if ((leaders[i] && leaders[i]->index == j) || (leaders[j] && leaders[j]->index == i)) return;
     if ((*a.route_edges)[a.edge_index] == (*b.route_edges)[b.edge_index]) return;  // same lane
@@ -405,8 +406,8 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
                                   : 0.5 * std::max(a.type->length_m, b.type->length_m)) +
                            std::max(a.type->beam_m, b.type->beam_m);
     // Each vessel's samples found once a judgement (track_samples.h).
-    const std::size_t a_count = tracks_.count(i, *a.path, a.along_m, va);
-    const std::size_t b_count = tracks_.count(j, *b.path, b.along_m, vb);
+    const std::size_t a_count = tracks_.samples_of(i, *a.path, a.along_m, va);
+    const std::size_t b_count = tracks_.samples_of(j, *b.path, b.along_m, vb);
     for (std::size_t n = 0; n < tracks_.times_s().size(); ++n) {
       if (n >= a_count || n >= b_count) return;  // past a route's end
       const double t = tracks_.times_s()[n];

@@ -34,8 +34,10 @@ TEST(Angles, WrapTwoPiIsTheFmodFormBitForBit) {
                              std::nextafter(2.0 * kPi, 10.0),
                              -1e-300,
                              std::numeric_limits<double>::quiet_NaN(),
-                             std::numeric_limits<double>::infinity()};
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity()};
   for (int i = -20000; i <= 20000; ++i) angles.push_back(i * 0.000977 + 1e-7 * i * i);
+  for (int i = 1; i <= 20000; ++i) angles.push_back(-0.000977 * i);  // down to −19.5 rad
   for (const double a : angles) {
     const double got = wrap_two_pi(a), want = by_fmod(a);
     EXPECT_TRUE(std::memcmp(&got, &want, sizeof got) == 0) << a;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -64,10 +65,15 @@ TEST(HeadOnWindows, SurelyOffOnlyWhereTheProjectionIsAtLeastThatFarOff) {
 TEST(HeadOnWindows, ProjectionSegmentsAreTheOnesProjectSearches) {
   pilot::RoutePath path;
   path.append_lane("a", 0, 5.0, {{0, 0}, {0, 100}, {50, 300}, {50, 900}, {400, 1500}}, 50.0);
-  for (double along_m : {-10.0, 0.0, 99.0, 250.0, 1000.0, 3000.0}) {
+  // Segments start at along 0, 100, 306.2, 906.2: from the hint's segment on, every segment
+  // that starts within 400 m past max(from, the hint segment's start).
+  const std::vector<std::tuple<double, std::size_t, std::size_t>> expected{
+      {-10.0, 0, 3}, {0.0, 0, 3}, {99.0, 0, 3}, {250.0, 1, 3}, {1000.0, 3, 4}, {3000.0, 3, 4}};
+  for (const auto& [along_m, want_first, want_end] : expected) {
     const std::size_t hint = path.segment_index_at(along_m);
     const auto [first, end] = path.projection_segments(hint, along_m, 400.0);
-    ASSERT_LT(first, end);
+    EXPECT_EQ(first, want_first) << along_m;
+    EXPECT_EQ(end, want_end) << along_m;
     // Points near any segment of the range project onto it; past the range's end they do not.
     for (double x = -100.0; x <= 500.0; x += 25.0) {
       for (double y = -100.0; y <= 1600.0; y += 25.0) {

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <stdexcept>
 
 namespace {
 
@@ -23,7 +25,7 @@ TEST(TrackSamples, TheLoopsSamplesUntilTheRouteEnds) {
   const double alongs_m[] = {10.0, 333.3, 1200.0};
   for (std::size_t i : {2u, 0u, 1u}) {  // asked in any order, twice
     for (int ask = 0; ask < 2; ++ask) {
-      const std::size_t count = tracks.count(i, path, alongs_m[i], speeds_mps[i]);
+      const std::size_t count = tracks.samples_of(i, path, alongs_m[i], speeds_mps[i]);
       std::size_t want = 0;
       for (double t = 0.0; t <= 120.0; t += 5.0) {
         const double along_m = alongs_m[i] + speeds_mps[i] * t;
@@ -37,8 +39,20 @@ TEST(TrackSamples, TheLoopsSamplesUntilTheRouteEnds) {
       EXPECT_EQ(count, want);
     }
   }
-  EXPECT_EQ(tracks.count(0, path, alongs_m[0], speeds_mps[0]), 25u);  // 70 m in 120 s
-  EXPECT_LT(tracks.count(2, path, alongs_m[2], speeds_mps[2]), 25u);  // the route ends first
+  EXPECT_EQ(tracks.samples_of(0, path, alongs_m[0], speeds_mps[0]), 25u);  // 70 m in 120 s
+  EXPECT_LT(tracks.samples_of(2, path, alongs_m[2], speeds_mps[2]), 25u);  // the route ends first
+
+  // The next judgement finds them again: vessel 2 further back now has all 25.
+  tracks.start(3, 5.0, 120.0);
+  EXPECT_EQ(tracks.samples_of(2, path, 10.0, speeds_mps[2]), 25u);
+  EXPECT_TRUE(same_bits(tracks.sample(2, 1).along_m, 10.0 + speeds_mps[2] * 5.0));
+}
+
+TEST(TrackSamples, ALookAheadThatWouldNeverEndIsRefused) {
+  traffic::TrackSamples tracks;
+  EXPECT_THROW(tracks.start(1, 5.0, std::numeric_limits<double>::infinity()),
+               std::invalid_argument);
+  EXPECT_THROW(tracks.start(1, 0.0, 120.0), std::invalid_argument);
 }
 
 }  // namespace
