@@ -244,9 +244,9 @@ struct HandSet {
   std::vector<double> edge_lengths_m{40000.0};
   vessel::VesselState state;
 
-  HandSet(std::string id_, const std::string& type_name, double x_m, double y_m, double heading_deg,
-          double speed_mps)
-      : id(std::move(id_)), type(fleet_test::library_type(type_name)) {
+  HandSet(std::string vessel_id, const std::string& type_name, double x_m, double y_m,
+          double heading_deg, double speed_mps)
+      : id(std::move(vessel_id)), type(fleet_test::library_type(type_name)) {
     const double h = heading_deg * M_PI / 180.0;
     const double ex = std::sin(h), ey = std::cos(h);
     path.append_lane(
