@@ -157,8 +157,9 @@ async function main() {
       `the API's revolution at ${late.state.t_s} s is the pcap's (${radar.revolution} vs ${expectedRevolution})`);
     await page.evaluate((rd) => window.vwSensors.fitRadar(rd), radar);
     await waitFor(page, (k) => window.vwSensors.shownRevolution() === k, expectedRevolution, 30000).catch(() => {});
-    check(await page.evaluate(() => window.vwSensors.shownRevolution()) === expectedRevolution,
-      `the overlay shows revolution ${expectedRevolution}`);
+    const shown = await page.evaluate(() => window.vwSensors.shownRevolution());
+    check(shown === expectedRevolution,
+      `the overlay shows revolution ${expectedRevolution} (shows ${shown}; refused: ${refused.join(', ')})`);
     check(refused.length === 1, `a revolution's PNG was refused once (${refused.join(', ')})`);
     await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => resolve())));
     const seen = await page.evaluate(() => window.vwStation.lastState().vessels.map((v) => ({

@@ -11,6 +11,7 @@
 'use strict';
 
 const RECONNECT_MS = 2000;
+const FRAME_WAIT_MS = 1000;  // the longest a drawing waits for an animation frame (onScreen)
 const AMBER = [255, 200, 40];
 
 let canvas = null;
@@ -47,10 +48,18 @@ function drawPacked(packed, size) {
 }
 
 // When the drawing is on the screen: this worker's next animation frame (its canvas's frame is
-// committed with it), or now where workers have none.
+// committed with it), or now where workers have none. A page whose frames are held (hidden, or
+// a busy headless browser) still gets its report, after FRAME_WAIT_MS at the latest.
 function onScreen(done) {
-  if (typeof self.requestAnimationFrame === 'function') self.requestAnimationFrame(() => done());
-  else done();
+  if (typeof self.requestAnimationFrame !== 'function') return done();
+  let called = false;
+  const once = () => {
+    if (called) return;
+    called = true;
+    done();
+  };
+  self.requestAnimationFrame(once);
+  setTimeout(once, FRAME_WAIT_MS);
 }
 
 function report(header, opacity, stages) {

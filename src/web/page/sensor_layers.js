@@ -10,6 +10,7 @@
 (() => {
   const AIS_POLL_MS = 1000;
   const RADAR_POLL_MS = 250;  // plots, tracks and the rings (revolutions come over the socket)
+  const PNG_RETRY_MS = 3000;  // a replay's revolution not drawn by then is asked for again
   const RING_COUNT = 4;
 
   const stroke = (color, width, lineDash) => new ol.style.Stroke({ color, width, lineDash });
@@ -137,6 +138,7 @@
   let radarId = '';
   let shownRevolution = -1;
   let requestedRevolution = -1;
+  let requestedAtMs = 0;
   let ringsFor = '';
   const latenciesMs = [];  // revolution complete (server clock) → on the screen
   const stagesMs = [];     // the same, by stage: message ready, received, drawn, on the screen
@@ -299,9 +301,14 @@
           drawRings(radar);
           showProcessing(radar);
           if (replay) {
-            // A replay has no push: the revolution complete at the slider's time, by its URL.
-            if (radar.video && radar.revolution >= 0 && radar.revolution !== requestedRevolution) {
+            // A replay has no push: the revolution complete at the slider's time, by its URL;
+            // asked again when no answer drew it (one lost, or dropped for a newer question).
+            const unanswered = radar.revolution === requestedRevolution &&
+              shownRevolution !== requestedRevolution && Date.now() - requestedAtMs > PNG_RETRY_MS;
+            if (radar.video && radar.revolution >= 0 &&
+                (radar.revolution !== requestedRevolution || unanswered)) {
               requestedRevolution = radar.revolution;
+              requestedAtMs = Date.now();
               videoWorker.postMessage({
                 png: `/api/radar/${encodeURIComponent(radar.id)}/video.png?revolution=${radar.revolution}`,
                 radar,
