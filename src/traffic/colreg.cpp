@@ -62,11 +62,28 @@ double safe_passing_distance_m(const SeenHull& a, double a_route_course_rad, con
                   safe_passing_distance_m(a_on_route, b_on_route, s));
 }
 
-ComingUp coming_up_from_abaft(const SeenHull& a, const SeenHull& b, const ColregSettings& s) {
+namespace {
+
+// coming_up_from_abaft from the two relative bearings (of a as b sees it, of b as a sees it).
+ComingUp coming_up_by_bearings(double bearing_of_a_rad, double bearing_of_b_rad,
+                               const ColregSettings& s) {
   const double abaft = M_PI / 2.0 + core::deg_to_rad(s.abaft_beam_deg);
-  if (std::abs(relative_bearing_rad(b, a)) > abaft) return ComingUp::a;  // abaft b's beam
-  if (std::abs(relative_bearing_rad(a, b)) > abaft) return ComingUp::b;
+  if (std::abs(bearing_of_a_rad) > abaft) return ComingUp::a;  // abaft b's beam
+  if (std::abs(bearing_of_b_rad) > abaft) return ComingUp::b;
   return ComingUp::neither;
+}
+
+// Rule 13: overtaking, the one coming up keeps out of the way.
+void set_overtaking(ColregEncounter& e, ComingUp coming_up) {
+  e.situation = Situation::overtaking;
+  e.a_gives_way = coming_up == ComingUp::a;
+  e.b_gives_way = !e.a_gives_way;
+}
+
+}  // namespace
+
+ComingUp coming_up_from_abaft(const SeenHull& a, const SeenHull& b, const ColregSettings& s) {
+  return coming_up_by_bearings(relative_bearing_rad(b, a), relative_bearing_rad(a, b), s);
 }
 
 ColregEncounter rejudged_engagement(const ColregEncounter& engaged, const SeenHull& a,
@@ -74,10 +91,7 @@ ColregEncounter rejudged_engagement(const ColregEncounter& engaged, const SeenHu
   ColregEncounter e = engaged;
   if (e.situation != Situation::crossing || e.cpa.time_s <= 0.0) return e;
   const ComingUp coming_up = coming_up_from_abaft(a, b, s);
-  if (coming_up == ComingUp::neither) return e;
-  e.situation = Situation::overtaking;
-  e.a_gives_way = coming_up == ComingUp::a;
-  e.b_gives_way = !e.a_gives_way;
+  if (coming_up != ComingUp::neither) set_overtaking(e, coming_up);
   return e;
 }
 
@@ -93,14 +107,12 @@ ColregEncounter judge_encounter(const SeenHull& a, const SeenHull& b, const Colr
   const double bearing_of_a = relative_bearing_rad(b, a);
   const double reciprocal = std::abs(core::wrap_pi(a.heading_rad - b.heading_rad - M_PI));
   const double within = core::deg_to_rad(s.head_on_within_deg);
-  const ComingUp coming_up = coming_up_from_abaft(a, b, s);
+  const ComingUp coming_up = coming_up_by_bearings(bearing_of_a, bearing_of_b, s);
   if (reciprocal < within && std::abs(bearing_of_b) < within && std::abs(bearing_of_a) < within) {
     e.situation = Situation::head_on;
     e.a_gives_way = e.b_gives_way = true;
   } else if (coming_up != ComingUp::neither) {
-    e.situation = Situation::overtaking;
-    e.a_gives_way = coming_up == ComingUp::a;
-    e.b_gives_way = !e.a_gives_way;
+    set_overtaking(e, coming_up);
   } else {
     e.situation = Situation::crossing;
     // The one with the other on its starboard side; b exactly ahead: a has it to starboard.
