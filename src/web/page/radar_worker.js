@@ -6,8 +6,7 @@
 // replay's revolution is a PNG fetched by its URL. After each drawing the main thread gets the header, the opacities (what the
 // overlay shows, for its queries) and the times by stage.
 //   from the page: {canvas} once; {watch: URL} (null: none); {png: URL, radar} (a replay's)
-//   to the page:   {header} as a revolution comes; {drawn: header, opacity, stages}; {closed};
-//                  {pngFailed: {id, revolution}} when a replay's PNG could not be had
+//   to the page:   {header} as a revolution comes; {drawn: header, opacity, stages}; {closed}
 'use strict';
 
 const RECONNECT_MS = 2000;
@@ -131,11 +130,6 @@ self.onmessage = (m) => {
     if (canvas) canvas.width = canvas.width;  // cleared
     if (q.watch) socket = watch(q.watch);
   }
-  if (q.png) {
-    // Refused, cut short or not a PNG: the main thread asks again at its next poll (a server
-    // that has gone is asked in vain).
-    showPng(q.png, q.radar).catch(() => {
-      self.postMessage({ pngFailed: { id: q.radar.id, revolution: q.radar.revolution } });
-    });
-  }
+  // Refused, cut short or not a PNG: never drawn, so the main thread asks again (PNG_RETRY_MS).
+  if (q.png) showPng(q.png, q.radar).catch(() => { /* asked again, or the server has gone */ });
 };

@@ -261,9 +261,6 @@
   videoWorker.onmessage = (m) => {
     const q = m.data;
     if (q.header && q.header.id === radarId) placeVideo(q.header);
-    if (q.pngFailed && q.pngFailed.id === radarId && q.pngFailed.revolution === requestedRevolution) {
-      requestedRevolution = -1;  // asked again at the next poll
-    }
     if (q.drawn && q.drawn.id === radarId) {
       shownVideo = { header: q.drawn, opacity: q.opacity };
       shownRevolution = q.drawn.revolution;
@@ -302,7 +299,7 @@
           showProcessing(radar);
           if (replay) {
             // A replay has no push: the revolution complete at the slider's time, by its URL;
-            // asked again when no answer drew it (one lost, or dropped for a newer question).
+            // asked again when no answer drew it (refused, lost, or dropped for a newer question).
             const unanswered = radar.revolution === requestedRevolution &&
               shownRevolution !== requestedRevolution && Date.now() - requestedAtMs > PNG_RETRY_MS;
             if (radar.video && radar.revolution >= 0 &&
