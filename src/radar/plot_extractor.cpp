@@ -65,12 +65,6 @@ void PlotExtractor::absorb(Cluster& into, Cluster& from, std::uint64_t spoke) {
 
 void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
                               std::vector<RadarPlot>& out, std::span<const CellRun> blanked) {
-  // Clusters that the previous spoke did not extend are finished.
-  for (Cluster& c : clusters_) {
-    if (c.open && c.last_spoke + 1 < spoke) close(c, out);
-  }
-  std::erase_if(clusters_, [](const Cluster& c) { return !c.open; });
-
   detections_.clear();
   cfar_.detect(counts, p_.range_cells, detections_, blanked);
   detected_cells_ += detections_.size();
@@ -85,20 +79,32 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
     r.weighted_cell += static_cast<double>(d.power) * d.cell;
     r.peak.add(d.ratio);
   }
-  const double spoke_centre = static_cast<double>(spoke) + 0.5;
-  // Spokes in order (the usual case): every open cluster was extended by the previous spoke.
-  // Then a run touches the clusters whose cells on the previous spoke overlap it, or what
-  // absorbed them earlier on this spoke; found by a sweep over those intervals sorted by their
-  // start, as runs come in ascending cells (an interval that ended before a run cannot touch a
-  // later one). A merged cluster's joined interval touches a later run only where one of its
-  // parts does: the run that joined them covered the gap between them.
+  // One pass over the clusters: those the previous spoke did not extend are finished (closed in
+  // their order), the others kept in theirs. Spokes in order (the usual case): every cluster
+  // kept was extended by the previous spoke. Then a run touches the clusters whose cells on the
+  // previous spoke overlap it, or what absorbed them earlier on this spoke; found by a sweep
+  // over those intervals sorted by their start, as runs come in ascending cells (an interval
+  // that ended before a run cannot touch a later one). A merged cluster's joined interval
+  // touches a later run only where one of its parts does: the run that joined them covered the
+  // gap between them.
   bool in_order = true;
-  for (const Cluster& c : clusters_) in_order = in_order && c.last_spoke + 1 == spoke;
   previous_.clear();
-  for (std::size_t k = 0; k < clusters_.size() && in_order; ++k) {
-    const Cluster& c = clusters_[k];
-    if (c.last_hi >= c.last_lo) previous_.push_back({c.last_lo, c.last_hi, k});
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < clusters_.size(); ++k) {
+    Cluster& c = clusters_[k];
+    if (!c.open) continue;
+    if (c.last_spoke + 1 < spoke) {
+      close(c, out);
+      continue;
+    }
+    in_order = in_order && c.last_spoke + 1 == spoke;
+    if (c.last_hi >= c.last_lo) previous_.push_back({c.last_lo, c.last_hi, kept});
+    if (kept != k) clusters_[kept] = c;
+    ++kept;
   }
+  clusters_.resize(kept);
+  if (!in_order) previous_.clear();
+  const double spoke_centre = static_cast<double>(spoke) + 0.5;
   std::sort(previous_.begin(), previous_.end(),
             [](const Interval& a, const Interval& b) { return a.lo < b.lo; });
   absorbed_into_.resize(clusters_.size());
@@ -116,8 +122,10 @@ void PlotExtractor::add_spoke(std::uint64_t spoke, const std::uint8_t* counts,
         active_.push_back(next_interval++);
       std::erase_if(active_, [&](std::size_t a) { return previous_[a].hi < r.lo; });
       for (const std::size_t a : active_) touching_.push_back(survivor(previous_[a].cluster));
-      std::sort(touching_.begin(), touching_.end());
-      touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
+      if (touching_.size() > 1) {
+        std::sort(touching_.begin(), touching_.end());
+        touching_.erase(std::unique(touching_.begin(), touching_.end()), touching_.end());
+      }
     } else {
       for (std::size_t k = 0; k < clusters_.size(); ++k) {
         const Cluster& c = clusters_[k];
@@ -183,6 +191,11 @@ void PlotExtractor::flush(std::vector<RadarPlot>& out) {
 
 void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
   c.open = false;
+  // Most clusters are a noise spike or two: dropped by their size before any plot is made.
+  if (c.cells < config_.cluster.min_cells || c.cells > config_.cluster.max_cells) {
+    ++dropped_clusters_;
+    return;
+  }
   const double cell_m = p_.cell_size_m();
   const double spoke_rad = 2.0 * core::kPi / p_.azimuths;
   RadarPlot plot;
@@ -195,8 +208,7 @@ void PlotExtractor::close(Cluster& c, std::vector<RadarPlot>& out) {
   plot.range_extent_m = (c.cell_hi - c.cell_lo + 1) * cell_m;
   plot.azimuth_extent_rad = static_cast<double>(c.last_spoke - c.first_spoke + 1) * spoke_rad;
   const double across_m = plot.range_m * plot.azimuth_extent_rad;
-  if (c.cells < config_.cluster.min_cells || c.cells > config_.cluster.max_cells ||
-      plot.azimuth_extent_rad < config_.cluster.min_beam_fraction * p_.horizontal_beam_rad() ||
+  if (plot.azimuth_extent_rad < config_.cluster.min_beam_fraction * p_.horizontal_beam_rad() ||
       plot.range_m < config_.cluster.min_range_m ||
       plot.range_extent_m > config_.cluster.max_extent_m ||
       across_m > config_.cluster.max_extent_m + plot.range_m * p_.horizontal_beam_rad()) {
