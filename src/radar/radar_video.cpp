@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <span>
 #include <tuple>
 
 #include "core/angles.h"
@@ -1094,7 +1095,10 @@ struct RadarVideo::RenderFrame {
   std::vector<std::uint32_t> part_hits;    // sub-rays that see each vessel part (vessel·2 + part)
   std::vector<std::uint8_t> vessel_spoke;  // spokes a vessel's bounding circle reaches into
   std::size_t next_ray;                    // next of the traced vessel rays
-  std::vector<RayHit> hits, ghost_hits;
+  // The current sub-ray's vessel hits, read where trace_vessel_rays left them: a buffer passed
+  // along instead would leave most rays' lists without room and allocate them again.
+  std::span<const RayHit> hits;
+  std::vector<RayHit> ghost_hits;
   std::vector<std::uint32_t> seen;
   float side_peak;
   std::int64_t group_phase, side_phase;
@@ -1309,8 +1313,7 @@ inline void RadarVideo::collect_vessel_hits(RenderFrame& f, std::uint32_t w) {
   for (int j = 0; j < n_sub; ++j) {
     const double dx = m.directions->ray_dx[static_cast<std::size_t>(s) * n_sub + j],
                  dy = m.directions->ray_dy[static_cast<std::size_t>(s) * n_sub + j];
-    f.hits.clear();
-    if (traced) f.hits.swap(m.ray_hits[f.next_ray++]);
+    f.hits = traced ? std::span<const RayHit>(m.ray_hits[f.next_ray++]) : std::span<const RayHit>();
     visible_vessel_parts(f, s, w, j, dx, dy);
     if (mirrored) add_ghost(f, s, w, dx, dy);
   }
