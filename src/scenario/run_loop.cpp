@@ -316,9 +316,14 @@ void RunLoop::admit_departures() {
   if (!sumo_stepped_) return;
   for (const auto& id : backend_.arrived_ids()) {
     if (helm_gate_) helm_gate_->vessel_left(id);
-    if (vessels_.erase(id)) warnings_.add("vessel " + id + " was ended by SUMO, not by its pilot");
+    if (vessels_.erase(id)) {
+      warnings_.add("vessel " + id + " was ended by SUMO, not by its pilot");
+      ahead_.ready = false;  // decided for a fleet that no longer is
+    }
   }
-  for (const auto& id : backend_.departed_ids()) {
+  const auto departed = backend_.departed_ids();
+  if (!departed.empty()) ahead_.ready = false;
+  for (const auto& id : departed) {
     try {
       admit(id);
     } catch (const coupling::BackendError& e) {
@@ -479,31 +484,79 @@ void RunLoop::choose_helms() {
 }
 
 // Keep distance to the vessel ahead, overtake, keep to starboard, wait at locks and bridges;
-// count near misses and collisions.
+// count near misses and collisions. The worker may have decided them already (decide_ahead): for
+// the same vessels at the same time on the same state the decisions are the same, bit for bit.
 void RunLoop::decide_traffic(double t_s) {
-  const auto t0 = Clock::now();
+  const bool take_ahead = ahead_.ready && ahead_.t_s == t_s && ahead_.vessels == order_;
+  ahead_.ready = false;
+  std::vector<traffic::TrafficOrder> traffic;
+  double traffic_s = 0.0;
+  if (take_ahead) {
+    std::swap(behaviours_, ahead_.behaviours);
+    std::swap(encounters_, ahead_.encounters);
+    traffic.swap(ahead_.orders);
+    traffic_s = ahead_.took_s;
+    ++summary_.timing.traffic_steps_ahead;
+  } else {
+    const auto t0 = Clock::now();
+    traffic = decide_traffic_with(behaviours_, encounters_, order_, t_s);
+    traffic_s = seconds_since(t0);
+  }
+  for (std::size_t i = 0; i < order_.size(); ++i) {
+    order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
+    order_[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
+  }
+  summary_.timing.vessels_s += traffic_s;
+  summary_.timing.traffic_s += traffic_s;
+  summary_.timing.vessel_steps += static_cast<long>(order_.size());
+}
+
+std::vector<traffic::TrafficOrder> RunLoop::decide_traffic_with(
+    traffic::TrafficBehaviours& behaviours, traffic::EncounterCounter& encounters,
+    const std::vector<Vessel*>& vessels, double t_s) const {
   std::vector<traffic::EncounterVessel> seen;
-  seen.reserve(order_.size());
-  for (Vessel* v : order_) {
+  seen.reserve(vessels.size());
+  for (Vessel* v : vessels) {
     const std::size_t e = v->last.edge_index;
     seen.push_back({&v->id, v->type.get(), &v->state, &v->route_edges, &v->edge_lengths_m, e,
                     v->last.along_m - v->path.edges()[e].start_m, &v->path, v->last.along_m,
                     v->last.cross_track_m, v->client_helm.external()});
   }
-  encounters_.update(seen, t_s, [this](const std::string& a, const std::string& b) {
-    return behaviours_.explain(a, b);
+  encounters.update(seen, t_s, [&behaviours](const std::string& a, const std::string& b) {
+    return behaviours.explain(a, b);
   });
-  behaviours_.set_visibility_m(environment_.visibility ? environment_.visibility->at(t_s)
-                                                       : world::kUnlimitedVisibility_m);
-  const auto traffic = behaviours_.decide(seen, t_s, model_dt_s_);
-  for (std::size_t i = 0; i < order_.size(); ++i) {
-    order_[i]->pilot.limit_speed(traffic[i].speed_cap_mps);
-    order_[i]->pilot.set_track_offset_m(traffic[i].track_offset_m);
+  behaviours.set_visibility_m(environment_.visibility ? environment_.visibility->at(t_s)
+                                                      : world::kUnlimitedVisibility_m);
+  return behaviours.decide(seen, t_s, model_dt_s_);
+}
+
+// Between the worker's models and the next step's decisions only SUMO's departures and ends
+// (admit_departures then drops what was decided ahead) and client orders (TraCI, the web
+// station: client helms, added events) change what the decisions read; runs with clients decide
+// on the main thread.
+bool RunLoop::may_decide_ahead() const { return !options_.web_station && !scenario_.traci.enabled; }
+
+// On the worker, after the models and outputs of t: the decisions at the next step's time for
+// the vessels still under way, on copies of the behaviours' and the counter's state. A failure
+// is left to the main thread, which decides again and reports it where it always did.
+void RunLoop::decide_ahead(double t_s) {
+  const auto t0 = Clock::now();
+  ahead_.vessels.clear();
+  for (std::size_t i = 0; i < order_.size(); ++i)
+    if (under_way_[i]) ahead_.vessels.push_back(order_[i]);
+  // step_sumo's time of the next step: SUMO's milliseconds, as SUMO's own clock or between its
+  // steps (a different time is found by decide_traffic, which then decides again).
+  ahead_.t_s = std::round((t_s + model_dt_s_) * 1000.0) / 1000.0;
+  try {
+    ahead_.behaviours = behaviours_;
+    ahead_.encounters = encounters_;
+    ahead_.orders =
+        decide_traffic_with(ahead_.behaviours, ahead_.encounters, ahead_.vessels, ahead_.t_s);
+    ahead_.ready = true;
+  } catch (const std::exception&) {
+    ahead_.ready = false;
   }
-  const double traffic_s = seconds_since(t0);
-  summary_.timing.vessels_s += traffic_s;
-  summary_.timing.traffic_s += traffic_s;
-  summary_.timing.vessel_steps += static_cast<long>(order_.size());
+  ahead_.took_s = seconds_since(t0);
 }
 
 // 5. Pilots and models vessel by vessel in id order, and the outputs of t. From
@@ -514,10 +567,13 @@ bool RunLoop::step_vessels(double t_s) {
   under_way_.assign(order_.size(), 1);
   stepped_.store(0, std::memory_order_relaxed);
   const bool on_worker = order_.size() >= options_.parallel_min_vessels;
+  ahead_.ready = false;
   if (on_worker) {
-    worker_.start([this, t_s] {
+    const bool ahead = may_decide_ahead();
+    worker_.start([this, t_s, ahead] {
       run_models(t_s);
       write_outputs(t_s);
+      if (ahead) decide_ahead(t_s);
     });
   } else {
     write_outputs(t_s);

@@ -89,6 +89,13 @@ class RunLoop {
   void exchange_client_orders(double t_s);
   void choose_helms();
   void decide_traffic(double t_s);
+  // The traffic decisions for `vessels` at t with the given behaviours' and counter's state.
+  std::vector<traffic::TrafficOrder> decide_traffic_with(traffic::TrafficBehaviours& behaviours,
+                                                         traffic::EncounterCounter& encounters,
+                                                         const std::vector<Vessel*>& vessels,
+                                                         double t_s) const;
+  bool may_decide_ahead() const;
+  void decide_ahead(double t_s);       // on the worker, while SUMO steps
   bool step_vessels(double t_s);       // 5. pilots, models and outputs (maybe on the worker)
   void hand_over_to_sumo(double t_s);  // 6. new positions into SUMO, arrivals out
   void settle_step();                  //    the worker's results: warnings, arrivals, times
@@ -164,6 +171,23 @@ class RunLoop {
   std::vector<std::string> finished_;        // erased once the worker no longer reads them
   std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
   StepWorker worker_;
+
+  // The next step's traffic decisions, taken on the worker after its models, while the main
+  // thread hands over and SUMO steps: the decisions read only the vessels' states and routes,
+  // which nothing changes between the models and the next step unless SUMO adds or ends a
+  // vessel. They are taken on copies of the behaviours' and the counter's state, which
+  // decide_traffic takes up only when the next step has the same vessels and time; otherwise it
+  // decides on the main thread as before (docs/performance.md, "The traffic decisions ahead").
+  struct DecisionsAhead {
+    traffic::TrafficBehaviours behaviours;  // behaviours_ after the decisions
+    traffic::EncounterCounter encounters;   // encounters_ after them
+    std::vector<traffic::TrafficOrder> orders;
+    std::vector<Vessel*> vessels;  // the vessels still under way, in id order
+    double t_s = 0.0;              // the next step's time
+    double took_s = 0.0;
+    bool ready = false;  // written by the worker, read once it was waited for
+  };
+  DecisionsAhead ahead_;
   double next_truth_t_s_ = 0.0;
   double output_s_ = 0.0;   // written by whichever thread runs write_outputs
   double vessels_s_ = 0.0;  // written by whichever thread runs the models

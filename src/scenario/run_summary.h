@@ -51,6 +51,7 @@ struct StepTiming {
   long vessel_steps = 0;
   long hand_overs = 0;  // moveToXY or moveTo calls; the other vessel-steps SUMO carried itself
   long hand_overs_along_lane = 0;  // of them, onto a named lane by moveTo (no route search)
+  long traffic_steps_ahead = 0;    // steps whose traffic decisions the worker took ahead
   long sumo_steps = 0;  // SUMO's own steps: one per model step, or fewer (time.sumo_step_s)
 };
 

@@ -318,11 +318,13 @@ int main(int argc, char** argv) {
           100.0 * r.timing.vessels_s / total, median(figures[h].vwsim_wall), median(sumo_wall),
           median(sumo_sim), median(figures[h].ratios), sim_s / loop_s,
           sim_s / median(figures[h].vwsim_wall), sim_s / median(sumo_wall));
-      // The two parts of pilot+model: the serial traffic decisions (main thread) and the pilots
-      // and models (the worker, beside the hand-over).
-      std::printf("%8ld %-9s of pilot+model: traffic %.2f us, pilots and models %.2f us\n",
-                  r.max_under_way, h == 0 ? "every" : "tolerance", us * r.timing.traffic_s,
-                  us * (r.timing.vessels_s - r.timing.traffic_s));
+      // The two parts of pilot+model: the serial traffic decisions (main thread, or the worker
+      // when it decided them ahead) and the pilots and models (the worker, beside the hand-over).
+      std::printf(
+          "%8ld %-9s of pilot+model: traffic %.2f us (%ld of %ld steps decided ahead on the "
+          "worker), pilots and models %.2f us\n",
+          r.max_under_way, h == 0 ? "every" : "tolerance", us * r.timing.traffic_s,
+          r.timing.traffic_steps_ahead, r.steps, us * (r.timing.vessels_s - r.timing.traffic_s));
     }
     // In-process: the peak covers SUMO (libsumo) and vwsim together, and the runs of the smaller
     // counts before: run one count alone for its own figure. (Plain sumo's peak is not taken
