@@ -170,12 +170,11 @@ class RunLoop {
   std::atomic<std::size_t> stepped_{0};      // vessels of order_ the models are done with
   std::vector<std::string> finished_;        // erased once the worker no longer reads them
   std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
-  StepWorker worker_;
 
   // The next step's traffic decisions, taken on the worker after its models, while the main
-  // thread hands over and SUMO steps: the decisions read only the vessels' states and routes,
-  // which nothing changes between the models and the next step unless SUMO adds or ends a
-  // vessel. They are taken on copies of the behaviours' and the counter's state, which
+  // thread hands over and SUMO steps: the decisions read only the vessels' states, routes and
+  // client helms, which nothing changes between the models and the next step unless SUMO adds or
+  // ends a vessel. They are taken on copies of the behaviours' and the counter's state, which
   // decide_traffic takes up only when the next step has the same vessels and time; otherwise it
   // decides on the main thread as before (docs/performance.md, "The traffic decisions ahead").
   struct DecisionsAhead {
@@ -188,6 +187,7 @@ class RunLoop {
     bool ready = false;  // written by the worker, read once it was waited for
   };
   DecisionsAhead ahead_;
+  StepWorker worker_;  // declared after ahead_, which its jobs fill: joined before it goes
   double next_truth_t_s_ = 0.0;
   double output_s_ = 0.0;   // written by whichever thread runs write_outputs
   double vessels_s_ = 0.0;  // written by whichever thread runs the models
