@@ -172,11 +172,12 @@ class RunLoop {
   std::vector<std::string> model_warnings_;  // from the worker, reported in vessel order
 
   // The next step's traffic decisions, taken on the worker after its models, while the main
-  // thread hands over and SUMO steps: the decisions read only the vessels' states, routes and
-  // client helms, which nothing changes between the models and the next step unless SUMO adds or
-  // ends a vessel. They are taken on copies of the behaviours' and the counter's state, which
-  // decide_traffic takes up only when the next step has the same vessels and time; otherwise it
-  // decides on the main thread as before (docs/performance.md, "The traffic decisions ahead").
+  // thread hands over and SUMO steps: the decisions read only the vessels' states, pilot
+  // outputs, routes and client helms and the visibility at t, which nothing changes between the
+  // models and the next step unless SUMO adds or ends a vessel or a client gives orders. They are
+  // taken on copies of the behaviours' and the counter's state, which decide_traffic takes up only
+  // when the next step has the same vessels and time; otherwise it decides on the main thread as
+  // before (docs/performance.md, "The traffic decisions ahead").
   struct DecisionsAhead {
     traffic::TrafficBehaviours behaviours;  // behaviours_ after the decisions
     traffic::EncounterCounter encounters;   // encounters_ after them

@@ -37,7 +37,17 @@ add_test(NAME vwsim_threads_identical_ais
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_threads_identical.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/threads_ais
           ${PROJECT_SOURCE_DIR}/scenarios/ais_demo.json 600)
+# Locks and bridges, and open-water COLREG (the traffic decisions the worker takes ahead).
+add_test(NAME vwsim_threads_identical_structures
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_threads_identical.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/threads_structures
+          ${PROJECT_SOURCE_DIR}/scenarios/structures_demo.json 600)
+add_test(NAME vwsim_threads_identical_bay
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_threads_identical.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/threads_bay
+          ${PROJECT_SOURCE_DIR}/scenarios/bay_dense.json 600)
 set_tests_properties(vwsim_threads_identical_default vwsim_threads_identical_ais
+  vwsim_threads_identical_structures vwsim_threads_identical_bay
   PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}")
 
 # End to end (issue 6, "done when"): scenarios/ownship_coastal.json on the Chesapeake chart net,
