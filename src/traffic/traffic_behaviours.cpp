@@ -11,6 +11,7 @@
 #include "traffic/crossing_conflict.h"
 #include "traffic/farther_than.h"
 #include "traffic/head_on_windows.h"
+#include "traffic/merge_order.h"
 
 namespace vw::traffic {
 namespace {
@@ -20,8 +21,10 @@ namespace {
 const SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
 constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
-constexpr double kGiveWayRange_m = 900.0;    // two vessels 120 s from a crossing at up to 5.3 m/s
-constexpr std::size_t kMergeEdgesAhead = 2;  // the give-way rule's merges: within two edges
+constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
+constexpr std::size_t kMergeEdgesAhead = 2;
+constexpr double kSteerageSpeed_mps = 1.0;  // below, set and drift count in keeping distance  //
+                                            // the give-way rule's merges: within two edges
 
 // True when the two routes run onto the same lane within their next `edges_ahead` edges but the
 // vessels are not on it yet: they are about to merge.
@@ -160,6 +163,7 @@ std::string TrafficBehaviours::explain(const std::string& a, const std::string& 
   if (head_on_.count(pair)) return "head_on";
   if (in_a_pass_together(a, b)) return "overtaking";
   if (give_way_pairs_.count(pair)) return "crossing_give_way";
+  if (merges_.count(pair)) return "merging";
   const auto colreg = colreg_pairs_.find(pair);
   if (colreg != colreg_pairs_.end()) {
     return std::string(restricted_ ? "restricted_visibility_" : "colreg_") +
@@ -263,9 +267,14 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
       const auto& leader = vessels[l->second];
       const auto ahead_m = along_offset_m(own, leader);  // the leader's midships ahead of own
       const double hulls_m = 0.5 * (own.type->length_m + leader.type->length_m);
+      // The leader slows into a queue (for a merge or a crossing ahead) before the overtaker
+      // has come up alongside: it drops back and follows.
+      const bool leader_queues =
+          ahead_m && *ahead_m > hulls_m && leader.state->speed_mps < s.min_leader_speed_mps;
       aborted = !ahead_m || busy[o->second] || busy[l->second] || own.external || leader.external ||
                 t_s > it->second.until_s ||
-                *ahead_m - hulls_m > 1.5 * s.start_time_gap_s * free_speed_mps(own);
+                *ahead_m - hulls_m > 1.5 * s.start_time_gap_s * free_speed_mps(own) ||
+                leader_queues;
       done = !aborted && -*ahead_m - hulls_m >= s.gap_ahead_lengths * own.type->length_m;
       if (!aborted && !done) {
         orders[o->second].track_offset_m = it->second.offsets.overtaker_m;
@@ -279,12 +288,19 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
     if (done) ++counters_.overtakings_completed;
     it = aborted || done ? overtaking_.erase(it) : std::next(it);
   }
+  // Nor while either is to let another vessel take a merge first: it is about to slow down.
+  std::vector<char> yielding_at_merge(vessels.size(), 0);
+  for (const auto& [pair, e] : merges_) {
+    const auto f = index.find(e.first_leads ? pair.second : pair.first);
+    if (f != index.end()) yielding_at_merge[f->second] = 1;
+  }
   for (std::size_t i = 0; i < vessels.size(); ++i) {
     if (!leaders[i]) continue;
     const std::size_t j = leaders[i]->index;
     const auto& own = vessels[i];
     const auto& leader = vessels[j];
     if (busy[i] || busy[j] || own.external || leader.external) continue;
+    if (yielding_at_merge[i] || yielding_at_merge[j]) continue;
     if (leader.state->speed_mps < s.min_leader_speed_mps) continue;  // a queue, not a slow vessel
     OvertakingCase c;
     c.clearance_m = leaders[i]->clearance_m;
@@ -340,6 +356,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
       slowed[i] = true;
     }
     hold_short_at_crossings(vessels, index, orders, slowed);
+    keep_order_at_merges(vessels, index, orders, slowed);
     counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
     return;
   }
@@ -399,6 +416,8 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     // prediction below is left for merges, for paths that come close without crossing, and for
     // open water, where the COLREG rules say who gives way and the tracks are only a guide.
     if (!merge && !(in_open_water(a) && in_open_water(b)) && judge_crossing(a, b)) return;
+    // Routes running onto the same lane: one takes it after the other (judge_merge).
+    if (merge && judge_merge(a, b)) return;
     const double va = std::max(free_speed_mps(a), 0.5), vb = std::max(free_speed_mps(b), 0.5);
     // Hulls converging at a shallow angle (a merge) touch end to end, crossing ones about
     // midships: at a merge the reach is both half lengths.
@@ -469,6 +488,7 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
     it = crossings_judged_.count(it->first) ? std::next(it) : crossings_.erase(it);
   crossings_judged_.clear();
   hold_short_at_crossings(vessels, index, orders, slowed);
+  keep_order_at_merges(vessels, index, orders, slowed);
   counters_.give_way_steps += std::count(slowed.begin(), slowed.end(), true);
 }
 
@@ -477,6 +497,7 @@ namespace {
 constexpr double kMinCrossingDeg = 30.0;
 constexpr double kOverlapSlack_s = 10.0;  // times in the zone closer than this count as overlap
 constexpr double kStoppingSafety = 1.2;   // the stopping distance times this fits before the zone
+constexpr double kMaxConvergence_m = 400.0;  // paths converging longer than this: parallel lanes
 
 HullAlong hull_along(const EncounterVessel& v) {
   return {v.along_m, v.type->length_m, v.type->beam_m};
@@ -613,6 +634,92 @@ void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVesse
     orders[y].speed_cap_mps = std::min(orders[y].speed_cap_mps, cap_mps);
     slowed[y] = true;
     give_way_pairs_.insert(std::minmax(*yielder.id, *vessels[o].id));
+  }
+}
+
+bool TrafficBehaviours::judge_merge(const EncounterVessel& a, const EncounterVessel& b) {
+  const auto pair = std::minmax(*a.id, *b.id);
+  if (merges_.count(pair)) return true;  // the order stays
+  const auto m = next_merge(a, b, kMergeEdgesAhead);
+  if (!m) return false;
+  const double width_m = 0.5 * (a.type->beam_m + b.type->beam_m) + crossing_margin_m(a, b);
+  const double converging_m =
+      convergence_m(*a.path, m->a_along_m, *b.path, m->b_along_m, width_m, kMaxConvergence_m);
+  auto bow_to_merge_m = [](const EncounterVessel& v, double merge_m) {
+    return merge_m - (v.along_m + 0.5 * v.type->length_m);
+  };
+  const double a_bow_m = bow_to_merge_m(a, m->a_along_m), b_bow_m = bow_to_merge_m(b, m->b_along_m);
+  // Decided once: a vessel that can still stop short of where the paths converge lets one that
+  // cannot go first; then the vessel keeping its course (the through lane) goes first unless the
+  // one joining clears the merge, with the other's gap, before it gets there; then the one ahead.
+  auto can_stop = [&](const EncounterVessel& v, double bow_m) {
+    return bow_m - converging_m > 0.0 &&
+           v.state->speed_mps <= stopping_speed_mps(*v.type, bow_m - converging_m, 1.0);
+  };
+  auto turn_rad = [](const EncounterVessel& v, double merge_m) {
+    return std::abs(
+        core::wrap_pi(v.path->heading_at_rad(merge_m + 1.0) - v.path->heading_at_rad(v.along_m)));
+  };
+  // Judged at free speed: both slowed in a column would make every vessel of the through
+  // column go first, however far behind.
+  auto through_first = [&](const EncounterVessel& through, double through_bow_m,
+                           const EncounterVessel& joining, double joining_bow_m) {
+    const double free_t = free_speed_mps(through), free_j = free_speed_mps(joining);
+    const double arrives_s = std::max(through_bow_m, 0.0) / std::max(free_t, 0.5);
+    const double gap_m = desired_clearance_m(through.type->length_m, free_t, settings_.spacing);
+    const double clears_s =
+        (joining_bow_m + joining.type->length_m + gap_m) / std::max(free_j, 0.5);
+    return arrives_s < clears_s;
+  };
+  const bool a_stops = can_stop(a, a_bow_m), b_stops = can_stop(b, b_bow_m);
+  const double a_turn = turn_rad(a, m->a_along_m), b_turn = turn_rad(b, m->b_along_m);
+  bool a_leads = a_bow_m < b_bow_m || (a_bow_m == b_bow_m && *a.id < *b.id);
+  if (a_stops != b_stops) {
+    a_leads = !a_stops;
+  } else if (std::abs(a_turn - b_turn) > core::deg_to_rad(10.0)) {
+    a_leads = a_turn < b_turn ? through_first(a, a_bow_m, b, b_bow_m)
+                              : !through_first(b, b_bow_m, a, a_bow_m);
+  }
+  const bool a_first = *a.id == pair.first;
+  merges_.emplace(pair, MergeEngagement{a_leads == a_first, a_first ? m->a_edge : m->b_edge,
+                                        a_first ? m->b_edge : m->a_edge, converging_m});
+  return true;
+}
+
+void TrafficBehaviours::keep_order_at_merges(const std::vector<EncounterVessel>& vessels,
+                                             const VesselIndex& index,
+                                             std::vector<TrafficOrder>& orders,
+                                             std::vector<bool>& slowed) {
+  for (auto it = merges_.begin(); it != merges_.end();) {
+    const auto first = index.find(it->first.first), second = index.find(it->first.second);
+    if (first == index.end() || second == index.end()) {
+      it = merges_.erase(it);
+      continue;
+    }
+    const auto& e = it->second;
+    const std::size_t f = e.first_leads ? second->second : first->second;
+    const std::size_t l = e.first_leads ? first->second : second->second;
+    const std::size_t f_edge = e.first_leads ? e.second_edge : e.first_edge;
+    const std::size_t l_edge = e.first_leads ? e.first_edge : e.second_edge;
+    const auto& follower = vessels[f];
+    const auto& leader = vessels[l];
+    // The follower on the common lane: keeping distance has it (find_leaders).
+    if (follower.edge_index >= f_edge || f_edge >= follower.path->edges().size() ||
+        l_edge >= leader.path->edges().size()) {
+      it = merges_.erase(it);
+      continue;
+    }
+    const MergePositions at = merge_positions(follower, follower.path->edges()[f_edge].start_m,
+                                              leader, leader.path->edges()[l_edge].start_m);
+    if (at.clearance_m() > kGiveWayRange_m) {
+      it = merges_.erase(it);  // drawn apart
+      continue;
+    }
+    ++it;
+    const double cap_mps = merging_speed_mps(follower, at, e.convergence_m, leader.state->speed_mps,
+                                             settings_.spacing);
+    orders[f].speed_cap_mps = std::min(orders[f].speed_cap_mps, cap_mps);
+    if (cap_mps < free_speed_mps(follower)) slowed[f] = true;
   }
 }
 

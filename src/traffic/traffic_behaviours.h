@@ -74,7 +74,7 @@ class TrafficBehaviours {
   // {"overtakings_started", ..., "head_on_encounters"} for summary.json.
   nlohmann::ordered_json counters_json() const;
   // Which behaviour had the pair in hand at the last decision (for the encounter log):
-  // "head_on", "overtaking", "crossing_give_way", "colreg_crossing", "colreg_head_on",
+  // "head_on", "overtaking", "crossing_give_way", "merging", "colreg_crossing", "colreg_head_on",
   // "colreg_overtaking", "following", "held_at_structure"; in restricted visibility the COLREG
   // ones are "restricted_visibility_crossing", ..._head_on, ..._overtaking and, with no other,
   // "restricted_visibility_safe_speed"; with none of them "none_crossing",
@@ -109,6 +109,13 @@ class TrafficBehaviours {
   void hold_short_at_crossings(const std::vector<EncounterVessel>& vessels,
                                const VesselIndex& index, std::vector<TrafficOrder>& orders,
                                std::vector<bool>& slowed);
+  // A pair whose routes run onto the same lane: which of the two takes it first, decided once
+  // (merge_order.h); engaged until the follower is on the common lane. False when the two come
+  // from the same lane (one behind the other on the same route: not a merge).
+  bool judge_merge(const EncounterVessel& a, const EncounterVessel& b);
+  // Every step: each engaged follower's speed cap to slot in behind its leader.
+  void keep_order_at_merges(const std::vector<EncounterVessel>& vessels, const VesselIndex& index,
+                            std::vector<TrafficOrder>& orders, std::vector<bool>& slowed);
   bool in_a_pass_together(const std::string& a, const std::string& b) const;
   // following_ and situations_ for explain().
   void remember_followers_and_courses(const std::vector<EncounterVessel>& vessels,
@@ -146,6 +153,14 @@ class TrafficBehaviours {
   // Pairs whose paths cross ahead, with the yielder decided once, until either is through.
   std::map<std::pair<std::string, std::string>, CrossingEngagement> crossings_;
   std::set<std::pair<std::string, std::string>> crossings_judged_;  // found at this judgement
+  struct MergeEngagement {
+    bool first_leads = false;     // the pair's first id takes the common lane first
+    std::size_t first_edge = 0;   // the common lane's index in the first's route
+    std::size_t second_edge = 0;  // ... and in the second's
+    double convergence_m = 0.0;   // the paths closer than the hulls need before the merge point
+  };
+  // Pairs about to merge, with the order decided once, until the follower is on the common lane.
+  std::map<std::pair<std::string, std::string>, MergeEngagement> merges_;
   struct ColregOrder {
     double track_offset_m = 0.0;  // head-on: to starboard on the lane at once
   };

@@ -1,7 +1,7 @@
 vw_add_test(traffic_test SOURCES traffic_behaviours_test.cpp waterway_structures_test.cpp overtaking_test.cpp
   pair_grid_test.cpp colreg_test.cpp course_alteration_test.cpp restricted_visibility_test.cpp
   crossing_conflict_test.cpp head_on_windows_test.cpp track_samples_test.cpp
-  farther_than_test.cpp
+  farther_than_test.cpp merge_order_test.cpp
   LIBS vw::traffic vw::pilot vw::vessel vw::core)
 
 # Locks and bridges on the demo net with real SUMO: queues at the closed bridge, lock capacity.
@@ -44,4 +44,14 @@ add_test(NAME vwsim_coastal_surveillance_no_collisions
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/coastal_surveillance
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_coastal_surveillance_no_collisions PROPERTIES
+  ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" LABELS "e2e;slow")
+
+# Issue 19: the same traffic for the hour: no collision at the merges and crossings (before the
+# merge rule: 9 there, at -e23 x e21 and -e4 x e0), only the queues' `following` ones are left
+# (about 70 s).
+add_test(NAME vwsim_coastal_surveillance_hour_merges
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_coastal_surveillance_run.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/coastal_surveillance_hour
+          ${PROJECT_SOURCE_DIR} 3600)
+set_tests_properties(vwsim_coastal_surveillance_hour_merges PROPERTIES
   ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" LABELS "e2e;slow")

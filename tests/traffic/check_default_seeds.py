@@ -17,7 +17,7 @@ vwsim, work = sys.argv[1:3]
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
 
-BEHAVIOURS = {"head_on", "overtaking", "crossing_give_way", "colreg_head_on", "colreg_crossing",
+BEHAVIOURS = {"head_on", "overtaking", "crossing_give_way", "merging", "colreg_head_on", "colreg_crossing",
               "colreg_overtaking", "following", "held_at_structure", "none_opposite_lanes",
               "none_crossing", "none_same_direction", "none"}
 
