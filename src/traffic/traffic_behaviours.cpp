@@ -21,10 +21,8 @@ namespace {
 const SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
 constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
-constexpr double kGiveWayRange_m = 900.0;  // two vessels 120 s from a crossing at up to 5.3 m/s
-constexpr std::size_t kMergeEdgesAhead = 2;
-constexpr double kSteerageSpeed_mps = 1.0;  // below, set and drift count in keeping distance  //
-                                            // the give-way rule's merges: within two edges
+constexpr double kGiveWayRange_m = 900.0;    // two vessels 120 s from a crossing at up to 5.3 m/s
+constexpr std::size_t kMergeEdgesAhead = 2;  // the give-way rule's merges: within two edges
 
 // True when the two routes run onto the same lane within their next `edges_ahead` edges but the
 // vessels are not on it yet: they are about to merge.
