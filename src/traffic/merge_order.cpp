@@ -7,7 +7,6 @@ namespace vw::traffic {
 
 namespace {
 constexpr double kConvergenceStep_m = 5.0;
-constexpr double kStoppingSafety = 1.2;  // the stopping distance times this fits in the gap
 }  // namespace
 
 std::optional<MergePoint> next_merge(const EncounterVessel& a, const EncounterVessel& b,
@@ -34,9 +33,13 @@ double convergence_m(const pilot::RoutePath& a, double a_merge_m, const pilot::R
   return max_m;
 }
 
+double bow_to_merge_m(const EncounterVessel& v, double merge_m) {
+  return merge_m - (v.along_m + 0.5 * v.type->length_m);
+}
+
 MergePositions merge_positions(const EncounterVessel& follower, double follower_merge_m,
                                const EncounterVessel& leader, double leader_merge_m) {
-  return {follower_merge_m - (follower.along_m + 0.5 * follower.type->length_m),
+  return {bow_to_merge_m(follower, follower_merge_m),
           leader.along_m - 0.5 * leader.type->length_m - leader_merge_m};
 }
 
@@ -57,7 +60,7 @@ double merging_speed_mps(const EncounterVessel& follower, const MergePositions& 
   // stretch behind it.
   const double hold_m =
       at.follower_bow_to_merge_m + std::max(at.leader_stern_past_m, 0.0) - convergence_m;
-  const double hold_mps = std::max(0.0, stopping_speed_mps(type, hold_m, kStoppingSafety));
+  const double hold_mps = std::max(0.0, stopping_speed_mps(type, hold_m, kHoldShortStoppingSafety));
   return std::min(keep_mps, hold_mps);
 }
 

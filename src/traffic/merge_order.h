@@ -29,6 +29,9 @@ std::optional<MergePoint> next_merge(const EncounterVessel& a, const EncounterVe
 double convergence_m(const pilot::RoutePath& a, double a_merge_m, const pilot::RoutePath& b,
                      double b_merge_m, double width_m, double max_m);
 
+// How far the vessel's bow is short of `merge_m` along its path (negative: past it).
+double bow_to_merge_m(const EncounterVessel& v, double merge_m);
+
 // Where the two are on their ways to the merge: the follower's bow before the merge point, and
 // the leader's stern past it (negative: not yet there), each along its own path.
 struct MergePositions {

@@ -493,9 +493,13 @@ void TrafficBehaviours::give_way(const std::vector<EncounterVessel>& vessels,
 namespace {
 
 constexpr double kMinCrossingDeg = 30.0;
-constexpr double kOverlapSlack_s = 10.0;  // times in the zone closer than this count as overlap
-constexpr double kStoppingSafety = 1.2;   // the stopping distance times this fits before the zone
+constexpr double kOverlapSlack_s = 10.0;     // times in the zone closer than this count as overlap
 constexpr double kMaxConvergence_m = 400.0;  // paths converging longer than this: parallel lanes
+
+// Whether the vessel can still stop short of a line `distance_m` ahead of its bow.
+bool can_stop_within(const EncounterVessel& v, double distance_m) {
+  return distance_m > 0.0 && v.state->speed_mps <= stopping_speed_mps(*v.type, distance_m, 1.0);
+}
 
 HullAlong hull_along(const EncounterVessel& v) {
   return {v.along_m, v.type->length_m, v.type->beam_m};
@@ -560,17 +564,14 @@ bool TrafficBehaviours::judge_crossing(const EncounterVessel& a, const Encounter
     // that cannot; then the one leaving its edge at the crossing (out of a side arm, across
     // the lane) to the one that keeps to it; then the one that gets there later at its
     // present speed (a vessel held in a column comes later).
-    auto can_stop = [](const EncounterVessel& v, const ConflictZone& z) {
-      return z.bow_to_entry_m > 0.0 &&
-             v.state->speed_mps <= stopping_speed_mps(*v.type, z.bow_to_entry_m, 1.0);
-    };
     auto changes_edge = [](const EncounterVessel& v, double point_m) {
       return v.path->edge_index_at(point_m + v.type->length_m) != v.edge_index;
     };
     auto arrival_s = [](const EncounterVessel& v, const ConflictZone& z) {
       return std::max(z.bow_to_entry_m, 0.0) / std::max(v.state->speed_mps, 0.3);
     };
-    const bool a_stops = can_stop(a, za), b_stops = can_stop(b, zb);
+    const bool a_stops = can_stop_within(a, za.bow_to_entry_m),
+               b_stops = can_stop_within(b, zb.bow_to_entry_m);
     const bool a_changes = changes_edge(a, c->a_along_m), b_changes = changes_edge(b, c->b_along_m);
     const double a_arrival_s = arrival_s(a, za), b_arrival_s = arrival_s(b, zb);
     const bool a_gives_way = a_stops != b_stops           ? a_stops
@@ -625,8 +626,8 @@ void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVesse
     // gave 2 collisions at -e4 x e0 in the 20-site scenario's first 600 s.
     const auto& yielder = vessels[y];
     // Stop short of the zone; no slower than what brings it there once the other is clear.
-    const double stop_mps =
-        std::max(0.0, stopping_speed_mps(*yielder.type, zy.bow_to_entry_m, kStoppingSafety));
+    const double stop_mps = std::max(
+        0.0, stopping_speed_mps(*yielder.type, zy.bow_to_entry_m, kHoldShortStoppingSafety));
     const double clear_s = zo.stern_to_exit_m / std::max(vessels[o].state->speed_mps, 0.05);
     const double cap_mps = std::max(stop_mps, zy.bow_to_entry_m / (clear_s + kOverlapSlack_s));
     orders[y].speed_cap_mps = std::min(orders[y].speed_cap_mps, cap_mps);
@@ -643,17 +644,10 @@ bool TrafficBehaviours::judge_merge(const EncounterVessel& a, const EncounterVes
   const double width_m = 0.5 * (a.type->beam_m + b.type->beam_m) + crossing_margin_m(a, b);
   const double converging_m =
       convergence_m(*a.path, m->a_along_m, *b.path, m->b_along_m, width_m, kMaxConvergence_m);
-  auto bow_to_merge_m = [](const EncounterVessel& v, double merge_m) {
-    return merge_m - (v.along_m + 0.5 * v.type->length_m);
-  };
   const double a_bow_m = bow_to_merge_m(a, m->a_along_m), b_bow_m = bow_to_merge_m(b, m->b_along_m);
   // Decided once: a vessel that can still stop short of where the paths converge lets one that
   // cannot go first; then the vessel keeping its course (the through lane) goes first unless the
   // one joining clears the merge, with the other's gap, before it gets there; then the one ahead.
-  auto can_stop = [&](const EncounterVessel& v, double bow_m) {
-    return bow_m - converging_m > 0.0 &&
-           v.state->speed_mps <= stopping_speed_mps(*v.type, bow_m - converging_m, 1.0);
-  };
   auto turn_rad = [](const EncounterVessel& v, double merge_m) {
     return std::abs(
         core::wrap_pi(v.path->heading_at_rad(merge_m + 1.0) - v.path->heading_at_rad(v.along_m)));
@@ -669,7 +663,8 @@ bool TrafficBehaviours::judge_merge(const EncounterVessel& a, const EncounterVes
         (joining_bow_m + joining.type->length_m + gap_m) / std::max(free_j, 0.5);
     return arrives_s < clears_s;
   };
-  const bool a_stops = can_stop(a, a_bow_m), b_stops = can_stop(b, b_bow_m);
+  const bool a_stops = can_stop_within(a, a_bow_m - converging_m),
+             b_stops = can_stop_within(b, b_bow_m - converging_m);
   const double a_turn = turn_rad(a, m->a_along_m), b_turn = turn_rad(b, m->b_along_m);
   bool a_leads = a_bow_m < b_bow_m || (a_bow_m == b_bow_m && *a.id < *b.id);
   if (a_stops != b_stops) {

@@ -31,4 +31,8 @@ double stopping_distance_m(const vessel::VesselType& type, double speed_mps);
 // bridge or lock door.
 double stopping_speed_mps(const vessel::VesselType& type, double distance_m, double safety = 1.5);
 
+// The safety a vessel holding short of another's way uses (at a crossing's zone, before a merge's
+// converging stretch): its stopping distance times this fits before the line.
+constexpr double kHoldShortStoppingSafety = 1.2;
+
 }  // namespace vw::traffic
