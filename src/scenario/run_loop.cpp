@@ -567,7 +567,6 @@ bool RunLoop::step_vessels(double t_s) {
   under_way_.assign(order_.size(), 1);
   stepped_.store(0, std::memory_order_relaxed);
   const bool on_worker = order_.size() >= options_.parallel_min_vessels;
-  ahead_.ready = false;
   if (on_worker) {
     const bool ahead = may_decide_ahead();
     worker_.start([this, t_s, ahead] {
