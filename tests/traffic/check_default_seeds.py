@@ -17,9 +17,9 @@ vwsim, work = sys.argv[1:3]
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from check_list import check, failures  # noqa: E402
 
-BEHAVIOURS = {"head_on", "overtaking", "crossing_give_way", "merging", "colreg_head_on", "colreg_crossing",
-              "colreg_overtaking", "following", "held_at_structure", "none_opposite_lanes",
-              "none_crossing", "none_same_direction", "none"}
+BEHAVIOURS = {"head_on", "overtaking", "crossing_give_way", "merging", "colreg_head_on",
+              "colreg_crossing", "colreg_overtaking", "following", "held_at_structure",
+              "none_opposite_lanes", "none_crossing", "none_same_direction", "none"}
 
 shutil.rmtree(work, ignore_errors=True)
 for seed in (1, 2, 3):
