@@ -121,6 +121,32 @@ class SumoBackend final : public TrafficBackend {
     }
   }
 
+  std::vector<std::string> type_ids() override {
+    try {
+      return SUMO_API::VehicleType::getIDList();
+    } catch (const libsumo::TraCIException&) {
+      return {};
+    }
+  }
+
+  std::optional<std::pair<double, double>> type_length_width_m(const std::string& type) override {
+    try {
+      return std::make_pair(SUMO_API::VehicleType::getLength(type),
+                            SUMO_API::VehicleType::getWidth(type));
+    } catch (const libsumo::TraCIException&) {
+      return std::nullopt;
+    }
+  }
+
+  void set_type_length_width_m(const std::string& type, double length_m, double width_m) override {
+    try {
+      SUMO_API::VehicleType::setLength(type, length_m);
+      SUMO_API::VehicleType::setWidth(type, width_m);
+    } catch (const libsumo::TraCIException& e) {
+      throw BackendError("cannot set the length and width of vType " + type + ": " + e.what());
+    }
+  }
+
   void move(const std::string& id, const std::string& edge, int lane_index, double x, double y,
             double angle_deg) override {
     try {

@@ -77,6 +77,18 @@ class TrafficBackend {
   virtual std::string type_id(const std::string& vessel_id) = 0;
   // A parameter of the vessel's vType ("" when not set).
   virtual std::string type_parameter(const std::string& type_id, const std::string& key) = 0;
+  // The vTypes SUMO has loaded so far (those of later route chunks come with their vessels).
+  virtual std::vector<std::string> type_ids() { return {}; }
+  // A vType's length and width as SUMO spaces and inserts its vessels; nullopt when unknown.
+  virtual std::optional<std::pair<double, double>> type_length_width_m(const std::string& type_id) {
+    (void)type_id;
+    return std::nullopt;
+  }
+  // Gives a vType (and so its vessels already in the net) this length and width.
+  virtual void set_type_length_width_m(const std::string& type_id, double length_m,
+                                       double width_m) {
+    (void)type_id, (void)length_m, (void)width_m;
+  }
   // Places the vessel exactly at (x, y) on its route (moveToXY with keepRoute=3).
   virtual void move(const std::string& vessel_id, const std::string& edge_id, int lane_index,
                     double x_m, double y_m, double angle_deg) = 0;

@@ -129,6 +129,8 @@ void RunLoop::prepare() {
   load_grounding_chart();
   load_departure_check();
   vessel_types_.emplace(library_, scenario_.mooring_dwell_s, summary_.scenario);
+  vessel_types_->read_loaded(backend_);
+  for (const auto& w : vessel_types_->take_warnings()) warnings_.add(w);
   sumo_step_multiple_ = sumo_step_multiple_of(scenario_);
   if (sumo_step_multiple_ < scenario_.sumo_step_multiple) {
     warnings_.add(
@@ -833,6 +835,7 @@ void RunLoop::settle_step() {
 // A departed vessel: its route's lanes become its path, its state starts where SUMO put it.
 void RunLoop::admit(const std::string& id) {
   const SumoVesselType& info = vessel_types_->of(backend_, backend_.type_id(id));
+  for (const auto& w : vessel_types_->take_warnings()) warnings_.add(w);
   const auto type = info.type;
   const std::vector<coupling::RouteLane> lanes = backend_.route_lanes(id);
   std::vector<std::string> route_edges;

@@ -1,6 +1,8 @@
 #include "scenario/sumo_vessel_types.h"
 
+#include <cmath>
 #include <optional>
+#include <sstream>
 #include <utility>
 
 #include "core/config_error.h"
@@ -8,12 +10,49 @@
 
 namespace vw::scenario {
 
+namespace {
+// A route file's rounding of a hull (149 for 149.25) is no mismatch; a wrong type's is metres.
+constexpr double kDimensionToleranceM = 1.0;
+}  // namespace
+
+std::string SumoVesselTypes::library_name(coupling::TrafficBackend& backend,
+                                          const std::string& vtype_id) {
+  std::string name = backend.type_parameter(vtype_id, "vw.type");
+  return name.empty() ? vtype_id : name;
+}
+
+void SumoVesselTypes::read_loaded(coupling::TrafficBackend& backend) {
+  for (const auto& vtype_id : backend.type_ids()) {
+    if (known_.count(vtype_id) || !library_->contains(library_name(backend, vtype_id))) continue;
+    of(backend, vtype_id);
+  }
+}
+
+void SumoVesselTypes::match_dimensions(coupling::TrafficBackend& backend,
+                                       const std::string& vtype_id,
+                                       const vessel::VesselType& type) {
+  const auto sumo = backend.type_length_width_m(vtype_id);
+  if (!sumo) return;
+  const auto [length_m, width_m] = *sumo;
+  if (std::abs(length_m - type.length_m) <= kDimensionToleranceM &&
+      std::abs(width_m - type.beam_m) <= kDimensionToleranceM) {
+    return;
+  }
+  backend.set_type_length_width_m(vtype_id, type.length_m, type.beam_m);
+  std::ostringstream text;
+  text << "SUMO vType '" << vtype_id << "' is " << length_m << " m long and " << width_m
+       << " m wide, its vessel type '" << type.name << "' " << type.length_m << " m and "
+       << type.beam_m << " m: SUMO now spaces and inserts its vessels at the vessel type's size; "
+       << "give the vType length=\"" << type.length_m << "\" width=\"" << type.beam_m
+       << "\" in its route file";
+  warnings_.push_back(text.str());
+}
+
 const SumoVesselType& SumoVesselTypes::of(coupling::TrafficBackend& backend,
                                           const std::string& vtype_id) {
   const auto it = known_.find(vtype_id);
   if (it != known_.end()) return it->second;
-  std::string name = backend.type_parameter(vtype_id, "vw.type");
-  if (name.empty()) name = vtype_id;
+  const std::string name = library_name(backend, vtype_id);
   if (!library_->contains(name)) {
     std::string known;
     for (const auto& n : library_->names()) known += (known.empty() ? "" : ", ") + n;
@@ -36,6 +75,7 @@ const SumoVesselType& SumoVesselTypes::of(coupling::TrafficBackend& backend,
     }
     info.dwell_s = *d;
   }
+  match_dimensions(backend, vtype_id, *info.type);
   return known_.emplace(vtype_id, std::move(info)).first->second;
 }
 

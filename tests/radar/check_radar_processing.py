@@ -162,9 +162,13 @@ def truth_at(vid, t):
     return a0 + w * (a1 - a0), o0 + w * (o1 - o0)
 
 
-def nearest_vessel(t, lat, lon):
+def nearest_vessel(t, lat, lon, own_ship=None):
+    """(distance, id) of the vessel nearest (lat, lon) at t; a ship radar's own ship is none of
+    its targets (what it plots near itself is sea clutter)."""
     best = (1e18, None)
     for vid in truth:
+        if vid == own_ship:
+            continue
         p = truth_at(vid, t)
         if p is not None:
             best = min(best, (metres(lat, lon, p[0], p[1]), vid))
@@ -227,12 +231,13 @@ for name, (pcap, udp_port, sic) in cases.items():
     plots = [r for r in recs if r.get("asterix.010_000_VALUE") == "1" and "asterix.010_161_TRK" not in r]
     tracks = [r for r in recs if "asterix.010_161_TRK" in r and r.get("asterix.010_170_CNF") == "0"]
     check(len(plots) > 0, f"{name}: no plot reports")
+    own_ship = name.split(".")[0] if name.startswith("ferry") else None
     near, matched, per_vessel = 0, 0, collections.Counter()
     for r in plots:
         t = float(r["asterix.010_140_VALUE"]) - start_tod
         lat, lon = float(r["asterix.010_041_LAT"]), float(r["asterix.010_041_LON"])
         rng = float(r["asterix.010_040_RHO"])
-        d, vid = nearest_vessel(t, lat, lon)
+        d, vid = nearest_vessel(t, lat, lon, own_ship)
         if vid is None:
             continue
         # Within the resolution: a range cell or the pulse, half the beam across, the hull's
@@ -242,8 +247,9 @@ for name, (pcap, udp_port, sic) in cases.items():
             matched += 1
             near += d < tol
             per_vessel[vid] += d < tol
-    # The ship radar sails with another vessel close by (they collide) and sees mostly the coast:
-    # it is held to the same accuracy but not to a number of vessels seen.
+    # The ship radar's nearest vessel (a feeder 35 m astern of the ferry's stern) lies in the sea
+    # clutter around it, which the extractor drops with it as an area echo, and it sees mostly
+    # the coast: it is held to the same accuracy but not to a number of vessels seen.
     check(near >= 0.8 * matched, f"{name}: {near} of {matched} plots near a vessel within the resolution")
     if not name.startswith("ferry"):
         check(len([v for v, n in per_vessel.items() if n >= 5]) >= 2,
@@ -252,7 +258,7 @@ for name, (pcap, udp_port, sic) in cases.items():
     track_near = 0
     for r in tracks:
         t = float(r["asterix.010_140_VALUE"]) - start_tod
-        d, vid = nearest_vessel(t, float(r["asterix.010_041_LAT"]), float(r["asterix.010_041_LON"]))
+        d, vid = nearest_vessel(t, float(r["asterix.010_041_LAT"]), float(r["asterix.010_041_LON"]), own_ship)
         rng = float(r["asterix.010_040_RHO"])
         if vid is not None and d < resolution + rng * beam / 2 + vessel_length[vid] / 2 + 20:
             track_near += 1
@@ -281,7 +287,9 @@ if os.path.exists(nmea_path):
         "for line in open(sys.argv[1]):\n"
         "    s = line.strip().split(' ', 1)[1]\n"
         "    m = pynmea2.parse(s, check=True)\n"
-        "    d = {'type': m.sentence_type, 'n': int(m.target_number), 't': m.timestamp.isoformat()}\n"
+        "    ts = m.timestamp\n"
+        "    tod = ts.hour * 3600 + ts.minute * 60 + ts.second + ts.microsecond * 1e-6\n"
+        "    d = {'type': m.sentence_type, 'n': int(m.target_number), 't': ts.isoformat(), 'tod': tod}\n"
         "    if m.sentence_type == 'TLL': d['lat'], d['lon'], d['st'] = m.latitude, m.longitude, m.target_status\n"
         "    print(json.dumps(d))\n")
     r = subprocess.run(["/usr/bin/python3", "-c", script, nmea_path], capture_output=True, text=True)
@@ -295,11 +303,13 @@ if os.path.exists(nmea_path):
     check(len(tll) == len(ttm), f"{len(ttm)} TTM but {len(tll)} TLL")
     # Each TLL is a track of the ship radar's tracks CSV (same time and position); a CSV track
     # keeps one TTM number, numbers are 1…99, and no two tracks hold one number at once.
-    csv_rows = collections.defaultdict(list)  # position to 3 decimals → (lat, lon, track id)
+    # (Clutter tracks at one spot minutes apart share a position: the time tells them apart.)
+    csv_rows = collections.defaultdict(list)  # position to 3 decimals → (lat, lon, t, track id)
     spans = collections.defaultdict(lambda: [1e18, -1e18])  # track id → first, last t_s
     for line in open(os.path.join(run1, "tracks_ship.ferry_1.csv")).read().splitlines()[1:]:
         v = line.split(",")
-        csv_rows[(round(float(v[4]), 3), round(float(v[5]), 3))].append((float(v[4]), float(v[5]), int(v[1])))
+        csv_rows[(round(float(v[4]), 3), round(float(v[5]), 3))].append(
+            (float(v[4]), float(v[5]), start_tod + float(v[0]), int(v[1])))
         spans[int(v[1])][0] = min(spans[int(v[1])][0], float(v[0]))
         spans[int(v[1])][1] = max(spans[int(v[1])][1], float(v[0]))
     tracking = [d for d in tll if d["st"] == "T"]  # "L": the last report, not in the CSV
@@ -307,8 +317,8 @@ if os.path.exists(nmea_path):
     near = 0
     for d in tracking:
         ids = [i for da in (-0.001, 0, 0.001) for do in (-0.001, 0, 0.001)
-               for a, o, i in csv_rows.get((round(d["lat"] + da, 3), round(d["lon"] + do, 3)), [])
-               if abs(a - d["lat"]) < 1e-5 and abs(o - d["lon"]) < 1e-5]
+               for a, o, tod, i in csv_rows.get((round(d["lat"] + da, 3), round(d["lon"] + do, 3)), [])
+               if abs(a - d["lat"]) < 1e-5 and abs(o - d["lon"]) < 1e-5 and abs(tod - d["tod"]) < 0.006]
         near += bool(ids)
         for i in ids[:1]:
             number_of[i].add(d["n"])

@@ -122,3 +122,12 @@ add_test(NAME vwsim_sumo_step
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sumo_step.py
           $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/sumo_step ${PROJECT_SOURCE_DIR})
 set_tests_properties(vwsim_sumo_step PROPERTIES ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300)
+
+# End to end (issue 19): a route file whose vTypes are shorter than their vessel types; SUMO gets
+# the library's sizes before the first step, with a warning each: no departure collision, and the
+# truth of the committed route file, byte for byte. About 2 s.
+add_test(NAME vwsim_vtype_sizes_from_the_library
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vtype_size_run.py
+          $<TARGET_FILE:vwsim> ${CMAKE_CURRENT_BINARY_DIR}/vtype_sizes ${PROJECT_SOURCE_DIR})
+set_tests_properties(vwsim_vtype_sizes_from_the_library PROPERTIES
+  ENVIRONMENT "SUMO_HOME=${VW_SUMO_HOME}" TIMEOUT 300 LABELS "e2e")

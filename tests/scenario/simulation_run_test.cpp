@@ -45,6 +45,19 @@ class FakeBackend final : public coupling::TrafficBackend {
   coupling::Placement placement(const std::string&) override { return {0.0, 10.0, 0.0, 3.0}; }
   std::string type_id(const std::string&) override { return vessel_type; }
   std::string type_parameter(const std::string&, const std::string&) override { return ""; }
+  // SUMO's size of the one vType; the inland motor cargo vessel of the library is 110 x 11.45 m.
+  std::pair<double, double> sumo_length_width_m{110.0, 11.45};
+  int dimension_sets = 0;
+  std::vector<std::string> type_ids() override { return {vessel_type, "DEFAULT_VEHTYPE"}; }
+  std::optional<std::pair<double, double>> type_length_width_m(const std::string& t) override {
+    if (t != vessel_type) return std::pair<double, double>{5.0, 1.8};  // SUMO's default car
+    return sumo_length_width_m;
+  }
+  void set_type_length_width_m(const std::string& t, double length_m, double width_m) override {
+    EXPECT_EQ(t, vessel_type);
+    sumo_length_width_m = {length_m, width_m};
+    ++dimension_sets;
+  }
   void move(const std::string&, const std::string& edge, int, double x, double y, double) override {
     EXPECT_EQ(edge, "a");
     if (steps_ == fail_move_at_step)
@@ -156,6 +169,35 @@ TEST(SimulationRun, RefusedMoveIsAWarningAndTheRunGoesOn) {
   ASSERT_EQ(summary.warning_messages.size(), 1u);
   EXPECT_NE(summary.warning_messages[0].find("v1"), std::string::npos);
   EXPECT_EQ(summary.arrived, 1);
+}
+
+// A route file's vType shorter than its library type: SUMO would insert the next vessel into
+// the hull of this one. SUMO gets the library's size before the first step, with a warning.
+TEST(SimulationRun, AVTypeOfAnotherSizeThanItsVesselTypeGetsTheVesselTypesSize) {
+  FakeBackend backend;
+  backend.sumo_length_width_m = {70.0, 8.0};
+  scenario::RunOptions options;
+  options.out_dir = out_dir("vtype_size");
+  options.quiet = true;
+  const auto summary = scenario::run_on_backend(fake_scenario(), options, backend);
+  EXPECT_EQ(backend.dimension_sets, 1);
+  EXPECT_DOUBLE_EQ(backend.sumo_length_width_m.first, 110.0);
+  EXPECT_DOUBLE_EQ(backend.sumo_length_width_m.second, 11.45);
+  ASSERT_EQ(summary.warning_messages.size(), 1u);
+  const std::string& w = summary.warning_messages[0];
+  EXPECT_NE(w.find("'inland_motor_cargo' is 70 m long and 8 m wide"), std::string::npos) << w;
+  EXPECT_NE(w.find("length=\"110\" width=\"11.45\""), std::string::npos) << w;
+}
+
+TEST(SimulationRun, AVTypeWithinAMetreOfItsVesselTypeIsLeftAlone) {
+  FakeBackend backend;
+  backend.sumo_length_width_m = {110.5, 11.0};
+  scenario::RunOptions options;
+  options.out_dir = out_dir("vtype_size_kept");
+  options.quiet = true;
+  const auto summary = scenario::run_on_backend(fake_scenario(), options, backend);
+  EXPECT_EQ(backend.dimension_sets, 0);
+  EXPECT_TRUE(summary.warning_messages.empty());
 }
 
 TEST(SimulationRun, UnknownVesselTypeFailsWithoutCompleteOutputs) {
