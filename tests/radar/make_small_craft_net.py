@@ -22,7 +22,7 @@ data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
 
 # The western shore radar of radar_chesapeake_processing.json in the net frame, and the frame.
 RADAR_X_M, RADAR_Y_M = 10499.7, 65000.2
-NET_OFFSET = (-366007.34, -4251358.38)
+NET_OFFSET = (-366007.34, -4251352.09)  # the chart net's (sumo_net/charts/US4MD81M.net.xml)
 wgs84 = osr.SpatialReference()
 wgs84.ImportFromEPSG(4326)
 wgs84.SetAxisMappingStrategy(osr.OAMS_TRADITIONAL_GIS_ORDER)
