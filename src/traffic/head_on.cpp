@@ -45,6 +45,29 @@ double starboard_offset_m(double own_beam_m, double other_beam_m, double lane_wi
   return std::clamp(room_m, 0.0, needed_m);
 }
 
+double lanes_apart_m(const pilot::RoutePath& a_path, double a_meeting_along_m,
+                     const pilot::RoutePath& b_path, double b_along_m, double window_m) {
+  const auto [x_m, y_m] = a_path.point_at(a_meeting_along_m);
+  const pilot::PathProjection p =
+      b_path.project(x_m, y_m, b_path.segment_index_at(b_along_m), b_along_m, window_m);
+  // a's lane centre to b's port is b's lane centre to a's port (reciprocal courses).
+  return std::max(0.0, -p.cross_track_m);
+}
+
+MeetingOffsets meeting_offsets(double a_beam_m, double a_lane_width_m, double b_beam_m,
+                               double b_lane_width_m, double lanes_apart_m,
+                               const HeadOnSettings& s) {
+  MeetingOffsets o{starboard_offset_m(a_beam_m, b_beam_m, a_lane_width_m, s),
+                   starboard_offset_m(b_beam_m, a_beam_m, b_lane_width_m, s)};
+  const double needed_m = head_on_centres_m(a_beam_m, b_beam_m, s);
+  const double missing_m = needed_m - (std::max(lanes_apart_m, 0.0) + o.a_m + o.b_m);
+  if (missing_m > 0.0) {
+    o.a_m = std::min(o.a_m + 0.5 * missing_m, needed_m);
+    o.b_m = std::min(o.b_m + 0.5 * missing_m, needed_m);
+  }
+  return o;
+}
+
 bool has_passed(const SeenHull& a, const SeenHull& b) {
   return ahead_and_starboard_m(a, b).first < -0.5 * (a.length_m + b.length_m);
 }

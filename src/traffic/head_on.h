@@ -38,6 +38,26 @@ bool is_head_on(const pilot::RoutePath& a_path, double a_along_m, const SeenHull
 double starboard_offset_m(double own_beam_m, double other_beam_m, double lane_width_m,
                           const HeadOnSettings& s = {});
 
+// How far b's lane centre line lies to a's port where the two would meet, `a_meeting_along_m`
+// along a's path (b's path searched from `b_along_m` over `window_m`); lanes that cross or lie on
+// the same water give 0. Lanes of the two directions of a fairway side by side are about a lane
+// width apart; a net that lays both directions on one centre line has them at 0.
+double lanes_apart_m(const pilot::RoutePath& a_path, double a_meeting_along_m,
+                     const pilot::RoutePath& b_path, double b_along_m, double window_m);
+
+struct MeetingOffsets {
+  double a_m = 0.0, b_m = 0.0;  // to starboard, from each one's lane centre line
+};
+
+// The offsets of a head-on pair: each keeps to starboard within its own lane
+// (starboard_offset_m); where the two lanes lie closer than that leaves the centres apart
+// (lanes_apart_m: both directions on the same water), each also takes half of what is still
+// missing, beyond its lane if need be, up to the separation both hulls need abeam. Otherwise two
+// hulls as wide as the lane would meet nearly on its centre line.
+MeetingOffsets meeting_offsets(double a_beam_m, double a_lane_width_m, double b_beam_m,
+                               double b_lane_width_m, double lanes_apart_m,
+                               const HeadOnSettings& s = {});
+
 // True once b is abaft a's beam and clear astern of it (the encounter is over).
 bool has_passed(const SeenHull& a, const SeenHull& b);
 

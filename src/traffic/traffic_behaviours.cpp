@@ -186,7 +186,7 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
   const auto& s = settings_.head_on_settings;
   // Encounters end once the two have passed each other (or one left the run).
   for (auto it = head_on_.begin(); it != head_on_.end();) {
-    const auto a = index.find(it->first), b = index.find(it->second);
+    const auto a = index.find(it->first.first), b = index.find(it->first.second);
     const bool over = a == index.end() || b == index.end() ||
                       has_passed(seen_hull(vessels[a->second]), seen_hull(vessels[b->second]));
     it = over ? head_on_.erase(it) : std::next(it);
@@ -212,7 +212,16 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
         !is_head_on(*b.path, b.along_m, seen_hull(b), seen_hull(a), s)) {
       return;
     }
-    head_on_.insert(pair);
+    // Where they meet at their speeds over ground: how far apart their lanes lie there.
+    const auto& first = *a.id == pair.first ? a : b;
+    const auto& second = *a.id == pair.first ? b : a;
+    const double v_first = std::hypot(first.state->ground_east_mps, first.state->ground_north_mps);
+    const double v_second =
+        std::hypot(second.state->ground_east_mps, second.state->ground_north_mps);
+    const double apart_m = std::hypot(a.state->x_m - b.state->x_m, a.state->y_m - b.state->y_m);
+    const double first_meets_m = apart_m * v_first / std::max(v_first + v_second, 1e-6);
+    head_on_.emplace(pair, lanes_apart_m(*first.path, first.along_m + first_meets_m, *second.path,
+                                         second.along_m, s.range_m));
     ++counters_.head_on_encounters;
   });
   apply_starboard_offsets(vessels, index, orders);
@@ -222,7 +231,8 @@ void TrafficBehaviours::keep_to_starboard(const std::vector<EncounterVessel>& ve
 std::vector<char> TrafficBehaviours::in_head_on_encounters(
     const std::vector<EncounterVessel>& vessels, const VesselIndex& index) const {
   std::vector<char> met(vessels.size(), 0);
-  for (const auto& [a, b] : head_on_) met[index.at(a)] = met[index.at(b)] = 1;
+  for (const auto& [pair, apart_m] : head_on_)
+    met[index.at(pair.first)] = met[index.at(pair.second)] = 1;
   return met;
 }
 
@@ -230,14 +240,15 @@ void TrafficBehaviours::apply_starboard_offsets(const std::vector<EncounterVesse
                                                 const VesselIndex& index,
                                                 std::vector<TrafficOrder>& orders) const {
   const auto& s = settings_.head_on_settings;
-  for (const auto& [a_id, b_id] : head_on_) {
-    const std::size_t a = index.at(a_id), b = index.at(b_id);
-    for (const auto& [own, other] : {std::pair{a, b}, std::pair{b, a}}) {
-      const auto& v = vessels[own];
-      const double offset = starboard_offset_m(v.type->beam_m, vessels[other].type->beam_m,
-                                               v.path->edges()[v.edge_index].width_m, s);
-      orders[own].track_offset_m = std::max(orders[own].track_offset_m, offset);
-    }
+  for (const auto& [pair, apart_m] : head_on_) {
+    const std::size_t a = index.at(pair.first), b = index.at(pair.second);
+    const auto& va = vessels[a];
+    const auto& vb = vessels[b];
+    const MeetingOffsets o =
+        meeting_offsets(va.type->beam_m, va.path->edges()[va.edge_index].width_m, vb.type->beam_m,
+                        vb.path->edges()[vb.edge_index].width_m, apart_m, s);
+    orders[a].track_offset_m = std::max(orders[a].track_offset_m, o.a_m);
+    orders[b].track_offset_m = std::max(orders[b].track_offset_m, o.b_m);
   }
 }
 
@@ -248,9 +259,9 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
   const auto& s = settings_.overtaking_settings;
   // In a head-on encounter, held by a structure, or in a pass: one flag per vessel.
   std::vector<char> busy(vessels.size(), 0);
-  for (const auto& [a, b] : head_on_) {
-    busy[index.at(a)] = 1;
-    busy[index.at(b)] = 1;
+  for (const auto& [pair, apart_m] : head_on_) {
+    busy[index.at(pair.first)] = 1;
+    busy[index.at(pair.second)] = 1;
   }
   // Nobody jumps the queue before a lock or bridge, nor begins a pass while keeping out of the
   // way of a vessel in open water (off its track for it).

@@ -139,8 +139,10 @@ class TrafficBehaviours {
 
   BehaviourSettings settings_;
   WaterwayStructures structures_;
-  std::map<std::string, Overtaking> overtaking_;           // by overtaker
-  std::set<std::pair<std::string, std::string>> head_on_;  // pairs keeping to starboard
+  std::map<std::string, Overtaking> overtaking_;  // by overtaker
+  // Pairs keeping to starboard, with how far apart their lanes lie where they meet
+  // (lanes_apart_m, from the pair's first id), found once when the encounter begins.
+  std::map<std::pair<std::string, std::string>, double> head_on_;
   BehaviourCounters counters_;
   std::map<std::string, double> give_way_caps_;  // by vessel, from the last judgement
   std::set<std::pair<std::string, std::string>> give_way_pairs_;  // from the last judgement

@@ -133,6 +133,37 @@ TEST(HeadOn, StarboardOffsetWithinTheLaneAndPassedOnceAstern) {
   EXPECT_TRUE(traffic::has_passed(a, b));
 }
 
+TEST(HeadOn, LanesOnTheSameWaterGiveTheMissingSeparationToBoth) {
+  // Two tankers (32.2 m beam) need 32.2 + 35.2 = 67.4 m between their centres abeam.
+  const double needed_m = traffic::head_on_centres_m(32.2, 32.2);
+  EXPECT_NEAR(needed_m, 67.4, 1e-9);
+  // Lanes of the two directions 75 m apart (side by side): within the lanes, as before.
+  const auto apart = traffic::meeting_offsets(32.2, 50.0, 32.2, 50.0, 75.0);
+  EXPECT_NEAR(apart.a_m, 25.0 - 5.0 - 16.1, 1e-9);
+  EXPECT_NEAR(apart.b_m, apart.a_m, 1e-9);
+  // Both directions on one centre line: 3.9 m each would leave the hulls overlapping; each takes
+  // half of what is missing, beyond its lane.
+  const auto shared = traffic::meeting_offsets(32.2, 50.0, 32.2, 50.0, 0.0);
+  EXPECT_NEAR(shared.a_m + shared.b_m, needed_m, 1e-9);
+  EXPECT_NEAR(shared.a_m, shared.b_m, 1e-9);
+  // A tug and a feeder 20 m apart: the tug's lane room (16 m) and the feeder's (8.375 m) plus
+  // the 20 m leave 41.875 - 44.375 < 0 missing: unchanged.
+  const auto close = traffic::meeting_offsets(8.0, 50.0, 23.25, 50.0, 20.0);
+  EXPECT_NEAR(close.a_m, 16.0, 1e-9);
+  EXPECT_NEAR(close.b_m, 8.375, 1e-9);
+  // How far apart the lanes lie: b's southbound lane 75 m west (to a's port), or on a's line.
+  pilot::RoutePath north, south_west, south_same;
+  north.append_lane("n", 0, 8.0, {{0, 0}, {0, 5000}}, 50.0);
+  south_west.append_lane("s", 0, 8.0, {{-75, 5000}, {-75, 0}}, 50.0);
+  south_same.append_lane("s", 0, 8.0, {{0, 5000}, {0, 0}}, 50.0);
+  EXPECT_NEAR(traffic::lanes_apart_m(north, 2000.0, south_west, 1000.0, 1500.0), 75.0, 1e-9);
+  EXPECT_NEAR(traffic::lanes_apart_m(north, 2000.0, south_same, 1000.0, 1500.0), 0.0, 1e-9);
+  // b's lane to a's starboard (lanes crossing): counted as the same water.
+  pilot::RoutePath south_east;
+  south_east.append_lane("s", 0, 8.0, {{75, 5000}, {75, 0}}, 50.0);
+  EXPECT_EQ(traffic::lanes_apart_m(north, 2000.0, south_east, 1000.0, 1500.0), 0.0);
+}
+
 TEST(RoutePilot, SailsParallelAtTheTrackOffset) {
   const auto type = library_type("inland_motor_cargo");
   const auto path = straight_lane(55.0, 8000.0);

@@ -116,6 +116,33 @@ TEST(HeadOnEncounter, BothKeepToStarboardAndPassPortToPort) {
   EXPECT_LT(with.b_east_of_a_m, -40.0);
 }
 
+// Two tankers (183 x 32.2 m) meet on a 50 m fairway whose two directions share one centre line
+// (a net laying both lanes on the edge's line, as tests/radar/data/US4MD81M_small_craft.net.xml
+// does): within their lanes each could keep only 3.9 m to starboard, and the hulls would touch.
+TEST(HeadOnEncounter, HullsTooWideForTheSharedLaneStillPassClear) {
+  traffic::TrafficBehaviours behaviours;  // lanes under 100 m: no open-water rules
+  fleet_test::Fleet fleet;
+  fleet.add("a", "tanker", fleet_test::straight_north("north", 0.0, 9000.0, 50.0), 500.0, 7.0);
+  fleet.add("b", "tanker", straight_south("south", 0.0, 9000.0, 50.0), 500.0, 7.0);
+  double min_clearance_m = 1e9, b_east_of_a_abeam_m = 0.0, best_dy = 1e9;
+  for (double t = 0; t < 900; t += 1.0) {
+    fleet.step(behaviours, t, 1.0);
+    const auto& a = fleet.at(0);
+    const auto& b = fleet.at(1);
+    min_clearance_m =
+        std::min(min_clearance_m, vessel::hull_clearance_m(*a.type, a.state, *b.type, b.state));
+    const double dy = std::abs(a.state.y_m - b.state.y_m);
+    if (dy < best_dy) {
+      best_dy = dy;
+      b_east_of_a_abeam_m = b.state.x_m - a.state.x_m;
+    }
+  }
+  EXPECT_EQ(behaviours.counters().head_on_encounters, 1);
+  EXPECT_LT(best_dy, 50.0);               // they did meet
+  EXPECT_LT(b_east_of_a_abeam_m, -50.0);  // port to port, well apart
+  EXPECT_GT(min_clearance_m, 20.0);       // before: the hulls overlapped
+}
+
 TEST(Overtaking, TugPassesCargoShipToPortWhereTheLaneIsWide) {
   const Pass p = tug_behind_cargo(55.0);
   EXPECT_EQ(p.started, 1);
