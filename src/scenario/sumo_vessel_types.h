@@ -39,13 +39,13 @@ class SumoVesselTypes {
   std::vector<std::string> take_warnings() { return std::move(warnings_); }
 
  private:
-  const vessel::VesselLibrary* library_;
-  double default_dwell_s_;
-  std::string scenario_file_;
   std::string library_name(coupling::TrafficBackend& backend, const std::string& vtype_id);
   void match_dimensions(coupling::TrafficBackend& backend, const std::string& vtype_id,
                         const vessel::VesselType& type);
 
+  const vessel::VesselLibrary* library_;
+  double default_dwell_s_;
+  std::string scenario_file_;
   std::map<std::string, SumoVesselType> known_;
   std::vector<std::string> warnings_;
 };
