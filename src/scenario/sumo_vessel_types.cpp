@@ -23,8 +23,9 @@ std::string SumoVesselTypes::library_name(coupling::TrafficBackend& backend,
 
 void SumoVesselTypes::read_loaded(coupling::TrafficBackend& backend) {
   for (const auto& vtype_id : backend.type_ids()) {
-    if (known_.count(vtype_id) || !library_->contains(library_name(backend, vtype_id))) continue;
-    of(backend, vtype_id);
+    if (known_.count(vtype_id)) continue;
+    const std::string name = library_name(backend, vtype_id);
+    if (library_->contains(name)) read(backend, vtype_id, name);
   }
 }
 
@@ -52,7 +53,11 @@ const SumoVesselType& SumoVesselTypes::of(coupling::TrafficBackend& backend,
                                           const std::string& vtype_id) {
   const auto it = known_.find(vtype_id);
   if (it != known_.end()) return it->second;
-  const std::string name = library_name(backend, vtype_id);
+  return read(backend, vtype_id, library_name(backend, vtype_id));
+}
+
+const SumoVesselType& SumoVesselTypes::read(coupling::TrafficBackend& backend,
+                                            const std::string& vtype_id, const std::string& name) {
   if (!library_->contains(name)) {
     std::string known;
     for (const auto& n : library_->names()) known += (known.empty() ? "" : ", ") + n;

@@ -40,6 +40,9 @@ class SumoVesselTypes {
 
  private:
   std::string library_name(coupling::TrafficBackend& backend, const std::string& vtype_id);
+  // Reads the vType of library type `name` (its dwell, its size) and keeps it.
+  const SumoVesselType& read(coupling::TrafficBackend& backend, const std::string& vtype_id,
+                             const std::string& name);
   void match_dimensions(coupling::TrafficBackend& backend, const std::string& vtype_id,
                         const vessel::VesselType& type);
 

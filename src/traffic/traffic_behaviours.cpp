@@ -258,11 +258,7 @@ void TrafficBehaviours::overtake(const std::vector<EncounterVessel>& vessels,
                                  std::vector<TrafficOrder>& orders) {
   const auto& s = settings_.overtaking_settings;
   // In a head-on encounter, held by a structure, or in a pass: one flag per vessel.
-  std::vector<char> busy(vessels.size(), 0);
-  for (const auto& [pair, apart_m] : head_on_) {
-    busy[index.at(pair.first)] = 1;
-    busy[index.at(pair.second)] = 1;
-  }
+  std::vector<char> busy = in_head_on_encounters(vessels, index);
   // Nobody jumps the queue before a lock or bridge, nor begins a pass while keeping out of the
   // way of a vessel in open water (off its track for it).
   for (std::size_t i = 0; i < vessels.size(); ++i) {
