@@ -606,27 +606,34 @@ void TrafficBehaviours::hold_short_at_crossings(const std::vector<EncounterVesse
       continue;
     }
     auto& e = it->second;
+    // The yielder's and the other's indices, swapped with the roles.
+    std::size_t y = e.first_gives_way ? first->second : second->second;
+    std::size_t o = e.first_gives_way ? second->second : first->second;
     auto zones = [&] {
-      const auto& y = vessels[e.first_gives_way ? first->second : second->second];
-      const auto& o = vessels[e.first_gives_way ? second->second : first->second];
       const double y_point_m = e.first_gives_way ? e.first_point_m : e.second_point_m;
       const double o_point_m = e.first_gives_way ? e.second_point_m : e.first_point_m;
-      return conflict_zones(y, y_point_m, o, o_point_m, e.angle_rad);
+      return conflict_zones(vessels[y], y_point_m, vessels[o], o_point_m, e.angle_rad);
     };
     auto [zy, zo] = zones();
     if (zy.stern_to_exit_m <= 0.0 || zo.stern_to_exit_m <= 0.0) {
       it = crossings_.erase(it);  // one is through: the encounter is over
       continue;
     }
-    if (zy.bow_to_entry_m < std::min(zo.bow_to_entry_m, 0.0)) {
+    const bool yielder_past_margin =
+        -zy.bow_to_entry_m > 0.5 * crossing_margin_m(vessels[y], vessels[o]);
+    if (zy.bow_to_entry_m < std::min(zo.bow_to_entry_m, 0.0) &&
+        (zo.bow_to_entry_m < 0.0 || yielder_past_margin ||
+         can_stop_within(vessels[o], zo.bow_to_entry_m))) {
       // The yielder got into the zone first after all, or deeper (pushed on, the zone moved
       // with its track in a turn, or it could not stop): it goes through and the other holds
-      // short instead.
+      // short instead. Not when its bow is only in the first half of the zone's margin and the
+      // other could no longer stop: it stops there and the other passes clear (a tug held short
+      // and set a metre into the zone by the current had the other, 49 m off at 3 m/s, told to
+      // stop).
       e.first_gives_way = !e.first_gives_way;
+      std::swap(y, o);
       std::tie(zy, zo) = zones();
     }
-    const std::size_t y = e.first_gives_way ? first->second : second->second;
-    const std::size_t o = e.first_gives_way ? second->second : first->second;
     ++it;
     // Both bows in the zone, the yielder the less deep: it stops where it is (cap 0), and the
     // zone's margin (beam + 15 m) leaves the deeper one room to pass. Letting both go on there

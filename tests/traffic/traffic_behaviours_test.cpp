@@ -339,3 +339,51 @@ TEST(GiveWay, YielderHoldsShortOfTheJunctionCrossingUntilTheOtherIsThrough) {
   EXPECT_LT(with.south_east_min_speed_mps, 4.0);   // it slowed down for it
   EXPECT_GT(with.follower_min_clearance_m, 12.0);  // the craft behind keeps its distance
 }
+
+namespace {
+
+struct HeldShortThenSet {
+  double yielder_cap_mps = 0.0;  // both caps at the second look, the yielder's bow in the zone
+  double other_cap_mps = 0.0;
+};
+
+// Two tugs (25 x 8 m) whose lanes cross at right angles in a junction: "east" is held short of
+// the crossing at 0.2 m/s, its bow 30 m off the conflict zone, while "north" comes at 3 m/s,
+// 150 m off. Then (as a current would) "east" is found with its bow `east_in_zone_m` into the
+// zone, and "north" 49 m off it, too close to stop at 3 m/s.
+HeldShortThenSet set_into_the_zone(double east_in_zone_m) {
+  traffic::BehaviourSettings settings;
+  settings.colreg_in_open_water = false;
+  traffic::TrafficBehaviours behaviours({}, settings);
+  constexpr double kLength_m = 3000.0;
+  // The zone along each path: the point ± (half beams + the crossing margin, larger beam +
+  // 15 m) at 90°; a midships half a hull behind the bow.
+  constexpr double kZoneEntry_m = kLength_m - (4.0 + 4.0 + 8.0 + 15.0), kHalfHull_m = 12.5;
+  auto look = [&](double east_bow_to_entry_m, double north_bow_to_entry_m, double t_s) {
+    fleet_test::Fleet fleet;
+    fleet.add("east", "tug", through_junction("east", 90.0, kLength_m),
+              kZoneEntry_m - kHalfHull_m - east_bow_to_entry_m, 0.2);
+    fleet.add("north", "tug", through_junction("north", 0.0, kLength_m),
+              kZoneEntry_m - kHalfHull_m - north_bow_to_entry_m, 3.0);
+    return behaviours.decide(fleet.seen(), t_s, 1.0);
+  };
+  const auto first = look(30.0, 150.0, 0.0);
+  EXPECT_LT(first[0].speed_cap_mps, 3.0);  // "east" gives way: it would get there later
+  EXPECT_GT(first[1].speed_cap_mps, 100.0);
+  const auto second = look(-east_in_zone_m, 49.0, 1.0);
+  return {second[0].speed_cap_mps, second[1].speed_cap_mps};
+}
+
+}  // namespace
+
+// Set a metre into the zone's margin, the yielder stops there and the other, which could no
+// longer stop short, passes clear; deeper in, past half the margin, it would block the other's
+// way: it goes on through and the other holds short.
+TEST(GiveWay, YielderSetIntoTheZonesMarginStopsThereDeeperInItGoesThrough) {
+  const HeldShortThenSet margin = set_into_the_zone(1.0);
+  EXPECT_DOUBLE_EQ(margin.yielder_cap_mps, 0.0);
+  EXPECT_GT(margin.other_cap_mps, 100.0);
+  const HeldShortThenSet deeper = set_into_the_zone(15.0);
+  EXPECT_GT(deeper.yielder_cap_mps, 100.0);
+  EXPECT_LT(deeper.other_cap_mps, 3.0);
+}
