@@ -60,6 +60,7 @@ class CfarScreen {
   void set_up_sum_screen(const std::vector<float>& power_of_count, double alpha);
   void mark_sums_avx2();
   void mark_sums_avx512();
+  void mark_sums_avx512_window16();
   // The window sums of p̂ over the span (sums_): p̂ at level 0, then sums of 2^j cells; returns
   // the sums of t cells from each start (index 0: cell first − g − t).
   const float* window_sums(float* level0, int length, int stride);

@@ -238,23 +238,100 @@ struct PowerTables {
   __m512i lane, spoke_cells;
 };
 
-__attribute__((target("avx512f"))) inline __m512 powers_of_vector(const PowerTables& q, int v) {
+__attribute__((target("avx512f"))) inline __m512 powers_of(const PowerTables& q, int v) {
   const __m512i cw =
       _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q.counts + 16 * v)));
   const __m512i cell = _mm512_add_epi32(_mm512_set1_epi32(q.first_cell + 16 * v), q.lane);
   const __mmask16 inside = _mm512_cmplt_epu32_mask(cell, q.spoke_cells);
-  const __m512 x =
-      _mm512_maskz_mul_ps(inside, _mm512_permutexvar_ps(_mm512_srli_epi32(cw, 4), q.high),
-                          _mm512_permutexvar_ps(cw, q.low));
+  return _mm512_maskz_mul_ps(inside, _mm512_permutexvar_ps(_mm512_srli_epi32(cw, 4), q.high),
+                             _mm512_permutexvar_ps(cw, q.low));
+}
+
+__attribute__((target("avx512f"))) inline __m512 powers_of_vector(const PowerTables& q, int v) {
+  const __m512 x = powers_of(q, v);
   _mm512_storeu_ps(q.level0 + 16 * v, x);
   return x;
 }
 
+// The 16 floats `shift` (0–15) on from a's first, of a then b.
+__attribute__((target("avx512f"))) inline __m512 floats_on(__m512 a, __m512 b, __m512i lanes) {
+  return _mm512_permutex2var_ps(a, lanes, b);
+}
+
 }  // namespace
 
+// The sum screen with AVX-512 for the usual window (16 training cells, at most 7 guard cells), all
+// in registers: as p̂ comes, the sums of 2, 4, 8 and 16 cells (vector u of each level from
+// vectors u and u + 1 of the one below, one vector later each), and each vector of cells tested
+// as soon as its lag window's sums are there. The same float operations as level by level, so
+// the same cells pass.
+__attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512_window16() {
+  const std::uint8_t* c = counts();
+  const int blocks = static_cast<int>(bits_.size());
+  const int g = g_, first = first_, k0 = first - g - 16;  // k0: the first cell of p̂'s vector 0
+  const __m512 high = _mm512_loadu_ps(table_high_.data()), low = _mm512_loadu_ps(table_low_.data());
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const PowerTables tables{c + k0, nullptr, k0, high, low, lane, _mm512_set1_epi32(cells_)};
+  // Cell first + 16·v + j: its lead window's sum is lane j of the sums' vector v; its lag
+  // window's starts 2g + 17 cells on (vector v + 1, lane j + 2g + 1), its own p̂ g + 16 on.
+  const __m512i lag_lanes = _mm512_add_epi32(lane, _mm512_set1_epi32(2 * g + 1));
+  const __m512i own_lanes = _mm512_add_epi32(lane, _mm512_set1_epi32(g));
+  const float* factors = cell_factors() + first;
+  const std::uint8_t* cells = c + first;
+  const __m512i below = _mm512_set1_epi32(min_count_ - 1);
+  std::uint32_t* words = bits_.data();
+  const int tests = 2 * blocks;  // vectors of 16 cells from `first`
+  // p̂'s vectors u − 1 … u − 5 and the sums' vectors u − 5, u − 6 at the start of step u.
+  __m512 x1 = powers_of(tables, 0), x2 = x1, x3 = x1, x4 = x1, x5 = x1;
+  __m512 w5 = x1, w6 = x1;
+  __m512 s2 = x1, s4 = x1, s8 = x1;  // sums of 2, 4, 8 cells: vectors u − 2, u − 3, u − 4
+  std::uint32_t word = 0;
+  for (int u = 1; u < tests + 6; ++u) {
+    const __m512 x = powers_of(tables, u);
+    const __m512 s2_next = _mm512_add_ps(x1, floats_on<1>(x1, x));  // vector u − 1
+    if (u >= 2) {
+      const __m512 s4_next = _mm512_add_ps(s2, floats_on<2>(s2, s2_next));  // u − 2
+      if (u >= 3) {
+        const __m512 s8_next = _mm512_add_ps(s4, floats_on<4>(s4, s4_next));  // u − 3
+        if (u >= 4) {
+          const __m512 w4 = _mm512_add_ps(s8, floats_on<8>(s8, s8_next));  // sums of 16, u − 4
+          if (u >= 6) {  // test vector v = u − 6
+            const int v = u - 6;
+            const __m512 sum = _mm512_add_ps(w6, floats_on(w5, w4, lag_lanes));
+            const __mmask16 above = _mm512_cmp_ps_mask(
+                floats_on(x5, x4, own_lanes), _mm512_mul_ps(_mm512_loadu_ps(factors + 16 * v), sum),
+                _CMP_GT_OQ);
+            const __m512i cw = _mm512_cvtepu8_epi32(
+                _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + 16 * v)));
+            const auto passed =
+                static_cast<std::uint32_t>(_mm512_mask_cmpgt_epi32_mask(above, cw, below));
+            if (v % 2 == 0) {
+              word = passed;
+            } else {
+              words[v / 2] = word | passed << 16;
+            }
+          }
+          w6 = w5;
+          w5 = w4;
+        }
+        s8 = s8_next;
+      }
+      s4 = s4_next;
+    }
+    s2 = s2_next;
+    x5 = x4;
+    x4 = x3;
+    x3 = x2;
+    x2 = x1;
+    x1 = x;
+  }
+}
+
 // The sum screen with AVX-512, 16 cells a vector, p̂ from two 16-entry tables; the window sums
-// level by level as in window_sums, with whole-vector loads only.
+// level by level as in window_sums, with whole-vector loads only (the usual window all in
+// registers, above).
 __attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512() {
+  if (t_ == 16 && g_ <= 7) return mark_sums_avx512_window16();
   const std::uint8_t* c = counts();
   const int blocks = static_cast<int>(bits_.size());
   const int g = g_, t = t_, first = first_, k0 = first - g - t;  // k0: index 0 of the sums
@@ -274,55 +351,31 @@ __attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512() {
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const __m512i spoke_cells = _mm512_set1_epi32(cells_);
   const PowerTables tables{c + k0, level0, k0, high, low, lane, spoke_cells};
-  if (t == 16) {
-    // The usual window: the levels of 2, 4, 8 and 16 cells in registers as p̂ comes, vector u
-    // of each level from vectors u and u + 1 of the one below (the same sums as level by level,
-    // one vector later each).
-    float* whole = level0 + static_cast<std::size_t>(stride) * levels;
-    __m512 x = powers_of_vector(tables, 0), s2 = x, s4 = x, s8 = x;  // sums of 2, 4, 8 cells
-    for (int u = 1; u < vectors0; ++u) {
-      const __m512 x_next = powers_of_vector(tables, u);
-      const __m512 s2_next = _mm512_add_ps(x, floats_on<1>(x, x_next));  // vector u − 1
-      x = x_next;
-      if (u >= 2) {
-        const __m512 s4_next = _mm512_add_ps(s2, floats_on<2>(s2, s2_next));  // u − 2
-        if (u >= 3) {
-          const __m512 s8_next = _mm512_add_ps(s4, floats_on<4>(s4, s4_next));  // u − 3
-          if (u >= 4)  // the sums of 16 cells, vector u − 4
-            _mm512_storeu_ps(whole + 16 * (u - 4), _mm512_add_ps(s8, floats_on<8>(s8, s8_next)));
-          s8 = s8_next;
-        }
-        s4 = s4_next;
-      }
-      s2 = s2_next;
-    }
-  } else {
-    for (int v = 0; v < vectors0; ++v) powers_of_vector(tables, v);
-    int vectors = vectors0;
-    for (int j = 1; j <= levels; ++j) {
-      const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
-      float* next = level0 + static_cast<std::size_t>(stride) * j;
-      vectors -= j == 6 ? 2 : 1;  // a level is right where the one below is, its width on
-      switch (j) {
-        case 1:
-          add_floats_on<1>(below, next, vectors);
-          break;
-        case 2:
-          add_floats_on<2>(below, next, vectors);
-          break;
-        case 3:
-          add_floats_on<4>(below, next, vectors);
-          break;
-        case 4:
-          add_floats_on<8>(below, next, vectors);
-          break;
-        case 5:
-          add_floats_on<16>(below, next, vectors);
-          break;
-        default:
-          add_floats_on<32>(below, next, vectors);
-          break;
-      }
+  for (int v = 0; v < vectors0; ++v) powers_of_vector(tables, v);
+  int vectors = vectors0;
+  for (int j = 1; j <= levels; ++j) {
+    const float* below = level0 + static_cast<std::size_t>(stride) * (j - 1);
+    float* next = level0 + static_cast<std::size_t>(stride) * j;
+    vectors -= j == 6 ? 2 : 1;  // a level is right where the one below is, its width on
+    switch (j) {
+      case 1:
+        add_floats_on<1>(below, next, vectors);
+        break;
+      case 2:
+        add_floats_on<2>(below, next, vectors);
+        break;
+      case 3:
+        add_floats_on<4>(below, next, vectors);
+        break;
+      case 4:
+        add_floats_on<8>(below, next, vectors);
+        break;
+      case 5:
+        add_floats_on<16>(below, next, vectors);
+        break;
+      default:
+        add_floats_on<32>(below, next, vectors);
+        break;
     }
   }
   const float* sums = level0 + static_cast<std::size_t>(stride) * levels;

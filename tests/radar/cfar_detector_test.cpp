@@ -143,7 +143,9 @@ RandomNoiseSpoke random_noise_spoke(vw::core::RandomStream& random, double count
 // a running sum in doubles where that could have rounded): the detections must be those of the
 // plain definition bit for bit, on spokes of noise, clutter patches and targets, for the
 // default 60 dB log law, for a 90 dB one (exact or not spoke by spoke) and for a 200 dB one
-// whose large powers make the running sum round; with each vector screen the CPU has.
+// whose large powers make the running sum round; with each vector screen the CPU has, and for
+// the default window of 16 training cells with up to 7 guard cells (AVX-512's kernel in
+// registers) and more.
 TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
   vw::core::RandomStream random(11, "cfar.reference");
   std::size_t compared = 0;
@@ -153,6 +155,7 @@ TEST(CfarDetector, DetectionsEqualThePlainRunningSumDefinitionBitForBit) {
     for (int k = 0; k < 200; ++k) {
       auto [s, spoke] = random_noise_spoke(random, counts_per_db);
       if (k % 4 == 0) s.training_cells = 16;     // the default window (a kernel of its own)
+      if (k % 8 == 4) s.guard_cells = 9;         // ... but more guard cells than it takes
       for (int patch = 0; patch < 4; ++patch) {  // clutter patches and point targets
         const auto c0 =
             static_cast<std::size_t>(random.uniform(0, static_cast<double>(spoke.size())));
