@@ -19,6 +19,7 @@ namespace {
 // Closer than in the fairway: a twentieth of the own length (less than the lock's 10 m gaps)
 // or five seconds at the own speed.
 const SpacingSettings kChamberSpacing{0.05, 5.0, 60.0};
+constexpr double kCrawl_mps = 0.5;  // below it a hull hardly steers against the set
 constexpr long kHeadOnEvery = 5;
 constexpr long kGiveWayEvery = 5;
 constexpr double kGiveWayRange_m = 900.0;    // two vessels 120 s from a crossing at up to 5.3 m/s
@@ -922,6 +923,12 @@ void TrafficBehaviours::keep_distance(const std::vector<EncounterVessel>& vessel
         std::min(orders[i].speed_cap_mps,
                  following_speed_mps(leaders[i]->clearance_m, ahead.state->speed_mps,
                                      own.type->length_m, own.state->speed_mps, spacing));
+    // At a crawl, where the set moves the hulls more than their way does, too close in line
+    // behind it: it backs off (in a pass the two keep their offsets instead).
+    if (own.state->speed_mps < kCrawl_mps && !in_a_pass_together(*own.id, *ahead.id))
+      orders[i].speed_cap_mps =
+          std::min(orders[i].speed_cap_mps,
+                   backing_off_speed_mps(leaders[i]->clearance_m, own.type->length_m, spacing));
   }
 }
 

@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vw::traffic {
 
 namespace {
 constexpr double kMaxBackingSpeed_mps = 0.3;
 constexpr double kBackingTime_s = 60.0;  // an overshoot is worked off over about this
+// Inside its least gap a follower backs off faster: the set that brought it there goes on.
+constexpr double kBackingOffTime_s = 15.0;
+// The least gap: half the least clearance, at most this (the set closes it in minutes; a long
+// ship crawling in a queue keeps its place).
+constexpr double kLeastGapCap_m = 20.0;
 }  // namespace
 
 double desired_clearance_m(double own_length_m, double own_speed_mps, const SpacingSettings& s) {
@@ -18,6 +24,12 @@ double following_speed_mps(double clearance_m, double leader_speed_mps, double o
                            double own_speed_mps, const SpacingSettings& s) {
   const double error = clearance_m - desired_clearance_m(own_length_m, own_speed_mps, s);
   return std::max(0.0, leader_speed_mps + error / s.closing_time_s);
+}
+
+double backing_off_speed_mps(double clearance_m, double own_length_m, const SpacingSettings& s) {
+  const double least_m = std::min(0.5 * s.min_clearance_lengths * own_length_m, kLeastGapCap_m);
+  if (clearance_m >= least_m) return std::numeric_limits<double>::infinity();
+  return -std::min(kMaxBackingSpeed_mps, (least_m - clearance_m) / kBackingOffTime_s);
 }
 
 double stopping_distance_m(const vessel::VesselType& type, double speed_mps) {

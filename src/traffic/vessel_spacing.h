@@ -21,6 +21,15 @@ double desired_clearance_m(double own_length_m, double own_speed_mps,
 double following_speed_mps(double clearance_m, double leader_speed_mps, double own_length_m,
                            double own_speed_mps, const SpacingSettings& s = {});
 
+// Closer behind the leader than half the least clearance (at most 20 m): a speed through the
+// water below 0 (backing off, at most 0.3 m/s), whatever the leader does; +∞ farther off. For a
+// follower at a crawl (TrafficBehaviours): one set towards its leader by wind or current more
+// than the leader is (a light craft behind a tug) would otherwise settle where the gap error's
+// pull balances the difference of the two drifts, closing time × that short of the desired gap:
+// nose to tail.
+double backing_off_speed_mps(double clearance_m, double own_length_m,
+                             const SpacingSettings& s = {});
+
 // Distance the vessel needs to stop from `speed_mps` at full astern, by the type's own speed
 // model (dv/dt = (v_steady(rpm_min) − v) / T(v)), with the time the engines take to reverse.
 double stopping_distance_m(const vessel::VesselType& type, double speed_mps);

@@ -387,3 +387,36 @@ TEST(GiveWay, YielderSetIntoTheZonesMarginStopsThereDeeperInItGoesThrough) {
   EXPECT_GT(deeper.yielder_cap_mps, 100.0);
   EXPECT_LT(deeper.other_cap_mps, 3.0);
 }
+
+namespace {
+
+// The cap a recreational craft gets behind a tug (25 m) crawling at 0.2 m/s on a straight lane,
+// its bow `gap_m` short of the tug's stern, at `own_mps` through the water.
+double cap_behind_crawling_tug(double gap_m, double own_mps) {
+  traffic::BehaviourSettings settings;
+  settings.colreg_in_open_water = false;
+  traffic::TrafficBehaviours behaviours({}, settings);
+  fleet_test::Fleet fleet;
+  const double tug_midships_m = 1000.0;
+  fleet.add("tug", "tug", fleet_test::straight_north("north", 0.0, 3000.0, 60.0), tug_midships_m,
+            0.2);
+  const double craft_m = fleet_test::library_type("recreational")->length_m;
+  const double tug_m = fleet_test::library_type("tug")->length_m;
+  fleet.add("craft", "recreational", fleet_test::straight_north("north", 0.0, 3000.0, 60.0),
+            tug_midships_m - 0.5 * tug_m - gap_m - 0.5 * craft_m, own_mps);
+  return behaviours.decide(fleet.seen(), 0.0, 1.0)[1].speed_cap_mps;
+}
+
+}  // namespace
+
+// A crawling follower set within half its least clearance (half its length) of its leader backs
+// off, whatever the leader's speed: otherwise wind or current setting it more than the leader
+// holds it there, nose to tail (the queues of the 20-site hour, the structures demo's). Farther
+// off, or under way (where the regular cap stops it), it is not sent astern.
+TEST(Following, CrawlingFollowerTooCloseInLineBacksOff) {
+  EXPECT_LT(cap_behind_crawling_tug(1.0, 0.3), -0.1);
+  EXPECT_LT(cap_behind_crawling_tug(1.0, 0.3), cap_behind_crawling_tug(3.0, 0.3));  // the closer
+  EXPECT_GE(cap_behind_crawling_tug(1.0, 0.3), -0.3);                               // at most 0.3
+  EXPECT_GE(cap_behind_crawling_tug(20.0, 0.3), 0.0);  // outside the least gap: the regular cap
+  EXPECT_GE(cap_behind_crawling_tug(1.0, 3.0), 0.0);   // under way: the regular cap (0 here)
+}
