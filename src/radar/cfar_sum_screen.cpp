@@ -253,11 +253,6 @@ __attribute__((target("avx512f"))) inline __m512 powers_of_vector(const PowerTab
   return x;
 }
 
-// The 16 floats `shift` (0–15) on from a's first, of a then b.
-__attribute__((target("avx512f"))) inline __m512 floats_on(__m512 a, __m512 b, __m512i lanes) {
-  return _mm512_permutex2var_ps(a, lanes, b);
-}
-
 }  // namespace
 
 // The sum screen with AVX-512 for the usual window (16 training cells, at most 7 guard cells), all
@@ -273,9 +268,9 @@ __attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512_window
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   const PowerTables tables{c + k0, nullptr, k0, high, low, lane, _mm512_set1_epi32(cells_)};
   // Cell first + 16·v + j: its lead window's sum is lane j of the sums' vector v; its lag
-  // window's starts 2g + 17 cells on (vector v + 1, lane j + 2g + 1), its own p̂ g + 16 on.
-  const __m512i lag_lanes = _mm512_add_epi32(lane, _mm512_set1_epi32(2 * g + 1));
-  const __m512i own_lanes = _mm512_add_epi32(lane, _mm512_set1_epi32(g));
+  // window's starts 2g + 17 cells on, its own p̂ g + 16 on: for g ≤ 7 both one vector on, taken
+  // from that vector and the next by their lanes.
+  const FloatsAt lag = floats_at(2 * g + 17), own = floats_at(g + 16);
   const float* factors = cell_factors() + first;
   const std::uint8_t* cells = c + first;
   const __m512i below = _mm512_set1_epi32(min_count_ - 1);
@@ -297,10 +292,10 @@ __attribute__((target("avx512f,avx2"))) void CfarScreen::mark_sums_avx512_window
           const __m512 w4 = _mm512_add_ps(s8, floats_on<8>(s8, s8_next));  // sums of 16, u − 4
           if (u >= 6) {  // test vector v = u − 6
             const int v = u - 6;
-            const __m512 sum = _mm512_add_ps(w6, floats_on(w5, w4, lag_lanes));
+            const __m512 sum = _mm512_add_ps(w6, _mm512_permutex2var_ps(w5, lag.lanes, w4));
             const __mmask16 above = _mm512_cmp_ps_mask(
-                floats_on(x5, x4, own_lanes), _mm512_mul_ps(_mm512_loadu_ps(factors + 16 * v), sum),
-                _CMP_GT_OQ);
+                _mm512_permutex2var_ps(x5, own.lanes, x4),
+                _mm512_mul_ps(_mm512_loadu_ps(factors + 16 * v), sum), _CMP_GT_OQ);
             const __m512i cw = _mm512_cvtepu8_epi32(
                 _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + 16 * v)));
             const auto passed =

@@ -14,6 +14,11 @@ constexpr double kBackingOffTime_s = 15.0;
 // The least gap: half the least clearance, at most this (the set closes it in minutes; a long
 // ship crawling in a queue keeps its place).
 constexpr double kLeastGapCap_m = 20.0;
+
+// Backing up slowly to work off an overshoot over about `time_s`.
+double backing_speed_mps(double overshoot_m, double time_s) {
+  return -std::min(kMaxBackingSpeed_mps, overshoot_m / time_s);
+}
 }  // namespace
 
 double desired_clearance_m(double own_length_m, double own_speed_mps, const SpacingSettings& s) {
@@ -27,9 +32,9 @@ double following_speed_mps(double clearance_m, double leader_speed_mps, double o
 }
 
 double backing_off_speed_mps(double clearance_m, double own_length_m, const SpacingSettings& s) {
-  const double least_m = std::min(0.5 * s.min_clearance_lengths * own_length_m, kLeastGapCap_m);
+  const double least_m = std::min(0.5 * desired_clearance_m(own_length_m, 0.0, s), kLeastGapCap_m);
   if (clearance_m >= least_m) return std::numeric_limits<double>::infinity();
-  return -std::min(kMaxBackingSpeed_mps, (least_m - clearance_m) / kBackingOffTime_s);
+  return backing_speed_mps(least_m - clearance_m, kBackingOffTime_s);
 }
 
 double stopping_distance_m(const vessel::VesselType& type, double speed_mps) {
@@ -52,7 +57,7 @@ double stopping_distance_m(const vessel::VesselType& type, double speed_mps) {
 
 double stopping_speed_mps(const vessel::VesselType& type, double distance_m, double safety) {
   // Past the line (overshot, or pushed by wind or current): back up slowly.
-  if (distance_m <= 0.0) return -std::min(kMaxBackingSpeed_mps, -distance_m / kBackingTime_s);
+  if (distance_m <= 0.0) return backing_speed_mps(-distance_m, kBackingTime_s);
   double lo = 0.0, hi = std::max(type.service_speed_mps, 0.5);
   if (safety * stopping_distance_m(type, hi) <= distance_m) return hi;
   for (int i = 0; i < 30; ++i) {
